@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(fitted_avatars VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(FA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FA_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+option(FA_BENCHMARKS "Build the benchmarks and accuracy evaluations" ON)
+
+if(FA_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(FA_FUZZ)
+  # Coverage for libFuzzer in every library; only the targets in tests/fuzz link the fuzzer.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(third_party)
+add_subdirectory(calibration)
+add_subdirectory(engine)
+add_subdirectory(app)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,82 @@
+// The main job (`fitted-avatars` with no verb) and `fitted-avatars session`. The guided
+// session in a headset or a window needs the renderer and the OpenXR session, which are not
+// built yet; headless with the simulated user it runs the whole calibration flow today.
+#include <cstdio>
+#include <filesystem>
+
+#include "arguments.h"
+#include "calibration_flow.h"
+#include "calibration_truth.h"
+#include "profile_io.h"
+#include "recording_io.h"
+#include "simulation.h"
+#include "usage_error.h"
+#include "verbs.h"
+
+namespace fa {
+
+static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json] [--out DIR]
+
+The guided calibration session. Today it runs headless with the built-in simulated user
+(the standard body, or BODY.json): the user stands in a T-pose and presses the trigger, circles
+the arms, rotates the head, swings each leg, walks to the avatar and presses again; the
+calibration flow follows every step and prints it, then prints the measured body beside the
+simulated user's true one.
+--out DIR   receives recording.csv and profile.json (default ./fitted-avatars-session)
+--xr, --desktop, --avatar, --profile: the headset and the window need the renderer and the
+            OpenXR session, not implemented yet (README, "Status")
+)";
+
+namespace {
+
+void printBody(const Profile& p, const CalibrationTruth& t, const CalibrationErrors& e) {
+    const Measurements& m = p.measurements;
+    std::printf("\nmeasured body (true value in brackets)\n");
+    std::printf("  eye height        %.3f m  (%.3f)\n", m.eyeHeight, t.eyeHeight);
+    std::printf("  arm length        %.3f / %.3f m  (%.3f / %.3f)\n", m.armLengthLeft, m.armLengthRight,
+                t.armLength[0], t.armLength[1]);
+    std::printf("  shoulder width    %.3f m  (%.3f)\n", m.shoulderWidth, m.shoulderWidth - e.shoulderWidth);
+    std::printf("  leg length L_leg  %.3f m\n", m.legLength);
+    std::printf("  torso, neck, eyes %.3f, %.3f, %.3f m\n", m.torsoLength, m.neckLength, m.eyesLength);
+    std::printf("  shoulder centres  off by %.1f / %.1f mm\n", e.shoulderCentre[0] * 1000, e.shoulderCentre[1] * 1000);
+    std::printf("  neck centre       off by %.1f mm; head centre off by %.1f mm\n", e.neckCentre * 1000,
+                e.headCentre * 1000);
+    if (e.hipCentre[0] && e.hipCentre[1])
+        std::printf("  hip centres       off by %.1f / %.1f mm\n", *e.hipCentre[0] * 1000, *e.hipCentre[1] * 1000);
+    std::printf("  roles             %s\n", e.rolesRight ? "all right" : "WRONG");
+}
+
+}  // namespace
+
+int runSession(const VerbArgs& argv) {
+    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--out"}, {"--xr", "--desktop", "--headless"});
+    if (args.help()) {
+        std::fputs(kSessionHelp, stdout);
+        return 0;
+    }
+    if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    if (args.has("--xr") || args.has("--desktop") || args.has("--avatar") || args.has("--profile")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr, --desktop, --avatar and --profile are not implemented yet; "
+                             "run headless with the simulated user\n");
+        return 1;
+    }
+    const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
+    const SimulatedBody body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
+
+    std::printf("fitted-avatars: no headset and no window yet, running headless with the simulated user\n");
+    const Simulation sim = simulate(SimScript::Calibration, body, 1);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
+    writeRecording(out / "recording.csv", sim.recording);
+
+    const Profile profile = calibrateRecording(sim.recording, {}, [](const std::string& line) {
+        std::printf("%s\n", line.c_str());
+    });
+    writeProfile(out / "profile.json", profile);
+    printBody(profile, sim.calibration, compareWithTruth(profile, sim.calibration));
+    std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
+    return 0;
+}
+
+}  // namespace fa

@@ -1,0 +1,15 @@
+#pragma once
+// One function per verb of cli.md. Each returns the exit status; bad input throws InputError
+// (status 2), anything else that escapes is status 1.
+#include <string>
+#include <vector>
+
+namespace fa {
+
+using VerbArgs = std::vector<std::string>;
+
+int runSession(const VerbArgs& args);   // also the program with no verb
+int runSimulate(const VerbArgs& args);
+int runCalibrate(const VerbArgs& args);
+
+}  // namespace fa

@@ -1,0 +1,17 @@
+# The seed paper's mathematics. Standard library and GLM only: nothing that draws or talks to
+# devices (STYLE.md).
+add_library(fa_calibration STATIC
+  calibration_flow.cpp
+  head_centre.cpp
+  linear_algebra.cpp
+  measurements.cpp
+  plane_fit.cpp
+  profile.cpp
+  recording.cpp
+  sphere_capture.cpp
+  sphere_fit.cpp
+  tracker_identification.cpp
+  trigger_press.cpp
+)
+target_include_directories(fa_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fa_calibration PUBLIC fa::glm)

@@ -1,0 +1,335 @@
+#include "calibration_flow.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "error.h"
+#include "measurements.h"
+
+namespace fa {
+namespace {
+
+std::string format(const char* fmt, auto... args) {
+    char text[512];
+    std::snprintf(text, sizeof text, fmt, args...);
+    return text;
+}
+
+// A device must have reported within this long before a press for its pose to count
+// (session-flow.md, step 1).
+constexpr double kFreshSeconds = 1.0;
+
+}  // namespace
+
+const char* calibrationStepLabel(CalibrationStep step) {
+    switch (step) {
+        case CalibrationStep::TPose: return "1, T-pose identification";
+        case CalibrationStep::ArmCircles: return "2a, arm circles";
+        case CalibrationStep::HeadRotations: return "2b, head rotations";
+        case CalibrationStep::LegSwings: return "2c, leg swings";
+        case CalibrationStep::WalkIn: return "4, walk-in";
+        case CalibrationStep::Done: return "done";
+    }
+    return "?";
+}
+
+CalibrationFlow::CalibrationFlow(std::vector<RecordedDevice> devices, Vec3 wristOffset,
+                                 CalibrationOptions options, CalibrationLog log)
+    : devices_(std::move(devices)),
+      wristOffset_(wristOffset),
+      options_(options),
+      log_(std::move(log)),
+      presses_(static_cast<int>(devices_.size())),
+      latest_(devices_.size()),
+      leftShoulder_(shoulderCaptureParams(), options.stopping),
+      rightShoulder_(shoulderCaptureParams(), options.stopping),
+      neck_(neckCaptureParams(), options.stopping),
+      leftHip_(hipCaptureParams(), options.stopping),
+      rightHip_(hipCaptureParams(), options.stopping) {}
+
+void CalibrationFlow::say(const std::string& message) const {
+    if (log_) log_(message);
+}
+
+const DeviceSample* CalibrationFlow::sampleOf(const Frame& frame, BodyPart part) const {
+    const int device = identification_->device[index(part)];
+    for (const DeviceSample& s : frame.samples)
+        if (s.device == device) return &s;
+    return nullptr;
+}
+
+void CalibrationFlow::addFrame(const Frame& frame) {
+    for (const DeviceSample& s : frame.samples) {
+        if (s.device < 0 || s.device >= static_cast<int>(latest_.size())) continue;
+        latest_[s.device] = {s.pose, frame.time};
+    }
+    const bool pressed = presses_.pressedAt(frame, devices_);
+    switch (step_) {
+        case CalibrationStep::TPose:
+            if (pressed) tryTPose(frame.time);
+            break;
+        case CalibrationStep::ArmCircles: armCircles(frame); break;
+        case CalibrationStep::HeadRotations: headRotations(frame); break;
+        case CalibrationStep::LegSwings:
+            if (pressed) {
+                say(format("step 2c, leg swings: ended by a trigger press at %.2f s, without hip joints", frame.time));
+                finishStep2(frame.time);
+                tryWalkIn(frame.time);
+            } else {
+                legSwings(frame);
+            }
+            break;
+        case CalibrationStep::WalkIn:
+            if (pressed) tryWalkIn(frame.time);
+            break;
+        case CalibrationStep::Done: break;
+    }
+}
+
+void CalibrationFlow::addEvent(const RecordingEvent& event) {
+    if (event.name == "walkin_spot") {
+        double x, z, yaw;
+        if (std::sscanf(event.args.c_str(), "%lf,%lf,%lf", &x, &z, &yaw) == 3) walkinSpot_ = {x, z, yaw};
+        return;
+    }
+    if (event.name != "skip") return;
+    if (event.args == "2b") {
+        skip2b_ = true;
+        if (step_ == CalibrationStep::HeadRotations) enter(CalibrationStep::LegSwings, event.time);
+    } else if (event.args == "2c") {
+        skip2c_ = true;
+        if (step_ == CalibrationStep::LegSwings) finishStep2(event.time);
+    }
+}
+
+void CalibrationFlow::enter(CalibrationStep step, double time) {
+    if (step_ == CalibrationStep::HeadRotations && step != CalibrationStep::HeadRotations && !neck_.converged()) {
+        neckSkipped_ = true;
+        say(format("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
+    }
+    step_ = step;
+    stepStart_ = time;
+    if (step == CalibrationStep::HeadRotations && skip2b_) return enter(CalibrationStep::LegSwings, time);
+    if (step == CalibrationStep::LegSwings && skip2c_) {
+        say(format("step 2c, leg swings: skipped at %.2f s; legs use L_leg", time));
+        return finishStep2(time);
+    }
+}
+
+void CalibrationFlow::tryTPose(double time) {
+    std::vector<DeviceInTPose> devices;
+    for (size_t i = 0; i < devices_.size(); ++i) {
+        if (time - latest_[i].time > kFreshSeconds) {
+            lastRefusal_ = format("device '%s' not seen in the last second", devices_[i].id.c_str());
+            say(format("step 1, T-pose: press at %.2f s refused: %s", time, lastRefusal_.c_str()));
+            return;
+        }
+        devices.push_back({static_cast<int>(i), devices_[i].kind, latest_[i].pose});
+    }
+    try {
+        identification_ = identifyTrackers(devices);
+    } catch (const InputError& e) {
+        lastRefusal_ = e.what();
+        say(format("step 1, T-pose: press at %.2f s refused: %s", time, e.what()));
+        return;
+    }
+    tposeTime_ = time;
+    for (int p = 0; p < kBodyPartCount; ++p) tpose_[p] = latest_[identification_->device[p]].pose;
+    std::string roles;
+    for (int p = 0; p < kBodyPartCount; ++p)
+        roles += format("%s%s %s", p ? ", " : "", bodyPartName(static_cast<BodyPart>(p)),
+                        devices_[identification_->device[p]].id.c_str());
+    say(format("step 1, T-pose identification at %.2f s: %s", time, roles.c_str()));
+    enter(CalibrationStep::ArmCircles, time);
+}
+
+// A standing body sways by millimetres, and on a cap of 40 degrees a drift along the arm's
+// axis moves the fitted centre four times as far. With the fitted rule, points are taken back
+// to where the body stood at step 1's T-pose, by the displacement since then of a device that
+// moves with the body but not with the limb: the HMD for the arms (the head stays on the
+// torso while the arms circle), the root tracker for the head. The paper's rule takes the raw
+// points, as published.
+Vec3 CalibrationFlow::swayOf(const Frame& frame, BodyPart reference, bool& out_present) const {
+    out_present = true;
+    if (options_.stopping == StoppingRule::Paper) return Vec3(0.0);
+    const DeviceSample* s = sampleOf(frame, reference);
+    if (!s) {
+        out_present = false;
+        return Vec3(0.0);
+    }
+    return s->pose.position - tpose_[index(reference)].position;
+}
+
+void CalibrationFlow::armCircles(const Frame& frame) {
+    const double t = frame.time - stepStart_;
+    bool present = false;
+    const Vec3 sway = swayOf(frame, BodyPart::Head, present);
+    if (!present) return;
+    const BodyPart hands[2] = {BodyPart::LeftHand, BodyPart::RightHand};
+    for (BodyPart hand : hands) {
+        const DeviceSample* s = sampleOf(frame, hand);
+        SphereCapture& capture = hand == BodyPart::LeftHand ? leftShoulder_ : rightShoulder_;
+        if (!s || capture.converged()) continue;
+        // The wrist point, not the grip: the arm's sphere ends at the wrist (§3.2).
+        if (capture.offer(transformPoint(s->pose, wristOffset_) - sway, t)) {
+            const SphereFit& f = *capture.fit();
+            say(format("step 2a, arm circles: %s shoulder after %.1f s, %d points, arm %.3f m, rms %.1f mm",
+                       hand == BodyPart::LeftHand ? "left" : "right", t, capture.points(), f.radius,
+                       f.rms * 1000));
+        }
+    }
+    if (leftShoulder_.converged() && rightShoulder_.converged()) enter(CalibrationStep::HeadRotations, frame.time);
+}
+
+void CalibrationFlow::headRotations(const Frame& frame) {
+    const DeviceSample* s = sampleOf(frame, BodyPart::Head);
+    bool present = false;
+    const Vec3 sway = swayOf(frame, BodyPart::Root, present);
+    if (!s || !present) return;
+    headGrid_.addHmdPose(s->pose);
+    if (neck_.offer(s->pose.position - sway, frame.time - stepStart_)) {
+        say(format("step 2b, head rotations: neck after %.1f s, %d points, radius %.3f m, rms %.1f mm",
+                   neck_.secondsToConverge(), neck_.points(), neck_.fit()->radius, neck_.fit()->rms * 1000));
+        enter(CalibrationStep::LegSwings, frame.time);
+    }
+}
+
+void CalibrationFlow::legSwings(const Frame& frame) {
+    const DeviceSample* root = sampleOf(frame, BodyPart::Root);
+    if (!root) return;
+    const double t = frame.time - stepStart_;
+    const BodyPart feet[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
+    for (BodyPart foot : feet) {
+        const DeviceSample* s = sampleOf(frame, foot);
+        SphereCapture& capture = foot == BodyPart::LeftFoot ? leftHip_ : rightHip_;
+        if (!s || capture.converged()) continue;
+        // In the root tracker's frame the pelvis stands still, and the foot moves on a sphere
+        // around the hip joint (the functional hip-joint method).
+        if (capture.offer(inverseTransformPoint(root->pose, s->pose.position), t)) {
+            say(format("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm",
+                       foot == BodyPart::LeftFoot ? "left" : "right", t, capture.points(),
+                       capture.fit()->radius, capture.fit()->rms * 1000));
+        }
+    }
+    if (leftHip_.converged() && rightHip_.converged()) finishStep2(frame.time);
+}
+
+void CalibrationFlow::finishStep2(double time) {
+    Profile& p = profile_;
+    for (int part = 0; part < kBodyPartCount; ++part) p.roles[part] = devices_[identification_->device[part]].id;
+
+    const SphereFit& left = *leftShoulder_.fit();
+    const SphereFit& right = *rightShoulder_.fit();
+    const Pose& hmd = tpose_[index(BodyPart::Head)];
+    p.joints.leftShoulder = left.centre;
+    p.joints.rightShoulder = right.centre;
+    if (neck_.converged()) {
+        p.joints.neck = neck_.fit()->centre;
+        p.headCenter = headGrid_.headCentre();
+    } else {
+        p.joints.neck = defaultNeckCentre(hmd);
+        p.headCenter = defaultHeadCentre(hmd.position.y);
+    }
+    const TPoseHeights heights{hmd.position.y, tpose_[index(BodyPart::Root)].position.y,
+                               tpose_[index(BodyPart::LeftFoot)].position.y,
+                               tpose_[index(BodyPart::RightFoot)].position.y};
+    p.measurements = computeMeasurements(heights, left.centre, right.centre, p.joints.neck, left.radius, right.radius);
+
+    auto summary = [](const SphereCapture& c) {
+        return FitSummary{c.points(), c.fit()->radius, c.fit()->rms, c.secondsToConverge()};
+    };
+    p.fit[static_cast<int>(FitName::LeftShoulder)] = summary(leftShoulder_);
+    p.fit[static_cast<int>(FitName::RightShoulder)] = summary(rightShoulder_);
+    if (neck_.converged()) p.fit[static_cast<int>(FitName::Neck)] = summary(neck_);
+
+    if (leftHip_.converged() && rightHip_.converged()) {
+        HipsInRoot hips{leftHip_.fit()->centre, rightHip_.fit()->centre, leftHip_.fit()->radius,
+                        rightHip_.fit()->radius};
+        const Pose& root = tpose_[index(BodyPart::Root)];
+        p.joints.leftHip = transformPoint(root, hips.leftInRoot);
+        p.joints.rightHip = transformPoint(root, hips.rightInRoot);
+        p.hips = hips;
+        p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_);
+        p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_);
+    }
+    haveProfile_ = true;
+
+    const Measurements& m = p.measurements;
+    say(format("step 2, measurements: eye height %.3f m, arms %.3f / %.3f m (left / right), leg %.3f m, "
+               "torso %.3f m, neck %.3f m, eyes %.3f m, shoulder width %.3f m",
+               m.eyeHeight, m.armLengthLeft, m.armLengthRight, m.legLength, m.torsoLength, m.neckLength,
+               m.eyesLength, m.shoulderWidth));
+    // Step 3 resizes an avatar's skeleton from these; it needs an avatar, which this flow
+    // does not hold (the avatar issue adds it to `calibrate --avatar`).
+    step_ = CalibrationStep::WalkIn;
+    stepStart_ = time;
+}
+
+void CalibrationFlow::tryWalkIn(double time) {
+    Walkin w;
+    w.time = time;
+    w.spot = walkinSpot_;
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        const int device = identification_->device[part];
+        if (time - latest_[device].time > kFreshSeconds) {
+            lastRefusal_ = format("device '%s' not seen in the last second", devices_[device].id.c_str());
+            say(format("step 4, walk-in: press at %.2f s refused: %s", time, lastRefusal_.c_str()));
+            return;
+        }
+        w.devices[part] = latest_[device].pose;
+    }
+    profile_.walkin = w;
+    say(format("step 4, walk-in: press at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
+               w.spot.x, w.spot.z, w.spot.yawDeg));
+    step_ = CalibrationStep::Done;
+}
+
+std::string CalibrationFlow::status() const {
+    const char* label = calibrationStepLabel(step_);
+    auto counts = [](const SphereCapture& c) { return format("%d of %d points", c.points(), c.params().n); };
+    switch (step_) {
+        case CalibrationStep::TPose:
+            return format("%s: %s", label, lastRefusal_.empty() ? "no accepted trigger press" : lastRefusal_.c_str());
+        case CalibrationStep::ArmCircles:
+            return format("%s: left %s, right %s", label,
+                          leftShoulder_.converged() ? "converged" : (counts(leftShoulder_) + ", " + leftShoulder_.missing()).c_str(),
+                          rightShoulder_.converged() ? "converged" : (counts(rightShoulder_) + ", " + rightShoulder_.missing()).c_str());
+        case CalibrationStep::HeadRotations:
+            return format("%s: %s, %s", label, counts(neck_).c_str(), neck_.missing().c_str());
+        case CalibrationStep::LegSwings:
+            return format("%s: left %s, right %s", label,
+                          leftHip_.converged() ? "converged" : counts(leftHip_).c_str(),
+                          rightHip_.converged() ? "converged" : counts(rightHip_).c_str());
+        case CalibrationStep::WalkIn:
+            return format("%s: %s", label, lastRefusal_.empty() || !haveProfile_ ? "no trigger press after step 2" : lastRefusal_.c_str());
+        case CalibrationStep::Done: return "done";
+    }
+    return label;
+}
+
+const Profile& CalibrationFlow::profile() const {
+    if (!haveProfile_) throw std::logic_error("CalibrationFlow::profile() before step 2 ended");
+    return profile_;
+}
+
+Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log) {
+    CalibrationFlow flow(recording.devices, recording.wristOffset, options, std::move(log));
+    // The spot of the metadata holds until a `walkin_spot` event moves it (Recording::walkinSpot
+    // is already the last event's, which would be wrong for a press before that event).
+    WalkinSpot spot;
+    for (const auto& [key, value] : recording.metadata)
+        if (key == "walkin_spot") std::sscanf(value.c_str(), "%lf,%lf,%lf", &spot.x, &spot.z, &spot.yawDeg);
+    flow.setWalkinSpot(spot);
+    size_t nextEvent = 0;
+    for (const Frame& frame : recording.frames) {
+        while (nextEvent < recording.events.size() && recording.events[nextEvent].time < frame.time)
+            flow.addEvent(recording.events[nextEvent++]);
+        flow.addFrame(frame);
+        if (flow.done()) break;
+    }
+    while (!flow.done() && nextEvent < recording.events.size()) flow.addEvent(recording.events[nextEvent++]);
+    if (!flow.done()) throw InputError("recording ended during " + flow.status());
+    return flow.profile();
+}
+
+}  // namespace fa

@@ -1,0 +1,102 @@
+#pragma once
+// The calibration flow of session-flow.md, one frame at a time, so a live session and
+// `calibrate` on its recording run the same code and reach the same profile. It advances on
+// what the devices do and on `skip` events, never on the clock.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "head_centre.h"
+#include "profile.h"
+#include "recording.h"
+#include "sphere_capture.h"
+#include "tracker_identification.h"
+#include "trigger_press.h"
+
+namespace fa {
+
+enum class CalibrationStep { TPose, ArmCircles, HeadRotations, LegSwings, WalkIn, Done };
+
+// "1, T-pose identification", "2a, arm circles", ... as messages name them.
+const char* calibrationStepLabel(CalibrationStep step);
+
+struct CalibrationOptions {
+    StoppingRule stopping = StoppingRule::Fitted;
+};
+
+using CalibrationLog = std::function<void(const std::string&)>;
+
+class CalibrationFlow {
+public:
+    CalibrationFlow(std::vector<RecordedDevice> devices, Vec3 wristOffset, CalibrationOptions options,
+                    CalibrationLog log = {});
+
+    void addFrame(const Frame& frame);
+    // `skip 2b|2c` ends that step with its defaults (or the step, when it comes, at once);
+    // `walkin_spot` moves the walk-in avatar. Unknown events are ignored.
+    void addEvent(const RecordingEvent& event);
+    void setWalkinSpot(const WalkinSpot& spot) { walkinSpot_ = spot; }
+
+    CalibrationStep step() const { return step_; }
+    bool done() const { return step_ == CalibrationStep::Done; }
+    // Where the flow stands, for progress displays and the "recording ended during" error.
+    std::string status() const;
+
+    // After step 2: the profile with roles, measurements, joints, head centre, hips, fits,
+    // and after step 4 the walk-in. Throws std::logic_error before step 2 has ended.
+    const Profile& profile() const;
+
+    // For displays (the point clouds of Fig. 5) and tests.
+    const SphereCapture& shoulderCapture(bool left) const { return left ? leftShoulder_ : rightShoulder_; }
+    const SphereCapture& neckCapture() const { return neck_; }
+    const SphereCapture& hipCapture(bool left) const { return left ? leftHip_ : rightHip_; }
+    const std::optional<TrackerIdentification>& identification() const { return identification_; }
+    double tposeTime() const { return tposeTime_; }
+
+private:
+    struct LatestPose {
+        Pose pose;
+        double time = -1e300;  // never seen
+    };
+
+    void tryTPose(double time);
+    void armCircles(const Frame& frame);
+    void headRotations(const Frame& frame);
+    void legSwings(const Frame& frame);
+    void tryWalkIn(double time);
+    void enter(CalibrationStep step, double time);
+    void finishStep2(double time);
+    const DeviceSample* sampleOf(const Frame& frame, BodyPart part) const;
+    Vec3 swayOf(const Frame& frame, BodyPart reference, bool& out_present) const;
+    void say(const std::string& message) const;
+
+    std::vector<RecordedDevice> devices_;
+    Vec3 wristOffset_;
+    CalibrationOptions options_;
+    CalibrationLog log_;
+    TriggerPressDetector presses_;
+    std::vector<LatestPose> latest_;
+    WalkinSpot walkinSpot_;
+
+    CalibrationStep step_ = CalibrationStep::TPose;
+    double stepStart_ = 0;
+    std::string lastRefusal_;
+    bool skip2b_ = false, skip2c_ = false;
+
+    std::optional<TrackerIdentification> identification_;
+    double tposeTime_ = 0;
+    PerBodyPart<Pose> tpose_;
+    SphereCapture leftShoulder_, rightShoulder_, neck_, leftHip_, rightHip_;
+    HeadCentreGrid headGrid_;
+    bool neckSkipped_ = false;
+    Profile profile_;
+    bool haveProfile_ = false;
+};
+
+// Runs the flow over a whole recording; events apply after every frame whose time is at most
+// their own. Throws InputError when the recording ends before the flow does
+// ("recording ended during 2b, head rotations: 41 of 60 points").
+Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log = {});
+
+}  // namespace fa

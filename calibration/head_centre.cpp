@@ -1,0 +1,48 @@
+#include "head_centre.h"
+
+#include <algorithm>
+
+namespace fa {
+
+Vec3 HeadCentreGrid::cellCentre(int behind, int side) {
+    // Cell centres: behind 2.5 mm .. 197.5 mm, side -97.5 mm .. 97.5 mm.
+    return Vec3((side - kSideCells / 2 + 0.5) * kCell, 0.0, (behind + 0.5) * kCell);
+}
+
+void HeadCentreGrid::addHmdPose(const Pose& hmd) {
+    if (!isFinite(hmd.position)) return;
+    const int cells = kBehindCells * kSideCells;
+    if (samples_ == 0) {
+        initial_.resize(cells);
+        maxDisplacement_.assign(cells, 0.0);
+    }
+    for (int i = 0; i < kBehindCells; ++i) {
+        for (int j = 0; j < kSideCells; ++j) {
+            const int k = i * kSideCells + j;
+            const Vec3 world = transformPoint(hmd, cellCentre(i, j));
+            if (samples_ == 0) {
+                initial_[k] = world;
+            } else {
+                maxDisplacement_[k] = std::max(maxDisplacement_[k], glm::distance(world, initial_[k]));
+            }
+        }
+    }
+    ++samples_;
+}
+
+int HeadCentreGrid::bestCell() const {
+    return static_cast<int>(std::min_element(maxDisplacement_.begin(), maxDisplacement_.end()) -
+                            maxDisplacement_.begin());
+}
+
+Vec3 HeadCentreGrid::headCentre() const {
+    if (samples_ == 0) return Vec3(0.0);
+    const int k = bestCell();
+    return cellCentre(k / kSideCells, k % kSideCells);
+}
+
+double HeadCentreGrid::leastDisplacement() const {
+    return samples_ == 0 ? 0.0 : maxDisplacement_[bestCell()];
+}
+
+}  // namespace fa

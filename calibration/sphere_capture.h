@@ -1,0 +1,85 @@
+#pragma once
+// Algorithm 2: incremental capture of a limb end's positions until the sphere's centre is
+// known, for the shoulders (arm circles), the neck (head rotations) and the hips (leg swings).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sphere_fit.h"
+
+namespace fa {
+
+enum class StoppingRule {
+    // Algorithm 2 as published: n points at least d apart, then finish as soon as adding a
+    // point moves the centre less than tau. It can finish while the points still cover a
+    // small cap, and the centre is then biased by centimetres.
+    Paper,
+    // Ours: the same capture, but finish only when the fit itself says the centre is well
+    // determined: the cap is wide in both directions, the centre's standard error is small,
+    // and the centre has stopped moving over the last points.
+    Fitted,
+};
+
+const char* stoppingRuleName(StoppingRule rule);  // "paper", "fitted"
+
+struct CaptureParams {
+    const char* exercise = "";  // for messages: "arm circles"
+    int n = 70;                 // minimum points
+    double d = 0.05;            // minimum spacing between captured points, metres
+    double tau = 0.02;          // Algorithm 2's convergence threshold, metres
+    // The fitted rule's criteria.
+    double minCapDeg = 25;          // effective half-angle of the captured cap, both ways
+    double maxCentreStdError = 0.003;  // metres
+    int stableOver = 10;            // points over which the centre must hold still...
+    double stableWithin = 0.004;    // ...within this many metres
+    // Extra acceptance of a fit whatever the rule (leg swings, session-flow.md): a fit
+    // counts only below this RMS and when the limb swept at least this angle. 0 disables.
+    double maxRms = 0;
+    double minSweepDeg = 0;
+};
+
+// Algorithm 2's parameters for each exercise (§3.2.1, §3.2.2, session-flow.md).
+CaptureParams shoulderCaptureParams();
+CaptureParams neckCaptureParams();
+CaptureParams hipCaptureParams();
+
+class SphereCapture {
+public:
+    SphereCapture(CaptureParams params, StoppingRule rule);
+
+    // Offers one limb-end position, seconds after the exercise started. Returns true when
+    // this point completed the capture. Points after convergence are ignored.
+    bool offer(const Vec3& point, double secondsIntoExercise);
+
+    const CaptureParams& params() const { return params_; }
+    bool converged() const { return converged_; }
+    int points() const { return static_cast<int>(points_.size()); }
+    const std::vector<Vec3>& capturedPoints() const { return points_; }
+    // The latest fit (empty before 4 points); after convergence, the final one.
+    const std::optional<SphereFit>& fit() const { return fit_; }
+    double secondsToConverge() const { return seconds_; }
+    // 0..1, for a progress bar.
+    double progress() const;
+    // What the user still has to do, in words ("circle wider"); empty once converged.
+    std::string missing() const;
+    // Effective half-angle of the captured cap in its narrower direction, degrees.
+    double capDegrees() const { return capDeg_; }
+    double sweepDegrees() const;
+
+private:
+    bool paperConverged(const SphereFit& before, const SphereFit& after) const;
+    bool fittedConverged(const SphereFit& after);
+    bool acceptable(const SphereFit& fit) const;
+    double capOf(const SphereFit& fit) const;
+
+    CaptureParams params_;
+    StoppingRule rule_;
+    std::vector<Vec3> points_;
+    std::optional<SphereFit> fit_;
+    std::vector<Vec3> centreHistory_;  // centre after each accepted point (fitted rule)
+    bool converged_ = false;
+    double seconds_ = 0;
+    double capDeg_ = 0;
+};
+
+}  // namespace fa

@@ -1,0 +1,107 @@
+#include "sphere_fit.h"
+
+#include <cmath>
+#include <string>
+
+#include "error.h"
+#include "linear_algebra.h"
+
+namespace fa {
+namespace {
+
+// Algebraic fit on points relative to their mean (for conditioning): 2 p·c + e = |p|^2 with
+// e = r^2 - |c|^2, solved by the normal equations.
+bool algebraicFit(std::span<const Vec3> points, const Vec3& mean, Vec3& out_centre, double& out_radius) {
+    Mat4 ata{};
+    Vec4 atb{};
+    for (const Vec3& q : points) {
+        const Vec3 p = q - mean;
+        const double row[4] = {2 * p.x, 2 * p.y, 2 * p.z, 1.0};
+        const double rhs = glm::dot(p, p);
+        for (int r = 0; r < 4; ++r) {
+            for (int c = 0; c < 4; ++c) ata[r][c] += row[r] * row[c];
+            atb[r] += row[r] * rhs;
+        }
+    }
+    Vec4 x{};
+    if (!solve4(ata, atb, x)) return false;
+    const Vec3 c(x[0], x[1], x[2]);
+    const double r2 = x[3] + glm::dot(c, c);
+    if (!(r2 > 0)) return false;
+    out_centre = c + mean;
+    out_radius = std::sqrt(r2);
+    return true;
+}
+
+}  // namespace
+
+SphereFit fitSphere(std::span<const Vec3> points) {
+    const size_t n = points.size();
+    if (n < 4) throw InputError("sphere fit needs at least 4 points, got " + std::to_string(n));
+    for (size_t i = 0; i < n; ++i)
+        if (!isFinite(points[i]))
+            throw InputError("sphere fit: point " + std::to_string(i) + " is not finite");
+
+    const Scatter s = scatterOf(points);
+    const SymmetricEigen3 spread = eigenSymmetric(s.matrix);
+    // Points on a plane (a single circle, a line, one point) lie on infinitely many spheres.
+    // The threshold is relative, so only exact degeneracy is refused; a nearly flat cap is
+    // fitted, and its large centre covariance says how little it tells.
+    if (!(spread.values[2] > 1e-12) || spread.values[0] <= 1e-14 * spread.values[2])
+        throw InputError("sphere fit: the points are identical, collinear or coplanar; no sphere is defined");
+
+    SphereFit fit;
+    if (!algebraicFit(points, s.mean, fit.centre, fit.radius))
+        throw InputError("sphere fit: the points do not determine a sphere");
+
+    // Gauss-Newton on r_i = |p_i - c| - R. Unknowns (c, R).
+    Mat4 jtj{};
+    for (int iteration = 0; iteration < 50; ++iteration) {
+        jtj = Mat4{};
+        Vec4 jtr{};
+        for (const Vec3& p : points) {
+            const Vec3 d = p - fit.centre;
+            const double len = glm::length(d);
+            if (len < 1e-12) continue;  // a point at the centre has no gradient
+            const Vec3 u = d / len;
+            const double row[4] = {-u.x, -u.y, -u.z, -1.0};
+            const double r = len - fit.radius;
+            for (int a = 0; a < 4; ++a) {
+                for (int b = 0; b < 4; ++b) jtj[a][b] += row[a] * row[b];
+                jtr[a] += row[a] * r;
+            }
+        }
+        Vec4 step{};
+        for (double& v : jtr) v = -v;
+        if (!solve4(jtj, jtr, step)) break;  // keep the algebraic estimate
+        fit.centre += Vec3(step[0], step[1], step[2]);
+        fit.radius += step[3];
+        if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) + std::abs(step[3]) < 1e-10) break;
+    }
+    if (!(fit.radius > 0) || !isFinite(fit.centre))
+        throw InputError("sphere fit: the points do not determine a sphere");
+
+    double sumSquares = 0;
+    for (const Vec3& p : points) {
+        const double r = glm::length(p - fit.centre) - fit.radius;
+        sumSquares += r * r;
+    }
+    fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
+
+    Mat4 inverse{};
+    if (n > 4 && invert4(jtj, inverse)) {
+        const double sigma2 = sumSquares / static_cast<double>(n - 4);
+        for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) fit.centreCovariance[c][r] = sigma2 * inverse[r][c];
+        const SymmetricEigen3 e = eigenSymmetric(fit.centreCovariance);
+        fit.centreStdError = std::sqrt(std::max(0.0, e.values[2]));
+        fit.radiusStdError = std::sqrt(std::max(0.0, sigma2 * inverse[3][3]));
+    } else {
+        // Exactly determined or singular information: the centre is not constrained.
+        fit.centreStdError = INFINITY;
+        fit.radiusStdError = INFINITY;
+    }
+    return fit;
+}
+
+}  // namespace fa

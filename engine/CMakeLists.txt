@@ -1,0 +1,14 @@
+# What runs every frame and talks to the outside: file formats, tracking sources (the
+# simulated user).
+add_library(fa_engine STATIC
+  atomic_file.cpp
+  calibration_truth.cpp
+  profile_io.cpp
+  recording_io.cpp
+  simulated_body.cpp
+  simulated_user.cpp
+  simulation.cpp
+  simulation_scripts.cpp
+)
+target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)

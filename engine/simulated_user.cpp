@@ -1,0 +1,146 @@
+#include "simulated_user.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fa {
+
+Quat rotationBetween(const Vec3& a, const Vec3& b) {
+    const double c = glm::dot(a, b);
+    if (c < -1.0 + 1e-12) {
+        // Opposite: any axis perpendicular to a.
+        Vec3 axis = glm::cross(a, Vec3(1, 0, 0));
+        if (glm::length(axis) < 1e-6) axis = glm::cross(a, Vec3(0, 1, 0));
+        return glm::angleAxis(3.14159265358979323846, glm::normalize(axis));
+    }
+    const Vec3 axis = glm::cross(a, b);
+    return glm::normalize(Quat(1.0 + c, axis.x, axis.y, axis.z));
+}
+
+Quat yawRotation(double yaw) { return glm::angleAxis(yaw, Vec3(0, 1, 0)); }
+
+namespace {
+
+// A frame whose -Z is `forward` and whose +Y leans toward `upHint`.
+Quat lookRotation(const Vec3& forward, Vec3 upHint, const Vec3& fallbackHint) {
+    const Vec3 z = -glm::normalize(forward);
+    Vec3 y = upHint - glm::dot(upHint, z) * z;
+    if (glm::length(y) < 1e-3) y = fallbackHint - glm::dot(fallbackHint, z) * z;
+    y = glm::normalize(y);
+    const Vec3 x = glm::cross(y, z);
+    return glm::normalize(glm::quat_cast(glm::dmat3(x, y, z)));
+}
+
+// Two-bone chain from `root` toward `target` with bone lengths a, b; the middle joint bends
+// toward `pole`. Returns the middle joint; out_end is where the end actually lands (short of
+// the target when it is out of reach).
+Vec3 twoBone(const Vec3& root, const Vec3& target, double a, double b, const Vec3& pole, Vec3& out_end) {
+    Vec3 toTarget = target - root;
+    double d = glm::length(toTarget);
+    const Vec3 u = d > 1e-9 ? toTarget / d : Vec3(0, -1, 0);
+    d = std::clamp(d, std::abs(a - b) + 1e-6, a + b - 1e-9);
+    const double cosA = std::clamp((a * a + d * d - b * b) / (2 * a * d), -1.0, 1.0);
+    Vec3 w = pole - glm::dot(pole, u) * u;
+    w = glm::length(w) > 1e-9 ? glm::normalize(w) : glm::normalize(glm::cross(u, Vec3(1, 0, 0)));
+    const Vec3 middle = root + a * (cosA * u + std::sqrt(1 - cosA * cosA) * w);
+    out_end = root + d * u;
+    return middle;
+}
+
+}  // namespace
+
+void solveSimulatedBody(const SimulatedBody& body, const SimBodyState& st, SimJoints& j, SimDevices& dev) {
+    const double s = body.eyeHeight / 1.62;  // for the small anatomical offsets
+    const Quat stageRot = yawRotation(st.yaw);
+    auto stage = [&](const Vec3& bodyPoint) { return st.origin + stageRot * bodyPoint; };
+
+    // Pelvis.
+    const Quat rp = stageRot * st.pelvisRotation;
+    const Vec3 pelvis = stage(Vec3(0, body.hipHeight, 0) + st.pelvisOffset);
+    j.hips = pelvis + rp * Vec3(0, 0.05 * s, 0);
+    for (int side = 0; side < 2; ++side)
+        j.upperLeg[side] = pelvis + rp * Vec3((side ? 0.5 : -0.5) * body.hipWidth, 0, 0);
+    dev.root = {pelvis + rp * body.rootTracker, rp * yawRotation(3.14159265358979323846)};
+
+    // Torso, turning about the lumbar spine.
+    const double lumbar = 0.10 * s;
+    const Quat rt = rp * st.torsoRotation;
+    const Vec3 spine = pelvis + rp * Vec3(0, lumbar, 0);
+    const double toShoulders = body.shoulderHeight - body.hipHeight - lumbar;
+    j.spine = spine;
+    j.chest = spine + rt * Vec3(0, 0.40 * toShoulders, 0);
+    j.upperChest = spine + rt * Vec3(0, 0.72 * toShoulders, 0);
+    j.neck = spine + rt * Vec3(0, toShoulders + 0.03 * s, 0.01 * s);
+    const double toPivot = body.eyeHeight - body.neckBelowEyes - body.hipHeight - lumbar;
+    j.head = spine + rt * Vec3(0, toPivot, 0);
+    const Quat rh = rt * st.headRotation;
+    dev.hmd = {j.head + rh * Vec3(0, body.neckBelowEyes, -body.neckBehindEyes), rh};
+
+    const double thigh = body.hipHeight - body.kneeHeight, shank = body.kneeHeight - body.ankleHeight;
+    for (int side = 0; side < 2; ++side) {
+        const SimLeg& leg = st.legs[side];
+        const Vec3 hip = j.upperLeg[side];
+        Quat footRot;
+        if (leg.planted) {
+            footRot = stageRot * yawRotation(leg.footYaw);
+            const Vec3 kneeForward = footRot * Vec3(0, 0, -1);
+            Vec3 ankle;
+            j.lowerLeg[side] = twoBone(hip, stage(leg.ankle), thigh, shank, kneeForward, ankle);
+            j.foot[side] = ankle;
+        } else {
+            const Vec3 down = glm::normalize(leg.swing);
+            const Quat swing = rotationBetween(Vec3(0, -1, 0), down);
+            footRot = rp * swing;
+            j.lowerLeg[side] = hip + thigh * (rp * down);
+            // The knee bends backward: the shank turns toward the pelvis's back.
+            const Vec3 thighDir = rp * down;
+            Vec3 back = rp * (swing * Vec3(0, 0, 1));
+            back = glm::normalize(back - glm::dot(back, thighDir) * thighDir);
+            const Vec3 shankDir = std::cos(leg.kneeFlex) * thighDir + std::sin(leg.kneeFlex) * back;
+            j.foot[side] = j.lowerLeg[side] + shank * shankDir;
+        }
+        j.toes[side] = j.foot[side] + footRot * Vec3(0, -body.ankleHeight + 0.02 * s, -0.7 * body.footLength);
+        dev.foot[side] = {j.foot[side] + footRot * body.footTracker, footRot};
+    }
+
+    const Vec3 torsoUp = rt * Vec3(0, 1, 0);
+    const Vec3 torsoBack = rt * Vec3(0, 0, 1);
+    for (int side = 0; side < 2; ++side) {
+        const double sign = side ? 1.0 : -1.0;
+        const SimArm& arm = st.arms[side];
+        const double length = side ? body.armLengthRight : body.armLengthLeft;
+        const double upper = body.upperArmRatio * length, fore = length - upper;
+        j.shoulder[side] = spine + rt * Vec3(sign * 0.02 * s, toShoulders, -0.01 * s);
+
+        // The shoulder shrugs with the arm up and comes forward with the arm forward.
+        const Vec3 d = glm::normalize(arm.direction);
+        const Vec3 rise(0, body.shoulderRise * std::max(0.0, d.y), -0.5 * body.shoulderRise * std::max(0.0, -d.z));
+        const Vec3 shoulder = spine + rt * (Vec3(sign * 0.5 * body.shoulderWidth, toShoulders, 0) + rise);
+        j.upperArm[side] = shoulder;
+
+        // Elbows point back and down, and out when reaching.
+        Vec3 wristTarget;
+        Vec3 pole = rt * glm::normalize(Vec3(sign * (arm.reach || arm.onThigh ? 0.8 : 0.0), -0.5, 1.0));
+        if (arm.onThigh) {
+            // The top of the thigh, a hand's width below the hip joint, on its front.
+            const Vec3 thighDir = glm::normalize(j.lowerLeg[side] - j.upperLeg[side]);
+            Vec3 front = rp * Vec3(0, 0, -1);
+            front = glm::normalize(front - glm::dot(front, thighDir) * thighDir);
+            wristTarget = j.upperLeg[side] + 0.12 * s * thighDir + 0.09 * s * front;
+        } else if (arm.reach) {
+            wristTarget = stage(arm.target);
+        } else {
+            const double span = std::sqrt(upper * upper + fore * fore + 2 * upper * fore * std::cos(arm.elbowFlex));
+            wristTarget = shoulder + span * (rt * d);
+        }
+        Vec3 wrist;
+        j.lowerArm[side] = twoBone(shoulder, wristTarget, upper, fore, pole, wrist);
+        j.hand[side] = wrist;
+        const Vec3 forearm = glm::normalize(wrist - j.lowerArm[side]);
+        const Quat grip = lookRotation(forearm, torsoUp, torsoBack);
+        dev.controller[side] = {wrist - grip * body.wristOffset, grip};
+    }
+
+}
+
+}  // namespace fa

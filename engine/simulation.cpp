@@ -1,0 +1,213 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+namespace fa {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Seeds for the parts of a simulation that must agree across scripts (the person, the place,
+// the devices) and for those that must not (the noise, this performance's style).
+std::uint64_t mix(std::uint64_t seed, std::uint64_t salt) {
+    std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (salt + 1);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+std::string serial(std::mt19937_64& rng) {
+    char text[16];
+    std::snprintf(text, sizeof text, "LHR-%08llX", static_cast<unsigned long long>(rng() & 0xFFFFFFFFull));
+    return text;
+}
+
+SimPlacement randomPlacement(std::mt19937_64& rng) {
+    auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
+    SimPlacement p;
+    p.origin = Vec3(uniform(-1.5, 1.5), 0, uniform(-1.5, 1.5));
+    p.yaw = uniform(-kPi, kPi);
+    // The avatar waits beside the user, facing the mirror as they do.
+    const Vec3 beside(uniform(0.6, 1.0) * (rng() % 2 ? 1 : -1), 0, uniform(-0.4, 0.2));
+    p.walkinSpot = p.origin + yawRotation(p.yaw) * beside;
+    p.walkinYaw = p.yaw + uniform(-0.2, 0.2);
+    p.walkinMisalignment = Vec3(uniform(-0.01, 0.01), 0, uniform(-0.01, 0.01));
+    return p;
+}
+
+Pose withNoise(const Pose& pose, std::mt19937_64& rng, const SimulationOptions& o) {
+    std::normal_distribution<double> position(0.0, o.jitterMetres), angle(0.0, o.jitterRadians);
+    Pose noisy = pose;
+    noisy.position += Vec3(position(rng), position(rng), position(rng));
+    const Vec3 axis(angle(rng), angle(rng), angle(rng));
+    const double a = glm::length(axis);
+    if (a > 0) noisy.rotation = glm::normalize(glm::angleAxis(a, axis / a) * pose.rotation);
+    return noisy;
+}
+
+}  // namespace
+
+Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o) {
+    std::mt19937_64 personRng(mix(seed, 1));
+    const SimPlacement placement = randomPlacement(personRng);
+    // Device ids, and the order in which their rows appear, say nothing about roles.
+    PerBodyPart<std::string> ids;
+    for (std::string& id : ids) id = serial(personRng);
+    std::vector<int> rowOrder(kBodyPartCount);
+    std::iota(rowOrder.begin(), rowOrder.end(), 0);
+    std::shuffle(rowOrder.begin(), rowOrder.end(), personRng);
+
+    std::mt19937_64 rng(mix(seed, 100 + static_cast<int>(script)));
+    const SimStyle style = randomStyle(rng);
+
+    Simulation sim;
+    Recording& rec = sim.recording;
+    char value[96];
+    rec.metadata.push_back({"source", std::string("fitted-avatars simulate ") + simScriptName(script) +
+                                          " --seed " + std::to_string(seed)});
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
+    rec.metadata.push_back({"wrist_offset", value});
+    rec.wristOffset = body.wristOffset;
+    const double walkinYawDeg = placement.walkinYaw * 180.0 / kPi;
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg);
+    rec.metadata.push_back({"walkin_spot", value});
+    rec.walkinSpot = {placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg};
+
+    // Devices in the order their first rows appear.
+    const DeviceKind kinds[kBodyPartCount] = {DeviceKind::Hmd, DeviceKind::Controller, DeviceKind::Controller,
+                                              DeviceKind::Tracker, DeviceKind::Tracker, DeviceKind::Tracker};
+    std::vector<int> deviceOfPart(kBodyPartCount);
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        deviceOfPart[rowOrder[i]] = i;
+        rec.devices.push_back({ids[rowOrder[i]], kinds[rowOrder[i]]});
+    }
+    sim.calibration.roles = ids;
+
+    // Uneven sample times: jitter, and now and then a missed frame.
+    std::vector<double> times;
+    std::normal_distribution<double> dtJitter(0.0, 0.0006);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (double t = 0; t <= scriptDuration(script);) {
+        times.push_back(t);
+        double dt = 1.0 / o.rate + dtJitter(rng);
+        dt = std::clamp(dt, 0.008, 0.014);
+        if (unit(rng) < 0.004) dt += 1.0 / o.rate;
+        t += dt;
+    }
+
+    std::vector<SimBodyState> states;
+    states.reserve(times.size());
+    for (double t : times) states.push_back(scriptState(script, body, style, placement, t));
+    // Trigger edges of each hand, to keep dropouts away from them.
+    std::array<std::vector<double>, 2> edges;
+    for (size_t k = 1; k < states.size(); ++k)
+        for (int side = 0; side < 2; ++side)
+            if (states[k].trigger[side] != states[k - 1].trigger[side]) edges[side].push_back(times[k]);
+    auto nearTriggerEdge = [&](int side, double t) {
+        for (double e : edges[side])
+            if (std::abs(t - e) < 0.15) return true;
+        return false;
+    };
+
+    std::array<int, kBodyPartCount> dropping{};
+    bool tposeSeen = false;
+    for (size_t k = 0; k < times.size(); ++k) {
+        const double t = times[k];
+        const SimBodyState& state = states[k];
+        SimJoints joints;
+        SimDevices devices;
+        solveSimulatedBody(body, state, joints, devices);
+        sim.truth.push_back({t, joints});
+
+        // The first press: what calibration should find at step 1.
+        if (!tposeSeen && (state.trigger[0] || state.trigger[1])) {
+            tposeSeen = true;
+            CalibrationTruth& truth = sim.calibration;
+            truth.tposeTime = t;
+            truth.tposeJoints = joints;
+            truth.neckCentre = joints.head;
+            const Vec3 pivotInHmd = inverseTransformPoint(devices.hmd, joints.head);
+            truth.headCentreInHmd = Vec3(pivotInHmd.x, 0, pivotInHmd.z);
+            for (int side = 0; side < 2; ++side)
+                truth.hipInRoot[side] = inverseTransformPoint(devices.root, joints.upperLeg[side]);
+            truth.armLength = {body.armLengthLeft, body.armLengthRight};
+            truth.eyeHeight = devices.hmd.position.y;  // the eyes at that instant, before jitter
+        }
+
+        const PerBodyPart<std::pair<Pose, bool>> poses = {{
+            {devices.hmd, false},
+            {devices.controller[0], state.trigger[0]},
+            {devices.controller[1], state.trigger[1]},
+            {devices.root, false},
+            {devices.foot[0], false},
+            {devices.foot[1], false},
+        }};
+        Frame frame;
+        frame.time = t;
+        for (int i = 0; i < kBodyPartCount; ++i) {
+            const int part = rowOrder[i];
+            // Tracking drops out now and then, but not around a trigger edge: a press right
+            // after a dropout would not count (session-flow.md), and a person presses again.
+            const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
+            const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
+            const bool nearEdge = isHand && nearTriggerEdge(side, t);
+            if (dropping[part] == 0 && !nearEdge && unit(rng) < o.dropProbability)
+                dropping[part] = 1 + static_cast<int>(rng() % 5);
+            if (dropping[part] > 0 && !nearEdge) {
+                --dropping[part];
+                continue;
+            }
+            dropping[part] = 0;
+            frame.samples.push_back({deviceOfPart[part], withNoise(poses[part].first, rng, o), poses[part].second});
+        }
+        if (!frame.samples.empty()) rec.frames.push_back(std::move(frame));
+    }
+    return sim;
+}
+
+std::string formatTruthJoints(const std::vector<SimTruthFrame>& truth) {
+    std::string out = "time,joint,x,y,z\n";
+    char buffer[64];
+    auto number = [&](double v) {
+        auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+        out.append(buffer, end);
+    };
+    auto row = [&](double t, const char* name, const Vec3& p) {
+        number(t);
+        out += ',';
+        out += name;
+        for (int i = 0; i < 3; ++i) {
+            out += ',';
+            number(p[i]);
+        }
+        out += '\n';
+    };
+    for (const SimTruthFrame& f : truth) {
+        const SimJoints& j = f.joints;
+        row(f.time, "hips", j.hips);
+        row(f.time, "spine", j.spine);
+        row(f.time, "chest", j.chest);
+        row(f.time, "upperChest", j.upperChest);
+        row(f.time, "neck", j.neck);
+        row(f.time, "head", j.head);
+        const char* sides[2] = {"left", "right"};
+        for (int s = 0; s < 2; ++s) {
+            const std::string p = sides[s];
+            row(f.time, (p + "Shoulder").c_str(), j.shoulder[s]);
+            row(f.time, (p + "UpperArm").c_str(), j.upperArm[s]);
+            row(f.time, (p + "LowerArm").c_str(), j.lowerArm[s]);
+            row(f.time, (p + "Hand").c_str(), j.hand[s]);
+            row(f.time, (p + "UpperLeg").c_str(), j.upperLeg[s]);
+            row(f.time, (p + "LowerLeg").c_str(), j.lowerLeg[s]);
+            row(f.time, (p + "Foot").c_str(), j.foot[s]);
+            row(f.time, (p + "Toes").c_str(), j.toes[s]);
+        }
+    }
+    return out;
+}
+
+}  // namespace fa

@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+function(fa_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE fa_engine fa_calibration GTest::gtest_main Threads::Threads)
+  target_compile_definitions(${name} PRIVATE
+    FA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
+    FA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+fa_test(recording_io_test)
+fa_test(profile_io_test)
+
+# The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
+add_executable(calibration-accuracy bench/calibration_accuracy.cpp)
+target_link_libraries(calibration-accuracy PRIVATE fa_engine fa_calibration)
+
+add_subdirectory(fuzz)

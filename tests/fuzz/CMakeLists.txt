@@ -1,0 +1,25 @@
+# libFuzzer target for the file readers: `CXX=clang++-14 cmake -DFA_FUZZ=ON ...`. The top-level
+# CMakeLists then builds every library with -fsanitize=fuzzer-no-link,address,undefined so
+# that the fuzzer sees coverage inside them; only this target links the fuzzer itself.
+if(NOT FA_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "FA_FUZZ needs clang (libFuzzer), e.g. CXX=clang++-14")
+endif()
+
+add_executable(fuzz_readers fuzz_readers.cpp)
+target_link_libraries(fuzz_readers PRIVATE fa_engine fa_calibration)
+target_compile_options(fuzz_readers PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_readers PRIVATE -fsanitize=fuzzer,address,undefined)
+
+# libFuzzer adds what it finds to the first corpus directory: give it one in the build tree
+# and read the seeds from the source tree after it, so that a test run never dirties sources.
+set(FA_FUZZ_WORK_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
+file(MAKE_DIRECTORY ${FA_FUZZ_WORK_CORPUS})
+add_test(NAME fuzz_readers_30s
+  COMMAND fuzz_readers -max_total_time=30
+          -dict=${CMAKE_CURRENT_SOURCE_DIR}/readers.dict
+          -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
+          ${FA_FUZZ_WORK_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120)

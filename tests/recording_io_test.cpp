@@ -1,0 +1,509 @@
+// recording_io (recording-v1.md) and the atomic file writes it goes through.
+#include "recording_io.h"
+
+#include <gtest/gtest.h>
+#include <stdlib.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "atomic_file.h"
+#include "error.h"
+
+namespace fa {
+namespace {
+
+bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+void expectSameBits(double expected, double actual, const std::string& what) {
+    EXPECT_TRUE(sameBits(expected, actual)) << what << ": expected " << expected << " got " << actual;
+}
+
+void expectSameRecording(const Recording& expected, const Recording& actual) {
+    EXPECT_EQ(expected.metadata, actual.metadata);
+    for (int i = 0; i < 3; ++i) expectSameBits(expected.wristOffset[i], actual.wristOffset[i], "wristOffset");
+    expectSameBits(expected.walkinSpot.x, actual.walkinSpot.x, "walkinSpot.x");
+    expectSameBits(expected.walkinSpot.z, actual.walkinSpot.z, "walkinSpot.z");
+    expectSameBits(expected.walkinSpot.yawDeg, actual.walkinSpot.yawDeg, "walkinSpot.yawDeg");
+    ASSERT_EQ(expected.devices.size(), actual.devices.size());
+    for (size_t i = 0; i < expected.devices.size(); ++i) {
+        EXPECT_EQ(expected.devices[i].id, actual.devices[i].id);
+        EXPECT_EQ(expected.devices[i].kind, actual.devices[i].kind);
+    }
+    ASSERT_EQ(expected.frames.size(), actual.frames.size());
+    for (size_t f = 0; f < expected.frames.size(); ++f) {
+        const Frame& e = expected.frames[f];
+        const Frame& a = actual.frames[f];
+        expectSameBits(e.time, a.time, "frame time");
+        ASSERT_EQ(e.samples.size(), a.samples.size());
+        for (size_t s = 0; s < e.samples.size(); ++s) {
+            EXPECT_EQ(e.samples[s].device, a.samples[s].device);
+            EXPECT_EQ(e.samples[s].trigger, a.samples[s].trigger);
+            for (int i = 0; i < 3; ++i)
+                expectSameBits(e.samples[s].pose.position[i], a.samples[s].pose.position[i], "position");
+            for (int i = 0; i < 4; ++i)
+                expectSameBits(e.samples[s].pose.rotation[i], a.samples[s].pose.rotation[i], "rotation");
+        }
+    }
+    ASSERT_EQ(expected.events.size(), actual.events.size());
+    for (size_t i = 0; i < expected.events.size(); ++i) {
+        expectSameBits(expected.events[i].time, actual.events[i].time, "event time");
+        EXPECT_EQ(expected.events[i].name, actual.events[i].name);
+        EXPECT_EQ(expected.events[i].args, actual.events[i].args);
+    }
+}
+
+// A small valid file; the broken cases below change one line of it.
+std::vector<std::string> validLines() {
+    return {
+        "# fitted-avatars recording v1",                 // 1
+        "# source: unit test",                           // 2
+        "# wrist_offset: 0,-0.02,0.05",                  // 3
+        "time,device,kind,px,py,pz,qx,qy,qz,qw,trigger", // 4
+        "0,hmd-1,hmd,0,1.6,0,0,0,0,1,0",                 // 5
+        "0,ctrl-1,controller,0.3,1,0,0,0,0,1,1",         // 6
+        "0,ctrl-2,controller,-0.3,1,0,0,0,0,1,0",        // 7
+        "0,trk-1,tracker,0,1,0,0,0,0,1,0",               // 8
+        "0,trk-2,tracker,0.1,0.1,0,0,0,0,1,0",           // 9
+        "0,trk-3,tracker,-0.1,0.1,0,0,0,0,1,0",          // 10
+        "# event: 0.5 skip 2b",                          // 11
+        "1,hmd-1,hmd,0,1.6,0,0,0,0.6,0.8,0",             // 12
+        "1,trk-1,tracker,0,1,0,0,0,0,1,0",               // 13
+    };
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string text;
+    for (const std::string& line : lines) text += line + "\n";
+    return text;
+}
+
+std::string validText() { return joined(validLines()); }
+
+// Line `number` (1-based) replaced.
+std::string withLine(int number, const std::string& line) {
+    std::vector<std::string> lines = validLines();
+    lines.at(number - 1) = line;
+    return joined(lines);
+}
+
+// `line` inserted so that it becomes line `number`.
+std::string withInserted(int number, const std::string& line) {
+    std::vector<std::string> lines = validLines();
+    lines.insert(lines.begin() + (number - 1), line);
+    return joined(lines);
+}
+
+std::string withoutLine(int number) {
+    std::vector<std::string> lines = validLines();
+    lines.erase(lines.begin() + (number - 1));
+    return joined(lines);
+}
+
+std::string firstLines(int count) {
+    std::vector<std::string> lines = validLines();
+    lines.resize(count);
+    return joined(lines);
+}
+
+TEST(ParseRecording, ReadsTheValidFile) {
+    Recording recording = parseRecording(validText(), "test.csv");
+    ASSERT_EQ(recording.metadata.size(), 2u);
+    EXPECT_EQ(recording.metadata[0], (std::pair<std::string, std::string>("source", "unit test")));
+    EXPECT_EQ(recording.wristOffset, Vec3(0, -0.02, 0.05));
+    ASSERT_EQ(recording.devices.size(), 6u);
+    EXPECT_EQ(recording.devices[0].id, "hmd-1");
+    EXPECT_EQ(recording.devices[1].kind, DeviceKind::Controller);
+    EXPECT_EQ(recording.devices[5].id, "trk-3");
+    ASSERT_EQ(recording.frames.size(), 2u);
+    EXPECT_EQ(recording.frames[0].samples.size(), 6u);
+    EXPECT_TRUE(recording.frames[0].samples[1].trigger);
+    EXPECT_FALSE(recording.frames[0].samples[2].trigger);
+    const DeviceSample& hmdLater = recording.frames[1].samples[0];
+    EXPECT_EQ(hmdLater.device, 0);
+    EXPECT_EQ(hmdLater.pose.position, Vec3(0, 1.6, 0));
+    // The file's qx,qy,qz,qw = 0,0,0.6,0.8 is glm's (w, x, y, z) = (0.8, 0, 0, 0.6).
+    EXPECT_EQ(hmdLater.pose.rotation.w, 0.8);
+    EXPECT_EQ(hmdLater.pose.rotation.z, 0.6);
+    EXPECT_EQ(recording.frames[1].samples[1].device, 3);  // trk-1
+    ASSERT_EQ(recording.events.size(), 1u);
+    EXPECT_EQ(recording.events[0].time, 0.5);
+    EXPECT_EQ(recording.events[0].name, "skip");
+    EXPECT_EQ(recording.events[0].args, "2b");
+}
+
+TEST(ParseRecording, AcceptsCrlfLineEnds) {
+    std::string crlf;
+    for (const std::string& line : validLines()) crlf += line + "\r\n";
+    expectSameRecording(parseRecording(validText(), "lf.csv"), parseRecording(crlf, "crlf.csv"));
+}
+
+TEST(ParseRecording, AcceptsBlankLinesAtTheEndAndNoFinalLineEnd) {
+    Recording expected = parseRecording(validText(), "a.csv");
+    expectSameRecording(expected, parseRecording(validText() + "\n\n", "b.csv"));
+    std::string noFinalNewline = validText();
+    noFinalNewline.pop_back();
+    expectSameRecording(expected, parseRecording(noFinalNewline, "c.csv"));
+}
+
+TEST(ParseRecording, NormalisesQuaternionsWithinTheTolerance) {
+    // Norm 1.0009: inside recording-v1.md's 1e-3, so accepted and stored as a unit quaternion.
+    Recording recording = parseRecording(withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1.0009,0"), "t.csv");
+    const Quat& q = recording.frames[0].samples[0].pose.rotation;
+    EXPECT_NEAR(glm::length(q), 1.0, 1e-15);
+    EXPECT_EQ(q.w, 1.0);
+}
+
+TEST(ParseRecording, WalkinSpotEventsOverrideTheMetadataTheLatestWinning) {
+    std::vector<std::string> lines = validLines();
+    lines.insert(lines.begin() + 3, "# walkin_spot: 1,2,30");
+    EXPECT_EQ(parseRecording(joined(lines), "t.csv").walkinSpot.yawDeg, 30.0);
+    lines.insert(lines.begin() + 12, "# event: 0.5 walkin_spot 0.5,-1,90");
+    lines.push_back("# event: 2 walkin_spot 0.25,-2,-45");
+    Recording recording = parseRecording(joined(lines), "t.csv");
+    EXPECT_EQ(recording.walkinSpot.x, 0.25);
+    EXPECT_EQ(recording.walkinSpot.z, -2.0);
+    EXPECT_EQ(recording.walkinSpot.yawDeg, -45.0);
+    EXPECT_EQ(recording.metadata[2].second, "1,2,30");  // the metadata still says what it said
+    EXPECT_EQ(recording.events.size(), 3u);
+}
+
+TEST(ParseRecording, KeepsUnknownKeysAndEvents) {
+    std::vector<std::string> lines = validLines();
+    lines.insert(lines.begin() + 1, "# operator:   Ada   ");
+    lines.insert(lines.begin() + 12, "# event: 0.5   button_a   pressed  twice  ");
+    Recording recording = parseRecording(joined(lines), "t.csv");
+    EXPECT_EQ(recording.metadata[0], (std::pair<std::string, std::string>("operator", "Ada")));
+    ASSERT_EQ(recording.events.size(), 2u);
+    EXPECT_EQ(recording.events[1].name, "button_a");
+    EXPECT_EQ(recording.events[1].args, "pressed  twice");
+}
+
+struct BrokenCase {
+    std::string name;
+    std::string text;
+    int line;
+    std::string fault;  // a distinctive part of the message after "line N: "
+};
+
+void PrintTo(const BrokenCase& broken, std::ostream* out) { *out << broken.name; }
+
+std::string timeGoesBack() {
+    std::vector<std::string> lines = validLines();
+    lines[11] = "2.0,hmd-1,hmd,0,1.6,0,0,0,0,1,0";
+    lines[12] = "1.5,trk-1,tracker,0,1,0,0,0,0,1,0";
+    return joined(lines);
+}
+
+std::vector<BrokenCase> brokenCases() {
+    return {
+        {"EmptyFile", "", 1, "the file is empty"},
+        {"WrongFirstLine", withLine(1, "# fitted-avatars recording v2"), 1, "the first line must be"},
+        {"EmptyMetadataKey", withLine(2, "# : x"), 2, "metadata key is empty"},
+        {"MetadataKeyWithSpace", withLine(2, "# my key: x"), 2, "metadata key 'my key' contains a space"},
+        {"MalformedMetadata", withLine(2, "# no colon here"), 2, "malformed metadata line"},
+        {"WristOffsetTwoNumbers", withLine(3, "# wrist_offset: 0,0"), 3,
+         "wrist_offset: expected x,y,z, found '0,0'"},
+        {"WristOffsetNan", withLine(3, "# wrist_offset: 0,nan,0"), 3,
+         "wrist_offset: y 'nan' is not a finite number"},
+        {"WalkinSpotInf", withInserted(3, "# walkin_spot: 0,0,inf"), 3,
+         "walkin_spot: yaw_deg 'inf' is not a finite number"},
+        {"KnownKeyTwice", withInserted(3, "# source: again"), 3, "metadata key 'source' appears twice"},
+        {"NotUtf8", withLine(2, "# source: \xff"), 2, "not valid UTF-8"},
+        {"WrongHeader", withLine(4, "time,device,kind"), 4, "expected the header"},
+        {"EventBeforeHeader", withInserted(3, "# event: 0 skip 2b"), 3, "event line before the header"},
+        {"HeaderMissing", firstLines(3), 3, "ended before the header line"},
+        {"MetadataAfterHeader", withInserted(6, "# source: late"), 6, "metadata line 'source' after the header"},
+        {"BlankLineInRows", withInserted(6, ""), 6, "blank line"},
+        {"BlankLineInMetadata", withInserted(2, "  "), 2, "blank line"},
+        {"HashLineNotAnEvent", withInserted(6, "# a comment"), 6, "a '#' line among the rows must be an event"},
+        {"MalformedEvent", withInserted(6, "# event:0 skip 2b"), 6, "malformed event line"},
+        {"HeaderTwice", withInserted(6, "time,device,kind,px,py,pz,qx,qy,qz,qw,trigger"), 6,
+         "the header line appears twice"},
+        {"TenFields", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1"), 5,
+         "expected 11 comma-separated fields (time,device,kind,px,py,pz,qx,qy,qz,qw,trigger), found 10"},
+        {"TwelveFields", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1,0,0"), 5, "found 12"},
+        {"PxNan", withLine(5, "0,hmd-1,hmd,nan,1.6,0,0,0,0,1,0"), 5, "px 'nan' is not a finite number"},
+        {"QwInf", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,inf,0"), 5, "qw 'inf' is not a finite number"},
+        {"PyTrailingText", withLine(5, "0,hmd-1,hmd,0,1.6m,0,0,0,0,1,0"), 5, "py '1.6m' is not a finite number"},
+        {"PzEmpty", withLine(5, "0,hmd-1,hmd,0,1.6,,0,0,0,1,0"), 5, "pz '' is not a finite number"},
+        {"PxPlusSign", withLine(5, "0,hmd-1,hmd,+0,1.6,0,0,0,0,1,0"), 5, "px '+0' is not a finite number"},
+        {"PxSpace", withLine(5, "0,hmd-1,hmd, 0,1.6,0,0,0,0,1,0"), 5, "px ' 0' is not a finite number"},
+        {"TimeOutOfRange", withLine(5, "1e999,hmd-1,hmd,0,1.6,0,0,0,0,1,0"), 5,
+         "time '1e999' is not a finite number"},
+        {"TimeNegative", withLine(5, "-1,hmd-1,hmd,0,1.6,0,0,0,0,1,0"), 5, "time -1 is negative"},
+        {"TimeGoesBack", timeGoesBack(), 13, "time 1.5 is before the previous row's 2.0"},
+        {"DeviceIdEmpty", withLine(5, "0,,hmd,0,1.6,0,0,0,0,1,0"), 5, "device id is empty"},
+        {"DeviceIdWithSpace", withLine(5, "0,hmd 1,hmd,0,1.6,0,0,0,0,1,0"), 5, "device id 'hmd 1' contains a space"},
+        {"KindTypo", withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"), 8,
+         "kind 'trackr' is not hmd, controller or tracker"},
+        {"QuaternionNormOff", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1.01,0"), 5,
+         "quaternion norm 1.01 is not 1 (within 1e-3)"},
+        {"QuaternionZero", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,0,0"), 5, "quaternion norm 0 is not 1"},
+        {"TriggerTwo", withLine(6, "0,ctrl-1,controller,0.3,1,0,0,0,0,1,2"), 6, "trigger '2' is not 0 or 1"},
+        {"TriggerOnTracker", withLine(8, "0,trk-1,tracker,0,1,0,0,0,0,1,1"), 8,
+         "trigger is 1 for tracker 'trk-1'; only controllers have a trigger"},
+        {"DeviceTwiceAtOneTime", withLine(7, "0,ctrl-1,controller,-0.3,1,0,0,0,0,1,0"), 7,
+         "device 'ctrl-1' appears twice at time 0"},
+        {"DeviceChangesKind", withLine(13, "1,trk-1,controller,0,1,0,0,0,0,1,0"), 13,
+         "device 'trk-1' was a tracker on line 8, here it is a controller"},
+        {"EventTimeNan", withLine(11, "# event: nan skip 2b"), 11, "event time 'nan' is not a finite number"},
+        {"EventTimeNegative", withInserted(5, "# event: -1 note"), 5, "event time -1 is negative"},
+        {"EventBeforeTheRowAbove", withInserted(13, "# event: 0.75 note"), 13,
+         "event time 0.75 is before the row above's 1"},
+        {"EventBeforeThePreviousEvent", withInserted(12, "# event: 0.25 note"), 12,
+         "event time 0.25 is before the previous event's 0.5"},
+        {"EventWithoutTime", withLine(11, "# event: "), 11, "event has no time"},
+        {"EventWithoutName", withLine(11, "# event: 0.5"), 11, "event at time 0.5 has no name"},
+        {"SkipUnknownStep", withLine(11, "# event: 0.5 skip 2d"), 11, "skip step '2d' is not 2b or 2c"},
+        {"SkipWithoutStep", withLine(11, "# event: 0.5 skip"), 11, "skip step '' is not 2b or 2c"},
+        {"WalkinSpotEventTwoNumbers", withLine(11, "# event: 0.5 walkin_spot 1,2"), 11,
+         "walkin_spot: expected x,z,yaw_deg, found '1,2'"},
+        {"WalkinSpotEventNan", withLine(11, "# event: 0.5 walkin_spot 1,nan,2"), 11,
+         "walkin_spot: z 'nan' is not a finite number"},
+        {"OneController", withoutLine(7), 12,
+         "expected exactly 1 hmd, 2 controller and 3 tracker devices, found 1 hmd, 1 controller, 3 tracker"},
+        {"FourTrackers", validText() + "1,trk-4,tracker,0,1,0,0,0,0,1,0\n", 14,
+         "found 1 hmd, 2 controller, 4 tracker"},
+        {"NoRows", firstLines(4), 4, "found 0 hmd, 0 controller, 0 tracker"},
+    };
+}
+
+class BrokenRecording : public testing::TestWithParam<BrokenCase> {};
+
+TEST_P(BrokenRecording, IsRefusedNamingTheLineAndTheFault) {
+    const BrokenCase& broken = GetParam();
+    try {
+        parseRecording(broken.text, "test.csv");
+        FAIL() << "accepted";
+    } catch (const InputError& error) {
+        std::string message = error.what();
+        std::string prefix = "test.csv: line " + std::to_string(broken.line) + ": ";
+        EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+        EXPECT_NE(message.find(broken.fault), std::string::npos) << message;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryRule, BrokenRecording, testing::ValuesIn(brokenCases()),
+                         [](const testing::TestParamInfo<BrokenCase>& info) { return info.param.name; });
+
+TEST(ParseRecording, MessageHasTheDocumentedForm) {
+    try {
+        parseRecording(withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"), "rec.csv");
+        FAIL() << "accepted";
+    } catch (const InputError& error) {
+        EXPECT_STREQ(error.what(), "rec.csv: line 8: kind 'trackr' is not hmd, controller or tracker");
+    }
+}
+
+// Doubles that a printf-style writer would not bring back bit for bit.
+Recording awkwardRecording() {
+    Recording recording;
+    recording.metadata = {{"source", "simulated: user 3, seed 7"},
+                          {"operator", "Ada: the first"},
+                          {"wrist_offset", "0.1,1e-17,-0"},
+                          {"empty", ""}};
+    recording.wristOffset = Vec3(0.1, 1e-17, -0.0);
+    const char* ids[] = {"hmd-A", "ctrl-L", "ctrl-R", "trk-1", "trk-2", "trk-3"};
+    const DeviceKind kinds[] = {DeviceKind::Hmd, DeviceKind::Controller, DeviceKind::Controller,
+                                DeviceKind::Tracker, DeviceKind::Tracker, DeviceKind::Tracker};
+    for (int i = 0; i < 6; ++i) recording.devices.push_back({ids[i], kinds[i]});
+    const double awkward[] = {0.1, 1e-17, -0.0, 123456.789012345, 5e-324, 1.7976931348623157e308,
+                              -2.2250738585072014e-308, 0.30000000000000004};
+    const double times[] = {0.0, 1e-17, 0.1, 0.30000000000000004, 123456.789012345};
+    int n = 0;
+    for (double time : times) {
+        Frame frame{time, {}};
+        for (int device = 0; device < 6; ++device, ++n) {
+            if (n >= 6 && n % 7 == 3) continue;  // lost tracking, after all were seen once
+            Quat q = normalizedFromFile(Quat(awkward[n % 8] + 0.3, awkward[(n + 1) % 8] * 1e-309,
+                                             awkward[(n + 2) % 8] * 1e-308, -0.7));
+            Vec3 p(awkward[n % 8], awkward[(n + 3) % 8], awkward[(n + 5) % 8]);
+            frame.samples.push_back({device, Pose{p, q}, kinds[device] == DeviceKind::Controller && n % 2});
+        }
+        recording.frames.push_back(frame);
+    }
+    recording.events = {{0.0, "start", ""},
+                        {1e-17, "skip", "2c"},
+                        {0.15000000000000002, "button_a", "pressed hard"},
+                        {0.30000000000000004, "walkin_spot", "0.1,-0,123456.789012345"},
+                        {200000.0, "end", "at last"}};
+    recording.walkinSpot = WalkinSpot{0.1, -0.0, 123456.789012345};
+    return recording;
+}
+
+TEST(FormatRecording, RoundTripKeepsEveryValueBitForBit) {
+    Recording original = awkwardRecording();
+    std::string text = formatRecording(original);
+    Recording reread = parseRecording(text, "round.csv");
+    expectSameRecording(original, reread);
+    EXPECT_EQ(formatRecording(reread), text);
+}
+
+TEST(FormatRecording, PlacesEventsAfterTheFramesTheyFollow) {
+    std::string text = formatRecording(awkwardRecording());
+    // 0.15... lies between the frames at 0.1 and 0.3...; an event at a frame's time follows it.
+    size_t frameAt01 = text.find("\n0.1,hmd-A");
+    size_t button = text.find("# event: 0.15000000000000002 button_a pressed hard\n");
+    size_t frameAt03 = text.find("\n0.30000000000000004,");
+    size_t spot = text.find("# event: 0.30000000000000004 walkin_spot");
+    size_t lastFrame = text.rfind("\n123456.789012345,");
+    size_t end = text.find("# event: 200000 end at last\n");
+    ASSERT_NE(button, std::string::npos);
+    EXPECT_LT(frameAt01, button);
+    EXPECT_LT(button, frameAt03);
+    EXPECT_LT(text.rfind("\n0.30000000000000004,"), spot);
+    EXPECT_LT(spot, lastFrame);
+    EXPECT_LT(lastFrame, end);
+    size_t start = text.find("# event: 0 start\n");
+    EXPECT_LT(text.find("\n0,hmd-A"), start);
+    EXPECT_LT(start, text.find("\n1e-17,hmd-A"));
+}
+
+TEST(FormatRecording, WritesTheStructWhereItDisagreesWithTheMetadata) {
+    Recording recording = parseRecording(validText(), "t.csv");
+    recording.wristOffset = Vec3(0.25, 0, -0.0);
+    recording.walkinSpot = WalkinSpot{1, 2, 45};
+    std::string text = formatRecording(recording);
+    EXPECT_NE(text.find("# source: unit test\n# wrist_offset: 0.25,0,-0\n# walkin_spot: 1,2,45\ntime,"),
+              std::string::npos)
+        << text;
+    Recording reread = parseRecording(text, "t.csv");
+    EXPECT_EQ(reread.wristOffset, recording.wristOffset);
+    EXPECT_EQ(reread.walkinSpot.yawDeg, 45.0);
+}
+
+TEST(FormatRecording, KeepsMetadataTextThatAlreadyMatches) {
+    std::string text = withLine(3, "# wrist_offset: 0.050,0,0");
+    EXPECT_EQ(formatRecording(parseRecording(text, "t.csv")), text);
+}
+
+TEST(FormatRecording, RewritesTheLastWalkinSpotEventFromTheStruct) {
+    Recording recording = parseRecording(withLine(11, "# event: 0.5 walkin_spot 1,2,3"), "t.csv");
+    recording.walkinSpot = WalkinSpot{4, 5, 6};
+    std::string text = formatRecording(recording);
+    EXPECT_NE(text.find("# event: 0.5 walkin_spot 4,5,6\n"), std::string::npos) << text;
+    EXPECT_EQ(text.find("# walkin_spot"), std::string::npos);  // the event carries it
+    EXPECT_EQ(parseRecording(text, "t.csv").walkinSpot.z, 5.0);
+}
+
+// A fresh directory under the system's temporary directory, removed afterwards.
+class TemporaryDirectory : public testing::Test {
+protected:
+    void SetUp() override {
+        std::string pattern = (std::filesystem::temp_directory_path() / "fa-recording-io-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+        directory_ = pattern;
+    }
+    void TearDown() override { std::filesystem::remove_all(directory_); }
+
+    std::vector<std::string> entries() const {
+        std::vector<std::string> names;
+        for (const auto& entry : std::filesystem::directory_iterator(directory_))
+            names.push_back(entry.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+    std::filesystem::path directory_;
+};
+
+std::string contentsOf(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+using AtomicFile = TemporaryDirectory;
+
+TEST_F(AtomicFile, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
+    std::filesystem::path target = directory_ / "missing" / "x.csv";
+    try {
+        writeFileAtomically(target, "data");
+        FAIL() << "wrote into a missing directory";
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()), "cannot write '" + target.string() + "': No such file or directory");
+    }
+    EXPECT_TRUE(entries().empty());
+}
+
+TEST_F(AtomicFile, OverwritingReplacesTheContentAndLeavesNoTemporaryFile) {
+    std::filesystem::path target = directory_ / "x.csv";
+    writeFileAtomically(target, "a much longer first version\n");
+    writeFileAtomically(target, "second\n");
+    EXPECT_EQ(contentsOf(target), "second\n");
+    EXPECT_EQ(entries(), std::vector<std::string>{"x.csv"});
+}
+
+TEST_F(AtomicFile, ReadingAMissingFileNamesIt) {
+    std::filesystem::path path = directory_ / "nope.csv";
+    try {
+        readRecording(path);
+        FAIL() << "read a missing file";
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()), "cannot read '" + path.string() + "': No such file or directory");
+    }
+}
+
+using RecordingFile = TemporaryDirectory;
+
+TEST_F(RecordingFile, WriteThenReadGivesTheSameRecording) {
+    Recording original = awkwardRecording();
+    writeRecording(directory_ / "r.csv", original);
+    expectSameRecording(original, readRecording(directory_ / "r.csv"));
+}
+
+TEST_F(RecordingFile, ErrorsNameThePath) {
+    std::filesystem::path path = directory_ / "bad.csv";
+    writeFileAtomically(path, withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"));
+    try {
+        readRecording(path);
+        FAIL() << "accepted";
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": line 8: kind", 0), 0u) << error.what();
+    }
+}
+
+TEST_F(RecordingFile, StreamingWriterMatchesFormatRecording) {
+    Recording original = awkwardRecording();
+    std::filesystem::path path = directory_ / "live.csv";
+    RecordingWriter writer(path, original.metadata, original.wristOffset);
+    const std::string expected = formatRecording(original);
+    size_t next = 0;
+    for (const Frame& frame : original.frames) {
+        for (; next < original.events.size() && original.events[next].time < frame.time; ++next)
+            writer.writeEvent(original.events[next]);
+        writer.writeFrame(frame, original.devices);
+        // Flushed as it goes: what is on disk is the whole file up to this frame's last row.
+        std::string soFar = contentsOf(writer.partialPath());
+        EXPECT_TRUE(expected.starts_with(soFar));
+        EXPECT_TRUE(soFar.ends_with(",0\n") || soFar.ends_with(",1\n"));
+    }
+    for (; next < original.events.size(); ++next) writer.writeEvent(original.events[next]);
+    EXPECT_FALSE(std::filesystem::exists(path));
+    EXPECT_EQ(contentsOf(writer.partialPath()), expected);
+    writer.close();
+    EXPECT_FALSE(std::filesystem::exists(writer.partialPath()));
+    EXPECT_EQ(contentsOf(path), formatRecording(original));
+}
+
+TEST_F(RecordingFile, StreamingWriterRefusesFramesOutOfOrderAndAnOldPartialFile) {
+    Recording original = awkwardRecording();
+    std::filesystem::path path = directory_ / "live.csv";
+    {
+        RecordingWriter writer(path, {}, Vec3(0.0));
+        writer.writeFrame(original.frames[1], original.devices);
+        EXPECT_THROW(writer.writeFrame(original.frames[1], original.devices), std::invalid_argument);
+        EXPECT_THROW(writer.writeEvent(RecordingEvent{0.0, "late", ""}), std::invalid_argument);
+    }  // no close(): as after a crash, the .partial file stays
+    EXPECT_TRUE(std::filesystem::exists(directory_ / "live.csv.partial"));
+    EXPECT_THROW({ RecordingWriter again(path, {}, Vec3(0.0)); }, InputError);
+}
+
+}  // namespace
+}  // namespace fa
