@@ -1,4 +1,5 @@
 // `fitted-avatars simulate SCRIPT [--body BODY.json] [--seed N] --out REC.csv [--truth TRUTH.csv]`
+#include <cctype>
 #include <cstdio>
 
 #include "arguments.h"
@@ -42,6 +43,7 @@ int runSimulate(const VerbArgs& argv) {
     if (auto s = args.value("--seed")) {
         try {
             size_t used = 0;
+            if (s->empty() || !std::isdigit(static_cast<unsigned char>((*s)[0]))) throw std::invalid_argument(*s);
             seed = std::stoull(*s, &used);
             if (used != s->size()) throw std::invalid_argument(*s);
         } catch (const std::exception&) {

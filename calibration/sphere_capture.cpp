@@ -31,7 +31,8 @@ CaptureParams shoulderCaptureParams() {
     CaptureParams p;
     p.exercise = "arm circles";
     p.n = 70; p.d = 0.05; p.tau = 0.02;  // §3.2.1
-    p.minCapDeg = 30; p.maxCentreStdError = 0.003; p.stableOver = 15; p.stableWithin = 0.003;
+    p.fittedMinPoints = 70;
+    p.minCapDeg = 30; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.008;
     return p;
 }
 
@@ -39,6 +40,7 @@ CaptureParams neckCaptureParams() {
     CaptureParams p;
     p.exercise = "head rotations";
     p.n = 60; p.d = 0.015; p.tau = 0.02;  // §3.2.2
+    p.fittedMinPoints = 40;
     p.minCapDeg = 15; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.004;
     return p;
 }
@@ -47,6 +49,7 @@ CaptureParams hipCaptureParams() {
     CaptureParams p;
     p.exercise = "leg swings";
     p.n = 50; p.d = 0.03; p.tau = 0.01;  // session-flow.md
+    p.fittedMinPoints = 50;
     p.minCapDeg = 12; p.maxCentreStdError = 0.004; p.stableOver = 10; p.stableWithin = 0.005;
     p.maxRms = 0.015; p.minSweepDeg = 40;
     return p;
@@ -65,7 +68,8 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     fit_ = tryFit(points_);
     if (fit_) centreHistory_.push_back(fit_->centre);
     if (fit_) capDeg_ = capOf(*fit_);
-    if (static_cast<int>(points_.size()) < params_.n || !fit_) return false;  // line 4
+    const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
+    if (static_cast<int>(points_.size()) < minimum || !fit_) return false;  // line 4
 
     const bool done = rule_ == StoppingRule::Paper
                           ? (before && paperConverged(*before, *fit_))
@@ -132,7 +136,8 @@ double SphereCapture::sweepDegrees() const {
 
 double SphereCapture::progress() const {
     if (converged_) return 1.0;
-    double p = std::min(1.0, points() / static_cast<double>(params_.n));
+    const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
+    double p = std::min(1.0, points() / static_cast<double>(minimum));
     if (rule_ == StoppingRule::Fitted && params_.minCapDeg > 0)
         p = std::min(p, capDeg_ / params_.minCapDeg);
     return std::min(p, 0.99);
@@ -141,8 +146,9 @@ double SphereCapture::progress() const {
 std::string SphereCapture::missing() const {
     if (converged_) return "";
     char text[160];
-    if (points() < params_.n) {
-        std::snprintf(text, sizeof text, "keep going: %d of %d points", points(), params_.n);
+    const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
+    if (points() < minimum) {
+        std::snprintf(text, sizeof text, "keep going: %d of %d points", points(), minimum);
         return text;
     }
     if (rule_ == StoppingRule::Fitted && capDeg_ < params_.minCapDeg) {

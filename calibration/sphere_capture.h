@@ -27,7 +27,9 @@ struct CaptureParams {
     int n = 70;                 // minimum points
     double d = 0.05;            // minimum spacing between captured points, metres
     double tau = 0.02;          // Algorithm 2's convergence threshold, metres
-    // The fitted rule's criteria.
+    // The fitted rule's criteria. It may finish with fewer than n points: a child's head
+    // sweeps a smaller sphere, with room for fewer points d apart.
+    int fittedMinPoints = 70;
     double minCapDeg = 25;          // effective half-angle of the captured cap, both ways
     double maxCentreStdError = 0.003;  // metres
     int stableOver = 10;            // points over which the centre must hold still...

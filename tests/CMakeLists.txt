@@ -11,9 +11,17 @@ endfunction()
 
 fa_test(recording_io_test)
 fa_test(profile_io_test)
+fa_test(simulation_test)
+fa_test(calibration_flow_test)
+fa_test(cli_test)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
-add_executable(calibration-accuracy bench/calibration_accuracy.cpp)
-target_link_libraries(calibration-accuracy PRIVATE fa_engine fa_calibration)
+if(FA_BENCHMARKS)
+  add_executable(calibration-accuracy bench/calibration_accuracy.cpp)
+  target_link_libraries(calibration-accuracy PRIVATE fa_engine fa_calibration)
+endif()
 
 add_subdirectory(fuzz)
+
+target_compile_definitions(cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(cli_test fitted-avatars)

@@ -1,0 +1,135 @@
+// End to end: simulated users, the calibration flow of session-flow.md, and the truth.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calibration_flow.h"
+#include "calibration_truth.h"
+#include "error.h"
+#include "simulation.h"
+
+namespace fa {
+namespace {
+
+// Tolerances are what the fitted stopping rule reaches on these users today (README,
+// "Accuracy"): centimetres, not the goals.
+constexpr double kShoulderTolerance = 0.04;
+constexpr double kArmTolerance = 0.04;
+constexpr double kNeckTolerance = 0.02;
+constexpr double kEyeTolerance = 0.003;
+
+void expectCalibrated(const Simulation& sim, const std::string& name, StoppingRule rule = StoppingRule::Fitted) {
+    const Profile p = calibrateRecording(sim.recording, {rule});
+    const CalibrationErrors e = compareWithTruth(p, sim.calibration);
+    EXPECT_TRUE(e.rolesRight) << name;
+    for (int side = 0; side < 2; ++side) {
+        EXPECT_LT(e.shoulderCentre[side], kShoulderTolerance) << name << " side " << side;
+        EXPECT_LT(std::abs(e.armLength[side]), kArmTolerance) << name << " side " << side;
+    }
+    EXPECT_LT(e.neckCentre, kNeckTolerance) << name;
+    EXPECT_LT(std::abs(e.eyeHeight), kEyeTolerance) << name;
+    EXPECT_TRUE(p.walkin.has_value()) << name;
+}
+
+TEST(CalibrationFlow, StandardBodyAnySeed) {
+    for (std::uint64_t seed : {1, 2, 3}) expectCalibrated(simulate(SimScript::Calibration, SimulatedBody{}, seed), "seed " + std::to_string(seed));
+}
+
+// Users facing +X, -X, +Z, -Z and in between: simulate places each seed at a random yaw;
+// these seeds were chosen to cover the four quadrants (checked by the test itself).
+TEST(CalibrationFlow, EveryFacingDirection) {
+    int quadrants[4] = {0, 0, 0, 0};
+    for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+        const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, seed);
+        const Profile p = calibrateRecording(sim.recording, {});
+        EXPECT_TRUE(compareWithTruth(p, sim.calibration).rolesRight) << "seed " << seed;
+        const Vec3 across = sim.calibration.tposeJoints.upperArm[1] - sim.calibration.tposeJoints.upperArm[0];
+        const double yaw = std::atan2(-across.z, across.x);  // the user's right in the stage
+        quadrants[static_cast<int>(std::floor((yaw + M_PI) / (M_PI / 2))) % 4]++;
+    }
+    for (int q = 0; q < 4; ++q) EXPECT_GT(quadrants[q], 0) << "no user faced quadrant " << q;
+}
+
+TEST(CalibrationFlow, ChildTallAndAsymmetricBodies) {
+    expectCalibrated(simulate(SimScript::Calibration, scaledStandardBody(1.12), 4), "1.2 m child");
+    expectCalibrated(simulate(SimScript::Calibration, scaledStandardBody(1.95), 5), "2.1 m adult");
+    SimulatedBody asymmetric;
+    asymmetric.armLengthLeft = 0.55;
+    asymmetric.armLengthRight = 0.61;
+    const Simulation sim = simulate(SimScript::Calibration, asymmetric, 6);
+    expectCalibrated(sim, "asymmetric arms");
+    const Profile p = calibrateRecording(sim.recording, {});
+    EXPECT_GT(p.measurements.armLengthRight - p.measurements.armLengthLeft, 0.015);  // 6 cm true
+}
+
+TEST(CalibrationFlow, PaperRuleStillCalibrates) {
+    expectCalibrated(simulate(SimScript::Calibration, SimulatedBody{}, 2), "paper rule", StoppingRule::Paper);
+}
+
+TEST(CalibrationFlow, LegSwingsGiveHipJoints) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 8);
+    const Profile p = calibrateRecording(sim.recording, {});
+    ASSERT_TRUE(p.hips.has_value());
+    const CalibrationErrors e = compareWithTruth(p, sim.calibration);
+    EXPECT_LT(*e.hipCentre[0], 0.015);
+    EXPECT_LT(*e.hipCentre[1], 0.015);
+    EXPECT_TRUE(p.joints.leftHip && p.joints.rightHip);
+}
+
+TEST(CalibrationFlow, HeadCentreIsAboveTheNeckPivot) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 3);
+    const Profile p = calibrateRecording(sim.recording, {});
+    EXPECT_LT(glm::distance(p.headCenter, sim.calibration.headCentreInHmd), 0.03);
+}
+
+TEST(CalibrationFlow, SkipEventsGiveDefaults) {
+    Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 1);
+    sim.recording.events.push_back({5.0, "skip", "2b"});
+    sim.recording.events.push_back({5.0, "skip", "2c"});
+    const Profile p = calibrateRecording(sim.recording, {});
+    EXPECT_FALSE(p.fit[static_cast<int>(FitName::Neck)].has_value());
+    EXPECT_FALSE(p.hips.has_value());
+    EXPECT_NEAR(p.headCenter.z, 0.09, 0.01);
+    EXPECT_LT(glm::distance(p.joints.neck, sim.calibration.neckCentre), 0.03);
+}
+
+TEST(CalibrationFlow, RecordingEndingEarlyNamesTheStep) {
+    Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 1);
+    auto& frames = sim.recording.frames;
+    frames.erase(std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.time > 30.0; }), frames.end());
+    try {
+        calibrateRecording(sim.recording, {});
+        FAIL() << "a recording ending in 2b calibrated";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("recording ended during 2b, head rotations: "), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find(" of 60 points"), std::string::npos) << e.what();
+    }
+}
+
+TEST(CalibrationFlow, NoTriggerPressMeansStepOne) {
+    const Simulation sim = simulate(SimScript::Arms, SimulatedBody{}, 1);
+    try {
+        calibrateRecording(sim.recording, {});
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("recording ended during 1, T-pose identification"), std::string::npos);
+    }
+}
+
+TEST(CalibrationFlow, PressWithAStaleDeviceIsRefusedAndTheNextOneCounts) {
+    Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 1);
+    // The HMD loses tracking for the two seconds before the T-pose press.
+    const int hmd = static_cast<int>(std::find_if(sim.recording.devices.begin(), sim.recording.devices.end(),
+                                                  [](auto& d) { return d.kind == DeviceKind::Hmd; }) -
+                                     sim.recording.devices.begin());
+    for (Frame& f : sim.recording.frames)
+        if (f.time > 0.5 && f.time < 2.7)
+            std::erase_if(f.samples, [&](const DeviceSample& s) { return s.device == hmd; });
+    std::vector<std::string> log;
+    EXPECT_THROW(calibrateRecording(sim.recording, {}, [&](const std::string& l) { log.push_back(l); }), InputError);
+    ASSERT_FALSE(log.empty());
+    EXPECT_NE(log[0].find("refused"), std::string::npos) << log[0];
+}
+
+}  // namespace
+}  // namespace fa

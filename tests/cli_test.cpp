@@ -1,0 +1,129 @@
+// The command line as a user meets it: exit statuses, one-line errors, files written whole.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "profile_io.h"
+
+namespace fa {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+    int status = -1;
+    std::string out, err;
+};
+
+CommandResult run(const std::string& args) {
+    static int counter = 0;
+    const fs::path dir = fs::temp_directory_path() / ("fa_cli_" + std::to_string(getpid()));
+    fs::create_directories(dir);
+    const fs::path out = dir / ("out" + std::to_string(counter));
+    const fs::path err = dir / ("err" + std::to_string(counter++));
+    const std::string command = std::string(FA_EXECUTABLE) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int raw = std::system(command.c_str());
+    CommandResult r;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    auto slurp = [](const fs::path& p) {
+        std::ifstream in(p);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    r.out = slurp(out);
+    r.err = slurp(err);
+    return r;
+}
+
+class Cli : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = fs::temp_directory_path() / ("fa_cli_test_" + std::to_string(getpid()) + "_" +
+                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+    std::string path(const std::string& name) const { return (dir / name).string(); }
+    fs::path dir;
+};
+
+TEST_F(Cli, SimulateThenCalibrate) {
+    CommandResult s = run("simulate calibration --seed 3 --out " + path("rec.csv") + " --truth " + path("truth.csv"));
+    ASSERT_EQ(s.status, 0) << s.err;
+    EXPECT_TRUE(fs::exists(path("truth.csv")));
+    CommandResult c = run("calibrate " + path("rec.csv") + " --out " + path("p.json"));
+    ASSERT_EQ(c.status, 0) << c.err;
+    for (const char* step : {"step 1, T-pose identification", "step 2a, arm circles", "step 2b, head rotations",
+                             "step 2c, leg swings", "step 4, walk-in"})
+        EXPECT_NE(c.out.find(step), std::string::npos) << step;
+    const Profile p = readProfile(path("p.json"));
+    EXPECT_GT(p.measurements.eyeHeight, 1.5);
+}
+
+TEST_F(Cli, MalformedRecordingIsExitTwoWithTheLine) {
+    ASSERT_EQ(run("simulate arms --out " + path("rec.csv")).status, 0);
+    // Break the kind on line 6 (the first rows start after 4 metadata/header lines).
+    std::ifstream in(path("rec.csv"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    size_t line = 0, pos = 0;
+    while (line < 5) pos = s.find('\n', pos) + 1, ++line;
+    const size_t comma1 = s.find(',', pos), comma2 = s.find(',', comma1 + 1), comma3 = s.find(',', comma2 + 1);
+    s.replace(comma2 + 1, comma3 - comma2 - 1, "trackr");
+    std::ofstream(path("bad.csv")) << s;
+    std::ofstream(path("p.json")) << "keep";
+    CommandResult c = run("calibrate " + path("bad.csv") + " --out " + path("p.json"));
+    EXPECT_EQ(c.status, 2);
+    EXPECT_NE(c.err.find("line 6"), std::string::npos) << c.err;
+    EXPECT_NE(c.err.find("trackr"), std::string::npos) << c.err;
+    EXPECT_EQ(std::count(c.err.begin(), c.err.end(), '\n'), 1) << c.err;
+    std::ifstream kept(path("p.json"));
+    std::string content;
+    kept >> content;
+    EXPECT_EQ(content, "keep");  // nothing written over
+}
+
+TEST_F(Cli, BadArgumentsAreExitTwo) {
+    EXPECT_EQ(run("simulate calibration").status, 2);                       // no --out
+    EXPECT_EQ(run("simulate dance --out " + path("x.csv")).status, 2);      // unknown script
+    EXPECT_EQ(run("simulate arms --seed -3 --out " + path("x.csv")).status, 2);
+    EXPECT_EQ(run("calibrate --frobnicate").status, 2);
+    EXPECT_EQ(run("no-such-verb").status, 2);
+    EXPECT_EQ(run("calibrate " + path("missing.csv") + " --out " + path("p.json")).status, 2);
+    EXPECT_FALSE(fs::exists(path("x.csv")));
+    EXPECT_FALSE(fs::exists(path("p.json")));
+}
+
+TEST_F(Cli, WritingIntoAMissingFolderIsExitTwoAndLeavesNothing) {
+    const CommandResult r = run("simulate arms --out " + path("nowhere/rec.csv"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("nowhere"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("nowhere")));
+}
+
+TEST_F(Cli, EveryVerbHasHelp) {
+    for (const char* verb : {"", "session", "simulate", "calibrate"}) {
+        const CommandResult r = run(std::string(verb) + " --help");
+        EXPECT_EQ(r.status, 0) << verb;
+        EXPECT_NE(r.out.find("usage:"), std::string::npos) << verb;
+    }
+}
+
+TEST_F(Cli, MainJobRunsHeadlessWithTheSimulatedUser) {
+    const CommandResult r = run("session --headless --out " + path("session"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("measured body"), std::string::npos);
+    EXPECT_TRUE(fs::exists(path("session/recording.csv")));
+    EXPECT_TRUE(fs::exists(path("session/profile.json")));
+}
+
+}  // namespace
+}  // namespace fa
