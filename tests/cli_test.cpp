@@ -127,3 +127,20 @@ TEST_F(Cli, MainJobRunsHeadlessWithTheSimulatedUser) {
 
 }  // namespace
 }  // namespace fa
+
+namespace fa {
+namespace {
+
+TEST_F(Cli, ShippedBodyFilesSimulateAndCalibrate) {
+    for (const char* body : {"standard", "child"}) {
+        const std::string file = std::string(FA_SOURCE_DIR) + "/assets/bodies/" + body + ".json";
+        ASSERT_EQ(run("simulate calibration --body " + file + " --out " + path("rec.csv")).status, 0) << body;
+        const CommandResult c = run("calibrate " + path("rec.csv") + " --out " + path("p.json"));
+        ASSERT_EQ(c.status, 0) << body << ": " << c.err;
+        const Profile p = readProfile(path("p.json"));
+        EXPECT_NEAR(p.measurements.eyeHeight, std::string(body) == "child" ? 1.12 : 1.62, 0.01) << body;
+    }
+}
+
+}  // namespace
+}  // namespace fa
