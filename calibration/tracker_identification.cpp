@@ -38,6 +38,15 @@ TrackerIdentification identifyTrackers(std::span<const DeviceInTPose> devices) {
                          std::to_string(hmd ? 1 : 0) + ", " + std::to_string(controllers.size()) +
                          " and " + std::to_string(trackers.size()));
 
+    // The hands before the plane: with the hands together the devices hardly spread sideways,
+    // the fitted plane turns edge-on to the body, and the fault would read as the head facing
+    // away. A T-pose's controllers are an arm span apart, over 0.9 m even for a child.
+    Vec3 handsApart = controllers[1]->pose.position - controllers[0]->pose.position;
+    handsApart.y = 0;
+    if (glm::length(handsApart) < 0.5)
+        throw InputError("T-pose: the controllers are only " + centimetres(glm::length(handsApart)) +
+                         " apart; hold both arms straight out to the sides");
+
     // Line 2: the plane of the body.
     std::vector<Vec3> positions;
     for (const DeviceInTPose& d : devices) positions.push_back(d.pose.position);

@@ -62,8 +62,16 @@ TEST(CalibrationFlow, ChildTallAndAsymmetricBodies) {
     EXPECT_GT(p.measurements.armLengthRight - p.measurements.armLengthLeft, 0.015);  // 6 cm true
 }
 
+// The published rule runs the same flow; its centres are worse (README, "Accuracy"), so only
+// the roles and centimetre-level sanity are checked here.
 TEST(CalibrationFlow, PaperRuleStillCalibrates) {
-    expectCalibrated(simulate(SimScript::Calibration, SimulatedBody{}, 2), "paper rule", StoppingRule::Paper);
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 2);
+    const Profile p = calibrateRecording(sim.recording, {StoppingRule::Paper});
+    const CalibrationErrors e = compareWithTruth(p, sim.calibration);
+    EXPECT_TRUE(e.rolesRight);
+    EXPECT_LT(e.shoulderCentre[0], 0.10);
+    EXPECT_LT(e.shoulderCentre[1], 0.10);
+    EXPECT_LT(e.neckCentre, 0.05);
 }
 
 TEST(CalibrationFlow, LegSwingsGiveHipJoints) {

@@ -81,7 +81,9 @@ TEST(FitPlane, ExactPointsOnPlanesOfAnyOrientation) {
         const std::vector<Vec3> points = pointsOnPlane(rng, n, d, 3 + trial % 20, 1.0);
         const Plane plane = fitPlane(points);
         expectPlane(plane, n, d, 1e-9, 1e-9);
-        EXPECT_LT(plane.rms, 1e-12) << "metres";
+        // rms is the square root of the smallest eigenvalue, which roundoff leaves at about
+        // 1e-16 m^2: a tenth of a micrometre is "zero" here.
+        EXPECT_LT(plane.rms, 1e-7) << "metres";
         Vec3 mean(0.0);
         for (const Vec3& p : points) mean += p;
         mean /= static_cast<double>(points.size());
@@ -93,7 +95,7 @@ TEST(FitPlane, ThreePointsDetermineTheirPlane) {
     const std::vector<Vec3> points{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     const Plane plane = fitPlane(points);
     expectPlane(plane, glm::normalize(Vec3(1, 1, 1)), 1.0 / std::sqrt(3.0), 1e-12, 1e-12);
-    EXPECT_LT(plane.rms, 1e-12);
+    EXPECT_LT(plane.rms, 1e-7);
 }
 
 // The body plane of a user facing +X or -X is x = const: z = a x + b y + d cannot represent it.
@@ -102,7 +104,7 @@ TEST(FitPlane, VerticalPlaneFacingPlusOrMinusX) {
                                    {1.7, 0.98, 0.02}, {1.7, 0.08, -0.1}, {1.7, 0.08, 0.1}};
     const Plane plane = fitPlane(points);
     expectPlane(plane, Vec3(1, 0, 0), 1.7, 1e-9, 1e-9);
-    EXPECT_LT(plane.rms, 1e-12);
+    EXPECT_LT(plane.rms, 1e-7);
 
     std::vector<Vec3> mirrored = points;
     for (Vec3& p : mirrored) p.x = -p.x;

@@ -440,6 +440,15 @@ TEST_F(AtomicFile, OverwritingReplacesTheContentAndLeavesNoTemporaryFile) {
     EXPECT_EQ(entries(), std::vector<std::string>{"x.csv"});
 }
 
+TEST_F(AtomicFile, AFailedRenameRemovesTheTemporaryFile) {
+    // The temporary file is written, but a directory cannot be replaced by a file.
+    std::filesystem::create_directory(directory_ / "taken");
+    std::ofstream(directory_ / "taken" / "inside") << "keep";
+    EXPECT_THROW(writeFileAtomically(directory_ / "taken", "data"), InputError);
+    EXPECT_EQ(entries(), std::vector<std::string>{"taken"});
+    EXPECT_EQ(contentsOf(directory_ / "taken" / "inside"), "keep");
+}
+
 TEST_F(AtomicFile, ReadingAMissingFileNamesIt) {
     std::filesystem::path path = directory_ / "nope.csv";
     try {
