@@ -8,6 +8,7 @@ add_library(fa_calibration STATIC
   plane_fit.cpp
   profile.cpp
   recording.cpp
+  shoulder_fit.cpp
   sphere_capture.cpp
   sphere_fit.cpp
   tracker_identification.cpp

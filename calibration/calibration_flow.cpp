@@ -140,30 +140,50 @@ void CalibrationFlow::tryTPose(double time) {
         roles += format("%s%s %s", p ? ", " : "", bodyPartName(static_cast<BodyPart>(p)),
                         devices_[identification_->device[p]].id.c_str());
     say(format("step 1, T-pose identification at %.2f s: %s", time, roles.c_str()));
+    if (options_.stopping == StoppingRule::Fitted) {
+        leftShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
+        rightShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
+    }
     enter(CalibrationStep::ArmCircles, time);
 }
 
 // A standing body sways by millimetres, and on a cap of 40 degrees a drift along the arm's
 // axis moves the fitted centre four times as far. With the fitted rule, points are taken back
-// to where the body stood at step 1's T-pose, by the displacement since then of a device that
-// moves with the body but not with the limb: the HMD for the arms (the head stays on the
-// torso while the arms circle), the root tracker for the head. The paper's rule takes the raw
-// points, as published.
-Vec3 CalibrationFlow::swayOf(const Frame& frame, BodyPart reference, bool& out_present) const {
+// to where the body stood at step 1's T-pose, by the displacement since then of the body at
+// the limb's height, read from devices that move with the body but not with the limb. Sway
+// pivots low (ankles, hips), so a displacement that grows linearly with height between the
+// root tracker and the neck captures both the body's lean and the torso's; the arms use it at
+// the hands' T-pose height, which is the shoulders'. The neck is the default pivot carried by
+// the HMD: the HMD itself moves a millimetre or two with every small turn of the head, and on
+// the arms' cap that would come back as centimetres. The head rotations use the root tracker
+// alone, since the HMD is what moves. The paper's rule takes the raw points, as published.
+Vec3 CalibrationFlow::swayAt(const Frame& frame, double height, bool useHmd, bool& out_present) const {
     out_present = true;
     if (options_.stopping == StoppingRule::Paper) return Vec3(0.0);
-    const DeviceSample* s = sampleOf(frame, reference);
-    if (!s) {
+    const DeviceSample* root = sampleOf(frame, BodyPart::Root);
+    const DeviceSample* hmd = useHmd ? sampleOf(frame, BodyPart::Head) : nullptr;
+    if (!root || (useHmd && !hmd)) {
         out_present = false;
         return Vec3(0.0);
     }
-    return s->pose.position - tpose_[index(reference)].position;
+    const Pose& root0 = tpose_[index(BodyPart::Root)];
+    const Vec3 rootMoved = root->pose.position - root0.position;
+    if (!useHmd) return rootMoved;
+    const Pose& hmd0 = tpose_[index(BodyPart::Head)];
+    const Vec3 neckInHmd = defaultNeckInHmd(hmd0.position.y);
+    const Vec3 neck0 = transformPoint(hmd0, neckInHmd);
+    const Vec3 neckMoved = transformPoint(hmd->pose, neckInHmd) - neck0;
+    const double span = neck0.y - root0.position.y;  // tens of centimetres, step 1 checked
+    const double w = (height - root0.position.y) / span;
+    return rootMoved + w * (neckMoved - rootMoved);
 }
 
 void CalibrationFlow::armCircles(const Frame& frame) {
     const double t = frame.time - stepStart_;
     bool present = false;
-    const Vec3 sway = swayOf(frame, BodyPart::Head, present);
+    const double shoulderHeight =
+        0.5 * (tpose_[index(BodyPart::LeftHand)].position.y + tpose_[index(BodyPart::RightHand)].position.y);
+    const Vec3 sway = swayAt(frame, shoulderHeight, true, present);
     if (!present) return;
     const BodyPart hands[2] = {BodyPart::LeftHand, BodyPart::RightHand};
     for (BodyPart hand : hands) {
@@ -184,7 +204,7 @@ void CalibrationFlow::armCircles(const Frame& frame) {
 void CalibrationFlow::headRotations(const Frame& frame) {
     const DeviceSample* s = sampleOf(frame, BodyPart::Head);
     bool present = false;
-    const Vec3 sway = swayOf(frame, BodyPart::Root, present);
+    const Vec3 sway = swayAt(frame, 0.0, false, present);
     if (!s || !present) return;
     headGrid_.addHmdPose(s->pose);
     if (neck_.offer(s->pose.position - sway, frame.time - stepStart_)) {

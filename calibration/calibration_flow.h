@@ -68,7 +68,7 @@ private:
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
     const DeviceSample* sampleOf(const Frame& frame, BodyPart part) const;
-    Vec3 swayOf(const Frame& frame, BodyPart reference, bool& out_present) const;
+    Vec3 swayAt(const Frame& frame, double height, bool useHmd, bool& out_present) const;
     void say(const std::string& message) const;
 
     std::vector<RecordedDevice> devices_;

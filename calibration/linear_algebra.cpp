@@ -55,42 +55,4 @@ SymmetricEigen3 eigenSymmetric(const glm::dmat3& m) {
     return out;
 }
 
-bool solve4(Mat4 a, Vec4 b, Vec4& out_x) {
-    double largest = 0;
-    for (const auto& row : a)
-        for (double x : row) largest = std::max(largest, std::abs(x));
-    if (!(largest > 0) || !std::isfinite(largest)) return false;
-
-    for (int col = 0; col < 4; ++col) {
-        int pivot = col;
-        for (int r = col + 1; r < 4; ++r)
-            if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
-        if (std::abs(a[pivot][col]) <= 1e-14 * largest) return false;
-        std::swap(a[col], a[pivot]);
-        std::swap(b[col], b[pivot]);
-        for (int r = col + 1; r < 4; ++r) {
-            const double f = a[r][col] / a[col][col];
-            for (int c = col; c < 4; ++c) a[r][c] -= f * a[col][c];
-            b[r] -= f * b[col];
-        }
-    }
-    for (int r = 3; r >= 0; --r) {
-        double s = b[r];
-        for (int c = r + 1; c < 4; ++c) s -= a[r][c] * out_x[c];
-        out_x[r] = s / a[r][r];
-    }
-    return true;
-}
-
-bool invert4(const Mat4& a, Mat4& out_inverse) {
-    for (int c = 0; c < 4; ++c) {
-        Vec4 e{0, 0, 0, 0};
-        e[c] = 1;
-        Vec4 x{};
-        if (!solve4(a, e, x)) return false;
-        for (int r = 0; r < 4; ++r) out_inverse[r][c] = x[r];
-    }
-    return true;
-}
-
 }  // namespace fa

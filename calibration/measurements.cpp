@@ -36,6 +36,11 @@ Vec3 defaultNeckCentre(const Pose& hmd) {
     return hmd.position + s * (Vec3(0, -kNeckBelowEyes, 0) - kNeckBehindEyes * forward);
 }
 
+Vec3 defaultNeckInHmd(double eyeHeight) {
+    const double s = eyeHeight / kStandardEyeHeight;
+    return Vec3(0, -kNeckBelowEyes * s, kNeckBehindEyes * s);
+}
+
 Vec3 defaultHeadCentre(double eyeHeight) {
     return Vec3(0, 0, kNeckBehindEyes * eyeHeight / kStandardEyeHeight);
 }

@@ -16,6 +16,8 @@ Measurements computeMeasurements(const TPoseHeights& heights, const Vec3& leftSh
 // centre of the standard simulated body (eye height 1.62 m: neck pivot 11 cm below and 9 cm
 // behind the eyes), scaled by eye height. hmd is the HMD's pose at the T-pose.
 Vec3 defaultNeckCentre(const Pose& hmdAtTPose);
+// The same default neck pivot in the HMD's own frame (+Z behind), which turns with the head.
+Vec3 defaultNeckInHmd(double eyeHeight);
 Vec3 defaultHeadCentre(double eyeHeight);
 
 }  // namespace fa

@@ -6,22 +6,30 @@
 
 #include "error.h"
 #include "linear_algebra.h"
+#include "shoulder_fit.h"
 
 namespace fa {
 namespace {
 
 constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
-std::optional<SphereFit> tryFit(const std::vector<Vec3>& points) {
-    if (points.size() < 4) return std::nullopt;
+}  // namespace
+
+std::optional<SphereFit> SphereCapture::fitPoints() const {
+    if (points_.size() < 4) return std::nullopt;
     try {
-        return fitSphere(points);
+        if (girdle_ && points_.size() > 6) return fitShoulderSphere(points_, up_, forward_).sphere;
+        return fitSphere(points_);
     } catch (const InputError&) {
         return std::nullopt;  // not yet determined (a first arc is nearly planar): keep capturing
     }
 }
 
-}  // namespace
+void SphereCapture::useShoulderGirdle(const Vec3& up, const Vec3& forward) {
+    girdle_ = true;
+    up_ = up;
+    forward_ = forward;
+}
 
 const char* stoppingRuleName(StoppingRule rule) {
     return rule == StoppingRule::Paper ? "paper" : "fitted";
@@ -31,8 +39,8 @@ CaptureParams shoulderCaptureParams() {
     CaptureParams p;
     p.exercise = "arm circles";
     p.n = 70; p.d = 0.05; p.tau = 0.02;  // §3.2.1
-    p.fittedMinPoints = 70;
-    p.minCapDeg = 30; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.008;
+    p.fittedMinPoints = 50;
+    p.minCapDeg = 34; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.008;
     return p;
 }
 
@@ -65,7 +73,7 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
 
     const std::optional<SphereFit> before = fit_;
     points_.push_back(point);  // line 3: P' = P ∪ {p}
-    fit_ = tryFit(points_);
+    fit_ = fitPoints();
     if (fit_) centreHistory_.push_back(fit_->centre);
     if (fit_) capDeg_ = capOf(*fit_);
     const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
@@ -103,20 +111,28 @@ bool SphereCapture::acceptable(const SphereFit& fit) const {
     return true;
 }
 
-// The cap's spread: directions from the centre, their scatter about the mean direction. For
-// a filled cap of half-angle theta each tangent direction has variance theta^2/4, so the
-// effective half-angle is 2 sqrt(lambda). The smaller of the two tangent eigenvalues counts:
-// a thin band (the arm moving only up and down) determines the centre in one direction only.
+// The cap's spread: the directions from the centre, projected onto the plane tangent to
+// their mean, and their scatter there. For a filled cap of half-angle theta each tangent
+// direction has variance theta^2/4, so the effective half-angle is 2 sqrt(lambda). The
+// narrower of the two tangent directions counts: a thin band (the arm moving only up and
+// down, even along a long arc) determines the centre in one direction only.
 double SphereCapture::capOf(const SphereFit& fit) const {
     std::vector<Vec3> directions;
     directions.reserve(points_.size());
+    Vec3 mean(0.0);
     for (const Vec3& p : points_) {
         const Vec3 d = p - fit.centre;
         const double len = glm::length(d);
-        if (len > 1e-9) directions.push_back(d / len);
+        if (len > 1e-9) {
+            directions.push_back(d / len);
+            mean += d / len;
+        }
     }
-    if (directions.size() < 3) return 0;
+    if (directions.size() < 3 || glm::length(mean) < 1e-9) return 0;
+    mean = glm::normalize(mean);
+    for (Vec3& d : directions) d -= glm::dot(d, mean) * mean;
     const SymmetricEigen3 e = eigenSymmetric(scatterOf(directions).matrix);
+    // values[0] is the (near-zero) spread along the mean; values[1] the narrower tangent one.
     const double lambda = std::max(0.0, e.values[1]) / static_cast<double>(directions.size());
     return 2.0 * std::sqrt(lambda) * kDegrees;
 }

@@ -49,6 +49,10 @@ class SphereCapture {
 public:
     SphereCapture(CaptureParams params, StoppingRule rule);
 
+    // Fit the shoulder-girdle model of shoulder_fit.h instead of a plain sphere (the arms,
+    // with the fitted rule), in the user's frame from step 1.
+    void useShoulderGirdle(const Vec3& up, const Vec3& forward);
+
     // Offers one limb-end position, seconds after the exercise started. Returns true when
     // this point completed the capture. Points after convergence are ignored.
     bool offer(const Vec3& point, double secondsIntoExercise);
@@ -74,8 +78,12 @@ private:
     bool acceptable(const SphereFit& fit) const;
     double capOf(const SphereFit& fit) const;
 
+    std::optional<SphereFit> fitPoints() const;
+
     CaptureParams params_;
     StoppingRule rule_;
+    bool girdle_ = false;
+    Vec3 up_{0, 1, 0}, forward_{0, 0, -1};
     std::vector<Vec3> points_;
     std::optional<SphereFit> fit_;
     std::vector<Vec3> centreHistory_;  // centre after each accepted point (fitted rule)

@@ -11,11 +11,11 @@
 namespace fa {
 namespace {
 
-// Tolerances are what the fitted stopping rule reaches on these users today (README,
-// "Accuracy"): centimetres, not the goals.
-constexpr double kShoulderTolerance = 0.04;
-constexpr double kArmTolerance = 0.04;
-constexpr double kNeckTolerance = 0.02;
+// The worst-case goals (README, "Accuracy"): shoulder centres within 2 cm, arms and
+// neck within 1.5 cm, eye height within 3 mm.
+constexpr double kShoulderTolerance = 0.02;
+constexpr double kArmTolerance = 0.015;
+constexpr double kNeckTolerance = 0.015;
 constexpr double kEyeTolerance = 0.003;
 
 void expectCalibrated(const Simulation& sim, const std::string& name, StoppingRule rule = StoppingRule::Fitted) {
@@ -59,7 +59,7 @@ TEST(CalibrationFlow, ChildTallAndAsymmetricBodies) {
     const Simulation sim = simulate(SimScript::Calibration, asymmetric, 6);
     expectCalibrated(sim, "asymmetric arms");
     const Profile p = calibrateRecording(sim.recording, {});
-    EXPECT_GT(p.measurements.armLengthRight - p.measurements.armLengthLeft, 0.015);  // 6 cm true
+    EXPECT_NEAR(p.measurements.armLengthRight - p.measurements.armLengthLeft, 0.06, 0.015);
 }
 
 // The published rule runs the same flow; its centres are worse (README, "Accuracy"), so only

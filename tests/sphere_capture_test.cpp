@@ -207,14 +207,8 @@ TEST(SphereCapture, FittedRuleOnANarrowRingDoesNotConvergeAndAsksForWider) {
 // along an 160 degree arc. capDegrees() is documented as the cap's narrower direction, which
 // here is about 1 degree, so the fitted rule must ask for wider movement.
 TEST(SphereCapture, ThinBandAlongALongArcIsANarrowCap) {
-    // KNOWN BUG (reported, not fixed here): SphereCapture::capOf takes the middle eigenvalue of
-    // the directions' scatter as "the smaller tangent spread". That holds for a cap, whose
-    // smallest eigenvalue is along the mean direction; for a long thin arc the smallest is the
-    // band's width and the middle one is the radial spread of the arc (30.03 degrees here), so
-    // this band passes the 30 degree criterion and the capture converges. The fix
-    // is to project the directions onto the plane normal to their mean before taking the
-    // smaller eigenvalue; it changes every capture's capDegrees, so it is left to the owner.
-    GTEST_SKIP() << "capOf reports the radial spread of a long arc as its width (see comment)";
+    // capOf projects the directions onto the plane tangent to their mean, so the arc's
+    // curvature (its radial spread) does not pass for width.
     Rng rng(8);
     std::vector<Vec3> points;
     for (int i = 0; i < 20000; ++i) {
@@ -240,7 +234,7 @@ TEST(SphereCapture, FittedRuleOnAWideCapConvergesWithinFiveMillimetres) {
     SphereCapture capture(shoulderCaptureParams(), StoppingRule::Fitted);
     const CaptureRun run = offerAll(capture, points);
     ASSERT_TRUE(capture.converged());
-    EXPECT_GE(capture.points(), capture.params().n);
+    EXPECT_GE(capture.points(), capture.params().fittedMinPoints);
     EXPECT_GE(capture.capDegrees(), capture.params().minCapDeg);
     EXPECT_LE(capture.fit()->centreStdError, capture.params().maxCentreStdError);
     EXPECT_LT(glm::distance(capture.fit()->centre, kShoulder), 0.005) << "metres";
