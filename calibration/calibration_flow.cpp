@@ -206,8 +206,10 @@ void CalibrationFlow::headRotations(const Frame& frame) {
     bool present = false;
     const Vec3 sway = swayAt(frame, 0.0, false, present);
     if (!s || !present) return;
-    headGrid_.addHmdPose(s->pose);
-    if (neck_.offer(s->pose.position - sway, frame.time - stepStart_)) {
+    Pose still = s->pose;  // the head's pose with the body's sway taken out
+    still.position -= sway;
+    headGrid_.addHmdPose(still);
+    if (neck_.offer(still.position, frame.time - stepStart_)) {
         say(format("step 2b, head rotations: neck after %.1f s, %d points, radius %.3f m, rms %.1f mm",
                    neck_.secondsToConverge(), neck_.points(), neck_.fit()->radius, neck_.fit()->rms * 1000));
         enter(CalibrationStep::LegSwings, frame.time);
