@@ -308,7 +308,7 @@ void CalibrationFlow::tryWalkIn(double time) {
 
 std::string CalibrationFlow::status() const {
     const char* label = calibrationStepLabel(step_);
-    auto counts = [](const SphereCapture& c) { return format("%d of %d points", c.points(), c.params().n); };
+    auto counts = [](const SphereCapture& c) { return format("%d of %d points", c.points(), c.requiredPoints()); };
     switch (step_) {
         case CalibrationStep::TPose:
             return format("%s: %s", label, lastRefusal_.empty() ? "no accepted trigger press" : lastRefusal_.c_str());

@@ -76,7 +76,7 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     fit_ = fitPoints();
     if (fit_) centreHistory_.push_back(fit_->centre);
     if (fit_) capDeg_ = capOf(*fit_);
-    const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
+    const int minimum = requiredPoints();
     if (static_cast<int>(points_.size()) < minimum || !fit_) return false;  // line 4
 
     const bool done = rule_ == StoppingRule::Paper
@@ -152,7 +152,7 @@ double SphereCapture::sweepDegrees() const {
 
 double SphereCapture::progress() const {
     if (converged_) return 1.0;
-    const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
+    const int minimum = requiredPoints();
     double p = std::min(1.0, points() / static_cast<double>(minimum));
     if (rule_ == StoppingRule::Fitted && params_.minCapDeg > 0)
         p = std::min(p, capDeg_ / params_.minCapDeg);
@@ -162,7 +162,7 @@ double SphereCapture::progress() const {
 std::string SphereCapture::missing() const {
     if (converged_) return "";
     char text[160];
-    const int minimum = rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints;
+    const int minimum = requiredPoints();
     if (points() < minimum) {
         std::snprintf(text, sizeof text, "keep going: %d of %d points", points(), minimum);
         return text;

@@ -60,6 +60,8 @@ public:
     const CaptureParams& params() const { return params_; }
     bool converged() const { return converged_; }
     int points() const { return static_cast<int>(points_.size()); }
+    // The points the rule needs before it looks at the fit: n, or fittedMinPoints.
+    int requiredPoints() const { return rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints; }
     const std::vector<Vec3>& capturedPoints() const { return points_; }
     // The latest fit (empty before 4 points); after convergence, the final one.
     const std::optional<SphereFit>& fit() const { return fit_; }

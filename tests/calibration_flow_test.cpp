@@ -104,13 +104,18 @@ TEST(CalibrationFlow, SkipEventsGiveDefaults) {
 TEST(CalibrationFlow, RecordingEndingEarlyNamesTheStep) {
     Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 1);
     auto& frames = sim.recording.frames;
-    frames.erase(std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.time > 30.0; }), frames.end());
-    try {
-        calibrateRecording(sim.recording, {});
-        FAIL() << "a recording ending in 2b calibrated";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("recording ended during 2b, head rotations: "), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find(" of 60 points"), std::string::npos) << e.what();
+    frames.erase(std::find_if(frames.begin(), frames.end(), [](const Frame& f) { return f.time > 26.0; }), frames.end());
+    // The paper's rule counts to its n; the fitted rule to the points it needs.
+    const std::pair<StoppingRule, const char*> cases[] = {{StoppingRule::Paper, " of 60 points"},
+                                                          {StoppingRule::Fitted, " of 40 points"}};
+    for (const auto& [rule, count] : cases) {
+        try {
+            calibrateRecording(sim.recording, {rule});
+            ADD_FAILURE() << "a recording ending in 2b calibrated";
+        } catch (const InputError& e) {
+            EXPECT_NE(std::string(e.what()).find("recording ended during 2b, head rotations: "), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(count), std::string::npos) << e.what();
+        }
     }
 }
 
