@@ -6,6 +6,7 @@
 #include "calibration_flow.h"
 #include "calibration_truth.h"
 #include "error.h"
+#include "simulated_user.h"
 #include "simulation.h"
 
 namespace fa {
@@ -142,6 +143,45 @@ TEST(CalibrationFlow, PressWithAStaleDeviceIsRefusedAndTheNextOneCounts) {
     EXPECT_THROW(calibrateRecording(sim.recording, {}, [&](const std::string& l) { log.push_back(l); }), InputError);
     ASSERT_FALSE(log.empty());
     EXPECT_NE(log[0].find("refused"), std::string::npos) << log[0];
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+// session-flow.md: "walking (knees bending) never passes for a leg swing". Ten seconds of
+// walking on the spot with lengthening strides (the simulated body's own kinematics: feet
+// lifted up to 15 cm and swung up to 35 cm forward and back, knees bending through the legs'
+// two-bone chains)
+// give the hips' capture plenty of points, which must not converge.
+TEST(CalibrationFlow, WalkingNeverPassesForALegSwing) {
+    const SimulatedBody body;
+    for (StoppingRule rule : {StoppingRule::Fitted, StoppingRule::Paper}) {
+        SphereCapture left(hipCaptureParams(), rule), right(hipCaptureParams(), rule);
+        for (double t = 0; t < 10.0; t += 1.0 / 90) {
+            SimBodyState state;
+            state.pelvisOffset.y = -0.03 - 0.02 * std::abs(std::sin(2 * M_PI * 0.9 * t));
+            for (int side = 0; side < 2; ++side) {
+                const double phase = 2 * M_PI * 0.9 * t + side * M_PI;
+                // Strides lengthen, lift and wander sideways as a walk goes on.
+                const double stride = 0.15 + 0.02 * t, lift = 0.05 + 0.01 * t;
+                state.legs[side].ankle = Vec3((side ? 0.5 : -0.5) * body.hipWidth + 0.03 * std::sin(0.7 * t),
+                                              body.ankleHeight + lift * std::max(0.0, std::sin(phase)),
+                                              -stride * std::cos(phase));
+            }
+            SimJoints joints;
+            SimDevices devices;
+            solveSimulatedBody(body, state, joints, devices);
+            left.offer(inverseTransformPoint(devices.root, devices.foot[0].position), t);
+            right.offer(inverseTransformPoint(devices.root, devices.foot[1].position), t);
+        }
+        for (const SphereCapture* c : {&left, &right}) {
+            EXPECT_GE(c->points(), c->requiredPoints()) << stoppingRuleName(rule) << ": too few points to mean anything";
+            EXPECT_FALSE(c->converged()) << stoppingRuleName(rule) << ": rms " << c->fit()->rms;
+        }
+    }
 }
 
 }  // namespace

@@ -144,3 +144,37 @@ TEST_F(Cli, ShippedBodyFilesSimulateAndCalibrate) {
 
 }  // namespace
 }  // namespace fa
+
+namespace fa {
+namespace {
+
+// Goal of issue 2: any malformed recording ends with exit status 2 and one line naming the
+// line and the fault. One break of each kind, through the real command.
+TEST_F(Cli, EveryKindOfMalformedRecordingIsOneLineAndExitTwo) {
+    const std::string header = "# fitted-avatars recording v1\ntime,device,kind,px,py,pz,qx,qy,qz,qw,trigger\n";
+    const std::string row = "0,h,hmd,0,1.6,0,0,0,0,1,0\n";
+    const std::pair<const char*, std::string> cases[] = {
+        {"line 1", "# fitted-avatars recording v2\n"},
+        {"line 2", "# fitted-avatars recording v1\ntime,device\n"},
+        {"line 3", header + "0,h,hmd,0,1.6\n"},
+        {"line 3", header + "0,h,hmd,nan,1.6,0,0,0,0,1,0\n"},
+        {"line 3", header + "0,h,hmd,0,1.6,0,0,0,0,2,0\n"},
+        {"line 3", header + "0,h,trackr,0,1.6,0,0,0,0,1,0\n"},
+        {"line 3", header + "0,h,hmd,0,1.6,0,0,0,0,1,1\n"},
+        {"line 4", header + "1," + row.substr(2) + row},
+        {"line 4", header + row + row},
+        {"line 4", header + row + "# event: -1 skip 2b\n"},
+        {"line 3", header + row},  // one device where six are needed
+    };
+    for (const auto& [where, text] : cases) {
+        std::ofstream(path("bad.csv"), std::ios::trunc) << text;
+        const CommandResult r = run("calibrate " + path("bad.csv") + " --out " + path("p.json"));
+        EXPECT_EQ(r.status, 2) << text;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find(path("bad.csv") + ": " + where + ":"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("p.json")));
+    }
+}
+
+}  // namespace
+}  // namespace fa

@@ -6,14 +6,15 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
+
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
-constexpr double kRadians = 3.14159265358979323846 / 180.0;
+using namespace testing_support;
 
 // The HMD turned by yaw (about the vertical) and pitch (about its own right) about a pivot
 // fixed in its frame at `pivotInHmd`, which stays at `pivotInStage`. `baseYawDeg` is the
@@ -31,8 +32,7 @@ std::vector<Pose> headRotations(const Vec3& pivotInStage, const Vec3& pivotInHmd
     for (int yaw = -60; yaw <= 60; yaw += 10)
         for (int pitch = -40; pitch <= 40; pitch += 10)
             if (yaw != 0 || pitch != 0) angles.push_back({yaw, pitch});
-    std::mt19937_64 engine(17);
-    for (size_t i = angles.size(); i > 1; --i) std::swap(angles[i - 1], angles[engine() % i]);
+    Rng(17).shuffle(angles);
     std::vector<Pose> poses{hmdAbout(pivotInStage, pivotInHmd, baseYawDeg, 0, 0)};
     for (auto [yaw, pitch] : angles) poses.push_back(hmdAbout(pivotInStage, pivotInHmd, baseYawDeg, yaw, pitch));
     return poses;

@@ -6,29 +6,14 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
+
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
-// Deterministic on every standard library: raw mt19937_64 output, our own transforms.
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : engine_(seed) {}
-    double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    double gaussian() {
-        const double two_pi = 6.283185307179586;
-        return std::sqrt(-2.0 * std::log(uniform())) * std::cos(two_pi * uniform());
-    }
-    Quat rotation() {  // uniform over SO(3)
-        return glm::normalize(Quat(gaussian(), gaussian(), gaussian(), gaussian()));
-    }
-
-private:
-    std::mt19937_64 engine_;
-};
+using namespace testing_support;
 
 glm::dmat3 diagonal(double a, double b, double c) {
     glm::dmat3 m(0.0);

@@ -7,10 +7,13 @@
 #include <cmath>
 #include <string>
 
+#include "test_support.h"
+
 namespace fa {
 namespace {
 
-constexpr double kRadians = 3.14159265358979323846 / 180.0;
+using namespace testing_support;
+
 // Exact but for the rounding of decimal metres: a nanometre.
 constexpr double kExact = 1e-9;
 

@@ -7,44 +7,17 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "error.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
 using ::testing::HasSubstr;
-
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
-
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : engine_(seed) {}
-    double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    double gaussian() {
-        const double two_pi = 6.283185307179586;
-        return std::sqrt(-2.0 * std::log(uniform())) * std::cos(two_pi * uniform());
-    }
-    Vec3 gaussian3(double sigma) { return sigma * Vec3(gaussian(), gaussian(), gaussian()); }
-    Vec3 direction() { return glm::normalize(Vec3(gaussian(), gaussian(), gaussian())); }
-
-private:
-    std::mt19937_64 engine_;
-};
-
-template <class F>
-std::string inputErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError was thrown)";
-}
+using namespace testing_support;
 
 // Two unit vectors spanning the plane normal to n.
 void basisOf(const Vec3& n, Vec3& u, Vec3& v) {

@@ -13,10 +13,12 @@
 #include <string>
 
 #include "error.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
+using namespace testing_support;
 using Json = nlohmann::ordered_json;
 
 bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
@@ -259,12 +261,7 @@ std::vector<BrokenCase> brokenCases() {
 class BrokenProfile : public testing::TestWithParam<BrokenCase> {};
 
 std::string refusal(const std::string& text) {
-    try {
-        parseProfile(text, "p.json");
-    } catch (const InputError& error) {
-        return error.what();
-    }
-    return "accepted";
+    return inputErrorOf([&] { parseProfile(text, "p.json"); });
 }
 
 TEST_P(BrokenProfile, IsRefusedNamingTheField) {

@@ -8,43 +8,17 @@
 
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "error.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
 using ::testing::HasSubstr;
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadians = kPi / 180.0;
-
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : engine_(seed) {}
-    double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    double gaussian() {
-        return std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * kPi * uniform());
-    }
-    Vec3 gaussian3(double sigma) { return sigma * Vec3(gaussian(), gaussian(), gaussian()); }
-
-private:
-    std::mt19937_64 engine_;
-};
-
-template <class F>
-std::string inputErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError was thrown)";
-}
+using namespace testing_support;
 
 // `count` directions spread evenly (a Fibonacci spiral) over the cap of half-angle
 // `halfAngleDeg` about `axis`; 180 degrees is the whole sphere.

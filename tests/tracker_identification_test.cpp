@@ -10,46 +10,17 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "error.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
 using ::testing::HasSubstr;
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadians = kPi / 180.0;
-
-class Rng {
-public:
-    explicit Rng(std::uint64_t seed) : engine_(seed) {}
-    std::uint64_t next() { return engine_(); }
-    double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    double gaussian() { return std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * kPi * uniform()); }
-    Quat rotation() { return glm::normalize(Quat(gaussian(), gaussian(), gaussian(), gaussian())); }
-    template <class T>
-    void shuffle(std::vector<T>& v) {  // Fisher-Yates on raw output: the same on every library
-        for (size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[next() % i]);
-    }
-
-private:
-    std::mt19937_64 engine_;
-};
-
-template <class F>
-std::string inputErrorOf(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "(no InputError was thrown)";
-}
+using namespace testing_support;
 
 // A device's place in the user's own frame: metres to the user's right, above the floor, and
 // in front of the body plane (negative: behind it).

@@ -1,0 +1,57 @@
+// What the tests share: one deterministic random number generator and one way to capture an
+// InputError's message, so that every test draws the same streams the same way and reads a
+// refusal the same way, instead of each file keeping its own copy.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "error.h"
+#include "pose.h"
+
+namespace fa::testing_support {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kRadians = kPi / 180.0;  // degrees -> radians
+constexpr double kDegrees = 180.0 / kPi;  // radians -> degrees
+
+// Deterministic on every standard library: raw mt19937_64 output, our own transforms (the
+// std:: distributions differ between libraries). Tests depend on the exact streams, so the
+// number of draws each method makes and the expressions below must not change.
+class Rng {
+public:
+    explicit Rng(std::uint64_t seed) : engine_(seed) {}
+    std::uint64_t next() { return engine_(); }
+    double uniform() { return (static_cast<double>(engine_() >> 11) + 0.5) * 0x1.0p-53; }  // (0, 1)
+    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+    // Box-Muller, one value per two uniforms.
+    double gaussian() { return std::sqrt(-2.0 * std::log(uniform())) * std::cos(2.0 * kPi * uniform()); }
+    Vec3 gaussian3(double sigma) { return sigma * Vec3(gaussian(), gaussian(), gaussian()); }
+    Vec3 direction() { return glm::normalize(Vec3(gaussian(), gaussian(), gaussian())); }  // uniform on S^2
+    Quat rotation() { return glm::normalize(Quat(gaussian(), gaussian(), gaussian(), gaussian())); }  // over SO(3)
+    template <class T>
+    void shuffle(std::vector<T>& v) {  // Fisher-Yates on raw output: the same on every library
+        for (std::size_t i = v.size(); i > 1; --i) std::swap(v[i - 1], v[next() % i]);
+    }
+
+private:
+    std::mt19937_64 engine_;
+};
+
+// The message of the InputError that f() throws, or a note that it threw none.
+template <class F>
+std::string inputErrorOf(F&& f) {
+    try {
+        f();
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no InputError was thrown)";
+}
+
+}  // namespace fa::testing_support
