@@ -109,6 +109,7 @@ void CalibrationFlow::enter(CalibrationStep step, double time) {
     }
     step_ = step;
     stepStart_ = time;
+    lastRefusal_.clear();
     if (step == CalibrationStep::HeadRotations && skip2b_) return enter(CalibrationStep::LegSwings, time);
     if (step == CalibrationStep::LegSwings && skip2c_) {
         say(format("step 2c, leg swings: skipped at %.2f s; legs use L_leg", time));
@@ -285,6 +286,7 @@ void CalibrationFlow::finishStep2(double time) {
     // does not hold (the avatar issue adds it to `calibrate --avatar`).
     step_ = CalibrationStep::WalkIn;
     stepStart_ = time;
+    lastRefusal_.clear();
 }
 
 void CalibrationFlow::tryWalkIn(double time) {
@@ -308,22 +310,24 @@ void CalibrationFlow::tryWalkIn(double time) {
 
 std::string CalibrationFlow::status() const {
     const char* label = calibrationStepLabel(step_);
-    auto counts = [](const SphereCapture& c) { return format("%d of %d points", c.points(), c.requiredPoints()); };
+    // "41 of 60 points", and once the points are in, what else is missing.
+    auto progress = [](const SphereCapture& c) {
+        if (c.converged()) return std::string("converged");
+        std::string text = format("%d of %d points", c.points(), c.requiredPoints());
+        if (c.points() >= c.requiredPoints()) text += ", " + c.missing();
+        return text;
+    };
     switch (step_) {
         case CalibrationStep::TPose:
             return format("%s: %s", label, lastRefusal_.empty() ? "no accepted trigger press" : lastRefusal_.c_str());
         case CalibrationStep::ArmCircles:
-            return format("%s: left %s, right %s", label,
-                          leftShoulder_.converged() ? "converged" : (counts(leftShoulder_) + ", " + leftShoulder_.missing()).c_str(),
-                          rightShoulder_.converged() ? "converged" : (counts(rightShoulder_) + ", " + rightShoulder_.missing()).c_str());
+            return format("%s: left %s; right %s", label, progress(leftShoulder_).c_str(), progress(rightShoulder_).c_str());
         case CalibrationStep::HeadRotations:
-            return format("%s: %s, %s", label, counts(neck_).c_str(), neck_.missing().c_str());
+            return format("%s: %s", label, progress(neck_).c_str());
         case CalibrationStep::LegSwings:
-            return format("%s: left %s, right %s", label,
-                          leftHip_.converged() ? "converged" : counts(leftHip_).c_str(),
-                          rightHip_.converged() ? "converged" : counts(rightHip_).c_str());
+            return format("%s: left %s; right %s", label, progress(leftHip_).c_str(), progress(rightHip_).c_str());
         case CalibrationStep::WalkIn:
-            return format("%s: %s", label, lastRefusal_.empty() || !haveProfile_ ? "no trigger press after step 2" : lastRefusal_.c_str());
+            return format("%s: %s", label, lastRefusal_.empty() ? "no trigger press after step 2" : lastRefusal_.c_str());
         case CalibrationStep::Done: return "done";
     }
     return label;
