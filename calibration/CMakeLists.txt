@@ -3,16 +3,19 @@
 add_library(fa_calibration STATIC
   calibration_flow.cpp
   head_centre.cpp
+  humanoid.cpp
   linear_algebra.cpp
   measurements.cpp
   plane_fit.cpp
   profile.cpp
   recording.cpp
   shoulder_fit.cpp
+  skeleton_fit.cpp
   sphere_capture.cpp
   sphere_fit.cpp
   tracker_identification.cpp
   trigger_press.cpp
+  walkin_offsets.cpp
 )
 target_include_directories(fa_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_calibration PUBLIC fa::glm)

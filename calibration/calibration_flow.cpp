@@ -240,6 +240,7 @@ void CalibrationFlow::legSwings(const Frame& frame) {
 void CalibrationFlow::finishStep2(double time) {
     Profile& p = profile_;
     for (int part = 0; part < kBodyPartCount; ++part) p.roles[part] = devices_[identification_->device[part]].id;
+    p.tpose = TPoseRecord{tposeTime_, tpose_};
 
     const SphereFit& left = *leftShoulder_.fit();
     const SphereFit& right = *rightShoulder_.fit();

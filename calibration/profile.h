@@ -70,6 +70,14 @@ struct Walkin {
     std::optional<double> standingOff;  // metres, needs an avatar (step 3)
 };
 
+// Beyond profile-v1.md's fields (readers ignore keys they do not know): step 1's T-pose, every
+// device's pose at the press, so the joint centres measured then can be carried in the frames
+// of the devices that moved with them to any later moment (the walk-in, step 4).
+struct TPoseRecord {
+    double time = 0;
+    PerBodyPart<Pose> devices;
+};
+
 struct TrackerOffsets {
     std::string avatar;  // preset name or file
     std::string method;  // "fitted" or "uniform"
@@ -85,6 +93,7 @@ struct Profile {
     Vec3 headCenter{0.0};  // C_head in the HMD's local frame (+X right, +Y up, -Z forward)
     std::optional<HipsInRoot> hips;
     std::array<std::optional<FitSummary>, kFitCount> fit;
+    std::optional<TPoseRecord> tpose;
     std::optional<Walkin> walkin;
     std::optional<TrackerOffsets> offsets;
 };

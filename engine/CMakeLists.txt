@@ -9,6 +9,7 @@ add_library(fa_engine STATIC
   simulated_user.cpp
   simulation.cpp
   simulation_scripts.cpp
+  skinning.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)

@@ -87,6 +87,7 @@ public:
         profile.headCenter = vec3(member(root, "", "head_center"), "head_center");
         if (root.contains("hips")) profile.hips = hips(root["hips"], "hips");
         if (root.contains("fit")) readFits(root["fit"], "fit", profile);
+        if (root.contains("tpose")) profile.tpose = tpose(root["tpose"], "tpose");
         if (root.contains("walkin")) profile.walkin = walkin(root["walkin"], "walkin");
         if (root.contains("offsets")) profile.offsets = offsets(root["offsets"], "offsets");
         return profile;
@@ -188,18 +189,29 @@ private:
         }
     }
 
+    PerBodyPart<Pose> devicePoses(const Json& value, const std::string& path) const {
+        std::string devicesPath = childPath(path, "devices");
+        const Json& devices = object(member(value, path, "devices"), devicesPath);
+        PerBodyPart<Pose> out;
+        for (int part = 0; part < kBodyPartCount; ++part) {
+            const char* name = bodyPartName(static_cast<BodyPart>(part));
+            out[part] = pose(member(devices, devicesPath, name), childPath(devicesPath, name));
+        }
+        return out;
+    }
+
+    TPoseRecord tpose(const Json& value, const std::string& path) const {
+        object(value, path);
+        return TPoseRecord{numberAt(value, path, "time"), devicePoses(value, path)};
+    }
+
     Walkin walkin(const Json& value, const std::string& path) const {
         object(value, path);
         Walkin walkin;
         walkin.time = numberAt(value, path, "time");
         auto [x, z, yawDeg] = numbers<3>(member(value, path, "spot"), childPath(path, "spot"));
         walkin.spot = WalkinSpot{x, z, yawDeg};
-        std::string devicesPath = childPath(path, "devices");
-        const Json& devices = object(member(value, path, "devices"), devicesPath);
-        for (int part = 0; part < kBodyPartCount; ++part) {
-            const char* name = bodyPartName(static_cast<BodyPart>(part));
-            walkin.devices[part] = pose(member(devices, devicesPath, name), childPath(devicesPath, name));
-        }
+        walkin.devices = devicePoses(value, path);
         if (value.contains("standing_off")) walkin.standingOff = numberAt(value, path, "standing_off");
         return walkin;
     }
@@ -308,6 +320,12 @@ OrderedJson optionalSections(const Profile& profile, OrderedJson out) {
         json["radius"] = summary.radius;
         json["rms"] = summary.rms;
         json["seconds"] = summary.seconds;
+    }
+    if (profile.tpose) {
+        OrderedJson& json = out["tpose"];
+        json["time"] = profile.tpose->time;
+        for (int part = 0; part < kBodyPartCount; ++part)
+            json["devices"][bodyPartName(static_cast<BodyPart>(part))] = toJson(profile.tpose->devices[part]);
     }
     if (profile.walkin) {
         const Walkin& walkin = *profile.walkin;

@@ -53,7 +53,8 @@ Pose withNoise(const Pose& pose, std::mt19937_64& rng, const SimulationOptions& 
 
 Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o) {
     std::mt19937_64 personRng(mix(seed, 1));
-    const SimPlacement placement = randomPlacement(personRng);
+    SimPlacement placement = randomPlacement(personRng);
+    if (o.walkinMisalignment) placement.walkinMisalignment = *o.walkinMisalignment;
     // Device ids, and the order in which their rows appear, say nothing about roles.
     PerBodyPart<std::string> ids;
     for (std::string& id : ids) id = serial(personRng);

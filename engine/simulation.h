@@ -4,6 +4,7 @@
 // dropped samples, uneven sample times, device ids in no particular order. Alongside, the
 // truth: every joint at every sample, and what calibration should find.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "profile.h"
@@ -40,6 +41,9 @@ struct SimulationOptions {
     double jitterRadians = 0.0009;     // about 0.05 degrees
     double dropProbability = 0.002;    // per device and sample, starts a dropout of 1-5 samples
     double rate = 90.0;                // Hz, nominal
+    // Where the user ends up relative to the walk-in spot, stage space (default: up to 1 cm
+    // off at random, as people stand).
+    std::optional<Vec3> walkinMisalignment;
 };
 
 // The same seed gives the same person in the same place with the same devices in every

@@ -1,0 +1,46 @@
+#pragma once
+// Step 4 of the paper (§3.4): the fitted avatar stands in a T-pose at the walk-in spot, the
+// user walks into it and presses the trigger; each tracker's offset to its joint (root tracker
+// to hips, foot trackers to ankles) is taken then, position and rotation.
+#include <string>
+
+#include "profile.h"
+#include "skeleton_fit.h"
+
+namespace fa {
+
+enum class WalkinMode {
+    // The paper's way: the offsets from where the avatar stood. A user standing a centimetre
+    // or two off inside the avatar carries that error into every frame after.
+    Paper,
+    // Ours: the user's joints measured in step 2 (shoulders, hips, neck), carried in the
+    // frames of the trackers that moved with them, say where the user's body really is at
+    // the press. The avatar is placed on those joints and the offsets are taken from there.
+    Measured,
+};
+const char* walkinModeName(WalkinMode mode);  // "paper", "measured"
+
+// The user's joint centres at the walk-in press, carried from step 1's T-pose: hips and
+// shoulders in the root tracker's frame (the pelvis and the torso above it hold their shape
+// between two T-poses), the neck in the HMD's (it is the head's own centre of rotation).
+struct JointsAtWalkin {
+    Vec3 leftShoulder{0.0}, rightShoulder{0.0}, neck{0.0};
+    std::optional<Vec3> leftHip, rightHip;
+};
+// Needs profile.tpose and profile.walkin.
+JointsAtWalkin jointsAtWalkin(const Profile& profile);
+
+// The avatar's model-to-stage placement: at the spot (x, z, yaw) as recording-v1.md defines it.
+Pose placementAtSpot(const WalkinSpot& spot);
+
+struct WalkinResult {
+    TrackerOffsets offsets;
+    Pose placement;          // where the avatar's model space was taken to be in the stage
+    double standingOff = 0;  // metres: mean distance from the user's joints to the avatar's at the spot
+};
+
+// Throws InputError when the profile has no walk-in (or, for Measured, no T-pose record).
+WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& avatar, const std::string& avatarName,
+                                  ScalingMethod method, WalkinMode mode);
+
+}  // namespace fa

@@ -1,0 +1,89 @@
+// Step 4: the walk-in offsets, against a simulated user whose true joints are known.
+#include <gtest/gtest.h>
+
+#include "calibration_flow.h"
+#include "error.h"
+#include "simulation.h"
+#include "test_humanoid.h"
+#include "walkin_offsets.h"
+
+namespace fa {
+namespace {
+
+struct WalkinCase {
+    Simulation sim;
+    Profile profile;
+    FittedSkeleton avatar;
+    const SimJoints* truth = nullptr;  // at the walk-in press
+};
+
+WalkinCase makeCase(std::uint64_t seed, const Vec3& off) {
+    SimulationOptions options;
+    options.walkinMisalignment = off;
+    WalkinCase c{simulate(SimScript::Calibration, SimulatedBody{}, seed, options), {}, {}, nullptr};
+    c.profile = calibrateRecording(c.sim.recording, {});
+    c.avatar = fitSkeleton(testHumanoid(false), c.profile, ScalingMethod::Fitted);
+    for (const SimTruthFrame& f : c.sim.truth)
+        if (f.time == c.profile.walkin->time) c.truth = &f.joints;
+    return c;
+}
+
+Vec3 placed(const WalkinResult& r, const FittedSkeleton& a, HumanBone b) {
+    return transformPoint(r.placement, restPosition(a.skeleton, b));
+}
+
+TEST(WalkinOffsets, CarriedJointsAreWhereTheUserIsAtThePress) {
+    const WalkinCase c = makeCase(3, Vec3(0.02, 0, 0));
+    ASSERT_NE(c.truth, nullptr);
+    const JointsAtWalkin j = jointsAtWalkin(c.profile);
+    EXPECT_LT(glm::distance(j.leftShoulder, c.truth->upperArm[0]), 0.015);
+    EXPECT_LT(glm::distance(j.rightShoulder, c.truth->upperArm[1]), 0.015);
+    EXPECT_LT(glm::distance(j.neck, c.truth->head), 0.015);
+    ASSERT_TRUE(j.leftHip && j.rightHip);
+    EXPECT_LT(glm::distance(*j.leftHip, c.truth->upperLeg[0]), 0.01);
+    EXPECT_LT(glm::distance(*j.rightHip, c.truth->upperLeg[1]), 0.01);
+}
+
+// A user two centimetres off inside the avatar: the paper's offsets keep the avatar where it
+// stood; the measured ones put it on the user's joints.
+TEST(WalkinOffsets, MeasuredPlacementFollowsTheUserNotTheSpot) {
+    for (const Vec3 off : {Vec3(0.02, 0, 0), Vec3(0, 0, -0.02), Vec3(-0.014, 0, 0.014)}) {
+        const WalkinCase c = makeCase(5, off);
+        ASSERT_NE(c.truth, nullptr);
+        const WalkinResult paper = computeWalkinOffsets(c.profile, c.avatar, "test", ScalingMethod::Fitted, WalkinMode::Paper);
+        const WalkinResult measured = computeWalkinOffsets(c.profile, c.avatar, "test", ScalingMethod::Fitted, WalkinMode::Measured);
+        EXPECT_NEAR(paper.standingOff, 0.02, 0.012);
+        for (int side = 0; side < 2; ++side) {
+            const HumanBone hip = side ? HumanBone::RightUpperLeg : HumanBone::LeftUpperLeg;
+            const HumanBone shoulder = side ? HumanBone::RightUpperArm : HumanBone::LeftUpperArm;
+            EXPECT_LT(glm::distance(placed(measured, c.avatar, hip), c.truth->upperLeg[side]), 0.01) << "hip " << side;
+            EXPECT_LT(glm::distance(placed(measured, c.avatar, shoulder), c.truth->upperArm[side]), 0.015) << "shoulder " << side;
+            EXPECT_GT(glm::distance(placed(paper, c.avatar, hip), c.truth->upperLeg[side]), 0.012) << "paper hip " << side;
+        }
+    }
+}
+
+TEST(WalkinOffsets, OffsetsReproduceThePlacedJoints) {
+    const WalkinCase c = makeCase(2, Vec3(0.01, 0, 0.01));
+    const WalkinResult r = computeWalkinOffsets(c.profile, c.avatar, "test", ScalingMethod::Fitted, WalkinMode::Measured);
+    // joint = tracker * offset^-1, at the press: the hips where the placement put them.
+    const Pose& root = c.profile.walkin->devices[index(BodyPart::Root)];
+    const Quat inv = glm::conjugate(r.offsets.root.rotation);
+    const Vec3 hips = root.position + root.rotation * (inv * -r.offsets.root.position);
+    EXPECT_LT(glm::distance(hips, placed(r, c.avatar, HumanBone::Hips)), 1e-9);
+    EXPECT_EQ(r.offsets.method, "fitted");
+    EXPECT_EQ(r.offsets.avatar, "test");
+}
+
+TEST(WalkinOffsets, ProfileWithoutWalkinIsRefused) {
+    WalkinCase c = makeCase(1, Vec3(0.0));
+    c.profile.walkin.reset();
+    EXPECT_THROW(computeWalkinOffsets(c.profile, c.avatar, "x", ScalingMethod::Fitted, WalkinMode::Paper), InputError);
+    c = makeCase(1, Vec3(0.0));
+    c.profile.tpose.reset();
+    EXPECT_THROW(computeWalkinOffsets(c.profile, c.avatar, "x", ScalingMethod::Fitted, WalkinMode::Measured), InputError);
+    EXPECT_NO_THROW(computeWalkinOffsets(c.profile, c.avatar, "x", ScalingMethod::Fitted, WalkinMode::Paper));
+}
+
+}  // namespace
+}  // namespace fa
