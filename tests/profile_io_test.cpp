@@ -54,6 +54,10 @@ std::vector<double> allNumbers(const Profile& p) {
         for (const Pose& pose : p.walkin->devices) addPose(pose);
         if (p.walkin->standingOff) out.push_back(*p.walkin->standingOff);
     }
+    if (p.tpose) {
+        out.push_back(p.tpose->time);
+        for (const Pose& pose : p.tpose->devices) addPose(pose);
+    }
     if (p.offsets) {
         addPose(p.offsets->root);
         addPose(p.offsets->leftFoot);
@@ -68,6 +72,7 @@ void expectSameProfile(const Profile& expected, const Profile& actual) {
     EXPECT_EQ(expected.joints.rightHip.has_value(), actual.joints.rightHip.has_value());
     EXPECT_EQ(expected.hips.has_value(), actual.hips.has_value());
     for (int fit = 0; fit < kFitCount; ++fit) EXPECT_EQ(expected.fit[fit].has_value(), actual.fit[fit].has_value());
+    EXPECT_EQ(expected.tpose.has_value(), actual.tpose.has_value());
     ASSERT_EQ(expected.walkin.has_value(), actual.walkin.has_value());
     if (expected.walkin) {
         EXPECT_EQ(expected.walkin->standingOff.has_value(), actual.walkin->standingOff.has_value());
@@ -112,6 +117,11 @@ Profile fullProfile() {
                                     glm::normalize(Quat(0.9, 0.1 * part, 0.2, -0.3))};
     walkin.standingOff = 0.012;
     p.walkin = walkin;
+    TPoseRecord tpose;
+    tpose.time = 2.6;
+    for (int part = 0; part < kBodyPartCount; ++part)
+        tpose.devices[part] = Pose{Vec3(-part * 0.2, 0.1 + part, 0.3), glm::normalize(Quat(0.7, -0.1, 0.3 * part, 0.2))};
+    p.tpose = tpose;
     p.offsets = TrackerOffsets{"SA_male", "fitted", Pose{Vec3(0, -0.08, 0.12), Quat(1, 0, 0, 0)},
                                Pose{Vec3(0.01, 0.02, 0.03), glm::normalize(Quat(0.5, 0.5, 0.5, 0.5))},
                                Pose{Vec3(-0.01, 0.02, 0.03), Quat(0, 0, 1, 0)}};
@@ -135,6 +145,7 @@ TEST(ProfileIo, MinimalProfileRoundTripsWithoutOptionalSections) {
     Profile reread = parseProfile(text, "p.json");
     expectSameProfile(original, reread);
     EXPECT_FALSE(reread.fit[0].has_value());
+    EXPECT_FALSE(reread.tpose.has_value());
 }
 
 TEST(ProfileIo, WritesKeysInTheSpecOrderWithTwoSpaceIndent) {
