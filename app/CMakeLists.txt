@@ -3,8 +3,29 @@ add_executable(fitted-avatars
   arguments.cpp
   main.cpp
   verb_calibrate.cpp
+  verb_make_avatar.cpp
   verb_session.cpp
   verb_simulate.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitted-avatars PRIVATE fa_engine fa_calibration)
+
+# The seed paper's ten avatars (section 4.1), made by the program itself at build time into the
+# build tree, never the source tree.
+set(FA_AVATAR_PRESETS SA_male N_SA_male W_SA_male L_LA_male S_LA_male
+                      SA_female N_SA_female W_SA_female L_LA_female S_LA_female)
+set(FA_PRESET_AVATAR_DIR ${CMAKE_BINARY_DIR}/assets/avatars)
+set(preset_files)
+foreach(preset IN LISTS FA_AVATAR_PRESETS)
+  set(glb ${FA_PRESET_AVATAR_DIR}/${preset}.glb)
+  add_custom_command(
+    OUTPUT ${glb}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${FA_PRESET_AVATAR_DIR}
+    COMMAND fitted-avatars make-avatar --preset ${preset} --out ${glb}
+    DEPENDS fitted-avatars
+    COMMENT "make-avatar ${preset}"
+    VERBATIM)
+  list(APPEND preset_files ${glb})
+endforeach()
+add_custom_target(preset-avatars ALL DEPENDS ${preset_files})
+set(FA_PRESET_AVATAR_FILES ${preset_files} CACHE INTERNAL "the ten preset avatars made at build time")

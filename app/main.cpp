@@ -21,7 +21,7 @@ usage: fitted-avatars [VERB] [ARGS...]     (every verb takes --help)
   animate       drive an avatar from a recording          (not implemented yet)
   evaluate      the paper's accuracy evaluation           (not implemented yet)
   render        a picture of a recorded moment            (not implemented yet)
-  make-avatar   a procedural humanoid as a skinned glTF   (not implemented yet)
+  make-avatar   a procedural humanoid as a skinned glTF
 
 Exit status: 0 done, 2 bad arguments or bad input (one line on stderr naming the file, the
 line or the field), 1 any other failure.
@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
         if (verb.empty() || verb == "session") return fa::runSession(args);
         if (verb == "simulate") return fa::runSimulate(args);
         if (verb == "calibrate") return fa::runCalibrate(args);
-        if (verb == "animate" || verb == "evaluate" || verb == "render" || verb == "make-avatar") return notYet(verb);
+        if (verb == "make-avatar") return fa::runMakeAvatar(args);
+        if (verb == "animate" || verb == "evaluate" || verb == "render") return notYet(verb);
         std::fprintf(stderr, "fitted-avatars: unknown verb '%s'; try fitted-avatars --help\n", verb.c_str());
         return 2;
     } catch (const fa::UsageError& e) {

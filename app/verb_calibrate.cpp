@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "arguments.h"
+#include "avatar_coupling.h"
+#include "avatar_source.h"
 #include "calibration_flow.h"
 #include "profile_io.h"
 #include "recording_io.h"
@@ -11,7 +13,8 @@
 
 namespace fa {
 
-static constexpr const char* kCalibrateHelp = R"(usage: fitted-avatars calibrate REC.csv [--stopping fitted|paper] --out PROFILE.json
+static constexpr const char* kCalibrateHelp = R"(usage: fitted-avatars calibrate REC.csv [--avatar NAME|FILE] [--stopping fitted|paper]
+                                  [--walkin measured|paper] --out PROFILE.json
 
 Runs the seed paper's calibration on a recording (session-flow.md) and writes the body profile
 (profile-v1.md), printing each step as it passes:
@@ -19,13 +22,19 @@ Runs the seed paper's calibration on a recording (session-flow.md) and writes th
   2a  arm circles: shoulder centres and arm lengths (Algorithm 2)
   2b  head rotations: neck centre and head centre (section 3.2.2)
   2c  leg swings: hip joint centres in the root tracker's frame
-  4   the walk-in press: every device's pose
+  3   skeleton adjustment of the avatar: uniform scale by eye height, then legs, arms,
+      shoulder width, spine and neck (section 3.3); prints each chain before and after
+  4   the walk-in press: every device's pose and the trackers' offsets to their joints
+--avatar NAME|FILE a preset (SA_male, N_SA_male, W_SA_male, L_LA_male, S_LA_male and the
+                   _female five) or a .glb, .gltf or .vrm file; default SA_male
 --stopping fitted  (default) finish a fit when its centre is well determined: the captured
                    cap is wide enough both ways, the centre's standard error is small and it
                    has stopped moving; tells the user what is missing
 --stopping paper   Algorithm 2 as published (n points d apart, centre moved less than tau)
---avatar, --walkin step 3 (skeleton adjustment) and step 4's offsets need an avatar: not
-                   implemented yet (README, "Status")
+--walkin measured  (default) the offsets from the user's own joints, measured in step 2 and
+                   carried to the press by the trackers that moved with them: a user standing
+                   a centimetre or two off inside the avatar does not carry that error
+--walkin paper     the offsets from where the avatar stood, as the paper takes them
 )";
 
 int runCalibrate(const VerbArgs& argv) {
@@ -40,15 +49,18 @@ int runCalibrate(const VerbArgs& argv) {
         if (*s == "paper") options.stopping = StoppingRule::Paper;
         else if (*s != "fitted") throw UsageError("--stopping '" + *s + "' is not fitted or paper");
     }
-    if (args.has("--avatar") || args.has("--walkin")) {
-        std::fprintf(stderr, "fitted-avatars calibrate: --avatar and --walkin (steps 3 and 4's offsets) are not implemented yet\n");
-        return 1;
+    WalkinMode walkin = WalkinMode::Measured;
+    if (auto w = args.value("--walkin")) {
+        if (*w == "paper") walkin = WalkinMode::Paper;
+        else if (*w != "measured") throw UsageError("--walkin '" + *w + "' is not measured or paper");
     }
+    const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
+    const Skeleton avatar = resolveAvatarSkeleton(avatarName);
     const std::string out = args.required("--out");
     const Recording recording = readRecording(args.positionals()[0]);
-    const Profile profile = calibrateRecording(recording, options, [](const std::string& line) {
-        std::printf("%s\n", line.c_str());
-    });
+    auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+    Profile profile = calibrateRecording(recording, options, print);
+    coupleAvatar(profile, avatar, avatarName, ScalingMethod::Fitted, walkin, print);
     writeProfile(out, profile);
     std::printf("profile written to %s\n", out.c_str());
     return 0;

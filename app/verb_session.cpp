@@ -5,6 +5,8 @@
 #include <filesystem>
 
 #include "arguments.h"
+#include "avatar_coupling.h"
+#include "avatar_source.h"
 #include "calibration_flow.h"
 #include "calibration_truth.h"
 #include "profile_io.h"
@@ -15,15 +17,18 @@
 
 namespace fa {
 
-static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json] [--out DIR]
+static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
+                                [--avatar NAME|FILE] [--out DIR]
 
 The guided calibration session. Today it runs headless with the built-in simulated user
 (the standard body, or BODY.json): the user stands in a T-pose and presses the trigger, circles
 the arms, rotates the head, swings each leg, walks to the avatar and presses again; the
 calibration flow follows every step and prints it, then prints the measured body beside the
-simulated user's true one.
+simulated user's true one. Steps 3 and 4 fit the avatar (default SA_male) and take the
+walk-in offsets.
+--avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
 --out DIR   receives recording.csv and profile.json (default ./fitted-avatars-session)
---xr, --desktop, --avatar, --profile: the headset and the window need the renderer and the
+--xr, --desktop, --profile: the headset and the window need the renderer and the
             OpenXR session, not implemented yet (README, "Status")
 )";
 
@@ -55,11 +60,13 @@ int runSession(const VerbArgs& argv) {
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
-    if (args.has("--xr") || args.has("--desktop") || args.has("--avatar") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr, --desktop, --avatar and --profile are not implemented yet; "
+    if (args.has("--xr") || args.has("--desktop") || args.has("--profile")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr, --desktop and --profile are not implemented yet; "
                              "run headless with the simulated user\n");
         return 1;
     }
+    const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
+    const Skeleton avatar = resolveAvatarSkeleton(avatarName);
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
     const SimulatedBody body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
 
@@ -70,9 +77,9 @@ int runSession(const VerbArgs& argv) {
     if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
     writeRecording(out / "recording.csv", sim.recording);
 
-    const Profile profile = calibrateRecording(sim.recording, {}, [](const std::string& line) {
-        std::printf("%s\n", line.c_str());
-    });
+    auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+    Profile profile = calibrateRecording(sim.recording, {}, print);
+    coupleAvatar(profile, avatar, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
     writeProfile(out / "profile.json", profile);
     printBody(profile, sim.calibration, compareWithTruth(profile, sim.calibration));
     std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());

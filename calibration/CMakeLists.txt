@@ -1,6 +1,7 @@
 # The seed paper's mathematics. Standard library and GLM only: nothing that draws or talks to
 # devices (STYLE.md).
 add_library(fa_calibration STATIC
+  avatar_coupling.cpp
   calibration_flow.cpp
   head_centre.cpp
   humanoid.cpp

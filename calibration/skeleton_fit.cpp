@@ -207,10 +207,18 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
         const double eyes = avatar.eyeHeight * out.uniformScale + (p.at(head).y - before[head].y);
         const Vec3 bone = p.at(head) - p.at(neck);
         if (!(bone.y > 1e-4)) throw InputError("avatar: a neck of zero height");
-        const double q = 1 + (m.eyeHeight - eyes) / bone.y;
-        if (!(q > 0.05)) throw InputError("profile: the eyes at " + cm(m.eyeHeight) + " are below the avatar's fitted neck");
+        double q = 1 + (m.eyeHeight - eyes) / bone.y;
+        // An avatar whose head is large for its body (a cartoon, a voxel figure) may need more
+        // than its whole neck to bring the eyes down: the neck keeps a quarter of its length
+        // and the eyes stay higher, as the chain report says.
+        std::string target = "eye height h(T_HMD)";
+        if (q < 0.25) {
+            q = 0.25;
+            const double above = eyes + (q - 1) * bone.y - m.eyeHeight;
+            target += ", eyes " + cm(above) + " above it: the head is large for the neck";
+        }
         p.moveTo(HumanBone::Head, p.at(neck) + q * bone);
-        out.chains.push_back({"neck", glm::length(bone), q * glm::length(bone), "eye height h(T_HMD)"});
+        out.chains.push_back({"neck", glm::length(bone), q * glm::length(bone), target});
         out.boneStretch[neck] = q;
         out.boneAxis[neck] = glm::normalize(bone);
     }
@@ -230,6 +238,7 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
     }
 
     writeBack(s, p.all());
+    s.eyeHeight = avatar.eyeHeight * out.uniformScale + (p.at(s.bone[index(HumanBone::Head)]).y - before[s.bone[index(HumanBone::Head)]].y);
     const auto model = modelTransforms(s);
     for (size_t j = 0; j < n; ++j) out.boneAxis[j] = glm::normalize(glm::inverse(glm::dmat3(model[j])) * out.boneAxis[j]);
     return out;

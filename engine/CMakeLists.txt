@@ -2,7 +2,19 @@
 # simulated user).
 add_library(fa_engine STATIC
   atomic_file.cpp
+  avatar_source.cpp
+  avatar_gltf.cpp
+  avatar_gltf_file.cpp
+  avatar_gltf_mesh.cpp
   calibration_truth.cpp
+  glb_writer.cpp
+  humanoid_mapping.cpp
+  mesh_simplify.cpp
+  procedural_avatar.cpp
+  procedural_body.cpp
+  procedural_field.cpp
+  procedural_mesh.cpp
+  procedural_proportions.cpp
   profile_io.cpp
   recording_io.cpp
   simulated_body.cpp

@@ -21,7 +21,7 @@ struct SimulatedBody {
     double hipHeight = 0.90;       // hip joint centres
     double hipWidth = 0.18;        // between the hip joint centres
     double kneeHeight = 0.49;
-    double ankleHeight = 0.08;
+    double ankleHeight = 0.068;    // 0.039 of the stature (Drillis & Contini)
     double footLength = 0.20;      // ankle to toe tip, along the floor
     // Tracker placements.
     Vec3 rootTracker{0.0, 0.10, 0.11};   // from the mid-hip point, body frame (+Z behind)

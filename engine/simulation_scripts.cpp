@@ -50,8 +50,9 @@ void setArms(SimBodyState& s, const Vec3& right, double flex) {
 SimBodyState standing(const SimulatedBody& body, const SimStyle& st, double t) {
     SimBodyState s;
     const double p = st.swayPhase;
-    s.pelvisOffset = Vec3(0.004 * std::sin(0.31 * t + p), -0.003 + 0.001 * std::sin(0.9 * t + p),
-                          0.004 * std::sin(0.23 * t + 2 * p));
+    // Knees locked: near full extension a pelvis only half a millimetre low already bends the
+    // knee two centimetres forward, so the sway stays horizontal.
+    s.pelvisOffset = Vec3(0.004 * std::sin(0.31 * t + p), 0.0, 0.004 * std::sin(0.23 * t + 2 * p));
     s.torsoRotation = glm::angleAxis(0.004 * std::sin(0.41 * t + p), Vec3(1, 0, 0)) *
                       glm::angleAxis(0.003 * std::sin(0.53 * t + 3 * p), Vec3(0, 0, 1));
     s.headRotation = pitchYaw(0.01 * std::sin(0.7 * t + p), 0.015 * std::sin(0.37 * t));

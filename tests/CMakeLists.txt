@@ -30,14 +30,44 @@ fa_test(walkin_offsets_test)
 fa_test(simulation_test)
 fa_test(calibration_flow_test)
 fa_test(cli_test)
+fa_test(avatar_gltf_test)
+target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
 if(FA_BENCHMARKS)
   add_executable(calibration-accuracy bench/calibration_accuracy.cpp)
   target_link_libraries(calibration-accuracy PRIVATE fa_engine fa_calibration)
+  add_executable(avatar-accuracy bench/avatar_accuracy.cpp)
+  target_link_libraries(avatar-accuracy PRIVATE fa_engine fa_calibration)
 endif()
 
 add_subdirectory(fuzz)
 
 target_compile_definitions(cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(cli_test fitted-avatars)
+
+# make-avatar: the procedural avatars, their .glb and the verb.
+fa_test(procedural_avatar_test)
+target_link_libraries(procedural_avatar_test PRIVATE GTest::gmock fa::json)
+target_compile_definitions(procedural_avatar_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(procedural_avatar_test fitted-avatars)
+
+# The ten preset avatars the build made (app/CMakeLists.txt) through the Khronos glTF validator
+# (npm gltf-validator, which third_party/setup.sh installs into BUILD/node; a build folder of
+# its own, such as the sanitizer build, falls back to the default build's). Without node or the
+# package these tests fail, saying so: an unvalidated avatar is not a passed test.
+find_program(FA_NODE node)
+set(fa_validator_dirs --validator ${CMAKE_BINARY_DIR}/node)
+if(NOT CMAKE_BINARY_DIR STREQUAL "${CMAKE_SOURCE_DIR}/build")
+  list(APPEND fa_validator_dirs --validator ${CMAKE_SOURCE_DIR}/build/node)
+endif()
+foreach(glb IN LISTS FA_PRESET_AVATAR_FILES)
+  get_filename_component(preset ${glb} NAME_WE)
+  if(FA_NODE)
+    add_test(NAME gltf_validator.${preset}
+             COMMAND ${FA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${fa_validator_dirs} ${glb})
+  else()
+    add_test(NAME gltf_validator.${preset}
+             COMMAND sh -c "echo 'gltf_validator: node is not installed; run third_party/setup.sh' >&2; exit 1")
+  endif()
+endforeach()

@@ -178,3 +178,48 @@ TEST_F(Cli, EveryKindOfMalformedRecordingIsOneLineAndExitTwo) {
 
 }  // namespace
 }  // namespace fa
+
+namespace fa {
+namespace {
+
+TEST_F(Cli, CalibrateRunsStepsThreeAndFourWithAnAvatar) {
+    ASSERT_EQ(run("simulate calibration --seed 2 --out " + path("rec.csv")).status, 0);
+    const CommandResult c = run("calibrate " + path("rec.csv") + " --out " + path("p.json"));
+    ASSERT_EQ(c.status, 0) << c.err;
+    EXPECT_NE(c.out.find("step 3, skeleton adjustment of SA_male (fitted)"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("left arm"), std::string::npos);
+    EXPECT_NE(c.out.find("step 4, walk-in offsets (measured)"), std::string::npos) << c.out;
+    const Profile p = readProfile(path("p.json"));
+    ASSERT_TRUE(p.offsets.has_value());
+    EXPECT_EQ(p.offsets->avatar, "SA_male");
+    EXPECT_EQ(p.offsets->method, "fitted");
+    ASSERT_TRUE(p.walkin && p.walkin->standingOff);
+    EXPECT_LT(*p.walkin->standingOff, 0.03);
+
+    const CommandResult paper = run("calibrate " + path("rec.csv") + " --avatar W_SA_female --walkin paper --out " + path("q.json"));
+    ASSERT_EQ(paper.status, 0) << paper.err;
+    EXPECT_NE(paper.out.find("step 4, walk-in offsets (paper)"), std::string::npos);
+    EXPECT_EQ(readProfile(path("q.json")).offsets->avatar, "W_SA_female");
+}
+
+TEST_F(Cli, UnknownAvatarIsExitTwoNamingIt) {
+    ASSERT_EQ(run("simulate calibration --seed 2 --out " + path("rec.csv")).status, 0);
+    const CommandResult c = run("calibrate " + path("rec.csv") + " --avatar XL_male --out " + path("p.json"));
+    EXPECT_EQ(c.status, 2);
+    EXPECT_NE(c.err.find("XL_male"), std::string::npos) << c.err;
+    EXPECT_FALSE(fs::exists(path("p.json")));
+    EXPECT_EQ(run("calibrate " + path("rec.csv") + " --walkin sideways --out " + path("p.json")).status, 2);
+}
+
+TEST_F(Cli, CalibrateWithAThirdPartyVrm) {
+    const std::string vrm = std::string(FA_SHARED_DIR) + "/avatars/cryptovoxels.vrm";
+    if (!fs::exists(vrm)) GTEST_SKIP() << vrm << " is absent";
+    ASSERT_EQ(run("simulate calibration --seed 4 --out " + path("rec.csv")).status, 0);
+    const CommandResult c = run("calibrate " + path("rec.csv") + " --avatar " + vrm + " --out " + path("p.json"));
+    ASSERT_EQ(c.status, 0) << c.err;
+    EXPECT_NE(c.out.find("step 3, skeleton adjustment of"), std::string::npos);
+    EXPECT_TRUE(readProfile(path("p.json")).offsets.has_value());
+}
+
+}  // namespace
+}  // namespace fa

@@ -23,3 +23,16 @@ add_test(NAME fuzz_readers_30s
           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
           ${FA_FUZZ_WORK_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120)
+
+# The glTF avatar loader (engine/avatar_gltf.h), seeded with a tiny valid .glb and .gltf.
+add_executable(fuzz_avatar fuzz_avatar.cpp)
+target_link_libraries(fuzz_avatar PRIVATE fa_engine fa_calibration)
+target_compile_options(fuzz_avatar PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_avatar PRIVATE -fsanitize=fuzzer,address,undefined)
+set(FA_FUZZ_AVATAR_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/avatar_corpus)
+file(MAKE_DIRECTORY ${FA_FUZZ_AVATAR_CORPUS})
+add_test(NAME fuzz_avatar_30s
+  COMMAND fuzz_avatar -max_total_time=30
+          -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/avatar-
+          ${FA_FUZZ_AVATAR_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/avatar_corpus)
+set_tests_properties(fuzz_avatar_30s PROPERTIES TIMEOUT 120)

@@ -1,0 +1,83 @@
+#pragma once
+// Inside avatar_gltf: the pieces its four files share. Not for use elsewhere; the public
+// interface and every convention are in avatar_gltf.h.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+// The same configuration in every file that includes tinygltf: our own file access (inside
+// the avatar's folder only) and image handling (stb, in avatar_gltf_mesh.cpp), never its
+// defaults.
+#define TINYGLTF_NO_FS
+#define TINYGLTF_NO_STB_IMAGE
+#define TINYGLTF_NO_STB_IMAGE_WRITE
+#include <tiny_gltf.h>
+
+#include "avatar.h"
+#include "error.h"
+
+namespace fa::gltf_detail {
+
+// Every message starts with the file: "avatar.glb: <what>".
+[[noreturn]] inline void fail(const std::string& source, const std::string& what) {
+    throw InputError(source + ": " + what);
+}
+
+// "node 12 'mixamorig:Head'": how messages name a node.
+std::string describeNode(const tinygltf::Model& model, int node);
+
+// The node graph after its checks: every child index exists, no node has two parents, no
+// cycles, every transform finite and non-degenerate.
+struct NodeGraph {
+    std::vector<int> parent;         // -1 for a root
+    std::vector<glm::dmat4> global;  // file space: the node's transform times its ancestors'
+};
+
+// The file parsed by tinygltf (avatar_gltf_file.cpp): external files read only from inside
+// baseDir (none where it is empty), images kept encoded, Draco and meshopt refused.
+tinygltf::Model readModel(const std::string& bytes, const std::string& source, const std::filesystem::path& baseDir,
+                          bool binary);
+
+// The node graph, checked (avatar_gltf_file.cpp).
+NodeGraph buildGraph(const tinygltf::Model& model, const std::string& source);
+
+// Every node of the scene (the default one, else the first, else every root), parents first.
+std::vector<int> sceneNodes(const tinygltf::Model& model, const NodeGraph& graph, const std::string& source);
+
+// What the mesh reader needs of the skeleton.
+struct SkeletonNodes {
+    std::vector<int> jointOfNode;  // per node: index into Skeleton::joints, -1 if not a joint
+    int firstJoint = 0;            // the rigid binding of last resort
+};
+
+// The triangles of `meshNodes` posed into the rest pose, still in file space: positions and
+// normals by each vertex's weighted skinning matrices, joints as Skeleton::joints indices.
+// Images stay undecoded (Image::image holds the file's bytes) until readMaterials.
+std::vector<AvatarPrimitive> readPrimitives(const tinygltf::Model& model, const NodeGraph& graph,
+                                            const SkeletonNodes& skeleton, const std::vector<int>& meshNodes,
+                                            const std::string& source);
+
+// Materials and the base-colour textures they use, into avatar.materials and
+// avatar.textures.
+void readMaterials(const tinygltf::Model& model, const std::string& source, Avatar& avatar);
+
+// Which node is each humanoid bone (-1 where absent), from VRM 1.0, VRM 0.x or Mixamo names;
+// `candidates` are the nodes searched by name (the skeleton's). Throws InputError for a
+// malformed VRM extension or an ambiguous name; missing bones are the caller's to report.
+std::array<int, kHumanBoneCount> mapHumanoidNodes(const tinygltf::Model& model, const std::vector<int>& candidates,
+                                                  const std::string& source);
+
+// A VRM first-person point: `offset` in the frame of `node`.
+struct FirstPersonOffset {
+    int node = -1;           // -1: the head bone
+    glm::dvec3 offset{0.0};  // in the node's frame (file units)
+};
+// VRM 0.x firstPerson.firstPersonBone + firstPersonBoneOffset, or VRM 1.0
+// lookAt.offsetFromHeadBone; nullopt where absent or zero.
+std::optional<FirstPersonOffset> firstPersonOffset(const tinygltf::Model& model, const std::string& source);
+
+}  // namespace fa::gltf_detail
