@@ -199,14 +199,16 @@ double checkBody(const Avatar& avatar, const std::vector<Frame>& frames, const s
 Quat facingTurn(const Skeleton& s, const std::vector<Frame>& frames, double height, const std::string& source) {
     auto at = [&](HumanBone b) { return frames[s.bone[index(b)]].position; };
     glm::dvec3 right = at(HumanBone::RightUpperArm) - at(HumanBone::LeftUpperArm);
-    if (std::hypot(right.x, right.z) < 0.01 * height) right = at(HumanBone::RightUpperLeg) - at(HumanBone::LeftUpperLeg);
+    if (std::hypot(right.x, right.z) < 0.01 * height)
+        right = at(HumanBone::RightUpperLeg) - at(HumanBone::LeftUpperLeg);
     if (std::hypot(right.x, right.z) < 0.01 * height)
         fail(source, "cannot tell which way the avatar faces: its left and right arms and legs are level");
     // Left and right alone cannot tell a mirrored rig from a turned one; the toes can.
     const glm::dvec3 forward = glm::cross(Vec3(0, 1, 0), right);
     if (s.has(HumanBone::LeftToes) && s.has(HumanBone::RightToes) &&
-        glm::dot(at(HumanBone::LeftToes) - at(HumanBone::LeftFoot) + at(HumanBone::RightToes) - at(HumanBone::RightFoot),
-                 forward) < 0)
+        glm::dot(
+            at(HumanBone::LeftToes) - at(HumanBone::LeftFoot) + at(HumanBone::RightToes) - at(HumanBone::RightFoot),
+            forward) < 0)
         fail(source, "the toes point backwards: is the rig mirrored (a negative scale)?");
     return glm::angleAxis(std::atan2(right.z, right.x), Vec3(0, 1, 0));
 }

@@ -62,11 +62,13 @@
 //   3. "head estimate": the head joint plus kEyeFractionOfHead of the way from it to the top
 //      of the head: the highest vertex skinned mostly (weight over 0.5) to the head joint
 //      or a joint below it (eyes, jaw, hair). Why 0.45: in adults the crown-to-chin height
-//      is about 23 cm and the eyes sit at its middle, 11.5 cm under the crown; avatar rigs
-//      put the head joint where the neck meets the skull, 19 to 21 cm under the crown, so the
-//      eyes are 40 to 45% of the way up from the joint; hair adds a centimetre or two above
-//      the crown, and stylised avatars carry their eyes lower in a larger head, both of which
-//      pull the fraction down, so 0.45 is the upper end of the human range rather than more.
+//      is about 23 cm and the eyes sit at its middle, 11.5 cm under the crown; rigs put the
+//      head joint at the top of the neck, level with the angle of the jaw, 20 to 21 cm under
+//      the crown, so the eyes lie (20.5 - 11.5) / 20.5 = 0.44 of the way up from the joint,
+//      rounded to 0.45. Hair above the crown (1 to 3 cm) raises the measured top, and with it
+//      the estimate by 0.5 to 1.5 cm; eye bones or a VRM offset, where a file has them, are
+//      always preferred. (cryptovoxels.vrm: head joint 1.250 m, top of its hair 1.490 m, eyes
+//      estimated at 1.358 m, 0.91 of its height.)
 //   An eye height outside hips joint to top of the mesh is refused.
 //
 // Bad input is an InputError naming the file and the fault, never a crash: not glTF,

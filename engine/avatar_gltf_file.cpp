@@ -116,6 +116,8 @@ void checkJsonDepth(const char* json, size_t length, const std::string& source) 
 
 std::string oneLine(std::string text) {
     while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    // Some of tinygltf's refusals (a skin without joints) come without a word.
+    if (text.empty()) return "no reason given: a required property is missing or of the wrong type";
     std::replace(text.begin(), text.end(), '\n', ';');
     return text;
 }

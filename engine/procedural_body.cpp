@@ -277,12 +277,16 @@ BodyShape::BodyShape(const BodyLayout& L, const JointIndices& J) : layout_(L), j
 
     lo_ = Vec3(1e9), hi_ = Vec3(-1e9);
     for (Group& g : groups_) {
+        // A smooth minimum of width k lies up to k/4 outside the plain union.
         g.lo = Vec3(1e9), g.hi = Vec3(-1e9);
+        double bulge = 0.25 * g.join;
         for (const Primitive& p : g.primitives) {
             if (p.carve) continue;
             g.lo = glm::min(g.lo, p.lo());
             g.hi = glm::max(g.hi, p.hi());
+            bulge += 0.25 * p.blend;
         }
+        g.lo -= Vec3(bulge), g.hi += Vec3(bulge);
         if (g.floorCut) g.lo.y = std::max(g.lo.y, 0.0);
         lo_ = glm::min(lo_, g.lo);
         hi_ = glm::max(hi_, g.hi);

@@ -80,6 +80,7 @@ struct Primitive {
 // Joints along a polyline: bone k owns the polyline from its start to the next bone's start
 // and blends into its neighbours over +-band around each start.
 struct Chain {
+    static constexpr size_t kMaxPoints = 16;
     std::vector<Vec3> points;   // one start per bone, then the end
     std::vector<int> joints;    // one per bone
     std::vector<double> bands;  // one per bone; the first is unused
@@ -97,7 +98,7 @@ struct Group {
     bool floorCut = false;  // the soles: flat on the floor
     bool torso = false;     // its upper chest rides partly on the clavicles
     Chain chain;
-    Vec3 lo{0.0}, hi{0.0};  // box around the primitives
+    Vec3 lo{0.0}, hi{0.0};  // box around the blended primitives
 };
 
 class BodyShape {

@@ -5,11 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace fa::procedural {
 namespace {
 
 constexpr double kFar = 1e9;
+// A group this far from a surface point has no share in its weights (exp(-0.1 / sigma) with
+// sigma at most 0.015 is nothing) and cannot be the surface there.
+constexpr double kFarGroup = 0.1;
 
 // Polynomial smooth minimum: equal to min(a, b) where they differ by more than k, rounding the
 // crease between two surfaces over a band of width about k.
@@ -86,6 +90,7 @@ Vec3 Primitive::hi() const {
 }
 
 void Chain::add(int joint, const Vec3& start, double band) {
+    if (points.size() + 2 > kMaxPoints) throw std::logic_error("Chain: too many bones");
     joints.push_back(joint);
     points.push_back(start);
     bands.push_back(band);
@@ -93,8 +98,8 @@ void Chain::add(int joint, const Vec3& start, double band) {
 
 void Chain::weights(const Vec3& p, double share, std::vector<double>& out) const {
     // Arc length along the polyline of the point nearest to p.
-    double starts[16] = {0};
-    const size_t n = std::min<size_t>(points.size(), 16);
+    double starts[kMaxPoints] = {0};
+    const size_t n = points.size();
     for (size_t i = 1; i < n; ++i) starts[i] = starts[i - 1] + glm::distance(points[i - 1], points[i]);
     double best = kFar, t = 0;
     for (size_t i = 0; i + 1 < n; ++i) {
@@ -153,7 +158,7 @@ SkinWeights BodyShape::weightsAt(const Vec3& p) const {
     std::vector<double> d(groups_.size());
     double nearest = kFar;
     for (size_t g = 0; g < groups_.size(); ++g) {
-        d[g] = boxDistance(p, groups_[g].lo, groups_[g].hi) > 0.1 ? kFar : groupDistance(groups_[g], p);
+        d[g] = boxDistance(p, groups_[g].lo, groups_[g].hi) > kFarGroup ? kFar : groupDistance(groups_[g], p);
         nearest = std::min(nearest, d[g]);
     }
     std::vector<double> w(joints_.count, 0.0);
@@ -207,7 +212,7 @@ Material BodyShape::materialAt(const Vec3& p) const {
     const Group* nearestGroup = nullptr;
     double nearest = kFar;
     for (const Group& g : groups_) {
-        if (boxDistance(p, g.lo, g.hi) > 0.1) continue;
+        if (boxDistance(p, g.lo, g.hi) > kFarGroup) continue;
         const double e = groupDistance(g, p);
         if (e < nearest) nearest = e, nearestGroup = &g;
     }

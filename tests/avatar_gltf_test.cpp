@@ -562,9 +562,11 @@ TEST(AvatarGltf, SparsePositionsAndTriangleStrips) {
                           {"indices", {{"bufferView", t.addView(which.data(), 2)}, {"componentType", 5123}}},
                           {"values", {{"bufferView", t.addView(raised.data(), 12)}}}};
     // A strip of four vertices skinned to the hips: two triangles, the second turned back.
-    const int strip = t.addAccessor(std::vector<float>{0, 1, 0, 0.1f, 1, 0, 0, 1.1f, 0, 0.1f, 1.1f, 0}, 5126, "VEC3", 3);
+    const int strip =
+        t.addAccessor(std::vector<float>{0, 1, 0, 0.1f, 1, 0, 0, 1.1f, 0, 0.1f, 1.1f, 0}, 5126, "VEC3", 3);
     const int stripJoints = t.addAccessor(std::vector<std::uint8_t>(16, 0), 5121, "VEC4", 4);
-    const int stripWeights = t.addAccessor(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, 5126, "VEC4", 4);
+    const int stripWeights =
+        t.addAccessor(std::vector<float>{1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0}, 5126, "VEC4", 4);
     t.doc["meshes"][0]["primitives"].push_back(
         {{"attributes", {{"POSITION", strip}, {"JOINTS_0", stripJoints}, {"WEIGHTS_0", stripWeights}}}, {"mode", 5}});
     t.doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", strip}}}, {"mode", 1}});  // lines: skipped

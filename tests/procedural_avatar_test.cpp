@@ -176,12 +176,18 @@ TEST(Presets, LongAndShortLegsAtTheSameStatureAndEyeHeight) {
     }
 }
 
-// ---- The mesh --------------------------------------------------------------------------
+// ---- The mesh and its .glb ------------------------------------------------------------
+// The checks of a meshed preset, run together by Meshed below.
 
-class Meshed : public ::testing::TestWithParam<std::string> {};
+std::uint32_t u32At(const std::string& s, size_t at) {
+    std::uint32_t v = 0;
+    for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
+    return v;
+}
 
-TEST_P(Meshed, RestPoseJointTimesInverseBindIsIdentity) {
-    const Avatar& a = meshed(GetParam());
+void RestPoseJointTimesInverseBindIsIdentity(const std::string& preset) {
+    SCOPED_TRACE("RestPoseJointTimesInverseBindIsIdentity");
+    const Avatar& a = meshed(preset);
     const std::vector<glm::dmat4> model = modelTransforms(a.skeleton);
     ASSERT_EQ(a.inverseBind.size(), model.size());
     for (size_t j = 0; j < model.size(); ++j) {
@@ -191,8 +197,9 @@ TEST_P(Meshed, RestPoseJointTimesInverseBindIsIdentity) {
     }
 }
 
-TEST_P(Meshed, WeightsSumToOneOnValidJointsAndNormalsAreUnit) {
-    const Avatar& a = meshed(GetParam());
+void WeightsSumToOneOnValidJointsAndNormalsAreUnit(const std::string& preset) {
+    SCOPED_TRACE("WeightsSumToOneOnValidJointsAndNormalsAreUnit");
+    const Avatar& a = meshed(preset);
     size_t triangles = 0;
     for (const AvatarPrimitive& p : a.primitives) {
         triangles += p.indices.size() / 3;
@@ -220,8 +227,9 @@ TEST_P(Meshed, WeightsSumToOneOnValidJointsAndNormalsAreUnit) {
 
 // The mesh is one closed surface (welded at the material seams), facing out, with a human's
 // volume: a 1.75 m adult displaces 60 to 90 litres.
-TEST_P(Meshed, ClosedOutwardFacingAndOfHumanVolume) {
-    const Avatar& a = meshed(GetParam());
+void ClosedOutwardFacingAndOfHumanVolume(const std::string& preset) {
+    SCOPED_TRACE("ClosedOutwardFacingAndOfHumanVolume");
+    const Avatar& a = meshed(preset);
     std::map<std::array<float, 3>, int> weld;
     std::map<std::pair<int, int>, int> edges;
     double volume = 0;
@@ -247,15 +255,16 @@ TEST_P(Meshed, ClosedOutwardFacingAndOfHumanVolume) {
         crowded += count > 2;
     }
     EXPECT_EQ(open, 0u) << "edges with one triangle: holes";
-    EXPECT_LT(crowded, edges.size() / 500) << "edges shared by more than two triangles";
-    const double s = presetProportions(GetParam())->stature / 1.75;
+    EXPECT_LT(crowded, edges.size() / 1000) << "edges shared by more than two triangles";
+    const double s = presetProportions(preset)->stature / 1.75;
     EXPECT_GT(volume, 0.045 * s * s * s) << "litres: " << volume * 1000;
     EXPECT_LT(volume, 0.095 * s * s * s) << "litres: " << volume * 1000;
 }
 
-TEST_P(Meshed, BoundsMatchTheProportionsAndTheFaceLooksForward) {
-    const Avatar& a = meshed(GetParam());
-    const AvatarProportions p = *presetProportions(GetParam());
+void BoundsMatchTheProportionsAndTheFaceLooksForward(const std::string& preset) {
+    SCOPED_TRACE("BoundsMatchTheProportionsAndTheFaceLooksForward");
+    const Avatar& a = meshed(preset);
+    const AvatarProportions p = *presetProportions(preset);
     glm::vec3 lo(1e9f), hi(-1e9f);
     float faceFront = 1e9f;
     const Vec3 head = jointAt(a.skeleton, "Head"), eye = jointAt(a.skeleton, "LeftEye");
@@ -275,8 +284,9 @@ TEST_P(Meshed, BoundsMatchTheProportionsAndTheFaceLooksForward) {
     EXPECT_LT(eye.z, head.z - 0.06);
 }
 
-TEST_P(Meshed, WeightsFollowTheLimbsAndBlendAcrossTheJoints) {
-    const Avatar& a = meshed(GetParam());
+void WeightsFollowTheLimbsAndBlendAcrossTheJoints(const std::string& preset) {
+    SCOPED_TRACE("WeightsFollowTheLimbsAndBlendAcrossTheJoints");
+    const Avatar& a = meshed(preset);
     const Skeleton& s = a.skeleton;
     const int upper = jointIndex(s, "LeftArm"), fore = jointIndex(s, "LeftForeArm");
     const int thigh = jointIndex(s, "LeftUpLeg"), shin = jointIndex(s, "LeftLeg");
@@ -317,8 +327,9 @@ TEST_P(Meshed, WeightsFollowTheLimbsAndBlendAcrossTheJoints) {
 
 // Bending the elbow a right angle keeps the elbow's flesh around the joint: no vertex of the
 // elbow region falls into it (linear blend skinning thins a bent joint; it must not collapse).
-TEST_P(Meshed, ABentElbowKeepsItsShape) {
-    const Avatar& a = meshed(GetParam());
+void ABentElbowKeepsItsShape(const std::string& preset) {
+    SCOPED_TRACE("ABentElbowKeepsItsShape");
+    const Avatar& a = meshed(preset);
     Skeleton posed = a.skeleton;
     const int fore = jointIndex(posed, "LeftForeArm");
     posed.joints[fore].rotation = glm::angleAxis(glm::radians(90.0), Vec3(0, 1, 0));
@@ -338,8 +349,9 @@ TEST_P(Meshed, ABentElbowKeepsItsShape) {
     EXPECT_GT(near, 20);
 }
 
-TEST_P(Meshed, FourMaterials) {
-    const Avatar& a = meshed(GetParam());
+void FourMaterials(const std::string& preset) {
+    SCOPED_TRACE("FourMaterials");
+    const Avatar& a = meshed(preset);
     std::vector<std::string> names;
     for (const AvatarMaterial& m : a.materials) names.push_back(m.name);
     EXPECT_THAT(names, ::testing::ElementsAre("skin", "shirt", "trousers", "dark"));
@@ -347,8 +359,152 @@ TEST_P(Meshed, FourMaterials) {
     for (const AvatarPrimitive& p : a.primitives) EXPECT_GT(p.indices.size(), 300u);
 }
 
+void GlbHasTheExpectedAccessors(const std::string& preset) {
+    SCOPED_TRACE("GlbHasTheExpectedAccessors");
+    const Avatar& a = meshed(preset);
+    const std::string glb = formatGlb(a);
+    ASSERT_GT(glb.size(), 28u);
+    EXPECT_EQ(glb.substr(0, 4), "glTF");
+    EXPECT_EQ(u32At(glb, 4), 2u);
+    EXPECT_EQ(u32At(glb, 8), glb.size());
+    const std::uint32_t jsonLength = u32At(glb, 12);
+    EXPECT_EQ(jsonLength % 4, 0u);
+    EXPECT_EQ(u32At(glb, 16), 0x4E4F534Au);  // JSON
+    const size_t binAt = 20 + jsonLength;
+    ASSERT_LE(binAt + 8, glb.size());
+    const std::uint32_t binLength = u32At(glb, binAt);
+    EXPECT_EQ(binLength % 4, 0u);
+    EXPECT_EQ(u32At(glb, binAt + 4), 0x004E4942u);  // BIN
+    EXPECT_EQ(binAt + 8 + binLength, glb.size());
+
+    const nlohmann::json j = nlohmann::json::parse(glb.substr(20, jsonLength));
+    EXPECT_EQ(j["asset"]["version"], "2.0");
+    EXPECT_EQ(j["buffers"][0]["byteLength"], binLength);
+    for (const auto& view : j["bufferViews"]) {
+        EXPECT_EQ(view["byteOffset"].get<size_t>() % 4, 0u);
+        EXPECT_LE(view["byteOffset"].get<size_t>() + view["byteLength"].get<size_t>(), binLength);
+    }
+    const size_t joints = a.skeleton.joints.size();
+    EXPECT_EQ(j["nodes"].size(), joints + 1);
+    EXPECT_EQ(j["skins"][0]["joints"].size(), joints);
+    EXPECT_EQ(j["skins"][0]["skeleton"], 0);
+    EXPECT_EQ(j["accessors"][j["skins"][0]["inverseBindMatrices"].get<int>()]["count"], joints);
+    EXPECT_EQ(j["nodes"][0]["name"], "Hips");
+    const auto& prims = j["meshes"][0]["primitives"];
+    ASSERT_EQ(prims.size(), a.primitives.size());
+    for (size_t i = 0; i < prims.size(); ++i) {
+        const auto& attr = prims[i]["attributes"];
+        const auto& pos = j["accessors"][attr["POSITION"].get<int>()];
+        EXPECT_EQ(pos["count"], a.primitives[i].vertices.size());
+        EXPECT_EQ(pos["min"].size(), 3u);
+        EXPECT_EQ(pos["max"].size(), 3u);
+        EXPECT_EQ(j["accessors"][attr["JOINTS_0"].get<int>()]["componentType"], 5123);
+        EXPECT_EQ(j["accessors"][attr["WEIGHTS_0"].get<int>()]["componentType"], 5126);
+        EXPECT_EQ(j["accessors"][attr["NORMAL"].get<int>()]["count"], a.primitives[i].vertices.size());
+        EXPECT_EQ(j["accessors"][prims[i]["indices"].get<int>()]["count"], a.primitives[i].indices.size());
+        EXPECT_EQ(j["materials"][prims[i]["material"].get<int>()]["name"], a.materials[a.primitives[i].material].name);
+    }
+}
+
+// What make-avatar writes, the project's own glTF reader reads back as the same avatar.
+void GlbReadsBackThroughTheAvatarLoader(const std::string& preset) {
+    SCOPED_TRACE("GlbReadsBackThroughTheAvatarLoader");
+    const Avatar& a = meshed(preset);
+    const Avatar b = parseAvatar(formatGlb(a), preset + ".glb", "", true);
+    ASSERT_EQ(b.skeleton.joints.size(), a.skeleton.joints.size());
+    const std::vector<glm::dmat4> ma = modelTransforms(a.skeleton), mb = modelTransforms(b.skeleton);
+    for (size_t j = 0; j < ma.size(); ++j)
+        EXPECT_LT(glm::distance(Vec3(ma[j][3]), Vec3(mb[j][3])), 1e-5) << a.skeleton.joints[j].name;
+    for (int bone = 0; bone < kHumanBoneCount; ++bone) EXPECT_EQ(a.skeleton.bone[bone], b.skeleton.bone[bone]) << bone;
+    EXPECT_NEAR(b.skeleton.eyeHeight, a.skeleton.eyeHeight, 1e-5);
+    EXPECT_EQ(b.skeleton.eyeHeightSource, "eye bones");
+    size_t ta = 0, tb = 0;
+    for (const auto& p : a.primitives) ta += p.indices.size();
+    for (const auto& p : b.primitives) tb += p.indices.size();
+    EXPECT_EQ(ta, tb);
+}
+
+// Every check of the mesh on one avatar: making one takes a second or two, and ctest runs each
+// test in a process of its own.
+class Meshed : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Meshed, BodyMeshSkinAndGlb) {
+    RestPoseJointTimesInverseBindIsIdentity(GetParam());
+    WeightsSumToOneOnValidJointsAndNormalsAreUnit(GetParam());
+    ClosedOutwardFacingAndOfHumanVolume(GetParam());
+    BoundsMatchTheProportionsAndTheFaceLooksForward(GetParam());
+    WeightsFollowTheLimbsAndBlendAcrossTheJoints(GetParam());
+    ABentElbowKeepsItsShape(GetParam());
+    FourMaterials(GetParam());
+    GlbHasTheExpectedAccessors(GetParam());
+    GlbReadsBackThroughTheAvatarLoader(GetParam());
+}
+
 INSTANTIATE_TEST_SUITE_P(Presets, Meshed, ::testing::Values("SA_male", "L_LA_female"),
                          [](const auto& info) { return info.param; });
+
+// The writer on a small avatar of its own, with what the presets lack: a rotated joint and a
+// textured material.
+TEST(Glb, WritesRotationsTexturesAndInverseBindsOfAnyAvatar) {
+    Avatar a;
+    a.name = "tiny";
+    SkeletonJoint root{"Root", -1, Vec3(0, 1, 0)}, child{"Child", 0, Vec3(0, 0.5, 0)};
+    child.rotation = glm::angleAxis(0.5, Vec3(0, 0, 1));
+    a.skeleton.joints = {root, child};
+    for (const glm::dmat4& m : modelTransforms(a.skeleton)) a.inverseBind.push_back(glm::inverse(m));
+    AvatarPrimitive prim;
+    for (int i = 0; i < 3; ++i) {
+        AvatarVertex v;
+        v.position = glm::vec3(i == 1, 1 + 0.5f * (i == 2), 0);
+        v.normal = glm::vec3(0, 0, 2);  // written unit length
+        v.uv = glm::vec2(i * 0.5f, 0);
+        v.joints = glm::u16vec4(i == 2 ? 1 : 0, 0, 0, 0);
+        prim.vertices.push_back(v);
+        prim.indices.push_back(i);
+    }
+    prim.material = 0;
+    a.primitives.push_back(prim);
+    a.materials.push_back({"painted", glm::vec4(1, 0.5f, 0.25f, 1), 0});
+    a.textures.push_back({2, 2, std::vector<std::uint8_t>(16, 200)});
+
+    const std::string glb = formatGlb(a);
+    ASSERT_EQ(glb.substr(0, 4), "glTF");
+    ASSERT_EQ(u32At(glb, 8), glb.size());
+    const std::uint32_t jsonLength = u32At(glb, 12);
+    const nlohmann::json j = nlohmann::json::parse(glb.substr(20, jsonLength));
+    const std::string bin = glb.substr(20 + jsonLength + 8);
+    EXPECT_EQ(j["nodes"].size(), 3u);
+    EXPECT_EQ(j["nodes"][0]["children"], nlohmann::json::array({1}));
+    EXPECT_NEAR(j["nodes"][1]["rotation"][2].get<double>(), std::sin(0.25), 1e-12);
+    EXPECT_NEAR(j["nodes"][1]["rotation"][3].get<double>(), std::cos(0.25), 1e-12);
+    const auto& attr = j["meshes"][0]["primitives"][0]["attributes"];
+    ASSERT_TRUE(attr.contains("TEXCOORD_0"));
+    EXPECT_EQ(j["accessors"][j["meshes"][0]["primitives"][0]["indices"].get<int>()]["componentType"], 5123);
+    EXPECT_EQ(j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"], 0);
+    ASSERT_EQ(j["images"].size(), 1u);
+    EXPECT_EQ(j["images"][0]["mimeType"], "image/png");
+    const auto& imageView = j["bufferViews"][j["images"][0]["bufferView"].get<int>()];
+    EXPECT_EQ(bin.substr(imageView["byteOffset"].get<size_t>(), 4), "\x89PNG");
+    // The inverse bind matrices as written, column-major.
+    const auto& ibm = j["accessors"][j["skins"][0]["inverseBindMatrices"].get<int>()];
+    const size_t at = j["bufferViews"][ibm["bufferView"].get<int>()]["byteOffset"].get<size_t>();
+    for (int joint = 0; joint < 2; ++joint)
+        for (int k = 0; k < 16; ++k) {
+            float f;
+            const std::uint32_t bits = u32At(bin, at + 4 * (16 * joint + k));
+            std::memcpy(&f, &bits, 4);
+            EXPECT_FLOAT_EQ(f, static_cast<float>(a.inverseBind[joint][k / 4][k % 4]));
+        }
+    const auto& normal = j["accessors"][attr["NORMAL"].get<int>()];
+    const size_t n = j["bufferViews"][normal["bufferView"].get<int>()]["byteOffset"].get<size_t>();
+    float z;
+    const std::uint32_t bits = u32At(bin, n + 8);
+    std::memcpy(&z, &bits, 4);
+    EXPECT_FLOAT_EQ(z, 1.0f);
+
+    a.primitives[0].vertices[0].joints[0] = 7;
+    EXPECT_THROW(formatGlb(a), std::invalid_argument);
+}
 
 // ---- The proportions file -------------------------------------------------------------
 
@@ -404,77 +560,6 @@ TEST(ProportionsFile, MakingAnAvatarChecksTheProportionsToo) {
     EXPECT_THAT(inputErrorOf([&] { makeProceduralSkeleton(p, "mine"); }), HasSubstr("mine: neck_length:"));
 }
 
-// ---- The .glb --------------------------------------------------------------------------
-
-std::uint32_t u32At(const std::string& s, size_t at) {
-    std::uint32_t v = 0;
-    for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<unsigned char>(s[at + i]);
-    return v;
-}
-
-TEST(Glb, ParsesAsGlbWithTheExpectedAccessors) {
-    const Avatar& a = meshed("SA_male");
-    const std::string glb = formatGlb(a);
-    ASSERT_GT(glb.size(), 28u);
-    EXPECT_EQ(glb.substr(0, 4), "glTF");
-    EXPECT_EQ(u32At(glb, 4), 2u);
-    EXPECT_EQ(u32At(glb, 8), glb.size());
-    const std::uint32_t jsonLength = u32At(glb, 12);
-    EXPECT_EQ(jsonLength % 4, 0u);
-    EXPECT_EQ(u32At(glb, 16), 0x4E4F534Au);  // JSON
-    const size_t binAt = 20 + jsonLength;
-    ASSERT_LE(binAt + 8, glb.size());
-    const std::uint32_t binLength = u32At(glb, binAt);
-    EXPECT_EQ(binLength % 4, 0u);
-    EXPECT_EQ(u32At(glb, binAt + 4), 0x004E4942u);  // BIN
-    EXPECT_EQ(binAt + 8 + binLength, glb.size());
-
-    const nlohmann::json j = nlohmann::json::parse(glb.substr(20, jsonLength));
-    EXPECT_EQ(j["asset"]["version"], "2.0");
-    EXPECT_EQ(j["buffers"][0]["byteLength"], binLength);
-    for (const auto& view : j["bufferViews"]) {
-        EXPECT_EQ(view["byteOffset"].get<size_t>() % 4, 0u);
-        EXPECT_LE(view["byteOffset"].get<size_t>() + view["byteLength"].get<size_t>(), binLength);
-    }
-    const size_t joints = a.skeleton.joints.size();
-    EXPECT_EQ(j["nodes"].size(), joints + 1);
-    EXPECT_EQ(j["skins"][0]["joints"].size(), joints);
-    EXPECT_EQ(j["skins"][0]["skeleton"], 0);
-    EXPECT_EQ(j["accessors"][j["skins"][0]["inverseBindMatrices"].get<int>()]["count"], joints);
-    EXPECT_EQ(j["nodes"][0]["name"], "Hips");
-    const auto& prims = j["meshes"][0]["primitives"];
-    ASSERT_EQ(prims.size(), a.primitives.size());
-    for (size_t i = 0; i < prims.size(); ++i) {
-        const auto& attr = prims[i]["attributes"];
-        const auto& pos = j["accessors"][attr["POSITION"].get<int>()];
-        EXPECT_EQ(pos["count"], a.primitives[i].vertices.size());
-        EXPECT_EQ(pos["min"].size(), 3u);
-        EXPECT_EQ(pos["max"].size(), 3u);
-        EXPECT_EQ(j["accessors"][attr["JOINTS_0"].get<int>()]["componentType"], 5123);
-        EXPECT_EQ(j["accessors"][attr["WEIGHTS_0"].get<int>()]["componentType"], 5126);
-        EXPECT_EQ(j["accessors"][attr["NORMAL"].get<int>()]["count"], a.primitives[i].vertices.size());
-        EXPECT_EQ(j["accessors"][prims[i]["indices"].get<int>()]["count"], a.primitives[i].indices.size());
-        EXPECT_EQ(j["materials"][prims[i]["material"].get<int>()]["name"], a.materials[a.primitives[i].material].name);
-    }
-}
-
-// What make-avatar writes, the project's own glTF reader reads back as the same avatar.
-TEST(Glb, ReadsBackThroughTheAvatarLoader) {
-    const Avatar& a = meshed("SA_male");
-    const Avatar b = parseAvatar(formatGlb(a), "SA_male.glb", "", true);
-    ASSERT_EQ(b.skeleton.joints.size(), a.skeleton.joints.size());
-    const std::vector<glm::dmat4> ma = modelTransforms(a.skeleton), mb = modelTransforms(b.skeleton);
-    for (size_t j = 0; j < ma.size(); ++j)
-        EXPECT_LT(glm::distance(Vec3(ma[j][3]), Vec3(mb[j][3])), 1e-5) << a.skeleton.joints[j].name;
-    for (int bone = 0; bone < kHumanBoneCount; ++bone) EXPECT_EQ(a.skeleton.bone[bone], b.skeleton.bone[bone]) << bone;
-    EXPECT_NEAR(b.skeleton.eyeHeight, a.skeleton.eyeHeight, 1e-5);
-    EXPECT_EQ(b.skeleton.eyeHeightSource, "eye bones");
-    size_t ta = 0, tb = 0;
-    for (const auto& p : a.primitives) ta += p.indices.size();
-    for (const auto& p : b.primitives) tb += p.indices.size();
-    EXPECT_EQ(ta, tb);
-}
-
 // ---- The verb --------------------------------------------------------------------------
 
 struct CommandResult {
@@ -516,18 +601,15 @@ TEST_F(MakeAvatarVerb, HelpListsThePresetsAndEveryField) {
     EXPECT_THAT(r.out, HasSubstr("gender"));
 }
 
-TEST_F(MakeAvatarVerb, WritesTheGlbOfAPresetAndOfAFile) {
-    CommandResult r = run("make-avatar --preset N_SA_female --out " + path("a.glb"), dir);
-    ASSERT_EQ(r.status, 0) << r.err;
-    std::ifstream in(path("a.glb"), std::ios::binary);
-    char magic[4] = {};
-    in.read(magic, 4);
-    EXPECT_EQ(std::string(magic, 4), "glTF");
+// (The build runs --preset for all ten: app/CMakeLists.txt.)
+TEST_F(MakeAvatarVerb, WritesTheGlbOfAProportionsFile) {
     std::ofstream(path("tall.json")) << R"({"stature": 1.95})";
-    r = run("make-avatar --proportions " + path("tall.json") + " --out " + path("tall.glb"), dir);
+    const CommandResult r = run("make-avatar --proportions " + path("tall.json") + " --out " + path("tall.glb"), dir);
     ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, HasSubstr("make-avatar tall: 67 joints"));
     const Avatar tall = parseAvatar(readWholeFile(path("tall.glb")), "tall.glb", "", true);
     EXPECT_NEAR(tall.skeleton.eyeHeight, 0.936 * 1.95, kMm);
+    EXPECT_EQ(tall.skeleton.joints.size(), 67u);
 }
 
 TEST_F(MakeAvatarVerb, BadArgumentsAndFilesEndWithStatusTwoAndOneLine) {

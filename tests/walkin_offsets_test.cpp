@@ -87,3 +87,39 @@ TEST(WalkinOffsets, ProfileWithoutWalkinIsRefused) {
 
 }  // namespace
 }  // namespace fa
+
+#include "procedural_avatar.h"
+
+namespace fa {
+namespace {
+
+// Issue 3's acceptance: a simulated user standing exactly inside the fitted avatar; its
+// joints in the walk-in T-pose on the user's true joints, within 1.5 cm (knees 2.5 cm, whose
+// place along the leg is the avatar's own thigh-to-shin ratio).
+TEST(WalkinOffsets, FittedPresetJointsCoincideWithTheTrueJoints) {
+    for (const char* preset : {"SA_male", "W_SA_female", "S_LA_male"}) {
+        SimulationOptions options;
+        options.walkinMisalignment = Vec3(0.0);
+        const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 6, options);
+        const Profile profile = calibrateRecording(sim.recording, {});
+        const FittedSkeleton fitted = fitSkeleton(makeProceduralSkeleton(*presetProportions(preset), preset), profile,
+                                                  ScalingMethod::Fitted);
+        const WalkinResult w = computeWalkinOffsets(profile, fitted, preset, ScalingMethod::Fitted, WalkinMode::Measured);
+        const SimJoints* truth = nullptr;
+        for (const SimTruthFrame& f : sim.truth)
+            if (f.time == profile.walkin->time) truth = &f.joints;
+        ASSERT_NE(truth, nullptr);
+        auto placed = [&](HumanBone b) { return transformPoint(w.placement, restPosition(fitted.skeleton, b)); };
+        for (int s = 0; s < 2; ++s) {
+            const bool left = s == 0;
+            EXPECT_LT(glm::distance(placed(left ? HumanBone::LeftUpperArm : HumanBone::RightUpperArm), truth->upperArm[s]), 0.015) << preset;
+            EXPECT_LT(glm::distance(placed(left ? HumanBone::LeftHand : HumanBone::RightHand), truth->hand[s]), 0.015) << preset;
+            EXPECT_LT(glm::distance(placed(left ? HumanBone::LeftUpperLeg : HumanBone::RightUpperLeg), truth->upperLeg[s]), 0.015) << preset;
+            EXPECT_LT(glm::distance(placed(left ? HumanBone::LeftFoot : HumanBone::RightFoot), truth->foot[s]), 0.015) << preset;
+            EXPECT_LT(glm::distance(placed(left ? HumanBone::LeftLowerLeg : HumanBone::RightLowerLeg), truth->lowerLeg[s]), 0.025) << preset;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace fa

@@ -58,11 +58,12 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--off") && i + 1 < argc) offCm = std::atof(argv[++i]);
         else { std::fprintf(stderr, "usage: avatar-accuracy [--users N] [--first-seed S] [--off CM]\n"); return 2; }
     }
-    struct Condition { ScalingMethod method; WalkinMode walkin; const char* label; };
-    const Condition conditions[] = {{ScalingMethod::Fitted, WalkinMode::Measured, "fitted, measured walk-in"},
-                                    {ScalingMethod::Fitted, WalkinMode::Paper, "fitted, paper walk-in"},
-                                    {ScalingMethod::Uniform, WalkinMode::Measured, "uniform, measured walk-in"},
-                                    {ScalingMethod::Uniform, WalkinMode::Paper, "uniform, paper walk-in"}};
+    struct Condition { ScalingMethod method; WalkinMode walkin; bool paperLegs; const char* label; };
+    const Condition conditions[] = {{ScalingMethod::Fitted, WalkinMode::Measured, false, "fitted, measured walk-in"},
+                                    {ScalingMethod::Fitted, WalkinMode::Paper, false, "fitted, paper walk-in"},
+                                    {ScalingMethod::Fitted, WalkinMode::Paper, true, "fitted, paper legs and walk-in"},
+                                    {ScalingMethod::Uniform, WalkinMode::Measured, false, "uniform, measured walk-in"},
+                                    {ScalingMethod::Uniform, WalkinMode::Paper, false, "uniform, paper walk-in"}};
     std::map<std::string, Errors> byCondition;
     std::map<std::string, Errors> uniformByPreset;
     for (int u = 0; u < users; ++u) {
@@ -79,8 +80,15 @@ int main(int argc, char** argv) {
         for (const std::string& preset : presetNames()) {
             const Skeleton avatar = makeProceduralSkeleton(*presetProportions(preset), preset);
             for (const Condition& c : conditions) {
-                const FittedSkeleton fitted = fitSkeleton(avatar, profile, c.method);
-                const WalkinResult w = computeWalkinOffsets(profile, fitted, preset, c.method, c.walkin);
+                // The paper's legs: no step 2c, the leg chains fitted to L_leg.
+                Profile used = profile;
+                if (c.paperLegs) {
+                    used.hips.reset();
+                    used.joints.leftHip.reset();
+                    used.joints.rightHip.reset();
+                }
+                const FittedSkeleton fitted = fitSkeleton(avatar, used, c.method);
+                const WalkinResult w = computeWalkinOffsets(used, fitted, preset, c.method, c.walkin);
                 const auto model = modelTransforms(fitted.skeleton);
                 auto placed = [&](HumanBone b) { return transformPoint(w.placement, Vec3(model[fitted.skeleton.bone[index(b)]][3])); };
                 Errors& e = byCondition[c.label];
@@ -108,9 +116,9 @@ int main(int argc, char** argv) {
                 "inside the avatar; the ten presets; the avatar's joints in its walk-in T-pose against the true joints,\n"
                 "median / worst in cm\n\n",
                 users, offCm);
-    std::printf("%-27s %13s %13s %13s %13s %13s\n", "", "shoulders", "wrists", "hips", "knees", "ankles");
+    std::printf("%-31s %13s %13s %13s %13s %13s\n", "", "shoulders", "wrists", "hips", "knees", "ankles");
     auto row = [](const char* label, const Errors& e) {
-        std::printf("%-27s %5.2f / %5.2f %5.2f / %5.2f %5.2f / %5.2f %5.2f / %5.2f %5.2f / %5.2f\n", label,
+        std::printf("%-31s %5.2f / %5.2f %5.2f / %5.2f %5.2f / %5.2f %5.2f / %5.2f %5.2f / %5.2f\n", label,
                     median(e.shoulder), worst(e.shoulder), median(e.wrist), worst(e.wrist), median(e.hip), worst(e.hip),
                     median(e.knee), worst(e.knee), median(e.ankle), worst(e.ankle));
     };

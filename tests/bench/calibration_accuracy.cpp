@@ -85,13 +85,13 @@ int main(int argc, char** argv) {
 
     const StoppingRule rules[2] = {StoppingRule::Fitted, StoppingRule::Paper};
     std::printf("%d simulated users, statures 1.2 to 2.1 m, every facing; errors against the truth\n\n", users);
-    std::printf("%-7s %6s %9s %9s %9s %9s %9s %9s %9s %9s %8s %8s\n", "rule", "roles", "shoulder", "shoulder",
-                "arm", "arm", "neck", "neck", "head", "eye", "arms", "head");
-    std::printf("%-7s %6s %9s %9s %9s %9s %9s %9s %9s %9s %8s %8s\n", "", "right", "med cm", "max cm", "med cm",
-                "max cm", "med cm", "max cm", "max cm", "max cm", "med s", "med s");
+    std::printf("%-7s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %8s %8s\n", "rule", "roles", "shoulder", "shoulder",
+                "arm", "arm", "neck", "neck", "hip", "hip", "head", "eye", "arms", "head");
+    std::printf("%-7s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %8s %8s\n", "", "right", "med cm", "max cm", "med cm",
+                "max cm", "med cm", "max cm", "med cm", "max cm", "max cm", "max cm", "med s", "med s");
     int failures = 0;
     for (StoppingRule rule : rules) {
-        std::vector<double> shoulder, arm, neck, head, eye, armSec, neckSec;
+        std::vector<double> shoulder, arm, neck, hip, head, eye, armSec, neckSec;
         int rolesRight = 0, done = 0;
         for (int i = 0; i < users; ++i) {
             const std::uint64_t seed = first + i;
@@ -109,6 +109,8 @@ int main(int argc, char** argv) {
                 arm.push_back(std::abs(r.e.armLength[s]) * 100);
             }
             neck.push_back(r.e.neckCentre * 100);
+            for (int s = 0; s < 2; ++s)
+                if (r.e.hipCentre[s]) hip.push_back(*r.e.hipCentre[s] * 100);
             head.push_back(r.e.headCentre * 100);
             eye.push_back(std::abs(r.e.eyeHeight) * 100);
             armSec.push_back(r.shoulderSeconds);
@@ -120,11 +122,12 @@ int main(int argc, char** argv) {
                             r.e.armLength[0] * 100, r.e.armLength[1] * 100, r.e.neckCentre * 100,
                             r.e.headCentre * 100, r.e.eyeHeight * 100, r.shoulderSeconds, r.neckSeconds);
         }
-        std::printf("%-7s %3d/%-2d %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %8.1f %8.1f\n",
+        std::printf("%-7s %3d/%-2d %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f %8.1f %8.1f\n",
                     stoppingRuleName(rule), rolesRight, done, median(shoulder), worst(shoulder), median(arm),
-                    worst(arm), median(neck), worst(neck), worst(head), worst(eye), median(armSec), median(neckSec));
-        std::printf("%-7s %6s %9s %9s %9s %9s %9s %9s %9s %9s %8.1f %8.1f  (worst seconds)\n", "", "", "", "", "", "",
-                    "", "", "", "", worst(armSec), worst(neckSec));
+                    worst(arm), median(neck), worst(neck), median(hip), worst(hip), worst(head), worst(eye),
+                    median(armSec), median(neckSec));
+        std::printf("%-7s %6s %9s %9s %9s %9s %9s %9s %9s %9s %9s %9s %8.1f %8.1f  (worst seconds)\n", "", "", "", "", "",
+                    "", "", "", "", "", "", "", worst(armSec), worst(neckSec));
     }
     return failures ? 1 : 0;
 }
