@@ -45,7 +45,7 @@ std::string fieldTable() {
     std::string out = "  gender             \"male\" or \"female\": shape details (chest, hips, hair)\n";
     for (const ProportionField& f : proportionFields()) {
         char line[200];
-        std::snprintf(line, sizeof line, "  %-18s %-46s %.3f / %.3f\n", f.key, f.meaning, male.*f.member,
+        std::snprintf(line, sizeof line, "  %-18s %-48s %.3f / %.3f\n", f.key, f.meaning, male.*f.member,
                       female.*f.member);
         out += line;
     }
