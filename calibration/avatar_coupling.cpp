@@ -1,34 +1,24 @@
 #include "avatar_coupling.h"
 
-#include <cstdio>
+#include "text.h"
 
 namespace fa {
-namespace {
-
-std::string line(const char* fmt, auto... args) {
-    char text[256];
-    std::snprintf(text, sizeof text, fmt, args...);
-    return text;
-}
-
-}  // namespace
-
 FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std::string& avatarName,
                             ScalingMethod method, WalkinMode mode, const CalibrationLog& log) {
     auto say = [&](const std::string& text) {
         if (log) log(text);
     };
     FittedSkeleton fitted = fitSkeleton(avatar, profile, method);
-    say(line("step 3, skeleton adjustment of %s (%s): uniform scale %.3f (eye height %.3f m over the avatar's %.3f m, %s)",
+    say(formatText("step 3, skeleton adjustment of %s (%s): uniform scale %.3f (eye height %.3f m over the avatar's %.3f m, %s)",
              avatarName.c_str(), scalingMethodName(method), fitted.uniformScale, profile.measurements.eyeHeight,
              avatar.eyeHeight, avatar.eyeHeightSource.c_str()));
     for (const ChainReport& c : fitted.chains)
-        say(line("  %-15s %.3f m -> %.3f m  (%s)", c.chain.c_str(), c.original, c.fitted, c.target.c_str()));
+        say(formatText("  %-15s %.3f m -> %.3f m  (%s)", c.chain.c_str(), c.original, c.fitted, c.target.c_str()));
 
     const WalkinResult walkin = computeWalkinOffsets(profile, fitted, avatarName, method, mode);
     profile.offsets = walkin.offsets;
     profile.walkin->standingOff = walkin.standingOff;
-    say(line("step 4, walk-in offsets (%s): the user stood %.1f cm from the avatar's joints; root offset %.1f cm, "
+    say(formatText("step 4, walk-in offsets (%s): the user stood %.1f cm from the avatar's joints; root offset %.1f cm, "
              "feet %.1f / %.1f cm",
              walkinModeName(mode), walkin.standingOff * 100, glm::length(walkin.offsets.root.position) * 100,
              glm::length(walkin.offsets.leftFoot.position) * 100, glm::length(walkin.offsets.rightFoot.position) * 100));

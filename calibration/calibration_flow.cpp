@@ -5,15 +5,10 @@
 
 #include "error.h"
 #include "measurements.h"
+#include "text.h"
 
 namespace fa {
 namespace {
-
-std::string format(const char* fmt, auto... args) {
-    char text[512];
-    std::snprintf(text, sizeof text, fmt, args...);
-    return text;
-}
 
 // A device must have reported within this long before a press for its pose to count
 // (session-flow.md, step 1).
@@ -72,7 +67,7 @@ void CalibrationFlow::addFrame(const Frame& frame) {
         case CalibrationStep::HeadRotations: headRotations(frame); break;
         case CalibrationStep::LegSwings:
             if (pressed) {
-                say(format("step 2c, leg swings: ended by a trigger press at %.2f s, without hip joints", frame.time));
+                say(formatText("step 2c, leg swings: ended by a trigger press at %.2f s, without hip joints", frame.time));
                 finishStep2(frame.time);
                 tryWalkIn(frame.time);
             } else {
@@ -105,14 +100,14 @@ void CalibrationFlow::addEvent(const RecordingEvent& event) {
 void CalibrationFlow::enter(CalibrationStep step, double time) {
     if (step_ == CalibrationStep::HeadRotations && step != CalibrationStep::HeadRotations && !neck_.converged()) {
         neckSkipped_ = true;
-        say(format("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
+        say(formatText("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
     }
     step_ = step;
     stepStart_ = time;
     lastRefusal_.clear();
     if (step == CalibrationStep::HeadRotations && skip2b_) return enter(CalibrationStep::LegSwings, time);
     if (step == CalibrationStep::LegSwings && skip2c_) {
-        say(format("step 2c, leg swings: skipped at %.2f s; legs use L_leg", time));
+        say(formatText("step 2c, leg swings: skipped at %.2f s; legs use L_leg", time));
         return finishStep2(time);
     }
 }
@@ -121,8 +116,8 @@ void CalibrationFlow::tryTPose(double time) {
     std::vector<DeviceInTPose> devices;
     for (size_t i = 0; i < devices_.size(); ++i) {
         if (time - latest_[i].time > kFreshSeconds) {
-            lastRefusal_ = format("device '%s' not seen in the last second", devices_[i].id.c_str());
-            say(format("step 1, T-pose: press at %.2f s refused: %s", time, lastRefusal_.c_str()));
+            lastRefusal_ = formatText("device '%s' not seen in the last second", devices_[i].id.c_str());
+            say(formatText("step 1, T-pose: press at %.2f s refused: %s", time, lastRefusal_.c_str()));
             return;
         }
         devices.push_back({static_cast<int>(i), devices_[i].kind, latest_[i].pose});
@@ -131,16 +126,16 @@ void CalibrationFlow::tryTPose(double time) {
         identification_ = identifyTrackers(devices);
     } catch (const InputError& e) {
         lastRefusal_ = e.what();
-        say(format("step 1, T-pose: press at %.2f s refused: %s", time, e.what()));
+        say(formatText("step 1, T-pose: press at %.2f s refused: %s", time, e.what()));
         return;
     }
     tposeTime_ = time;
     for (int p = 0; p < kBodyPartCount; ++p) tpose_[p] = latest_[identification_->device[p]].pose;
     std::string roles;
     for (int p = 0; p < kBodyPartCount; ++p)
-        roles += format("%s%s %s", p ? ", " : "", bodyPartName(static_cast<BodyPart>(p)),
+        roles += formatText("%s%s %s", p ? ", " : "", bodyPartName(static_cast<BodyPart>(p)),
                         devices_[identification_->device[p]].id.c_str());
-    say(format("step 1, T-pose identification at %.2f s: %s", time, roles.c_str()));
+    say(formatText("step 1, T-pose identification at %.2f s: %s", time, roles.c_str()));
     if (options_.stopping == StoppingRule::Fitted) {
         leftShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
         rightShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
@@ -194,7 +189,7 @@ void CalibrationFlow::armCircles(const Frame& frame) {
         // The wrist point, not the grip: the arm's sphere ends at the wrist (§3.2).
         if (capture.offer(transformPoint(s->pose, wristOffset_) - sway, t)) {
             const SphereFit& f = *capture.fit();
-            say(format("step 2a, arm circles: %s shoulder after %.1f s, %d points, arm %.3f m, rms %.1f mm",
+            say(formatText("step 2a, arm circles: %s shoulder after %.1f s, %d points, arm %.3f m, rms %.1f mm",
                        hand == BodyPart::LeftHand ? "left" : "right", t, capture.points(), f.radius,
                        f.rms * 1000));
         }
@@ -211,7 +206,7 @@ void CalibrationFlow::headRotations(const Frame& frame) {
     still.position -= sway;
     headGrid_.addHmdPose(still);
     if (neck_.offer(still.position, frame.time - stepStart_)) {
-        say(format("step 2b, head rotations: neck after %.1f s, %d points, radius %.3f m, rms %.1f mm",
+        say(formatText("step 2b, head rotations: neck after %.1f s, %d points, radius %.3f m, rms %.1f mm",
                    neck_.secondsToConverge(), neck_.points(), neck_.fit()->radius, neck_.fit()->rms * 1000));
         enter(CalibrationStep::LegSwings, frame.time);
     }
@@ -229,7 +224,7 @@ void CalibrationFlow::legSwings(const Frame& frame) {
         // In the root tracker's frame the pelvis stands still, and the foot moves on a sphere
         // around the hip joint (the functional hip-joint method).
         if (capture.offer(inverseTransformPoint(root->pose, s->pose.position), t)) {
-            say(format("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm",
+            say(formatText("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm",
                        foot == BodyPart::LeftFoot ? "left" : "right", t, capture.points(),
                        capture.fit()->radius, capture.fit()->rms * 1000));
         }
@@ -279,7 +274,7 @@ void CalibrationFlow::finishStep2(double time) {
     haveProfile_ = true;
 
     const Measurements& m = p.measurements;
-    say(format("step 2, measurements: eye height %.3f m, arms %.3f / %.3f m (left / right), leg %.3f m, "
+    say(formatText("step 2, measurements: eye height %.3f m, arms %.3f / %.3f m (left / right), leg %.3f m, "
                "torso %.3f m, neck %.3f m, eyes %.3f m, shoulder width %.3f m",
                m.eyeHeight, m.armLengthLeft, m.armLengthRight, m.legLength, m.torsoLength, m.neckLength,
                m.eyesLength, m.shoulderWidth));
@@ -297,14 +292,14 @@ void CalibrationFlow::tryWalkIn(double time) {
     for (int part = 0; part < kBodyPartCount; ++part) {
         const int device = identification_->device[part];
         if (time - latest_[device].time > kFreshSeconds) {
-            lastRefusal_ = format("device '%s' not seen in the last second", devices_[device].id.c_str());
-            say(format("step 4, walk-in: press at %.2f s refused: %s", time, lastRefusal_.c_str()));
+            lastRefusal_ = formatText("device '%s' not seen in the last second", devices_[device].id.c_str());
+            say(formatText("step 4, walk-in: press at %.2f s refused: %s", time, lastRefusal_.c_str()));
             return;
         }
         w.devices[part] = latest_[device].pose;
     }
     profile_.walkin = w;
-    say(format("step 4, walk-in: press at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
+    say(formatText("step 4, walk-in: press at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
                w.spot.x, w.spot.z, w.spot.yawDeg));
     step_ = CalibrationStep::Done;
 }
@@ -314,21 +309,21 @@ std::string CalibrationFlow::status() const {
     // "41 of 60 points", and once the points are in, what else is missing.
     auto progress = [](const SphereCapture& c) {
         if (c.converged()) return std::string("converged");
-        std::string text = format("%d of %d points", c.points(), c.requiredPoints());
+        std::string text = formatText("%d of %d points", c.points(), c.requiredPoints());
         if (c.points() >= c.requiredPoints()) text += ", " + c.missing();
         return text;
     };
     switch (step_) {
         case CalibrationStep::TPose:
-            return format("%s: %s", label, lastRefusal_.empty() ? "no accepted trigger press" : lastRefusal_.c_str());
+            return formatText("%s: %s", label, lastRefusal_.empty() ? "no accepted trigger press" : lastRefusal_.c_str());
         case CalibrationStep::ArmCircles:
-            return format("%s: left %s; right %s", label, progress(leftShoulder_).c_str(), progress(rightShoulder_).c_str());
+            return formatText("%s: left %s; right %s", label, progress(leftShoulder_).c_str(), progress(rightShoulder_).c_str());
         case CalibrationStep::HeadRotations:
-            return format("%s: %s", label, progress(neck_).c_str());
+            return formatText("%s: %s", label, progress(neck_).c_str());
         case CalibrationStep::LegSwings:
-            return format("%s: left %s; right %s", label, progress(leftHip_).c_str(), progress(rightHip_).c_str());
+            return formatText("%s: left %s; right %s", label, progress(leftHip_).c_str(), progress(rightHip_).c_str());
         case CalibrationStep::WalkIn:
-            return format("%s: %s", label, lastRefusal_.empty() ? "no trigger press after step 2" : lastRefusal_.c_str());
+            return formatText("%s: %s", label, lastRefusal_.empty() ? "no trigger press after step 2" : lastRefusal_.c_str());
         case CalibrationStep::Done: return "done";
     }
     return label;

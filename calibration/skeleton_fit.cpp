@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "error.h"
+#include "text.h"
 
 namespace fa {
 namespace {
@@ -49,12 +50,6 @@ void stretchChain(RestPositions& p, HumanBone a, HumanBone b, HumanBone c, doubl
     p.moveTo(c, p.at(b) + f * bc);
 }
 
-std::string cm(double metres) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f cm", metres * 100);
-    return text;
-}
-
 // Local translations from the moved model positions; rotations and scales stay, so a
 // parent's frame is its rest frame moved.
 void writeBack(Skeleton& s, const std::vector<Vec3>& positions) {
@@ -82,9 +77,9 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
     for (int b = 0; b < kHumanBoneCount; ++b)
         if (isRequiredBone(static_cast<HumanBone>(b)) && !avatar.has(static_cast<HumanBone>(b)))
             throw InputError(std::string("avatar has no ") + humanBoneName(static_cast<HumanBone>(b)) + " bone");
-    if (!(avatar.eyeHeight > 0.1)) throw InputError("avatar: eye height " + cm(avatar.eyeHeight) + " is not plausible");
+    if (!(avatar.eyeHeight > 0.1)) throw InputError("avatar: eye height " + centimetres(avatar.eyeHeight) + " is not plausible");
     const Measurements& m = profile.measurements;
-    if (!(m.eyeHeight > 0.3)) throw InputError("profile: eye_height " + cm(m.eyeHeight) + " is not plausible");
+    if (!(m.eyeHeight > 0.3)) throw InputError("profile: eye_height " + centimetres(m.eyeHeight) + " is not plausible");
 
     FittedSkeleton out;
     out.skeleton = avatar;
@@ -126,7 +121,7 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
         } else {
             target = m.legLength;
         }
-        if (!(target > 0.05)) throw InputError("profile: leg length " + cm(target) + " is not plausible");
+        if (!(target > 0.05)) throw InputError("profile: leg length " + centimetres(target) + " is not plausible");
         legStretch[side] = target / length;
         lift += 0.5 * (legStretch[side] - 1) * drop;
         out.chains.push_back({side ? "right leg" : "left leg", length, target,
@@ -141,7 +136,7 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
         const Vec3 l = p.at(HumanBone::LeftUpperArm), r = p.at(HumanBone::RightUpperArm);
         const double width = glm::distance(l, r);
         if (!(width > 1e-4)) throw InputError("avatar: both shoulder joints in one place");
-        if (!(m.shoulderWidth > 0.05)) throw InputError("profile: shoulder width " + cm(m.shoulderWidth) + " is not plausible");
+        if (!(m.shoulderWidth > 0.05)) throw InputError("profile: shoulder width " + centimetres(m.shoulderWidth) + " is not plausible");
         const Vec3 axis = (r - l) / width;
         const double half = 0.5 * (m.shoulderWidth - width);
         p.moveTo(HumanBone::LeftUpperArm, l - half * axis);
@@ -170,7 +165,7 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
         const double rise = p.at(chain.back()).y - p.at(HumanBone::Hips).y;
         if (!(rise > 1e-3)) throw InputError("avatar: a spine of zero height");
         const double g = 1 + (target - shoulders) / rise;
-        if (!(g > 0.2)) throw InputError("profile: shoulders at " + cm(target) + " are below the avatar's fitted hips");
+        if (!(g > 0.2)) throw InputError("profile: shoulders at " + centimetres(target) + " are below the avatar's fitted hips");
         double length = 0;
         for (size_t k = 1; k < chain.size(); ++k) length += glm::distance(p.at(chain[k]), p.at(chain[k - 1]));
         for (size_t k = 1; k < chain.size(); ++k) {
@@ -193,7 +188,7 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
         const double length = chainLength(p, arms[side][0], arms[side][1], arms[side][2]);
         const double target = side ? m.armLengthRight : m.armLengthLeft;
         if (!(length > 1e-4)) throw InputError("avatar: an arm of zero length");
-        if (!(target > 0.1)) throw InputError("profile: arm length " + cm(target) + " is not plausible");
+        if (!(target > 0.1)) throw InputError("profile: arm length " + centimetres(target) + " is not plausible");
         armStretch[side] = target / length;
         stretchChain(p, arms[side][0], arms[side][1], arms[side][2], armStretch[side]);
         out.chains.push_back({side ? "right arm" : "left arm", length, target, side ? "L_arm right" : "L_arm left"});
@@ -215,7 +210,7 @@ FittedSkeleton fitSkeleton(const Skeleton& avatar, const Profile& profile, Scali
         if (q < 0.25) {
             q = 0.25;
             const double above = eyes + (q - 1) * bone.y - m.eyeHeight;
-            target += ", eyes " + cm(above) + " above it: the head is large for the neck";
+            target += ", eyes " + centimetres(above) + " above it: the head is large for the neck";
         }
         p.moveTo(HumanBone::Head, p.at(neck) + q * bone);
         out.chains.push_back({"neck", glm::length(bone), q * glm::length(bone), target});

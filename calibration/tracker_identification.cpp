@@ -6,18 +6,9 @@
 #include <vector>
 
 #include "error.h"
+#include "text.h"
 
 namespace fa {
-namespace {
-
-std::string centimetres(double metres) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f cm", metres * 100.0);
-    return text;
-}
-
-}  // namespace
-
 TrackerIdentification identifyTrackers(std::span<const DeviceInTPose> devices) {
     const DeviceInTPose* hmd = nullptr;
     std::vector<const DeviceInTPose*> controllers, trackers;
