@@ -299,7 +299,7 @@ void CalibrationFlow::tryWalkIn(double time) {
         w.devices[part] = latest_[device].pose;
     }
     profile_.walkin = w;
-    say(formatText("step 4, walk-in: press at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
+    say(formatText("walk-in: the trigger pressed at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
                w.spot.x, w.spot.z, w.spot.yawDeg));
     step_ = CalibrationStep::Done;
 }

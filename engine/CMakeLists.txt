@@ -22,6 +22,7 @@ add_library(fa_engine STATIC
   simulation.cpp
   simulation_scripts.cpp
   skinning.cpp
+  two_bone_ik.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)

@@ -1,0 +1,158 @@
+// Analytic two-bone IK. The solve works on positions first (where the middle and end must go)
+// and only then turns those into two shortest-arc rotations, so that every degenerate case is
+// decided once, on vectors, and the rotations never carry twist the positions did not ask for.
+#include "two_bone_ik.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fa {
+namespace {
+
+constexpr double kReachTolerance = 1e-4;  // metres: "reached" means within 0.1 mm
+constexpr double kPi = 3.14159265358979323846;
+
+bool finite(double v) { return std::isfinite(v); }
+
+// Any unit vector perpendicular to unit `v`: cross with the world axis least aligned with it,
+// so the cross product is never short.
+Vec3 anyPerpendicular(const Vec3& v) {
+    const Vec3 a = std::abs(v.x) <= std::abs(v.y) && std::abs(v.x) <= std::abs(v.z) ? Vec3(1, 0, 0)
+                   : std::abs(v.y) <= std::abs(v.z)                                  ? Vec3(0, 1, 0)
+                                                                                     : Vec3(0, 0, 1);
+    return glm::normalize(glm::cross(v, a));
+}
+
+// The component of `v` perpendicular to unit `axis`, normalised, or zero when that component is
+// shorter than `minLength` (v is then, for our purposes, parallel to the axis).
+Vec3 perpendicularPart(const Vec3& v, const Vec3& axis, double minLength) {
+    const Vec3 p = v - glm::dot(v, axis) * axis;
+    const double length = glm::length(p);
+    return length > minLength ? p / length : Vec3(0.0);
+}
+
+// The smallest rotation taking direction `from` to direction `to` (both unit). For nearly
+// opposite vectors the cross product is too short to give a trustworthy axis, so the turn is
+// split: half a turn about `preferredAxis` (made perpendicular to `from`; the bend-plane normal,
+// so the half turn stays in the bend plane), then the now short, well-conditioned arc from
+// -from to to.
+Quat shortestArc(const Vec3& from, const Vec3& to, const Vec3& preferredAxis) {
+    const Vec3 half = from + to;
+    if (glm::dot(half, half) > 1e-6) {
+        // Half-vector form: q = (from . h, from x h) with h the unit bisector. Exact for any
+        // angle away from pi and needs no trigonometry.
+        const Vec3 h = glm::normalize(half);
+        const Vec3 axis = glm::cross(from, h);
+        return glm::normalize(Quat(glm::dot(from, h), axis.x, axis.y, axis.z));
+    }
+    Vec3 axis = perpendicularPart(preferredAxis, from, 1e-6);
+    if (axis == Vec3(0.0)) axis = anyPerpendicular(from);
+    const Quat flip = glm::angleAxis(kPi, axis);
+    return glm::normalize(shortestArc(-from, to, axis) * flip);
+}
+
+}  // namespace
+
+bool TwoBoneIkJob::Validate() const {
+    if (!isFinite(root) || !isFinite(middle) || !isFinite(end) || !isFinite(target) || !isFinite(pole))
+        return false;
+    if (!finite(soften) || !(soften > 0.0) || soften > 1.0) return false;
+    // A bone of zero length has no direction to rotate; a zero pole has no side to bend to.
+    return glm::length(middle - root) > 0.0 && glm::length(end - middle) > 0.0 && glm::length(pole) > 0.0;
+}
+
+bool TwoBoneIkJob::Run() {
+    rootRotation = Quat(1, 0, 0, 0);
+    middleRotation = Quat(1, 0, 0, 0);
+    reached = false;
+    if (!Validate()) return false;
+
+    const Vec3 upper = middle - root;  // root -> middle, the first bone
+    const Vec3 lower = end - middle;   // middle -> end, the second bone
+    const double a = glm::length(upper);
+    const double b = glm::length(lower);
+    const double reach = a + b;
+    // Lengths below this are "zero" for direction purposes; relative to the chain so the solve
+    // behaves the same on a finger and on a leg, and under any uniform scale.
+    const double tiny = 1e-12 * reach;
+
+    // 1. The direction the end must lie in from the root. Normally toward the target; with the
+    // target at the root there is none, so keep the chain's current end direction (the chain
+    // turns as little as possible), or the first bone's when the end itself sits on the root.
+    const Vec3 toTarget = target - root;
+    const double targetDistance = glm::length(toTarget);
+    Vec3 u;
+    if (targetDistance > tiny) u = toTarget / targetDistance;
+    else if (glm::length(end - root) > tiny) u = glm::normalize(end - root);
+    else u = upper / a;
+
+    // 2. How far from the root the end will be. Triangle inequality: no closer than |a - b|
+    // (fully folded) and no farther than a + b (straight); bones never stretch. Softening eases
+    // the last (1 - soften) of the reach exponentially, so the knee does not snap straight as
+    // the target crosses full reach; it then never quite reaches full extension.
+    double c = targetDistance;
+    const double softStart = soften * reach;
+    if (soften < 1.0 && c > softStart) {
+        const double band = reach - softStart;
+        c = softStart + band * (1.0 - std::exp(-(c - softStart) / band));
+    }
+    c = std::clamp(c, std::abs(a - b), reach);
+
+    // 3. The bend direction w: unit, perpendicular to u, on the pole's side. Only the pole's
+    // component perpendicular to u says which way to bend. A pole along u says nothing, so fall
+    // back to the plane the chain bends in now (the current middle joint's side), and if the
+    // chain is straight along u too, to any perpendicular: a bend, not a NaN.
+    Vec3 w = perpendicularPart(pole, u, 1e-9 * glm::length(pole));
+    if (w == Vec3(0.0)) w = perpendicularPart(upper, u, 1e-9 * a);
+    if (w == Vec3(0.0)) w = anyPerpendicular(u);
+
+    // 4. Law of cosines in the bend plane: with the end at distance c along u, the middle joint
+    // is at x along u and h along w, where a^2 = x^2 + h^2 and b^2 = (c - x)^2 + h^2, giving
+    // x = (a^2 - b^2 + c^2) / 2c. h >= 0 puts the middle on the pole side.
+    // At the limits the triangle is flat and the formula's rounding would leave h at
+    // sqrt(machine epsilon) * a (nanometres, in a direction that depends on the frame), so the
+    // flat answers are written exactly. Order matters: c = 0 happens only for equal bones (to
+    // rounding) folded onto the root, where the formula's limit is x = 0, h = a: the middle
+    // stands straight out toward the pole. Otherwise straight (x = a) or folded (x = a when the
+    // upper bone is the longer, -a when the lower is: the middle then sits behind the root).
+    double x = 0.0;
+    double h = 0.0;
+    if (c <= tiny) h = a;
+    else if (c >= reach) x = a;
+    else if (c <= std::abs(a - b)) x = a >= b ? a : -a;
+    else {
+        x = ((a - b) * (a + b) + c * c) / (2.0 * c);
+        h = std::sqrt(std::max(0.0, (a - x) * (a + x)));
+    }
+    const Vec3 newUpper = x * u + h * w;  // root -> new middle, length a
+    const Vec3 newEnd = root + c * u;
+
+    // 5. Rotations, each the shortest arc so no twist is added about the bones. The root turns
+    // the first bone onto its new direction (carrying the whole chain); the middle then turns the
+    // carried second bone onto the direction from the new middle to the new end. The bend-plane
+    // normal is the axis for half turns, keeping them in the plane the chain bends in.
+    const Vec3 bendNormal = glm::cross(u, w);
+    rootRotation = shortestArc(upper / a, newUpper / a, bendNormal);
+    const Vec3 newMiddle = root + rootRotation * upper;
+    const Vec3 carriedLower = rootRotation * lower;
+    const Vec3 wantedLower = newEnd - newMiddle;
+    const double wantedLength = glm::length(wantedLower);
+    // The wanted second bone has length b by construction; should rounding leave it zero-length
+    // (impossible for b > 0 but cheap to guard), keep the carried direction.
+    if (wantedLength > tiny)
+        middleRotation = shortestArc(carriedLower / b, wantedLower / wantedLength, bendNormal);
+
+    // 6. Reached is judged on what the rotations actually do, not on the plan.
+    const Vec3 finalEnd = newMiddle + middleRotation * carriedLower;
+    reached = glm::length(finalEnd - target) <= kReachTolerance;
+    return true;
+}
+
+TwoBoneIkPositions applyTwoBoneIk(const TwoBoneIkJob& job) {
+    TwoBoneIkPositions out;
+    out.middle = job.root + job.rootRotation * (job.middle - job.root);
+    out.end = out.middle + job.middleRotation * (job.rootRotation * (job.end - job.middle));
+    return out;
+}
+
+}  // namespace fa
