@@ -2,6 +2,7 @@
 add_executable(fitted-avatars
   arguments.cpp
   main.cpp
+  verb_animate.cpp
   verb_calibrate.cpp
   verb_make_avatar.cpp
   verb_session.cpp

@@ -11,6 +11,7 @@ using VerbArgs = std::vector<std::string>;
 int runSession(const VerbArgs& args);   // also the program with no verb
 int runSimulate(const VerbArgs& args);
 int runCalibrate(const VerbArgs& args);
+int runAnimate(const VerbArgs& args);
 int runMakeAvatar(const VerbArgs& args);
 
 }  // namespace fa

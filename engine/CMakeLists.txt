@@ -10,6 +10,7 @@ add_library(fa_engine STATIC
   glb_writer.cpp
   humanoid_mapping.cpp
   mesh_simplify.cpp
+  pose_solver.cpp
   procedural_avatar.cpp
   procedural_body.cpp
   procedural_field.cpp

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "profile_io.h"
@@ -110,7 +111,7 @@ TEST_F(Cli, WritingIntoAMissingFolderIsExitTwoAndLeavesNothing) {
 }
 
 TEST_F(Cli, EveryVerbHasHelp) {
-    for (const char* verb : {"", "session", "simulate", "calibrate"}) {
+    for (const char* verb : {"", "session", "simulate", "calibrate", "animate", "make-avatar"}) {
         const CommandResult r = run(std::string(verb) + " --help");
         EXPECT_EQ(r.status, 0) << verb;
         EXPECT_NE(r.out.find("usage:"), std::string::npos) << verb;
@@ -219,6 +220,43 @@ TEST_F(Cli, CalibrateWithAThirdPartyVrm) {
     ASSERT_EQ(c.status, 0) << c.err;
     EXPECT_NE(c.out.find("step 3, skeleton adjustment of"), std::string::npos);
     EXPECT_TRUE(readProfile(path("p.json")).offsets.has_value());
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+TEST_F(Cli, AnimateWritesEveryJointAtEverySample) {
+    ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
+    ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
+    ASSERT_EQ(run("simulate legs --seed 3 --out " + path("legs.csv")).status, 0);
+    const CommandResult a = run("animate " + path("legs.csv") + " --profile " + path("p.json") + " --out " + path("j.csv"));
+    ASSERT_EQ(a.status, 0) << a.err;
+    std::ifstream in(path("j.csv"));
+    std::string header, line;
+    std::getline(in, header);
+    EXPECT_EQ(header, "time,joint,x,y,z");
+    std::set<std::string> joints;
+    size_t rows = 0;
+    while (std::getline(in, line)) {
+        ++rows;
+        const size_t a1 = line.find(','), a2 = line.find(',', a1 + 1);
+        joints.insert(line.substr(a1 + 1, a2 - a1 - 1));
+        EXPECT_EQ(line.find("nan"), std::string::npos) << line;
+    }
+    for (const char* j : {"hips", "spine", "chest", "neck", "head", "leftUpperArm", "leftLowerArm", "leftHand",
+                          "rightUpperLeg", "rightLowerLeg", "rightFoot", "leftToes", "upperChest"})
+        EXPECT_TRUE(joints.count(j)) << j;
+    EXPECT_EQ(rows % joints.size(), 0u);
+    EXPECT_EQ(run("animate " + path("legs.csv") + " --profile " + path("p.json") + " --method sideways --out " + path("k.csv")).status, 2);
+    // A profile of another user's devices.
+    ASSERT_EQ(run("simulate legs --seed 4 --out " + path("other.csv")).status, 0);
+    const CommandResult wrong = run("animate " + path("other.csv") + " --profile " + path("p.json") + " --out " + path("k.csv"));
+    EXPECT_EQ(wrong.status, 2);
+    EXPECT_NE(wrong.err.find("roles."), std::string::npos) << wrong.err;
+    EXPECT_FALSE(fs::exists(path("k.csv")));
 }
 
 }  // namespace

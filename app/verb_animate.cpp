@@ -1,0 +1,122 @@
+// `fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform]
+//  --out JOINTS.csv`
+#include <algorithm>
+#include <charconv>
+#include <cstdio>
+
+#include "arguments.h"
+#include "atomic_file.h"
+#include "avatar_source.h"
+#include "pose_solver.h"
+#include "profile_io.h"
+#include "recording_io.h"
+#include "usage_error.h"
+#include "verbs.h"
+#include "walkin_offsets.h"
+
+namespace fa {
+
+static constexpr const char* kAnimateHelp = R"(usage: fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform] --out JOINTS.csv
+
+Drives an avatar from a recording with the profile's calibration and writes every humanoid
+joint at every sample (time,joint,x,y,z; stage space, metres; VRM bone names, where each bone
+begins). Samples before all six devices have been seen once are left out; a device that drops
+out holds its last pose.
+--avatar   a preset or a .glb, .gltf or .vrm file; default the avatar of the profile's offsets,
+           else SA_male
+--method   fitted (default): steps 3's chains; uniform: the eye-height scale only
+Offsets are recomputed from the profile's walk-in for the avatar and method asked for (from
+the measured joints where the profile has its T-pose record, else as the paper takes them).
+)";
+
+namespace {
+
+const HumanBone kAlways[] = {
+    HumanBone::Hips, HumanBone::Spine, HumanBone::Chest, HumanBone::Neck, HumanBone::Head,
+    HumanBone::LeftUpperArm, HumanBone::LeftLowerArm, HumanBone::LeftHand,
+    HumanBone::RightUpperArm, HumanBone::RightLowerArm, HumanBone::RightHand,
+    HumanBone::LeftUpperLeg, HumanBone::LeftLowerLeg, HumanBone::LeftFoot,
+    HumanBone::RightUpperLeg, HumanBone::RightLowerLeg, HumanBone::RightFoot};
+const HumanBone kWherePresent[] = {HumanBone::UpperChest, HumanBone::LeftShoulder, HumanBone::RightShoulder,
+                                   HumanBone::LeftToes, HumanBone::RightToes};
+
+void appendNumber(std::string& out, double v) {
+    char buffer[32];
+    auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+    out.append(buffer, end);
+}
+
+}  // namespace
+
+int runAnimate(const VerbArgs& argv) {
+    const Arguments args(argv, {"--profile", "--avatar", "--method", "--out"});
+    if (args.help()) {
+        std::fputs(kAnimateHelp, stdout);
+        return 0;
+    }
+    if (args.positionals().size() != 1) throw UsageError("needs exactly one REC.csv");
+    ScalingMethod method = ScalingMethod::Fitted;
+    if (auto m = args.value("--method")) {
+        if (*m == "uniform") method = ScalingMethod::Uniform;
+        else if (*m != "fitted") throw UsageError("--method '" + *m + "' is not fitted or uniform");
+    }
+    const std::string out = args.required("--out");
+    const Recording recording = readRecording(args.positionals()[0]);
+    const std::string profilePath = args.required("--profile");
+    const Profile profile = readProfile(profilePath);
+    const std::string avatarName =
+        args.value("--avatar").value_or(profile.offsets ? profile.offsets->avatar : std::string(kDefaultAvatar));
+
+    // The profile's roles name devices of this recording.
+    PerBodyPart<int> deviceOf;
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        deviceOf[part] = -1;
+        for (size_t d = 0; d < recording.devices.size(); ++d)
+            if (recording.devices[d].id == profile.roles[part]) deviceOf[part] = static_cast<int>(d);
+        if (deviceOf[part] < 0)
+            throw InputError(profilePath + ": roles." + bodyPartName(static_cast<BodyPart>(part)) + ": device '" +
+                             profile.roles[part] + "' is not in " + args.positionals()[0]);
+    }
+
+    const FittedSkeleton fitted = fitSkeleton(resolveAvatarSkeleton(avatarName), profile, method);
+    const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
+    const TrackerOffsets offsets = computeWalkinOffsets(profile, fitted, avatarName, method, mode).offsets;
+    const PoseSolver solver(fitted, offsets, profile, recording.wristOffset);
+
+    std::string csv = "time,joint,x,y,z\n";
+    PerBodyPart<Pose> latest;
+    PerBodyPart<bool> seen{};
+    std::vector<glm::dmat4> world;
+    std::vector<HumanBone> joints(std::begin(kAlways), std::end(kAlways));
+    for (HumanBone b : kWherePresent)
+        if (fitted.skeleton.has(b)) joints.push_back(b);
+    size_t samples = 0;
+    for (const Frame& frame : recording.frames) {
+        for (const DeviceSample& s : frame.samples)
+            for (int part = 0; part < kBodyPartCount; ++part)
+                if (deviceOf[part] == s.device) {
+                    latest[part] = s.pose;
+                    seen[part] = true;
+                }
+        if (std::find(seen.begin(), seen.end(), false) != seen.end()) continue;
+        solver.solve(latest, world);
+        for (HumanBone b : joints) {
+            const Vec3 p(world[fitted.skeleton.bone[index(b)]][3]);
+            appendNumber(csv, frame.time);
+            csv += ',';
+            csv += humanBoneName(b);
+            for (int i = 0; i < 3; ++i) {
+                csv += ',';
+                appendNumber(csv, p[i]);
+            }
+            csv += '\n';
+        }
+        ++samples;
+    }
+    writeFileAtomically(out, csv);
+    std::printf("animate: %s (%s) over %zu samples, %zu joints each, written to %s\n", avatarName.c_str(),
+                scalingMethodName(method), samples, joints.size(), out.c_str());
+    return 0;
+}
+
+}  // namespace fa

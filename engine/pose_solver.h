@@ -1,0 +1,47 @@
+#pragma once
+// The avatar's pose each frame from the six devices (§3.2.2, §3.4): hips from the root tracker
+// through its walk-in offset, the spine bent by forward kinematics so the avatar's head centre
+// meets the user's (the HMD's head_center), the head turned with the HMD, the arms reaching
+// the controllers' wrist points and the legs the ankles under the foot trackers, by two-bone
+// IK. The avatar keeps its fitted bone lengths: a target out of reach is approached, not
+// stretched to.
+#include <array>
+#include <vector>
+
+#include "profile.h"
+#include "skeleton_fit.h"
+
+namespace fa {
+
+class PoseSolver {
+public:
+    // The fitted avatar, its offsets, and the profile for the head centre and the walk-in
+    // moment (which ties the head and hands to their devices). wristOffset: the recording's.
+    PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offsets, const Profile& profile,
+               const Vec3& wristOffset);
+
+    // devices: stage-space poses by body part. out_world: every joint's stage-space transform.
+    void solve(const PerBodyPart<Pose>& devices, std::vector<glm::dmat4>& out_world) const;
+
+    const Skeleton& skeleton() const { return skeleton_; }
+
+private:
+    void rotateSubtree(std::vector<glm::dmat4>& world, int joint, const Quat& rotation, const Vec3& pivot) const;
+    void reach(std::vector<glm::dmat4>& world, HumanBone root, HumanBone middle, HumanBone end, const Vec3& target,
+               const Vec3& pole) const;
+    void orient(std::vector<glm::dmat4>& world, HumanBone joint, const Quat& rotation) const;
+
+    Skeleton skeleton_;
+    std::vector<glm::dmat4> rest_;                // fitted rest pose, model space
+    std::vector<std::vector<int>> children_;
+    TrackerOffsets offsets_;
+    Vec3 wristOffset_;
+    Vec3 headCentreInHmd_{0.0};                   // C_head in the HMD's frame (profile)
+    Vec3 headCentreInHead_{0.0};                  // C_head in the head joint's frame
+    std::vector<int> spine_;                      // spine, chest, upperChest: the bent chain
+    Quat headFromHmd_{1, 0, 0, 0};                // head joint rotation relative to the HMD's
+    std::array<Quat, 2> handFromController_{};    // hand joint rotation relative to the grip's
+    std::array<Quat, 2> footFromTracker_{};       // ankle rotation relative to the foot tracker's
+};
+
+}  // namespace fa
