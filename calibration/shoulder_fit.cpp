@@ -74,17 +74,7 @@ ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, cons
     s.centre = c0;
     s.radius = radius;
     s.rms = std::sqrt(sumSquares / static_cast<double>(n));
-    MatN<6> inverse{};
-    if (n > 6 && invertLinear<6>(jtj, inverse)) {
-        const double sigma2 = sumSquares / static_cast<double>(n - 6);
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) s.centreCovariance[c][r] = sigma2 * inverse[r][c];
-        const SymmetricEigen3 e = eigenSymmetric(s.centreCovariance);
-        s.centreStdError = std::sqrt(std::max(0.0, e.values[2]));
-        s.radiusStdError = std::sqrt(std::max(0.0, sigma2 * inverse[3][3]));
-    } else {
-        s.centreStdError = s.radiusStdError = INFINITY;
-    }
+    setFitUncertainty<6>(s, jtj, sumSquares, n);
     out.riseUp = kUp;
     out.riseForward = kForward;
     return out;

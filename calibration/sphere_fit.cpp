@@ -88,19 +88,7 @@ SphereFit fitSphere(std::span<const Vec3> points) {
     }
     fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
 
-    Mat4 inverse{};
-    if (n > 4 && invert4(jtj, inverse)) {
-        const double sigma2 = sumSquares / static_cast<double>(n - 4);
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 3; ++c) fit.centreCovariance[c][r] = sigma2 * inverse[r][c];
-        const SymmetricEigen3 e = eigenSymmetric(fit.centreCovariance);
-        fit.centreStdError = std::sqrt(std::max(0.0, e.values[2]));
-        fit.radiusStdError = std::sqrt(std::max(0.0, sigma2 * inverse[3][3]));
-    } else {
-        // Exactly determined or singular information: the centre is not constrained.
-        fit.centreStdError = INFINITY;
-        fit.radiusStdError = INFINITY;
-    }
+    setFitUncertainty<4>(fit, jtj, sumSquares, n);
     return fit;
 }
 

@@ -10,15 +10,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Pose operator*(const Pose& a, const Pose& b) {
-    return {a.position + a.rotation * b.position, glm::normalize(a.rotation * b.rotation)};
-}
-
-Pose inverse(const Pose& p) {
-    const Quat r = glm::conjugate(p.rotation);
-    return {-(r * p.position), r};
-}
-
 Pose jointPose(const std::vector<glm::dmat4>& model, int joint) {
     return {Vec3(model[joint][3]), glm::normalize(glm::quat_cast(glm::dmat3(model[joint])))};
 }
@@ -108,8 +99,8 @@ WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& 
 
     // Each tracker's pose in its joint's frame: offset = joint^-1 * tracker.
     auto offsetOf = [&](HumanBone joint, BodyPart tracker) {
-        const Pose j = out.placement * jointPose(model, s.bone[index(joint)]);
-        return inverse(j) * profile.walkin->devices[index(tracker)];
+        const Pose j = compose(out.placement, jointPose(model, s.bone[index(joint)]));
+        return compose(inverse(j), profile.walkin->devices[index(tracker)]);
     };
     out.offsets.avatar = avatarName;
     out.offsets.method = scalingMethodName(method);

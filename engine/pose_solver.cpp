@@ -10,25 +10,6 @@ Quat rotationOf(const glm::dmat4& m) { return glm::normalize(glm::quat_cast(glm:
 Vec3 positionOf(const glm::dmat4& m) { return Vec3(m[3]); }
 glm::dmat4 matrixOf(const Pose& p) { return glm::translate(glm::dmat4(1.0), p.position) * glm::mat4_cast(p.rotation); }
 
-Pose poseInverse(const Pose& p) {
-    const Quat r = glm::conjugate(p.rotation);
-    return {-(r * p.position), r};
-}
-Pose compose(const Pose& a, const Pose& b) { return {a.position + a.rotation * b.position, glm::normalize(a.rotation * b.rotation)}; }
-
-Quat shortestArc(const Vec3& from, const Vec3& to) {
-    const Vec3 a = glm::normalize(from), b = glm::normalize(to);
-    const double c = glm::dot(a, b);
-    if (c > 1 - 1e-12) return Quat(1, 0, 0, 0);
-    Vec3 axis = glm::cross(a, b);
-    if (glm::length(axis) < 1e-9) {
-        axis = glm::cross(a, Vec3(1, 0, 0));
-        if (glm::length(axis) < 1e-6) axis = glm::cross(a, Vec3(0, 1, 0));
-        return glm::angleAxis(3.14159265358979323846, glm::normalize(axis));
-    }
-    return glm::normalize(Quat(1 + c, axis.x, axis.y, axis.z));
-}
-
 }  // namespace
 
 PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offsets, const Profile& profile,
@@ -46,7 +27,7 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
     // in the head's frame.
     const Walkin& w = *profile.walkin;
     const Pose rootTracker = w.devices[index(BodyPart::Root)];
-    const Pose hips = compose(rootTracker, poseInverse(offsets.root));
+    const Pose hips = compose(rootTracker, inverse(offsets.root));
     const glm::dmat4 place = matrixOf(hips) * glm::inverse(rest_[skeleton_.bone[index(HumanBone::Hips)]]);
     auto jointAtWalkin = [&](HumanBone b) { return place * rest_[skeleton_.bone[index(b)]]; };
     const glm::dmat4 head = jointAtWalkin(HumanBone::Head);
@@ -100,7 +81,7 @@ void PoseSolver::reach(std::vector<glm::dmat4>& world, HumanBone root, HumanBone
 
 void PoseSolver::solve(const PerBodyPart<Pose>& devices, std::vector<glm::dmat4>& world) const {
     // Hips from the root tracker (joint = tracker * offset^-1); the body follows rigidly.
-    const Pose hips = compose(devices[index(BodyPart::Root)], poseInverse(offsets_.root));
+    const Pose hips = compose(devices[index(BodyPart::Root)], inverse(offsets_.root));
     const glm::dmat4 place = matrixOf(hips) * glm::inverse(rest_[skeleton_.bone[index(HumanBone::Hips)]]);
     world.resize(rest_.size());
     for (size_t j = 0; j < rest_.size(); ++j) world[j] = place * rest_[j];
@@ -154,7 +135,7 @@ void PoseSolver::solve(const PerBodyPart<Pose>& devices, std::vector<glm::dmat4>
     const BodyPart trackers[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
     const Pose* footOffsets[2] = {&offsets_.leftFoot, &offsets_.rightFoot};
     for (int s = 0; s < 2; ++s) {
-        const Pose ankle = compose(devices[index(trackers[s])], poseInverse(*footOffsets[s]));
+        const Pose ankle = compose(devices[index(trackers[s])], inverse(*footOffsets[s]));
         const int foot = skeleton_.bone[index(legs[s][2])];
         const Vec3 footForward = glm::normalize(ankle.rotation * glm::conjugate(rotationOf(rest_[foot])) * Vec3(0, 0, -1));
         reach(world, legs[s][0], legs[s][1], legs[s][2], ankle.position, 0.75 * footForward + 0.25 * hipsForward);

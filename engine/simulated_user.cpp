@@ -5,18 +5,6 @@
 
 namespace fa {
 
-Quat rotationBetween(const Vec3& a, const Vec3& b) {
-    const double c = glm::dot(a, b);
-    if (c < -1.0 + 1e-12) {
-        // Opposite: any axis perpendicular to a.
-        Vec3 axis = glm::cross(a, Vec3(1, 0, 0));
-        if (glm::length(axis) < 1e-6) axis = glm::cross(a, Vec3(0, 1, 0));
-        return glm::angleAxis(3.14159265358979323846, glm::normalize(axis));
-    }
-    const Vec3 axis = glm::cross(a, b);
-    return glm::normalize(Quat(1.0 + c, axis.x, axis.y, axis.z));
-}
-
 Quat yawRotation(double yaw) { return glm::angleAxis(yaw, Vec3(0, 1, 0)); }
 
 namespace {
@@ -89,7 +77,7 @@ void solveSimulatedBody(const SimulatedBody& body, const SimBodyState& st, SimJo
             j.foot[side] = ankle;
         } else {
             const Vec3 down = glm::normalize(leg.swing);
-            const Quat swing = rotationBetween(Vec3(0, -1, 0), down);
+            const Quat swing = shortestArc(Vec3(0, -1, 0), down);
             footRot = rp * swing;
             j.lowerLeg[side] = hip + thigh * (rp * down);
             // The knee bends backward: the shank turns toward the pelvis's back.

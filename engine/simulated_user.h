@@ -55,8 +55,6 @@ struct SimDevices {
 void solveSimulatedBody(const SimulatedBody& body, const SimBodyState& state, SimJoints& out_joints,
                         SimDevices& out_devices);
 
-// The rotation taking unit vector a onto unit vector b by the shortest arc.
-Quat rotationBetween(const Vec3& a, const Vec3& b);
 Quat yawRotation(double yaw);
 
 }  // namespace fa

@@ -1,7 +1,6 @@
 // The command line as a user meets it: exit statuses, one-line errors, files written whole.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +8,7 @@
 #include <set>
 #include <sstream>
 
+#include "command_support.h"
 #include "profile_io.h"
 
 namespace fa {
@@ -16,44 +16,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-    int status = -1;
-    std::string out, err;
-};
+using namespace testing_support;
 
+// Each command's output goes to a folder of the process's own, numbered in order.
 CommandResult run(const std::string& args) {
     static int counter = 0;
-    const fs::path dir = fs::temp_directory_path() / ("fa_cli_" + std::to_string(getpid()));
-    fs::create_directories(dir);
-    const fs::path out = dir / ("out" + std::to_string(counter));
-    const fs::path err = dir / ("err" + std::to_string(counter++));
-    const std::string command = std::string(FA_EXECUTABLE) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int raw = std::system(command.c_str());
-    CommandResult r;
-    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    auto slurp = [](const fs::path& p) {
-        std::ifstream in(p);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    };
-    r.out = slurp(out);
-    r.err = slurp(err);
-    return r;
+    const fs::path captures = fs::temp_directory_path() / ("fa_cli_" + std::to_string(getpid()));
+    fs::create_directories(captures);
+    return runFittedAvatars(args, captures, std::to_string(counter++));
 }
 
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("fa_cli_test_" + std::to_string(getpid()) + "_" +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-    std::string path(const std::string& name) const { return (dir / name).string(); }
-    fs::path dir;
-};
+class Cli : public ScratchDirTest {};
 
 TEST_F(Cli, SimulateThenCalibrate) {
     CommandResult s = run("simulate calibration --seed 3 --out " + path("rec.csv") + " --truth " + path("truth.csv"));

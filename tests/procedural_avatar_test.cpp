@@ -4,7 +4,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -16,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_support.h"
 #include "atomic_file.h"
 #include "avatar_gltf.h"
 #include "error.h"
@@ -27,7 +27,10 @@ namespace fa {
 namespace {
 
 namespace fs = std::filesystem;
+using testing_support::CommandResult;
 using testing_support::inputErrorOf;
+using testing_support::runFittedAvatars;
+using testing_support::ScratchDirTest;
 using ::testing::HasSubstr;
 
 constexpr double kMm = 0.001;
@@ -562,36 +565,9 @@ TEST(ProportionsFile, MakingAnAvatarChecksTheProportionsToo) {
 
 // ---- The verb --------------------------------------------------------------------------
 
-struct CommandResult {
-    int status = -1;
-    std::string out, err;
-};
+CommandResult run(const std::string& args, const fs::path& dir) { return runFittedAvatars(args, dir); }
 
-CommandResult run(const std::string& args, const fs::path& dir) {
-    const fs::path out = dir / "stdout", err = dir / "stderr";
-    const std::string command = std::string(FA_EXECUTABLE) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int raw = std::system(command.c_str());
-    auto slurp = [](const fs::path& p) {
-        std::ifstream in(p);
-        std::stringstream s;
-        s << in.rdbuf();
-        return s.str();
-    };
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
-}
-
-class MakeAvatarVerb : public ::testing::Test {
-protected:
-    void SetUp() override {
-        dir = fs::temp_directory_path() / ("fa_make_avatar_" + std::to_string(getpid()) + "_" +
-                                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-    }
-    void TearDown() override { fs::remove_all(dir); }
-    std::string path(const std::string& name) const { return (dir / name).string(); }
-    fs::path dir;
-};
+class MakeAvatarVerb : public ScratchDirTest {};
 
 TEST_F(MakeAvatarVerb, HelpListsThePresetsAndEveryField) {
     const CommandResult r = run("make-avatar --help", dir);

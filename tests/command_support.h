@@ -1,0 +1,52 @@
+#pragma once
+// Running the real fitted-avatars executable from a test, and a scratch folder per test: one
+// way for every command-line test. FA_EXECUTABLE is set by tests/CMakeLists.txt.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fa::testing_support {
+
+struct CommandResult {
+    int status = -1;  // exit status, -1 when the program did not exit normally
+    std::string out, err;
+};
+
+// Runs `fitted-avatars ARGS`, capturing stdout and stderr in files under captureDir named by tag.
+inline CommandResult runFittedAvatars(const std::string& args, const std::filesystem::path& captureDir,
+                                      const std::string& tag = "command") {
+    const std::filesystem::path out = captureDir / (tag + ".stdout"), err = captureDir / (tag + ".stderr");
+    const std::string command = std::string(FA_EXECUTABLE) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const int raw = std::system(command.c_str());
+    auto slurp = [](const std::filesystem::path& p) {
+        std::ifstream in(p);
+        std::stringstream s;
+        s << in.rdbuf();
+        return s.str();
+    };
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+// A fresh folder for each test, removed afterwards.
+class ScratchDirTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        dir = std::filesystem::temp_directory_path() /
+              ("fa_test_" + std::to_string(getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+        std::filesystem::remove_all(dir);
+        std::filesystem::create_directories(dir);
+    }
+    void TearDown() override { std::filesystem::remove_all(dir); }
+    std::string path(const std::string& name) const { return (dir / name).string(); }
+    std::filesystem::path dir;
+};
+
+}  // namespace fa::testing_support
