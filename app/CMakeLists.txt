@@ -1,15 +1,17 @@
 # The program a person runs: one executable, one verb per job.
 add_executable(fitted-avatars
   arguments.cpp
+  evaluation_report.cpp
   main.cpp
   verb_animate.cpp
   verb_calibrate.cpp
+  verb_evaluate.cpp
   verb_make_avatar.cpp
   verb_session.cpp
   verb_simulate.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_engine fa_calibration)
+target_link_libraries(fitted-avatars PRIVATE fa_engine fa_calibration fa::json)
 
 # The seed paper's ten avatars (section 4.1), made by the program itself at build time into the
 # build tree, never the source tree.

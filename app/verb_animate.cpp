@@ -1,15 +1,16 @@
 // `fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform]
 //  --out JOINTS.csv`
-#include <algorithm>
 #include <charconv>
 #include <cstdio>
 
 #include "arguments.h"
 #include "atomic_file.h"
 #include "avatar_source.h"
+#include "joints_csv.h"
 #include "pose_solver.h"
 #include "profile_io.h"
 #include "recording_io.h"
+#include "role_samples.h"
 #include "usage_error.h"
 #include "verbs.h"
 #include "walkin_offsets.h"
@@ -30,15 +31,6 @@ the measured joints where the profile has its T-pose record, else as the paper t
 )";
 
 namespace {
-
-const HumanBone kAlways[] = {
-    HumanBone::Hips, HumanBone::Spine, HumanBone::Chest, HumanBone::Neck, HumanBone::Head,
-    HumanBone::LeftUpperArm, HumanBone::LeftLowerArm, HumanBone::LeftHand,
-    HumanBone::RightUpperArm, HumanBone::RightLowerArm, HumanBone::RightHand,
-    HumanBone::LeftUpperLeg, HumanBone::LeftLowerLeg, HumanBone::LeftFoot,
-    HumanBone::RightUpperLeg, HumanBone::RightLowerLeg, HumanBone::RightFoot};
-const HumanBone kWherePresent[] = {HumanBone::UpperChest, HumanBone::LeftShoulder, HumanBone::RightShoulder,
-                                   HumanBone::LeftToes, HumanBone::RightToes};
 
 void appendNumber(std::string& out, double v) {
     char buffer[32];
@@ -67,16 +59,7 @@ int runAnimate(const VerbArgs& argv) {
     const std::string avatarName =
         args.value("--avatar").value_or(profile.offsets ? profile.offsets->avatar : std::string(kDefaultAvatar));
 
-    // The profile's roles name devices of this recording.
-    PerBodyPart<int> deviceOf;
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        deviceOf[part] = -1;
-        for (size_t d = 0; d < recording.devices.size(); ++d)
-            if (recording.devices[d].id == profile.roles[part]) deviceOf[part] = static_cast<int>(d);
-        if (deviceOf[part] < 0)
-            throw InputError(profilePath + ": roles." + bodyPartName(static_cast<BodyPart>(part)) + ": device '" +
-                             profile.roles[part] + "' is not in " + args.positionals()[0]);
-    }
+    const RoleSamples samples = samplesByRole(recording, profile, profilePath, args.positionals()[0]);
 
     const FittedSkeleton fitted = fitSkeleton(resolveAvatarSkeleton(avatarName), profile, method);
     const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
@@ -84,25 +67,13 @@ int runAnimate(const VerbArgs& argv) {
     const PoseSolver solver(fitted, offsets, profile, recording.wristOffset);
 
     std::string csv = "time,joint,x,y,z\n";
-    PerBodyPart<Pose> latest;
-    PerBodyPart<bool> seen{};
     std::vector<glm::dmat4> world;
-    std::vector<HumanBone> joints(std::begin(kAlways), std::end(kAlways));
-    for (HumanBone b : kWherePresent)
-        if (fitted.skeleton.has(b)) joints.push_back(b);
-    size_t samples = 0;
-    for (const Frame& frame : recording.frames) {
-        for (const DeviceSample& s : frame.samples)
-            for (int part = 0; part < kBodyPartCount; ++part)
-                if (deviceOf[part] == s.device) {
-                    latest[part] = s.pose;
-                    seen[part] = true;
-                }
-        if (std::find(seen.begin(), seen.end(), false) != seen.end()) continue;
-        solver.solve(latest, world);
+    const std::vector<HumanBone> joints = jointsCsvBones(fitted.skeleton);
+    for (size_t k = 0; k < samples.times.size(); ++k) {
+        solver.solve(samples.devices[k], world);
         for (HumanBone b : joints) {
             const Vec3 p(world[fitted.skeleton.bone[index(b)]][3]);
-            appendNumber(csv, frame.time);
+            appendNumber(csv, samples.times[k]);
             csv += ',';
             csv += humanBoneName(b);
             for (int i = 0; i < 3; ++i) {
@@ -111,11 +82,10 @@ int runAnimate(const VerbArgs& argv) {
             }
             csv += '\n';
         }
-        ++samples;
     }
     writeFileAtomically(out, csv);
     std::printf("animate: %s (%s) over %zu samples, %zu joints each, written to %s\n", avatarName.c_str(),
-                scalingMethodName(method), samples, joints.size(), out.c_str());
+                scalingMethodName(method), samples.times.size(), joints.size(), out.c_str());
     return 0;
 }
 

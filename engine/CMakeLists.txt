@@ -1,6 +1,7 @@
 # What runs every frame and talks to the outside: file formats, tracking sources (the
 # simulated user).
 add_library(fa_engine STATIC
+  accuracy_evaluation.cpp
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp
@@ -9,6 +10,7 @@ add_library(fa_engine STATIC
   calibration_truth.cpp
   glb_writer.cpp
   humanoid_mapping.cpp
+  joints_csv.cpp
   mesh_simplify.cpp
   pose_solver.cpp
   procedural_avatar.cpp
@@ -18,11 +20,13 @@ add_library(fa_engine STATIC
   procedural_proportions.cpp
   profile_io.cpp
   recording_io.cpp
+  role_samples.cpp
   simulated_body.cpp
   simulated_user.cpp
   simulation.cpp
   simulation_scripts.cpp
   skinning.cpp
+  svg_plot.cpp
   two_bone_ik.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

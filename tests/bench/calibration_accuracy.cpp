@@ -16,6 +16,7 @@
 #include "calibration_flow.h"
 #include "calibration_truth.h"
 #include "error.h"
+#include "random_users.h"
 #include "simulation.h"
 
 namespace {
@@ -25,21 +26,7 @@ using namespace fa;
 double gShrugScale = 1.0;
 
 SimulatedBody randomBody(std::uint64_t seed, int i, int users) {
-    std::mt19937_64 rng(seed * 7919 + 17);
-    auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
-    // Statures spread evenly from a 1.2 m child to a 2.1 m adult (eye height ~ 0.93 stature).
-    const double stature = 1.2 + 0.9 * (users > 1 ? i / double(users - 1) : 0.5);
-    SimulatedBody b = scaledStandardBody(0.93 * stature);
-    const double s = b.eyeHeight / 1.62;
-    b.shoulderWidth *= uniform(0.85, 1.15);
-    b.armLengthLeft *= uniform(0.93, 1.07);
-    b.armLengthRight = b.armLengthLeft + uniform(-0.02, 0.02) * s;  // asymmetric arms
-    b.hipHeight *= uniform(0.95, 1.05);
-    b.kneeHeight = b.hipHeight * uniform(0.52, 0.56);
-    b.neckBehindEyes *= uniform(0.85, 1.15);
-    b.neckBelowEyes *= uniform(0.9, 1.1);
-    b.shoulderRise = gShrugScale * uniform(0.008, 0.02) * s;
-    return b;
+    return bench::randomBody(seed, i, users, gShrugScale);
 }
 
 struct Result {

@@ -1,4 +1,4 @@
-// libFuzzer target for both file readers. InputError is the normal answer to bad bytes;
+// libFuzzer target for the file readers (recordings, profiles, JOINTS.csv). InputError is the normal answer to bad bytes;
 // any other exception, a crash, a sanitizer report, or a file that does not read back as it
 // was written is a bug.
 #include <cstddef>
@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "error.h"
+#include "joints_csv.h"
 #include "profile_io.h"
 #include "recording_io.h"
 
@@ -45,5 +46,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::string_view text(reinterpret_cast<const char*>(data), size);
     checkRoundTrip<fa::Recording>(text, "recording", fa::parseRecording, fa::formatRecording);
     checkRoundTrip<fa::Profile>(text, "profile", fa::parseProfile, fa::formatProfile);
+    // JOINTS.csv (evaluate's truth files) has no writer of its own to round-trip with: a table
+    // it accepts must hold what the reader promises.
+    try {
+        const fa::JointsTable t = fa::parseJointsCsv(text, "input");
+        for (size_t k = 0; k < t.times.size(); ++k) {
+            if (t.positions[k].size() != t.joints.size()) std::abort();
+            if (k > 0 && !(t.times[k] > t.times[k - 1])) std::abort();
+        }
+    } catch (const fa::InputError&) {
+    }
     return 0;
 }
