@@ -1,4 +1,12 @@
-# The program a person runs: one executable, one verb per job.
+# The program a person runs: one executable, one verb per job. What the verbs share and the
+# tests check on their own (the study's design and questionnaire) is a library.
+add_library(fa_app STATIC
+  questionnaire.cpp
+  study_design.cpp
+)
+target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fa_app PUBLIC fa_engine fa_calibration)
+
 add_executable(fitted-avatars
   arguments.cpp
   evaluation_report.cpp
@@ -11,7 +19,7 @@ add_executable(fitted-avatars
   verb_simulate.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_engine fa_calibration fa::json)
+target_link_libraries(fitted-avatars PRIVATE fa_app fa_engine fa_calibration fa::json)
 
 # The seed paper's ten avatars (section 4.1), made by the program itself at build time into the
 # build tree, never the source tree.

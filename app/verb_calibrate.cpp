@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "arguments.h"
+#include "plausibility.h"
 #include "avatar_coupling.h"
 #include "avatar_source.h"
 #include "calibration_flow.h"
@@ -60,6 +61,8 @@ int runCalibrate(const VerbArgs& argv) {
     const Recording recording = readRecording(args.positionals()[0]);
     auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
     Profile profile = calibrateRecording(recording, options, print);
+    for (const PlausibilityWarning& w : checkPlausibility(profile))
+        std::printf("warning: %s (%s); repeat step %s\n", w.message.c_str(), w.measurement.c_str(), w.repeatStep.c_str());
     coupleAvatar(profile, avatar, avatarName, ScalingMethod::Fitted, walkin, print);
     writeProfile(out, profile);
     std::printf("profile written to %s\n", out.c_str());

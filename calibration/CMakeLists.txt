@@ -8,6 +8,7 @@ add_library(fa_calibration STATIC
   linear_algebra.cpp
   measurements.cpp
   plane_fit.cpp
+  plausibility.cpp
   profile.cpp
   recording.cpp
   shoulder_fit.cpp

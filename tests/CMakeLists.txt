@@ -85,3 +85,9 @@ fa_test(evaluate_cli_test)
 target_link_libraries(evaluate_cli_test PRIVATE fa::json)
 target_compile_definitions(evaluate_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(evaluate_cli_test fitted-avatars)
+
+# The study (issue 7): questionnaire, Latin square, DA; and the profile's plausibility warnings.
+fa_test(study_test)
+target_link_libraries(study_test PRIVATE fa_app GTest::gmock)
+target_compile_definitions(study_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+fa_test(plausibility_test)

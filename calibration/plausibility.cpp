@@ -1,0 +1,79 @@
+#include "plausibility.h"
+
+#include <cmath>
+
+#include "text.h"
+
+namespace fa {
+
+namespace {
+
+constexpr const char* kTPose = "1, T-pose";
+constexpr const char* kArmCircles = "2a, arm circles";
+constexpr const char* kHeadRotations = "2b, head rotations";
+constexpr const char* kLegSwings = "2c, leg swings";
+
+}  // namespace
+
+std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
+    std::vector<PlausibilityWarning> out;
+    auto warn = [&](const char* field, std::string message, const char* step) {
+        out.push_back({field, std::move(message), step});
+    };
+    const Measurements& m = p.measurements;
+    const double stature = m.eyeHeight / 0.936;
+    if (!(m.eyeHeight > 0.8 && m.eyeHeight < 2.4))
+        warn("measurements.eye_height", "eye height " + centimetres(m.eyeHeight) + " is outside 80-240 cm", kTPose);
+
+    const double arms[2] = {m.armLengthLeft, m.armLengthRight};
+    const char* armFields[2] = {"measurements.arm_length_left", "measurements.arm_length_right"};
+    for (int s = 0; s < 2; ++s) {
+        const char* side = s ? "right" : "left";
+        if (arms[s] > stature)
+            warn(armFields[s], formatText("%s arm %s is longer than the user is tall (about %s)", side,
+                                          centimetres(arms[s]).c_str(), centimetres(stature).c_str()),
+                 kArmCircles);
+        else if (arms[s] < 0.2 * stature)
+            warn(armFields[s], formatText("%s arm %s is shorter than a fifth of the user's height", side,
+                                          centimetres(arms[s]).c_str()),
+                 kArmCircles);
+    }
+    if (std::abs(m.armLengthLeft - m.armLengthRight) > 0.08)
+        warn("measurements.arm_length_left",
+             "the arms differ by " + centimetres(std::abs(m.armLengthLeft - m.armLengthRight)) +
+                 " (more than 8 cm): one arm was probably bent while circling",
+             kArmCircles);
+    if (m.shoulderWidth > m.armLengthLeft + m.armLengthRight)
+        warn("measurements.shoulder_width",
+             "shoulders " + centimetres(m.shoulderWidth) + " apart are wider than both arms together (" +
+                 centimetres(m.armLengthLeft + m.armLengthRight) + ")",
+             kArmCircles);
+    else if (m.shoulderWidth < 0.08 * stature || m.shoulderWidth > 0.35 * stature)
+        warn("measurements.shoulder_width",
+             "shoulders " + centimetres(m.shoulderWidth) + " apart are outside 8-35 % of the user's height", kArmCircles);
+
+    // The neck sphere's radius is the HMD's distance from the neck's centre of rotation: about
+    // 14 cm on an adult. A head that did not turn leaves a tiny cap and a wild radius.
+    if (const auto& neck = p.fit[static_cast<int>(FitName::Neck)]) {
+        if (neck->radius < 0.05 || neck->radius > 0.35)
+            warn("fit.neck", "the head's centre of rotation is " + centimetres(neck->radius) +
+                                 " from the headset (expected 5-35 cm): the head did not turn enough",
+                 kHeadRotations);
+    } else {
+        warn("fit.neck", "head rotations were skipped: the neck and head centre are the documented defaults",
+             kHeadRotations);
+    }
+    if (!(m.neckLength > 0.0 && m.neckLength < 0.3))
+        warn("measurements.neck_length", "neck length " + centimetres(m.neckLength) + " is outside 0-30 cm",
+             kHeadRotations);
+    if (!(m.torsoLength > 0.1 * stature && m.torsoLength < 0.5 * stature))
+        warn("measurements.torso_length",
+             "torso length " + centimetres(m.torsoLength) + " is outside 10-50 % of the user's height", kArmCircles);
+    if (p.hips && std::abs(p.hips->leftLegLength - p.hips->rightLegLength) > 0.05)
+        warn("hips", "the legs differ by " + centimetres(std::abs(p.hips->leftLegLength - p.hips->rightLegLength)) +
+                         " (more than 5 cm): a knee was probably bent while swinging",
+             kLegSwings);
+    return out;
+}
+
+}  // namespace fa

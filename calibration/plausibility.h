@@ -1,0 +1,22 @@
+#pragma once
+// Measurements no body has: the warnings a session shows when calibration ends, each with the
+// step to repeat (issue 7; the checks are loose on purpose: children, tall adults and
+// asymmetric arms pass, a mis-circled arm or a head that never turned does not).
+#include <string>
+#include <vector>
+
+#include "profile.h"
+
+namespace fa {
+
+struct PlausibilityWarning {
+    std::string measurement;  // the profile's field, "measurements.arm_length_left"
+    std::string message;      // what is wrong, in words and centimetres
+    std::string repeatStep;   // "2a, arm circles"
+};
+
+// Nothing when every measurement is plausible. Stature is taken as eye height / 0.936 (the
+// standard body's ratio).
+std::vector<PlausibilityWarning> checkPlausibility(const Profile& profile);
+
+}  // namespace fa

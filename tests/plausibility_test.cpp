@@ -1,0 +1,62 @@
+// The warnings a session shows when a measurement is implausible, each naming the step to redo.
+#include <gtest/gtest.h>
+
+#include "calibration_flow.h"
+#include "plausibility.h"
+#include "simulation.h"
+
+namespace fa {
+namespace {
+
+Profile plausibleAdult() {
+    Profile p;
+    Measurements& m = p.measurements;
+    m.eyeHeight = 1.62;
+    m.armLengthLeft = m.armLengthRight = 0.58;
+    m.shoulderWidth = 0.37;
+    m.neckLength = 0.07;
+    m.torsoLength = 0.50;
+    p.fit[static_cast<int>(FitName::Neck)] = FitSummary{60, 0.14, 0.002, 3.0};
+    return p;
+}
+
+bool warnsAbout(const Profile& p, const std::string& field, const std::string& step) {
+    for (const PlausibilityWarning& w : checkPlausibility(p))
+        if (w.measurement == field && w.repeatStep == step && !w.message.empty()) return true;
+    return false;
+}
+
+TEST(Plausibility, ASimulatedCalibrationHasNoWarnings) {
+    for (std::uint64_t seed : {1, 2, 3}) {
+        const Profile p = calibrateRecording(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording, {});
+        for (const PlausibilityWarning& w : checkPlausibility(p)) ADD_FAILURE() << seed << ": " << w.message;
+    }
+    EXPECT_TRUE(checkPlausibility(plausibleAdult()).empty());
+}
+
+TEST(Plausibility, EachImplausibleMeasurementNamesItsStep) {
+    Profile p = plausibleAdult();
+    p.measurements.armLengthLeft = 1.9;  // longer than the user is tall
+    EXPECT_TRUE(warnsAbout(p, "measurements.arm_length_left", "2a, arm circles"));
+    p = plausibleAdult();
+    p.measurements.shoulderWidth = 1.3;  // wider than both arms
+    EXPECT_TRUE(warnsAbout(p, "measurements.shoulder_width", "2a, arm circles"));
+    p = plausibleAdult();
+    p.measurements.armLengthRight = 0.45;  // arms 13 cm apart
+    EXPECT_TRUE(warnsAbout(p, "measurements.arm_length_left", "2a, arm circles"));
+    p = plausibleAdult();
+    p.fit[static_cast<int>(FitName::Neck)]->radius = 0.9;  // a head that did not turn
+    EXPECT_TRUE(warnsAbout(p, "fit.neck", "2b, head rotations"));
+    p = plausibleAdult();
+    p.fit[static_cast<int>(FitName::Neck)].reset();  // skipped: defaults, said so
+    EXPECT_TRUE(warnsAbout(p, "fit.neck", "2b, head rotations"));
+    p = plausibleAdult();
+    p.measurements.eyeHeight = 0.5;
+    EXPECT_TRUE(warnsAbout(p, "measurements.eye_height", "1, T-pose"));
+    p = plausibleAdult();
+    p.hips = HipsInRoot{{}, {}, 0.80, 0.90};
+    EXPECT_TRUE(warnsAbout(p, "hips", "2c, leg swings"));
+}
+
+}  // namespace
+}  // namespace fa
