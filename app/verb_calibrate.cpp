@@ -3,10 +3,10 @@
 #include <cstdio>
 
 #include "arguments.h"
-#include "plausibility.h"
 #include "avatar_coupling.h"
 #include "avatar_source.h"
 #include "calibration_flow.h"
+#include "plausibility.h"
 #include "profile_io.h"
 #include "recording_io.h"
 #include "usage_error.h"
