@@ -1,8 +1,10 @@
 # The program a person runs: one executable, one verb per job. What the verbs share and the
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
+  basketball_game.cpp
   questionnaire.cpp
   study_design.cpp
+  touch_prompts.cpp
 )
 target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_app PUBLIC fa_engine fa_calibration)
