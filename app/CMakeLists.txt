@@ -5,11 +5,12 @@ add_executable(fitted-avatars
   verb_animate.cpp
   verb_calibrate.cpp
   verb_make_avatar.cpp
+  verb_render.cpp
   verb_session.cpp
   verb_simulate.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_engine fa_calibration)
+target_link_libraries(fitted-avatars PRIVATE fa_render fa_engine fa_calibration)
 
 # The seed paper's ten avatars (section 4.1), made by the program itself at build time into the
 # build tree, never the source tree.

@@ -20,7 +20,7 @@ usage: fitted-avatars [VERB] [ARGS...]     (every verb takes --help)
   calibrate     steps 1 to 4 of the seed paper on a recording, writing a body profile
   animate       drive an avatar from a recording, writing every joint
   evaluate      the paper's accuracy evaluation           (not implemented yet)
-  render        a picture of a recorded moment            (not implemented yet)
+  render        a picture of a recorded moment: mirror, top or first-person view
   make-avatar   a procedural humanoid as a skinned glTF
 
 Exit status: 0 done, 2 bad arguments or bad input (one line on stderr naming the file, the
@@ -51,7 +51,8 @@ int main(int argc, char** argv) {
         if (verb == "calibrate") return fa::runCalibrate(args);
         if (verb == "make-avatar") return fa::runMakeAvatar(args);
         if (verb == "animate") return fa::runAnimate(args);
-        if (verb == "evaluate" || verb == "render") return notYet(verb);
+        if (verb == "render") return fa::runRender(args);
+        if (verb == "evaluate") return notYet(verb);
         std::fprintf(stderr, "fitted-avatars: unknown verb '%s'; try fitted-avatars --help\n", verb.c_str());
         return 2;
     } catch (const fa::UsageError& e) {

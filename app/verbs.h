@@ -13,5 +13,6 @@ int runSimulate(const VerbArgs& args);
 int runCalibrate(const VerbArgs& args);
 int runAnimate(const VerbArgs& args);
 int runMakeAvatar(const VerbArgs& args);
+int runRender(const VerbArgs& args);
 
 }  // namespace fa

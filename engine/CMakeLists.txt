@@ -27,3 +27,5 @@ add_library(fa_engine STATIC
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)
+# The Vulkan renderer, a library of its own: what needs no GPU does not link Vulkan.
+add_subdirectory(render)

@@ -1,0 +1,42 @@
+# The Vulkan renderer (issue 5), on the Vulkan API itself: context and device selection, a
+# small memory arena, the offscreen target with readback, GPU skinning, the room, the devices,
+# the planar mirror, the cameras and PNG output.
+find_package(Vulkan REQUIRED)
+find_program(FA_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+
+# GLSL in shaders/ to SPIR-V at build time, each as a C array in a generated header that
+# pipelines.cpp includes: the executable carries its shaders, nothing is installed beside it.
+# A shader that does not compile fails the build.
+set(fa_shader_headers)
+foreach(shader scene.vert skinned.vert lit.frag mirror.frag)
+  string(REPLACE "." "_" symbol ${shader})
+  set(source ${PROJECT_SOURCE_DIR}/shaders/${shader})
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/shaders/${symbol}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/shaders
+    COMMAND ${FA_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 --vn fa_spv_${symbol} -o ${header} ${source}
+    DEPENDS ${source}
+    COMMENT "glslangValidator ${shader}"
+    VERBATIM)
+  list(APPEND fa_shader_headers ${header})
+endforeach()
+
+add_library(fa_render STATIC
+  camera.cpp
+  gpu_context.cpp
+  gpu_memory.cpp
+  pipelines.cpp
+  png_file.cpp
+  render_formats.cpp
+  render_target.cpp
+  renderer.cpp
+  scene_geometry.cpp
+  stage_scene.cpp
+  vk_check.cpp
+  ${fa_shader_headers}
+)
+target_include_directories(fa_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(fa_render PUBLIC fa_engine Vulkan::Vulkan)
+# Vulkan's idiom `VkXInfo info{VK_STRUCTURE_TYPE_X}` zero-fills the rest on purpose.
+target_compile_options(fa_render PRIVATE -Wno-missing-field-initializers)

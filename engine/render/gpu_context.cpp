@@ -1,0 +1,243 @@
+#include "gpu_context.h"
+
+#include <cstring>
+
+#include "render_formats.h"
+
+namespace fa::render {
+namespace {
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onDebugMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                              VkDebugUtilsMessageTypeFlagsEXT,
+                                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
+    static_cast<ValidationLog*>(user)->record(severity, data && data->pMessage ? data->pMessage : "(no message)");
+    return VK_FALSE;  // never abort the call: the count is what fails a test
+}
+
+bool hasLayer(const char* name) {
+    uint32_t n = 0;
+    vkEnumerateInstanceLayerProperties(&n, nullptr);
+    std::vector<VkLayerProperties> layers(n);
+    vkEnumerateInstanceLayerProperties(&n, layers.data());
+    for (const auto& l : layers)
+        if (std::strcmp(l.layerName, name) == 0) return true;
+    return false;
+}
+
+bool hasInstanceExtension(const char* name) {
+    uint32_t n = 0;
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> exts(n);
+    vkEnumerateInstanceExtensionProperties(nullptr, &n, exts.data());
+    for (const auto& e : exts)
+        if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+}
+
+int typeRank(VkPhysicalDeviceType type) {
+    switch (type) {
+    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return 4;
+    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return 3;
+    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return 2;
+    case VK_PHYSICAL_DEVICE_TYPE_CPU: return 1;
+    default: return 0;
+    }
+}
+
+int graphicsFamily(VkPhysicalDevice pd) {
+    uint32_t n = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
+    std::vector<VkQueueFamilyProperties> families(n);
+    vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
+    for (uint32_t i = 0; i < n; ++i)
+        if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return static_cast<int>(i);
+    return -1;
+}
+
+}  // namespace
+
+void ValidationLog::record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message) {
+    const bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    const bool warning = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT;
+    if (!error && !warning) return;
+    std::lock_guard lock(mutex_);
+    ++count_;
+    messages_.push_back(std::string(error ? "error: " : "warning: ") + message);
+}
+
+int ValidationLog::warningsAndErrors() const {
+    std::lock_guard lock(mutex_);
+    return count_;
+}
+
+std::vector<std::string> ValidationLog::messages() const {
+    std::lock_guard lock(mutex_);
+    return messages_;
+}
+
+int chooseDevice(const std::vector<DeviceCandidate>& candidates, std::string& out_reason) {
+    int best = -1;
+    out_reason.clear();
+    for (size_t i = 0; i < candidates.size(); ++i) {
+        const DeviceCandidate& c = candidates[i];
+        const char* missing = !c.hasGraphicsQueue ? "no graphics queue"
+                              : !c.hasClipDistance ? "no shaderClipDistance"
+                              : !c.hasFormats      ? "no RGBA8 sRGB colour or depth-stencil attachment format"
+                                                   : nullptr;
+        if (missing) {
+            out_reason += (out_reason.empty() ? "" : "; ") + c.name + ": " + missing;
+            continue;
+        }
+        if (best < 0 || typeRank(c.type) > typeRank(candidates[best].type)) best = static_cast<int>(i);
+    }
+    if (best < 0 && candidates.empty()) out_reason = "the Vulkan loader found no physical device";
+    return best;
+}
+
+GpuContext::~GpuContext() {
+    if (device_) {
+        vkDeviceWaitIdle(device_);
+        if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
+        vkDestroyDevice(device_, nullptr);
+    }
+    if (messenger_) {
+        auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+        if (destroy) destroy(instance_, messenger_, nullptr);
+    }
+    if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+VkCommandBuffer GpuContext::beginOneShot() const {
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = commandPool_;
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    vkCheck(vkAllocateCommandBuffers(device_, &alloc, &cmd), "vkAllocateCommandBuffers");
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vkCheck(vkBeginCommandBuffer(cmd, &begin), "vkBeginCommandBuffer");
+    return cmd;
+}
+
+void GpuContext::endOneShotAndWait(VkCommandBuffer cmd) const {
+    struct Free {
+        const GpuContext* c;
+        VkCommandBuffer cmd;
+        ~Free() { vkFreeCommandBuffers(c->device_, c->commandPool_, 1, &cmd); }
+    } free{this, cmd};
+    vkCheck(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
+    VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    VkFence fence = VK_NULL_HANDLE;
+    vkCheck(vkCreateFence(device_, &fenceInfo, nullptr, &fence), "vkCreateFence");
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    VkResult r = vkQueueSubmit(queue_, 1, &submit, fence);
+    if (r == VK_SUCCESS) r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
+    vkDestroyFence(device_, fence, nullptr);
+    vkCheck(r, "vkQueueSubmit / vkWaitForFences");
+}
+
+Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
+    using Result = Built<std::unique_ptr<GpuContext>>;
+    std::unique_ptr<GpuContext> ctx(new GpuContext());
+    try {
+        std::vector<const char*> layers, extensions;
+        if (validation_) {
+            if (!hasLayer("VK_LAYER_KHRONOS_validation"))
+                return Result::fail("validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                                    "(Debian: vulkan-validationlayers)");
+            if (!hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
+                return Result::fail("validation requested but " VK_EXT_DEBUG_UTILS_EXTENSION_NAME " is missing");
+            layers.push_back("VK_LAYER_KHRONOS_validation");
+            extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+        }
+        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+        app.pApplicationName = "fitted-avatars";
+        app.pEngineName = "fitted-avatars";
+        app.apiVersion = VK_API_VERSION_1_1;
+        VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+        messengerInfo.messageSeverity =
+            VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+        messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                                    VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+        messengerInfo.pfnUserCallback = onDebugMessage;
+        messengerInfo.pUserData = &ctx->log_;
+        VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+        // Chained so that instance creation and destruction are validated too.
+        if (validation_) info.pNext = &messengerInfo;
+        info.pApplicationInfo = &app;
+        info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+        info.ppEnabledLayerNames = layers.data();
+        info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+        info.ppEnabledExtensionNames = extensions.data();
+        const VkResult created = vkCreateInstance(&info, nullptr, &ctx->instance_);
+        if (created != VK_SUCCESS) {
+            ctx->instance_ = VK_NULL_HANDLE;
+            return Result::fail(std::string("no Vulkan device: vkCreateInstance failed [") + vkResultName(created) +
+                                "] (no Vulkan driver installed, or VK_ICD_FILENAMES names none)");
+        }
+        if (validation_) {
+            auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+                vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
+            if (!create) return Result::fail("vkCreateDebugUtilsMessengerEXT is not available");
+            vkCheck(create(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_), "vkCreateDebugUtilsMessengerEXT");
+        }
+
+        uint32_t n = 0;
+        const VkResult listed = vkEnumeratePhysicalDevices(ctx->instance_, &n, nullptr);
+        if (listed != VK_SUCCESS && listed != VK_INCOMPLETE)
+            return Result::fail(std::string("no Vulkan device: vkEnumeratePhysicalDevices failed [") +
+                                vkResultName(listed) + "]");
+        std::vector<VkPhysicalDevice> devices(n);
+        if (n) vkCheck(vkEnumeratePhysicalDevices(ctx->instance_, &n, devices.data()), "vkEnumeratePhysicalDevices");
+        std::vector<DeviceCandidate> candidates;
+        for (VkPhysicalDevice pd : devices) {
+            VkPhysicalDeviceProperties props;
+            vkGetPhysicalDeviceProperties(pd, &props);
+            VkPhysicalDeviceFeatures features;
+            vkGetPhysicalDeviceFeatures(pd, &features);
+            DeviceCandidate c;
+            c.name = props.deviceName;
+            c.type = props.deviceType;
+            c.hasGraphicsQueue = graphicsFamily(pd) >= 0;
+            c.hasClipDistance = features.shaderClipDistance;
+            c.hasFormats = supportsColourTarget(pd) && chooseDepthStencilFormat(pd) != VK_FORMAT_UNDEFINED;
+            candidates.push_back(c);
+        }
+        std::string reason;
+        const int chosen = chooseDevice(candidates, reason);
+        if (chosen < 0) return Result::fail("no Vulkan device: " + reason);
+        ctx->physical_ = devices[chosen];
+        ctx->deviceName_ = candidates[chosen].name;
+        ctx->deviceType_ = candidates[chosen].type;
+        ctx->depthStencilFormat_ = chooseDepthStencilFormat(ctx->physical_);
+        ctx->queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx->physical_));
+
+        const float priority = 1.0f;
+        VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+        queueInfo.queueFamilyIndex = ctx->queueFamily_;
+        queueInfo.queueCount = 1;
+        queueInfo.pQueuePriorities = &priority;
+        VkPhysicalDeviceFeatures enabled{};
+        enabled.shaderClipDistance = VK_TRUE;
+        VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+        deviceInfo.queueCreateInfoCount = 1;
+        deviceInfo.pQueueCreateInfos = &queueInfo;
+        deviceInfo.pEnabledFeatures = &enabled;
+        vkCheck(vkCreateDevice(ctx->physical_, &deviceInfo, nullptr, &ctx->device_), "vkCreateDevice");
+        vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
+        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+        poolInfo.queueFamilyIndex = ctx->queueFamily_;
+        vkCheck(vkCreateCommandPool(ctx->device_, &poolInfo, nullptr, &ctx->commandPool_), "vkCreateCommandPool");
+    } catch (const GpuError& e) {
+        return Result::fail(e.what());
+    }
+    return Result::ok(std::move(ctx));
+}
+
+}  // namespace fa::render

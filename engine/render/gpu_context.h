@@ -1,0 +1,106 @@
+#pragma once
+// The Vulkan instance, the chosen physical device, its logical device and one graphics queue:
+// what every other part of the renderer is built on. Built by GpuContextBuilder, which returns
+// the context or the reason there is none (no Vulkan driver, no usable device), so a headless
+// program can say so and exit rather than crash.
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "vk_check.h"
+
+namespace fa::render {
+
+// What the debug-utils messenger reported. Every warning and error is counted: a test that ran
+// with validation fails on any of them.
+class ValidationLog {
+public:
+    void record(VkDebugUtilsMessageSeverityFlagBitsEXT severity, const char* message);
+    int warningsAndErrors() const;
+    std::vector<std::string> messages() const;  // "warning: ..." / "error: ..."
+
+private:
+    mutable std::mutex mutex_;
+    int count_ = 0;
+    std::vector<std::string> messages_;
+};
+
+// One physical device as the selection sees it; a plain struct so the choice can be tested
+// against made-up devices (vk-bootstrap's fake-device tests).
+struct DeviceCandidate {
+    std::string name;
+    VkPhysicalDeviceType type = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    bool hasGraphicsQueue = false;
+    bool hasClipDistance = false;   // the mirror's clip plane needs it
+    bool hasFormats = false;        // the colour and depth-stencil formats of render_target.h
+};
+
+// Index of the best usable candidate: a discrete GPU, else integrated, else virtual, else a
+// CPU implementation (lavapipe). -1 when none is usable; out_reason then says why.
+int chooseDevice(const std::vector<DeviceCandidate>& candidates, std::string& out_reason);
+
+class GpuContext {
+public:
+    ~GpuContext();
+    GpuContext(const GpuContext&) = delete;
+    GpuContext& operator=(const GpuContext&) = delete;
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physicalDevice() const { return physical_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    VkCommandPool commandPool() const { return commandPool_; }
+    const std::string& deviceName() const { return deviceName_; }
+    VkPhysicalDeviceType deviceType() const { return deviceType_; }
+    VkFormat depthStencilFormat() const { return depthStencilFormat_; }
+    bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+    // Empty unless validation was requested.
+    const ValidationLog& validation() const { return log_; }
+
+    // Records commands into a fresh command buffer, submits them and waits for the queue.
+    template <class Record>
+    void submitAndWait(Record record) const {
+        VkCommandBuffer cmd = beginOneShot();
+        record(cmd);
+        endOneShotAndWait(cmd);
+    }
+
+private:
+    friend class GpuContextBuilder;
+    GpuContext() = default;
+    VkCommandBuffer beginOneShot() const;
+    void endOneShotAndWait(VkCommandBuffer cmd) const;
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    VkCommandPool commandPool_ = VK_NULL_HANDLE;
+    std::string deviceName_;
+    VkPhysicalDeviceType deviceType_ = VK_PHYSICAL_DEVICE_TYPE_OTHER;
+    VkFormat depthStencilFormat_ = VK_FORMAT_UNDEFINED;
+    ValidationLog log_;  // the messenger's user data: the context never moves (unique_ptr)
+};
+
+class GpuContextBuilder {
+public:
+    // VK_LAYER_KHRONOS_validation and a debug-utils messenger counting warnings and errors.
+    // When the layer is not installed, build() fails saying so.
+    GpuContextBuilder& requestValidation(bool on) {
+        validation_ = on;
+        return *this;
+    }
+    Built<std::unique_ptr<GpuContext>> build() const;
+
+private:
+    bool validation_ = false;
+};
+
+}  // namespace fa::render

@@ -1,0 +1,207 @@
+#include "pipelines.h"
+
+#include <cstddef>
+#include <cstdint>
+
+#include "avatar.h"
+#include "gpu_context.h"
+#include "scene_geometry.h"
+
+// SPIR-V made from shaders/*.{vert,frag} by glslangValidator at build time
+// (engine/render/CMakeLists.txt): embedded, so the executable needs no files beside it.
+#include "shaders/lit_frag.h"
+#include "shaders/mirror_frag.h"
+#include "shaders/scene_vert.h"
+#include "shaders/skinned_vert.h"
+
+namespace fa::render {
+namespace {
+
+enum class Stencil { Off, WriteOne, EqualOne };
+
+struct PipelineDesc {
+    bool skinned = false;
+    bool glass = false;  // mirror.frag, else lit.frag
+    bool mirrored = false;
+    bool depthTest = true, depthWrite = true;
+    bool colourWrite = true, blend = false;
+    Stencil stencil = Stencil::Off;
+};
+
+VkShaderModule makeModule(VkDevice device, const uint32_t* code, size_t bytes) {
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = bytes;
+    info.pCode = code;
+    VkShaderModule m = VK_NULL_HANDLE;
+    vkCheck(vkCreateShaderModule(device, &info, nullptr, &m), "vkCreateShaderModule");
+    return m;
+}
+
+VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass, VkShaderModule vert,
+                        VkShaderModule frag, const PipelineDesc& d) {
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert,
+                 "main", nullptr};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag,
+                 "main", nullptr};
+
+    VkVertexInputBindingDescription binding{};
+    VkVertexInputAttributeDescription attributes[4]{};
+    uint32_t attributeCount = 0;
+    if (d.skinned) {
+        binding = {0, sizeof(AvatarVertex), VK_VERTEX_INPUT_RATE_VERTEX};
+        attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(AvatarVertex, position)};
+        attributes[1] = {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(AvatarVertex, normal)};
+        attributes[2] = {2, 0, VK_FORMAT_R16G16B16A16_UINT, offsetof(AvatarVertex, joints)};
+        attributes[3] = {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(AvatarVertex, weights)};
+        attributeCount = 4;
+    } else {
+        binding = {0, sizeof(SceneVertex), VK_VERTEX_INPUT_RATE_VERTEX};
+        attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(SceneVertex, position)};
+        attributes[1] = {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(SceneVertex, normal)};
+        attributes[2] = {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(SceneVertex, colour)};
+        attributeCount = 3;
+    }
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    vertexInput.vertexBindingDescriptionCount = 1;
+    vertexInput.pVertexBindingDescriptions = &binding;
+    vertexInput.vertexAttributeDescriptionCount = attributeCount;
+    vertexInput.pVertexAttributeDescriptions = attributes;
+
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    // Counter-clockwise triangles (glTF's front faces) stay counter-clockwise on screen: the
+    // projection's Y flip (camera.h) and Vulkan's downward framebuffer Y cancel. The reflection
+    // mirrors the picture, so there the front faces are the clockwise ones.
+    raster.frontFace = d.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = d.depthTest;
+    depth.depthWriteEnable = d.depthWrite;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    depth.stencilTestEnable = d.stencil != Stencil::Off;
+    VkStencilOpState s{};
+    s.reference = 1;
+    s.compareMask = 0xff;
+    s.writeMask = d.stencil == Stencil::WriteOne ? 0xff : 0;
+    s.compareOp = d.stencil == Stencil::EqualOne ? VK_COMPARE_OP_EQUAL : VK_COMPARE_OP_ALWAYS;
+    s.passOp = d.stencil == Stencil::WriteOne ? VK_STENCIL_OP_REPLACE : VK_STENCIL_OP_KEEP;
+    s.failOp = VK_STENCIL_OP_KEEP;
+    s.depthFailOp = VK_STENCIL_OP_KEEP;
+    depth.front = s;
+    depth.back = s;
+
+    VkPipelineColorBlendAttachmentState blend{};
+    blend.colorWriteMask = d.colourWrite ? (VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                            VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT)
+                                         : 0;
+    blend.blendEnable = d.blend;
+    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    blend.colorBlendOp = VK_BLEND_OP_ADD;
+    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
+    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    blend.alphaBlendOp = VK_BLEND_OP_ADD;
+    VkPipelineColorBlendStateCreateInfo blending{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blending.attachmentCount = 1;
+    blending.pAttachments = &blend;
+
+    const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamics;
+
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blending;
+    info.pDynamicState = &dynamic;
+    info.layout = layout;
+    info.renderPass = renderPass;
+    info.subpass = 0;
+    VkPipeline p = VK_NULL_HANDLE;
+    vkCheck(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &p), "vkCreateGraphicsPipelines");
+    return p;
+}
+
+}  // namespace
+
+Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass) : context_(context) {
+    const VkDevice device = context.device();
+    VkShaderModule modules[4] = {};
+    try {
+        VkDescriptorSetLayoutBinding palette{};
+        palette.binding = 0;
+        palette.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        palette.descriptorCount = 1;
+        palette.stageFlags = VK_SHADER_STAGE_VERTEX_BIT;
+        VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        setInfo.bindingCount = 1;
+        setInfo.pBindings = &palette;
+        vkCheck(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_), "vkCreateDescriptorSetLayout");
+        VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(PushConstants)};
+        VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        layoutInfo.setLayoutCount = 1;
+        layoutInfo.pSetLayouts = &setLayout_;
+        layoutInfo.pushConstantRangeCount = 1;
+        layoutInfo.pPushConstantRanges = &push;
+        vkCheck(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
+
+        modules[0] = makeModule(device, fa_spv_scene_vert, sizeof(fa_spv_scene_vert));
+        modules[1] = makeModule(device, fa_spv_skinned_vert, sizeof(fa_spv_skinned_vert));
+        modules[2] = makeModule(device, fa_spv_lit_frag, sizeof(fa_spv_lit_frag));
+        modules[3] = makeModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag));
+
+        auto build = [&](Pass pass, PipelineDesc d) {
+            pipelines_[static_cast<int>(pass)] = makePipeline(device, layout_, renderPass, d.skinned ? modules[1] : modules[0],
+                                                              d.glass ? modules[3] : modules[2], d);
+        };
+        build(Pass::Scene, {});
+        build(Pass::SceneMirrored, {.mirrored = true, .stencil = Stencil::EqualOne});
+        build(Pass::SceneOnTop, {.depthTest = false, .depthWrite = false});
+        build(Pass::Avatar, {.skinned = true});
+        build(Pass::AvatarMirrored, {.skinned = true, .mirrored = true, .stencil = Stencil::EqualOne});
+        build(Pass::MirrorMask, {.glass = true, .depthWrite = false, .colourWrite = false, .stencil = Stencil::WriteOne});
+        build(Pass::MirrorGlass, {.glass = true, .blend = true, .stencil = Stencil::EqualOne});
+    } catch (...) {
+        for (VkShaderModule m : modules)
+            if (m) vkDestroyShaderModule(device, m, nullptr);
+        destroy();
+        throw;
+    }
+    for (VkShaderModule m : modules) vkDestroyShaderModule(device, m, nullptr);
+}
+
+Pipelines::~Pipelines() { destroy(); }
+
+void Pipelines::destroy() {
+    const VkDevice device = context_.device();
+    for (VkPipeline& p : pipelines_) {
+        if (p) vkDestroyPipeline(device, p, nullptr);
+        p = VK_NULL_HANDLE;
+    }
+    if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
+    if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
+    layout_ = VK_NULL_HANDLE;
+    setLayout_ = VK_NULL_HANDLE;
+}
+
+}  // namespace fa::render

@@ -1,0 +1,126 @@
+#include "render_target.h"
+
+#include <cstring>
+
+#include "gpu_context.h"
+#include "render_formats.h"
+
+namespace fa::render {
+
+OffscreenTarget::OffscreenTarget(const GpuContext& context, GpuArena& arena, uint32_t width, uint32_t height)
+    : context_(context), width_(width), height_(height) {
+    try {
+        colour_ = createImage(context, arena, width, height, kColourFormat,
+                              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                              VK_IMAGE_ASPECT_COLOR_BIT);
+        depth_ = createImage(context, arena, width, height, context.depthStencilFormat(),
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                             VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+        readback_ = createBuffer(context, arena, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 MemoryUse::HostVisible);
+
+        VkAttachmentDescription attachments[2]{};
+        attachments[0].format = kColourFormat;
+        attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+        attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        attachments[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+        attachments[1].format = context.depthStencilFormat();
+        attachments[1].samples = VK_SAMPLE_COUNT_1_BIT;
+        attachments[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[1].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+        VkSubpassDescription subpass{};
+        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        subpass.colorAttachmentCount = 1;
+        subpass.pColorAttachments = &colourRef;
+        subpass.pDepthStencilAttachment = &depthRef;
+        // Each picture reuses the attachments: its clears wait for the previous picture's
+        // writes and copy; the copy after the pass waits for this pass's colour writes.
+        VkSubpassDependency deps[2]{};
+        deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
+        deps[0].dstSubpass = 0;
+        deps[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
+                               VK_PIPELINE_STAGE_TRANSFER_BIT;
+        deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+        deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                                VK_ACCESS_TRANSFER_READ_BIT;
+        deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        deps[1].srcSubpass = 0;
+        deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
+        deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+        deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+        deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
+        VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+        rp.attachmentCount = 2;
+        rp.pAttachments = attachments;
+        rp.subpassCount = 1;
+        rp.pSubpasses = &subpass;
+        rp.dependencyCount = 2;
+        rp.pDependencies = deps;
+        vkCheck(vkCreateRenderPass(context.device(), &rp, nullptr, &renderPass_), "vkCreateRenderPass");
+
+        VkImageView views[2] = {colour_.view, depth_.view};
+        VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        fb.renderPass = renderPass_;
+        fb.attachmentCount = 2;
+        fb.pAttachments = views;
+        fb.width = width;
+        fb.height = height;
+        fb.layers = 1;
+        vkCheck(vkCreateFramebuffer(context.device(), &fb, nullptr, &framebuffer_), "vkCreateFramebuffer");
+    } catch (...) {
+        destroy();
+        throw;
+    }
+}
+
+OffscreenTarget::~OffscreenTarget() { destroy(); }
+
+void OffscreenTarget::destroy() {
+    const VkDevice d = context_.device();
+    if (framebuffer_) vkDestroyFramebuffer(d, framebuffer_, nullptr);
+    if (renderPass_) vkDestroyRenderPass(d, renderPass_, nullptr);
+    framebuffer_ = VK_NULL_HANDLE;
+    renderPass_ = VK_NULL_HANDLE;
+    destroyBuffer(context_, readback_);
+    destroyImage(context_, depth_);
+    destroyImage(context_, colour_);
+}
+
+void OffscreenTarget::recordReadback(VkCommandBuffer cmd) const {
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width_, height_, 1};
+    vkCmdCopyImageToBuffer(cmd, colour_.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.buffer, 1, &region);
+    VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.buffer = readback_.buffer;
+    barrier.size = VK_WHOLE_SIZE;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 0, nullptr, 1, &barrier, 0,
+                         nullptr);
+}
+
+RgbaImage OffscreenTarget::read() const {
+    RgbaImage out;
+    out.width = static_cast<int>(width_);
+    out.height = static_cast<int>(height_);
+    out.pixels.resize(static_cast<size_t>(width_) * height_ * 4);
+    // Host-coherent memory (gpu_memory.h): no invalidate needed.
+    std::memcpy(out.pixels.data(), readback_.memory.mapped, out.pixels.size());
+    return out;
+}
+
+}  // namespace fa::render

@@ -1,0 +1,71 @@
+#pragma once
+// Draws a RenderScene from a Camera into the offscreen target and reads the picture back.
+//
+// The mirror (a planar reflection, drawn in one render pass with the stencil):
+//  1. the glass is drawn into the stencil only, marking the pixels where the mirror is seen;
+//  2. the whole scene (room, devices, avatar) is drawn again inside those pixels, through the
+//     reflection about the glass's plane (camera.h), with front faces wound the other way (a
+//     reflection turns every triangle over) and clipped to the user's side of the plane, so
+//     nothing behind the mirror comes out of it;
+//  3. the glass is drawn over it, a faint tint that also writes the glass's depth;
+//  4. the scene itself is drawn, so whatever stands between the eye and the mirror covers it.
+// What the user sees is then what a real mirror shows: their left hand on the left.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "avatar.h"
+#include "camera.h"
+#include "gpu_context.h"
+#include "gpu_memory.h"
+#include "pipelines.h"
+#include "render_target.h"
+#include "scene.h"
+#include "scene_geometry.h"
+
+namespace fa::render {
+
+class Renderer {
+public:
+    // Pictures of width x height pixels. Fails with the reason (a GpuError's text).
+    static Built<std::unique_ptr<Renderer>> build(const GpuContext& context, uint32_t width, uint32_t height);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // The avatar whose mesh scenes' palettes skin (its base colours, not its textures). Throws
+    // GpuError. Replacing it keeps the old mesh's memory until the renderer goes (gpu_memory.h).
+    void setAvatar(const Avatar& avatar);
+    size_t avatarJointCount() const { return jointCount_; }
+
+    // Throws GpuError; std::invalid_argument when the scene's palette does not match the
+    // avatar (a bug in the caller, not bad input).
+    RgbaImage render(const RenderScene& scene, const Camera& camera);
+
+    uint32_t width() const { return target_->width(); }
+    uint32_t height() const { return target_->height(); }
+    const GpuArena& arena() const { return *arena_; }
+
+private:
+    struct AvatarDraw {
+        uint32_t firstIndex = 0, indexCount = 0;
+        int32_t vertexOffset = 0;
+        glm::vec4 colour{1.0f};
+    };
+    explicit Renderer(const GpuContext& context) : context_(context) {}
+    void recordAvatar(VkCommandBuffer cmd, Pass pass, const PushConstants& push) const;
+
+    const GpuContext& context_;
+    std::unique_ptr<GpuArena> arena_;
+    std::unique_ptr<OffscreenTarget> target_;
+    std::unique_ptr<Pipelines> pipelines_;
+    VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
+    VkDescriptorSet paletteSet_ = VK_NULL_HANDLE;
+    GpuBuffer sceneVertices_;  // host-visible, rewritten for every picture
+    std::vector<GpuBuffer> ownedBuffers_;  // every avatar's buffers, destroyed with the renderer
+    GpuBuffer avatarVertices_, avatarIndices_, palette_;
+    std::vector<AvatarDraw> avatarDraws_;
+    size_t jointCount_ = 0;
+};
+
+}  // namespace fa::render

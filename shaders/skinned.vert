@@ -1,0 +1,39 @@
+#version 450
+// The avatar: linear blend skinning on the GPU from the joint palette (engine/skinning.h's,
+// each joint's rest model space to stage space), four joints a vertex.
+layout(location = 0) in vec3 inPosition;  // rest pose, the avatar's model space
+layout(location = 1) in vec3 inNormal;
+layout(location = 2) in uvec4 inJoints;
+layout(location = 3) in vec4 inWeights;
+
+layout(std430, set = 0, binding = 0) readonly buffer Palette {
+    mat4 joint[];
+} palette;
+
+layout(push_constant) uniform Push {
+    mat4 viewProjection;
+    vec4 clipPlane;
+    vec4 colour;  // the material's base colour, linear
+} pc;
+
+layout(location = 0) out vec3 outWorld;
+layout(location = 1) out vec3 outNormal;
+layout(location = 2) out vec4 outColour;
+
+out gl_PerVertex {
+    vec4 gl_Position;
+    float gl_ClipDistance[1];
+};
+
+void main() {
+    mat4 skin = inWeights.x * palette.joint[inJoints.x] + inWeights.y * palette.joint[inJoints.y] +
+                inWeights.z * palette.joint[inJoints.z] + inWeights.w * palette.joint[inJoints.w];
+    vec4 world = skin * vec4(inPosition, 1.0);
+    outWorld = world.xyz;
+    // The bones' stretch along their axes (step 3) is mild, so the blended matrix's upper 3x3
+    // turns normals well enough; the fragment shader normalises.
+    outNormal = mat3(skin) * inNormal;
+    outColour = vec4(pc.colour.rgb, 1.0);
+    gl_ClipDistance[0] = dot(pc.clipPlane, world);
+    gl_Position = pc.viewProjection * world;
+}
