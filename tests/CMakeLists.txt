@@ -73,3 +73,13 @@ foreach(glb IN LISTS FA_PRESET_AVATAR_FILES)
              COMMAND sh -c "echo 'gltf_validator: node is not installed; run third_party/setup.sh' >&2; exit 1")
   endif()
 endforeach()
+
+# The renderer (issue 5): its mathematics without a GPU, and its pictures on a Vulkan device
+# (lavapipe without one) with the validation layer on.
+fa_test(render_math_test)
+target_link_libraries(render_math_test PRIVATE fa_render)
+fa_test(render_test)
+target_link_libraries(render_test PRIVATE fa_render)
+fa_test(render_cli_test)
+target_compile_definitions(render_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(render_cli_test fitted-avatars)

@@ -1,0 +1,113 @@
+// `fitted-avatars render` end to end: a simulated calibration, its profile, and a picture of
+// each view, with the Vulkan validation layer on (FA_VULKAN_VALIDATION=1: the verb fails on any
+// warning or error); and every way the input can be wrong.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#pragma GCC diagnostic ignored "-Wsign-compare"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+#include "command_support.h"
+
+namespace fa {
+namespace {
+
+namespace fs = std::filesystem;
+using testing_support::CommandResult;
+
+// One calibration recording and its profile for the whole file (the walk-in press is at
+// 77.5 s of the calibration script).
+class RenderCli : public testing_support::ScratchDirTest {
+protected:
+    void SetUp() override {
+        ScratchDirTest::SetUp();
+        setenv("FA_VULKAN_VALIDATION", "1", 1);
+        ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
+        ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
+    }
+    void TearDown() override {
+        unsetenv("FA_VULKAN_VALIDATION");
+        ScratchDirTest::TearDown();
+    }
+    CommandResult run(const std::string& args) { return testing_support::runFittedAvatars(args, dir, "cmd"); }
+    std::string render(const std::string& rest) {
+        return "render " + path("cal.csv") + " --profile " + path("p.json") + " " + rest;
+    }
+};
+
+size_t oneLine(const std::string& s) { return std::count(s.begin(), s.end(), '\n'); }
+
+TEST_F(RenderCli, WritesAPngOfEachView) {
+    for (const char* view : {"mirror", "top", "first-person"}) {
+        const std::string out = path(std::string(view) + ".png");
+        const CommandResult r = run(render("--time 78 --view " + std::string(view) + " --out " + out));
+        ASSERT_EQ(r.status, 0) << view << ": " << r.err;
+        EXPECT_NE(r.out.find(std::string(view) + " view of SA_male at 78 s"), std::string::npos) << r.out;
+        int w = 0, h = 0, channels = 0;
+        stbi_uc* pixels = stbi_load(out.c_str(), &w, &h, &channels, 4);
+        ASSERT_NE(pixels, nullptr) << view;
+        EXPECT_EQ(w, 1280);
+        EXPECT_EQ(h, 720);
+        // Not a blank picture: the room, the avatar and the devices give many colours.
+        size_t changes = 0;
+        for (int i = 1; i < w * h; ++i) changes += pixels[i * 4] != pixels[(i - 1) * 4];
+        stbi_image_free(pixels);
+        EXPECT_GT(changes, 5000u) << view;
+        EXPECT_FALSE(fs::exists(out + ".tmp"));
+    }
+    // Another moment is another picture (the user is doing arm circles at 10 s).
+    ASSERT_EQ(run(render("--time 10 --view mirror --out " + path("early.png"))).status, 0);
+    EXPECT_NE(fs::file_size(path("early.png")), 0u);
+    std::ifstream a(path("early.png"), std::ios::binary), b(path("mirror.png"), std::ios::binary);
+    const std::string early((std::istreambuf_iterator<char>(a)), {}), late((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_NE(early, late);
+}
+
+TEST_F(RenderCli, BadTimeIsExitTwoWithOneLine) {
+    for (const char* t : {"abc", "12s", "nan", "-1", "1000"}) {
+        const CommandResult r = run(render(std::string("--time ") + t + " --view top --out " + path("x.png")));
+        EXPECT_EQ(r.status, 2) << t;
+        EXPECT_EQ(oneLine(r.err), 1u) << r.err;
+        EXPECT_NE(r.err.find("--time"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(path("x.png")));
+    }
+}
+
+TEST_F(RenderCli, MissingOrUnknownViewIsExitTwo) {
+    CommandResult r = run(render("--time 78 --out " + path("x.png")));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--view is required"), std::string::npos) << r.err;
+    r = run(render("--time 78 --view sideways --out " + path("x.png")));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--view 'sideways'"), std::string::npos) << r.err;
+    EXPECT_EQ(run(render("--view top --out " + path("x.png"))).status, 2);  // no --time
+    EXPECT_EQ(run("render " + path("cal.csv") + " --time 78 --view top --out " + path("x.png")).status, 2);
+    EXPECT_EQ(run(render("--time 78 --view top --avatar XL_male --out " + path("x.png"))).status, 2);
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(RenderCli, NoVulkanDeviceIsAClearErrorAndExitOne) {
+    // The loader finds no driver: nothing to render with, which is not the input's fault.
+    setenv("VK_ICD_FILENAMES", "/nonexistent/fitted-avatars-icd.json", 1);
+    const CommandResult r = run(render("--time 78 --view mirror --out " + path("x.png")));
+    unsetenv("VK_ICD_FILENAMES");
+    EXPECT_EQ(r.status, 1) << r.err;
+    EXPECT_NE(r.err.find("no Vulkan device"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("x.png")));
+}
+
+TEST_F(RenderCli, HelpDescribesTheViews) {
+    const CommandResult r = run("render --help");
+    EXPECT_EQ(r.status, 0);
+    for (const char* word : {"--time", "--profile", "--avatar", "mirror", "first-person", "top", "FA_VULKAN_VALIDATION"})
+        EXPECT_NE(r.out.find(word), std::string::npos) << word;
+}
+
+}  // namespace
+}  // namespace fa

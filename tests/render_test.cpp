@@ -1,0 +1,354 @@
+// The renderer on a real Vulkan device (lavapipe where there is no GPU), with the Khronos
+// validation layer on: every test fails on any warning or error it reports. Each picture is
+// checked against the scene's own geometry, projected with the camera that drew it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "avatar_source.h"
+#include "renderer.h"
+#include "skinning.h"
+#include "stage_scene.h"
+#include "test_support.h"
+
+namespace fa::render {
+namespace {
+
+using testing_support::kRadians;
+
+constexpr uint32_t kW = 400, kH = 300;
+
+// An avatar standing at the origin facing -Z in its rest T-pose, one arm optionally raised
+// straight up (its upper arm's subtree turned about the shoulder), and devices where a user's
+// would be.
+struct Posed {
+    std::vector<glm::dmat4> world;    // every joint, stage space
+    std::vector<glm::mat4> palette;
+    PerBodyPart<Pose> devices;
+};
+
+Posed posed(const Avatar& avatar, std::optional<HumanBone> raisedUpperArm = std::nullopt) {
+    const Skeleton& s = avatar.skeleton;
+    Posed p;
+    p.world = modelTransforms(s);
+    if (raisedUpperArm) {
+        const int root = s.bone[index(*raisedUpperArm)];
+        const Vec3 pivot(p.world[root][3]);
+        // The left arm lies along -X, the right along +X: a quarter turn about Z takes each up.
+        const double angle = *raisedUpperArm == HumanBone::LeftUpperArm ? -90.0 : 90.0;
+        const glm::dmat4 turn = glm::translate(glm::dmat4(1.0), pivot) *
+                                glm::rotate(glm::dmat4(1.0), angle * kRadians, Vec3(0, 0, 1)) *
+                                glm::translate(glm::dmat4(1.0), -pivot);
+        std::vector<bool> inside(s.joints.size(), false);
+        for (size_t j = 0; j < s.joints.size(); ++j) {  // parents come first
+            inside[j] = int(j) == root || (s.joints[j].parent >= 0 && inside[s.joints[j].parent]);
+            if (inside[j]) p.world[j] = turn * p.world[j];
+        }
+    }
+    FittedSkeleton unfitted;  // the avatar at its own size: the palette is world * inverse bind
+    unfitted.skeleton = s;
+    for (const glm::dmat4& m : skinningPalette(p.world, unfitted, avatar.inverseBind)) p.palette.emplace_back(m);
+    auto at = [&](HumanBone b) { return Vec3(p.world[s.bone[index(b)]][3]); };
+    p.devices[index(BodyPart::Head)] = {{0, s.eyeHeight, at(HumanBone::Head).z - 0.09}, {1, 0, 0, 0}};
+    p.devices[index(BodyPart::LeftHand)] = {at(HumanBone::LeftHand), {1, 0, 0, 0}};
+    p.devices[index(BodyPart::RightHand)] = {at(HumanBone::RightHand), {1, 0, 0, 0}};
+    p.devices[index(BodyPart::Root)] = {at(HumanBone::Hips) + Vec3(0, 0.08, 0.14), {1, 0, 0, 0}};
+    p.devices[index(BodyPart::LeftFoot)] = {at(HumanBone::LeftFoot) + Vec3(0, 0.03, -0.06), {1, 0, 0, 0}};
+    p.devices[index(BodyPart::RightFoot)] = {at(HumanBone::RightFoot) + Vec3(0, 0.03, -0.06), {1, 0, 0, 0}};
+    return p;
+}
+
+int difference(const RgbaImage& a, const RgbaImage& b, int x, int y) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d += std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c]));
+    return d;
+}
+
+bool inside(const glm::dvec3& px) {
+    return px.z >= 0 && px.z <= 1 && px.x >= 0 && px.y >= 0 && px.x < kW && px.y < kH;
+}
+
+class Render : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        auto c = GpuContextBuilder().requestValidation(true).build();
+        ASSERT_TRUE(c) << c.error();
+        context_ = std::move(c.value()).release();
+        auto r = Renderer::build(*context_, kW, kH);
+        ASSERT_TRUE(r) << r.error();
+        renderer_ = std::move(r.value()).release();
+        avatar_ = new Avatar(resolveAvatar("SA_male"));
+        renderer_->setAvatar(*avatar_);
+    }
+    static void TearDownTestSuite() {
+        delete renderer_;
+        delete avatar_;
+        delete context_;
+        renderer_ = nullptr;
+        avatar_ = nullptr;
+        context_ = nullptr;
+    }
+    void TearDown() override {
+        ASSERT_NE(context_, nullptr);
+        const ValidationLog& log = context_->validation();
+        EXPECT_EQ(log.warningsAndErrors(), 0);
+        for (const std::string& m : log.messages()) ADD_FAILURE() << m;
+    }
+    // Every skinned vertex of the avatar through a palette, stage space.
+    static std::vector<Vec3> skinnedVertices(const Posed& p) {
+        std::vector<glm::dmat4> palette(p.palette.begin(), p.palette.end());
+        std::vector<Vec3> out;
+        for (const AvatarPrimitive& prim : avatar_->primitives)
+            for (const AvatarVertex& v : prim.vertices) out.push_back(skinPoint(palette, v));
+        return out;
+    }
+    // Pixels that differ between two pictures must lie within `reach` pixels of a point of
+    // the avatar's mesh: where it was, and nowhere else.
+    static void expectDifferenceOnlyNear(const RgbaImage& a, const RgbaImage& b, const std::vector<glm::dvec3>& points,
+                                         int reach, size_t& out_differing) {
+        std::vector<bool> near(size_t(kW) * kH, false);
+        for (const glm::dvec3& px : points) {
+            if (!inside(px)) continue;
+            for (int dy = -reach; dy <= reach; ++dy)
+                for (int dx = -reach; dx <= reach; ++dx) {
+                    const int x = int(px.x) + dx, y = int(px.y) + dy;
+                    if (x >= 0 && y >= 0 && x < int(kW) && y < int(kH)) near[size_t(y) * kW + x] = true;
+                }
+        }
+        out_differing = 0;
+        size_t stray = 0;
+        for (int y = 0; y < int(kH); ++y)
+            for (int x = 0; x < int(kW); ++x)
+                if (difference(a, b, x, y) > 6) {
+                    ++out_differing;
+                    if (!near[size_t(y) * kW + x]) ++stray;
+                }
+        EXPECT_EQ(stray, 0u) << "of " << out_differing << " differing pixels";
+    }
+
+    static GpuContext* context_;
+    static Renderer* renderer_;
+    static Avatar* avatar_;
+};
+GpuContext* Render::context_ = nullptr;
+Renderer* Render::renderer_ = nullptr;
+Avatar* Render::avatar_ = nullptr;
+
+const HumanBone kBodyJoints[] = {
+    HumanBone::Hips, HumanBone::Spine, HumanBone::Chest, HumanBone::Neck, HumanBone::Head,
+    HumanBone::LeftUpperArm, HumanBone::LeftLowerArm, HumanBone::LeftHand, HumanBone::RightUpperArm,
+    HumanBone::RightLowerArm, HumanBone::RightHand, HumanBone::LeftUpperLeg, HumanBone::LeftLowerLeg,
+    HumanBone::LeftFoot, HumanBone::RightUpperLeg, HumanBone::RightLowerLeg, HumanBone::RightFoot};
+
+TEST_F(Render, TheSilhouetteCoversEveryProjectedJointAndNothingElse) {
+    const Posed p = posed(*avatar_);
+    RenderScene scene;  // the room only, no mirror, no devices
+    scene.palette = p.palette;
+    const Camera camera = lookAtCamera({0.3, 1.1, 3.2}, {0, 0.9, 0}, 50.0 * kRadians, double(kW) / kH);
+    const RgbaImage with = renderer_->render(scene, camera);
+    scene.palette.clear();
+    const RgbaImage without = renderer_->render(scene, camera);
+    for (HumanBone b : kBodyJoints) {
+        const glm::dvec3 px = projectToPixel(camera, Vec3(p.world[avatar_->skeleton.bone[index(b)]][3]), kW, kH);
+        ASSERT_TRUE(inside(px)) << humanBoneName(b);
+        EXPECT_GT(difference(with, without, int(px.x), int(px.y)), 30) << humanBoneName(b) << " at " << px.x << ","
+                                                                         << px.y;
+    }
+    std::vector<glm::dvec3> mesh;
+    for (const Vec3& v : skinnedVertices(p)) mesh.push_back(projectToPixel(camera, v, kW, kH));
+    size_t differing = 0;
+    expectDifferenceOnlyNear(with, without, mesh, 2, differing);
+    EXPECT_GT(differing, 3000u);  // the avatar is about 250 pixels tall here
+    // And every vertex not hidden lands on the silhouette (or within a pixel of its edge).
+    size_t covered = 0, total = 0;
+    for (const glm::dvec3& px : mesh) {
+        if (!inside(px)) continue;
+        ++total;
+        bool hit = false;
+        for (int dy = -1; dy <= 1 && !hit; ++dy)
+            for (int dx = -1; dx <= 1 && !hit; ++dx) {
+                const int x = std::clamp(int(px.x) + dx, 0, int(kW) - 1), y = std::clamp(int(px.y) + dy, 0, int(kH) - 1);
+                hit = difference(with, without, x, y) > 6;
+            }
+        covered += hit;
+    }
+    EXPECT_GT(double(covered) / double(total), 0.99) << covered << " of " << total;
+}
+
+TEST_F(Render, RaisingTheLeftArmRaisesTheArmOnTheLeftOfTheMirror) {
+    for (HumanBone arm : {HumanBone::LeftUpperArm, HumanBone::RightUpperArm}) {
+        const bool left = arm == HumanBone::LeftUpperArm;
+        const Posed rest = posed(*avatar_), raised = posed(*avatar_, arm);
+        Shot a = stageShot(rest.devices, rest.devices[index(BodyPart::Head)], rest.palette, View::Mirror, double(kW) / kH);
+        Shot b = stageShot(raised.devices, raised.devices[index(BodyPart::Head)], raised.palette, View::Mirror,
+                           double(kW) / kH);
+        // The same devices in both, so only the arm differs.
+        b.scene.devices = a.scene.devices;
+        const RgbaImage restPicture = renderer_->render(a.scene, a.camera);
+        const RgbaImage raisedPicture = renderer_->render(b.scene, a.camera);
+
+        double sumX = 0;
+        size_t n = 0, wrongHalf = 0;
+        int top = kH;
+        for (int y = 0; y < int(kH); ++y)
+            for (int x = 0; x < int(kW); ++x)
+                if (difference(restPicture, raisedPicture, x, y) > 6) {
+                    sumX += x;
+                    ++n;
+                    top = std::min(top, y);
+                    if ((x < int(kW) / 2) != left) ++wrongHalf;
+                }
+        ASSERT_GT(n, 200u) << humanBoneName(arm);
+        EXPECT_EQ(wrongHalf, 0u) << humanBoneName(arm) << ": " << n << " differing pixels";
+        EXPECT_EQ(sumX / n < kW / 2.0, left) << humanBoneName(arm);
+
+        // The raised hand's mirror image: on the arm's side, above the shoulders', drawn.
+        const Mirror& m = *a.scene.mirror;
+        const glm::dmat4 reflect = reflectionAbout(m);
+        const Skeleton& s = avatar_->skeleton;
+        auto image = [&](const Posed& p, HumanBone bone) {
+            return projectToPixel(a.camera, Vec3(reflect * p.world[s.bone[index(bone)]][3]), kW, kH);
+        };
+        const HumanBone hand = left ? HumanBone::LeftHand : HumanBone::RightHand;
+        const glm::dvec3 handImage = image(raised, hand), shoulderImage = image(rest, arm);
+        ASSERT_TRUE(inside(handImage));
+        EXPECT_EQ(handImage.x < kW / 2.0, left);
+        EXPECT_LT(handImage.y, shoulderImage.y);
+        EXPECT_LE(top, handImage.y);
+        EXPECT_GT(difference(restPicture, raisedPicture, int(handImage.x), int(handImage.y + 3)), 30);
+    }
+}
+
+TEST_F(Render, RemovingTheAvatarChangesOnlyItsPixelsAndItsReflection) {
+    const Posed p = posed(*avatar_, HumanBone::LeftUpperArm);
+    Shot shot = stageShot(p.devices, p.devices[index(BodyPart::Head)], p.palette, View::Mirror, double(kW) / kH);
+    shot.scene.devices.clear();
+    const RgbaImage with = renderer_->render(shot.scene, shot.camera);
+    shot.scene.palette.clear();
+    const RgbaImage without = renderer_->render(shot.scene, shot.camera);
+    const glm::dmat4 reflect = reflectionAbout(*shot.scene.mirror);
+    std::vector<glm::dvec3> where;
+    for (const Vec3& v : skinnedVertices(p)) {
+        where.push_back(projectToPixel(shot.camera, v, kW, kH));
+        where.push_back(projectToPixel(shot.camera, Vec3(reflect * glm::dvec4(v, 1.0)), kW, kH));
+    }
+    size_t differing = 0;
+    expectDifferenceOnlyNear(with, without, where, 2, differing);
+    EXPECT_GT(differing, 2000u);
+}
+
+// Which role's colour a pixel shows: the nearest chromaticity among the six.
+int nearestRole(const std::uint8_t* rgb) {
+    auto chroma = [](glm::vec3 c) { return c / std::max(c.r + c.g + c.b, 1e-6f); };
+    auto linear = [](std::uint8_t v) { return std::pow(v / 255.0f, 2.2f); };
+    const glm::vec3 seen = chroma({linear(rgb[0]), linear(rgb[1]), linear(rgb[2])});
+    int best = -1;
+    float bestDistance = 1e9f;
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        const float d = glm::length(seen - chroma(roleColour(static_cast<BodyPart>(part))));
+        if (d < bestDistance) bestDistance = d, best = part;
+    }
+    return best;
+}
+
+TEST_F(Render, TheTopViewShowsTheAvatarAndTrackersAtTheirFloorPositions) {
+    // The user turned to face +X, standing 1 m off the stage's origin.
+    const Posed p = posed(*avatar_);
+    const glm::dmat4 place = glm::translate(glm::dmat4(1.0), Vec3(1.0, 0, -0.5)) *
+                             glm::rotate(glm::dmat4(1.0), -90.0 * kRadians, Vec3(0, 1, 0));
+    const Quat turn = glm::quat_cast(glm::dmat3(place));
+    Posed moved = p;
+    for (glm::dmat4& m : moved.world) m = place * m;
+    for (glm::mat4& m : moved.palette) m = glm::mat4(place) * m;
+    for (Pose& d : moved.devices) d = {Vec3(place * glm::dvec4(d.position, 1.0)), turn * d.rotation};
+
+    Shot shot = stageShot(moved.devices, moved.devices[index(BodyPart::Head)], moved.palette, View::Top, double(kW) / kH);
+    const RgbaImage all = renderer_->render(shot.scene, shot.camera);
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        const Vec3 d = moved.devices[part].position;
+        const glm::dvec3 px = projectToPixel(shot.camera, Vec3(d.x, 0, d.z), kW, kH);
+        ASSERT_TRUE(inside(px)) << bodyPartName(BodyPart(part));
+        EXPECT_EQ(nearestRole(all.at(int(px.x), int(px.y))), part) << bodyPartName(BodyPart(part));
+    }
+    // The avatar: its shoulders, elbows and hands from above, against the empty floor.
+    shot.scene.devices.clear();
+    const RgbaImage avatarOnly = renderer_->render(shot.scene, shot.camera);
+    shot.scene.palette.clear();
+    const RgbaImage floor = renderer_->render(shot.scene, shot.camera);
+    const Skeleton& s = avatar_->skeleton;
+    for (HumanBone b : {HumanBone::LeftUpperArm, HumanBone::RightUpperArm, HumanBone::LeftLowerArm,
+                        HumanBone::RightLowerArm, HumanBone::LeftHand, HumanBone::RightHand, HumanBone::Head}) {
+        const Vec3 j(moved.world[s.bone[index(b)]][3]);
+        const glm::dvec3 px = projectToPixel(shot.camera, Vec3(j.x, 0, j.z), kW, kH);
+        ASSERT_TRUE(inside(px));
+        EXPECT_GT(difference(avatarOnly, floor, int(px.x), int(px.y)), 30) << humanBoneName(b);
+    }
+    // The user faces up the picture: the left hand on the left, the right on the right.
+    auto floorPixel = [&](HumanBone b) {
+        const Vec3 j(moved.world[s.bone[index(b)]][3]);
+        return projectToPixel(shot.camera, Vec3(j.x, 0, j.z), kW, kH);
+    };
+    EXPECT_LT(floorPixel(HumanBone::LeftHand).x, kW / 2.0 - 50);
+    EXPECT_GT(floorPixel(HumanBone::RightHand).x, kW / 2.0 + 50);
+    // A metre ahead of the user there is only floor.
+    const Vec3 ahead = moved.devices[index(BodyPart::Root)].position + Vec3(1.0, 0, 0);
+    const glm::dvec3 px = projectToPixel(shot.camera, Vec3(ahead.x, 0, ahead.z), kW, kH);
+    EXPECT_EQ(difference(avatarOnly, floor, int(px.x), int(px.y)), 0);
+}
+
+TEST_F(Render, ThePaletteMustMatchTheAvatar) {
+    RenderScene scene;
+    scene.palette.resize(3);
+    EXPECT_THROW(renderer_->render(scene, lookAtCamera({0, 1, 3}, {0, 1, 0}, 1.0, 1.0)), std::invalid_argument);
+}
+
+TEST(RenderContext, TheMessengerCountsAValidationError) {
+    auto c = GpuContextBuilder().requestValidation(true).build();
+    ASSERT_TRUE(c) << c.error();
+    GpuContext& ctx = *c.value();
+    EXPECT_TRUE(ctx.validationEnabled());
+    EXPECT_EQ(ctx.validation().warningsAndErrors(), 0);
+    // A buffer of size 0 is invalid usage (VUID-VkBufferCreateInfo-size-00912).
+    VkBufferCreateInfo info{};
+    info.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO;
+    info.size = 0;
+    info.usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    VkBuffer b = VK_NULL_HANDLE;
+    vkCreateBuffer(ctx.device(), &info, nullptr, &b);
+    if (b) vkDestroyBuffer(ctx.device(), b, nullptr);
+    EXPECT_GE(ctx.validation().warningsAndErrors(), 1);
+    ASSERT_FALSE(ctx.validation().messages().empty());
+    EXPECT_NE(ctx.validation().messages()[0].find("00912"), std::string::npos) << ctx.validation().messages()[0];
+}
+
+TEST(RenderContext, TheArenaSharesBlocksAndKeepsAlignment) {
+    auto c = GpuContextBuilder().requestValidation(true).build();
+    ASSERT_TRUE(c) << c.error();
+    const GpuContext& ctx = *c.value();
+    {
+        GpuArena arena(ctx, 1 << 20);
+        std::vector<GpuBuffer> buffers;
+        for (VkDeviceSize size : {100, 1000, 4096, 33, 70000})
+            buffers.push_back(createBuffer(ctx, arena, size, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible));
+        EXPECT_EQ(arena.blockCount(), 1u);  // 75 KB in one 1 MiB block
+        for (size_t i = 0; i < buffers.size(); ++i) {
+            VkMemoryRequirements req;
+            vkGetBufferMemoryRequirements(ctx.device(), buffers[i].buffer, &req);
+            EXPECT_EQ(buffers[i].memory.offset % req.alignment, 0u);
+            ASSERT_NE(buffers[i].memory.mapped, nullptr);
+            std::memset(buffers[i].memory.mapped, int(i + 1), buffers[i].size);
+        }
+        for (size_t i = 0; i < buffers.size(); ++i)  // no two overlap: each kept its own bytes
+            EXPECT_EQ(static_cast<const std::uint8_t*>(buffers[i].memory.mapped)[buffers[i].size - 1], i + 1);
+        // Larger than a block: a block of its own.
+        buffers.push_back(createBuffer(ctx, arena, 3 << 20, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, MemoryUse::HostVisible));
+        EXPECT_EQ(arena.blockCount(), 2u);
+        for (GpuBuffer& b : buffers) destroyBuffer(ctx, b);
+    }
+    EXPECT_EQ(ctx.validation().warningsAndErrors(), 0);
+    for (const std::string& m : ctx.validation().messages()) ADD_FAILURE() << m;
+}
+
+}  // namespace
+}  // namespace fa::render
