@@ -11,15 +11,13 @@
 #include "avatar_source.h"
 #include "gpu_context.h"
 #include "png_file.h"
-#include "pose_solver.h"
 #include "profile_io.h"
+#include "recorded_moment.h"
 #include "recording_io.h"
 #include "renderer.h"
-#include "skinning.h"
 #include "stage_scene.h"
 #include "usage_error.h"
 #include "verbs.h"
-#include "walkin_offsets.h"
 
 namespace fa {
 
@@ -95,47 +93,11 @@ int runRender(const VerbArgs& argv) {
         throw UsageError("--time " + args.required("--time") + " is outside " + recordingPath + " (" + range + ")");
     }
 
-    // The profile's roles name devices of this recording; each holds its last pose up to T.
-    PerBodyPart<int> deviceOf;
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        deviceOf[part] = -1;
-        for (size_t d = 0; d < recording.devices.size(); ++d)
-            if (recording.devices[d].id == profile.roles[part]) deviceOf[part] = static_cast<int>(d);
-        if (deviceOf[part] < 0)
-            throw InputError(profilePath + ": roles." + bodyPartName(static_cast<BodyPart>(part)) + ": device '" +
-                             profile.roles[part] + "' is not in " + recordingPath);
-    }
-    PerBodyPart<Pose> devices;
-    PerBodyPart<bool> seen{};
-    for (const Frame& frame : recording.frames) {
-        if (frame.time > time) break;
-        for (const DeviceSample& s : frame.samples)
-            for (int part = 0; part < kBodyPartCount; ++part)
-                if (deviceOf[part] == s.device) {
-                    devices[part] = s.pose;
-                    seen[part] = true;
-                }
-    }
-    for (int part = 0; part < kBodyPartCount; ++part)
-        if (!seen[part])
-            throw UsageError("--time " + args.required("--time") + ": the " + bodyPartName(static_cast<BodyPart>(part)) +
-                             " device has not been seen by then in " + recordingPath);
-
     const Avatar avatar = resolveAvatar(avatarName);
-    const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted);
-    const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
-    const TrackerOffsets offsets =
-        computeWalkinOffsets(profile, fitted, avatarName, ScalingMethod::Fitted, mode).offsets;
-    const PoseSolver solver(fitted, offsets, profile, recording.wristOffset);
-    std::vector<glm::dmat4> world;
-    solver.solve(devices, world);
-    std::vector<glm::mat4> palette;
-    for (const glm::dmat4& m : skinningPalette(world, fitted, avatar.inverseBind)) palette.emplace_back(m);
-
-    const Pose facing = profile.walkin  ? profile.walkin->devices[index(BodyPart::Head)]
-                        : profile.tpose ? profile.tpose->devices[index(BodyPart::Head)]
-                                        : devices[index(BodyPart::Head)];
-    const render::Shot shot = render::stageShot(devices, facing, std::move(palette), view, double(kWidth) / kHeight);
+    render::RecordedMoment moment =
+        render::recordedMoment(recording, recordingPath, profile, profilePath, avatar, avatarName, time);
+    const render::Shot shot =
+        render::stageShot(moment.devices, moment.facing, std::move(moment.palette), view, double(kWidth) / kHeight);
 
     // A GPU failure is status 1 (cli.md): not the input's fault.
     auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();

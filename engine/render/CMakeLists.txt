@@ -27,6 +27,7 @@ add_library(fa_render STATIC
   gpu_context.cpp
   gpu_memory.cpp
   pipelines.cpp
+  recorded_moment.cpp
   png_file.cpp
   render_formats.cpp
   render_target.cpp

@@ -1,0 +1,31 @@
+#pragma once
+// One moment of a recording as the renderer needs it: every device's pose (each holding its
+// last pose up to the moment, as `animate` does), where the user faced the mirror, and the
+// avatar's skinning palette, fitted and posed with the profile's calibration (steps 3 and 4,
+// the pose solver).
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "avatar.h"
+#include "profile.h"
+#include "recording.h"
+
+namespace fa::render {
+
+struct RecordedMoment {
+    PerBodyPart<Pose> devices;       // stage space
+    Pose facing;                     // the HMD when the user faced the mirror: the walk-in's,
+                                     // else the T-pose's, else the HMD at the moment
+    std::vector<glm::mat4> palette;  // per avatar joint, rest model space to stage space
+};
+
+// recordingName, profileName: for messages. Throws InputError naming the file and field when a
+// role's device is not in the recording, when a device has not been seen by `time`, or when
+// the profile cannot drive the avatar (no walk-in).
+RecordedMoment recordedMoment(const Recording& recording, const std::string& recordingName, const Profile& profile,
+                              const std::string& profileName, const Avatar& avatar, const std::string& avatarName,
+                              double time);
+
+}  // namespace fa::render
