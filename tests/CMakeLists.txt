@@ -87,3 +87,13 @@ if(FA_BENCHMARKS)
   add_executable(render-benchmark bench/render_benchmark.cpp)
   target_link_libraries(render-benchmark PRIVATE fa_render fa_engine fa_calibration)
 endif()
+
+# The window target needs an X server: Xvfb, started for the test by xvfb-run (Debian's xvfb).
+find_program(FA_XVFB_RUN xvfb-run)
+add_executable(window_test window_test.cpp)
+target_link_libraries(window_test PRIVATE fa_render_window fa_render fa_engine fa::glfw fa::imgui GTest::gtest_main)
+if(FA_XVFB_RUN)
+  add_test(NAME window_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:window_test>)
+else()
+  add_test(NAME window_test COMMAND sh -c "echo 'window_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
+endif()

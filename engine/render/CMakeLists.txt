@@ -41,3 +41,9 @@ target_include_directories(fa_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE 
 target_link_libraries(fa_render PUBLIC fa_engine Vulkan::Vulkan)
 # Vulkan's idiom `VkXInfo info{VK_STRUCTURE_TYPE_X}` zero-fills the rest on purpose.
 target_compile_options(fa_render PRIVATE -Wno-missing-field-initializers)
+
+# The window target (GLFW, Dear ImGui): a library of its own, so that headless programs and
+# tests never link a window system.
+add_library(fa_render_window STATIC window_target.cpp)
+target_link_libraries(fa_render_window PUBLIC fa_render PRIVATE fa::glfw fa::imgui)
+target_compile_options(fa_render_window PRIVATE -Wno-missing-field-initializers)

@@ -44,13 +44,25 @@ int typeRank(VkPhysicalDeviceType type) {
     }
 }
 
-int graphicsFamily(VkPhysicalDevice pd) {
+bool hasDeviceExtension(VkPhysicalDevice pd, const char* name) {
+    uint32_t n = 0;
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, nullptr);
+    std::vector<VkExtensionProperties> exts(n);
+    vkEnumerateDeviceExtensionProperties(pd, nullptr, &n, exts.data());
+    for (const auto& e : exts)
+        if (std::strcmp(e.extensionName, name) == 0) return true;
+    return false;
+}
+
+// The first queue family that draws (and presents, when asked to).
+int graphicsFamily(VkInstance instance, VkPhysicalDevice pd, const GpuContextBuilder::PresentSupport& present) {
     uint32_t n = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, nullptr);
     std::vector<VkQueueFamilyProperties> families(n);
     vkGetPhysicalDeviceQueueFamilyProperties(pd, &n, families.data());
     for (uint32_t i = 0; i < n; ++i)
-        if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return static_cast<int>(i);
+        if ((families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && (!present || present(instance, pd, i)))
+            return static_cast<int>(i);
     return -1;
 }
 
@@ -83,6 +95,7 @@ int chooseDevice(const std::vector<DeviceCandidate>& candidates, std::string& ou
         const char* missing = !c.hasGraphicsQueue ? "no graphics queue"
                               : !c.hasClipDistance ? "no shaderClipDistance"
                               : !c.hasFormats      ? "no RGBA8 sRGB colour or depth-stencil attachment format"
+                              : !c.canPresent      ? "cannot present to the window"
                                                    : nullptr;
         if (missing) {
             out_reason += (out_reason.empty() ? "" : "; ") + c.name + ": " + missing;
@@ -154,6 +167,11 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
             layers.push_back("VK_LAYER_KHRONOS_validation");
             extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
         }
+        for (const std::string& e : windowExtensions_) {
+            if (!hasInstanceExtension(e.c_str()))
+                return Result::fail("no Vulkan device: the window needs " + e + ", which the loader lacks");
+            extensions.push_back(e.c_str());
+        }
         VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
         app.pApplicationName = "fitted-avatars";
         app.pEngineName = "fitted-avatars";
@@ -203,7 +221,10 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
             DeviceCandidate c;
             c.name = props.deviceName;
             c.type = props.deviceType;
-            c.hasGraphicsQueue = graphicsFamily(pd) >= 0;
+            c.hasGraphicsQueue = graphicsFamily(ctx->instance_, pd, nullptr) >= 0;
+            if (presentSupport_)
+                c.canPresent = hasDeviceExtension(pd, VK_KHR_SWAPCHAIN_EXTENSION_NAME) &&
+                               graphicsFamily(ctx->instance_, pd, presentSupport_) >= 0;
             c.hasClipDistance = features.shaderClipDistance;
             c.hasFormats = supportsColourTarget(pd) && chooseDepthStencilFormat(pd) != VK_FORMAT_UNDEFINED;
             candidates.push_back(c);
@@ -215,7 +236,8 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
         ctx->deviceName_ = candidates[chosen].name;
         ctx->deviceType_ = candidates[chosen].type;
         ctx->depthStencilFormat_ = chooseDepthStencilFormat(ctx->physical_);
-        ctx->queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx->physical_));
+        ctx->queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx->instance_, ctx->physical_, presentSupport_));
+        ctx->canPresent_ = static_cast<bool>(presentSupport_);
 
         const float priority = 1.0f;
         VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -228,6 +250,11 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
         deviceInfo.queueCreateInfoCount = 1;
         deviceInfo.pQueueCreateInfos = &queueInfo;
         deviceInfo.pEnabledFeatures = &enabled;
+        const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+        if (presentSupport_) {
+            deviceInfo.enabledExtensionCount = 1;
+            deviceInfo.ppEnabledExtensionNames = &swapchain;
+        }
         vkCheck(vkCreateDevice(ctx->physical_, &deviceInfo, nullptr, &ctx->device_), "vkCreateDevice");
         vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
         VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};

@@ -4,6 +4,7 @@
 // the context or the reason there is none (no Vulkan driver, no usable device), so a headless
 // program can say so and exit rather than crash.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -37,6 +38,7 @@ struct DeviceCandidate {
     bool hasGraphicsQueue = false;
     bool hasClipDistance = false;   // the mirror's clip plane needs it
     bool hasFormats = false;        // the colour and depth-stencil formats of render_target.h
+    bool canPresent = true;         // a window was asked for: VK_KHR_swapchain and a queue that presents
 };
 
 // Index of the best usable candidate: a discrete GPU, else integrated, else virtual, else a
@@ -59,6 +61,7 @@ public:
     VkPhysicalDeviceType deviceType() const { return deviceType_; }
     VkFormat depthStencilFormat() const { return depthStencilFormat_; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
+    bool canPresent() const { return canPresent_; }
     // Empty unless validation was requested.
     const ValidationLog& validation() const { return log_; }
 
@@ -86,6 +89,7 @@ private:
     std::string deviceName_;
     VkPhysicalDeviceType deviceType_ = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     VkFormat depthStencilFormat_ = VK_FORMAT_UNDEFINED;
+    bool canPresent_ = false;
     ValidationLog log_;  // the messenger's user data: the context never moves (unique_ptr)
 };
 
@@ -97,10 +101,21 @@ public:
         validation_ = on;
         return *this;
     }
+    // For a window (window_target.h): the instance extensions its surface needs, VK_KHR_swapchain
+    // on the device, and a graphics queue family that can present, as the window system says
+    // (GLFW can answer before any surface exists). Keeps the window system out of this library.
+    using PresentSupport = std::function<bool(VkInstance, VkPhysicalDevice, uint32_t family)>;
+    GpuContextBuilder& presentTo(std::vector<std::string> instanceExtensions, PresentSupport support) {
+        windowExtensions_ = std::move(instanceExtensions);
+        presentSupport_ = std::move(support);
+        return *this;
+    }
     Built<std::unique_ptr<GpuContext>> build() const;
 
 private:
     bool validation_ = false;
+    std::vector<std::string> windowExtensions_;
+    PresentSupport presentSupport_;
 };
 
 }  // namespace fa::render

@@ -8,8 +8,6 @@ namespace fa::render {
 namespace {
 
 constexpr VkDeviceSize kSceneVertexCapacity = 32768;
-// A clear colour close to the walls', for the sliver of sky a wide view might show.
-constexpr VkClearColorValue kBackground = {{0.55f, 0.60f, 0.68f, 1.0f}};
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
 
 }  // namespace
@@ -105,54 +103,86 @@ void Renderer::setAvatar(const Avatar& avatar) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-void Renderer::recordAvatar(VkCommandBuffer cmd, Pass pass, const PushConstants& base) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->get(pass));
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->layout(), 0, 1, &paletteSet_, 0, nullptr);
+void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass,
+                            const PushConstants& base) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.get(pass));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1, &paletteSet_, 0, nullptr);
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (const AvatarDraw& d : avatarDraws_) {
         PushConstants push = base;
         push.colour = d.colour;
-        vkCmdPushConstants(cmd, pipelines_->layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+        vkCmdPushConstants(cmd, pipelines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof push, &push);
         vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
     }
 }
 
-RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {
-    const bool drawAvatar = !scene.palette.empty();
-    if (drawAvatar && scene.palette.size() != jointCount_)
+Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& camera) {
+    Prepared p;
+    p.avatar = !scene.palette.empty();
+    if (p.avatar && scene.palette.size() != jointCount_)
         throw std::invalid_argument("scene palette has " + std::to_string(scene.palette.size()) +
                                     " joints, the avatar " + std::to_string(jointCount_));
-
-    // The rigid geometry, in ranges drawn separately: the glass; the room and the mirror's
-    // body; the devices but the HMD; the HMD.
     std::vector<SceneVertex> v;
     if (scene.mirror) v = mirrorGlass(*scene.mirror);
-    const uint32_t roomBegin = static_cast<uint32_t>(v.size());
+    p.roomBegin = static_cast<uint32_t>(v.size());
     appendRoom(v, scene.room);
     if (scene.mirror) appendMirrorBody(v, *scene.mirror);
-    const uint32_t devicesBegin = static_cast<uint32_t>(v.size());
+    p.devicesBegin = static_cast<uint32_t>(v.size());
     for (const DeviceModel& d : scene.devices)
         if (d.role != BodyPart::Head) appendDevice(v, d);
-    const uint32_t hmdBegin = static_cast<uint32_t>(v.size());
+    p.hmdBegin = static_cast<uint32_t>(v.size());
     for (const DeviceModel& d : scene.devices)
         if (d.role == BodyPart::Head) appendDevice(v, d);
-    const uint32_t end = static_cast<uint32_t>(v.size());
+    p.end = static_cast<uint32_t>(v.size());
     if (v.size() > kSceneVertexCapacity) throw std::logic_error("scene geometry over the vertex buffer's capacity");
     std::memcpy(sceneVertices_.memory.mapped, v.data(), v.size() * sizeof(SceneVertex));
-    if (drawAvatar) std::memcpy(palette_.memory.mapped, scene.palette.data(), scene.palette.size() * sizeof(glm::mat4));
+    if (p.avatar) std::memcpy(palette_.memory.mapped, scene.palette.data(), scene.palette.size() * sizeof(glm::mat4));
 
-    PushConstants direct{glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
-    PushConstants mirrored = direct;
+    p.mirror = scene.mirror.has_value();
+    p.hideHmd = scene.hideHmd;
+    p.devicesOnTop = scene.devicesOnTop;
+    p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
+    p.mirrored = p.direct;
     if (scene.mirror) {
-        mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
-        mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
+        p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
+        p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
     }
-    const VkPipelineLayout layout = pipelines_->layout();
-    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    return p;
+}
 
+void Renderer::record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkExtent2D extent) const {
+    const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    auto drawRange = [&](Pass pass, const PushConstants& push, uint32_t first, uint32_t last) {
+        if (last <= first) return;
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.get(pass));
+        const VkDeviceSize zero = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &sceneVertices_.buffer, &zero);
+        vkCmdPushConstants(cmd, pipelines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof push, &push);
+        vkCmdDraw(cmd, last - first, 1, first, 0);
+    };
+    // The mirror's steps (renderer.h).
+    if (p.mirror) {
+        drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                                  // 1
+        drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.end);                         // 2, the HMD too
+        if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored);
+        drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                                 // 3
+    }
+    drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);                              // 4
+    if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct);
+    const Pass devicePass = p.devicesOnTop ? Pass::SceneOnTop : Pass::Scene;
+    drawRange(devicePass, p.direct, p.devicesBegin, p.hmdBegin);
+    if (!p.hideHmd) drawRange(devicePass, p.direct, p.hmdBegin, p.end);
+}
+
+RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {
+    const Prepared prepared = prepare(scene, camera);
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         VkClearValue clears[2];
         clears[0].color = kBackground;
@@ -164,31 +194,7 @@ RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {
         begin.clearValueCount = 2;
         begin.pClearValues = clears;
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-        const VkViewport viewport{0, 0, float(target_->width()), float(target_->height()), 0.0f, 1.0f};
-        const VkRect2D scissor{{0, 0}, {target_->width(), target_->height()}};
-        vkCmdSetViewport(cmd, 0, 1, &viewport);
-        vkCmdSetScissor(cmd, 0, 1, &scissor);
-
-        auto drawRange = [&](Pass pass, const PushConstants& push, uint32_t first, uint32_t last) {
-            if (last <= first) return;
-            vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->get(pass));
-            const VkDeviceSize zero = 0;
-            vkCmdBindVertexBuffers(cmd, 0, 1, &sceneVertices_.buffer, &zero);
-            vkCmdPushConstants(cmd, layout, stages, 0, sizeof push, &push);
-            vkCmdDraw(cmd, last - first, 1, first, 0);
-        };
-
-        if (scene.mirror) {
-            drawRange(Pass::MirrorMask, direct, 0, roomBegin);                  // 1
-            drawRange(Pass::SceneMirrored, mirrored, roomBegin, end);           // 2, the HMD included
-            if (drawAvatar) recordAvatar(cmd, Pass::AvatarMirrored, mirrored);
-            drawRange(Pass::MirrorGlass, direct, 0, roomBegin);                 // 3
-        }
-        drawRange(Pass::Scene, direct, roomBegin, devicesBegin);                // 4
-        if (drawAvatar) recordAvatar(cmd, Pass::Avatar, direct);
-        const Pass devicePass = scene.devicesOnTop ? Pass::SceneOnTop : Pass::Scene;
-        drawRange(devicePass, direct, devicesBegin, hmdBegin);
-        if (!scene.hideHmd) drawRange(devicePass, direct, hmdBegin, end);
+        record(cmd, *pipelines_, prepared, {target_->width(), target_->height()});
         vkCmdEndRenderPass(cmd);
         target_->recordReadback(cmd);
     });

@@ -25,6 +25,9 @@
 
 namespace fa::render {
 
+// A clear colour close to the walls', for the sliver of sky a wide view might show.
+constexpr VkClearColorValue kBackground = {{0.55f, 0.60f, 0.68f, 1.0f}};
+
 class Renderer {
 public:
     // Pictures of width x height pixels. Fails with the reason (a GpuError's text).
@@ -42,9 +45,24 @@ public:
     // avatar (a bug in the caller, not bad input).
     RgbaImage render(const RenderScene& scene, const Camera& camera);
 
+    // For another target (window_target.h): the scene's buffers written and its draws
+    // recorded into a render pass already begun on `cmd`, with pipelines made for that pass.
+    // The previous picture's commands must have completed (the buffers are rewritten).
+    struct Prepared;
+    Prepared prepare(const RenderScene& scene, const Camera& camera);
+    void record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkExtent2D extent) const;
+
     uint32_t width() const { return target_->width(); }
     uint32_t height() const { return target_->height(); }
     const GpuArena& arena() const { return *arena_; }
+
+    struct Prepared {
+        bool mirror = false, avatar = false, hideHmd = false, devicesOnTop = false;
+        // Ranges of the scene's vertex buffer: the glass; the room and the mirror's body; the
+        // devices but the HMD; the HMD.
+        uint32_t roomBegin = 0, devicesBegin = 0, hmdBegin = 0, end = 0;
+        PushConstants direct{}, mirrored{};
+    };
 
 private:
     struct AvatarDraw {
@@ -53,7 +71,7 @@ private:
         glm::vec4 colour{1.0f};
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
-    void recordAvatar(VkCommandBuffer cmd, Pass pass, const PushConstants& push) const;
+    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push) const;
 
     const GpuContext& context_;
     std::unique_ptr<GpuArena> arena_;

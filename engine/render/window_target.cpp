@@ -1,0 +1,337 @@
+#include "window_target.h"
+
+#include <algorithm>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+
+namespace fa::render {
+namespace {
+
+// ImGui's backend reports its Vulkan failures here; it cannot throw through its own frames, so
+// the failure is remembered and thrown after the ImGui call returns.
+VkResult gUiFailure = VK_SUCCESS;
+void onUiResult(VkResult r) {
+    if (r != VK_SUCCESS && gUiFailure == VK_SUCCESS) gUiFailure = r;
+}
+void checkUi(const char* origin) {
+    const VkResult r = gUiFailure;
+    gUiFailure = VK_SUCCESS;
+    vkCheck(r, origin);
+}
+
+VkSurfaceFormatKHR chooseSurfaceFormat(VkPhysicalDevice pd, VkSurfaceKHR surface) {
+    uint32_t n = 0;
+    vkCheck(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface, &n, nullptr), "vkGetPhysicalDeviceSurfaceFormatsKHR");
+    std::vector<VkSurfaceFormatKHR> formats(n);
+    vkCheck(vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface, &n, formats.data()), "vkGetPhysicalDeviceSurfaceFormatsKHR");
+    if (formats.empty()) throw GpuError("the window's surface offers no format");
+    // sRGB, as the offscreen target, so the shaders' linear light looks the same in both.
+    for (const auto& f : formats)
+        if ((f.format == VK_FORMAT_B8G8R8A8_SRGB || f.format == VK_FORMAT_R8G8B8A8_SRGB) &&
+            f.colorSpace == VK_COLOR_SPACE_SRGB_NONLINEAR_KHR)
+            return f;
+    return formats[0];
+}
+
+}  // namespace
+
+std::vector<std::string> windowInstanceExtensions() {
+    uint32_t n = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&n);
+    return std::vector<std::string>(names, names + n);
+}
+
+GpuContextBuilder::PresentSupport glfwPresentSupport() {
+    return [](VkInstance instance, VkPhysicalDevice pd, uint32_t family) {
+        return glfwGetPhysicalDevicePresentationSupport(instance, pd, family) == GLFW_TRUE;
+    };
+}
+
+Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& context, GLFWwindow* window, bool withUi) {
+    using Result = Built<std::unique_ptr<WindowTarget>>;
+    if (!context.canPresent()) return Result::fail("the GPU context was built without presentTo (no swapchain)");
+    std::unique_ptr<WindowTarget> t(new WindowTarget(context, window));
+    try {
+        vkCheck(glfwCreateWindowSurface(context.instance(), window, nullptr, &t->surface_), "glfwCreateWindowSurface");
+        VkBool32 supported = VK_FALSE;
+        vkCheck(vkGetPhysicalDeviceSurfaceSupportKHR(context.physicalDevice(), context.queueFamily(), t->surface_,
+                                                     &supported),
+                "vkGetPhysicalDeviceSurfaceSupportKHR");
+        if (!supported) return Result::fail("the chosen queue cannot present to this window");
+        t->surfaceFormat_ = chooseSurfaceFormat(context.physicalDevice(), t->surface_);
+
+        // As the offscreen pass (render_target.cpp), but the colour ends ready to present.
+        VkAttachmentDescription attachments[2]{};
+        attachments[0].format = t->surfaceFormat_.format;
+        attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+        attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+        attachments[0].finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+        attachments[1] = attachments[0];
+        attachments[1].format = context.depthStencilFormat();
+        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+        VkSubpassDescription subpass{};
+        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        subpass.colorAttachmentCount = 1;
+        subpass.pColorAttachments = &colourRef;
+        subpass.pDepthStencilAttachment = &depthRef;
+        // The clear waits for the acquire's semaphore (signalled at the colour output stage)
+        // and for the previous frame's depth writes.
+        VkSubpassDependency dep{};
+        dep.srcSubpass = VK_SUBPASS_EXTERNAL;
+        dep.dstSubpass = 0;
+        dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+        dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+        dep.srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+        rp.attachmentCount = 2;
+        rp.pAttachments = attachments;
+        rp.subpassCount = 1;
+        rp.pSubpasses = &subpass;
+        rp.dependencyCount = 1;
+        rp.pDependencies = &dep;
+        vkCheck(vkCreateRenderPass(context.device(), &rp, nullptr, &t->renderPass_), "vkCreateRenderPass");
+        t->pipelines_ = std::make_unique<Pipelines>(context, t->renderPass_);
+
+        VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+        vkCheck(vkCreateSemaphore(context.device(), &semInfo, nullptr, &t->imageReady_), "vkCreateSemaphore");
+        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        fenceInfo.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+        vkCheck(vkCreateFence(context.device(), &fenceInfo, nullptr, &t->frameDone_), "vkCreateFence");
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = context.commandPool();
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        vkCheck(vkAllocateCommandBuffers(context.device(), &alloc, &t->cmd_), "vkAllocateCommandBuffers");
+
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window, &w, &h);
+        t->makeSwapchain({uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1))});
+
+        if (withUi) {
+            VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
+            VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+            poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+            poolInfo.maxSets = 16;
+            poolInfo.poolSizeCount = 1;
+            poolInfo.pPoolSizes = &size;
+            vkCheck(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &t->uiPool_), "vkCreateDescriptorPool");
+            IMGUI_CHECKVERSION();
+            ImGui::CreateContext();
+            ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
+            ImGui::StyleColorsDark();
+            t->ui_ = true;  // from here the destructor shuts ImGui down
+            ImGui_ImplGlfw_InitForVulkan(window, true);
+            ImGui_ImplVulkan_InitInfo info{};
+            info.Instance = context.instance();
+            info.PhysicalDevice = context.physicalDevice();
+            info.Device = context.device();
+            info.QueueFamily = context.queueFamily();
+            info.Queue = context.queue();
+            info.DescriptorPool = t->uiPool_;
+            info.Subpass = 0;
+            info.MinImageCount = t->minImageCount_;
+            info.ImageCount = static_cast<uint32_t>(t->images_.size());
+            info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+            info.CheckVkResultFn = onUiResult;
+            ImGui_ImplVulkan_Init(&info, t->renderPass_);
+            checkUi("ImGui_ImplVulkan_Init");
+            context.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+            ImGui_ImplVulkan_DestroyFontUploadObjects();
+            checkUi("ImGui_ImplVulkan_CreateFontsTexture");
+        }
+    } catch (const GpuError& e) {
+        return Result::fail(e.what());
+    }
+    return Result::ok(std::move(t));
+}
+
+WindowTarget::~WindowTarget() {
+    const VkDevice d = context_.device();
+    vkDeviceWaitIdle(d);
+    if (ui_) {
+        if (uiFrameOpen_) ImGui::EndFrame();
+        ImGui_ImplVulkan_Shutdown();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+    }
+    if (uiPool_) vkDestroyDescriptorPool(d, uiPool_, nullptr);
+    destroySwapchain();
+    if (cmd_) vkFreeCommandBuffers(d, context_.commandPool(), 1, &cmd_);
+    if (frameDone_) vkDestroyFence(d, frameDone_, nullptr);
+    if (imageReady_) vkDestroySemaphore(d, imageReady_, nullptr);
+    pipelines_.reset();
+    if (renderPass_) vkDestroyRenderPass(d, renderPass_, nullptr);
+    if (surface_) vkDestroySurfaceKHR(context_.instance(), surface_, nullptr);
+}
+
+void WindowTarget::destroySwapchain() {
+    const VkDevice d = context_.device();
+    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(d, f, nullptr);
+    for (VkImageView v : views_) vkDestroyImageView(d, v, nullptr);
+    for (VkSemaphore s : renderDone_) vkDestroySemaphore(d, s, nullptr);
+    framebuffers_.clear();
+    views_.clear();
+    renderDone_.clear();
+    images_.clear();
+    destroyImage(context_, depth_);
+    depthArena_.reset();
+    if (swapchain_) vkDestroySwapchainKHR(d, swapchain_, nullptr);
+    swapchain_ = VK_NULL_HANDLE;
+}
+
+void WindowTarget::makeSwapchain(VkExtent2D wanted) {
+    const VkDevice d = context_.device();
+    vkDeviceWaitIdle(d);
+    destroySwapchain();
+    VkSurfaceCapabilitiesKHR caps;
+    vkCheck(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physicalDevice(), surface_, &caps),
+            "vkGetPhysicalDeviceSurfaceCapabilitiesKHR");
+    // The surface's own size where it has one (X11: the window's), else the framebuffer's.
+    extent_ = caps.currentExtent.width != UINT32_MAX ? caps.currentExtent : wanted;
+    extent_.width = std::clamp(extent_.width, caps.minImageExtent.width, caps.maxImageExtent.width);
+    extent_.height = std::clamp(extent_.height, caps.minImageExtent.height, caps.maxImageExtent.height);
+    minImageCount_ = std::max(2u, caps.minImageCount);
+    uint32_t count = minImageCount_ + 1;
+    if (caps.maxImageCount > 0) count = std::min(count, caps.maxImageCount);
+
+    VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
+    info.surface = surface_;
+    info.minImageCount = count;
+    info.imageFormat = surfaceFormat_.format;
+    info.imageColorSpace = surfaceFormat_.colorSpace;
+    info.imageExtent = extent_;
+    info.imageArrayLayers = 1;
+    info.imageUsage = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+    info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    info.preTransform = caps.currentTransform;
+    info.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
+                              ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
+                              : VkCompositeAlphaFlagBitsKHR(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+    info.presentMode = VK_PRESENT_MODE_FIFO_KHR;  // always there; paced by the display
+    info.clipped = VK_TRUE;
+    vkCheck(vkCreateSwapchainKHR(d, &info, nullptr, &swapchain_), "vkCreateSwapchainKHR");
+    uint32_t n = 0;
+    vkCheck(vkGetSwapchainImagesKHR(d, swapchain_, &n, nullptr), "vkGetSwapchainImagesKHR");
+    images_.resize(n);
+    vkCheck(vkGetSwapchainImagesKHR(d, swapchain_, &n, images_.data()), "vkGetSwapchainImagesKHR");
+
+    depthArena_ = std::make_unique<GpuArena>(context_, VkDeviceSize(1) << 20);
+    depth_ = createImage(context_, *depthArena_, extent_.width, extent_.height, context_.depthStencilFormat(),
+                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                         VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+    VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    for (VkImage image : images_) {
+        VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+        view.image = image;
+        view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+        view.format = surfaceFormat_.format;
+        view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        views_.push_back(VK_NULL_HANDLE);
+        vkCheck(vkCreateImageView(d, &view, nullptr, &views_.back()), "vkCreateImageView");
+        VkImageView attachments[2] = {views_.back(), depth_.view};
+        VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        fb.renderPass = renderPass_;
+        fb.attachmentCount = 2;
+        fb.pAttachments = attachments;
+        fb.width = extent_.width;
+        fb.height = extent_.height;
+        fb.layers = 1;
+        framebuffers_.push_back(VK_NULL_HANDLE);
+        vkCheck(vkCreateFramebuffer(d, &fb, nullptr, &framebuffers_.back()), "vkCreateFramebuffer");
+        renderDone_.push_back(VK_NULL_HANDLE);
+        vkCheck(vkCreateSemaphore(d, &semInfo, nullptr, &renderDone_.back()), "vkCreateSemaphore");
+    }
+    if (ui_) ImGui_ImplVulkan_SetMinImageCount(minImageCount_);
+    stale_ = false;
+    ++swapchainsMade_;
+}
+
+void WindowTarget::beginUi() {
+    if (!ui_ || uiFrameOpen_) return;
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    uiFrameOpen_ = true;
+}
+
+bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const Camera& camera, VkExtent2D framebuffer) {
+    const VkDevice d = context_.device();
+    // The UI's frame ends whether or not this frame is drawn, so the next can begin.
+    ImDrawData* ui = nullptr;
+    if (uiFrameOpen_) {
+        ImGui::Render();
+        ui = ImGui::GetDrawData();
+        uiFrameOpen_ = false;
+    }
+    if (framebuffer.width == 0 || framebuffer.height == 0) return false;  // minimised
+    if (stale_ || framebuffer.width != extent_.width || framebuffer.height != extent_.height) makeSwapchain(framebuffer);
+
+    vkCheck(vkWaitForFences(d, 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    uint32_t image = 0;
+    VkResult acquired = vkAcquireNextImageKHR(d, swapchain_, UINT64_MAX, imageReady_, VK_NULL_HANDLE, &image);
+    if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
+        stale_ = true;  // made again next frame; this one is skipped
+        return false;
+    }
+    if (acquired == VK_SUBOPTIMAL_KHR) stale_ = true;
+    else vkCheck(acquired, "vkAcquireNextImageKHR");
+    vkCheck(vkResetFences(d, 1, &frameDone_), "vkResetFences");
+
+    const Renderer::Prepared prepared = renderer.prepare(scene, camera);  // the fence: nothing reads them now
+    vkCheck(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vkCheck(vkBeginCommandBuffer(cmd_, &begin), "vkBeginCommandBuffer");
+    VkClearValue clears[2];
+    clears[0].color = kBackground;
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    pass.renderPass = renderPass_;
+    pass.framebuffer = framebuffers_[image];
+    pass.renderArea = {{0, 0}, extent_};
+    pass.clearValueCount = 2;
+    pass.pClearValues = clears;
+    vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
+    renderer.record(cmd_, *pipelines_, prepared, extent_);
+    if (ui) ImGui_ImplVulkan_RenderDrawData(ui, cmd_);
+    vkCmdEndRenderPass(cmd_);
+    vkCheck(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
+    checkUi("ImGui_ImplVulkan_RenderDrawData");
+
+    const VkPipelineStageFlags wait = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.waitSemaphoreCount = 1;
+    submit.pWaitSemaphores = &imageReady_;
+    submit.pWaitDstStageMask = &wait;
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd_;
+    submit.signalSemaphoreCount = 1;
+    submit.pSignalSemaphores = &renderDone_[image];
+    vkCheck(vkQueueSubmit(context_.queue(), 1, &submit, frameDone_), "vkQueueSubmit");
+
+    VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
+    present.waitSemaphoreCount = 1;
+    present.pWaitSemaphores = &renderDone_[image];
+    present.swapchainCount = 1;
+    present.pSwapchains = &swapchain_;
+    present.pImageIndices = &image;
+    const VkResult presented = vkQueuePresentKHR(context_.queue(), &present);
+    if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) stale_ = true;
+    else vkCheck(presented, "vkQueuePresentKHR");
+    return true;
+}
+
+}  // namespace fa::render

@@ -1,0 +1,73 @@
+#pragma once
+// A GLFW window as a target for the renderer: its surface, a swapchain made again whenever the
+// window's size changes or the swapchain goes out of date, one frame in flight, and Dear ImGui
+// (1.86, Debian's) drawn over the scene. A minimised window (a framebuffer of zero size) draws
+// nothing until it comes back.
+//
+// The context must be built with presentTo(windowInstanceExtensions(), glfwPresentSupport()).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gpu_context.h"
+#include "gpu_memory.h"
+#include "pipelines.h"
+#include "renderer.h"
+
+struct GLFWwindow;
+struct ImDrawData;
+
+namespace fa::render {
+
+// What GpuContextBuilder::presentTo needs, from GLFW (glfwInit must have succeeded).
+std::vector<std::string> windowInstanceExtensions();
+GpuContextBuilder::PresentSupport glfwPresentSupport();
+
+class WindowTarget {
+public:
+    // withUi: set up Dear ImGui on the window (its context, the GLFW and Vulkan backends).
+    static Built<std::unique_ptr<WindowTarget>> build(const GpuContext& context, GLFWwindow* window, bool withUi);
+    ~WindowTarget();
+    WindowTarget(const WindowTarget&) = delete;
+    WindowTarget& operator=(const WindowTarget&) = delete;
+
+    // With the UI: starts ImGui's frame; the caller then adds its widgets before drawFrame.
+    void beginUi();
+    // One frame: the scene from the camera, then the UI. framebuffer: the window's framebuffer
+    // size now (glfwGetFramebufferSize); zero in either means minimised, and nothing is drawn.
+    // Returns whether a frame was presented. Throws GpuError.
+    bool drawFrame(Renderer& renderer, const RenderScene& scene, const Camera& camera, VkExtent2D framebuffer);
+
+    VkExtent2D extent() const { return extent_; }
+    VkFormat format() const { return surfaceFormat_.format; }
+    int swapchainsMade() const { return swapchainsMade_; }
+
+private:
+    WindowTarget(const GpuContext& context, GLFWwindow* window) : context_(context), window_(window) {}
+    void makeSwapchain(VkExtent2D wanted);
+    void destroySwapchain();
+
+    const GpuContext& context_;
+    GLFWwindow* window_;
+    VkSurfaceKHR surface_ = VK_NULL_HANDLE;
+    VkSurfaceFormatKHR surfaceFormat_{};
+    VkRenderPass renderPass_ = VK_NULL_HANDLE;
+    std::unique_ptr<Pipelines> pipelines_;
+    VkSwapchainKHR swapchain_ = VK_NULL_HANDLE;
+    VkExtent2D extent_{0, 0};
+    uint32_t minImageCount_ = 2;
+    std::vector<VkImage> images_;
+    std::vector<VkImageView> views_;
+    std::vector<VkFramebuffer> framebuffers_;
+    std::vector<VkSemaphore> renderDone_;   // one per swapchain image: presentation waits on it
+    std::unique_ptr<GpuArena> depthArena_;  // one per swapchain, so a resize frees the old depth
+    GpuImage depth_;
+    VkSemaphore imageReady_ = VK_NULL_HANDLE;
+    VkFence frameDone_ = VK_NULL_HANDLE;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    VkDescriptorPool uiPool_ = VK_NULL_HANDLE;
+    bool ui_ = false, uiFrameOpen_ = false, stale_ = false;
+    int swapchainsMade_ = 0;
+};
+
+}  // namespace fa::render

@@ -1,0 +1,89 @@
+// The window target on a real X server (ctest runs this under xvfb-run): frames drawn with
+// Dear ImGui on top, the swapchain made again when the window is resized, nothing drawn while
+// it is minimised (a framebuffer of zero size), all with the validation layer on and silent.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "avatar_source.h"
+#include "window_target.h"
+
+namespace fa::render {
+namespace {
+
+VkExtent2D framebufferOf(GLFWwindow* w) {
+    int x = 0, y = 0;
+    glfwGetFramebufferSize(w, &x, &y);
+    return {uint32_t(x), uint32_t(y)};
+}
+
+TEST(Window, DrawsResizesAndWaitsWhileMinimised) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    ASSERT_EQ(glfwInit(), GLFW_TRUE);
+    ASSERT_EQ(glfwVulkanSupported(), GLFW_TRUE);
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+    GLFWwindow* window = glfwCreateWindow(320, 240, "fitted-avatars window test", nullptr, nullptr);
+    ASSERT_NE(window, nullptr);
+    {
+        auto c = GpuContextBuilder().requestValidation(true).presentTo(windowInstanceExtensions(), glfwPresentSupport()).build();
+        ASSERT_TRUE(c) << c.error();
+        const GpuContext& ctx = *c.value();
+        auto r = Renderer::build(ctx, 64, 64);
+        ASSERT_TRUE(r) << r.error();
+        const Avatar avatar = resolveAvatar("SA_male");
+        r.value()->setAvatar(avatar);
+        auto t = WindowTarget::build(ctx, window, true);
+        ASSERT_TRUE(t) << t.error();
+        WindowTarget& target = *t.value();
+
+        const Pose hmd{{0, 1.6, 0}, {1, 0, 0, 0}};
+        RenderScene scene;
+        scene.mirror = mirrorInFront(hmd);
+        scene.room.centre = {0, 0, -0.5};
+        auto frame = [&](VkExtent2D size) {
+            target.beginUi();
+            ImGui::Begin("fitted-avatars");
+            ImGui::Text("%u x %u", size.width, size.height);
+            ImGui::End();
+            const Camera camera = lookAtCamera(hmd.position, {0, 1.2, -1.5}, 0.9, double(size.width) / std::max(1u, size.height));
+            return target.drawFrame(*r.value(), scene, camera, size);
+        };
+        for (int i = 0; i < 3; ++i) EXPECT_TRUE(frame(framebufferOf(window)));
+        EXPECT_EQ(target.extent().width, 320u);
+        EXPECT_EQ(target.extent().height, 240u);
+        EXPECT_EQ(target.swapchainsMade(), 1);
+
+        // Resized: the next frames come from a new swapchain of the new size.
+        glfwSetWindowSize(window, 400, 300);
+        for (int i = 0; i < 200 && framebufferOf(window).width != 400; ++i) glfwWaitEventsTimeout(0.01);
+        ASSERT_EQ(framebufferOf(window).width, 400u);
+        bool drawn = false;
+        for (int i = 0; i < 3; ++i) drawn = frame(framebufferOf(window)) || drawn;
+        EXPECT_TRUE(drawn);
+        EXPECT_EQ(target.extent().width, 400u);
+        EXPECT_EQ(target.extent().height, 300u);
+        EXPECT_GE(target.swapchainsMade(), 2);
+
+        // Minimised, as GLFW reports it (Xvfb has no window manager to minimise a window): a
+        // framebuffer of zero size draws nothing, and drawing resumes when it comes back.
+        const int made = target.swapchainsMade();
+        EXPECT_FALSE(frame({0, 0}));
+        EXPECT_EQ(target.swapchainsMade(), made);
+        EXPECT_TRUE(frame(framebufferOf(window)));
+
+        EXPECT_EQ(ctx.validation().warningsAndErrors(), 0);
+        for (const std::string& m : ctx.validation().messages()) ADD_FAILURE() << m;
+        t.value().reset();
+        r.value().reset();
+        EXPECT_EQ(ctx.validation().warningsAndErrors(), 0);
+    }
+    glfwDestroyWindow(window);
+    glfwTerminate();
+}
+
+}  // namespace
+}  // namespace fa::render
