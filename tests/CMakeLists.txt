@@ -86,6 +86,8 @@ add_dependencies(render_cli_test fitted-avatars)
 if(FA_BENCHMARKS)
   add_executable(render-benchmark bench/render_benchmark.cpp)
   target_link_libraries(render-benchmark PRIVATE fa_render fa_engine fa_calibration)
+  add_executable(render-window bench/render_window.cpp)
+  target_link_libraries(render-window PRIVATE fa_render_window fa_render fa_engine fa_calibration fa::glfw fa::imgui)
 endif()
 
 # The window target needs an X server: Xvfb, started for the test by xvfb-run (Debian's xvfb).
