@@ -6,7 +6,7 @@ function(fa_test name)
   target_compile_definitions(${name} PRIVATE
     FA_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
     FA_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${ARGN})
 endfunction()
 
 fa_test(recording_io_test)
@@ -76,11 +76,26 @@ endforeach()
 
 # The renderer (issue 5): its mathematics without a GPU, and its pictures on a Vulkan device
 # (lavapipe without one) with the validation layer on.
+#
+# Under the sanitizers the Vulkan tests run with lavapipe preloaded. The loader dlclose()s the
+# driver at vkDestroyInstance, unmapping the globals through which lavapipe still holds a few
+# blocks; LeakSanitizer, checking at exit, then reports those blocks as leaked from an
+# "<unknown module>", a frame no suppression by library name can match. Preloaded, the driver
+# stays mapped and its blocks stay reachable. Nothing of ours is hidden: an object we forget to
+# destroy is reported by the validation layer, which these tests fail on. (tests/run.sh sets
+# verify_asan_link_order=0 so ASan accepts a preloaded library.)
+set(fa_vulkan_test_properties)
+if(FA_SANITIZE OR FA_FUZZ)
+  find_library(FA_LAVAPIPE vulkan_lvp)
+  if(FA_LAVAPIPE)
+    set(fa_vulkan_test_properties PROPERTIES ENVIRONMENT "LD_PRELOAD=${FA_LAVAPIPE}")
+  endif()
+endif()
 fa_test(render_math_test)
 target_link_libraries(render_math_test PRIVATE fa_render)
-fa_test(render_test)
+fa_test(render_test ${fa_vulkan_test_properties})
 target_link_libraries(render_test PRIVATE fa_render)
-fa_test(render_cli_test)
+fa_test(render_cli_test ${fa_vulkan_test_properties})
 target_compile_definitions(render_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(render_cli_test fitted-avatars)
 if(FA_BENCHMARKS)
@@ -96,6 +111,9 @@ add_executable(window_test window_test.cpp)
 target_link_libraries(window_test PRIVATE fa_render_window fa_render fa_engine fa::glfw fa::imgui GTest::gtest_main)
 if(FA_XVFB_RUN)
   add_test(NAME window_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:window_test>)
+  if(fa_vulkan_test_properties)
+    set_tests_properties(window_test ${fa_vulkan_test_properties})
+  endif()
 else()
   add_test(NAME window_test COMMAND sh -c "echo 'window_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
 endif()

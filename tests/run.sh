@@ -18,6 +18,8 @@ if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
     -DFA_FUZZ=ON -DFA_BENCHMARKS=OFF >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
   # Leaks inside system libraries would be suppressed here; the project's own code has none.
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  # verify_asan_link_order=0: the Vulkan tests preload lavapipe so that LeakSanitizer does not
+  # report the driver's blocks once the loader has unloaded it (tests/CMakeLists.txt says why).
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
 fi

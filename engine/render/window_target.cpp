@@ -54,7 +54,7 @@ GpuContextBuilder::PresentSupport glfwPresentSupport() {
 Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& context, GLFWwindow* window, bool withUi) {
     using Result = Built<std::unique_ptr<WindowTarget>>;
     if (!context.canPresent()) return Result::fail("the GPU context was built without presentTo (no swapchain)");
-    std::unique_ptr<WindowTarget> t(new WindowTarget(context, window));
+    std::unique_ptr<WindowTarget> t(new WindowTarget(context));
     try {
         vkCheck(glfwCreateWindowSurface(context.instance(), window, nullptr, &t->surface_), "glfwCreateWindowSurface");
         VkBool32 supported = VK_FALSE;

@@ -43,12 +43,11 @@ public:
     int swapchainsMade() const { return swapchainsMade_; }
 
 private:
-    WindowTarget(const GpuContext& context, GLFWwindow* window) : context_(context), window_(window) {}
+    explicit WindowTarget(const GpuContext& context) : context_(context) {}
     void makeSwapchain(VkExtent2D wanted);
     void destroySwapchain();
 
     const GpuContext& context_;
-    GLFWwindow* window_;
     VkSurfaceKHR surface_ = VK_NULL_HANDLE;
     VkSurfaceFormatKHR surfaceFormat_{};
     VkRenderPass renderPass_ = VK_NULL_HANDLE;
