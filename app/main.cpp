@@ -20,17 +20,12 @@ usage: fitted-avatars [VERB] [ARGS...]     (every verb takes --help)
   calibrate     steps 1 to 4 of the seed paper on a recording, writing a body profile
   animate       drive an avatar from a recording, writing every joint
   evaluate      the paper's accuracy evaluation (Table 1, evaluation.json, figures)
-  render        a picture of a recorded moment            (not implemented yet)
+  render        a picture of a recorded moment: mirror, top or first-person view
   make-avatar   a procedural humanoid as a skinned glTF
 
 Exit status: 0 done, 2 bad arguments or bad input (one line on stderr naming the file, the
 line or the field), 1 any other failure.
 )";
-
-int notYet(const std::string& verb) {
-    std::fprintf(stderr, "fitted-avatars %s: not implemented yet (see README.md, \"Status\")\n", verb.c_str());
-    return 1;
-}
 
 }  // namespace
 
@@ -52,7 +47,7 @@ int main(int argc, char** argv) {
         if (verb == "make-avatar") return fa::runMakeAvatar(args);
         if (verb == "animate") return fa::runAnimate(args);
         if (verb == "evaluate") return fa::runEvaluate(args);
-        if (verb == "render") return notYet(verb);
+        if (verb == "render") return fa::runRender(args);
         std::fprintf(stderr, "fitted-avatars: unknown verb '%s'; try fitted-avatars --help\n", verb.c_str());
         return 2;
     } catch (const fa::UsageError& e) {

@@ -14,5 +14,6 @@ int runCalibrate(const VerbArgs& args);
 int runAnimate(const VerbArgs& args);
 int runMakeAvatar(const VerbArgs& args);
 int runEvaluate(const VerbArgs& args);
+int runRender(const VerbArgs& args);
 
 }  // namespace fa
