@@ -3,11 +3,12 @@
 add_library(fa_app STATIC
   basketball_game.cpp
   questionnaire.cpp
+  session_pictures.cpp
   study_design.cpp
   touch_prompts.cpp
 )
 target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fa_app PUBLIC fa_engine fa_calibration)
+target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
 
 add_executable(fitted-avatars
   arguments.cpp

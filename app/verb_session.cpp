@@ -10,9 +10,12 @@
 #include "calibration_flow.h"
 #include "calibration_truth.h"
 #include "profile_io.h"
+#include "plausibility.h"
 #include "recording_io.h"
+#include "session_pictures.h"
 #include "simulation.h"
 #include "usage_error.h"
+#include "vk_check.h"
 #include "verbs.h"
 
 namespace fa {
@@ -27,7 +30,9 @@ calibration flow follows every step and prints it, then prints the measured body
 simulated user's true one. Steps 3 and 4 fit the avatar (default SA_male) and take the
 walk-in offsets.
 --avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
---out DIR   receives recording.csv and profile.json (default ./fitted-avatars-session)
+--out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and a
+            picture of each step, drawn headless on the Vulkan device there is (lavapipe
+            without a GPU): step1_tpose.png ... step4_walkin_top.png (README, "The main job")
 --xr, --desktop, --profile: the headset and the window need the renderer and the
             OpenXR session, not implemented yet (README, "Status")
 )";
@@ -66,7 +71,7 @@ int runSession(const VerbArgs& argv) {
         return 1;
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
-    const Skeleton avatar = resolveAvatarSkeleton(avatarName);
+    const Avatar avatar = resolveAvatar(avatarName);
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
     const SimulatedBody body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
 
@@ -78,11 +83,23 @@ int runSession(const VerbArgs& argv) {
     writeRecording(out / "recording.csv", sim.recording);
 
     auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
-    Profile profile = calibrateRecording(sim.recording, {}, print);
-    coupleAvatar(profile, avatar, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
-    writeProfile(out / "profile.json", profile);
+    StepTimes times;
+    Profile profile = calibrateRecording(sim.recording, {}, print, [&](CalibrationStep s, double t) { times.note(s, t); });
+    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
+    writeProfile(out / "profile.json", profile);  // saved the moment calibration ends
+    for (const PlausibilityWarning& w : checkPlausibility(profile))
+        std::printf("warning: %s; repeat step %s\n", w.message.c_str(), w.repeatStep.c_str());
     printBody(profile, sim.calibration, compareWithTruth(profile, sim.calibration));
     std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
+
+    // A picture of each step, as the user would have seen it in the mirror.
+    try {
+        for (const StepPicture& p : writeStepPictures(sim.recording, profile, avatar, avatarName, times, out))
+            std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
+    } catch (const render::GpuError& e) {
+        std::fprintf(stderr, "fitted-avatars session: the profile is saved, but no pictures: %s\n", e.what());
+        return 1;
+    }
     return 0;
 }
 

@@ -99,4 +99,10 @@ private:
 // ("recording ended during 2b, head rotations: 41 of 60 points").
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log = {});
 
+// The same, also telling when each step ended: the time of the frame (or event) after which
+// the flow had moved past it; a step that never ran (2c skipped) ends when the one before it.
+using StepEndLog = std::function<void(CalibrationStep ended, double time)>;
+Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
+                           StepEndLog stepEnds);
+
 }  // namespace fa

@@ -138,3 +138,8 @@ else()
 endif()
 fa_test(recorded_moment_test)
 target_link_libraries(recorded_moment_test PRIVATE fa_render)
+
+# The headless session's step pictures (issue 7), on lavapipe with the validation layer.
+fa_test(session_pictures_test ${fa_vulkan_test_properties})
+target_link_libraries(session_pictures_test PRIVATE fa_app)
+target_compile_definitions(session_pictures_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")

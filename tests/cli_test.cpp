@@ -97,6 +97,11 @@ TEST_F(Cli, MainJobRunsHeadlessWithTheSimulatedUser) {
     EXPECT_NE(r.out.find("measured body"), std::string::npos);
     EXPECT_TRUE(fs::exists(path("session/recording.csv")));
     EXPECT_TRUE(fs::exists(path("session/profile.json")));
+    // A picture of each step (what each shows: tests/session_pictures_test.cpp).
+    for (const char* png : {"step1_tpose.png", "step2a_arm_circles.png", "step2b_head_rotations.png",
+                            "step2c_leg_swings.png", "step3_fitted_avatar.png", "step4_walkin_mirror.png",
+                            "step4_walkin_top.png"})
+        EXPECT_TRUE(fs::exists(path(std::string("session/") + png))) << png;
 }
 
 }  // namespace
