@@ -5,7 +5,14 @@
 // the controllers' wrist points and the legs the ankles under the foot trackers, by two-bone
 // IK. The avatar keeps its fitted bone lengths: a target out of reach is approached, not
 // stretched to.
+//
+// Every step turns one joint about its own position, its subtree following. Only the joints on
+// the solved chains (root to head, to each hand and to each foot) are carried while solving, as
+// stage-space rotation + position in double; every other joint (fingers, toes, eyes, twist
+// bones) is rigid to its nearest chain ancestor and is placed once, at the end, from a rest
+// transform relative to that ancestor. No allocation per frame.
 #include <array>
+#include <span>
 #include <vector>
 
 #include "profile.h"
@@ -17,31 +24,72 @@ class PoseSolver {
 public:
     // The fitted avatar, its offsets, and the profile for the head centre and the walk-in
     // moment (which ties the head and hands to their devices). wristOffset: the recording's.
+    // The skeleton's joints must be rigid (unit scale, as avatar loading and fitting make them).
     PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offsets, const Profile& profile,
                const Vec3& wristOffset);
 
-    // devices: stage-space poses by body part. out_world: every joint's stage-space transform.
+    // The per-frame path. devices: stage-space poses by body part. out_model: jointCount()
+    // entries, each joint's stage-space transform (metres). The solve runs in double; only the
+    // output is rounded to float, which keeps positions within about a micrometre of the double
+    // result inside a few metres of the stage origin.
+    void solve(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out_model) const;
+    // The same in double, for tools and tests: out_world resized to jointCount().
     void solve(const PerBodyPart<Pose>& devices, std::vector<glm::dmat4>& out_world) const;
 
     const Skeleton& skeleton() const { return skeleton_; }
+    size_t jointCount() const { return skeleton_.joints.size(); }
 
 private:
-    void rotateSubtree(std::vector<glm::dmat4>& world, int joint, const Quat& rotation, const Vec3& pivot) const;
-    void reach(std::vector<glm::dmat4>& world, HumanBone root, HumanBone middle, HumanBone end, const Vec3& target,
+    // A rigid transform; no initialisers, so the per-frame working arrays cost nothing to make.
+    struct Rigid {
+        Quat rotation;   // local to stage (or to the parent, for a rest local)
+        Vec3 position;   // metres
+    };
+    // Most joints the chains may hold; more is an avatar this solver refuses (constructor).
+    static constexpr int kMaxChainJoints = 63;
+    // Stage-space transforms of the chain joints, by chain index; the last slot holds `place`
+    // (model to stage at the hips).
+    using Work = std::array<Rigid, kMaxChainJoints + 1>;
+
+    void solveChains(const PerBodyPart<Pose>& devices, Work& w) const;
+    void fill(Work& w, const std::vector<int>& chain) const;
+    void reach(Work& w, const std::vector<int>& limb, const std::array<int, 3>& bones, const Vec3& target,
                const Vec3& pole) const;
-    void orient(std::vector<glm::dmat4>& world, HumanBone joint, const Quat& rotation) const;
+    template <typename T>
+    void writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const;
 
     Skeleton skeleton_;
-    std::vector<glm::dmat4> rest_;                // fitted rest pose, model space
-    std::vector<std::vector<int>> children_;
     TrackerOffsets offsets_;
     Vec3 wristOffset_;
-    Vec3 headCentreInHmd_{0.0};                   // C_head in the HMD's frame (profile)
-    Vec3 headCentreInHead_{0.0};                  // C_head in the head joint's frame
-    std::vector<int> spine_;                      // spine, chest, upperChest: the bent chain
+    Vec3 headCentreInHmd_{0.0};                   // C_head in the HMD's frame (profile), metres
+    Vec3 headCentreInHead_{0.0};                  // C_head in the head joint's frame, metres
     Quat headFromHmd_{1, 0, 0, 0};                // head joint rotation relative to the HMD's
     std::array<Quat, 2> handFromController_{};    // hand joint rotation relative to the grip's
     std::array<Quat, 2> footFromTracker_{};       // ankle rotation relative to the foot tracker's
+
+    // The chain joints (ancestors of the head, hands and feet, themselves included), parents
+    // first; a chain index c names chainJoint_[c] in the skeleton.
+    std::vector<int> chainJoint_;
+    std::vector<int> chainParent_;         // chain index of the parent; -1: parent is `place`
+    std::vector<Rigid> chainRestModel_;    // rest pose, model space
+    std::vector<Rigid> chainRestLocal_;    // rest pose, local to the parent (model for a root)
+    int hips_ = -1, head_ = -1, chest_ = -1;  // chain indices: hips, head, upperChest or chest
+    std::vector<int> spineTargets_;        // chain indices: spine, chest, upperChest, then head
+    std::vector<int> trunkRest_;           // trunk joints no step turns, parents first
+    std::array<std::vector<int>, 4> limbs_;  // left/right arm, left/right leg: chain indices
+                                             // below the trunk down to the end joint
+    std::array<std::array<int, 3>, 4> limbBones_{};  // positions in limbs_ of root, middle, end
+    std::array<Quat, 2> footRestRotation_{};  // the ankles' rest rotations, model space
+
+    // The joints off the chains: each is rigid to an anchor (a chain index, or kMaxChainJoints
+    // for `place` when no chain joint is above it).
+    struct OffChain {
+        int joint;           // skeleton index
+        int anchor;          // index into Work
+        glm::dmat4 relative; // rest transform relative to the anchor's
+        glm::mat4 relativeF; // the same, float
+    };
+    std::vector<OffChain> offChain_;
 };
 
 }  // namespace fa

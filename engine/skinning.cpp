@@ -1,25 +1,52 @@
 #include "skinning.h"
 
+#include <stdexcept>
+
 namespace fa {
+namespace {
+
+// The part of joint j's palette matrix that the pose does not change.
+glm::dmat4 bindSide(const FittedSkeleton& fitted, const std::vector<glm::dmat4>& inverseBind, size_t j) {
+    glm::dmat4 stretch(1.0);
+    if (j < fitted.boneStretch.size() && fitted.boneStretch[j] != 1.0) {
+        // I + (f - 1) a a^T in the joint's rest frame: lengthen along the bone only.
+        const Vec3 a = fitted.boneAxis[j];
+        const glm::dmat3 s = glm::dmat3(1.0) + (fitted.boneStretch[j] - 1.0) * glm::outerProduct(a, a);
+        stretch = glm::dmat4(s);
+    }
+    // The inverse bind is the unfitted rest frame; the fitted rest frame differs from it
+    // only by the uniform scale, which the joint's translation already carries, so the
+    // vertices are first taken to the joint's frame at the avatar's own size and scaled.
+    const glm::dmat4 uniform = glm::scale(glm::dmat4(1.0), Vec3(fitted.uniformScale));
+    return stretch * uniform * inverseBind[j];
+}
+
+}  // namespace
 
 std::vector<glm::dmat4> skinningPalette(const std::vector<glm::dmat4>& jointModel, const FittedSkeleton& fitted,
                                         const std::vector<glm::dmat4>& inverseBind) {
     std::vector<glm::dmat4> palette(jointModel.size());
-    for (size_t j = 0; j < jointModel.size(); ++j) {
-        glm::dmat4 stretch(1.0);
-        if (j < fitted.boneStretch.size() && fitted.boneStretch[j] != 1.0) {
-            // I + (f - 1) a a^T in the joint's rest frame: lengthen along the bone only.
-            const Vec3 a = fitted.boneAxis[j];
-            const glm::dmat3 s = glm::dmat3(1.0) + (fitted.boneStretch[j] - 1.0) * glm::outerProduct(a, a);
-            stretch = glm::dmat4(s);
-        }
-        // The inverse bind is the unfitted rest frame; the fitted rest frame differs from it
-        // only by the uniform scale, which the joint's translation already carries, so the
-        // vertices are first taken to the joint's frame at the avatar's own size and scaled.
-        const glm::dmat4 uniform = glm::scale(glm::dmat4(1.0), Vec3(fitted.uniformScale));
-        palette[j] = jointModel[j] * stretch * uniform * inverseBind[j];
-    }
+    for (size_t j = 0; j < jointModel.size(); ++j) palette[j] = jointModel[j] * bindSide(fitted, inverseBind, j);
     return palette;
+}
+
+SkinningPalette::SkinningPalette(const FittedSkeleton& fitted, const std::vector<glm::dmat4>& inverseBind) {
+    bindSide_.reserve(inverseBind.size());
+    for (size_t j = 0; j < inverseBind.size(); ++j) bindSide_.push_back(glm::mat4(bindSide(fitted, inverseBind, j)));
+}
+
+void SkinningPalette::run(std::span<const glm::mat4> jointModel, std::span<glm::mat4> out_palette) const {
+    if (jointModel.size() != bindSide_.size() || out_palette.size() != bindSide_.size())
+        throw std::logic_error("SkinningPalette::run: spans are not jointCount() long");
+    // Joint transforms are affine (last row 0 0 0 1), so column k of the product is the first
+    // three columns of the joint's matrix weighted by column k of the bind side, plus its
+    // translation weighted by that column's w.
+    for (size_t j = 0; j < bindSide_.size(); ++j) {
+        const glm::mat4& a = jointModel[j];
+        const glm::mat4& b = bindSide_[j];
+        glm::mat4& r = out_palette[j];
+        for (int k = 0; k < 4; ++k) r[k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2] + a[3] * b[k][3];
+    }
 }
 
 Vec3 skinPoint(const std::vector<glm::dmat4>& palette, const AvatarVertex& v) {

@@ -3,6 +3,7 @@
 // current model transform, times the stretch of its resized bone along the bone's own axis,
 // times the joint's inverse bind matrix. The stretch makes a lengthened forearm's mesh
 // lengthen with it rather than slide, so the mesh follows the fitted joints without tearing.
+#include <span>
 #include <vector>
 
 #include "avatar.h"
@@ -14,6 +15,23 @@ namespace fa {
 // T-pose). inverseBind: the avatar's, from its file (the unfitted rest pose).
 std::vector<glm::dmat4> skinningPalette(const std::vector<glm::dmat4>& jointModel, const FittedSkeleton& fitted,
                                         const std::vector<glm::dmat4>& inverseBind);
+
+// The per-frame form of skinningPalette(): float, into caller-owned storage, no allocation.
+// What does not change from frame to frame (stretch, uniform scale, inverse bind) is
+// multiplied once, at construction, so a frame costs one matrix product per joint.
+class SkinningPalette {
+public:
+    SkinningPalette(const FittedSkeleton& fitted, const std::vector<glm::dmat4>& inverseBind);
+
+    // jointModel: jointCount() joint transforms (model or stage space, as PoseSolver::solve
+    // writes them). out_palette: jointCount() entries, the palette in that same space.
+    void run(std::span<const glm::mat4> jointModel, std::span<glm::mat4> out_palette) const;
+
+    size_t jointCount() const { return bindSide_.size(); }
+
+private:
+    std::vector<glm::mat4> bindSide_;  // per joint: stretch * uniform scale * inverse bind
+};
 
 // One vertex through the palette.
 Vec3 skinPoint(const std::vector<glm::dmat4>& palette, const AvatarVertex& vertex);

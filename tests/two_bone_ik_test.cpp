@@ -149,6 +149,51 @@ TEST_P(TwoBoneIk, UnreachableTargetStraightensTowardIt) {
     EXPECT_LT(glm::length(s.middle - f.point(c.root + 0.30 * dir)), 1e-6 * f.scale);
 }
 
+TEST_P(TwoBoneIk, UnreachableTargetsInEveryDirectionAreApproached) {
+    const Frame& f = GetParam();
+    Rng rng(13);
+    for (int i = 0; i < 200; ++i) {
+        SCOPED_TRACE("target " + std::to_string(i));
+        Chain c = arm();
+        const Vec3 dir = rng.direction();
+        c.target = c.root + rng.uniform(0.551, 5.0) * dir;
+        const Solved s = solve(c, f);  // bone lengths checked there
+        EXPECT_FALSE(s.job.reached);
+        // Straight along root -> target: the end at full reach on the ray, the middle on it too.
+        EXPECT_LT(glm::length(s.end - f.point(c.root + 0.55 * dir)), 1e-9 * f.scale) << "metres";
+        EXPECT_LT(glm::length(s.middle - f.point(c.root + 0.30 * dir)), 1e-6 * f.scale) << "metres";
+    }
+}
+
+TEST_P(TwoBoneIk, RadialSweepThroughFullExtensionIsContinuous) {
+    const Frame& f = GetParam();
+    Chain c = arm();
+    const Vec3 dir = glm::normalize(Vec3(0.2, -0.9, 0.3));
+    // From near the fold limit out past full reach (0.55 m) in 1 mm steps, each solve starting
+    // from the last: the elbow stays on the pole's side and never jumps. Near full extension
+    // the middle moves fastest (its offset from the line goes as the square root of the
+    // distance left), about 2.3 cm over the last millimetre; a flip would be twice its offset.
+    Vec3 previousMiddle(0.0);
+    for (int i = 0; i <= 700; ++i) {
+        SCOPED_TRACE("step " + std::to_string(i));
+        c.target = c.root + (0.06 + 0.001 * i) * dir;
+        const Solved s = solve(c, f, /*equivariant=*/i == 0);
+        EXPECT_EQ(s.job.reached, 0.06 + 0.001 * i <= 0.55 + 1e-4);
+        EXPECT_GT(poleSide(s), -1e-9 * f.scale);
+        if (i > 0) {
+            EXPECT_LT(glm::length(s.middle - previousMiddle), 0.03 * f.scale) << "metres";
+        }
+        previousMiddle = s.middle;
+        const auto back = [&](const Vec3& p) {
+            Vec3 v = glm::conjugate(f.rotation) * (p - f.offset) / f.scale;
+            if (f.mirror) v.x = -v.x;
+            return v;
+        };
+        c.middle = back(s.middle);
+        c.end = back(s.end);
+    }
+}
+
 TEST_P(TwoBoneIk, TooCloseTargetFoldsTowardIt) {
     const Frame& f = GetParam();
     const Vec3 dir = glm::normalize(Vec3(-0.2, 0.3, 0.9));
@@ -248,7 +293,10 @@ TEST_P(TwoBoneIk, ExactlyFullExtensionIsReached) {
     Chain c = arm();
     const Vec3 dir = glm::normalize(Vec3(0.3, -0.8, 0.5));
     c.target = c.root + 0.55 * dir;
-    const Solved s = solve(c, f);
+    // At exactly full reach, rounding in the parent transform decides whether the target is a
+    // hair inside reach, where the middle's offset from the line is sqrt(rounding) * length
+    // (nanometres): the transformed-identity check's 1e-9 does not apply; the 1e-6 below does.
+    const Solved s = solve(c, f, /*equivariant=*/false);
     EXPECT_TRUE(s.job.reached);
     EXPECT_LT(glm::length(s.end - s.job.target), kReachTolerance * f.scale);
     EXPECT_LT(glm::length(s.middle - f.point(c.root + 0.30 * dir)), 1e-6 * f.scale);
@@ -370,7 +418,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Frame{"identity"}, Frame{"translated", Vec3(3, -2, 5)},
                       Frame{"rotated", Vec3(0.0), glm::normalize(Quat(0.8, -0.3, 0.5, 0.2))},
                       Frame{"scaled", Vec3(0.0), Quat(1, 0, 0, 0), 2.5},
-                      Frame{"mirrored", Vec3(0.0), Quat(1, 0, 0, 0), 1.0, true}),
+                      Frame{"mirrored", Vec3(0.0), Quat(1, 0, 0, 0), 1.0, true},
+                      Frame{"allAtOnce", Vec3(-1, 4, 0.5), glm::normalize(Quat(0.3, 0.6, -0.2, 0.7)), 0.4, true}),
     [](const ::testing::TestParamInfo<Frame>& info) { return info.param.name; });
 
 }  // namespace

@@ -1,0 +1,142 @@
+// What one avatar costs per frame (README, "Performance"): one two-bone IK, the full-body
+// solve, the skinning palette, and solve + palette, for the 67-joint SA_male preset fitted to
+// a simulated user and driven by the arms exercise's device poses. The frames are cycled so
+// that no two consecutive iterations see the same pose (the branch predictor and the caches
+// must not learn one frame). A command, not a timed test: nothing here asserts on time.
+#include <benchmark/benchmark.h>
+
+#include <span>
+#include <vector>
+
+#include "reference_pose_solver.h"
+#include "skinning.h"
+#include "solver_fixture.h"
+#include "two_bone_ik.h"
+
+namespace fa {
+namespace {
+
+using testing_support::SolverFixture;
+
+const SolverFixture& fixture() {
+    static const SolverFixture f = testing_support::makeSolverFixture(SimScript::Arms, 3, "SA_male");
+    return f;
+}
+
+// Left arms as the solver meets them: shoulder, elbow and wrist where a frame's solve left
+// them, reaching for the wrist point of the controller 11 frames later, so every job bends.
+std::vector<TwoBoneIkJob> armJobs() {
+    const SolverFixture& f = fixture();
+    const Skeleton& s = f.solver->skeleton();
+    std::vector<TwoBoneIkJob> jobs;
+    std::vector<glm::dmat4> world;
+    auto at = [&](HumanBone b) { return Vec3(world[s.bone[index(b)]][3]); };
+    for (size_t k = 0; k + 11 < f.frames.size(); ++k) {
+        f.solver->solve(f.frames[k], world);
+        TwoBoneIkJob job;
+        job.root = at(HumanBone::LeftUpperArm);
+        job.middle = at(HumanBone::LeftLowerArm);
+        job.end = at(HumanBone::LeftHand);
+        job.target = transformPoint(f.frames[k + 11][index(BodyPart::LeftHand)], f.wristOffset);
+        job.pole = Vec3(-0.3, -0.6, 0.6);
+        jobs.push_back(job);
+    }
+    return jobs;
+}
+
+void BM_TwoBoneIkJob(benchmark::State& state) {
+    std::vector<TwoBoneIkJob> jobs = armJobs();
+    size_t k = 0;
+    for (auto _ : state) {
+        TwoBoneIkJob& job = jobs[k];
+        benchmark::DoNotOptimize(job.Run());
+        benchmark::DoNotOptimize(job.rootRotation);
+        if (++k == jobs.size()) k = 0;
+    }
+}
+BENCHMARK(BM_TwoBoneIkJob);
+
+void BM_FullBodySolve(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    std::vector<glm::mat4> model(f.solver->jointCount());
+    size_t k = 0;
+    for (auto _ : state) {
+        f.solver->solve(f.frames[k], std::span<glm::mat4>(model));
+        benchmark::DoNotOptimize(model.data());
+        benchmark::ClobberMemory();
+        if (++k == f.frames.size()) k = 0;
+    }
+    state.counters["joints"] = double(model.size());
+}
+BENCHMARK(BM_FullBodySolve);
+
+void BM_SkinningPalette(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    const SkinningPalette palette(f.fitted, f.inverseBind);
+    // A few dozen solved poses to cycle through (the palette's cost does not depend on the pose,
+    // but its inputs should not sit in one cache line set).
+    std::vector<std::vector<glm::mat4>> models;
+    for (size_t k = 0; k < f.frames.size(); k += f.frames.size() / 32 + 1) {
+        models.emplace_back(f.solver->jointCount());
+        f.solver->solve(f.frames[k], std::span<glm::mat4>(models.back()));
+    }
+    std::vector<glm::mat4> out(palette.jointCount());
+    size_t k = 0;
+    for (auto _ : state) {
+        palette.run(models[k], out);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+        if (++k == models.size()) k = 0;
+    }
+}
+BENCHMARK(BM_SkinningPalette);
+
+// The figure the goal is stated in: one avatar, one frame, everything the renderer needs.
+void BM_SolveAndPalette(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    const SkinningPalette palette(f.fitted, f.inverseBind);
+    std::vector<glm::mat4> model(f.solver->jointCount()), out(palette.jointCount());
+    size_t k = 0;
+    for (auto _ : state) {
+        f.solver->solve(f.frames[k], std::span<glm::mat4>(model));
+        palette.run(model, out);
+        benchmark::DoNotOptimize(out.data());
+        benchmark::ClobberMemory();
+        if (++k == f.frames.size()) k = 0;
+    }
+}
+BENCHMARK(BM_SolveAndPalette);
+
+// For comparison: the double-precision convenience call, and the solver as it was before the
+// rewrite (tests/reference_pose_solver.h) with the palette as skinningPalette() computes it.
+void BM_SolveDoubleVector(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    std::vector<glm::dmat4> world;
+    size_t k = 0;
+    for (auto _ : state) {
+        f.solver->solve(f.frames[k], world);
+        benchmark::DoNotOptimize(world.data());
+        benchmark::ClobberMemory();
+        if (++k == f.frames.size()) k = 0;
+    }
+}
+BENCHMARK(BM_SolveDoubleVector);
+
+void BM_ReferenceSolveAndPalette(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    const reference::ReferencePoseSolver solver(f.fitted, *f.profile.offsets, f.profile, f.wristOffset);
+    std::vector<glm::dmat4> world;
+    size_t k = 0;
+    for (auto _ : state) {
+        solver.solve(f.frames[k], world);
+        benchmark::DoNotOptimize(skinningPalette(world, f.fitted, f.inverseBind).data());
+        benchmark::ClobberMemory();
+        if (++k == f.frames.size()) k = 0;
+    }
+}
+BENCHMARK(BM_ReferenceSolveAndPalette);
+
+}  // namespace
+}  // namespace fa
+
+BENCHMARK_MAIN();
