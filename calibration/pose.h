@@ -40,17 +40,21 @@ inline Pose inverse(const Pose& p) {
 }
 
 // The rotation taking direction a onto direction b by the shortest arc (any axis for a half
-// turn). Neither needs to be unit; neither may be zero.
+// turn). Neither needs to be unit; neither may be zero. With unit u, v it is (1 + u . v, u x v)
+// normalised; scaled by |a||b| that is (|a||b| + a . b, a x b), which needs one square root
+// for the lengths instead of one per vector (the pose solver meets it nine times a frame).
 inline Quat shortestArc(const Vec3& a, const Vec3& b) {
-    const Vec3 u = glm::normalize(a), v = glm::normalize(b);
-    const double c = glm::dot(u, v);
-    if (c < -1.0 + 1e-12) {
+    const double lengths = std::sqrt(glm::dot(a, a) * glm::dot(b, b));
+    const double d = glm::dot(a, b);
+    if (d < (-1.0 + 1e-12) * lengths) {
+        const Vec3 u = glm::normalize(a);
         Vec3 axis = glm::cross(u, Vec3(1, 0, 0));
         if (glm::length(axis) < 1e-6) axis = glm::cross(u, Vec3(0, 1, 0));
         return glm::angleAxis(3.14159265358979323846, glm::normalize(axis));
     }
-    const Vec3 axis = glm::cross(u, v);
-    return glm::normalize(Quat(1.0 + c, axis.x, axis.y, axis.z));
+    const Vec3 axis = glm::cross(a, b);
+    const Quat q(lengths + d, axis.x, axis.y, axis.z);
+    return q * (1.0 / std::sqrt(glm::dot(q, q)));
 }
 
 inline bool isFinite(const Vec3& v) {

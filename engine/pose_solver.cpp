@@ -16,15 +16,33 @@ const Quat kIdentity(1, 0, 0, 0);
 Quat rotationOf(const glm::dmat4& m) { return glm::normalize(glm::quat_cast(glm::dmat3(m))); }
 Vec3 positionOf(const glm::dmat4& m) { return Vec3(m[3]); }
 
-// q^t for a unit q with w >= 0 (what shortestArc gives): the same axis, t times the angle.
-// glm::slerp(identity, q, t) written out, without its acos and three sines: the half share is
-// the bisector (exact, no trigonometry), other shares need one atan2 and one sine and cosine.
+// q^t for a unit q with w >= 0 (what shortestArc gives) and t one of the spine's shares 1, 1/2
+// and 1/3 (any other t: one atan2 and a sine and cosine): the same axis, t times the angle.
+// glm::slerp(identity, q, t) written out for speed without its acos and three sines, because
+// the spine's nine turns a frame are one serial chain. With half angle a (cos a = w,
+// sin a = |v|), q^t = (cos ta, v sin ta / sin a):
+//   t = 1/2: cos(a/2) = sqrt((1 + w) / 2) and sin(a/2) / sin a = 1 / (2 cos(a/2));
+//   t = 1/3: y = cos(a/3) solves 4y^3 - 3y = w (the triple-angle formula) on [cos(pi/6), 1],
+//            and sin(a/3) / sin a = 1 / (3 - 4 sin^2(a/3)) = 1 / (4y^2 - 1).
+// Newton's method on the cubic from a second-order start (error at most 0.007 at a = pi/2,
+// about (1 - w)^3 for small turns) converges to rounding in three steps.
 Quat fractionOf(const Quat& q, double t) {
     if (t == 1.0) return q;
     const Vec3 v(q.x, q.y, q.z);
+    if (t == 0.5) {
+        const double y = std::sqrt(0.5 * (1.0 + q.w));
+        const Vec3 u = v * (0.5 / y);
+        return Quat(y, u.x, u.y, u.z);
+    }
+    if (std::abs(t - 1.0 / 3.0) < 1e-15) {
+        const double e = 1.0 - q.w;
+        double y = 1.0 - e / 9.0 - 4.0 * e * e / 243.0;
+        for (int step = 0; step < 3; ++step) y -= (4.0 * y * y * y - 3.0 * y - q.w) / (12.0 * y * y - 3.0);
+        const Vec3 u = v * (1.0 / (4.0 * y * y - 1.0));
+        return Quat(y, u.x, u.y, u.z);
+    }
     const double s = glm::length(v);  // sin(half angle)
     if (!(s > 1e-300)) return kIdentity;
-    if (t == 0.5) return glm::normalize(Quat(1.0 + q.w, v.x, v.y, v.z));
     const double half = t * std::atan2(s, q.w);
     const Vec3 axis = v * (std::sin(half) / s);
     return Quat(std::cos(half), axis.x, axis.y, axis.z);
@@ -73,9 +91,10 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         }
     if (!std::is_sorted(spineTargets_.begin(), spineTargets_.end()))
         throw InputError("pose solver: spine, chest and upperChest are not in that order from the hips");
-    spineTargets_.push_back(head_);
+    if (spineTargets_.empty()) throw InputError("pose solver: the avatar has no spine, chest or upperChest");
     for (int c = 0; c < static_cast<int>(chainJoint_.size()); ++c)
-        if (onTrunk[chainJoint_[c]] && std::find(spineTargets_.begin(), spineTargets_.end(), c) == spineTargets_.end())
+        if (onTrunk[chainJoint_[c]] && c != head_ &&
+            std::find(spineTargets_.begin(), spineTargets_.end(), c) == spineTargets_.end())
             trunkRest_.push_back(c);
 
     const HumanBone limbBones[4][3] = {{HumanBone::LeftUpperArm, HumanBone::LeftLowerArm, HumanBone::LeftHand},
@@ -111,6 +130,11 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         offChain_.push_back({j, a < 0 ? kMaxChainJoints : chainOf[a], relative, glm::mat4(relative)});
     }
 
+    const Rigid& topRest = chainRestModel_[spineTargets_.back()];
+    headInTop_ = glm::conjugate(topRest.rotation) * (chainRestModel_[head_].position - topRest.position);
+    hipsInRoot_ = inverse(offsets.root);
+    ankleInFootTracker_ = {inverse(offsets.leftFoot), inverse(offsets.rightFoot)};
+
     if (!profile.walkin) throw InputError("profile: no walk-in (step 4) to tie the avatar to its devices");
     // At the walk-in press the avatar stood in its T-pose where the offsets put it: the head,
     // hands and feet's rotations relative to their devices are taken then, and the head centre
@@ -137,11 +161,11 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
 
 namespace {
 
-// Turns the chain joints chain[from..] (each below the one before) by `rotation` about
-// `pivot`, the first joint's position: that joint's subtree turns rigidly with it.
+// Turns the joints w[*first] .. w[*(last - 1)] about `pivot` by `rotation`: what a turn of an
+// ancestor at `pivot` does to them.
 template <typename W>
-void turnAbout(W& w, const int* chain, const int* end, const Quat& rotation, const Vec3& pivot) {
-    for (const int* c = chain; c != end; ++c) {
+void turnAbout(W& w, const int* first, const int* last, const Quat& rotation, const Vec3& pivot) {
+    for (const int* c = first; c != last; ++c) {
         w[*c].position = pivot + rotation * (w[*c].position - pivot);
         w[*c].rotation = rotation * w[*c].rotation;
     }
@@ -160,28 +184,14 @@ void PoseSolver::fill(Work& w, const std::vector<int>& chain) const {
     }
 }
 
-// Two-bone IK on a limb (limbs_ entry), then the turns applied to the limb below each bone.
-void PoseSolver::reach(Work& w, const std::vector<int>& limb, const std::array<int, 3>& bones, const Vec3& target,
-                       const Vec3& pole) const {
-    TwoBoneIkJob job;
-    job.root = w[limb[bones[0]]].position;
-    job.middle = w[limb[bones[1]]].position;
-    job.end = w[limb[bones[2]]].position;
-    job.target = target;
-    job.pole = pole;
-    if (!job.Run()) return;  // a degenerate frame keeps the chain as it is
-    const int* all = limb.data();
-    turnAbout(w, all + bones[0], all + limb.size(), job.rootRotation, job.root);
-    turnAbout(w, all + bones[1], all + limb.size(), job.middleRotation, w[limb[bones[1]]].position);
-}
-
 void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
     // Hips from the root tracker (joint = tracker * offset^-1); `place` takes the rest pose
     // (model space) there, the body following rigidly.
-    const Pose hips = compose(devices[index(BodyPart::Root)], inverse(offsets_.root));
+    const Pose hips = compose(devices[index(BodyPart::Root)], hipsInRoot_);
     Rigid& place = w[kMaxChainJoints];
     place.rotation = hips.rotation * glm::conjugate(chainRestModel_[hips_].rotation);
     place.position = hips.position - place.rotation * chainRestModel_[hips_].position;
+    const size_t n = spineTargets_.size();
     for (int c : spineTargets_) {
         w[c].position = place.position + place.rotation * chainRestModel_[c].position;
         w[c].rotation = place.rotation * chainRestModel_[c].rotation;
@@ -189,22 +199,27 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
 
     // Spine FK (§3.2.2): the chain turns so the avatar's head centre meets the user's, C_head
     // carried by the HMD; each spine joint takes an equal share of what is left, bottom up, so
-    // a user bending forward or to the side sees the avatar bend, not only tilt its head. Only
-    // the spine joints and the head are carried here; the joints between them follow in fill().
+    // a user bending forward or to the side sees the avatar bend, not only tilt its head. Each
+    // pass first turns the head to the HMD. Only what the next turn needs is carried: the spine
+    // joints above it and the avatar's head centre (the head is rigid to the top spine joint,
+    // the joints between keeping their rest local transforms; fill() places those after).
     const Pose& hmd = devices[index(BodyPart::Head)];
     const Vec3 userHeadCentre = transformPoint(hmd, headCentreInHmd_);
     const Quat headRotation = glm::normalize(hmd.rotation * headFromHmd_);
-    const int* targets = spineTargets_.data();
-    const size_t spineCount = spineTargets_.size() - 1;
+    const int* spine = spineTargets_.data();
+    const Rigid& top = w[spine[n - 1]];
     for (int pass = 0; pass < 3; ++pass) {
-        w[head_].rotation = headRotation;
-        for (size_t k = 0; k < spineCount; ++k) {
-            const Vec3 pivot = w[targets[k]].position;
-            const Vec3 avatarHeadCentre = w[head_].position + w[head_].rotation * headCentreInHead_;
-            const Quat full = shortestArc(avatarHeadCentre - pivot, userHeadCentre - pivot);
-            turnAbout(w, targets + k, targets + spineCount + 1, fractionOf(full, 1.0 / double(spineCount - k)), pivot);
+        Vec3 headCentre = top.position + top.rotation * headInTop_ + headRotation * headCentreInHead_;
+        for (size_t k = 0; k < n; ++k) {
+            const Vec3 pivot = w[spine[k]].position;
+            const Quat full = shortestArc(headCentre - pivot, userHeadCentre - pivot);
+            const Quat turn = fractionOf(full, 1.0 / double(n - k));
+            w[spine[k]].rotation = turn * w[spine[k]].rotation;
+            turnAbout(w, spine + k + 1, spine + n, turn, pivot);
+            headCentre = pivot + turn * (headCentre - pivot);
         }
     }
+    w[head_].position = top.position + top.rotation * headInTop_;
     w[head_].rotation = headRotation;
     fill(w, trunkRest_);
 
@@ -214,35 +229,54 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
     };
 
     // Arms: the wrists to the controllers' wrist points. Elbows bend down and back from the
-    // chest, and a little outward, so they never flip across the reach.
+    // chest, and a little outward, so they never flip across the reach. Legs: the ankles under
+    // the foot trackers (joint = tracker * offset^-1), knees forward of the feet and the hips.
+    // The four limbs share nothing, so their IK jobs run back to back (the processor overlaps
+    // them) and each limb's end then takes its device's rotation.
     const Vec3 forward = turned(chest_, Vec3(0, 0, -1)), down = turned(chest_, Vec3(0, -1, 0));
     const Vec3 right = turned(chest_, Vec3(1, 0, 0));
-    const BodyPart controllers[2] = {BodyPart::LeftHand, BodyPart::RightHand};
-    for (int s = 0; s < 2; ++s) {
-        const Pose& grip = devices[index(controllers[s])];
-        const double outward = s ? 1.0 : -1.0;
-        fill(w, limbs_[s]);
-        reach(w, limbs_[s], limbBones_[s], transformPoint(grip, wristOffset_),
-              0.6 * down - 0.6 * forward + 0.3 * outward * right);
-        const int hand = limbs_[s][limbBones_[s][2]];
-        const Quat turn = glm::normalize(grip.rotation * handFromController_[s]) * glm::conjugate(w[hand].rotation);
-        turnAbout(w, limbs_[s].data() + limbBones_[s][2], limbs_[s].data() + limbs_[s].size(), turn, w[hand].position);
-    }
-
-    // Legs: the ankles under the foot trackers (joint = tracker * offset^-1), knees forward of
-    // the feet and the hips.
     const Vec3 hipsForward = turned(hips_, Vec3(0, 0, -1));
-    const BodyPart trackers[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
-    const Pose* footOffsets[2] = {&offsets_.leftFoot, &offsets_.rightFoot};
-    for (int s = 0; s < 2; ++s) {
-        const std::vector<int>& leg = limbs_[2 + s];
-        const Pose ankle = compose(devices[index(trackers[s])], inverse(*footOffsets[s]));
-        const Vec3 footForward = glm::normalize(ankle.rotation * glm::conjugate(footRestRotation_[s]) * Vec3(0, 0, -1));
-        fill(w, leg);
-        reach(w, leg, limbBones_[2 + s], ankle.position, 0.75 * footForward + 0.25 * hipsForward);
-        const int foot = leg[limbBones_[2 + s][2]];
-        const Quat turn = ankle.rotation * glm::conjugate(w[foot].rotation);
-        turnAbout(w, leg.data() + limbBones_[2 + s][2], leg.data() + leg.size(), turn, w[foot].position);
+    std::array<TwoBoneIkJob, 4> jobs;
+    std::array<Quat, 4> endRotation;
+    const BodyPart ends[4] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot};
+    for (int l = 0; l < 4; ++l) {
+        fill(w, limbs_[l]);
+        const std::array<int, 3>& bones = limbBones_[l];
+        TwoBoneIkJob& job = jobs[l];
+        job.root = w[limbs_[l][bones[0]]].position;
+        job.middle = w[limbs_[l][bones[1]]].position;
+        job.end = w[limbs_[l][bones[2]]].position;
+        const Pose& device = devices[index(ends[l])];
+        if (l < 2) {
+            const double outward = l ? 1.0 : -1.0;
+            job.target = transformPoint(device, wristOffset_);
+            job.pole = 0.6 * down - 0.6 * forward + 0.3 * outward * right;
+            endRotation[l] = glm::normalize(device.rotation * handFromController_[l]);
+        } else {
+            const Pose ankle = compose(device, ankleInFootTracker_[l - 2]);
+            const Vec3 footForward =
+                glm::normalize(ankle.rotation * glm::conjugate(footRestRotation_[l - 2]) * Vec3(0, 0, -1));
+            job.target = ankle.position;
+            job.pole = 0.75 * footForward + 0.25 * hipsForward;
+            endRotation[l] = ankle.rotation;
+        }
+    }
+    for (TwoBoneIkJob& job : jobs) job.Run();  // a degenerate frame keeps the chain as it is
+    for (int l = 0; l < 4; ++l) {
+        const TwoBoneIkJob& job = jobs[l];
+        const int* limb = limbs_[l].data();
+        const std::array<int, 3>& bones = limbBones_[l];
+        const int root = limb[bones[0]], middle = limb[bones[1]], end = limb[bones[2]];
+        // The root turn carries the joints down to the end, the middle turn those below the
+        // middle; the job has already worked out where they put the middle and the end.
+        w[root].rotation = job.rootRotation * w[root].rotation;
+        turnAbout(w, limb + bones[0] + 1, limb + bones[1], job.rootRotation, job.root);
+        w[middle].rotation = job.middleRotation * (job.rootRotation * w[middle].rotation);
+        turnAbout(w, limb + bones[1] + 1, limb + bones[2], job.rootRotation, job.root);
+        turnAbout(w, limb + bones[1] + 1, limb + bones[2], job.middleRotation, job.solvedMiddle);
+        w[middle].position = job.solvedMiddle;
+        w[end].position = job.solvedEnd;
+        w[end].rotation = endRotation[l];  // the last joint of the limb: nothing below it to carry
     }
 }
 

@@ -53,8 +53,6 @@ private:
 
     void solveChains(const PerBodyPart<Pose>& devices, Work& w) const;
     void fill(Work& w, const std::vector<int>& chain) const;
-    void reach(Work& w, const std::vector<int>& limb, const std::array<int, 3>& bones, const Vec3& target,
-               const Vec3& pole) const;
     template <typename T>
     void writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const;
 
@@ -74,12 +72,16 @@ private:
     std::vector<Rigid> chainRestModel_;    // rest pose, model space
     std::vector<Rigid> chainRestLocal_;    // rest pose, local to the parent (model for a root)
     int hips_ = -1, head_ = -1, chest_ = -1;  // chain indices: hips, head, upperChest or chest
-    std::vector<int> spineTargets_;        // chain indices: spine, chest, upperChest, then head
+    std::vector<int> spineTargets_;        // chain indices: spine, chest, upperChest (those present)
     std::vector<int> trunkRest_;           // trunk joints no step turns, parents first
     std::array<std::vector<int>, 4> limbs_;  // left/right arm, left/right leg: chain indices
                                              // below the trunk down to the end joint
     std::array<std::array<int, 3>, 4> limbBones_{};  // positions in limbs_ of root, middle, end
     std::array<Quat, 2> footRestRotation_{};  // the ankles' rest rotations, model space
+    Vec3 headInTop_{0.0};                  // the head joint in the top spine joint's rest frame,
+                                           // metres (the joints between never turn)
+    Pose hipsInRoot_;                      // offsets.root inverted: the hips in the tracker's frame
+    std::array<Pose, 2> ankleInFootTracker_{};  // the foot offsets inverted
 
     // The joints off the chains: each is rigid to an anchor (a chain index, or kMaxChainJoints
     // for `place` when no chain joint is above it).

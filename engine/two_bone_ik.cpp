@@ -51,6 +51,23 @@ Quat shortestArc(const Vec3& from, const Vec3& to, const Vec3& preferredAxis) {
     return glm::normalize(shortestArc(-from, to, axis) * flip);
 }
 
+// The same for `from` and `to` of lengths `fromLength` and `toLength` (not zero), the case every
+// frame meets: with unit f and t the bisector form above is proportional to (1 + f . t, f x t),
+// so (|from||to| + from . to, from x to) normalised is the same rotation, for one square root
+// instead of the unit vectors' three. Near a half turn the cancellation in the first term costs
+// accuracy, so the split above takes over there, at the same threshold.
+Quat shortestArcBetween(const Vec3& from, double fromLength, const Vec3& to, double toLength,
+                        const Vec3& preferredAxis) {
+    const double lengths = fromLength * toLength;
+    const Vec3 half = from * toLength + to * fromLength;  // lengths * (f + t)
+    if (glm::dot(half, half) > 1e-6 * lengths * lengths) {
+        const Vec3 axis = glm::cross(from, to);
+        const Quat q(lengths + glm::dot(from, to), axis.x, axis.y, axis.z);
+        return q * (1.0 / std::sqrt(glm::dot(q, q)));
+    }
+    return shortestArc(from / fromLength, to / toLength, preferredAxis);
+}
+
 }  // namespace
 
 bool TwoBoneIkJob::Validate() const {
@@ -58,19 +75,25 @@ bool TwoBoneIkJob::Validate() const {
         return false;
     if (!finite(soften) || !(soften > 0.0) || soften > 1.0) return false;
     // A bone of zero length has no direction to rotate; a zero pole has no side to bend to.
-    return glm::length(middle - root) > 0.0 && glm::length(end - middle) > 0.0 && glm::length(pole) > 0.0;
+    // (Squared lengths: |v| > 0 exactly when v . v > 0, and no square root is taken.)
+    const Vec3 upper = middle - root, lower = end - middle;
+    return glm::dot(upper, upper) > 0.0 && glm::dot(lower, lower) > 0.0 && glm::dot(pole, pole) > 0.0;
 }
 
 bool TwoBoneIkJob::Run() {
     rootRotation = Quat(1, 0, 0, 0);
     middleRotation = Quat(1, 0, 0, 0);
     reached = false;
+    solvedMiddle = middle;
+    solvedEnd = end;
     if (!Validate()) return false;
 
+    // The solve runs every frame for four limbs: squared lengths and reciprocals where they give
+    // the same numbers as lengths and divisions would, to rounding.
     const Vec3 upper = middle - root;  // root -> middle, the first bone
     const Vec3 lower = end - middle;   // middle -> end, the second bone
-    const double a = glm::length(upper);
-    const double b = glm::length(lower);
+    const double a = std::sqrt(glm::dot(upper, upper));
+    const double b = std::sqrt(glm::dot(lower, lower));
     const double reach = a + b;
     // Lengths below this are "zero" for direction purposes; relative to the chain so the solve
     // behaves the same on a finger and on a leg, and under any uniform scale.
@@ -80,11 +103,12 @@ bool TwoBoneIkJob::Run() {
     // target at the root there is none, so keep the chain's current end direction (the chain
     // turns as little as possible), or the first bone's when the end itself sits on the root.
     const Vec3 toTarget = target - root;
-    const double targetDistance = glm::length(toTarget);
+    const double targetDistance2 = glm::dot(toTarget, toTarget);
+    const double targetDistance = std::sqrt(targetDistance2);
     Vec3 u;
-    if (targetDistance > tiny) u = toTarget / targetDistance;
+    if (targetDistance > tiny) u = toTarget * (1.0 / targetDistance);
     else if (glm::length(end - root) > tiny) u = glm::normalize(end - root);
-    else u = upper / a;
+    else u = upper * (1.0 / a);
 
     // 2. How far from the root the end will be. Triangle inequality: no closer than |a - b|
     // (fully folded) and no farther than a + b (straight); bones never stretch. Softening eases
@@ -102,8 +126,14 @@ bool TwoBoneIkJob::Run() {
     // component perpendicular to u says which way to bend. A pole along u says nothing, so fall
     // back to the plane the chain bends in now (the current middle joint's side), and if the
     // chain is straight along u too, to any perpendicular: a bend, not a NaN.
-    Vec3 w = perpendicularPart(pole, u, 1e-9 * glm::length(pole));
-    if (w == Vec3(0.0)) w = perpendicularPart(upper, u, 1e-9 * a);
+    // (In the usual case u = toTarget / |toTarget|, so the projection is taken with toTarget
+    // and its squared length: one division instead of waiting for u's square root.)
+    const Vec3 polePart = targetDistance > tiny ? pole - (glm::dot(pole, toTarget) / targetDistance2) * toTarget
+                                                : pole - glm::dot(pole, u) * u;
+    const double polePart2 = glm::dot(polePart, polePart);
+    Vec3 w;
+    if (polePart2 > 1e-18 * glm::dot(pole, pole)) w = polePart * (1.0 / std::sqrt(polePart2));
+    else w = perpendicularPart(upper, u, 1e-9 * a);
     if (w == Vec3(0.0)) w = anyPerpendicular(u);
 
     // 4. Law of cosines in the bend plane: with the end at distance c along u, the middle joint
@@ -125,26 +155,26 @@ bool TwoBoneIkJob::Run() {
         h = std::sqrt(std::max(0.0, (a - x) * (a + x)));
     }
     const Vec3 newUpper = x * u + h * w;  // root -> new middle, length a
-    const Vec3 newEnd = root + c * u;
+    const Vec3 newLower = c * u - newUpper;  // new middle -> new end, length b
 
     // 5. Rotations, each the shortest arc so no twist is added about the bones. The root turns
     // the first bone onto its new direction (carrying the whole chain); the middle then turns the
     // carried second bone onto the direction from the new middle to the new end. The bend-plane
     // normal is the axis for half turns, keeping them in the plane the chain bends in.
     const Vec3 bendNormal = glm::cross(u, w);
-    rootRotation = shortestArc(upper / a, newUpper / a, bendNormal);
+    // The second bone's wanted direction is the plan's (newLower, length b by construction),
+    // not the difference of the rotated joints, which equals it to rounding but would make the
+    // middle's arc wait for the root's.
+    rootRotation = shortestArcBetween(upper, a, newUpper, a, bendNormal);
     const Vec3 newMiddle = root + rootRotation * upper;
     const Vec3 carriedLower = rootRotation * lower;
-    const Vec3 wantedLower = newEnd - newMiddle;
-    const double wantedLength = glm::length(wantedLower);
-    // The wanted second bone has length b by construction; should rounding leave it zero-length
-    // (impossible for b > 0 but cheap to guard), keep the carried direction.
-    if (wantedLength > tiny)
-        middleRotation = shortestArc(carriedLower / b, wantedLower / wantedLength, bendNormal);
+    middleRotation = shortestArcBetween(carriedLower, b, newLower, b, bendNormal);
 
     // 6. Reached is judged on what the rotations actually do, not on the plan.
-    const Vec3 finalEnd = newMiddle + middleRotation * carriedLower;
-    reached = glm::length(finalEnd - target) <= kReachTolerance;
+    solvedMiddle = newMiddle;
+    solvedEnd = newMiddle + middleRotation * carriedLower;
+    const Vec3 miss = solvedEnd - target;
+    reached = glm::dot(miss, miss) <= kReachTolerance * kReachTolerance;
     return true;
 }
 

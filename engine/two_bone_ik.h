@@ -26,6 +26,9 @@ struct TwoBoneIkJob {
     Quat middleRotation{1, 0, 0, 0};  // then model-space rotation to apply about the moved
                                       // middle to the end
     bool reached = false;             // the rotated end is within 0.1 mm of `target`
+    Vec3 solvedMiddle{0.0};           // where the rotations put the middle joint, metres, model
+                                      // space (the input middle when Validate() fails)
+    Vec3 solvedEnd{0.0};              // where they put the end joint, metres, model space
 
     // Finite inputs, both bones longer than zero, pole not zero, soften in (0, 1].
     bool Validate() const;
