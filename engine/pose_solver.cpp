@@ -74,9 +74,7 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         if (!onChain[j]) continue;
         chainOf[j] = static_cast<int>(chainJoint_.size());
         chainJoint_.push_back(j);
-        chainParent_.push_back(joints[j].parent < 0 ? -1 : chainOf[joints[j].parent]);
         chainRestModel_.push_back({rotationOf(rest[j]), positionOf(rest[j])});
-        chainRestLocal_.push_back({glm::normalize(joints[j].rotation), joints[j].translation});
     }
     if (chainJoint_.size() > size_t(kMaxChainJoints))
         throw InputError("pose solver: more than " + std::to_string(kMaxChainJoints) +
@@ -130,6 +128,28 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         offChain_.push_back({j, a < 0 ? kMaxChainJoints : chainOf[a], relative, glm::mat4(relative)});
     }
 
+    // Where fill() places each chain joint from: its nearest ancestor that a step turns (a spine
+    // joint, for the trunk; the trunk joint the limb hangs from, for a limb), or `place`. The
+    // joints in between keep their rest local transforms, so the rest transform relative to that
+    // ancestor is constant, and every joint is placed straight from it rather than parent by
+    // parent (no chain of dependent products).
+    std::vector<bool> isSpineTarget(count, false);
+    for (int c : spineTargets_) isSpineTarget[chainJoint_[c]] = true;
+    for (int c = 0; c < static_cast<int>(chainJoint_.size()); ++c) {
+        const int j = chainJoint_[c];
+        int a = joints[j].parent;
+        while (a >= 0 && !(onTrunk[j] ? isSpineTarget[a] : onTrunk[a])) a = joints[a].parent;
+        const Rigid& own = chainRestModel_[c];
+        if (a < 0) {
+            chainAnchor_.push_back(kMaxChainJoints);
+            chainFromAnchor_.push_back(own);
+        } else {
+            const Rigid& anchor = chainRestModel_[chainOf[a]];
+            const Quat back = glm::conjugate(anchor.rotation);
+            chainAnchor_.push_back(chainOf[a]);
+            chainFromAnchor_.push_back({glm::normalize(back * own.rotation), back * (own.position - anchor.position)});
+        }
+    }
     const Rigid& topRest = chainRestModel_[spineTargets_.back()];
     headInTop_ = glm::conjugate(topRest.rotation) * (chainRestModel_[head_].position - topRest.position);
     hipsInRoot_ = inverse(offsets.root);
@@ -173,14 +193,13 @@ void turnAbout(W& w, const int* first, const int* last, const Quat& rotation, co
 
 }  // namespace
 
-// Places the chain joints `chain` (parents first) at their rest local transforms below their
-// parents: no step has turned them yet. No renormalisation: a frame multiplies only a handful
-// of unit quaternions.
+// Places the chain joints `chain` rigidly to their anchors, as they stood at rest: no step has
+// turned them yet. No renormalisation: a frame multiplies only a handful of unit quaternions.
 void PoseSolver::fill(Work& w, const std::vector<int>& chain) const {
     for (int c : chain) {
-        const Rigid& parent = w[chainParent_[c] < 0 ? kMaxChainJoints : chainParent_[c]];
-        w[c].position = parent.position + parent.rotation * chainRestLocal_[c].position;
-        w[c].rotation = parent.rotation * chainRestLocal_[c].rotation;
+        const Rigid& anchor = w[chainAnchor_[c]];
+        w[c].position = anchor.position + anchor.rotation * chainFromAnchor_[c].position;
+        w[c].rotation = anchor.rotation * chainFromAnchor_[c].rotation;
     }
 }
 

@@ -68,9 +68,9 @@ private:
     // The chain joints (ancestors of the head, hands and feet, themselves included), parents
     // first; a chain index c names chainJoint_[c] in the skeleton.
     std::vector<int> chainJoint_;
-    std::vector<int> chainParent_;         // chain index of the parent; -1: parent is `place`
     std::vector<Rigid> chainRestModel_;    // rest pose, model space
-    std::vector<Rigid> chainRestLocal_;    // rest pose, local to the parent (model for a root)
+    std::vector<int> chainAnchor_;         // index into Work that fill() places the joint from
+    std::vector<Rigid> chainFromAnchor_;   // rest pose relative to that anchor (metres)
     int hips_ = -1, head_ = -1, chest_ = -1;  // chain indices: hips, head, upperChest or chest
     std::vector<int> spineTargets_;        // chain indices: spine, chest, upperChest (those present)
     std::vector<int> trunkRest_;           // trunk joints no step turns, parents first

@@ -32,20 +32,37 @@ std::vector<glm::dmat4> skinningPalette(const std::vector<glm::dmat4>& jointMode
 
 SkinningPalette::SkinningPalette(const FittedSkeleton& fitted, const std::vector<glm::dmat4>& inverseBind) {
     bindSide_.reserve(inverseBind.size());
-    for (size_t j = 0; j < inverseBind.size(); ++j) bindSide_.push_back(glm::mat4(bindSide(fitted, inverseBind, j)));
+    for (size_t j = 0; j < inverseBind.size(); ++j) {
+        glm::mat4 b(bindSide(fitted, inverseBind, j));
+        // Inverse binds are affine; inverting them may leave rounding in the last row, which
+        // is set exactly so that run() can skip it. A projective one keeps the general product.
+        const glm::vec4 lastRow(b[0][3], b[1][3], b[2][3], b[3][3]);
+        if (glm::length(lastRow - glm::vec4(0, 0, 0, 1)) < 1e-6f) {
+            for (int k = 0; k < 3; ++k) b[k][3] = 0.0f;
+            b[3][3] = 1.0f;
+        } else {
+            affine_ = false;
+        }
+        bindSide_.push_back(b);
+    }
 }
 
 void SkinningPalette::run(std::span<const glm::mat4> jointModel, std::span<glm::mat4> out_palette) const {
     if (jointModel.size() != bindSide_.size() || out_palette.size() != bindSide_.size())
         throw std::logic_error("SkinningPalette::run: spans are not jointCount() long");
-    // Joint transforms are affine (last row 0 0 0 1), so column k of the product is the first
-    // three columns of the joint's matrix weighted by column k of the bind side, plus its
-    // translation weighted by that column's w.
+    // Column k of a * b is a's columns weighted by b's column k. With both affine (last rows
+    // 0 0 0 1) a's translation enters only the last column, and the last row needs no work:
+    // a quarter fewer products than the general case.
     for (size_t j = 0; j < bindSide_.size(); ++j) {
         const glm::mat4& a = jointModel[j];
         const glm::mat4& b = bindSide_[j];
         glm::mat4& r = out_palette[j];
-        for (int k = 0; k < 4; ++k) r[k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2] + a[3] * b[k][3];
+        if (affine_) {
+            for (int k = 0; k < 3; ++k) r[k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2];
+            r[3] = a[0] * b[3][0] + a[1] * b[3][1] + a[2] * b[3][2] + a[3];
+        } else {
+            for (int k = 0; k < 4; ++k) r[k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2] + a[3] * b[k][3];
+        }
     }
 }
 

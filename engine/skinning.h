@@ -23,14 +23,16 @@ class SkinningPalette {
 public:
     SkinningPalette(const FittedSkeleton& fitted, const std::vector<glm::dmat4>& inverseBind);
 
-    // jointModel: jointCount() joint transforms (model or stage space, as PoseSolver::solve
-    // writes them). out_palette: jointCount() entries, the palette in that same space.
+    // jointModel: jointCount() affine joint transforms (model or stage space, as
+    // PoseSolver::solve writes them). out_palette: jointCount() entries, the palette in that
+    // same space.
     void run(std::span<const glm::mat4> jointModel, std::span<glm::mat4> out_palette) const;
 
     size_t jointCount() const { return bindSide_.size(); }
 
 private:
     std::vector<glm::mat4> bindSide_;  // per joint: stretch * uniform scale * inverse bind
+    bool affine_ = true;               // every bindSide_ has the last row 0 0 0 1
 };
 
 // One vertex through the palette.

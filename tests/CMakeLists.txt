@@ -36,6 +36,7 @@ fa_test(cli_test)
 fa_test(avatar_gltf_test)
 target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(two_bone_ik_test)
+fa_test(skinning_test)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
 if(FA_BENCHMARKS)
