@@ -231,11 +231,20 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
         Vec3 headCentre = top.position + top.rotation * headInTop_ + headRotation * headCentreInHead_;
         for (size_t k = 0; k < n; ++k) {
             const Vec3 pivot = w[spine[k]].position;
-            const Quat full = shortestArc(headCentre - pivot, userHeadCentre - pivot);
+            const Vec3 from = headCentre - pivot, to = userHeadCentre - pivot;
+            const Quat full = shortestArc(from, to);
             const Quat turn = fractionOf(full, 1.0 / double(n - k));
             w[spine[k]].rotation = turn * w[spine[k]].rotation;
             turnAbout(w, spine + k + 1, spine + n, turn, pivot);
-            headCentre = pivot + turn * (headCentre - pivot);
+            // The head centre is what the next turn waits for; where it lands is known without
+            // the turn: for the whole arc at its distance along `to`, for half of it along the
+            // bisector. The other shares (and a half turn's bisector, zero) go through `turn`.
+            const double fromLength = std::sqrt(glm::dot(from, from)), toLength = std::sqrt(glm::dot(to, to));
+            const Vec3 bisector = from * (1.0 / fromLength) + to * (1.0 / toLength);
+            const double bisector2 = glm::dot(bisector, bisector);
+            if (k + 1 == n) headCentre = pivot + to * (fromLength / toLength);
+            else if (k + 2 == n && bisector2 > 1e-12) headCentre = pivot + bisector * (fromLength / std::sqrt(bisector2));
+            else headCentre = pivot + turn * from;
         }
     }
     w[head_].position = top.position + top.rotation * headInTop_;

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <span>
 #include <string>
 
@@ -141,6 +142,7 @@ struct Placement {
     Pose apply(const Pose& p) const { return {offset + rotation * p.position, rotation * p.rotation}; }
     Vec3 point(const Vec3& p) const { return offset + rotation * p; }
 };
+void PrintTo(const Placement& p, std::ostream* os) { *os << p.name; }
 
 class PoseSolverUnder : public ::testing::TestWithParam<Placement> {
 protected:
