@@ -150,15 +150,24 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
             chainFromAnchor_.push_back({glm::normalize(back * own.rotation), back * (own.position - anchor.position)});
         }
     }
+    // The trunk joints no spine turn moves (anchored at `place`: the root down to the hips),
+    // and whether both legs and the hips hang from them only.
+    for (int c : trunkRest_)
+        if (chainAnchor_[c] == kMaxChainJoints) trunkBelowSpine_.push_back(c);
+    auto belowSpine = [&](int c) {
+        return std::find(trunkBelowSpine_.begin(), trunkBelowSpine_.end(), c) != trunkBelowSpine_.end();
+    };
+    legsBeforeSpine_ = belowSpine(hips_) && belowSpine(chainAnchor_[limbs_[2][0]]) &&
+                       belowSpine(chainAnchor_[limbs_[3][0]]);
     const Rigid& topRest = chainRestModel_[spineTargets_.back()];
     headInTop_ = glm::conjugate(topRest.rotation) * (chainRestModel_[head_].position - topRest.position);
     hipsInRoot_ = inverse(offsets.root);
     ankleInFootTracker_ = {inverse(offsets.leftFoot), inverse(offsets.rightFoot)};
 
     if (!profile.walkin) throw InputError("profile: no walk-in (step 4) to tie the avatar to its devices");
-    // At the walk-in press the avatar stood in its T-pose where the offsets put it: the head,
-    // hands and feet's rotations relative to their devices are taken then, and the head centre
-    // in the head's frame.
+    // At the walk-in press the avatar stood in its T-pose where the offsets put it: the head's
+    // and hands' rotations relative to their devices are taken then, and the head centre in the
+    // head's frame.
     const Walkin& w = *profile.walkin;
     const Pose hips = compose(w.devices[index(BodyPart::Root)], inverse(offsets.root));
     const glm::dmat4 place = glm::translate(glm::dmat4(1.0), hips.position) * glm::mat4_cast(hips.rotation) *
@@ -169,14 +178,11 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
     headCentreInHmd_ = profile.headCenter;
     headCentreInHead_ = Vec3(glm::inverse(head) * glm::dvec4(transformPoint(hmd, profile.headCenter), 1.0));
     headFromHmd_ = glm::normalize(glm::conjugate(hmd.rotation) * rotationOf(head));
+    // (The feet need nothing here: the foot offsets already give the ankles' rotations.)
     const BodyPart controllers[2] = {BodyPart::LeftHand, BodyPart::RightHand};
-    const BodyPart footTrackers[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
-    for (int s = 0; s < 2; ++s) {
+    for (int s = 0; s < 2; ++s)
         handFromController_[s] = glm::normalize(glm::conjugate(w.devices[index(controllers[s])].rotation) *
                                                 rotationOf(jointAtWalkin(limbBones[s][2])));
-        footFromTracker_[s] = glm::normalize(glm::conjugate(w.devices[index(footTrackers[s])].rotation) *
-                                             rotationOf(jointAtWalkin(limbBones[2 + s][2])));
-    }
 }
 
 namespace {
@@ -216,6 +222,50 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
         w[c].rotation = place.rotation * chainRestModel_[c].rotation;
     }
 
+    // Arms: the wrists to the controllers' wrist points. Elbows bend down and back from the
+    // chest, and a little outward, so they never flip across the reach. Legs: the ankles under
+    // the foot trackers (joint = tracker * offset^-1), knees forward of the feet and the hips.
+    // The four limbs share nothing; each limb's end takes its device's rotation at the end.
+    std::array<TwoBoneIkJob, 4> jobs;
+    std::array<Quat, 4> endRotation;
+    const BodyPart ends[4] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot};
+    auto turned = [&](int c, const Vec3& modelDirection) {  // c's turn from rest, on a model direction
+        return glm::normalize(w[c].rotation * glm::conjugate(chainRestModel_[c].rotation) * modelDirection);
+    };
+    auto setUp = [&](int l, const Vec3& pole) {
+        fill(w, limbs_[l]);
+        const std::array<int, 3>& bones = limbBones_[l];
+        TwoBoneIkJob& job = jobs[l];
+        job.root = w[limbs_[l][bones[0]]].position;
+        job.middle = w[limbs_[l][bones[1]]].position;
+        job.end = w[limbs_[l][bones[2]]].position;
+        job.pole = pole;
+        const Pose& device = devices[index(ends[l])];
+        if (l < 2) {
+            job.target = transformPoint(device, wristOffset_);
+            endRotation[l] = glm::normalize(device.rotation * handFromController_[l]);
+        } else {
+            const Pose ankle = compose(device, ankleInFootTracker_[l - 2]);
+            job.target = ankle.position;
+            endRotation[l] = ankle.rotation;
+        }
+    };
+    auto setUpLegs = [&] {
+        const Vec3 hipsForward = turned(hips_, Vec3(0, 0, -1));
+        for (int l = 2; l < 4; ++l) {
+            const Quat ankle = glm::normalize(devices[index(ends[l])].rotation * ankleInFootTracker_[l - 2].rotation);
+            const Vec3 footForward = glm::normalize(ankle * glm::conjugate(footRestRotation_[l - 2]) * Vec3(0, 0, -1));
+            setUp(l, 0.75 * footForward + 0.25 * hipsForward);
+        }
+    };
+    // The legs hang from joints the spine never turns (in every humanoid: the hips), so their
+    // IK can run between the spine's passes, which are one long chain of dependent square roots
+    // and divisions: the processor works on the legs while the spine waits.
+    if (legsBeforeSpine_) {
+        fill(w, trunkBelowSpine_);
+        setUpLegs();
+    }
+
     // Spine FK (§3.2.2): the chain turns so the avatar's head centre meets the user's, C_head
     // carried by the HMD; each spine joint takes an equal share of what is left, bottom up, so
     // a user bending forward or to the side sees the avatar bend, not only tilt its head. Each
@@ -231,65 +281,24 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
         Vec3 headCentre = top.position + top.rotation * headInTop_ + headRotation * headCentreInHead_;
         for (size_t k = 0; k < n; ++k) {
             const Vec3 pivot = w[spine[k]].position;
-            const Vec3 from = headCentre - pivot, to = userHeadCentre - pivot;
-            const Quat full = shortestArc(from, to);
+            const Quat full = shortestArc(headCentre - pivot, userHeadCentre - pivot);
             const Quat turn = fractionOf(full, 1.0 / double(n - k));
             w[spine[k]].rotation = turn * w[spine[k]].rotation;
             turnAbout(w, spine + k + 1, spine + n, turn, pivot);
-            // The head centre is what the next turn waits for; where it lands is known without
-            // the turn: for the whole arc at its distance along `to`, for half of it along the
-            // bisector. The other shares (and a half turn's bisector, zero) go through `turn`.
-            const double fromLength = std::sqrt(glm::dot(from, from)), toLength = std::sqrt(glm::dot(to, to));
-            const Vec3 bisector = from * (1.0 / fromLength) + to * (1.0 / toLength);
-            const double bisector2 = glm::dot(bisector, bisector);
-            if (k + 1 == n) headCentre = pivot + to * (fromLength / toLength);
-            else if (k + 2 == n && bisector2 > 1e-12) headCentre = pivot + bisector * (fromLength / std::sqrt(bisector2));
-            else headCentre = pivot + turn * from;
+            headCentre = pivot + turn * (headCentre - pivot);
         }
+        if (legsBeforeSpine_ && pass < 2) jobs[2 + pass].Run();  // a degenerate frame keeps the chain
     }
     w[head_].position = top.position + top.rotation * headInTop_;
     w[head_].rotation = headRotation;
     fill(w, trunkRest_);
 
-    // A joint's rotation away from its rest rotation, applied to a model-space direction.
-    auto turned = [&](int c, const Vec3& modelDirection) {
-        return glm::normalize(w[c].rotation * glm::conjugate(chainRestModel_[c].rotation) * modelDirection);
-    };
-
-    // Arms: the wrists to the controllers' wrist points. Elbows bend down and back from the
-    // chest, and a little outward, so they never flip across the reach. Legs: the ankles under
-    // the foot trackers (joint = tracker * offset^-1), knees forward of the feet and the hips.
-    // The four limbs share nothing, so their IK jobs run back to back (the processor overlaps
-    // them) and each limb's end then takes its device's rotation.
     const Vec3 forward = turned(chest_, Vec3(0, 0, -1)), down = turned(chest_, Vec3(0, -1, 0));
     const Vec3 right = turned(chest_, Vec3(1, 0, 0));
-    const Vec3 hipsForward = turned(hips_, Vec3(0, 0, -1));
-    std::array<TwoBoneIkJob, 4> jobs;
-    std::array<Quat, 4> endRotation;
-    const BodyPart ends[4] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot};
-    for (int l = 0; l < 4; ++l) {
-        fill(w, limbs_[l]);
-        const std::array<int, 3>& bones = limbBones_[l];
-        TwoBoneIkJob& job = jobs[l];
-        job.root = w[limbs_[l][bones[0]]].position;
-        job.middle = w[limbs_[l][bones[1]]].position;
-        job.end = w[limbs_[l][bones[2]]].position;
-        const Pose& device = devices[index(ends[l])];
-        if (l < 2) {
-            const double outward = l ? 1.0 : -1.0;
-            job.target = transformPoint(device, wristOffset_);
-            job.pole = 0.6 * down - 0.6 * forward + 0.3 * outward * right;
-            endRotation[l] = glm::normalize(device.rotation * handFromController_[l]);
-        } else {
-            const Pose ankle = compose(device, ankleInFootTracker_[l - 2]);
-            const Vec3 footForward =
-                glm::normalize(ankle.rotation * glm::conjugate(footRestRotation_[l - 2]) * Vec3(0, 0, -1));
-            job.target = ankle.position;
-            job.pole = 0.75 * footForward + 0.25 * hipsForward;
-            endRotation[l] = ankle.rotation;
-        }
-    }
-    for (TwoBoneIkJob& job : jobs) job.Run();  // a degenerate frame keeps the chain as it is
+    for (int l = 0; l < 2; ++l) setUp(l, 0.6 * down - 0.6 * forward + 0.3 * (l ? 1.0 : -1.0) * right);
+    if (!legsBeforeSpine_) setUpLegs();
+    for (int l = 0; l < 4; ++l)
+        if (l < 2 || !legsBeforeSpine_) jobs[l].Run();
     for (int l = 0; l < 4; ++l) {
         const TwoBoneIkJob& job = jobs[l];
         const int* limb = limbs_[l].data();

@@ -42,8 +42,8 @@ public:
 private:
     // A rigid transform; no initialisers, so the per-frame working arrays cost nothing to make.
     struct Rigid {
-        Quat rotation;   // local to stage (or to the parent, for a rest local)
-        Vec3 position;   // metres
+        Quat rotation;   // to stage (Work), model space or the anchor's frame (rest tables)
+        Vec3 position;   // metres, in the same space
     };
     // Most joints the chains may hold; more is an avatar this solver refuses (constructor).
     static constexpr int kMaxChainJoints = 63;
@@ -63,7 +63,6 @@ private:
     Vec3 headCentreInHead_{0.0};                  // C_head in the head joint's frame, metres
     Quat headFromHmd_{1, 0, 0, 0};                // head joint rotation relative to the HMD's
     std::array<Quat, 2> handFromController_{};    // hand joint rotation relative to the grip's
-    std::array<Quat, 2> footFromTracker_{};       // ankle rotation relative to the foot tracker's
 
     // The chain joints (ancestors of the head, hands and feet, themselves included), parents
     // first; a chain index c names chainJoint_[c] in the skeleton.
@@ -74,6 +73,8 @@ private:
     int hips_ = -1, head_ = -1, chest_ = -1;  // chain indices: hips, head, upperChest or chest
     std::vector<int> spineTargets_;        // chain indices: spine, chest, upperChest (those present)
     std::vector<int> trunkRest_;           // trunk joints no step turns, parents first
+    std::vector<int> trunkBelowSpine_;     // those of them no spine turn moves (root to hips)
+    bool legsBeforeSpine_ = false;         // the hips and both legs hang from those only
     std::array<std::vector<int>, 4> limbs_;  // left/right arm, left/right leg: chain indices
                                              // below the trunk down to the end joint
     std::array<std::array<int, 3>, 4> limbBones_{};  // positions in limbs_ of root, middle, end
