@@ -54,7 +54,7 @@ Quat shortestArc(const Vec3& from, const Vec3& to, const Vec3& preferredAxis) {
 // The same for `from` and `to` of lengths `fromLength` and `toLength` (not zero), the case every
 // frame meets: with unit f and t the bisector form above is proportional to (1 + f . t, f x t),
 // so (|from||to| + from . to, from x to) normalised is the same rotation, for one square root
-// instead of the unit vectors' three. Near a half turn the cancellation in the first term costs
+// instead of two, and no unit vectors to make first. Near a half turn the cancellation in the first term costs
 // accuracy, so the split above takes over there, at the same threshold.
 Quat shortestArcBetween(const Vec3& from, double fromLength, const Vec3& to, double toLength,
                         const Vec3& preferredAxis) {
@@ -163,8 +163,8 @@ bool TwoBoneIkJob::Run() {
     // normal is the axis for half turns, keeping them in the plane the chain bends in.
     const Vec3 bendNormal = glm::cross(u, w);
     // The second bone's wanted direction is the plan's (newLower, length b by construction),
-    // not the difference of the rotated joints, which equals it to rounding but would make the
-    // middle's arc wait for the root's.
+    // not the new end less the rotated middle, which equals it to rounding but would wait for
+    // the root's turn to be applied and then for a square root of its own.
     rootRotation = shortestArcBetween(upper, a, newUpper, a, bendNormal);
     const Vec3 newMiddle = root + rootRotation * upper;
     const Vec3 carriedLower = rootRotation * lower;
