@@ -28,12 +28,15 @@ fa_test(shoulder_fit_test)
 fa_test(skeleton_fit_test)
 fa_test(walkin_offsets_test)
 fa_test(pose_solver_test)
+# The solver as it was before it was rewritten for speed: the reference the rewrite must match.
+target_sources(pose_solver_test PRIVATE reference_pose_solver.cpp)
 fa_test(simulation_test)
 fa_test(calibration_flow_test)
 fa_test(cli_test)
 fa_test(avatar_gltf_test)
 target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(two_bone_ik_test)
+fa_test(skinning_test)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
 if(FA_BENCHMARKS)
@@ -43,6 +46,10 @@ if(FA_BENCHMARKS)
   target_link_libraries(avatar-accuracy PRIVATE fa_engine fa_calibration)
   add_executable(motion-accuracy bench/motion_accuracy.cpp)
   target_link_libraries(motion-accuracy PRIVATE fa_engine fa_calibration)
+  # What a frame costs (README, "Performance"): Google Benchmark, run by hand, never by ctest.
+  add_executable(solve-benchmark bench/solve_benchmark.cpp reference_pose_solver.cpp)
+  target_include_directories(solve-benchmark PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(solve-benchmark PRIVATE fa_engine fa_calibration benchmark::benchmark)
 endif()
 
 add_subdirectory(fuzz)
