@@ -78,6 +78,8 @@ protected:
         auto r = Renderer::build(*context_, kW, kH);
         ASSERT_TRUE(r) << r.error();
         renderer_ = std::move(r.value()).release();
+        // Vulkan requires 4 samples of every framebuffer format: pictures are always antialiased.
+        ASSERT_EQ(context_->pictureSamples(), VK_SAMPLE_COUNT_4_BIT);
         avatar_ = new Avatar(resolveAvatar("SA_male"));
         renderer_->setAvatar(*avatar_);
     }

@@ -236,6 +236,12 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
         ctx->deviceName_ = candidates[chosen].name;
         ctx->deviceType_ = candidates[chosen].type;
         ctx->depthStencilFormat_ = chooseDepthStencilFormat(ctx->physical_);
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(ctx->physical_, &props);
+        const VkSampleCountFlags counts = props.limits.framebufferColorSampleCounts &
+                                          props.limits.framebufferDepthSampleCounts &
+                                          props.limits.framebufferStencilSampleCounts;
+        if (counts & VK_SAMPLE_COUNT_4_BIT) ctx->pictureSamples_ = VK_SAMPLE_COUNT_4_BIT;
         ctx->queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx->instance_, ctx->physical_, presentSupport_));
         ctx->canPresent_ = static_cast<bool>(presentSupport_);
 

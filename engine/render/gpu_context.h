@@ -62,6 +62,9 @@ public:
     VkFormat depthStencilFormat() const { return depthStencilFormat_; }
     bool validationEnabled() const { return messenger_ != VK_NULL_HANDLE; }
     bool canPresent() const { return canPresent_; }
+    // The offscreen pictures' multisampling: 4 where colour, depth and stencil all allow it
+    // (lavapipe and every desktop GPU do), else 1.
+    VkSampleCountFlagBits pictureSamples() const { return pictureSamples_; }
     // Empty unless validation was requested.
     const ValidationLog& validation() const { return log_; }
 
@@ -90,6 +93,7 @@ private:
     VkPhysicalDeviceType deviceType_ = VK_PHYSICAL_DEVICE_TYPE_OTHER;
     VkFormat depthStencilFormat_ = VK_FORMAT_UNDEFINED;
     bool canPresent_ = false;
+    VkSampleCountFlagBits pictureSamples_ = VK_SAMPLE_COUNT_1_BIT;
     ValidationLog log_;  // the messenger's user data: the context never moves (unique_ptr)
 };
 

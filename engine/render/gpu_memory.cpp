@@ -104,7 +104,7 @@ void destroyBuffer(const GpuContext& context, GpuBuffer& buffer) {
 }
 
 GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width, uint32_t height, VkFormat format,
-                     VkImageUsageFlags usage, VkImageAspectFlags aspect) {
+                     VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples) {
     GpuImage out;
     out.format = format;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -113,7 +113,7 @@ GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width,
     info.extent = {width, height, 1};
     info.mipLevels = 1;
     info.arrayLayers = 1;
-    info.samples = VK_SAMPLE_COUNT_1_BIT;
+    info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;

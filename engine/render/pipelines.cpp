@@ -37,8 +37,8 @@ VkShaderModule makeModule(VkDevice device, const uint32_t* code, size_t bytes) {
     return m;
 }
 
-VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass, VkShaderModule vert,
-                        VkShaderModule frag, const PipelineDesc& d) {
+VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass, VkSampleCountFlagBits samples,
+                        VkShaderModule vert, VkShaderModule frag, const PipelineDesc& d) {
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert,
                  "main", nullptr};
@@ -85,7 +85,7 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     raster.lineWidth = 1.0f;
 
     VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    multisample.rasterizationSamples = samples;
 
     VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
     depth.depthTestEnable = d.depthTest;
@@ -144,7 +144,8 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
 
 }  // namespace
 
-Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass) : context_(context) {
+Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples)
+    : context_(context) {
     const VkDevice device = context.device();
     VkShaderModule modules[4] = {};
     try {
@@ -171,7 +172,7 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass) : conte
         modules[3] = makeModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag));
 
         auto build = [&](Pass pass, PipelineDesc d) {
-            pipelines_[static_cast<int>(pass)] = makePipeline(device, layout_, renderPass, d.skinned ? modules[1] : modules[0],
+            pipelines_[static_cast<int>(pass)] = makePipeline(device, layout_, renderPass, samples, d.skinned ? modules[1] : modules[0],
                                                               d.glass ? modules[3] : modules[2], d);
         };
         build(Pass::Scene, {});

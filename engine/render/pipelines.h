@@ -32,7 +32,8 @@ constexpr int kPassCount = 7;
 class Pipelines {
 public:
     // Throws GpuError.
-    Pipelines(const GpuContext& context, VkRenderPass renderPass);
+    // samples: the render pass's attachments'.
+    Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples);
     ~Pipelines();
     Pipelines(const Pipelines&) = delete;
     Pipelines& operator=(const Pipelines&) = delete;

@@ -1,7 +1,9 @@
 #pragma once
 // The offscreen picture: a colour attachment (RGBA8 sRGB) and a depth-stencil attachment (the
-// stencil marks the mirror's region), the render pass and framebuffer that draw into them, and
-// a host-visible buffer the colour is copied into for the CPU. No window is needed, so the
+// stencil marks the mirror's region), multisampled where the device allows (the context's
+// pictureSamples) and resolved into a single-sample colour image at the end of the pass, the
+// render pass and framebuffer that draw into them, and a host-visible buffer the resolved
+// colour is copied into for the CPU. No window is needed, so the
 // same target works headless on lavapipe and on a GPU.
 #include <cstdint>
 #include <vector>
@@ -43,6 +45,7 @@ private:
     const GpuContext& context_;
     uint32_t width_, height_;
     GpuImage colour_, depth_;
+    GpuImage multisampled_;  // drawn into when multisampling, resolved into colour_
     GpuBuffer readback_;
     VkRenderPass renderPass_ = VK_NULL_HANDLE;
     VkFramebuffer framebuffer_ = VK_NULL_HANDLE;

@@ -21,7 +21,7 @@ Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint
     try {
         r->arena_ = std::make_unique<GpuArena>(context);
         r->target_ = std::make_unique<OffscreenTarget>(context, *r->arena_, width, height);
-        r->pipelines_ = std::make_unique<Pipelines>(context, r->target_->renderPass());
+        r->pipelines_ = std::make_unique<Pipelines>(context, r->target_->renderPass(), context.pictureSamples());
         r->sceneVertices_ = createBuffer(context, *r->arena_, kSceneVertexCapacity * sizeof(SceneVertex),
                                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::HostVisible);
         VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};

@@ -103,7 +103,7 @@ Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& conte
         rp.dependencyCount = 1;
         rp.pDependencies = &dep;
         vkCheck(vkCreateRenderPass(context.device(), &rp, nullptr, &t->renderPass_), "vkCreateRenderPass");
-        t->pipelines_ = std::make_unique<Pipelines>(context, t->renderPass_);
+        t->pipelines_ = std::make_unique<Pipelines>(context, t->renderPass_, VK_SAMPLE_COUNT_1_BIT);
 
         VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         vkCheck(vkCreateSemaphore(context.device(), &semInfo, nullptr, &t->imageReady_), "vkCreateSemaphore");
