@@ -241,7 +241,7 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
         const VkSampleCountFlags counts = props.limits.framebufferColorSampleCounts &
                                           props.limits.framebufferDepthSampleCounts &
                                           props.limits.framebufferStencilSampleCounts;
-        if (counts & VK_SAMPLE_COUNT_4_BIT) ctx->pictureSamples_ = VK_SAMPLE_COUNT_4_BIT;
+        if (multisampling_ && (counts & VK_SAMPLE_COUNT_4_BIT)) ctx->pictureSamples_ = VK_SAMPLE_COUNT_4_BIT;
         ctx->queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx->instance_, ctx->physical_, presentSupport_));
         ctx->canPresent_ = static_cast<bool>(presentSupport_);
 

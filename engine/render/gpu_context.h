@@ -114,10 +114,16 @@ public:
         presentSupport_ = std::move(support);
         return *this;
     }
+    // Off: single-sampled pictures (pictureSamples 1), for comparing the cost.
+    GpuContextBuilder& multisampling(bool on) {
+        multisampling_ = on;
+        return *this;
+    }
     Built<std::unique_ptr<GpuContext>> build() const;
 
 private:
     bool validation_ = false;
+    bool multisampling_ = true;
     std::vector<std::string> windowExtensions_;
     PresentSupport presentSupport_;
 };

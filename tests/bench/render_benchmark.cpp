@@ -1,4 +1,4 @@
-// render-benchmark [--frames N] [--width W --height H] [--validation]
+// render-benchmark [--frames N] [--width W --height H] [--samples 4|1] [--validation]
 // Frame time of the mirror scene, headless: a simulated user (seed 1) calibrated, SA_male
 // fitted and posed at the walk-in, seen from the eyes toward the mirror; every frame renders
 // the whole scene (mirror pass included) and reads the picture back to the CPU. Prints the
@@ -47,15 +47,16 @@ Timing timeFrames(render::Renderer& renderer, const render::Shot& shot, int fram
 int main(int argc, char** argv) {
     int frames = 100;
     unsigned width = 1280, height = 720;
-    bool validation = false;
+    bool validation = false, multisampling = true;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--frames" && i + 1 < argc) frames = std::atoi(argv[++i]);
         else if (a == "--width" && i + 1 < argc) width = unsigned(std::atoi(argv[++i]));
         else if (a == "--height" && i + 1 < argc) height = unsigned(std::atoi(argv[++i]));
         else if (a == "--validation") validation = true;
+        else if (a == "--samples" && i + 1 < argc) multisampling = std::string(argv[++i]) != "1";
         else {
-            std::fprintf(stderr, "usage: render-benchmark [--frames N] [--width W --height H] [--validation]\n");
+            std::fprintf(stderr, "usage: render-benchmark [--frames N] [--width W --height H] [--samples 4|1] [--validation]\n");
             return 2;
         }
     }
@@ -70,7 +71,7 @@ int main(int argc, char** argv) {
     const render::Shot shot =
         render::stageShot(moment.devices, moment.facing, moment.palette, render::View::Mirror, double(width) / height);
 
-    auto context = render::GpuContextBuilder().requestValidation(validation).build();
+    auto context = render::GpuContextBuilder().requestValidation(validation).multisampling(multisampling).build();
     if (!context) {
         std::fprintf(stderr, "render-benchmark: %s\n", context.error().c_str());
         return 1;
@@ -85,8 +86,8 @@ int main(int argc, char** argv) {
     render::Shot plain = shot;
     plain.scene.mirror.reset();
     const Timing without = timeFrames(*renderer.value(), plain, frames);
-    std::printf("render-benchmark: %s, %ux%u, %d frames, readback included\n", context.value()->deviceName().c_str(),
-                width, height, frames);
+    std::printf("render-benchmark: %s, %ux%u, %d samples, %d frames, readback included\n",
+                context.value()->deviceName().c_str(), width, height, int(context.value()->pictureSamples()), frames);
     std::printf("  mirror scene:    median %.2f ms, mean %.2f ms a frame\n", withMirror.median, withMirror.mean);
     std::printf("  without mirror:  median %.2f ms, mean %.2f ms a frame\n", without.median, without.mean);
     std::printf("  (vkcube, ENVIRONMENT.md: about 17 ms a frame at 1280x720 under Xvfb, 2 cores)\n");
