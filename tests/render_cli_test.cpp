@@ -69,6 +69,39 @@ TEST_F(RenderCli, WritesAPngOfEachView) {
     EXPECT_NE(early, late);
 }
 
+// Where the picture shows a controller's colour (the left red, the right green): the mean x
+// of its pixels, -1 when there are none.
+double meanXOf(const std::string& png, bool red) {
+    int w = 0, h = 0, channels = 0;
+    stbi_uc* p = stbi_load(png.c_str(), &w, &h, &channels, 4);
+    if (!p) return -2;
+    double sum = 0;
+    size_t n = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const stbi_uc* c = p + (size_t(y) * w + x) * 4;
+            // By ratios: the mirror's tint pales the reflection (a red of 209,104,103), while
+            // skin in shade stays under 1.5 times as red as green.
+            const double r = c[0], g = c[1], b = c[2];
+            const bool match = red ? (r > 1.6 * g && r > 1.6 * b && r > 80) : (g > 1.5 * r && g > 1.4 * b && g > 80);
+            if (match) sum += x, ++n;
+        }
+    stbi_image_free(p);
+    return n > 20 ? sum / n / w : -1;  // as a fraction of the width
+}
+
+TEST_F(RenderCli, AtTheWalkInTheLeftControllerIsOnTheLeftOfTheMirrorAndOfTheTopView) {
+    // 78 s: the user stands in the T-pose where they pressed at the walk-in, facing the mirror.
+    for (const char* view : {"mirror", "top"}) {
+        const std::string out = path(std::string(view) + ".png");
+        ASSERT_EQ(run(render("--time 78 --view " + std::string(view) + " --out " + out)).status, 0) << view;
+        const double left = meanXOf(out, true), right = meanXOf(out, false);
+        EXPECT_GT(left, 0.0) << view << ": no red controller in the picture";
+        EXPECT_LT(left, 0.5) << view;
+        EXPECT_GT(right, 0.5) << view;
+    }
+}
+
 TEST_F(RenderCli, BadTimeIsExitTwoWithOneLine) {
     for (const char* t : {"abc", "12s", "nan", "-1", "1000"}) {
         const CommandResult r = run(render(std::string("--time ") + t + " --view top --out " + path("x.png")));
