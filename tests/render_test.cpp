@@ -3,6 +3,7 @@
 // checked against the scene's own geometry, projected with the camera that drew it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -238,6 +239,65 @@ TEST_F(Render, RemovingTheAvatarChangesOnlyItsPixelsAndItsReflection) {
     size_t differing = 0;
     expectDifferenceOnlyNear(with, without, where, 2, differing);
     EXPECT_GT(differing, 2000u);
+}
+
+float toLinear(std::uint8_t v) {
+    const float c = v / 255.0f;
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+float toSrgb255(float c) {
+    c = std::clamp(c, 0.0f, 1.0f);
+    return 255.0f * (c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f);
+}
+
+TEST_F(Render, TheMirrorShowsWhatACameraBehindTheGlassSeesTurnedLeftForRight) {
+    // A reflection is a proper camera at the eye's mirror image, its picture flipped left for
+    // right. From 0.9 m before the glass it fills the whole picture; the avatar (left arm up,
+    // so left and right differ) stands behind the eye, seen only in the mirror.
+    const Posed p = posed(*avatar_, HumanBone::LeftUpperArm);
+    Shot shot = stageShot(p.devices, p.devices[index(BodyPart::Head)], p.palette, View::Mirror, double(kW) / kH);
+    const Mirror m = *shot.scene.mirror;
+    const Vec3 eye(0, 1.0, m.centre.z + 0.9), target(0, 1.0, m.centre.z);
+    const Camera camera = lookAtCamera(eye, target, 50.0 * kRadians, double(kW) / kH);
+    const glm::dmat4 reflect = reflectionAbout(m);
+    for (double sx : {-1.0, 1.0})  // the glass's edges are outside the picture
+        for (double sy : {-1.0, 1.0}) {
+            const glm::dvec3 corner = projectToPixel(camera, m.centre + sx * m.width / 2 * m.right() + sy * m.height / 2 * Vec3(0, 1, 0), kW, kH);
+            EXPECT_TRUE(corner.x < 0 || corner.x > kW || corner.y < 0 || corner.y > kH);
+        }
+    const RgbaImage inMirror = renderer_->render(shot.scene, camera);
+
+    RenderScene direct = shot.scene;
+    direct.mirror.reset();
+    const Camera behind = lookAtCamera(Vec3(reflect * glm::dvec4(eye, 1.0)), target, 50.0 * kRadians, double(kW) / kH);
+    const RgbaImage seen = renderer_->render(direct, behind);
+    direct.palette.clear();
+    const RgbaImage seenWithoutAvatar = renderer_->render(direct, behind);
+
+    // The glass's tint over what the camera behind it sees, blended in linear light as the GPU does.
+    const glm::vec4 tint = mirrorGlass(m)[0].colour;
+    size_t close = 0, avatarPixels = 0, avatarClose = 0;
+    for (int y = 0; y < int(kH); ++y)
+        for (int x = 0; x < int(kW); ++x) {
+            const int fx = int(kW) - 1 - x;
+            int d = 0;
+            for (int c = 0; c < 3; ++c) {
+                const float expected = toSrgb255(toLinear(seen.at(fx, y)[c]) * (1 - tint.a) + tint[c] * tint.a);
+                d += int(std::abs(expected - inMirror.at(x, y)[c]));
+            }
+            const bool ok = d <= 12;
+            close += ok;
+            if (difference(seen, seenWithoutAvatar, fx, y) > 6) {
+                ++avatarPixels;
+                avatarClose += ok;
+            }
+        }
+    EXPECT_GT(double(close) / (kW * kH), 0.98);
+    ASSERT_GT(avatarPixels, 3000u);
+    // The avatar's front faces, not its inside: the reflected pass's winding is flipped (with
+    // the winding left unflipped, under a fifth match). Its edge pixels may differ: the
+    // multisampling's sample positions are not mirrored with the picture.
+    EXPECT_GT(double(avatarClose) / avatarPixels, 0.9) << avatarClose << " of " << avatarPixels;
 }
 
 // Which role's colour a pixel shows: the nearest chromaticity among the six.
