@@ -9,9 +9,12 @@ add_executable(fitted-avatars
   verb_make_avatar.cpp
   verb_session.cpp
   verb_simulate.cpp
+  xr_session.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_engine fa_calibration fa::json)
+target_link_libraries(fitted-avatars PRIVATE fa_engine fa_xr fa_calibration fa::json)
+# The simulator runtime and its manifest live beside the executable; build them with it.
+add_dependencies(fitted-avatars fitted-avatars-simulator)
 
 # The seed paper's ten avatars (section 4.1), made by the program itself at build time into the
 # build tree, never the source tree.
@@ -32,3 +35,5 @@ foreach(preset IN LISTS FA_AVATAR_PRESETS)
 endforeach()
 add_custom_target(preset-avatars ALL DEPENDS ${preset_files})
 set(FA_PRESET_AVATAR_FILES ${preset_files} CACHE INTERNAL "the ten preset avatars made at build time")
+# xr_session.cpp fills OpenXR structures as the spec's samples do (XrFoo info{XR_TYPE_FOO}).
+set_source_files_properties(xr_session.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)

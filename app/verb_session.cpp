@@ -14,6 +14,7 @@
 #include "simulation.h"
 #include "usage_error.h"
 #include "verbs.h"
+#include "xr_session.h"
 
 namespace fa {
 
@@ -28,8 +29,14 @@ simulated user's true one. Steps 3 and 4 fit the avatar (default SA_male) and ta
 walk-in offsets.
 --avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
 --out DIR   receives recording.csv and profile.json (default ./fitted-avatars-session)
---xr, --desktop, --profile: the headset and the window need the renderer and the
-            OpenXR session, not implemented yet (README, "Status")
+--xr --headless  the same flow live through the OpenXR loader, with whatever runtime
+            XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
+            fitted-avatars-simulator.json beside this program, README "OpenXR and the
+            simulator runtime") in a headless session (XR_MND_headless): prints each step as it
+            passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
+            calibration ends; exit status 1 with the XrResult when no runtime can be loaded
+--xr without --headless, --desktop, --profile: the headset view and the window need the
+            renderer, not implemented yet (README, "Status")
 )";
 
 namespace {
@@ -60,9 +67,15 @@ int runSession(const VerbArgs& argv) {
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    if (args.has("--xr") && args.has("--headless") && !args.has("--desktop") && !args.has("--profile") &&
+        !args.has("--simulate")) {
+        return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
+                                     .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
+    }
     if (args.has("--xr") || args.has("--desktop") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr, --desktop and --profile are not implemented yet; "
-                             "run headless with the simulated user\n");
+        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate), --desktop and "
+                             "--profile are not implemented yet; run --xr --headless, or headless with the "
+                             "simulated user\n");
         return 1;
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);

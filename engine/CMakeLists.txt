@@ -31,3 +31,10 @@ add_library(fa_engine STATIC
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)
+
+# The simulator runtime (a shared library) links this code too.
+set_target_properties(fa_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(fa_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+add_subdirectory(xr)
+add_subdirectory(xr_simulator)

@@ -85,3 +85,16 @@ fa_test(evaluate_cli_test)
 target_link_libraries(evaluate_cli_test PRIVATE fa::json)
 target_compile_definitions(evaluate_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(evaluate_cli_test fitted-avatars)
+
+# OpenXR: the simulator runtime and the OpenXR program, through Debian's loader with the core
+# validation layer (xr_test_support.h sets the environment in each test process).
+foreach(xr_test xr_runtime_test xr_session_test xr_cli_test)
+  fa_test(${xr_test})
+  target_link_libraries(${xr_test} PRIVATE fa_xr)
+  target_compile_definitions(${xr_test} PRIVATE
+    FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+    FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+  add_dependencies(${xr_test} fitted-avatars fitted-avatars-simulator)
+endforeach()
+target_compile_options(xr_runtime_test PRIVATE -Wno-missing-field-initializers)
+target_compile_options(xr_session_test PRIVATE -Wno-missing-field-initializers)

@@ -1,0 +1,38 @@
+#pragma once
+// The live runtime as a source of calibration's frames: at each predicted display time, the
+// six devices' stage-space poses and the triggers as DeviceSample rows (recording.h), with
+// device ids a recording can carry. Like a recording or the simulated user, it gives Frames;
+// the session decides what to do with them.
+#include <openxr/openxr.h>
+
+#include <optional>
+#include <vector>
+
+#include "recording.h"
+#include "xr_input.h"
+
+namespace fa::xr {
+
+// "/user/hand/left" -> "user_hand_left": a stable device id without commas or blanks
+// (recording-v1.md), the same in every session on every runtime.
+std::string deviceIdOfUserPath(const char* userPath);
+
+class DeviceSource {
+public:
+    explicit DeviceSource(Input& input);
+
+    // The six devices, in DeviceSlot order; Frame samples index into this.
+    const std::vector<RecordedDevice>& devices() const { return devices_; }
+
+    // The devices at `time`. Frame::time is in seconds since the first frame this source
+    // gave; devices that are not tracked then have no sample. Nothing when no device is
+    // tracked at all (out of focus, or the room is empty), so no empty frame is recorded.
+    std::optional<Frame> frameAt(XrTime time);
+
+private:
+    Input& input_;
+    std::vector<RecordedDevice> devices_;
+    std::optional<XrTime> firstTime_;
+};
+
+}  // namespace fa::xr

@@ -1,0 +1,26 @@
+#pragma once
+// What the OpenXR program asks of a graphics plugin, and nothing more (hello_xr's split: the
+// program knows nothing of the graphics API, the plugin nothing of the session logic). The
+// Vulkan renderer will implement it with XR_KHR_vulkan_enable2; with no plugin the program
+// runs a headless session (XR_MND_headless) that renders nothing.
+#include <openxr/openxr.h>
+
+#include <string>
+#include <vector>
+
+namespace fa::xr {
+
+class GraphicsPlugin {
+public:
+    virtual ~GraphicsPlugin() = default;
+    // Instance extensions the plugin needs, e.g. XR_KHR_vulkan_enable2.
+    virtual std::vector<std::string> instanceExtensions() const = 0;
+    // The XrGraphicsBinding* structure for xrCreateSession's next chain; it stays valid
+    // until the session is destroyed.
+    virtual const void* sessionBinding(XrInstance instance, XrSystemId system) = 0;
+    // Renders the frame's views; returns the composition layers for xrEndFrame.
+    virtual std::vector<const XrCompositionLayerBaseHeader*> renderFrame(XrSession session, const XrFrameState& frame,
+                                                                         XrSpace stage) = 0;
+};
+
+}  // namespace fa::xr

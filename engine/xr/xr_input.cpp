@@ -1,0 +1,220 @@
+#include "xr_input.h"
+
+#include <cstdio>
+
+#include "xr_check.h"
+
+namespace fa::xr {
+namespace {
+
+constexpr XrSpaceLocationFlags kTrackedFlags =
+    XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT |
+    XR_SPACE_LOCATION_POSITION_TRACKED_BIT | XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT;
+
+bool isHand(int slot) { return slot == 1 || slot == 2; }
+bool isTracker(int slot) { return slot >= 3; }
+
+// Quaternions arrive as floats; normalised in double here, so that the recording written from
+// them reads back bit for bit (recording_io.h keeps a quaternion that is unit to 1e-12).
+Pose poseFromXr(const XrPosef& p) {
+    return {Vec3(p.position.x, p.position.y, p.position.z),
+            glm::normalize(Quat(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z))};
+}
+
+void setName(char* out, size_t size, const char* text) { std::snprintf(out, size, "%s", text); }
+
+}  // namespace
+
+const char* slotUserPath(DeviceSlot slot) {
+    switch (slot) {
+        case DeviceSlot::Head: return "/user/head";
+        case DeviceSlot::LeftHand: return "/user/hand/left";
+        case DeviceSlot::RightHand: return "/user/hand/right";
+        case DeviceSlot::Waist: return "/user/vive_tracker_htcx/role/waist";
+        case DeviceSlot::LeftFoot: return "/user/vive_tracker_htcx/role/left_foot";
+        case DeviceSlot::RightFoot: return "/user/vive_tracker_htcx/role/right_foot";
+    }
+    return "";
+}
+
+Input::Input(Program& program, XrLog log)
+    : program_(program), log_(std::move(log)),
+      trackers_(program.extensionEnabled(XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME)) {
+    for (int s = 0; s < kDeviceSlotCount; ++s)
+        if (!isTracker(s) || trackers_) userPaths_[s] = path(slotUserPath(static_cast<DeviceSlot>(s)));
+    if (!trackers_ && log_)
+        log_("the OpenXR runtime offers no XR_HTCX_vive_tracker_interaction: the three body trackers cannot be "
+             "read (README, \"OpenXR and the simulator runtime\")");
+
+    XrActionSetCreateInfo setInfo{XR_TYPE_ACTION_SET_CREATE_INFO};
+    setName(setInfo.actionSetName, sizeof setInfo.actionSetName, "calibration");
+    setName(setInfo.localizedActionSetName, sizeof setInfo.localizedActionSetName, "Calibration");
+    check(xrCreateActionSet(program_.instance(), &setInfo, &set_), "xrCreateActionSet");
+
+    const XrPath hands[2] = {userPaths_[1], userPaths_[2]};
+    auto makeAction = [&](XrAction& out, const char* name, const char* localized, XrActionType type,
+                          const XrPath* subactions, uint32_t count) {
+        XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
+        setName(info.actionName, sizeof info.actionName, name);
+        setName(info.localizedActionName, sizeof info.localizedActionName, localized);
+        info.actionType = type;
+        info.countSubactionPaths = count;
+        info.subactionPaths = subactions;
+        check(xrCreateAction(set_, &info, &out), "xrCreateAction");
+    };
+    makeAction(gripPose_, "grip_pose", "Hand pose", XR_ACTION_TYPE_POSE_INPUT, hands, 2);
+    makeAction(aimPose_, "aim_pose", "Pointing pose", XR_ACTION_TYPE_POSE_INPUT, hands, 2);
+    makeAction(trigger_, "trigger", "Trigger", XR_ACTION_TYPE_BOOLEAN_INPUT, hands, 2);
+    if (trackers_) makeAction(trackerPose_, "tracker_pose", "Tracker pose", XR_ACTION_TYPE_POSE_INPUT,
+                              &userPaths_[3], 3);
+
+    // The trigger (or, on the simple controller, select) is the one button the flow uses
+    // (session-flow.md). Touch has no trigger click: a boolean bound to the value is pressed
+    // past the runtime's threshold.
+    auto handBindings = [&](const char* triggerComponent) {
+        std::vector<std::pair<XrAction, std::string>> list;
+        for (const char* hand : {"/user/hand/left", "/user/hand/right"}) {
+            list.emplace_back(gripPose_, std::string(hand) + "/input/grip/pose");
+            list.emplace_back(aimPose_, std::string(hand) + "/input/aim/pose");
+            list.emplace_back(trigger_, std::string(hand) + "/input/" + triggerComponent);
+        }
+        return list;
+    };
+    suggest("/interaction_profiles/htc/vive_controller", handBindings("trigger/click"));
+    suggest("/interaction_profiles/valve/index_controller", handBindings("trigger/click"));
+    suggest("/interaction_profiles/oculus/touch_controller", handBindings("trigger/value"));
+    suggest("/interaction_profiles/khr/simple_controller", handBindings("select/click"));
+    if (trackers_) {
+        std::vector<std::pair<XrAction, std::string>> list;
+        for (int s = 3; s < kDeviceSlotCount; ++s)
+            list.emplace_back(trackerPose_, std::string(slotUserPath(static_cast<DeviceSlot>(s))) + "/input/grip/pose");
+        suggest("/interaction_profiles/htc/vive_tracker_htcx", list);
+    }
+
+    XrSessionActionSetsAttachInfo attach{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
+    attach.countActionSets = 1;
+    attach.actionSets = &set_;
+    check(xrAttachSessionActionSets(program_.session(), &attach), "xrAttachSessionActionSets");
+
+    XrReferenceSpaceCreateInfo view{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+    view.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
+    view.poseInReferenceSpace.orientation.w = 1;
+    check(xrCreateReferenceSpace(program_.session(), &view, &view_), "xrCreateReferenceSpace(VIEW)");
+    for (int h = 0; h < 2; ++h) {
+        spaces_[1 + h] = actionSpace(gripPose_, hands[h]);
+        aimSpaces_[h] = actionSpace(aimPose_, hands[h]);
+    }
+    if (trackers_) {
+        for (int s = 3; s < kDeviceSlotCount; ++s) spaces_[s] = actionSpace(trackerPose_, userPaths_[s]);
+        reportTrackerRoles();
+    }
+}
+
+// Spaces and actions go with the session and the action set with the instance (spec §2.19:
+// destroying a parent destroys its children), which the Program owns.
+Input::~Input() = default;
+
+XrPath Input::path(const char* text) const {
+    XrPath p = XR_NULL_PATH;
+    check(xrStringToPath(program_.instance(), text, &p), "xrStringToPath");
+    return p;
+}
+
+std::string Input::pathText(XrPath p) const {
+    if (p == XR_NULL_PATH) return "";
+    uint32_t count = 0;
+    check(xrPathToString(program_.instance(), p, 0, &count, nullptr), "xrPathToString");
+    std::string text(count, '\0');
+    check(xrPathToString(program_.instance(), p, count, &count, text.data()), "xrPathToString");
+    if (!text.empty() && text.back() == '\0') text.pop_back();
+    return text;
+}
+
+void Input::suggest(const char* profile, const std::vector<std::pair<XrAction, std::string>>& bindings) {
+    std::vector<XrActionSuggestedBinding> list;
+    for (const auto& [action, binding] : bindings) list.push_back({action, path(binding.c_str())});
+    XrInteractionProfileSuggestedBinding suggested{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
+    suggested.interactionProfile = path(profile);
+    suggested.countSuggestedBindings = static_cast<uint32_t>(list.size());
+    suggested.suggestedBindings = list.data();
+    const std::string origin = std::string("xrSuggestInteractionProfileBindings(") + profile + ")";
+    check(xrSuggestInteractionProfileBindings(program_.instance(), &suggested), origin.c_str());
+}
+
+XrSpace Input::actionSpace(XrAction action, XrPath subaction) {
+    XrActionSpaceCreateInfo info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
+    info.action = action;
+    info.subactionPath = subaction;
+    info.poseInActionSpace.orientation.w = 1;
+    XrSpace space = XR_NULL_HANDLE;
+    check(xrCreateActionSpace(program_.session(), &info, &space), "xrCreateActionSpace");
+    return space;
+}
+
+void Input::reportTrackerRoles() {
+    PFN_xrEnumerateViveTrackerPathsHTCX enumerate = nullptr;
+    check(xrGetInstanceProcAddr(program_.instance(), "xrEnumerateViveTrackerPathsHTCX",
+                                reinterpret_cast<PFN_xrVoidFunction*>(&enumerate)),
+          "xrGetInstanceProcAddr(xrEnumerateViveTrackerPathsHTCX)");
+    uint32_t count = 0;
+    check(enumerate(program_.instance(), 0, &count, nullptr), "xrEnumerateViveTrackerPathsHTCX");
+    std::vector<XrViveTrackerPathsHTCX> paths(count, {XR_TYPE_VIVE_TRACKER_PATHS_HTCX});
+    check(enumerate(program_.instance(), count, &count, paths.data()), "xrEnumerateViveTrackerPathsHTCX");
+    for (int s = 3; s < kDeviceSlotCount; ++s) {
+        bool found = false;
+        for (uint32_t i = 0; i < count; ++i) found = found || paths[i].rolePath == userPaths_[s];
+        if (!found && log_)
+            log_(std::string("no VIVE tracker has the role ") + slotUserPath(static_cast<DeviceSlot>(s)) +
+                 " yet: give each tracker a role (SteamVR: Manage Trackers; waist, left foot, right foot)");
+    }
+}
+
+void Input::onEvent(const XrEventDataBuffer& event) {
+    if (event.type == XR_TYPE_EVENT_DATA_VIVE_TRACKER_CONNECTED_HTCX) {
+        const auto& connected = reinterpret_cast<const XrEventDataViveTrackerConnectedHTCX&>(event);
+        const std::string role = pathText(connected.paths->rolePath);
+        if (log_) log_("VIVE tracker " + pathText(connected.paths->persistentPath) + " connected, role " +
+                       (role.empty() ? "none" : role));
+    } else if (event.type == XR_TYPE_EVENT_DATA_INTERACTION_PROFILE_CHANGED) {
+        if (log_) log_("controllers: " + handProfile());
+    }
+}
+
+std::string Input::handProfile() const {
+    XrInteractionProfileState state{XR_TYPE_INTERACTION_PROFILE_STATE};
+    check(xrGetCurrentInteractionProfile(program_.session(), userPaths_[1], &state), "xrGetCurrentInteractionProfile");
+    return pathText(state.interactionProfile);
+}
+
+std::array<DeviceState, kDeviceSlotCount> Input::read(XrTime time) {
+    std::array<DeviceState, kDeviceSlotCount> out{};
+    XrActiveActionSet active{set_, XR_NULL_PATH};
+    XrActionsSyncInfo sync{XR_TYPE_ACTIONS_SYNC_INFO};
+    sync.countActiveActionSets = 1;
+    sync.activeActionSets = &active;
+    if (check(xrSyncActions(program_.session(), &sync), "xrSyncActions") == XR_SESSION_NOT_FOCUSED) return out;
+
+    auto locate = [&](XrSpace space, DeviceState& state, Pose& into) {
+        XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
+        check(xrLocateSpace(space, program_.stageSpace(), time, &location), "xrLocateSpace");
+        state.tracked = (location.locationFlags & kTrackedFlags) == kTrackedFlags;
+        if (state.tracked) into = poseFromXr(location.pose);
+    };
+    for (int s = 0; s < kDeviceSlotCount; ++s) {
+        if (isTracker(s) && !trackers_) continue;
+        locate(s == 0 ? view_ : spaces_[s], out[s], out[s].pose);
+        if (isHand(s) && out[s].tracked) {
+            DeviceState aim;
+            locate(aimSpaces_[s - 1], aim, out[s].aim);
+            XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
+            get.action = trigger_;
+            get.subactionPath = userPaths_[s];
+            XrActionStateBoolean pressed{XR_TYPE_ACTION_STATE_BOOLEAN};
+            check(xrGetActionStateBoolean(program_.session(), &get, &pressed), "xrGetActionStateBoolean");
+            out[s].trigger = pressed.isActive && pressed.currentState;
+        }
+    }
+    return out;
+}
+
+}  // namespace fa::xr

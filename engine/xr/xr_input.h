@@ -1,0 +1,70 @@
+#pragma once
+// The six tracked devices through OpenXR actions: the HMD as the VIEW space, both controllers'
+// grip and aim poses and triggers from one action set with suggested bindings for the VIVE,
+// Index, Touch and simple controllers, and three VIVE trackers by role
+// (XR_HTCX_vive_tracker_interaction) where the runtime offers them. Roles come from the
+// runtime, but calibration does not trust them: step 1 identifies every device by geometry.
+#include <openxr/openxr.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "pose.h"
+#include "xr_program.h"
+
+namespace fa::xr {
+
+// In the order Input::read reports them.
+enum class DeviceSlot { Head, LeftHand, RightHand, Waist, LeftFoot, RightFoot };
+constexpr int kDeviceSlotCount = 6;
+const char* slotUserPath(DeviceSlot slot);  // "/user/head", "/user/hand/left", ...
+
+struct DeviceState {
+    bool tracked = false;  // position and orientation both valid and tracked at that time
+    Pose pose;             // stage space; controllers: grip pose
+    Pose aim;              // controllers only, when tracked
+    bool trigger = false;  // controllers only
+};
+
+class Input {
+public:
+    // Creates the action set, suggests the bindings, attaches it to the program's session and
+    // makes the spaces. The program's session must exist.
+    Input(Program& program, XrLog log);
+    ~Input();
+    Input(const Input&) = delete;
+    Input& operator=(const Input&) = delete;
+
+    // Tracker connections and interaction profile changes; hand it Program::onEvent's events.
+    void onEvent(const XrEventDataBuffer& event);
+
+    // xrSyncActions, then every device's pose in the stage space at `time` and the triggers.
+    // Out of focus, every device is reported untracked.
+    std::array<DeviceState, kDeviceSlotCount> read(XrTime time);
+
+    // Whether the runtime offers trackers at all (XR_HTCX_vive_tracker_interaction).
+    bool hasTrackers() const { return trackers_; }
+    // The interaction profile the runtime chose for the hands ("" before it chose).
+    std::string handProfile() const;
+
+private:
+    XrPath path(const char* text) const;
+    std::string pathText(XrPath path) const;
+    void suggest(const char* profile, const std::vector<std::pair<XrAction, std::string>>& bindings);
+    XrSpace actionSpace(XrAction action, XrPath subaction);
+    void reportTrackerRoles();
+
+    Program& program_;
+    XrLog log_;
+    bool trackers_ = false;
+    XrActionSet set_ = XR_NULL_HANDLE;
+    XrAction gripPose_ = XR_NULL_HANDLE, aimPose_ = XR_NULL_HANDLE, trigger_ = XR_NULL_HANDLE;
+    XrAction trackerPose_ = XR_NULL_HANDLE;
+    std::array<XrPath, kDeviceSlotCount> userPaths_{};
+    XrSpace view_ = XR_NULL_HANDLE;
+    std::array<XrSpace, kDeviceSlotCount> spaces_{};  // [Head] unused: the view space
+    std::array<XrSpace, 2> aimSpaces_{};
+};
+
+}  // namespace fa::xr

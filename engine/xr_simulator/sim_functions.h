@@ -1,0 +1,89 @@
+#pragma once
+// Every OpenXR function the simulator implements, under the API's own names in this namespace
+// (the target defines XR_NO_PROTOTYPES, so nothing clashes with the loader's). runtime_entry.cpp
+// hands them to the loader through xrGetInstanceProcAddr.
+#include <openxr/openxr.h>
+
+#include <vector>
+
+#include "sim_runtime.h"
+
+namespace fa::xrsim {
+
+// sim_instance.cpp
+XrResult XRAPI_CALL xrGetInstanceProcAddr(XrInstance instance, const char* name, PFN_xrVoidFunction* function);
+XrResult XRAPI_CALL xrEnumerateInstanceExtensionProperties(const char* layerName, uint32_t capacity, uint32_t* count,
+                                                           XrExtensionProperties* properties);
+XrResult XRAPI_CALL xrEnumerateApiLayerProperties(uint32_t capacity, uint32_t* count, XrApiLayerProperties* properties);
+XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* instance);
+XrResult XRAPI_CALL xrDestroyInstance(XrInstance instance);
+XrResult XRAPI_CALL xrGetInstanceProperties(XrInstance instance, XrInstanceProperties* properties);
+XrResult XRAPI_CALL xrResultToString(XrInstance instance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]);
+XrResult XRAPI_CALL xrStructureTypeToString(XrInstance instance, XrStructureType value,
+                                            char buffer[XR_MAX_STRUCTURE_NAME_SIZE]);
+XrResult XRAPI_CALL xrPollEvent(XrInstance instance, XrEventDataBuffer* event);
+XrResult XRAPI_CALL xrStringToPath(XrInstance instance, const char* text, XrPath* path);
+XrResult XRAPI_CALL xrPathToString(XrInstance instance, XrPath path, uint32_t capacity, uint32_t* count, char* buffer);
+XrResult XRAPI_CALL xrGetSystem(XrInstance instance, const XrSystemGetInfo* info, XrSystemId* systemId);
+XrResult XRAPI_CALL xrGetSystemProperties(XrInstance instance, XrSystemId systemId, XrSystemProperties* properties);
+XrResult XRAPI_CALL xrEnumerateEnvironmentBlendModes(XrInstance instance, XrSystemId systemId,
+                                                     XrViewConfigurationType type, uint32_t capacity,
+                                                     uint32_t* count, XrEnvironmentBlendMode* modes);
+XrResult XRAPI_CALL xrEnumerateViewConfigurations(XrInstance instance, XrSystemId systemId, uint32_t capacity,
+                                                  uint32_t* count, XrViewConfigurationType* types);
+XrResult XRAPI_CALL xrGetViewConfigurationProperties(XrInstance instance, XrSystemId systemId,
+                                                     XrViewConfigurationType type,
+                                                     XrViewConfigurationProperties* properties);
+XrResult XRAPI_CALL xrEnumerateViewConfigurationViews(XrInstance instance, XrSystemId systemId,
+                                                      XrViewConfigurationType type, uint32_t capacity,
+                                                      uint32_t* count, XrViewConfigurationView* views);
+XrResult XRAPI_CALL xrEnumerateViveTrackerPathsHTCX(XrInstance instance, uint32_t capacity, uint32_t* count,
+                                                    XrViveTrackerPathsHTCX* paths);
+
+// sim_session.cpp
+XrResult XRAPI_CALL xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, XrSession* session);
+XrResult XRAPI_CALL xrDestroySession(XrSession session);
+XrResult XRAPI_CALL xrBeginSession(XrSession session, const XrSessionBeginInfo* info);
+XrResult XRAPI_CALL xrEndSession(XrSession session);
+XrResult XRAPI_CALL xrRequestExitSession(XrSession session);
+XrResult XRAPI_CALL xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameState* state);
+XrResult XRAPI_CALL xrBeginFrame(XrSession session, const XrFrameBeginInfo* info);
+XrResult XRAPI_CALL xrEndFrame(XrSession session, const XrFrameEndInfo* info);
+XrResult XRAPI_CALL xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint32_t* count, int64_t* formats);
+
+// sim_spaces.cpp
+XrResult XRAPI_CALL xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count,
+                                               XrReferenceSpaceType* spaces);
+XrResult XRAPI_CALL xrCreateReferenceSpace(XrSession session, const XrReferenceSpaceCreateInfo* info, XrSpace* space);
+XrResult XRAPI_CALL xrGetReferenceSpaceBoundsRect(XrSession session, XrReferenceSpaceType type, XrExtent2Df* bounds);
+XrResult XRAPI_CALL xrCreateActionSpace(XrSession session, const XrActionSpaceCreateInfo* info, XrSpace* space);
+XrResult XRAPI_CALL xrDestroySpace(XrSpace space);
+XrResult XRAPI_CALL xrLocateSpace(XrSpace space, XrSpace baseSpace, XrTime time, XrSpaceLocation* location);
+XrResult XRAPI_CALL xrLocateViews(XrSession session, const XrViewLocateInfo* info, XrViewState* state,
+                                  uint32_t capacity, uint32_t* count, XrView* views);
+
+// sim_actions.cpp
+XrResult XRAPI_CALL xrCreateActionSet(XrInstance instance, const XrActionSetCreateInfo* info, XrActionSet* set);
+XrResult XRAPI_CALL xrDestroyActionSet(XrActionSet set);
+XrResult XRAPI_CALL xrCreateAction(XrActionSet set, const XrActionCreateInfo* info, XrAction* action);
+XrResult XRAPI_CALL xrDestroyAction(XrAction action);
+XrResult XRAPI_CALL xrSuggestInteractionProfileBindings(XrInstance instance,
+                                                        const XrInteractionProfileSuggestedBinding* suggested);
+XrResult XRAPI_CALL xrAttachSessionActionSets(XrSession session, const XrSessionActionSetsAttachInfo* info);
+XrResult XRAPI_CALL xrGetCurrentInteractionProfile(XrSession session, XrPath topLevelUserPath,
+                                                   XrInteractionProfileState* profile);
+XrResult XRAPI_CALL xrSyncActions(XrSession session, const XrActionsSyncInfo* info);
+XrResult XRAPI_CALL xrGetActionStateBoolean(XrSession session, const XrActionStateGetInfo* info,
+                                            XrActionStateBoolean* state);
+XrResult XRAPI_CALL xrGetActionStateFloat(XrSession session, const XrActionStateGetInfo* info,
+                                          XrActionStateFloat* state);
+XrResult XRAPI_CALL xrGetActionStatePose(XrSession session, const XrActionStateGetInfo* info,
+                                         XrActionStatePose* state);
+XrResult XRAPI_CALL xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info,
+                                          const XrHapticBaseHeader* feedback);
+XrResult XRAPI_CALL xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info);
+
+// What an action with this binding reads in this session; sim_spaces.cpp locates action spaces.
+const std::vector<Binding>* bindingsOf(const Session& session, const Action* action);
+
+}  // namespace fa::xrsim

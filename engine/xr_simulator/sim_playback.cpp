@@ -1,0 +1,102 @@
+#include "sim_playback.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "error.h"
+#include "recording_io.h"
+#include "simulation.h"
+
+namespace fa::xrsim {
+
+const char* simRoleUserPath(SimRole role) {
+    switch (role) {
+        case SimRole::Head: return "/user/head";
+        case SimRole::LeftHand: return "/user/hand/left";
+        case SimRole::RightHand: return "/user/hand/right";
+        case SimRole::Waist: return "/user/vive_tracker_htcx/role/waist";
+        case SimRole::LeftFoot: return "/user/vive_tracker_htcx/role/left_foot";
+        case SimRole::RightFoot: return "/user/vive_tracker_htcx/role/right_foot";
+    }
+    return "";
+}
+
+int Playback::frameAt(std::int64_t offsetNs) const {
+    auto it = std::upper_bound(frameOffsetNs.begin(), frameOffsetNs.end(), offsetNs);
+    return static_cast<int>(it - frameOffsetNs.begin()) - 1;
+}
+
+namespace {
+
+// Roles as a runtime with a headset, two controllers and three role-assigned trackers would
+// report them. In the first frame where all six devices are tracked: seen along the HMD's
+// horizontal right axis, the controller further left is /user/hand/left; the highest tracker
+// is the waist and of the other two the one further left is the left foot. Without such a
+// frame, the recording's device order (first controller left, first tracker waist, ...).
+// The application must not rely on these roles (session-flow.md: step 1 decides), which is
+// why a guess from geometry is good enough here.
+std::array<int, kSimRoleCount> chooseRoles(const Recording& rec, std::string& out_rule) {
+    std::vector<int> controllers, trackers;
+    int hmd = -1;
+    for (int i = 0; i < static_cast<int>(rec.devices.size()); ++i) {
+        switch (rec.devices[i].kind) {
+            case DeviceKind::Hmd: hmd = i; break;
+            case DeviceKind::Controller: controllers.push_back(i); break;
+            case DeviceKind::Tracker: trackers.push_back(i); break;
+        }
+    }
+    if (hmd < 0 || controllers.size() != 2 || trackers.size() != 3)
+        throw InputError("simulator: the recording needs one hmd, two controllers and three trackers");
+    std::array<int, kSimRoleCount> roles = {hmd, controllers[0], controllers[1], trackers[0], trackers[1], trackers[2]};
+    out_rule = "roles in the recording's device order";
+    for (const Frame& frame : rec.frames) {
+        if (frame.samples.size() != static_cast<size_t>(kSimRoleCount)) continue;
+        std::vector<const Pose*> pose(rec.devices.size());
+        for (const DeviceSample& s : frame.samples) pose[s.device] = &s.pose;
+        Vec3 right = rightOf(*pose[hmd]);
+        right.y = 0;
+        if (glm::length(right) < 1e-6) continue;
+        right = glm::normalize(right);
+        auto side = [&](int device) { return glm::dot(pose[device]->position - pose[hmd]->position, right); };
+        if (side(controllers[0]) > side(controllers[1])) std::swap(controllers[0], controllers[1]);
+        std::sort(trackers.begin(), trackers.end(),
+                  [&](int a, int b) { return pose[a]->position.y > pose[b]->position.y; });
+        if (side(trackers[1]) > side(trackers[2])) std::swap(trackers[1], trackers[2]);
+        roles = {hmd, controllers[0], controllers[1], trackers[0], trackers[1], trackers[2]};
+        out_rule = "roles from the geometry at " + std::to_string(frame.time) + " s";
+        break;
+    }
+    return roles;
+}
+
+}  // namespace
+
+Playback makePlayback(Recording recording) {
+    Playback p;
+    p.recording = std::move(recording);
+    const std::array<int, kSimRoleCount> roles = chooseRoles(p.recording, p.roleRule);
+    std::vector<int> roleOfDevice(p.recording.devices.size(), -1);
+    for (int r = 0; r < kSimRoleCount; ++r) {
+        roleOfDevice[roles[r]] = r;
+        p.deviceIds[r] = p.recording.devices[roles[r]].id;
+    }
+    const double t0 = p.recording.frames.empty() ? 0.0 : p.recording.frames.front().time;
+    for (const Frame& frame : p.recording.frames) {
+        auto& slots = p.frames.emplace_back();
+        for (const DeviceSample& s : frame.samples) slots[roleOfDevice[s.device]] = SimSample{s.pose, s.trigger};
+        p.frameOffsetNs.push_back(std::llround((frame.time - t0) * 1e9));
+    }
+    return p;
+}
+
+Playback loadPlayback() {
+    if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file)
+        return makePlayback(readRecording(file));
+    std::uint64_t seed = 1;
+    if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
+    return makePlayback(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording);
+}
+
+}  // namespace fa::xrsim

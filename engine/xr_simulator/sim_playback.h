@@ -1,0 +1,48 @@
+#pragma once
+// What the simulated room holds: a recording (recording-v1.md) played back as the six devices
+// of an OpenXR system. Each device gets the OpenXR user path a real runtime would give it;
+// poses are looked up by time, never interpolated, so in fast pacing the application sees
+// exactly the recorded samples.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pose.h"
+#include "recording.h"
+
+namespace fa::xrsim {
+
+// The six places a device can have in the OpenXR path tree, in this order.
+enum class SimRole { Head, LeftHand, RightHand, Waist, LeftFoot, RightFoot };
+constexpr int kSimRoleCount = 6;
+const char* simRoleUserPath(SimRole role);  // "/user/head", "/user/hand/left", ...
+
+struct SimSample {
+    Pose pose;             // stage space; controllers: grip pose
+    bool trigger = false;  // controllers only
+};
+
+struct Playback {
+    Recording recording;
+    // Per frame of the recording and per role: the sample, or nothing where that device was
+    // not tracked at that frame.
+    std::vector<std::array<std::optional<SimSample>, kSimRoleCount>> frames;
+    std::vector<std::int64_t> frameOffsetNs;  // frame time minus the first frame's, nanoseconds
+    std::array<std::string, kSimRoleCount> deviceIds;  // the recording's id in each role
+    std::string roleRule;                              // how the roles were chosen, for the log
+
+    // The last frame at or before offsetNs; -1 before the first.
+    int frameAt(std::int64_t offsetNs) const;
+};
+
+// FITTED_AVATARS_SIM_RECORDING=FILE, or, unset, the built-in simulated user doing the
+// calibration script (seed FITTED_AVATARS_SIM_SEED, default 1). Throws InputError for a bad
+// file or a recording without one hmd, two controllers and three trackers.
+Playback loadPlayback();
+
+// Roles from geometry (sim_playback.cpp says how). Exposed for the tests.
+Playback makePlayback(Recording recording);
+
+}  // namespace fa::xrsim

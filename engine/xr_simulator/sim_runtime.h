@@ -1,0 +1,160 @@
+#pragma once
+// The simulator runtime's objects behind the OpenXR handles, and the one lock every entry
+// point takes. A handle is the address of its object; the registries turn a handle the
+// runtime never gave out (or already destroyed) into XR_ERROR_HANDLE_INVALID.
+#include <openxr/openxr.h>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "pose.h"
+#include "sim_playback.h"
+
+namespace fa::xrsim {
+
+constexpr std::int64_t kFramePeriodNs = 11'111'111;  // 90 Hz, the display the simulator pretends to have
+constexpr XrSystemId kSystemId = 1;
+
+enum class Pacing { RealTime, Fast };
+
+// What a binding path's component feeds an action with.
+enum class InputSource { GripPose, AimPose, Trigger, Other };
+
+struct Binding {
+    SimRole role;
+    InputSource source;
+};
+
+struct ActionSet;
+struct Session;
+
+struct Action {
+    ActionSet* set = nullptr;
+    std::string name;
+    XrActionType type = XR_ACTION_TYPE_BOOLEAN_INPUT;
+    std::vector<XrPath> subactionPaths;
+};
+
+struct ActionSet {
+    struct Instance* instance = nullptr;
+    std::string name;
+    std::vector<Action*> actions;
+    bool attached = false;
+};
+
+struct Instance {
+    bool headlessEnabled = false;
+    bool trackersEnabled = false;
+    Pacing pacing = Pacing::RealTime;
+    uint32_t viewWidth = 320, viewHeight = 360;  // FITTED_AVATARS_SIM_VIEW=WxH, read at xrCreateInstance
+    std::vector<std::string> paths{""};        // XrPath n is paths[n]; 0 is XR_NULL_PATH
+    std::map<std::string, XrPath> pathIds;
+    std::deque<XrEventDataBuffer> events;
+    // The application's suggestions, interaction profile -> (action, binding path).
+    std::map<XrPath, std::vector<XrActionSuggestedBinding>> suggested;
+    std::vector<ActionSet*> actionSets;
+    Session* session = nullptr;  // at most one at a time
+    std::shared_ptr<const Playback> playback;
+    // Stable storage for XrEventDataViveTrackerConnectedHTCX::paths.
+    std::array<XrViveTrackerPathsHTCX, 3> trackerPaths{};
+
+    XrPath path(const std::string& text);  // interns without checking the format
+    void queue(const void* event, size_t size);
+};
+
+struct ActionValue {
+    bool boolean = false;
+    float number = 0;
+    bool active = false;
+    bool changed = false;
+    XrTime lastChange = 0;
+};
+
+struct Session {
+    Instance* instance = nullptr;
+    XrSessionState state = XR_SESSION_STATE_UNKNOWN;
+    bool running = false;
+    bool exitRequested = false;
+    std::vector<ActionSet*> attachedSets;
+    XrPath handProfile = XR_NULL_PATH;
+    XrPath trackerProfile = XR_NULL_PATH;
+    // Per action, its bindings in the chosen profiles.
+    std::map<const Action*, std::vector<Binding>> bindings;
+    // Per action and subaction path (XR_NULL_PATH: all of them), the state of the last sync.
+    std::map<std::pair<const Action*, XrPath>, ActionValue> values;
+    std::int64_t epochNs = 0;   // XrTime of the recording's first frame
+    int nextFrame = 0;          // fast pacing: the frame the next xrWaitFrame hands out
+    int currentFrame = -1;      // the frame of the last xrWaitFrame's predicted time
+    bool waited = false, begun = false;
+    bool endQueued = false;
+    XrTime lastPredicted = 0;
+    Pose localInStage;          // LOCAL space: the HMD's first pose, upright
+
+    void setState(XrSessionState next, XrTime time);
+    // The playback frame shown at `time`; -1 outside the recording.
+    int frameAt(XrTime time) const;
+};
+
+enum class SpaceKind { Reference, Action };
+
+struct Space {
+    Session* session = nullptr;
+    SpaceKind kind = SpaceKind::Reference;
+    XrReferenceSpaceType referenceType = XR_REFERENCE_SPACE_TYPE_STAGE;
+    const Action* action = nullptr;
+    XrPath subactionPath = XR_NULL_PATH;
+    Pose offset;  // poseInReferenceSpace / poseInActionSpace
+};
+
+template <class T>
+struct Registry {
+    std::unordered_map<const void*, std::unique_ptr<T>> objects;
+    T* add(std::unique_ptr<T> object) {
+        T* raw = object.get();
+        objects.emplace(raw, std::move(object));
+        return raw;
+    }
+    T* find(const void* handle) const {
+        auto it = objects.find(handle);
+        return it == objects.end() ? nullptr : it->second.get();
+    }
+    void remove(const void* handle) { objects.erase(handle); }
+};
+
+struct Runtime {
+    std::mutex lock;
+    Registry<Instance> instances;
+    Registry<Session> sessions;
+    Registry<ActionSet> actionSets;
+    Registry<Action> actions;
+    Registry<Space> spaces;
+};
+
+Runtime& runtime();
+
+// Handles to objects and back.
+template <class H, class T>
+H toHandle(T* object) { return reinterpret_cast<H>(object); }
+
+// The pose of a space in stage space at `time`; nothing where it is not located then (a
+// device not tracked at that frame, an unbound action). `out_tracked`: a device is involved.
+std::optional<Pose> spaceInStage(const Space& space, XrTime time, bool& out_tracked);
+
+// The sample of `role` at `frame`, if that device was tracked then.
+const SimSample* sampleAt(const Session& session, int frame, SimRole role);
+
+// A one-line diagnostic on stderr, for what a runtime would log.
+void logLine(const std::string& text);
+
+Pose poseFromXr(const XrPosef& p);
+XrPosef poseToXr(const Pose& p);
+
+}  // namespace fa::xrsim

@@ -1,0 +1,163 @@
+// `fitted-avatars session --xr --headless` as a user meets it, through the real loader with
+// the simulator runtime and the core validation layer.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+#include "command_support.h"
+#include "profile_io.h"
+#include "recording_io.h"
+#include "xr_test_support.h"
+
+namespace fa {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace testing_support;
+
+// The lines of `text` that begin with `prefix`: the runtime, the layer and the loader write
+// lines of their own to stderr beside ours.
+std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
+    std::istringstream in(text);
+    std::vector<std::string> found;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) found.push_back(line);
+    return found;
+}
+
+class XrCli : public ScratchDirTest {
+protected:
+    CommandResult run(const std::string& args, const std::string& tag) { return runFittedAvatars(args, dir, tag); }
+    // No line of the validation layer's log, and no warning or error through the messenger.
+    void expectNoValidationMessages(const CommandResult& r) {
+        EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
+        for (const std::string* text : {&r.out, &r.err})
+            for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"})
+                EXPECT_TRUE(linesStartingWith(*text, prefix).empty()) << *text;
+    }
+};
+
+void expectSameMeasurements(const Profile& a, const Profile& b, double tolerance, const char* what) {
+    const Measurements &x = a.measurements, &y = b.measurements;
+    const std::pair<const char*, std::pair<double, double>> fields[] = {
+        {"eye height", {x.eyeHeight, y.eyeHeight}},
+        {"root height", {x.rootHeight, y.rootHeight}},
+        {"left foot height", {x.leftFootHeight, y.leftFootHeight}},
+        {"right foot height", {x.rightFootHeight, y.rightFootHeight}},
+        {"left arm", {x.armLengthLeft, y.armLengthLeft}},
+        {"right arm", {x.armLengthRight, y.armLengthRight}},
+        {"leg", {x.legLength, y.legLength}},
+        {"torso", {x.torsoLength, y.torsoLength}},
+        {"neck", {x.neckLength, y.neckLength}},
+        {"eyes", {x.eyesLength, y.eyesLength}},
+        {"shoulder width", {x.shoulderWidth, y.shoulderWidth}},
+    };
+    for (const auto& [name, v] : fields) EXPECT_NEAR(v.first, v.second, tolerance) << what << ": " << name;
+    EXPECT_LT(glm::length(a.joints.leftShoulder - b.joints.leftShoulder), tolerance) << what;
+    EXPECT_LT(glm::length(a.joints.rightShoulder - b.joints.rightShoulder), tolerance) << what;
+    EXPECT_LT(glm::length(a.joints.neck - b.joints.neck), tolerance) << what;
+    ASSERT_EQ(a.joints.leftHip.has_value(), b.joints.leftHip.has_value()) << what;
+    if (a.joints.leftHip) {
+        EXPECT_LT(glm::length(*a.joints.leftHip - *b.joints.leftHip), tolerance) << what;
+        EXPECT_LT(glm::length(*a.joints.rightHip - *b.joints.rightHip), tolerance) << what;
+    }
+}
+
+// The whole guided calibration driven by the simulator runtime from a recording, fast: the
+// same body as `calibrate` finds on that recording, and the session's own recording
+// calibrates to the session's profile.
+TEST_F(XrCli, LiveCalibrationMatchesCalibrateOnTheSameRecording) {
+    ASSERT_EQ(run("simulate calibration --seed 4 --out " + path("rec.csv"), "simulate").status, 0);
+    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    ASSERT_EQ(s.status, 0) << s.err;
+    for (const char* step : {"step 1, T-pose identification", "step 2a, arm circles", "step 2b, head rotations",
+                             "step 2c, leg swings", "step 3, skeleton adjustment", "step 4, walk-in"})
+        EXPECT_NE(s.out.find(step), std::string::npos) << step;
+    expectNoValidationMessages(s);
+    ASSERT_TRUE(fs::exists(path("live/recording.csv")));
+    EXPECT_FALSE(fs::exists(path("live/recording.csv.partial")));
+    const Profile live = readProfile(path("live/profile.json"));
+
+    ASSERT_EQ(run("calibrate " + path("rec.csv") + " --out " + path("offline.json"), "calibrate").status, 0);
+    expectSameMeasurements(live, readProfile(path("offline.json")), 0.001, "live vs calibrate");
+
+    ASSERT_EQ(run("calibrate " + path("live/recording.csv") + " --out " + path("again.json"), "again").status, 0);
+    const Profile again = readProfile(path("again.json"));
+    expectSameMeasurements(live, again, 1e-9, "live vs its own recording");
+    EXPECT_EQ(live.roles, again.roles);
+    EXPECT_EQ(live.roles[index(BodyPart::Root)], "user_vive_tracker_htcx_role_waist");
+}
+
+// A recording that ends mid-calibration: the runtime ends the session, the session ends
+// cleanly, keeps what it recorded and says which step it stopped in.
+TEST_F(XrCli, TheRuntimeEndingTheSessionEndsItCleanly) {
+    ASSERT_EQ(run("simulate calibration --seed 2 --out " + path("rec.csv"), "simulate").status, 0);
+    Recording rec = readRecording(path("rec.csv"));
+    rec.frames.resize(rec.frames.size() / 3);  // into the head rotations or so
+    rec.events.clear();
+    writeRecording(path("short.csv"), rec);
+    useSimulatorRuntime(dir / "validation.txt", path("short.csv"));
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    EXPECT_EQ(s.status, 1) << s.err;
+    const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
+    ASSERT_EQ(ours.size(), 1u) << s.err;
+    EXPECT_NE(ours[0].find("ended before calibration did, during 2"), std::string::npos) << s.err;
+    expectNoValidationMessages(s);
+    const Recording kept = readRecording(path("live/recording.csv"));
+    EXPECT_EQ(kept.frames.size(), rec.frames.size());
+    EXPECT_FALSE(fs::exists(path("live/profile.json")));
+}
+
+// A tracker losing tracking for two seconds in the arm circles: no crash, and calibration
+// still ends.
+TEST_F(XrCli, ADeviceDroppingOutDoesNotBreakTheSession) {
+    ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("rec.csv"), "simulate").status, 0);
+    Recording rec = readRecording(path("rec.csv"));
+    const int lost = [&] {
+        for (size_t d = 0; d < rec.devices.size(); ++d)
+            if (rec.devices[d].kind == DeviceKind::Tracker) return static_cast<int>(d);
+        return -1;
+    }();
+    const double from = rec.frames.size() > 0 ? rec.frames[rec.frames.size() / 6].time : 0;
+    for (Frame& f : rec.frames)
+        if (f.time >= from && f.time < from + 2.0)
+            f.samples.erase(std::remove_if(f.samples.begin(), f.samples.end(),
+                                           [&](const DeviceSample& s) { return s.device == lost; }),
+                            f.samples.end());
+    writeRecording(path("dropout.csv"), rec);
+    useSimulatorRuntime(dir / "validation.txt", path("dropout.csv"));
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    EXPECT_EQ(s.status, 0) << s.err;
+    expectNoValidationMessages(s);
+    EXPECT_TRUE(fs::exists(path("live/profile.json")));
+}
+
+TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {
+    useSimulatorRuntime(dir / "validation.txt");
+    setenv("XR_RUNTIME_JSON", path("nowhere/runtime.json").c_str(), 1);
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    EXPECT_EQ(s.status, 1);
+    // One line of ours; the loader adds lines of its own ("Error [GENERAL | ...] : failed to
+    // open ...") before it, which are its to print.
+    const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars");
+    ASSERT_EQ(ours.size(), 1u) << s.err;
+    EXPECT_EQ(ours[0].rfind("fitted-avatars session: XrResult failure [XR_ERROR_RUNTIME_UNAVAILABLE] Origin: ", 0), 0u)
+        << ours[0];
+    EXPECT_NE(ours[0].find("XR_RUNTIME_JSON"), std::string::npos) << ours[0];
+    EXPECT_FALSE(fs::exists(path("live/recording.csv")));
+}
+
+TEST_F(XrCli, XrWithoutHeadlessIsNotThereYet) {
+    const CommandResult s = run("session --xr --out " + path("live"), "session");
+    EXPECT_EQ(s.status, 1);
+    EXPECT_NE(s.err.find("not implemented yet"), std::string::npos) << s.err;
+}
+
+}  // namespace
+}  // namespace fa
