@@ -42,8 +42,10 @@ int runXrHeadlessSession(const XrSessionOptions& options) {
     const std::filesystem::path recordingPath = options.out / "recording.csv";
     std::optional<CalibrationFlow> flow;
     try {
+        // What the runtime or an API layer complains of goes to stderr as it comes.
         xr::Program program({.applicationName = "fitted-avatars", .graphics = nullptr, .debugMessenger = true,
-                             .log = print});
+                             .log = print,
+                             .debugLog = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }});
         program.createSession();
         xr::Input input(program, print);
         if (!input.hasTrackers())
@@ -85,7 +87,6 @@ int runXrHeadlessSession(const XrSessionOptions& options) {
             }
         }
         writer.close();
-        for (const std::string& m : program.debugMessages()) std::fprintf(stderr, "OpenXR %s\n", m.c_str());
     } catch (const xr::XrFailure& e) {
         if (e.result() == XR_ERROR_RUNTIME_UNAVAILABLE || e.result() == XR_ERROR_RUNTIME_FAILURE)
             return fail(std::string(e.what()) +

@@ -94,6 +94,29 @@ TEST_F(XrCli, LiveCalibrationMatchesCalibrateOnTheSameRecording) {
     EXPECT_EQ(live.roles[index(BodyPart::Root)], "user_vive_tracker_htcx_role_waist");
 }
 
+// Roles from the runtime are not trusted: with the simulator handing out the trackers' and
+// controllers' roles in the recording's (shuffled) device order, step 1 still tells the
+// devices apart by geometry and the body comes out the same.
+TEST_F(XrCli, WrongRolesFromTheRuntimeDoNotMatter) {
+    ASSERT_EQ(run("simulate calibration --seed 6 --out " + path("rec.csv"), "simulate").status, 0);
+    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
+    setenv("FITTED_AVATARS_SIM_ROLES", "order", 1);
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    unsetenv("FITTED_AVATARS_SIM_ROLES");
+    ASSERT_EQ(s.status, 0) << s.err;
+    expectNoValidationMessages(s);
+    ASSERT_EQ(run("calibrate " + path("rec.csv") + " --out " + path("offline.json"), "calibrate").status, 0);
+    const Profile live = readProfile(path("live/profile.json"));
+    expectSameMeasurements(live, readProfile(path("offline.json")), 0.001, "wrong roles vs calibrate");
+    // Which user paths ended up where says how wrong the runtime's roles were; for this seed
+    // at least one body part is not where the runtime's role put it.
+    const PerBodyPart<std::string> asRuntimeSays = {"user_head", "user_hand_left", "user_hand_right",
+                                                    "user_vive_tracker_htcx_role_waist",
+                                                    "user_vive_tracker_htcx_role_left_foot",
+                                                    "user_vive_tracker_htcx_role_right_foot"};
+    EXPECT_NE(live.roles, asRuntimeSays);
+}
+
 // A recording that ends mid-calibration: the runtime ends the session, the session ends
 // cleanly, keeps what it recorded and says which step it stopped in.
 TEST_F(XrCli, TheRuntimeEndingTheSessionEndsItCleanly) {

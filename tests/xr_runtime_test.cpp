@@ -215,6 +215,31 @@ TEST_F(XrRuntime, FastPacingPlaysEveryFrameOnceThenEndsTheSession) {
         ASSERT_EQ(head.locationFlags, kTracked) << "frame " << f;
         EXPECT_NEAR(head.pose.position.x, 0.001 * f, 1e-6) << "frame " << f;
         EXPECT_NEAR(head.pose.position.y, 1.6, 1e-6);
+        if (f == 0) {
+            // The eyes 64 mm apart about the head, along its +X.
+            XrViewLocateInfo info{XR_TYPE_VIEW_LOCATE_INFO};
+            info.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+            info.displayTime = state.predictedDisplayTime;
+            info.space = stage;
+            XrViewState viewState{XR_TYPE_VIEW_STATE};
+            std::vector<XrView> eyes(2, {XR_TYPE_VIEW});
+            uint32_t n = 0;
+            XR_OK(xrLocateViews(session, &info, &viewState, 2, &n, eyes.data()));
+            EXPECT_EQ(viewState.viewStateFlags, kTracked);
+            EXPECT_NEAR(eyes[1].pose.position.x - eyes[0].pose.position.x, 0.064, 1e-3);
+            EXPECT_NEAR(eyes[0].pose.position.y, 1.6, 1e-6);
+            // LOCAL: the HMD's first pose, upright, so the head starts at its origin.
+            XrReferenceSpaceCreateInfo localInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+            localInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
+            localInfo.poseInReferenceSpace.orientation.w = 1;
+            XrSpace local = XR_NULL_HANDLE;
+            XR_OK(xrCreateReferenceSpace(session, &localInfo, &local));
+            XrSpaceLocation inLocal{XR_TYPE_SPACE_LOCATION};
+            XR_OK(xrLocateSpace(view, local, state.predictedDisplayTime, &inLocal));
+            EXPECT_NEAR(inLocal.pose.position.y, 0.0, 1e-6);
+            EXPECT_NEAR(inLocal.pose.position.x, 0.0, 1e-6);
+            XR_OK(xrDestroySpace(local));
+        }
         endFrame(state.predictedDisplayTime);
         poll();
     }

@@ -85,7 +85,7 @@ Program::Program(ProgramOptions options) : options_(std::move(options)) {
 
     sink_ = std::make_unique<DebugMessengerSink>();
     sink_->messages = debugMessages_.get();
-    sink_->log = &options_.log;
+    sink_->log = options_.debugLog ? &options_.debugLog : &options_.log;
     XrDebugUtilsMessengerCreateInfoEXT createMessenger = messengerInfo(sink_.get());
 
     XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};

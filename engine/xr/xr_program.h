@@ -27,6 +27,7 @@ struct ProgramOptions {
     // Program::debugMessages().
     bool debugMessenger = true;
     XrLog log;  // progress and warnings, one line each
+    XrLog debugLog;  // the messenger's lines, "OpenXR WARNING id: message"; none: to `log`
 };
 
 class Program {

@@ -36,7 +36,8 @@ namespace {
 // is the waist and of the other two the one further left is the left foot. Without such a
 // frame, the recording's device order (first controller left, first tracker waist, ...).
 // The application must not rely on these roles (session-flow.md: step 1 decides), which is
-// why a guess from geometry is good enough here.
+// why a guess from geometry is good enough here. FITTED_AVATARS_SIM_ROLES=order skips the
+// geometry, so that tests can hand the application roles that are wrong.
 std::array<int, kSimRoleCount> chooseRoles(const Recording& rec, std::string& out_rule) {
     std::vector<int> controllers, trackers;
     int hmd = -1;
@@ -51,6 +52,8 @@ std::array<int, kSimRoleCount> chooseRoles(const Recording& rec, std::string& ou
         throw InputError("simulator: the recording needs one hmd, two controllers and three trackers");
     std::array<int, kSimRoleCount> roles = {hmd, controllers[0], controllers[1], trackers[0], trackers[1], trackers[2]};
     out_rule = "roles in the recording's device order";
+    const char* rule = std::getenv("FITTED_AVATARS_SIM_ROLES");
+    if (rule && std::string(rule) == "order") return roles;
     for (const Frame& frame : rec.frames) {
         if (frame.samples.size() != static_cast<size_t>(kSimRoleCount)) continue;
         std::vector<const Pose*> pose(rec.devices.size());
