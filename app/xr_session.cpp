@@ -36,9 +36,6 @@ int fail(const std::string& line) {
 
 int runXrHeadlessSession(const XrSessionOptions& options) {
     const Skeleton avatar = resolveAvatarSkeleton(options.avatarName);
-    std::error_code ec;
-    std::filesystem::create_directories(options.out, ec);
-    if (ec) throw InputError("cannot create '" + options.out.string() + "': " + ec.message());
     const std::filesystem::path recordingPath = options.out / "recording.csv";
     std::optional<CalibrationFlow> flow;
     try {
@@ -54,6 +51,10 @@ int runXrHeadlessSession(const XrSessionOptions& options) {
                         "trackers (README, \"OpenXR and the simulator runtime\")");
         program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
         xr::DeviceSource source(input);
+        // Only once a runtime is there: without one, nothing is left behind.
+        std::error_code ec;
+        std::filesystem::create_directories(options.out, ec);
+        if (ec) throw InputError("cannot create '" + options.out.string() + "': " + ec.message());
 
         const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
         char offset[96];

@@ -173,7 +173,7 @@ TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {
     EXPECT_EQ(ours[0].rfind("fitted-avatars session: XrResult failure [XR_ERROR_RUNTIME_UNAVAILABLE] Origin: ", 0), 0u)
         << ours[0];
     EXPECT_NE(ours[0].find("XR_RUNTIME_JSON"), std::string::npos) << ours[0];
-    EXPECT_FALSE(fs::exists(path("live/recording.csv")));
+    EXPECT_FALSE(fs::exists(path("live")));
 }
 
 TEST_F(XrCli, XrWithoutHeadlessIsNotThereYet) {
