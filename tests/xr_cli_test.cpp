@@ -176,6 +176,20 @@ TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {
     EXPECT_FALSE(fs::exists(path("live")));
 }
 
+// A runtime without XR_HTCX_vive_tracker_interaction: said in one line, pointing at the README.
+TEST_F(XrCli, ARuntimeWithoutTrackersIsSaidSo) {
+    useSimulatorRuntime(dir / "validation.txt");
+    setenv("FITTED_AVATARS_SIM_TRACKERS", "none", 1);
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    unsetenv("FITTED_AVATARS_SIM_TRACKERS");
+    EXPECT_EQ(s.status, 1);
+    const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
+    ASSERT_EQ(ours.size(), 1u) << s.err;
+    EXPECT_NE(ours[0].find("offers no XR_HTCX_vive_tracker_interaction"), std::string::npos) << ours[0];
+    EXPECT_NE(ours[0].find("README"), std::string::npos) << ours[0];
+    expectNoValidationMessages(s);
+}
+
 TEST_F(XrCli, XrWithoutHeadlessIsNotThereYet) {
     const CommandResult s = run("session --xr --out " + path("live"), "session");
     EXPECT_EQ(s.status, 1);

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <exception>
 #include <string_view>
+#include <vector>
 
 #include "sim_functions.h"
 
@@ -73,15 +74,29 @@ void recommendedViewSize(uint32_t& out_width, uint32_t& out_height) {
     }
 }
 
+// FITTED_AVATARS_SIM_TRACKERS=none: a runtime without the trackers extension, as many are,
+// so that the application's answer to one can be tried.
+std::vector<ExtensionOffer> offeredExtensions() {
+    std::vector<ExtensionOffer> offers(std::begin(kExtensions), std::end(kExtensions));
+    const char* trackers = std::getenv("FITTED_AVATARS_SIM_TRACKERS");
+    if (trackers && std::string_view(trackers) == "none")
+        std::erase_if(offers, [](const ExtensionOffer& e) {
+            return std::string_view(e.name) == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME;
+        });
+    return offers;
+}
+
 }  // namespace
 
 XrResult XRAPI_CALL xrEnumerateInstanceExtensionProperties(const char* layerName, uint32_t capacity, uint32_t* count,
                                                            XrExtensionProperties* properties) {
     if (layerName && *layerName) return XR_ERROR_API_LAYER_NOT_PRESENT;
-    return twoCall(capacity, count, properties, std::size(kExtensions), [](XrExtensionProperties& p, uint32_t i) {
-        std::snprintf(p.extensionName, sizeof p.extensionName, "%s", kExtensions[i].name);
-        p.extensionVersion = kExtensions[i].version;
-    });
+    const std::vector<ExtensionOffer> offers = offeredExtensions();
+    return twoCall(capacity, count, properties, static_cast<uint32_t>(offers.size()),
+                   [&](XrExtensionProperties& p, uint32_t i) {
+                       std::snprintf(p.extensionName, sizeof p.extensionName, "%s", offers[i].name);
+                       p.extensionVersion = offers[i].version;
+                   });
 }
 
 XrResult XRAPI_CALL xrEnumerateApiLayerProperties(uint32_t, uint32_t* count, XrApiLayerProperties*) {
@@ -97,7 +112,8 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
     auto instance = std::make_unique<Instance>();
     for (uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
         const std::string_view name = info->enabledExtensionNames[i];
-        const bool known = std::any_of(std::begin(kExtensions), std::end(kExtensions),
+        const std::vector<ExtensionOffer> offers = offeredExtensions();
+        const bool known = std::any_of(offers.begin(), offers.end(),
                                        [&](const ExtensionOffer& e) { return name == e.name; });
         if (!known) return XR_ERROR_EXTENSION_NOT_PRESENT;
         if (name == XR_MND_HEADLESS_EXTENSION_NAME) instance->headlessEnabled = true;
