@@ -17,7 +17,9 @@ if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
   CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DFA_FUZZ=ON -DFA_BENCHMARKS=OFF >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
-  # Leaks inside system libraries would be suppressed here; the project's own code has none.
+  # Leaks inside system libraries are suppressed (tests/lsan.supp: Debian's OpenXR loader leaks
+  # of its own per instance); the project's own code has none.
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions="$here/tests/lsan.supp" \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
 fi
