@@ -17,6 +17,7 @@
 #include "usage_error.h"
 #include "vk_check.h"
 #include "verbs.h"
+#include "xr_session.h"
 
 namespace fa {
 
@@ -30,11 +31,18 @@ calibration flow follows every step and prints it, then prints the measured body
 simulated user's true one. Steps 3 and 4 fit the avatar (default SA_male) and take the
 walk-in offsets.
 --avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
---out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and a
-            picture of each step, drawn headless on the Vulkan device there is (lavapipe
-            without a GPU): step1_tpose.png ... step4_walkin_top.png (README, "The main job")
---xr, --desktop, --profile: the headset and the window need the renderer and the
-            OpenXR session, not implemented yet (README, "Status")
+--out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and,
+            with the simulated user, a picture of each step, drawn headless on the Vulkan
+            device there is (lavapipe without a GPU): step1_tpose.png ... step4_walkin_top.png
+            (default ./fitted-avatars-session)
+--xr --headless  the same flow live through the OpenXR loader, with whatever runtime
+            XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
+            fitted-avatars-simulator.json beside this program, README "OpenXR and the
+            simulator runtime") in a headless session (XR_MND_headless): prints each step as it
+            passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
+            calibration ends; exit status 1 with the XrResult when no runtime can be loaded
+--xr without --headless, --desktop, --profile: the headset view and the window are not
+            joined to the session yet (README, "Status")
 )";
 
 namespace {
@@ -65,9 +73,15 @@ int runSession(const VerbArgs& argv) {
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    if (args.has("--xr") && args.has("--headless") && !args.has("--desktop") && !args.has("--profile") &&
+        !args.has("--simulate")) {
+        return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
+                                     .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
+    }
     if (args.has("--xr") || args.has("--desktop") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr, --desktop and --profile are not implemented yet; "
-                             "run headless with the simulated user\n");
+        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate), --desktop and "
+                             "--profile are not implemented yet; run --xr --headless, or headless with the "
+                             "simulated user\n");
         return 1;
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
