@@ -9,6 +9,21 @@ function(fa_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${ARGN})
 endfunction()
 
+# Under the sanitizers the Vulkan tests run with lavapipe preloaded. The loader dlclose()s the
+# driver at vkDestroyInstance, unmapping the globals through which lavapipe still holds a few
+# blocks; LeakSanitizer, checking at exit, then reports those blocks as leaked from an
+# "<unknown module>", a frame no suppression by library name can match. Preloaded, the driver
+# stays mapped and its blocks stay reachable. Nothing of ours is hidden: an object we forget to
+# destroy is reported by the validation layer, which these tests fail on. (tests/run.sh sets
+# verify_asan_link_order=0 so ASan accepts a preloaded library.)
+set(fa_vulkan_test_properties)
+if(FA_SANITIZE OR FA_FUZZ)
+  find_library(FA_LAVAPIPE vulkan_lvp)
+  if(FA_LAVAPIPE)
+    set(fa_vulkan_test_properties PROPERTIES ENVIRONMENT "LD_PRELOAD=${FA_LAVAPIPE}")
+  endif()
+endif()
+
 fa_test(recording_io_test)
 fa_test(profile_io_test)
 fa_test(linear_algebra_test)
@@ -32,7 +47,8 @@ fa_test(pose_solver_test)
 target_sources(pose_solver_test PRIVATE reference_pose_solver.cpp)
 fa_test(simulation_test)
 fa_test(calibration_flow_test)
-fa_test(cli_test)
+# The main job draws a picture of each step: a Vulkan test too.
+fa_test(cli_test ${fa_vulkan_test_properties})
 fa_test(avatar_gltf_test)
 target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(two_bone_ik_test)
@@ -102,21 +118,7 @@ fa_test(embodiment_exercises_test)
 target_link_libraries(embodiment_exercises_test PRIVATE fa_app)
 # The renderer (issue 5): its mathematics without a GPU, and its pictures on a Vulkan device
 # (lavapipe without one) with the validation layer on.
-#
-# Under the sanitizers the Vulkan tests run with lavapipe preloaded. The loader dlclose()s the
-# driver at vkDestroyInstance, unmapping the globals through which lavapipe still holds a few
-# blocks; LeakSanitizer, checking at exit, then reports those blocks as leaked from an
-# "<unknown module>", a frame no suppression by library name can match. Preloaded, the driver
-# stays mapped and its blocks stay reachable. Nothing of ours is hidden: an object we forget to
-# destroy is reported by the validation layer, which these tests fail on. (tests/run.sh sets
-# verify_asan_link_order=0 so ASan accepts a preloaded library.)
-set(fa_vulkan_test_properties)
-if(FA_SANITIZE OR FA_FUZZ)
-  find_library(FA_LAVAPIPE vulkan_lvp)
-  if(FA_LAVAPIPE)
-    set(fa_vulkan_test_properties PROPERTIES ENVIRONMENT "LD_PRELOAD=${FA_LAVAPIPE}")
-  endif()
-endif()
+
 fa_test(render_math_test)
 target_link_libraries(render_math_test PRIVATE fa_render)
 fa_test(render_test ${fa_vulkan_test_properties})
