@@ -1,6 +1,7 @@
 #include "role_samples.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "error.h"
 
@@ -18,6 +19,7 @@ RoleSamples samplesByRole(const Recording& recording, const Profile& profile, co
                              profile.roles[part] + "' is not in " + recordingName);
     }
     RoleSamples out;
+    out.firstSeen.fill(std::numeric_limits<double>::infinity());
     PerBodyPart<Pose> latest;
     PerBodyPart<bool> seen{};
     for (const Frame& frame : recording.frames) {
@@ -25,6 +27,7 @@ RoleSamples samplesByRole(const Recording& recording, const Profile& profile, co
             for (int part = 0; part < kBodyPartCount; ++part)
                 if (deviceOf[part] == s.device) {
                     latest[part] = s.pose;
+                    if (!seen[part]) out.firstSeen[part] = frame.time;
                     seen[part] = true;
                 }
         if (std::find(seen.begin(), seen.end(), false) != seen.end()) continue;

@@ -13,6 +13,8 @@ namespace fa {
 struct RoleSamples {
     std::vector<double> times;                 // seconds, the recording's sample times
     std::vector<PerBodyPart<Pose>> devices;    // stage space, by body part, at each time
+    PerBodyPart<double> firstSeen{};           // seconds: each role's device's first sample
+                                               // (infinity when it never reported)
 };
 
 // Every frame from the first at which all six devices have been seen. A device that drops out

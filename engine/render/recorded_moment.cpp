@@ -4,6 +4,7 @@
 
 #include "error.h"
 #include "pose_solver.h"
+#include "role_samples.h"
 #include "skinning.h"
 #include "walkin_offsets.h"
 
@@ -12,35 +13,19 @@ namespace fa::render {
 RecordedMoment recordedMoment(const Recording& recording, const std::string& recordingName, const Profile& profile,
                               const std::string& profileName, const Avatar& avatar, const std::string& avatarName,
                               double time) {
-    // The profile's roles name devices of this recording.
-    PerBodyPart<int> deviceOf;
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        deviceOf[part] = -1;
-        for (size_t d = 0; d < recording.devices.size(); ++d)
-            if (recording.devices[d].id == profile.roles[part]) deviceOf[part] = static_cast<int>(d);
-        if (deviceOf[part] < 0)
-            throw InputError(profileName + ": roles." + bodyPartName(static_cast<BodyPart>(part)) + ": device '" +
-                             profile.roles[part] + "' is not in " + recordingName);
-    }
-    RecordedMoment m;
-    PerBodyPart<bool> seen{};
-    for (const Frame& frame : recording.frames) {
-        if (frame.time > time) break;
-        for (const DeviceSample& s : frame.samples)
-            for (int part = 0; part < kBodyPartCount; ++part)
-                if (deviceOf[part] == s.device) {
-                    m.devices[part] = s.pose;
-                    seen[part] = true;
-                }
-    }
+    // The profile's roles name devices of this recording; each holds its last pose up to T.
+    const RoleSamples samples = samplesByRole(recording, profile, profileName, recordingName);
     for (int part = 0; part < kBodyPartCount; ++part)
-        if (!seen[part]) {
+        if (!(samples.firstSeen[part] <= time)) {
             char when[48];
             std::snprintf(when, sizeof when, "%g s", time);
             throw InputError(recordingName + ": the " + bodyPartName(static_cast<BodyPart>(part)) + " device ('" +
                              profile.roles[part] + "') has not been seen by " + when);
         }
-
+    size_t k = 0;
+    while (k + 1 < samples.times.size() && samples.times[k + 1] <= time) ++k;
+    RecordedMoment m;
+    m.devices = samples.devices[k];
     const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted);
     const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
     const TrackerOffsets offsets = computeWalkinOffsets(profile, fitted, avatarName, ScalingMethod::Fitted, mode).offsets;
