@@ -37,7 +37,31 @@ Pose fitPlacement(const std::vector<Vec3>& avatar, const std::vector<Vec3>& user
     return {Vec3(cu.x - rotatedCentre.x, 0, cu.y - rotatedCentre.z), r};
 }
 
+// The angle (radians, about stage up) by which the left foot tracker is turned from the right
+// one at the press. Two trackers strapped to the feet the same way (the same physical device on
+// each instep) differ by exactly the turn between the feet, whatever way the strap holds them:
+// tracker = foot * M with one M for both, so left * right^-1 = footLeft * footRight^-1. With
+// both feet flat on the floor that turn is a yaw: the user's toe-out, both feet together.
+double footSplay(const Pose& leftTracker, const Pose& rightTracker) {
+    const Quat relative = leftTracker.rotation * glm::conjugate(rightTracker.rotation);
+    // The twist about +Y of the swing-twist split.
+    return 2.0 * std::atan2(relative.y, relative.w);
+}
+
 }  // namespace
+
+double toeOutAtWalkin(const Profile& profile) {
+    if (!profile.walkin) return 0.0;
+    const auto& d = profile.walkin->devices;
+    double splay = footSplay(d[index(BodyPart::LeftFoot)], d[index(BodyPart::RightFoot)]);
+    if (splay > kPi) splay -= 2 * kPi;
+    if (splay < -kPi) splay += 2 * kPi;
+    const double each = 0.5 * splay;
+    // Feet turned in, or out beyond what people stand with, say the straps differ between the
+    // feet rather than the feet: the avatar's feet then stay as it stands.
+    if (each < 0.0 || each > kMaxToeOut) return 0.0;
+    return each;
+}
 
 const char* walkinModeName(WalkinMode mode) { return mode == WalkinMode::Paper ? "paper" : "measured"; }
 
@@ -98,15 +122,23 @@ WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& 
     if (mode == WalkinMode::Measured) out.placement = fitPlacement(avatarJoints, userJoints);
 
     // Each tracker's pose in its joint's frame: offset = joint^-1 * tracker.
-    auto offsetOf = [&](HumanBone joint, BodyPart tracker) {
-        const Pose j = compose(out.placement, jointPose(model, s.bone[index(joint)]));
+    // Measured: the avatar's feet are turned out as far as the user's (toeOutAtWalkin), each
+    // about its own ankle, before the feet's offsets are taken. Then the avatar's feet, and the
+    // knees that bend over them, follow the user's toes through a squat; with straight feet the
+    // knees would bend straight ahead while the user's go out over their toes.
+    const double toeOut = mode == WalkinMode::Measured ? toeOutAtWalkin(profile) : 0.0;
+    auto offsetOf = [&](HumanBone joint, BodyPart tracker, double turnOut) {
+        Pose j = compose(out.placement, jointPose(model, s.bone[index(joint)]));
+        j.rotation = glm::angleAxis(turnOut, Vec3(0, 1, 0)) * j.rotation;
         return compose(inverse(j), profile.walkin->devices[index(tracker)]);
     };
     out.offsets.avatar = avatarName;
     out.offsets.method = scalingMethodName(method);
-    out.offsets.root = offsetOf(HumanBone::Hips, BodyPart::Root);
-    out.offsets.leftFoot = offsetOf(HumanBone::LeftFoot, BodyPart::LeftFoot);
-    out.offsets.rightFoot = offsetOf(HumanBone::RightFoot, BodyPart::RightFoot);
+    out.toeOut = toeOut;
+    out.offsets.root = offsetOf(HumanBone::Hips, BodyPart::Root, 0.0);
+    // A rotation about +Y by a positive angle turns the left foot's toes to the left (out).
+    out.offsets.leftFoot = offsetOf(HumanBone::LeftFoot, BodyPart::LeftFoot, toeOut);
+    out.offsets.rightFoot = offsetOf(HumanBone::RightFoot, BodyPart::RightFoot, -toeOut);
     return out;
 }
 

@@ -15,7 +15,8 @@ enum class WalkinMode {
     Paper,
     // Ours: the user's joints measured in step 2 (shoulders, hips, neck), carried in the
     // frames of the trackers that moved with them, say where the user's body really is at
-    // the press. The avatar is placed on those joints and the offsets are taken from there.
+    // the press. The avatar is placed on those joints, its feet turned out as far as the
+    // user's (toeOutAtWalkin), and the offsets are taken from there.
     Measured,
 };
 const char* walkinModeName(WalkinMode mode);  // "paper", "measured"
@@ -37,7 +38,15 @@ struct WalkinResult {
     TrackerOffsets offsets;
     Pose placement;          // where the avatar's model space was taken to be in the stage
     double standingOff = 0;  // metres: mean distance from the user's joints to the avatar's at the spot
+    double toeOut = 0;       // radians: how far each avatar foot was turned out (Measured only)
 };
+
+// Each foot's toe-out at the walk-in press (radians, 0 up to kMaxToeOut), from the turn between
+// the two foot trackers: both strapped the same way, they differ by the turn between the feet.
+// A turn in, or out past kMaxToeOut, reads as straps put on differently, and gives 0 (the avatar's
+// feet as it stands). 0 without a walk-in.
+constexpr double kMaxToeOut = 0.45;  // about 26 degrees a foot
+double toeOutAtWalkin(const Profile& profile);
 
 // Throws InputError when the profile has no walk-in (or, for Measured, no T-pose record).
 WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& avatar, const std::string& avatarName,

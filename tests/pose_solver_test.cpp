@@ -90,7 +90,9 @@ TEST(PoseSolver, SquatsBendTheAvatarsKneesWithTheUsers) {
     const Errors e = animateAgainstTruth(SimScript::Legs, 4, "L_LA_male");
     EXPECT_TRUE(e.finite);
     EXPECT_LT(e.hips, 0.02);
-    EXPECT_LT(e.knees, 0.03);
+    // The goal of issue 4; with the avatar's feet straight (the user's toes turned out) the
+    // knees bent straight ahead and missed by about 2.5 cm.
+    EXPECT_LT(e.knees, 0.02);
     EXPECT_LT(e.ankles, 0.015);
     EXPECT_LT(e.hands, 0.015);
 }

@@ -75,6 +75,44 @@ TEST(WalkinOffsets, OffsetsReproduceThePlacedJoints) {
     EXPECT_EQ(r.offsets.avatar, "test");
 }
 
+// The toe-out from the turn between the two foot trackers, whatever way both are strapped on.
+TEST(WalkinOffsets, ToeOutIsHalfTheTurnBetweenTheFootTrackers) {
+    WalkinCase c = makeCase(4, Vec3(0.0));
+    const Quat up0 = glm::angleAxis(0.7, Vec3(0, 1, 0));  // the user's facing
+    const Quat strap = glm::angleAxis(1.1, glm::normalize(Vec3(0.3, 0.8, -0.5)));  // the same on both feet
+    auto& d = c.profile.walkin->devices;
+    for (const double out : {0.0, 0.05, 0.12, 0.3}) {
+        d[index(BodyPart::LeftFoot)].rotation = up0 * glm::angleAxis(out, Vec3(0, 1, 0)) * strap;
+        d[index(BodyPart::RightFoot)].rotation = up0 * glm::angleAxis(-out, Vec3(0, 1, 0)) * strap;
+        EXPECT_NEAR(toeOutAtWalkin(c.profile), out, 1e-9) << out;
+    }
+    // Toes turned in, or out past any stance, read as straps put on differently: feet straight.
+    for (const double out : {-0.1, 0.6}) {
+        d[index(BodyPart::LeftFoot)].rotation = up0 * glm::angleAxis(out, Vec3(0, 1, 0)) * strap;
+        d[index(BodyPart::RightFoot)].rotation = up0 * glm::angleAxis(-out, Vec3(0, 1, 0)) * strap;
+        EXPECT_EQ(toeOutAtWalkin(c.profile), 0.0) << out;
+    }
+}
+
+// The simulated user stands with the toes out 0.12 rad a foot; the measured walk-in turns the
+// avatar's feet out as far, the paper's keeps them as the avatar stands.
+TEST(WalkinOffsets, MeasuredWalkinTurnsTheAvatarsFeetLikeTheUsers) {
+    const WalkinCase c = makeCase(5, Vec3(0.0));
+    const WalkinResult measured = computeWalkinOffsets(c.profile, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+    const WalkinResult paper = computeWalkinOffsets(c.profile, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Paper);
+    EXPECT_NEAR(measured.toeOut, 0.12, 0.01);
+    EXPECT_EQ(paper.toeOut, 0.0);
+    // The ankle's rotation the offsets give at the press (tracker * offset^-1), against the
+    // avatar's foot at the spot: turned out about up by toeOut, left foot to the left.
+    const Pose& tracker = c.profile.walkin->devices[index(BodyPart::LeftFoot)];
+    const Quat ankle = tracker.rotation * glm::conjugate(measured.offsets.leftFoot.rotation);
+    const Vec3 toes = ankle * Vec3(0, 0, -1);
+    const glm::dmat4 foot = modelTransforms(c.avatar.skeleton)[c.avatar.skeleton.bone[index(HumanBone::LeftFoot)]];
+    const Vec3 straight = measured.placement.rotation * (glm::quat_cast(glm::dmat3(foot)) * Vec3(0, 0, -1));
+    const double turned = std::atan2(glm::cross(straight, toes).y, glm::dot(straight, toes));
+    EXPECT_NEAR(turned, measured.toeOut, 0.01);
+}
+
 TEST(WalkinOffsets, ProfileWithoutWalkinIsRefused) {
     WalkinCase c = makeCase(1, Vec3(0.0));
     c.profile.walkin.reset();
