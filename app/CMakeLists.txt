@@ -12,6 +12,8 @@ target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
 
 add_executable(fitted-avatars
   arguments.cpp
+  desktop_panel.cpp
+  desktop_session.cpp
   evaluation_report.cpp
   main.cpp
   verb_animate.cpp
@@ -24,7 +26,8 @@ add_executable(fitted-avatars
   xr_session.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_app fa_render fa_engine fa_xr fa_calibration fa::json)
+target_link_libraries(fitted-avatars PRIVATE fa_app fa_render_window fa_render fa_engine fa_xr fa_calibration fa::json
+                                             fa::glfw fa::imgui)
 # The simulator runtime and its manifest live beside the executable; build them with it.
 add_dependencies(fitted-avatars fitted-avatars-simulator)
 
@@ -49,3 +52,5 @@ add_custom_target(preset-avatars ALL DEPENDS ${preset_files})
 set(FA_PRESET_AVATAR_FILES ${preset_files} CACHE INTERNAL "the ten preset avatars made at build time")
 # xr_session.cpp fills OpenXR structures as the spec's samples do (XrFoo info{XR_TYPE_FOO}).
 set_source_files_properties(xr_session.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+# Vulkan's structures aggregate-initialised in part (VkClearAttachment and the like).
+set_source_files_properties(desktop_session.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)

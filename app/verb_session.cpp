@@ -9,6 +9,7 @@
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "calibration_truth.h"
+#include "desktop_session.h"
 #include "profile_io.h"
 #include "plausibility.h"
 #include "recording_io.h"
@@ -24,16 +25,22 @@ namespace fa {
 static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
                                 [--avatar NAME|FILE] [--out DIR]
 
-The guided calibration session. Today it runs headless with the built-in simulated user
-(the standard body, or BODY.json): the user stands in a T-pose and presses the trigger, circles
-the arms, rotates the head, swings each leg, walks to the avatar and presses again; the
-calibration flow follows every step and prints it, then prints the measured body beside the
-simulated user's true one. Steps 3 and 4 fit the avatar (default SA_male) and take the
+The guided calibration session with the built-in simulated user (the standard body, or
+BODY.json): the user stands in a T-pose and presses the trigger, circles the arms, rotates the
+head, swings each leg, walks into the fitted avatar and presses again; the calibration flow
+follows every step and prints it. Steps 3 and 4 fit the avatar (default SA_male) and take the
 walk-in offsets.
+With a display (and without --headless) it runs in a window: the mirror, the top-view screen in
+its corner and a panel saying what to do with each step's progress, the devices labelled with
+their roles; after calibration the fitted avatar moves with the simulated user's free movement
+and the touch prompts follow. With no display, or --headless, it runs headless and then prints
+the measured body beside the simulated user's true one.
+--desktop   the window (falls back to headless, saying so, where there is no display)
+--headless  no window: the steps printed, a picture of each step written
 --avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
 --out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and,
-            with the simulated user, a picture of each step, drawn headless on the Vulkan
-            device there is (lavapipe without a GPU): step1_tpose.png ... step4_walkin_top.png
+            headless, a picture of each step, drawn on the Vulkan device there is (lavapipe
+            without a GPU): step1_tpose.png ... step4_walkin_top.png
             (default ./fitted-avatars-session)
 --xr --headless  the same flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
@@ -41,8 +48,10 @@ walk-in offsets.
             simulator runtime") in a headless session (XR_MND_headless): prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
             calibration ends; exit status 1 with the XrResult when no runtime can be loaded
---xr without --headless, --desktop, --profile: the headset view and the window are not
-            joined to the session yet (README, "Status")
+--xr without --headless, --profile: not joined to the session yet (README, "Status")
+The window's environment: FITTED_AVATARS_SIM_PACE=fast (0.2 s of the simulated user a frame),
+FITTED_AVATARS_DESKTOP_EXIT=calibrated (close once the profile is saved),
+FITTED_AVATARS_WINDOW=WxH (default 1280x720), FA_VULKAN_VALIDATION=1.
 )";
 
 namespace {
@@ -78,10 +87,10 @@ int runSession(const VerbArgs& argv) {
         return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                                      .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
     }
-    if (args.has("--xr") || args.has("--desktop") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate), --desktop and "
-                             "--profile are not implemented yet; run --xr --headless, or headless with the "
-                             "simulated user\n");
+    if (args.has("--xr") || args.has("--profile")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate) and "
+                             "--profile are not implemented yet; run --xr --headless, --desktop, or headless "
+                             "with the simulated user\n");
         return 1;
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
@@ -89,7 +98,13 @@ int runSession(const VerbArgs& argv) {
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
     const SimulatedBody body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
 
-    std::printf("fitted-avatars: no headset and no window yet, running headless with the simulated user\n");
+    // With no choice made, a window where there is a display (README, "The desktop session").
+    if (!args.has("--headless")) {
+        if (const std::optional<int> status = runDesktopSession({out, avatarName, &avatar, body})) return *status;
+        std::printf("fitted-avatars: no display to open a window on, running headless with the simulated user\n");
+    } else {
+        std::printf("fitted-avatars: headless, with the simulated user\n");
+    }
     const Simulation sim = simulate(SimScript::Calibration, body, 1);
     std::error_code ec;
     std::filesystem::create_directories(out, ec);

@@ -1,10 +1,12 @@
 #include "calibration_flow.h"
 
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "error.h"
 #include "measurements.h"
+#include "recording_playback.h"
 #include "text.h"
 
 namespace fa {
@@ -341,31 +343,9 @@ Profile calibrateRecording(const Recording& recording, CalibrationOptions option
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
                            StepEndLog stepEnds) {
     CalibrationFlow flow(recording.devices, recording.wristOffset, options, std::move(log));
-    // The spot of the metadata holds until a `walkin_spot` event moves it (Recording::walkinSpot
-    // is already the last event's, which would be wrong for a press before that event).
-    WalkinSpot spot;
-    for (const auto& [key, value] : recording.metadata)
-        if (key == "walkin_spot") std::sscanf(value.c_str(), "%lf,%lf,%lf", &spot.x, &spot.z, &spot.yawDeg);
-    flow.setWalkinSpot(spot);
-    size_t nextEvent = 0;
-    CalibrationStep step = flow.step();
-    auto reportEnds = [&](double time) {
-        for (; step < flow.step(); step = static_cast<CalibrationStep>(static_cast<int>(step) + 1))
-            if (stepEnds) stepEnds(step, time);
-    };
-    for (const Frame& frame : recording.frames) {
-        while (nextEvent < recording.events.size() && recording.events[nextEvent].time < frame.time) {
-            flow.addEvent(recording.events[nextEvent]);
-            reportEnds(recording.events[nextEvent++].time);
-        }
-        flow.addFrame(frame);
-        reportEnds(frame.time);
-        if (flow.done()) break;
-    }
-    while (!flow.done() && nextEvent < recording.events.size()) {
-        flow.addEvent(recording.events[nextEvent]);
-        reportEnds(recording.events[nextEvent++].time);
-    }
+    RecordingPlayback playback(recording, flow, std::move(stepEnds));
+    playback.advanceTo(std::numeric_limits<double>::infinity());
+    playback.finish();
     if (!flow.done()) throw InputError("recording ended during " + flow.status());
     return flow.profile();
 }

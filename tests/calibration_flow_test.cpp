@@ -6,6 +6,7 @@
 #include "calibration_flow.h"
 #include "calibration_truth.h"
 #include "error.h"
+#include "recording_playback.h"
 #include "simulated_user.h"
 #include "simulation.h"
 
@@ -182,6 +183,42 @@ TEST(CalibrationFlow, WalkingNeverPassesForALegSwing) {
             EXPECT_FALSE(c->converged()) << stoppingRuleName(rule) << ": rms " << c->fit()->rms;
         }
     }
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+// A window plays the recording a slice of time per frame; `calibrate` plays it at once. Both
+// go through RecordingPlayback, and must reach the same profile, step ends at the same times.
+TEST(RecordingPlayback, SlicedPlaybackGivesTheWholeRecordingsProfile) {
+    Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 7);
+    sim.recording.events.insert(sim.recording.events.begin(), {1e-3, "skip", "2c"});  // before a frame, kept in order
+    std::vector<std::pair<CalibrationStep, double>> whole, sliced;
+    const Profile once = calibrateRecording(sim.recording, {}, {}, [&](CalibrationStep s, double t) { whole.push_back({s, t}); });
+    CalibrationFlow flow(sim.recording.devices, sim.recording.wristOffset, {});
+    RecordingPlayback playback(sim.recording, flow, [&](CalibrationStep s, double t) { sliced.push_back({s, t}); });
+    for (double t = 0; !flow.done() && !playback.atEnd(); t += 0.23) playback.advanceTo(t);
+    playback.finish();
+    ASSERT_TRUE(flow.done()) << flow.status();
+    EXPECT_EQ(sliced, whole);
+    const Profile& p = flow.profile();
+    EXPECT_EQ(p.roles, once.roles);
+    EXPECT_EQ(p.measurements.shoulderWidth, once.measurements.shoulderWidth);
+    EXPECT_EQ(p.measurements.armLengthRight, once.measurements.armLengthRight);
+    EXPECT_EQ(p.headCenter, once.headCenter);
+    EXPECT_FALSE(p.hips.has_value());  // the skip event was taken
+    ASSERT_TRUE(p.walkin && once.walkin);
+    EXPECT_EQ(p.walkin->time, once.walkin->time);
+    // Nothing is fed past a time not yet reached.
+    CalibrationFlow early(sim.recording.devices, sim.recording.wristOffset, {});
+    RecordingPlayback part(sim.recording, early);
+    part.advanceTo(0.5);
+    EXPECT_LE(part.time(), 0.5);
+    EXPECT_GT(part.framesFed(), 0u);
+    EXPECT_LT(part.framesFed(), sim.recording.frames.size());
 }
 
 }  // namespace

@@ -20,10 +20,12 @@ struct CommandResult {
 };
 
 // Runs `fitted-avatars ARGS`, capturing stdout and stderr in files under captureDir named by tag.
+// envPrefix goes before the executable on the shell's line: "NAME=value " or "env -u NAME ".
 inline CommandResult runFittedAvatars(const std::string& args, const std::filesystem::path& captureDir,
-                                      const std::string& tag = "command") {
+                                      const std::string& tag = "command", const std::string& envPrefix = "") {
     const std::filesystem::path out = captureDir / (tag + ".stdout"), err = captureDir / (tag + ".stderr");
-    const std::string command = std::string(FA_EXECUTABLE) + " " + args + " >" + out.string() + " 2>" + err.string();
+    const std::string command =
+        envPrefix + std::string(FA_EXECUTABLE) + " " + args + " >" + out.string() + " 2>" + err.string();
     const int raw = std::system(command.c_str());
     auto slurp = [](const std::filesystem::path& p) {
         std::ifstream in(p);

@@ -154,8 +154,13 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
 }
 
 void Renderer::record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkExtent2D extent) const {
-    const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0.0f, 1.0f};
-    const VkRect2D scissor{{0, 0}, extent};
+    recordArea(cmd, pipelines, p, VkRect2D{{0, 0}, extent});
+}
+
+void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkRect2D area) const {
+    const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
+                              float(area.extent.height), 0.0f, 1.0f};
+    const VkRect2D scissor = area;
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     auto drawRange = [&](Pass pass, const PushConstants& push, uint32_t first, uint32_t last) {

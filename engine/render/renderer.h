@@ -27,6 +27,9 @@ namespace fa::render {
 
 // A clear colour close to the walls', for the sliver of sky a wide view might show.
 constexpr VkClearColorValue kBackground = {{0.55f, 0.60f, 0.68f, 1.0f}};
+// Behind a panel drawn over another view (the window's top-view screen): darker, so it reads
+// as a screen standing apart from the room.
+constexpr VkClearColorValue kPanelColour = {{0.12f, 0.13f, 0.16f, 1.0f}};
 
 class Renderer {
 public:
@@ -51,6 +54,9 @@ public:
     struct Prepared;
     Prepared prepare(const RenderScene& scene, const Camera& camera);
     void record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkExtent2D extent) const;
+    // The same into one rectangle of the target (the window's top-view panel); what was drawn
+    // there before must have been cleared by the caller.
+    void recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkRect2D area) const;
 
     uint32_t width() const { return target_->width(); }
     uint32_t height() const { return target_->height(); }

@@ -1,6 +1,7 @@
 #include "window_target.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -268,6 +269,14 @@ void WindowTarget::beginUi() {
 }
 
 bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const Camera& camera, VkExtent2D framebuffer) {
+    return drawFrame({View{&renderer, &scene, camera, {{0, 0}, framebuffer}}}, framebuffer);
+}
+
+bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuffer) {
+    for (size_t i = 0; i < views.size(); ++i)
+        for (size_t j = 0; j < i; ++j)
+            if (views[i].renderer == views[j].renderer)
+                throw std::logic_error("WindowTarget::drawFrame: two views share one renderer");
     const VkDevice d = context_.device();
     // The UI's frame ends whether or not this frame is drawn, so the next can begin.
     ImDrawData* ui = nullptr;
@@ -290,7 +299,8 @@ bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const
     else vkCheck(acquired, "vkAcquireNextImageKHR");
     vkCheck(vkResetFences(d, 1, &frameDone_), "vkResetFences");
 
-    const Renderer::Prepared prepared = renderer.prepare(scene, camera);  // the fence: nothing reads them now
+    std::vector<Renderer::Prepared> prepared;  // after the fence: nothing reads their buffers now
+    for (const View& v : views) prepared.push_back(v.renderer->prepare(*v.scene, v.camera));
     vkCheck(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
@@ -305,7 +315,27 @@ bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const
     pass.clearValueCount = 2;
     pass.pClearValues = clears;
     vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
-    renderer.record(cmd_, *pipelines_, prepared, extent_);
+    for (size_t i = 0; i < views.size(); ++i) {
+        // The views' rectangles were given for `framebuffer`; the swapchain was just made at
+        // that size, so they fit (clamped all the same: a rectangle outside is a validation error).
+        VkRect2D area = views[i].area;
+        area.offset.x = std::min<int32_t>(area.offset.x, int32_t(extent_.width));
+        area.offset.y = std::min<int32_t>(area.offset.y, int32_t(extent_.height));
+        area.extent.width = std::min(area.extent.width, extent_.width - uint32_t(area.offset.x));
+        area.extent.height = std::min(area.extent.height, extent_.height - uint32_t(area.offset.y));
+        if (area.extent.width == 0 || area.extent.height == 0) continue;
+        if (i > 0) {
+            VkClearAttachment clear[2]{};
+            clear[0].aspectMask = VK_IMAGE_ASPECT_COLOR_BIT;
+            clear[0].colorAttachment = 0;
+            clear[0].clearValue.color = kPanelColour;
+            clear[1].aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT;
+            clear[1].clearValue.depthStencil = {1.0f, 0};
+            const VkClearRect rect{area, 0, 1};
+            vkCmdClearAttachments(cmd_, 2, clear, 1, &rect);
+        }
+        views[i].renderer->recordArea(cmd_, *pipelines_, prepared[i], area);
+    }
     if (ui) ImGui_ImplVulkan_RenderDrawData(ui, cmd_);
     vkCmdEndRenderPass(cmd_);
     vkCheck(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");

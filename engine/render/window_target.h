@@ -38,6 +38,18 @@ public:
     // Returns whether a frame was presented. Throws GpuError.
     bool drawFrame(Renderer& renderer, const RenderScene& scene, const Camera& camera, VkExtent2D framebuffer);
 
+    // Several views in one frame, each in its own rectangle of the window, drawn in order: a
+    // later view's rectangle is cleared first (colour to `panelColour`, depth and stencil), so a
+    // panel can sit over the main view. Each view needs a renderer of its own (a renderer's
+    // buffers hold one scene at a time). The rectangles must lie inside the framebuffer.
+    struct View {
+        Renderer* renderer = nullptr;
+        const RenderScene* scene = nullptr;
+        Camera camera;
+        VkRect2D area{};
+    };
+    bool drawFrame(const std::vector<View>& views, VkExtent2D framebuffer);
+
     VkExtent2D extent() const { return extent_; }
     VkFormat format() const { return surfaceFormat_.format; }
     int swapchainsMade() const { return swapchainsMade_; }

@@ -1,0 +1,80 @@
+#include "desktop_panel.h"
+
+#include <imgui.h>
+
+#include <cmath>
+
+#include "scene.h"
+
+namespace fa {
+namespace {
+
+ImVec4 colourOf(BodyPart role) {
+    const glm::vec3 c = render::roleColour(role);
+    // roleColour is linear; the panel is drawn in the swapchain's sRGB-encoded space by ImGui,
+    // which takes colours as they are, so lift them by the sRGB curve's rough gamma.
+    return ImVec4(std::pow(c.r, 1 / 2.2f), std::pow(c.g, 1 / 2.2f), std::pow(c.b, 1 / 2.2f), 1.0f);
+}
+
+}  // namespace
+
+void drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(panelWidth, windowHeight), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.82f);
+    ImGui::Begin("fitted-avatars", nullptr,
+                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoTitleBar);
+    // Large text: the user reads it from where they stand (issue 7), not from a desk.
+    ImGui::SetWindowFontScale(1.6f);
+    ImGui::TextWrapped("%s", s.title.c_str());
+    ImGui::SetWindowFontScale(1.3f);
+    ImGui::Separator();
+    ImGui::TextWrapped("%s", s.instruction.c_str());
+    ImGui::Spacing();
+    for (const GuideProgress& p : s.progress) {
+        ImGui::Text("%s", p.label.c_str());
+        ImGui::ProgressBar(float(p.fraction), ImVec2(-1, 0));
+        if (!p.missing.empty()) ImGui::TextWrapped("  %s", p.missing.c_str());
+    }
+    ImGui::SetWindowFontScale(1.0f);
+    if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+    if (!s.touchPrompt.empty()) {
+        ImGui::Separator();
+        ImGui::SetWindowFontScale(1.3f);
+        ImGui::TextWrapped("%s", s.touchPrompt.c_str());
+        ImGui::SetWindowFontScale(1.0f);
+        ImGui::Text("%d done", s.touchesDone);
+    }
+    if (!s.roles.empty()) {
+        ImGui::Separator();
+        ImGui::Text("devices, by role");
+        for (const std::string& r : s.roles) ImGui::BulletText("%s", r.c_str());
+    }
+    if (!s.measurements.empty()) {
+        ImGui::Separator();
+        ImGui::Text("you / the avatar as it came (m)");
+        for (const GuideMeasurement& m : s.measurements)
+            ImGui::Text("  %-15s %.3f / %.3f", m.name.c_str(), m.user, m.avatar);
+    }
+    if (!s.log.empty()) {
+        ImGui::Separator();
+        for (const std::string& line : s.log) ImGui::TextWrapped("%s", line.c_str());
+    }
+    ImGui::Separator();
+    ImGui::Text("simulated user, %.1f s", s.sessionSeconds);
+    ImGui::End();
+}
+
+void drawDeviceLabels(const std::vector<DeviceLabel>& labels) {
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    for (const DeviceLabel& l : labels) {
+        const char* name = bodyPartName(l.role);
+        const ImVec2 at(l.pixel.x + 8, l.pixel.y - 8);
+        const ImVec2 size = ImGui::CalcTextSize(name);
+        draw->AddRectFilled(ImVec2(at.x - 3, at.y - 2), ImVec2(at.x + size.x + 3, at.y + size.y + 2), IM_COL32(20, 20, 24, 200), 3.0f);
+        draw->AddText(at, ImGui::GetColorU32(colourOf(l.role)), name);
+    }
+}
+
+}  // namespace fa

@@ -1,0 +1,47 @@
+#pragma once
+// What the desktop window's guide panel shows (ImGui, large text), and the role labels drawn
+// over the devices' images. The panel knows nothing of the flow: the session fills a
+// GuideState each frame.
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "profile.h"
+
+namespace fa {
+
+struct GuideProgress {
+    std::string label;    // "left shoulder"
+    double fraction = 0;  // 0..1
+    std::string missing;  // what the user still has to do, empty when done
+};
+
+struct GuideMeasurement {
+    std::string name;          // "right arm"
+    double user = 0, avatar = 0;  // metres: the fitted chain and the avatar's own (uniformly scaled)
+};
+
+struct GuideState {
+    std::string title;        // "Step 2a of 4: arm circles"
+    std::string instruction;  // what to do, in a sentence or two
+    std::string status;       // the flow's own words
+    std::vector<GuideProgress> progress;
+    std::vector<std::string> roles;  // "left hand: controller 'LHR-1D'", after step 1
+    std::vector<GuideMeasurement> measurements;  // after step 3
+    std::vector<std::string> log;    // the flow's latest messages
+    std::string touchPrompt;         // the embodiment exercises' current prompt
+    int touchesDone = 0;
+    double sessionSeconds = 0;       // the simulated user's clock
+};
+
+struct DeviceLabel {
+    glm::vec2 pixel{0.0f};  // window pixels
+    BodyPart role = BodyPart::Head;
+};
+
+// Both inside an ImGui frame (WindowTarget::beginUi). panelWidth: pixels on the window's left.
+void drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
+void drawDeviceLabels(const std::vector<DeviceLabel>& labels);
+
+}  // namespace fa

@@ -1,0 +1,66 @@
+// The guided session in a desktop window (ctest runs this under xvfb-run): the simulated user
+// calibrated through the window's frame loop, with the validation layer on, saves the profile
+// `calibrate` gives on the session's recording; with no display the session runs headless and
+// says so.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "command_support.h"
+#include "profile_io.h"
+
+namespace fa {
+namespace {
+
+using testing_support::runFittedAvatars;
+
+class DesktopSession : public testing_support::ScratchDirTest {};
+
+const char* kScripted = "FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_DESKTOP_EXIT=calibrated "
+                        "FITTED_AVATARS_WINDOW=480x270 FA_VULKAN_VALIDATION=1 ";
+
+testing_support::CommandResult runWithEnv(const std::string& env, const std::string& args,
+                                          const std::filesystem::path& dir, const std::string& tag) {
+    return runFittedAvatars(args, dir, tag, env);
+}
+
+TEST_F(DesktopSession, WindowCalibratesToTheProfileOfItsRecording) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    const auto r = runWithEnv(kScripted, "session --desktop --out " + path("s"), dir, "desktop");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("in a window"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("profile saved"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    // No pictures in the window session: the window was what the user saw.
+    EXPECT_FALSE(std::filesystem::exists(dir / "s" / "step1_tpose.png"));
+
+    const auto c = runFittedAvatars("calibrate " + path("s/recording.csv") + " --out " + path("c.json"), dir, "calibrate");
+    ASSERT_EQ(c.status, 0) << c.err;
+    const Profile window = readProfile(dir / "s" / "profile.json");
+    const Profile offline = readProfile(dir / "c.json");
+    EXPECT_EQ(window.roles, offline.roles);
+    EXPECT_NEAR(window.measurements.eyeHeight, offline.measurements.eyeHeight, 1e-9);
+    EXPECT_NEAR(window.measurements.armLengthLeft, offline.measurements.armLengthLeft, 1e-9);
+    EXPECT_NEAR(window.measurements.shoulderWidth, offline.measurements.shoulderWidth, 1e-9);
+    EXPECT_NEAR(glm::distance(window.headCenter, offline.headCenter), 0.0, 1e-9);
+    ASSERT_TRUE(window.walkin && offline.walkin);
+    EXPECT_EQ(window.walkin->time, offline.walkin->time);
+}
+
+TEST_F(DesktopSession, BadWindowSizeIsNamed) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    const auto r = runWithEnv("FITTED_AVATARS_WINDOW=big ", "session --desktop --out " + path("s"), dir, "size");
+    EXPECT_NE(r.status, 0);
+    EXPECT_NE(r.err.find("FITTED_AVATARS_WINDOW"), std::string::npos) << r.err;
+}
+
+TEST_F(DesktopSession, NoDisplayFallsBackToHeadless) {
+    const auto r = runWithEnv("env -u DISPLAY -u WAYLAND_DISPLAY ", "session --desktop --out " + path("s"), dir, "nodisplay");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "profile.json"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "step4_walkin_top.png"));
+}
+
+}  // namespace
+}  // namespace fa
