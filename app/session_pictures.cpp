@@ -43,7 +43,40 @@ std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profil
     return palette;
 }
 
+CapturedSphere capturedSphere(const SphereCapture& capture) {
+    CapturedSphere c;
+    c.points = capture.capturedPoints();
+    if (capture.converged()) c.fit = capture.fit();
+    return c;
+}
+
 }  // namespace
+
+void StepTimes::note(CalibrationStep ended, double time, const CalibrationFlow& flow) {
+    note(ended, time);
+    // A capture ignores points after it converged, so at its step's end it holds what was fitted.
+    if (ended == CalibrationStep::ArmCircles) {
+        leftShoulder = capturedSphere(flow.shoulderCapture(true));
+        rightShoulder = capturedSphere(flow.shoulderCapture(false));
+    }
+    if (ended == CalibrationStep::HeadRotations) neck = capturedSphere(flow.neckCapture());
+}
+
+Step2Drawing step2Drawing(const StepTimes& times, CalibrationStep step) {
+    Step2Drawing d;
+    auto add = [&](const CapturedSphere& c, BodyPart device) {
+        const glm::vec3 colour = render::roleColour(device);
+        const bool headset = device == BodyPart::Head;
+        if (!c.points.empty()) d.points.push_back({c.points, colour, headset});
+        if (c.fit) d.spheres.push_back({c.fit->centre, c.fit->radius, colour, headset});
+    };
+    if (step == CalibrationStep::ArmCircles) {
+        add(times.leftShoulder, BodyPart::LeftHand);
+        add(times.rightShoulder, BodyPart::RightHand);
+    }
+    if (step == CalibrationStep::HeadRotations) add(times.neck, BodyPart::Head);
+    return d;
+}
 
 void StepTimes::note(CalibrationStep ended, double time) {
     switch (ended) {
@@ -74,19 +107,21 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
     const WalkinSpot spot = profile.walkin ? profile.walkin->spot : recording.walkinSpot;
     const double aspect = double(kWidth) / kHeight;
 
+    using Step = CalibrationStep;
     struct Planned {
         StepPicture picture;
         render::View view;
         enum { None, Waiting, Posed } avatar;
+        Step step;  // whose captures it shows (step2Drawing)
     };
     const std::vector<Planned> plan = {
-        {{"step1_tpose.png", "step 1: T-pose, each device in its role's colour", times.tpose}, render::View::Mirror, Planned::None},
-        {{"step2a_arm_circles.png", "step 2a: arm circles, shoulders converged", times.armCircles}, render::View::Mirror, Planned::None},
-        {{"step2b_head_rotations.png", "step 2b: head rotations, neck converged", times.headRotations}, render::View::Mirror, Planned::None},
-        {{"step2c_leg_swings.png", "step 2c: leg swings, hips converged", times.legSwings}, render::View::Mirror, Planned::None},
-        {{"step3_fitted_avatar.png", "step 3: the fitted avatar waits at the walk-in spot", times.legSwings}, render::View::Mirror, Planned::Waiting},
-        {{"step4_walkin_mirror.png", "step 4: walked in, trigger pressed: the avatar on the user", times.walkin}, render::View::Mirror, Planned::Posed},
-        {{"step4_walkin_top.png", "step 4, top view: avatar and trackers from above", times.walkin}, render::View::Top, Planned::Posed},
+        {{"step1_tpose.png", "step 1: T-pose, each device in its role's colour", times.tpose}, render::View::Mirror, Planned::None, Step::TPose},
+        {{"step2a_arm_circles.png", "step 2a: arm circles, shoulders converged: the controllers' points and spheres", times.armCircles}, render::View::Mirror, Planned::None, Step::ArmCircles},
+        {{"step2b_head_rotations.png", "step 2b: head rotations, neck converged: the headset's points and sphere", times.headRotations}, render::View::Mirror, Planned::None, Step::HeadRotations},
+        {{"step2c_leg_swings.png", "step 2c: leg swings, hips converged", times.legSwings}, render::View::Mirror, Planned::None, Step::LegSwings},
+        {{"step3_fitted_avatar.png", "step 3: the fitted avatar waits at the walk-in spot", times.legSwings}, render::View::Mirror, Planned::Waiting, Step::LegSwings},
+        {{"step4_walkin_mirror.png", "step 4: walked in, trigger pressed: the avatar on the user", times.walkin}, render::View::Mirror, Planned::Posed, Step::WalkIn},
+        {{"step4_walkin_top.png", "step 4, top view: avatar and trackers from above", times.walkin}, render::View::Top, Planned::Posed, Step::WalkIn},
     };
     std::vector<StepPicture> written;
     for (const Planned& p : plan) {
@@ -100,7 +135,10 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
             devices = m.devices;
         }
         const Pose& facing = p.avatar == Planned::Posed ? walkinFacing : tposeFacing;
-        const render::Shot shot = render::stageShot(devices, facing, std::move(palette), p.view, aspect);
+        render::Shot shot = render::stageShot(devices, facing, std::move(palette), p.view, aspect);
+        Step2Drawing step2 = step2Drawing(times, p.step);
+        shot.scene.capturedPoints = std::move(step2.points);
+        shot.scene.fittedSpheres = std::move(step2.spheres);
         const std::string png = render::encodePng(renderer.value()->render(shot.scene, shot.camera));
         writeFileAtomically(dir / p.picture.file, png);
         written.push_back(p.picture);

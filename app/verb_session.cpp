@@ -98,7 +98,9 @@ int runSession(const VerbArgs& argv) {
 
     auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
     StepTimes times;
-    Profile profile = calibrateRecording(sim.recording, {}, print, [&](CalibrationStep s, double t) { times.note(s, t); });
+    // Noted with the flow: the step pictures draw step 2's point clouds and spheres (Fig. 5).
+    Profile profile = calibrateRecording(sim.recording, {}, print,
+                                         [&](CalibrationStep s, double t, const CalibrationFlow& f) { times.note(s, t, f); });
     coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
     writeProfile(out / "profile.json", profile);  // saved the moment calibration ends
     for (const PlausibilityWarning& w : checkPlausibility(profile))

@@ -335,11 +335,18 @@ const Profile& CalibrationFlow::profile() const {
 }
 
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log) {
-    return calibrateRecording(recording, options, std::move(log), {});
+    return calibrateRecording(recording, options, std::move(log), StepEndLog{});
 }
 
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
                            StepEndLog stepEnds) {
+    StepEndView view;
+    if (stepEnds) view = [&](CalibrationStep ended, double time, const CalibrationFlow&) { stepEnds(ended, time); };
+    return calibrateRecording(recording, options, std::move(log), view);
+}
+
+Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
+                           StepEndView stepEnds) {
     CalibrationFlow flow(recording.devices, recording.wristOffset, options, std::move(log));
     // The spot of the metadata holds until a `walkin_spot` event moves it (Recording::walkinSpot
     // is already the last event's, which would be wrong for a press before that event).
@@ -351,7 +358,7 @@ Profile calibrateRecording(const Recording& recording, CalibrationOptions option
     CalibrationStep step = flow.step();
     auto reportEnds = [&](double time) {
         for (; step < flow.step(); step = static_cast<CalibrationStep>(static_cast<int>(step) + 1))
-            if (stepEnds) stepEnds(step, time);
+            if (stepEnds) stepEnds(step, time, flow);
     };
     for (const Frame& frame : recording.frames) {
         while (nextEvent < recording.events.size() && recording.events[nextEvent].time < frame.time) {

@@ -104,5 +104,10 @@ Profile calibrateRecording(const Recording& recording, CalibrationOptions option
 using StepEndLog = std::function<void(CalibrationStep ended, double time)>;
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
                            StepEndLog stepEnds);
+// The same, handing over the flow itself at each step's end, for what only the flow holds
+// (the captured point clouds of Fig. 5, for the session's pictures).
+using StepEndView = std::function<void(CalibrationStep ended, double time, const CalibrationFlow& flow)>;
+Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
+                           StepEndView stepEnds);
 
 }  // namespace fa

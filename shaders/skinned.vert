@@ -5,6 +5,7 @@ layout(location = 0) in vec3 inPosition;  // rest pose, the avatar's model space
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in uvec4 inJoints;
 layout(location = 3) in vec4 inWeights;
+layout(location = 4) in vec2 inUv;        // TEXCOORD_0, for the base-colour texture
 
 layout(std430, set = 0, binding = 0) readonly buffer Palette {
     mat4 joint[];
@@ -19,6 +20,7 @@ layout(push_constant) uniform Push {
 layout(location = 0) out vec3 outWorld;
 layout(location = 1) out vec3 outNormal;
 layout(location = 2) out vec4 outColour;
+layout(location = 3) out vec2 outUv;
 
 out gl_PerVertex {
     vec4 gl_Position;
@@ -34,6 +36,7 @@ void main() {
     // turns normals well enough; the fragment shader normalises.
     outNormal = mat3(skin) * inNormal;
     outColour = vec4(pc.colour.rgb, 1.0);
+    outUv = inUv;
     gl_ClipDistance[0] = dot(pc.clipPlane, world);
     gl_Position = pc.viewProjection * world;
 }

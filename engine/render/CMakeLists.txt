@@ -8,7 +8,7 @@ find_program(FA_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # pipelines.cpp includes: the executable carries its shaders, nothing is installed beside it.
 # A shader that does not compile fails the build.
 set(fa_shader_headers)
-foreach(shader scene.vert skinned.vert lit.frag mirror.frag)
+foreach(shader scene.vert skinned.vert lit.frag avatar.frag mirror.frag)
   string(REPLACE "." "_" symbol ${shader})
   set(source ${PROJECT_SOURCE_DIR}/shaders/${shader})
   set(header ${CMAKE_CURRENT_BINARY_DIR}/shaders/${symbol}.h)
@@ -16,13 +16,15 @@ foreach(shader scene.vert skinned.vert lit.frag mirror.frag)
     OUTPUT ${header}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/shaders
     COMMAND ${FA_GLSLANG_VALIDATOR} -V --target-env vulkan1.1 --vn fa_spv_${symbol} -o ${header} ${source}
-    DEPENDS ${source}
+    # lighting.glsl is #included by the lit shaders: a change to it remakes them all.
+    DEPENDS ${source} ${PROJECT_SOURCE_DIR}/shaders/lighting.glsl
     COMMENT "glslangValidator ${shader}"
     VERBATIM)
   list(APPEND fa_shader_headers ${header})
 endforeach()
 
 add_library(fa_render STATIC
+  avatar_textures.cpp
   camera.cpp
   gpu_context.cpp
   gpu_memory.cpp

@@ -9,6 +9,7 @@
 
 // SPIR-V made from shaders/*.{vert,frag} by glslangValidator at build time
 // (engine/render/CMakeLists.txt): embedded, so the executable needs no files beside it.
+#include "shaders/avatar_frag.h"
 #include "shaders/lit_frag.h"
 #include "shaders/mirror_frag.h"
 #include "shaders/scene_vert.h"
@@ -20,8 +21,9 @@ namespace {
 enum class Stencil { Off, WriteOne, EqualOne };
 
 struct PipelineDesc {
-    bool skinned = false;
+    bool skinned = false;  // skinned.vert and avatar.frag
     bool glass = false;  // mirror.frag, else lit.frag
+    bool translucent = false;  // lit.frag's kTranslucent: blended by the vertex alpha
     bool mirrored = false;
     bool depthTest = true, depthWrite = true;
     bool colourWrite = true, blend = false;
@@ -42,11 +44,15 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     VkPipelineShaderStageCreateInfo stages[2]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert,
                  "main", nullptr};
+    // lit.frag's constant_id 0, kTranslucent.
+    const VkBool32 translucent = d.translucent ? VK_TRUE : VK_FALSE;
+    const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
+    const VkSpecializationInfo specialization{1, &entry, sizeof translucent, &translucent};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag,
-                 "main", nullptr};
+                 "main", d.translucent ? &specialization : nullptr};
 
     VkVertexInputBindingDescription binding{};
-    VkVertexInputAttributeDescription attributes[4]{};
+    VkVertexInputAttributeDescription attributes[5]{};
     uint32_t attributeCount = 0;
     if (d.skinned) {
         binding = {0, sizeof(AvatarVertex), VK_VERTEX_INPUT_RATE_VERTEX};
@@ -54,7 +60,8 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
         attributes[1] = {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(AvatarVertex, normal)};
         attributes[2] = {2, 0, VK_FORMAT_R16G16B16A16_UINT, offsetof(AvatarVertex, joints)};
         attributes[3] = {3, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(AvatarVertex, weights)};
-        attributeCount = 4;
+        attributes[4] = {4, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(AvatarVertex, uv)};
+        attributeCount = 5;
     } else {
         binding = {0, sizeof(SceneVertex), VK_VERTEX_INPUT_RATE_VERTEX};
         attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(SceneVertex, position)};
@@ -147,7 +154,7 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
 Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples)
     : context_(context) {
     const VkDevice device = context.device();
-    VkShaderModule modules[4] = {};
+    VkShaderModule modules[5] = {};
     try {
         VkDescriptorSetLayoutBinding palette{};
         palette.binding = 0;
@@ -158,10 +165,18 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         setInfo.bindingCount = 1;
         setInfo.pBindings = &palette;
         vkCheck(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &setLayout_), "vkCreateDescriptorSetLayout");
+        VkDescriptorSetLayoutBinding texture{};
+        texture.binding = 0;
+        texture.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        texture.descriptorCount = 1;
+        texture.stageFlags = VK_SHADER_STAGE_FRAGMENT_BIT;
+        setInfo.pBindings = &texture;
+        vkCheck(vkCreateDescriptorSetLayout(device, &setInfo, nullptr, &textureSetLayout_), "vkCreateDescriptorSetLayout");
         VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(PushConstants)};
+        const VkDescriptorSetLayout sets[2] = {setLayout_, textureSetLayout_};
         VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-        layoutInfo.setLayoutCount = 1;
-        layoutInfo.pSetLayouts = &setLayout_;
+        layoutInfo.setLayoutCount = 2;
+        layoutInfo.pSetLayouts = sets;
         layoutInfo.pushConstantRangeCount = 1;
         layoutInfo.pPushConstantRanges = &push;
         vkCheck(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
@@ -170,10 +185,12 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         modules[1] = makeModule(device, fa_spv_skinned_vert, sizeof(fa_spv_skinned_vert));
         modules[2] = makeModule(device, fa_spv_lit_frag, sizeof(fa_spv_lit_frag));
         modules[3] = makeModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag));
+        modules[4] = makeModule(device, fa_spv_avatar_frag, sizeof(fa_spv_avatar_frag));
 
         auto build = [&](Pass pass, PipelineDesc d) {
-            pipelines_[static_cast<int>(pass)] = makePipeline(device, layout_, renderPass, samples, d.skinned ? modules[1] : modules[0],
-                                                              d.glass ? modules[3] : modules[2], d);
+            const VkShaderModule frag = d.skinned ? modules[4] : d.glass ? modules[3] : modules[2];
+            pipelines_[static_cast<int>(pass)] =
+                makePipeline(device, layout_, renderPass, samples, d.skinned ? modules[1] : modules[0], frag, d);
         };
         build(Pass::Scene, {});
         build(Pass::SceneMirrored, {.mirrored = true, .stencil = Stencil::EqualOne});
@@ -182,6 +199,11 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         build(Pass::AvatarMirrored, {.skinned = true, .mirrored = true, .stencil = Stencil::EqualOne});
         build(Pass::MirrorMask, {.glass = true, .depthWrite = false, .colourWrite = false, .stencil = Stencil::WriteOne});
         build(Pass::MirrorGlass, {.glass = true, .blend = true, .stencil = Stencil::EqualOne});
+        // Only the shell's outer faces (back faces culled), so each pixel is tinted once; a
+        // camera inside a sphere sees none of it, but its reflection.
+        build(Pass::Translucent, {.translucent = true, .depthWrite = false, .blend = true});
+        build(Pass::TranslucentMirrored,
+              {.translucent = true, .mirrored = true, .depthWrite = false, .blend = true, .stencil = Stencil::EqualOne});
     } catch (...) {
         for (VkShaderModule m : modules)
             if (m) vkDestroyShaderModule(device, m, nullptr);
@@ -201,8 +223,10 @@ void Pipelines::destroy() {
     }
     if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
     if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);
+    if (textureSetLayout_) vkDestroyDescriptorSetLayout(device, textureSetLayout_, nullptr);
     layout_ = VK_NULL_HANDLE;
     setLayout_ = VK_NULL_HANDLE;
+    textureSetLayout_ = VK_NULL_HANDLE;
 }
 
 }  // namespace fa::render

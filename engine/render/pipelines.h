@@ -1,6 +1,7 @@
 #pragma once
 // The graphics pipelines of one picture and the layout they share (the palette's storage
-// buffer at set 0, binding 0, and 96 bytes of push constants: PushConstants). Each way of
+// buffer at set 0, binding 0; the avatar's base-colour texture at set 1, binding 0; and 96
+// bytes of push constants: PushConstants). Each way of
 // drawing is one pipeline with fixed state; the mirror's three steps are explained in
 // renderer.cpp.
 #include <vulkan/vulkan.h>
@@ -26,8 +27,10 @@ enum class Pass {
     AvatarMirrored,
     MirrorMask,     // the glass into the stencil only
     MirrorGlass,    // the glass's tint over the reflection, writing its depth
+    Translucent,    // the fitted spheres' shells: blended, depth tested, not written, outer faces
+    TranslucentMirrored,
 };
-constexpr int kPassCount = 7;
+constexpr int kPassCount = 9;
 
 class Pipelines {
 public:
@@ -40,13 +43,15 @@ public:
 
     VkPipeline get(Pass pass) const { return pipelines_[static_cast<int>(pass)]; }
     VkPipelineLayout layout() const { return layout_; }
-    VkDescriptorSetLayout setLayout() const { return setLayout_; }
+    VkDescriptorSetLayout setLayout() const { return setLayout_; }  // set 0: the palette
+    VkDescriptorSetLayout textureSetLayout() const { return textureSetLayout_; }  // set 1
 
 private:
     void destroy();
 
     const GpuContext& context_;
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
+    VkDescriptorSetLayout textureSetLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipelines_[kPassCount] = {};
 };

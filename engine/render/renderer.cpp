@@ -1,5 +1,7 @@
 #include "renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -7,7 +9,11 @@
 namespace fa::render {
 namespace {
 
-constexpr VkDeviceSize kSceneVertexCapacity = 32768;
+// The room, mirror and devices are about a thousand vertices; step 2's clouds add 24 a point
+// and about 3000 a sphere (scene_geometry.h): room for some 2500 captured points.
+constexpr VkDeviceSize kSceneVertexCapacity = 65536;
+// Vertices name their joints in 16 bits (AvatarVertex::joints).
+constexpr size_t kMaxJointIndex = 65536;
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
 
 }  // namespace
@@ -22,6 +28,7 @@ Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint
         r->arena_ = std::make_unique<GpuArena>(context);
         r->target_ = std::make_unique<OffscreenTarget>(context, *r->arena_, width, height);
         r->pipelines_ = std::make_unique<Pipelines>(context, r->target_->renderPass(), context.pictureSamples());
+        r->textures_ = std::make_unique<AvatarTextures>(context, *r->arena_, r->pipelines_->textureSetLayout());
         r->sceneVertices_ = createBuffer(context, *r->arena_, kSceneVertexCapacity * sizeof(SceneVertex),
                                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::HostVisible);
         VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
@@ -49,9 +56,16 @@ Renderer::~Renderer() {
     if (descriptorPool_) vkDestroyDescriptorPool(d, descriptorPool_, nullptr);
     for (GpuBuffer& b : ownedBuffers_) destroyBuffer(context_, b);
     destroyBuffer(context_, sceneVertices_);
+    textures_.reset();
     pipelines_.reset();
     target_.reset();
     arena_.reset();  // the memory last, once nothing is bound to it
+}
+
+size_t Renderer::maxAvatarJoints() const {
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(context_.physicalDevice(), &properties);
+    return std::min(kMaxJointIndex, size_t(properties.limits.maxStorageBufferRange) / sizeof(glm::mat4));
 }
 
 void Renderer::setAvatar(const Avatar& avatar) {
@@ -64,9 +78,10 @@ void Renderer::setAvatar(const Avatar& avatar) {
         d.firstIndex = static_cast<uint32_t>(indices.size());
         d.indexCount = static_cast<uint32_t>(p.indices.size());
         d.vertexOffset = static_cast<int32_t>(vertices.size());
-        if (p.material >= 0 && p.material < static_cast<int>(avatar.materials.size()))
+        if (p.material >= 0 && p.material < static_cast<int>(avatar.materials.size())) {
             d.colour = avatar.materials[p.material].baseColor;
-        else
+            d.texture = avatar.materials[p.material].baseColorTexture;
+        } else
             d.colour = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
         vertices.insert(vertices.end(), p.vertices.begin(), p.vertices.end());
         indices.insert(indices.end(), p.indices.begin(), p.indices.end());
@@ -74,12 +89,20 @@ void Renderer::setAvatar(const Avatar& avatar) {
     }
     const size_t joints = avatar.skeleton.joints.size();
     if (vertices.empty() || joints == 0) throw std::invalid_argument("avatar '" + avatar.name + "' has no mesh");
+    if (joints > maxAvatarJoints())
+        throw std::invalid_argument("avatar '" + avatar.name + "' has " + std::to_string(joints) +
+                                    " joints; the renderer draws at most " + std::to_string(maxAvatarJoints()) +
+                                    " (one palette matrix a joint, 16-bit joint indices)");
     for (const AvatarVertex& v : vertices)
         for (int k = 0; k < 4; ++k)
             if (v.weights[k] > 0 && v.joints[k] >= joints)
                 throw std::invalid_argument("avatar '" + avatar.name + "': a vertex names joint " +
                                             std::to_string(v.joints[k]) + " of " + std::to_string(joints));
+    textures_->check(avatar.textures, avatar.name);
 
+    // Nothing is changed before here. The old textures' images and sets, and the palette's
+    // set, may be in use by a picture still in flight.
+    vkDeviceWaitIdle(context_.device());
     auto upload = [&](const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
         GpuBuffer b = createBuffer(context_, *arena_, bytes, usage, MemoryUse::HostVisible);
         ownedBuffers_.push_back(b);
@@ -89,10 +112,10 @@ void Renderer::setAvatar(const Avatar& avatar) {
     avatarVertices_ = upload(vertices.data(), vertices.size() * sizeof(AvatarVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     avatarIndices_ = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     palette_ = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    textures_->replace(avatar.textures, avatar.name);
     avatarDraws_ = std::move(draws);
     jointCount_ = joints;
 
-    vkDeviceWaitIdle(context_.device());  // the set may be in use by a picture still in flight
     VkDescriptorBufferInfo info{palette_.buffer, 0, VK_WHOLE_SIZE};
     VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     write.dstSet = paletteSet_;
@@ -111,6 +134,8 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pas
     vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (const AvatarDraw& d : avatarDraws_) {
+        const VkDescriptorSet texture = textures_->set(d.texture);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 1, 1, &texture, 0, nullptr);
         PushConstants push = base;
         push.colour = d.colour;
         vkCmdPushConstants(cmd, pipelines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -130,6 +155,19 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     p.roomBegin = static_cast<uint32_t>(v.size());
     appendRoom(v, scene.room);
     if (scene.mirror) appendMirrorBody(v, *scene.mirror);
+    // Step 2's dots and sphere centres (opaque, drawn with the room), the headset's apart.
+    auto appendMarks = [&](bool withHeadset) {
+        for (const CapturedPoints& c : scene.capturedPoints)
+            if (c.withHeadset == withHeadset)
+                for (const Vec3& point : c.points) appendCapturedDot(v, point, c.colour);
+        for (const FittedSphere& s : scene.fittedSpheres)
+            if (s.withHeadset == withHeadset) appendSphereCentre(v, s);
+    };
+    for (const FittedSphere& s : scene.fittedSpheres)
+        if (!(s.radius > 0) || !std::isfinite(s.radius) || !std::isfinite(glm::length(s.centre)))
+            throw std::invalid_argument("a fitted sphere of radius " + std::to_string(s.radius) +
+                                        " (a sphere needs a finite centre and a radius over 0)");
+    appendMarks(false);
     p.devicesBegin = static_cast<uint32_t>(v.size());
     for (const DeviceModel& d : scene.devices)
         if (d.role != BodyPart::Head) appendDevice(v, d);
@@ -137,7 +175,21 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     for (const DeviceModel& d : scene.devices)
         if (d.role == BodyPart::Head) appendDevice(v, d);
     p.end = static_cast<uint32_t>(v.size());
-    if (v.size() > kSceneVertexCapacity) throw std::logic_error("scene geometry over the vertex buffer's capacity");
+    appendMarks(true);
+    p.headsetMarksEnd = p.shellsBegin = static_cast<uint32_t>(v.size());
+    for (const FittedSphere& s : scene.fittedSpheres)
+        if (!s.withHeadset) appendSphereShell(v, s);
+    p.headsetShellsBegin = static_cast<uint32_t>(v.size());
+    for (const FittedSphere& s : scene.fittedSpheres)
+        if (s.withHeadset) appendSphereShell(v, s);
+    p.shellsEnd = static_cast<uint32_t>(v.size());
+    if (v.size() > kSceneVertexCapacity) {
+        size_t points = 0;
+        for (const CapturedPoints& c : scene.capturedPoints) points += c.points.size();
+        throw std::invalid_argument("the scene is " + std::to_string(v.size()) + " vertices (" + std::to_string(points) +
+                                    " captured points, " + std::to_string(scene.fittedSpheres.size()) +
+                                    " spheres), over the renderer's " + std::to_string(kSceneVertexCapacity));
+    }
     std::memcpy(sceneVertices_.memory.mapped, v.data(), v.size() * sizeof(SceneVertex));
     if (p.avatar) std::memcpy(palette_.memory.mapped, scene.palette.data(), scene.palette.size() * sizeof(glm::mat4));
 
@@ -170,15 +222,24 @@ void Renderer::record(VkCommandBuffer cmd, const Pipelines& pipelines, const Pre
     // The mirror's steps (renderer.h).
     if (p.mirror) {
         drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                                  // 1
-        drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.end);                         // 2, the HMD too
+        drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);             // 2, the HMD too
         if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored);
+        drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);           //   shells last
         drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                                 // 3
     }
     drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);                              // 4
     if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct);
-    const Pass devicePass = p.devicesOnTop ? Pass::SceneOnTop : Pass::Scene;
-    drawRange(devicePass, p.direct, p.devicesBegin, p.hmdBegin);
-    if (!p.hideHmd) drawRange(devicePass, p.direct, p.hmdBegin, p.end);
+    if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
+    // Devices as markers on top of everything (the top view) come after the shells, so the
+    // shells do not tint them; depth-tested devices come before, since the shells blend over
+    // whatever opaque lies behind them.
+    auto devices = [&](Pass pass) {
+        drawRange(pass, p.direct, p.devicesBegin, p.hmdBegin);
+        if (!p.hideHmd) drawRange(pass, p.direct, p.hmdBegin, p.end);
+    };
+    if (!p.devicesOnTop) devices(Pass::Scene);
+    drawRange(Pass::Translucent, p.direct, p.shellsBegin, p.hideHmd ? p.headsetShellsBegin : p.shellsEnd);
+    if (p.devicesOnTop) devices(Pass::SceneOnTop);
 }
 
 RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {

@@ -10,11 +10,15 @@
 //  3. the glass is drawn over it, a faint tint that also writes the glass's depth;
 //  4. the scene itself is drawn, so whatever stands between the eye and the mirror covers it.
 // What the user sees is then what a real mirror shows: their left hand on the left.
+// Step 2's fitted spheres (scene.h) are translucent: in each of steps 2 and 4 their shells are
+// blended last, over everything opaque (the top view's device markers excepted, which stay on
+// top of everything).
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "avatar.h"
+#include "avatar_textures.h"
 #include "camera.h"
 #include "gpu_context.h"
 #include "gpu_memory.h"
@@ -36,10 +40,18 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // The avatar whose mesh scenes' palettes skin (its base colours, not its textures). Throws
-    // GpuError. Replacing it keeps the old mesh's memory until the renderer goes (gpu_memory.h).
+    // The avatar whose mesh scenes' palettes skin, in its materials' base colours times their
+    // base-colour textures (avatar_textures.h; a material without one draws in its colour).
+    // Throws GpuError; std::invalid_argument, the renderer keeping the avatar it had, for an
+    // avatar it cannot draw: no mesh, a vertex naming a joint it does not have, more joints
+    // than maxAvatarJoints(), a texture the device cannot hold. Replacing it keeps the old
+    // mesh's memory until the renderer goes (gpu_memory.h).
     void setAvatar(const Avatar& avatar);
     size_t avatarJointCount() const { return jointCount_; }
+    // The most joints an avatar may have here: the palette is one storage buffer of a float
+    // mat4 per joint, so this device's maxStorageBufferRange / 64 bytes, and at most 65536,
+    // since vertices name their joints in 16 bits (AvatarVertex::joints, glTF's JOINTS_0).
+    size_t maxAvatarJoints() const;
 
     // Throws GpuError; std::invalid_argument when the scene's palette does not match the
     // avatar (a bug in the caller, not bad input).
@@ -58,9 +70,11 @@ public:
 
     struct Prepared {
         bool mirror = false, avatar = false, hideHmd = false, devicesOnTop = false;
-        // Ranges of the scene's vertex buffer: the glass; the room and the mirror's body; the
-        // devices but the HMD; the HMD.
+        // Ranges of the scene's vertex buffer: the glass; the room, the mirror's body and step
+        // 2's dots and centres but the headset's; the devices but the HMD; the HMD; the
+        // headset's dots and centre; the fitted spheres' shells, the headset's last.
         uint32_t roomBegin = 0, devicesBegin = 0, hmdBegin = 0, end = 0;
+        uint32_t headsetMarksEnd = 0, shellsBegin = 0, headsetShellsBegin = 0, shellsEnd = 0;
         PushConstants direct{}, mirrored{};
     };
 
@@ -69,6 +83,7 @@ private:
         uint32_t firstIndex = 0, indexCount = 0;
         int32_t vertexOffset = 0;
         glm::vec4 colour{1.0f};
+        int texture = -1;  // Avatar::textures, -1: the white fallback
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
     void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push) const;
@@ -77,6 +92,7 @@ private:
     std::unique_ptr<GpuArena> arena_;
     std::unique_ptr<OffscreenTarget> target_;
     std::unique_ptr<Pipelines> pipelines_;
+    std::unique_ptr<AvatarTextures> textures_;
     VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
     VkDescriptorSet paletteSet_ = VK_NULL_HANDLE;
     GpuBuffer sceneVertices_;  // host-visible, rewritten for every picture

@@ -1,7 +1,7 @@
 #pragma once
-// What one picture shows, as data: the room, the mirror, the avatar's joint palette and the
-// devices at their poses. The renderer draws it; stage_scene.h builds it from a recorded
-// moment.
+// What one picture shows, as data: the room, the mirror, the avatar's joint palette, the
+// devices at their poses and step 2's captured points and fitted spheres. The renderer draws
+// it; stage_scene.h builds it from a recorded moment.
 #include <optional>
 #include <vector>
 
@@ -25,6 +25,29 @@ struct DeviceModel {
     Pose pose;                       // stage space (the HMD's view centre, a controller's grip)
 };
 
+// Step 2 as the paper's Fig. 5 shows it (§3.2): the limb end's positions captured during an
+// exercise, drawn as small dots, and the sphere fitted through them, drawn translucent with its
+// centre marked by a cross. The app fills these from its captures (calibration's
+// SphereCapture) as points arrive; the renderer draws what it is given and fits nothing.
+struct CapturedPoints {
+    std::vector<Vec3> points;     // stage space
+    glm::vec3 colour{1.0f};       // linear RGB
+    // The HMD's own points (head rotations): they surround the eyes, so where the camera is
+    // inside the headset (hideHmd) they are drawn only in the mirror, as the HMD is.
+    bool withHeadset = false;
+};
+
+struct FittedSphere {
+    Vec3 centre{0.0};             // stage space
+    double radius = 0;            // metres, > 0
+    glm::vec3 colour{1.0f};       // linear RGB; the shell is this at kSphereShellAlpha
+    bool withHeadset = false;     // the neck's sphere: as CapturedPoints::withHeadset
+};
+
+// How opaque a fitted sphere's shell is: enough to read as a sphere, little enough to show
+// the points and the centre inside it.
+constexpr float kSphereShellAlpha = 0.3f;
+
 struct RenderScene {
     Room room;
     std::optional<Mirror> mirror;
@@ -34,6 +57,8 @@ struct RenderScene {
     std::vector<DeviceModel> devices;
     bool devicesOnTop = false;  // the top view: devices drawn over everything, as markers
     bool hideHmd = false;       // first person: the camera is inside it
+    std::vector<CapturedPoints> capturedPoints;  // step 2's point clouds, empty for none
+    std::vector<FittedSphere> fittedSpheres;
 };
 
 // The colour of each role's device model, linear RGB: head yellow, left hand red, right hand

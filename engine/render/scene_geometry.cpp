@@ -1,5 +1,6 @@
 #include "scene_geometry.h"
 
+#include <cmath>
 #include <initializer_list>
 
 namespace fa::render {
@@ -13,6 +14,17 @@ void appendQuad(std::vector<SceneVertex>& out, const Vec3& a, const Vec3& b, con
     const glm::vec3 n = glm::normalize(f(glm::cross(b - a, c - a)));
     for (const Vec3* p : {&a, &b, &c, &a, &c, &d}) out.push_back({f(*p), n, colour});
 }
+
+// One triangle wound counter-clockwise seen from outside `centre` (the solid it bounds).
+void appendOutward(std::vector<SceneVertex>& out, const Vec3& centre, const Vec3 (&p)[3], const Vec3 (&n)[3],
+                   const glm::vec4& colour) {
+    const Vec3 face = glm::cross(p[1] - p[0], p[2] - p[0]);
+    if (glm::length(face) < 1e-12) return;  // a pole's degenerate triangle
+    const bool flip = glm::dot(face, (p[0] + p[1] + p[2]) / 3.0 - centre) < 0;
+    for (int k : {0, flip ? 2 : 1, flip ? 1 : 2}) out.push_back({f(p[k]), f(n[k]), colour});
+}
+
+constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
@@ -110,6 +122,44 @@ void appendDevice(std::vector<SceneVertex>& out, const DeviceModel& d) {
         appendBox(out, d.pose, Vec3(0.0), Vec3(0.045, 0.025, 0.045), c);
         break;
     }
+}
+
+void appendCapturedDot(std::vector<SceneVertex>& out, const Vec3& at, const glm::vec3& colour) {
+    const double r = kCapturedDotRadius;
+    for (double sx : {-1.0, 1.0})
+        for (double sy : {-1.0, 1.0})
+            for (double sz : {-1.0, 1.0}) {
+                const Vec3 p[3] = {at + Vec3(sx * r, 0, 0), at + Vec3(0, sy * r, 0), at + Vec3(0, 0, sz * r)};
+                const Vec3 n = glm::normalize(Vec3(sx, sy, sz));
+                appendOutward(out, at, p, {n, n, n}, glm::vec4(colour, 1.0f));
+            }
+}
+
+void appendSphereCentre(std::vector<SceneVertex>& out, const FittedSphere& s) {
+    const Pose at{s.centre, Quat(1, 0, 0, 0)};
+    const double h = kSphereCentreHalfSpan, t = 0.006;
+    // Darker than the shell's colour, so the centre reads through the tinted shell.
+    const glm::vec3 c = s.colour * 0.45f;
+    appendBox(out, at, Vec3(0.0), Vec3(h, t, t), c);
+    appendBox(out, at, Vec3(0.0), Vec3(t, h, t), c);
+    appendBox(out, at, Vec3(0.0), Vec3(t, t, h), c);
+}
+
+void appendSphereShell(std::vector<SceneVertex>& out, const FittedSphere& s) {
+    constexpr int kRings = 16, kSegments = 32;  // about 1.5 pixels of chord error at 300 pixels across
+    auto direction = [](int ring, int segment) {
+        const double theta = kPi * ring / kRings, phi = 2 * kPi * segment / kSegments;
+        return Vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
+    };
+    const glm::vec4 colour(s.colour, kSphereShellAlpha);
+    for (int i = 0; i < kRings; ++i)
+        for (int j = 0; j < kSegments; ++j) {
+            const Vec3 a = direction(i, j), b = direction(i + 1, j), c = direction(i + 1, j + 1),
+                       d = direction(i, j + 1);
+            auto at = [&](const Vec3& n) { return s.centre + s.radius * n; };
+            appendOutward(out, s.centre, {at(a), at(b), at(c)}, {a, b, c}, colour);
+            appendOutward(out, s.centre, {at(a), at(c), at(d)}, {a, c, d}, colour);
+        }
 }
 
 }  // namespace fa::render

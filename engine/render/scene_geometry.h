@@ -27,4 +27,16 @@ std::vector<SceneVertex> mirrorGlass(const Mirror& mirror);
 // A device's model (size and shape by role) in its colour.
 void appendDevice(std::vector<SceneVertex>& out, const DeviceModel& device);
 
+// Step 2's drawing (scene.h, Fig. 5). A captured point is a small octahedron: about 2 pixels
+// across at the mirror's distance in a 540-pixel picture, 24 vertices, so a few hundred points
+// stay cheap.
+constexpr double kCapturedDotRadius = 0.012;  // metres, centre to tip
+void appendCapturedDot(std::vector<SceneVertex>& out, const Vec3& at, const glm::vec3& colour);
+// A fitted sphere's centre: a cross of three bars along the stage's axes, half this across.
+constexpr double kSphereCentreHalfSpan = 0.05;  // metres
+void appendSphereCentre(std::vector<SceneVertex>& out, const FittedSphere& sphere);
+// The shell: latitude-longitude triangles facing out, smooth normals, alpha kSphereShellAlpha
+// (drawn blended by Pass::Translucent).
+void appendSphereShell(std::vector<SceneVertex>& out, const FittedSphere& sphere);
+
 }  // namespace fa::render

@@ -1,0 +1,163 @@
+#include "avatar_textures.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "gpu_context.h"
+
+namespace fa::render {
+namespace {
+
+// glTF's base-colour images are sRGB: an _SRGB format makes the sampler return linear light.
+constexpr VkFormat kTextureFormat = VK_FORMAT_R8G8B8A8_SRGB;
+
+VkDescriptorPool makePool(VkDevice device, uint32_t sets) {
+    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets};
+    VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    info.maxSets = sets;
+    info.poolSizeCount = 1;
+    info.pPoolSizes = &size;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    vkCheck(vkCreateDescriptorPool(device, &info, nullptr, &pool), "vkCreateDescriptorPool");
+    return pool;
+}
+
+void transition(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, VkAccessFlags srcAccess,
+                VkAccessFlags dstAccess, VkPipelineStageFlags srcStage, VkPipelineStageFlags dstStage) {
+    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+    b.srcAccessMask = srcAccess;
+    b.dstAccessMask = dstAccess;
+    b.oldLayout = from;
+    b.newLayout = to;
+    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    b.image = image;
+    b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    vkCmdPipelineBarrier(cmd, srcStage, dstStage, 0, 0, nullptr, 0, nullptr, 1, &b);
+}
+
+}  // namespace
+
+AvatarTextures::AvatarTextures(const GpuContext& context, GpuArena& arena, VkDescriptorSetLayout setLayout)
+    : context_(context), arena_(arena), setLayout_(setLayout) {
+    try {
+        VkSamplerCreateInfo info{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        info.magFilter = VK_FILTER_LINEAR;
+        info.minFilter = VK_FILTER_LINEAR;
+        info.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        info.addressModeU = VK_SAMPLER_ADDRESS_MODE_REPEAT;  // glTF's default wrap
+        info.addressModeV = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+        info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+        info.maxLod = 0.0f;
+        vkCheck(vkCreateSampler(context.device(), &info, nullptr, &sampler_), "vkCreateSampler");
+        const std::uint8_t white[4] = {255, 255, 255, 255};
+        white_ = upload(1, 1, white);
+        whitePool_ = makePool(context.device(), 1);
+        whiteSet_ = allocateSet(whitePool_, white_);
+    } catch (...) {
+        destroyAll();  // what was made so far
+        throw;
+    }
+}
+
+AvatarTextures::~AvatarTextures() { destroyAll(); }
+
+void AvatarTextures::destroyAll() {
+    const VkDevice d = context_.device();
+    destroyAvatarTextures();
+    if (whitePool_) vkDestroyDescriptorPool(d, whitePool_, nullptr);
+    whitePool_ = VK_NULL_HANDLE;
+    destroyImage(context_, white_);
+    if (sampler_) vkDestroySampler(d, sampler_, nullptr);
+    sampler_ = VK_NULL_HANDLE;
+}
+
+void AvatarTextures::destroyAvatarTextures() {
+    if (avatarPool_) vkDestroyDescriptorPool(context_.device(), avatarPool_, nullptr);  // frees its sets
+    avatarPool_ = VK_NULL_HANDLE;
+    sets_.clear();
+    for (GpuImage& i : images_) destroyImage(context_, i);
+    images_.clear();
+}
+
+void AvatarTextures::check(const std::vector<AvatarTexture>& textures, const std::string& avatarName) const {
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(context_.physicalDevice(), &properties);
+    const uint32_t maxSide = properties.limits.maxImageDimension2D;
+    for (size_t i = 0; i < textures.size(); ++i) {
+        const AvatarTexture& t = textures[i];
+        const std::string what = "avatar '" + avatarName + "': texture " + std::to_string(i) + " (" +
+                                 std::to_string(t.width) + "x" + std::to_string(t.height) + ")";
+        if (t.width <= 0 || t.height <= 0 || t.rgba.size() != size_t(t.width) * size_t(t.height) * 4)
+            throw std::invalid_argument(what + " does not hold width x height RGBA pixels");
+        if (uint32_t(t.width) > maxSide || uint32_t(t.height) > maxSide)
+            throw std::invalid_argument(what + " is larger than this device's textures (" + std::to_string(maxSide) +
+                                        " pixels a side)");
+    }
+}
+
+void AvatarTextures::replace(const std::vector<AvatarTexture>& textures, const std::string& avatarName) {
+    check(textures, avatarName);
+    destroyAvatarTextures();
+    if (textures.empty()) return;
+    avatarPool_ = makePool(context_.device(), uint32_t(textures.size()));
+    for (const AvatarTexture& t : textures) {
+        images_.push_back(upload(uint32_t(t.width), uint32_t(t.height), t.rgba.data()));
+        sets_.push_back(allocateSet(avatarPool_, images_.back()));
+    }
+}
+
+VkDescriptorSet AvatarTextures::set(int index) const {
+    return index >= 0 && size_t(index) < sets_.size() ? sets_[size_t(index)] : whiteSet_;
+}
+
+GpuImage AvatarTextures::upload(uint32_t width, uint32_t height, const std::uint8_t* rgba) {
+    GpuImage image = createImage(context_, arena_, width, height, kTextureFormat,
+                                 VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    // The pixels pass through a staging buffer of an arena of its own, freed when this returns
+    // (the renderer's arena never frees, and a 4096-pixel texture is 64 MiB).
+    GpuArena staging(context_);
+    const VkDeviceSize bytes = VkDeviceSize(width) * height * 4;
+    GpuBuffer buffer = createBuffer(context_, staging, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    std::memcpy(buffer.memory.mapped, rgba, bytes);
+    try {
+        context_.submitAndWait([&](VkCommandBuffer cmd) {
+            transition(cmd, image.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 0,
+                       VK_ACCESS_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT);
+            VkBufferImageCopy copy{};
+            copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+            copy.imageExtent = {width, height, 1};
+            vkCmdCopyBufferToImage(cmd, buffer.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &copy);
+            transition(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_ACCESS_TRANSFER_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT, VK_PIPELINE_STAGE_TRANSFER_BIT,
+                       VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT);
+        });
+    } catch (...) {
+        destroyBuffer(context_, buffer);
+        destroyImage(context_, image);
+        throw;
+    }
+    destroyBuffer(context_, buffer);
+    return image;
+}
+
+VkDescriptorSet AvatarTextures::allocateSet(VkDescriptorPool pool, const GpuImage& image) {
+    VkDescriptorSetAllocateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    info.descriptorPool = pool;
+    info.descriptorSetCount = 1;
+    info.pSetLayouts = &setLayout_;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    vkCheck(vkAllocateDescriptorSets(context_.device(), &info, &set), "vkAllocateDescriptorSets");
+    VkDescriptorImageInfo imageInfo{sampler_, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    write.pImageInfo = &imageInfo;
+    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    return set;
+}
+
+}  // namespace fa::render
