@@ -124,7 +124,7 @@ target_link_libraries(render_math_test PRIVATE fa_render)
 fa_test(render_test ${fa_vulkan_test_properties})
 target_link_libraries(render_test PRIVATE fa_render)
 # Step 2's point clouds and spheres, avatars' textures, and what bad input does to the renderer.
-foreach(render_test render_capture_test render_texture_test)
+foreach(render_test render_capture_test render_texture_test render_bad_input_test)
   fa_test(${render_test} ${fa_vulkan_test_properties})
   target_link_libraries(${render_test} PRIVATE fa_render)
 endforeach()

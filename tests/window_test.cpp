@@ -1,9 +1,12 @@
 // The window target on a real X server (ctest runs this under xvfb-run): frames drawn with
 // Dear ImGui on top, the swapchain made again when the window is resized, nothing drawn while
-// it is minimised (a framebuffer of zero size), all with the validation layer on and silent.
+// it is minimised (a framebuffer of zero size), a window closed in the middle of a frame, a
+// lost device, all with the validation layer on and silent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <memory>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -83,6 +86,92 @@ TEST(Window, DrawsResizesAndWaitsWhileMinimised) {
     }
     glfwDestroyWindow(window);
     glfwTerminate();
+}
+
+// A window for one test, with its context, renderer and target, validation on.
+struct WindowRig {
+    GLFWwindow* window = nullptr;
+    std::unique_ptr<GpuContext> context;
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<WindowTarget> target;
+    RenderScene scene;
+
+    void open() {
+        ASSERT_EQ(glfwInit(), GLFW_TRUE);
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+        window = glfwCreateWindow(200, 150, "fitted-avatars window test", nullptr, nullptr);
+        ASSERT_NE(window, nullptr);
+        auto c = GpuContextBuilder().requestValidation(true).presentTo(windowInstanceExtensions(), glfwPresentSupport()).build();
+        ASSERT_TRUE(c) << c.error();
+        context = std::move(c.value());
+        auto r = Renderer::build(*context, 64, 64);
+        ASSERT_TRUE(r) << r.error();
+        renderer = std::move(r.value());
+        makeTarget();
+        scene.mirror = mirrorInFront(Pose{{0, 1.6, 0}, {1, 0, 0, 0}});
+    }
+    void makeTarget() {
+        auto t = WindowTarget::build(*context, window, true);
+        ASSERT_TRUE(t) << t.error();
+        target = std::move(t.value());
+    }
+    bool frame() {
+        const VkExtent2D size = framebufferOf(window);
+        const Camera camera = lookAtCamera({0, 1.6, 0}, {0, 1.2, -1.5}, 0.9, double(size.width) / std::max(1u, size.height));
+        return target->drawFrame(*renderer, scene, camera, size);
+    }
+    void close() {
+        target.reset();
+        renderer.reset();
+        if (context) {
+            EXPECT_EQ(context->validation().warningsAndErrors(), 0);
+            for (const std::string& m : context->validation().messages()) ADD_FAILURE() << m;
+        }
+        context.reset();
+        if (window) glfwDestroyWindow(window);
+        glfwTerminate();
+    }
+};
+
+TEST(Window, ClosedInTheMiddleOfAFrame) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    WindowRig rig;
+    rig.open();
+    ASSERT_TRUE(rig.frame());
+    // The user closes the window between the UI's widgets and the frame's drawing: the program
+    // stops its loop there, the UI's frame still open, and takes the target down.
+    rig.target->beginUi();
+    ImGui::Begin("fitted-avatars");
+    ImGui::Text("closing");
+    ImGui::End();
+    glfwSetWindowShouldClose(rig.window, GLFW_TRUE);
+    glfwPollEvents();
+    ASSERT_TRUE(glfwWindowShouldClose(rig.window));
+    rig.target.reset();
+    EXPECT_EQ(rig.context->validation().warningsAndErrors(), 0);
+    // Nothing of it is left behind: a new target on the same window (ImGui too) draws.
+    rig.makeTarget();
+    rig.target->beginUi();
+    EXPECT_TRUE(rig.frame());
+    rig.close();
+}
+
+TEST(Window, ALostDeviceIsAnErrorSayingSoNeverAHang) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    WindowRig rig;
+    rig.open();
+    ASSERT_TRUE(rig.frame());
+    rig.context->simulateDeviceLoss();
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        try {
+            rig.target->beginUi();
+            rig.frame();
+            ADD_FAILURE() << "a frame on a lost device";
+        } catch (const GpuError& e) {
+            EXPECT_NE(std::string(e.what()).find("the GPU was lost"), std::string::npos) << e.what();
+        }
+    }
+    rig.close();  // and everything still goes, without waiting on the lost device
 }
 
 }  // namespace

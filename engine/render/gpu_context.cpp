@@ -109,7 +109,7 @@ int chooseDevice(const std::vector<DeviceCandidate>& candidates, std::string& ou
 
 GpuContext::~GpuContext() {
     if (device_) {
-        vkDeviceWaitIdle(device_);
+        waitIdle();
         if (commandPool_) vkDestroyCommandPool(device_, commandPool_, nullptr);
         vkDestroyDevice(device_, nullptr);
     }
@@ -138,19 +138,60 @@ void GpuContext::endOneShotAndWait(VkCommandBuffer cmd) const {
     struct Free {
         const GpuContext* c;
         VkCommandBuffer cmd;
-        ~Free() { vkFreeCommandBuffers(c->device_, c->commandPool_, 1, &cmd); }
+        ~Free() {
+            if (cmd) vkFreeCommandBuffers(c->device_, c->commandPool_, 1, &cmd);
+        }
     } free{this, cmd};
     vkCheck(vkEndCommandBuffer(cmd), "vkEndCommandBuffer");
     VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VkFence fence = VK_NULL_HANDLE;
     vkCheck(vkCreateFence(device_, &fenceInfo, nullptr, &fence), "vkCreateFence");
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
-    VkResult r = vkQueueSubmit(queue_, 1, &submit, fence);
-    if (r == VK_SUCCESS) r = vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX);
+    VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    info.commandBufferCount = 1;
+    info.pCommandBuffers = &cmd;
+    VkResult r = submit(info, fence);
+    if (r == VK_SUCCESS) {
+        r = waitFor(fence);
+        if (r != VK_SUCCESS && !simulatedLoss_) {
+            // Still pending on a hung GPU: freeing the command buffer or the fence now would be
+            // invalid, so both are left to the device's end.
+            free.cmd = VK_NULL_HANDLE;
+            vkCheck(r, "vkWaitForFences");
+        }
+    }
     vkDestroyFence(device_, fence, nullptr);
     vkCheck(r, "vkQueueSubmit / vkWaitForFences");
+}
+
+VkResult GpuContext::submit(const VkSubmitInfo& info, VkFence fence) const {
+    if (lost_ || simulatedLoss_) {
+        lost_ = true;
+        return VK_ERROR_DEVICE_LOST;
+    }
+    const VkResult r = vkQueueSubmit(queue_, 1, &info, fence);
+    if (r == VK_ERROR_DEVICE_LOST) lost_ = true;
+    return r;
+}
+
+VkResult GpuContext::waitFor(VkFence fence) const {
+    if (lost_ || simulatedLoss_) {
+        lost_ = true;
+        return VK_ERROR_DEVICE_LOST;
+    }
+    VkResult r = vkWaitForFences(device_, 1, &fence, VK_TRUE, kGpuTimeoutNs);
+    if (r == VK_TIMEOUT) r = VK_ERROR_DEVICE_LOST;  // a hang: what a driver's watchdog would say
+    if (r == VK_ERROR_DEVICE_LOST) lost_ = true;
+    return r;
+}
+
+void GpuContext::waitIdle() const {
+    // A simulated loss still waits for the real, healthy device's work, so that what follows
+    // (destroying what that work used) stays valid usage for the validation layer to pass.
+    if (simulatedLoss_) {
+        vkDeviceWaitIdle(device_);
+        return;
+    }
+    if (!lost_ && vkDeviceWaitIdle(device_) == VK_ERROR_DEVICE_LOST) lost_ = true;
 }
 
 Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {

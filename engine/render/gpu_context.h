@@ -3,6 +3,7 @@
 // what every other part of the renderer is built on. Built by GpuContextBuilder, which returns
 // the context or the reason there is none (no Vulkan driver, no usable device), so a headless
 // program can say so and exit rather than crash.
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -68,6 +69,22 @@ public:
     // Empty unless validation was requested.
     const ValidationLog& validation() const { return log_; }
 
+    // Every submission goes through these two, so a lost device is noticed in one place and
+    // never waited on forever. submit: vkQueueSubmit, or VK_ERROR_DEVICE_LOST at once once the
+    // device was lost. waitFor: vkWaitForFences for at most kGpuTimeoutNs; a fence still not
+    // signalled then is a hung GPU, answered VK_ERROR_DEVICE_LOST as a lost device is. Either
+    // loss marks the context lost() for good.
+    static constexpr uint64_t kGpuTimeoutNs = 30'000'000'000;  // a picture takes milliseconds
+    VkResult submit(const VkSubmitInfo& info, VkFence fence) const;
+    VkResult waitFor(VkFence fence) const;
+    bool lost() const { return lost_.load(); }
+    // vkDeviceWaitIdle, except on a lost device (a hung one would never be idle): for the
+    // destructors and whatever must wait for all work before it changes resources.
+    void waitIdle() const;
+    // Tests only: from now on the device behaves as a lost one (submissions and waits answer
+    // VK_ERROR_DEVICE_LOST). A real device cannot be lost on demand.
+    void simulateDeviceLoss() const { simulatedLoss_ = true; }
+
     // Records commands into a fresh command buffer, submits them and waits for the queue.
     template <class Record>
     void submitAndWait(Record record) const {
@@ -95,6 +112,7 @@ private:
     bool canPresent_ = false;
     VkSampleCountFlagBits pictureSamples_ = VK_SAMPLE_COUNT_1_BIT;
     ValidationLog log_;  // the messenger's user data: the context never moves (unique_ptr)
+    mutable std::atomic<bool> lost_{false}, simulatedLoss_{false};
 };
 
 class GpuContextBuilder {

@@ -52,7 +52,7 @@ Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint
 
 Renderer::~Renderer() {
     const VkDevice d = context_.device();
-    vkDeviceWaitIdle(d);
+    context_.waitIdle();
     if (descriptorPool_) vkDestroyDescriptorPool(d, descriptorPool_, nullptr);
     for (GpuBuffer& b : ownedBuffers_) destroyBuffer(context_, b);
     destroyBuffer(context_, sceneVertices_);
@@ -102,7 +102,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
 
     // Nothing is changed before here. The old textures' images and sets, and the palette's
     // set, may be in use by a picture still in flight.
-    vkDeviceWaitIdle(context_.device());
+    context_.waitIdle();
     auto upload = [&](const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
         GpuBuffer b = createBuffer(context_, *arena_, bytes, usage, MemoryUse::HostVisible);
         ownedBuffers_.push_back(b);

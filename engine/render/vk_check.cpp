@@ -36,7 +36,12 @@ const char* vkResultName(VkResult result) {
 
 void vkCheck(VkResult result, const char* origin) {
     if (result == VK_SUCCESS) return;
-    throw GpuError(std::string("VkResult failure [") + vkResultName(result) + "] Origin: " + origin);
+    std::string message = std::string("VkResult failure [") + vkResultName(result) + "] Origin: " + origin;
+    // The one failure a user can meet on a working install: say what it means and what to do.
+    if (result == VK_ERROR_DEVICE_LOST)
+        message += ": the GPU was lost (its driver reset it after a fault or a hang, or it was removed); "
+                   "nothing more can be drawn on it until the program starts again";
+    throw GpuError(message);
 }
 
 }  // namespace fa::render

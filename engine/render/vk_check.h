@@ -20,7 +20,8 @@ public:
 
 const char* vkResultName(VkResult result);
 
-// Throws GpuError unless result is VK_SUCCESS.
+// Throws GpuError unless result is VK_SUCCESS; VK_ERROR_DEVICE_LOST's message also says what
+// it means for the user.
 void vkCheck(VkResult result, const char* origin);
 
 // What a builder returns: the built object, or the reason it could not be built.

@@ -160,7 +160,7 @@ Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& conte
 
 WindowTarget::~WindowTarget() {
     const VkDevice d = context_.device();
-    vkDeviceWaitIdle(d);
+    context_.waitIdle();
     if (ui_) {
         if (uiFrameOpen_) ImGui::EndFrame();
         ImGui_ImplVulkan_Shutdown();
@@ -194,7 +194,7 @@ void WindowTarget::destroySwapchain() {
 
 void WindowTarget::makeSwapchain(VkExtent2D wanted) {
     const VkDevice d = context_.device();
-    vkDeviceWaitIdle(d);
+    context_.waitIdle();
     destroySwapchain();
     VkSurfaceCapabilitiesKHR caps;
     vkCheck(vkGetPhysicalDeviceSurfaceCapabilitiesKHR(context_.physicalDevice(), surface_, &caps),
@@ -279,9 +279,11 @@ bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const
     if (framebuffer.width == 0 || framebuffer.height == 0) return false;  // minimised
     if (stale_ || framebuffer.width != extent_.width || framebuffer.height != extent_.height) makeSwapchain(framebuffer);
 
-    vkCheck(vkWaitForFences(d, 1, &frameDone_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    // Through the context, so a lost or hung GPU is an error with a reason, never a wait forever.
+    vkCheck(context_.waitFor(frameDone_), "vkWaitForFences");
     uint32_t image = 0;
-    VkResult acquired = vkAcquireNextImageKHR(d, swapchain_, UINT64_MAX, imageReady_, VK_NULL_HANDLE, &image);
+    VkResult acquired =
+        vkAcquireNextImageKHR(d, swapchain_, GpuContext::kGpuTimeoutNs, imageReady_, VK_NULL_HANDLE, &image);
     if (acquired == VK_ERROR_OUT_OF_DATE_KHR) {
         stale_ = true;  // made again next frame; this one is skipped
         return false;
@@ -320,7 +322,7 @@ bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const
     submit.pCommandBuffers = &cmd_;
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &renderDone_[image];
-    vkCheck(vkQueueSubmit(context_.queue(), 1, &submit, frameDone_), "vkQueueSubmit");
+    vkCheck(context_.submit(submit, frameDone_), "vkQueueSubmit");
 
     VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
     present.waitSemaphoreCount = 1;
