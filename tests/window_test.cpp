@@ -18,6 +18,14 @@
 namespace fa::render {
 namespace {
 
+// GLFW stays initialised from the first test to the end of the program: Xvfb resets itself
+// when its last client disconnects (glfwTerminate), and a connection made during that reset
+// fails ("X11: Failed to open display"). glfwInit is a no-op once initialised.
+struct GlfwForTheProgram : ::testing::Environment {
+    void TearDown() override { glfwTerminate(); }
+};
+const auto* const kGlfwForTheProgram = ::testing::AddGlobalTestEnvironment(new GlfwForTheProgram);
+
 VkExtent2D framebufferOf(GLFWwindow* w) {
     int x = 0, y = 0;
     glfwGetFramebufferSize(w, &x, &y);
@@ -85,7 +93,6 @@ TEST(Window, DrawsResizesAndWaitsWhileMinimised) {
         EXPECT_EQ(ctx.validation().warningsAndErrors(), 0);
     }
     glfwDestroyWindow(window);
-    glfwTerminate();
 }
 
 // A window for one test, with its context, renderer and target, validation on.
@@ -97,6 +104,7 @@ struct WindowRig {
     RenderScene scene;
 
     void open() {
+        glfwSetErrorCallback([](int code, const char* text) { ADD_FAILURE() << "GLFW error " << code << ": " << text; });
         ASSERT_EQ(glfwInit(), GLFW_TRUE);
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         window = glfwCreateWindow(200, 150, "fitted-avatars window test", nullptr, nullptr);
@@ -110,8 +118,8 @@ struct WindowRig {
         makeTarget();
         scene.mirror = mirrorInFront(Pose{{0, 1.6, 0}, {1, 0, 0, 0}});
     }
-    void makeTarget() {
-        auto t = WindowTarget::build(*context, window, true);
+    void makeTarget(VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT) {
+        auto t = WindowTarget::build(*context, window, true, samples);
         ASSERT_TRUE(t) << t.error();
         target = std::move(t.value());
     }
@@ -129,9 +137,40 @@ struct WindowRig {
         }
         context.reset();
         if (window) glfwDestroyWindow(window);
-        glfwTerminate();
     }
 };
+
+TEST(Window, MultisampledFramesAndResizes) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    WindowRig rig;
+    rig.open();
+    rig.target.reset();
+    rig.makeTarget(VK_SAMPLE_COUNT_4_BIT);  // Vulkan guarantees 4 for colour and depth-stencil
+    ASSERT_EQ(rig.target->samples(), VK_SAMPLE_COUNT_4_BIT);
+    for (int i = 0; i < 2; ++i) {
+        rig.target->beginUi();
+        ImGui::Begin("fitted-avatars");
+        ImGui::Text("4x");
+        ImGui::End();
+        EXPECT_TRUE(rig.frame());
+    }
+    // A resize makes the multisampled colour and depth again, at the new size.
+    glfwSetWindowSize(rig.window, 260, 180);
+    for (int i = 0; i < 200 && framebufferOf(rig.window).width != 260; ++i) glfwWaitEventsTimeout(0.01);
+    ASSERT_EQ(framebufferOf(rig.window).width, 260u);
+    bool drawn = false;
+    for (int i = 0; i < 3; ++i) drawn = rig.frame() || drawn;
+    EXPECT_TRUE(drawn);
+    EXPECT_EQ(rig.target->extent().width, 260u);
+    EXPECT_GE(rig.target->swapchainsMade(), 2);
+    // A sample count the device does not offer is refused with the reason, not a crash.
+    rig.target.reset();
+    auto refused = WindowTarget::build(*rig.context, rig.window, false, VK_SAMPLE_COUNT_64_BIT);
+    if (!refused) {
+        EXPECT_NE(refused.error().find("64 samples"), std::string::npos) << refused.error();
+    }
+    rig.close();
+}
 
 TEST(Window, ClosedInTheMiddleOfAFrame) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";

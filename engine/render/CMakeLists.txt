@@ -35,6 +35,7 @@ add_library(fa_render STATIC
   render_target.cpp
   renderer.cpp
   scene_geometry.cpp
+  scene_pass.cpp
   stage_scene.cpp
   vk_check.cpp
   ${fa_shader_headers}

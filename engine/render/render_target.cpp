@@ -14,87 +14,11 @@ OffscreenTarget::OffscreenTarget(const GpuContext& context, GpuArena& arena, uin
                               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                               VK_IMAGE_ASPECT_COLOR_BIT);
         const VkSampleCountFlagBits samples = context.pictureSamples();
-        const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
-        depth_ = createImage(context, arena, width, height, context.depthStencilFormat(),
-                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                             VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT, samples);
-        if (msaa)
-            multisampled_ = createImage(context, arena, width, height, kColourFormat,
-                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                        VK_IMAGE_ASPECT_COLOR_BIT, samples);
+        attachments_ = createSceneAttachments(context, arena, {width, height}, kColourFormat, samples);
         readback_ = createBuffer(context, arena, VkDeviceSize(width) * height * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                  MemoryUse::HostVisible);
-
-        VkAttachmentDescription attachments[3]{};
-        attachments[0].format = kColourFormat;
-        attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
-        attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        attachments[0].finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
-        attachments[1].format = context.depthStencilFormat();
-        attachments[1].samples = samples;
-        attachments[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[1].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-        if (msaa) {
-            // Attachment 0 is then the multisampled colour, dropped after the pass; 2 the
-            // resolved picture, which is kept and read back.
-            attachments[2] = attachments[0];
-            attachments[2].loadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-            attachments[0].samples = samples;
-            attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-            attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        }
-        VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
-        VkAttachmentReference resolveRef{2, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-        VkSubpassDescription subpass{};
-        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-        subpass.colorAttachmentCount = 1;
-        subpass.pColorAttachments = &colourRef;
-        subpass.pDepthStencilAttachment = &depthRef;
-        if (msaa) subpass.pResolveAttachments = &resolveRef;
-        // Each picture reuses the attachments: its clears wait for the previous picture's
-        // writes and copy; the copy after the pass waits for this pass's colour writes.
-        VkSubpassDependency deps[2]{};
-        deps[0].srcSubpass = VK_SUBPASS_EXTERNAL;
-        deps[0].dstSubpass = 0;
-        deps[0].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
-                               VK_PIPELINE_STAGE_TRANSFER_BIT;
-        deps[0].dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-        deps[0].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                                VK_ACCESS_TRANSFER_READ_BIT;
-        deps[0].dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-        deps[1].srcSubpass = 0;
-        deps[1].dstSubpass = VK_SUBPASS_EXTERNAL;
-        deps[1].srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
-        deps[1].dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
-        deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
-        deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
-        VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-        rp.attachmentCount = msaa ? 3 : 2;
-        rp.pAttachments = attachments;
-        rp.subpassCount = 1;
-        rp.pSubpasses = &subpass;
-        rp.dependencyCount = 2;
-        rp.pDependencies = deps;
-        vkCheck(vkCreateRenderPass(context.device(), &rp, nullptr, &renderPass_), "vkCreateRenderPass");
-
-        VkImageView views[3] = {msaa ? multisampled_.view : colour_.view, depth_.view, colour_.view};
-        VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-        fb.renderPass = renderPass_;
-        fb.attachmentCount = msaa ? 3 : 2;
-        fb.pAttachments = views;
-        fb.width = width;
-        fb.height = height;
-        fb.layers = 1;
-        vkCheck(vkCreateFramebuffer(context.device(), &fb, nullptr, &framebuffer_), "vkCreateFramebuffer");
+        renderPass_ = makeScenePass(context, kColourFormat, samples, PictureUse::Readback);
+        framebuffer_ = makeSceneFramebuffer(context, renderPass_, attachments_, colour_.view, {width, height});
     } catch (...) {
         destroy();
         throw;
@@ -110,8 +34,7 @@ void OffscreenTarget::destroy() {
     framebuffer_ = VK_NULL_HANDLE;
     renderPass_ = VK_NULL_HANDLE;
     destroyBuffer(context_, readback_);
-    destroyImage(context_, multisampled_);
-    destroyImage(context_, depth_);
+    destroySceneAttachments(context_, attachments_);
     destroyImage(context_, colour_);
 }
 

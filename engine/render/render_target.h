@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gpu_memory.h"
+#include "scene_pass.h"
 
 namespace fa::render {
 
@@ -44,8 +45,8 @@ private:
 
     const GpuContext& context_;
     uint32_t width_, height_;
-    GpuImage colour_, depth_;
-    GpuImage multisampled_;  // drawn into when multisampling, resolved into colour_
+    GpuImage colour_;               // the picture (resolved into when multisampling)
+    SceneAttachments attachments_;  // depth-stencil, multisampled colour
     GpuBuffer readback_;
     VkRenderPass renderPass_ = VK_NULL_HANDLE;
     VkFramebuffer framebuffer_ = VK_NULL_HANDLE;

@@ -1,6 +1,7 @@
 #include "window_target.h"
 
 #include <algorithm>
+#include <string>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -51,10 +52,19 @@ GpuContextBuilder::PresentSupport glfwPresentSupport() {
     };
 }
 
-Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& context, GLFWwindow* window, bool withUi) {
+Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& context, GLFWwindow* window, bool withUi,
+                                                         VkSampleCountFlagBits samples) {
     using Result = Built<std::unique_ptr<WindowTarget>>;
     if (!context.canPresent()) return Result::fail("the GPU context was built without presentTo (no swapchain)");
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(context.physicalDevice(), &properties);
+    const VkSampleCountFlags allowed = properties.limits.framebufferColorSampleCounts &
+                                       properties.limits.framebufferDepthSampleCounts &
+                                       properties.limits.framebufferStencilSampleCounts;
+    if (!(allowed & samples))
+        return Result::fail("this device cannot draw a window with " + std::to_string(int(samples)) + " samples a pixel");
     std::unique_ptr<WindowTarget> t(new WindowTarget(context));
+    t->samples_ = samples;
     try {
         vkCheck(glfwCreateWindowSurface(context.instance(), window, nullptr, &t->surface_), "glfwCreateWindowSurface");
         VkBool32 supported = VK_FALSE;
@@ -64,46 +74,9 @@ Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& conte
         if (!supported) return Result::fail("the chosen queue cannot present to this window");
         t->surfaceFormat_ = chooseSurfaceFormat(context.physicalDevice(), t->surface_);
 
-        // As the offscreen pass (render_target.cpp), but the colour ends ready to present.
-        VkAttachmentDescription attachments[2]{};
-        attachments[0].format = t->surfaceFormat_.format;
-        attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
-        attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-        attachments[0].finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
-        attachments[1] = attachments[0];
-        attachments[1].format = context.depthStencilFormat();
-        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-        VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
-        VkSubpassDescription subpass{};
-        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-        subpass.colorAttachmentCount = 1;
-        subpass.pColorAttachments = &colourRef;
-        subpass.pDepthStencilAttachment = &depthRef;
-        // The clear waits for the acquire's semaphore (signalled at the colour output stage)
-        // and for the previous frame's depth writes.
-        VkSubpassDependency dep{};
-        dep.srcSubpass = VK_SUBPASS_EXTERNAL;
-        dep.dstSubpass = 0;
-        dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-        dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-        dep.srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-        dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-        VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-        rp.attachmentCount = 2;
-        rp.pAttachments = attachments;
-        rp.subpassCount = 1;
-        rp.pSubpasses = &subpass;
-        rp.dependencyCount = 1;
-        rp.pDependencies = &dep;
-        vkCheck(vkCreateRenderPass(context.device(), &rp, nullptr, &t->renderPass_), "vkCreateRenderPass");
-        t->pipelines_ = std::make_unique<Pipelines>(context, t->renderPass_, VK_SAMPLE_COUNT_1_BIT);
+        // As the offscreen pass (scene_pass.h), but the picture ends ready to present.
+        t->renderPass_ = makeScenePass(context, t->surfaceFormat_.format, samples, PictureUse::Present);
+        t->pipelines_ = std::make_unique<Pipelines>(context, t->renderPass_, samples);
 
         VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         vkCheck(vkCreateSemaphore(context.device(), &semInfo, nullptr, &t->imageReady_), "vkCreateSemaphore");
@@ -144,7 +117,7 @@ Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& conte
             info.Subpass = 0;
             info.MinImageCount = t->minImageCount_;
             info.ImageCount = static_cast<uint32_t>(t->images_.size());
-            info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+            info.MSAASamples = samples;  // ImGui draws in the scene's subpass
             info.CheckVkResultFn = onUiResult;
             ImGui_ImplVulkan_Init(&info, t->renderPass_);
             checkUi("ImGui_ImplVulkan_Init");
@@ -186,7 +159,7 @@ void WindowTarget::destroySwapchain() {
     views_.clear();
     renderDone_.clear();
     images_.clear();
-    destroyImage(context_, depth_);
+    destroySceneAttachments(context_, attachments_);
     depthArena_.reset();
     if (swapchain_) vkDestroySwapchainKHR(d, swapchain_, nullptr);
     swapchain_ = VK_NULL_HANDLE;
@@ -229,9 +202,7 @@ void WindowTarget::makeSwapchain(VkExtent2D wanted) {
     vkCheck(vkGetSwapchainImagesKHR(d, swapchain_, &n, images_.data()), "vkGetSwapchainImagesKHR");
 
     depthArena_ = std::make_unique<GpuArena>(context_, VkDeviceSize(1) << 20);
-    depth_ = createImage(context_, *depthArena_, extent_.width, extent_.height, context_.depthStencilFormat(),
-                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                         VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+    attachments_ = createSceneAttachments(context_, *depthArena_, extent_, surfaceFormat_.format, samples_);
     VkSemaphoreCreateInfo semInfo{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     for (VkImage image : images_) {
         VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -241,16 +212,7 @@ void WindowTarget::makeSwapchain(VkExtent2D wanted) {
         view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         views_.push_back(VK_NULL_HANDLE);
         vkCheck(vkCreateImageView(d, &view, nullptr, &views_.back()), "vkCreateImageView");
-        VkImageView attachments[2] = {views_.back(), depth_.view};
-        VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-        fb.renderPass = renderPass_;
-        fb.attachmentCount = 2;
-        fb.pAttachments = attachments;
-        fb.width = extent_.width;
-        fb.height = extent_.height;
-        fb.layers = 1;
-        framebuffers_.push_back(VK_NULL_HANDLE);
-        vkCheck(vkCreateFramebuffer(d, &fb, nullptr, &framebuffers_.back()), "vkCreateFramebuffer");
+        framebuffers_.push_back(makeSceneFramebuffer(context_, renderPass_, attachments_, views_.back(), extent_));
         renderDone_.push_back(VK_NULL_HANDLE);
         vkCheck(vkCreateSemaphore(d, &semInfo, nullptr, &renderDone_.back()), "vkCreateSemaphore");
     }

@@ -13,6 +13,7 @@
 #include "gpu_memory.h"
 #include "pipelines.h"
 #include "renderer.h"
+#include "scene_pass.h"
 
 struct GLFWwindow;
 struct ImDrawData;
@@ -26,7 +27,10 @@ GpuContextBuilder::PresentSupport glfwPresentSupport();
 class WindowTarget {
 public:
     // withUi: set up Dear ImGui on the window (its context, the GLFW and Vulkan backends).
-    static Built<std::unique_ptr<WindowTarget>> build(const GpuContext& context, GLFWwindow* window, bool withUi);
+    // samples: multisampling, resolved into the swapchain's image (the UI is multisampled
+    // too); single-sampled by default, since lavapipe's multisampling is costly (README).
+    static Built<std::unique_ptr<WindowTarget>> build(const GpuContext& context, GLFWwindow* window, bool withUi,
+                                                      VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
     ~WindowTarget();
     WindowTarget(const WindowTarget&) = delete;
     WindowTarget& operator=(const WindowTarget&) = delete;
@@ -41,6 +45,7 @@ public:
     VkExtent2D extent() const { return extent_; }
     VkFormat format() const { return surfaceFormat_.format; }
     int swapchainsMade() const { return swapchainsMade_; }
+    VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
     explicit WindowTarget(const GpuContext& context) : context_(context) {}
@@ -59,8 +64,9 @@ private:
     std::vector<VkImageView> views_;
     std::vector<VkFramebuffer> framebuffers_;
     std::vector<VkSemaphore> renderDone_;   // one per swapchain image: presentation waits on it
-    std::unique_ptr<GpuArena> depthArena_;  // one per swapchain, so a resize frees the old depth
-    GpuImage depth_;
+    std::unique_ptr<GpuArena> depthArena_;  // one per swapchain, so a resize frees the old attachments
+    SceneAttachments attachments_;          // depth-stencil, and the multisampled colour
+    VkSampleCountFlagBits samples_ = VK_SAMPLE_COUNT_1_BIT;
     VkSemaphore imageReady_ = VK_NULL_HANDLE;
     VkFence frameDone_ = VK_NULL_HANDLE;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;

@@ -1,0 +1,40 @@
+#pragma once
+// The render pass every target draws the scene in, and its attachments, made in one place for
+// the offscreen target (render_target.h) and the window (window_target.h): one subpass with a
+// colour and a depth-stencil attachment (the mirror needs the stencil), cleared; multisampled,
+// the colour is drawn into a transient multisampled image and resolved into the picture at the
+// end of the pass.
+//
+// Attachment order: single-sampled [picture, depth]; multisampled [multisampled colour, depth,
+// picture (the resolve)].
+#include <vulkan/vulkan.h>
+
+#include "gpu_memory.h"
+
+namespace fa::render {
+
+class GpuContext;
+
+enum class PictureUse {
+    Readback,  // copied to a buffer after the pass (TRANSFER_SRC_OPTIMAL), the same image each picture
+    Present,   // a swapchain image (PRESENT_SRC_KHR), acquired before the pass
+};
+
+// Throws GpuError.
+VkRenderPass makeScenePass(const GpuContext& context, VkFormat colour, VkSampleCountFlagBits samples, PictureUse use);
+
+// The depth-stencil and, when multisampled, the multisampled colour: what a target holds
+// besides the picture itself.
+struct SceneAttachments {
+    GpuImage depth;
+    GpuImage multisampled;  // empty when single-sampled
+};
+SceneAttachments createSceneAttachments(const GpuContext& context, GpuArena& arena, VkExtent2D extent, VkFormat colour,
+                                        VkSampleCountFlagBits samples);
+void destroySceneAttachments(const GpuContext& context, SceneAttachments& attachments);
+
+// A framebuffer of the pass, the picture's view in its place.
+VkFramebuffer makeSceneFramebuffer(const GpuContext& context, VkRenderPass pass, const SceneAttachments& attachments,
+                                   VkImageView picture, VkExtent2D extent);
+
+}  // namespace fa::render
