@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <stdexcept>
 
 #include "arguments.h"
 #include "atomic_file.h"
 #include "avatar_source.h"
+#include "error.h"
 #include "gpu_context.h"
 #include "png_file.h"
 #include "profile_io.h"
@@ -110,7 +112,13 @@ int runRender(const VerbArgs& argv) {
         std::fprintf(stderr, "fitted-avatars render: %s\n", renderer.error().c_str());
         return 1;
     }
-    renderer.value()->setAvatar(avatar);
+    try {
+        renderer.value()->setAvatar(avatar);
+    } catch (const std::invalid_argument& e) {
+        // An avatar the renderer cannot draw (too many joints, a texture too large) is bad
+        // input: exit status 2 with the renderer's reason, which names the avatar.
+        throw InputError(e.what());
+    }
     const render::RgbaImage picture = renderer.value()->render(shot.scene, shot.camera);
     const std::string png = render::encodePng(picture);
     const std::string device = context.value()->deviceName();

@@ -12,6 +12,7 @@ namespace {
 // The room, mirror and devices are about a thousand vertices; step 2's clouds add 24 a point
 // and about 3000 a sphere (scene_geometry.h): room for some 2500 captured points.
 constexpr VkDeviceSize kSceneVertexCapacity = 65536;
+constexpr size_t kDotVertices = 24;  // appendCapturedDot's octahedron
 // Vertices name their joints in 16 bits (AvatarVertex::joints).
 constexpr size_t kMaxJointIndex = 65536;
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
@@ -150,6 +151,16 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     if (p.avatar && scene.palette.size() != jointCount_)
         throw std::invalid_argument("scene palette has " + std::to_string(scene.palette.size()) +
                                     " joints, the avatar " + std::to_string(jointCount_));
+    size_t points = 0;
+    for (const CapturedPoints& c : scene.capturedPoints) points += c.points.size();
+    auto overCapacity = [&](size_t vertices) {
+        return std::invalid_argument("the scene is " + std::to_string(vertices) + " vertices or more (" +
+                                     std::to_string(points) + " captured points, " +
+                                     std::to_string(scene.fittedSpheres.size()) + " spheres), over the renderer's " +
+                                     std::to_string(kSceneVertexCapacity));
+    };
+    // Refused before building anything: the dots alone would not fit.
+    if (points > kSceneVertexCapacity / kDotVertices) throw overCapacity(points * kDotVertices);
     std::vector<SceneVertex> v;
     if (scene.mirror) v = mirrorGlass(*scene.mirror);
     p.roomBegin = static_cast<uint32_t>(v.size());
@@ -183,13 +194,7 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     for (const FittedSphere& s : scene.fittedSpheres)
         if (s.withHeadset) appendSphereShell(v, s);
     p.shellsEnd = static_cast<uint32_t>(v.size());
-    if (v.size() > kSceneVertexCapacity) {
-        size_t points = 0;
-        for (const CapturedPoints& c : scene.capturedPoints) points += c.points.size();
-        throw std::invalid_argument("the scene is " + std::to_string(v.size()) + " vertices (" + std::to_string(points) +
-                                    " captured points, " + std::to_string(scene.fittedSpheres.size()) +
-                                    " spheres), over the renderer's " + std::to_string(kSceneVertexCapacity));
-    }
+    if (v.size() > kSceneVertexCapacity) throw overCapacity(v.size());
     std::memcpy(sceneVertices_.memory.mapped, v.data(), v.size() * sizeof(SceneVertex));
     if (p.avatar) std::memcpy(palette_.memory.mapped, scene.palette.data(), scene.palette.size() * sizeof(glm::mat4));
 
