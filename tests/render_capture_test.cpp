@@ -206,6 +206,44 @@ TEST_F(RenderCapture, TheHeadsetsCloudIsSeenFromTheEyesOnlyInTheMirror) {
     EXPECT_GT(changed, 2000u);
 }
 
+TEST_F(RenderCapture, FromAboveTheSpheresAndPointsShowAndTheDeviceMarkersStayOnTop) {
+    // The top view of the arm circles: both shoulders' spheres about the user, points around
+    // the hands; the devices are markers drawn over everything, the shells' tint included.
+    const Pose hmd{{0, 1.6, 0}, {1, 0, 0, 0}};
+    PerBodyPart<Pose> devices;
+    devices[index(BodyPart::Head)] = hmd;
+    devices[index(BodyPart::LeftHand)] = {{-0.75, 1.4, 0}, {1, 0, 0, 0}};
+    devices[index(BodyPart::RightHand)] = {{0.75, 1.4, 0}, {1, 0, 0, 0}};
+    devices[index(BodyPart::Root)] = {{0, 1.0, 0.1}, {1, 0, 0, 0}};
+    devices[index(BodyPart::LeftFoot)] = {{-0.12, 0.05, 0}, {1, 0, 0, 0}};
+    devices[index(BodyPart::RightFoot)] = {{0.12, 0.05, 0}, {1, 0, 0, 0}};
+    Shot shot = stageShot(devices, hmd, {}, View::Top, double(kW) / kH);
+    const RgbaImage without = renderer_->render(shot.scene, shot.camera);
+    const FittedSphere left{{-0.18, 1.4, 0}, 0.6, roleColour(BodyPart::LeftHand), false};
+    const FittedSphere right{{0.18, 1.4, 0}, 0.6, roleColour(BodyPart::RightHand), false};
+    shot.scene.fittedSpheres = {left, right};
+    CapturedPoints ahead;  // in front of the user, clear of the markers
+    ahead.colour = roleColour(BodyPart::LeftHand);
+    for (int k = 0; k < 8; ++k) ahead.points.push_back(Vec3(-0.6 + 0.05 * k, 1.4, -0.55));
+    shot.scene.capturedPoints = {ahead};
+    const RgbaImage with = renderer_->render(shot.scene, shot.camera);
+    for (int part = 0; part < kBodyPartCount; ++part) {  // each marker's middle: untouched by the shells
+        // The headset's box sits 7 cm ahead of the eyes (scene_geometry.cpp); the others' on the pose.
+        const Vec3 at = transformPoint(devices[part], part == index(BodyPart::Head) ? Vec3(0, 0, -0.07) : Vec3(0.0));
+        const glm::dvec3 px = projectToPixel(shot.camera, at, kW, kH);
+        ASSERT_TRUE(onPicture(px));
+        EXPECT_LE(difference(with, without, int(px.x), int(px.y)), kDiffers) << bodyPartName(BodyPart(part));
+    }
+    for (const FittedSphere& s : {left, right}) {  // the centres' crosses, dark within the tint
+        const glm::dvec3 centre = projectToPixel(shot.camera, s.centre, kW, kH);
+        const glm::dvec3 shell = projectToPixel(shot.camera, s.centre + Vec3(0, 0, 0.3), kW, kH);
+        EXPECT_GT(difference(with, without, int(shell.x), int(shell.y)), 20);  // tinted
+        EXPECT_LT(brightness(with, int(centre.x), int(centre.y)) + 100, brightness(with, int(shell.x), int(shell.y)));
+    }
+    for (const glm::dvec3& px : projected(shot.camera, ahead.points))
+        EXPECT_GT(difference(with, without, int(px.x), int(px.y)), 60);
+}
+
 TEST_F(RenderCapture, ASphereWithoutARadiusOrTooManyPointsIsRefusedAndDrawingGoesOn) {
     RenderScene scene;
     const Camera camera = frontCamera();
