@@ -337,11 +337,18 @@ const Profile& CalibrationFlow::profile() const {
 }
 
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log) {
-    return calibrateRecording(recording, options, std::move(log), {});
+    return calibrateRecording(recording, options, std::move(log), StepEndLog{});
 }
 
 Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
                            StepEndLog stepEnds) {
+    StepEndView view;
+    if (stepEnds) view = [&](CalibrationStep ended, double time, const CalibrationFlow&) { stepEnds(ended, time); };
+    return calibrateRecording(recording, options, std::move(log), view);
+}
+
+Profile calibrateRecording(const Recording& recording, CalibrationOptions options, CalibrationLog log,
+                           StepEndView stepEnds) {
     CalibrationFlow flow(recording.devices, recording.wristOffset, options, std::move(log));
     RecordingPlayback playback(recording, flow, std::move(stepEnds));
     playback.advanceTo(std::numeric_limits<double>::infinity());

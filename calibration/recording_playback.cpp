@@ -4,7 +4,7 @@
 
 namespace fa {
 
-RecordingPlayback::RecordingPlayback(const Recording& recording, CalibrationFlow& flow, StepEndLog stepEnds)
+RecordingPlayback::RecordingPlayback(const Recording& recording, CalibrationFlow& flow, StepEndView stepEnds)
     : recording_(recording), flow_(flow), stepEnds_(std::move(stepEnds)), reported_(flow.step()) {
     // The spot of the metadata holds until a `walkin_spot` event moves it (Recording::walkinSpot
     // is already the last event's, which would be wrong for a press before that event).
@@ -16,7 +16,7 @@ RecordingPlayback::RecordingPlayback(const Recording& recording, CalibrationFlow
 
 void RecordingPlayback::reportEnds(double time) {
     for (; reported_ < flow_.step(); reported_ = static_cast<CalibrationStep>(static_cast<int>(reported_) + 1))
-        if (stepEnds_) stepEnds_(reported_, time);
+        if (stepEnds_) stepEnds_(reported_, time, flow_);
 }
 
 void RecordingPlayback::feedEvent() {

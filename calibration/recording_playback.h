@@ -13,7 +13,7 @@ class RecordingPlayback {
 public:
     // The recording must outlive the playback. The walk-in spot of the metadata is set on the
     // flow (a `walkin_spot` event moves it later).
-    RecordingPlayback(const Recording& recording, CalibrationFlow& flow, StepEndLog stepEnds = {});
+    RecordingPlayback(const Recording& recording, CalibrationFlow& flow, StepEndView stepEnds = {});
 
     // Feeds every frame (and the events before it) with time <= `time`, stopping once the flow
     // is done. Returns whether anything was fed.
@@ -33,7 +33,7 @@ private:
 
     const Recording& recording_;
     CalibrationFlow& flow_;
-    StepEndLog stepEnds_;
+    StepEndView stepEnds_;
     CalibrationStep reported_;
     size_t nextFrame_ = 0, nextEvent_ = 0;
     double time_ = 0;

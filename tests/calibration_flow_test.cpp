@@ -199,7 +199,8 @@ TEST(RecordingPlayback, SlicedPlaybackGivesTheWholeRecordingsProfile) {
     std::vector<std::pair<CalibrationStep, double>> whole, sliced;
     const Profile once = calibrateRecording(sim.recording, {}, {}, [&](CalibrationStep s, double t) { whole.push_back({s, t}); });
     CalibrationFlow flow(sim.recording.devices, sim.recording.wristOffset, {});
-    RecordingPlayback playback(sim.recording, flow, [&](CalibrationStep s, double t) { sliced.push_back({s, t}); });
+    RecordingPlayback playback(sim.recording, flow,
+                               [&](CalibrationStep s, double t, const CalibrationFlow&) { sliced.push_back({s, t}); });
     for (double t = 0; !flow.done() && !playback.atEnd(); t += 0.23) playback.advanceTo(t);
     playback.finish();
     ASSERT_TRUE(flow.done()) << flow.status();

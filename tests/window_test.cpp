@@ -1,9 +1,12 @@
 // The window target on a real X server (ctest runs this under xvfb-run): frames drawn with
 // Dear ImGui on top, the swapchain made again when the window is resized, nothing drawn while
-// it is minimised (a framebuffer of zero size), all with the validation layer on and silent.
+// it is minimised (a framebuffer of zero size), a window closed in the middle of a frame, a
+// lost device, all with the validation layer on and silent.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <memory>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
@@ -14,6 +17,14 @@
 
 namespace fa::render {
 namespace {
+
+// GLFW stays initialised from the first test to the end of the program: Xvfb resets itself
+// when its last client disconnects (glfwTerminate), and a connection made during that reset
+// fails ("X11: Failed to open display"). glfwInit is a no-op once initialised.
+struct GlfwForTheProgram : ::testing::Environment {
+    void TearDown() override { glfwTerminate(); }
+};
+const auto* const kGlfwForTheProgram = ::testing::AddGlobalTestEnvironment(new GlfwForTheProgram);
 
 VkExtent2D framebufferOf(GLFWwindow* w) {
     int x = 0, y = 0;
@@ -82,7 +93,124 @@ TEST(Window, DrawsResizesAndWaitsWhileMinimised) {
         EXPECT_EQ(ctx.validation().warningsAndErrors(), 0);
     }
     glfwDestroyWindow(window);
-    glfwTerminate();
+}
+
+// A window for one test, with its context, renderer and target, validation on.
+struct WindowRig {
+    GLFWwindow* window = nullptr;
+    std::unique_ptr<GpuContext> context;
+    std::unique_ptr<Renderer> renderer;
+    std::unique_ptr<WindowTarget> target;
+    RenderScene scene;
+
+    void open() {
+        glfwSetErrorCallback([](int code, const char* text) { ADD_FAILURE() << "GLFW error " << code << ": " << text; });
+        ASSERT_EQ(glfwInit(), GLFW_TRUE);
+        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+        window = glfwCreateWindow(200, 150, "fitted-avatars window test", nullptr, nullptr);
+        ASSERT_NE(window, nullptr);
+        auto c = GpuContextBuilder().requestValidation(true).presentTo(windowInstanceExtensions(), glfwPresentSupport()).build();
+        ASSERT_TRUE(c) << c.error();
+        context = std::move(c.value());
+        auto r = Renderer::build(*context, 64, 64);
+        ASSERT_TRUE(r) << r.error();
+        renderer = std::move(r.value());
+        makeTarget();
+        scene.mirror = mirrorInFront(Pose{{0, 1.6, 0}, {1, 0, 0, 0}});
+    }
+    void makeTarget(VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT) {
+        auto t = WindowTarget::build(*context, window, true, samples);
+        ASSERT_TRUE(t) << t.error();
+        target = std::move(t.value());
+    }
+    bool frame() {
+        const VkExtent2D size = framebufferOf(window);
+        const Camera camera = lookAtCamera({0, 1.6, 0}, {0, 1.2, -1.5}, 0.9, double(size.width) / std::max(1u, size.height));
+        return target->drawFrame(*renderer, scene, camera, size);
+    }
+    void close() {
+        target.reset();
+        renderer.reset();
+        if (context) {
+            EXPECT_EQ(context->validation().warningsAndErrors(), 0);
+            for (const std::string& m : context->validation().messages()) ADD_FAILURE() << m;
+        }
+        context.reset();
+        if (window) glfwDestroyWindow(window);
+    }
+};
+
+TEST(Window, MultisampledFramesAndResizes) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    WindowRig rig;
+    rig.open();
+    rig.target.reset();
+    rig.makeTarget(VK_SAMPLE_COUNT_4_BIT);  // Vulkan guarantees 4 for colour and depth-stencil
+    ASSERT_EQ(rig.target->samples(), VK_SAMPLE_COUNT_4_BIT);
+    for (int i = 0; i < 2; ++i) {
+        rig.target->beginUi();
+        ImGui::Begin("fitted-avatars");
+        ImGui::Text("4x");
+        ImGui::End();
+        EXPECT_TRUE(rig.frame());
+    }
+    // A resize makes the multisampled colour and depth again, at the new size.
+    glfwSetWindowSize(rig.window, 260, 180);
+    for (int i = 0; i < 200 && framebufferOf(rig.window).width != 260; ++i) glfwWaitEventsTimeout(0.01);
+    ASSERT_EQ(framebufferOf(rig.window).width, 260u);
+    bool drawn = false;
+    for (int i = 0; i < 3; ++i) drawn = rig.frame() || drawn;
+    EXPECT_TRUE(drawn);
+    EXPECT_EQ(rig.target->extent().width, 260u);
+    EXPECT_GE(rig.target->swapchainsMade(), 2);
+    // A sample count the device does not offer is refused with the reason, not a crash.
+    rig.target.reset();
+    auto refused = WindowTarget::build(*rig.context, rig.window, false, VK_SAMPLE_COUNT_64_BIT);
+    if (!refused) {
+        EXPECT_NE(refused.error().find("64 samples"), std::string::npos) << refused.error();
+    }
+    rig.close();
+}
+
+TEST(Window, ClosedInTheMiddleOfAFrame) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    WindowRig rig;
+    rig.open();
+    ASSERT_TRUE(rig.frame());
+    // The user closes the window between the UI's widgets and the frame's drawing: the program
+    // stops its loop there, the UI's frame still open, and takes the target down.
+    rig.target->beginUi();
+    ImGui::Begin("fitted-avatars");
+    ImGui::Text("closing");
+    ImGui::End();
+    glfwSetWindowShouldClose(rig.window, GLFW_TRUE);
+    glfwPollEvents();
+    ASSERT_TRUE(glfwWindowShouldClose(rig.window));
+    rig.target.reset();
+    EXPECT_EQ(rig.context->validation().warningsAndErrors(), 0);
+    // Nothing of it is left behind: a new target on the same window (ImGui too) draws.
+    rig.makeTarget();
+    rig.target->beginUi();
+    EXPECT_TRUE(rig.frame());
+    rig.close();
+}
+
+TEST(Window, ALostDeviceIsAnErrorSayingSoNeverAHang) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    WindowRig rig;
+    rig.open();
+    ASSERT_TRUE(rig.frame());
+    rig.context->simulateDeviceLoss();
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        try {
+            rig.target->beginUi();
+            rig.frame();
+            ADD_FAILURE() << "a frame on a lost device";
+        } catch (const GpuError& e) {
+            EXPECT_NE(std::string(e.what()).find("the GPU was lost"), std::string::npos) << e.what();
+        }
+    }
+    rig.close();  // and everything still goes, without waiting on the lost device
 }
 
 }  // namespace
