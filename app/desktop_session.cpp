@@ -134,6 +134,9 @@ public:
     bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
     const Pose& facing() const { return facing_; }
     GuideState guide() const;
+    // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
+    // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
+    void addCaptures(render::RenderScene& scene) const;
 
 private:
     void say(const std::string& line) {
@@ -235,6 +238,21 @@ bool DesktopSession::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>&
     }
     if (waiting_) palette = waitingAtSpot(*waiting_, *o_.avatar, calibration_.recording.walkinSpot);
     return true;
+}
+
+void DesktopSession::addCaptures(render::RenderScene& scene) const {
+    auto add = [&](const SphereCapture& c, BodyPart device) {
+        const glm::vec3 colour = render::roleColour(device);
+        const bool headset = device == BodyPart::Head;
+        if (c.points() > 0) scene.capturedPoints.push_back({c.capturedPoints(), colour, headset});
+        if (c.fit() && c.fit()->radius > 0) scene.fittedSpheres.push_back({c.fit()->centre, c.fit()->radius, colour, headset});
+    };
+    if (flow_.step() == CalibrationStep::ArmCircles) {
+        add(flow_.shoulderCapture(true), BodyPart::LeftHand);
+        add(flow_.shoulderCapture(false), BodyPart::RightHand);
+    } else if (flow_.step() == CalibrationStep::HeadRotations) {
+        add(flow_.neckCapture(), BodyPart::Head);
+    }
 }
 
 GuideState DesktopSession::guide() const {
@@ -345,12 +363,14 @@ std::optional<int> runDesktopSession(const DesktopSessionOptions& o) {
             render::Shot mirrorShot = render::stageShot(devices, session.facing(), palette, render::View::Mirror,
                                                         double(main.extent.width) / main.extent.height);
             if (!posed) mirrorShot.scene.devices.clear();
+            session.addCaptures(mirrorShot.scene);
             std::vector<render::WindowTarget::View> views = {{mirror.value().get(), &mirrorShot.scene, mirrorShot.camera, main}};
             render::Shot topShot;
             const uint32_t side = uint32_t(0.36 * std::min(main.extent.width, main.extent.height));
             const VkRect2D topArea{{int32_t(fb.width) - int32_t(side) - 12, 12}, {side, side}};
             if (posed && fb.width > side + 24) {
                 topShot = render::stageShot(devices, session.facing(), std::move(palette), render::View::Top, 1.0);
+                session.addCaptures(topShot.scene);
                 views.push_back({top.value().get(), &topShot.scene, topShot.camera, topArea});
             }
 
