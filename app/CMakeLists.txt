@@ -4,6 +4,8 @@ add_library(fa_app STATIC
   basketball_game.cpp
   questionnaire.cpp
   session_pictures.cpp
+  session_with_profile.cpp
+  guided_session.cpp
   study_design.cpp
   touch_prompts.cpp
 )

@@ -43,6 +43,16 @@ std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profil
     return palette;
 }
 
+// The renderer's errors, validation included, as one GpuError after the pictures are written.
+void throwOnValidationMessages(const render::GpuContext& context) {
+    const render::ValidationLog& log = context.validation();
+    if (log.warningsAndErrors() > 0) {
+        std::string all;
+        for (const std::string& m : log.messages()) all += "\n" + m;
+        throw render::GpuError(std::to_string(log.warningsAndErrors()) + " Vulkan validation warnings or errors:" + all);
+    }
+}
+
 }  // namespace
 
 void StepTimes::note(CalibrationStep ended, double time) {
@@ -58,7 +68,7 @@ void StepTimes::note(CalibrationStep ended, double time) {
 
 std::vector<StepPicture> writeStepPictures(const Recording& recording, const Profile& profile, const Avatar& avatar,
                                            const std::string& avatarName, const StepTimes& times,
-                                           const std::filesystem::path& dir) {
+                                           const std::filesystem::path& dir, const std::set<std::string>& only) {
     auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
     if (!context) throw render::GpuError(context.error());
     auto renderer = render::Renderer::build(*context.value(), kWidth, kHeight);
@@ -90,6 +100,7 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
     };
     std::vector<StepPicture> written;
     for (const Planned& p : plan) {
+        if (!only.empty() && !only.count(p.picture.file)) continue;
         std::vector<glm::mat4> palette;
         PerBodyPart<Pose> devices = devicesAt(samples, p.picture.time);
         if (p.avatar == Planned::Waiting) palette = waitingAtSpot(avatar, profile, spot);
@@ -106,12 +117,46 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
         written.push_back(p.picture);
     }
     renderer.value().reset();
-    const render::ValidationLog& log = context.value()->validation();
-    if (log.warningsAndErrors() > 0) {
-        std::string all;
-        for (const std::string& m : log.messages()) all += "\n" + m;
-        throw render::GpuError(std::to_string(log.warningsAndErrors()) + " Vulkan validation warnings or errors:" + all);
+    throwOnValidationMessages(*context.value());
+    return written;
+}
+
+std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avatar& avatar, const std::string& avatarName,
+                                              const WalkinSpot& spot, const std::vector<ExerciseRecording>& exercises,
+                                              const std::filesystem::path& dir) {
+    if (exercises.empty() || !exercises.front().recording)
+        throw std::logic_error("writeProfilePictures: no exercise recording to place the user");
+    auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
+    if (!context) throw render::GpuError(context.error());
+    auto renderer = render::Renderer::build(*context.value(), kWidth, kHeight);
+    if (!renderer) throw render::GpuError(renderer.error());
+    renderer.value()->setAvatar(avatar);
+    const double aspect = double(kWidth) / kHeight;
+    std::vector<StepPicture> written;
+    auto write = [&](const StepPicture& picture, const render::Shot& shot) {
+        writeFileAtomically(dir / picture.file, render::encodePng(renderer.value()->render(shot.scene, shot.camera)));
+        written.push_back(picture);
+    };
+
+    // The user as the first exercise begins, facing the mirror, the avatar waiting beside them.
+    const Recording& first = *exercises.front().recording;
+    const RoleSamples samples = samplesByRole(first, profile, "the loaded profile", "the exercise recording");
+    const PerBodyPart<Pose> devices = samples.devices.front();
+    write({"step3_fitted_avatar.png", "step 3: the avatar fitted from the profile waits at the walk-in spot",
+           samples.times.front()},
+          render::stageShot(devices, devices[index(BodyPart::Head)], waitingAtSpot(avatar, profile, spot),
+                            render::View::Mirror, aspect));
+    if (profile.walkin) {
+        for (const ExerciseRecording& e : exercises) {
+            render::RecordedMoment m = render::recordedMoment(*e.recording, "the exercise recording", profile,
+                                                              "the loaded profile", avatar, avatarName, e.time);
+            // The mirror where the user faces now, not where the profile's walk-in was.
+            write({e.file, e.caption, e.time}, render::stageShot(m.devices, devices[index(BodyPart::Head)],
+                                                                 std::move(m.palette), render::View::Mirror, aspect));
+        }
     }
+    renderer.value().reset();
+    throwOnValidationMessages(*context.value());
     return written;
 }
 

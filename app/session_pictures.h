@@ -10,6 +10,7 @@
 //   step4_walkin_mirror.png     mirror view at the walk-in press: the avatar on the user
 //   step4_walkin_top.png        the top view then: avatar and trackers from above (Fig. 9)
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,8 +37,24 @@ struct StepPicture {
 // avatar the profile's offsets name. Returns what was written; throws render::GpuError (a
 // std::runtime_error) when there is no Vulkan device, or when FA_VULKAN_VALIDATION is set and
 // the validation layer reported a warning or an error.
+// `only`, when not empty: the files to write, the others left out (a redone step's session).
 std::vector<StepPicture> writeStepPictures(const Recording& recording, const Profile& profile, const Avatar& avatar,
                                            const std::string& avatarName, const StepTimes& times,
-                                           const std::filesystem::path& dir);
+                                           const std::filesystem::path& dir, const std::set<std::string>& only = {});
+
+// `session --profile` (no calibration): the pictures a loaded profile allows.
+//   step3_fitted_avatar.png     the fitted avatar waiting at `spot`, the user at `exercise`'s start
+//   exercise_arms.png           only when the profile has a walk-in (so offsets): the avatar on
+//   exercise_legs.png           the user in the middle of each exercise, driven by the profile
+// Each exercise recording's devices must carry the profile's role ids. Throws as writeStepPictures.
+struct ExerciseRecording {
+    const Recording* recording = nullptr;
+    std::string file;     // "exercise_arms.png"
+    std::string caption;
+    double time = 0;      // the moment drawn, seconds into that recording
+};
+std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avatar& avatar, const std::string& avatarName,
+                                              const WalkinSpot& spot, const std::vector<ExerciseRecording>& exercises,
+                                              const std::filesystem::path& dir);
 
 }  // namespace fa

@@ -62,7 +62,7 @@ int runCalibrate(const VerbArgs& argv) {
     auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
     Profile profile = calibrateRecording(recording, options, print);
     for (const PlausibilityWarning& w : checkPlausibility(profile))
-        std::printf("warning: %s (%s); repeat step %s\n", w.message.c_str(), w.measurement.c_str(), w.repeatStep.c_str());
+        std::printf("%s\n", warningLine(w, out).c_str());
     coupleAvatar(profile, avatar, avatarName, ScalingMethod::Fitted, walkin, print);
     writeProfile(out, profile);
     std::printf("profile written to %s\n", out.c_str());

@@ -1,8 +1,11 @@
 // The main job (`fitted-avatars` with no verb) and `fitted-avatars session`. The guided
 // session in a headset or a window needs the renderer and the OpenXR session, which are not
 // built yet; headless with the simulated user it runs the whole calibration flow today.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "arguments.h"
 #include "avatar_coupling.h"
@@ -12,7 +15,10 @@
 #include "profile_io.h"
 #include "plausibility.h"
 #include "recording_io.h"
+#include "guided_session.h"
 #include "session_pictures.h"
+#include "text.h"
+#include "session_with_profile.h"
 #include "simulation.h"
 #include "usage_error.h"
 #include "vk_check.h"
@@ -64,10 +70,144 @@ void printBody(const Profile& p, const CalibrationTruth& t, const CalibrationErr
     std::printf("  roles             %s\n", e.rolesRight ? "all right" : "WRONG");
 }
 
+
+// FITTED_AVATARS_SIM_SEED (as the simulator runtime reads it): which simulated user; default 1.
+std::uint64_t simulatedUserSeed() {
+    const char* v = std::getenv("FITTED_AVATARS_SIM_SEED");
+    if (!v || !*v) return 1;
+    char* end = nullptr;
+    const unsigned long long seed = std::strtoull(v, &end, 10);
+    if (*end || v[0] == '-') throw InputError(std::string("FITTED_AVATARS_SIM_SEED: '") + v + "' is not a seed (0, 1, 2, ...)");
+    return seed;
+}
+
+// FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...]: the simulated user's device of that role
+// (head, left_hand, right_hand, root, left_foot, right_foot) has no rows for that long.
+std::vector<SimOutage> simulatedOutages() {
+    const char* v = std::getenv("FITTED_AVATARS_SIM_DROPOUT");
+    std::vector<SimOutage> out;
+    if (!v || !*v) return out;
+    std::string all = v;
+    size_t pos = 0;
+    while (pos <= all.size()) {
+        const size_t comma = std::min(all.find(',', pos), all.size());
+        const std::string item = all.substr(pos, comma - pos);
+        char role[32] = {};
+        double start = 0, seconds = 0;
+        char extra = 0;
+        bool ok = std::sscanf(item.c_str(), "%31[a-z_]:%lf:%lf%c", role, &start, &seconds, &extra) == 3 &&
+                  std::isfinite(start) && std::isfinite(seconds) && start >= 0 && seconds > 0;
+        SimOutage o;
+        bool known = false;
+        for (int part = 0; part < kBodyPartCount && ok; ++part)
+            if (std::string(role) == bodyPartName(static_cast<BodyPart>(part))) {
+                o.part = static_cast<BodyPart>(part);
+                known = true;
+            }
+        if (!ok || !known)
+            throw InputError("FITTED_AVATARS_SIM_DROPOUT: '" + item +
+                             "' is not ROLE:START:SECONDS (ROLE head, left_hand, right_hand, root, left_foot or "
+                             "right_foot; seconds positive)");
+        o.start = start;
+        o.seconds = seconds;
+        out.push_back(o);
+        pos = comma + 1;
+    }
+    return out;
+}
+
+void printExerciseTimes(const GuidedSessionResult& r) {
+    std::string parts;
+    for (const ExerciseTime& e : r.exercises)
+        parts += formatText("%s%s %.1f s", parts.empty() ? "" : ", ", calibrationStepLabel(e.step), e.seconds);
+    std::printf("exercise time: %.1f s (%s); the whole calibration %.1f s from the T-pose prompt to the walk-in press",
+                r.exerciseSeconds, parts.empty() ? "no exercise" : parts.c_str(), r.calibrationSeconds);
+    if (r.pauses) std::printf(", pauses left out (%d, %.1f s)", r.pauses, r.pausedSeconds);
+    std::printf("\n");
+}
+
+std::filesystem::path makeOut(const std::filesystem::path& out) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
+    return out;
+}
+
+int drawPictures(const GuidedSessionResult& r, const Profile& profile, const Avatar& avatar,
+                 const std::string& avatarName, const std::filesystem::path& out, std::optional<CalibrationStep> redo = {}) {
+    // A redone step has the pictures of the steps that ran: its own, the T-pose before it (not
+    // for the walk-in alone), the fitted avatar and the walk-in.
+    std::set<std::string> only;
+    if (redo) {
+        only = {"step3_fitted_avatar.png", "step4_walkin_mirror.png", "step4_walkin_top.png"};
+        if (*redo != CalibrationStep::WalkIn) only.insert("step1_tpose.png");
+        if (*redo == CalibrationStep::ArmCircles) only.insert("step2a_arm_circles.png");
+        if (*redo == CalibrationStep::HeadRotations) only.insert("step2b_head_rotations.png");
+        if (*redo == CalibrationStep::LegSwings) only.insert("step2c_leg_swings.png");
+    }
+    try {
+        for (const StepPicture& p : writeStepPictures(r.recording, profile, avatar, avatarName, r.times, out, only))
+            std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
+    } catch (const render::GpuError& e) {
+        std::fprintf(stderr, "fitted-avatars session: the profile is saved, but no pictures: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
+const auto kPrint = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+
+int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& out, const Avatar& avatar,
+              const std::string& avatarName) {
+    std::printf("fitted-avatars: no headset and no window yet, running headless with the simulated user\n");
+    GuidedSessionResult r = runGuidedSession(session, kPrint);
+    makeOut(out);
+    writeRecording(out / "recording.csv", r.recording);
+    Profile profile = r.profile;
+    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, kPrint);
+    writeProfile(out / "profile.json", profile);  // saved the moment calibration ends
+    for (const PlausibilityWarning& w : checkPlausibility(profile))
+        std::printf("%s\n", warningLine(w, (out / "profile.json").string()).c_str());
+    if (r.truth) printBody(profile, *r.truth, compareWithTruth(profile, *r.truth));
+    std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
+    const int status = drawPictures(r, profile, avatar, avatarName, out);
+    printExerciseTimes(r);
+    return status;
+}
+
+// --profile FILE --redo STEP: that step's exercise alone, then steps 3 and 4 again, FILE rewritten.
+int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& file, const std::filesystem::path& out,
+             const Avatar& avatar, const std::string& avatarName) {
+    const Profile& before = *session.previous;
+    std::printf("fitted-avatars: redoing step %s of %s, headless with the simulated user\n",
+                calibrationStepLabel(*session.redo), file.c_str());
+    GuidedSessionResult r = runGuidedSession(session, kPrint);
+    makeOut(out);
+    writeRecording(out / "recording.csv", r.recording);
+    Profile profile = r.profile;
+    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, kPrint);
+    writeProfile(file, profile);  // atomically: the old profile stays whole until the new one is
+    const Measurements& a = before.measurements;
+    const Measurements& b = profile.measurements;
+    std::printf("\nmeasurements before -> after\n");
+    std::printf("  eye height        %.3f -> %.3f m\n", a.eyeHeight, b.eyeHeight);
+    std::printf("  arm length        %.3f / %.3f -> %.3f / %.3f m\n", a.armLengthLeft, a.armLengthRight, b.armLengthLeft,
+                b.armLengthRight);
+    std::printf("  shoulder width    %.3f -> %.3f m\n", a.shoulderWidth, b.shoulderWidth);
+    std::printf("  torso, neck, eyes %.3f, %.3f, %.3f -> %.3f, %.3f, %.3f m\n", a.torsoLength, a.neckLength,
+                a.eyesLength, b.torsoLength, b.neckLength, b.eyesLength);
+    for (const PlausibilityWarning& w : checkPlausibility(profile)) std::printf("%s\n", warningLine(w, file.string()).c_str());
+    std::printf("\nrewrote %s; wrote %s\n", file.c_str(), (out / "recording.csv").c_str());
+    const int status = drawPictures(r, profile, avatar, avatarName, out, session.redo);
+    printExerciseTimes(r);
+    return status;
+}
+
 }  // namespace
 
 int runSession(const VerbArgs& argv) {
-    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--out"}, {"--xr", "--desktop", "--headless"});
+    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out"},
+                         {"--xr", "--desktop", "--headless"});
     if (args.help()) {
         std::fputs(kSessionHelp, stdout);
         return 0;
@@ -78,43 +218,38 @@ int runSession(const VerbArgs& argv) {
         return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                                      .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
     }
-    if (args.has("--xr") || args.has("--desktop") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate), --desktop and "
-                             "--profile are not implemented yet; run --xr --headless, or headless with the "
+    if (args.has("--xr") || args.has("--desktop")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate or --profile) and "
+                             "--desktop are not implemented yet; run --xr --headless, or headless with the "
                              "simulated user\n");
         return 1;
     }
-    const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
-    const Avatar avatar = resolveAvatar(avatarName);
-    const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
-    const SimulatedBody body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
-
-    std::printf("fitted-avatars: no headset and no window yet, running headless with the simulated user\n");
-    const Simulation sim = simulate(SimScript::Calibration, body, 1);
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
-    writeRecording(out / "recording.csv", sim.recording);
-
-    auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
-    StepTimes times;
-    Profile profile = calibrateRecording(sim.recording, {}, print, [&](CalibrationStep s, double t) { times.note(s, t); });
-    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
-    writeProfile(out / "profile.json", profile);  // saved the moment calibration ends
-    for (const PlausibilityWarning& w : checkPlausibility(profile))
-        std::printf("warning: %s; repeat step %s\n", w.message.c_str(), w.repeatStep.c_str());
-    printBody(profile, sim.calibration, compareWithTruth(profile, sim.calibration));
-    std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
-
-    // A picture of each step, as the user would have seen it in the mirror.
-    try {
-        for (const StepPicture& p : writeStepPictures(sim.recording, profile, avatar, avatarName, times, out))
-            std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
-    } catch (const render::GpuError& e) {
-        std::fprintf(stderr, "fitted-avatars session: the profile is saved, but no pictures: %s\n", e.what());
-        return 1;
+    if (args.has("--redo") && !args.has("--profile")) throw UsageError("--redo needs --profile FILE, the profile to redo a step of");
+    if (args.has("--profile") && !args.has("--redo")) {
+        return runProfileSession({.profile = *args.value("--profile"),
+                                  .out = args.value("--out").value_or("fitted-avatars-session"),
+                                  .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                                  .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
+                                                                 : SimulatedBody{}});
     }
-    return 0;
+    const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
+    const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
+    GuidedSessionOptions session;
+    session.body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
+    session.seed = simulatedUserSeed();
+    session.simulation.outages = simulatedOutages();
+    std::optional<Profile> previous;
+    if (auto redo = args.value("--redo")) {
+        session.redo = parseRedoStep(*redo);
+        if (!session.redo)
+            throw UsageError("--redo '" + *redo + "' is not a step with something to redo: 1, 2a, 2b, 2c or 4 (step 3 "
+                             "is redone with each of them)");
+        previous = readProfile(*args.value("--profile"));
+        session.previous = &*previous;
+    }
+    const Avatar avatar = resolveAvatar(avatarName);
+    return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
+                    : calibrate(session, out, avatar, avatarName);
 }
 
 }  // namespace fa

@@ -54,6 +54,7 @@ const DeviceSample* CalibrationFlow::sampleOf(const Frame& frame, BodyPart part)
 }
 
 void CalibrationFlow::addFrame(const Frame& frame) {
+    if (paused_) return;
     for (const DeviceSample& s : frame.samples) {
         if (s.device < 0 || s.device >= static_cast<int>(latest_.size())) continue;
         latest_[s.device] = {s.pose, frame.time};
@@ -87,6 +88,21 @@ void CalibrationFlow::addEvent(const RecordingEvent& event) {
         if (std::sscanf(event.args.c_str(), "%lf,%lf,%lf", &x, &z, &yaw) == 3) walkinSpot_ = {x, z, yaw};
         return;
     }
+    if (event.name == "pause" && !paused_) {
+        paused_ = true;
+        pausedSince_ = event.time;
+        say(formatText("%s: paused at %.2f s%s%s", calibrationStepLabel(step_), event.time, event.args.empty() ? "" : ": ",
+                       event.args.c_str()));
+        return;
+    }
+    if (event.name == "resume" && paused_) {
+        paused_ = false;
+        stepStart_ += event.time - pausedSince_;  // the exercise's seconds leave the pause out
+        presses_ = TriggerPressDetector(static_cast<int>(devices_.size()));
+        say(formatText("%s: resumed at %.2f s after %.1f s", calibrationStepLabel(step_), event.time,
+                       event.time - pausedSince_));
+        return;
+    }
     if (event.name != "skip") return;
     if (event.args == "2b") {
         skip2b_ = true;
@@ -97,8 +113,74 @@ void CalibrationFlow::addEvent(const RecordingEvent& event) {
     }
 }
 
+void CalibrationFlow::redo(const Profile& previous, CalibrationStep step) {
+    if (step == CalibrationStep::Done) throw InputError("--redo: 'done' is not a step");
+    previous_ = previous;
+    if (step == CalibrationStep::WalkIn) {
+        TrackerIdentification id;
+        for (int part = 0; part < kBodyPartCount; ++part) {
+            int found = -1;
+            for (size_t d = 0; d < devices_.size(); ++d)
+                if (devices_[d].id == previous.roles[part]) found = static_cast<int>(d);
+            if (found < 0)
+                throw InputError(formatText("profile: roles.%s: device '%s' is not among this session's devices",
+                                            bodyPartName(static_cast<BodyPart>(part)), previous.roles[part].c_str()));
+            id.device[part] = found;
+        }
+        identification_ = id;
+        if (previous.tpose) {
+            tposeTime_ = previous.tpose->time;
+            tpose_ = previous.tpose->devices;
+        }
+        profile_ = previous;
+        profile_.walkin.reset();
+        profile_.offsets.reset();
+        haveProfile_ = true;
+        redo_ = step;
+        step_ = CalibrationStep::WalkIn;
+        return;
+    }
+    if (!previous.tpose)
+        throw InputError(formatText("profile: tpose: missing (a profile from an older version); redoing step %s needs "
+                                    "it to carry the other measurements: calibrate again without --redo",
+                                    calibrationStepLabel(step)));
+    redo_ = step;
+}
+
+// The measurements of the steps not redone, from the previous profile: joint centres carried
+// from its T-pose to this one as jointsAtWalkin carries them (walkin_offsets.h).
+void CalibrationFlow::carryPrevious(Profile& p) {
+    const Profile& old = previous_;
+    const PerBodyPart<Pose>& then = old.tpose->devices;
+    auto byRoot = [&](const Vec3& x) {
+        return transformPoint(tpose_[index(BodyPart::Root)], inverseTransformPoint(then[index(BodyPart::Root)], x));
+    };
+    auto byHmd = [&](const Vec3& x) {
+        return transformPoint(tpose_[index(BodyPart::Head)], inverseTransformPoint(then[index(BodyPart::Head)], x));
+    };
+    p.joints.leftShoulder = byRoot(old.joints.leftShoulder);
+    p.joints.rightShoulder = byRoot(old.joints.rightShoulder);
+    p.joints.neck = byHmd(old.joints.neck);
+    p.headCenter = old.headCenter;
+    p.hips = old.hips;
+    p.joints.leftHip = p.joints.rightHip = std::nullopt;
+    if (old.hips) {
+        p.joints.leftHip = transformPoint(tpose_[index(BodyPart::Root)], old.hips->leftInRoot);
+        p.joints.rightHip = transformPoint(tpose_[index(BodyPart::Root)], old.hips->rightInRoot);
+    }
+    p.fit = old.fit;
+}
+
 void CalibrationFlow::enter(CalibrationStep step, double time) {
-    if (step_ == CalibrationStep::HeadRotations && step != CalibrationStep::HeadRotations && !neck_.converged()) {
+    // Redoing one exercise: the others are passed over, keeping what the profile had.
+    if (redo_ && step != *redo_) {
+        step_ = step;
+        if (step == CalibrationStep::ArmCircles) return enter(CalibrationStep::HeadRotations, time);
+        if (step == CalibrationStep::HeadRotations) return enter(CalibrationStep::LegSwings, time);
+        if (step == CalibrationStep::LegSwings) return finishStep2(time);
+    }
+    if (step_ == CalibrationStep::HeadRotations && step != CalibrationStep::HeadRotations && !neck_.converged() &&
+        (!redo_ || *redo_ == CalibrationStep::HeadRotations)) {
         neckSkipped_ = true;
         say(formatText("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
     }
@@ -237,31 +319,43 @@ void CalibrationFlow::finishStep2(double time) {
     for (int part = 0; part < kBodyPartCount; ++part) p.roles[part] = devices_[identification_->device[part]].id;
     p.tpose = TPoseRecord{tposeTime_, tpose_};
 
-    const SphereFit& left = *leftShoulder_.fit();
-    const SphereFit& right = *rightShoulder_.fit();
     const Pose& hmd = tpose_[index(BodyPart::Head)];
-    p.joints.leftShoulder = left.centre;
-    p.joints.rightShoulder = right.centre;
-    if (neck_.converged()) {
-        p.joints.neck = neck_.fit()->centre;
-        p.headCenter = headGrid_.headCentre();
-    } else {
-        p.joints.neck = defaultNeckCentre(hmd);
-        p.headCenter = defaultHeadCentre(hmd.position.y);
+    auto summary = [](const SphereCapture& c) {
+        return FitSummary{c.points(), c.fit()->radius, c.fit()->rms, c.secondsToConverge()};
+    };
+    // What each step measured, or with --redo, what the previous profile had for the others.
+    const bool all = !redo_;
+    double armLeft = previous_.measurements.armLengthLeft, armRight = previous_.measurements.armLengthRight;
+    if (redo_) carryPrevious(p);
+    if (all || *redo_ == CalibrationStep::ArmCircles) {
+        const SphereFit& left = *leftShoulder_.fit();
+        const SphereFit& right = *rightShoulder_.fit();
+        p.joints.leftShoulder = left.centre;
+        p.joints.rightShoulder = right.centre;
+        armLeft = left.radius;
+        armRight = right.radius;
+        p.fit[static_cast<int>(FitName::LeftShoulder)] = summary(leftShoulder_);
+        p.fit[static_cast<int>(FitName::RightShoulder)] = summary(rightShoulder_);
+    }
+    if (all || *redo_ == CalibrationStep::HeadRotations) {
+        p.fit[static_cast<int>(FitName::Neck)].reset();
+        if (neck_.converged()) {
+            p.joints.neck = neck_.fit()->centre;
+            p.headCenter = headGrid_.headCentre();
+            p.fit[static_cast<int>(FitName::Neck)] = summary(neck_);
+        } else {
+            p.joints.neck = defaultNeckCentre(hmd);
+            p.headCenter = defaultHeadCentre(hmd.position.y);
+        }
     }
     const TPoseHeights heights{hmd.position.y, tpose_[index(BodyPart::Root)].position.y,
                                tpose_[index(BodyPart::LeftFoot)].position.y,
                                tpose_[index(BodyPart::RightFoot)].position.y};
-    p.measurements = computeMeasurements(heights, left.centre, right.centre, p.joints.neck, left.radius, right.radius);
+    p.measurements = computeMeasurements(heights, p.joints.leftShoulder, p.joints.rightShoulder, p.joints.neck, armLeft,
+                                         armRight);
 
-    auto summary = [](const SphereCapture& c) {
-        return FitSummary{c.points(), c.fit()->radius, c.fit()->rms, c.secondsToConverge()};
-    };
-    p.fit[static_cast<int>(FitName::LeftShoulder)] = summary(leftShoulder_);
-    p.fit[static_cast<int>(FitName::RightShoulder)] = summary(rightShoulder_);
-    if (neck_.converged()) p.fit[static_cast<int>(FitName::Neck)] = summary(neck_);
-
-    if (leftHip_.converged() && rightHip_.converged()) {
+    // Leg swings redone without both hips converging keep the hips the profile had.
+    if ((all || *redo_ == CalibrationStep::LegSwings) && leftHip_.converged() && rightHip_.converged()) {
         HipsInRoot hips{leftHip_.fit()->centre, rightHip_.fit()->centre, leftHip_.fit()->radius,
                         rightHip_.fit()->radius};
         const Pose& root = tpose_[index(BodyPart::Root)];

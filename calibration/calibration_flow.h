@@ -34,8 +34,22 @@ public:
 
     void addFrame(const Frame& frame);
     // `skip 2b|2c` ends that step with its defaults (or the step, when it comes, at once);
-    // `walkin_spot` moves the walk-in avatar. Unknown events are ignored.
+    // `walkin_spot` moves the walk-in avatar; `pause [WHY]` ... `resume`: a device dropped out
+    // and the session waited for it: the frames between do not count, the steps' seconds leave
+    // the pause out, and a controller's first row after it is not a press. Unknown events are
+    // ignored.
     void addEvent(const RecordingEvent& event);
+    bool paused() const { return paused_; }
+
+    // Redo one step of an earlier calibration (session --redo), before the first frame. For
+    // 1, 2a, 2b or 2c the flow runs step 1 (a new T-pose) and then only that exercise; the
+    // other measurements come from `previous`, its joint centres carried from its T-pose to the
+    // new one in the frames of the devices that moved with them (shoulders and hips the root
+    // tracker's, the neck the HMD's), and the measurements are recomputed. For WalkIn it waits
+    // for the walk-in press alone, with `previous`'s roles. Throws InputError when `previous`
+    // lacks what that needs (no T-pose record, a role's device not among the devices), or for
+    // a step without an exercise.
+    void redo(const Profile& previous, CalibrationStep step);
     void setWalkinSpot(const WalkinSpot& spot) { walkinSpot_ = spot; }
 
     CalibrationStep step() const { return step_; }
@@ -67,6 +81,7 @@ private:
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
+    void carryPrevious(Profile& p);
     const DeviceSample* sampleOf(const Frame& frame, BodyPart part) const;
     Vec3 swayAt(const Frame& frame, double height, bool useHmd, bool& out_present) const;
     void say(const std::string& message) const;
@@ -90,6 +105,10 @@ private:
     SphereCapture leftShoulder_, rightShoulder_, neck_, leftHip_, rightHip_;
     HeadCentreGrid headGrid_;
     bool neckSkipped_ = false;
+    bool paused_ = false;
+    double pausedSince_ = 0;
+    std::optional<CalibrationStep> redo_;
+    Profile previous_;
     Profile profile_;
     bool haveProfile_ = false;
 };

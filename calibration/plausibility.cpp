@@ -18,7 +18,8 @@ constexpr const char* kLegSwings = "2c, leg swings";
 std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
     std::vector<PlausibilityWarning> out;
     auto warn = [&](const char* field, std::string message, const char* step) {
-        out.push_back({field, std::move(message), step});
+        const std::string label = step;
+        out.push_back({field, std::move(message), label, label.substr(0, label.find(','))});
     };
     const Measurements& m = p.measurements;
     const double stature = m.eyeHeight / 0.936;
@@ -74,6 +75,14 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
                          " (more than 5 cm): a knee was probably bent while swinging",
              kLegSwings);
     return out;
+}
+
+std::string warningLine(const PlausibilityWarning& w, const std::string& profilePath) {
+    // A path with blanks is quoted so the command can be pasted as it is.
+    const bool quote = profilePath.find_first_of(" \t'\"") != std::string::npos;
+    const std::string path = quote ? "'" + profilePath + "'" : profilePath;
+    return formatText("warning: %s (%s); repeat step %s: fitted-avatars session --profile %s --redo %s",
+                      w.message.c_str(), w.measurement.c_str(), w.repeatStep.c_str(), path.c_str(), w.redoStep.c_str());
 }
 
 }  // namespace fa

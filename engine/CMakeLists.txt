@@ -25,6 +25,7 @@ add_library(fa_engine STATIC
   simulated_user.cpp
   simulation.cpp
   simulation_scripts.cpp
+  simulation_prompted.cpp
   skinning.cpp
   svg_plot.cpp
   two_bone_ik.cpp

@@ -49,7 +49,110 @@ Pose withNoise(const Pose& pose, std::mt19937_64& rng, const SimulationOptions& 
     return noisy;
 }
 
+void fillTruth(CalibrationTruth& truth, const SimulatedBody& body, double t, const SimJoints& joints,
+               const SimDevices& devices) {
+    truth.tposeTime = t;
+    truth.tposeJoints = joints;
+    truth.neckCentre = joints.head;
+    const Vec3 pivotInHmd = inverseTransformPoint(devices.hmd, joints.head);
+    truth.headCentreInHmd = Vec3(pivotInHmd.x, 0, pivotInHmd.z);
+    for (int side = 0; side < 2; ++side) truth.hipInRoot[side] = inverseTransformPoint(devices.root, joints.upperLeg[side]);
+    truth.armLength = {body.armLengthLeft, body.armLengthRight};
+    truth.eyeHeight = devices.hmd.position.y;  // the eyes at that instant, before jitter
+}
+
+const DeviceKind kKinds[kBodyPartCount] = {DeviceKind::Hmd,     DeviceKind::Controller, DeviceKind::Controller,
+                                           DeviceKind::Tracker, DeviceKind::Tracker,    DeviceKind::Tracker};
+
+bool inOutage(const SimulationOptions& o, int part, double t) {
+    for (const SimOutage& out : o.outages)
+        if (index(out.part) == part && t >= out.start && t < out.start + out.seconds) return true;
+    return false;
+}
+
 }  // namespace
+
+SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o)
+    : body_(body), options_(o), rng_(mix(seed, 100 + static_cast<int>(SimScript::Calibration))) {
+    // The person, the place and the devices exactly as `simulate` draws them for this seed.
+    std::mt19937_64 personRng(mix(seed, 1));
+    placement_ = randomPlacement(personRng);
+    if (o.walkinMisalignment) placement_.walkinMisalignment = *o.walkinMisalignment;
+    for (std::string& id : ids_) id = serial(personRng);
+    rowOrder_.resize(kBodyPartCount);
+    std::iota(rowOrder_.begin(), rowOrder_.end(), 0);
+    std::shuffle(rowOrder_.begin(), rowOrder_.end(), personRng);
+    style_ = randomStyle(rng_);
+
+    char value[96];
+    recording_.metadata.push_back({"source", "fitted-avatars session: the simulated user following the prompts, seed " +
+                                                 std::to_string(seed)});
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
+    recording_.metadata.push_back({"wrist_offset", value});
+    recording_.wristOffset = body.wristOffset;
+    const double walkinYawDeg = placement_.walkinYaw * 180.0 / kPi;
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement_.walkinSpot.x, placement_.walkinSpot.z, walkinYawDeg);
+    recording_.metadata.push_back({"walkin_spot", value});
+    recording_.walkinSpot = {placement_.walkinSpot.x, placement_.walkinSpot.z, walkinYawDeg};
+    deviceOfPart_.resize(kBodyPartCount);
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        deviceOfPart_[rowOrder_[i]] = i;
+        recording_.devices.push_back({ids_[rowOrder_[i]], kKinds[rowOrder_[i]]});
+    }
+}
+
+double SimulatedDeviceStream::nextTime() {
+    if (time_ < 0) return time_ = 0;
+    std::normal_distribution<double> dtJitter(0.0, 0.0006);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double dt = std::clamp(1.0 / options_.rate + dtJitter(rng_), 0.008, 0.014);
+    if (unit(rng_) < 0.004) dt += 1.0 / options_.rate;
+    return time_ += dt;
+}
+
+Frame SimulatedDeviceStream::frame(double t, const SimBodyState& state, SimJoints& out_joints) {
+    SimDevices devices;
+    solveSimulatedBody(body_, state, out_joints, devices);
+    if (!truth_ && (state.trigger[0] || state.trigger[1])) {
+        truth_.emplace();
+        truth_->roles = ids_;
+        fillTruth(*truth_, body_, t, out_joints, devices);
+    }
+    for (int side = 0; side < 2; ++side)
+        if (state.trigger[side] != lastTrigger_[side]) {
+            lastTrigger_[side] = state.trigger[side];
+            lastEdge_[side] = t;
+        }
+    const PerBodyPart<std::pair<Pose, bool>> poses = {{
+        {devices.hmd, false},
+        {devices.controller[0], state.trigger[0]},
+        {devices.controller[1], state.trigger[1]},
+        {devices.root, false},
+        {devices.foot[0], false},
+        {devices.foot[1], false},
+    }};
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    Frame frame;
+    frame.time = t;
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        const int part = rowOrder_[i];
+        // The random dropouts as `simulate` makes them, kept off a held trigger and the moments
+        // around its edges (the future is unknown here, so while held and for 0.3 s after).
+        const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
+        const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
+        const bool nearEdge = isHand && (state.trigger[side] || t - lastEdge_[side] < 0.3);
+        if (dropping_[part] == 0 && !nearEdge && unit(rng_) < options_.dropProbability)
+            dropping_[part] = 1 + static_cast<int>(rng_() % 5);
+        if (dropping_[part] > 0 && !nearEdge) {
+            --dropping_[part];
+            continue;
+        }
+        dropping_[part] = 0;
+        if (inOutage(options_, part, t)) continue;
+        frame.samples.push_back({deviceOfPart_[part], withNoise(poses[part].first, rng_, options_), poses[part].second});
+    }
+    return frame;
+}
 
 Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o) {
     std::mt19937_64 personRng(mix(seed, 1));
@@ -127,16 +230,7 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
         // The first press: what calibration should find at step 1.
         if (!tposeSeen && (state.trigger[0] || state.trigger[1])) {
             tposeSeen = true;
-            CalibrationTruth& truth = sim.calibration;
-            truth.tposeTime = t;
-            truth.tposeJoints = joints;
-            truth.neckCentre = joints.head;
-            const Vec3 pivotInHmd = inverseTransformPoint(devices.hmd, joints.head);
-            truth.headCentreInHmd = Vec3(pivotInHmd.x, 0, pivotInHmd.z);
-            for (int side = 0; side < 2; ++side)
-                truth.hipInRoot[side] = inverseTransformPoint(devices.root, joints.upperLeg[side]);
-            truth.armLength = {body.armLengthLeft, body.armLengthRight};
-            truth.eyeHeight = devices.hmd.position.y;  // the eyes at that instant, before jitter
+            fillTruth(sim.calibration, body, t, joints, devices);
         }
 
         const PerBodyPart<std::pair<Pose, bool>> poses = {{
@@ -163,6 +257,7 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
                 continue;
             }
             dropping[part] = 0;
+            if (inOutage(o, part, t)) continue;
             frame.samples.push_back({deviceOfPart[part], withNoise(poses[part].first, rng, o), poses[part].second});
         }
         if (!frame.samples.empty()) rec.frames.push_back(std::move(frame));

@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-namespace fa {
-namespace {
+#include "simulation_motions.h"
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-const CalibrationTimeline kCal;
+namespace fa {
+namespace sim {
 
 double smooth(double edge0, double edge1, double x) {
     const double t = std::clamp((x - edge0) / (edge1 - edge0), 0.0, 1.0);
@@ -22,10 +20,6 @@ Quat pitchYaw(double pitch, double yaw) {
 }
 
 Vec3 mirrored(const Vec3& v) { return Vec3(-v.x, v.y, v.z); }
-
-// Arms hanging, T-pose and straight up, right arm, torso frame.
-const Vec3 kArmDown = glm::normalize(Vec3(0.12, -1, 0.03));
-const Vec3 kArmT = Vec3(1, 0, 0);
 
 // The right arm circling around a slightly forward, lateral axis; the left mirrors it (the
 // paper's synchronous arm circles).
@@ -78,22 +72,27 @@ void trigger(SimBodyState& s, const SimStyle& st, double t, double pressAt) {
     if (t >= pressAt && t < pressAt + 0.3) s.trigger[st.pressHand] = true;
 }
 
-void armCircles(SimBodyState& s, const SimStyle& st, double t, double start, double end) {
+void armCircles(SimBodyState& s, const SimStyle& st, double t, double start, double end, double reverseEvery) {
     const double local = t - start;
+    const bool overAgain = reverseEvery > 0;
+    if (!overAgain) reverseEvery = (end - start) / 2;
     double size = st.circleStartDeg + (st.circleEndDeg - st.circleStartDeg) * smooth(0, st.circleGrowSeconds, local);
     size += 3.0 * std::sin(0.9 * local);                         // people do not circle evenly
     size *= smooth(0, 0.8, local) * (1 - smooth(end - start - 0.8, end - start, local));
-    const double direction = local < (end - start) / 2 ? 1.0 : -1.0;  // reverse halfway
+    // Reverse halfway (a prompted user: every `reverseEvery` seconds).
+    const double direction = overAgain ? (static_cast<long>(local / reverseEvery) % 2 ? -1.0 : 1.0)
+                                       : (local < reverseEvery ? 1.0 : -1.0);
     Vec3 right = circlingArm(st, local, size, direction);
     // Into and out of the circles from a T-pose.
     right = blend(kArmT, right, smooth(0, 0.4, local));
     setArms(s, right, (4.0 + 2.5 * std::sin(1.3 * local)) * kDeg);
 }
 
-void headExercise(SimBodyState& s, const SimStyle& st, double t, double start, double end) {
-    const double third = (end - start) / 3;
-    const double local = t - start;
-    const double fade = smooth(0, 0.8, local) * (1 - smooth(end - start - 0.8, end - start, local));
+void headExercise(SimBodyState& s, const SimStyle& st, double t, double start, double end, double third) {
+    const bool overAgain = third > 0;  // a prompted user goes on until told
+    if (!overAgain) third = (end - start) / 3;
+    const double fade = smooth(0, 0.8, t - start) * (1 - smooth(end - start - 0.8, end - start, t - start));
+    const double local = overAgain ? std::fmod(t - start, 3 * third) : t - start;
     double pitch = 0, yaw = 0;
     const double w = 2 * kPi / 2.0;  // one movement every two seconds
     // No one repeats a movement exactly: each nod drifts sideways, each turn up or down, and
@@ -116,14 +115,18 @@ void headExercise(SimBodyState& s, const SimStyle& st, double t, double start, d
 
 // Standing on one leg, the other swings straight: forward and back, out to the side, circles.
 void legSwing(SimBodyState& s, const SimulatedBody& body, const SimStyle& st, double t, double start,
-              double end, int side) {
+              double end, int side, double third) {
     const double sign = side ? 1.0 : -1.0;
     const double local = t - start, span = end - start;
     const double onOneLeg = smooth(0, 0.8, local) * (1 - smooth(span - 0.8, span, local));
     // Weight over the stance foot, the swing hip hiked a little.
     s.pelvisOffset.x += -sign * 0.45 * body.hipWidth * onOneLeg;
     s.pelvisRotation = glm::angleAxis(sign * 0.03 * onOneLeg, Vec3(0, 0, 1)) * s.pelvisRotation;
-    const double third = (span - 1.6) / 3, l = local - 0.8;
+    // The script's swings fit its span; a prompted user goes on with them, over again, until told.
+    const bool overAgain = third > 0;
+    if (!overAgain) third = (span - 1.6) / 3;
+    double l = local - 0.8;
+    if (overAgain && l > 0) l = std::fmod(l, 3 * third);
     double forward = 0, out = 0, cone = 0, phase = 0;
     if (l < third) forward = st.legSwingDeg * std::sin(2 * kPi * l / 1.6);
     else if (l < 2 * third) out = 0.5 * st.legAbductDeg * (1 - std::cos(2 * kPi * (l - third) / 1.6));
@@ -180,6 +183,13 @@ void walk(SimBodyState& s, const SimulatedBody& body, const SimPlacement& p, dou
     s.arms[1].direction = glm::normalize(kArmDown + Vec3(0, 0, swingArms));
     s.arms[0].direction = mirrored(glm::normalize(kArmDown + Vec3(0, 0, -swingArms)));
 }
+
+}  // namespace sim
+
+namespace {
+
+using namespace sim;
+const CalibrationTimeline kCal;
 
 SimBodyState calibrationScript(const SimulatedBody& body, const SimStyle& st, const SimPlacement& p, double t) {
     SimBodyState s = standing(body, st, t);

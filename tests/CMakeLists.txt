@@ -72,6 +72,11 @@ add_subdirectory(fuzz)
 
 target_compile_definitions(cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(cli_test fitted-avatars)
+# The session with a saved profile, a step redone, dropouts, prompts (issue 7): draws pictures.
+fa_test(session_cli_test ${fa_vulkan_test_properties})
+target_link_libraries(session_cli_test PRIVATE fa::json)
+target_compile_definitions(session_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(session_cli_test fitted-avatars)
 
 # make-avatar: the procedural avatars, their .glb and the verb.
 fa_test(procedural_avatar_test)

@@ -59,4 +59,21 @@ TEST(Plausibility, EachImplausibleMeasurementNamesItsStep) {
 }
 
 }  // namespace
+TEST(Plausibility, TheWarningNamesTheExactCommandThatRepeatsItsStep) {
+    Profile p = plausibleAdult();
+    p.measurements.armLengthLeft = 1.9;
+    const std::vector<PlausibilityWarning> warnings = checkPlausibility(p);
+    ASSERT_FALSE(warnings.empty());  // too long, and the two arms differ: both step 2a's
+    for (const PlausibilityWarning& w : warnings) EXPECT_EQ(w.redoStep, "2a") << w.message;
+    EXPECT_EQ(warningLine(warnings[0], "out/profile.json").substr(warningLine(warnings[0], "out/profile.json").find("; repeat")),
+              "; repeat step 2a, arm circles: fitted-avatars session --profile out/profile.json --redo 2a");
+    // A path with a blank is quoted, so the command pastes as it is.
+    EXPECT_NE(warningLine(warnings[0], "my runs/p.json").find("--profile 'my runs/p.json' --redo 2a"), std::string::npos);
+    p = plausibleAdult();
+    p.measurements.eyeHeight = 3.0;
+    bool tpose = false;
+    for (const PlausibilityWarning& w : checkPlausibility(p)) tpose |= w.redoStep == "1" && w.repeatStep == "1, T-pose";
+    EXPECT_TRUE(tpose);
+}
+
 }  // namespace fa

@@ -1,0 +1,34 @@
+#pragma once
+// `session --profile FILE`: a user who calibrated before. The profile is loaded instead of
+// calibrating (cli.md: "--profile skips calibration and goes to the exercises"); headless, the
+// simulated user wears the devices the profile names and does the exercises with the avatar
+// fitted from the profile.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "profile.h"
+#include "simulated_body.h"
+
+namespace fa {
+
+// What a loaded profile holds, line by line, as the session prints it.
+std::vector<std::string> describeProfile(const Profile& profile);
+
+// The plausibility warnings, each ending in the exact command that repeats its step
+// ("...; repeat step 2a, arm circles: fitted-avatars session --profile P.json --redo 2a").
+std::vector<std::string> plausibilityLines(const Profile& profile, const std::filesystem::path& profilePath);
+
+struct ProfileSessionOptions {
+    std::filesystem::path profile;  // the profile to load
+    std::filesystem::path out;      // recording.csv and the pictures
+    std::string avatarName;
+    SimulatedBody body;
+};
+
+// Prints what it loaded, fits the avatar, records the simulated user's arms and legs exercises
+// into out/recording.csv and draws the pictures the profile allows. Returns the exit status
+// (1 when there is no Vulkan device for the pictures); InputError for a bad profile.
+int runProfileSession(const ProfileSessionOptions& options);
+
+}  // namespace fa
