@@ -153,6 +153,10 @@ endif()
 fa_test(recorded_moment_test)
 target_link_libraries(recorded_moment_test PRIVATE fa_render)
 
+# The guided session with the prompted simulated user (issue 7): no pictures, no Vulkan.
+fa_test(guided_session_test)
+target_link_libraries(guided_session_test PRIVATE fa_app)
+
 # The headless session's step pictures (issue 7), on lavapipe with the validation layer.
 fa_test(session_pictures_test ${fa_vulkan_test_properties})
 target_link_libraries(session_pictures_test PRIVATE fa_app)

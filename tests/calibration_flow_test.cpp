@@ -1,6 +1,7 @@
 // End to end: simulated users, the calibration flow of session-flow.md, and the truth.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "calibration_flow.h"
@@ -181,6 +182,113 @@ TEST(CalibrationFlow, WalkingNeverPassesForALegSwing) {
             EXPECT_GE(c->points(), c->requiredPoints()) << stoppingRuleName(rule) << ": too few points to mean anything";
             EXPECT_FALSE(c->converged()) << stoppingRuleName(rule) << ": rms " << c->fit()->rms;
         }
+    }
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+// The frames between a `pause` and a `resume` event do not count: a recording whose paused
+// frames are garbage (the hands a metre off) calibrates exactly as one without those frames,
+// and the exercise's seconds leave the pause out.
+TEST(CalibrationFlow, PausedFramesDoNotCountAndThePauseLeavesTheSeconds) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 2);
+    const double pause = 4.0, resume = 7.0;  // during the arm circles (they start at 3 s, converge after 4-9 s)
+    Recording paused = sim.recording, removed = sim.recording;
+    for (Frame& f : paused.frames)
+        if (f.time > pause && f.time <= resume)
+            for (DeviceSample& s : f.samples)
+                if (paused.devices[s.device].kind == DeviceKind::Controller) s.pose.position += Vec3(0.3, 0.2, -0.2);
+    paused.events.push_back({pause, "pause", "the left controller (X) not tracked"});
+    paused.events.push_back({resume, "resume", ""});
+    std::sort(paused.events.begin(), paused.events.end(), [](auto& a, auto& b) { return a.time < b.time; });
+    std::erase_if(removed.frames, [&](const Frame& f) { return f.time > pause && f.time <= resume; });
+    std::vector<std::string> log;
+    const Profile a = calibrateRecording(paused, {}, [&](const std::string& l) { log.push_back(l); });
+    const Profile b = calibrateRecording(removed, {});
+    EXPECT_NEAR(a.measurements.armLengthLeft, b.measurements.armLengthLeft, 1e-12);
+    EXPECT_NEAR(a.measurements.armLengthRight, b.measurements.armLengthRight, 1e-12);
+    EXPECT_LT(glm::distance(a.joints.leftShoulder, b.joints.leftShoulder), 1e-12);
+    EXPECT_LT(glm::distance(a.joints.neck, b.joints.neck), 1e-12);
+    const auto& fitA = a.fit[static_cast<int>(FitName::LeftShoulder)];
+    const auto& fitB = b.fit[static_cast<int>(FitName::LeftShoulder)];
+    ASSERT_TRUE(fitA && fitB);
+    EXPECT_NEAR(fitA->seconds, fitB->seconds - (resume - pause), 1e-9);
+    // And the garbage would have mattered had it counted.
+    Recording unpaused = paused;
+    unpaused.events.clear();
+    try {
+        const Profile c = calibrateRecording(unpaused, {});
+        EXPECT_GT(glm::distance(c.joints.leftShoulder, b.joints.leftShoulder), 0.01);
+    } catch (const InputError&) {
+        // the jumps spoilt the arm circles altogether: also "mattered"
+    }
+    bool said = false;
+    for (const std::string& l : log) said |= l.find("2a, arm circles: paused at 4.00 s: the left controller") != std::string::npos;
+    EXPECT_TRUE(said);
+}
+
+Profile calibrateRedoing(const Recording& rec, const Profile& previous, CalibrationStep step) {
+    CalibrationFlow flow(rec.devices, rec.wristOffset, {});
+    flow.setWalkinSpot(rec.walkinSpot);
+    flow.redo(previous, step);
+    for (const Frame& f : rec.frames) {
+        flow.addFrame(f);
+        if (flow.done()) break;
+    }
+    if (!flow.done()) throw InputError("recording ended during " + flow.status());
+    return flow.profile();
+}
+
+// --redo 2a on the same user: the arm circles' measurements are the new ones, everything else
+// the previous profile's (here on the same recording, so its T-pose is the same instant and the
+// carried joints do not move).
+TEST(CalibrationFlow, RedoingTheArmCirclesReplacesTheirMeasurementsAndKeepsTheRest) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 3);
+    const Profile full = calibrateRecording(sim.recording, {});
+    Profile previous = full;
+    previous.measurements.armLengthLeft = previous.measurements.armLengthRight = 0.75;
+    previous.joints.leftShoulder += Vec3(0.05, 0.02, 0);
+    previous.joints.neck += Vec3(0, 0.03, 0.02);
+    previous.headCenter = Vec3(0.01, 0.0, 0.12);
+    const Profile redone = calibrateRedoing(sim.recording, previous, CalibrationStep::ArmCircles);
+    EXPECT_NEAR(redone.measurements.armLengthLeft, full.measurements.armLengthLeft, 1e-9);
+    EXPECT_NEAR(redone.measurements.armLengthRight, full.measurements.armLengthRight, 1e-9);
+    EXPECT_LT(glm::distance(redone.joints.leftShoulder, full.joints.leftShoulder), 1e-9);
+    // The neck and head centre kept (carried from the same T-pose: unmoved), and the lengths
+    // recomputed from the kept neck and the new shoulders.
+    EXPECT_LT(glm::distance(redone.joints.neck, previous.joints.neck), 1e-9);
+    EXPECT_LT(glm::distance(redone.headCenter, previous.headCenter), 1e-12);
+    EXPECT_NEAR(redone.measurements.neckLength, full.measurements.neckLength + 0.03, 1e-6);
+    EXPECT_TRUE(redone.hips.has_value());
+    EXPECT_TRUE(redone.walkin.has_value());
+    const auto& neckFit = redone.fit[static_cast<int>(FitName::Neck)];
+    ASSERT_TRUE(neckFit);
+    EXPECT_EQ(neckFit->points, full.fit[static_cast<int>(FitName::Neck)]->points);
+}
+
+TEST(CalibrationFlow, ARedoTheProfileCannotCarryIsRefusedNamingTheField) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 1);
+    Profile old = calibrateRecording(sim.recording, {});
+    old.tpose.reset();  // written before the T-pose record existed
+    CalibrationFlow flow(sim.recording.devices, sim.recording.wristOffset, {});
+    try {
+        flow.redo(old, CalibrationStep::HeadRotations);
+        ADD_FAILURE() << "redo without a T-pose record";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("tpose: missing"), std::string::npos) << e.what();
+    }
+    Profile other = calibrateRecording(sim.recording, {});
+    other.roles[index(BodyPart::Root)] = "LHR-NOTHERE";
+    CalibrationFlow walkin(sim.recording.devices, sim.recording.wristOffset, {});
+    try {
+        walkin.redo(other, CalibrationStep::WalkIn);
+        ADD_FAILURE() << "redo with a device that is not there";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("roles.root: device 'LHR-NOTHERE'"), std::string::npos) << e.what();
     }
 }
 

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,11 +26,25 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing_support;
 
-CommandResult run(const std::string& args) {
+// `environment`: VAR=value words put before the command (the simulated user's settings).
+CommandResult run(const std::string& args, const std::string& environment = "") {
     static int counter = 0;
     const fs::path captures = fs::temp_directory_path() / ("fa_session_cli_" + std::to_string(getpid()));
     fs::create_directories(captures);
-    return runFittedAvatars(args, captures, std::to_string(counter++));
+    const std::string saved = environment;
+    // runFittedAvatars runs `FA_EXECUTABLE ARGS` through the shell; the variables go in front.
+    std::vector<std::pair<std::string, std::string>> vars;
+    for (size_t pos = 0; pos < saved.size();) {
+        const size_t space = std::min(saved.find(' ', pos), saved.size());
+        const std::string word = saved.substr(pos, space - pos);
+        const size_t eq = word.find('=');
+        if (eq != std::string::npos) vars.push_back({word.substr(0, eq), word.substr(eq + 1)});
+        pos = space + 1;
+    }
+    for (const auto& [k, v] : vars) setenv(k.c_str(), v.c_str(), 1);
+    CommandResult r = runFittedAvatars(args, captures, std::to_string(counter++));
+    for (const auto& [k, v] : vars) unsetenv(k.c_str());
+    return r;
 }
 
 std::string slurp(const fs::path& p) {
@@ -113,6 +129,70 @@ TEST_F(SessionCli, ABadProfileIsExitTwoNamingTheField) {
     r = run("session --headless --redo 2a --out " + path("out"));
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--redo needs --profile"), std::string::npos) << r.err;
+}
+
+
+TEST_F(SessionCli, TheSessionPrintsTheExerciseTimeAndRedoingAStepRewritesTheProfile) {
+    CommandResult r = run("session --headless --out " + path("first"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const size_t at = r.out.find("exercise time: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const double seconds = std::stod(r.out.substr(at + 15));
+    EXPECT_GT(seconds, 10.0);
+    EXPECT_LT(seconds, 60.0);  // the paper's figure
+    const Profile before = readProfile(path("first/profile.json"));
+
+    // The arms were circled badly last time: redo 2a alone.
+    Profile bad = before;
+    bad.measurements.armLengthLeft = 0.71;
+    writeProfile(path("p.json"), bad);
+    r = run("session --headless --profile " + path("p.json") + " --redo 2a --out " + path("redo"));
+    ASSERT_EQ(r.status, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("redoing step 2a, arm circles"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("step 2b, head rotations: neck"), std::string::npos) << "2b ran:\n" << r.out;
+    EXPECT_EQ(r.out.find("step 2c, leg swings: left hip"), std::string::npos) << "2c ran:\n" << r.out;
+    EXPECT_NE(r.out.find("step 4, walk-in offsets"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("rewrote " + path("p.json")), std::string::npos) << r.out;
+    const Profile after = readProfile(path("p.json"));
+    EXPECT_NEAR(after.measurements.armLengthLeft, 0.58, 0.015);  // the simulated user's true arm
+    EXPECT_EQ(after.measurements.eyesLength, before.measurements.eyesLength) << "2b's neck is kept, as is the T-pose";
+    EXPECT_EQ(after.headCenter, before.headCenter);
+    ASSERT_TRUE(after.offsets);
+    EXPECT_TRUE(fs::exists(path("redo/step2a_arm_circles.png")));
+    EXPECT_FALSE(fs::exists(path("redo/step2b_head_rotations.png")));
+    for (const auto& entry : fs::directory_iterator(dir))  // rewritten atomically: no temporary left
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+
+    r = run("session --headless --profile " + path("p.json") + " --redo 3 --out " + path("redo"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--redo '3' is not a step"), std::string::npos) << r.err;
+}
+
+TEST_F(SessionCli, APlausibilityWarningNamesTheCommandThatRedoesItsStep) {
+    Profile p = calibratedProfile();
+    p.measurements.armLengthLeft = 1.9;
+    writeProfile(path("odd.json"), p);
+    const CommandResult r = run("session --headless --profile " + path("odd.json") + " --out " + path("out"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("repeat step 2a, arm circles: fitted-avatars session --profile " + path("odd.json") + " --redo 2a"),
+              std::string::npos)
+        << r.out;
+}
+
+TEST_F(SessionCli, ADeviceDroppingOutPausesTheSessionAndTheProfileIsStillRight) {
+    const CommandResult r = run("session --headless --out " + path("s"), "FITTED_AVATARS_SIM_DROPOUT=right_hand:4:2.5,head:15:1");
+    ASSERT_EQ(r.status, 0) << r.err;
+    ASSERT_NE(r.out.find("session paused at"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the right controller ("), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the headset ("), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("session resumed at"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("pauses left out (2,"), std::string::npos) << r.out;
+    const Profile p = readProfile(path("s/profile.json"));
+    EXPECT_NEAR(p.measurements.armLengthRight, 0.58, 0.015);
+    EXPECT_NEAR(p.measurements.eyeHeight, 1.62, 0.01);
+    const CommandResult bad = run("session --headless --out " + path("t"), "FITTED_AVATARS_SIM_DROPOUT=elbow:4:2");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("FITTED_AVATARS_SIM_DROPOUT: 'elbow:4:2'"), std::string::npos) << bad.err;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 
 #include "error.h"
@@ -133,6 +134,63 @@ TEST(SimulatedBody, BadBodyFilesAreRefusedNamingTheField) {
     }
     const SimulatedBody child = parseSimulatedBody(R"({"eye_height": 1.1})", "b.json");
     EXPECT_NEAR(child.hipHeight, 0.90 * 1.1 / 1.62, 1e-9);  // other fields scale with the stature
+}
+
+}  // namespace
+}  // namespace fa
+
+#include "simulation_prompted.h"
+
+namespace fa {
+namespace {
+
+// How far the right arm is out of the body's frontal plane, degrees: 0 in a T-pose and while
+// lowering the arms, tens of degrees while circling.
+double outOfPlaneDeg(const SimBodyState& s) { return std::asin(std::min(1.0, std::abs(s.arms[1].direction.z))) * 57.2958; }
+
+// The simulated first-time user circles its arms only once the prompt asks, and stops a moment
+// after the prompt moves on: measured on its body, not on its own bookkeeping.
+TEST(PromptedSimUser, StartsCirclingOnlyWhenAskedAndStopsWhenTold) {
+    SimStyle style;
+    style.circleTiltDeg = 0;  // the circles' axis in the frontal plane, so "still" reads 0 degrees
+    PromptedUserTiming timing;
+    PromptedSimUser user(SimulatedBody{}, style, SimPlacement{}, timing);
+    const double askCircles = 4.0, askStop = 10.0;
+    user.prompt(SessionPrompt::TPose, 0.0);
+    double before = 0, during = 0, after = 0;
+    bool pressed = false;
+    for (double t = 0; t < 14.0; t += 1.0 / 90) {
+        if (t >= askCircles) user.prompt(SessionPrompt::ArmCircles, askCircles);
+        if (t >= askStop) user.prompt(SessionPrompt::HeadRotations, askStop);
+        const SimBodyState s = user.stateAt(t);
+        pressed |= s.trigger[0] || s.trigger[1];
+        if (t < askCircles + timing.reactSeconds) before = std::max(before, outOfPlaneDeg(s));
+        if (t > askCircles + 3.0 && t < askStop) during = std::max(during, outOfPlaneDeg(s));
+        if (t > askStop + 1.25) after = std::max(after, outOfPlaneDeg(s));
+    }
+    EXPECT_TRUE(pressed) << "the T-pose prompt asks for a trigger press";
+    EXPECT_LT(before, 2.0) << "circling before it was asked (and read the prompt)";
+    EXPECT_GT(during, 8.0) << "not circling when asked";
+    EXPECT_LT(after, 2.0) << "still circling 1.25 s after being told to stop";
+    // Its record of what it did agrees.
+    const auto& spans = user.activities();
+    ASSERT_GE(spans.size(), 3u);
+    const SimActivitySpan& circles = spans[2];
+    EXPECT_EQ(circles.activity, SimActivity::ArmCircles);
+    EXPECT_GE(circles.start, askCircles + 0.5);
+    EXPECT_LE(circles.end, askStop + 1.25);
+    EXPECT_EQ(spans.back().activity, SimActivity::HeadRotations);
+}
+
+// Without a prompt it only stands: no press, no exercise.
+TEST(PromptedSimUser, WithoutAPromptItStandsStill) {
+    PromptedSimUser user(SimulatedBody{}, SimStyle{}, SimPlacement{});
+    for (double t = 0; t < 10.0; t += 1.0 / 90) {
+        const SimBodyState s = user.stateAt(t);
+        ASSERT_FALSE(s.trigger[0] || s.trigger[1]) << t;
+        ASSERT_LT(glm::length(s.arms[1].direction - glm::normalize(Vec3(0.12, -1, 0.03))), 1e-9) << t;
+    }
+    EXPECT_EQ(user.activities().size(), 1u);
 }
 
 }  // namespace
