@@ -56,6 +56,8 @@ fa_test(skinning_test)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
 if(FA_BENCHMARKS)
+  add_executable(session-exercise-time bench/session_exercise_time.cpp)
+  target_link_libraries(session-exercise-time PRIVATE fa_app)
   add_executable(calibration-accuracy bench/calibration_accuracy.cpp)
   target_link_libraries(calibration-accuracy PRIVATE fa_engine fa_calibration)
   add_executable(avatar-accuracy bench/avatar_accuracy.cpp)
