@@ -6,6 +6,7 @@ add_library(fa_app STATIC
   session_pictures.cpp
   session_with_profile.cpp
   guided_session.cpp
+  study_session.cpp
   study_design.cpp
   touch_prompts.cpp
 )
@@ -23,6 +24,7 @@ add_executable(fitted-avatars
   verb_render.cpp
   verb_session.cpp
   verb_simulate.cpp
+  verb_study.cpp
   xr_session.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

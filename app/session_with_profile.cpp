@@ -43,6 +43,18 @@ Recording oneAfterTheOther(const Recording& arms, const Recording& legs, double&
 
 }  // namespace
 
+SimulatedExercises simulateExercises(const Profile& profile, const SimulatedBody& body, std::uint64_t seed) {
+    Simulation arms = simulate(SimScript::Arms, body, seed);
+    Simulation legs = simulate(SimScript::Legs, body, seed);
+    wearProfileDevices(arms.recording, arms.calibration, profile);
+    wearProfileDevices(legs.recording, legs.calibration, profile);
+    SimulatedExercises e;
+    e.both = oneAfterTheOther(arms.recording, legs.recording, e.legsStart);
+    e.arms = std::move(arms.recording);
+    e.legs = std::move(legs.recording);
+    return e;
+}
+
 std::vector<std::string> describeProfile(const Profile& p) {
     std::vector<std::string> out;
     std::string roles;
@@ -95,19 +107,16 @@ int runProfileSession(const ProfileSessionOptions& o) {
     // The exercises, by the simulated user wearing the profile's devices.
     std::printf("exercises: the simulated user does the arms exercise (circles, up, forward), then the legs "
                 "exercise (squats)\n");
-    Simulation arms = simulate(SimScript::Arms, o.body, 1);
-    Simulation legs = simulate(SimScript::Legs, o.body, 1);
-    wearProfileDevices(arms.recording, arms.calibration, profile);
-    wearProfileDevices(legs.recording, legs.calibration, profile);
-    double legsStart = 0;
-    const Recording recording = oneAfterTheOther(arms.recording, legs.recording, legsStart);
+    const SimulatedExercises simulated = simulateExercises(profile, o.body);
+    const Recording& recording = simulated.both;
+    const double legsStart = simulated.legsStart;
     std::error_code ec;
     std::filesystem::create_directories(o.out, ec);
     if (ec) throw InputError("cannot create '" + o.out.string() + "': " + ec.message());
     writeRecording(o.out / "recording.csv", recording);
     std::printf("wrote %s\n", (o.out / "recording.csv").c_str());
 
-    const WalkinSpot spot = profile.walkin ? profile.walkin->spot : arms.recording.walkinSpot;
+    const WalkinSpot spot = profile.walkin ? profile.walkin->spot : simulated.arms.walkinSpot;
     std::vector<ExerciseRecording> exercises = {
         {&recording, "exercise_arms.png", "the arms exercise: circling, the avatar on the user", 8.0},
         {&recording, "exercise_legs.png", "the legs exercise: squatting, the avatar on the user", legsStart + 2.5},

@@ -3,14 +3,25 @@
 // calibrating (cli.md: "--profile skips calibration and goes to the exercises"); headless, the
 // simulated user wears the devices the profile names and does the exercises with the avatar
 // fitted from the profile.
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "profile.h"
+#include "recording.h"
 #include "simulated_body.h"
 
 namespace fa {
+
+// The simulated user's arms exercise and then its legs exercise (one second apart, one
+// recording), wearing the devices the profile names: the same hardware as last time.
+struct SimulatedExercises {
+    Recording arms, legs;  // each from its own start
+    Recording both;        // arms, then legs from `legsStart`
+    double legsStart = 0;
+};
+SimulatedExercises simulateExercises(const Profile& profile, const SimulatedBody& body, std::uint64_t seed = 1);
 
 // What a loaded profile holds, line by line, as the session prints it.
 std::vector<std::string> describeProfile(const Profile& profile);

@@ -15,5 +15,6 @@ int runAnimate(const VerbArgs& args);
 int runMakeAvatar(const VerbArgs& args);
 int runEvaluate(const VerbArgs& args);
 int runRender(const VerbArgs& args);
+int runStudy(const VerbArgs& args);
 
 }  // namespace fa

@@ -195,5 +195,28 @@ TEST_F(SessionCli, ADeviceDroppingOutPausesTheSessionAndTheProfileIsStillRight) 
     EXPECT_NE(bad.err.find("FITTED_AVATARS_SIM_DROPOUT: 'elbow:4:2'"), std::string::npos) << bad.err;
 }
 
+
+TEST_F(SessionCli, TheStudyVerbRunsAParticipantAndRefusesBadArguments) {
+    writeProfile(path("p.json"), calibratedProfile());
+    CommandResult r = run("study --help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_NE(r.out.find("balanced Latin square"), std::string::npos) << r.out;
+    r = run("study --profile " + path("p.json") + " --participant P01 --out " + path("s"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--gender"), std::string::npos) << r.err;
+    r = run("study --profile " + path("p.json") + " --participant P,01 --gender male --out " + path("s"));
+    EXPECT_EQ(r.status, 2);
+    r = run("study --profile " + path("p.json") + " --participant P01 --gender male --index x --out " + path("s"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--index 'x'"), std::string::npos) << r.err;
+    r = run("study --profile " + path("p.json") + " --participant P01 --gender male --out " + path("s"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream csv(slurp(path("s/study.csv")));
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) rows += line.rfind("P01,", 0) == 0;
+    EXPECT_EQ(rows, 4);
+    EXPECT_NE(r.out.find("1. SA_uniform"), std::string::npos) << r.out;  // row 0 of the square
+}
+
 }  // namespace
 }  // namespace fa

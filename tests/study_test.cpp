@@ -133,3 +133,78 @@ TEST_F(StudyCsv, OneRowPerParticipantAndConditionReplacedWhenAnsweredAgain) {
 
 }  // namespace
 }  // namespace fa
+
+#include "avatar_coupling.h"
+#include "avatar_source.h"
+#include "calibration_flow.h"
+#include "simulation.h"
+#include "study_session.h"
+
+namespace fa {
+namespace {
+
+// The answer model: a fitted avatar with hands on the controllers feels like one's own body,
+// a badly proportioned one whose hands miss does not. Each answer within one step of its level.
+TEST(StudySession, TheSimulatedParticipantsAnswersFollowWhatItFelt) {
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+        const Answers good = simulatedAnswers({0.002, 0.0}, seed);
+        const Answers bad = simulatedAnswers({0.05, 0.15}, seed);
+        for (int i = 0; i < 5; ++i) {
+            EXPECT_LE(good[i], 3) << "CH" << i + 1;
+            EXPECT_GE(bad[i], 6) << "CH" << i + 1;
+        }
+        for (int i = 5; i < 11; ++i) {
+            EXPECT_GE(good[i], 5) << embodimentQuestions()[i].id;
+            EXPECT_LE(bad[i], 3) << embodimentQuestions()[i].id;
+        }
+        EXPECT_GT(scoreEmbodiment(good).soe, scoreEmbodiment(bad).soe + 2.5);
+        EXPECT_EQ(simulatedAnswers({0.01, 0.05}, seed), simulatedAnswers({0.01, 0.05}, seed));  // reproducible
+    }
+}
+
+class StudySessionRun : public testing_support::ScratchDirTest {};
+
+TEST_F(StudySessionRun, AParticipantSeesTheFourConditionsInTheirLatinSquareRowIntoOneCsv) {
+    StudyParticipant who;
+    who.id = "P07";
+    who.index = 1;
+    who.gender = BodyGender::Female;
+    who.profile = calibrateRecording(simulate(SimScript::Calibration, SimulatedBody{}, 1).recording, {});
+    coupleAvatar(who.profile, resolveAvatarSkeleton("SA_female"), "SA_female", ScalingMethod::Fitted, WalkinMode::Measured);
+    const std::filesystem::path csv = dir / "study.csv";
+    const std::vector<StudyConditionResult> results = runStudySession(who, csv, dir);
+    ASSERT_EQ(results.size(), 4u);
+    const std::vector<StudyCondition> order = conditionOrder(1);
+    const DifferentAvatar da = differentAvatar(who.profile, BodyGender::Female);
+    for (size_t k = 0; k < 4; ++k) {
+        EXPECT_EQ(results[k].condition.name(), order[k].name()) << k;
+        EXPECT_EQ(results[k].order, static_cast<int>(k) + 1);
+        EXPECT_EQ(results[k].avatar, results[k].condition.avatar == StudyAvatar::SA ? "SA_female" : da.name);
+        // The fitted avatars' hands are on the controllers (the accuracy evaluation's figure is
+        // under 0.5 cm); the uniform ones' are centimetres off, and their proportions are not the user's.
+        if (results[k].condition.method == ScalingMethod::Fitted) {
+            EXPECT_LT(results[k].impression.handErrorMetres, 0.01) << results[k].condition.name();
+            EXPECT_LT(results[k].impression.proportionMismatch, 1e-9) << results[k].condition.name();
+        } else {
+            EXPECT_GT(results[k].impression.handErrorMetres, 0.01) << results[k].condition.name();
+            EXPECT_GT(results[k].impression.proportionMismatch, 0.02) << results[k].condition.name();
+        }
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir / ("P07_" + da.name + ".glb")));
+    // One row per condition, in the order shown.
+    std::vector<std::string> lines;
+    std::istringstream text(readWholeFile(csv));
+    for (std::string line; std::getline(text, line);) lines.push_back(line);
+    ASSERT_EQ(lines.size(), 5u);
+    EXPECT_EQ(lines[0], questionnaireCsvHeader());
+    for (size_t k = 0; k < 4; ++k) EXPECT_THAT(lines[k + 1], HasSubstr("P07," + std::to_string(k + 1) + "," + order[k].name() + ","));
+    EXPECT_EQ(participantsBefore(csv, "P08"), 1);
+    EXPECT_EQ(participantsBefore(csv, "P07"), 0);
+
+    // Without the walk-in there are no offsets to show any avatar with.
+    who.profile.walkin.reset();
+    EXPECT_THAT(inputErrorOf([&] { runStudySession(who, csv, dir); }), HasSubstr("walkin: missing"));
+}
+
+}  // namespace
+}  // namespace fa

@@ -1,0 +1,76 @@
+// `fitted-avatars study`: one participant's part of the perceptual study (study_session.h).
+#include <cstdio>
+#include <filesystem>
+
+#include "arguments.h"
+#include "error.h"
+#include "profile_io.h"
+#include "study_session.h"
+#include "usage_error.h"
+#include "verbs.h"
+
+namespace fa {
+
+static constexpr const char* kStudyHelp = R"(usage: fitted-avatars study --profile P.json --participant ID --gender male|female
+                            [--index N] [--simulate BODY.json] [--csv STUDY.csv] [--out DIR]
+
+One participant's part of the seed paper's perceptual study (section 4.2.2): the four
+conditions SA_uniform, SA_fitted, DA_uniform and DA_fitted in the participant's row of the
+balanced Latin square, DA made for them from their profile (as make-avatar makes avatars), the
+arms and legs exercises with each avatar, then the embodiment questionnaire, each answer saved
+to the study's CSV as it is given (one long-form file for the whole study; a condition answered
+again replaces its row). Today it runs headless with the simulated user as the participant, and
+the answers come from a model of what it felt (README, "The study flow"): they are not data.
+--profile    the participant's calibration (session's profile.json); it needs the walk-in
+--participant  the CSV's participant column: no commas, no line breaks
+--gender     which SA, and DA's shape: SA_male or SA_female
+--index N    the participant's order of arrival, 0-based: the Latin square's row N mod 4
+             (default: the number of other participants already in the CSV)
+--csv        the study's questionnaire CSV (default DIR/study.csv)
+--out DIR    receives DA's avatar, ID_DA_....glb (default ./fitted-avatars-study)
+)";
+
+int runStudy(const VerbArgs& argv) {
+    const Arguments args(argv, {"--profile", "--participant", "--gender", "--index", "--simulate", "--csv", "--out"});
+    if (args.help()) {
+        std::fputs(kStudyHelp, stdout);
+        return 0;
+    }
+    if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    StudyParticipant who;
+    who.id = args.required("--participant");
+    if (who.id.empty() || who.id.find_first_of(",\n\r") != std::string::npos)
+        throw UsageError("--participant '" + who.id + "' must be non-empty, without commas or line breaks");
+    const std::string gender = args.required("--gender");
+    if (gender == "male") who.gender = BodyGender::Male;
+    else if (gender == "female") who.gender = BodyGender::Female;
+    else throw UsageError("--gender '" + gender + "' is not male or female");
+    const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-study");
+    const std::filesystem::path csv = args.value("--csv").value_or((out / "study.csv").string());
+    if (auto index = args.value("--index")) {
+        size_t used = 0;
+        int n = -1;
+        try {
+            n = std::stoi(*index, &used);
+        } catch (const std::exception&) {
+        }
+        if (n < 0 || used != index->size()) throw UsageError("--index '" + *index + "' is not 0, 1, 2, ...");
+        who.index = n;
+    } else {
+        who.index = participantsBefore(csv, who.id);
+    }
+    who.profile = readProfile(args.required("--profile"));
+    if (auto body = args.value("--simulate")) who.body = readSimulatedBody(*body);
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
+
+    std::printf("fitted-avatars study: participant %s (index %d), headless with the simulated user and its modelled "
+                "answers\n",
+                who.id.c_str(), who.index);
+    runStudySession(who, csv, out);
+    std::printf("answers saved to %s\n", csv.c_str());
+    return 0;
+}
+
+}  // namespace fa
