@@ -1,6 +1,7 @@
 #include "guided_session.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "error.h"
 #include "text.h"
@@ -33,25 +34,6 @@ const char* roleWords(BodyPart part) {
     return "?";
 }
 
-// When each device last reported; which have been away for longer than a moment.
-class DeviceWatch {
-public:
-    explicit DeviceWatch(size_t devices) : lastSeen_(devices, 0.0) {}
-    void see(const Frame& frame) {
-        for (const DeviceSample& s : frame.samples)
-            if (s.device >= 0 && s.device < static_cast<int>(lastSeen_.size())) lastSeen_[s.device] = frame.time;
-    }
-    std::vector<int> missing(double now, double seconds) const {
-        std::vector<int> out;
-        for (size_t d = 0; d < lastSeen_.size(); ++d)
-            if (now - lastSeen_[d] > seconds) out.push_back(static_cast<int>(d));
-        return out;
-    }
-
-private:
-    std::vector<double> lastSeen_;  // seconds; the session's start counts as seen
-};
-
 bool isExerciseStep(CalibrationStep s) {
     return s == CalibrationStep::ArmCircles || s == CalibrationStep::HeadRotations || s == CalibrationStep::LegSwings;
 }
@@ -81,99 +63,125 @@ std::optional<CalibrationStep> parseRedoStep(const std::string& text) {
     return std::nullopt;
 }
 
-GuidedSessionResult runGuidedSession(const GuidedSessionOptions& o, const CalibrationLog& print) {
-    auto say = [&](const std::string& line) {
-        if (print) print(line);
-    };
-    SimulatedDeviceStream stream(o.body, o.seed, o.simulation);
-    PromptedSimUser user(o.body, stream.style(), stream.placement());
-    GuidedSessionResult r;
-    r.recording = stream.header();
-    Recording& rec = r.recording;
+GuidedSession::GuidedSession(const GuidedSessionOptions& options, CalibrationLog print)
+    : o_(options),
+      print_(std::move(print)),
+      stream_(options.body, options.seed, options.simulation),
+      user_(options.body, stream_.style(), stream_.placement()) {
+    r_.recording = stream_.header();
+    Recording& rec = r_.recording;
     // Redoing a step, the user wears the devices the profile names (the same hardware).
-    if (o.previous)
+    if (o_.previous)
         for (RecordedDevice& d : rec.devices)
             for (int part = 0; part < kBodyPartCount; ++part)
-                if (d.id == stream.ids()[part]) {
-                    d.id = o.previous->roles[part];
+                if (d.id == stream_.ids()[part]) {
+                    d.id = o_.previous->roles[part];
                     break;
                 }
-    CalibrationFlow flow(rec.devices, rec.wristOffset, {}, print);
-    flow.setWalkinSpot(rec.walkinSpot);
-    if (o.redo) {
-        if (!o.previous) throw std::logic_error("runGuidedSession: redo without a previous profile");
-        flow.redo(*o.previous, *o.redo);
+    for (size_t d = 0; d < rec.devices.size(); ++d)
+        for (int part = 0; part < kBodyPartCount; ++part)
+            if (rec.devices[d].id == (o_.previous ? o_.previous->roles[part] : stream_.ids()[part])) partOf_.push_back(part);
+    flow_ = std::make_unique<CalibrationFlow>(rec.devices, rec.wristOffset, CalibrationOptions{}, print_);
+    flow_->setWalkinSpot(rec.walkinSpot);
+    if (o_.redo) {
+        if (!o_.previous) throw std::logic_error("GuidedSession: redo without a previous profile");
+        flow_->redo(*o_.previous, *o_.redo);
     }
-    DeviceWatch watch(rec.devices.size());
+    lastSeen_.assign(rec.devices.size(), 0.0);
+    step_ = flow_->step();
+}
 
-    SessionPrompt shown = SessionPrompt::None;
-    CalibrationStep step = flow.step();
-    double stepEntered = 0, pausedAtEntry = 0, tposePrompt = -1, pauseStart = 0;
-    double doneAt = -1;
-    bool paused = false;
-    auto event = [&](double t, const std::string& name, const std::string& args) {
+GuidedSession::~GuidedSession() = default;
+
+void GuidedSession::say(const std::string& line) const {
+    if (print_) print_(line);
+}
+
+bool GuidedSession::advance() {
+    if (ended_) return false;
+    Recording& rec = r_.recording;
+    CalibrationFlow& flow = *flow_;
+    const double t = stream_.nextTime();
+    time_ = t;
+    if (t > o_.maxSeconds)
+        throw InputError(formatText("the simulated user had not finished after %.0f s: %s", o_.maxSeconds,
+                                    flow.status().c_str()));
+    const SessionPrompt prompt = promptFor(flow);
+    if (prompt != shown_) {
+        shown_ = prompt;
+        user_.prompt(prompt, t);
+        r_.prompts.push_back({t, prompt});
+        if (prompt == SessionPrompt::TPose && tposePrompt_ < 0) tposePrompt_ = t;
+        say(formatText("prompt at %.2f s: %s", t, sessionPromptText(prompt)));
+    }
+    SimJoints joints;
+    const Frame frame = stream_.frame(t, user_.stateAt(t), joints);
+    if (!frame.samples.empty()) rec.frames.push_back(frame);
+    for (const DeviceSample& s : frame.samples) {
+        lastSeen_[s.device] = t;
+        devicesNow_[partOf_[s.device]] = s.pose;
+    }
+    flow.addFrame(frame);  // while paused the flow passes it over
+
+    auto event = [&](const std::string& name, const std::string& args) {
         rec.events.push_back({t, name, args});
         flow.addEvent(rec.events.back());
     };
-    for (;;) {
-        const double t = stream.nextTime();
-        if (t > o.maxSeconds)
-            throw InputError(formatText("the simulated user had not finished after %.0f s: %s", o.maxSeconds,
-                                        flow.status().c_str()));
-        const SessionPrompt prompt = promptFor(flow);
-        if (prompt != shown) {
-            shown = prompt;
-            user.prompt(prompt, t);
-            r.prompts.push_back({t, prompt});
-            if (prompt == SessionPrompt::TPose && tposePrompt < 0) tposePrompt = t;
-            say(formatText("prompt at %.2f s: %s", t, sessionPromptText(prompt)));
-        }
-        SimJoints joints;
-        const Frame frame = stream.frame(t, user.stateAt(t), joints);
-        if (!frame.samples.empty()) rec.frames.push_back(frame);
-        watch.see(frame);
-        flow.addFrame(frame);  // while paused the flow passes it over
-
-        if (!flow.done()) {
-            const std::vector<int> missing = watch.missing(t, o.dropoutSeconds);
-            if (!paused && !missing.empty()) {
-                std::string who;
-                for (int d : missing) who += (who.empty() ? "" : ", ") + deviceByRole(rec.devices, flow.identification(), d);
-                say(formatText("session paused at %.2f s: %s %s not tracked; waiting for %s", t, who.c_str(),
-                               missing.size() > 1 ? "are" : "is", missing.size() > 1 ? "them" : "it"));
-                event(t, "pause", who + " not tracked");
-                paused = true;
-                pauseStart = t;
-                ++r.pauses;
-            } else if (paused && missing.empty()) {
-                say(formatText("session resumed at %.2f s: every device is tracked again, after %.1f s", t, t - pauseStart));
-                event(t, "resume", "");
-                paused = false;
-                r.pausedSeconds += t - pauseStart;
-            }
-        }
-
-        // Step ends: the pictures' moments and the exercise times.
-        for (; step < flow.step(); step = static_cast<CalibrationStep>(static_cast<int>(step) + 1)) {
-            r.times.note(step, t);
-            if (isExerciseStep(step) && (!o.redo || *o.redo == step))
-                r.exercises.push_back({step, (t - stepEntered) - (r.pausedSeconds - pausedAtEntry)});
-            stepEntered = t;
-            pausedAtEntry = r.pausedSeconds;
-        }
-        if (flow.done()) {
-            if (doneAt < 0) {
-                doneAt = t;
-                r.calibrationSeconds = t - std::max(tposePrompt, 0.0) - r.pausedSeconds;
-            }
-            if (t > doneAt + 1.5) break;  // the user lowers the arms; the recording ends
+    if (!flow.done()) {
+        std::vector<int> missing;
+        for (size_t d = 0; d < lastSeen_.size(); ++d)
+            if (t - lastSeen_[d] > o_.dropoutSeconds) missing.push_back(static_cast<int>(d));
+        if (!paused_ && !missing.empty()) {
+            std::string who;
+            for (int d : missing) who += (who.empty() ? "" : ", ") + deviceByRole(rec.devices, flow.identification(), d);
+            say(formatText("session paused at %.2f s: %s %s not tracked; waiting for %s", t, who.c_str(),
+                           missing.size() > 1 ? "are" : "is", missing.size() > 1 ? "them" : "it"));
+            event("pause", who + " not tracked");
+            paused_ = true;
+            pausedFor_ = who;
+            pauseStart_ = t;
+            ++r_.pauses;
+        } else if (paused_ && missing.empty()) {
+            say(formatText("session resumed at %.2f s: every device is tracked again, after %.1f s", t, t - pauseStart_));
+            event("resume", "");
+            paused_ = false;
+            pausedFor_.clear();
+            r_.pausedSeconds += t - pauseStart_;
         }
     }
-    r.profile = flow.profile();
-    r.truth = stream.calibrationTruth();
-    r.activities = user.activities();
-    for (const ExerciseTime& e : r.exercises) r.exerciseSeconds += e.seconds;
-    return r;
+
+    // Step ends: the pictures' moments and the exercise times.
+    for (; step_ < flow.step(); step_ = static_cast<CalibrationStep>(static_cast<int>(step_) + 1)) {
+        r_.times.note(step_, t);
+        if (isExerciseStep(step_) && (!o_.redo || *o_.redo == step_))
+            r_.exercises.push_back({step_, (t - stepEntered_) - (r_.pausedSeconds - pausedAtEntry_)});
+        stepEntered_ = t;
+        pausedAtEntry_ = r_.pausedSeconds;
+    }
+    if (flow.done()) {
+        if (doneAt_ < 0) {
+            doneAt_ = t;
+            r_.calibrationSeconds = t - std::max(tposePrompt_, 0.0) - r_.pausedSeconds;
+        }
+        if (t > doneAt_ + 1.5) ended_ = true;  // the user lowers the arms; the recording ends
+    }
+    return !ended_;
+}
+
+GuidedSessionResult GuidedSession::finish() {
+    while (advance()) {
+    }
+    r_.profile = flow_->profile();
+    r_.truth = stream_.calibrationTruth();
+    r_.activities = user_.activities();
+    r_.exerciseSeconds = 0;
+    for (const ExerciseTime& e : r_.exercises) r_.exerciseSeconds += e.seconds;
+    return r_;
+}
+
+GuidedSessionResult runGuidedSession(const GuidedSessionOptions& o, const CalibrationLog& print) {
+    GuidedSession session(o, print);
+    return session.finish();
 }
 
 }  // namespace fa

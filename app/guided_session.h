@@ -6,6 +6,7 @@
 // back; the pause goes into the recording as `pause`/`resume` events, so `calibrate` on the
 // recording leaves out the same frames and reaches the same profile.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +46,50 @@ struct GuidedSessionResult {
     double calibrationSeconds = 0;           // T-pose prompt to the walk-in press, pauses left out
     int pauses = 0;
     double pausedSeconds = 0;
+};
+
+// The session one sample at a time, for a window that draws it as it goes.
+class GuidedSession {
+public:
+    GuidedSession(const GuidedSessionOptions& options, CalibrationLog print);
+    ~GuidedSession();
+    GuidedSession(const GuidedSession&) = delete;
+    GuidedSession& operator=(const GuidedSession&) = delete;
+
+    // One sample of the devices; false once the session has ended (calibration done and the
+    // user's arms down). Throws as runGuidedSession.
+    bool advance();
+    // Runs to the end and returns everything (after advance() has ended too).
+    GuidedSessionResult finish();
+
+    double time() const { return time_; }               // seconds, the last sample's
+    SessionPrompt prompt() const { return shown_; }      // what the session shows now
+    bool paused() const { return paused_; }
+    const std::string& pausedFor() const { return pausedFor_; }  // the missing devices, by role
+    const CalibrationFlow& flow() const { return *flow_; }
+    const Recording& recording() const { return r_.recording; }
+    const StepTimes& stepTimes() const { return r_.times; }
+    // Every device's latest pose by the body part the simulated user wears it on (for the
+    // display: the simulator knows, the calibration does not until step 1).
+    const PerBodyPart<Pose>& devicesNow() const { return devicesNow_; }
+
+private:
+    void say(const std::string& line) const;
+
+    GuidedSessionOptions o_;
+    CalibrationLog print_;
+    SimulatedDeviceStream stream_;
+    PromptedSimUser user_;
+    GuidedSessionResult r_;
+    std::unique_ptr<CalibrationFlow> flow_;
+    std::vector<int> partOf_;        // body part by device index
+    std::vector<double> lastSeen_;   // seconds, by device index; the start counts as seen
+    PerBodyPart<Pose> devicesNow_{};
+    SessionPrompt shown_ = SessionPrompt::None;
+    CalibrationStep step_ = CalibrationStep::TPose;
+    double time_ = 0, stepEntered_ = 0, pausedAtEntry_ = 0, tposePrompt_ = -1, pauseStart_ = 0, doneAt_ = -1;
+    bool paused_ = false, ended_ = false;
+    std::string pausedFor_;
 };
 
 // Runs the session to its end (steps 1 to 4, or the one step redone). Everything it says
