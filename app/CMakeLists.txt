@@ -15,6 +15,7 @@ target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
 
 add_executable(fitted-avatars
   arguments.cpp
+  desktop_session.cpp
   evaluation_report.cpp
   main.cpp
   verb_animate.cpp
@@ -28,7 +29,8 @@ add_executable(fitted-avatars
   xr_session.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_app fa_render fa_engine fa_xr fa_calibration fa::json)
+target_link_libraries(fitted-avatars PRIVATE fa_app fa_render_window fa_render fa_engine fa_xr fa_calibration fa::json
+                                             fa::glfw fa::imgui)
 # The simulator runtime and its manifest live beside the executable; build them with it.
 add_dependencies(fitted-avatars fitted-avatars-simulator)
 

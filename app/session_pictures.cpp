@@ -31,6 +31,8 @@ PerBodyPart<Pose> devicesAt(const RoleSamples& samples, double time) {
     return samples.devices[k];
 }
 
+}  // namespace
+
 // The fitted avatar standing in its T-pose at the walk-in spot, waiting for the user (§3.4).
 std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
     const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted);
@@ -42,6 +44,8 @@ std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profil
     for (const glm::dmat4& j : skinningPalette(world, fitted, avatar.inverseBind)) palette.emplace_back(j);
     return palette;
 }
+
+namespace {
 
 // The renderer's errors, validation included, as one GpuError after the pictures are written.
 void throwOnValidationMessages(const render::GpuContext& context) {

@@ -42,6 +42,10 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
                                            const std::string& avatarName, const StepTimes& times,
                                            const std::filesystem::path& dir, const std::set<std::string>& only = {});
 
+// The skinning palette of the avatar fitted to `profile` standing in its T-pose at `spot`,
+// waiting for the user to walk in (§3.4): step 3's picture, and the window's.
+std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot);
+
 // `session --profile` (no calibration): the pictures a loaded profile allows.
 //   step3_fitted_avatar.png     the fitted avatar waiting at `spot`, the user at `exercise`'s start
 //   exercise_arms.png           only when the profile has a walk-in (so offsets): the avatar on

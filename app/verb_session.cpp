@@ -15,6 +15,7 @@
 #include "profile_io.h"
 #include "plausibility.h"
 #include "recording_io.h"
+#include "desktop_session.h"
 #include "guided_session.h"
 #include "session_pictures.h"
 #include "text.h"
@@ -157,10 +158,10 @@ int drawPictures(const GuidedSessionResult& r, const Profile& profile, const Ava
 
 const auto kPrint = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
 
-int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& out, const Avatar& avatar,
-              const std::string& avatarName) {
-    std::printf("fitted-avatars: no headset and no window yet, running headless with the simulated user\n");
-    GuidedSessionResult r = runGuidedSession(session, kPrint);
+// Steps 3 and 4 on the session's calibration, the profile and recording saved, the body and
+// the exercise time printed; with pictures, a picture of each step.
+int saveCalibration(const GuidedSessionResult& r, const std::filesystem::path& out, const Avatar& avatar,
+                    const std::string& avatarName, bool pictures) {
     makeOut(out);
     writeRecording(out / "recording.csv", r.recording);
     Profile profile = r.profile;
@@ -170,9 +171,15 @@ int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& 
         std::printf("%s\n", warningLine(w, (out / "profile.json").string()).c_str());
     if (r.truth) printBody(profile, *r.truth, compareWithTruth(profile, *r.truth));
     std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
-    const int status = drawPictures(r, profile, avatar, avatarName, out);
+    const int status = pictures ? drawPictures(r, profile, avatar, avatarName, out) : 0;
     printExerciseTimes(r);
     return status;
+}
+
+int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& out, const Avatar& avatar,
+              const std::string& avatarName) {
+    std::printf("fitted-avatars: running headless with the simulated user\n");
+    return saveCalibration(runGuidedSession(session, kPrint), out, avatar, avatarName, true);
 }
 
 // --profile FILE --redo STEP: that step's exercise alone, then steps 3 and 4 again, FILE rewritten.
@@ -218,12 +225,13 @@ int runSession(const VerbArgs& argv) {
         return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                                      .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
     }
-    if (args.has("--xr") || args.has("--desktop")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate or --profile) and "
-                             "--desktop are not implemented yet; run --xr --headless, or headless with the "
-                             "simulated user\n");
+    if (args.has("--xr")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate or --profile) is not "
+                             "implemented yet; run --xr --headless, or --desktop, or headless with the simulated user\n");
         return 1;
     }
+    if (args.has("--desktop") && (args.has("--headless") || args.has("--profile")))
+        throw UsageError("--desktop runs the calibration in a window: not with --headless or --profile");
     if (args.has("--redo") && !args.has("--profile")) throw UsageError("--redo needs --profile FILE, the profile to redo a step of");
     if (args.has("--profile") && !args.has("--redo")) {
         return runProfileSession({.profile = *args.value("--profile"),
@@ -248,6 +256,11 @@ int runSession(const VerbArgs& argv) {
         session.previous = &*previous;
     }
     const Avatar avatar = resolveAvatar(avatarName);
+    if (args.has("--desktop")) {
+        return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r) {
+            return saveCalibration(r, out, avatar, avatarName, false);
+        }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName);
+    }
     return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
                     : calibrate(session, out, avatar, avatarName);
 }

@@ -79,6 +79,10 @@ fa_test(session_cli_test ${fa_vulkan_test_properties})
 target_link_libraries(session_cli_test PRIVATE fa::json)
 target_compile_definitions(session_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(session_cli_test fitted-avatars)
+find_program(FA_XVFB_RUN xvfb-run)
+if(FA_XVFB_RUN)
+  target_compile_definitions(session_cli_test PRIVATE FA_XVFB_RUN="${FA_XVFB_RUN}")
+endif()
 
 # make-avatar: the procedural avatars, their .glb and the verb.
 fa_test(procedural_avatar_test)

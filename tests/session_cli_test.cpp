@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -216,6 +217,37 @@ TEST_F(SessionCli, TheStudyVerbRunsAParticipantAndRefusesBadArguments) {
     for (std::string line; std::getline(csv, line);) rows += line.rfind("P01,", 0) == 0;
     EXPECT_EQ(rows, 4);
     EXPECT_NE(r.out.find("1. SA_uniform"), std::string::npos) << r.out;  // row 0 of the square
+}
+
+
+// --desktop: the session in a GLFW window (under Xvfb here), the simulated user at fast pace;
+// with no display at all it says so and runs headless, pictures and all.
+TEST_F(SessionCli, TheDesktopSessionRunsInAWindowOrFallsBackToHeadless) {
+#ifdef FA_XVFB_RUN
+    setenv("FITTED_AVATARS_SIM_PACE", "fast", 1);
+    const std::string command = std::string(FA_XVFB_RUN) + " -a -s '-screen 0 1280x720x24' " + FA_EXECUTABLE +
+                                " session --desktop --out " + path("window") + " >" + path("w.out") + " 2>" + path("w.err");
+    const int raw = std::system(command.c_str());
+    unsetenv("FITTED_AVATARS_SIM_PACE");
+    ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << slurp(path("w.err"));
+    const std::string out = slurp(path("w.out"));
+    EXPECT_NE(out.find("the guided session in a desktop window"), std::string::npos) << out;
+    EXPECT_NE(out.find("exercise time: "), std::string::npos) << out;
+    const Profile p = readProfile(path("window/profile.json"));
+    EXPECT_NEAR(p.measurements.armLengthLeft, 0.58, 0.015);
+    EXPECT_TRUE(p.offsets.has_value());
+    EXPECT_FALSE(fs::exists(path("window/step1_tpose.png")));  // the window showed them
+#endif
+    const char* display = std::getenv("DISPLAY");
+    const std::string saved = display ? display : "";
+    unsetenv("DISPLAY");
+    const CommandResult r = run("session --desktop --out " + path("nodisplay"));
+    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("running headless instead"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(path("nodisplay/profile.json")));
+    EXPECT_TRUE(fs::exists(path("nodisplay/step1_tpose.png")));
+    EXPECT_EQ(run("session --desktop --headless --out " + path("x")).status, 2);
 }
 
 }  // namespace
