@@ -29,27 +29,40 @@
 namespace fa {
 
 static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
-                                [--avatar NAME|FILE] [--out DIR]
+                                [--avatar NAME|FILE] [--profile IN.json [--redo STEP]] [--out DIR]
 
-The guided calibration session. Today it runs headless with the built-in simulated user
-(the standard body, or BODY.json): the user stands in a T-pose and presses the trigger, circles
-the arms, rotates the head, swings each leg, walks to the avatar and presses again; the
-calibration flow follows every step and prints it, then prints the measured body beside the
-simulated user's true one. Steps 3 and 4 fit the avatar (default SA_male) and take the
-walk-in offsets.
+The guided calibration session with the built-in simulated user (the standard body, or
+BODY.json), who follows the session's prompts: T-pose and trigger, arm circles until the
+shoulders converge, head rotations, each leg's swings, then the walk into the avatar and the
+trigger again. The calibration flow follows every step and prints it, a device missing for
+0.25 s pauses the session until it is back, and at the end it prints the measured body beside
+the simulated user's true one and the exercise time. Steps 3 and 4 fit the avatar (default
+SA_male) and take the walk-in offsets.
+(default)   in a desktop window where there is a display (as --desktop), else headless
+--desktop   in a GLFW window: the mirror or top view and the prompts (ImGui); with no display
+            it says so and runs headless
+--headless  no window: a picture of each step, drawn on the Vulkan device there is (lavapipe
+            without a GPU): step1_tpose.png ... step4_walkin_top.png
 --avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
---out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and,
-            with the simulated user, a picture of each step, drawn headless on the Vulkan
-            device there is (lavapipe without a GPU): step1_tpose.png ... step4_walkin_top.png
-            (default ./fitted-avatars-session)
---xr --headless  the same flow live through the OpenXR loader, with whatever runtime
+--out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and the
+            pictures (default ./fitted-avatars-session)
+--profile IN.json  skip calibration: print what the profile holds, fit the avatar, the
+            simulated user's arms and legs exercises into DIR/recording.csv, and the pictures
+            the profile allows (step3_fitted_avatar.png; exercise_arms.png and
+            exercise_legs.png when it has a walk-in)
+--redo STEP with --profile: redo one step, 1 (T-pose), 2a, 2b, 2c or 4 (walk-in): a T-pose
+            (not for 4), that exercise alone, the others kept from IN.json, the skeleton
+            fitted and the walk-in taken again; IN.json is rewritten (atomically)
+--xr --headless  the flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
             fitted-avatars-simulator.json beside this program, README "OpenXR and the
             simulator runtime") in a headless session (XR_MND_headless): prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
             calibration ends; exit status 1 with the XrResult when no runtime can be loaded
---xr without --headless, --desktop, --profile: the headset view and the window are not
-            joined to the session yet (README, "Status")
+--xr without --headless: the headset view is not joined to the session yet (README, "Status")
+Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
+FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
+FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time).
 )";
 
 namespace {
@@ -256,7 +269,9 @@ int runSession(const VerbArgs& argv) {
         session.previous = &*previous;
     }
     const Avatar avatar = resolveAvatar(avatarName);
-    if (args.has("--desktop")) {
+    // cli.md: with no runtime, a desktop window; with no display either, headless.
+    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+    if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
         return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r) {
             return saveCalibration(r, out, avatar, avatarName, false);
         }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName);
