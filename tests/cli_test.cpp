@@ -84,7 +84,7 @@ TEST_F(Cli, WritingIntoAMissingFolderIsExitTwoAndLeavesNothing) {
 }
 
 TEST_F(Cli, EveryVerbHasHelp) {
-    for (const char* verb : {"", "session", "simulate", "calibrate", "animate", "make-avatar"}) {
+    for (const char* verb : {"", "session", "simulate", "calibrate", "animate", "make-avatar", "study"}) {
         const CommandResult r = run(std::string(verb) + " --help");
         EXPECT_EQ(r.status, 0) << verb;
         EXPECT_NE(r.out.find("usage:"), std::string::npos) << verb;
