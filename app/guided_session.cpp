@@ -104,8 +104,12 @@ bool GuidedSession::advance() {
     const double t = stream_.nextTime();
     time_ = t;
     if (t > o_.maxSeconds)
-        throw InputError(formatText("the simulated user had not finished after %.0f s: %s", o_.maxSeconds,
-                                    flow.status().c_str()));
+        throw InputError(formatText("the simulated user had not finished after %.0f s: %s%s", o_.maxSeconds,
+                                    flow.status().c_str(),
+                                    paused_ ? (", paused since " + formatText("%.2f s", pauseStart_) + ": " + pausedFor_ +
+                                               " not tracked")
+                                                  .c_str()
+                                            : ""));
     const SessionPrompt prompt = promptFor(flow);
     if (prompt != shown_) {
         shown_ = prompt;

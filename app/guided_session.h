@@ -43,7 +43,7 @@ struct GuidedSessionResult {
     std::vector<SimActivitySpan> activities;                // what the user did
     std::vector<ExerciseTime> exercises;     // 2a, 2b, 2c as they ran
     double exerciseSeconds = 0;              // their sum
-    double calibrationSeconds = 0;           // T-pose prompt to the walk-in press, pauses left out
+    double calibrationSeconds = 0;           // the first prompt (the T-pose, or --redo 4 the walk-in) to the walk-in press, pauses left out
     int pauses = 0;
     double pausedSeconds = 0;
 };

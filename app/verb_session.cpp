@@ -134,7 +134,7 @@ void printExerciseTimes(const GuidedSessionResult& r) {
     std::string parts;
     for (const ExerciseTime& e : r.exercises)
         parts += formatText("%s%s %.1f s", parts.empty() ? "" : ", ", calibrationStepLabel(e.step), e.seconds);
-    std::printf("exercise time: %.1f s (%s); the whole calibration %.1f s from the T-pose prompt to the walk-in press",
+    std::printf("exercise time: %.1f s (%s); the whole calibration %.1f s from the first prompt to the walk-in press",
                 r.exerciseSeconds, parts.empty() ? "no exercise" : parts.c_str(), r.calibrationSeconds);
     if (r.pauses) std::printf(", pauses left out (%d, %.1f s)", r.pauses, r.pausedSeconds);
     std::printf("\n");
@@ -205,7 +205,11 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
     makeOut(out);
     writeRecording(out / "recording.csv", r.recording);
     Profile profile = r.profile;
-    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, kPrint);
+    // A profile from before the T-pose record cannot carry the measured joints to the walk-in:
+    // its offsets are taken where the avatar stood, as the paper does.
+    const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
+    if (!profile.tpose) std::printf("the profile has no T-pose record: walk-in offsets as the paper takes them\n");
+    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, mode, kPrint);
     writeProfile(file, profile);  // atomically: the old profile stays whole until the new one is
     const Measurements& a = before.measurements;
     const Measurements& b = profile.measurements;

@@ -182,5 +182,21 @@ TEST(GuidedSession, RedoStepsAreTheOnesWithAnExercise) {
     EXPECT_FALSE(parseRedoStep(""));
 }
 
+
+// A device that never comes back: the session waits, and in the end says for what.
+TEST(GuidedSession, ADeviceThatNeverReturnsIsNamedWhenTheSessionGivesUp) {
+    GuidedSessionOptions o;
+    o.maxSeconds = 60;
+    o.simulation.outages = {{BodyPart::RightFoot, 10.0, 1e6}};
+    try {
+        runGuidedSession(o, {});
+        ADD_FAILURE() << "finished without the right foot tracker";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("had not finished after 60 s"), std::string::npos) << what;
+        EXPECT_NE(what.find("the right foot tracker ("), std::string::npos) << what;
+    }
+}
+
 }  // namespace
 }  // namespace fa
