@@ -113,6 +113,21 @@ TEST_F(SessionCli, AnOlderProfileWithoutTheOptionalFieldsStillLoads) {
     EXPECT_TRUE(fs::exists(path("out/step3_fitted_avatar.png")));
     EXPECT_FALSE(fs::exists(path("out/exercise_arms.png")));
     EXPECT_FALSE(fs::exists(path("out/exercise_legs.png")));
+
+    // Without the T-pose record the other joints cannot be carried to a new T-pose: redoing an
+    // exercise is refused naming the field, and the file is left alone...
+    const std::string before = slurp(path("old.json"));
+    CommandResult redo = run("session --headless --profile " + path("old.json") + " --redo 2a --out " + path("r"));
+    EXPECT_EQ(redo.status, 2);
+    EXPECT_NE(redo.err.find("tpose: missing"), std::string::npos) << redo.err;
+    EXPECT_EQ(slurp(path("old.json")), before);
+    // ...but the walk-in alone is taken (the paper's way, from where the avatar stood).
+    redo = run("session --headless --profile " + path("old.json") + " --redo 4 --out " + path("r"));
+    ASSERT_EQ(redo.status, 0) << redo.err << redo.out;
+    const Profile walked = readProfile(path("old.json"));
+    ASSERT_TRUE(walked.walkin && walked.offsets);
+    EXPECT_EQ(walked.measurements.armLengthLeft, j["measurements"]["arm_length_left"].get<double>());  // untouched
+    EXPECT_NEAR(glm::length(walked.offsets->root.position), 0.1, 0.05);  // the waist tracker about 10 cm off the hips
 }
 
 TEST_F(SessionCli, ABadProfileIsExitTwoNamingTheField) {
