@@ -2,7 +2,9 @@
 
 #include <imgui.h>
 
+#include <cctype>
 #include <cmath>
+#include <string>
 
 #include "scene.h"
 
@@ -30,7 +32,18 @@ void drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
     ImGui::TextWrapped("%s", s.title.c_str());
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();
+    if (!s.paused.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "%s", s.paused.c_str());
+    if (!s.prompt.empty()) {
+        // The prompt is the session's word to the user: capitalised, as a sentence.
+        std::string p = s.prompt;
+        p[0] = char(std::toupper(static_cast<unsigned char>(p[0])));
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.9f, 0.55f, 1.0f));
+        ImGui::TextWrapped("%s.", p.c_str());
+        ImGui::PopStyleColor();
+    }
+    ImGui::SetWindowFontScale(1.0f);
     ImGui::TextWrapped("%s", s.instruction.c_str());
+    ImGui::SetWindowFontScale(1.3f);
     ImGui::Spacing();
     for (const GuideProgress& p : s.progress) {
         ImGui::Text("%s", p.label.c_str());

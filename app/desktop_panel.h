@@ -23,8 +23,10 @@ struct GuideMeasurement {
 };
 
 struct GuideState {
-    std::string title;        // "Step 2a of 4: arm circles"
+    std::string title;        // "Step 2 of 4: arm circles"
+    std::string prompt;       // the session's prompt, which the simulated user follows
     std::string instruction;  // what to do, in a sentence or two
+    std::string paused;       // why the session is paused (a device missing), empty when not
     std::string status;       // the flow's own words
     std::vector<GuideProgress> progress;
     std::vector<std::string> roles;  // "left hand: controller 'LHR-1D'", after step 1

@@ -1,34 +1,32 @@
 #pragma once
-// The guided session in a desktop window with the built-in simulated user (issue 7, "without a
+// The guided session in a desktop window with the built-in simulated user (cli.md: "with no
+// runtime it runs in a desktop window with the built-in simulated user"; issue 7, "without a
 // headset"): the mirror fills the window, the top-view screen sits in its corner, and a panel
 // beside them says in large text what to do, with each step's progress. The simulated user
-// plays the calibration script in real time; the calibration flow follows it frame by frame
-// (RecordingPlayback, the same path `calibrate` takes), so the saved profile is the one
-// `calibrate` gives on the session's recording.
+// follows the session's prompts (GuidedSession); the devices are labelled with their roles once
+// step 1 has found them, step 2's captured points and growing spheres are drawn as Fig. 5 shows
+// them, and after the walk-in the fitted avatar moves with the user in front of the mirror for
+// the embodiment exercises until the window is closed.
 //
 // Environment, for scripted runs and tests (README, "The desktop session"):
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
-#include <filesystem>
-#include <optional>
+#include <functional>
 #include <string>
 
 #include "avatar.h"
-#include "simulated_body.h"
+#include "guided_session.h"
 
 namespace fa {
 
-struct DesktopSessionOptions {
-    std::filesystem::path out;  // recording.csv and profile.json
-    std::string avatarName;
-    const Avatar* avatar = nullptr;
-    SimulatedBody body;
-};
-
-// The exit status; nullopt when there is no display to open a window on (the caller then runs
-// the session headless). Throws InputError for bad options, render::GpuError when Vulkan fails.
-std::optional<int> runDesktopSession(const DesktopSessionOptions& options);
+// `save` writes and reports the calibration once the session has ended (its status is the
+// session's); `headless` is the fallback where no window can be opened (no display, no Vulkan
+// device that presents), said so on stdout. Closing the window before calibration ends saves
+// nothing and gives 1. Throws InputError for a bad FITTED_AVATARS_WINDOW.
+int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
+                      const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
+                      const Avatar& avatar, const std::string& avatarName);
 
 }  // namespace fa

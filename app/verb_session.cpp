@@ -1,19 +1,25 @@
 // The main job (`fitted-avatars` with no verb) and `fitted-avatars session`. The guided
 // session in a headset or a window needs the renderer and the OpenXR session, which are not
 // built yet; headless with the simulated user it runs the whole calibration flow today.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <set>
 
 #include "arguments.h"
 #include "avatar_coupling.h"
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "calibration_truth.h"
-#include "desktop_session.h"
 #include "profile_io.h"
 #include "plausibility.h"
 #include "recording_io.h"
+#include "desktop_session.h"
+#include "guided_session.h"
 #include "session_pictures.h"
+#include "text.h"
+#include "session_with_profile.h"
 #include "simulation.h"
 #include "usage_error.h"
 #include "vk_check.h"
@@ -23,35 +29,40 @@
 namespace fa {
 
 static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
-                                [--avatar NAME|FILE] [--out DIR]
+                                [--avatar NAME|FILE] [--profile IN.json [--redo STEP]] [--out DIR]
 
 The guided calibration session with the built-in simulated user (the standard body, or
-BODY.json): the user stands in a T-pose and presses the trigger, circles the arms, rotates the
-head, swings each leg, walks into the fitted avatar and presses again; the calibration flow
-follows every step and prints it. Steps 3 and 4 fit the avatar (default SA_male) and take the
-walk-in offsets.
-With a display (and without --headless) it runs in a window: the mirror, the top-view screen in
-its corner and a panel saying what to do with each step's progress, the devices labelled with
-their roles; after calibration the fitted avatar moves with the simulated user's free movement
-and the touch prompts follow. With no display, or --headless, it runs headless and then prints
-the measured body beside the simulated user's true one.
---desktop   the window (falls back to headless, saying so, where there is no display)
---headless  no window: the steps printed, a picture of each step written
---avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
---out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and,
-            headless, a picture of each step, drawn on the Vulkan device there is (lavapipe
+BODY.json), who follows the session's prompts: T-pose and trigger, arm circles until the
+shoulders converge, head rotations, each leg's swings, then the walk into the avatar and the
+trigger again. The calibration flow follows every step and prints it, a device missing for
+0.25 s pauses the session until it is back, and at the end it prints the measured body beside
+the simulated user's true one and the exercise time. Steps 3 and 4 fit the avatar (default
+SA_male) and take the walk-in offsets.
+(default)   in a desktop window where there is a display (as --desktop), else headless
+--desktop   in a GLFW window: the mirror or top view and the prompts (ImGui); with no display
+            it says so and runs headless
+--headless  no window: a picture of each step, drawn on the Vulkan device there is (lavapipe
             without a GPU): step1_tpose.png ... step4_walkin_top.png
-            (default ./fitted-avatars-session)
---xr --headless  the same flow live through the OpenXR loader, with whatever runtime
+--avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
+--out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and the
+            pictures (default ./fitted-avatars-session)
+--profile IN.json  skip calibration: print what the profile holds, fit the avatar, the
+            simulated user's arms and legs exercises into DIR/recording.csv, and the pictures
+            the profile allows (step3_fitted_avatar.png; exercise_arms.png and
+            exercise_legs.png when it has a walk-in)
+--redo STEP with --profile: redo one step, 1 (T-pose), 2a, 2b, 2c or 4 (walk-in): a T-pose
+            (not for 4), that exercise alone, the others kept from IN.json, the skeleton
+            fitted and the walk-in taken again; IN.json is rewritten (atomically)
+--xr --headless  the flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
             fitted-avatars-simulator.json beside this program, README "OpenXR and the
             simulator runtime") in a headless session (XR_MND_headless): prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
             calibration ends; exit status 1 with the XrResult when no runtime can be loaded
---xr without --headless, --profile: not joined to the session yet (README, "Status")
-The window's environment: FITTED_AVATARS_SIM_PACE=fast (0.2 s of the simulated user a frame),
-FITTED_AVATARS_DESKTOP_EXIT=calibrated (close once the profile is saved),
-FITTED_AVATARS_WINDOW=WxH (default 1280x720), FA_VULKAN_VALIDATION=1.
+--xr without --headless: the headset view is not joined to the session yet (README, "Status")
+Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
+FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
+FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time).
 )";
 
 namespace {
@@ -73,10 +84,154 @@ void printBody(const Profile& p, const CalibrationTruth& t, const CalibrationErr
     std::printf("  roles             %s\n", e.rolesRight ? "all right" : "WRONG");
 }
 
+
+// FITTED_AVATARS_SIM_SEED (as the simulator runtime reads it): which simulated user; default 1.
+std::uint64_t simulatedUserSeed() {
+    const char* v = std::getenv("FITTED_AVATARS_SIM_SEED");
+    if (!v || !*v) return 1;
+    char* end = nullptr;
+    const unsigned long long seed = std::strtoull(v, &end, 10);
+    if (*end || v[0] == '-') throw InputError(std::string("FITTED_AVATARS_SIM_SEED: '") + v + "' is not a seed (0, 1, 2, ...)");
+    return seed;
+}
+
+// FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...]: the simulated user's device of that role
+// (head, left_hand, right_hand, root, left_foot, right_foot) has no rows for that long.
+std::vector<SimOutage> simulatedOutages() {
+    const char* v = std::getenv("FITTED_AVATARS_SIM_DROPOUT");
+    std::vector<SimOutage> out;
+    if (!v || !*v) return out;
+    std::string all = v;
+    size_t pos = 0;
+    while (pos <= all.size()) {
+        const size_t comma = std::min(all.find(',', pos), all.size());
+        const std::string item = all.substr(pos, comma - pos);
+        char role[32] = {};
+        double start = 0, seconds = 0;
+        char extra = 0;
+        bool ok = std::sscanf(item.c_str(), "%31[a-z_]:%lf:%lf%c", role, &start, &seconds, &extra) == 3 &&
+                  std::isfinite(start) && std::isfinite(seconds) && start >= 0 && seconds > 0;
+        SimOutage o;
+        bool known = false;
+        for (int part = 0; part < kBodyPartCount && ok; ++part)
+            if (std::string(role) == bodyPartName(static_cast<BodyPart>(part))) {
+                o.part = static_cast<BodyPart>(part);
+                known = true;
+            }
+        if (!ok || !known)
+            throw InputError("FITTED_AVATARS_SIM_DROPOUT: '" + item +
+                             "' is not ROLE:START:SECONDS (ROLE head, left_hand, right_hand, root, left_foot or "
+                             "right_foot; seconds positive)");
+        o.start = start;
+        o.seconds = seconds;
+        out.push_back(o);
+        pos = comma + 1;
+    }
+    return out;
+}
+
+void printExerciseTimes(const GuidedSessionResult& r) {
+    std::string parts;
+    for (const ExerciseTime& e : r.exercises)
+        parts += formatText("%s%s %.1f s", parts.empty() ? "" : ", ", calibrationStepLabel(e.step), e.seconds);
+    std::printf("exercise time: %.1f s (%s); the whole calibration %.1f s from the first prompt to the walk-in press",
+                r.exerciseSeconds, parts.empty() ? "no exercise" : parts.c_str(), r.calibrationSeconds);
+    if (r.pauses) std::printf(", pauses left out (%d, %.1f s)", r.pauses, r.pausedSeconds);
+    std::printf("\n");
+}
+
+std::filesystem::path makeOut(const std::filesystem::path& out) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
+    return out;
+}
+
+int drawPictures(const GuidedSessionResult& r, const Profile& profile, const Avatar& avatar,
+                 const std::string& avatarName, const std::filesystem::path& out, std::optional<CalibrationStep> redo = {}) {
+    // A redone step has the pictures of the steps that ran: its own, the T-pose before it (not
+    // for the walk-in alone), the fitted avatar and the walk-in.
+    std::set<std::string> only;
+    if (redo) {
+        only = {"step3_fitted_avatar.png", "step4_walkin_mirror.png", "step4_walkin_top.png"};
+        if (*redo != CalibrationStep::WalkIn) only.insert("step1_tpose.png");
+        if (*redo == CalibrationStep::ArmCircles) only.insert("step2a_arm_circles.png");
+        if (*redo == CalibrationStep::HeadRotations) only.insert("step2b_head_rotations.png");
+        if (*redo == CalibrationStep::LegSwings) only.insert("step2c_leg_swings.png");
+    }
+    try {
+        for (const StepPicture& p : writeStepPictures(r.recording, profile, avatar, avatarName, r.times, out, only))
+            std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
+    } catch (const render::GpuError& e) {
+        std::fprintf(stderr, "fitted-avatars session: the profile is saved, but no pictures: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}
+
+const auto kPrint = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
+
+// Steps 3 and 4 on the session's calibration, the profile and recording saved, the body and
+// the exercise time printed; with pictures, a picture of each step.
+int saveCalibration(const GuidedSessionResult& r, const std::filesystem::path& out, const Avatar& avatar,
+                    const std::string& avatarName, bool pictures) {
+    makeOut(out);
+    writeRecording(out / "recording.csv", r.recording);
+    Profile profile = r.profile;
+    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, kPrint);
+    writeProfile(out / "profile.json", profile);  // saved the moment calibration ends
+    for (const PlausibilityWarning& w : checkPlausibility(profile))
+        std::printf("%s\n", warningLine(w, (out / "profile.json").string()).c_str());
+    if (r.truth) printBody(profile, *r.truth, compareWithTruth(profile, *r.truth));
+    std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
+    const int status = pictures ? drawPictures(r, profile, avatar, avatarName, out) : 0;
+    printExerciseTimes(r);
+    return status;
+}
+
+int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& out, const Avatar& avatar,
+              const std::string& avatarName) {
+    std::printf("fitted-avatars: running headless with the simulated user\n");
+    return saveCalibration(runGuidedSession(session, kPrint), out, avatar, avatarName, true);
+}
+
+// --profile FILE --redo STEP: that step's exercise alone, then steps 3 and 4 again, FILE rewritten.
+int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& file, const std::filesystem::path& out,
+             const Avatar& avatar, const std::string& avatarName) {
+    const Profile& before = *session.previous;
+    std::printf("fitted-avatars: redoing step %s of %s, headless with the simulated user\n",
+                calibrationStepLabel(*session.redo), file.c_str());
+    GuidedSessionResult r = runGuidedSession(session, kPrint);
+    makeOut(out);
+    writeRecording(out / "recording.csv", r.recording);
+    Profile profile = r.profile;
+    // A profile from before the T-pose record cannot carry the measured joints to the walk-in:
+    // its offsets are taken where the avatar stood, as the paper does.
+    const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
+    if (!profile.tpose) std::printf("the profile has no T-pose record: walk-in offsets as the paper takes them\n");
+    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, mode, kPrint);
+    writeProfile(file, profile);  // atomically: the old profile stays whole until the new one is
+    const Measurements& a = before.measurements;
+    const Measurements& b = profile.measurements;
+    std::printf("\nmeasurements before -> after\n");
+    std::printf("  eye height        %.3f -> %.3f m\n", a.eyeHeight, b.eyeHeight);
+    std::printf("  arm length        %.3f / %.3f -> %.3f / %.3f m\n", a.armLengthLeft, a.armLengthRight, b.armLengthLeft,
+                b.armLengthRight);
+    std::printf("  shoulder width    %.3f -> %.3f m\n", a.shoulderWidth, b.shoulderWidth);
+    std::printf("  torso, neck, eyes %.3f, %.3f, %.3f -> %.3f, %.3f, %.3f m\n", a.torsoLength, a.neckLength,
+                a.eyesLength, b.torsoLength, b.neckLength, b.eyesLength);
+    for (const PlausibilityWarning& w : checkPlausibility(profile)) std::printf("%s\n", warningLine(w, file.string()).c_str());
+    std::printf("\nrewrote %s; wrote %s\n", file.c_str(), (out / "recording.csv").c_str());
+    const int status = drawPictures(r, profile, avatar, avatarName, out, session.redo);
+    printExerciseTimes(r);
+    return status;
+}
+
 }  // namespace
 
 int runSession(const VerbArgs& argv) {
-    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--out"}, {"--xr", "--desktop", "--headless"});
+    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out"},
+                         {"--xr", "--desktop", "--headless"});
     if (args.help()) {
         std::fputs(kSessionHelp, stdout);
         return 0;
@@ -87,51 +242,46 @@ int runSession(const VerbArgs& argv) {
         return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                                      .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
     }
-    if (args.has("--xr") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate) and "
-                             "--profile are not implemented yet; run --xr --headless, --desktop, or headless "
-                             "with the simulated user\n");
+    if (args.has("--xr")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate or --profile) is not "
+                             "implemented yet; run --xr --headless, or --desktop, or headless with the simulated user\n");
         return 1;
+    }
+    if (args.has("--desktop") && (args.has("--headless") || args.has("--profile")))
+        throw UsageError("--desktop runs the calibration in a window: not with --headless or --profile");
+    if (args.has("--redo") && !args.has("--profile")) throw UsageError("--redo needs --profile FILE, the profile to redo a step of");
+    if (args.has("--profile") && !args.has("--redo")) {
+        return runProfileSession({.profile = *args.value("--profile"),
+                                  .out = args.value("--out").value_or("fitted-avatars-session"),
+                                  .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                                  .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
+                                                                 : SimulatedBody{}});
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
-    const Avatar avatar = resolveAvatar(avatarName);
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
-    const SimulatedBody body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
-
-    // With no choice made, a window where there is a display (README, "The desktop session").
-    if (!args.has("--headless")) {
-        if (const std::optional<int> status = runDesktopSession({out, avatarName, &avatar, body})) return *status;
-        std::printf("fitted-avatars: no display to open a window on, running headless with the simulated user\n");
-    } else {
-        std::printf("fitted-avatars: headless, with the simulated user\n");
+    GuidedSessionOptions session;
+    session.body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
+    session.seed = simulatedUserSeed();
+    session.simulation.outages = simulatedOutages();
+    std::optional<Profile> previous;
+    if (auto redo = args.value("--redo")) {
+        session.redo = parseRedoStep(*redo);
+        if (!session.redo)
+            throw UsageError("--redo '" + *redo + "' is not a step with something to redo: 1, 2a, 2b, 2c or 4 (step 3 "
+                             "is redone with each of them)");
+        previous = readProfile(*args.value("--profile"));
+        session.previous = &*previous;
     }
-    const Simulation sim = simulate(SimScript::Calibration, body, 1);
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
-    writeRecording(out / "recording.csv", sim.recording);
-
-    auto print = [](const std::string& line) { std::printf("%s\n", line.c_str()); };
-    StepTimes times;
-    // Noted with the flow: the step pictures draw step 2's point clouds and spheres (Fig. 5).
-    Profile profile = calibrateRecording(sim.recording, {}, print,
-                                         [&](CalibrationStep s, double t, const CalibrationFlow& f) { times.note(s, t, f); });
-    coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
-    writeProfile(out / "profile.json", profile);  // saved the moment calibration ends
-    for (const PlausibilityWarning& w : checkPlausibility(profile))
-        std::printf("warning: %s; repeat step %s\n", w.message.c_str(), w.repeatStep.c_str());
-    printBody(profile, sim.calibration, compareWithTruth(profile, sim.calibration));
-    std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
-
-    // A picture of each step, as the user would have seen it in the mirror.
-    try {
-        for (const StepPicture& p : writeStepPictures(sim.recording, profile, avatar, avatarName, times, out))
-            std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
-    } catch (const render::GpuError& e) {
-        std::fprintf(stderr, "fitted-avatars session: the profile is saved, but no pictures: %s\n", e.what());
-        return 1;
+    const Avatar avatar = resolveAvatar(avatarName);
+    // cli.md: with no runtime, a desktop window; with no display either, headless.
+    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+    if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
+        return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r) {
+            return saveCalibration(r, out, avatar, avatarName, false);
+        }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName);
     }
-    return 0;
+    return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
+                    : calibrate(session, out, avatar, avatarName);
 }
 
 }  // namespace fa

@@ -56,6 +56,8 @@ fa_test(skinning_test)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.
 if(FA_BENCHMARKS)
+  add_executable(session-exercise-time bench/session_exercise_time.cpp)
+  target_link_libraries(session-exercise-time PRIVATE fa_app)
   add_executable(calibration-accuracy bench/calibration_accuracy.cpp)
   target_link_libraries(calibration-accuracy PRIVATE fa_engine fa_calibration)
   add_executable(avatar-accuracy bench/avatar_accuracy.cpp)
@@ -72,6 +74,11 @@ add_subdirectory(fuzz)
 
 target_compile_definitions(cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(cli_test fitted-avatars)
+# The session with a saved profile, a step redone, dropouts, prompts (issue 7): draws pictures.
+fa_test(session_cli_test ${fa_vulkan_test_properties})
+target_link_libraries(session_cli_test PRIVATE fa::json)
+target_compile_definitions(session_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(session_cli_test fitted-avatars)
 
 # make-avatar: the procedural avatars, their .glb and the verb.
 fa_test(procedural_avatar_test)
@@ -165,6 +172,10 @@ else()
 endif()
 fa_test(recorded_moment_test)
 target_link_libraries(recorded_moment_test PRIVATE fa_render)
+
+# The guided session with the prompted simulated user (issue 7): no pictures, no Vulkan.
+fa_test(guided_session_test)
+target_link_libraries(guided_session_test PRIVATE fa_app)
 
 # The headless session's step pictures (issue 7), on lavapipe with the validation layer.
 fa_test(session_pictures_test ${fa_vulkan_test_properties})

@@ -28,8 +28,8 @@ TEST_F(DesktopSession, WindowCalibratesToTheProfileOfItsRecording) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
     const auto r = runWithEnv(kScripted, "session --desktop --out " + path("s"), dir, "desktop");
     ASSERT_EQ(r.status, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("in a window"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("profile saved"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("in a desktop window"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("exercise time: "), std::string::npos) << r.out;  // the prompted user's
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
     // No pictures in the window session: the window was what the user saw.
     EXPECT_FALSE(std::filesystem::exists(dir / "s" / "step1_tpose.png"));
@@ -57,7 +57,7 @@ TEST_F(DesktopSession, BadWindowSizeIsNamed) {
 TEST_F(DesktopSession, NoDisplayFallsBackToHeadless) {
     const auto r = runWithEnv("env -u DISPLAY -u WAYLAND_DISPLAY ", "session --desktop --out " + path("s"), dir, "nodisplay");
     ASSERT_EQ(r.status, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("no display"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("running headless instead"), std::string::npos) << r.out;
     EXPECT_TRUE(std::filesystem::exists(dir / "s" / "profile.json"));
     EXPECT_TRUE(std::filesystem::exists(dir / "s" / "step4_walkin_top.png"));
 }
