@@ -221,6 +221,7 @@ TEST(RecordingPlayback, SlicedPlaybackGivesTheWholeRecordingsProfile) {
     EXPECT_LE(part.time(), 0.5);
     EXPECT_GT(part.framesFed(), 0u);
     EXPECT_LT(part.framesFed(), sim.recording.frames.size());
+}
 
 // The frames between a `pause` and a `resume` event do not count: a recording whose paused
 // frames are garbage (the hands a metre off) calibrates exactly as one without those frames,
