@@ -2,6 +2,7 @@
 # simulated user).
 add_library(fa_engine STATIC
   accuracy_evaluation.cpp
+  affine_products.cpp
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp

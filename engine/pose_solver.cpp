@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "affine_products.h"
 #include "error.h"
 #include "two_bone_ik.h"
 
@@ -76,6 +77,7 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         chainJoint_.push_back(j);
         chainRestModel_.push_back({rotationOf(rest[j]), positionOf(rest[j])});
     }
+    if (count > 65535) throw InputError("pose solver: more than 65535 joints");
     if (chainJoint_.size() > size_t(kMaxChainJoints))
         throw InputError("pose solver: more than " + std::to_string(kMaxChainJoints) +
                          " joints between the root and the head, hands and feet");
@@ -126,6 +128,11 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         while (a >= 0 && !onChain[a]) a = joints[a].parent;
         const glm::dmat4 relative = a < 0 ? rest[j] : glm::inverse(rest[a]) * rest[j];
         offChain_.push_back({j, a < 0 ? kMaxChainJoints : chainOf[a], relative, glm::mat4(relative)});
+        if (a >= 0) {
+            offJoint_.push_back(static_cast<std::uint16_t>(j));
+            offAnchorJoint_.push_back(static_cast<std::uint16_t>(a));
+            offRelativeF_.push_back(glm::mat4(relative));
+        }
     }
 
     // Where fill() places each chain joint from: its nearest ancestor that a step turns (a spine
@@ -342,10 +349,17 @@ void PoseSolver::writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) con
     for (size_t c = 0; c < chainJoint_.size(); ++c) out[chainJoint_[c]] = matrixOf<T>(w[c].rotation, w[c].position);
     const glm::mat<4, 4, T> place = matrixOf<T>(w[kMaxChainJoints].rotation, w[kMaxChainJoints].position);
     for (const OffChain& o : offChain_) {
-        const glm::mat<4, 4, T>& anchor = o.anchor == kMaxChainJoints ? place : out[chainJoint_[o.anchor]];
-        if constexpr (std::is_same_v<T, float>) out[o.joint] = affineProduct(anchor, o.relativeF);
-        else out[o.joint] = affineProduct(anchor, o.relative);
+        if constexpr (std::is_same_v<T, float>) {
+            // Those hanging from a chain joint go in one batch below.
+            if (o.anchor == kMaxChainJoints) out[o.joint] = affineProduct(place, o.relativeF);
+        } else {
+            const glm::dmat4& anchor = o.anchor == kMaxChainJoints ? place : out[chainJoint_[o.anchor]];
+            out[o.joint] = affineProduct(anchor, o.relative);
+        }
     }
+    if constexpr (std::is_same_v<T, float>)
+        multiplyAffine(out.data(), offAnchorJoint_.data(), offRelativeF_.data(), out.data(), offJoint_.data(),
+                       offJoint_.size());
 }
 
 void PoseSolver::solve(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out_model) const {

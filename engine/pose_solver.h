@@ -12,6 +12,7 @@
 // bones) is rigid to its nearest chain ancestor and is placed once, at the end, from a rest
 // transform relative to that ancestor. No allocation per frame.
 #include <array>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -93,6 +94,10 @@ private:
         glm::mat4 relativeF; // the same, float
     };
     std::vector<OffChain> offChain_;
+    // The float path's products for the off-chain joints anchored at a chain joint, in the form
+    // multiplyAffine() takes: out[offJoint_[i]] = out[offAnchorJoint_[i]] * offRelativeF_[i].
+    std::vector<std::uint16_t> offJoint_, offAnchorJoint_;
+    std::vector<glm::mat4> offRelativeF_;
 };
 
 }  // namespace fa

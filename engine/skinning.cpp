@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "affine_products.h"
+
 namespace fa {
 namespace {
 
@@ -50,19 +52,16 @@ SkinningPalette::SkinningPalette(const FittedSkeleton& fitted, const std::vector
 void SkinningPalette::run(std::span<const glm::mat4> jointModel, std::span<glm::mat4> out_palette) const {
     if (jointModel.size() != bindSide_.size() || out_palette.size() != bindSide_.size())
         throw std::logic_error("SkinningPalette::run: spans are not jointCount() long");
-    // Column k of a * b is a's columns weighted by b's column k. With both affine (last rows
-    // 0 0 0 1) a's translation enters only the last column, and the last row needs no work:
-    // a quarter fewer products than the general case.
+    // Affine binds (every avatar's, in practice) take the batched product, which skips the last
+    // row; a projective one keeps the general product.
+    if (affine_) {
+        multiplyAffine(jointModel.data(), nullptr, bindSide_.data(), out_palette.data(), nullptr, bindSide_.size());
+        return;
+    }
     for (size_t j = 0; j < bindSide_.size(); ++j) {
         const glm::mat4& a = jointModel[j];
         const glm::mat4& b = bindSide_[j];
-        glm::mat4& r = out_palette[j];
-        if (affine_) {
-            for (int k = 0; k < 3; ++k) r[k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2];
-            r[3] = a[0] * b[3][0] + a[1] * b[3][1] + a[2] * b[3][2] + a[3];
-        } else {
-            for (int k = 0; k < 4; ++k) r[k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2] + a[3] * b[k][3];
-        }
+        for (int k = 0; k < 4; ++k) out_palette[j][k] = a[0] * b[k][0] + a[1] * b[k][1] + a[2] * b[k][2] + a[3] * b[k][3];
     }
 }
 
