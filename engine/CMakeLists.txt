@@ -14,6 +14,7 @@ add_library(fa_engine STATIC
   joints_csv.cpp
   mesh_simplify.cpp
   pose_solver.cpp
+  pose_solver_turns.cpp
   procedural_avatar.cpp
   procedural_body.cpp
   procedural_field.cpp

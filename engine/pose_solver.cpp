@@ -7,47 +7,15 @@
 
 #include "affine_products.h"
 #include "error.h"
+#include "pose_solver_turns.h"
 #include "two_bone_ik.h"
 
 namespace fa {
 namespace {
 
-const Quat kIdentity(1, 0, 0, 0);
 
 Quat rotationOf(const glm::dmat4& m) { return glm::normalize(glm::quat_cast(glm::dmat3(m))); }
 Vec3 positionOf(const glm::dmat4& m) { return Vec3(m[3]); }
-
-// q^t for a unit q with w >= 0 (what shortestArc gives) and t one of the spine's shares 1, 1/2
-// and 1/3 (any other t: one atan2 and a sine and cosine): the same axis, t times the angle.
-// glm::slerp(identity, q, t) written out for speed without its acos and three sines, because
-// the spine's nine turns a frame are one serial chain. With half angle a (cos a = w,
-// sin a = |v|), q^t = (cos ta, v sin ta / sin a):
-//   t = 1/2: cos(a/2) = sqrt((1 + w) / 2) and sin(a/2) / sin a = 1 / (2 cos(a/2));
-//   t = 1/3: y = cos(a/3) solves 4y^3 - 3y = w (the triple-angle formula) on [cos(pi/6), 1],
-//            and sin(a/3) / sin a = 1 / (3 - 4 sin^2(a/3)) = 1 / (4y^2 - 1).
-// Newton's method on the cubic from a second-order start (error at most 0.007 at a = pi/2,
-// about (1 - w)^3 for small turns) converges to rounding in three steps.
-Quat fractionOf(const Quat& q, double t) {
-    if (t == 1.0) return q;
-    const Vec3 v(q.x, q.y, q.z);
-    if (t == 0.5) {
-        const double y = std::sqrt(0.5 * (1.0 + q.w));
-        const Vec3 u = v * (0.5 / y);
-        return Quat(y, u.x, u.y, u.z);
-    }
-    if (std::abs(t - 1.0 / 3.0) < 1e-15) {
-        const double e = 1.0 - q.w;
-        double y = 1.0 - e / 9.0 - 4.0 * e * e / 243.0;
-        for (int step = 0; step < 3; ++step) y -= (4.0 * y * y * y - 3.0 * y - q.w) / (12.0 * y * y - 3.0);
-        const Vec3 u = v * (1.0 / (4.0 * y * y - 1.0));
-        return Quat(y, u.x, u.y, u.z);
-    }
-    const double s = glm::length(v);  // sin(half angle)
-    if (!(s > 1e-300)) return kIdentity;
-    const double half = t * std::atan2(s, q.w);
-    const Vec3 axis = v * (std::sin(half) / s);
-    return Quat(std::cos(half), axis.x, axis.y, axis.z);
-}
 
 }  // namespace
 
@@ -282,18 +250,30 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
     const Pose& hmd = devices[index(BodyPart::Head)];
     const Vec3 userHeadCentre = transformPoint(hmd, headCentreInHmd_);
     const Quat headRotation = glm::normalize(hmd.rotation * headFromHmd_);
+    // Within a pass the head centre is rigid to the top spine joint: it is carried by each turn
+    // with the head's offset to it (headOffset, turned as the pass turns), and the next pass
+    // starts from it with that offset put back as the HMD has it. Each turn's vectors wait only
+    // on the turn's two scalars (engine/pose_solver_turns.h); the joints' rotations, which no
+    // later turn reads, follow off that chain.
     const int* spine = spineTargets_.data();
     const Rigid& top = w[spine[n - 1]];
+    const Vec3 headOffset = headRotation * headCentreInHead_;
+    Vec3 headCentre = top.position + top.rotation * headInTop_ + headOffset;
     for (int pass = 0; pass < 3; ++pass) {
-        Vec3 headCentre = top.position + top.rotation * headInTop_ + headRotation * headCentreInHead_;
+        Vec3 carriedOffset = headOffset;
         for (size_t k = 0; k < n; ++k) {
             const Vec3 pivot = w[spine[k]].position;
-            const Quat full = shortestArc(headCentre - pivot, userHeadCentre - pivot);
-            const Quat turn = fractionOf(full, 1.0 / double(n - k));
-            w[spine[k]].rotation = turn * w[spine[k]].rotation;
-            turnAbout(w, spine + k + 1, spine + n, turn, pivot);
-            headCentre = pivot + turn * (headCentre - pivot);
+            const Vec3 fromPivot = headCentre - pivot;
+            const spine::Turn turn = spine::shareOfArc(fromPivot, userHeadCentre - pivot, int(n - k) - 1);
+            w[spine[k]].rotation = turn.q * w[spine[k]].rotation;
+            for (size_t j = k + 1; j < n; ++j) {
+                w[spine[j]].position = pivot + turn.apply(w[spine[j]].position - pivot);
+                w[spine[j]].rotation = turn.q * w[spine[j]].rotation;
+            }
+            headCentre = pivot + turn.apply(fromPivot);
+            carriedOffset = turn.apply(carriedOffset);
         }
+        headCentre += headOffset - carriedOffset;
         if (legsBeforeSpine_ && pass < 2) jobs[2 + pass].Run();  // a degenerate frame keeps the chain
     }
     w[head_].position = top.position + top.rotation * headInTop_;
