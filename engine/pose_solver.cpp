@@ -204,8 +204,10 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
     std::array<TwoBoneIkJob, 4> jobs;
     std::array<Quat, 4> endRotation;
     const BodyPart ends[4] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot};
-    auto turned = [&](int c, const Vec3& modelDirection) {  // c's turn from rest, on a model direction
-        return glm::normalize(w[c].rotation * glm::conjugate(chainRestModel_[c].rotation) * modelDirection);
+    // c's turn from rest, on a model direction: unit to rounding, which is all the poles need
+    // (no normalisation to wait for before the arms' IK).
+    auto turned = [&](int c, const Vec3& modelDirection) {
+        return w[c].rotation * glm::conjugate(chainRestModel_[c].rotation) * modelDirection;
     };
     auto setUp = [&](int l, const Vec3& pole) {
         fill(w, limbs_[l]);

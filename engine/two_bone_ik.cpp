@@ -51,21 +51,34 @@ Quat shortestArc(const Vec3& from, const Vec3& to, const Vec3& preferredAxis) {
     return glm::normalize(shortestArc(-from, to, axis) * flip);
 }
 
+// A rotation as an unnormalised quaternion q and 1 / |q|^2: what the solve needs of its turns
+// on the way to the end joint, where normalising each would put a square root in that chain.
+struct Arc {
+    Quat q;
+    double inverseNorm2;
+    // v + (2 / |q|^2) (w (u x v) + u x (u x v)), u the vector part: q v q* / |q|^2.
+    Vec3 apply(const Vec3& v) const {
+        const Vec3 u(q.x, q.y, q.z);
+        const Vec3 uv = glm::cross(u, v);
+        return v + (2.0 * inverseNorm2) * (q.w * uv + glm::cross(u, uv));
+    }
+    Quat unit() const { return q * std::sqrt(inverseNorm2); }
+};
+
 // The same for `from` and `to` of lengths `fromLength` and `toLength` (not zero), the case every
 // frame meets: with unit f and t the bisector form above is proportional to (1 + f . t, f x t),
-// so (|from||to| + from . to, from x to) normalised is the same rotation, for one square root
-// instead of two, and no unit vectors to make first. Near a half turn the cancellation in the first term costs
-// accuracy, so the split above takes over there, at the same threshold.
-Quat shortestArcBetween(const Vec3& from, double fromLength, const Vec3& to, double toLength,
-                        const Vec3& preferredAxis) {
+// so (|from||to| + from . to, from x to) is the same rotation, unnormalised, with no unit vectors
+// to make first. Near a half turn the cancellation in the first term costs accuracy, so the
+// split above takes over there, at the same threshold.
+Arc arcBetween(const Vec3& from, double fromLength, const Vec3& to, double toLength, const Vec3& preferredAxis) {
     const double lengths = fromLength * toLength;
     const Vec3 half = from * toLength + to * fromLength;  // lengths * (f + t)
     if (glm::dot(half, half) > 1e-6 * lengths * lengths) {
         const Vec3 axis = glm::cross(from, to);
         const Quat q(lengths + glm::dot(from, to), axis.x, axis.y, axis.z);
-        return q * (1.0 / std::sqrt(glm::dot(q, q)));
+        return {q, 1.0 / glm::dot(q, q)};
     }
-    return shortestArc(from / fromLength, to / toLength, preferredAxis);
+    return {shortestArc(from / fromLength, to / toLength, preferredAxis), 1.0};
 }
 
 }  // namespace
@@ -165,14 +178,16 @@ bool TwoBoneIkJob::Run() {
     // The second bone's wanted direction is the plan's (newLower, length b by construction),
     // not the new end less the rotated middle, which equals it to rounding but would wait for
     // the root's turn to be applied and then for a square root of its own.
-    rootRotation = shortestArcBetween(upper, a, newUpper, a, bendNormal);
-    const Vec3 newMiddle = root + rootRotation * upper;
-    const Vec3 carriedLower = rootRotation * lower;
-    middleRotation = shortestArcBetween(carriedLower, b, newLower, b, bendNormal);
+    const Arc rootArc = arcBetween(upper, a, newUpper, a, bendNormal);
+    const Vec3 newMiddle = root + rootArc.apply(upper);
+    const Vec3 carriedLower = rootArc.apply(lower);
+    const Arc middleArc = arcBetween(carriedLower, b, newLower, b, bendNormal);
+    rootRotation = rootArc.unit();
+    middleRotation = middleArc.unit();
 
     // 6. Reached is judged on what the rotations actually do, not on the plan.
     solvedMiddle = newMiddle;
-    solvedEnd = newMiddle + middleRotation * carriedLower;
+    solvedEnd = newMiddle + middleArc.apply(carriedLower);
     const Vec3 miss = solvedEnd - target;
     reached = glm::dot(miss, miss) <= kReachTolerance * kReachTolerance;
     return true;
