@@ -52,10 +52,32 @@ __attribute__((target("avx2,fma"))) void avx2(const glm::mat4* a, const std::uin
         _mm256_storeu_ps(r + 8, r23);
     }
 }
+
+// The same with the whole product in one 16-wide register: each 128-bit lane holds one of b's
+// columns, and the in-lane permutes spread its entries as above. (The zero-masked forms with
+// every lane kept: GCC 12's plain ones start from an "undefined" register it then warns about.)
+__attribute__((target("avx512f"))) void avx512(const glm::mat4* a, const std::uint16_t* aIndex, const glm::mat4* b,
+                                                glm::mat4* out, const std::uint16_t* outIndex, std::size_t n) {
+    constexpr __mmask16 all = 0xFFFF;
+    for (std::size_t i = 0; i < n; ++i) {
+        const float* x = &a[aIndex ? aIndex[i] : i][0][0];
+        const __m512 y = _mm512_loadu_ps(&b[i][0][0]);
+        const __m512 x0 = _mm512_maskz_broadcast_f32x4(all, _mm_loadu_ps(x));
+        const __m512 x1 = _mm512_maskz_broadcast_f32x4(all, _mm_loadu_ps(x + 4));
+        const __m512 x2 = _mm512_maskz_broadcast_f32x4(all, _mm_loadu_ps(x + 8));
+        const __m512 x3 = _mm512_maskz_broadcast_f32x4(all, _mm_loadu_ps(x + 12));
+        __m512 r = _mm512_mul_ps(x0, _mm512_maskz_permute_ps(all, y, 0x00));
+        r = _mm512_fmadd_ps(x1, _mm512_maskz_permute_ps(all, y, 0x55), r);
+        r = _mm512_fmadd_ps(x2, _mm512_maskz_permute_ps(all, y, 0xAA), r);
+        r = _mm512_fmadd_ps(x3, _mm512_maskz_permute_ps(all, y, 0xFF), r);
+        _mm512_storeu_ps(&out[outIndex ? outIndex[i] : i][0][0], r);
+    }
+}
 #endif
 
 Kernel choose() {
 #ifdef FA_AFFINE_AVX2
+    if (__builtin_cpu_supports("avx512f")) return avx512;
     if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2;
 #endif
     return portable;
