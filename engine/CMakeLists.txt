@@ -2,6 +2,7 @@
 # simulated user).
 add_library(fa_engine STATIC
   accuracy_evaluation.cpp
+  affine_products.cpp
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp
@@ -13,6 +14,7 @@ add_library(fa_engine STATIC
   joints_csv.cpp
   mesh_simplify.cpp
   pose_solver.cpp
+  pose_solver_turns.cpp
   procedural_avatar.cpp
   procedural_body.cpp
   procedural_field.cpp
