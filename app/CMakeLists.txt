@@ -22,9 +22,10 @@ add_executable(fitted-avatars
   verb_session.cpp
   verb_simulate.cpp
   xr_session.cpp
+  xr_session_scene.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fitted-avatars PRIVATE fa_app fa_render fa_engine fa_xr fa_calibration fa::json)
+target_link_libraries(fitted-avatars PRIVATE fa_app fa_render_xr fa_render fa_engine fa_xr fa_calibration fa::json)
 # The simulator runtime and its manifest live beside the executable; build them with it.
 add_dependencies(fitted-avatars fitted-avatars-simulator)
 

@@ -31,8 +31,9 @@ PerBodyPart<Pose> devicesAt(const RoleSamples& samples, double time) {
     return samples.devices[k];
 }
 
-// The fitted avatar standing in its T-pose at the walk-in spot, waiting for the user (§3.4).
-std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
+}  // namespace
+
+std::vector<glm::mat4> waitingAvatarPalette(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
     const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted);
     const glm::dmat4 place = glm::translate(glm::dmat4(1.0), Vec3(spot.x, 0.0, spot.z)) *
                              glm::mat4_cast(glm::angleAxis(glm::radians(spot.yawDeg), Vec3(0, 1, 0)));
@@ -42,8 +43,6 @@ std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profil
     for (const glm::dmat4& j : skinningPalette(world, fitted, avatar.inverseBind)) palette.emplace_back(j);
     return palette;
 }
-
-}  // namespace
 
 void StepTimes::note(CalibrationStep ended, double time) {
     switch (ended) {
@@ -92,7 +91,7 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
     for (const Planned& p : plan) {
         std::vector<glm::mat4> palette;
         PerBodyPart<Pose> devices = devicesAt(samples, p.picture.time);
-        if (p.avatar == Planned::Waiting) palette = waitingAtSpot(avatar, profile, spot);
+        if (p.avatar == Planned::Waiting) palette = waitingAvatarPalette(avatar, profile, spot);
         if (p.avatar == Planned::Posed) {
             render::RecordedMoment m = render::recordedMoment(recording, "the session's recording", profile,
                                                               "the session's profile", avatar, avatarName, p.picture.time);

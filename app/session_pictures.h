@@ -32,6 +32,10 @@ struct StepPicture {
     double time = 0;      // seconds into the recording
 };
 
+// The fitted avatar standing in its T-pose at the walk-in spot, waiting for the user (§3.4):
+// its skinning palette in stage space. Also what the live session shows in step 4.
+std::vector<glm::mat4> waitingAvatarPalette(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot);
+
 // Renders and writes every picture into `dir` (each file atomically). `avatar` must be the
 // avatar the profile's offsets name. Returns what was written; throws render::GpuError (a
 // std::runtime_error) when there is no Vulkan device, or when FA_VULKAN_VALIDATION is set and

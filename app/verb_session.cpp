@@ -35,14 +35,16 @@ walk-in offsets.
             with the simulated user, a picture of each step, drawn headless on the Vulkan
             device there is (lavapipe without a GPU): step1_tpose.png ... step4_walkin_top.png
             (default ./fitted-avatars-session)
---xr --headless  the same flow live through the OpenXR loader, with whatever runtime
+--xr        the same flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
             fitted-avatars-simulator.json beside this program, README "OpenXR and the
-            simulator runtime") in a headless session (XR_MND_headless): prints each step as it
+            simulator runtime"), drawn for each eye through XR_KHR_vulkan_enable2: the room,
+            the mirror, the devices and, from step 3, the avatar. Prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
-            calibration ends; exit status 1 with the XrResult when no runtime can be loaded
---xr without --headless, --desktop, --profile: the headset view and the window are not
-            joined to the session yet (README, "Status")
+            calibration ends; exit status 1 with the XrResult when no runtime can be loaded.
+            FA_VULKAN_VALIDATION=1: the Vulkan validation layer on, any message fails it
+--xr --headless  the same in a headless session (XR_MND_headless), nothing drawn
+--desktop, --profile: the window is not joined to the session yet (README, "Status")
 )";
 
 namespace {
@@ -73,15 +75,14 @@ int runSession(const VerbArgs& argv) {
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
-    if (args.has("--xr") && args.has("--headless") && !args.has("--desktop") && !args.has("--profile") &&
-        !args.has("--simulate")) {
-        return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
-                                     .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
+    if (args.has("--xr") && !args.has("--desktop") && !args.has("--profile") && !args.has("--simulate")) {
+        return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
+                             .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                             .headless = args.has("--headless")});
     }
     if (args.has("--xr") || args.has("--desktop") || args.has("--profile")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate), --desktop and "
-                             "--profile are not implemented yet; run --xr --headless, or headless with the "
-                             "simulated user\n");
+        std::fprintf(stderr, "fitted-avatars session: --xr with --simulate, --desktop and --profile are not "
+                             "implemented yet; run --xr [--headless], or headless with the simulated user\n");
         return 1;
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);

@@ -1,10 +1,12 @@
 // The guided calibration, live: the OpenXR program's frame loop feeds the devices at each
 // predicted display time to the recording and to the calibration flow, until the flow is done
-// (then the session asks the runtime to end) or the runtime ends the session.
+// (then the session asks the runtime to end) or the runtime ends the session. Rendered, the
+// graphics plugin draws the live stage (xr_session_scene.h) for each eye every frame.
 #include "xr_session.h"
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 
 #include "avatar_coupling.h"
@@ -18,6 +20,8 @@
 #include "xr_device_source.h"
 #include "xr_input.h"
 #include "xr_program.h"
+#include "xr_session_scene.h"
+#include "xr_vulkan_plugin.h"
 
 namespace fa {
 namespace {
@@ -32,18 +36,41 @@ int fail(const std::string& line) {
     return 1;
 }
 
+// FA_VULKAN_VALIDATION, as for the headless session's pictures: the Vulkan validation layer on
+// the instance the runtime creates, and the session fails on anything it reports.
+bool vulkanValidationRequested() {
+    const char* v = std::getenv("FA_VULKAN_VALIDATION");
+    return v && *v && std::string(v) != "0";
+}
+
+// How long the calibrated avatar is shown on the user before the session ends.
+constexpr XrTime kShowCalibratedNs = 1'000'000'000;
+
 }  // namespace
 
-int runXrHeadlessSession(const XrSessionOptions& options) {
-    const Skeleton avatar = resolveAvatarSkeleton(options.avatarName);
+int runXrSession(const XrSessionOptions& options) {
+    const bool rendered = !options.headless;
+    // Rendering needs the avatar's mesh; headless only its skeleton (step 3).
+    std::optional<Avatar> avatar;
+    if (rendered) avatar = resolveAvatar(options.avatarName);
+    const Skeleton skeleton = rendered ? avatar->skeleton : resolveAvatarSkeleton(options.avatarName);
     const std::filesystem::path recordingPath = options.out / "recording.csv";
     std::optional<CalibrationFlow> flow;
+    std::optional<Profile> profile;
     try {
+        // Declared before the program, so that it outlives the session (its swapchains are the
+        // session's, its Vulkan device is under them).
+        render::XrVulkanPlugin plugin({.avatar = avatar ? &*avatar : nullptr, .validation = vulkanValidationRequested()});
         // What the runtime or an API layer complains of goes to stderr as it comes.
-        xr::Program program({.applicationName = "fitted-avatars", .graphics = nullptr, .debugMessenger = true,
-                             .log = print,
+        xr::Program program({.applicationName = "fitted-avatars", .graphics = rendered ? &plugin : nullptr,
+                             .debugMessenger = true, .log = print,
                              .debugLog = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }});
         program.createSession();
+        if (rendered) {
+            const render::GpuContext& gpu = *plugin.context();
+            print("Vulkan device (the runtime's choice): " + gpu.deviceName() +
+                  (gpu.validationEnabled() ? ", with VK_LAYER_KHRONOS_validation" : ""));
+        }
         xr::Input input(program, print);
         if (!input.hasTrackers())
             return fail("the OpenXR runtime '" + program.runtimeName() +
@@ -59,15 +86,19 @@ int runXrHeadlessSession(const XrSessionOptions& options) {
         const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
         char offset[96];
         std::snprintf(offset, sizeof offset, "%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z);
-        // Headless there is no avatar to show, so the walk-in spot is the format's default: the
-        // stage origin, facing -Z.
+        // The walk-in spot is the format's default, the stage origin facing -Z: headless there is
+        // no avatar to walk into, and rendered the avatar waits there (xr_session_scene.h).
         RecordingWriter writer(recordingPath,
-                               {{"source", "fitted-avatars session --xr --headless (" + program.runtimeName() + ")"},
+                               {{"source", std::string("fitted-avatars session --xr") + (rendered ? "" : " --headless") +
+                                               " (" + program.runtimeName() + ")"},
                                 {"wrist_offset", offset}},
                                wristOffset);
         flow.emplace(source.devices(), wristOffset, CalibrationOptions{}, print);
+        std::optional<LiveStage> stage;
+        if (rendered) stage.emplace(*avatar, options.avatarName, source.devices());
         print("stand in a T-pose and press a trigger");
         bool exitAsked = false;
+        std::optional<XrTime> calibratedAt;
         while (program.pollEvents()) {
             if (!program.sessionRunning()) {
                 // IDLE or waiting for READY: nothing to show, so do not spin.
@@ -75,19 +106,46 @@ int runXrHeadlessSession(const XrSessionOptions& options) {
                 continue;
             }
             const XrFrameState frame = program.beginFrame();
-            if (program.focused() && !flow->done()) {
+            if (program.focused()) {
                 if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
-                    writer.writeFrame(*f, source.devices());
-                    flow->addFrame(*f);
+                    if (!flow->done()) {
+                        writer.writeFrame(*f, source.devices());
+                        flow->addFrame(*f);
+                    }
+                    if (stage) stage->addFrame(*f);
                 }
             }
+            if (flow->done() && !profile) {
+                // Calibrated: the profile is saved at once, whatever happens to the session next.
+                profile = flow->profile();
+                coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
+                writeProfile(options.out / "profile.json", *profile);
+                std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
+                if (stage) stage->calibrated(*profile, wristOffset);
+                calibratedAt = frame.predictedDisplayTime;
+            }
+            if (stage && frame.shouldRender)
+                if (std::optional<render::RenderScene> scene = stage->scene(*flow)) plugin.setScene(std::move(*scene));
             program.endFrame(frame);
-            if (flow->done() && !exitAsked) {
+            // Rendered, the user sees the calibrated avatar on them in the mirror for a moment
+            // before the session ends; headless there is nothing to see.
+            const XrTime shown = rendered ? kShowCalibratedNs : 0;
+            if (calibratedAt && frame.predictedDisplayTime - *calibratedAt >= shown && !exitAsked) {
                 program.requestExit();
                 exitAsked = true;
             }
         }
         writer.close();
+        if (rendered) {
+            std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
+            if (const render::GpuContext* context = plugin.context();
+                context && context->validation().warningsAndErrors() > 0) {
+                std::string all;
+                for (const std::string& m : context->validation().messages()) all += "\n" + m;
+                return fail(std::to_string(context->validation().warningsAndErrors()) +
+                            " Vulkan validation warnings or errors:" + all);
+            }
+        }
     } catch (const xr::XrFailure& e) {
         if (e.result() == XR_ERROR_RUNTIME_UNAVAILABLE || e.result() == XR_ERROR_RUNTIME_FAILURE)
             return fail(std::string(e.what()) +
@@ -99,13 +157,9 @@ int runXrHeadlessSession(const XrSessionOptions& options) {
         return fail(e.what());
     }
     std::printf("recording written to %s\n", recordingPath.c_str());
-    if (!flow || !flow->done())
+    if (!profile)
         return fail("the OpenXR session ended before calibration did, during " +
                     (flow ? flow->status() : std::string("the start")));
-    Profile profile = flow->profile();
-    coupleAvatar(profile, avatar, options.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
-    writeProfile(options.out / "profile.json", profile);
-    std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
     return 0;
 }
 

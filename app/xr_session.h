@@ -1,5 +1,6 @@
 #pragma once
-// `session --xr --headless`: the calibration flow live through the OpenXR loader.
+// `session --xr [--headless]`: the calibration flow live through the OpenXR loader, drawn in the
+// headset (XR_KHR_vulkan_enable2, the renderer's graphics plugin) or headless (XR_MND_headless).
 #include <filesystem>
 #include <string>
 
@@ -8,10 +9,12 @@ namespace fa {
 struct XrSessionOptions {
     std::filesystem::path out;  // receives recording.csv and profile.json
     std::string avatarName;     // the avatar fitted in step 3
+    bool headless = true;       // false: rendered for each eye
 };
 
 // Exit status: 0 calibrated, 1 no runtime / the runtime failed / the session ended before
-// calibration did (one line on stderr naming the XrResult or the step).
-int runXrHeadlessSession(const XrSessionOptions& options);
+// calibration did / no Vulkan device / (FA_VULKAN_VALIDATION set) the Vulkan validation layer
+// reported something (one line on stderr naming the XrResult, the VkResult or the step).
+int runXrSession(const XrSessionOptions& options);
 
 }  // namespace fa

@@ -37,6 +37,7 @@ add_subdirectory(render)
 # The simulator runtime (a shared library) links this code too.
 set_target_properties(fa_engine PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(fa_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(fa_render PROPERTIES POSITION_INDEPENDENT_CODE ON)  # for encodePng, vkResultName
 
 add_subdirectory(xr)
 add_subdirectory(xr_simulator)

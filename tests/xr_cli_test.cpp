@@ -190,11 +190,5 @@ TEST_F(XrCli, ARuntimeWithoutTrackersIsSaidSo) {
     expectNoValidationMessages(s);
 }
 
-TEST_F(XrCli, XrWithoutHeadlessIsNotThereYet) {
-    const CommandResult s = run("session --xr --out " + path("live"), "session");
-    EXPECT_EQ(s.status, 1);
-    EXPECT_NE(s.err.find("not implemented yet"), std::string::npos) << s.err;
-}
-
 }  // namespace
 }  // namespace fa

@@ -47,3 +47,9 @@ target_compile_options(fa_render PRIVATE -Wno-missing-field-initializers)
 add_library(fa_render_window STATIC window_target.cpp)
 target_link_libraries(fa_render_window PUBLIC fa_render PRIVATE fa::glfw fa::imgui)
 target_compile_options(fa_render_window PRIVATE -Wno-missing-field-initializers)
+
+# The renderer as the OpenXR program's graphics plugin (XR_KHR_vulkan_enable2): a library of its
+# own, so that what draws without a headset never links the OpenXR loader.
+add_library(fa_render_xr STATIC xr_vulkan_plugin.cpp)
+target_link_libraries(fa_render_xr PUBLIC fa_render fa_xr)
+target_compile_options(fa_render_xr PRIVATE -Wno-missing-field-initializers)

@@ -30,6 +30,15 @@ Camera poseCamera(const Pose& pose, double fov, double aspect) {
     return c;
 }
 
+Camera frustumCamera(const Pose& pose, double tanLeft, double tanRight, double tanUp, double tanDown) {
+    Camera c;
+    const glm::dmat4 world = glm::translate(glm::dmat4(1.0), pose.position) * glm::mat4_cast(pose.rotation);
+    c.view = glm::inverse(world);
+    c.projection = flipY(glm::frustumRH_ZO(tanLeft * kNear, tanRight * kNear, tanDown * kNear, tanUp * kNear, kNear, kFar));
+    c.eye = pose.position;
+    return c;
+}
+
 Camera lookAtCamera(const Vec3& eye, const Vec3& target, double fov, double aspect) {
     Camera c;
     c.view = glm::lookAtRH(eye, target, Vec3(0, 1, 0));

@@ -25,6 +25,9 @@ struct Camera {
 Camera poseCamera(const Pose& pose, double verticalFovRadians, double aspect);
 // From eye toward target, +Y up.
 Camera lookAtCamera(const Vec3& eye, const Vec3& target, double verticalFovRadians, double aspect);
+// A camera at a pose with an asymmetric field of view, as OpenXR gives each eye (XrFovf):
+// the tangents of the four half-angles, left and down negative.
+Camera frustumCamera(const Pose& pose, double tanLeft, double tanRight, double tanUp, double tanDown);
 // Orthographic, straight down from above onto centre's floor point; screenUp is the stage
 // direction that points up the picture (horizontal); halfHeight metres from the centre to the
 // top edge.

@@ -192,7 +192,8 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
         info.ppEnabledLayerNames = layers.data();
         info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
         info.ppEnabledExtensionNames = extensions.data();
-        const VkResult created = vkCreateInstance(&info, nullptr, &ctx->instance_);
+        const VkResult created = creator_.createInstance ? (ctx->instance_ = creator_.createInstance(info), VK_SUCCESS)
+                                                         : vkCreateInstance(&info, nullptr, &ctx->instance_);
         if (created != VK_SUCCESS) {
             ctx->instance_ = VK_NULL_HANDLE;
             return Result::fail(std::string("no Vulkan device: vkCreateInstance failed [") + vkResultName(created) +
@@ -230,7 +231,15 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
             candidates.push_back(c);
         }
         std::string reason;
-        const int chosen = chooseDevice(candidates, reason);
+        int chosen = chooseDevice(candidates, reason);
+        if (creator_.physicalDevice) {
+            // Theirs, not ours to choose; but it must be one the renderer can draw on.
+            const VkPhysicalDevice theirs = creator_.physicalDevice(ctx->instance_);
+            chosen = -1;
+            for (size_t i = 0; i < devices.size(); ++i)
+                if (devices[i] == theirs) chosen = chooseDevice({candidates[i]}, reason) == 0 ? int(i) : -1;
+            if (chosen < 0 && reason.empty()) reason = "the physical device named is not one of the instance's";
+        }
         if (chosen < 0) return Result::fail("no Vulkan device: " + reason);
         ctx->physical_ = devices[chosen];
         ctx->deviceName_ = candidates[chosen].name;
@@ -261,7 +270,8 @@ Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
             deviceInfo.enabledExtensionCount = 1;
             deviceInfo.ppEnabledExtensionNames = &swapchain;
         }
-        vkCheck(vkCreateDevice(ctx->physical_, &deviceInfo, nullptr, &ctx->device_), "vkCreateDevice");
+        if (creator_.createDevice) ctx->device_ = creator_.createDevice(ctx->physical_, deviceInfo);
+        else vkCheck(vkCreateDevice(ctx->physical_, &deviceInfo, nullptr, &ctx->device_), "vkCreateDevice");
         vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
         VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

@@ -119,9 +119,24 @@ public:
         multisampling_ = on;
         return *this;
     }
+    // When another party makes the instance and the device (an OpenXR runtime through
+    // XR_KHR_vulkan_enable2, xr_vulkan_plugin.h): it is handed the create infos this builder
+    // made and returns the handles, and it names the physical device, which must still be
+    // usable (chooseDevice's rules). Each throws GpuError with its reason. The context owns and
+    // destroys what they made.
+    struct Creator {
+        std::function<VkInstance(const VkInstanceCreateInfo&)> createInstance;
+        std::function<VkPhysicalDevice(VkInstance)> physicalDevice;
+        std::function<VkDevice(VkPhysicalDevice, const VkDeviceCreateInfo&)> createDevice;
+    };
+    GpuContextBuilder& createThrough(Creator creator) {
+        creator_ = std::move(creator);
+        return *this;
+    }
     Built<std::unique_ptr<GpuContext>> build() const;
 
 private:
+    Creator creator_;
     bool validation_ = false;
     bool multisampling_ = true;
     std::vector<std::string> windowExtensions_;

@@ -141,4 +141,99 @@ RgbaImage OffscreenTarget::read() const {
     return out;
 }
 
+ImageTarget::ImageTarget(const GpuContext& context, uint32_t width, uint32_t height, VkFormat colourFormat,
+                         const std::vector<VkImage>& colourImages, VkFormat depthStencilFormat,
+                         const std::vector<VkImage>& depthImages)
+    : context_(context), width_(width), height_(height), depthCount_(depthImages.size()) {
+    const VkDevice d = context.device();
+    try {
+        auto view = [&](VkImage image, VkFormat format, VkImageAspectFlags aspect) {
+            VkImageViewCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+            info.image = image;
+            info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+            info.format = format;
+            info.subresourceRange = {aspect, 0, 1, 0, 1};
+            VkImageView v = VK_NULL_HANDLE;
+            vkCheck(vkCreateImageView(d, &info, nullptr, &v), "vkCreateImageView");
+            views_.push_back(v);
+        };
+        for (VkImage i : colourImages) view(i, colourFormat, VK_IMAGE_ASPECT_COLOR_BIT);
+        for (VkImage i : depthImages) view(i, depthStencilFormat, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
+
+        VkAttachmentDescription attachments[2]{};
+        attachments[0].format = colourFormat;
+        attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
+        attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+        attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+        attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[0].initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+        attachments[1].format = depthStencilFormat;
+        attachments[1].samples = VK_SAMPLE_COUNT_1_BIT;
+        attachments[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // the depth is the runtime's to use
+        attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+        attachments[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+        attachments[1].initialLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+        VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+        VkSubpassDescription subpass{};
+        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+        subpass.colorAttachmentCount = 1;
+        subpass.pColorAttachments = &colourRef;
+        subpass.pDepthStencilAttachment = &depthRef;
+        // The clears wait for whatever last wrote or read the images (the previous frame, the
+        // runtime's copy); after the pass, the runtime's reads wait on its own barrier.
+        VkSubpassDependency dep{};
+        dep.srcSubpass = VK_SUBPASS_EXTERNAL;
+        dep.dstSubpass = 0;
+        dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
+                           VK_PIPELINE_STAGE_TRANSFER_BIT;
+        dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+        dep.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+        dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+        VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+        rp.attachmentCount = 2;
+        rp.pAttachments = attachments;
+        rp.subpassCount = 1;
+        rp.pSubpasses = &subpass;
+        rp.dependencyCount = 1;
+        rp.pDependencies = &dep;
+        vkCheck(vkCreateRenderPass(d, &rp, nullptr, &renderPass_), "vkCreateRenderPass");
+
+        for (size_t c = 0; c < colourImages.size(); ++c)
+            for (size_t k = 0; k < depthImages.size(); ++k) {
+                VkImageView pair[2] = {views_[c], views_[colourImages.size() + k]};
+                VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+                fb.renderPass = renderPass_;
+                fb.attachmentCount = 2;
+                fb.pAttachments = pair;
+                fb.width = width;
+                fb.height = height;
+                fb.layers = 1;
+                VkFramebuffer f = VK_NULL_HANDLE;
+                vkCheck(vkCreateFramebuffer(d, &fb, nullptr, &f), "vkCreateFramebuffer");
+                framebuffers_.push_back(f);
+            }
+    } catch (...) {
+        destroy();
+        throw;
+    }
+}
+
+ImageTarget::~ImageTarget() { destroy(); }
+
+void ImageTarget::destroy() {
+    const VkDevice d = context_.device();
+    for (VkFramebuffer f : framebuffers_) vkDestroyFramebuffer(d, f, nullptr);
+    framebuffers_.clear();
+    if (renderPass_) vkDestroyRenderPass(d, renderPass_, nullptr);
+    renderPass_ = VK_NULL_HANDLE;
+    for (VkImageView v : views_) vkDestroyImageView(d, v, nullptr);
+    views_.clear();
+}
+
 }  // namespace fa::render

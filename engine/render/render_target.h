@@ -51,4 +51,39 @@ private:
     VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
 };
 
+// Pictures drawn into images someone else owns: an OpenXR runtime's swapchain images
+// (xr_vulkan_plugin.h). Single-sampled, as the images are what the display shows and a
+// runtime's depth images have one sample; the depth image has a stencil (the mirror's mask).
+// Both stay in COLOR_ATTACHMENT_OPTIMAL and DEPTH_STENCIL_ATTACHMENT_OPTIMAL before and after
+// the pass, as XR_KHR_vulkan_enable2 hands them over and wants them back. One framebuffer per
+// pair of a colour and a depth image, since the two swapchains are acquired independently.
+// The images must outlive the target.
+class ImageTarget {
+public:
+    // Throws GpuError.
+    ImageTarget(const GpuContext& context, uint32_t width, uint32_t height, VkFormat colourFormat,
+                const std::vector<VkImage>& colourImages, VkFormat depthStencilFormat,
+                const std::vector<VkImage>& depthImages);
+    ~ImageTarget();
+    ImageTarget(const ImageTarget&) = delete;
+    ImageTarget& operator=(const ImageTarget&) = delete;
+
+    uint32_t width() const { return width_; }
+    uint32_t height() const { return height_; }
+    VkRenderPass renderPass() const { return renderPass_; }
+    VkFramebuffer framebuffer(size_t colourImage, size_t depthImage) const {
+        return framebuffers_.at(colourImage * depthCount_ + depthImage);
+    }
+
+private:
+    void destroy();
+
+    const GpuContext& context_;
+    uint32_t width_, height_;
+    size_t depthCount_ = 0;
+    std::vector<VkImageView> views_;
+    VkRenderPass renderPass_ = VK_NULL_HANDLE;
+    std::vector<VkFramebuffer> framebuffers_;
+};
+
 }  // namespace fa::render

@@ -201,4 +201,31 @@ RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {
     return target_->read();
 }
 
+Renderer::Prepared Renderer::aimed(Prepared p, const RenderScene& scene, const Camera& camera) const {
+    // As prepare() aims its camera.
+    p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
+    p.mirrored = p.direct;
+    if (scene.mirror) {
+        p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
+        p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
+    }
+    return p;
+}
+
+void Renderer::drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFramebuffer framebuffer,
+                        const Pipelines& pipelines, const Prepared& prepared) const {
+    VkClearValue clears[2];
+    clears[0].color = kBackground;
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = target.renderPass();
+    begin.framebuffer = framebuffer;
+    begin.renderArea = {{0, 0}, {target.width(), target.height()}};
+    begin.clearValueCount = 2;
+    begin.pClearValues = clears;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    record(cmd, pipelines, prepared, {target.width(), target.height()});
+    vkCmdEndRenderPass(cmd);
+}
+
 }  // namespace fa::render

@@ -52,6 +52,15 @@ public:
     Prepared prepare(const RenderScene& scene, const Camera& camera);
     void record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkExtent2D extent) const;
 
+    // The same prepared scene seen from another camera (the other eye): only the cameras'
+    // push constants change; the buffers prepare() wrote are shared.
+    Prepared aimed(Prepared prepared, const RenderScene& scene, const Camera& camera) const;
+    // Into an image someone else owns (ImageTarget: the headset's swapchain images): the render
+    // pass begun with the background and cleared depth, the prepared scene recorded, the pass
+    // ended. `pipelines` made for the target's render pass with one sample.
+    void drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFramebuffer framebuffer,
+                  const Pipelines& pipelines, const Prepared& prepared) const;
+
     uint32_t width() const { return target_->width(); }
     uint32_t height() const { return target_->height(); }
     const GpuArena& arena() const { return *arena_; }

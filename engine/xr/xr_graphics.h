@@ -1,8 +1,8 @@
 #pragma once
 // What the OpenXR program asks of a graphics plugin, and nothing more (hello_xr's split: the
 // program knows nothing of the graphics API, the plugin nothing of the session logic). The
-// Vulkan renderer will implement it with XR_KHR_vulkan_enable2; with no plugin the program
-// runs a headless session (XR_MND_headless) that renders nothing.
+// Vulkan renderer implements it with XR_KHR_vulkan_enable2 (engine/render/xr_vulkan_plugin.h);
+// with no plugin the program runs a headless session (XR_MND_headless) that renders nothing.
 #include <openxr/openxr.h>
 
 #include <string>
@@ -19,8 +19,12 @@ public:
     // until the session is destroyed.
     virtual const void* sessionBinding(XrInstance instance, XrSystemId system) = 0;
     // Renders the frame's views; returns the composition layers for xrEndFrame.
+    // The layers point into the plugin and stay valid until the next call.
     virtual std::vector<const XrCompositionLayerBaseHeader*> renderFrame(XrSession session, const XrFrameState& frame,
                                                                          XrSpace stage) = 0;
+    // Called before the session is destroyed: the plugin lets go of its swapchains (they
+    // belong to the session) and of anything made on their images.
+    virtual void releaseSession() = 0;
 };
 
 }  // namespace fa::xr

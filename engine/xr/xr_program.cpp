@@ -146,6 +146,13 @@ Program::~Program() {
     auto quiet = [this](XrResult r, const char* origin) {
         if (XR_FAILED(r)) say("XrResult failure [" + resultName(r) + "] Origin: " + origin);
     };
+    if (session_ != XR_NULL_HANDLE && options_.graphics) {
+        try {
+            options_.graphics->releaseSession();
+        } catch (const std::exception& e) {
+            say(std::string("releasing the graphics plugin's swapchains: ") + e.what());
+        }
+    }
     if (stage_ != XR_NULL_HANDLE) quiet(xrDestroySpace(stage_), "xrDestroySpace");
     if (session_ != XR_NULL_HANDLE) quiet(xrDestroySession(session_), "xrDestroySession");
     if (messenger_ != XR_NULL_HANDLE) {

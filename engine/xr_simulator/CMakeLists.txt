@@ -1,6 +1,7 @@
 # The simulator runtime: an OpenXR runtime in a shared library that Debian's Khronos loader
 # loads through a runtime manifest (XR_RUNTIME_JSON), playing a recording or the built-in
 # simulated user as a headset, two controllers and three VIVE trackers.
+find_package(Vulkan REQUIRED)
 add_library(fitted-avatars-simulator SHARED
   runtime_entry.cpp
   sim_actions.cpp
@@ -8,12 +9,17 @@ add_library(fitted-avatars-simulator SHARED
   sim_playback.cpp
   sim_session.cpp
   sim_spaces.cpp
+  sim_swapchain.cpp
+  sim_vulkan.cpp
 )
 # The runtime implements the API under its own names; the loader's prototypes stay out.
 target_compile_definitions(fitted-avatars-simulator PRIVATE XR_NO_PROTOTYPES)
 target_include_directories(fitted-avatars-simulator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# Headers only: the runtime must not link the loader it is loaded by.
-target_link_libraries(fitted-avatars-simulator PRIVATE fa::openxr_headers fa_engine fa_calibration)
+# Headers only: the runtime must not link the loader it is loaded by. Vulkan's loader it
+# does link: XR_KHR_vulkan_enable2 has it make swapchain images on the application's device
+# (the same loader, already in the process). fa_render for encodePng and vkResultName only.
+target_link_libraries(fitted-avatars-simulator PRIVATE fa::openxr_headers fa_render fa_engine fa_calibration
+                      Vulkan::Vulkan)
 # Only xrNegotiateLoaderRuntimeInterface is exported: the application links the same engine
 # code statically, and two copies must never bind to each other's symbols.
 target_link_options(fitted-avatars-simulator PRIVATE

@@ -85,6 +85,12 @@ const Entry kInstance[] = {
     FA_XRSIM_ENTRY(xrBeginFrame),
     FA_XRSIM_ENTRY(xrEndFrame),
     FA_XRSIM_ENTRY(xrEnumerateSwapchainFormats),
+    FA_XRSIM_ENTRY(xrCreateSwapchain),
+    FA_XRSIM_ENTRY(xrDestroySwapchain),
+    FA_XRSIM_ENTRY(xrEnumerateSwapchainImages),
+    FA_XRSIM_ENTRY(xrAcquireSwapchainImage),
+    FA_XRSIM_ENTRY(xrWaitSwapchainImage),
+    FA_XRSIM_ENTRY(xrReleaseSwapchainImage),
     FA_XRSIM_ENTRY(xrEnumerateReferenceSpaces),
     FA_XRSIM_ENTRY(xrCreateReferenceSpace),
     FA_XRSIM_ENTRY(xrGetReferenceSpaceBoundsRect),
@@ -111,6 +117,12 @@ const Entry kInstance[] = {
 const Entry kTrackers[] = {
     FA_XRSIM_ENTRY(xrEnumerateViveTrackerPathsHTCX),
 };
+const Entry kVulkan[] = {
+    FA_XRSIM_ENTRY(xrGetVulkanGraphicsRequirements2KHR),
+    FA_XRSIM_ENTRY(xrCreateVulkanInstanceKHR),
+    FA_XRSIM_ENTRY(xrGetVulkanGraphicsDevice2KHR),
+    FA_XRSIM_ENTRY(xrCreateVulkanDeviceKHR),
+};
 
 #undef FA_XRSIM_ENTRY
 
@@ -136,8 +148,7 @@ XrResult XRAPI_CALL xrGetInstanceProcAddr(XrInstance instance, const char* name,
     if (!inst) return XR_ERROR_HANDLE_INVALID;
     if (PFN_xrVoidFunction f = lookUp(kInstance, name)) *function = f;
     else if (PFN_xrVoidFunction t = lookUp(kTrackers, name); t && inst->trackersEnabled) *function = t;
-    // XR_KHR_vulkan_enable2 is advertised for the renderer to come; its functions are not
-    // here yet, and asking for them says so.
+    else if (PFN_xrVoidFunction v = lookUp(kVulkan, name); v && inst->vulkanEnabled) *function = v;
     return *function ? XR_SUCCESS : XR_ERROR_FUNCTION_UNSUPPORTED;
 }
 

@@ -51,6 +51,36 @@ XrResult XRAPI_CALL xrBeginFrame(XrSession session, const XrFrameBeginInfo* info
 XrResult XRAPI_CALL xrEndFrame(XrSession session, const XrFrameEndInfo* info);
 XrResult XRAPI_CALL xrEnumerateSwapchainFormats(XrSession session, uint32_t capacity, uint32_t* count, int64_t* formats);
 
+// sim_vulkan.cpp (XR_KHR_vulkan_enable2)
+XrResult XRAPI_CALL xrGetVulkanGraphicsRequirements2KHR(XrInstance instance, XrSystemId systemId,
+                                                        XrGraphicsRequirementsVulkanKHR* requirements);
+XrResult XRAPI_CALL xrCreateVulkanInstanceKHR(XrInstance instance, const XrVulkanInstanceCreateInfoKHR* info,
+                                              VkInstance* vulkanInstance, VkResult* vulkanResult);
+XrResult XRAPI_CALL xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrVulkanGraphicsDeviceGetInfoKHR* info,
+                                                  VkPhysicalDevice* physicalDevice);
+XrResult XRAPI_CALL xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreateInfoKHR* info,
+                                            VkDevice* vulkanDevice, VkResult* vulkanResult);
+// xrCreateSession's graphics binding: XR_SUCCESS and `out_session.graphics` filled when the
+// chain holds a valid XrGraphicsBindingVulkan2KHR, XR_EVENT_UNAVAILABLE when it holds none.
+XrResult bindVulkan(Instance& instance, const void* next, Session& out_session);
+// Destroys what bindVulkan made (the swapchains are gone by then).
+void unbindVulkan(Session& session);
+
+// sim_swapchain.cpp
+XrResult XRAPI_CALL xrCreateSwapchain(XrSession session, const XrSwapchainCreateInfo* info, XrSwapchain* swapchain);
+XrResult XRAPI_CALL xrDestroySwapchain(XrSwapchain swapchain);
+XrResult XRAPI_CALL xrEnumerateSwapchainImages(XrSwapchain swapchain, uint32_t capacity, uint32_t* count,
+                                               XrSwapchainImageBaseHeader* images);
+XrResult XRAPI_CALL xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageAcquireInfo* info,
+                                            uint32_t* index);
+XrResult XRAPI_CALL xrWaitSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageWaitInfo* info);
+XrResult XRAPI_CALL xrReleaseSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageReleaseInfo* info);
+// xrEndFrame's layers, checked as the spec asks of a runtime (§10.5); then, when
+// FITTED_AVATARS_SIM_FRAMES is set and the frame is one to keep, the eye images as PNG.
+XrResult submitLayers(Session& session, const XrFrameEndInfo& info);
+// Every swapchain of the session, with its images (xrDestroySession, xrDestroyInstance).
+void destroySwapchains(Session& session);
+
 // sim_spaces.cpp
 XrResult XRAPI_CALL xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count,
                                                XrReferenceSpaceType* spaces);

@@ -20,13 +20,11 @@ struct ExtensionOffer {
     uint32_t version;
 };
 
-// XR_KHR_vulkan_enable2 is offered so that the renderer can join later; its functions are
-// not implemented yet (xrGetInstanceProcAddr answers XR_ERROR_FUNCTION_UNSUPPORTED).
 // XR_EXT_debug_utils is the loader's own: it offers it whatever the runtime does.
 constexpr ExtensionOffer kExtensions[] = {
     {XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
     {XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME, XR_HTCX_vive_tracker_interaction_SPEC_VERSION},
-    {"XR_KHR_vulkan_enable2", 2},  // its header (openxr_platform.h) needs Vulkan's
+    {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_vulkan_enable2_SPEC_VERSION},
 };
 
 // The two-call idiom of the spec (§2.11): count first, then fill.
@@ -118,8 +116,19 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
         if (!known) return XR_ERROR_EXTENSION_NOT_PRESENT;
         if (name == XR_MND_HEADLESS_EXTENSION_NAME) instance->headlessEnabled = true;
         if (name == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME) instance->trackersEnabled = true;
+        if (name == XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME) instance->vulkanEnabled = true;
     }
     recommendedViewSize(instance->viewWidth, instance->viewHeight);
+    if (const char* dir = std::getenv("FITTED_AVATARS_SIM_FRAMES")) instance->framesDir = dir;
+    if (const char* every = std::getenv("FITTED_AVATARS_SIM_FRAMES_EVERY")) {
+        char* end = nullptr;
+        const long n = std::strtol(every, &end, 10);
+        if (end == every || *end || n < 1 || n > 1'000'000) {
+            logLine(std::string("FITTED_AVATARS_SIM_FRAMES_EVERY '") + every + "' is not a whole number of frames, 1 or more");
+            return XR_ERROR_INITIALIZATION_FAILED;
+        }
+        instance->framesEvery = static_cast<int>(n);
+    }
     const char* pace = std::getenv("FITTED_AVATARS_SIM_PACE");
     if (pace && std::string_view(pace) == "fast") instance->pacing = Pacing::Fast;
     else if (pace && *pace && std::string_view(pace) != "realtime") {
@@ -164,7 +173,11 @@ XrResult XRAPI_CALL xrDestroyInstance(XrInstance handle) {
     // Destroying an instance destroys its children (spec §4.3).
     for (auto it = runtime().spaces.objects.begin(); it != runtime().spaces.objects.end();)
         it = it->second->session->instance == instance ? runtime().spaces.objects.erase(it) : std::next(it);
-    if (instance->session) runtime().sessions.remove(instance->session);
+    if (instance->session) {
+        destroySwapchains(*instance->session);
+        unbindVulkan(*instance->session);
+        runtime().sessions.remove(instance->session);
+    }
     for (ActionSet* set : instance->actionSets) {
         for (Action* a : set->actions) runtime().actions.remove(a);
         runtime().actionSets.remove(set);

@@ -3,6 +3,10 @@
 // point takes. A handle is the address of its object; the registries turn a handle the
 // runtime never gave out (or already destroyed) into XR_ERROR_HANDLE_INVALID.
 #include <openxr/openxr.h>
+// XR_KHR_vulkan_enable2's structures (openxr_platform.h) need Vulkan's types first.
+#include <vulkan/vulkan.h>
+#define XR_USE_GRAPHICS_API_VULKAN
+#include <openxr/openxr_platform.h>
 
 #include <array>
 #include <cstdint>
@@ -53,6 +57,16 @@ struct ActionSet {
 struct Instance {
     bool headlessEnabled = false;
     bool trackersEnabled = false;
+    bool vulkanEnabled = false;
+    // XR_KHR_vulkan_enable2 (sim_vulkan.cpp): a session may only be made with Vulkan objects
+    // the runtime created for the application, after the requirements were asked for.
+    bool vulkanRequirementsQueried = false;
+    std::vector<VkInstance> vulkanInstances;
+    std::vector<std::pair<VkInstance, VkPhysicalDevice>> vulkanPhysicalDevices;  // as handed out
+    std::vector<std::pair<VkPhysicalDevice, VkDevice>> vulkanDevices;
+    // FITTED_AVATARS_SIM_FRAMES=DIR: every framesEvery-th playback frame's eye images as PNG.
+    std::string framesDir;
+    int framesEvery = 90;
     Pacing pacing = Pacing::RealTime;
     uint32_t viewWidth = 320, viewHeight = 360;  // FITTED_AVATARS_SIM_VIEW=WxH, read at xrCreateInstance
     std::vector<std::string> paths{""};        // XrPath n is paths[n]; 0 is XR_NULL_PATH
@@ -97,6 +111,13 @@ struct Session {
     bool endQueued = false;
     XrTime lastPredicted = 0;
     Pose localInStage;          // LOCAL space: the HMD's first pose, upright
+    // Vulkan sessions only (graphics.device set): the application's objects from its binding,
+    // and a command pool of the runtime's own on its queue family for reading images back.
+    XrGraphicsBindingVulkan2KHR graphics{};
+    VkQueue queue = VK_NULL_HANDLE;
+    VkCommandPool commandPool = VK_NULL_HANDLE;
+    int lastCapturedFrame = -1;
+    bool headless() const { return graphics.device == VK_NULL_HANDLE; }
 
     void setState(XrSessionState next, XrTime time);
     // The playback frame shown at `time`; -1 outside the recording.
@@ -112,6 +133,20 @@ struct Space {
     const Action* action = nullptr;
     XrPath subactionPath = XR_NULL_PATH;
     Pose offset;  // poseInReferenceSpace / poseInActionSpace
+};
+
+// A swapchain of images made on the application's VkDevice (sim_swapchain.cpp). Images cycle
+// in order: acquired (FIFO), waited on (the oldest acquired), released.
+struct Swapchain {
+    Session* session = nullptr;
+    XrSwapchainCreateInfo info{};  // as created, next cleared
+    std::vector<VkImage> images;
+    std::vector<VkDeviceMemory> memory;
+    std::deque<uint32_t> acquired;  // acquired and not yet released, oldest first
+    bool oldestWaited = false;
+    uint32_t nextImage = 0;
+    int lastReleased = -1;  // what a layer naming this swapchain shows; -1: nothing released yet
+    bool colour() const { return info.usageFlags & XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT; }
 };
 
 template <class T>
@@ -136,6 +171,7 @@ struct Runtime {
     Registry<ActionSet> actionSets;
     Registry<Action> actions;
     Registry<Space> spaces;
+    Registry<Swapchain> swapchains;
 };
 
 Runtime& runtime();

@@ -87,12 +87,14 @@ XrResult XRAPI_CALL xrCreateSession(XrInstance instanceHandle, const XrSessionCr
     if (!instance) return XR_ERROR_HANDLE_INVALID;
     if (!info || !out || info->type != XR_TYPE_SESSION_CREATE_INFO) return XR_ERROR_VALIDATION_FAILURE;
     if (info->systemId != kSystemId) return XR_ERROR_SYSTEM_INVALID;
-    // Graphics bindings come with the renderer; until then only XR_MND_headless sessions.
-    if (info->next) return XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING;
-    if (!instance->headlessEnabled) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
     if (instance->session) return XR_ERROR_LIMIT_REACHED;
     auto session = std::make_unique<Session>();
     session->instance = instance;
+    // A Vulkan session (XR_KHR_vulkan_enable2), or with no binding a headless one, which
+    // needs XR_MND_headless.
+    const XrResult bound = bindVulkan(*instance, info->next, *session);
+    if (XR_FAILED(bound)) return bound;
+    if (bound == XR_EVENT_UNAVAILABLE && !instance->headlessEnabled) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
     session->localInStage = firstUprightHead(*instance->playback);
     Session* s = runtime().sessions.add(std::move(session));
     instance->session = s;
@@ -116,6 +118,8 @@ XrResult XRAPI_CALL xrDestroySession(XrSession handle) {
     if (!s) return XR_ERROR_HANDLE_INVALID;
     for (auto it = runtime().spaces.objects.begin(); it != runtime().spaces.objects.end();)
         it = it->second->session == s ? runtime().spaces.objects.erase(it) : std::next(it);
+    destroySwapchains(*s);
+    unbindVulkan(*s);
     s->instance->session = nullptr;
     // Events about a session must not outlive it (spec §9.1: the handle would dangle).
     auto& events = s->instance->events;
@@ -235,8 +239,7 @@ XrResult XRAPI_CALL xrEndFrame(XrSession handle, const XrFrameEndInfo* info) {
     if (!s->begun) return XR_ERROR_CALL_ORDER_INVALID;
     if (info->displayTime <= 0) return XR_ERROR_TIME_INVALID;
     if (info->environmentBlendMode != XR_ENVIRONMENT_BLEND_MODE_OPAQUE) return XR_ERROR_ENVIRONMENT_BLEND_MODE_UNSUPPORTED;
-    // Headless: there are no swapchains, so no layer can name one.
-    if (info->layerCount > 0) return XR_ERROR_LAYER_INVALID;
+    if (const XrResult r = submitLayers(*s, *info); XR_FAILED(r)) return r;
     s->begun = false;
     if (!s->endQueued && playedToTheEnd(*s)) {
         s->endQueued = true;
@@ -244,14 +247,6 @@ XrResult XRAPI_CALL xrEndFrame(XrSession handle, const XrFrameEndInfo* info) {
         logLine("the recording has been played to its end; ending the session");
         stop(*s, s->lastPredicted);
     }
-    return XR_SUCCESS;
-}
-
-XrResult XRAPI_CALL xrEnumerateSwapchainFormats(XrSession handle, uint32_t, uint32_t* count, int64_t*) {
-    std::lock_guard guard(runtime().lock);
-    if (!findSession(handle)) return XR_ERROR_HANDLE_INVALID;
-    if (!count) return XR_ERROR_VALIDATION_FAILURE;
-    *count = 0;  // headless: nothing to render into
     return XR_SUCCESS;
 }
 

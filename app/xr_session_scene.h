@@ -1,0 +1,53 @@
+#pragma once
+// What the headset shows during the live session (`session --xr`), as a scene for the graphics
+// plugin to draw from each eye: the room, the mirror, the six devices and, from step 3 on, the
+// avatar.
+//   steps 1 and 2      the devices (the runtime's roles' colours), before a mirror that stands
+//                      in front of where the user first faced;
+//   step 4 (walk-in)   the fitted avatar waits in its T-pose at the walk-in spot (the format's
+//                      default: the stage origin, facing -Z; the session sets no other);
+//   calibrated         the avatar on the user, posed from the devices by the pose solver with
+//                      the measured walk-in offsets, before a mirror in front of where they
+//                      faced at the walk-in press (as step4_walkin_mirror.png shows it).
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avatar.h"
+#include "calibration_flow.h"
+#include "pose_solver.h"
+#include "recording.h"
+#include "scene.h"
+#include "skinning.h"
+
+namespace fa {
+
+class LiveStage {
+public:
+    // devices: the session's, in DeviceSlot order (xr_device_source.h), which is BodyPart's.
+    LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices);
+    ~LiveStage();
+
+    // Each device holds its latest pose.
+    void addFrame(const Frame& frame);
+    // Once calibration is done: the profile coupled to the avatar (coupleAvatar), whose roles
+    // name the session's devices. Throws InputError where the profile cannot drive the avatar.
+    void calibrated(const Profile& profile, const Vec3& wristOffset);
+    // Nothing before the HMD has been seen.
+    std::optional<render::RenderScene> scene(const CalibrationFlow& flow);
+
+private:
+    const Avatar& avatar_;
+    std::string avatarName_;
+    std::vector<RecordedDevice> devices_;
+    std::array<std::optional<Pose>, kBodyPartCount> latest_;  // by DeviceSlot
+    std::optional<Pose> firstFacing_;
+    std::vector<glm::mat4> waiting_;  // the waiting avatar's palette, made once
+    // Calibrated: the solver, the palette's constant part, the device of each role.
+    struct Posed;
+    std::unique_ptr<Posed> posed_;
+};
+
+}  // namespace fa

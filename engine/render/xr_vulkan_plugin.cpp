@@ -1,0 +1,246 @@
+#include "xr_vulkan_plugin.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "render_formats.h"
+#include "xr_check.h"
+
+namespace fa::render {
+namespace {
+
+using xr::check;
+
+template <class F>
+F extensionFunction(XrInstance instance, const char* name) {
+    PFN_xrVoidFunction f = nullptr;
+    check(xrGetInstanceProcAddr(instance, name, &f), (std::string("xrGetInstanceProcAddr(") + name + ")").c_str());
+    return reinterpret_cast<F>(f);
+}
+
+Pose poseOf(const XrPosef& p) {
+    return {Vec3(p.position.x, p.position.y, p.position.z),
+            glm::normalize(Quat(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z))};
+}
+
+XrSwapchain createSwapchain(XrSession session, int64_t format, XrSwapchainUsageFlags usage, uint32_t width,
+                            uint32_t height, std::vector<VkImage>& out_images) {
+    XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
+    info.usageFlags = usage;
+    info.format = format;
+    info.sampleCount = 1;
+    info.width = width;
+    info.height = height;
+    info.faceCount = 1;
+    info.arraySize = 1;
+    info.mipCount = 1;
+    XrSwapchain swapchain = XR_NULL_HANDLE;
+    check(xrCreateSwapchain(session, &info, &swapchain), "xrCreateSwapchain");
+    uint32_t n = 0;
+    check(xrEnumerateSwapchainImages(swapchain, 0, &n, nullptr), "xrEnumerateSwapchainImages");
+    std::vector<XrSwapchainImageVulkan2KHR> images(n, {XR_TYPE_SWAPCHAIN_IMAGE_VULKAN2_KHR});
+    check(xrEnumerateSwapchainImages(swapchain, n, &n, reinterpret_cast<XrSwapchainImageBaseHeader*>(images.data())),
+          "xrEnumerateSwapchainImages");
+    out_images.clear();
+    for (const auto& i : images) out_images.push_back(i.image);
+    return swapchain;
+}
+
+uint32_t acquire(XrSwapchain swapchain) {
+    uint32_t index = 0;
+    XrSwapchainImageAcquireInfo acquireInfo{XR_TYPE_SWAPCHAIN_IMAGE_ACQUIRE_INFO};
+    check(xrAcquireSwapchainImage(swapchain, &acquireInfo, &index), "xrAcquireSwapchainImage");
+    XrSwapchainImageWaitInfo wait{XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO};
+    wait.timeout = XR_INFINITE_DURATION;
+    check(xrWaitSwapchainImage(swapchain, &wait), "xrWaitSwapchainImage");
+    return index;
+}
+
+void release(XrSwapchain swapchain) {
+    XrSwapchainImageReleaseInfo info{XR_TYPE_SWAPCHAIN_IMAGE_RELEASE_INFO};
+    check(xrReleaseSwapchainImage(swapchain, &info), "xrReleaseSwapchainImage");
+}
+
+}  // namespace
+
+XrVulkanPlugin::XrVulkanPlugin(XrVulkanPluginOptions options) : options_(options) {}
+
+XrVulkanPlugin::~XrVulkanPlugin() {
+    // The renderer and its targets before the device they live on (the context, last).
+    for (Eye& e : eyes_) e.target.reset();
+    pipelines_.reset();
+    renderer_.reset();
+}
+
+std::vector<std::string> XrVulkanPlugin::instanceExtensions() const { return {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME}; }
+
+const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId system) {
+    instance_ = instance;
+    system_ = system;
+    auto requirementsOf =
+        extensionFunction<PFN_xrGetVulkanGraphicsRequirements2KHR>(instance, "xrGetVulkanGraphicsRequirements2KHR");
+    auto createInstance = extensionFunction<PFN_xrCreateVulkanInstanceKHR>(instance, "xrCreateVulkanInstanceKHR");
+    auto physicalDevice = extensionFunction<PFN_xrGetVulkanGraphicsDevice2KHR>(instance, "xrGetVulkanGraphicsDevice2KHR");
+    auto createDevice = extensionFunction<PFN_xrCreateVulkanDeviceKHR>(instance, "xrCreateVulkanDeviceKHR");
+
+    XrGraphicsRequirementsVulkan2KHR requirements{XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR};
+    check(requirementsOf(instance, system, &requirements), "xrGetVulkanGraphicsRequirements2KHR");
+    // The renderer asks for Vulkan 1.1 (gpu_context.cpp); the runtime must accept it.
+    const XrVersion ours = XR_MAKE_VERSION(1, 1, 0);
+    if (XR_VERSION_MAJOR(requirements.minApiVersionSupported) > 1 ||
+        requirements.minApiVersionSupported > ours || XR_MAKE_VERSION(XR_VERSION_MAJOR(requirements.maxApiVersionSupported),
+                                                                      XR_VERSION_MINOR(requirements.maxApiVersionSupported), 0) < ours)
+        throw std::runtime_error("the OpenXR runtime's Vulkan versions exclude the renderer's Vulkan 1.1");
+
+    GpuContextBuilder::Creator creator;
+    creator.createInstance = [&](const VkInstanceCreateInfo& info) {
+        XrVulkanInstanceCreateInfoKHR create{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
+        create.systemId = system;
+        create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
+        create.vulkanCreateInfo = &info;
+        VkInstance vk = VK_NULL_HANDLE;
+        VkResult vkResult = VK_SUCCESS;
+        check(createInstance(instance, &create, &vk, &vkResult), "xrCreateVulkanInstanceKHR");
+        vkCheck(vkResult, "vkCreateInstance (through xrCreateVulkanInstanceKHR)");
+        return vk;
+    };
+    creator.physicalDevice = [&](VkInstance vk) {
+        XrVulkanGraphicsDeviceGetInfoKHR get{XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR};
+        get.systemId = system;
+        get.vulkanInstance = vk;
+        VkPhysicalDevice pd = VK_NULL_HANDLE;
+        check(physicalDevice(instance, &get, &pd), "xrGetVulkanGraphicsDevice2KHR");
+        return pd;
+    };
+    creator.createDevice = [&](VkPhysicalDevice pd, const VkDeviceCreateInfo& info) {
+        XrVulkanDeviceCreateInfoKHR create{XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR};
+        create.systemId = system;
+        create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
+        create.vulkanPhysicalDevice = pd;
+        create.vulkanCreateInfo = &info;
+        VkDevice device = VK_NULL_HANDLE;
+        VkResult vkResult = VK_SUCCESS;
+        check(createDevice(instance, &create, &device, &vkResult), "xrCreateVulkanDeviceKHR");
+        vkCheck(vkResult, "vkCreateDevice (through xrCreateVulkanDeviceKHR)");
+        return device;
+    };
+    auto context = GpuContextBuilder().requestValidation(options_.validation).createThrough(creator).build();
+    if (!context) throw GpuError(context.error());
+    context_ = std::move(context.value());
+
+    // The offscreen target the renderer makes is not drawn into here; the eyes' size keeps it
+    // small.
+    uint32_t n = 0;
+    check(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &n, nullptr),
+          "xrEnumerateViewConfigurationViews");
+    std::vector<XrViewConfigurationView> views(n, {XR_TYPE_VIEW_CONFIGURATION_VIEW});
+    check(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, n, &n,
+                                            views.data()),
+          "xrEnumerateViewConfigurationViews");
+    if (n != 2) throw std::runtime_error("the OpenXR system's stereo view configuration has " + std::to_string(n) + " views");
+    width_ = views[0].recommendedImageRectWidth;
+    height_ = views[0].recommendedImageRectHeight;
+    auto renderer = Renderer::build(*context_, width_, height_);
+    if (!renderer) throw GpuError(renderer.error());
+    renderer_ = std::move(renderer.value());
+    if (options_.avatar) renderer_->setAvatar(*options_.avatar);
+
+    binding_.instance = context_->instance();
+    binding_.physicalDevice = context_->physicalDevice();
+    binding_.device = context_->device();
+    binding_.queueFamilyIndex = context_->queueFamily();
+    binding_.queueIndex = 0;
+    return &binding_;
+}
+
+void XrVulkanPlugin::createSwapchains(XrSession session) {
+    uint32_t n = 0;
+    check(xrEnumerateSwapchainFormats(session, 0, &n, nullptr), "xrEnumerateSwapchainFormats");
+    std::vector<int64_t> formats(n);
+    check(xrEnumerateSwapchainFormats(session, n, &n, formats.data()), "xrEnumerateSwapchainFormats");
+    auto offered = [&](VkFormat f) { return std::find(formats.begin(), formats.end(), int64_t(f)) != formats.end(); };
+    // The renderer's own formats: sRGB colour (the shaders light in linear space) and the
+    // depth-stencil format its device was checked for (the mirror needs the stencil).
+    if (!offered(kColourFormat)) throw std::runtime_error("the OpenXR runtime offers no VK_FORMAT_R8G8B8A8_SRGB swapchain");
+    if (!offered(context_->depthStencilFormat()))
+        throw std::runtime_error("the OpenXR runtime offers no depth-stencil swapchain in format " +
+                                 std::to_string(context_->depthStencilFormat()));
+    colourFormat_ = kColourFormat;
+    for (Eye& e : eyes_) {
+        e.colour = createSwapchain(session, colourFormat_, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, width_, height_,
+                                   e.colourImages);
+        e.depth = createSwapchain(session, context_->depthStencilFormat(), XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                                  width_, height_, e.depthImages);
+        e.target = std::make_unique<ImageTarget>(*context_, width_, height_, colourFormat_, e.colourImages,
+                                                 context_->depthStencilFormat(), e.depthImages);
+    }
+    pipelines_ = std::make_unique<Pipelines>(*context_, eyes_[0].target->renderPass(), VK_SAMPLE_COUNT_1_BIT);
+}
+
+std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrSession session, const XrFrameState& frame,
+                                                                             XrSpace stage) {
+    if (!eyes_[0].target) createSwapchains(session);
+    XrViewLocateInfo locate{XR_TYPE_VIEW_LOCATE_INFO};
+    locate.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+    locate.displayTime = frame.predictedDisplayTime;
+    locate.space = stage;
+    XrViewState state{XR_TYPE_VIEW_STATE};
+    std::array<XrView, 2> views{{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}}};
+    uint32_t n = 0;
+    check(xrLocateViews(session, &locate, &state, 2, &n, views.data()), "xrLocateViews");
+    const XrViewStateFlags located = XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT;
+    if ((state.viewStateFlags & located) != located || n != 2) return {};
+
+    std::array<Camera, 2> cameras;
+    for (int e = 0; e < 2; ++e) {
+        const XrFovf& f = views[e].fov;
+        cameras[e] = frustumCamera(poseOf(views[e].pose), std::tan(f.angleLeft), std::tan(f.angleRight),
+                                   std::tan(f.angleUp), std::tan(f.angleDown));
+    }
+    std::array<uint32_t, 2> colourIndex{}, depthIndex{};
+    for (int e = 0; e < 2; ++e) {
+        colourIndex[e] = acquire(eyes_[e].colour);
+        depthIndex[e] = acquire(eyes_[e].depth);
+    }
+    // One prepared scene for both eyes; the previous frame's commands have completed (each
+    // frame waits for its own), so prepare may rewrite the buffers.
+    const Renderer::Prepared left = renderer_->prepare(scene_, cameras[0]);
+    const Renderer::Prepared right = renderer_->aimed(left, scene_, cameras[1]);
+    context_->submitAndWait([&](VkCommandBuffer cmd) {
+        for (int e = 0; e < 2; ++e) {
+            const ImageTarget& t = *eyes_[e].target;
+            renderer_->drawInto(cmd, t, t.framebuffer(colourIndex[e], depthIndex[e]), *pipelines_, e == 0 ? left : right);
+        }
+    });
+    for (Eye& e : eyes_) {
+        release(e.colour);
+        release(e.depth);
+    }
+    for (int e = 0; e < 2; ++e) {
+        views_[e] = {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW};
+        views_[e].pose = views[e].pose;
+        views_[e].fov = views[e].fov;
+        views_[e].subImage.swapchain = eyes_[e].colour;
+        views_[e].subImage.imageRect = {{0, 0}, {static_cast<int32_t>(width_), static_cast<int32_t>(height_)}};
+        views_[e].subImage.imageArrayIndex = 0;
+    }
+    layer_ = {XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+    layer_.space = stage;
+    layer_.viewCount = 2;
+    layer_.views = views_.data();
+    ++framesRendered_;
+    return {reinterpret_cast<const XrCompositionLayerBaseHeader*>(&layer_)};
+}
+
+void XrVulkanPlugin::releaseSession() {
+    if (context_) vkCheck(vkDeviceWaitIdle(context_->device()), "vkDeviceWaitIdle");
+    for (Eye& e : eyes_) {
+        e.target.reset();  // its views of the images first
+        if (e.colour) check(xrDestroySwapchain(e.colour), "xrDestroySwapchain");
+        if (e.depth) check(xrDestroySwapchain(e.depth), "xrDestroySwapchain");
+        e = Eye{};
+    }
+}
+
+}  // namespace fa::render

@@ -1,0 +1,81 @@
+#pragma once
+// The renderer as the OpenXR program's graphics plugin (xr_graphics.h), with
+// XR_KHR_vulkan_enable2: the runtime creates the Vulkan instance and device the renderer
+// describes and chooses the physical device; the plugin makes one colour and one depth-stencil
+// swapchain per eye at the runtime's recommended size, and each frame draws the scene it was
+// last given (room, mirror, devices, avatar) from each located eye into them, handing back one
+// projection layer. It knows no session logic: when to render and what the scene holds are the
+// caller's.
+#include <vulkan/vulkan.h>
+// XR_KHR_vulkan_enable2's structures (openxr_platform.h) need Vulkan's types first.
+#ifndef XR_USE_GRAPHICS_API_VULKAN
+#define XR_USE_GRAPHICS_API_VULKAN
+#endif
+#include <openxr/openxr.h>
+#include <openxr/openxr_platform.h>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "avatar.h"
+#include "gpu_context.h"
+#include "renderer.h"
+#include "scene.h"
+#include "xr_graphics.h"
+
+namespace fa::render {
+
+struct XrVulkanPluginOptions {
+    const Avatar* avatar = nullptr;  // drawn where a scene's palette asks for it; must outlive the plugin
+    bool validation = false;         // VK_LAYER_KHRONOS_validation on the runtime-made instance
+};
+
+class XrVulkanPlugin : public xr::GraphicsPlugin {
+public:
+    explicit XrVulkanPlugin(XrVulkanPluginOptions options);
+    ~XrVulkanPlugin() override;
+
+    std::vector<std::string> instanceExtensions() const override;
+    // Asks the runtime for its Vulkan requirements, has it create the instance and device,
+    // builds the renderer on them. Throws XrFailure, GpuError, or std::runtime_error when the
+    // runtime's Vulkan versions exclude the renderer's 1.1.
+    const void* sessionBinding(XrInstance instance, XrSystemId system) override;
+    // Nothing when the views are not located (no layer is then the right answer). Throws
+    // XrFailure or GpuError.
+    std::vector<const XrCompositionLayerBaseHeader*> renderFrame(XrSession session, const XrFrameState& frame,
+                                                                 XrSpace stage) override;
+    void releaseSession() override;
+
+    // What the next frames show, in stage space. Its palette must match the avatar's joints.
+    void setScene(RenderScene scene) { scene_ = std::move(scene); }
+    // Null until sessionBinding. The validation log is read from here.
+    const GpuContext* context() const { return context_.get(); }
+    int framesRendered() const { return framesRendered_; }
+
+private:
+    struct Eye {
+        XrSwapchain colour = XR_NULL_HANDLE, depth = XR_NULL_HANDLE;
+        std::vector<VkImage> colourImages, depthImages;
+        std::unique_ptr<ImageTarget> target;
+    };
+    void createSwapchains(XrSession session);
+
+    XrVulkanPluginOptions options_;
+    XrInstance instance_ = XR_NULL_HANDLE;
+    XrSystemId system_ = XR_NULL_SYSTEM_ID;
+    std::unique_ptr<GpuContext> context_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<Pipelines> pipelines_;  // for the eyes' single-sampled render passes
+    XrGraphicsBindingVulkan2KHR binding_{XR_TYPE_GRAPHICS_BINDING_VULKAN2_KHR};
+    std::array<Eye, 2> eyes_;
+    uint32_t width_ = 0, height_ = 0;
+    VkFormat colourFormat_ = VK_FORMAT_UNDEFINED;
+    RenderScene scene_;
+    std::array<XrCompositionLayerProjectionView, 2> views_{};
+    XrCompositionLayerProjection layer_{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+    int framesRendered_ = 0;
+};
+
+}  // namespace fa::render

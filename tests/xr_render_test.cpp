@@ -1,0 +1,285 @@
+// `fitted-avatars session --xr` rendered: the renderer drawing each eye into the simulator
+// runtime's swapchains through XR_KHR_vulkan_enable2, through the real loader with the core
+// validation layer and the Vulkan validation layer on (any message fails). The eye images the
+// runtime was handed (FITTED_AVATARS_SIM_FRAMES) are checked against the scene's own geometry:
+// the fitted avatar's torso, posed from the recording's devices and reflected in the mirror,
+// projected with the simulator's eye poses and field of view.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <regex>
+#include <sstream>
+
+#define STB_IMAGE_IMPLEMENTATION
+#include <stb/stb_image.h>
+
+#include "atomic_file.h"
+#include "avatar_source.h"
+#include "camera.h"
+#include "command_support.h"
+#include "pose_solver.h"
+#include "profile_io.h"
+#include "recording_io.h"
+#include "stage_scene.h"
+#include "walkin_offsets.h"
+#include "xr_test_support.h"
+
+namespace fa {
+namespace {
+
+namespace fs = std::filesystem;
+using namespace testing_support;
+
+// The simulator's eyes (sim_spaces.cpp, README): 32 mm either side of the HMD, and the tangents
+// of its field of view.
+constexpr double kHalfIpd = 0.032;
+const double kTanLeft = std::tan(-0.87), kTanRight = std::tan(0.87), kTanUp = std::tan(0.96), kTanDown = std::tan(-0.96);
+constexpr int kWidth = 320, kHeight = 360;
+constexpr int kEvery = 30;  // FITTED_AVATARS_SIM_FRAMES_EVERY
+
+struct Picture {
+    int width = 0, height = 0;
+    std::vector<unsigned char> rgb;
+    const unsigned char* at(int x, int y) const { return &rgb[(size_t(y) * width + x) * 3]; }
+};
+
+Picture load(const fs::path& file) {
+    const std::string png = readWholeFile(file);
+    Picture p;
+    int channels = 0;
+    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()), int(png.size()),
+                                                &p.width, &p.height, &channels, 3);
+    if (!data) ADD_FAILURE() << file << " is not a PNG";
+    if (data) p.rgb.assign(data, data + size_t(p.width) * p.height * 3);
+    stbi_image_free(data);
+    return p;
+}
+
+// SA_male's shirt (linear 0.12, 0.24, 0.55), lit: clearly blue. Nothing else in the room is:
+// the walls and the sky are grey-blue at most (blue a few levels over red), the floor and the
+// wood are warm; only the right foot's tracker is blue, and it is far from the torso.
+bool shirt(const unsigned char* p) { return p[2] > p[0] + 45 && p[2] > p[1] + 20; }
+
+std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
+    std::istringstream in(text);
+    std::vector<std::string> found;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) found.push_back(line);
+    return found;
+}
+
+class XrRender : public ScratchDirTest {
+protected:
+    CommandResult session(const std::string& recording, const std::string& tag) {
+        useSimulatorRuntime(dir / "validation.txt", recording);
+        setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(kWidth) + "x" + std::to_string(kHeight)).c_str(), 1);
+        setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
+        setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(kEvery).c_str(), 1);
+        setenv("FA_VULKAN_VALIDATION", "1", 1);
+        const CommandResult r = runFittedAvatars("session --xr --out " + path("live"), dir, tag);
+        for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY",
+                              "FA_VULKAN_VALIDATION"})
+            unsetenv(v);
+        return r;
+    }
+    void expectNoValidationMessages(const CommandResult& r) {
+        EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
+        for (const std::string* text : {&r.out, &r.err})
+            for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"})
+                EXPECT_TRUE(linesStartingWith(*text, prefix).empty()) << *text;
+        EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
+    }
+    // The playback frames whose eye images the runtime wrote, in order; each has both eyes.
+    std::vector<int> writtenFrames() {
+        std::vector<int> frames;
+        const std::regex name("frame_([0-9]{6})_left\\.png");
+        for (const auto& e : fs::directory_iterator(path("frames"))) {
+            std::smatch m;
+            const std::string file = e.path().filename().string();
+            if (!std::regex_match(file, m, name)) continue;
+            frames.push_back(std::stoi(m[1]));
+            EXPECT_TRUE(fs::exists(path("frames") + "/" + file.substr(0, 12) + "_right.png")) << file;
+        }
+        std::sort(frames.begin(), frames.end());
+        return frames;
+    }
+};
+
+// The devices of playback frame k by body part, through a profile's roles of that recording.
+PerBodyPart<Pose> devicesAt(const Recording& rec, const Profile& roles, int k) {
+    PerBodyPart<Pose> out;
+    std::array<bool, kBodyPartCount> seen{};
+    for (const DeviceSample& s : rec.frames.at(k).samples)
+        for (int part = 0; part < kBodyPartCount; ++part)
+            if (rec.devices[s.device].id == roles.roles[part]) out[part] = s.pose, seen[part] = true;
+    for (int part = 0; part < kBodyPartCount; ++part) EXPECT_TRUE(seen[part]) << "frame " << k << " part " << part;
+    return out;
+}
+
+render::Camera eyeCamera(const Pose& head, int eye) {
+    const Pose eyePose = compose(head, Pose{Vec3(eye == 0 ? -kHalfIpd : kHalfIpd, 0, 0), Quat(1, 0, 0, 0)});
+    return render::frustumCamera(eyePose, kTanLeft, kTanRight, kTanUp, kTanDown);
+}
+
+// The share of shirt-blue pixels in a (2r+1)^2 window, and their mean x (NaN for none).
+std::pair<double, double> shirtAround(const Picture& p, const glm::dvec3& at, int r) {
+    int n = 0, all = 0;
+    double sumX = 0;
+    for (int y = int(at.y) - r; y <= int(at.y) + r; ++y)
+        for (int x = int(at.x) - r; x <= int(at.x) + r; ++x) {
+            if (x < 0 || y < 0 || x >= p.width || y >= p.height) continue;
+            ++all;
+            if (shirt(p.at(x, y))) ++n, sumX += x + 0.5;
+        }
+    return {all ? double(n) / all : 0.0, n ? sumX / n : std::nan("")};
+}
+
+// The whole guided calibration drawn in the headset: the same body as `calibrate`, and the eye
+// images show the calibrated avatar in the mirror where its geometry says, with parallax.
+TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror) {
+    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 4 --out " + path("rec.csv"), dir, "simulate").status, 0);
+    const CommandResult s = session(path("rec.csv"), "session");
+    ASSERT_EQ(s.status, 0) << s.err;
+    expectNoValidationMessages(s);
+    EXPECT_NE(s.out.find("frames rendered for both eyes"), std::string::npos) << s.out;
+    // The Vulkan validation layer was on the instance the runtime created, so its silence counts.
+    EXPECT_NE(s.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << s.out;
+
+    const Profile live = readProfile(path("live/profile.json"));
+    ASSERT_EQ(runFittedAvatars("calibrate " + path("rec.csv") + " --out " + path("offline.json"), dir, "calibrate").status, 0);
+    const Profile offline = readProfile(path("offline.json"));
+    const Measurements &a = live.measurements, &b = offline.measurements;
+    for (const auto& [name, x, y] : {std::tuple{"eye height", a.eyeHeight, b.eyeHeight},
+                                     {"left arm", a.armLengthLeft, b.armLengthLeft},
+                                     {"right arm", a.armLengthRight, b.armLengthRight},
+                                     {"leg", a.legLength, b.legLength},
+                                     {"torso", a.torsoLength, b.torsoLength},
+                                     {"neck", a.neckLength, b.neckLength},
+                                     {"shoulder width", a.shoulderWidth, b.shoulderWidth}})
+        EXPECT_NEAR(x, y, 0.001) << name;
+    EXPECT_LT(glm::length(live.joints.neck - offline.joints.neck), 0.001);
+    EXPECT_LT(glm::length(live.joints.leftShoulder - offline.joints.leftShoulder), 0.001);
+    ASSERT_TRUE(live.joints.leftHip && offline.joints.leftHip);
+    EXPECT_LT(glm::length(*live.joints.leftHip - *offline.joints.leftHip), 0.001);
+    ASSERT_TRUE(live.walkin);
+
+    const Recording rec = readRecording(path("rec.csv"));
+    const std::vector<int> frames = writtenFrames();
+    // One every kEvery playback frames while the session rendered (from about the first frame
+    // to a second after the walk-in press), no more.
+    ASSERT_GE(frames.size(), rec.frames.size() / kEvery - 4);
+    ASSERT_LE(frames.size(), rec.frames.size() / kEvery + 1);
+    for (int k : frames) EXPECT_EQ(k % kEvery, 0);
+
+    // The avatar as the session poses it once calibrated: fitted to the live profile, its
+    // measured walk-in offsets, the pose solver on the recording's devices.
+    const Avatar avatar = resolveAvatar("SA_male");
+    const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, live, ScalingMethod::Fitted);
+    const TrackerOffsets offsets =
+        computeWalkinOffsets(live, fitted, "SA_male", ScalingMethod::Fitted, WalkinMode::Measured).offsets;
+    const PoseSolver solver(fitted, offsets, live, readRecording(path("live/recording.csv")).wristOffset);
+    auto jointNamed = [&](const char* name) {
+        for (size_t j = 0; j < fitted.skeleton.joints.size(); ++j)
+            if (fitted.skeleton.joints[j].name == name) return j;
+        ADD_FAILURE() << "no joint " << name;
+        return size_t(0);
+    };
+    const size_t hips = jointNamed("Hips"), neck = jointNamed("Neck");
+    // Where the torso's middle is seen in the mirror from each eye at frame k, with the mirror
+    // where the session stands it for `facing`.
+    auto reflectedTorso = [&](int k, const Pose& facing, int eye) {
+        const PerBodyPart<Pose> devices = devicesAt(rec, offline, k);
+        std::vector<glm::dmat4> world;
+        solver.solve(devices, world);
+        const Vec3 torso = 0.5 * (Vec3(world[hips][3]) + Vec3(world[neck][3]));
+        const render::Mirror mirror = *render::stageShot(devices, facing, {}, render::View::FirstPerson, 1.0).scene.mirror;
+        const Vec3 seen = Vec3(render::reflectionAbout(mirror) * glm::dvec4(torso, 1.0));
+        return render::projectToPixel(eyeCamera(devices[index(BodyPart::Head)], eye), seen, kWidth, kHeight);
+    };
+
+    // Calibrated: the last frame written after the walk-in press. The session's times start at
+    // the recording's first frame.
+    const double pressed = rec.frames.front().time + live.walkin->time;
+    int after = -1;
+    for (int k : frames)
+        if (rec.frames[k].time > pressed + 0.05) after = k;
+    ASSERT_GE(after, 0) << "no eye image written after the walk-in press";
+    const Picture left = load(path("frames") + "/" + [&] {
+        char n[40];
+        std::snprintf(n, sizeof n, "frame_%06d_left.png", after);
+        return std::string(n);
+    }());
+    const Picture right = load(path("frames") + "/" + [&] {
+        char n[40];
+        std::snprintf(n, sizeof n, "frame_%06d_right.png", after);
+        return std::string(n);
+    }());
+    ASSERT_EQ(left.width, kWidth);
+    ASSERT_EQ(left.height, kHeight);
+    ASSERT_EQ(right.width, kWidth);
+    const Pose walkinFacing = live.walkin->devices[index(BodyPart::Head)];
+    const glm::dvec3 atLeft = reflectedTorso(after, walkinFacing, 0), atRight = reflectedTorso(after, walkinFacing, 1);
+    ASSERT_TRUE(atLeft.z > 0 && atLeft.z < 1 && atLeft.x > 10 && atLeft.x < kWidth - 10 && atLeft.y > 10 &&
+                atLeft.y < kHeight - 10)
+        << "the reflected torso is not in the left eye's view: " << atLeft.x << ", " << atLeft.y;
+    const auto [coveredLeft, meanLeft] = shirtAround(left, atLeft, 3);
+    const auto [coveredRight, meanRight] = shirtAround(right, atRight, 3);
+    EXPECT_GE(coveredLeft, 0.8) << "left eye, at " << atLeft.x << ", " << atLeft.y;
+    EXPECT_GE(coveredRight, 0.8) << "right eye, at " << atRight.x << ", " << atRight.y;
+    // Parallax: the shirt seen in the mirror (about 3 m away) sits further right in the left
+    // eye's picture, by as much as the geometry says (a few pixels: 64 mm over 3 m at 184 px
+    // a unit of tangent), measured on the shirt pixels around it.
+    const double predicted = atLeft.x - atRight.x;
+    EXPECT_GT(predicted, 1.5);
+    const auto [wideLeft, centreLeft] = shirtAround(left, atLeft, 12);
+    const auto [wideRight, centreRight] = shirtAround(right, atLeft, 12);  // the same window
+    EXPECT_NEAR(centreLeft - centreRight, predicted, 1.0);
+    EXPECT_NE(left.rgb, right.rgb);
+
+    // Before the avatar appears (a frame in the arm circles, a fifth of the way in), the same
+    // check finds no shirt there: what the mirror shows is the room and the devices.
+    int early = frames.front();
+    for (int k : frames)
+        if (k <= static_cast<int>(rec.frames.size()) / 5) early = k;
+    Pose firstHead;
+    for (const DeviceSample& d : rec.frames.front().samples)
+        if (rec.devices[d.device].id == offline.roles[index(BodyPart::Head)]) firstHead = d.pose;
+    const glm::dvec3 earlyAt = reflectedTorso(early, firstHead, 0);
+    char n[40];
+    std::snprintf(n, sizeof n, "frame_%06d_left.png", early);
+    const Picture before = load(path("frames") + "/" + n);
+    ASSERT_TRUE(earlyAt.z > 0 && earlyAt.z < 1 && earlyAt.x > 3 && earlyAt.x < kWidth - 3 && earlyAt.y > 3 &&
+                earlyAt.y < kHeight - 3);
+    EXPECT_LT(shirtAround(before, earlyAt, 3).first, 0.2) << "frame " << early;
+}
+
+// A recording that ends mid-calibration: the runtime ends the rendered session, which ends
+// cleanly (swapchains, session, Vulkan device in that order, nothing for either validation
+// layer to say), keeps what it recorded and says which step it stopped in.
+TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
+    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
+    Recording rec = readRecording(path("rec.csv"));
+    rec.frames.resize(rec.frames.size() / 6);  // into the arm circles
+    rec.events.clear();
+    writeRecording(path("short.csv"), rec);
+    const CommandResult s = session(path("short.csv"), "session");
+    EXPECT_EQ(s.status, 1) << s.err;
+    const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
+    ASSERT_EQ(ours.size(), 1u) << s.err;
+    EXPECT_NE(ours[0].find("ended before calibration did"), std::string::npos) << s.err;
+    expectNoValidationMessages(s);
+    EXPECT_EQ(readRecording(path("live/recording.csv")).frames.size(), rec.frames.size());
+    EXPECT_FALSE(fs::exists(path("live/profile.json")));
+    // Every kEvery-th frame, but those where the HMD was not tracked: the views are not
+    // located then, and the session submits no layer (the simulated user's tracking drops out).
+    size_t expected = 0;
+    for (size_t k = 0; k < rec.frames.size(); k += kEvery)
+        for (const DeviceSample& d : rec.frames[k].samples)
+            if (rec.devices[d.device].kind == DeviceKind::Hmd) ++expected;
+    EXPECT_LT(expected, (rec.frames.size() + kEvery - 1) / kEvery);  // this recording has such a frame
+    EXPECT_EQ(writtenFrames().size(), expected);
+}
+
+}  // namespace
+}  // namespace fa
