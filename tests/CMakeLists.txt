@@ -174,7 +174,9 @@ add_dependencies(xr_render_test fitted-avatars fitted-avatars-simulator)
 # XR_KHR_vulkan_enable2 by the raw API: the runtime's Vulkan instance, device, swapchains.
 fa_test(xr_swapchain_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_swapchain_test PRIVATE fa_xr fa_render)
-target_compile_definitions(xr_swapchain_test PRIVATE FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}")
+target_compile_definitions(xr_swapchain_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 target_compile_options(xr_swapchain_test PRIVATE -Wno-missing-field-initializers)
 add_dependencies(xr_swapchain_test fitted-avatars-simulator)
 target_compile_options(xr_runtime_test PRIVATE -Wno-missing-field-initializers)

@@ -59,11 +59,17 @@ protected:
         get("xrCreateVulkanDeviceKHR", createVkDevice);
     }
     void TearDown() override {
-        if (session) EXPECT_EQ(xrDestroySession(session), XR_SUCCESS);  // its swapchains with it
+        if (session) {
+            EXPECT_EQ(xrDestroySession(session), XR_SUCCESS);  // its swapchains with it
+        }
         if (device) vkDestroyDevice(device, nullptr);
         if (vk) vkDestroyInstance(vk, nullptr);
-        if (instance) EXPECT_EQ(xrDestroyInstance(instance), XR_SUCCESS);
-        if (checkValidation) EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
+        if (instance) {
+            EXPECT_EQ(xrDestroyInstance(instance), XR_SUCCESS);
+        }
+        if (checkValidation) {
+            EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
+        }
         ScratchDirTest::TearDown();
     }
     // The Vulkan instance and device through the runtime, and a session bound to them.
