@@ -29,7 +29,7 @@ using namespace testing_support;
 #define XR_OK(call) ASSERT_EQ((call), XR_SUCCESS) << #call
 #define VK_OK(call) ASSERT_EQ((call), VK_SUCCESS) << #call
 
-class XrSwapchain_ : public ScratchDirTest {
+class XrSwapchains : public ScratchDirTest {
 protected:
     void SetUp() override {
         ScratchDirTest::SetUp();
@@ -250,7 +250,7 @@ protected:
     bool checkValidation = true;
 };
 
-TEST_F(XrSwapchain_, ASessionNeedsTheRequirementsAndTheRuntimesOwnDevice) {
+TEST_F(XrSwapchains, ASessionNeedsTheRequirementsAndTheRuntimesOwnDevice) {
     // Without xrGetVulkanGraphicsRequirements2KHR first, xrCreateVulkanInstanceKHR is refused.
     VkInstanceCreateInfo vkInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     XrVulkanInstanceCreateInfoKHR ci{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
@@ -274,7 +274,7 @@ TEST_F(XrSwapchain_, ASessionNeedsTheRequirementsAndTheRuntimesOwnDevice) {
     checkValidation = false;  // the layer notes the refused calls
 }
 
-TEST_F(XrSwapchain_, FormatsAndTheImageCycle) {
+TEST_F(XrSwapchains, FormatsAndTheImageCycle) {
     createVulkanSession();
     uint32_t n = 0;
     XR_OK(xrEnumerateSwapchainFormats(session, 0, &n, nullptr));
@@ -314,7 +314,7 @@ TEST_F(XrSwapchain_, FormatsAndTheImageCycle) {
 
 // xrEndFrame checks its projection layer as the spec asks; a good one is shown, and what was
 // shown is what FITTED_AVATARS_SIM_FRAMES writes: each eye's image, pixel for pixel.
-TEST_F(XrSwapchain_, EndFrameChecksTheLayerAndWritesWhatWasShown) {
+TEST_F(XrSwapchains, EndFrameChecksTheLayerAndWritesWhatWasShown) {
     createVulkanSession();
     beginSession();
     const XrSwapchain left = makeSwapchain(VK_FORMAT_R8G8B8A8_SRGB, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT |
