@@ -35,7 +35,7 @@ using namespace testing_support;
 // of its field of view.
 constexpr double kHalfIpd = 0.032;
 const double kTanLeft = std::tan(-0.87), kTanRight = std::tan(0.87), kTanUp = std::tan(0.96), kTanDown = std::tan(-0.96);
-constexpr int kWidth = 320, kHeight = 360;
+constexpr int kWidth = 256, kHeight = 288;
 constexpr int kEvery = 30;  // FITTED_AVATARS_SIM_FRAMES_EVERY
 
 struct Picture {
@@ -228,7 +228,7 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     EXPECT_GE(coveredLeft, 0.8) << "left eye, at " << atLeft.x << ", " << atLeft.y;
     EXPECT_GE(coveredRight, 0.8) << "right eye, at " << atRight.x << ", " << atRight.y;
     // Parallax: the shirt seen in the mirror (about 3 m away) sits further right in the left
-    // eye's picture, by as much as the geometry says (a few pixels: 64 mm over 3 m at 184 px
+    // eye's picture, by as much as the geometry says (a few pixels: 64 mm over 3 m at 147 px
     // a unit of tangent), measured on the shirt pixels around it.
     const double predicted = atLeft.x - atRight.x;
     EXPECT_GT(predicted, 1.5);

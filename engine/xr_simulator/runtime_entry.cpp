@@ -6,6 +6,7 @@
 
 #include "loader_negotiation.h"
 #include "sim_functions.h"
+#include "vk_check.h"
 
 namespace fa::xrsim {
 
@@ -15,6 +16,11 @@ Runtime& runtime() {
 }
 
 void logLine(const std::string& text) { std::fprintf(stderr, "fitted-avatars simulator: %s\n", text.c_str()); }
+
+XrResult vulkanFailure(VkResult result, const char* origin) {
+    logLine(std::string("VkResult failure [") + render::vkResultName(result) + "] Origin: " + origin);
+    return XR_ERROR_RUNTIME_FAILURE;
+}
 
 Pose poseFromXr(const XrPosef& p) {
     return {Vec3(p.position.x, p.position.y, p.position.z),

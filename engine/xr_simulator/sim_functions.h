@@ -4,6 +4,7 @@
 // hands them to the loader through xrGetInstanceProcAddr.
 #include <openxr/openxr.h>
 
+#include <functional>
 #include <vector>
 
 #include "sim_runtime.h"
@@ -75,11 +76,22 @@ XrResult XRAPI_CALL xrAcquireSwapchainImage(XrSwapchain swapchain, const XrSwapc
                                             uint32_t* index);
 XrResult XRAPI_CALL xrWaitSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageWaitInfo* info);
 XrResult XRAPI_CALL xrReleaseSwapchainImage(XrSwapchain swapchain, const XrSwapchainImageReleaseInfo* info);
+
 // xrEndFrame's layers, checked as the spec asks of a runtime (§10.5); then, when
 // FITTED_AVATARS_SIM_FRAMES is set and the frame is one to keep, the eye images as PNG.
 XrResult submitLayers(Session& session, const XrFrameEndInfo& info);
 // Every swapchain of the session, with its images (xrDestroySession, xrDestroyInstance).
 void destroySwapchains(Session& session);
+Swapchain* findSwapchain(XrSwapchain handle);
+// Records commands into a one-time command buffer on the session's queue (the application's:
+// it calls the runtime from the thread that submits to it) and waits for them.
+XrResult submitAndWait(Session& session, const std::function<void(VkCommandBuffer)>& record);
+VkImageMemoryBarrier imageBarrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
+                                  VkAccessFlags srcAccess, VkAccessFlags dstAccess);
+// A memory type of the device allowed by `allowed` with the `want` properties; UINT32_MAX: none.
+uint32_t memoryType(VkPhysicalDevice device, uint32_t allowed, VkMemoryPropertyFlags want);
+
+// sim_layers.cpp
 
 // sim_spaces.cpp
 XrResult XRAPI_CALL xrEnumerateReferenceSpaces(XrSession session, uint32_t capacity, uint32_t* count,

@@ -189,6 +189,9 @@ const SimSample* sampleAt(const Session& session, int frame, SimRole role);
 
 // A one-line diagnostic on stderr, for what a runtime would log.
 void logLine(const std::string& text);
+// A failed Vulkan call inside the runtime: logged with the call's name ("VkResult failure
+// [VK_ERROR_...] Origin: vkCreateImage"), answered with XR_ERROR_RUNTIME_FAILURE.
+XrResult vulkanFailure(VkResult result, const char* origin);
 
 Pose poseFromXr(const XrPosef& p);
 XrPosef poseToXr(const Pose& p);

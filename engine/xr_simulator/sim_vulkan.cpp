@@ -6,7 +6,6 @@
 #include <cstring>
 
 #include "sim_functions.h"
-#include "vk_check.h"
 
 namespace fa::xrsim {
 namespace {
@@ -17,13 +16,6 @@ Instance* vulkanInstance(XrInstance handle, XrResult& out_result) {
                  : !instance->vulkanEnabled ? XR_ERROR_FUNCTION_UNSUPPORTED
                                             : XR_SUCCESS;
     return XR_SUCCEEDED(out_result) ? instance : nullptr;
-}
-
-// A failed Vulkan call inside the runtime: logged with its name, as a runtime would, and
-// answered with XR_ERROR_RUNTIME_FAILURE.
-XrResult vulkanFailure(VkResult result, const char* origin) {
-    logLine(std::string("VkResult failure [") + render::vkResultName(result) + "] Origin: " + origin);
-    return XR_ERROR_RUNTIME_FAILURE;
 }
 
 // lavapipe where it is there: the simulator's eye images then come out the same on every
