@@ -22,9 +22,15 @@ Instance* vulkanInstance(XrInstance handle, XrResult& out_result) {
 // machine, a GPU or none. Otherwise the first device that draws.
 VkPhysicalDevice choosePhysicalDevice(VkInstance vk) {
     uint32_t n = 0;
-    if (vkEnumeratePhysicalDevices(vk, &n, nullptr) != VK_SUCCESS || n == 0) return VK_NULL_HANDLE;
+    if (VkResult r = vkEnumeratePhysicalDevices(vk, &n, nullptr); r != VK_SUCCESS) {
+        vulkanFailure(r, "vkEnumeratePhysicalDevices");
+        return VK_NULL_HANDLE;
+    }
     std::vector<VkPhysicalDevice> devices(n);
-    if (vkEnumeratePhysicalDevices(vk, &n, devices.data()) != VK_SUCCESS) return VK_NULL_HANDLE;
+    if (VkResult r = vkEnumeratePhysicalDevices(vk, &n, devices.data()); r != VK_SUCCESS && r != VK_INCOMPLETE) {
+        vulkanFailure(r, "vkEnumeratePhysicalDevices");
+        return VK_NULL_HANDLE;
+    }
     VkPhysicalDevice chosen = VK_NULL_HANDLE;
     for (VkPhysicalDevice pd : devices) {
         uint32_t families = 0;
