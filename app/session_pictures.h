@@ -69,7 +69,8 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
                                            const std::filesystem::path& dir, const std::set<std::string>& only = {});
 
 // The skinning palette of the avatar fitted to `profile` standing in its T-pose at `spot`,
-// waiting for the user to walk in (§3.4): step 3's picture, and the window's.
+// waiting for the user to walk in (§3.4), in stage space: step 3's picture, the window's and
+// the headset's.
 std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot);
 
 // `session --profile` (no calibration): the pictures a loaded profile allows.

@@ -53,16 +53,21 @@ SA_male) and take the walk-in offsets.
 --redo STEP with --profile: redo one step, 1 (T-pose), 2a, 2b, 2c or 4 (walk-in): a T-pose
             (not for 4), that exercise alone, the others kept from IN.json, the skeleton
             fitted and the walk-in taken again; IN.json is rewritten (atomically)
---xr --headless  the flow live through the OpenXR loader, with whatever runtime
+--xr        the same flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
             fitted-avatars-simulator.json beside this program, README "OpenXR and the
-            simulator runtime") in a headless session (XR_MND_headless): prints each step as it
+            simulator runtime"), drawn for each eye through XR_KHR_vulkan_enable2: the room,
+            the mirror, the devices and, from step 3, the avatar. Prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
-            calibration ends; exit status 1 with the XrResult when no runtime can be loaded
---xr without --headless: the headset view is not joined to the session yet (README, "Status")
+            calibration ends; exit status 1 with the XrResult when no runtime can be loaded.
+            FA_VULKAN_VALIDATION=1: the Vulkan validation layer on, any message fails it
+--xr --headless  the same in a headless session (XR_MND_headless), nothing drawn
+--xr with --simulate, --desktop or --profile: not joined yet (README, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
-FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time).
+FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time),
+FITTED_AVATARS_DESKTOP_EXIT=calibrated (the window closes once the profile is saved),
+FITTED_AVATARS_WINDOW=WxH (the window's size, default 1280x720).
 )";
 
 namespace {
@@ -237,14 +242,14 @@ int runSession(const VerbArgs& argv) {
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
-    if (args.has("--xr") && args.has("--headless") && !args.has("--desktop") && !args.has("--profile") &&
-        !args.has("--simulate")) {
-        return runXrHeadlessSession({.out = args.value("--out").value_or("fitted-avatars-session"),
-                                     .avatarName = args.value("--avatar").value_or(kDefaultAvatar)});
+    if (args.has("--xr") && !args.has("--desktop") && !args.has("--profile") && !args.has("--simulate")) {
+        return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
+                             .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                             .headless = args.has("--headless")});
     }
     if (args.has("--xr")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr without --headless (or with --simulate or --profile) is not "
-                             "implemented yet; run --xr --headless, or --desktop, or headless with the simulated user\n");
+        std::fprintf(stderr, "fitted-avatars session: --xr with --simulate, --desktop or --profile is not implemented "
+                             "yet; run --xr [--headless], or --desktop, or headless with the simulated user\n");
         return 1;
     }
     if (args.has("--desktop") && (args.has("--headless") || args.has("--profile")))
