@@ -1,5 +1,6 @@
 #include "desktop_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -333,6 +334,8 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
             int afterCalibration = 0;
+            std::vector<double> frameMs;  // each presented frame, for the figure printed at the end
+            auto last = start;
             while (!glfwWindowShouldClose(glfw.window)) {
                 glfwPollEvents();
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -382,13 +385,28 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     }
                     drawDeviceLabels(labels);
                 }
-                if (!target.value()->drawFrame(views, fb)) glfwWaitEventsTimeout(0.05);  // minimised
+                if (!target.value()->drawFrame(views, fb)) {
+                    glfwWaitEventsTimeout(0.05);  // minimised
+                } else {
+                    const auto now = std::chrono::steady_clock::now();
+                    frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+                    last = now;
+                }
                 ++frame;
                 if (result && exitWhenCalibrated && ++afterCalibration >= kFramesAfterCalibration) break;
             }
             if (!result)
                 std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "
                                      "nothing was saved\n");
+            if (frameMs.size() > 2) {
+                // The whole frame (the simulated user, the flow, the solver, both views, the
+                // panel, presented): the README's window figure. The first frame sets up.
+                std::vector<double> sorted(frameMs.begin() + 1, frameMs.end());
+                std::sort(sorted.begin(), sorted.end());
+                std::printf("window: %s, %ux%u, %zu frames, median %.1f ms a frame\n", context.value()->deviceName().c_str(),
+                            target.value()->extent().width, target.value()->extent().height, sorted.size(),
+                            sorted[sorted.size() / 2]);
+            }
             vkDeviceWaitIdle(context.value()->device());
         }
         target = render::Built<std::unique_ptr<render::WindowTarget>>::fail("closed");
