@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <optional>
 
 namespace fa {
 namespace {
@@ -70,6 +71,25 @@ bool inOutage(const SimulationOptions& o, int part, double t) {
     return false;
 }
 
+// One device's sample at `t`, or none. Tracking drops out now and then, for 1 to 5 samples, but
+// never around a trigger edge (`nearEdge`): a press right after a dropout would not count
+// (session-flow.md), and a person presses again. The options' scheduled outages come on top.
+// `dropping` is that device's samples still to drop. The one rule for `simulate` and the live
+// stream, drawing from `rng` in the same order for both.
+std::optional<DeviceSample> sampleOrDropout(int device, int part, const std::pair<Pose, bool>& pose, double t,
+                                            bool nearEdge, int& dropping, std::mt19937_64& rng,
+                                            const SimulationOptions& o) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    if (dropping == 0 && !nearEdge && unit(rng) < o.dropProbability) dropping = 1 + static_cast<int>(rng() % 5);
+    if (dropping > 0 && !nearEdge) {
+        --dropping;
+        return std::nullopt;
+    }
+    dropping = 0;
+    if (inOutage(o, part, t)) return std::nullopt;
+    return DeviceSample{device, withNoise(pose.first, rng, o), pose.second};
+}
+
 }  // namespace
 
 SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o)
@@ -131,25 +151,18 @@ Frame SimulatedDeviceStream::frame(double t, const SimBodyState& state, SimJoint
         {devices.foot[0], false},
         {devices.foot[1], false},
     }};
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
     Frame frame;
     frame.time = t;
     for (int i = 0; i < kBodyPartCount; ++i) {
         const int part = rowOrder_[i];
-        // The random dropouts as `simulate` makes them, kept off a held trigger and the moments
-        // around its edges (the future is unknown here, so while held and for 0.3 s after).
+        // The random dropouts as `simulate` makes them (sampleOrDropout), kept off a held trigger
+        // and the moments around its edges (the future is unknown here, so while held and for
+        // 0.3 s after).
         const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
         const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
         const bool nearEdge = isHand && (state.trigger[side] || t - lastEdge_[side] < 0.3);
-        if (dropping_[part] == 0 && !nearEdge && unit(rng_) < options_.dropProbability)
-            dropping_[part] = 1 + static_cast<int>(rng_() % 5);
-        if (dropping_[part] > 0 && !nearEdge) {
-            --dropping_[part];
-            continue;
-        }
-        dropping_[part] = 0;
-        if (inOutage(options_, part, t)) continue;
-        frame.samples.push_back({deviceOfPart_[part], withNoise(poses[part].first, rng_, options_), poses[part].second});
+        if (auto sample = sampleOrDropout(deviceOfPart_[part], part, poses[part], t, nearEdge, dropping_[part], rng_, options_))
+            frame.samples.push_back(*sample);
     }
     return frame;
 }
@@ -250,15 +263,8 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
             const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
             const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
             const bool nearEdge = isHand && nearTriggerEdge(side, t);
-            if (dropping[part] == 0 && !nearEdge && unit(rng) < o.dropProbability)
-                dropping[part] = 1 + static_cast<int>(rng() % 5);
-            if (dropping[part] > 0 && !nearEdge) {
-                --dropping[part];
-                continue;
-            }
-            dropping[part] = 0;
-            if (inOutage(o, part, t)) continue;
-            frame.samples.push_back({deviceOfPart[part], withNoise(poses[part].first, rng, o), poses[part].second});
+            if (auto sample = sampleOrDropout(deviceOfPart[part], part, poses[part], t, nearEdge, dropping[part], rng, o))
+                frame.samples.push_back(*sample);
         }
         if (!frame.samples.empty()) rec.frames.push_back(std::move(frame));
     }

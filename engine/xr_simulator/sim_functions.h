@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim_runtime.h"
+#include "vk_barrier.h"
 
 namespace fa::xrsim {
 
@@ -86,8 +87,7 @@ Swapchain* findSwapchain(XrSwapchain handle);
 // Records commands into a one-time command buffer on the session's queue (the application's:
 // it calls the runtime from the thread that submits to it) and waits for them.
 XrResult submitAndWait(Session& session, const std::function<void(VkCommandBuffer)>& record);
-VkImageMemoryBarrier imageBarrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                                  VkAccessFlags srcAccess, VkAccessFlags dstAccess);
+using render::imageBarrier;  // vk_barrier.h: the renderer's, one way to write a barrier
 // A memory type of the device allowed by `allowed` with the `want` properties; UINT32_MAX: none.
 uint32_t memoryType(VkPhysicalDevice device, uint32_t allowed, VkMemoryPropertyFlags want);
 

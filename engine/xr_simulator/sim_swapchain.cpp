@@ -108,20 +108,6 @@ XrResult createImages(Swapchain& s) {
 
 }  // namespace
 
-VkImageMemoryBarrier imageBarrier(VkImage image, VkImageAspectFlags aspect, VkImageLayout from, VkImageLayout to,
-                                  VkAccessFlags srcAccess, VkAccessFlags dstAccess) {
-    VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
-    b.srcAccessMask = srcAccess;
-    b.dstAccessMask = dstAccess;
-    b.oldLayout = from;
-    b.newLayout = to;
-    b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    b.image = image;
-    b.subresourceRange = {aspect, 0, 1, 0, 1};
-    return b;
-}
-
 // Records commands into a one-time buffer on the session's queue and waits for them. The
 // queue is the application's: it calls the runtime from the thread that submits to it.
 XrResult submitAndWait(Session& s, const std::function<void(VkCommandBuffer)>& record) {
