@@ -41,6 +41,7 @@ CaptureParams shoulderCaptureParams() {
     p.n = 70; p.d = 0.05; p.tau = 0.02;  // §3.2.1
     p.fittedMinPoints = 50;
     p.minCapDeg = 34; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.008;
+    p.minSeconds = 8;  // 3.5 to 5.5 circles at the simulated users' 0.45-0.7 Hz
     return p;
 }
 
@@ -67,6 +68,15 @@ SphereCapture::SphereCapture(CaptureParams params, StoppingRule rule) : params_(
 
 bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     if (converged_ || !isFinite(point)) return false;
+    lastSeconds_ = secondsIntoExercise;
+    // The fit was ready but the exercise too short: once it has lasted minSeconds, any point
+    // finishes it. By then the cap is often full, every new position within d of a captured
+    // one, so waiting for a captured point could take a minute.
+    if (readyButForTime_ && secondsIntoExercise >= params_.minSeconds) {
+        converged_ = true;
+        seconds_ = secondsIntoExercise;
+        return true;
+    }
     // Algorithm 2, line 2: only points at least d from every captured point.
     for (const Vec3& p : points_)
         if (glm::distance(p, point) < params_.d) return false;
@@ -82,7 +92,12 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     const bool done = rule_ == StoppingRule::Paper
                           ? (before && paperConverged(*before, *fit_))
                           : fittedConverged(*fit_);
+    readyButForTime_ = false;
     if (done && acceptable(*fit_)) {
+        if (rule_ == StoppingRule::Fitted && secondsIntoExercise < params_.minSeconds) {
+            readyButForTime_ = true;
+            return false;
+        }
         converged_ = true;
         seconds_ = secondsIntoExercise;
     }
@@ -156,6 +171,7 @@ double SphereCapture::progress() const {
     double p = std::min(1.0, points() / static_cast<double>(minimum));
     if (rule_ == StoppingRule::Fitted && params_.minCapDeg > 0)
         p = std::min(p, capDeg_ / params_.minCapDeg);
+    if (rule_ == StoppingRule::Fitted && params_.minSeconds > 0) p = std::min(p, lastSeconds_ / params_.minSeconds);
     return std::min(p, 0.99);
 }
 
@@ -171,6 +187,10 @@ std::string SphereCapture::missing() const {
         std::snprintf(text, sizeof text, "%s wider: the movement covers %.0f of %.0f degrees",
                       params_.exercise[0] == 'h' ? "turn the head" : "circle", capDeg_,
                       params_.minCapDeg);
+        return text;
+    }
+    if (rule_ == StoppingRule::Fitted && lastSeconds_ < params_.minSeconds) {
+        std::snprintf(text, sizeof text, "keep going: %.0f of %.0f seconds", std::floor(lastSeconds_), params_.minSeconds);
         return text;
     }
     if (fit_ && params_.maxRms > 0 && !(fit_->rms < params_.maxRms))

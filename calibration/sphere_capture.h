@@ -38,6 +38,11 @@ struct CaptureParams {
     // counts only below this RMS and when the limb swept at least this angle. 0 disables.
     double maxRms = 0;
     double minSweepDeg = 0;
+    // The fitted rule finishes no sooner than this many seconds into the exercise. Arm
+    // circles start small and grow, and the girdle rises with them: a fit of only the first
+    // few circles can pass every test above while its centre still sits a centimetre inward
+    // (README, "Accuracy"). 0 disables.
+    double minSeconds = 0;
 };
 
 // Algorithm 2's parameters for each exercise (§3.2.1, §3.2.2, session-flow.md).
@@ -73,6 +78,8 @@ public:
     // Effective half-angle of the captured cap in its narrower direction, degrees.
     double capDegrees() const { return capDeg_; }
     double sweepDegrees() const;
+    // Seconds into the exercise of the latest point offered (captured or not).
+    double secondsOffered() const { return lastSeconds_; }
 
 private:
     bool paperConverged(const SphereFit& before, const SphereFit& after) const;
@@ -90,7 +97,9 @@ private:
     std::optional<SphereFit> fit_;
     std::vector<Vec3> centreHistory_;  // centre after each accepted point (fitted rule)
     bool converged_ = false;
+    bool readyButForTime_ = false;  // the fitted rule passed at the last captured point, but before minSeconds
     double seconds_ = 0;
+    double lastSeconds_ = 0;
     double capDeg_ = 0;
 };
 

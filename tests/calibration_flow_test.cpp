@@ -224,8 +224,9 @@ TEST(RecordingPlayback, SlicedPlaybackGivesTheWholeRecordingsProfile) {
 }
 
 // The frames between a `pause` and a `resume` event do not count: a recording whose paused
-// frames are garbage (the hands a metre off) calibrates exactly as one without those frames,
-// and the exercise's seconds leave the pause out.
+// frames are garbage (the hands a metre off) calibrates exactly as one without those frames
+// and with the time after them moved back by the pause, since the exercise's seconds leave the
+// pause out (and the arm circles must last minSeconds of them).
 TEST(CalibrationFlow, PausedFramesDoNotCountAndThePauseLeavesTheSeconds) {
     const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 2);
     const double pause = 4.0, resume = 7.0;  // during the arm circles (they start at 3 s, converge after 4-9 s)
@@ -238,6 +239,10 @@ TEST(CalibrationFlow, PausedFramesDoNotCountAndThePauseLeavesTheSeconds) {
     paused.events.push_back({resume, "resume", ""});
     std::sort(paused.events.begin(), paused.events.end(), [](auto& a, auto& b) { return a.time < b.time; });
     std::erase_if(removed.frames, [&](const Frame& f) { return f.time > pause && f.time <= resume; });
+    for (Frame& f : removed.frames)
+        if (f.time > resume) f.time -= resume - pause;
+    for (RecordingEvent& e : removed.events)
+        if (e.time > resume) e.time -= resume - pause;
     std::vector<std::string> log;
     const Profile a = calibrateRecording(paused, {}, [&](const std::string& l) { log.push_back(l); });
     const Profile b = calibrateRecording(removed, {});
@@ -248,7 +253,7 @@ TEST(CalibrationFlow, PausedFramesDoNotCountAndThePauseLeavesTheSeconds) {
     const auto& fitA = a.fit[static_cast<int>(FitName::LeftShoulder)];
     const auto& fitB = b.fit[static_cast<int>(FitName::LeftShoulder)];
     ASSERT_TRUE(fitA && fitB);
-    EXPECT_NEAR(fitA->seconds, fitB->seconds - (resume - pause), 1e-9);
+    EXPECT_NEAR(fitA->seconds, fitB->seconds, 1e-9);
     // And the garbage would have mattered had it counted.
     Recording unpaused = paused;
     unpaused.events.clear();

@@ -226,6 +226,29 @@ TEST(SphereCapture, FittedRuleOnAWideCapConvergesWithinFiveMillimetres) {
     EXPECT_EQ(capture.missing(), "");
 }
 
+// The same wide cap offered in two seconds: every test of the fit passes, but the arm circles
+// have not lasted minSeconds, so the capture waits and says how long; the first new point
+// after that finishes it.
+TEST(SphereCapture, FittedRuleWaitsForMinSecondsAndSaysHowLong) {
+    Rng rng(4);
+    std::vector<Vec3> points = randomCap(rng, kShoulder, 0.6, Vec3(1, -0.2, 0.1), 60, 3000);
+    for (Vec3& p : points) p += rng.gaussian3(0.0003);
+    SphereCapture capture(shoulderCaptureParams(), StoppingRule::Fitted);
+    ASSERT_GT(capture.params().minSeconds, 2.0);
+    const size_t early = 2500;
+    for (size_t i = 0; i < early; ++i) capture.offer(points[i], 2.0 * static_cast<double>(i) / early);
+    EXPECT_FALSE(capture.converged());
+    EXPECT_GE(capture.capDegrees(), capture.params().minCapDeg) << "the fit itself is ready";
+    EXPECT_LE(capture.fit()->centreStdError, capture.params().maxCentreStdError);
+    EXPECT_THAT(capture.missing(), HasSubstr("1 of 8 seconds"));
+    EXPECT_NEAR(capture.progress(), 2.0 / capture.params().minSeconds, 0.01);
+    bool done = false;
+    for (size_t i = early; i < points.size() && !done; ++i) done = capture.offer(points[i], capture.params().minSeconds);
+    ASSERT_TRUE(done);
+    EXPECT_DOUBLE_EQ(capture.secondsToConverge(), capture.params().minSeconds);
+    EXPECT_LT(glm::distance(capture.fit()->centre, kShoulder), 0.005) << "metres";
+}
+
 TEST(SphereCapture, PointsAfterConvergenceAreIgnored) {
     Rng rng(5);
     const std::vector<Vec3> points = randomCap(rng, kShoulder, 0.6, Vec3(1, 0, 0), 180, 400);
