@@ -52,12 +52,24 @@ void drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
     }
     ImGui::SetWindowFontScale(1.0f);
     if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
-    if (!s.touchPrompt.empty()) {
+    if (!s.exercise.empty()) {
         ImGui::Separator();
+        ImGui::Text("now: %s", s.exercise.c_str());
+    }
+    if (!s.touchPrompt.empty()) {
         ImGui::SetWindowFontScale(1.3f);
         ImGui::TextWrapped("%s", s.touchPrompt.c_str());
         ImGui::SetWindowFontScale(1.0f);
         ImGui::Text("%d done", s.touchesDone);
+    }
+    if (s.basketball) {
+        ImGui::SetWindowFontScale(1.3f);
+        ImGui::Text("Basketball: %d in, %d missed", s.basketball->score, s.basketball->misses);
+        ImGui::SetWindowFontScale(1.0f);
+        // The ball's colour says the hand: the same words as the game's rules.
+        ImGui::TextColored(s.basketball->leftBall ? colourOf(BodyPart::LeftHand) : ImVec4(0.35f, 0.55f, 1.0f, 1.0f),
+                           "%s", s.basketball->leftBall ? "red ball: grab it with your left hand"
+                                                        : "blue ball: grab it with your right hand");
     }
     if (!s.roles.empty()) {
         ImGui::Separator();

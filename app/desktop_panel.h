@@ -2,6 +2,7 @@
 // What the desktop window's guide panel shows (ImGui, large text), and the role labels drawn
 // over the devices' images. The panel knows nothing of the flow: the session fills a
 // GuideState each frame.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,14 @@ struct GuideState {
     std::vector<std::string> roles;  // "left hand: controller 'LHR-1D'", after step 1
     std::vector<GuideMeasurement> measurements;  // after step 3
     std::vector<std::string> log;    // the flow's latest messages
+    std::string exercise;            // the embodiment exercise now ("touch prompts"), empty before
     std::string touchPrompt;         // the embodiment exercises' current prompt
     int touchesDone = 0;
+    struct Basketball {
+        int score = 0, misses = 0;
+        bool leftBall = true;        // the ball now is the left hand's (red), else the right's (blue)
+    };
+    std::optional<Basketball> basketball;  // from the game on
     double sessionSeconds = 0;       // the simulated user's clock
 };
 

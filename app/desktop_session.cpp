@@ -13,16 +13,12 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "avatar_coupling.h"
 #include "desktop_panel.h"
+#include "desktop_session_exercises.h"
 #include "error.h"
-#include "pose_solver.h"
-#include "role_samples.h"
 #include "session_pictures.h"
-#include "simulation.h"
 #include "skinning.h"
 #include "stage_scene.h"
-#include "touch_prompts.h"
 #include "vk_check.h"
 #include "window_target.h"
 
@@ -30,7 +26,7 @@ namespace fa {
 namespace {
 
 constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast
-constexpr int kFramesAfterCalibration = 8;    // FITTED_AVATARS_DESKTOP_EXIT=calibrated
+constexpr int kFramesAfterCalibration = 8;    // FITTED_AVATARS_DESKTOP_EXIT=calibrated, or =exercises after them
 
 bool envIs(const char* name, const char* value) {
     const char* v = std::getenv(name);
@@ -81,8 +77,8 @@ const char* instructionFor(CalibrationStep step) {
         return "Your fitted avatar stands at the spot on the top-view screen. Walk into it, stand in its "
                "T-pose, and press a trigger.";
     case CalibrationStep::Done:
-        return "Calibrated: this is your body. Move freely in front of the mirror and follow the prompts. "
-               "Close the window to end.";
+        return "Calibrated: this is your body. Move freely in front of the mirror, then follow the prompts: "
+               "touch where they say, then play the basketball game. Close the window to end.";
     }
     return "";
 }
@@ -106,33 +102,40 @@ public:
     DesktopSession(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
                    const CalibrationLog& print)
         : o_(o), avatar_(avatar), avatarName_(avatarName),
-          session_(o, [this, print](const std::string& line) {
-              if (print) print(line);
-              std::fflush(stdout);  // a window is watched live: each step's line as it passes
-              log_.push_back(line);
-              if (log_.size() > 5) log_.pop_front();
-          }),
-          touches_(o.seed) {}
+          print_(print), session_(o, [this](const std::string& line) { note(line); }) {}
 
     // Plays the simulated user up to `time` (seconds). Returns false once the calibration has
     // ended (the session then has its result).
     bool advanceTo(double time);
     GuidedSessionResult finish() { return session_.finish(); }
-    // After save(): the exercises, the fitted avatar driven by the user's free movement.
+    // After save(): the exercises (free movement, the touch prompts, the basketball game), the
+    // fitted avatar driven by the simulated user doing them.
     void startExercises(const GuidedSessionResult& r);
+    // The exercises are over (the user then stands in front of the mirror).
+    bool exercisesDone() const { return exercises_ && exercises_->phase() == ExercisePhase::Done; }
 
     // The devices by role and the avatar's palette now; false before the roles are known.
     bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
     const Pose& facing() const { return facing_; }
     GuideState guide() const;
+    // The basketball game's ball and basket, once it has begun (seen in the mirror and the top view).
+    void addProps(render::RenderScene& scene) const;
     // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
     // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
     void addCaptures(render::RenderScene& scene) const;
 
 private:
+    void note(const std::string& line) {
+        if (print_) print_(line);
+        std::fflush(stdout);  // a window is watched live: each step's line as it passes
+        log_.push_back(line);
+        if (log_.size() > 5) log_.pop_front();
+    }
+
     const GuidedSessionOptions& o_;
     const Avatar& avatar_;
     std::string avatarName_;
+    CalibrationLog print_;
     std::deque<std::string> log_;
     GuidedSession session_;
     bool running_ = true;
@@ -142,17 +145,16 @@ private:
     bool haveFacing_ = false, tposeFacing_ = false;
     double time_ = 0, calibratedAt_ = 0;
     std::optional<std::vector<glm::mat4>> waiting_;  // step 3's avatar, before the walk-in
-    std::optional<FittedSkeleton> fitted_;             // after the walk-in
-    std::optional<PoseSolver> solver_;
-    std::optional<Simulation> freeMovement_;
-    std::optional<RoleSamples> exercise_;
-    std::vector<glm::dmat4> world_;
-    TouchPromptSequence touches_;
+    std::optional<EmbodimentExercises> exercises_;     // after the walk-in
+    bool exerciseFacing_ = false;
 };
 
 bool DesktopSession::advanceTo(double time) {
     time_ = time;
-    if (fitted_) return false;
+    if (exercises_) {
+        exercises_->advanceTo(time - calibratedAt_);
+        return false;
+    }
     while (running_ && session_.time() < time) running_ = session_.advance();
     const Recording& rec = session_.recording();
     latest_.resize(rec.devices.size());
@@ -180,32 +182,22 @@ bool DesktopSession::advanceTo(double time) {
 }
 
 void DesktopSession::startExercises(const GuidedSessionResult& r) {
-    Profile profile = r.profile;
-    fitted_ = coupleAvatar(profile, avatar_.skeleton, avatarName_, ScalingMethod::Fitted, WalkinMode::Measured);
-    solver_.emplace(*fitted_, *profile.offsets, profile, r.recording.wristOffset);
-    // The same simulated user (the same seed wears the same devices) moving freely.
-    freeMovement_ = simulate(SimScript::Free, o_.body, o_.seed);
-    exercise_ = samplesByRole(freeMovement_->recording, profile, "the session's profile", "the free-movement script");
-    // The free movement starts where that script puts the user: the mirror stands in front of
-    // them there, as it stood in front of them for the calibration.
-    facing_ = exercise_->devices.front()[index(BodyPart::Head)];
+    // The same simulated user, wearing the same devices, where the walk-in left them.
+    exercises_.emplace(o_, r, avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
     calibratedAt_ = time_;
-    log_.push_back("the embodiment exercises: the avatar moves with you");
 }
 
 bool DesktopSession::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>& palette) {
     palette.clear();
-    if (fitted_) {
-        // The embodiment exercises: the simulated user's free movement, looped, drives the avatar.
-        const RoleSamples& s = *exercise_;
-        const double span = s.times.back() - s.times.front();
-        const double t = s.times.front() + std::fmod(std::max(0.0, time_ - calibratedAt_), std::max(span, 1e-3));
-        size_t k = 0;
-        while (k + 1 < s.times.size() && s.times[k + 1] <= t) ++k;
-        devices = s.devices[k];
-        solver_->solve(devices, world_);
-        for (const glm::dmat4& j : skinningPalette(world_, *fitted_, avatar_.inverseBind)) palette.emplace_back(j);
-        touches_.update(fitted_->skeleton, world_, time_);
+    if (exercises_) {
+        if (!exercises_->posed()) return false;
+        devices = exercises_->devices();
+        // The mirror stands in front of the user where the exercises begin, as it stood in
+        // front of them for the calibration.
+        if (!exerciseFacing_) facing_ = devices[index(BodyPart::Head)];
+        exerciseFacing_ = true;
+        for (const glm::dmat4& j : skinningPalette(exercises_->joints(), exercises_->fitted(), avatar_.inverseBind))
+            palette.emplace_back(j);
         return true;
     }
     const auto& id = session_.flow().identification();
@@ -220,7 +212,7 @@ bool DesktopSession::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>&
 }
 
 void DesktopSession::addCaptures(render::RenderScene& scene) const {
-    if (fitted_) return;
+    if (exercises_) return;
     const CalibrationFlow& flow = session_.flow();
     auto add = [&](const SphereCapture& c, BodyPart device) {
         const glm::vec3 colour = render::roleColour(device);
@@ -236,16 +228,26 @@ void DesktopSession::addCaptures(render::RenderScene& scene) const {
     }
 }
 
+void DesktopSession::addProps(render::RenderScene& scene) const {
+    if (!exercises_ || exercises_->phase() != ExercisePhase::Basketball) return;
+    const BasketballGame& game = exercises_->game();
+    // The game's colours (basketball_game.h): red for the left hand, blue for the right; the rim orange.
+    const bool left = game.ball().colour == BasketballGame::Hand::Left;
+    scene.spheres.push_back({game.ball().position, BasketballGame::kBallRadius,
+                             left ? glm::vec3(0.80f, 0.06f, 0.05f) : glm::vec3(0.06f, 0.18f, 0.85f)});
+    scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
+}
+
 GuideState DesktopSession::guide() const {
     GuideState g;
     const CalibrationFlow& flow = session_.flow();
-    const CalibrationStep step = fitted_ ? CalibrationStep::Done : flow.step();
+    const CalibrationStep step = exercises_ ? CalibrationStep::Done : flow.step();
     g.title = titleFor(step);
-    g.prompt = fitted_ ? "" : sessionPromptText(session_.prompt());
+    g.prompt = exercises_ ? "" : sessionPromptText(session_.prompt());
     g.instruction = instructionFor(step);
-    g.sessionSeconds = fitted_ ? time_ : session_.time();
+    g.sessionSeconds = exercises_ ? time_ : session_.time();
     if (session_.paused()) g.paused = "Paused: " + session_.pausedFor() + " not tracked. Bring it back into view.";
-    if (!fitted_) g.status = flow.status();
+    if (!exercises_) g.status = flow.status();
     auto progressOf = [](const std::string& label, const SphereCapture& c) {
         return GuideProgress{label, c.progress(), c.missing()};
     };
@@ -262,11 +264,15 @@ GuideState DesktopSession::guide() const {
         for (int part = 0; part < kBodyPartCount; ++part)
             g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
                               session_.recording().devices[id->device[part]].id + "'");
-    if (fitted_)
-        for (const ChainReport& c : fitted_->chains) g.measurements.push_back({c.chain, c.fitted, c.original});
-    if (fitted_) {
-        g.touchPrompt = touches_.current().text;
-        g.touchesDone = touches_.completed();
+    if (exercises_) {
+        for (const ChainReport& c : exercises_->fitted().chains) g.measurements.push_back({c.chain, c.fitted, c.original});
+        g.exercise = exercisePhaseName(exercises_->phase());
+        if (exercises_->phase() == ExercisePhase::TouchPrompts) g.touchPrompt = exercises_->touches().current().text;
+        g.touchesDone = exercises_->touches().completed();
+        if (exercises_->phase() >= ExercisePhase::Basketball) {
+            const BasketballGame& game = exercises_->game();
+            g.basketball = {game.score(), game.misses(), game.ball().colour == BasketballGame::Hand::Left};
+        }
     }
     g.log.assign(log_.begin(), log_.end());
     return g;
@@ -288,6 +294,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
     const VkExtent2D size = windowSize();
     const bool fast = envIs("FITTED_AVATARS_SIM_PACE", "fast");
     const bool exitWhenCalibrated = envIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
+    const bool exitAfterExercises = envIs("FITTED_AVATARS_DESKTOP_EXIT", "exercises");
     const char* v = std::getenv("FA_VULKAN_VALIDATION");
     const bool validation = v && *v && std::strcmp(v, "0") != 0;
 
@@ -333,7 +340,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             DesktopSession session(options, avatar, avatarName, print);
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
-            int afterCalibration = 0;
+            int afterCalibration = 0, afterExercises = 0;
             std::vector<double> frameMs;  // each presented frame, for the figure printed at the end
             auto last = start;
             while (!glfwWindowShouldClose(glfw.window)) {
@@ -361,6 +368,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                                                             double(main.extent.width) / main.extent.height);
                 if (!posed) mirrorShot.scene.devices.clear();
                 session.addCaptures(mirrorShot.scene);
+                session.addProps(mirrorShot.scene);
                 std::vector<render::WindowTarget::View> views = {
                     {mirror.value().get(), &mirrorShot.scene, mirrorShot.camera, main}};
                 render::Shot topShot;
@@ -369,6 +377,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                 if (posed && fb.width > side + 24) {
                     topShot = render::stageShot(devices, session.facing(), std::move(palette), render::View::Top, 1.0);
                     session.addCaptures(topShot.scene);
+                    session.addProps(topShot.scene);
                     views.push_back({top.value().get(), &topShot.scene, topShot.camera, topArea});
                 }
 
@@ -394,6 +403,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                 }
                 ++frame;
                 if (result && exitWhenCalibrated && ++afterCalibration >= kFramesAfterCalibration) break;
+                if (exitAfterExercises && session.exercisesDone() && ++afterExercises >= kFramesAfterCalibration) break;
             }
             if (!result)
                 std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "

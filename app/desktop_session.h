@@ -6,11 +6,13 @@
 // follows the session's prompts (GuidedSession); the devices are labelled with their roles once
 // step 1 has found them, step 2's captured points and growing spheres are drawn as Fig. 5 shows
 // them, and after the walk-in the fitted avatar moves with the user in front of the mirror for
-// the embodiment exercises until the window is closed.
+// the embodiment exercises (desktop_session_exercises.h: free movement, the touch prompts the
+// simulated user answers, the basketball game it plays) until the window is closed.
 //
 // Environment, for scripted runs and tests (README, "The desktop session"):
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
+//   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
 #include <functional>

@@ -49,6 +49,11 @@ Vec3 TouchPromptSequence::palm(const Skeleton& s, const std::vector<glm::dmat4>&
     return wrist;  // a hand without fingers: the wrist itself
 }
 
+void TouchPromptSequence::skip() {
+    ++next_;
+    touchingSince_.reset();
+}
+
 bool TouchPromptSequence::update(const Skeleton& s, const std::vector<glm::dmat4>& world, double time) {
     const TouchPrompt& p = current();
     if (!s.has(p.target) || !s.has(p.hand)) {  // an avatar without that joint: skip the prompt

@@ -34,6 +34,8 @@ public:
     // One frame: the avatar's joints (stage space, by skeleton index) and the time in seconds.
     // Returns true when this frame completed the current prompt (the next one is then current).
     bool update(const Skeleton& skeleton, const std::vector<glm::dmat4>& world, double time);
+    // Passes over the current prompt without counting it (one the user gave up on).
+    void skip();
 
     // The palm: 8 cm ahead of the wrist along the hand bone (toward its first child), the
     // point that touches. Exposed for the tests and the UI's marker.

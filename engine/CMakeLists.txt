@@ -28,6 +28,7 @@ add_library(fa_engine STATIC
   simulation.cpp
   simulation_scripts.cpp
   simulation_prompted.cpp
+  simulation_prompted_exercises.cpp
   skinning.cpp
   svg_plot.cpp
   two_bone_ik.cpp

@@ -123,6 +123,8 @@ target_compile_definitions(study_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitte
 fa_test(plausibility_test)
 fa_test(embodiment_exercises_test)
 target_link_libraries(embodiment_exercises_test PRIVATE fa_app)
+fa_test(desktop_session_exercises_test)
+target_link_libraries(desktop_session_exercises_test PRIVATE fa_app)
 # The renderer (issue 5): its mathematics without a GPU, and its pictures on a Vulkan device
 # (lavapipe without one) with the validation layer on.
 
@@ -130,8 +132,9 @@ fa_test(render_math_test)
 target_link_libraries(render_math_test PRIVATE fa_render)
 fa_test(render_test ${fa_vulkan_test_properties})
 target_link_libraries(render_test PRIVATE fa_render)
-# Step 2's point clouds and spheres, avatars' textures, and what bad input does to the renderer.
-foreach(render_test render_capture_test render_texture_test render_bad_input_test)
+# Step 2's point clouds and spheres, avatars' textures, what bad input does to the renderer, and
+# the exercises' props.
+foreach(render_test render_capture_test render_texture_test render_bad_input_test render_props_test)
   fa_test(${render_test} ${fa_vulkan_test_properties})
   target_link_libraries(${render_test} PRIVATE fa_render)
 endforeach()

@@ -1,7 +1,8 @@
 // The guided session in a desktop window (ctest runs this under xvfb-run): the simulated user
 // calibrated through the window's frame loop, with the validation layer on, saves the profile
-// `calibrate` gives on the session's recording; with no display the session runs headless and
-// says so.
+// `calibrate` gives on the session's recording, then does the embodiment exercises (the touch
+// prompts, the basketball game drawn in the scene); with no display the session runs headless
+// and says so.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -45,6 +46,22 @@ TEST_F(DesktopSession, WindowCalibratesToTheProfileOfItsRecording) {
     EXPECT_NEAR(glm::distance(window.headCenter, offline.headCenter), 0.0, 1e-9);
     ASSERT_TRUE(window.walkin && offline.walkin);
     EXPECT_EQ(window.walkin->time, offline.walkin->time);
+}
+
+TEST_F(DesktopSession, SimulatedUserDoesTheExercisesInTheWindow) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    const auto r = runWithEnv("FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_DESKTOP_EXIT=exercises "
+                              "FITTED_AVATARS_WINDOW=480x270 FA_VULKAN_VALIDATION=1 ",
+                              "session --desktop --out " + path("s"), dir, "exercises");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "profile.json"));
+    // The window's frame loop drove the simulated user through each exercise, the touch prompts
+    // and the balls judged on the avatar's joints (the default plan: 6 prompts, 5 balls).
+    EXPECT_NE(r.out.find("the embodiment exercises: free movement"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("touch prompts: 6 of 6 met"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("basketball: 5 in, 0 missed"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the exercises are over"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
 }
 
 TEST_F(DesktopSession, BadWindowSizeIsNamed) {

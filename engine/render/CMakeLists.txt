@@ -26,6 +26,7 @@ endforeach()
 add_library(fa_render STATIC
   avatar_textures.cpp
   camera.cpp
+  exercise_props.cpp
   gpu_context.cpp
   gpu_memory.cpp
   pipelines.cpp

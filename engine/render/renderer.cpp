@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "exercise_props.h"
+
 namespace fa::render {
 namespace {
 
@@ -179,6 +181,11 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
             throw std::invalid_argument("a fitted sphere of radius " + std::to_string(s.radius) +
                                         " (a sphere needs a finite centre and a radius over 0)");
     appendMarks(false);
+    // The exercises' props: opaque, drawn with the room (and so in the mirror and the top view).
+    if (scene.spheres.size() + scene.rings.size() > kSceneVertexCapacity / kPropVertices)
+        throw overCapacity((scene.spheres.size() + scene.rings.size()) * kPropVertices);
+    for (const ColouredSphere& s : scene.spheres) appendColouredSphere(v, s);
+    for (const Ring& r : scene.rings) appendRing(v, r);
     p.devicesBegin = static_cast<uint32_t>(v.size());
     for (const DeviceModel& d : scene.devices)
         if (d.role != BodyPart::Head) appendDevice(v, d);

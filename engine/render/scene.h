@@ -48,6 +48,22 @@ struct FittedSphere {
 // the points and the centre inside it.
 constexpr float kSphereShellAlpha = 0.3f;
 
+// The embodiment exercises' props (§4.2.2, the basketball game): an opaque ball and a
+// horizontal ring (the basket's rim), drawn with the room, so the mirror and the top view show
+// them as they show the room. The app says where; the renderer draws what it is given.
+struct ColouredSphere {
+    Vec3 centre{0.0};             // stage space
+    double radius = 0;            // metres, > 0
+    glm::vec3 colour{1.0f};       // linear RGB
+};
+
+struct Ring {
+    Vec3 centre{0.0};             // stage space, the ring's middle; it lies horizontal
+    double radius = 0;            // metres, the centre to the middle of the tube, > 0
+    double tube = 0.012;          // metres, the tube's radius, > 0 and under `radius`
+    glm::vec3 colour{1.0f};       // linear RGB
+};
+
 struct RenderScene {
     Room room;
     std::optional<Mirror> mirror;
@@ -59,6 +75,8 @@ struct RenderScene {
     bool hideHmd = false;       // first person: the camera is inside it
     std::vector<CapturedPoints> capturedPoints;  // step 2's point clouds, empty for none
     std::vector<FittedSphere> fittedSpheres;
+    std::vector<ColouredSphere> spheres;  // the exercises' props, empty for none
+    std::vector<Ring> rings;
 };
 
 // The colour of each role's device model, linear RGB: head yellow, left hand red, right hand

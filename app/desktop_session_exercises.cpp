@@ -1,0 +1,205 @@
+#include "desktop_session_exercises.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "avatar_coupling.h"
+
+namespace fa {
+namespace {
+
+constexpr double kPressWithin = 0.06;      // m: the avatar's palm this near the ball, the user presses
+constexpr double kRetryPressSeconds = 0.5;  // a press that grabbed nothing is let go and tried again
+constexpr double kOverRim = 0.05;          // m above the rim the ball is carried to
+constexpr double kReleaseWithin = 0.05;    // m: over the rim's centre this near, the user lets go
+constexpr double kMirrorFollow = 0.05;     // per sample: how fast the user's aim follows what the mirror shows
+
+SimPlacement homeOf(const SimPlacement& calibration) {
+    // Where the walk-in left the user: on the spot, as far off it as they stood.
+    SimPlacement home = calibration;
+    home.origin = calibration.walkinSpot + calibration.walkinMisalignment;
+    home.origin.y = 0;
+    home.yaw = calibration.walkinYaw;
+    return home;
+}
+
+BasketballRoom roomAround(const SimPlacement& home) {
+    BasketballRoom room;
+    room.centre = home.origin;
+    room.forward = yawRotation(home.yaw) * Vec3(0, 0, -1);
+    return room;
+}
+
+SimulationOptions exerciseNoise(SimulationOptions o) {
+    o.outages.clear();  // the calibration's outages are at its own times
+    return o;
+}
+
+FittedSkeleton fittedFor(Profile& profile, const Avatar& avatar, const std::string& name) {
+    return coupleAvatar(profile, avatar.skeleton, name, ScalingMethod::Fitted, WalkinMode::Measured);
+}
+
+}  // namespace
+
+const char* exercisePhaseName(ExercisePhase p) {
+    switch (p) {
+        case ExercisePhase::FreeMovement: return "free movement";
+        case ExercisePhase::TouchPrompts: return "touch prompts";
+        case ExercisePhase::Basketball: return "basketball";
+        case ExercisePhase::Done: return "done";
+    }
+    return "?";
+}
+
+EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const GuidedSessionResult& r,
+                                         const Avatar& avatar, const std::string& avatarName, const ExercisePlan& plan,
+                                         CalibrationLog print)
+    : plan_(plan), print_(std::move(print)), profile_(r.profile), fitted_(fittedFor(profile_, avatar, avatarName)),
+      solver_(fitted_, *profile_.offsets, profile_, r.recording.wristOffset),
+      stream_(o.body, o.seed, exerciseNoise(o.simulation)),
+      user_(o.body, stream_.style(), homeOf(stream_.placement())),
+      touches_(o.seed),
+      game_(roomAround(homeOf(stream_.placement())), o.seed) {
+    for (const RecordedDevice& d : stream_.devices()) {
+        int part = -1;
+        for (int p = 0; p < kBodyPartCount; ++p)
+            if (profile_.roles[p] == d.id) part = p;
+        partOf_.push_back(part);
+    }
+    user_.moveFreely(0.0, plan_.freeSeconds);
+    say("the embodiment exercises: free movement in front of the mirror");
+}
+
+void EmbodimentExercises::say(const std::string& line) const {
+    if (print_) print_(line);
+}
+
+std::array<Vec3, 2> EmbodimentExercises::avatarPalms() const {
+    if (!posed_) return {Vec3(0.0), Vec3(0.0)};
+    return {TouchPromptSequence::palm(fitted_.skeleton, world_, HumanBone::LeftHand),
+            TouchPromptSequence::palm(fitted_.skeleton, world_, HumanBone::RightHand)};
+}
+
+void EmbodimentExercises::advanceTo(double seconds) {
+    if (!pending_) pending_ = stream_.nextTime();
+    while (*pending_ <= seconds) {
+        step(*pending_);
+        pending_ = stream_.nextTime();
+    }
+    time_ = std::max(time_, seconds);
+}
+
+void EmbodimentExercises::enter(ExercisePhase phase, double t) {
+    phase_ = phase;
+    phaseStart_ = promptStart_ = roundStart_ = t;
+    user_.rest(0);
+    user_.rest(1);
+    if (phase == ExercisePhase::TouchPrompts) say("touch prompts: " + touches_.current().text);
+    if (phase == ExercisePhase::Basketball)
+        say("basketball: grab the ball with the hand of its colour (left red, right blue), drop it in the basket");
+    if (phase == ExercisePhase::Done) say("the exercises are over");
+}
+
+void EmbodimentExercises::step(double t) {
+    SimJoints user;
+    const Frame frame = stream_.frame(t, user_.stateAt(t), user);
+    for (const DeviceSample& s : frame.samples) {
+        const int part = partOf_[s.device];
+        if (part < 0) continue;
+        devices_[part] = s.pose;  // a device that drops out holds its last pose
+        seen_[part] = true;
+        if (part == index(BodyPart::LeftHand)) trigger_[0] = s.trigger;
+        if (part == index(BodyPart::RightHand)) trigger_[1] = s.trigger;
+    }
+    posed_ = posed_ || std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
+    if (!posed_) return;
+    solver_.solve(devices_, world_);
+    // What the user sees in the mirror against where their hands are: the aim of a reach
+    // into the room follows it, as a person's does.
+    const std::array<Vec3, 2> palms = avatarPalms();
+    for (int side = 0; side < 2; ++side)
+        correction_[side] += kMirrorFollow * ((simPalm(user, side) - palms[side]) - correction_[side]);
+
+    switch (phase_) {
+        case ExercisePhase::FreeMovement:
+            if (t >= plan_.freeSeconds) enter(plan_.touchPrompts > 0 ? ExercisePhase::TouchPrompts : ExercisePhase::Basketball, t);
+            break;
+        case ExercisePhase::TouchPrompts: playTouches(t, user); break;
+        case ExercisePhase::Basketball: playBasketball(t, user); break;
+        case ExercisePhase::Done: break;
+    }
+}
+
+void EmbodimentExercises::playTouches(double t, const SimJoints& user) {
+    const TouchPrompt prompt = touches_.current();
+    const int side = prompt.hand == HumanBone::LeftHand ? 0 : 1;
+    if (plan_.simulatedUserAnswers && t >= promptStart_ + plan_.readSeconds) user_.touch(side, prompt.target);
+    const bool met = touches_.update(fitted_.skeleton, world_, t);
+    const bool givenUp = !met && t - promptStart_ > plan_.touchGiveUpSeconds;
+    if (!met && !givenUp) return;
+    TouchOutcome outcome{prompt.text, met, t - promptStart_, 0.0};
+    if (const std::optional<Vec3> joint = simJoint(user, prompt.target))
+        outcome.userPalmToJoint = glm::distance(simPalm(user, side), *joint);
+    outcomes_.push_back(outcome);
+    char line[200];
+    std::snprintf(line, sizeof line, "touch prompt %s in %.1f s: %s", met ? "met" : "passed over", outcome.seconds,
+                  prompt.text.c_str());
+    say(line);
+    if (givenUp) touches_.skip();
+    user_.rest(side);
+    promptStart_ = t;
+    if (int(outcomes_.size()) < plan_.touchPrompts) {
+        say("touch prompts: " + touches_.current().text);
+        return;
+    }
+    int metCount = 0;
+    for (const TouchOutcome& o : outcomes_) metCount += o.met;
+    std::snprintf(line, sizeof line, "touch prompts: %d of %d met, judged on the avatar's joints", metCount,
+                  int(outcomes_.size()));
+    say(line);
+    enter(plan_.balls > 0 ? ExercisePhase::Basketball : ExercisePhase::Done, t);
+}
+
+void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
+    const std::array<Vec3, 2> palms = avatarPalms();
+    game_.update(palms, trigger_);
+    if (ballsPlayed() != lastBalls_) {  // that round ended: a new ball and basket
+        lastBalls_ = ballsPlayed();
+        roundStart_ = t;
+        pressedSince_.reset();
+        user_.rest(0);
+        user_.rest(1);
+        char line[120];
+        std::snprintf(line, sizeof line, "basketball: %d in, %d missed", game_.score(), game_.misses());
+        say(line);
+        if (lastBalls_ >= plan_.balls) enter(ExercisePhase::Done, t);
+        return;
+    }
+    if (t - roundStart_ > plan_.ballGiveUpSeconds) {
+        say("basketball: the ball was not played in time; the game ends");
+        enter(ExercisePhase::Done, t);
+        return;
+    }
+    if (!plan_.simulatedUserAnswers || t < roundStart_ + plan_.readSeconds) return;
+    const BasketballGame::Ball& ball = game_.ball();
+    const int own = ball.colour == BasketballGame::Hand::Left ? 0 : 1;
+    user_.rest(1 - own);
+    if (!ball.held) {
+        // To the ball, the trigger up; pressed once the avatar's hand is on it in the mirror.
+        const bool near = glm::distance(palms[own], ball.position) < kPressWithin;
+        if (near && !pressedSince_) pressedSince_ = t;
+        if (pressedSince_ && t - *pressedSince_ > kRetryPressSeconds + 0.3) pressedSince_.reset();
+        const bool press = pressedSince_ && t - *pressedSince_ < kRetryPressSeconds;
+        user_.reach(own, ball.position + correction_[own], press);
+        return;
+    }
+    // Carried over the rim, then let go.
+    pressedSince_.reset();
+    const Vec3 over = game_.basket() + Vec3(0, kOverRim, 0);
+    const Vec3 d = palms[own] - over;
+    const bool there = std::hypot(d.x, d.z) < kReleaseWithin && std::abs(d.y) < kReleaseWithin;
+    user_.reach(own, over + correction_[own], !there);
+}
+
+}  // namespace fa

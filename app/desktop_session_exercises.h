@@ -1,0 +1,97 @@
+#pragma once
+// The embodiment exercises after the desktop session's calibration (§4.2.2), with the
+// simulated user doing them: free movement in front of the mirror, then the touch-your-body
+// prompts, then the basketball game. The user's body (ExercisingSimUser) is the one that was
+// calibrated, wearing the same devices (the same ids, so the profile's roles hold); its
+// devices report as in the session (noise, dropouts), the fitted avatar is solved from them,
+// and every prompt and every ball is judged on the avatar's joints, as the user sees them in
+// the mirror. No window here: the desktop session draws what this holds, and the tests run it
+// on its own.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avatar.h"
+#include "basketball_game.h"
+#include "guided_session.h"
+#include "pose_solver.h"
+#include "simulation_prompted_exercises.h"
+#include "touch_prompts.h"
+
+namespace fa {
+
+struct ExercisePlan {
+    double freeSeconds = 20;          // free movement in front of the mirror
+    int touchPrompts = 6;             // prompts asked, one after another
+    double touchGiveUpSeconds = 12;   // a prompt not met by then is passed over, and said so
+    int balls = 5;                    // basketball rounds (in or missed)
+    double ballGiveUpSeconds = 25;    // a round not ended by then ends the game, said so
+    double readSeconds = 0.8;         // the user reads a prompt before moving
+    bool simulatedUserAnswers = true; // false: the user stands through the prompts (the tests' control)
+};
+
+enum class ExercisePhase { FreeMovement, TouchPrompts, Basketball, Done };
+const char* exercisePhaseName(ExercisePhase phase);
+
+struct TouchOutcome {
+    std::string text;           // the prompt
+    bool met = false;           // false: passed over after touchGiveUpSeconds
+    double seconds = 0;         // from the prompt appearing to it being met (or passed over)
+    double userPalmToJoint = 0; // metres, when met: the simulated user's own palm to its own joint
+};
+
+class EmbodimentExercises {
+public:
+    // `result`: the guided session that just calibrated (its profile, recording and options'
+    // body and seed make the user). Throws InputError as coupleAvatar does.
+    EmbodimentExercises(const GuidedSessionOptions& options, const GuidedSessionResult& result, const Avatar& avatar,
+                        const std::string& avatarName, const ExercisePlan& plan = {}, CalibrationLog print = {});
+
+    // Plays up to `seconds` of exercise time (from 0, non-decreasing).
+    void advanceTo(double seconds);
+
+    ExercisePhase phase() const { return phase_; }
+    double time() const { return time_; }
+    bool posed() const { return posed_; }                   // all six devices seen
+    const PerBodyPart<Pose>& devices() const { return devices_; }  // by role, stage space
+    const std::vector<glm::dmat4>& joints() const { return world_; }  // the avatar's, stage space
+    const FittedSkeleton& fitted() const { return fitted_; }
+    const TouchPromptSequence& touches() const { return touches_; }
+    const std::vector<TouchOutcome>& touchOutcomes() const { return outcomes_; }
+    const BasketballGame& game() const { return game_; }
+    int ballsPlayed() const { return game_.score() + game_.misses(); }
+    // The avatar's palms (left, right), stage space: what grabs the ball and touches the body.
+    std::array<Vec3, 2> avatarPalms() const;
+
+private:
+    void step(double t);
+    void playTouches(double t, const SimJoints& user);
+    void playBasketball(double t, const SimJoints& user);
+    void enter(ExercisePhase phase, double t);
+    void say(const std::string& line) const;
+
+    ExercisePlan plan_;
+    CalibrationLog print_;
+    Profile profile_;
+    FittedSkeleton fitted_;
+    PoseSolver solver_;
+    SimulatedDeviceStream stream_;
+    ExercisingSimUser user_;
+    std::vector<int> partOf_;  // body part by device index, -1 for none
+    PerBodyPart<Pose> devices_{};
+    PerBodyPart<bool> seen_{};
+    std::array<bool, 2> trigger_{};  // as the controllers report it
+    std::vector<glm::dmat4> world_;
+    bool posed_ = false;
+    TouchPromptSequence touches_;
+    std::vector<TouchOutcome> outcomes_;
+    BasketballGame game_;
+    ExercisePhase phase_ = ExercisePhase::FreeMovement;
+    double time_ = 0, phaseStart_ = 0, promptStart_ = 0, roundStart_ = 0;
+    std::optional<double> pending_;  // the stream's next sample time
+    std::array<Vec3, 2> correction_{Vec3(0.0), Vec3(0.0)};  // the user's palm minus the avatar's, smoothed
+    std::optional<double> pressedSince_;
+    int lastBalls_ = 0;
+};
+
+}  // namespace fa
