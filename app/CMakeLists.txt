@@ -18,6 +18,7 @@ add_executable(fitted-avatars
   arguments.cpp
   desktop_panel.cpp
   desktop_session.cpp
+  questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp
   verb_animate.cpp

@@ -16,6 +16,7 @@
 #include "desktop_panel.h"
 #include "desktop_session_exercises.h"
 #include "error.h"
+#include "questionnaire_panel.h"
 #include "session_pictures.h"
 #include "skinning.h"
 #include "stage_scene.h"
@@ -120,6 +121,9 @@ public:
     GuideState guide() const;
     // The basketball game's ball and basket, once it has begun (seen in the mirror and the top view).
     void addProps(render::RenderScene& scene) const;
+    // The questionnaire over the mirror in its phase and after (its scores): the mouse's
+    // answers go to the exercises, and the response, once given, is saved to `csv`.
+    void questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv);
     // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
     // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
     void addCaptures(render::RenderScene& scene) const;
@@ -147,6 +151,7 @@ private:
     std::optional<std::vector<glm::mat4>> waiting_;  // step 3's avatar, before the walk-in
     std::optional<EmbodimentExercises> exercises_;     // after the walk-in
     bool exerciseFacing_ = false;
+    std::string savedTo_;  // the questionnaire's CSV, once written
 };
 
 bool DesktopSession::advanceTo(double time) {
@@ -238,6 +243,25 @@ void DesktopSession::addProps(render::RenderScene& scene) const {
     scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
 }
 
+void DesktopSession::questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv) {
+    if (!exercises_ || (exercises_->phase() != ExercisePhase::Questionnaire && !exercises_->response())) return;
+    QuestionnaireView view{exercises_->answers(), std::nullopt, savedTo_};
+    if (exercises_->response()) view.scores = scoreEmbodiment(exercises_->response()->answers);
+    const QuestionnaireInput input = drawQuestionnaire(view, x, y, width, height);
+    if (input.answered) exercises_->answer(input.answered->first, input.answered->second);
+    if (input.submit) exercises_->submit();
+    if (exercises_->response() && savedTo_.empty()) {
+        try {
+            recordResponse(csv.string(), *exercises_->response());
+            savedTo_ = csv.string();
+            note("questionnaire: saved to " + savedTo_);
+        } catch (const InputError& e) {  // the CSV there is not the questionnaire's: said, never overwritten
+            savedTo_ = "(not saved)";
+            std::fprintf(stderr, "fitted-avatars session: the questionnaire was not saved: %s\n", e.what());
+        }
+    }
+}
+
 GuideState DesktopSession::guide() const {
     GuideState g;
     const CalibrationFlow& flow = session_.flow();
@@ -290,7 +314,7 @@ struct Glfw {
 
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
                       const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
-                      const Avatar& avatar, const std::string& avatarName) {
+                      const Avatar& avatar, const std::string& avatarName, const std::filesystem::path& out) {
     const VkExtent2D size = windowSize();
     const bool fast = envIs("FITTED_AVATARS_SIM_PACE", "fast");
     const bool exitWhenCalibrated = envIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
@@ -383,6 +407,9 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
 
                 target.value()->beginUi();
                 drawGuidePanel(session.guide(), panel, float(fb.height));
+                const float margin = 0.04f * float(main.extent.width);
+                session.questionnaire(float(main.offset.x) + margin, margin, float(main.extent.width) - 2 * margin,
+                                      float(main.extent.height) - 2 * margin, out / "questionnaire.csv");
                 if (posed) {
                     std::vector<DeviceLabel> labels;
                     for (int part = 0; part < kBodyPartCount; ++part) {

@@ -15,6 +15,7 @@
 //   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -26,9 +27,11 @@ namespace fa {
 // `save` writes and reports the calibration once the session has ended (its status is the
 // session's); `headless` is the fallback where no window can be opened (no display, no Vulkan
 // device that presents), said so on stdout. Closing the window before calibration ends saves
-// nothing and gives 1. Throws InputError for a bad FITTED_AVATARS_WINDOW.
+// nothing and gives 1. The questionnaire's answers, once given, are added to
+// `out`/questionnaire.csv (recordResponse: atomically, the same participant and condition
+// replacing an earlier row). Throws InputError for a bad FITTED_AVATARS_WINDOW.
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
                       const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
-                      const Avatar& avatar, const std::string& avatarName);
+                      const Avatar& avatar, const std::string& avatarName, const std::filesystem::path& out);
 
 }  // namespace fa

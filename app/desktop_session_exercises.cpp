@@ -5,6 +5,8 @@
 #include <cstdio>
 
 #include "avatar_coupling.h"
+#include "error.h"
+#include "study_session.h"
 
 namespace fa {
 namespace {
@@ -47,6 +49,7 @@ const char* exercisePhaseName(ExercisePhase p) {
         case ExercisePhase::FreeMovement: return "free movement";
         case ExercisePhase::TouchPrompts: return "touch prompts";
         case ExercisePhase::Basketball: return "basketball";
+        case ExercisePhase::Questionnaire: return "questionnaire";
         case ExercisePhase::Done: return "done";
     }
     return "?";
@@ -60,7 +63,8 @@ EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const Gu
       stream_(o.body, o.seed, exerciseNoise(o.simulation)),
       user_(o.body, stream_.style(), homeOf(stream_.placement())),
       touches_(o.seed),
-      game_(roomAround(homeOf(stream_.placement())), o.seed) {
+      game_(roomAround(homeOf(stream_.placement())), o.seed),
+      wristOffset_(r.recording.wristOffset), avatarName_(avatarName), seed_(o.seed) {
     for (const RecordedDevice& d : stream_.devices()) {
         int part = -1;
         for (int p = 0; p < kBodyPartCount; ++p)
@@ -98,6 +102,16 @@ void EmbodimentExercises::enter(ExercisePhase phase, double t) {
     if (phase == ExercisePhase::TouchPrompts) say("touch prompts: " + touches_.current().text);
     if (phase == ExercisePhase::Basketball)
         say("basketball: grab the ball with the hand of its colour (left red, right blue), drop it in the basket");
+    if (phase == ExercisePhase::Questionnaire) {
+        // The study mode's model of what this user felt: the fitted avatar's proportions are
+        // theirs (no mismatch), its wrists as far from the controllers as they were here.
+        modelled_ = simulatedAnswers({meanHandError(), 0.0}, seed_);
+        lastAnswer_ = t;
+        char line[160];
+        std::snprintf(line, sizeof line, "questionnaire: the eleven items, 1-7 (the avatar's wrists were %.1f cm from the "
+                                         "controllers on average)", 100 * meanHandError());
+        say(line);
+    }
     if (phase == ExercisePhase::Done) say("the exercises are over");
 }
 
@@ -115,6 +129,12 @@ void EmbodimentExercises::step(double t) {
     posed_ = posed_ || std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
     if (!posed_) return;
     solver_.solve(devices_, world_);
+    for (int side = 0; side < 2; ++side) {
+        const Pose& grip = devices_[index(side ? BodyPart::RightHand : BodyPart::LeftHand)];
+        const int wrist = fitted_.skeleton.bone[index(side ? HumanBone::RightHand : HumanBone::LeftHand)];
+        handErrorSum_ += glm::distance(grip.position + grip.rotation * wristOffset_, Vec3(world_[wrist][3]));
+        ++handErrorSamples_;
+    }
     // What the user sees in the mirror against where their hands are: the aim of a reach
     // into the room follows it, as a person's does.
     const std::array<Vec3, 2> palms = avatarPalms();
@@ -123,10 +143,13 @@ void EmbodimentExercises::step(double t) {
 
     switch (phase_) {
         case ExercisePhase::FreeMovement:
-            if (t >= plan_.freeSeconds) enter(plan_.touchPrompts > 0 ? ExercisePhase::TouchPrompts : ExercisePhase::Basketball, t);
+            if (t >= plan_.freeSeconds)
+                enter(plan_.touchPrompts > 0 ? ExercisePhase::TouchPrompts
+                                             : plan_.balls > 0 ? ExercisePhase::Basketball : afterGame(), t);
             break;
         case ExercisePhase::TouchPrompts: playTouches(t, user); break;
         case ExercisePhase::Basketball: playBasketball(t, user); break;
+        case ExercisePhase::Questionnaire: playQuestionnaire(t); break;
         case ExercisePhase::Done: break;
     }
 }
@@ -158,7 +181,7 @@ void EmbodimentExercises::playTouches(double t, const SimJoints& user) {
     std::snprintf(line, sizeof line, "touch prompts: %d of %d met, judged on the avatar's joints", metCount,
                   int(outcomes_.size()));
     say(line);
-    enter(plan_.balls > 0 ? ExercisePhase::Basketball : ExercisePhase::Done, t);
+    enter(plan_.balls > 0 ? ExercisePhase::Basketball : afterGame(), t);
 }
 
 void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
@@ -173,12 +196,12 @@ void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
         char line[120];
         std::snprintf(line, sizeof line, "basketball: %d in, %d missed", game_.score(), game_.misses());
         say(line);
-        if (lastBalls_ >= plan_.balls) enter(ExercisePhase::Done, t);
+        if (lastBalls_ >= plan_.balls) enter(afterGame(), t);
         return;
     }
     if (t - roundStart_ > plan_.ballGiveUpSeconds) {
         say("basketball: the ball was not played in time; the game ends");
-        enter(ExercisePhase::Done, t);
+        enter(afterGame(), t);
         return;
     }
     if (!plan_.simulatedUserAnswers || t < roundStart_ + plan_.readSeconds) return;
@@ -200,6 +223,56 @@ void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
     const Vec3 d = palms[own] - over;
     const bool there = std::hypot(d.x, d.z) < kReleaseWithin && std::abs(d.y) < kReleaseWithin;
     user_.reach(own, over + correction_[own], !there);
+}
+
+}  // namespace fa
+
+namespace fa {
+
+ExercisePhase EmbodimentExercises::afterGame() const {
+    return plan_.questionnaire ? ExercisePhase::Questionnaire : ExercisePhase::Done;
+}
+
+void EmbodimentExercises::answer(int item, int value) {
+    if (item < 0 || item >= kQuestionCount)
+        throw InputError("questionnaire: item " + std::to_string(item + 1) + " is not one of the " +
+                         std::to_string(kQuestionCount));
+    if (value < 1 || value > 7)
+        throw InputError(std::string("questionnaire: ") + embodimentQuestions()[item].id + ": answer " +
+                         std::to_string(value) + " is not on the 1-7 scale");
+    if (phase_ != ExercisePhase::Questionnaire) return;
+    answers_[item] = value;
+    lastAnswer_ = time_;
+}
+
+bool EmbodimentExercises::submit() {
+    if (phase_ != ExercisePhase::Questionnaire) return false;
+    for (int a : answers_)
+        if (a == 0) return false;
+    const bool custom = avatarName_.rfind("SA_", 0) != 0 && avatarName_.rfind("DA_", 0) != 0;
+    const std::string type = custom ? "custom" : avatarName_.substr(0, 2);
+    response_ = QuestionnaireResponse{"simulated-" + std::to_string(seed_), 1, type + "_fitted", avatarName_, answers_};
+    const EmbodimentScores s = scoreEmbodiment(answers_);
+    char line[200];
+    std::snprintf(line, sizeof line, "questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",
+                  s.change, s.resizeAccuracy, s.ownership, s.agency, s.soe);
+    say(line);
+    enter(ExercisePhase::Done, time_);
+    return true;
+}
+
+void EmbodimentExercises::playQuestionnaire(double t) {
+    time_ = std::max(time_, t);
+    if (!plan_.simulatedUserAnswers) return;
+    if (t < phaseStart_ + plan_.readSeconds || t < lastAnswer_ + plan_.answerSeconds) return;
+    // One item at a time, in order, skipping those already answered (at the desk).
+    for (int i = 0; i < kQuestionCount; ++i)
+        if (answers_[i] == 0) {
+            answers_[i] = modelled_[i];
+            lastAnswer_ = t;
+            return;
+        }
+    submit();  // every item answered: it presses "done"
 }
 
 }  // namespace fa

@@ -1,7 +1,9 @@
 #pragma once
 // The embodiment exercises after the desktop session's calibration (§4.2.2), with the
 // simulated user doing them: free movement in front of the mirror, then the touch-your-body
-// prompts, then the basketball game. The user's body (ExercisingSimUser) is the one that was
+// prompts, then the basketball game, then the embodiment questionnaire (the simulated user
+// gives the study mode's modelled answers, simulatedAnswers, from how far the avatar's wrists
+// were from its controllers here; a person at the desk may answer or change any item first). The user's body (ExercisingSimUser) is the one that was
 // calibrated, wearing the same devices (the same ids, so the profile's roles hold); its
 // devices report as in the session (noise, dropouts), the fitted avatar is solved from them,
 // and every prompt and every ball is judged on the avatar's joints, as the user sees them in
@@ -15,6 +17,7 @@
 #include "basketball_game.h"
 #include "guided_session.h"
 #include "pose_solver.h"
+#include "questionnaire.h"
 #include "simulation_prompted_exercises.h"
 #include "touch_prompts.h"
 
@@ -28,9 +31,11 @@ struct ExercisePlan {
     double ballGiveUpSeconds = 25;    // a round not ended by then ends the game, said so
     double readSeconds = 0.8;         // the user reads a prompt before moving
     bool simulatedUserAnswers = true; // false: the user stands through the prompts (the tests' control)
+    bool questionnaire = true;        // the eleven items at the end
+    double answerSeconds = 0.6;       // the simulated user's time for one item
 };
 
-enum class ExercisePhase { FreeMovement, TouchPrompts, Basketball, Done };
+enum class ExercisePhase { FreeMovement, TouchPrompts, Basketball, Questionnaire, Done };
 const char* exercisePhaseName(ExercisePhase phase);
 
 struct TouchOutcome {
@@ -62,12 +67,29 @@ public:
     int ballsPlayed() const { return game_.score() + game_.misses(); }
     // The avatar's palms (left, right), stage space: what grabs the ball and touches the body.
     std::array<Vec3, 2> avatarPalms() const;
+    // Metres: each controller's wrist point to the avatar's wrist, over both hands and every
+    // sample so far (what the simulated user's agency answers follow).
+    double meanHandError() const { return handErrorSamples_ ? handErrorSum_ / handErrorSamples_ : 0.0; }
+
+    // The questionnaire, in its phase. answers(): 0 where not answered yet. answer(): the person
+    // at the desk (the mouse) or the simulated user; throws InputError naming the item for a
+    // value off the 1-7 scale or an item that is not one; ignored outside the phase.
+    const Answers& answers() const { return answers_; }
+    void answer(int item, int value);
+    // Scores and keeps the response once every item has an answer (the phase then ends);
+    // false, and nothing kept, before.
+    bool submit();
+    // Once submitted: participant "simulated-SEED", order 1, condition the avatar's type (SA,
+    // DA or custom) with the fitted method, the avatar's name.
+    const std::optional<QuestionnaireResponse>& response() const { return response_; }
 
 private:
     void step(double t);
     void playTouches(double t, const SimJoints& user);
     void playBasketball(double t, const SimJoints& user);
+    void playQuestionnaire(double t);
     void enter(ExercisePhase phase, double t);
+    ExercisePhase afterGame() const;  // the questionnaire, or the end
     void say(const std::string& line) const;
 
     ExercisePlan plan_;
@@ -92,6 +114,14 @@ private:
     std::array<Vec3, 2> correction_{Vec3(0.0), Vec3(0.0)};  // the user's palm minus the avatar's, smoothed
     std::optional<double> pressedSince_;
     int lastBalls_ = 0;
+    Vec3 wristOffset_{0.0};
+    double handErrorSum_ = 0;
+    long handErrorSamples_ = 0;
+    std::string avatarName_;
+    std::uint64_t seed_ = 0;
+    Answers answers_{}, modelled_{};
+    double lastAnswer_ = 0;
+    std::optional<QuestionnaireResponse> response_;
 };
 
 }  // namespace fa

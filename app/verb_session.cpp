@@ -283,7 +283,7 @@ int runSession(const VerbArgs& argv) {
     if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
         return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r) {
             return saveCalibration(r, out, avatar, avatarName, false);
-        }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName);
+        }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName, out);
     }
     return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
                     : calibrate(session, out, avatar, avatarName);

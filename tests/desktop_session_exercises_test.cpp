@@ -1,11 +1,14 @@
 // The embodiment exercises after the desktop session's calibration, with the simulated user
 // doing them (desktop_session_exercises.h): it answers the touch prompts with its own body and
 // each is judged on the fitted avatar's joints; it plays the basketball game with the hand of
-// each ball's colour. A user who ignores the prompts meets none: the judging is not free.
+// each ball's colour; it answers the questionnaire as the study mode models it, and a person's
+// answers at the desk stand. A user who ignores the prompts meets none: the judging is not free.
 #include <gtest/gtest.h>
 
 #include "avatar_source.h"
 #include "desktop_session_exercises.h"
+#include "error.h"
+#include "study_session.h"
 
 namespace fa {
 namespace {
@@ -82,10 +85,66 @@ TEST(EmbodimentExercises, UserWhoDoesNotPlayScoresNothing) {
     plan.balls = 2;
     plan.ballGiveUpSeconds = 6;
     plan.simulatedUserAnswers = false;
+    plan.questionnaire = false;
     const EmbodimentExercises e = run(plan, 30);
     EXPECT_EQ(e.phase(), ExercisePhase::Done);
     EXPECT_EQ(e.game().score(), 0);
     EXPECT_EQ(e.ballsPlayed(), 0);
+}
+
+ExercisePlan questionnaireOnly() {
+    ExercisePlan plan;
+    plan.freeSeconds = 2;
+    plan.touchPrompts = 0;
+    plan.balls = 0;
+    return plan;
+}
+
+TEST(EmbodimentExercises, SimulatedUserAnswersAsTheStudyModelsIt) {
+    const EmbodimentExercises e = run(questionnaireOnly(), 60);
+    ASSERT_EQ(e.phase(), ExercisePhase::Done);
+    ASSERT_TRUE(e.response());
+    const QuestionnaireResponse& r = *e.response();
+    EXPECT_EQ(r.participant, "simulated-1");
+    EXPECT_EQ(r.order, 1);
+    EXPECT_EQ(r.condition, "SA_fitted");
+    EXPECT_EQ(r.avatar, "SA_male");
+    // The fitted avatar's wrists follow the controllers to within a couple of centimetres...
+    EXPECT_GT(e.meanHandError(), 0.0);
+    EXPECT_LT(e.meanHandError(), 0.03);
+    // ...and the answers are the study's model of that, with no proportion mismatch.
+    const Answers modelled = simulatedAnswers({e.meanHandError(), 0.0}, 1);
+    EXPECT_EQ(r.answers, modelled);
+    EXPECT_EQ(e.answers(), modelled);
+    // 2 s of free movement, 0.8 s reading, 0.6 s an item and "done": about 9.4 s.
+    EXPECT_LT(e.time(), 11.0);
+}
+
+TEST(EmbodimentExercises, AnswersGivenAtTheDeskStandAndBadOnesAreNamed) {
+    const Calibrated& c = calibrated();
+    EmbodimentExercises e(c.options, c.result, c.avatar, "SA_male", questionnaireOnly());
+    e.answer(3, 2);  // before the questionnaire: ignored
+    e.advanceTo(2.1);
+    ASSERT_EQ(e.phase(), ExercisePhase::Questionnaire);
+    EXPECT_EQ(e.answers()[3], 0);
+    EXPECT_FALSE(e.submit());  // not every item answered: nothing kept
+    EXPECT_FALSE(e.response());
+    e.answer(3, 2);   // CH4, before the simulated user reaches it
+    e.answer(10, 7);  // AG3
+    try {
+        e.answer(5, 8);
+        ADD_FAILURE() << "an answer of 8 was taken";
+    } catch (const InputError& error) {
+        EXPECT_NE(std::string(error.what()).find("OW1: answer 8 is not on the 1-7 scale"), std::string::npos) << error.what();
+    }
+    EXPECT_THROW(e.answer(11, 4), InputError);
+    for (double t = 2.1; t < 30 && e.phase() != ExercisePhase::Done; t += 0.1) e.advanceTo(t);
+    ASSERT_TRUE(e.response());
+    const Answers modelled = simulatedAnswers({e.meanHandError(), 0.0}, 1);
+    for (int i = 0; i < kQuestionCount; ++i)
+        EXPECT_EQ(e.response()->answers[i], i == 3 ? 2 : i == 10 ? 7 : modelled[i]) << embodimentQuestions()[i].id;
+    const EmbodimentScores s = scoreEmbodiment(e.response()->answers);
+    EXPECT_NEAR(s.resizeAccuracy, 7.0 - s.change, 1e-12);
 }
 
 }  // namespace
