@@ -2,6 +2,7 @@
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
   basketball_game.cpp
+  desktop_session_choice.cpp
   desktop_session_exercises.cpp
   questionnaire.cpp
   session_pictures.cpp

@@ -20,7 +20,8 @@ ImVec4 colourOf(BodyPart role) {
 
 }  // namespace
 
-void drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
+GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
+    GuideInput input;
     ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
     ImGui::SetNextWindowSize(ImVec2(panelWidth, windowHeight), ImGuiCond_Always);
     ImGui::SetNextWindowBgAlpha(0.82f);
@@ -67,7 +68,8 @@ void drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
         ImGui::Text("Basketball: %d in, %d missed", s.basketball->score, s.basketball->misses);
         ImGui::SetWindowFontScale(1.0f);
         // The ball's colour says the hand: the same words as the game's rules.
-        ImGui::TextColored(s.basketball->leftBall ? colourOf(BodyPart::LeftHand) : ImVec4(0.35f, 0.55f, 1.0f, 1.0f),
+        if (s.basketball->playing)
+            ImGui::TextColored(s.basketball->leftBall ? colourOf(BodyPart::LeftHand) : ImVec4(0.35f, 0.55f, 1.0f, 1.0f),
                            "%s", s.basketball->leftBall ? "red ball: grab it with your left hand"
                                                         : "blue ball: grab it with your right hand");
     }
@@ -86,9 +88,52 @@ void drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
         ImGui::Separator();
         for (const std::string& line : s.log) ImGui::TextWrapped("%s", line.c_str());
     }
+    if (!s.redoable.empty()) {
+        // One step again without the others (session --redo): its exercise, then steps 3 and 4.
+        ImGui::Separator();
+        ImGui::Text("redo a step:");
+        for (const std::string& step : s.redoable) {
+            ImGui::SameLine();
+            if (ImGui::Button(step.c_str())) input.redo = step;
+        }
+    }
     ImGui::Separator();
     ImGui::Text("simulated user, %.1f s", s.sessionSeconds);
     ImGui::End();
+    return input;
+}
+
+ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std::string>& presets,
+                               const std::string& error, std::optional<double> secondsLeft, char* path,
+                               size_t pathSize, float panelWidth, float windowHeight) {
+    ChooserInput input;
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(panelWidth, windowHeight), ImGuiCond_Always);
+    ImGui::SetNextWindowBgAlpha(0.82f);
+    ImGui::Begin("choose an avatar", nullptr,
+                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoTitleBar);
+    ImGui::SetWindowFontScale(1.6f);
+    ImGui::TextWrapped("Choose your avatar");
+    ImGui::SetWindowFontScale(1.3f);
+    ImGui::Separator();
+    ImGui::TextWrapped("now: %s", chosen.c_str());
+    ImGui::SetWindowFontScale(1.0f);
+    for (const std::string& p : presets)
+        if (ImGui::RadioButton(p.c_str(), p == chosen)) input.choose = p;
+    ImGui::Spacing();
+    ImGui::TextWrapped("or a .glb, .gltf or .vrm file:");
+    if (ImGui::InputText("##path", path, pathSize)) input.touched = true;
+    if (ImGui::Button("load")) input.choose = std::string(path);
+    if (!error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1.0f), "%s", error.c_str());
+    ImGui::Separator();
+    ImGui::SetWindowFontScale(1.3f);
+    input.start = ImGui::Button("Start", ImVec2(-1, 0));
+    ImGui::SetWindowFontScale(1.0f);
+    if (secondsLeft) ImGui::Text("starts by itself in %.0f s", std::ceil(*secondsLeft));
+    ImGui::End();
+    input.touched = input.touched || input.choose || input.start;
+    return input;
 }
 
 void drawDeviceLabels(const std::vector<DeviceLabel>& labels) {

@@ -39,9 +39,22 @@ struct GuideState {
     struct Basketball {
         int score = 0, misses = 0;
         bool leftBall = true;        // the ball now is the left hand's (red), else the right's (blue)
+        bool playing = false;        // the game is on (else its final score)
     };
     std::optional<Basketball> basketball;  // from the game on
     double sessionSeconds = 0;       // the simulated user's clock
+    std::vector<std::string> redoable;  // once calibrated: the steps that can be redone ("2a")
+};
+
+// What the mouse chose in the panel this frame.
+struct GuideInput {
+    std::optional<std::string> redo;  // a step to redo, as --redo names it
+};
+
+struct ChooserInput {
+    std::optional<std::string> choose;  // a preset's name or the path typed
+    bool start = false;                 // Start pressed
+    bool touched = false;               // anything clicked or typed: the countdown stops
 };
 
 struct DeviceLabel {
@@ -50,7 +63,13 @@ struct DeviceLabel {
 };
 
 // Both inside an ImGui frame (WindowTarget::beginUi). panelWidth: pixels on the window's left.
-void drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
+GuideInput drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
+// Before step 1, in the panel's place: the presets, a file's path (typed into `path`, a
+// buffer of `pathSize`), Start, and the seconds left before it starts by itself (none once
+// someone has touched it). `chosen` and `error` as AvatarChoice says them.
+ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std::string>& presets,
+                               const std::string& error, std::optional<double> secondsLeft, char* path,
+                               size_t pathSize, float panelWidth, float windowHeight);
 void drawDeviceLabels(const std::vector<DeviceLabel>& labels);
 
 }  // namespace fa

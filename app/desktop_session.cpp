@@ -1,6 +1,7 @@
 #include "desktop_session.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -8,14 +9,17 @@
 #include <cstring>
 #include <deque>
 #include <optional>
+#include <utility>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
 #include "desktop_panel.h"
+#include "desktop_session_choice.h"
 #include "desktop_session_exercises.h"
 #include "error.h"
+#include "profile_io.h"
 #include "questionnaire_panel.h"
 #include "session_pictures.h"
 #include "skinning.h"
@@ -102,7 +106,7 @@ class DesktopSession {
 public:
     DesktopSession(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
                    const CalibrationLog& print)
-        : o_(o), avatar_(avatar), avatarName_(avatarName),
+        : o_(o), avatar_(&avatar), avatarName_(avatarName),
           print_(print), session_(o, [this](const std::string& line) { note(line); }) {}
 
     // Plays the simulated user up to `time` (seconds). Returns false once the calibration has
@@ -119,11 +123,20 @@ public:
     bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
     const Pose& facing() const { return facing_; }
     GuideState guide() const;
+    // Before step 1 (the chooser): the avatar the session fits and shows.
+    void setAvatar(const Avatar& avatar, const std::string& name) {
+        avatar_ = &avatar;
+        avatarName_ = name;
+    }
+    bool calibrated() const { return exercises_.has_value(); }
     // The basketball game's ball and basket, once it has begun (seen in the mirror and the top view).
     void addProps(render::RenderScene& scene) const;
     // The questionnaire over the mirror in its phase and after (its scores): the mouse's
     // answers go to the exercises, and the response, once given, is saved to `csv`.
     void questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv);
+    bool questionnaireShown() const {
+        return exercises_ && (exercises_->phase() == ExercisePhase::Questionnaire || exercises_->response());
+    }
     // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
     // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
     void addCaptures(render::RenderScene& scene) const;
@@ -136,8 +149,8 @@ private:
         if (log_.size() > 5) log_.pop_front();
     }
 
-    const GuidedSessionOptions& o_;
-    const Avatar& avatar_;
+    GuidedSessionOptions o_;  // first: session_ is made from it
+    const Avatar* avatar_;    // outlives the session
     std::string avatarName_;
     CalibrationLog print_;
     std::deque<std::string> log_;
@@ -182,13 +195,13 @@ bool DesktopSession::advanceTo(double time) {
         }
     }
     if (!waiting_ && flow.step() >= CalibrationStep::WalkIn)
-        waiting_ = waitingAtSpot(avatar_, flow.profile(), rec.walkinSpot);
+        waiting_ = waitingAtSpot(*avatar_, flow.profile(), rec.walkinSpot);
     return running_;
 }
 
 void DesktopSession::startExercises(const GuidedSessionResult& r) {
     // The same simulated user, wearing the same devices, where the walk-in left them.
-    exercises_.emplace(o_, r, avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
+    exercises_.emplace(o_, r, *avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
     calibratedAt_ = time_;
 }
 
@@ -201,7 +214,7 @@ bool DesktopSession::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>&
         // front of them for the calibration.
         if (!exerciseFacing_) facing_ = devices[index(BodyPart::Head)];
         exerciseFacing_ = true;
-        for (const glm::dmat4& j : skinningPalette(exercises_->joints(), exercises_->fitted(), avatar_.inverseBind))
+        for (const glm::dmat4& j : skinningPalette(exercises_->joints(), exercises_->fitted(), avatar_->inverseBind))
             palette.emplace_back(j);
         return true;
     }
@@ -244,7 +257,7 @@ void DesktopSession::addProps(render::RenderScene& scene) const {
 }
 
 void DesktopSession::questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv) {
-    if (!exercises_ || (exercises_->phase() != ExercisePhase::Questionnaire && !exercises_->response())) return;
+    if (!questionnaireShown()) return;
     QuestionnaireView view{exercises_->answers(), std::nullopt, savedTo_};
     if (exercises_->response()) view.scores = scoreEmbodiment(exercises_->response()->answers);
     const QuestionnaireInput input = drawQuestionnaire(view, x, y, width, height);
@@ -288,6 +301,8 @@ GuideState DesktopSession::guide() const {
         for (int part = 0; part < kBodyPartCount; ++part)
             g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
                               session_.recording().devices[id->device[part]].id + "'");
+    if (exercises_)
+        for (const auto& [label, step] : redoableSteps()) g.redoable.push_back(label);
     if (exercises_) {
         for (const ChainReport& c : exercises_->fitted().chains) g.measurements.push_back({c.chain, c.fitted, c.original});
         g.exercise = exercisePhaseName(exercises_->phase());
@@ -295,7 +310,8 @@ GuideState DesktopSession::guide() const {
         g.touchesDone = exercises_->touches().completed();
         if (exercises_->phase() >= ExercisePhase::Basketball) {
             const BasketballGame& game = exercises_->game();
-            g.basketball = {game.score(), game.misses(), game.ball().colour == BasketballGame::Hand::Left};
+            g.basketball = {game.score(), game.misses(), game.ball().colour == BasketballGame::Hand::Left,
+                            exercises_->phase() == ExercisePhase::Basketball};
         }
     }
     g.log.assign(log_.begin(), log_.end());
@@ -313,12 +329,20 @@ struct Glfw {
 }  // namespace
 
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
-                      const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
-                      const Avatar& avatar, const std::string& avatarName, const std::filesystem::path& out) {
+                      const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
+                      const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
+                      const std::filesystem::path& out) {
     const VkExtent2D size = windowSize();
     const bool fast = envIs("FITTED_AVATARS_SIM_PACE", "fast");
     const bool exitWhenCalibrated = envIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
     const bool exitAfterExercises = envIs("FITTED_AVATARS_DESKTOP_EXIT", "exercises");
+    // FITTED_AVATARS_DESKTOP_REDO=STEP: once calibrated, redo that step as if it were clicked.
+    std::optional<std::string> scriptedRedo;
+    if (const char* r = std::getenv("FITTED_AVATARS_DESKTOP_REDO"); r && *r) {
+        if (!parseRedoStep(r))
+            throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: '") + r + "' is not a step (1, 2a, 2b, 2c or 4)");
+        scriptedRedo = r;
+    }
     const char* v = std::getenv("FA_VULKAN_VALIDATION");
     const bool validation = v && *v && std::strcmp(v, "0") != 0;
 
@@ -361,20 +385,29 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
                         fast ? " (fast pace)" : "");
             std::fflush(stdout);
-            DesktopSession session(options, avatar, avatarName, print);
+            AvatarChoice choice(avatarName, avatar);
+            ChooserClock chooserClock{fast ? 3 * kFastSecondsPerFrame : 10.0};
+            std::array<char, 512> typedPath{};
+            bool chosen = false;
+            std::optional<Profile> previous;  // a step redone: the profile it is redone of
+            auto session = std::make_unique<DesktopSession>(options, choice.avatar(), choice.name(), print);
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
+            double startedAt = 0;  // the simulated user's clock starts when the avatar is chosen
             int afterCalibration = 0, afterExercises = 0;
             std::vector<double> frameMs;  // each presented frame, for the figure printed at the end
             auto last = start;
             while (!glfwWindowShouldClose(glfw.window)) {
                 glfwPollEvents();
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                if (!session.advanceTo(fast ? kFastSecondsPerFrame * double(frame) : wall) && !result) {
-                    result = session.finish();
-                    status = save(*result);  // the profile is saved the moment calibration ends
+                const double clock = fast ? kFastSecondsPerFrame * double(frame) : wall;
+                if (!chosen) {
+                    session->advanceTo(0.0);  // the first sample: where the user stands, for the mirror
+                } else if (!session->advanceTo(clock - startedAt) && !result) {
+                    result = session->finish();
+                    status = save(*result, choice.avatar(), choice.name());  // saved the moment calibration ends
                     std::fflush(stdout);
-                    session.startExercises(*result);
+                    session->startExercises(*result);
                 }
                 int w = 0, h = 0;
                 glfwGetFramebufferSize(glfw.window, &w, &h);
@@ -383,34 +416,54 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
 
                 PerBodyPart<Pose> devices;
                 std::vector<glm::mat4> palette;
-                const bool posed = session.poseNow(devices, palette);
+                const bool posed = session->poseNow(devices, palette);
                 if (!posed)  // before the T-pose press: the room and the mirror, from the HMD
-                    for (Pose& d : devices) d = session.facing();
+                    for (Pose& d : devices) d = session->facing();
                 const VkRect2D main{{int32_t(panel), 0},
                                     {uint32_t(std::max(1.0f, float(fb.width) - panel)), std::max(fb.height, 1u)}};
-                render::Shot mirrorShot = render::stageShot(devices, session.facing(), palette, render::View::Mirror,
+                render::Shot mirrorShot = render::stageShot(devices, session->facing(), palette, render::View::Mirror,
                                                             double(main.extent.width) / main.extent.height);
                 if (!posed) mirrorShot.scene.devices.clear();
-                session.addCaptures(mirrorShot.scene);
-                session.addProps(mirrorShot.scene);
+                session->addCaptures(mirrorShot.scene);
+                session->addProps(mirrorShot.scene);
                 std::vector<render::WindowTarget::View> views = {
                     {mirror.value().get(), &mirrorShot.scene, mirrorShot.camera, main}};
                 render::Shot topShot;
                 const uint32_t side = uint32_t(0.36 * std::min(main.extent.width, main.extent.height));
                 const VkRect2D topArea{{int32_t(fb.width) - int32_t(side) - 12, 12}, {side, side}};
                 if (posed && fb.width > side + 24) {
-                    topShot = render::stageShot(devices, session.facing(), std::move(palette), render::View::Top, 1.0);
-                    session.addCaptures(topShot.scene);
-                    session.addProps(topShot.scene);
+                    topShot = render::stageShot(devices, session->facing(), std::move(palette), render::View::Top, 1.0);
+                    session->addCaptures(topShot.scene);
+                    session->addProps(topShot.scene);
                     views.push_back({top.value().get(), &topShot.scene, topShot.camera, topArea});
                 }
 
                 target.value()->beginUi();
-                drawGuidePanel(session.guide(), panel, float(fb.height));
+                std::optional<std::string> redo;
+                if (!chosen) {
+                    const ChooserInput in = drawAvatarChooser(choice.name(), AvatarChoice::presets(), choice.error(),
+                                                              chooserClock.left(clock), typedPath.data(),
+                                                              typedPath.size(), panel, float(fb.height));
+                    chooserClock.touched = chooserClock.touched || in.touched;
+                    if (in.choose && *in.choose != choice.name() && choice.choose(*in.choose)) {
+                        mirror.value()->setAvatar(choice.avatar());
+                        top.value()->setAvatar(choice.avatar());
+                        session->setAvatar(choice.avatar(), choice.name());
+                    }
+                    if (in.start || chooserClock.left(clock) == 0.0) {
+                        chosen = true;
+                        startedAt = clock;
+                        std::printf("avatar: %s\n", choice.name().c_str());
+                        std::fflush(stdout);
+                    }
+                } else {
+                    redo = drawGuidePanel(session->guide(), panel, float(fb.height)).redo;
+                }
+                if (session->calibrated() && scriptedRedo) redo = std::exchange(scriptedRedo, std::nullopt);
                 const float margin = 0.04f * float(main.extent.width);
-                session.questionnaire(float(main.offset.x) + margin, margin, float(main.extent.width) - 2 * margin,
+                session->questionnaire(float(main.offset.x) + margin, margin, float(main.extent.width) - 2 * margin,
                                       float(main.extent.height) - 2 * margin, out / "questionnaire.csv");
-                if (posed) {
+                if (posed && !session->questionnaireShown()) {  // the labels would lie over its text
                     std::vector<DeviceLabel> labels;
                     for (int part = 0; part < kBodyPartCount; ++part) {
                         glm::vec2 pixel;
@@ -429,8 +482,28 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     last = now;
                 }
                 ++frame;
-                if (result && exitWhenCalibrated && ++afterCalibration >= kFramesAfterCalibration) break;
-                if (exitAfterExercises && session.exercisesDone() && ++afterExercises >= kFramesAfterCalibration) break;
+                if (redo) {
+                    // The step again, the others kept (session --redo): from the profile just saved.
+                    try {
+                        Profile saved = readProfile(out / "profile.json");
+                        session.reset();
+                        previous = std::move(saved);
+                        GuidedSessionOptions again = options;
+                        again.previous = &*previous;
+                        again.redo = parseRedoStep(*redo);
+                        std::printf("fitted-avatars: redoing step %s in the window\n", redo->c_str());
+                        session = std::make_unique<DesktopSession>(again, choice.avatar(), choice.name(), print);
+                        result.reset();
+                        startedAt = clock;
+                        afterCalibration = afterExercises = 0;
+                    } catch (const InputError& e) {
+                        std::fprintf(stderr, "fitted-avatars session: cannot redo step %s: %s\n", redo->c_str(), e.what());
+                    }
+                }
+                const bool redoPending = scriptedRedo.has_value();
+                if (result && exitWhenCalibrated && !redoPending && ++afterCalibration >= kFramesAfterCalibration) break;
+                if (exitAfterExercises && !redoPending && session->exercisesDone() && ++afterExercises >= kFramesAfterCalibration)
+                    break;
             }
             if (!result)
                 std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "

@@ -13,6 +13,7 @@
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
 //   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
+//   FITTED_AVATARS_DESKTOP_REDO=STEP       once calibrated, redo STEP (1, 2a, 2b, 2c, 4) as if clicked
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
 #include <filesystem>
@@ -24,14 +25,18 @@
 
 namespace fa {
 
-// `save` writes and reports the calibration once the session has ended (its status is the
-// session's); `headless` is the fallback where no window can be opened (no display, no Vulkan
+// Before step 1 the panel offers the avatars (the ten presets or a file; `avatar`, named
+// `avatarName`, chosen to begin with), starting by itself after 10 s untouched; once
+// calibrated, a step to redo, which runs in the window from the saved profile and saves again.
+// `save` writes and reports each calibration once it has ended, with the avatar chosen (its
+// status is the session's); `headless` is the fallback where no window can be opened (no display, no Vulkan
 // device that presents), said so on stdout. Closing the window before calibration ends saves
 // nothing and gives 1. The questionnaire's answers, once given, are added to
 // `out`/questionnaire.csv (recordResponse: atomically, the same participant and condition
 // replacing an earlier row). Throws InputError for a bad FITTED_AVATARS_WINDOW.
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
-                      const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
-                      const Avatar& avatar, const std::string& avatarName, const std::filesystem::path& out);
+                      const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
+                      const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
+                      const std::filesystem::path& out);
 
 }  // namespace fa

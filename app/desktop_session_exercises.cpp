@@ -108,8 +108,8 @@ void EmbodimentExercises::enter(ExercisePhase phase, double t) {
         modelled_ = simulatedAnswers({meanHandError(), 0.0}, seed_);
         lastAnswer_ = t;
         char line[160];
-        std::snprintf(line, sizeof line, "questionnaire: the eleven items, 1-7 (the avatar's wrists were %.1f cm from the "
-                                         "controllers on average)", 100 * meanHandError());
+        std::snprintf(line, sizeof line, "questionnaire: the eleven items, 1-7 (the avatar's wrists were %.1f mm from the "
+                                         "controllers on average)", 1000 * meanHandError());
         say(line);
     }
     if (phase == ExercisePhase::Done) say("the exercises are over");

@@ -281,8 +281,8 @@ int runSession(const VerbArgs& argv) {
     // cli.md: with no runtime, a desktop window; with no display either, headless.
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
-        return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r) {
-            return saveCalibration(r, out, avatar, avatarName, false);
+        return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r, const Avatar& chosen, const std::string& name) {
+            return saveCalibration(r, out, chosen, name, false);
         }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName, out);
     }
     return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)

@@ -125,6 +125,8 @@ fa_test(embodiment_exercises_test)
 target_link_libraries(embodiment_exercises_test PRIVATE fa_app)
 fa_test(desktop_session_exercises_test)
 target_link_libraries(desktop_session_exercises_test PRIVATE fa_app)
+fa_test(desktop_session_choice_test)
+target_link_libraries(desktop_session_choice_test PRIVATE fa_app)
 # The renderer (issue 5): its mathematics without a GPU, and its pictures on a Vulkan device
 # (lavapipe without one) with the validation layer on.
 

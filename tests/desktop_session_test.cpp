@@ -74,6 +74,30 @@ TEST_F(DesktopSession, SimulatedUserDoesTheExercisesInTheWindow) {
     EXPECT_FALSE(std::getline(csv, more));
 }
 
+TEST_F(DesktopSession, TheAvatarChosenIsFittedAndAStepIsRedoneInTheWindow) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    // Nobody touches the chooser: it starts by itself with the avatar given; once calibrated,
+    // step 2a is redone (FITTED_AVATARS_DESKTOP_REDO clicks it) and the profile saved again.
+    const auto r = runWithEnv(std::string(kScripted) + "FITTED_AVATARS_DESKTOP_REDO=2a ",
+                              "session --desktop --avatar SA_female --out " + path("s"), dir, "redo");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("avatar: SA_female"), std::string::npos) << r.out;
+    const size_t redo = r.out.find("redoing step 2a in the window");
+    ASSERT_NE(redo, std::string::npos) << r.out;
+    const size_t first = r.out.find("profile.json");
+    EXPECT_LT(first, redo);                                                  // saved once...
+    EXPECT_NE(r.out.find("profile.json", redo), std::string::npos) << r.out;  // ...and again after the redo
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    const Profile p = readProfile(dir / "s" / "profile.json");
+    ASSERT_TRUE(p.offsets);
+    EXPECT_EQ(p.offsets->avatar, "SA_female");
+    ASSERT_TRUE(p.walkin);
+
+    const auto bad = runWithEnv("FITTED_AVATARS_DESKTOP_REDO=9 ", "session --desktop --out " + path("t"), dir, "badredo");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.err.find("FITTED_AVATARS_DESKTOP_REDO"), std::string::npos) << bad.err;
+}
+
 TEST_F(DesktopSession, BadWindowSizeIsNamed) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
     const auto r = runWithEnv("FITTED_AVATARS_WINDOW=big ", "session --desktop --out " + path("s"), dir, "size");
