@@ -19,6 +19,7 @@ add_executable(fitted-avatars
   arguments.cpp
   desktop_panel.cpp
   desktop_session.cpp
+  desktop_session_state.cpp
   questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp

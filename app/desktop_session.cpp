@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <optional>
 #include <utility>
 
@@ -17,12 +16,9 @@
 
 #include "desktop_panel.h"
 #include "desktop_session_choice.h"
-#include "desktop_session_exercises.h"
+#include "desktop_session_state.h"
 #include "error.h"
 #include "profile_io.h"
-#include "questionnaire_panel.h"
-#include "session_pictures.h"
-#include "skinning.h"
 #include "stage_scene.h"
 #include "vk_check.h"
 #include "window_target.h"
@@ -64,258 +60,6 @@ bool seenInMirror(const render::Camera& camera, const render::Mirror& m, const V
     if (p.z < 0 || p.z > 1) return false;
     out_pixel = {float(p.x) + area.offset.x, float(p.y) + area.offset.y};
     return true;
-}
-
-const char* instructionFor(CalibrationStep step) {
-    switch (step) {
-    case CalibrationStep::TPose:
-        return "Face the mirror and stand straight, arms out to the sides, feet a little apart: a T-pose. "
-               "Then press a trigger.";
-    case CalibrationStep::ArmCircles:
-        return "Circle both arms, straight, in big circles: forward, then backward. Keep your body still.";
-    case CalibrationStep::HeadRotations:
-        return "Keep your body still and turn your head: left and right, up and down, then in circles.";
-    case CalibrationStep::LegSwings:
-        return "Stand on one leg and swing the other, straight: forward and back, out and in, in circles. "
-               "Then the other leg.";
-    case CalibrationStep::WalkIn:
-        return "Your fitted avatar stands at the spot on the top-view screen. Walk into it, stand in its "
-               "T-pose, and press a trigger.";
-    case CalibrationStep::Done:
-        return "Calibrated: this is your body. Move freely in front of the mirror, then follow the prompts: "
-               "touch where they say, then play the basketball game. Close the window to end.";
-    }
-    return "";
-}
-
-const char* titleFor(CalibrationStep step) {
-    switch (step) {
-    case CalibrationStep::TPose: return "Step 1 of 4: T-pose";
-    case CalibrationStep::ArmCircles: return "Step 2 of 4: arm circles";
-    case CalibrationStep::HeadRotations: return "Step 2 of 4: head rotations";
-    case CalibrationStep::LegSwings: return "Step 2 of 4: leg swings";
-    case CalibrationStep::WalkIn: return "Steps 3 and 4: the fitted avatar, walk in";
-    case CalibrationStep::Done: return "Embodiment exercises";
-    }
-    return "";
-}
-
-// The window's side of the session: what it has seen of each device, the avatar it shows, and
-// after calibration the exercises.
-class DesktopSession {
-public:
-    DesktopSession(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
-                   const CalibrationLog& print)
-        : o_(o), avatar_(&avatar), avatarName_(avatarName),
-          print_(print), session_(o, [this](const std::string& line) { note(line); }) {}
-
-    // Plays the simulated user up to `time` (seconds). Returns false once the calibration has
-    // ended (the session then has its result).
-    bool advanceTo(double time);
-    GuidedSessionResult finish() { return session_.finish(); }
-    // After save(): the exercises (free movement, the touch prompts, the basketball game), the
-    // fitted avatar driven by the simulated user doing them.
-    void startExercises(const GuidedSessionResult& r);
-    // The exercises are over (the user then stands in front of the mirror).
-    bool exercisesDone() const { return exercises_ && exercises_->phase() == ExercisePhase::Done; }
-
-    // The devices by role and the avatar's palette now; false before the roles are known.
-    bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
-    const Pose& facing() const { return facing_; }
-    GuideState guide() const;
-    // Before step 1 (the chooser): the avatar the session fits and shows.
-    void setAvatar(const Avatar& avatar, const std::string& name) {
-        avatar_ = &avatar;
-        avatarName_ = name;
-    }
-    bool calibrated() const { return exercises_.has_value(); }
-    // The basketball game's ball and basket, once it has begun (seen in the mirror and the top view).
-    void addProps(render::RenderScene& scene) const;
-    // The questionnaire over the mirror in its phase and after (its scores): the mouse's
-    // answers go to the exercises, and the response, once given, is saved to `csv`.
-    void questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv);
-    bool questionnaireShown() const {
-        return exercises_ && (exercises_->phase() == ExercisePhase::Questionnaire || exercises_->response());
-    }
-    // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
-    // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
-    void addCaptures(render::RenderScene& scene) const;
-
-private:
-    void note(const std::string& line) {
-        if (print_) print_(line);
-        std::fflush(stdout);  // a window is watched live: each step's line as it passes
-        log_.push_back(line);
-        if (log_.size() > 5) log_.pop_front();
-    }
-
-    GuidedSessionOptions o_;  // first: session_ is made from it
-    const Avatar* avatar_;    // outlives the session
-    std::string avatarName_;
-    CalibrationLog print_;
-    std::deque<std::string> log_;
-    GuidedSession session_;
-    bool running_ = true;
-    size_t framesSeen_ = 0;
-    std::vector<std::optional<Pose>> latest_;  // by recording device: its last pose
-    Pose facing_{};
-    bool haveFacing_ = false, tposeFacing_ = false;
-    double time_ = 0, calibratedAt_ = 0;
-    std::optional<std::vector<glm::mat4>> waiting_;  // step 3's avatar, before the walk-in
-    std::optional<EmbodimentExercises> exercises_;     // after the walk-in
-    bool exerciseFacing_ = false;
-    std::string savedTo_;  // the questionnaire's CSV, once written
-};
-
-bool DesktopSession::advanceTo(double time) {
-    time_ = time;
-    if (exercises_) {
-        exercises_->advanceTo(time - calibratedAt_);
-        return false;
-    }
-    while (running_ && session_.time() < time) running_ = session_.advance();
-    const Recording& rec = session_.recording();
-    latest_.resize(rec.devices.size());
-    for (; framesSeen_ < rec.frames.size(); ++framesSeen_)
-        for (const DeviceSample& s : rec.frames[framesSeen_].samples) latest_[s.device] = s.pose;
-    const CalibrationFlow& flow = session_.flow();
-    if (!haveFacing_)
-        for (size_t d = 0; d < latest_.size(); ++d)
-            if (latest_[d] && rec.devices[d].kind == DeviceKind::Hmd) {
-                facing_ = *latest_[d];
-                haveFacing_ = true;
-            }
-    // From the T-pose on, the mirror stands where the user faced then (as in the step pictures):
-    // the HMD as this frame's samples left it, close to the press.
-    if (!tposeFacing_ && flow.identification()) {
-        const std::optional<Pose>& hmd = latest_[flow.identification()->device[index(BodyPart::Head)]];
-        if (hmd) {
-            facing_ = *hmd;
-            tposeFacing_ = true;
-        }
-    }
-    if (!waiting_ && flow.step() >= CalibrationStep::WalkIn)
-        waiting_ = waitingAtSpot(*avatar_, flow.profile(), rec.walkinSpot);
-    return running_;
-}
-
-void DesktopSession::startExercises(const GuidedSessionResult& r) {
-    // The same simulated user, wearing the same devices, where the walk-in left them.
-    exercises_.emplace(o_, r, *avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
-    calibratedAt_ = time_;
-}
-
-bool DesktopSession::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>& palette) {
-    palette.clear();
-    if (exercises_) {
-        if (!exercises_->posed()) return false;
-        devices = exercises_->devices();
-        // The mirror stands in front of the user where the exercises begin, as it stood in
-        // front of them for the calibration.
-        if (!exerciseFacing_) facing_ = devices[index(BodyPart::Head)];
-        exerciseFacing_ = true;
-        for (const glm::dmat4& j : skinningPalette(exercises_->joints(), exercises_->fitted(), avatar_->inverseBind))
-            palette.emplace_back(j);
-        return true;
-    }
-    const auto& id = session_.flow().identification();
-    if (!id) return false;
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        const std::optional<Pose>& p = latest_[id->device[part]];
-        if (!p) return false;
-        devices[part] = *p;
-    }
-    if (waiting_) palette = *waiting_;
-    return true;
-}
-
-void DesktopSession::addCaptures(render::RenderScene& scene) const {
-    if (exercises_) return;
-    const CalibrationFlow& flow = session_.flow();
-    auto add = [&](const SphereCapture& c, BodyPart device) {
-        const glm::vec3 colour = render::roleColour(device);
-        const bool headset = device == BodyPart::Head;
-        if (c.points() > 0) scene.capturedPoints.push_back({c.capturedPoints(), colour, headset});
-        if (c.fit() && c.fit()->radius > 0) scene.fittedSpheres.push_back({c.fit()->centre, c.fit()->radius, colour, headset});
-    };
-    if (flow.step() == CalibrationStep::ArmCircles) {
-        add(flow.shoulderCapture(true), BodyPart::LeftHand);
-        add(flow.shoulderCapture(false), BodyPart::RightHand);
-    } else if (flow.step() == CalibrationStep::HeadRotations) {
-        add(flow.neckCapture(), BodyPart::Head);
-    }
-}
-
-void DesktopSession::addProps(render::RenderScene& scene) const {
-    if (!exercises_ || exercises_->phase() != ExercisePhase::Basketball) return;
-    const BasketballGame& game = exercises_->game();
-    // The game's colours (basketball_game.h): red for the left hand, blue for the right; the rim orange.
-    const bool left = game.ball().colour == BasketballGame::Hand::Left;
-    scene.spheres.push_back({game.ball().position, BasketballGame::kBallRadius,
-                             left ? glm::vec3(0.80f, 0.06f, 0.05f) : glm::vec3(0.06f, 0.18f, 0.85f)});
-    scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
-}
-
-void DesktopSession::questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv) {
-    if (!questionnaireShown()) return;
-    QuestionnaireView view{exercises_->answers(), std::nullopt, savedTo_};
-    if (exercises_->response()) view.scores = scoreEmbodiment(exercises_->response()->answers);
-    const QuestionnaireInput input = drawQuestionnaire(view, x, y, width, height);
-    if (input.answered) exercises_->answer(input.answered->first, input.answered->second);
-    if (input.submit) exercises_->submit();
-    if (exercises_->response() && savedTo_.empty()) {
-        try {
-            recordResponse(csv.string(), *exercises_->response());
-            savedTo_ = csv.string();
-            note("questionnaire: saved to " + savedTo_);
-        } catch (const InputError& e) {  // the CSV there is not the questionnaire's: said, never overwritten
-            savedTo_ = "(not saved)";
-            std::fprintf(stderr, "fitted-avatars session: the questionnaire was not saved: %s\n", e.what());
-        }
-    }
-}
-
-GuideState DesktopSession::guide() const {
-    GuideState g;
-    const CalibrationFlow& flow = session_.flow();
-    const CalibrationStep step = exercises_ ? CalibrationStep::Done : flow.step();
-    g.title = titleFor(step);
-    g.prompt = exercises_ ? "" : sessionPromptText(session_.prompt());
-    g.instruction = instructionFor(step);
-    g.sessionSeconds = exercises_ ? time_ : session_.time();
-    if (session_.paused()) g.paused = "Paused: " + session_.pausedFor() + " not tracked. Bring it back into view.";
-    if (!exercises_) g.status = flow.status();
-    auto progressOf = [](const std::string& label, const SphereCapture& c) {
-        return GuideProgress{label, c.progress(), c.missing()};
-    };
-    if (step == CalibrationStep::ArmCircles) {
-        g.progress.push_back(progressOf("left shoulder", flow.shoulderCapture(true)));
-        g.progress.push_back(progressOf("right shoulder", flow.shoulderCapture(false)));
-    } else if (step == CalibrationStep::HeadRotations) {
-        g.progress.push_back(progressOf("neck", flow.neckCapture()));
-    } else if (step == CalibrationStep::LegSwings) {
-        g.progress.push_back(progressOf("left hip", flow.hipCapture(true)));
-        g.progress.push_back(progressOf("right hip", flow.hipCapture(false)));
-    }
-    if (const auto& id = flow.identification())
-        for (int part = 0; part < kBodyPartCount; ++part)
-            g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
-                              session_.recording().devices[id->device[part]].id + "'");
-    if (exercises_)
-        for (const auto& [label, step] : redoableSteps()) g.redoable.push_back(label);
-    if (exercises_) {
-        for (const ChainReport& c : exercises_->fitted().chains) g.measurements.push_back({c.chain, c.fitted, c.original});
-        g.exercise = exercisePhaseName(exercises_->phase());
-        if (exercises_->phase() == ExercisePhase::TouchPrompts) g.touchPrompt = exercises_->touches().current().text;
-        g.touchesDone = exercises_->touches().completed();
-        if (exercises_->phase() >= ExercisePhase::Basketball) {
-            const BasketballGame& game = exercises_->game();
-            g.basketball = {game.score(), game.misses(), game.ball().colour == BasketballGame::Hand::Left,
-                            exercises_->phase() == ExercisePhase::Basketball};
-        }
-    }
-    g.log.assign(log_.begin(), log_.end());
-    return g;
 }
 
 struct Glfw {
@@ -390,7 +134,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             std::array<char, 512> typedPath{};
             bool chosen = false;
             std::optional<Profile> previous;  // a step redone: the profile it is redone of
-            auto session = std::make_unique<DesktopSession>(options, choice.avatar(), choice.name(), print);
+            auto session = std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
             double startedAt = 0;  // the simulated user's clock starts when the avatar is chosen
@@ -492,7 +236,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                         again.previous = &*previous;
                         again.redo = parseRedoStep(*redo);
                         std::printf("fitted-avatars: redoing step %s in the window\n", redo->c_str());
-                        session = std::make_unique<DesktopSession>(again, choice.avatar(), choice.name(), print);
+                        session = std::make_unique<DesktopSessionState>(again, choice.avatar(), choice.name(), print);
                         result.reset();
                         startedAt = clock;
                         afterCalibration = afterExercises = 0;

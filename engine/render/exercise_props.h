@@ -8,9 +8,10 @@
 
 namespace fa::render {
 
-// Latitude-longitude triangles facing out, smooth normals: 12 rings of 24 segments, 1 728
-// vertices (a sagitta of 3.4 % of the radius: under a pixel for a 9 cm ball seen from 2 m in a
-// 720-pixel picture). Throws std::invalid_argument for a radius not over 0 or a centre not finite.
+// Latitude-longitude triangles facing out, smooth normals: 12 rings of 24 segments, at most
+// 1 728 vertices (a chord of 15 degrees strays 0.9 % of the radius from the sphere: well under
+// a pixel for a 9 cm ball seen from 2 m in a 720-pixel picture). Throws std::invalid_argument
+// for a radius not over 0 or a centre not finite.
 constexpr int kPropSphereRings = 12, kPropSphereSegments = 24;
 void appendColouredSphere(std::vector<SceneVertex>& out, const ColouredSphere& sphere);
 // A torus about the vertical through the centre: 32 segments around, 8 around the tube, 1 536

@@ -1,0 +1,202 @@
+#include "desktop_session_state.h"
+
+#include <cstdio>
+
+#include "desktop_session_choice.h"
+#include "error.h"
+#include "questionnaire_panel.h"
+#include "session_pictures.h"
+#include "skinning.h"
+#include "stage_scene.h"
+
+namespace fa {
+namespace {
+
+const char* instructionFor(CalibrationStep step) {
+    switch (step) {
+    case CalibrationStep::TPose:
+        return "Face the mirror and stand straight, arms out to the sides, feet a little apart: a T-pose. "
+               "Then press a trigger.";
+    case CalibrationStep::ArmCircles:
+        return "Circle both arms, straight, in big circles: forward, then backward. Keep your body still.";
+    case CalibrationStep::HeadRotations:
+        return "Keep your body still and turn your head: left and right, up and down, then in circles.";
+    case CalibrationStep::LegSwings:
+        return "Stand on one leg and swing the other, straight: forward and back, out and in, in circles. "
+               "Then the other leg.";
+    case CalibrationStep::WalkIn:
+        return "Your fitted avatar stands at the spot on the top-view screen. Walk into it, stand in its "
+               "T-pose, and press a trigger.";
+    case CalibrationStep::Done:
+        return "Calibrated: this is your body. Move freely in front of the mirror, then follow the prompts: "
+               "touch where they say, then play the basketball game. Close the window to end.";
+    }
+    return "";
+}
+
+const char* titleFor(CalibrationStep step) {
+    switch (step) {
+    case CalibrationStep::TPose: return "Step 1 of 4: T-pose";
+    case CalibrationStep::ArmCircles: return "Step 2 of 4: arm circles";
+    case CalibrationStep::HeadRotations: return "Step 2 of 4: head rotations";
+    case CalibrationStep::LegSwings: return "Step 2 of 4: leg swings";
+    case CalibrationStep::WalkIn: return "Steps 3 and 4: the fitted avatar, walk in";
+    case CalibrationStep::Done: return "Embodiment exercises";
+    }
+    return "";
+}
+
+}  // namespace
+
+bool DesktopSessionState::advanceTo(double time) {
+    time_ = time;
+    if (exercises_) {
+        exercises_->advanceTo(time - calibratedAt_);
+        return false;
+    }
+    while (running_ && session_.time() < time) running_ = session_.advance();
+    const Recording& rec = session_.recording();
+    latest_.resize(rec.devices.size());
+    for (; framesSeen_ < rec.frames.size(); ++framesSeen_)
+        for (const DeviceSample& s : rec.frames[framesSeen_].samples) latest_[s.device] = s.pose;
+    const CalibrationFlow& flow = session_.flow();
+    if (!haveFacing_)
+        for (size_t d = 0; d < latest_.size(); ++d)
+            if (latest_[d] && rec.devices[d].kind == DeviceKind::Hmd) {
+                facing_ = *latest_[d];
+                haveFacing_ = true;
+            }
+    // From the T-pose on, the mirror stands where the user faced then (as in the step pictures):
+    // the HMD as this frame's samples left it, close to the press.
+    if (!tposeFacing_ && flow.identification()) {
+        const std::optional<Pose>& hmd = latest_[flow.identification()->device[index(BodyPart::Head)]];
+        if (hmd) {
+            facing_ = *hmd;
+            tposeFacing_ = true;
+        }
+    }
+    if (!waiting_ && flow.step() >= CalibrationStep::WalkIn)
+        waiting_ = waitingAtSpot(*avatar_, flow.profile(), rec.walkinSpot);
+    return running_;
+}
+
+void DesktopSessionState::startExercises(const GuidedSessionResult& r) {
+    // The same simulated user, wearing the same devices, where the walk-in left them.
+    exercises_.emplace(o_, r, *avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
+    calibratedAt_ = time_;
+}
+
+bool DesktopSessionState::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>& palette) {
+    palette.clear();
+    if (exercises_) {
+        if (!exercises_->posed()) return false;
+        devices = exercises_->devices();
+        // The mirror stands in front of the user where the exercises begin, as it stood in
+        // front of them for the calibration.
+        if (!exerciseFacing_) facing_ = devices[index(BodyPart::Head)];
+        exerciseFacing_ = true;
+        for (const glm::dmat4& j : skinningPalette(exercises_->joints(), exercises_->fitted(), avatar_->inverseBind))
+            palette.emplace_back(j);
+        return true;
+    }
+    const auto& id = session_.flow().identification();
+    if (!id) return false;
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        const std::optional<Pose>& p = latest_[id->device[part]];
+        if (!p) return false;
+        devices[part] = *p;
+    }
+    if (waiting_) palette = *waiting_;
+    return true;
+}
+
+void DesktopSessionState::addCaptures(render::RenderScene& scene) const {
+    if (exercises_) return;
+    const CalibrationFlow& flow = session_.flow();
+    auto add = [&](const SphereCapture& c, BodyPart device) {
+        const glm::vec3 colour = render::roleColour(device);
+        const bool headset = device == BodyPart::Head;
+        if (c.points() > 0) scene.capturedPoints.push_back({c.capturedPoints(), colour, headset});
+        if (c.fit() && c.fit()->radius > 0) scene.fittedSpheres.push_back({c.fit()->centre, c.fit()->radius, colour, headset});
+    };
+    if (flow.step() == CalibrationStep::ArmCircles) {
+        add(flow.shoulderCapture(true), BodyPart::LeftHand);
+        add(flow.shoulderCapture(false), BodyPart::RightHand);
+    } else if (flow.step() == CalibrationStep::HeadRotations) {
+        add(flow.neckCapture(), BodyPart::Head);
+    }
+}
+
+void DesktopSessionState::addProps(render::RenderScene& scene) const {
+    if (!exercises_ || exercises_->phase() != ExercisePhase::Basketball) return;
+    const BasketballGame& game = exercises_->game();
+    // The game's colours (basketball_game.h): red for the left hand, blue for the right; the rim orange.
+    const bool left = game.ball().colour == BasketballGame::Hand::Left;
+    scene.spheres.push_back({game.ball().position, BasketballGame::kBallRadius,
+                             left ? glm::vec3(0.80f, 0.06f, 0.05f) : glm::vec3(0.06f, 0.18f, 0.85f)});
+    scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
+}
+
+void DesktopSessionState::questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv) {
+    if (!questionnaireShown()) return;
+    QuestionnaireView view{exercises_->answers(), std::nullopt, savedTo_};
+    if (exercises_->response()) view.scores = scoreEmbodiment(exercises_->response()->answers);
+    const QuestionnaireInput input = drawQuestionnaire(view, x, y, width, height);
+    if (input.answered) exercises_->answer(input.answered->first, input.answered->second);
+    if (input.submit) exercises_->submit();
+    if (exercises_->response() && savedTo_.empty()) {
+        try {
+            recordResponse(csv.string(), *exercises_->response());
+            savedTo_ = csv.string();
+            note("questionnaire: saved to " + savedTo_);
+        } catch (const InputError& e) {  // the CSV there is not the questionnaire's: said, never overwritten
+            savedTo_ = "(not saved)";
+            std::fprintf(stderr, "fitted-avatars session: the questionnaire was not saved: %s\n", e.what());
+        }
+    }
+}
+
+GuideState DesktopSessionState::guide() const {
+    GuideState g;
+    const CalibrationFlow& flow = session_.flow();
+    const CalibrationStep step = exercises_ ? CalibrationStep::Done : flow.step();
+    g.title = titleFor(step);
+    g.prompt = exercises_ ? "" : sessionPromptText(session_.prompt());
+    g.instruction = instructionFor(step);
+    g.sessionSeconds = exercises_ ? time_ : session_.time();
+    if (session_.paused()) g.paused = "Paused: " + session_.pausedFor() + " not tracked. Bring it back into view.";
+    if (!exercises_) g.status = flow.status();
+    auto progressOf = [](const std::string& label, const SphereCapture& c) {
+        return GuideProgress{label, c.progress(), c.missing()};
+    };
+    if (step == CalibrationStep::ArmCircles) {
+        g.progress.push_back(progressOf("left shoulder", flow.shoulderCapture(true)));
+        g.progress.push_back(progressOf("right shoulder", flow.shoulderCapture(false)));
+    } else if (step == CalibrationStep::HeadRotations) {
+        g.progress.push_back(progressOf("neck", flow.neckCapture()));
+    } else if (step == CalibrationStep::LegSwings) {
+        g.progress.push_back(progressOf("left hip", flow.hipCapture(true)));
+        g.progress.push_back(progressOf("right hip", flow.hipCapture(false)));
+    }
+    if (const auto& id = flow.identification())
+        for (int part = 0; part < kBodyPartCount; ++part)
+            g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
+                              session_.recording().devices[id->device[part]].id + "'");
+    if (exercises_)
+        for (const auto& [label, step] : redoableSteps()) g.redoable.push_back(label);
+    if (exercises_) {
+        for (const ChainReport& c : exercises_->fitted().chains) g.measurements.push_back({c.chain, c.fitted, c.original});
+        g.exercise = exercisePhaseName(exercises_->phase());
+        if (exercises_->phase() == ExercisePhase::TouchPrompts) g.touchPrompt = exercises_->touches().current().text;
+        g.touchesDone = exercises_->touches().completed();
+        if (exercises_->phase() >= ExercisePhase::Basketball) {
+            const BasketballGame& game = exercises_->game();
+            g.basketball = {game.score(), game.misses(), game.ball().colour == BasketballGame::Hand::Left,
+                            exercises_->phase() == ExercisePhase::Basketball};
+        }
+    }
+    g.log.assign(log_.begin(), log_.end());
+    return g;
+}
+
+}  // namespace fa

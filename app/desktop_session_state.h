@@ -1,0 +1,86 @@
+#pragma once
+// The desktop window's side of the guided session (desktop_session.h): the session with the
+// simulated user, what the window has seen of each device, the avatar it shows, after the
+// walk-in the embodiment exercises, and what the guide panel and the questionnaire show. The
+// window loop draws what this holds; this draws only the questionnaire, which it answers.
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "avatar.h"
+#include "desktop_panel.h"
+#include "desktop_session_exercises.h"
+#include "guided_session.h"
+#include "scene.h"
+
+namespace fa {
+
+class DesktopSessionState {
+public:
+    DesktopSessionState(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
+                        const CalibrationLog& print)
+        : o_(o), avatar_(&avatar), avatarName_(avatarName),
+          print_(print), session_(o, [this](const std::string& line) { note(line); }) {}
+
+    // Plays the simulated user up to `time` (seconds). Returns false once the calibration has
+    // ended (the session then has its result).
+    bool advanceTo(double time);
+    GuidedSessionResult finish() { return session_.finish(); }
+    // After save(): the exercises (free movement, the touch prompts, the basketball game), the
+    // fitted avatar driven by the simulated user doing them.
+    void startExercises(const GuidedSessionResult& r);
+    // The exercises are over (the user then stands in front of the mirror).
+    bool exercisesDone() const { return exercises_ && exercises_->phase() == ExercisePhase::Done; }
+
+    // The devices by role and the avatar's palette now; false before the roles are known.
+    bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
+    const Pose& facing() const { return facing_; }
+    GuideState guide() const;
+    // Before step 1 (the chooser): the avatar the session fits and shows.
+    void setAvatar(const Avatar& avatar, const std::string& name) {
+        avatar_ = &avatar;
+        avatarName_ = name;
+    }
+    bool calibrated() const { return exercises_.has_value(); }
+    // The basketball game's ball and basket, once it has begun (seen in the mirror and the top view).
+    void addProps(render::RenderScene& scene) const;
+    // The questionnaire over the mirror in its phase and after (its scores): the mouse's
+    // answers go to the exercises, and the response, once given, is saved to `csv`.
+    void questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv);
+    bool questionnaireShown() const {
+        return exercises_ && (exercises_->phase() == ExercisePhase::Questionnaire || exercises_->response());
+    }
+    // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
+    // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
+    void addCaptures(render::RenderScene& scene) const;
+
+private:
+    void note(const std::string& line) {
+        if (print_) print_(line);
+        std::fflush(stdout);  // a window is watched live: each step's line as it passes
+        log_.push_back(line);
+        if (log_.size() > 5) log_.pop_front();
+    }
+
+    GuidedSessionOptions o_;  // first: session_ is made from it
+    const Avatar* avatar_;    // outlives the session
+    std::string avatarName_;
+    CalibrationLog print_;
+    std::deque<std::string> log_;
+    GuidedSession session_;
+    bool running_ = true;
+    size_t framesSeen_ = 0;
+    std::vector<std::optional<Pose>> latest_;  // by recording device: its last pose
+    Pose facing_{};
+    bool haveFacing_ = false, tposeFacing_ = false;
+    double time_ = 0, calibratedAt_ = 0;
+    std::optional<std::vector<glm::mat4>> waiting_;  // step 3's avatar, before the walk-in
+    std::optional<EmbodimentExercises> exercises_;     // after the walk-in
+    bool exerciseFacing_ = false;
+    std::string savedTo_;  // the questionnaire's CSV, once written
+};
+
+}  // namespace fa
