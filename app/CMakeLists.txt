@@ -2,6 +2,8 @@
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
   basketball_game.cpp
+  desktop_session_choice.cpp
+  desktop_session_exercises.cpp
   questionnaire.cpp
   session_pictures.cpp
   session_with_profile.cpp
@@ -17,6 +19,8 @@ add_executable(fitted-avatars
   arguments.cpp
   desktop_panel.cpp
   desktop_session.cpp
+  desktop_session_state.cpp
+  questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp
   verb_animate.cpp

@@ -2,6 +2,7 @@
 // What the desktop window's guide panel shows (ImGui, large text), and the role labels drawn
 // over the devices' images. The panel knows nothing of the flow: the session fills a
 // GuideState each frame.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,9 +33,28 @@ struct GuideState {
     std::vector<std::string> roles;  // "left hand: controller 'LHR-1D'", after step 1
     std::vector<GuideMeasurement> measurements;  // after step 3
     std::vector<std::string> log;    // the flow's latest messages
+    std::string exercise;            // the embodiment exercise now ("touch prompts"), empty before
     std::string touchPrompt;         // the embodiment exercises' current prompt
     int touchesDone = 0;
+    struct Basketball {
+        int score = 0, misses = 0;
+        bool leftBall = true;        // the ball now is the left hand's (red), else the right's (blue)
+        bool playing = false;        // the game is on (else its final score)
+    };
+    std::optional<Basketball> basketball;  // from the game on
     double sessionSeconds = 0;       // the simulated user's clock
+    std::vector<std::string> redoable;  // once calibrated: the steps that can be redone ("2a")
+};
+
+// What the mouse chose in the panel this frame.
+struct GuideInput {
+    std::optional<std::string> redo;  // a step to redo, as --redo names it
+};
+
+struct ChooserInput {
+    std::optional<std::string> choose;  // a preset's name or the path typed
+    bool start = false;                 // Start pressed
+    bool touched = false;               // anything clicked or typed: the countdown stops
 };
 
 struct DeviceLabel {
@@ -43,7 +63,13 @@ struct DeviceLabel {
 };
 
 // Both inside an ImGui frame (WindowTarget::beginUi). panelWidth: pixels on the window's left.
-void drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
+GuideInput drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
+// Before step 1, in the panel's place: the presets, a file's path (typed into `path`, a
+// buffer of `pathSize`), Start, and the seconds left before it starts by itself (none once
+// someone has touched it). `chosen` and `error` as AvatarChoice says them.
+ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std::string>& presets,
+                               const std::string& error, std::optional<double> secondsLeft, char* path,
+                               size_t pathSize, float panelWidth, float windowHeight);
 void drawDeviceLabels(const std::vector<DeviceLabel>& labels);
 
 }  // namespace fa

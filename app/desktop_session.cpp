@@ -1,28 +1,25 @@
 #include "desktop_session.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <deque>
 #include <optional>
+#include <utility>
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "avatar_coupling.h"
 #include "desktop_panel.h"
+#include "desktop_session_choice.h"
+#include "desktop_session_state.h"
 #include "error.h"
-#include "pose_solver.h"
-#include "role_samples.h"
-#include "session_pictures.h"
-#include "simulation.h"
-#include "skinning.h"
+#include "profile_io.h"
 #include "stage_scene.h"
-#include "touch_prompts.h"
 #include "vk_check.h"
 #include "window_target.h"
 
@@ -30,7 +27,7 @@ namespace fa {
 namespace {
 
 constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast
-constexpr int kFramesAfterCalibration = 8;    // FITTED_AVATARS_DESKTOP_EXIT=calibrated
+constexpr int kFramesAfterCalibration = 8;    // FITTED_AVATARS_DESKTOP_EXIT=calibrated, or =exercises after them
 
 bool envIs(const char* name, const char* value) {
     const char* v = std::getenv(name);
@@ -65,213 +62,6 @@ bool seenInMirror(const render::Camera& camera, const render::Mirror& m, const V
     return true;
 }
 
-const char* instructionFor(CalibrationStep step) {
-    switch (step) {
-    case CalibrationStep::TPose:
-        return "Face the mirror and stand straight, arms out to the sides, feet a little apart: a T-pose. "
-               "Then press a trigger.";
-    case CalibrationStep::ArmCircles:
-        return "Circle both arms, straight, in big circles: forward, then backward. Keep your body still.";
-    case CalibrationStep::HeadRotations:
-        return "Keep your body still and turn your head: left and right, up and down, then in circles.";
-    case CalibrationStep::LegSwings:
-        return "Stand on one leg and swing the other, straight: forward and back, out and in, in circles. "
-               "Then the other leg.";
-    case CalibrationStep::WalkIn:
-        return "Your fitted avatar stands at the spot on the top-view screen. Walk into it, stand in its "
-               "T-pose, and press a trigger.";
-    case CalibrationStep::Done:
-        return "Calibrated: this is your body. Move freely in front of the mirror and follow the prompts. "
-               "Close the window to end.";
-    }
-    return "";
-}
-
-const char* titleFor(CalibrationStep step) {
-    switch (step) {
-    case CalibrationStep::TPose: return "Step 1 of 4: T-pose";
-    case CalibrationStep::ArmCircles: return "Step 2 of 4: arm circles";
-    case CalibrationStep::HeadRotations: return "Step 2 of 4: head rotations";
-    case CalibrationStep::LegSwings: return "Step 2 of 4: leg swings";
-    case CalibrationStep::WalkIn: return "Steps 3 and 4: the fitted avatar, walk in";
-    case CalibrationStep::Done: return "Embodiment exercises";
-    }
-    return "";
-}
-
-// The window's side of the session: what it has seen of each device, the avatar it shows, and
-// after calibration the exercises.
-class DesktopSession {
-public:
-    DesktopSession(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
-                   const CalibrationLog& print)
-        : o_(o), avatar_(avatar), avatarName_(avatarName),
-          session_(o, [this, print](const std::string& line) {
-              if (print) print(line);
-              std::fflush(stdout);  // a window is watched live: each step's line as it passes
-              log_.push_back(line);
-              if (log_.size() > 5) log_.pop_front();
-          }),
-          touches_(o.seed) {}
-
-    // Plays the simulated user up to `time` (seconds). Returns false once the calibration has
-    // ended (the session then has its result).
-    bool advanceTo(double time);
-    GuidedSessionResult finish() { return session_.finish(); }
-    // After save(): the exercises, the fitted avatar driven by the user's free movement.
-    void startExercises(const GuidedSessionResult& r);
-
-    // The devices by role and the avatar's palette now; false before the roles are known.
-    bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
-    const Pose& facing() const { return facing_; }
-    GuideState guide() const;
-    // Step 2 as Fig. 5 shows it: the points captured so far and the sphere fitted through them,
-    // growing as they arrive (the hips' captures are in the root tracker's frame: not drawn).
-    void addCaptures(render::RenderScene& scene) const;
-
-private:
-    const GuidedSessionOptions& o_;
-    const Avatar& avatar_;
-    std::string avatarName_;
-    std::deque<std::string> log_;
-    GuidedSession session_;
-    bool running_ = true;
-    size_t framesSeen_ = 0;
-    std::vector<std::optional<Pose>> latest_;  // by recording device: its last pose
-    Pose facing_{};
-    bool haveFacing_ = false, tposeFacing_ = false;
-    double time_ = 0, calibratedAt_ = 0;
-    std::optional<std::vector<glm::mat4>> waiting_;  // step 3's avatar, before the walk-in
-    std::optional<FittedSkeleton> fitted_;             // after the walk-in
-    std::optional<PoseSolver> solver_;
-    std::optional<Simulation> freeMovement_;
-    std::optional<RoleSamples> exercise_;
-    std::vector<glm::dmat4> world_;
-    TouchPromptSequence touches_;
-};
-
-bool DesktopSession::advanceTo(double time) {
-    time_ = time;
-    if (fitted_) return false;
-    while (running_ && session_.time() < time) running_ = session_.advance();
-    const Recording& rec = session_.recording();
-    latest_.resize(rec.devices.size());
-    for (; framesSeen_ < rec.frames.size(); ++framesSeen_)
-        for (const DeviceSample& s : rec.frames[framesSeen_].samples) latest_[s.device] = s.pose;
-    const CalibrationFlow& flow = session_.flow();
-    if (!haveFacing_)
-        for (size_t d = 0; d < latest_.size(); ++d)
-            if (latest_[d] && rec.devices[d].kind == DeviceKind::Hmd) {
-                facing_ = *latest_[d];
-                haveFacing_ = true;
-            }
-    // From the T-pose on, the mirror stands where the user faced then (as in the step pictures):
-    // the HMD as this frame's samples left it, close to the press.
-    if (!tposeFacing_ && flow.identification()) {
-        const std::optional<Pose>& hmd = latest_[flow.identification()->device[index(BodyPart::Head)]];
-        if (hmd) {
-            facing_ = *hmd;
-            tposeFacing_ = true;
-        }
-    }
-    if (!waiting_ && flow.step() >= CalibrationStep::WalkIn)
-        waiting_ = waitingAtSpot(avatar_, flow.profile(), rec.walkinSpot);
-    return running_;
-}
-
-void DesktopSession::startExercises(const GuidedSessionResult& r) {
-    Profile profile = r.profile;
-    fitted_ = coupleAvatar(profile, avatar_.skeleton, avatarName_, ScalingMethod::Fitted, WalkinMode::Measured);
-    solver_.emplace(*fitted_, *profile.offsets, profile, r.recording.wristOffset);
-    // The same simulated user (the same seed wears the same devices) moving freely.
-    freeMovement_ = simulate(SimScript::Free, o_.body, o_.seed);
-    exercise_ = samplesByRole(freeMovement_->recording, profile, "the session's profile", "the free-movement script");
-    // The free movement starts where that script puts the user: the mirror stands in front of
-    // them there, as it stood in front of them for the calibration.
-    facing_ = exercise_->devices.front()[index(BodyPart::Head)];
-    calibratedAt_ = time_;
-    log_.push_back("the embodiment exercises: the avatar moves with you");
-}
-
-bool DesktopSession::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>& palette) {
-    palette.clear();
-    if (fitted_) {
-        // The embodiment exercises: the simulated user's free movement, looped, drives the avatar.
-        const RoleSamples& s = *exercise_;
-        const double span = s.times.back() - s.times.front();
-        const double t = s.times.front() + std::fmod(std::max(0.0, time_ - calibratedAt_), std::max(span, 1e-3));
-        size_t k = 0;
-        while (k + 1 < s.times.size() && s.times[k + 1] <= t) ++k;
-        devices = s.devices[k];
-        solver_->solve(devices, world_);
-        for (const glm::dmat4& j : skinningPalette(world_, *fitted_, avatar_.inverseBind)) palette.emplace_back(j);
-        touches_.update(fitted_->skeleton, world_, time_);
-        return true;
-    }
-    const auto& id = session_.flow().identification();
-    if (!id) return false;
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        const std::optional<Pose>& p = latest_[id->device[part]];
-        if (!p) return false;
-        devices[part] = *p;
-    }
-    if (waiting_) palette = *waiting_;
-    return true;
-}
-
-void DesktopSession::addCaptures(render::RenderScene& scene) const {
-    if (fitted_) return;
-    const CalibrationFlow& flow = session_.flow();
-    auto add = [&](const SphereCapture& c, BodyPart device) {
-        const glm::vec3 colour = render::roleColour(device);
-        const bool headset = device == BodyPart::Head;
-        if (c.points() > 0) scene.capturedPoints.push_back({c.capturedPoints(), colour, headset});
-        if (c.fit() && c.fit()->radius > 0) scene.fittedSpheres.push_back({c.fit()->centre, c.fit()->radius, colour, headset});
-    };
-    if (flow.step() == CalibrationStep::ArmCircles) {
-        add(flow.shoulderCapture(true), BodyPart::LeftHand);
-        add(flow.shoulderCapture(false), BodyPart::RightHand);
-    } else if (flow.step() == CalibrationStep::HeadRotations) {
-        add(flow.neckCapture(), BodyPart::Head);
-    }
-}
-
-GuideState DesktopSession::guide() const {
-    GuideState g;
-    const CalibrationFlow& flow = session_.flow();
-    const CalibrationStep step = fitted_ ? CalibrationStep::Done : flow.step();
-    g.title = titleFor(step);
-    g.prompt = fitted_ ? "" : sessionPromptText(session_.prompt());
-    g.instruction = instructionFor(step);
-    g.sessionSeconds = fitted_ ? time_ : session_.time();
-    if (session_.paused()) g.paused = "Paused: " + session_.pausedFor() + " not tracked. Bring it back into view.";
-    if (!fitted_) g.status = flow.status();
-    auto progressOf = [](const std::string& label, const SphereCapture& c) {
-        return GuideProgress{label, c.progress(), c.missing()};
-    };
-    if (step == CalibrationStep::ArmCircles) {
-        g.progress.push_back(progressOf("left shoulder", flow.shoulderCapture(true)));
-        g.progress.push_back(progressOf("right shoulder", flow.shoulderCapture(false)));
-    } else if (step == CalibrationStep::HeadRotations) {
-        g.progress.push_back(progressOf("neck", flow.neckCapture()));
-    } else if (step == CalibrationStep::LegSwings) {
-        g.progress.push_back(progressOf("left hip", flow.hipCapture(true)));
-        g.progress.push_back(progressOf("right hip", flow.hipCapture(false)));
-    }
-    if (const auto& id = flow.identification())
-        for (int part = 0; part < kBodyPartCount; ++part)
-            g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
-                              session_.recording().devices[id->device[part]].id + "'");
-    if (fitted_)
-        for (const ChainReport& c : fitted_->chains) g.measurements.push_back({c.chain, c.fitted, c.original});
-    if (fitted_) {
-        g.touchPrompt = touches_.current().text;
-        g.touchesDone = touches_.completed();
-    }
-    g.log.assign(log_.begin(), log_.end());
-    return g;
-}
-
 struct Glfw {
     GLFWwindow* window = nullptr;
     ~Glfw() {
@@ -283,11 +73,20 @@ struct Glfw {
 }  // namespace
 
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
-                      const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
-                      const Avatar& avatar, const std::string& avatarName) {
+                      const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
+                      const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
+                      const std::filesystem::path& out) {
     const VkExtent2D size = windowSize();
     const bool fast = envIs("FITTED_AVATARS_SIM_PACE", "fast");
     const bool exitWhenCalibrated = envIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
+    const bool exitAfterExercises = envIs("FITTED_AVATARS_DESKTOP_EXIT", "exercises");
+    // FITTED_AVATARS_DESKTOP_REDO=STEP: once calibrated, redo that step as if it were clicked.
+    std::optional<std::string> scriptedRedo;
+    if (const char* r = std::getenv("FITTED_AVATARS_DESKTOP_REDO"); r && *r) {
+        if (!parseRedoStep(r))
+            throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: '") + r + "' is not a step (1, 2a, 2b, 2c or 4)");
+        scriptedRedo = r;
+    }
     const char* v = std::getenv("FA_VULKAN_VALIDATION");
     const bool validation = v && *v && std::strcmp(v, "0") != 0;
 
@@ -330,20 +129,29 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
                         fast ? " (fast pace)" : "");
             std::fflush(stdout);
-            DesktopSession session(options, avatar, avatarName, print);
+            AvatarChoice choice(avatarName, avatar);
+            ChooserClock chooserClock{fast ? 3 * kFastSecondsPerFrame : 10.0};
+            std::array<char, 512> typedPath{};
+            bool chosen = false;
+            std::optional<Profile> previous;  // a step redone: the profile it is redone of
+            auto session = std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
-            int afterCalibration = 0;
+            double startedAt = 0;  // the simulated user's clock starts when the avatar is chosen
+            int afterCalibration = 0, afterExercises = 0;
             std::vector<double> frameMs;  // each presented frame, for the figure printed at the end
             auto last = start;
             while (!glfwWindowShouldClose(glfw.window)) {
                 glfwPollEvents();
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                if (!session.advanceTo(fast ? kFastSecondsPerFrame * double(frame) : wall) && !result) {
-                    result = session.finish();
-                    status = save(*result);  // the profile is saved the moment calibration ends
+                const double clock = fast ? kFastSecondsPerFrame * double(frame) : wall;
+                if (!chosen) {
+                    session->advanceTo(0.0);  // the first sample: where the user stands, for the mirror
+                } else if (!session->advanceTo(clock - startedAt) && !result) {
+                    result = session->finish();
+                    status = save(*result, choice.avatar(), choice.name());  // saved the moment calibration ends
                     std::fflush(stdout);
-                    session.startExercises(*result);
+                    session->startExercises(*result);
                 }
                 int w = 0, h = 0;
                 glfwGetFramebufferSize(glfw.window, &w, &h);
@@ -352,29 +160,54 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
 
                 PerBodyPart<Pose> devices;
                 std::vector<glm::mat4> palette;
-                const bool posed = session.poseNow(devices, palette);
+                const bool posed = session->poseNow(devices, palette);
                 if (!posed)  // before the T-pose press: the room and the mirror, from the HMD
-                    for (Pose& d : devices) d = session.facing();
+                    for (Pose& d : devices) d = session->facing();
                 const VkRect2D main{{int32_t(panel), 0},
                                     {uint32_t(std::max(1.0f, float(fb.width) - panel)), std::max(fb.height, 1u)}};
-                render::Shot mirrorShot = render::stageShot(devices, session.facing(), palette, render::View::Mirror,
+                render::Shot mirrorShot = render::stageShot(devices, session->facing(), palette, render::View::Mirror,
                                                             double(main.extent.width) / main.extent.height);
                 if (!posed) mirrorShot.scene.devices.clear();
-                session.addCaptures(mirrorShot.scene);
+                session->addCaptures(mirrorShot.scene);
+                session->addProps(mirrorShot.scene);
                 std::vector<render::WindowTarget::View> views = {
                     {mirror.value().get(), &mirrorShot.scene, mirrorShot.camera, main}};
                 render::Shot topShot;
                 const uint32_t side = uint32_t(0.36 * std::min(main.extent.width, main.extent.height));
                 const VkRect2D topArea{{int32_t(fb.width) - int32_t(side) - 12, 12}, {side, side}};
                 if (posed && fb.width > side + 24) {
-                    topShot = render::stageShot(devices, session.facing(), std::move(palette), render::View::Top, 1.0);
-                    session.addCaptures(topShot.scene);
+                    topShot = render::stageShot(devices, session->facing(), std::move(palette), render::View::Top, 1.0);
+                    session->addCaptures(topShot.scene);
+                    session->addProps(topShot.scene);
                     views.push_back({top.value().get(), &topShot.scene, topShot.camera, topArea});
                 }
 
                 target.value()->beginUi();
-                drawGuidePanel(session.guide(), panel, float(fb.height));
-                if (posed) {
+                std::optional<std::string> redo;
+                if (!chosen) {
+                    const ChooserInput in = drawAvatarChooser(choice.name(), AvatarChoice::presets(), choice.error(),
+                                                              chooserClock.left(clock), typedPath.data(),
+                                                              typedPath.size(), panel, float(fb.height));
+                    chooserClock.touched = chooserClock.touched || in.touched;
+                    if (in.choose && *in.choose != choice.name() && choice.choose(*in.choose)) {
+                        mirror.value()->setAvatar(choice.avatar());
+                        top.value()->setAvatar(choice.avatar());
+                        session->setAvatar(choice.avatar(), choice.name());
+                    }
+                    if (in.start || chooserClock.left(clock) == 0.0) {
+                        chosen = true;
+                        startedAt = clock;
+                        std::printf("avatar: %s\n", choice.name().c_str());
+                        std::fflush(stdout);
+                    }
+                } else {
+                    redo = drawGuidePanel(session->guide(), panel, float(fb.height)).redo;
+                }
+                if (session->calibrated() && scriptedRedo) redo = std::exchange(scriptedRedo, std::nullopt);
+                const float margin = 0.04f * float(main.extent.width);
+                session->questionnaire(float(main.offset.x) + margin, margin, float(main.extent.width) - 2 * margin,
+                                      float(main.extent.height) - 2 * margin, out / "questionnaire.csv");
+                if (posed && !session->questionnaireShown()) {  // the labels would lie over its text
                     std::vector<DeviceLabel> labels;
                     for (int part = 0; part < kBodyPartCount; ++part) {
                         glm::vec2 pixel;
@@ -393,7 +226,28 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     last = now;
                 }
                 ++frame;
-                if (result && exitWhenCalibrated && ++afterCalibration >= kFramesAfterCalibration) break;
+                if (redo) {
+                    // The step again, the others kept (session --redo): from the profile just saved.
+                    try {
+                        Profile saved = readProfile(out / "profile.json");
+                        session.reset();
+                        previous = std::move(saved);
+                        GuidedSessionOptions again = options;
+                        again.previous = &*previous;
+                        again.redo = parseRedoStep(*redo);
+                        std::printf("fitted-avatars: redoing step %s in the window\n", redo->c_str());
+                        session = std::make_unique<DesktopSessionState>(again, choice.avatar(), choice.name(), print);
+                        result.reset();
+                        startedAt = clock;
+                        afterCalibration = afterExercises = 0;
+                    } catch (const InputError& e) {
+                        std::fprintf(stderr, "fitted-avatars session: cannot redo step %s: %s\n", redo->c_str(), e.what());
+                    }
+                }
+                const bool redoPending = scriptedRedo.has_value();
+                if (result && exitWhenCalibrated && !redoPending && ++afterCalibration >= kFramesAfterCalibration) break;
+                if (exitAfterExercises && !redoPending && session->exercisesDone() && ++afterExercises >= kFramesAfterCalibration)
+                    break;
             }
             if (!result)
                 std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "

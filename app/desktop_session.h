@@ -6,13 +6,17 @@
 // follows the session's prompts (GuidedSession); the devices are labelled with their roles once
 // step 1 has found them, step 2's captured points and growing spheres are drawn as Fig. 5 shows
 // them, and after the walk-in the fitted avatar moves with the user in front of the mirror for
-// the embodiment exercises until the window is closed.
+// the embodiment exercises (desktop_session_exercises.h: free movement, the touch prompts the
+// simulated user answers, the basketball game it plays) until the window is closed.
 //
 // Environment, for scripted runs and tests (README, "The desktop session"):
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
+//   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
+//   FITTED_AVATARS_DESKTOP_REDO=STEP       once calibrated, redo STEP (1, 2a, 2b, 2c, 4) as if clicked
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
+#include <filesystem>
 #include <functional>
 #include <string>
 
@@ -21,12 +25,18 @@
 
 namespace fa {
 
-// `save` writes and reports the calibration once the session has ended (its status is the
-// session's); `headless` is the fallback where no window can be opened (no display, no Vulkan
+// Before step 1 the panel offers the avatars (the ten presets or a file; `avatar`, named
+// `avatarName`, chosen to begin with), starting by itself after 10 s untouched; once
+// calibrated, a step to redo, which runs in the window from the saved profile and saves again.
+// `save` writes and reports each calibration once it has ended, with the avatar chosen (its
+// status is the session's); `headless` is the fallback where no window can be opened (no display, no Vulkan
 // device that presents), said so on stdout. Closing the window before calibration ends saves
-// nothing and gives 1. Throws InputError for a bad FITTED_AVATARS_WINDOW.
+// nothing and gives 1. The questionnaire's answers, once given, are added to
+// `out`/questionnaire.csv (recordResponse: atomically, the same participant and condition
+// replacing an earlier row). Throws InputError for a bad FITTED_AVATARS_WINDOW.
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
-                      const std::function<int(const GuidedSessionResult&)>& save, const std::function<int()>& headless,
-                      const Avatar& avatar, const std::string& avatarName);
+                      const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
+                      const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
+                      const std::filesystem::path& out);
 
 }  // namespace fa

@@ -1,10 +1,12 @@
 // The guided session in a desktop window (ctest runs this under xvfb-run): the simulated user
 // calibrated through the window's frame loop, with the validation layer on, saves the profile
-// `calibrate` gives on the session's recording; with no display the session runs headless and
-// says so.
+// `calibrate` gives on the session's recording, then does the embodiment exercises (the touch
+// prompts, the basketball game drawn in the scene); with no display the session runs headless
+// and says so.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <fstream>
 
 #include "command_support.h"
 #include "profile_io.h"
@@ -45,6 +47,55 @@ TEST_F(DesktopSession, WindowCalibratesToTheProfileOfItsRecording) {
     EXPECT_NEAR(glm::distance(window.headCenter, offline.headCenter), 0.0, 1e-9);
     ASSERT_TRUE(window.walkin && offline.walkin);
     EXPECT_EQ(window.walkin->time, offline.walkin->time);
+}
+
+TEST_F(DesktopSession, SimulatedUserDoesTheExercisesInTheWindow) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    const auto r = runWithEnv("FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_DESKTOP_EXIT=exercises "
+                              "FITTED_AVATARS_WINDOW=480x270 FA_VULKAN_VALIDATION=1 ",
+                              "session --desktop --out " + path("s"), dir, "exercises");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_TRUE(std::filesystem::exists(dir / "s" / "profile.json"));
+    // The window's frame loop drove the simulated user through each exercise, the touch prompts
+    // and the balls judged on the avatar's joints (the default plan: 6 prompts, 5 balls).
+    EXPECT_NE(r.out.find("the embodiment exercises: free movement"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("touch prompts: 6 of 6 met"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("basketball: 5 in, 0 missed"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("questionnaire: saved to"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the exercises are over"), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    // The questionnaire's answers, scored, in the study's CSV: the header and this condition's row.
+    std::ifstream csv(dir / "s" / "questionnaire.csv");
+    std::string header, row, more;
+    std::getline(csv, header);
+    std::getline(csv, row);
+    EXPECT_EQ(header.rfind("participant,order,condition,avatar_type,method,avatar,CH1,", 0), 0u) << header;
+    EXPECT_EQ(row.rfind("simulated-1,1,SA_fitted,SA,fitted,SA_male,", 0), 0u) << row;
+    EXPECT_FALSE(std::getline(csv, more));
+}
+
+TEST_F(DesktopSession, TheAvatarChosenIsFittedAndAStepIsRedoneInTheWindow) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    // Nobody touches the chooser: it starts by itself with the avatar given; once calibrated,
+    // step 2a is redone (FITTED_AVATARS_DESKTOP_REDO clicks it) and the profile saved again.
+    const auto r = runWithEnv(std::string(kScripted) + "FITTED_AVATARS_DESKTOP_REDO=2a ",
+                              "session --desktop --avatar SA_female --out " + path("s"), dir, "redo");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("avatar: SA_female"), std::string::npos) << r.out;
+    const size_t redo = r.out.find("redoing step 2a in the window");
+    ASSERT_NE(redo, std::string::npos) << r.out;
+    const size_t first = r.out.find("profile.json");
+    EXPECT_LT(first, redo);                                                  // saved once...
+    EXPECT_NE(r.out.find("profile.json", redo), std::string::npos) << r.out;  // ...and again after the redo
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    const Profile p = readProfile(dir / "s" / "profile.json");
+    ASSERT_TRUE(p.offsets);
+    EXPECT_EQ(p.offsets->avatar, "SA_female");
+    ASSERT_TRUE(p.walkin);
+
+    const auto bad = runWithEnv("FITTED_AVATARS_DESKTOP_REDO=9 ", "session --desktop --out " + path("t"), dir, "badredo");
+    EXPECT_NE(bad.status, 0);
+    EXPECT_NE(bad.err.find("FITTED_AVATARS_DESKTOP_REDO"), std::string::npos) << bad.err;
 }
 
 TEST_F(DesktopSession, BadWindowSizeIsNamed) {
