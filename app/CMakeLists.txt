@@ -2,6 +2,7 @@
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
   basketball_game.cpp
+  dropout_watch.cpp
   questionnaire.cpp
   session_pictures.cpp
   session_with_profile.cpp
@@ -29,6 +30,7 @@ add_executable(fitted-avatars
   verb_study.cpp
   xr_session.cpp
   xr_session_scene.cpp
+  xr_spectator.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fitted-avatars PRIVATE fa_app fa_render_xr fa_render_window fa_render fa_engine fa_xr fa_calibration

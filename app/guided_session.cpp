@@ -22,37 +22,11 @@ SessionPrompt promptFor(const CalibrationFlow& flow) {
     return SessionPrompt::None;
 }
 
-const char* roleWords(BodyPart part) {
-    switch (part) {
-        case BodyPart::Head: return "the headset";
-        case BodyPart::LeftHand: return "the left controller";
-        case BodyPart::RightHand: return "the right controller";
-        case BodyPart::Root: return "the waist tracker";
-        case BodyPart::LeftFoot: return "the left foot tracker";
-        case BodyPart::RightFoot: return "the right foot tracker";
-    }
-    return "?";
-}
-
 bool isExerciseStep(CalibrationStep s) {
     return s == CalibrationStep::ArmCircles || s == CalibrationStep::HeadRotations || s == CalibrationStep::LegSwings;
 }
 
 }  // namespace
-
-std::string deviceByRole(const std::vector<RecordedDevice>& devices, const std::optional<TrackerIdentification>& roles,
-                         int device) {
-    const std::string& id = devices[device].id;
-    if (roles)
-        for (int part = 0; part < kBodyPartCount; ++part)
-            if (roles->device[part] == device) return formatText("%s (%s)", roleWords(static_cast<BodyPart>(part)), id.c_str());
-    switch (devices[device].kind) {
-        case DeviceKind::Hmd: return "the headset (" + id + ")";
-        case DeviceKind::Controller: return "a controller (" + id + ")";
-        case DeviceKind::Tracker: return "a tracker (" + id + ")";
-    }
-    return id;
-}
 
 std::optional<CalibrationStep> parseRedoStep(const std::string& text) {
     if (text == "1") return CalibrationStep::TPose;
@@ -67,7 +41,8 @@ GuidedSession::GuidedSession(const GuidedSessionOptions& options, CalibrationLog
     : o_(options),
       print_(std::move(print)),
       stream_(options.body, options.seed, options.simulation),
-      user_(options.body, stream_.style(), stream_.placement()) {
+      user_(options.body, stream_.style(), stream_.placement()),
+      dropouts_(0, options.dropoutSeconds) {
     r_.recording = stream_.header();
     Recording& rec = r_.recording;
     // Redoing a step, the user wears the devices the profile names (the same hardware).
@@ -87,7 +62,7 @@ GuidedSession::GuidedSession(const GuidedSessionOptions& options, CalibrationLog
         if (!o_.previous) throw std::logic_error("GuidedSession: redo without a previous profile");
         flow_->redo(*o_.previous, *o_.redo);
     }
-    lastSeen_.assign(rec.devices.size(), 0.0);
+    dropouts_ = DropoutWatch(rec.devices.size(), o_.dropoutSeconds);
     step_ = flow_->step();
 }
 
@@ -106,7 +81,8 @@ bool GuidedSession::advance() {
     if (t > o_.maxSeconds)
         throw InputError(formatText("the simulated user had not finished after %.0f s: %s%s", o_.maxSeconds,
                                     flow.status().c_str(),
-                                    paused_ ? (", paused since " + formatText("%.2f s", pauseStart_) + ": " + pausedFor_ +
+                                    paused() ? (", paused since " + formatText("%.2f s", dropouts_.pausedSince()) + ": " +
+                                                dropouts_.pausedFor() +
                                                " not tracked")
                                                   .c_str()
                                             : ""));
@@ -122,37 +98,18 @@ bool GuidedSession::advance() {
     const Frame frame = stream_.frame(t, user_.stateAt(t), joints);
     if (!frame.samples.empty()) rec.frames.push_back(frame);
     for (const DeviceSample& s : frame.samples) {
-        lastSeen_[s.device] = t;
+        dropouts_.seen(s.device, t);
         devicesNow_[partOf_[s.device]] = s.pose;
     }
     flow.addFrame(frame);  // while paused the flow passes it over
 
-    auto event = [&](const std::string& name, const std::string& args) {
-        rec.events.push_back({t, name, args});
-        flow.addEvent(rec.events.back());
-    };
-    if (!flow.done()) {
-        std::vector<int> missing;
-        for (size_t d = 0; d < lastSeen_.size(); ++d)
-            if (t - lastSeen_[d] > o_.dropoutSeconds) missing.push_back(static_cast<int>(d));
-        if (!paused_ && !missing.empty()) {
-            std::string who;
-            for (int d : missing) who += (who.empty() ? "" : ", ") + deviceByRole(rec.devices, flow.identification(), d);
-            say(formatText("session paused at %.2f s: %s %s not tracked; waiting for %s", t, who.c_str(),
-                           missing.size() > 1 ? "are" : "is", missing.size() > 1 ? "them" : "it"));
-            event("pause", who + " not tracked");
-            paused_ = true;
-            pausedFor_ = who;
-            pauseStart_ = t;
-            ++r_.pauses;
-        } else if (paused_ && missing.empty()) {
-            say(formatText("session resumed at %.2f s: every device is tracked again, after %.1f s", t, t - pauseStart_));
-            event("resume", "");
-            paused_ = false;
-            pausedFor_.clear();
-            r_.pausedSeconds += t - pauseStart_;
+    if (!flow.done())
+        if (std::optional<RecordingEvent> e = dropouts_.check(t, rec.devices, flow.identification(), print_)) {
+            rec.events.push_back(*e);
+            flow.addEvent(*e);
+            r_.pauses = dropouts_.pauses();
+            r_.pausedSeconds = dropouts_.pausedSeconds();
         }
-    }
 
     // Step ends: the pictures' moments and the exercise times.
     for (; step_ < flow.step(); step_ = static_cast<CalibrationStep>(static_cast<int>(step_) + 1)) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "dropout_watch.h"
 #include "session_pictures.h"
 #include "simulation.h"
 #include "simulation_prompted.h"
@@ -24,7 +25,7 @@ struct GuidedSessionOptions {
     SimulationOptions simulation;        // noise, dropouts, outages (tests)
     const Profile* previous = nullptr;   // with `redo`: the profile a step is redone of
     std::optional<CalibrationStep> redo;
-    double dropoutSeconds = 0.25;  // a device missing this long pauses the session (the
+    double dropoutSeconds = kDropoutSeconds;  // a device missing this long pauses the session (the
                                    // simulated user's own dropouts last at most 5 samples)
     double maxSeconds = 300;       // of simulated time; a session not done by then is an error
 };
@@ -64,8 +65,8 @@ public:
 
     double time() const { return time_; }               // seconds, the last sample's
     SessionPrompt prompt() const { return shown_; }      // what the session shows now
-    bool paused() const { return paused_; }
-    const std::string& pausedFor() const { return pausedFor_; }  // the missing devices, by role
+    bool paused() const { return dropouts_.paused(); }
+    const std::string& pausedFor() const { return dropouts_.pausedFor(); }  // the missing devices, by role
     const CalibrationFlow& flow() const { return *flow_; }
     const Recording& recording() const { return r_.recording; }
     const StepTimes& stepTimes() const { return r_.times; }
@@ -83,24 +84,18 @@ private:
     GuidedSessionResult r_;
     std::unique_ptr<CalibrationFlow> flow_;
     std::vector<int> partOf_;        // body part by device index
-    std::vector<double> lastSeen_;   // seconds, by device index; the start counts as seen
+    DropoutWatch dropouts_;
     PerBodyPart<Pose> devicesNow_{};
     SessionPrompt shown_ = SessionPrompt::None;
     CalibrationStep step_ = CalibrationStep::TPose;
-    double time_ = 0, stepEntered_ = 0, pausedAtEntry_ = 0, tposePrompt_ = -1, pauseStart_ = 0, doneAt_ = -1;
-    bool paused_ = false, ended_ = false;
-    std::string pausedFor_;
+    double time_ = 0, stepEntered_ = 0, pausedAtEntry_ = 0, tposePrompt_ = -1, doneAt_ = -1;
+    bool ended_ = false;
 };
 
 // Runs the session to its end (steps 1 to 4, or the one step redone). Everything it says
 // goes to `print`. Throws InputError when the previous profile does not fit the redo, or the
 // simulated user had not finished after maxSeconds (naming the step it stopped in).
 GuidedSessionResult runGuidedSession(const GuidedSessionOptions& options, const CalibrationLog& print);
-
-// "the left controller (LHR-1A2B3C4D)": a device by its role once step 1 (or the profile)
-// gave it one, else by its kind.
-std::string deviceByRole(const std::vector<RecordedDevice>& devices, const std::optional<TrackerIdentification>& roles,
-                         int device);
 
 // "2a", "2b", "2c", "1", "4" as --redo takes them; nullopt for anything else.
 std::optional<CalibrationStep> parseRedoStep(const std::string& text);

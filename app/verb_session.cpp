@@ -21,6 +21,7 @@
 #include "text.h"
 #include "session_with_profile.h"
 #include "simulation.h"
+#include "simulation_outages.h"
 #include "usage_error.h"
 #include "vk_check.h"
 #include "verbs.h"
@@ -61,6 +62,9 @@ SA_male) and take the walk-in offsets.
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
             calibration ends; exit status 1 with the XrResult when no runtime can be loaded.
             FA_VULKAN_VALIDATION=1: the Vulkan validation layer on, any message fails it
+            Where there is a display, the desktop window shows the mirror and the top view
+            beside the headset (the spectator view, on the runtime's Vulkan device)
+--xr --no-spectator  the same without the desktop window
 --xr --headless  the same in a headless session (XR_MND_headless), nothing drawn
 --xr with --simulate, --desktop or --profile: not joined yet (README, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
@@ -98,41 +102,6 @@ std::uint64_t simulatedUserSeed() {
     const unsigned long long seed = std::strtoull(v, &end, 10);
     if (*end || v[0] == '-') throw InputError(std::string("FITTED_AVATARS_SIM_SEED: '") + v + "' is not a seed (0, 1, 2, ...)");
     return seed;
-}
-
-// FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...]: the simulated user's device of that role
-// (head, left_hand, right_hand, root, left_foot, right_foot) has no rows for that long.
-std::vector<SimOutage> simulatedOutages() {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_DROPOUT");
-    std::vector<SimOutage> out;
-    if (!v || !*v) return out;
-    std::string all = v;
-    size_t pos = 0;
-    while (pos <= all.size()) {
-        const size_t comma = std::min(all.find(',', pos), all.size());
-        const std::string item = all.substr(pos, comma - pos);
-        char role[32] = {};
-        double start = 0, seconds = 0;
-        char extra = 0;
-        bool ok = std::sscanf(item.c_str(), "%31[a-z_]:%lf:%lf%c", role, &start, &seconds, &extra) == 3 &&
-                  std::isfinite(start) && std::isfinite(seconds) && start >= 0 && seconds > 0;
-        SimOutage o;
-        bool known = false;
-        for (int part = 0; part < kBodyPartCount && ok; ++part)
-            if (std::string(role) == bodyPartName(static_cast<BodyPart>(part))) {
-                o.part = static_cast<BodyPart>(part);
-                known = true;
-            }
-        if (!ok || !known)
-            throw InputError("FITTED_AVATARS_SIM_DROPOUT: '" + item +
-                             "' is not ROLE:START:SECONDS (ROLE head, left_hand, right_hand, root, left_foot or "
-                             "right_foot; seconds positive)");
-        o.start = start;
-        o.seconds = seconds;
-        out.push_back(o);
-        pos = comma + 1;
-    }
-    return out;
 }
 
 void printExerciseTimes(const GuidedSessionResult& r) {
@@ -236,16 +205,19 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
 
 int runSession(const VerbArgs& argv) {
     const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out"},
-                         {"--xr", "--desktop", "--headless"});
+                         {"--xr", "--desktop", "--headless", "--no-spectator"});
     if (args.help()) {
         std::fputs(kSessionHelp, stdout);
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    if (args.has("--no-spectator") && (!args.has("--xr") || args.has("--headless")))
+        throw UsageError("--no-spectator turns off the desktop window of the headset session: only with --xr, not --headless");
     if (args.has("--xr") && !args.has("--desktop") && !args.has("--profile") && !args.has("--simulate")) {
         return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                              .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
-                             .headless = args.has("--headless")});
+                             .headless = args.has("--headless"),
+                             .spectator = !args.has("--no-spectator")});
     }
     if (args.has("--xr")) {
         std::fprintf(stderr, "fitted-avatars session: --xr with --simulate, --desktop or --profile is not implemented "
@@ -267,7 +239,7 @@ int runSession(const VerbArgs& argv) {
     GuidedSessionOptions session;
     session.body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
     session.seed = simulatedUserSeed();
-    session.simulation.outages = simulatedOutages();
+    session.simulation.outages = simOutagesFromEnvironment();
     std::optional<Profile> previous;
     if (auto redo = args.value("--redo")) {
         session.redo = parseRedoStep(*redo);

@@ -13,14 +13,17 @@
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "controller_models.h"
+#include "dropout_watch.h"
 #include "error.h"
 #include "profile_io.h"
 #include "recording_io.h"
+#include "text.h"
 #include "xr_check.h"
 #include "xr_device_source.h"
 #include "xr_input.h"
 #include "xr_program.h"
 #include "xr_session_scene.h"
+#include "xr_spectator.h"
 #include "xr_vulkan_plugin.h"
 
 namespace fa {
@@ -58,9 +61,16 @@ int runXrSession(const XrSessionOptions& options) {
     std::optional<CalibrationFlow> flow;
     std::optional<Profile> profile;
     try {
+        // The spectator window's system first: the runtime makes the Vulkan instance and device
+        // with the window's extensions, so they must be known before the session.
+        SpectatorWindowSystem windows(rendered && options.spectator);
         // Declared before the program, so that it outlives the session (its swapchains are the
         // session's, its Vulkan device is under them).
-        render::XrVulkanPlugin plugin({.avatar = avatar ? &*avatar : nullptr, .validation = vulkanValidationRequested()});
+        render::XrVulkanPlugin plugin(
+            {.avatar = avatar ? &*avatar : nullptr,
+             .validation = vulkanValidationRequested(),
+             .windowExtensions = windows.available() ? windows.instanceExtensions() : std::vector<std::string>{},
+             .presentSupport = windows.available() ? windows.presentSupport() : render::GpuContextBuilder::PresentSupport{}});
         // What the runtime or an API layer complains of goes to stderr as it comes.
         xr::Program program({.applicationName = "fitted-avatars", .graphics = rendered ? &plugin : nullptr,
                              .debugMessenger = true, .log = print,
@@ -70,6 +80,22 @@ int runXrSession(const XrSessionOptions& options) {
             const render::GpuContext& gpu = *plugin.context();
             print("Vulkan device (the runtime's choice): " + gpu.deviceName() +
                   (gpu.validationEnabled() ? ", with VK_LAYER_KHRONOS_validation" : ""));
+            print(plugin.submitsDepth() ? "each eye's depth goes to the runtime with its image (XR_KHR_composition_layer_depth)"
+                                        : "the runtime offers no XR_KHR_composition_layer_depth: the eyes' images go without depth");
+        }
+        std::unique_ptr<XrSpectator> spectator;
+        if (rendered) {
+            if (windows.available()) {
+                auto opened = XrSpectator::open(*plugin.context(), *avatar);
+                if (opened) {
+                    spectator = std::move(opened.value());
+                    print("spectator window: the mirror and the top view beside the headset (--no-spectator turns it off)");
+                } else {
+                    print("no spectator window: " + opened.error());
+                }
+            } else {
+                print("no spectator window: " + windows.reason());
+            }
         }
         xr::Input input(program, print);
         if (!input.hasTrackers())
@@ -96,6 +122,9 @@ int runXrSession(const XrSessionOptions& options) {
         flow.emplace(source.devices(), wristOffset, CalibrationOptions{}, print);
         std::optional<LiveStage> stage;
         if (rendered) stage.emplace(*avatar, options.avatarName, source.devices());
+        // A device lost for longer than a moment pauses the calibration until it is back
+        // (the guided session's rule, dropout_watch.h); the pause is in the recording.
+        DropoutWatch dropouts(source.devices().size(), kDropoutSeconds);
         print("stand in a T-pose and press a trigger");
         bool exitAsked = false;
         std::optional<XrTime> calibratedAt;
@@ -110,10 +139,17 @@ int runXrSession(const XrSessionOptions& options) {
                 if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
                     if (!flow->done()) {
                         writer.writeFrame(*f, source.devices());
-                        flow->addFrame(*f);
+                        flow->addFrame(*f);  // while paused the flow passes it over
                     }
+                    for (const DeviceSample& s : f->samples) dropouts.seen(s.device, f->time);
                     if (stage) stage->addFrame(*f);
                 }
+                // After the frame, as the recording's order has it (recording_playback.h).
+                if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && !flow->done())
+                    if (std::optional<RecordingEvent> e = dropouts.check(*now, source.devices(), flow->identification(), print)) {
+                        writer.writeEvent(*e);
+                        flow->addEvent(*e);
+                    }
             }
             if (flow->done() && !profile) {
                 // Calibrated: the profile is saved at once, whatever happens to the session next.
@@ -124,9 +160,18 @@ int runXrSession(const XrSessionOptions& options) {
                 if (stage) stage->calibrated(*profile, wristOffset);
                 calibratedAt = frame.predictedDisplayTime;
             }
-            if (stage && frame.shouldRender)
-                if (std::optional<render::RenderScene> scene = stage->scene(*flow)) plugin.setScene(std::move(*scene));
+            // One moment for the eyes and the window: the pose solver runs once a frame.
+            std::optional<LiveStage::Moment> moment;
+            if (stage && (frame.shouldRender || spectator)) moment = stage->moment(*flow);
+            // The camera is each eye's (the plugin's), not the shot's.
+            if (moment && frame.shouldRender)
+                plugin.setScene(LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene);
             program.endFrame(frame);
+            if (spectator && moment && !spectator->draw(*moment)) {
+                print(formatText("the spectator window was closed after %d frames; the headset session goes on",
+                                 spectator->framesDrawn()));
+                spectator.reset();
+            }
             // Rendered, the user sees the calibrated avatar on them in the mirror for a moment
             // before the session ends; headless there is nothing to see.
             const XrTime shown = rendered ? kShowCalibratedNs : 0;
@@ -136,6 +181,10 @@ int runXrSession(const XrSessionOptions& options) {
             }
         }
         writer.close();
+        if (spectator) {
+            std::printf("spectator: %d frames drawn in the window\n", spectator->framesDrawn());
+            spectator.reset();  // before the validation layer's count is read
+        }
         if (rendered) {
             std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
             if (const render::GpuContext* context = plugin.context();

@@ -10,6 +10,7 @@ struct XrSessionOptions {
     std::filesystem::path out;  // receives recording.csv and profile.json
     std::string avatarName;     // the avatar fitted in step 3
     bool headless = true;       // false: rendered for each eye
+    bool spectator = true;      // rendered: the desktop window beside the headset, where a display exists
 };
 
 // Exit status: 0 calibrated, 1 no runtime / the runtime failed / the session ended before

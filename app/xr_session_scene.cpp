@@ -1,8 +1,8 @@
 #include "xr_session_scene.h"
 
+#include "dropout_watch.h"
 #include "error.h"
 #include "session_pictures.h"
-#include "stage_scene.h"
 #include "walkin_offsets.h"
 
 namespace fa {
@@ -21,8 +21,12 @@ LiveStage::LiveStage(const Avatar& avatar, std::string avatarName, std::vector<R
 LiveStage::~LiveStage() = default;
 
 void LiveStage::addFrame(const Frame& frame) {
+    now_ = frame.time;
     for (const DeviceSample& s : frame.samples)
-        if (s.device >= 0 && s.device < kBodyPartCount) latest_[s.device] = s.pose;
+        if (s.device >= 0 && s.device < kBodyPartCount) {
+            latest_[s.device] = s.pose;
+            seenAt_[s.device] = frame.time;
+        }
     if (!firstFacing_ && latest_[index(BodyPart::Head)]) firstFacing_ = latest_[index(BodyPart::Head)];
 }
 
@@ -48,28 +52,34 @@ void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset) {
     posed_ = std::move(p);
 }
 
-std::optional<render::RenderScene> LiveStage::scene(const CalibrationFlow& flow) {
+std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow& flow) {
     if (!firstFacing_) return std::nullopt;
-    PerBodyPart<Pose> devices;
-    for (int part = 0; part < kBodyPartCount; ++part) devices[part] = latest_[part].value_or(*firstFacing_);
-    std::vector<glm::mat4> palette;
-    Pose facing = *firstFacing_;
+    Moment m;
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        m.devices[part] = latest_[part].value_or(*firstFacing_);
+        m.shown[part] = latest_[part] && now_ - seenAt_[part] <= kDropoutSeconds;
+    }
+    m.facing = *firstFacing_;
     if (posed_) {
         PerBodyPart<Pose> byRole;
-        for (int part = 0; part < kBodyPartCount; ++part) byRole[part] = devices[posed_->deviceOfRole[part]];
+        for (int part = 0; part < kBodyPartCount; ++part) byRole[part] = m.devices[posed_->deviceOfRole[part]];
         posed_->solver->solve(byRole, posed_->model);
         posed_->skinning->run(posed_->model, posed_->palette);
-        palette = posed_->palette;
-        facing = posed_->facing;
+        m.palette = posed_->palette;
+        m.facing = posed_->facing;
     } else if (flow.step() == CalibrationStep::WalkIn) {
         if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow.profile(), WalkinSpot{});
-        palette = waiting_;
+        m.palette = waiting_;
     }
-    render::RenderScene scene =
-        render::stageShot(devices, facing, std::move(palette), render::View::FirstPerson, 1.0).scene;
-    // Only the devices seen so far; the camera is each eye's (the plugin's), not the shot's.
-    std::erase_if(scene.devices, [&](const render::DeviceModel& d) { return !latest_[index(d.role)]; });
-    return scene;
+    return m;
+}
+
+render::Shot LiveStage::shotOf(const Moment& m, render::View view, double aspect) {
+    render::Shot shot = render::stageShot(m.devices, m.facing, m.palette, view, aspect);
+    // Only the devices seen so far and not lost now, so the user sees which one the session
+    // waits for.
+    std::erase_if(shot.scene.devices, [&](const render::DeviceModel& d) { return !m.shown[index(d.role)]; });
+    return shot;
 }
 
 }  // namespace fa

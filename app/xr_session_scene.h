@@ -3,7 +3,9 @@
 // plugin to draw from each eye: the room, the mirror, the six devices and, from step 3 on, the
 // avatar.
 //   steps 1 and 2      the devices (the runtime's roles' colours), before a mirror that stands
-//                      in front of where the user first faced;
+//                      in front of where the user first faced; a device lost for longer than
+//                      the session's pause rule allows (dropout_watch.h) is not drawn, so the
+//                      user sees which one the session waits for;
 //   step 4 (walk-in)   the fitted avatar waits in its T-pose at the walk-in spot (the format's
 //                      default: the stage origin, facing -Z; the session sets no other);
 //   calibrated         the avatar on the user, posed from the devices by the pose solver with
@@ -21,6 +23,7 @@
 #include "recording.h"
 #include "scene.h"
 #include "skinning.h"
+#include "stage_scene.h"
 
 namespace fa {
 
@@ -35,14 +38,25 @@ public:
     // Once calibration is done: the profile coupled to the avatar (coupleAvatar), whose roles
     // name the session's devices. Throws InputError where the profile cannot drive the avatar.
     void calibrated(const Profile& profile, const Vec3& wristOffset);
-    // Nothing before the HMD has been seen.
-    std::optional<render::RenderScene> scene(const CalibrationFlow& flow);
+    // What the stage holds now, for any camera (the eyes, the spectator window's mirror and
+    // top view). Nothing before the HMD has been seen.
+    struct Moment {
+        PerBodyPart<Pose> devices;                 // stage space, by DeviceSlot (BodyPart's order)
+        std::array<bool, kBodyPartCount> shown{};  // seen, and not lost now
+        Pose facing;                               // the mirror stands in front of it
+        std::vector<glm::mat4> palette;            // the avatar's; empty for none
+    };
+    std::optional<Moment> moment(const CalibrationFlow& flow);
+    // The moment from one of stage_scene.h's cameras, with only the shown devices.
+    static render::Shot shotOf(const Moment& moment, render::View view, double aspect);
 
 private:
     const Avatar& avatar_;
     std::string avatarName_;
     std::vector<RecordedDevice> devices_;
     std::array<std::optional<Pose>, kBodyPartCount> latest_;  // by DeviceSlot
+    std::array<double, kBodyPartCount> seenAt_{};             // seconds, Frame::time's clock
+    double now_ = 0;                                          // the last frame's time
     std::optional<Pose> firstFacing_;
     std::vector<glm::mat4> waiting_;  // the waiting avatar's palette, made once
     // Calibrated: the solver, the palette's constant part, the device of each role.

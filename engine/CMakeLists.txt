@@ -26,6 +26,7 @@ add_library(fa_engine STATIC
   simulated_body.cpp
   simulated_user.cpp
   simulation.cpp
+  simulation_outages.cpp
   simulation_scripts.cpp
   simulation_prompted.cpp
   skinning.cpp

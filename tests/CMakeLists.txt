@@ -170,6 +170,22 @@ if(FA_XVFB_RUN)
 else()
   add_test(NAME desktop_session_test COMMAND sh -c "echo 'desktop_session_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
 endif()
+# The headset session's spectator window: the real executable through the loader, under
+# xvfb-run like the desktop session.
+add_executable(xr_spectator_test xr_spectator_test.cpp)
+target_link_libraries(xr_spectator_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
+target_compile_definitions(xr_spectator_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(xr_spectator_test fitted-avatars fitted-avatars-simulator)
+if(FA_XVFB_RUN)
+  add_test(NAME xr_spectator_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:xr_spectator_test>)
+  if(fa_vulkan_test_properties)
+    set_tests_properties(xr_spectator_test ${fa_vulkan_test_properties})
+  endif()
+else()
+  add_test(NAME xr_spectator_test COMMAND sh -c "echo 'xr_spectator_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
+endif()
 fa_test(recorded_moment_test)
 target_link_libraries(recorded_moment_test PRIVATE fa_render)
 

@@ -161,6 +161,61 @@ TEST_F(XrCli, ADeviceDroppingOutDoesNotBreakTheSession) {
     EXPECT_TRUE(fs::exists(path("live/profile.json")));
 }
 
+// The right controller lost for 1.5 s in the middle of the arm circles, by the simulator
+// runtime (FITTED_AVATARS_SIM_DROPOUT, its XrSpaceLocation without the valid bits): the session
+// pauses once, names the right controller by its role from step 1, resumes when it is back, and
+// writes both into its recording, so that `calibrate` on the recording gives its profile.
+TEST_F(XrCli, ADropoutMidStepPausesNamesTheRoleAndResumes) {
+    ASSERT_EQ(run("simulate calibration --seed 4 --out " + path("rec.csv"), "simulate").status, 0);
+    const CommandResult offline = run("calibrate " + path("rec.csv") + " --out " + path("offline.json"), "calibrate");
+    ASSERT_EQ(offline.status, 0) << offline.err;
+    const size_t at = offline.out.find("step 1, T-pose identification at ");
+    ASSERT_NE(at, std::string::npos) << offline.out;
+    const double tpose = std::stod(offline.out.substr(at + std::string("step 1, T-pose identification at ").size()));
+    const Recording rec = readRecording(path("rec.csv"));
+    // One second into the arm circles, on the runtime's clock (from the first frame).
+    const double start = tpose - rec.frames.front().time + 1.0;
+    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
+    setenv("FITTED_AVATARS_SIM_DROPOUT", ("right_hand:" + std::to_string(start) + ":1.5").c_str(), 1);
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    ASSERT_EQ(s.status, 0) << s.err;
+    expectNoValidationMessages(s);
+
+    const size_t identified = s.out.find("step 1, T-pose identification at");
+    const size_t paused = s.out.find("session paused at");
+    const size_t resumed = s.out.find("session resumed at");
+    const size_t shoulder = s.out.find("step 2a, arm circles:");
+    ASSERT_NE(paused, std::string::npos) << s.out;
+    ASSERT_NE(resumed, std::string::npos) << s.out;
+    ASSERT_NE(shoulder, std::string::npos) << s.out;
+    EXPECT_LT(identified, paused);
+    EXPECT_LT(paused, resumed);
+    EXPECT_LT(resumed, shoulder) << "the dropout is meant to come before either shoulder converged";
+    EXPECT_EQ(s.out.find("session paused at", paused + 1), std::string::npos) << "one pause only: " << s.out;
+    EXPECT_NE(s.out.find("the right controller (user_hand_right) is not tracked; waiting for it", paused),
+              std::string::npos)
+        << s.out;
+
+    const Recording live = readRecording(path("live/recording.csv"));
+    std::vector<RecordingEvent> pauses;
+    for (const RecordingEvent& e : live.events)
+        if (e.name == "pause" || e.name == "resume") pauses.push_back(e);
+    ASSERT_EQ(pauses.size(), 2u);
+    EXPECT_EQ(pauses[0].name, "pause");
+    EXPECT_EQ(pauses[0].args, "the right controller (user_hand_right) not tracked");
+    EXPECT_EQ(pauses[1].name, "resume");
+    // Paused once the controller was gone 0.25 s, resumed at its first row back: 1.25 s, give
+    // or take a frame (1/90 s) at each end.
+    EXPECT_NEAR(pauses[1].time - pauses[0].time, 1.25, 0.025);
+
+    ASSERT_EQ(run("calibrate " + path("live/recording.csv") + " --out " + path("again.json"), "again").status, 0);
+    const Profile profile = readProfile(path("live/profile.json"));
+    const Profile again = readProfile(path("again.json"));
+    expectSameMeasurements(profile, again, 0.001, "the paused session vs calibrate on its recording");
+    EXPECT_EQ(profile.roles, again.roles);
+}
+
 TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {
     useSimulatorRuntime(dir / "validation.txt");
     setenv("XR_RUNTIME_JSON", path("nowhere/runtime.json").c_str(), 1);

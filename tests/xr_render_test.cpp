@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <sstream>
@@ -145,6 +146,16 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     EXPECT_NE(s.out.find("frames rendered for both eyes"), std::string::npos) << s.out;
     // The Vulkan validation layer was on the instance the runtime created, so its silence counts.
     EXPECT_NE(s.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << s.out;
+    // XR_KHR_composition_layer_depth: every projection view came with its depth image, which
+    // the runtime checked (xr_swapchain_test's EndFrameChecksTheDepthInfo says how).
+    EXPECT_NE(s.out.find("each eye's depth goes to the runtime"), std::string::npos) << s.out;
+    const std::vector<std::string> depth = linesStartingWith(s.err, "fitted-avatars simulator: ");
+    long withDepth = -1, views = -1;
+    for (const std::string& line : depth)
+        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
+                    &withDepth, &views);
+    EXPECT_GT(views, 0) << s.err;
+    EXPECT_EQ(withDepth, views) << s.err;
 
     const Profile live = readProfile(path("live/profile.json"));
     ASSERT_EQ(runFittedAvatars("calibrate " + path("rec.csv") + " --out " + path("offline.json"), dir, "calibrate").status, 0);
@@ -279,6 +290,28 @@ TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
             if (rec.devices[d.device].kind == DeviceKind::Hmd) ++expected;
     EXPECT_LT(expected, (rec.frames.size() + kEvery - 1) / kEvery);  // this recording has such a frame
     EXPECT_EQ(writtenFrames().size(), expected);
+}
+
+// A runtime without XR_KHR_composition_layer_depth (FITTED_AVATARS_SIM_DEPTH=none): the session
+// says so and submits its layers without depth, which the runtime would refuse otherwise.
+TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
+    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
+    Recording rec = readRecording(path("rec.csv"));
+    rec.frames.resize(rec.frames.size() / 20);
+    rec.events.clear();
+    writeRecording(path("short.csv"), rec);
+    setenv("FITTED_AVATARS_SIM_DEPTH", "none", 1);
+    const CommandResult s = session(path("short.csv"), "session");
+    unsetenv("FITTED_AVATARS_SIM_DEPTH");
+    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
+    expectNoValidationMessages(s);
+    EXPECT_NE(s.out.find("the runtime offers no XR_KHR_composition_layer_depth"), std::string::npos) << s.out;
+    long withDepth = -1, views = -1;
+    for (const std::string& line : linesStartingWith(s.err, "fitted-avatars simulator: "))
+        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
+                    &withDepth, &views);
+    EXPECT_GT(views, 0) << s.err;
+    EXPECT_EQ(withDepth, 0) << s.err;
 }
 
 }  // namespace

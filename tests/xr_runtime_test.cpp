@@ -423,6 +423,45 @@ TEST_F(XrRuntime, ValidationLayerIsListening) {
     checkValidation = false;
 }
 
+// FITTED_AVATARS_SIM_DROPOUT takes a device out of tracking for a while, as the headless
+// simulated user's does: here the headset from 20 ms to 50 ms after the first frame, which is
+// frames 2 to 4 of the 1/90 s frames; the application sees a VIEW space without valid bits.
+TEST_F(XrRuntime, ADropoutFromTheEnvironmentUntracksThatRole) {
+    setenv("FITTED_AVATARS_SIM_DROPOUT", "head:0.02:0.03", 1);
+    createInstance();
+    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    createSession();
+    XrReferenceSpaceCreateInfo viewInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+    viewInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
+    viewInfo.poseInReferenceSpace.orientation.w = 1;
+    XrSpace view = XR_NULL_HANDLE;
+    XR_OK(xrCreateReferenceSpace(session, &viewInfo, &view));
+    poll();
+    for (int f = 0; f < 8; ++f) {
+        const XrFrameState state = frame();
+        const XrSpaceLocation head = locate(view, state.predictedDisplayTime);
+        if (f >= 2 && f <= 4) {
+            EXPECT_EQ(head.locationFlags, 0u) << "frame " << f;
+        } else {
+            EXPECT_EQ(head.locationFlags, kTracked) << "frame " << f;
+            EXPECT_NEAR(head.pose.position.x, 0.001 * f, 1e-6) << "frame " << f;
+        }
+        endFrame(state.predictedDisplayTime);
+    }
+}
+
+// A dropout list that is not ROLE:START:SECONDS fails instance creation, as a bad recording does.
+TEST_F(XrRuntime, ABadDropoutListFailsInstanceCreation) {
+    setenv("FITTED_AVATARS_SIM_DROPOUT", "elbow:1:2", 1);
+    XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
+    std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "t");
+    info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
+    EXPECT_TRUE(XR_FAILED(xrCreateInstance(&info, &instance)));
+    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    instance = XR_NULL_HANDLE;
+    checkValidation = false;  // the layer notes the failed creation
+}
+
 TEST_F(XrRuntime, ABadRecordingFailsInstanceCreation) {
     std::ofstream(path("bad.csv")) << "# fitted-avatars recording v1\nnot a header\n";
     setenv("FITTED_AVATARS_SIM_RECORDING", path("bad.csv").c_str(), 1);

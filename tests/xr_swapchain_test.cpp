@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <vector>
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -38,11 +39,11 @@ protected:
         setenv("FITTED_AVATARS_SIM_VIEW", "64x48", 1);
         setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
         setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", "1", 1);
-        const char* extensions[] = {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME};
+        const char* extensions[] = {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME};
         XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
         std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "xr_swapchain_test");
         info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-        info.enabledExtensionCount = 1;
+        info.enabledExtensionCount = 2;
         info.enabledExtensionNames = extensions;
         XR_OK(xrCreateInstance(&info, &instance));
         for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY"})
@@ -360,6 +361,64 @@ TEST_F(XrSwapchains, EndFrameChecksTheLayerAndWritesWhatWasShown) {
         stbi_image_free(data);
         EXPECT_EQ(wrong, 0) << eye;
     }
+    checkValidation = false;  // the refused layers are noted by the layer too
+}
+
+// XR_KHR_composition_layer_depth: a projection view's depth image is checked as a runtime
+// must (a released image of a depth swapchain, within it, a usable depth range) and counted.
+TEST_F(XrSwapchains, EndFrameChecksTheDepthInfo) {
+    createVulkanSession();
+    beginSession();
+    const XrSwapchainUsageFlags colour = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT;
+    const XrSwapchain left = makeSwapchain(VK_FORMAT_R8G8B8A8_SRGB, colour);
+    const XrSwapchain right = makeSwapchain(VK_FORMAT_R8G8B8A8_SRGB, colour);
+    const XrSwapchainUsageFlags depthUsage = XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+    const std::array<XrSwapchain, 2> depth = {makeSwapchain(VK_FORMAT_D32_SFLOAT_S8_UINT, depthUsage),
+                                              makeSwapchain(VK_FORMAT_D32_SFLOAT_S8_UINT, depthUsage)};
+    clearImage(images(left)[acquireAndWait(left)], {{1.0f, 0.0f, 0.0f, 1.0f}});
+    clearImage(images(right)[acquireAndWait(right)], {{0.0f, 0.0f, 1.0f, 1.0f}});
+    release(left);
+    release(right);
+    std::array<XrCompositionLayerDepthInfoKHR, 2> info{};
+    auto withDepth = [&](std::array<XrSwapchain, 2> chains) {
+        XrCompositionLayerProjection layer = layerOf(left, right);
+        for (int e = 0; e < 2; ++e) {
+            info[e] = {XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR};
+            info[e].subImage.swapchain = chains[e];
+            info[e].subImage.imageRect = {{0, 0}, {64, 48}};
+            info[e].minDepth = 0.0f;
+            info[e].maxDepth = 1.0f;
+            info[e].nearZ = 0.05f;
+            info[e].farZ = 60.0f;
+            views[e].next = &info[e];
+        }
+        return layer;
+    };
+    XrFrameState f = frame();
+    XrCompositionLayerProjection layer = withDepth(depth);
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_ERROR_LAYER_INVALID) << "no depth image released yet";
+    for (XrSwapchain d : depth) {
+        acquireAndWait(d);
+        release(d);
+    }
+    layer = withDepth({left, depth[1]});
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_ERROR_LAYER_INVALID) << "a colour swapchain as depth";
+    layer = withDepth(depth);
+    info[1].minDepth = 1.0f;
+    info[1].maxDepth = 0.0f;
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_ERROR_VALIDATION_FAILURE) << "an empty depth range";
+    layer = withDepth(depth);
+    info[0].farZ = info[0].nearZ;
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_ERROR_VALIDATION_FAILURE) << "nearZ == farZ";
+    layer = withDepth(depth);
+    info[0].nearZ = -0.05f;
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_ERROR_VALIDATION_FAILURE) << "a negative nearZ";
+    layer = withDepth(depth);
+    info[1].subImage.imageRect.extent = {32, 24};
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_ERROR_SWAPCHAIN_RECT_INVALID) << "smaller than the colour";
+    layer = withDepth(depth);
+    info[0].farZ = std::numeric_limits<float>::infinity();  // an infinite far plane is allowed
+    EXPECT_EQ(endFrame(f.predictedDisplayTime, &layer), XR_SUCCESS);
     checkValidation = false;  // the refused layers are noted by the layer too
 }
 

@@ -2,10 +2,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "clip_planes.h"
+
 namespace fa::render {
 namespace {
 
-constexpr double kNear = 0.05, kFar = 60.0;
+constexpr double kNear = kPerspectiveNear, kFar = kPerspectiveFar;
 
 // GLM's projections put +Y up the picture; Vulkan's framebuffer +Y runs down it.
 glm::dmat4 flipY(glm::dmat4 projection) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "clip_planes.h"
 #include "render_formats.h"
 #include "xr_check.h"
 
@@ -75,6 +76,14 @@ XrVulkanPlugin::~XrVulkanPlugin() {
 
 std::vector<std::string> XrVulkanPlugin::instanceExtensions() const { return {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME}; }
 
+std::vector<std::string> XrVulkanPlugin::optionalInstanceExtensions() const {
+    return {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME};
+}
+
+void XrVulkanPlugin::instanceCreated(const std::set<std::string>& enabled) {
+    depthLayer_ = enabled.count(XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) > 0;
+}
+
 const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId system) {
     instance_ = instance;
     system_ = system;
@@ -125,7 +134,10 @@ const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId syste
         vkCheck(vkResult, "vkCreateDevice (through xrCreateVulkanDeviceKHR)");
         return device;
     };
-    auto context = GpuContextBuilder().requestValidation(options_.validation).createThrough(creator).build();
+    GpuContextBuilder builder;
+    builder.requestValidation(options_.validation).createThrough(creator);
+    if (options_.presentSupport) builder.presentTo(options_.windowExtensions, options_.presentSupport);
+    auto context = builder.build();
     if (!context) throw GpuError(context.error());
     context_ = std::move(context.value());
 
@@ -224,6 +236,19 @@ std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrS
         views_[e].subImage.swapchain = eyes_[e].colour;
         views_[e].subImage.imageRect = {{0, 0}, {static_cast<int32_t>(width_), static_cast<int32_t>(height_)}};
         views_[e].subImage.imageArrayIndex = 0;
+        if (depthLayer_) {
+            // The depth the eye's pass stored (render_target.cpp keeps it): 0 at the camera's
+            // near plane, 1 at its far plane, as camera.h's projections map it.
+            depthInfo_[e] = {XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR};
+            depthInfo_[e].subImage.swapchain = eyes_[e].depth;
+            depthInfo_[e].subImage.imageRect = views_[e].subImage.imageRect;
+            depthInfo_[e].subImage.imageArrayIndex = 0;
+            depthInfo_[e].minDepth = 0.0f;
+            depthInfo_[e].maxDepth = 1.0f;
+            depthInfo_[e].nearZ = static_cast<float>(kPerspectiveNear);
+            depthInfo_[e].farZ = static_cast<float>(kPerspectiveFar);
+            views_[e].next = &depthInfo_[e];
+        }
     }
     layer_ = {XR_TYPE_COMPOSITION_LAYER_PROJECTION};
     layer_.space = stage;

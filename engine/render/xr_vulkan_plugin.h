@@ -4,7 +4,9 @@
 // describes and chooses the physical device; the plugin makes one colour and one depth-stencil
 // swapchain per eye at the runtime's recommended size, and each frame draws the scene it was
 // last given (room, mirror, devices, avatar) from each located eye into them, handing back one
-// projection layer. It knows no session logic: when to render and what the scene holds are the
+// projection layer; where the runtime offers XR_KHR_composition_layer_depth, each view carries
+// its depth image too (XrCompositionLayerDepthInfoKHR), for the runtime's reprojection. It
+// knows no session logic: when to render and what the scene holds are the
 // caller's.
 #include <vulkan/vulkan.h>
 // XR_KHR_vulkan_enable2's structures (openxr_platform.h) need Vulkan's types first.
@@ -16,6 +18,7 @@
 
 #include <array>
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -30,6 +33,12 @@ namespace fa::render {
 struct XrVulkanPluginOptions {
     const Avatar* avatar = nullptr;  // drawn where a scene's palette asks for it; must outlive the plugin
     bool validation = false;         // VK_LAYER_KHRONOS_validation on the runtime-made instance
+    // Where a window will draw on the same device (the spectator view): the window system's
+    // instance extensions and present support, for GpuContextBuilder::presentTo, so that the
+    // runtime makes the instance and the device with the surface and swapchain extensions.
+    // No presentSupport: no window.
+    std::vector<std::string> windowExtensions;
+    GpuContextBuilder::PresentSupport presentSupport;
 };
 
 class XrVulkanPlugin : public xr::GraphicsPlugin {
@@ -38,6 +47,8 @@ public:
     ~XrVulkanPlugin() override;
 
     std::vector<std::string> instanceExtensions() const override;
+    std::vector<std::string> optionalInstanceExtensions() const override;
+    void instanceCreated(const std::set<std::string>& enabled) override;
     // Asks the runtime for its Vulkan requirements, has it create the instance and device,
     // builds the renderer on them. Throws XrFailure, GpuError, or std::runtime_error when the
     // runtime's Vulkan versions exclude the renderer's 1.1.
@@ -53,6 +64,8 @@ public:
     // Null until sessionBinding. The validation log is read from here.
     const GpuContext* context() const { return context_.get(); }
     int framesRendered() const { return framesRendered_; }
+    // Whether the layers carry the eyes' depth (the runtime offered XR_KHR_composition_layer_depth).
+    bool submitsDepth() const { return depthLayer_; }
 
 private:
     struct Eye {
@@ -74,6 +87,8 @@ private:
     VkFormat colourFormat_ = VK_FORMAT_UNDEFINED;
     RenderScene scene_;
     std::array<XrCompositionLayerProjectionView, 2> views_{};
+    std::array<XrCompositionLayerDepthInfoKHR, 2> depthInfo_{};  // chained to views_ when depthLayer_
+    bool depthLayer_ = false;
     XrCompositionLayerProjection layer_{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
     int framesRendered_ = 0;
 };

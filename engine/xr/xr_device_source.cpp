@@ -27,8 +27,13 @@ std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     }
     if (frame.samples.empty()) return std::nullopt;
     if (!firstTime_) firstTime_ = time;
-    frame.time = static_cast<double>(time - *firstTime_) * 1e-9;
+    frame.time = *secondsAt(time);
     return frame;
+}
+
+std::optional<double> DeviceSource::secondsAt(XrTime time) const {
+    if (!firstTime_) return std::nullopt;
+    return static_cast<double>(time - *firstTime_) * 1e-9;
 }
 
 }  // namespace fa::xr

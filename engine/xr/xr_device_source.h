@@ -28,6 +28,9 @@ public:
     // gave; devices that are not tracked then have no sample. Nothing when no device is
     // tracked at all (out of focus, or the room is empty), so no empty frame is recorded.
     std::optional<Frame> frameAt(XrTime time);
+    // `time` on the clock of Frame::time; nothing before the first frame. For the moments
+    // that have no frame (every device lost) but still pass on the session's clock.
+    std::optional<double> secondsAt(XrTime time) const;
 
 private:
     Input& input_;

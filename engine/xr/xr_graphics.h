@@ -5,6 +5,7 @@
 // with no plugin the program runs a headless session (XR_MND_headless) that renders nothing.
 #include <openxr/openxr.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,10 @@ public:
     virtual ~GraphicsPlugin() = default;
     // Instance extensions the plugin needs, e.g. XR_KHR_vulkan_enable2.
     virtual std::vector<std::string> instanceExtensions() const = 0;
+    // Extensions the plugin uses where the runtime offers them (XR_KHR_composition_layer_depth);
+    // the program enables those offered and tells the plugin which were in instanceCreated.
+    virtual std::vector<std::string> optionalInstanceExtensions() const { return {}; }
+    virtual void instanceCreated(const std::set<std::string>& enabled) { (void)enabled; }
     // The XrGraphicsBinding* structure for xrCreateSession's next chain; it stays valid
     // until the session is destroyed.
     virtual const void* sessionBinding(XrInstance instance, XrSystemId system) = 0;

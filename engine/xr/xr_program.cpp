@@ -70,6 +70,8 @@ Program::Program(ProgramOptions options) : options_(std::move(options)) {
             if (!offered.count(e)) throw std::runtime_error("the OpenXR runtime does not offer " + e);
             wanted.push_back(e);
         }
+        for (const std::string& e : options_.graphics->optionalInstanceExtensions())
+            if (offered.count(e)) wanted.push_back(e);
     } else {
         if (!offered.count(XR_MND_HEADLESS_EXTENSION_NAME))
             throw std::runtime_error("the OpenXR runtime does not offer XR_MND_headless, so it cannot run a session "
@@ -101,6 +103,7 @@ Program::Program(ProgramOptions options) : options_(std::move(options)) {
     info.enabledExtensionNames = names.data();
     check(xrCreateInstance(&info, &instance_), "xrCreateInstance");
     enabled_.insert(wanted.begin(), wanted.end());
+    if (options_.graphics) options_.graphics->instanceCreated(enabled_);
 
     if (messenger) {
         PFN_xrCreateDebugUtilsMessengerEXT create = nullptr;

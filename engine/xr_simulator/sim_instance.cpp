@@ -25,6 +25,7 @@ constexpr ExtensionOffer kExtensions[] = {
     {XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
     {XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME, XR_HTCX_vive_tracker_interaction_SPEC_VERSION},
     {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_vulkan_enable2_SPEC_VERSION},
+    {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME, XR_KHR_composition_layer_depth_SPEC_VERSION},
 };
 
 // The two-call idiom of the spec (§2.11): count first, then fill.
@@ -73,14 +74,17 @@ void recommendedViewSize(uint32_t& out_width, uint32_t& out_height) {
 }
 
 // FITTED_AVATARS_SIM_TRACKERS=none: a runtime without the trackers extension, as many are,
-// so that the application's answer to one can be tried.
+// so that the application's answer to one can be tried; FITTED_AVATARS_SIM_DEPTH=none the same
+// for XR_KHR_composition_layer_depth.
 std::vector<ExtensionOffer> offeredExtensions() {
     std::vector<ExtensionOffer> offers(std::begin(kExtensions), std::end(kExtensions));
-    const char* trackers = std::getenv("FITTED_AVATARS_SIM_TRACKERS");
-    if (trackers && std::string_view(trackers) == "none")
-        std::erase_if(offers, [](const ExtensionOffer& e) {
-            return std::string_view(e.name) == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME;
-        });
+    auto withhold = [&](const char* variable, const char* extension) {
+        const char* v = std::getenv(variable);
+        if (v && std::string_view(v) == "none")
+            std::erase_if(offers, [&](const ExtensionOffer& e) { return std::string_view(e.name) == extension; });
+    };
+    withhold("FITTED_AVATARS_SIM_TRACKERS", XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME);
+    withhold("FITTED_AVATARS_SIM_DEPTH", XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
     return offers;
 }
 
@@ -117,6 +121,7 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
         if (name == XR_MND_HEADLESS_EXTENSION_NAME) instance->headlessEnabled = true;
         if (name == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME) instance->trackersEnabled = true;
         if (name == XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME) instance->vulkanEnabled = true;
+        if (name == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) instance->depthEnabled = true;
     }
     recommendedViewSize(instance->viewWidth, instance->viewHeight);
     if (const char* dir = std::getenv("FITTED_AVATARS_SIM_FRAMES")) instance->framesDir = dir;

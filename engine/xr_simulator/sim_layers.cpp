@@ -94,8 +94,32 @@ bool unitQuaternion(const XrQuaternionf& q) {
     return std::abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0f) < 1e-2f;
 }
 
+// A projection view's depth image (XR_KHR_composition_layer_depth, §12.8): a released image of
+// a depth swapchain of this session, within it, and a depth range a compositor can use to
+// reproject (0 <= minDepth < maxDepth <= 1; nearZ and farZ positive and apart, farZ may be
+// infinite; nearZ > farZ for reversed Z).
+XrResult checkDepth(const Session& s, const XrCompositionLayerDepthInfoKHR& depth) {
+    if (!s.instance->depthEnabled) return XR_ERROR_VALIDATION_FAILURE;  // the extension was not enabled
+    const Swapchain* chain = findSwapchain(depth.subImage.swapchain);
+    if (!chain || chain->session != &s) return XR_ERROR_HANDLE_INVALID;
+    if (!(chain->info.usageFlags & XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)) return XR_ERROR_LAYER_INVALID;
+    if (chain->lastReleased < 0) return XR_ERROR_LAYER_INVALID;
+    const XrRect2Di& r = depth.subImage.imageRect;
+    if (r.offset.x < 0 || r.offset.y < 0 || r.extent.width <= 0 || r.extent.height <= 0 ||
+        static_cast<int64_t>(r.offset.x) + r.extent.width > chain->info.width ||
+        static_cast<int64_t>(r.offset.y) + r.extent.height > chain->info.height)
+        return XR_ERROR_SWAPCHAIN_RECT_INVALID;
+    if (depth.subImage.imageArrayIndex >= chain->info.arraySize) return XR_ERROR_VALIDATION_FAILURE;
+    if (!(depth.minDepth >= 0.0f && depth.minDepth < depth.maxDepth && depth.maxDepth <= 1.0f))
+        return XR_ERROR_VALIDATION_FAILURE;
+    const bool nearOk = std::isfinite(depth.nearZ) && depth.nearZ > 0.0f;
+    const bool farOk = !std::isnan(depth.farZ) && depth.farZ > 0.0f;
+    if (!nearOk || !farOk || depth.nearZ == depth.farZ) return XR_ERROR_VALIDATION_FAILURE;
+    return XR_SUCCESS;
+}
+
 // One projection layer, by the spec's rules for it (§10.5.2).
-XrResult checkProjection(const Session& s, const XrCompositionLayerProjection& layer) {
+XrResult checkProjection(Session& s, const XrCompositionLayerProjection& layer) {
     const Space* space = runtime().spaces.find(layer.space);
     if (!space || space->session != &s) return XR_ERROR_HANDLE_INVALID;
     if (layer.viewCount != 2 || !layer.views) return XR_ERROR_VALIDATION_FAILURE;  // stereo: one per view
@@ -116,6 +140,18 @@ XrResult checkProjection(const Session& s, const XrCompositionLayerProjection& l
         if (!unitQuaternion(view.pose.orientation)) return XR_ERROR_POSE_INVALID;
         const XrFovf& f = view.fov;
         if (!(f.angleLeft < f.angleRight && f.angleDown < f.angleUp)) return XR_ERROR_VALIDATION_FAILURE;
+        ++s.projectionViews;
+        for (auto* n = static_cast<const XrBaseInStructure*>(view.next); n; n = n->next)
+            if (n->type == XR_TYPE_COMPOSITION_LAYER_DEPTH_INFO_KHR) {
+                const auto& depth = *reinterpret_cast<const XrCompositionLayerDepthInfoKHR*>(n);
+                if (const XrResult r = checkDepth(s, depth); XR_FAILED(r)) return r;
+                // As big as the colour image, so that each pixel has its depth (a compositor that
+                // reprojects needs that; this one insists).
+                if (depth.subImage.imageRect.extent.width != r.extent.width ||
+                    depth.subImage.imageRect.extent.height != r.extent.height)
+                    return XR_ERROR_SWAPCHAIN_RECT_INVALID;
+                ++s.depthViews;
+            }
     }
     return XR_SUCCESS;
 }

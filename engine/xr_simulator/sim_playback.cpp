@@ -8,6 +8,8 @@
 #include "error.h"
 #include "recording_io.h"
 #include "simulation.h"
+#include "simulation_outages.h"
+#include "text.h"
 
 namespace fa::xrsim {
 
@@ -94,12 +96,37 @@ Playback makePlayback(Recording recording) {
     return p;
 }
 
+std::string applyOutages(Playback& p, const std::vector<SimOutage>& outages) {
+    std::string said;
+    for (const SimOutage& o : outages) {
+        // BodyPart and SimRole list the six places in the same order.
+        const int role = index(o.part);
+        const auto from = std::llround(o.start * 1e9), to = std::llround((o.start + o.seconds) * 1e9);
+        int taken = 0;
+        for (size_t f = 0; f < p.frames.size(); ++f)
+            if (p.frameOffsetNs[f] >= from && p.frameOffsetNs[f] < to && p.frames[f][role]) {
+                p.frames[f][role].reset();
+                ++taken;
+            }
+        said += formatText("%s%s not tracked from %.2f s to %.2f s (%d frames)", said.empty() ? "" : "; ",
+                           simRoleUserPath(static_cast<SimRole>(role)), o.start, o.start + o.seconds, taken);
+    }
+    return said;
+}
+
 Playback loadPlayback() {
-    if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file)
-        return makePlayback(readRecording(file));
-    std::uint64_t seed = 1;
-    if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
-    return makePlayback(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording);
+    // Read first, so that a bad list fails before a long simulation.
+    const std::vector<SimOutage> outages = simOutagesFromEnvironment();
+    Playback p;
+    if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file) {
+        p = makePlayback(readRecording(file));
+    } else {
+        std::uint64_t seed = 1;
+        if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
+        p = makePlayback(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording);
+    }
+    if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
+    return p;
 }
 
 }  // namespace fa::xrsim

@@ -11,6 +11,7 @@
 
 #include "pose.h"
 #include "recording.h"
+#include "simulation.h"
 
 namespace fa::xrsim {
 
@@ -38,9 +39,16 @@ struct Playback {
 };
 
 // FITTED_AVATARS_SIM_RECORDING=FILE, or, unset, the built-in simulated user doing the
-// calibration script (seed FITTED_AVATARS_SIM_SEED, default 1). Throws InputError for a bad
-// file or a recording without one hmd, two controllers and three trackers.
+// calibration script (seed FITTED_AVATARS_SIM_SEED, default 1); with
+// FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (simulation_outages.h) the device in that
+// role is not tracked for SECONDS from START (seconds after the first frame). Throws
+// InputError for a bad file, a recording without one hmd, two controllers and three trackers,
+// or a bad dropout list.
 Playback loadPlayback();
+
+// Takes the device of each outage's role out of the frames in its time span, as a device
+// that lost tracking (recording-v1.md: no row). Returns what it did, for the log.
+std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outages);
 
 // Roles from geometry (sim_playback.cpp says how). Exposed for the tests.
 Playback makePlayback(Recording recording);

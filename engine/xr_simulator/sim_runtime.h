@@ -58,6 +58,7 @@ struct Instance {
     bool headlessEnabled = false;
     bool trackersEnabled = false;
     bool vulkanEnabled = false;
+    bool depthEnabled = false;  // XR_KHR_composition_layer_depth
     // XR_KHR_vulkan_enable2 (sim_vulkan.cpp): a session may only be made with Vulkan objects
     // the runtime created for the application, after the requirements were asked for.
     bool vulkanRequirementsQueried = false;
@@ -117,6 +118,9 @@ struct Session {
     VkQueue queue = VK_NULL_HANDLE;
     VkCommandPool commandPool = VK_NULL_HANDLE;
     int lastCapturedFrame = -1;
+    // Projection views submitted, and how many of them carried a depth image
+    // (XrCompositionLayerDepthInfoKHR), said in the log when the session is destroyed.
+    long projectionViews = 0, depthViews = 0;
     bool headless() const { return graphics.device == VK_NULL_HANDLE; }
 
     void setState(XrSessionState next, XrTime time);

@@ -118,6 +118,9 @@ XrResult XRAPI_CALL xrDestroySession(XrSession handle) {
     if (!s) return XR_ERROR_HANDLE_INVALID;
     for (auto it = runtime().spaces.objects.begin(); it != runtime().spaces.objects.end();)
         it = it->second->session == s ? runtime().spaces.objects.erase(it) : std::next(it);
+    if (!s->headless())
+        logLine(std::to_string(s->depthViews) + " of " + std::to_string(s->projectionViews) +
+                " projection views came with a depth image (XR_KHR_composition_layer_depth)");
     destroySwapchains(*s);
     unbindVulkan(*s);
     s->instance->session = nullptr;
