@@ -112,8 +112,9 @@ int runXrSession(const XrSessionOptions& options) {
         const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
         char offset[96];
         std::snprintf(offset, sizeof offset, "%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z);
-        // The walk-in spot is the format's default, the stage origin facing -Z: headless there is
-        // no avatar to walk into, and rendered the avatar waits there (xr_session_scene.h).
+        // The metadata's walk-in spot is the format's default, the stage origin facing -Z: headless
+        // there is no avatar to walk into; rendered, the session places the avatar when step 4
+        // begins and records a `walkin_spot` event then (below).
         RecordingWriter writer(recordingPath,
                                {{"source", std::string("fitted-avatars session --xr") + (rendered ? "" : " --headless") +
                                                " (" + program.runtimeName() + ")"},
@@ -125,6 +126,8 @@ int runXrSession(const XrSessionOptions& options) {
         // A device lost for longer than a moment pauses the calibration until it is back
         // (the guided session's rule, dropout_watch.h); the pause is in the recording.
         DropoutWatch dropouts(source.devices().size(), kDropoutSeconds);
+        std::vector<std::optional<Pose>> latest(source.devices().size());  // each device's last pose
+        bool spotChosen = false;
         print("stand in a T-pose and press a trigger");
         bool exitAsked = false;
         std::optional<XrTime> calibratedAt;
@@ -141,7 +144,10 @@ int runXrSession(const XrSessionOptions& options) {
                         writer.writeFrame(*f, source.devices());
                         flow->addFrame(*f);  // while paused the flow passes it over
                     }
-                    for (const DeviceSample& s : f->samples) dropouts.seen(s.device, f->time);
+                    for (const DeviceSample& s : f->samples) {
+                        dropouts.seen(s.device, f->time);
+                        latest[s.device] = s.pose;
+                    }
                     if (stage) stage->addFrame(*f);
                 }
                 // After the frame, as the recording's order has it (recording_playback.h).
@@ -150,6 +156,27 @@ int runXrSession(const XrSessionOptions& options) {
                         writer.writeEvent(*e);
                         flow->addEvent(*e);
                     }
+                // Step 4 begins: the avatar waits beside the user (rendered; headless there is
+                // nothing to walk into). The spot goes into the recording as a `walkin_spot`
+                // event, so that `calibrate` on it takes the walk-in where the session did.
+                const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime);
+                if (stage && !spotChosen && now && flow->step() == CalibrationStep::WalkIn) {
+                    const TrackerIdentification& id = *flow->identification();
+                    const std::optional<Pose>& root = latest[id.device[index(BodyPart::Root)]];
+                    const std::optional<Pose>& hmd = latest[id.device[index(BodyPart::Head)]];
+                    if (root && hmd) {
+                        const WalkinSpot spot = walkinSpotBeside(*root, *hmd);
+                        const RecordingEvent e{*now, "walkin_spot",
+                                               formatText("%.17g,%.17g,%.17g", spot.x, spot.z, spot.yawDeg)};
+                        writer.writeEvent(e);
+                        flow->addEvent(e);
+                        stage->setWalkinSpot(spot);
+                        spotChosen = true;
+                        print(formatText("step 4, walk-in: your avatar waits %.1f m to your right, at x %.2f m, z %.2f m "
+                                         "facing %.0f degrees; step into it, stand in a T-pose and press a trigger",
+                                         kWalkinBesideMetres, spot.x, spot.z, spot.yawDeg));
+                    }
+                }
             }
             if (flow->done() && !profile) {
                 // Calibrated: the profile is saved at once, whatever happens to the session next.

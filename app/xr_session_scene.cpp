@@ -1,5 +1,7 @@
 #include "xr_session_scene.h"
 
+#include <cmath>
+
 #include "dropout_watch.h"
 #include "error.h"
 #include "session_pictures.h"
@@ -14,6 +16,19 @@ struct LiveStage::Posed {
     std::unique_ptr<SkinningPalette> skinning;
     std::vector<glm::mat4> model, palette;  // per joint, rewritten every frame
 };
+
+WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd) {
+    Vec3 forward = hmd.rotation * Vec3(0, 0, -1);
+    forward.y = 0;
+    // Looking straight up or down the HMD has no horizontal facing: face -Z.
+    forward = glm::length(forward) < 1e-6 ? Vec3(0, 0, -1) : glm::normalize(forward);
+    // The horizontal right of that facing, whatever the head's roll.
+    const Vec3 right(-forward.z, 0, forward.x);
+    const Vec3 at = root.position + kWalkinBesideMetres * right;
+    // recording-v1.md: yaw 0 faces -Z, positive toward -X.
+    const double yaw = std::atan2(-forward.x, -forward.z);
+    return {at.x, at.z, glm::degrees(yaw)};
+}
 
 LiveStage::LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices)
     : avatar_(avatar), avatarName_(std::move(avatarName)), devices_(std::move(devices)) {}
@@ -68,7 +83,7 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow& flow) 
         m.palette = posed_->palette;
         m.facing = posed_->facing;
     } else if (flow.step() == CalibrationStep::WalkIn) {
-        if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow.profile(), WalkinSpot{});
+        if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow.profile(), spot_);
         m.palette = waiting_;
     }
     return m;

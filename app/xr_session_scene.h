@@ -6,8 +6,9 @@
 //                      in front of where the user first faced; a device lost for longer than
 //                      the session's pause rule allows (dropout_watch.h) is not drawn, so the
 //                      user sees which one the session waits for;
-//   step 4 (walk-in)   the fitted avatar waits in its T-pose at the walk-in spot (the format's
-//                      default: the stage origin, facing -Z; the session sets no other);
+//   step 4 (walk-in)   the fitted avatar waits in its T-pose at the walk-in spot the session
+//                      chose when the step began (walkinSpotBeside: beside the user, facing
+//                      the mirror as they do);
 //   calibrated         the avatar on the user, posed from the devices by the pose solver with
 //                      the measured walk-in offsets, before a mirror in front of where they
 //                      faced at the walk-in press (as step4_walkin_mirror.png shows it).
@@ -27,6 +28,12 @@
 
 namespace fa {
 
+// Where the avatar waits for the walk-in: on the floor kWalkinBesideMetres to the right of the
+// root tracker, along the HMD's horizontal right, facing where the HMD faces (the mirror), as
+// the simulated user's avatar waits beside them facing the mirror (simulation.cpp). Stage space.
+constexpr double kWalkinBesideMetres = 0.8;
+WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd);
+
 class LiveStage {
 public:
     // devices: the session's, in DeviceSlot order (xr_device_source.h), which is BodyPart's.
@@ -35,6 +42,9 @@ public:
 
     // Each device holds its latest pose.
     void addFrame(const Frame& frame);
+    // Where the avatar waits in step 4 (the flow's `walkin_spot`); the stage origin facing -Z,
+    // the format's default, until set.
+    void setWalkinSpot(const WalkinSpot& spot) { spot_ = spot; }
     // Once calibration is done: the profile coupled to the avatar (coupleAvatar), whose roles
     // name the session's devices. Throws InputError where the profile cannot drive the avatar.
     void calibrated(const Profile& profile, const Vec3& wristOffset);
@@ -58,6 +68,7 @@ private:
     std::array<double, kBodyPartCount> seenAt_{};             // seconds, Frame::time's clock
     double now_ = 0;                                          // the last frame's time
     std::optional<Pose> firstFacing_;
+    WalkinSpot spot_;
     std::vector<glm::mat4> waiting_;  // the waiting avatar's palette, made once
     // Calibrated: the solver, the palette's constant part, the device of each role.
     struct Posed;

@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -174,6 +176,39 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     ASSERT_TRUE(live.joints.leftHip && offline.joints.leftHip);
     EXPECT_LT(glm::length(*live.joints.leftHip - *offline.joints.leftHip), 0.001);
     ASSERT_TRUE(live.walkin);
+
+    // Step 4: the avatar waited 0.8 m to the user's right when the step began, facing the way
+    // the HMD faced; the spot is in the session's recording and in its profile.
+    const Recording kept = readRecording(path("live/recording.csv"));
+    std::vector<RecordingEvent> spots;
+    for (const RecordingEvent& e : kept.events)
+        if (e.name == "walkin_spot") spots.push_back(e);
+    ASSERT_EQ(spots.size(), 1u);
+    double spotX = 0, spotZ = 0, spotYaw = 0;
+    ASSERT_EQ(std::sscanf(spots[0].args.c_str(), "%lf,%lf,%lf", &spotX, &spotZ, &spotYaw), 3) << spots[0].args;
+    EXPECT_DOUBLE_EQ(live.walkin->spot.x, spotX);
+    EXPECT_DOUBLE_EQ(live.walkin->spot.z, spotZ);
+    EXPECT_DOUBLE_EQ(live.walkin->spot.yawDeg, spotYaw);
+    EXPECT_LT(spots[0].time, live.walkin->time);
+    const auto poseBefore = [&](const char* id) {
+        std::optional<Pose> last;
+        for (const Frame& f : kept.frames) {
+            if (f.time > spots[0].time) break;
+            for (const DeviceSample& d : f.samples)
+                if (kept.devices[d.device].id == id) last = d.pose;
+        }
+        return last;
+    };
+    const std::optional<Pose> root = poseBefore("user_vive_tracker_htcx_role_waist"), hmd = poseBefore("user_head");
+    ASSERT_TRUE(root && hmd);
+    EXPECT_NEAR(std::hypot(spotX - root->position.x, spotZ - root->position.z), 0.8, 1e-6);
+    // Along the HMD's horizontal right (its facing turned 90 degrees clockwise seen from above).
+    Vec3 forward = hmd->rotation * Vec3(0, 0, -1);
+    forward.y = 0;
+    forward = glm::normalize(forward);
+    EXPECT_NEAR((spotX - root->position.x) * -forward.z + (spotZ - root->position.z) * forward.x, 0.8, 1e-6)
+        << "to the user's right";
+    EXPECT_NEAR(spotYaw, glm::degrees(std::atan2(-forward.x, -forward.z)), 1e-6);
 
     const Recording rec = readRecording(path("rec.csv"));
     const std::vector<int> frames = writtenFrames();
