@@ -192,6 +192,8 @@ target_link_libraries(recorded_moment_test PRIVATE fa_render)
 # The guided session with the prompted simulated user (issue 7): no pictures, no Vulkan.
 fa_test(guided_session_test)
 target_link_libraries(guided_session_test PRIVATE fa_app)
+fa_test(dropout_watch_test)
+target_link_libraries(dropout_watch_test PRIVATE fa_app)
 
 # The headless session's step pictures (issue 7), on lavapipe with the validation layer.
 fa_test(session_pictures_test ${fa_vulkan_test_properties})
