@@ -85,7 +85,10 @@ int runXrSession(const XrSessionOptions& options) {
         }
         std::unique_ptr<XrSpectator> spectator;
         if (rendered) {
-            if (windows.available()) {
+            if (!plugin.windowRefusal().empty()) {
+                print("no spectator window: the runtime's Vulkan device cannot draw for it (" + plugin.windowRefusal() +
+                      ")");
+            } else if (windows.available()) {
                 auto opened = XrSpectator::open(*plugin.context(), *avatar);
                 if (opened) {
                     spectator = std::move(opened.value());

@@ -138,6 +138,14 @@ const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId syste
     builder.requestValidation(options_.validation).createThrough(creator);
     if (options_.presentSupport) builder.presentTo(options_.windowExtensions, options_.presentSupport);
     auto context = builder.build();
+    if (!context && options_.presentSupport) {
+        // The runtime's device cannot present to the window, or the loader lacks the window's
+        // extensions: the headset goes on without the window rather than not at all.
+        windowRefusal_ = context.error();
+        GpuContextBuilder plain;
+        plain.requestValidation(options_.validation).createThrough(creator);
+        context = plain.build();
+    }
     if (!context) throw GpuError(context.error());
     context_ = std::move(context.value());
 

@@ -64,6 +64,9 @@ public:
     // Null until sessionBinding. The validation log is read from here.
     const GpuContext* context() const { return context_.get(); }
     int framesRendered() const { return framesRendered_; }
+    // Why the context was made without the window's extensions though they were asked for
+    // (XrVulkanPluginOptions::presentSupport); empty when it has them or none were asked.
+    const std::string& windowRefusal() const { return windowRefusal_; }
     // Whether the layers carry the eyes' depth (the runtime offered XR_KHR_composition_layer_depth).
     bool submitsDepth() const { return depthLayer_; }
 
@@ -89,6 +92,7 @@ private:
     std::array<XrCompositionLayerProjectionView, 2> views_{};
     std::array<XrCompositionLayerDepthInfoKHR, 2> depthInfo_{};  // chained to views_ when depthLayer_
     bool depthLayer_ = false;
+    std::string windowRefusal_;
     XrCompositionLayerProjection layer_{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
     int framesRendered_ = 0;
 };
