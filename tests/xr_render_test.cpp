@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <regex>
 #include <sstream>
 
@@ -145,6 +148,16 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     EXPECT_NE(s.out.find("frames rendered for both eyes"), std::string::npos) << s.out;
     // The Vulkan validation layer was on the instance the runtime created, so its silence counts.
     EXPECT_NE(s.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << s.out;
+    // XR_KHR_composition_layer_depth: every projection view came with its depth image, which
+    // the runtime checked (xr_swapchain_test's EndFrameChecksTheDepthInfo says how).
+    EXPECT_NE(s.out.find("each eye's depth goes to the runtime"), std::string::npos) << s.out;
+    const std::vector<std::string> depth = linesStartingWith(s.err, "fitted-avatars simulator: ");
+    long withDepth = -1, views = -1;
+    for (const std::string& line : depth)
+        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
+                    &withDepth, &views);
+    EXPECT_GT(views, 0) << s.err;
+    EXPECT_EQ(withDepth, views) << s.err;
 
     const Profile live = readProfile(path("live/profile.json"));
     ASSERT_EQ(runFittedAvatars("calibrate " + path("rec.csv") + " --out " + path("offline.json"), dir, "calibrate").status, 0);
@@ -163,6 +176,39 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     ASSERT_TRUE(live.joints.leftHip && offline.joints.leftHip);
     EXPECT_LT(glm::length(*live.joints.leftHip - *offline.joints.leftHip), 0.001);
     ASSERT_TRUE(live.walkin);
+
+    // Step 4: the avatar waited 0.8 m to the user's right when the step began, facing the way
+    // the HMD faced; the spot is in the session's recording and in its profile.
+    const Recording kept = readRecording(path("live/recording.csv"));
+    std::vector<RecordingEvent> spots;
+    for (const RecordingEvent& e : kept.events)
+        if (e.name == "walkin_spot") spots.push_back(e);
+    ASSERT_EQ(spots.size(), 1u);
+    double spotX = 0, spotZ = 0, spotYaw = 0;
+    ASSERT_EQ(std::sscanf(spots[0].args.c_str(), "%lf,%lf,%lf", &spotX, &spotZ, &spotYaw), 3) << spots[0].args;
+    EXPECT_DOUBLE_EQ(live.walkin->spot.x, spotX);
+    EXPECT_DOUBLE_EQ(live.walkin->spot.z, spotZ);
+    EXPECT_DOUBLE_EQ(live.walkin->spot.yawDeg, spotYaw);
+    EXPECT_LT(spots[0].time, live.walkin->time);
+    const auto poseBefore = [&](const char* id) {
+        std::optional<Pose> last;
+        for (const Frame& f : kept.frames) {
+            if (f.time > spots[0].time) break;
+            for (const DeviceSample& d : f.samples)
+                if (kept.devices[d.device].id == id) last = d.pose;
+        }
+        return last;
+    };
+    const std::optional<Pose> root = poseBefore("user_vive_tracker_htcx_role_waist"), hmd = poseBefore("user_head");
+    ASSERT_TRUE(root && hmd);
+    EXPECT_NEAR(std::hypot(spotX - root->position.x, spotZ - root->position.z), 0.8, 1e-6);
+    // Along the HMD's horizontal right (its facing turned 90 degrees clockwise seen from above).
+    Vec3 forward = hmd->rotation * Vec3(0, 0, -1);
+    forward.y = 0;
+    forward = glm::normalize(forward);
+    EXPECT_NEAR((spotX - root->position.x) * -forward.z + (spotZ - root->position.z) * forward.x, 0.8, 1e-6)
+        << "to the user's right";
+    EXPECT_NEAR(spotYaw, glm::degrees(std::atan2(-forward.x, -forward.z)), 1e-6);
 
     const Recording rec = readRecording(path("rec.csv"));
     const std::vector<int> frames = writtenFrames();
@@ -279,6 +325,28 @@ TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
             if (rec.devices[d.device].kind == DeviceKind::Hmd) ++expected;
     EXPECT_LT(expected, (rec.frames.size() + kEvery - 1) / kEvery);  // this recording has such a frame
     EXPECT_EQ(writtenFrames().size(), expected);
+}
+
+// A runtime without XR_KHR_composition_layer_depth (FITTED_AVATARS_SIM_DEPTH=none): the session
+// says so and submits its layers without depth, which the runtime would refuse otherwise.
+TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
+    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
+    Recording rec = readRecording(path("rec.csv"));
+    rec.frames.resize(rec.frames.size() / 20);
+    rec.events.clear();
+    writeRecording(path("short.csv"), rec);
+    setenv("FITTED_AVATARS_SIM_DEPTH", "none", 1);
+    const CommandResult s = session(path("short.csv"), "session");
+    unsetenv("FITTED_AVATARS_SIM_DEPTH");
+    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
+    expectNoValidationMessages(s);
+    EXPECT_NE(s.out.find("the runtime offers no XR_KHR_composition_layer_depth"), std::string::npos) << s.out;
+    long withDepth = -1, views = -1;
+    for (const std::string& line : linesStartingWith(s.err, "fitted-avatars simulator: "))
+        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
+                    &withDepth, &views);
+    EXPECT_GT(views, 0) << s.err;
+    EXPECT_EQ(withDepth, 0) << s.err;
 }
 
 }  // namespace
