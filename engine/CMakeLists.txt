@@ -3,6 +3,7 @@
 add_library(fa_engine STATIC
   accuracy_evaluation.cpp
   affine_products.cpp
+  cpu_dispatch.cpp
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp

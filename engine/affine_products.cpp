@@ -1,5 +1,7 @@
 #include "affine_products.h"
 
+#include "cpu_dispatch.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define FA_AFFINE_AVX2 1
@@ -7,9 +9,6 @@
 
 namespace fa {
 namespace {
-
-using Kernel = void (*)(const glm::mat4*, const std::uint16_t*, const glm::mat4*, glm::mat4*, const std::uint16_t*,
-                        std::size_t);
 
 // Column k of a * b is a's columns weighted by b's column k; b affine, so a's translation
 // enters only the last column and b's last row needs no work.
@@ -75,20 +74,17 @@ __attribute__((target("avx512f"))) void avx512(const glm::mat4* a, const std::ui
 }
 #endif
 
-Kernel choose() {
-#ifdef FA_AFFINE_AVX2
-    if (__builtin_cpu_supports("avx512f")) return avx512;
-    if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return avx2;
-#endif
-    return portable;
-}
-
 }  // namespace
 
 void multiplyAffine(const glm::mat4* a, const std::uint16_t* aIndex, const glm::mat4* b, glm::mat4* out,
                     const std::uint16_t* outIndex, std::size_t n) {
-    static const Kernel kernel = choose();
-    kernel(a, aIndex, b, out, outIndex, n);
+    switch (cpu::current()) {
+#ifdef FA_AFFINE_AVX2
+        case cpu::Path::Avx512: return avx512(a, aIndex, b, out, outIndex, n);
+        case cpu::Path::Avx2: return avx2(a, aIndex, b, out, outIndex, n);
+#endif
+        default: return portable(a, aIndex, b, out, outIndex, n);
+    }
 }
 
 }  // namespace fa

@@ -8,7 +8,7 @@
 #include "affine_products.h"
 #include "error.h"
 #include "pose_solver_turns.h"
-#include "two_bone_ik.h"
+#include "two_bone_ik_solve.h"
 
 namespace fa {
 namespace {
@@ -176,7 +176,7 @@ void turnAbout(W& w, const int* first, const int* last, const Quat& rotation, co
 
 // Places the chain joints `chain` rigidly to their anchors, as they stood at rest: no step has
 // turned them yet. No renormalisation: a frame multiplies only a handful of unit quaternions.
-void PoseSolver::fill(Work& w, const std::vector<int>& chain) const {
+FA_INLINE void PoseSolver::fill(Work& w, const std::vector<int>& chain) const {
     for (int c : chain) {
         const Rigid& anchor = w[chainAnchor_[c]];
         w[c].position = anchor.position + anchor.rotation * chainFromAnchor_[c].position;
@@ -184,7 +184,7 @@ void PoseSolver::fill(Work& w, const std::vector<int>& chain) const {
     }
 }
 
-void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
+FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
     // Hips from the root tracker (joint = tracker * offset^-1); `place` takes the rest pose
     // (model space) there, the body following rigidly.
     const Pose hips = compose(devices[index(BodyPart::Root)], hipsInRoot_);
@@ -227,7 +227,7 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
             endRotation[l] = ankle.rotation;
         }
     };
-    auto setUpLegs = [&] {
+    auto setUpLegs = [&]() {
         const Vec3 hipsForward = turned(hips_, Vec3(0, 0, -1));
         for (int l = 2; l < 4; ++l) {
             const Quat ankle = glm::normalize(devices[index(ends[l])].rotation * ankleInFootTracker_[l - 2].rotation);
@@ -276,7 +276,7 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
             carriedOffset = turn.apply(carriedOffset);
         }
         headCentre += headOffset - carriedOffset;
-        if (legsBeforeSpine_ && pass < 2) jobs[2 + pass].Run();  // a degenerate frame keeps the chain
+        if (legsBeforeSpine_ && pass < 2) ik_detail::runTwoBoneIk(jobs[2 + pass]);  // a degenerate frame keeps the chain
     }
     w[head_].position = top.position + top.rotation * headInTop_;
     w[head_].rotation = headRotation;
@@ -287,7 +287,7 @@ void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
     for (int l = 0; l < 2; ++l) setUp(l, 0.6 * down - 0.6 * forward + 0.3 * (l ? 1.0 : -1.0) * right);
     if (!legsBeforeSpine_) setUpLegs();
     for (int l = 0; l < 4; ++l)
-        if (l < 2 || !legsBeforeSpine_) jobs[l].Run();
+        if (l < 2 || !legsBeforeSpine_) ik_detail::runTwoBoneIk(jobs[l]);
     for (int l = 0; l < 4; ++l) {
         const TwoBoneIkJob& job = jobs[l];
         const int* limb = limbs_[l].data();
@@ -327,7 +327,7 @@ glm::mat<4, 4, T> affineProduct(const glm::mat<4, 4, T>& a, const glm::mat<4, 4,
 }  // namespace
 
 template <typename T>
-void PoseSolver::writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const {
+FA_INLINE void PoseSolver::writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const {
     for (size_t c = 0; c < chainJoint_.size(); ++c) out[chainJoint_[c]] = matrixOf<T>(w[c].rotation, w[c].position);
     const glm::mat<4, 4, T> place = matrixOf<T>(w[kMaxChainJoints].rotation, w[kMaxChainJoints].position);
     for (const OffChain& o : offChain_) {
@@ -344,18 +344,46 @@ void PoseSolver::writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) con
                        offJoint_.size());
 }
 
-void PoseSolver::solve(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out_model) const {
-    if (out_model.size() != jointCount()) throw std::logic_error("PoseSolver::solve: out_model is not jointCount() long");
+FA_KERNEL void PoseSolver::solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const {
     Work w;
     solveChains(devices, w);
-    writeModel<float>(w, out_model);
+    writeModel<float>(w, out);
+}
+
+FA_KERNEL void PoseSolver::solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const {
+    Work w;
+    solveChains(devices, w);
+    writeModel<double>(w, out);
+}
+
+#if FA_HAS_X86_64_V3
+FA_KERNEL void PoseSolver::solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const {
+    Work w;
+    solveChains(devices, w);
+    writeModel<float>(w, out);
+}
+
+FA_KERNEL void PoseSolver::solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const {
+    Work w;
+    solveChains(devices, w);
+    writeModel<double>(w, out);
+}
+#endif
+
+void PoseSolver::solve(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out_model) const {
+    if (out_model.size() != jointCount()) throw std::logic_error("PoseSolver::solve: out_model is not jointCount() long");
+#if FA_HAS_X86_64_V3
+    if (cpu::current() != cpu::Path::Portable) return solveX86_64_v3(devices, out_model);
+#endif
+    solvePortable(devices, out_model);
 }
 
 void PoseSolver::solve(const PerBodyPart<Pose>& devices, std::vector<glm::dmat4>& out_world) const {
     out_world.resize(jointCount());
-    Work w;
-    solveChains(devices, w);
-    writeModel<double>(w, std::span<glm::dmat4>(out_world));
+#if FA_HAS_X86_64_V3
+    if (cpu::current() != cpu::Path::Portable) return solveX86_64_v3(devices, std::span<glm::dmat4>(out_world));
+#endif
+    solvePortable(devices, std::span<glm::dmat4>(out_world));
 }
 
 }  // namespace fa

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "cpu_dispatch.h"
 #include "profile.h"
 #include "skeleton_fit.h"
 
@@ -52,6 +53,14 @@ private:
     // (model to stage at the hips).
     using Work = std::array<Rigid, kMaxChainJoints + 1>;
 
+    // The solve, compiled twice (engine/cpu_dispatch.h): solve() calls one of these.
+    void solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const;
+    void solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const;
+#if FA_HAS_X86_64_V3
+    FA_TARGET_X86_64_V3 void solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const;
+    FA_TARGET_X86_64_V3 void solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const;
+#endif
+    // Their shared body, inlined into each.
     void solveChains(const PerBodyPart<Pose>& devices, Work& w) const;
     void fill(Work& w, const std::vector<int>& chain) const;
     template <typename T>

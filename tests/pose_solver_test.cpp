@@ -11,6 +11,7 @@
 #include <string>
 
 #include "avatar_coupling.h"
+#include "cpu_dispatch.h"
 #include "pose_solver.h"
 #include "procedural_avatar.h"
 #include "reference_pose_solver.h"
@@ -132,6 +133,38 @@ TEST(PoseSolver, MatchesTheReferenceSolverOverWholeExercises) {
     expectSameAsReference(SimScript::Arms, 3, "SA_male");  // the 67-joint preset, fingers and all
     expectSameAsReference(SimScript::Legs, 4, "L_LA_male");
     expectSameAsReference(SimScript::Arms, 5, "N_SA_female");
+}
+
+// The portable copy of the solve (what a processor without AVX2 runs; engine/cpu_dispatch.h)
+// against the reference too, and against the AVX2 copy: the same joints to rounding.
+TEST(PoseSolver, PortableCopyMatchesTheReferenceSolver) {
+    cpu::use(cpu::Path::Portable);
+    expectSameAsReference(SimScript::Arms, 3, "SA_male");
+    expectSameAsReference(SimScript::Legs, 4, "L_LA_male");
+    cpu::use(cpu::best());
+}
+
+TEST(PoseSolver, PortableAndAvx2CopiesGiveTheSameJoints) {
+    if (cpu::best() == cpu::Path::Portable) GTEST_SKIP() << "this processor has no AVX2 + FMA";
+    const SolverFixture f = makeSolverFixture(SimScript::Arms, 3, "SA_male");
+    std::vector<glm::dmat4> portable, wide;
+    std::vector<glm::mat4> portableF(f.solver->jointCount()), wideF(f.solver->jointCount());
+    double worst = 0, worstF = 0;
+    for (const PerBodyPart<Pose>& devices : f.frames) {
+        cpu::use(cpu::Path::Portable);
+        f.solver->solve(devices, portable);
+        f.solver->solve(devices, std::span<glm::mat4>(portableF));
+        cpu::use(cpu::best());
+        f.solver->solve(devices, wide);
+        f.solver->solve(devices, std::span<glm::mat4>(wideF));
+        for (size_t j = 0; j < wide.size(); ++j)
+            for (int c = 0; c < 4; ++c) {
+                worst = std::max(worst, glm::distance(Vec3(portable[j][c]), Vec3(wide[j][c])));
+                worstF = std::max(worstF, double(glm::distance(glm::vec3(portableF[j][c]), glm::vec3(wideF[j][c]))));
+            }
+    }
+    EXPECT_LT(worst, 1e-11) << "metres (and unit axes), double call";
+    EXPECT_LT(worstF, 1e-6) << "metres (and unit axes), float call";
 }
 
 // --- Device poses no exercise makes, under moved and turned users. ----------------------------

@@ -2,7 +2,9 @@
 // fallbacks, targets at the root and at full extension, a target behind the body, a sweep that
 // must not snap, and refusals. Like ozz-animation's IK tests, every case runs again with the
 // whole setup under identity, translated, rotated, uniformly scaled and mirrored parents; each
-// run is also checked against the identity solution carried through the same transform.
+// run is also checked against the identity solution carried through the same transform. The
+// whole suite runs twice: with the processor's best instruction set, and with the portable copy
+// of the solve that processors without AVX2 run (engine/cpu_dispatch.h).
 #include "two_bone_ik.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +12,9 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "cpu_dispatch.h"
 #include "test_support.h"
 
 namespace fa {
@@ -29,6 +33,7 @@ struct Frame {
     Quat rotation{1, 0, 0, 0};
     double scale = 1.0;
     bool mirror = false;  // x -> -x before the rest: reverses handedness
+    cpu::Path path = cpu::Path::Avx512;  // the instruction set the solve runs with (or the best there is)
 
     Vec3 direction(Vec3 v) const {
         if (mirror) v.x = -v.x;
@@ -121,7 +126,11 @@ double poleSideOf(const Solved& s, const Vec3& axis) {
 // pole's perpendicular normal.
 double poleSide(const Solved& s) { return poleSideOf(s, glm::normalize(s.job.target - s.job.root)); }
 
-class TwoBoneIk : public ::testing::TestWithParam<Frame> {};
+class TwoBoneIk : public ::testing::TestWithParam<Frame> {
+protected:
+    void SetUp() override { cpu::use(GetParam().path); }
+    void TearDown() override { cpu::use(cpu::best()); }
+};
 
 TEST_P(TwoBoneIk, ReachableTargetsAreReached) {
     const Frame& f = GetParam();
@@ -413,14 +422,41 @@ TEST_P(TwoBoneIk, InvalidInputsAreRefused) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Parents, TwoBoneIk,
-    ::testing::Values(Frame{"identity"}, Frame{"translated", Vec3(3, -2, 5)},
-                      Frame{"rotated", Vec3(0.0), glm::normalize(Quat(0.8, -0.3, 0.5, 0.2))},
-                      Frame{"scaled", Vec3(0.0), Quat(1, 0, 0, 0), 2.5},
-                      Frame{"mirrored", Vec3(0.0), Quat(1, 0, 0, 0), 1.0, true},
-                      Frame{"allAtOnce", Vec3(-1, 4, 0.5), glm::normalize(Quat(0.3, 0.6, -0.2, 0.7)), 0.4, true}),
-    [](const ::testing::TestParamInfo<Frame>& info) { return info.param.name; });
+std::vector<Frame> parents(cpu::Path path) {
+    std::vector<Frame> frames = {
+        Frame{"identity"}, Frame{"translated", Vec3(3, -2, 5)},
+        Frame{"rotated", Vec3(0.0), glm::normalize(Quat(0.8, -0.3, 0.5, 0.2))},
+        Frame{"scaled", Vec3(0.0), Quat(1, 0, 0, 0), 2.5}, Frame{"mirrored", Vec3(0.0), Quat(1, 0, 0, 0), 1.0, true},
+        Frame{"allAtOnce", Vec3(-1, 4, 0.5), glm::normalize(Quat(0.3, 0.6, -0.2, 0.7)), 0.4, true}};
+    for (Frame& f : frames) f.path = path;
+    return frames;
+}
+
+INSTANTIATE_TEST_SUITE_P(Parents, TwoBoneIk, ::testing::ValuesIn(parents(cpu::Path::Avx512)),
+                         [](const ::testing::TestParamInfo<Frame>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(PortableParents, TwoBoneIk, ::testing::ValuesIn(parents(cpu::Path::Portable)),
+                         [](const ::testing::TestParamInfo<Frame>& info) { return info.param.name; });
+
+// The two copies of the solve agree to rounding on the chains the body meets (FMA contracts
+// some products in the AVX2 copy, so bit-identical is not asked).
+TEST(TwoBoneIkJob, PortableAndAvx2CopiesAgree) {
+    if (cpu::best() == cpu::Path::Portable) GTEST_SKIP() << "this processor has no AVX2 + FMA";
+    for (int k = 0; k < 200; ++k) {
+        Chain c = arm();
+        const double t = 0.05 * k;
+        c.target = Vec3(0.6 * std::sin(t), -0.5 * std::cos(1.3 * t), 0.4 * std::sin(0.7 * t));
+        c.pole = Vec3(std::cos(t), 0.2, 1.0);
+        TwoBoneIkJob portable = jobFor(c, Frame{}), wide = portable;
+        cpu::use(cpu::Path::Portable);
+        ASSERT_TRUE(portable.Run());
+        cpu::use(cpu::best());
+        ASSERT_TRUE(wide.Run());
+        const TwoBoneIkPositions p = applyTwoBoneIk(portable), w = applyTwoBoneIk(wide);
+        EXPECT_LT(glm::distance(p.middle, w.middle), 1e-12) << "metres, case " << k;
+        EXPECT_LT(glm::distance(p.end, w.end), 1e-12) << "metres, case " << k;
+        EXPECT_EQ(portable.reached, wide.reached) << "case " << k;
+    }
+}
 
 }  // namespace
 }  // namespace fa
