@@ -32,6 +32,7 @@ add_library(fa_engine STATIC
   skinning.cpp
   svg_plot.cpp
   two_bone_ik.cpp
+  two_bone_ik_x4.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)

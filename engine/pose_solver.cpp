@@ -236,8 +236,9 @@ FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w
         }
     };
     // The legs hang from joints the spine never turns (in every humanoid: the hips), so their
-    // IK can run between the spine's passes, which are one long chain of dependent square roots
-    // and divisions: the processor works on the legs while the spine waits.
+    // chains can be placed before the spine's passes, which are one long chain of dependent
+    // square roots and divisions: the processor works on the legs while the spine waits. Their
+    // IK runs after, with the arms', the four side by side.
     if (legsBeforeSpine_) {
         fill(w, trunkBelowSpine_);
         setUpLegs();
@@ -276,7 +277,6 @@ FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w
             carriedOffset = turn.apply(carriedOffset);
         }
         headCentre += headOffset - carriedOffset;
-        if (legsBeforeSpine_ && pass < 2) ik_detail::runTwoBoneIk(jobs[2 + pass]);  // a degenerate frame keeps the chain
     }
     w[head_].position = top.position + top.rotation * headInTop_;
     w[head_].rotation = headRotation;
@@ -286,8 +286,7 @@ FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w
     const Vec3 right = turned(chest_, Vec3(1, 0, 0));
     for (int l = 0; l < 2; ++l) setUp(l, 0.6 * down - 0.6 * forward + 0.3 * (l ? 1.0 : -1.0) * right);
     if (!legsBeforeSpine_) setUpLegs();
-    for (int l = 0; l < 4; ++l)
-        if (l < 2 || !legsBeforeSpine_) ik_detail::runTwoBoneIk(jobs[l]);
+    runTwoBoneIkJobs(jobs);  // the four limbs side by side where the processor allows
     for (int l = 0; l < 4; ++l) {
         const TwoBoneIkJob& job = jobs[l];
         const int* limb = limbs_[l].data();

@@ -2,6 +2,8 @@
 // Analytic two-bone inverse kinematics (law of cosines) for a root -> middle -> end chain:
 // shoulder, elbow, wrist or hip, knee, ankle. Shaped like ozz-animation's IKTwoBoneJob: inputs
 // and outputs in one small struct, Validate() and Run(), no hidden state, no allocation.
+#include <array>
+
 #include "pose.h"
 
 namespace fa {
@@ -43,5 +45,10 @@ struct TwoBoneIkPositions {
     Vec3 end{0.0};     // metres, model space
 };
 TwoBoneIkPositions applyTwoBoneIk(const TwoBoneIkJob& job);
+
+// Runs four jobs (the pose solver's arms and legs): the outputs each job's Run() gives, to
+// rounding. With AVX2 (engine/cpu_dispatch.h) the four are solved side by side in the lanes of
+// one register (engine/two_bone_ik_x4.cpp); elsewhere one after another.
+void runTwoBoneIkJobs(std::array<TwoBoneIkJob, 4>& jobs);
 
 }  // namespace fa

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -436,6 +437,68 @@ INSTANTIATE_TEST_SUITE_P(Parents, TwoBoneIk, ::testing::ValuesIn(parents(cpu::Pa
                          [](const ::testing::TestParamInfo<Frame>& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(PortableParents, TwoBoneIk, ::testing::ValuesIn(parents(cpu::Path::Portable)),
                          [](const ::testing::TestParamInfo<Frame>& info) { return info.param.name; });
+
+// Four jobs at once (the pose solver's limbs) give what each job's own Run() gives, under both
+// instruction sets: usual chains, and in the other lanes the special cases the side-by-side
+// form hands back to the scalar solve (a refused job, a target at the root, a pole along the
+// target direction, softening, a bone turned by half a turn), in every lane position.
+TEST(TwoBoneIkJob, FourSideBySideGiveWhatEachGivesAlone) {
+    std::vector<TwoBoneIkJob> cases;
+    for (int k = 0; k < 24; ++k) {
+        Chain c = arm();
+        const double t = 0.4 * k;
+        c.target = Vec3(0.7 * std::sin(t), -0.6 * std::cos(1.3 * t), 0.5 * std::sin(0.7 * t));  // some out of reach
+        c.pole = Vec3(std::cos(t), 0.2, 1.0);
+        cases.push_back(jobFor(c, Frame{}));
+    }
+    TwoBoneIkJob special = cases[0];
+    special.pole = Vec3(0.0);  // refused
+    cases.push_back(special);
+    special = cases[1];
+    special.target = special.root;  // target at the root
+    cases.push_back(special);
+    special = cases[2];
+    special.pole = special.target - special.root;  // pole along the target direction
+    cases.push_back(special);
+    special = cases[3];
+    special.soften = 0.9;
+    cases.push_back(special);
+    special = cases[4];
+    special.target = special.root - 0.5 * (special.middle - special.root);  // the upper bone turns by half a turn
+    cases.push_back(special);
+    special = cases[5];
+    special.target.x = std::numeric_limits<double>::quiet_NaN();  // refused
+    cases.push_back(special);
+    for (cpu::Path path : {cpu::Path::Portable, cpu::Path::Avx512}) {
+        SCOPED_TRACE(cpu::name(cpu::use(path)));
+        for (size_t first = 0; first < cases.size(); ++first) {
+            std::array<TwoBoneIkJob, 4> four;
+            for (int l = 0; l < 4; ++l) four[l] = cases[(first + 7 * l) % cases.size()];
+            std::array<TwoBoneIkJob, 4> alone = four;
+            std::array<bool, 4> valid{};
+            for (int l = 0; l < 4; ++l) valid[l] = alone[l].Run();
+            runTwoBoneIkJobs(four);
+            for (int l = 0; l < 4; ++l) {
+                SCOPED_TRACE("case " + std::to_string((first + 7 * l) % cases.size()));
+                EXPECT_EQ(four[l].reached, alone[l].reached);
+                EXPECT_LT(glm::distance(four[l].solvedMiddle, alone[l].solvedMiddle), 1e-12) << "metres";
+                EXPECT_LT(glm::distance(four[l].solvedEnd, alone[l].solvedEnd), 1e-12) << "metres";
+                EXPECT_LT(glm::length(glm::dvec4(four[l].rootRotation.w - alone[l].rootRotation.w,
+                                                 Vec3(four[l].rootRotation.x, four[l].rootRotation.y, four[l].rootRotation.z) -
+                                                     Vec3(alone[l].rootRotation.x, alone[l].rootRotation.y, alone[l].rootRotation.z))),
+                          1e-12);
+                EXPECT_LT(glm::length(glm::dvec4(four[l].middleRotation.w - alone[l].middleRotation.w,
+                                                 Vec3(four[l].middleRotation.x, four[l].middleRotation.y, four[l].middleRotation.z) -
+                                                     Vec3(alone[l].middleRotation.x, alone[l].middleRotation.y, alone[l].middleRotation.z))),
+                          1e-12);
+                if (!valid[l]) {
+                    EXPECT_EQ(four[l].rootRotation, Quat(1, 0, 0, 0)) << "a refused job keeps the identity";
+                }
+            }
+        }
+    }
+    cpu::use(cpu::best());
+}
 
 // The two copies of the solve agree to rounding on the chains the body meets (FMA contracts
 // some products in the AVX2 copy, so bit-identical is not asked).
