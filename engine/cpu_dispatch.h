@@ -26,7 +26,9 @@ const char* name(Path path);
 // A function compiled for x86-64-v3, its body the same source as the portable copy's. Both
 // copies are FA_KERNEL: every call in them is inlined (GCC's flatten), so the helpers they share
 // are compiled into each with that copy's instruction set, and no out-of-line helper built for
-// AVX2 can be reached from the portable copy.
+// AVX2 can be reached from the portable copy. The large shared bodies (the solver's chains,
+// the IK) are also FA_INLINE: GCC 12's flatten alone left them out of line, and always_inline
+// alone left glm's helpers out of line once the function grew past the inliner's limits.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define FA_HAS_X86_64_V3 1
 #define FA_TARGET_X86_64_V3 __attribute__((target("avx2,fma,bmi,bmi2,f16c,lzcnt,movbe")))
