@@ -3,6 +3,7 @@
 add_library(fa_engine STATIC
   accuracy_evaluation.cpp
   affine_products.cpp
+  cpu_dispatch.cpp
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp
@@ -33,6 +34,7 @@ add_library(fa_engine STATIC
   skinning.cpp
   svg_plot.cpp
   two_bone_ik.cpp
+  two_bone_ik_x4.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)
