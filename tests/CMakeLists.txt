@@ -141,6 +141,12 @@ add_dependencies(render_cli_test fitted-avatars)
 if(FA_BENCHMARKS)
   add_executable(render-benchmark bench/render_benchmark.cpp)
   target_link_libraries(render-benchmark PRIVATE fa_render fa_engine fa_calibration)
+  # Issue 5's goal: the full scene (mirror, top view, ImGui panel) headless; frame_vs_vkcube.sh
+  # runs it beside vkcube.
+  # The session's own guide panel (desktop_panel.cpp is the executable's, not fa_app's).
+  add_executable(full-frame-benchmark bench/full_frame_benchmark.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp)
+  target_link_libraries(full-frame-benchmark PRIVATE fa_app fa_render fa_engine fa_calibration fa::imgui)
+  target_compile_options(full-frame-benchmark PRIVATE -Wno-missing-field-initializers)
   add_executable(render-window bench/render_window.cpp)
   target_link_libraries(render-window PRIVATE fa_render_window fa_render fa_engine fa_calibration fa::glfw fa::imgui)
 endif()
