@@ -9,7 +9,7 @@ namespace fa::render {
 constexpr VkFormat kColourFormat = VK_FORMAT_R8G8B8A8_SRGB;
 
 bool supportsColourTarget(VkPhysicalDevice device);
-// D32_SFLOAT_S8_UINT or D24_UNORM_S8_UINT (the mirror needs a stencil); UNDEFINED if neither.
+// D24_UNORM_S8_UINT, else D32_SFLOAT_S8_UINT (the mirror needs a stencil); UNDEFINED if neither.
 VkFormat chooseDepthStencilFormat(VkPhysicalDevice device);
 
 }  // namespace fa::render

@@ -17,6 +17,27 @@ constexpr size_t kDotVertices = 24;  // appendCapturedDot's octahedron
 constexpr size_t kMaxJointIndex = 65536;
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
 
+// Where the glass lies in the camera's picture, as fractions of its width and height from the
+// top-left corner (x0, y0, x1, y1): the reflection is only ever seen through the glass (the
+// stencil), so its steps are scissored to this and the rasteriser skips the rest of the
+// picture. The whole picture when a corner is behind the eye (the bound would not hold).
+glm::vec4 glassOnScreen(const Camera& camera, const Mirror& m) {
+    const glm::dmat4 viewProjection = camera.viewProjection();
+    const Vec3 r = m.right(), up(0, 1, 0);
+    glm::dvec2 low(1.0), high(0.0);
+    for (const double sx : {-0.5, 0.5})
+        for (const double sy : {-0.5, 0.5}) {
+            const glm::dvec4 clip = viewProjection * glm::dvec4(m.centre + sx * m.width * r + sy * m.height * up, 1.0);
+            if (clip.w <= 1e-6) return glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
+            // Clip space to the picture: x and y from -1..1 to 0..1 (the projection's Y flip
+            // and Vulkan's downward framebuffer Y put -1 at the top).
+            const glm::dvec2 at = 0.5 * (glm::dvec2(clip) / clip.w + 1.0);
+            low = glm::min(low, at);
+            high = glm::max(high, at);
+        }
+    return glm::vec4(glm::clamp(glm::dvec4(low, high), 0.0, 1.0));
+}
+
 }  // namespace
 
 Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint32_t width, uint32_t height) {
@@ -206,6 +227,7 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     if (scene.mirror) {
         p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
+        p.glassOnScreen = glassOnScreen(camera, *scene.mirror);
     }
     return p;
 }
@@ -229,13 +251,24 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
                            sizeof push, &push);
         vkCmdDraw(cmd, last - first, 1, first, 0);
     };
-    // The mirror's steps (renderer.h).
+    // The mirror's steps (renderer.h), scissored to the glass's rectangle on screen (a pixel
+    // wider each way than its projection, whole pixels).
     if (p.mirror) {
-        drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                                  // 1
-        drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);             // 2, the HMD too
-        if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored);
-        drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);           //   shells last
-        drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                                 // 3
+        const float w = float(area.extent.width), h = float(area.extent.height);
+        const int32_t x0 = int32_t(std::max(0.0f, std::floor(p.glassOnScreen.x * w) - 1.0f));
+        const int32_t y0 = int32_t(std::max(0.0f, std::floor(p.glassOnScreen.y * h) - 1.0f));
+        const int32_t x1 = int32_t(std::min(w, std::ceil(p.glassOnScreen.z * w) + 1.0f));
+        const int32_t y1 = int32_t(std::min(h, std::ceil(p.glassOnScreen.w * h) + 1.0f));
+        if (x1 > x0 && y1 > y0) {
+            const VkRect2D glass{{area.offset.x + x0, area.offset.y + y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &glass);
+            drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                              // 1
+            drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
+            if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored);
+            drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
+            drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+        }
     }
     drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);                              // 4
     if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct);
@@ -279,6 +312,7 @@ Renderer::Prepared Renderer::aimed(Prepared p, const RenderScene& scene, const C
     if (scene.mirror) {
         p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
+        p.glassOnScreen = glassOnScreen(camera, *scene.mirror);
     }
     return p;
 }

@@ -91,6 +91,9 @@ public:
         uint32_t roomBegin = 0, devicesBegin = 0, hmdBegin = 0, end = 0;
         uint32_t headsetMarksEnd = 0, shellsBegin = 0, headsetShellsBegin = 0, shellsEnd = 0;
         PushConstants direct{}, mirrored{};
+        // The glass's bounding rectangle in the picture, fractions of its width and height
+        // from the top-left (x0, y0, x1, y1): the mirror's steps are scissored to it.
+        glm::vec4 glassOnScreen{0.0f, 0.0f, 1.0f, 1.0f};
     };
 
 private:
