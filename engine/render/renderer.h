@@ -9,6 +9,8 @@
 //     nothing behind the mirror comes out of it;
 //  3. the glass is drawn over it, a faint tint that also writes the glass's depth;
 //  4. the scene itself is drawn, so whatever stands between the eye and the mirror covers it.
+// Steps 1 to 3 are scissored to the glass's bounding rectangle on screen (Prepared::glassOnScreen):
+// the reflection shows nowhere else, and lavapipe then rasterises none of it elsewhere.
 // What the user sees is then what a real mirror shows: their left hand on the left.
 // Step 2's fitted spheres (scene.h) are translucent: in each of steps 2 and 4 their shells are
 // blended last, over everything opaque (the top view's device markers excepted, which stay on
