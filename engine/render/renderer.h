@@ -9,6 +9,8 @@
 //     nothing behind the mirror comes out of it;
 //  3. the glass is drawn over it, a faint tint that also writes the glass's depth;
 //  4. the scene itself is drawn, so whatever stands between the eye and the mirror covers it.
+// Steps 1 to 3 are scissored to the glass's bounding rectangle on screen (Prepared::glassOnScreen):
+// the reflection shows nowhere else, and lavapipe then rasterises none of it elsewhere.
 // What the user sees is then what a real mirror shows: their left hand on the left.
 // Step 2's fitted spheres (scene.h) are translucent: in each of steps 2 and 4 their shells are
 // blended last, over everything opaque (the top view's device markers excepted, which stay on
@@ -91,6 +93,9 @@ public:
         uint32_t roomBegin = 0, devicesBegin = 0, hmdBegin = 0, end = 0;
         uint32_t headsetMarksEnd = 0, shellsBegin = 0, headsetShellsBegin = 0, shellsEnd = 0;
         PushConstants direct{}, mirrored{};
+        // The glass's bounding rectangle in the picture, fractions of its width and height
+        // from the top-left (x0, y0, x1, y1): the mirror's steps are scissored to it.
+        glm::vec4 glassOnScreen{0.0f, 0.0f, 1.0f, 1.0f};
     };
 
 private:
