@@ -54,7 +54,8 @@ bool DesktopSessionState::advanceTo(double time) {
         exercises_->advanceTo(time - calibratedAt_);
         return false;
     }
-    while (running_ && session_.time() < time) running_ = session_.advance();
+    // At least one sample, so the chooser's mirror is seen from the user's eyes, not the floor.
+    while (running_ && (session_.time() < time || session_.recording().frames.empty())) running_ = session_.advance();
     const Recording& rec = session_.recording();
     latest_.resize(rec.devices.size());
     for (; framesSeen_ < rec.frames.size(); ++framesSeen_)
