@@ -47,6 +47,19 @@ inline constexpr double kF[3][10] = {
     {0.055555555555547594, 0.018004115232699635, 0.0095355120440414314, 0.0061110952012776729, 0.0043370114675336672,
      0.0032985357769649533, 0.0024574033087606138, 0.0028508191745216472, -0.000485613225155599,
      0.0049813832475842793}};
+// The turn's quaternion from the same z, so that it needs no square root or division of its own
+// (which would share the divider with the next turn's, on the chain): with phi = t theta,
+//   W_t(z) = cos(phi / 2) and H_t(z) = sin(phi / 2) / sin(theta),
+// the quaternion being (W_t, c H_t / L). By share index (1, 1/2, 1/3), made the same way
+// (mpmath's chebyfit, degree 9; at most 2.5e-14 off in double, checked on 2001 points).
+inline constexpr double kW[3][10] = {
+    {1.0000000000000193, -0.12500000001541023, -0.03906249797714921, -0.020507914986259913, -0.01308942018525381, -0.009311709579512432, -0.0066733376431052675, -0.0073121064263079825, 0.0009670462631256234, -0.012222576814598096},
+    {1.000000000000005, -0.03125000000415174, -0.010253905705015812, -0.00544741530642717, -0.003495106335210092, -0.0024937695652613883, -0.0017901351222571122, -0.001965766166360721, 0.0002626553501398932, -0.003291404217770428},
+    {1.0000000000000024, -0.013888888890759326, -0.004597479178342845, -0.002447744539979728, -0.0015720098099979484, -0.0011222486511450044, -0.0008058439257991624, -0.0008852629349221029, 0.00011850767854034343, -0.0014827111297144834}};
+inline constexpr double kH[3][10] = {
+    {0.49999999999998196, 0.06250000001442217, 0.02734374810690679, 0.016113377156605088, 0.010907581832098587, 0.008044678095860706, 0.005886350585188902, 0.0066432809073205396, -0.001006956617037316, 0.011363452762691552},
+    {0.24999999999998826, 0.03906250000938241, 0.017456053455941763, 0.010364594862840176, 0.007043047795845127, 0.005206654534428977, 0.0038148483581130705, 0.00431365501672245, -0.0006592601119372416, 0.007389431805853575},
+    {0.1666666666666585, 0.02700617284604072, 0.012115268346649687, 0.007203500474380442, 0.00489846246352391, 0.0036228150842118234, 0.0026550465573940423, 0.0030032693546717436, -0.00045969157559652886, 0.005146096984360442}};
 inline constexpr double kPolynomialLimit = 0.25;  // sin^2 of the largest full arc the polynomials cover
 
 // Estrin's scheme: the powers and pairs side by side, four products deep instead of nine.
@@ -75,9 +88,10 @@ inline Turn shareOfArc(const Vec3& a, const Vec3& b, int shareIndex) {
         const double inverseL = std::sqrt(inverseL2);
         turn.s0 = (shareIndex == 0 ? 1.0 : detail::polynomial(shareIndex == 1 ? detail::kG2 : detail::kG3, z)) * inverseL;
         turn.s1 = detail::polynomial(detail::kF[shareIndex], z) * inverseL2;
-        // The quaternion (cos(phi / 2), c h) has s1 = 2 h^2 and s0 = 2 h cos(phi / 2).
-        const double h = std::sqrt(0.5 * turn.s1);
-        turn.q = Quat(0.5 * turn.s0 / h, turn.c.x * h, turn.c.y * h, turn.c.z * h);
+        // The quaternion (cos(phi / 2), c h), h = H_t / L, off the chain and with no square root
+        // or division to queue behind the next turn's.
+        const double h = detail::polynomial(detail::kH[shareIndex], z) * inverseL;
+        turn.q = Quat(detail::polynomial(detail::kW[shareIndex], z), turn.c.x * h, turn.c.y * h, turn.c.z * h);
         return turn;
     }
     // Wider turns (a user folded over, extreme device poses): the exact route; the quaternion
