@@ -96,6 +96,7 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
         while (a >= 0 && !onChain[a]) a = joints[a].parent;
         const glm::dmat4 relative = a < 0 ? rest[j] : glm::inverse(rest[a]) * rest[j];
         offChain_.push_back({j, a < 0 ? kMaxChainJoints : chainOf[a], relative, glm::mat4(relative)});
+        if (a < 0) offPlace_.push_back(offChain_.back());
         if (a >= 0) {
             offJoint_.push_back(static_cast<std::uint16_t>(j));
             offAnchorJoint_.push_back(static_cast<std::uint16_t>(a));
@@ -329,18 +330,17 @@ template <typename T>
 FA_INLINE void PoseSolver::writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const {
     for (size_t c = 0; c < chainJoint_.size(); ++c) out[chainJoint_[c]] = matrixOf<T>(w[c].rotation, w[c].position);
     const glm::mat<4, 4, T> place = matrixOf<T>(w[kMaxChainJoints].rotation, w[kMaxChainJoints].position);
-    for (const OffChain& o : offChain_) {
-        if constexpr (std::is_same_v<T, float>) {
-            // Those hanging from a chain joint go in one batch below.
-            if (o.anchor == kMaxChainJoints) out[o.joint] = affineProduct(place, o.relativeF);
-        } else {
+    if constexpr (std::is_same_v<T, float>) {
+        // Those at `place` here (none in a humanoid), those hanging from a chain joint in one batch.
+        for (const OffChain& o : offPlace_) out[o.joint] = affineProduct(place, o.relativeF);
+        multiplyAffine(out.data(), offAnchorJoint_.data(), offRelativeF_.data(), out.data(), offJoint_.data(),
+                       offJoint_.size());
+    } else {
+        for (const OffChain& o : offChain_) {
             const glm::dmat4& anchor = o.anchor == kMaxChainJoints ? place : out[chainJoint_[o.anchor]];
             out[o.joint] = affineProduct(anchor, o.relative);
         }
     }
-    if constexpr (std::is_same_v<T, float>)
-        multiplyAffine(out.data(), offAnchorJoint_.data(), offRelativeF_.data(), out.data(), offJoint_.data(),
-                       offJoint_.size());
 }
 
 FA_KERNEL void PoseSolver::solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const {

@@ -107,6 +107,9 @@ private:
     // multiplyAffine() takes: out[offJoint_[i]] = out[offAnchorJoint_[i]] * offRelativeF_[i].
     std::vector<std::uint16_t> offJoint_, offAnchorJoint_;
     std::vector<glm::mat4> offRelativeF_;
+    // The rest of them, anchored at `place` (none in a humanoid, whose root is on the chains):
+    // listed apart so that the float path does not scan offChain_ for them every frame.
+    std::vector<OffChain> offPlace_;
 };
 
 }  // namespace fa
