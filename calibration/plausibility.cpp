@@ -1,5 +1,6 @@
 #include "plausibility.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "text.h"
@@ -13,6 +14,8 @@ constexpr const char* kArmCircles = "2a, arm circles";
 constexpr const char* kHeadRotations = "2b, head rotations";
 constexpr const char* kLegSwings = "2c, leg swings";
 
+constexpr double kFootTrackerLowest = 0.02, kFootTrackerHighest = 0.30, kFeetDiffer = 0.06;
+
 }  // namespace
 
 std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
@@ -25,6 +28,33 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
     const double stature = m.eyeHeight / 0.936;
     if (!(m.eyeHeight > 0.8 && m.eyeHeight < 2.4))
         warn("measurements.eye_height", "eye height " + centimetres(m.eyeHeight) + " is outside 80-240 cm", kTPose);
+
+    // The floor (users' complaint 3 in PRIOR-ART.md): every height is measured from the
+    // runtime's floor, so a floor set a few centimetres wrong in the room setup makes the eye
+    // height, the scale and the legs wrong with it. The foot trackers show it: strapped on a
+    // foot or an ankle their origins sit 3 to 20 cm above the ground when the user stands, never
+    // below it. A small error hides inside that range; a large one does not.
+    const double feet[2] = {m.leftFootHeight, m.rightFootHeight};
+    const double lowest = std::min(feet[0], feet[1]), highest = std::max(feet[0], feet[1]);
+    const char* lowField = feet[0] <= feet[1] ? "measurements.left_foot_height" : "measurements.right_foot_height";
+    const char* highField = feet[0] >= feet[1] ? "measurements.left_foot_height" : "measurements.right_foot_height";
+    if (lowest < kFootTrackerLowest)
+        warn(lowField, formatText("a foot tracker is %s above the floor in the T-pose (a tracker on a foot sits at "
+                                  "least %s up): the runtime's floor is probably too high; set the floor in its "
+                                  "room setup first",
+                                  centimetres(lowest).c_str(), centimetres(kFootTrackerLowest).c_str()),
+             kTPose);
+    else if (highest > kFootTrackerHighest)
+        warn(highField, formatText("a foot tracker is %s above the floor in the T-pose (over %s): the runtime's floor "
+                                   "is probably too low (set it in its room setup first), or the tracker is strapped "
+                                   "above the ankle",
+                                   centimetres(highest).c_str(), centimetres(kFootTrackerHighest).c_str()),
+             kTPose);
+    if (highest - lowest > kFeetDiffer)
+        warn(highField, formatText("the foot trackers' heights differ by %s in the T-pose (more than %s): a foot was "
+                                   "lifted, or the straps sit differently",
+                                   centimetres(highest - lowest).c_str(), centimetres(kFeetDiffer).c_str()),
+             kTPose);
 
     const double arms[2] = {m.armLengthLeft, m.armLengthRight};
     const char* armFields[2] = {"measurements.arm_length_left", "measurements.arm_length_right"};

@@ -12,6 +12,8 @@ Profile plausibleAdult() {
     Profile p;
     Measurements& m = p.measurements;
     m.eyeHeight = 1.62;
+    m.rootHeight = 1.0;
+    m.leftFootHeight = m.rightFootHeight = 0.07;
     m.armLengthLeft = m.armLengthRight = 0.58;
     m.shoulderWidth = 0.37;
     m.neckLength = 0.07;
@@ -56,6 +58,28 @@ TEST(Plausibility, EachImplausibleMeasurementNamesItsStep) {
     p = plausibleAdult();
     p.hips = HipsInRoot{{}, {}, 0.80, 0.90};
     EXPECT_TRUE(warnsAbout(p, "hips", "2c, leg swings"));
+}
+
+TEST(Plausibility, AFloorSetWrongShowsInTheFootTrackers) {
+    // Every height moves with the floor: the runtime's floor 10 cm too high puts the foot
+    // trackers 10 cm lower, below the ground they stand on.
+    Profile p = plausibleAdult();
+    for (double* h : {&p.measurements.eyeHeight, &p.measurements.rootHeight, &p.measurements.leftFootHeight,
+                      &p.measurements.rightFootHeight})
+        *h -= 0.10;
+    EXPECT_TRUE(warnsAbout(p, "measurements.left_foot_height", "1, T-pose"));
+    EXPECT_EQ(checkPlausibility(p).size(), 1u);  // the feet agree with each other: one warning
+    p = plausibleAdult();
+    p.measurements.leftFootHeight += 0.30;  // floor 30 cm too low, seen at the higher foot
+    p.measurements.rightFootHeight += 0.30;
+    EXPECT_TRUE(warnsAbout(p, "measurements.left_foot_height", "1, T-pose"));
+    p = plausibleAdult();
+    p.measurements.rightFootHeight = 0.16;  // a foot lifted during the T-pose
+    EXPECT_TRUE(warnsAbout(p, "measurements.right_foot_height", "1, T-pose"));
+    p = plausibleAdult();
+    p.measurements.leftFootHeight = 0.04;  // 3 cm apart, both on the ground: nothing to say
+    p.measurements.rightFootHeight = 0.07;
+    EXPECT_TRUE(checkPlausibility(p).empty());
 }
 
 }  // namespace
