@@ -23,13 +23,30 @@ Vec3 mirrored(const Vec3& v) { return Vec3(-v.x, v.y, v.z); }
 
 // The right arm circling around a slightly forward, lateral axis; the left mirrors it (the
 // paper's synchronous arm circles).
-Vec3 circlingArm(const SimStyle& st, double t, double sizeDeg, double direction) {
+// How far round the circles have gone, in seconds of circling: forward, and every
+// `reverseEvery` seconds back the way it came, like a triangle wave. A person slows and turns:
+// within `turn` seconds of a reversal the speed goes from +1 to -1 smoothly (its integral,
+// 2a (u - 2u^3 + u^4), ends where the triangle's next side begins), so the hands never leap.
+double retracing(double t, double reverseEvery, double turn = 0.3) {
+    const double R = reverseEvery;
+    auto triangle = [&](double x) {
+        const double k = std::floor(x / R);
+        return static_cast<long>(k) % 2 == 0 ? x - k * R : (k + 1) * R - x;
+    };
+    const double n = std::round(t / R);
+    if (n < 1 || std::abs(t - n * R) >= turn) return triangle(t);
+    const double u = (t - (n * R - turn)) / (2 * turn);
+    const double before = static_cast<long>(n - 1) % 2 == 0 ? 1.0 : -1.0;  // the side's direction
+    return triangle(n * R - turn) + before * 2 * turn * (u - 2 * u * u * u + u * u * u * u);
+}
+
+Vec3 circlingArm(const SimStyle& st, double t, double sizeDeg) {
     const double tilt = st.circleTiltDeg * kDeg, elev = st.circleElevationDeg * kDeg;
     const Vec3 axis = glm::normalize(Vec3(std::cos(tilt) * std::cos(elev), std::sin(elev), -std::sin(tilt)));
     Vec3 e1 = Vec3(0, 1, 0) - axis.y * axis;
     e1 = glm::normalize(e1);
     const Vec3 e2 = glm::cross(axis, e1);
-    const double phase = direction * 2 * kPi * st.circleHz * t;
+    const double phase = 2 * kPi * st.circleHz * t;
     const double theta = sizeDeg * kDeg;
     return glm::normalize(std::cos(theta) * axis + std::sin(theta) * (std::cos(phase) * e1 + std::sin(phase) * e2));
 }
@@ -74,17 +91,14 @@ void trigger(SimBodyState& s, const SimStyle& st, double t, double pressAt) {
 
 void armCircles(SimBodyState& s, const SimStyle& st, double t, double start, double end, double reverseEvery) {
     const double local = t - start;
-    const bool overAgain = reverseEvery > 0;
-    if (!overAgain) reverseEvery = (end - start) / 2;
+    if (reverseEvery <= 0) reverseEvery = (end - start) / 2;
     double size = st.circleStartDeg + (st.circleEndDeg - st.circleStartDeg) * smooth(0, st.circleGrowSeconds, local);
     size += 3.0 * std::sin(0.9 * local);                         // people do not circle evenly
     size *= smooth(0, 0.8, local) * (1 - smooth(end - start - 0.8, end - start, local));
     // Reverse halfway (a prompted user: every `reverseEvery` seconds).
-    const double direction = overAgain ? (static_cast<long>(local / reverseEvery) % 2 ? -1.0 : 1.0)
-                                       : (local < reverseEvery ? 1.0 : -1.0);
-    Vec3 right = circlingArm(st, local, size, direction);
-    // Into and out of the circles from a T-pose.
-    right = blend(kArmT, right, smooth(0, 0.4, local));
+    Vec3 right = circlingArm(st, retracing(local, reverseEvery), size);
+    // Into and out of the circles from a T-pose (the circles' axis is not the T-pose's).
+    right = blend(kArmT, right, smooth(0, 0.4, local) * (1 - smooth(end - start - 0.4, end - start, local)));
     setArms(s, right, (4.0 + 2.5 * std::sin(1.3 * local)) * kDeg);
 }
 
@@ -108,9 +122,13 @@ void headExercise(SimBodyState& s, const SimStyle& st, double t, double start, d
         const double l = local - 2 * third;
         const double size = 0.35 + 0.65 * smooth(0, third * 0.8, l);
         pitch = size * st.headPitchDeg * std::sin(w * l);
-        yaw = size * st.headYawDeg * std::cos(w * l) * smooth(0, 0.5, l);
+        yaw = size * st.headYawDeg * std::cos(w * l);
     }
-    s.headRotation = s.headRotation * pitchYaw(fade * pitch * kDeg, fade * yaw * kDeg);
+    // Each movement eases in and out over half a second, so one ends with the head level and
+    // facing ahead where the next begins: a head does not snap 20 degrees in a frame.
+    const double inThird = std::fmod(local, third);
+    const double ends = smooth(0, 0.5, inThird) * (1 - smooth(third - 0.5, third, inThird));
+    s.headRotation = s.headRotation * pitchYaw(fade * ends * pitch * kDeg, fade * ends * yaw * kDeg);
 }
 
 // Standing on one leg, the other swings straight: forward and back, out to the side, circles.
@@ -127,10 +145,13 @@ void legSwing(SimBodyState& s, const SimulatedBody& body, const SimStyle& st, do
     if (!overAgain) third = (span - 1.6) / 3;
     double l = local - 0.8;
     if (overAgain && l > 0) l = std::fmod(l, 3 * third);
+    // Whole swings in each third (about 1.6 s each, circles 1.8 s), so each movement ends where
+    // the next begins, the leg hanging: a leg does not leap from one to the next.
+    auto period = [&](double about) { return third / std::max(1.0, std::round(third / about)); };
     double forward = 0, out = 0, cone = 0, phase = 0;
-    if (l < third) forward = st.legSwingDeg * std::sin(2 * kPi * l / 1.6);
-    else if (l < 2 * third) out = 0.5 * st.legAbductDeg * (1 - std::cos(2 * kPi * (l - third) / 1.6));
-    else { cone = 20; phase = 2 * kPi * (l - 2 * third) / 1.8; }
+    if (l < third) forward = st.legSwingDeg * std::sin(2 * kPi * l / period(1.6));
+    else if (l < 2 * third) out = 0.5 * st.legAbductDeg * (1 - std::cos(2 * kPi * (l - third) / period(1.6)));
+    else { cone = 20; phase = 2 * kPi * (l - 2 * third) / period(1.8); }
     forward += cone * std::sin(phase);
     out += cone * (1 - std::cos(phase)) * 0.5;
     const double fade = smooth(0.3, 1.0, local) * (1 - smooth(span - 1.0, span - 0.3, local));
@@ -158,11 +179,13 @@ void walk(SimBodyState& s, const SimulatedBody& body, const SimPlacement& p, dou
     const Quat bodyInverse = glm::conjugate(yawRotation(s.yaw));
     for (int side = 0; side < 2; ++side) {
         const double sign = side ? 1.0 : -1.0;
-        // Foot `side` moves during steps side, side + 2, ...: its plant is where the body will
-        // be at the end of its current step.
+        // Foot `side` moves during steps j = side, side + 2, ...: from where its last step put
+        // it to where the body will be at the end of the next step (the last steps: the spot),
+        // so each step starts where the one before ended.
         const double local = (t - start) / stepTime;
-        int k = static_cast<int>(std::floor((local - side) / 2.0));
-        const double stepBegin = start + (2 * k + side) * stepTime;
+        const int k = static_cast<int>(std::floor((local - side) / 2.0));
+        const int j = 2 * k + side;
+        const double stepBegin = start + j * stepTime;
         const double phase = std::clamp((t - stepBegin) / stepTime, 0.0, 1.0);
         auto plantAt = [&](double when) {
             const double w = smooth(start, end, std::clamp(when, start, end));
@@ -170,7 +193,8 @@ void walk(SimBodyState& s, const SimulatedBody& body, const SimPlacement& p, dou
             const double yaw = p.yaw + (p.walkinYaw - p.yaw) * w;
             return origin + yawRotation(yaw) * Vec3(sign * 0.5 * body.hipWidth, body.ankleHeight, 0);
         };
-        const Vec3 a = plantAt(stepBegin), b = plantAt(stepBegin + stepTime);
+        auto plantAfter = [&](int step) { return plantAt(step < 0 ? start : start + (step + 2) * stepTime); };
+        const Vec3 a = plantAfter(j - 2), b = plantAfter(j);
         Vec3 foot = a + (b - a) * smooth(0, 1, phase);
         foot.y += 0.06 * std::sin(kPi * phase) * (t < end ? 1.0 : 0.0);
         s.legs[side].planted = true;
@@ -211,7 +235,10 @@ SimBodyState calibrationScript(const SimulatedBody& body, const SimStyle& st, co
     } else {
         s.origin = p.walkinSpot + p.walkinMisalignment;
         s.yaw = p.walkinYaw;
-        setArms(s, blend(kArmDown, kArmT, raise(t, kCal.walkEnd, kCal.walkEnd + 1.0)), 0.05);
+        // From the walk's hanging arms (standing's elbows) into the T-pose: a hanging forearm
+        // nearly along the torso turns the grip a lot for a little bend, so the bend eases too.
+        const double up = raise(t, kCal.walkEnd, kCal.walkEnd + 1.0);
+        setArms(s, blend(kArmDown, kArmT, up), 0.12 + (0.05 - 0.12) * up);
         trigger(s, st, t, kCal.walkinPress);
     }
     return s;
