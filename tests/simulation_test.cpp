@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "error.h"
@@ -116,6 +117,32 @@ TEST(Simulation, ArmsAreNeverQuiteStraight) {
         const double reach = glm::distance(f.joints.upperArm[1], f.joints.hand[1]);
         ASSERT_LT(reach, body.armLengthRight) << "at " << f.time;
     }
+}
+
+TEST(Simulation, NoDeviceLeapsBetweenSamples) {
+    // People move continuously: a hand at 10 m/s is a throw, and no movement of these scripts
+    // is one. A leap between movements would also look like a runtime handing a role to
+    // another device (device_continuity.h). Children to tall adults, every script.
+    for (SimScript script : {SimScript::Calibration, SimScript::Arms, SimScript::Legs, SimScript::Free})
+        for (double eyes : {1.15, 1.62, 1.95}) {
+            SimulationOptions options;
+            options.dropProbability = 0;
+            const Recording r = simulate(script, scaledStandardBody(eyes), 3, options).recording;
+            std::vector<std::optional<std::pair<double, Pose>>> last(r.devices.size());
+            double fastest = 0, fastestTurn = 0;
+            for (const Frame& f : r.frames)
+                for (const DeviceSample& s : f.samples) {
+                    if (const auto& l = last[s.device]) {
+                        const double dt = f.time - l->first;
+                        fastest = std::max(fastest, glm::distance(s.pose.position, l->second.position) / dt);
+                        const double c = std::min(1.0, std::abs(double(glm::dot(s.pose.rotation, l->second.rotation))));
+                        fastestTurn = std::max(fastestTurn, 2 * std::acos(c) / dt * 180 / 3.14159265358979);
+                    }
+                    last[s.device] = std::pair{f.time, s.pose};
+                }
+            EXPECT_LT(fastest, 5.0) << simScriptName(script) << ", eyes at " << eyes << " m (m/s)";
+            EXPECT_LT(fastestTurn, 800.0) << simScriptName(script) << ", eyes at " << eyes << " m (degrees/s)";
+        }
 }
 
 TEST(SimulatedBody, BadBodyFilesAreRefusedNamingTheField) {
