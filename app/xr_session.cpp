@@ -106,7 +106,7 @@ int runXrSession(const XrSessionOptions& options) {
                         "' offers no XR_HTCX_vive_tracker_interaction, and calibration needs the three body "
                         "trackers (README, \"OpenXR and the simulator runtime\")");
         program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
-        xr::DeviceSource source(input);
+        xr::DeviceSource source(input, print);
         // Only once a runtime is there: without one, nothing is left behind.
         std::error_code ec;
         std::filesystem::create_directories(options.out, ec);

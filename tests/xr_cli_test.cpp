@@ -12,6 +12,7 @@
 #include "command_support.h"
 #include "profile_io.h"
 #include "recording_io.h"
+#include "simulation_scripts.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -214,6 +215,49 @@ TEST_F(XrCli, ADropoutMidStepPausesNamesTheRoleAndResumes) {
     const Profile again = readProfile(path("again.json"));
     expectSameMeasurements(profile, again, 0.001, "the paused session vs calibrate on its recording");
     EXPECT_EQ(profile.roles, again.roles);
+}
+
+// The runtime hands the controllers' roles to each other during the arm circles, and the root
+// tracker's to the left foot's during the head rotations (FITTED_AVATARS_SIM_SWAP, as SteamVR
+// does when a device is switched off and on): the session says so, keeps each device, and
+// measures the body `calibrate` finds on the recording without the swaps.
+TEST_F(XrCli, RolesHandedToOtherDevicesMidSessionKeepTheBody) {
+    ASSERT_EQ(run("simulate calibration --seed 4 --out " + path("rec.csv"), "simulate").status, 0);
+    const CommandResult offline = run("calibrate " + path("rec.csv") + " --out " + path("offline.json"), "calibrate");
+    ASSERT_EQ(offline.status, 0) << offline.err;
+    const Recording rec = readRecording(path("rec.csv"));
+    const CalibrationTimeline timeline;
+    // On the runtime's clock (from the first frame): 2 s into the circles, 5 s into the head's.
+    const double hands = timeline.armCirclesStart + 2.0 - rec.frames.front().time;
+    const double trackers = timeline.headStart + 5.0 - rec.frames.front().time;
+    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
+    setenv("FITTED_AVATARS_SIM_SWAP",
+           ("left_hand:right_hand:" + std::to_string(hands) + ",root:left_foot:" + std::to_string(trackers)).c_str(), 1);
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    unsetenv("FITTED_AVATARS_SIM_SWAP");
+    ASSERT_EQ(s.status, 0) << s.err;
+    expectNoValidationMessages(s);
+    const size_t first = s.out.find("the runtime gave roles to other devices");
+    ASSERT_NE(first, std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("role user_hand_left now holds user_hand_right"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("the runtime gave roles to other devices", first + 1), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("role user_vive_tracker_htcx_role_waist now holds user_vive_tracker_htcx_role_left_foot"),
+              std::string::npos)
+        << s.out;
+
+    const Profile live = readProfile(path("live/profile.json"));
+    expectSameMeasurements(live, readProfile(path("offline.json")), 0.001, "swapped roles vs calibrate");
+    ASSERT_EQ(run("calibrate " + path("live/recording.csv") + " --out " + path("again.json"), "again").status, 0);
+    expectSameMeasurements(live, readProfile(path("again.json")), 1e-9, "live vs its own recording");
+}
+
+TEST_F(XrCli, ABadRoleSwapListIsRefusedNamingIt) {
+    useSimulatorRuntime(dir / "validation.txt");
+    setenv("FITTED_AVATARS_SIM_SWAP", "left_hand:root:3", 1);
+    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    unsetenv("FITTED_AVATARS_SIM_SWAP");
+    EXPECT_NE(s.status, 0);
+    EXPECT_NE((s.out + s.err).find("FITTED_AVATARS_SIM_SWAP: 'left_hand:root:3'"), std::string::npos) << s.out << s.err;
 }
 
 TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {

@@ -1,6 +1,7 @@
 # The OpenXR program (hello_xr's split: no graphics API here) and the live runtime as a source
 # of calibration's frames. It talks to whatever runtime the Khronos loader finds.
 add_library(fa_xr STATIC
+  device_continuity.cpp
   xr_check.cpp
   xr_device_source.cpp
   xr_input.cpp

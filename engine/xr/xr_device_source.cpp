@@ -11,11 +11,12 @@ std::string deviceIdOfUserPath(const char* userPath) {
     return id;
 }
 
-DeviceSource::DeviceSource(Input& input) : input_(input) {
+DeviceSource::DeviceSource(Input& input, CalibrationLog say) : input_(input), say_(std::move(say)) {
     for (int s = 0; s < kDeviceSlotCount; ++s) {
         const DeviceKind kind = s == 0 ? DeviceKind::Hmd : s <= 2 ? DeviceKind::Controller : DeviceKind::Tracker;
         devices_.push_back({deviceIdOfUserPath(slotUserPath(static_cast<DeviceSlot>(s))), kind});
     }
+    continuity_.emplace(devices_);
 }
 
 std::optional<Frame> DeviceSource::frameAt(XrTime time) {
@@ -28,7 +29,8 @@ std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     if (frame.samples.empty()) return std::nullopt;
     if (!firstTime_) firstTime_ = time;
     frame.time = *secondsAt(time);
-    return frame;
+    // The runtime's slots are roles; a role handed to another device must not move the device.
+    return continuity_->follow(frame, say_);
 }
 
 std::optional<double> DeviceSource::secondsAt(XrTime time) const {

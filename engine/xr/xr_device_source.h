@@ -8,6 +8,8 @@
 #include <optional>
 #include <vector>
 
+#include "calibration_flow.h"
+#include "device_continuity.h"
 #include "recording.h"
 #include "xr_input.h"
 
@@ -19,9 +21,12 @@ std::string deviceIdOfUserPath(const char* userPath);
 
 class DeviceSource {
 public:
-    explicit DeviceSource(Input& input);
+    // `say` hears when the runtime hands a role to another device (device_continuity.h): the
+    // devices keep their ids, so the frames and the recording stay the physical devices'.
+    explicit DeviceSource(Input& input, CalibrationLog say = {});
 
-    // The six devices, in DeviceSlot order; Frame samples index into this.
+    // The six devices, named after the DeviceSlot each was first seen in; Frame samples index
+    // into this.
     const std::vector<RecordedDevice>& devices() const { return devices_; }
 
     // The devices at `time`. Frame::time is in seconds since the first frame this source
@@ -34,7 +39,9 @@ public:
 
 private:
     Input& input_;
+    CalibrationLog say_;
     std::vector<RecordedDevice> devices_;
+    std::optional<DeviceContinuity> continuity_;
     std::optional<XrTime> firstTime_;
 };
 

@@ -11,6 +11,7 @@ add_library(fitted-avatars-simulator SHARED
   sim_session.cpp
   sim_spaces.cpp
   sim_swapchain.cpp
+  sim_swaps.cpp
   sim_vulkan.cpp
 )
 # The runtime implements the API under its own names; the loader's prototypes stay out.

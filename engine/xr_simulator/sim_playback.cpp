@@ -117,6 +117,8 @@ std::string applyOutages(Playback& p, const std::vector<SimOutage>& outages) {
 Playback loadPlayback() {
     // Read first, so that a bad list fails before a long simulation.
     const std::vector<SimOutage> outages = simOutagesFromEnvironment();
+    const char* swapText = std::getenv("FITTED_AVATARS_SIM_SWAP");
+    const std::vector<SimRoleSwap> swaps = parseSimRoleSwaps(swapText ? swapText : "");
     Playback p;
     if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file) {
         p = makePlayback(readRecording(file));
@@ -126,6 +128,7 @@ Playback loadPlayback() {
         p = makePlayback(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording);
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
+    if (!swaps.empty()) p.roleRule += "; FITTED_AVATARS_SIM_SWAP: " + applyRoleSwaps(p, swaps);
     return p;
 }
 

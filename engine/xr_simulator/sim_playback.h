@@ -43,12 +43,22 @@ struct Playback {
 // FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (simulation_outages.h) the device in that
 // role is not tracked for SECONDS from START (seconds after the first frame). Throws
 // InputError for a bad file, a recording without one hmd, two controllers and three trackers,
-// or a bad dropout list.
+// or a bad dropout list; FITTED_AVATARS_SIM_SWAP (below) is applied last.
 Playback loadPlayback();
 
 // Takes the device of each outage's role out of the frames in its time span, as a device
 // that lost tracking (recording-v1.md: no row). Returns what it did, for the log.
 std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outages);
+
+// FITTED_AVATARS_SIM_SWAP=ROLE:ROLE:START[,...] (sim_swaps.cpp): from START (seconds after the
+// first frame) the two roles report each other's device, as a runtime that hands a role to
+// another device. Roles as FITTED_AVATARS_SIM_DROPOUT names them, two of one kind.
+struct SimRoleSwap {
+    int a = 0, b = 0;  // BodyPart indices (the SimRole order)
+    double start = 0;
+};
+std::vector<SimRoleSwap> parseSimRoleSwaps(const std::string& text);  // throws InputError
+std::string applyRoleSwaps(Playback& playback, const std::vector<SimRoleSwap>& swaps);
 
 // Roles from geometry (sim_playback.cpp says how). Exposed for the tests.
 Playback makePlayback(Recording recording);
