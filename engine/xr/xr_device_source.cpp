@@ -11,13 +11,21 @@ std::string deviceIdOfUserPath(const char* userPath) {
     return id;
 }
 
-DeviceSource::DeviceSource(Input& input, CalibrationLog say) : input_(input), say_(std::move(say)) {
+namespace {
+
+std::vector<RecordedDevice> slotDevices() {
+    std::vector<RecordedDevice> devices;
     for (int s = 0; s < kDeviceSlotCount; ++s) {
         const DeviceKind kind = s == 0 ? DeviceKind::Hmd : s <= 2 ? DeviceKind::Controller : DeviceKind::Tracker;
-        devices_.push_back({deviceIdOfUserPath(slotUserPath(static_cast<DeviceSlot>(s))), kind});
+        devices.push_back({deviceIdOfUserPath(slotUserPath(static_cast<DeviceSlot>(s))), kind});
     }
-    continuity_.emplace(devices_);
+    return devices;
 }
+
+}  // namespace
+
+DeviceSource::DeviceSource(Input& input, CalibrationLog say)
+    : input_(input), say_(std::move(say)), devices_(slotDevices()), continuity_(devices_) {}
 
 std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     const auto states = input_.read(time);
@@ -30,7 +38,7 @@ std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     if (!firstTime_) firstTime_ = time;
     frame.time = *secondsAt(time);
     // The runtime's slots are roles; a role handed to another device must not move the device.
-    return continuity_->follow(frame, say_);
+    return continuity_.follow(frame, say_);
 }
 
 std::optional<double> DeviceSource::secondsAt(XrTime time) const {

@@ -41,7 +41,7 @@ private:
     Input& input_;
     CalibrationLog say_;
     std::vector<RecordedDevice> devices_;
-    std::optional<DeviceContinuity> continuity_;
+    DeviceContinuity continuity_;  // after devices_, which it is made from
     std::optional<XrTime> firstTime_;
 };
 
