@@ -131,6 +131,29 @@ TEST(IdentifyTrackers, EveryBodyEveryYawAnywhereOnTheStageInAnyOrder) {
     EXPECT_EQ(cases, 4 * 12 * 4);
 }
 
+// Accessibility (PRIOR-ART.md, users' complaint 4): a user who cannot hold the arms level can
+// stand in an A-pose, arms 45 or only 30 degrees out from the sides. Step 1 needs the hands
+// apart sideways, not level: the same bodies, every facing, identify the same.
+TEST(IdentifyTrackers, AnAPoseIdentifiesAsATPoseDoes) {
+    Rng rng(7);
+    for (double outDeg : {45.0, 30.0})
+        for (double h : {1.2, 1.75, 2.1}) {
+            Body body = proportionalBody("A-pose", h);
+            // Shoulders 0.11 h from the midline, the grip 0.34 h from the shoulder.
+            const double right = 0.11 * h + 0.34 * h * std::sin(outDeg * kRadians);
+            const double up = 0.818 * h - 0.34 * h * std::cos(outDeg * kRadians);
+            body.leftHand = {-right, up, 0.05};
+            body.rightHand = {right, up, 0.05};
+            for (int yaw = 0; yaw < 360; yaw += 45) {
+                SCOPED_TRACE(caseName(body, yaw, Vec3(0.5, 0, -1)) + ", arms " + std::to_string(outDeg) + " deg out");
+                const TPose t = makeTPose(body, yaw, Vec3(0.5, 0, -1), rng);
+                const TrackerIdentification id = identifyTrackers(t.devices);
+                for (int part = 0; part < kBodyPartCount; ++part)
+                    EXPECT_EQ(id.device[part], t.truth[part]) << bodyPartName(static_cast<BodyPart>(part));
+            }
+        }
+}
+
 // The symmetric bodies' plane faces exactly where the user does.
 TEST(IdentifyTrackers, SymmetricBodyFrameIsTheFacingDirection) {
     Rng rng(5);
