@@ -94,6 +94,18 @@ bool unitQuaternion(const XrQuaternionf& q) {
     return std::abs(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w - 1.0f) < 1e-2f;
 }
 
+// The part of a swapchain image a layer's view shows (XrSwapchainSubImage, §10.5.3): a
+// rectangle of positive size inside the image, and one of its array layers.
+XrResult checkImageRegion(const Swapchain& chain, const XrSwapchainSubImage& sub) {
+    const XrRect2Di& r = sub.imageRect;
+    if (r.offset.x < 0 || r.offset.y < 0 || r.extent.width <= 0 || r.extent.height <= 0 ||
+        static_cast<int64_t>(r.offset.x) + r.extent.width > chain.info.width ||
+        static_cast<int64_t>(r.offset.y) + r.extent.height > chain.info.height)
+        return XR_ERROR_SWAPCHAIN_RECT_INVALID;
+    if (sub.imageArrayIndex >= chain.info.arraySize) return XR_ERROR_VALIDATION_FAILURE;
+    return XR_SUCCESS;
+}
+
 // A projection view's depth image (XR_KHR_composition_layer_depth, §12.8): a released image of
 // a depth swapchain of this session, within it, and a depth range a compositor can use to
 // reproject (0 <= minDepth < maxDepth <= 1; nearZ and farZ positive and apart, farZ may be
@@ -104,12 +116,7 @@ XrResult checkDepth(const Session& s, const XrCompositionLayerDepthInfoKHR& dept
     if (!chain || chain->session != &s) return XR_ERROR_HANDLE_INVALID;
     if (!(chain->info.usageFlags & XR_SWAPCHAIN_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)) return XR_ERROR_LAYER_INVALID;
     if (chain->lastReleased < 0) return XR_ERROR_LAYER_INVALID;
-    const XrRect2Di& r = depth.subImage.imageRect;
-    if (r.offset.x < 0 || r.offset.y < 0 || r.extent.width <= 0 || r.extent.height <= 0 ||
-        static_cast<int64_t>(r.offset.x) + r.extent.width > chain->info.width ||
-        static_cast<int64_t>(r.offset.y) + r.extent.height > chain->info.height)
-        return XR_ERROR_SWAPCHAIN_RECT_INVALID;
-    if (depth.subImage.imageArrayIndex >= chain->info.arraySize) return XR_ERROR_VALIDATION_FAILURE;
+    if (const XrResult r = checkImageRegion(*chain, depth.subImage); XR_FAILED(r)) return r;
     if (!(depth.minDepth >= 0.0f && depth.minDepth < depth.maxDepth && depth.maxDepth <= 1.0f))
         return XR_ERROR_VALIDATION_FAILURE;
     const bool nearOk = std::isfinite(depth.nearZ) && depth.nearZ > 0.0f;
@@ -131,12 +138,7 @@ XrResult checkProjection(Session& s, const XrCompositionLayerProjection& layer) 
         if (!chain->colour()) return XR_ERROR_LAYER_INVALID;
         // The image shown is the last released one; the application must have released one.
         if (chain->lastReleased < 0) return XR_ERROR_LAYER_INVALID;
-        const XrRect2Di& r = view.subImage.imageRect;
-        if (r.offset.x < 0 || r.offset.y < 0 || r.extent.width <= 0 || r.extent.height <= 0 ||
-            static_cast<int64_t>(r.offset.x) + r.extent.width > chain->info.width ||
-            static_cast<int64_t>(r.offset.y) + r.extent.height > chain->info.height)
-            return XR_ERROR_SWAPCHAIN_RECT_INVALID;
-        if (view.subImage.imageArrayIndex >= chain->info.arraySize) return XR_ERROR_VALIDATION_FAILURE;
+        if (const XrResult r = checkImageRegion(*chain, view.subImage); XR_FAILED(r)) return r;
         if (!unitQuaternion(view.pose.orientation)) return XR_ERROR_POSE_INVALID;
         const XrFovf& f = view.fov;
         if (!(f.angleLeft < f.angleRight && f.angleDown < f.angleUp)) return XR_ERROR_VALIDATION_FAILURE;
@@ -147,8 +149,9 @@ XrResult checkProjection(Session& s, const XrCompositionLayerProjection& layer) 
                 if (const XrResult r = checkDepth(s, depth); XR_FAILED(r)) return r;
                 // As big as the colour image, so that each pixel has its depth (a compositor that
                 // reprojects needs that; this one insists).
-                if (depth.subImage.imageRect.extent.width != r.extent.width ||
-                    depth.subImage.imageRect.extent.height != r.extent.height)
+                const XrExtent2Di& colour = view.subImage.imageRect.extent;
+                if (depth.subImage.imageRect.extent.width != colour.width ||
+                    depth.subImage.imageRect.extent.height != colour.height)
                     return XR_ERROR_SWAPCHAIN_RECT_INVALID;
                 ++s.depthViews;
             }
