@@ -88,6 +88,22 @@ std::vector<ExtensionOffer> offeredExtensions() {
     return offers;
 }
 
+// The enumerant's name as the headers spell it (XR_LIST_ENUM_*), or null for a value they do
+// not list: one switch per enum, from one case macro.
+#define FA_XRSIM_NAME_CASE(n, v) \
+    case n: return #n;
+const char* enumName(XrResult value) {
+    switch (value) {
+        XR_LIST_ENUM_XrResult(FA_XRSIM_NAME_CASE) default: return nullptr;
+    }
+}
+const char* enumName(XrStructureType value) {
+    switch (value) {
+        XR_LIST_ENUM_XrStructureType(FA_XRSIM_NAME_CASE) default: return nullptr;
+    }
+}
+#undef FA_XRSIM_NAME_CASE
+
 }  // namespace
 
 XrResult XRAPI_CALL xrEnumerateInstanceExtensionProperties(const char* layerName, uint32_t capacity, uint32_t* count,
@@ -201,30 +217,14 @@ XrResult XRAPI_CALL xrGetInstanceProperties(XrInstance handle, XrInstancePropert
 }
 
 XrResult XRAPI_CALL xrResultToString(XrInstance, XrResult value, char buffer[XR_MAX_RESULT_STRING_SIZE]) {
-    const char* name = nullptr;
-    switch (value) {
-#define FA_XRSIM_RESULT(n, v) \
-    case n: name = #n; break;
-        XR_LIST_ENUM_XrResult(FA_XRSIM_RESULT)
-#undef FA_XRSIM_RESULT
-        default: break;
-    }
-    if (name) std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
+    if (const char* name = enumName(value)) std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "%s", name);
     else std::snprintf(buffer, XR_MAX_RESULT_STRING_SIZE, "XR_%s_%d", value < 0 ? "UNKNOWN_FAILURE" : "UNKNOWN_SUCCESS",
                        static_cast<int>(value));
     return XR_SUCCESS;
 }
 
 XrResult XRAPI_CALL xrStructureTypeToString(XrInstance, XrStructureType value, char buffer[XR_MAX_STRUCTURE_NAME_SIZE]) {
-    const char* name = nullptr;
-    switch (value) {
-#define FA_XRSIM_TYPE(n, v) \
-    case n: name = #n; break;
-        XR_LIST_ENUM_XrStructureType(FA_XRSIM_TYPE)
-#undef FA_XRSIM_TYPE
-        default: break;
-    }
-    if (name) std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
+    if (const char* name = enumName(value)) std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "%s", name);
     else std::snprintf(buffer, XR_MAX_STRUCTURE_NAME_SIZE, "XR_UNKNOWN_STRUCTURE_TYPE_%d", static_cast<int>(value));
     return XR_SUCCESS;
 }
