@@ -54,6 +54,18 @@ bool playedToTheEnd(const Session& s) {
 
 Session* findSession(XrSession handle) { return runtime().sessions.find(handle); }
 
+// What ending or asking to end a session needs first: a live handle (else HANDLE_INVALID)
+// whose session was begun and not yet ended (else SESSION_NOT_RUNNING); `act` then runs on it
+// under the runtime's lock.
+template <typename Act>
+XrResult onRunningSession(XrSession handle, Act act) {
+    std::lock_guard guard(runtime().lock);
+    Session* s = findSession(handle);
+    if (!s) return XR_ERROR_HANDLE_INVALID;
+    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
+    return act(*s);
+}
+
 }  // namespace
 
 void Session::setState(XrSessionState next, XrTime time) {
@@ -156,28 +168,24 @@ XrResult XRAPI_CALL xrBeginSession(XrSession handle, const XrSessionBeginInfo* i
 }
 
 XrResult XRAPI_CALL xrEndSession(XrSession handle) {
-    std::lock_guard guard(runtime().lock);
-    Session* s = findSession(handle);
-    if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
-    if (s->state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
-    s->running = false;
-    s->waited = s->begun = false;
-    s->setState(XR_SESSION_STATE_IDLE, s->lastPredicted);
-    // Stopping is only ever the end here: the recording is over or the application asked.
-    s->setState(XR_SESSION_STATE_EXITING, s->lastPredicted);
-    return XR_SUCCESS;
+    return onRunningSession(handle, [](Session& s) {
+        if (s.state != XR_SESSION_STATE_STOPPING) return XR_ERROR_SESSION_NOT_STOPPING;
+        s.running = false;
+        s.waited = s.begun = false;
+        s.setState(XR_SESSION_STATE_IDLE, s.lastPredicted);
+        // Stopping is only ever the end here: the recording is over or the application asked.
+        s.setState(XR_SESSION_STATE_EXITING, s.lastPredicted);
+        return XR_SUCCESS;
+    });
 }
 
 XrResult XRAPI_CALL xrRequestExitSession(XrSession handle) {
-    std::lock_guard guard(runtime().lock);
-    Session* s = findSession(handle);
-    if (!s) return XR_ERROR_HANDLE_INVALID;
-    if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
-    s->exitRequested = true;
-    s->endQueued = true;
-    stop(*s, s->lastPredicted);
-    return XR_SUCCESS;
+    return onRunningSession(handle, [](Session& s) {
+        s.exitRequested = true;
+        s.endQueued = true;
+        stop(s, s.lastPredicted);
+        return XR_SUCCESS;
+    });
 }
 
 XrResult XRAPI_CALL xrWaitFrame(XrSession handle, const XrFrameWaitInfo* info, XrFrameState* state) {
