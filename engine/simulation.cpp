@@ -90,6 +90,27 @@ std::optional<DeviceSample> sampleOrDropout(int device, int part, const std::pai
     return DeviceSample{device, withNoise(pose.first, rng, o), pose.second};
 }
 
+// Each body part's device at one instant, in BodyPart order, with whether its trigger is held
+// (only the controllers have one): what sampleOrDropout takes, for `simulate` and the stream.
+PerBodyPart<std::pair<Pose, bool>> devicePoses(const SimDevices& devices, const SimBodyState& state) {
+    return {{
+        {devices.hmd, false},
+        {devices.controller[0], state.trigger[0]},
+        {devices.controller[1], state.trigger[1]},
+        {devices.root, false},
+        {devices.foot[0], false},
+        {devices.foot[1], false},
+    }};
+}
+
+// The side (0 left, 1 right) of the controller held in this body part, or -1 for a part with no
+// trigger.
+int triggerSide(int part) {
+    if (part == index(BodyPart::LeftHand)) return 0;
+    if (part == index(BodyPart::RightHand)) return 1;
+    return -1;
+}
+
 }  // namespace
 
 SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o)
@@ -143,14 +164,7 @@ Frame SimulatedDeviceStream::frame(double t, const SimBodyState& state, SimJoint
             lastTrigger_[side] = state.trigger[side];
             lastEdge_[side] = t;
         }
-    const PerBodyPart<std::pair<Pose, bool>> poses = {{
-        {devices.hmd, false},
-        {devices.controller[0], state.trigger[0]},
-        {devices.controller[1], state.trigger[1]},
-        {devices.root, false},
-        {devices.foot[0], false},
-        {devices.foot[1], false},
-    }};
+    const PerBodyPart<std::pair<Pose, bool>> poses = devicePoses(devices, state);
     Frame frame;
     frame.time = t;
     for (int i = 0; i < kBodyPartCount; ++i) {
@@ -158,9 +172,8 @@ Frame SimulatedDeviceStream::frame(double t, const SimBodyState& state, SimJoint
         // The random dropouts as `simulate` makes them (sampleOrDropout), kept off a held trigger
         // and the moments around its edges (the future is unknown here, so while held and for
         // 0.3 s after).
-        const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
-        const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
-        const bool nearEdge = isHand && (state.trigger[side] || t - lastEdge_[side] < 0.3);
+        const int side = triggerSide(part);
+        const bool nearEdge = side >= 0 && (state.trigger[side] || t - lastEdge_[side] < 0.3);
         if (auto sample = sampleOrDropout(deviceOfPart_[part], part, poses[part], t, nearEdge, dropping_[part], rng_, options_))
             frame.samples.push_back(*sample);
     }
@@ -246,23 +259,15 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
             fillTruth(sim.calibration, body, t, joints, devices);
         }
 
-        const PerBodyPart<std::pair<Pose, bool>> poses = {{
-            {devices.hmd, false},
-            {devices.controller[0], state.trigger[0]},
-            {devices.controller[1], state.trigger[1]},
-            {devices.root, false},
-            {devices.foot[0], false},
-            {devices.foot[1], false},
-        }};
+        const PerBodyPart<std::pair<Pose, bool>> poses = devicePoses(devices, state);
         Frame frame;
         frame.time = t;
         for (int i = 0; i < kBodyPartCount; ++i) {
             const int part = rowOrder[i];
             // Tracking drops out now and then, but not around a trigger edge: a press right
             // after a dropout would not count (session-flow.md), and a person presses again.
-            const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
-            const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
-            const bool nearEdge = isHand && nearTriggerEdge(side, t);
+            const int side = triggerSide(part);
+            const bool nearEdge = side >= 0 && nearTriggerEdge(side, t);
             if (auto sample = sampleOrDropout(deviceOfPart[part], part, poses[part], t, nearEdge, dropping[part], rng, o))
                 frame.samples.push_back(*sample);
         }
