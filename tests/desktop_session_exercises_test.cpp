@@ -26,6 +26,16 @@ const Calibrated& calibrated() {
     return c;
 }
 
+// The parts of a plan each test chooses: seconds of free movement before the mirror, then the
+// touch prompts and the basketball rounds; the rest as ExercisePlan has it.
+ExercisePlan planOf(double freeSeconds, int touchPrompts, int balls) {
+    ExercisePlan plan;
+    plan.freeSeconds = freeSeconds;
+    plan.touchPrompts = touchPrompts;
+    plan.balls = balls;
+    return plan;
+}
+
 EmbodimentExercises run(const ExercisePlan& plan, double maxSeconds) {
     const Calibrated& c = calibrated();
     EmbodimentExercises e(c.options, c.result, c.avatar, "SA_male", plan);
@@ -34,10 +44,7 @@ EmbodimentExercises run(const ExercisePlan& plan, double maxSeconds) {
 }
 
 TEST(EmbodimentExercises, SimulatedUserMeetsEveryTouchPromptOnTheAvatar) {
-    ExercisePlan plan;
-    plan.freeSeconds = 3;
-    plan.touchPrompts = int(touchPrompts().size());  // every prompt there is, each hand
-    plan.balls = 0;
+    ExercisePlan plan = planOf(3, int(touchPrompts().size()), 0);  // every prompt there is, each hand
     const EmbodimentExercises e = run(plan, 400);
     ASSERT_EQ(e.phase(), ExercisePhase::Done);
     ASSERT_EQ(int(e.touchOutcomes().size()), plan.touchPrompts);
@@ -52,11 +59,8 @@ TEST(EmbodimentExercises, SimulatedUserMeetsEveryTouchPromptOnTheAvatar) {
 }
 
 TEST(EmbodimentExercises, UserWhoIgnoresThePromptsMeetsNone) {
-    ExercisePlan plan;
-    plan.freeSeconds = 1;
-    plan.touchPrompts = 3;
+    ExercisePlan plan = planOf(1, 3, 0);
     plan.touchGiveUpSeconds = 5;
-    plan.balls = 0;
     plan.simulatedUserAnswers = false;
     const EmbodimentExercises e = run(plan, 60);
     ASSERT_EQ(e.touchOutcomes().size(), 3u);
@@ -65,10 +69,7 @@ TEST(EmbodimentExercises, UserWhoIgnoresThePromptsMeetsNone) {
 }
 
 TEST(EmbodimentExercises, SimulatedUserPlaysBasketballWithEachBallsHand) {
-    ExercisePlan plan;
-    plan.freeSeconds = 1;
-    plan.touchPrompts = 0;
-    plan.balls = 6;
+    ExercisePlan plan = planOf(1, 0, 6);
     const EmbodimentExercises e = run(plan, 400);
     ASSERT_EQ(e.phase(), ExercisePhase::Done);
     EXPECT_EQ(e.game().score(), 6);
@@ -79,10 +80,7 @@ TEST(EmbodimentExercises, SimulatedUserPlaysBasketballWithEachBallsHand) {
 }
 
 TEST(EmbodimentExercises, UserWhoDoesNotPlayScoresNothing) {
-    ExercisePlan plan;
-    plan.freeSeconds = 0;
-    plan.touchPrompts = 0;
-    plan.balls = 2;
+    ExercisePlan plan = planOf(0, 0, 2);
     plan.ballGiveUpSeconds = 6;
     plan.simulatedUserAnswers = false;
     plan.questionnaire = false;
@@ -92,13 +90,7 @@ TEST(EmbodimentExercises, UserWhoDoesNotPlayScoresNothing) {
     EXPECT_EQ(e.ballsPlayed(), 0);
 }
 
-ExercisePlan questionnaireOnly() {
-    ExercisePlan plan;
-    plan.freeSeconds = 2;
-    plan.touchPrompts = 0;
-    plan.balls = 0;
-    return plan;
-}
+ExercisePlan questionnaireOnly() { return planOf(2, 0, 0); }
 
 TEST(EmbodimentExercises, SimulatedUserAnswersAsTheStudyModelsIt) {
     const EmbodimentExercises e = run(questionnaireOnly(), 60);
