@@ -17,20 +17,12 @@ namespace {
 using namespace gpu_test;
 using testing_support::kRadians;
 
-const Vec3 kEye(0.2, 1.4, 3.0);
-const double kFov = 50.0 * kRadians;
-
-Camera frontCamera() { return lookAtCamera(kEye, {0, 1.2, 0}, kFov, double(kW) / kH); }
-
-// Metres a pixel spans at `distance` from this camera.
-double pixelAt(double distance) { return 2.0 * distance * std::tan(kFov / 2) / kH; }
+const FrontView kFront{{0.2, 1.4, 3.0}, {0, 1.2, 0}, 50.0 * kRadians};
 
 // How far from `centre` the ray through pixel (x, y)'s middle passes, metres.
 double rayDistance(const Camera& camera, int x, int y, const Vec3& centre) {
-    const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
-    const glm::dvec2 ndc(2.0 * (x + 0.5) / kW - 1.0, 2.0 * (y + 0.5) / kH - 1.0);
-    const glm::dvec4 n = inverse * glm::dvec4(ndc, 0.0, 1.0), f = inverse * glm::dvec4(ndc, 1.0, 1.0);
-    const Vec3 from = Vec3(n) / n.w, dir = glm::normalize(Vec3(f) / f.w - from);
+    Vec3 from, dir;
+    pixelRay(camera, x, y, from, dir);
     return glm::length(glm::cross(centre - from, dir));
 }
 
@@ -41,7 +33,8 @@ const FittedSphere kSphere{{0.1, 1.3, 0.0}, 0.5, {0.2, 0.4, 0.9}, false};
 // The shell's silhouette, with room for its polygons (16 rings: a sagitta of 1 - cos(11.25°)
 // of the radius) and 2.5 pixels of rasterisation and multisampling at its edge.
 double silhouetteMargin(const FittedSphere& s) {
-    return s.radius * (1 - std::cos(3.14159265358979 / 16)) + 2.5 * pixelAt(glm::length(kEye - s.centre));
+    return s.radius * (1 - std::cos(3.14159265358979 / 16)) +
+           2.5 * kFront.pixelAt(glm::length(kFront.eye - s.centre));
 }
 
 // Pixels that differ must lie within `reach` pixels of one of `at`; returns how many differ.
@@ -81,7 +74,7 @@ class RenderCapture : public GpuSuite {};
 
 TEST_F(RenderCapture, TheSphereTintsExactlyItsSilhouetteAndItsCentreIsMarked) {
     RenderScene scene;  // the room only
-    const Camera camera = frontCamera();
+    const Camera camera = kFront.camera();
     const RgbaImage without = renderer_->render(scene, camera);
     scene.fittedSpheres = {kSphere};
     const RgbaImage with = renderer_->render(scene, camera);
@@ -117,7 +110,7 @@ TEST_F(RenderCapture, TheSphereTintsExactlyItsSilhouetteAndItsCentreIsMarked) {
 
 TEST_F(RenderCapture, EveryPointIsDrawnWhereItProjectsAndNothingElseChanges) {
     RenderScene scene;
-    const Camera camera = frontCamera();
+    const Camera camera = kFront.camera();
     const RgbaImage without = renderer_->render(scene, camera);
     scene.capturedPoints = {ring()};
     const RgbaImage with = renderer_->render(scene, camera);
@@ -133,7 +126,7 @@ TEST_F(RenderCapture, EveryPointIsDrawnWhereItProjectsAndNothingElseChanges) {
 
 TEST_F(RenderCapture, RemovingThePointsOrTheSphereChangesOnlyTheirPixels) {
     RenderScene scene;
-    const Camera camera = frontCamera();
+    const Camera camera = kFront.camera();
     scene.capturedPoints = {ring()};
     scene.fittedSpheres = {kSphere};
     const RgbaImage both = renderer_->render(scene, camera);
@@ -246,7 +239,7 @@ TEST_F(RenderCapture, FromAboveTheSpheresAndPointsShowAndTheDeviceMarkersStayOnT
 
 TEST_F(RenderCapture, ASphereWithoutARadiusOrTooManyPointsIsRefusedAndDrawingGoesOn) {
     RenderScene scene;
-    const Camera camera = frontCamera();
+    const Camera camera = kFront.camera();
     for (double r : {0.0, -0.3, double(NAN), double(INFINITY)}) {
         scene.fittedSpheres = {{{0, 1, 0}, r, {1, 1, 1}, false}};
         EXPECT_THROW(renderer_->render(scene, camera), std::invalid_argument) << r;

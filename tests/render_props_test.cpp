@@ -17,20 +17,7 @@ namespace {
 using namespace gpu_test;
 using testing_support::kRadians;
 
-const Vec3 kEye(0.2, 1.6, 2.5);
-const double kFov = 50.0 * kRadians;
-
-Camera frontCamera() { return lookAtCamera(kEye, {0, 1.1, 0}, kFov, double(kW) / kH); }
-double pixelAt(double distance) { return 2.0 * distance * std::tan(kFov / 2) / kH; }
-
-// The ray through pixel (x, y)'s middle.
-void pixelRay(const Camera& camera, int x, int y, Vec3& out_from, Vec3& out_direction) {
-    const glm::dmat4 inverse = glm::inverse(camera.viewProjection());
-    const glm::dvec2 ndc(2.0 * (x + 0.5) / kW - 1.0, 2.0 * (y + 0.5) / kH - 1.0);
-    const glm::dvec4 n = inverse * glm::dvec4(ndc, 0.0, 1.0), f = inverse * glm::dvec4(ndc, 1.0, 1.0);
-    out_from = Vec3(n) / n.w;
-    out_direction = glm::normalize(Vec3(f) / f.w - out_from);
-}
+const FrontView kFront{{0.2, 1.6, 2.5}, {0, 1.1, 0}, 50.0 * kRadians};
 
 // The least distance from the ray to the ring's centre circle (sampled finely along the ray).
 double rayToCircle(const Vec3& from, const Vec3& dir, const Ring& r) {
@@ -50,12 +37,13 @@ class RenderProps : public GpuSuite {};
 
 TEST_F(RenderProps, TheBallCoversExactlyItsSilhouetteInItsColour) {
     RenderScene scene;
-    const Camera camera = frontCamera();
+    const Camera camera = kFront.camera();
     const RgbaImage without = renderer_->render(scene, camera);
     scene.spheres = {kBall};
     const RgbaImage with = renderer_->render(scene, camera);
     // 12 rings: a sagitta of 1 - cos(7.5°) of the radius, and 2.5 pixels of rasterisation.
-    const double margin = kBall.radius * (1 - std::cos(3.14159265358979 / 12)) + 2.5 * pixelAt(glm::length(kEye - kBall.centre));
+    const double margin = kBall.radius * (1 - std::cos(3.14159265358979 / 12)) +
+                          2.5 * kFront.pixelAt(glm::length(kFront.eye - kBall.centre));
     size_t inside = 0, insideRed = 0, outsideChanged = 0;
     for (int y = 0; y < int(kH); ++y)
         for (int x = 0; x < int(kW); ++x) {
@@ -77,11 +65,11 @@ TEST_F(RenderProps, TheBallCoversExactlyItsSilhouetteInItsColour) {
 
 TEST_F(RenderProps, TheRimChangesOnlyTheTorusAndShowsAllRound) {
     RenderScene scene;
-    const Camera camera = frontCamera();  // from above the rim's height: an ellipse
+    const Camera camera = kFront.camera();  // from above the rim's height: an ellipse
     const RgbaImage without = renderer_->render(scene, camera);
     scene.rings = {kRim};
     const RgbaImage with = renderer_->render(scene, camera);
-    const double margin = kRim.tube + 2.5 * pixelAt(glm::length(kEye - kRim.centre));
+    const double margin = kRim.tube + 2.5 * kFront.pixelAt(glm::length(kFront.eye - kRim.centre));
     size_t stray = 0, changed = 0;
     for (int y = 0; y < int(kH); ++y)
         for (int x = 0; x < int(kW); ++x) {
@@ -96,7 +84,7 @@ TEST_F(RenderProps, TheRimChangesOnlyTheTorusAndShowsAllRound) {
     for (int k = 0; k < 12; ++k) {
         const double a = k * 30.0 * kRadians;
         const Vec3 middle = kRim.centre + kRim.radius * Vec3(std::cos(a), 0, std::sin(a));
-        const glm::dvec3 px = projectToPixel(camera, middle + kRim.tube * glm::normalize(kEye - middle), kW, kH);
+        const glm::dvec3 px = projectToPixel(camera, middle + kRim.tube * glm::normalize(kFront.eye - middle), kW, kH);
         ASSERT_TRUE(onPicture(px));
         EXPECT_GT(difference(with, without, int(px.x), int(px.y)), kDiffers) << k * 30 << " degrees";
     }
@@ -141,7 +129,7 @@ TEST_F(RenderProps, SeenInTheMirrorAtTheirReflectionsAndFromAbove) {
 
 TEST_F(RenderProps, BadPropsAreRefusedByName) {
     RenderScene scene;
-    const Camera camera = frontCamera();
+    const Camera camera = kFront.camera();
     scene.spheres = {{{0, 1, 0}, 0.0, {1, 0, 0}}};
     try {
         renderer_->render(scene, camera);
