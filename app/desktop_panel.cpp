@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "panel_window.h"
 #include "scene.h"
 
 namespace fa {
@@ -22,14 +23,8 @@ ImVec4 colourOf(BodyPart role) {
 
 GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
     GuideInput input;
-    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(panelWidth, windowHeight), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.82f);
-    ImGui::Begin("fitted-avatars", nullptr,
-                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoTitleBar);
     // Large text: the user reads it from where they stand (issue 7), not from a desk.
-    ImGui::SetWindowFontScale(1.6f);
+    beginFixedPanel("fitted-avatars", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), 0.82f, 1.6f);
     ImGui::TextWrapped("%s", s.title.c_str());
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();
@@ -107,13 +102,7 @@ ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std:
                                const std::string& error, std::optional<double> secondsLeft, char* path,
                                size_t pathSize, float panelWidth, float windowHeight) {
     ChooserInput input;
-    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(panelWidth, windowHeight), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.82f);
-    ImGui::Begin("choose an avatar", nullptr,
-                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoTitleBar);
-    ImGui::SetWindowFontScale(1.6f);
+    beginFixedPanel("choose an avatar", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), 0.82f, 1.6f);
     ImGui::TextWrapped("Choose your avatar");
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();

@@ -2,17 +2,13 @@
 
 #include <imgui.h>
 
+#include "panel_window.h"
+
 namespace fa {
 
 QuestionnaireInput drawQuestionnaire(const QuestionnaireView& view, float x, float y, float width, float height) {
     QuestionnaireInput input;
-    ImGui::SetNextWindowPos(ImVec2(x, y), ImGuiCond_Always);
-    ImGui::SetNextWindowSize(ImVec2(width, height), ImGuiCond_Always);
-    ImGui::SetNextWindowBgAlpha(0.9f);
-    ImGui::Begin("questionnaire", nullptr,
-                 ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                     ImGuiWindowFlags_NoTitleBar);
-    ImGui::SetWindowFontScale(1.3f);
+    beginFixedPanel("questionnaire", ImVec2(x, y), ImVec2(width, height), 0.9f, 1.3f);
     ImGui::TextWrapped("How did the avatar feel? 1: strongly disagree ... 7: strongly agree");
     ImGui::SetWindowFontScale(1.0f);
     ImGui::Separator();
