@@ -150,7 +150,7 @@ if(FA_BENCHMARKS)
   # runs it beside vkcube.
   # The session's own guide panel (desktop_panel.cpp is the executable's, not fa_app's).
   add_executable(full-frame-benchmark bench/full_frame_benchmark.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp)
-  target_link_libraries(full-frame-benchmark PRIVATE fa_app fa_render fa_engine fa_calibration fa::imgui)
+  target_link_libraries(full-frame-benchmark PRIVATE fa_app fa_render_ui fa_render fa_engine fa_calibration fa::imgui)
   target_compile_options(full-frame-benchmark PRIVATE -Wno-missing-field-initializers)
   add_executable(render-window bench/render_window.cpp)
   target_link_libraries(render-window PRIVATE fa_render_window fa_render fa_engine fa_calibration fa::glfw fa::imgui)

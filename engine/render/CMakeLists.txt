@@ -48,8 +48,14 @@ target_compile_options(fa_render PRIVATE -Wno-missing-field-initializers)
 
 # The window target (GLFW, Dear ImGui): a library of its own, so that headless programs and
 # tests never link a window system.
+# Dear ImGui's Vulkan backend set up in a render pass of ours: the window target's and the
+# full-frame benchmark's (which draws headless, without GLFW).
+add_library(fa_render_ui STATIC ui_backend.cpp)
+target_link_libraries(fa_render_ui PUBLIC fa_render PRIVATE fa::imgui)
+target_compile_options(fa_render_ui PRIVATE -Wno-missing-field-initializers)
+
 add_library(fa_render_window STATIC window_target.cpp)
-target_link_libraries(fa_render_window PUBLIC fa_render PRIVATE fa::glfw fa::imgui)
+target_link_libraries(fa_render_window PUBLIC fa_render PRIVATE fa_render_ui fa::glfw fa::imgui)
 target_compile_options(fa_render_window PRIVATE -Wno-missing-field-initializers)
 
 # The renderer as the OpenXR program's graphics plugin (XR_KHR_vulkan_enable2): a library of its

@@ -10,20 +10,10 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
 
+#include "ui_backend.h"
+
 namespace fa::render {
 namespace {
-
-// ImGui's backend reports its Vulkan failures here; it cannot throw through its own frames, so
-// the failure is remembered and thrown after the ImGui call returns.
-VkResult gUiFailure = VK_SUCCESS;
-void onUiResult(VkResult r) {
-    if (r != VK_SUCCESS && gUiFailure == VK_SUCCESS) gUiFailure = r;
-}
-void checkUi(const char* origin) {
-    const VkResult r = gUiFailure;
-    gUiFailure = VK_SUCCESS;
-    vkCheck(r, origin);
-}
 
 VkSurfaceFormatKHR chooseSurfaceFormat(VkPhysicalDevice pd, VkSurfaceKHR surface) {
     uint32_t n = 0;
@@ -95,36 +85,14 @@ Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& conte
         t->makeSwapchain({uint32_t(std::max(w, 1)), uint32_t(std::max(h, 1))});
 
         if (withUi) {
-            VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-            VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-            poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-            poolInfo.maxSets = 16;
-            poolInfo.poolSizeCount = 1;
-            poolInfo.pPoolSizes = &size;
-            vkCheck(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &t->uiPool_), "vkCreateDescriptorPool");
             IMGUI_CHECKVERSION();
             ImGui::CreateContext();
             ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
             ImGui::StyleColorsDark();
             t->ui_ = true;  // from here the destructor shuts ImGui down
             ImGui_ImplGlfw_InitForVulkan(window, true);
-            ImGui_ImplVulkan_InitInfo info{};
-            info.Instance = context.instance();
-            info.PhysicalDevice = context.physicalDevice();
-            info.Device = context.device();
-            info.QueueFamily = context.queueFamily();
-            info.Queue = context.queue();
-            info.DescriptorPool = t->uiPool_;
-            info.Subpass = 0;
-            info.MinImageCount = t->minImageCount_;
-            info.ImageCount = static_cast<uint32_t>(t->images_.size());
-            info.MSAASamples = samples;  // ImGui draws in the scene's subpass
-            info.CheckVkResultFn = onUiResult;
-            ImGui_ImplVulkan_Init(&info, t->renderPass_);
-            checkUi("ImGui_ImplVulkan_Init");
-            context.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-            ImGui_ImplVulkan_DestroyFontUploadObjects();
-            checkUi("ImGui_ImplVulkan_CreateFontsTexture");
+            t->uiBackend_ = UiBackend::start(context, {t->renderPass_, samples, t->minImageCount_,
+                                                       static_cast<uint32_t>(t->images_.size())});
         }
     } catch (const GpuError& e) {
         return Result::fail(e.what());
@@ -132,16 +100,17 @@ Built<std::unique_ptr<WindowTarget>> WindowTarget::build(const GpuContext& conte
     return Result::ok(std::move(t));
 }
 
+WindowTarget::WindowTarget(const GpuContext& context) : context_(context) {}
+
 WindowTarget::~WindowTarget() {
     const VkDevice d = context_.device();
     context_.waitIdle();
     if (ui_) {
         if (uiFrameOpen_) ImGui::EndFrame();
-        ImGui_ImplVulkan_Shutdown();
+        uiBackend_.reset();  // its pool with it
         ImGui_ImplGlfw_Shutdown();
         ImGui::DestroyContext();
     }
-    if (uiPool_) vkDestroyDescriptorPool(d, uiPool_, nullptr);
     destroySwapchain();
     if (cmd_) vkFreeCommandBuffers(d, context_.commandPool(), 1, &cmd_);
     if (frameDone_) vkDestroyFence(d, frameDone_, nullptr);
@@ -303,7 +272,7 @@ bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuf
     if (ui) ImGui_ImplVulkan_RenderDrawData(ui, cmd_);
     vkCmdEndRenderPass(cmd_);
     vkCheck(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
-    checkUi("ImGui_ImplVulkan_RenderDrawData");
+    checkUiResult("ImGui_ImplVulkan_RenderDrawData");
 
     const VkPipelineStageFlags wait = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};

@@ -20,6 +20,8 @@ struct ImDrawData;
 
 namespace fa::render {
 
+class UiBackend;
+
 // What GpuContextBuilder::presentTo needs, from GLFW (glfwInit must have succeeded).
 std::vector<std::string> windowInstanceExtensions();
 GpuContextBuilder::PresentSupport glfwPresentSupport();
@@ -60,7 +62,7 @@ public:
     VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
-    explicit WindowTarget(const GpuContext& context) : context_(context) {}
+    explicit WindowTarget(const GpuContext& context);  // in the .cpp, where UiBackend is whole
     void makeSwapchain(VkExtent2D wanted);
     void destroySwapchain();
 
@@ -82,7 +84,7 @@ private:
     VkSemaphore imageReady_ = VK_NULL_HANDLE;
     VkFence frameDone_ = VK_NULL_HANDLE;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    VkDescriptorPool uiPool_ = VK_NULL_HANDLE;
+    std::unique_ptr<UiBackend> uiBackend_;  // ImGui's Vulkan backend, with the UI
     bool ui_ = false, uiFrameOpen_ = false, stale_ = false;
     int swapchainsMade_ = 0;
 };

@@ -43,6 +43,7 @@
 #include "renderer.h"
 #include "simulation.h"
 #include "stage_scene.h"
+#include "ui_backend.h"
 
 using namespace fa;
 
@@ -53,12 +54,6 @@ double cpuMs() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
-}
-
-// ImGui's backend reports Vulkan failures through a callback it cannot throw through.
-VkResult gUiFailure = VK_SUCCESS;
-void onUiResult(VkResult r) {
-    if (r != VK_SUCCESS && gUiFailure == VK_SUCCESS) gUiFailure = r;
 }
 
 // A guide panel as full as the session's during step 2 (arm circles), so ImGui draws about as
@@ -179,14 +174,6 @@ int main(int argc, char** argv) {
         render::OffscreenTarget target(gpu, arena, width, height);
         render::Pipelines pipelines(gpu, target.renderPass(), VK_SAMPLE_COUNT_1_BIT);
 
-        VkDescriptorPool uiPool = VK_NULL_HANDLE;
-        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
-        VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-        poolInfo.maxSets = 4;
-        poolInfo.poolSizeCount = 1;
-        poolInfo.pPoolSizes = &size;
-        render::vkCheck(vkCreateDescriptorPool(gpu.device(), &poolInfo, nullptr, &uiPool), "vkCreateDescriptorPool");
         IMGUI_CHECKVERSION();
         ImGui::CreateContext();
         ImGuiIO& io = ImGui::GetIO();
@@ -194,21 +181,8 @@ int main(int argc, char** argv) {
         io.DisplaySize = ImVec2(float(width), float(height));
         io.DeltaTime = 1.0f / 60.0f;  // no platform backend: the size and clock are ours to give
         ImGui::StyleColorsDark();
-        ImGui_ImplVulkan_InitInfo info{};
-        info.Instance = gpu.instance();
-        info.PhysicalDevice = gpu.physicalDevice();
-        info.Device = gpu.device();
-        info.QueueFamily = gpu.queueFamily();
-        info.Queue = gpu.queue();
-        info.DescriptorPool = uiPool;
-        info.Subpass = 0;
-        info.MinImageCount = 2;  // its vertex buffers cycle over these; every frame is waited for
-        info.ImageCount = 2;
-        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
-        info.CheckVkResultFn = onUiResult;
-        ImGui_ImplVulkan_Init(&info, target.renderPass());
-        gpu.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
-        ImGui_ImplVulkan_DestroyFontUploadObjects();
+        // Every frame is waited for: two images for its vertex buffers to cycle over are plenty.
+        auto uiBackend = render::UiBackend::start(gpu, {target.renderPass(), VK_SAMPLE_COUNT_1_BIT, 2, 2});
 
         auto drawFrame = [&] {
             ImGui_ImplVulkan_NewFrame();
@@ -253,7 +227,7 @@ int main(int argc, char** argv) {
         };
         try {
             drawFrame();  // warm: pipelines compiled, memory touched
-            if (gUiFailure != VK_SUCCESS) render::vkCheck(gUiFailure, "ImGui_ImplVulkan");
+            render::checkUiResult("ImGui_ImplVulkan");
             std::vector<double> ms;
             const double cpuFirst = cpuMs();
             const auto first = std::chrono::steady_clock::now();
@@ -264,7 +238,7 @@ int main(int argc, char** argv) {
             }
             const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - first).count();
             const double cpu = cpuMs() - cpuFirst;
-            if (gUiFailure != VK_SUCCESS) render::vkCheck(gUiFailure, "ImGui_ImplVulkan_RenderDrawData");
+            render::checkUiResult("ImGui_ImplVulkan_RenderDrawData");
             std::sort(ms.begin(), ms.end());
             std::printf("full-frame-benchmark: %s, %ux%u, single-sampled, %d frames: mirror view, top-view screen "
                         "%ux%u, ImGui panel %u px; timed to the fence%s, not presented\n",
@@ -287,9 +261,8 @@ int main(int argc, char** argv) {
             status = 1;
         }
         gpu.waitIdle();
-        ImGui_ImplVulkan_Shutdown();
+        uiBackend.reset();
         ImGui::DestroyContext();
-        vkDestroyDescriptorPool(gpu.device(), uiPool, nullptr);
     }
     const int problems = gpu.validation().warningsAndErrors();
     if (problems) {
