@@ -18,6 +18,7 @@ target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
 
 add_executable(fitted-avatars
   arguments.cpp
+  desktop_chooser.cpp
   desktop_panel.cpp
   desktop_session.cpp
   desktop_session_state.cpp

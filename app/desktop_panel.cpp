@@ -98,16 +98,21 @@ GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHei
     return input;
 }
 
-ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std::string>& presets,
-                               const std::string& error, std::optional<double> secondsLeft, char* path,
-                               size_t pathSize, float panelWidth, float windowHeight) {
+ChooserInput drawAvatarChooser(const std::string& chosen, const std::string& building,
+                               const std::vector<std::string>& presets, const std::string& error,
+                               std::optional<double> secondsLeft, char* path, size_t pathSize, float panelWidth,
+                               float windowHeight) {
     ChooserInput input;
     beginFixedPanel("choose an avatar", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), 0.82f, 1.6f);
     ImGui::TextWrapped("Choose your avatar");
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();
     ImGui::TextWrapped("now: %s", chosen.c_str());
+    if (!building.empty())
+        ImGui::TextColored(ImVec4(1.0f, 0.9f, 0.55f, 1.0f), "building the avatar %s...", building.c_str());
     ImGui::SetWindowFontScale(1.0f);
+    // One build at a time; Start waits for it, so the session starts on the avatar shown.
+    ImGui::BeginDisabled(!building.empty());
     for (const std::string& p : presets)
         if (ImGui::RadioButton(p.c_str(), p == chosen)) input.choose = p;
     ImGui::Spacing();
@@ -119,6 +124,7 @@ ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std:
     ImGui::SetWindowFontScale(1.3f);
     input.start = ImGui::Button("Start", ImVec2(-1, 0));
     ImGui::SetWindowFontScale(1.0f);
+    ImGui::EndDisabled();
     if (secondsLeft) ImGui::Text("starts by itself in %.0f s", std::ceil(*secondsLeft));
     ImGui::End();
     input.touched = input.touched || input.choose || input.start;

@@ -66,8 +66,10 @@ struct DeviceLabel {
 GuideInput drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
 // Before step 1, in the panel's place: the presets, a file's path (typed into `path`, a
 // buffer of `pathSize`), Start, and the seconds left before it starts by itself (none once
-// someone has touched it). `chosen` and `error` as AvatarChoice says them.
-ChooserInput drawAvatarChooser(const std::string& chosen, const std::vector<std::string>& presets,
+// someone has touched it). `chosen`, `building` and `error` as AvatarChoice says them: while an
+// avatar is building, the panel says so and nothing in it can be pressed.
+ChooserInput drawAvatarChooser(const std::string& chosen, const std::string& building,
+                               const std::vector<std::string>& presets,
                                const std::string& error, std::optional<double> secondsLeft, char* path,
                                size_t pathSize, float panelWidth, float windowHeight);
 void drawDeviceLabels(const std::vector<DeviceLabel>& labels);

@@ -14,8 +14,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "desktop_chooser.h"
 #include "desktop_panel.h"
-#include "desktop_session_choice.h"
 #include "desktop_session_state.h"
 #include "error.h"
 #include "profile_io.h"
@@ -129,9 +129,8 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
                         fast ? " (fast pace)" : "");
             std::fflush(stdout);
-            AvatarChoice choice(avatarName, avatar);
-            ChooserClock chooserClock{fast ? 3 * kFastSecondsPerFrame : 10.0};
-            std::array<char, 512> typedPath{};
+            AvatarChooserPanel chooser(avatarName, avatar, fast ? 3 * kFastSecondsPerFrame : 10.0);
+            const AvatarChoice& choice = chooser.choice();
             bool chosen = false;
             std::optional<Profile> previous;  // a step redone: the profile it is redone of
             auto session = std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
@@ -185,16 +184,13 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                 target.value()->beginUi();
                 std::optional<std::string> redo;
                 if (!chosen) {
-                    const ChooserInput in = drawAvatarChooser(choice.name(), AvatarChoice::presets(), choice.error(),
-                                                              chooserClock.left(clock), typedPath.data(),
-                                                              typedPath.size(), panel, float(fb.height));
-                    chooserClock.touched = chooserClock.touched || in.touched;
-                    if (in.choose && *in.choose != choice.name() && choice.choose(*in.choose)) {
+                    const AvatarChooserPanel::Outcome in = chooser.frame(clock, panel, float(fb.height));
+                    if (in.avatarChanged) {
                         mirror.value()->setAvatar(choice.avatar());
                         top.value()->setAvatar(choice.avatar());
                         session->setAvatar(choice.avatar(), choice.name());
                     }
-                    if (in.start || chooserClock.left(clock) == 0.0) {
+                    if (in.started) {
                         chosen = true;
                         startedAt = clock;
                         std::printf("avatar: %s\n", choice.name().c_str());
