@@ -181,6 +181,21 @@ if(FA_XVFB_RUN)
 else()
   add_test(NAME desktop_session_test COMMAND sh -c "echo 'desktop_session_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
 endif()
+# The desktop window's avatar chooser clicked through ImGui's input, in a real window under
+# xvfb-run (its panel and the chooser are the executable's sources, not fa_app's).
+add_executable(desktop_chooser_test desktop_chooser_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_chooser.cpp
+               ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp)
+target_include_directories(desktop_chooser_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(desktop_chooser_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
+                      fa::imgui GTest::gtest_main Threads::Threads)
+if(FA_XVFB_RUN)
+  add_test(NAME desktop_chooser_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:desktop_chooser_test>)
+  if(fa_vulkan_test_properties)
+    set_tests_properties(desktop_chooser_test ${fa_vulkan_test_properties})
+  endif()
+else()
+  add_test(NAME desktop_chooser_test COMMAND sh -c "echo 'desktop_chooser_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
+endif()
 # The headset session's spectator window: the real executable through the loader, under
 # xvfb-run like the desktop session.
 add_executable(xr_spectator_test xr_spectator_test.cpp)

@@ -191,10 +191,13 @@ void WindowTarget::makeSwapchain(VkExtent2D wanted) {
     ++swapchainsMade_;
 }
 
-void WindowTarget::beginUi() {
+void WindowTarget::beginUi() { beginUi(nullptr); }
+
+void WindowTarget::beginUi(const std::function<void(ImGuiIO&)>& input) {
     if (!ui_ || uiFrameOpen_) return;
     ImGui_ImplVulkan_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    if (input) input(ImGui::GetIO());  // after GLFW's backend has read the mouse, before ImGui does
     ImGui::NewFrame();
     uiFrameOpen_ = true;
 }

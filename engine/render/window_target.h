@@ -5,6 +5,7 @@
 // nothing until it comes back.
 //
 // The context must be built with presentTo(windowInstanceExtensions(), glfwPresentSupport()).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@
 
 struct GLFWwindow;
 struct ImDrawData;
+struct ImGuiIO;
 
 namespace fa::render {
 
@@ -39,6 +41,9 @@ public:
 
     // With the UI: starts ImGui's frame; the caller then adds its widgets before drawFrame.
     void beginUi();
+    // The same, with the mouse and keys GLFW gave ImGui replaced by `input` before the frame
+    // starts: a test's clicks, through the same ImGui input a person's go through.
+    void beginUi(const std::function<void(ImGuiIO&)>& input);
     // One frame: the scene from the camera, then the UI. framebuffer: the window's framebuffer
     // size now (glfwGetFramebufferSize); zero in either means minimised, and nothing is drawn.
     // Returns whether a frame was presented. Throws GpuError.
