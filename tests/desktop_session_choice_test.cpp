@@ -3,8 +3,10 @@
 // stops once someone touches it; the steps the window offers to redo, as --redo names them.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "avatar_source.h"
 #include "desktop_session_choice.h"
@@ -52,6 +54,29 @@ TEST_F(AvatarChooser, APresetIsLoadedAndABadFileIsNamedWithTheChoiceKept) {
     EXPECT_TRUE(choice.choose("SA_male"));  // and a good choice clears the error
     EXPECT_EQ(choice.name(), "SA_male");
     EXPECT_TRUE(choice.error().empty());
+}
+
+TEST_F(AvatarChooser, ABuildOffTheThreadEndsInTheAvatarOrItsFailureOneAtATime) {
+    AvatarChoice choice("SA_male", Avatar{});
+    EXPECT_FALSE(choice.finishBuild());  // nothing building
+    const std::string missing = path("gone.glb");
+    ASSERT_TRUE(choice.startBuild(missing));
+    EXPECT_EQ(choice.building(), missing);
+    // One at a time: refused until the first is taken, however soon it ended.
+    EXPECT_FALSE(choice.startBuild("SA_female"));
+    EXPECT_NE(choice.error().find("still building"), std::string::npos) << choice.error();
+    EXPECT_EQ(choice.building(), missing);
+    bool ended = false;
+    for (int i = 0; i < 10000 && !choice.building().empty(); ++i) {  // polled, as the window does
+        ended = choice.finishBuild() || ended;
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_TRUE(choice.building().empty());
+    EXPECT_FALSE(ended);  // a failure: the old choice stays, the file named
+    EXPECT_EQ(choice.name(), "SA_male");
+    EXPECT_NE(choice.error().find("gone.glb"), std::string::npos) << choice.error();
+    EXPECT_FALSE(choice.startBuild(""));
+    EXPECT_TRUE(choice.building().empty());
 }
 
 TEST(AvatarChooserClock, StartsByItselfUntilTouched) {
