@@ -158,29 +158,30 @@ endif()
 
 # The window target needs an X server: Xvfb, started for the test by xvfb-run (Debian's xvfb).
 find_program(FA_XVFB_RUN xvfb-run)
+
+# A test that needs an X server: the executable `name` (the caller's, with its own sources and
+# libraries) run whole under xvfb-run (Debian's xvfb), lavapipe preloaded under the sanitizers
+# like the other Vulkan tests; where xvfb-run is missing, a test that fails saying so.
+function(fa_xvfb_test name)
+  if(FA_XVFB_RUN)
+    add_test(NAME ${name} COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:${name}>)
+    if(fa_vulkan_test_properties)
+      set_tests_properties(${name} ${fa_vulkan_test_properties})
+    endif()
+  else()
+    add_test(NAME ${name}
+             COMMAND sh -c "echo '${name}: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
+  endif()
+endfunction()
 add_executable(window_test window_test.cpp)
 target_link_libraries(window_test PRIVATE fa_render_window fa_render fa_engine fa::glfw fa::imgui GTest::gtest_main)
-if(FA_XVFB_RUN)
-  add_test(NAME window_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:window_test>)
-  if(fa_vulkan_test_properties)
-    set_tests_properties(window_test ${fa_vulkan_test_properties})
-  endif()
-else()
-  add_test(NAME window_test COMMAND sh -c "echo 'window_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
-endif()
+fa_xvfb_test(window_test)
 # The guided session in a window: the real executable under xvfb-run, like window_test.
 add_executable(desktop_session_test desktop_session_test.cpp)
 target_link_libraries(desktop_session_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
 target_compile_definitions(desktop_session_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(desktop_session_test fitted-avatars)
-if(FA_XVFB_RUN)
-  add_test(NAME desktop_session_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:desktop_session_test>)
-  if(fa_vulkan_test_properties)
-    set_tests_properties(desktop_session_test ${fa_vulkan_test_properties})
-  endif()
-else()
-  add_test(NAME desktop_session_test COMMAND sh -c "echo 'desktop_session_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
-endif()
+fa_xvfb_test(desktop_session_test)
 # The desktop window's avatar chooser clicked through ImGui's input, in a real window under
 # xvfb-run (its panel and the chooser are the executable's sources, not fa_app's).
 add_executable(desktop_chooser_test desktop_chooser_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_chooser.cpp
@@ -188,14 +189,7 @@ add_executable(desktop_chooser_test desktop_chooser_test.cpp ${CMAKE_SOURCE_DIR}
 target_include_directories(desktop_chooser_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(desktop_chooser_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
                       fa::imgui GTest::gtest_main Threads::Threads)
-if(FA_XVFB_RUN)
-  add_test(NAME desktop_chooser_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:desktop_chooser_test>)
-  if(fa_vulkan_test_properties)
-    set_tests_properties(desktop_chooser_test ${fa_vulkan_test_properties})
-  endif()
-else()
-  add_test(NAME desktop_chooser_test COMMAND sh -c "echo 'desktop_chooser_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
-endif()
+fa_xvfb_test(desktop_chooser_test)
 # The headset session's spectator window: the real executable through the loader, under
 # xvfb-run like the desktop session.
 add_executable(xr_spectator_test xr_spectator_test.cpp)
@@ -204,14 +198,7 @@ target_compile_definitions(xr_spectator_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(xr_spectator_test fitted-avatars fitted-avatars-simulator)
-if(FA_XVFB_RUN)
-  add_test(NAME xr_spectator_test COMMAND ${FA_XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:xr_spectator_test>)
-  if(fa_vulkan_test_properties)
-    set_tests_properties(xr_spectator_test ${fa_vulkan_test_properties})
-  endif()
-else()
-  add_test(NAME xr_spectator_test COMMAND sh -c "echo 'xr_spectator_test: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
-endif()
+fa_xvfb_test(xr_spectator_test)
 fa_test(recorded_moment_test)
 target_link_libraries(recorded_moment_test PRIVATE fa_render)
 
