@@ -111,6 +111,26 @@ int triggerSide(int part) {
     return -1;
 }
 
+// The six devices' frame at `t`, rows in the recording's order (`rowOrder`, devices numbered
+// by `deviceOfPart`): each part's sample or its dropout by sampleOrDropout, a hand's kept off
+// its trigger's edges where `nearEdge(side)` says one is near. Draws from `rng` part by part in
+// row order, the same for `simulate` and the live stream.
+template <typename NearEdge>
+Frame sampleDevices(double t, const PerBodyPart<std::pair<Pose, bool>>& poses, const std::vector<int>& rowOrder,
+                    const std::vector<int>& deviceOfPart, std::array<int, kBodyPartCount>& dropping,
+                    std::mt19937_64& rng, const SimulationOptions& o, NearEdge nearEdge) {
+    Frame frame;
+    frame.time = t;
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        const int part = rowOrder[i];
+        const int side = triggerSide(part);
+        const bool edge = side >= 0 && nearEdge(side);
+        if (auto sample = sampleOrDropout(deviceOfPart[part], part, poses[part], t, edge, dropping[part], rng, o))
+            frame.samples.push_back(*sample);
+    }
+    return frame;
+}
+
 }  // namespace
 
 SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o)
@@ -164,20 +184,10 @@ Frame SimulatedDeviceStream::frame(double t, const SimBodyState& state, SimJoint
             lastTrigger_[side] = state.trigger[side];
             lastEdge_[side] = t;
         }
-    const PerBodyPart<std::pair<Pose, bool>> poses = devicePoses(devices, state);
-    Frame frame;
-    frame.time = t;
-    for (int i = 0; i < kBodyPartCount; ++i) {
-        const int part = rowOrder_[i];
-        // The random dropouts as `simulate` makes them (sampleOrDropout), kept off a held trigger
-        // and the moments around its edges (the future is unknown here, so while held and for
-        // 0.3 s after).
-        const int side = triggerSide(part);
-        const bool nearEdge = side >= 0 && (state.trigger[side] || t - lastEdge_[side] < 0.3);
-        if (auto sample = sampleOrDropout(deviceOfPart_[part], part, poses[part], t, nearEdge, dropping_[part], rng_, options_))
-            frame.samples.push_back(*sample);
-    }
-    return frame;
+    // The random dropouts as `simulate` makes them, kept off a held trigger and the moments
+    // around its edges (the future is unknown here, so while held and for 0.3 s after).
+    return sampleDevices(t, devicePoses(devices, state), rowOrder_, deviceOfPart_, dropping_, rng_, options_,
+                         [&](int side) { return state.trigger[side] || t - lastEdge_[side] < 0.3; });
 }
 
 Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o) {
@@ -259,18 +269,10 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
             fillTruth(sim.calibration, body, t, joints, devices);
         }
 
-        const PerBodyPart<std::pair<Pose, bool>> poses = devicePoses(devices, state);
-        Frame frame;
-        frame.time = t;
-        for (int i = 0; i < kBodyPartCount; ++i) {
-            const int part = rowOrder[i];
-            // Tracking drops out now and then, but not around a trigger edge: a press right
-            // after a dropout would not count (session-flow.md), and a person presses again.
-            const int side = triggerSide(part);
-            const bool nearEdge = side >= 0 && nearTriggerEdge(side, t);
-            if (auto sample = sampleOrDropout(deviceOfPart[part], part, poses[part], t, nearEdge, dropping[part], rng, o))
-                frame.samples.push_back(*sample);
-        }
+        // Tracking drops out now and then, but not around a trigger edge: a press right after a
+        // dropout would not count (session-flow.md), and a person presses again.
+        Frame frame = sampleDevices(t, devicePoses(devices, state), rowOrder, deviceOfPart, dropping, rng, o,
+                                    [&](int side) { return nearTriggerEdge(side, t); });
         if (!frame.samples.empty()) rec.frames.push_back(std::move(frame));
     }
     return sim;
