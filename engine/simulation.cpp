@@ -111,6 +111,27 @@ int triggerSide(int part) {
     return -1;
 }
 
+// What a recording says of the simulated user after its source line (recording-v1.md's
+// metadata: the wrist offset, the walk-in spot) and its devices in the order their first rows
+// appear; `out_deviceOfPart` numbers each body part's device by that order.
+void describeUserAndDevices(Recording& rec, const SimulatedBody& body, const SimPlacement& placement,
+                            const PerBodyPart<std::string>& ids, const std::vector<int>& rowOrder,
+                            std::vector<int>& out_deviceOfPart) {
+    char value[96];
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
+    rec.metadata.push_back({"wrist_offset", value});
+    rec.wristOffset = body.wristOffset;
+    const double walkinYawDeg = placement.walkinYaw * 180.0 / kPi;
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg);
+    rec.metadata.push_back({"walkin_spot", value});
+    rec.walkinSpot = {placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg};
+    out_deviceOfPart.assign(kBodyPartCount, 0);
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        out_deviceOfPart[rowOrder[i]] = i;
+        rec.devices.push_back({ids[rowOrder[i]], kKinds[rowOrder[i]]});
+    }
+}
+
 // The six devices' frame at `t`, rows in the recording's order (`rowOrder`, devices numbered
 // by `deviceOfPart`): each part's sample or its dropout by sampleOrDropout, a hand's kept off
 // its trigger's edges where `nearEdge(side)` says one is near. Draws from `rng` part by part in
@@ -145,21 +166,9 @@ SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uin
     std::shuffle(rowOrder_.begin(), rowOrder_.end(), personRng);
     style_ = randomStyle(rng_);
 
-    char value[96];
     recording_.metadata.push_back({"source", "fitted-avatars session: the simulated user following the prompts, seed " +
                                                  std::to_string(seed)});
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
-    recording_.metadata.push_back({"wrist_offset", value});
-    recording_.wristOffset = body.wristOffset;
-    const double walkinYawDeg = placement_.walkinYaw * 180.0 / kPi;
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement_.walkinSpot.x, placement_.walkinSpot.z, walkinYawDeg);
-    recording_.metadata.push_back({"walkin_spot", value});
-    recording_.walkinSpot = {placement_.walkinSpot.x, placement_.walkinSpot.z, walkinYawDeg};
-    deviceOfPart_.resize(kBodyPartCount);
-    for (int i = 0; i < kBodyPartCount; ++i) {
-        deviceOfPart_[rowOrder_[i]] = i;
-        recording_.devices.push_back({ids_[rowOrder_[i]], kKinds[rowOrder_[i]]});
-    }
+    describeUserAndDevices(recording_, body, placement_, ids_, rowOrder_, deviceOfPart_);
 }
 
 double SimulatedDeviceStream::nextTime() {
@@ -206,25 +215,10 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
 
     Simulation sim;
     Recording& rec = sim.recording;
-    char value[96];
     rec.metadata.push_back({"source", std::string("fitted-avatars simulate ") + simScriptName(script) +
                                           " --seed " + std::to_string(seed)});
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
-    rec.metadata.push_back({"wrist_offset", value});
-    rec.wristOffset = body.wristOffset;
-    const double walkinYawDeg = placement.walkinYaw * 180.0 / kPi;
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg);
-    rec.metadata.push_back({"walkin_spot", value});
-    rec.walkinSpot = {placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg};
-
-    // Devices in the order their first rows appear.
-    const DeviceKind kinds[kBodyPartCount] = {DeviceKind::Hmd, DeviceKind::Controller, DeviceKind::Controller,
-                                              DeviceKind::Tracker, DeviceKind::Tracker, DeviceKind::Tracker};
-    std::vector<int> deviceOfPart(kBodyPartCount);
-    for (int i = 0; i < kBodyPartCount; ++i) {
-        deviceOfPart[rowOrder[i]] = i;
-        rec.devices.push_back({ids[rowOrder[i]], kinds[rowOrder[i]]});
-    }
+    std::vector<int> deviceOfPart;
+    describeUserAndDevices(rec, body, placement, ids, rowOrder, deviceOfPart);
     sim.calibration.roles = ids;
 
     // Uneven sample times: jitter, and now and then a missed frame.
