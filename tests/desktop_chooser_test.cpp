@@ -13,14 +13,12 @@
 #include <optional>
 #include <string>
 
-#define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_internal.h>
 
 #include "avatar_source.h"
 #include "desktop_chooser.h"
-#include "window_target.h"
+#include "window_rig.h"
 
 namespace fa {
 namespace {
@@ -30,33 +28,13 @@ constexpr float kPanel = 300;          // the chooser's width on the window's le
 constexpr const char* kPanelName = "choose an avatar";  // desktop_panel.cpp's window
 
 struct ChooserWindow {
-    GLFWwindow* window = nullptr;
-    std::unique_ptr<render::GpuContext> context;
-    std::unique_ptr<render::Renderer> renderer;
-    std::unique_ptr<render::WindowTarget> target;
-    render::RenderScene scene;
+    render::WindowRig rig;  // the window, its context (validation on), a renderer, the target
     std::optional<AvatarChooserPanel> chooser;
     double clock = 0;
     int framesWhileBuilding = 0;
 
     void open() {
-        ASSERT_EQ(glfwInit(), GLFW_TRUE);
-        glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-        window = glfwCreateWindow(kWidth, kHeight, "fitted-avatars chooser test", nullptr, nullptr);
-        ASSERT_NE(window, nullptr);
-        auto c = render::GpuContextBuilder()
-                     .requestValidation(true)
-                     .presentTo(render::windowInstanceExtensions(), render::glfwPresentSupport())
-                     .build();
-        ASSERT_TRUE(c) << c.error();
-        context = std::move(c.value());
-        auto r = render::Renderer::build(*context, 16, 16);
-        ASSERT_TRUE(r) << r.error();
-        renderer = std::move(r.value());
-        auto t = render::WindowTarget::build(*context, window, true);
-        ASSERT_TRUE(t) << t.error();
-        target = std::move(t.value());
-        scene.mirror = render::mirrorInFront(Pose{{0, 1.6, 0}, {1, 0, 0, 0}});
+        rig.open(kWidth, kHeight);
         // Starting on an avatar with no mesh: the test builds as few meshes as it can (seconds
         // each); what it clicks is built for real. Never starting by itself.
         Avatar start;
@@ -67,19 +45,15 @@ struct ChooserWindow {
     // One frame of the window with the mouse at `mouse`, its left button `down`, and `typed`
     // given as keyboard characters; the session's part done as desktop_session.cpp does it.
     AvatarChooserPanel::Outcome frame(ImVec2 mouse, bool down, const std::string& typed = "") {
-        target->beginUi([&](ImGuiIO& io) {
+        rig.target->beginUi([&](ImGuiIO& io) {
             io.MousePos = mouse;
             io.MouseDown[0] = down;
             for (char ch : typed) io.AddInputCharacter(static_cast<unsigned char>(ch));
         });
         const AvatarChooserPanel::Outcome out = chooser->frame(clock, kPanel, float(kHeight));
-        if (out.avatarChanged) renderer->setAvatar(chooser->choice().avatar());
+        if (out.avatarChanged) rig.renderer->setAvatar(chooser->choice().avatar());
         if (!chooser->choice().building().empty()) ++framesWhileBuilding;
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(window, &w, &h);
-        const render::Camera camera =
-            render::lookAtCamera({0, 1.6, 0}, {0, 1.2, -1.5}, 0.9, double(w) / std::max(1, h));
-        EXPECT_TRUE(target->drawFrame(*renderer, scene, camera, {uint32_t(w), uint32_t(h)}));
+        EXPECT_TRUE(rig.frame());
         clock += 1.0 / 60;
         return out;
     }
@@ -120,15 +94,7 @@ struct ChooserWindow {
 
     void close() {
         chooser.reset();
-        target.reset();
-        renderer.reset();
-        if (context) {
-            EXPECT_EQ(context->validation().warningsAndErrors(), 0);
-            for (const std::string& m : context->validation().messages()) ADD_FAILURE() << m;
-        }
-        context.reset();
-        if (window) glfwDestroyWindow(window);
-        glfwTerminate();
+        rig.close();
     }
 };
 
