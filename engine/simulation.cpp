@@ -90,6 +90,68 @@ std::optional<DeviceSample> sampleOrDropout(int device, int part, const std::pai
     return DeviceSample{device, withNoise(pose.first, rng, o), pose.second};
 }
 
+// Each body part's device at one instant, in BodyPart order, with whether its trigger is held
+// (only the controllers have one): what sampleOrDropout takes, for `simulate` and the stream.
+PerBodyPart<std::pair<Pose, bool>> devicePoses(const SimDevices& devices, const SimBodyState& state) {
+    return {{
+        {devices.hmd, false},
+        {devices.controller[0], state.trigger[0]},
+        {devices.controller[1], state.trigger[1]},
+        {devices.root, false},
+        {devices.foot[0], false},
+        {devices.foot[1], false},
+    }};
+}
+
+// The side (0 left, 1 right) of the controller held in this body part, or -1 for a part with no
+// trigger.
+int triggerSide(int part) {
+    if (part == index(BodyPart::LeftHand)) return 0;
+    if (part == index(BodyPart::RightHand)) return 1;
+    return -1;
+}
+
+// What a recording says of the simulated user after its source line (recording-v1.md's
+// metadata: the wrist offset, the walk-in spot) and its devices in the order their first rows
+// appear; `out_deviceOfPart` numbers each body part's device by that order.
+void describeUserAndDevices(Recording& rec, const SimulatedBody& body, const SimPlacement& placement,
+                            const PerBodyPart<std::string>& ids, const std::vector<int>& rowOrder,
+                            std::vector<int>& out_deviceOfPart) {
+    char value[96];
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
+    rec.metadata.push_back({"wrist_offset", value});
+    rec.wristOffset = body.wristOffset;
+    const double walkinYawDeg = placement.walkinYaw * 180.0 / kPi;
+    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg);
+    rec.metadata.push_back({"walkin_spot", value});
+    rec.walkinSpot = {placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg};
+    out_deviceOfPart.assign(kBodyPartCount, 0);
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        out_deviceOfPart[rowOrder[i]] = i;
+        rec.devices.push_back({ids[rowOrder[i]], kKinds[rowOrder[i]]});
+    }
+}
+
+// The six devices' frame at `t`, rows in the recording's order (`rowOrder`, devices numbered
+// by `deviceOfPart`): each part's sample or its dropout by sampleOrDropout, a hand's kept off
+// its trigger's edges where `nearEdge(side)` says one is near. Draws from `rng` part by part in
+// row order, the same for `simulate` and the live stream.
+template <typename NearEdge>
+Frame sampleDevices(double t, const PerBodyPart<std::pair<Pose, bool>>& poses, const std::vector<int>& rowOrder,
+                    const std::vector<int>& deviceOfPart, std::array<int, kBodyPartCount>& dropping,
+                    std::mt19937_64& rng, const SimulationOptions& o, NearEdge nearEdge) {
+    Frame frame;
+    frame.time = t;
+    for (int i = 0; i < kBodyPartCount; ++i) {
+        const int part = rowOrder[i];
+        const int side = triggerSide(part);
+        const bool edge = side >= 0 && nearEdge(side);
+        if (auto sample = sampleOrDropout(deviceOfPart[part], part, poses[part], t, edge, dropping[part], rng, o))
+            frame.samples.push_back(*sample);
+    }
+    return frame;
+}
+
 }  // namespace
 
 SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o)
@@ -104,21 +166,9 @@ SimulatedDeviceStream::SimulatedDeviceStream(const SimulatedBody& body, std::uin
     std::shuffle(rowOrder_.begin(), rowOrder_.end(), personRng);
     style_ = randomStyle(rng_);
 
-    char value[96];
     recording_.metadata.push_back({"source", "fitted-avatars session: the simulated user following the prompts, seed " +
                                                  std::to_string(seed)});
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
-    recording_.metadata.push_back({"wrist_offset", value});
-    recording_.wristOffset = body.wristOffset;
-    const double walkinYawDeg = placement_.walkinYaw * 180.0 / kPi;
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement_.walkinSpot.x, placement_.walkinSpot.z, walkinYawDeg);
-    recording_.metadata.push_back({"walkin_spot", value});
-    recording_.walkinSpot = {placement_.walkinSpot.x, placement_.walkinSpot.z, walkinYawDeg};
-    deviceOfPart_.resize(kBodyPartCount);
-    for (int i = 0; i < kBodyPartCount; ++i) {
-        deviceOfPart_[rowOrder_[i]] = i;
-        recording_.devices.push_back({ids_[rowOrder_[i]], kKinds[rowOrder_[i]]});
-    }
+    describeUserAndDevices(recording_, body, placement_, ids_, rowOrder_, deviceOfPart_);
 }
 
 double SimulatedDeviceStream::nextTime() {
@@ -143,28 +193,10 @@ Frame SimulatedDeviceStream::frame(double t, const SimBodyState& state, SimJoint
             lastTrigger_[side] = state.trigger[side];
             lastEdge_[side] = t;
         }
-    const PerBodyPart<std::pair<Pose, bool>> poses = {{
-        {devices.hmd, false},
-        {devices.controller[0], state.trigger[0]},
-        {devices.controller[1], state.trigger[1]},
-        {devices.root, false},
-        {devices.foot[0], false},
-        {devices.foot[1], false},
-    }};
-    Frame frame;
-    frame.time = t;
-    for (int i = 0; i < kBodyPartCount; ++i) {
-        const int part = rowOrder_[i];
-        // The random dropouts as `simulate` makes them (sampleOrDropout), kept off a held trigger
-        // and the moments around its edges (the future is unknown here, so while held and for
-        // 0.3 s after).
-        const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
-        const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
-        const bool nearEdge = isHand && (state.trigger[side] || t - lastEdge_[side] < 0.3);
-        if (auto sample = sampleOrDropout(deviceOfPart_[part], part, poses[part], t, nearEdge, dropping_[part], rng_, options_))
-            frame.samples.push_back(*sample);
-    }
-    return frame;
+    // The random dropouts as `simulate` makes them, kept off a held trigger and the moments
+    // around its edges (the future is unknown here, so while held and for 0.3 s after).
+    return sampleDevices(t, devicePoses(devices, state), rowOrder_, deviceOfPart_, dropping_, rng_, options_,
+                         [&](int side) { return state.trigger[side] || t - lastEdge_[side] < 0.3; });
 }
 
 Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t seed, const SimulationOptions& o) {
@@ -183,25 +215,10 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
 
     Simulation sim;
     Recording& rec = sim.recording;
-    char value[96];
     rec.metadata.push_back({"source", std::string("fitted-avatars simulate ") + simScriptName(script) +
                                           " --seed " + std::to_string(seed)});
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
-    rec.metadata.push_back({"wrist_offset", value});
-    rec.wristOffset = body.wristOffset;
-    const double walkinYawDeg = placement.walkinYaw * 180.0 / kPi;
-    std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg);
-    rec.metadata.push_back({"walkin_spot", value});
-    rec.walkinSpot = {placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg};
-
-    // Devices in the order their first rows appear.
-    const DeviceKind kinds[kBodyPartCount] = {DeviceKind::Hmd, DeviceKind::Controller, DeviceKind::Controller,
-                                              DeviceKind::Tracker, DeviceKind::Tracker, DeviceKind::Tracker};
-    std::vector<int> deviceOfPart(kBodyPartCount);
-    for (int i = 0; i < kBodyPartCount; ++i) {
-        deviceOfPart[rowOrder[i]] = i;
-        rec.devices.push_back({ids[rowOrder[i]], kinds[rowOrder[i]]});
-    }
+    std::vector<int> deviceOfPart;
+    describeUserAndDevices(rec, body, placement, ids, rowOrder, deviceOfPart);
     sim.calibration.roles = ids;
 
     // Uneven sample times: jitter, and now and then a missed frame.
@@ -246,26 +263,10 @@ Simulation simulate(SimScript script, const SimulatedBody& body, std::uint64_t s
             fillTruth(sim.calibration, body, t, joints, devices);
         }
 
-        const PerBodyPart<std::pair<Pose, bool>> poses = {{
-            {devices.hmd, false},
-            {devices.controller[0], state.trigger[0]},
-            {devices.controller[1], state.trigger[1]},
-            {devices.root, false},
-            {devices.foot[0], false},
-            {devices.foot[1], false},
-        }};
-        Frame frame;
-        frame.time = t;
-        for (int i = 0; i < kBodyPartCount; ++i) {
-            const int part = rowOrder[i];
-            // Tracking drops out now and then, but not around a trigger edge: a press right
-            // after a dropout would not count (session-flow.md), and a person presses again.
-            const bool isHand = part == index(BodyPart::LeftHand) || part == index(BodyPart::RightHand);
-            const int side = part == index(BodyPart::LeftHand) ? 0 : 1;
-            const bool nearEdge = isHand && nearTriggerEdge(side, t);
-            if (auto sample = sampleOrDropout(deviceOfPart[part], part, poses[part], t, nearEdge, dropping[part], rng, o))
-                frame.samples.push_back(*sample);
-        }
+        // Tracking drops out now and then, but not around a trigger edge: a press right after a
+        // dropout would not count (session-flow.md), and a person presses again.
+        Frame frame = sampleDevices(t, devicePoses(devices, state), rowOrder, deviceOfPart, dropping, rng, o,
+                                    [&](int side) { return nearTriggerEdge(side, t); });
         if (!frame.samples.empty()) rec.frames.push_back(std::move(frame));
     }
     return sim;

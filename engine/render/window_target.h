@@ -5,6 +5,7 @@
 // nothing until it comes back.
 //
 // The context must be built with presentTo(windowInstanceExtensions(), glfwPresentSupport()).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,8 +18,11 @@
 
 struct GLFWwindow;
 struct ImDrawData;
+struct ImGuiIO;
 
 namespace fa::render {
+
+class UiBackend;
 
 // What GpuContextBuilder::presentTo needs, from GLFW (glfwInit must have succeeded).
 std::vector<std::string> windowInstanceExtensions();
@@ -37,6 +41,9 @@ public:
 
     // With the UI: starts ImGui's frame; the caller then adds its widgets before drawFrame.
     void beginUi();
+    // The same, with the mouse and keys GLFW gave ImGui replaced by `input` before the frame
+    // starts: a test's clicks, through the same ImGui input a person's go through.
+    void beginUi(const std::function<void(ImGuiIO&)>& input);
     // One frame: the scene from the camera, then the UI. framebuffer: the window's framebuffer
     // size now (glfwGetFramebufferSize); zero in either means minimised, and nothing is drawn.
     // Returns whether a frame was presented. Throws GpuError.
@@ -60,7 +67,7 @@ public:
     VkSampleCountFlagBits samples() const { return samples_; }
 
 private:
-    explicit WindowTarget(const GpuContext& context) : context_(context) {}
+    explicit WindowTarget(const GpuContext& context);  // in the .cpp, where UiBackend is whole
     void makeSwapchain(VkExtent2D wanted);
     void destroySwapchain();
 
@@ -82,7 +89,7 @@ private:
     VkSemaphore imageReady_ = VK_NULL_HANDLE;
     VkFence frameDone_ = VK_NULL_HANDLE;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-    VkDescriptorPool uiPool_ = VK_NULL_HANDLE;
+    std::unique_ptr<UiBackend> uiBackend_;  // ImGui's Vulkan backend, with the UI
     bool ui_ = false, uiFrameOpen_ = false, stale_ = false;
     int swapchainsMade_ = 0;
 };
