@@ -14,6 +14,7 @@ add_library(fa_engine STATIC
   humanoid_mapping.cpp
   joints_csv.cpp
   mesh_simplify.cpp
+  panel_layout.cpp
   pose_solver.cpp
   pose_solver_turns.cpp
   procedural_avatar.cpp

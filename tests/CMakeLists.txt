@@ -238,4 +238,7 @@ target_compile_definitions(xr_swapchain_test PRIVATE
 target_compile_options(xr_swapchain_test PRIVATE -Wno-missing-field-initializers)
 add_dependencies(xr_swapchain_test fitted-avatars-simulator)
 target_compile_options(xr_runtime_test PRIVATE -Wno-missing-field-initializers)
+# The headset panel's geometry (issue 7): plain mathematics, the mirror's placement from fa_render.
+fa_test(panel_layout_test)
+target_link_libraries(panel_layout_test PRIVATE fa_render)
 target_compile_options(xr_session_test PRIVATE -Wno-missing-field-initializers)

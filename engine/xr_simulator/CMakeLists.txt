@@ -8,6 +8,7 @@ add_library(fitted-avatars-simulator SHARED
   sim_instance.cpp
   sim_layers.cpp
   sim_playback.cpp
+  sim_pointing.cpp
   sim_session.cpp
   sim_spaces.cpp
   sim_swapchain.cpp

@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "recording_io.h"
+#include "sim_pointing.h"
 #include "simulation.h"
 #include "simulation_outages.h"
 #include "text.h"
@@ -126,6 +127,10 @@ Playback loadPlayback() {
         p = makePlayback(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording);
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
+    // After its calibration the simulated user answers the session's questionnaire (sim_pointing.h).
+    const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING");
+    if (const std::optional<SimAnswers> answers = simAnswersFromEnvironment(!file || !*file))
+        p.roleRule += "; " + appendPointingUser(p, *answers);
     return p;
 }
 

@@ -4,14 +4,13 @@
 #include <algorithm>
 
 #include "sim_functions.h"
+#include "sim_pointing.h"
 
 namespace fa::xrsim {
 namespace {
 
-// The aim pose of a controller: the grip pose pitched down by 40 degrees about its +X, with
-// the origin 5 cm ahead, about where real runtimes put the pointing ray of a VIVE wand. Nothing
-// in this project aims yet; the offset only makes aim and grip distinguishable.
-const Pose kAimInGrip{Vec3(0, 0, -0.05), glm::angleAxis(-0.7, Vec3(1, 0, 0))};
+// The aim pose of a controller: sim_pointing.h's kSimAimInGrip, which the pointing user aims by.
+const Pose& kAimInGrip = kSimAimInGrip;
 
 constexpr XrSpaceLocationFlags kLocated = XR_SPACE_LOCATION_POSITION_VALID_BIT |
                                           XR_SPACE_LOCATION_ORIENTATION_VALID_BIT;

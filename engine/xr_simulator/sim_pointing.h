@@ -1,0 +1,39 @@
+#pragma once
+// The simulated user after its calibration: it stays in the headset and answers the
+// embodiment questionnaire on the session's panel (panel_layout.h) by pointing, as a person
+// would: for each item in turn it raises its right controller in front of its chest, aims
+// the controller's aim ray at the answer's button, pulls the trigger and lets go, then does
+// the same on "done". The frames are added after the calibration's, so the runtime plays them
+// as it plays the recording (realtime or fast) and ends the session after them.
+#include <array>
+#include <optional>
+#include <string>
+
+#include "sim_playback.h"
+
+namespace fa::xrsim {
+
+// The aim pose of a controller in its grip's frame: pitched down by 40 degrees about its +X,
+// the origin 5 cm ahead, about where real runtimes put the pointing ray of a VIVE wand.
+inline const Pose kSimAimInGrip{Vec3(0, 0, -0.05), glm::angleAxis(-0.7, Vec3(1, 0, 0))};
+
+constexpr int kSimAnswerCount = 11;
+using SimAnswers = std::array<int, kSimAnswerCount>;  // 1..7, in the paper's item order
+
+// The default answers of the built-in simulated user: a fitted avatar that feels like its own
+// body (little change, strong ownership and agency).
+constexpr SimAnswers kDefaultSimAnswers = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};
+
+// FITTED_AVATARS_SIM_ANSWERS: `none` (no pointing), or eleven answers 1..7 separated by commas.
+// Unset: the default answers for the built-in user, none for a recording from a file (a
+// person's session as recorded ends where it ends). Throws InputError naming a bad item.
+std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser);
+
+// Adds the pointing user's frames after the recording's last frame, with the panel placed for
+// the HMD at the recording's last trigger press (the walk-in press, after which the session's
+// mirror stands before that pose). A recording with fewer than two presses (the T-pose's and
+// the walk-in's) did not finish the calibration: nothing is added. Returns what it did, for
+// the log.
+std::string appendPointingUser(Playback& playback, const SimAnswers& answers);
+
+}  // namespace fa::xrsim
