@@ -12,6 +12,7 @@ add_library(fa_app STATIC
   study_session.cpp
   study_design.cpp
   touch_prompts.cpp
+  xr_panel_pointer.cpp
 )
 target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
@@ -34,6 +35,8 @@ add_executable(fitted-avatars
   verb_study.cpp
   xr_session.cpp
   xr_session_scene.cpp
+  xr_questionnaire.cpp
+  guide_text.cpp
   xr_spectator.cpp
 )
 target_include_directories(fitted-avatars PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -249,9 +249,8 @@ bool EmbodimentExercises::submit() {
     if (phase_ != ExercisePhase::Questionnaire) return false;
     for (int a : answers_)
         if (a == 0) return false;
-    const bool custom = avatarName_.rfind("SA_", 0) != 0 && avatarName_.rfind("DA_", 0) != 0;
-    const std::string type = custom ? "custom" : avatarName_.substr(0, 2);
-    response_ = QuestionnaireResponse{"simulated-" + std::to_string(seed_), 1, type + "_fitted", avatarName_, answers_};
+    response_ = QuestionnaireResponse{"simulated-" + std::to_string(seed_), 1, fittedConditionOf(avatarName_), avatarName_,
+                                      answers_};
     const EmbodimentScores s = scoreEmbodiment(answers_);
     char line[200];
     std::snprintf(line, sizeof line, "questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",

@@ -4,50 +4,13 @@
 
 #include "desktop_session_choice.h"
 #include "error.h"
+#include "guide_text.h"
 #include "questionnaire_panel.h"
 #include "session_pictures.h"
 #include "skinning.h"
 #include "stage_scene.h"
 
 namespace fa {
-namespace {
-
-const char* instructionFor(CalibrationStep step) {
-    switch (step) {
-    case CalibrationStep::TPose:
-        return "Face the mirror and stand straight, arms out to the sides, feet a little apart: a T-pose. "
-               "Then press a trigger.";
-    case CalibrationStep::ArmCircles:
-        return "Circle both arms, straight, in big circles: forward, then backward. Keep your body still.";
-    case CalibrationStep::HeadRotations:
-        return "Keep your body still and turn your head: left and right, up and down, then in circles.";
-    case CalibrationStep::LegSwings:
-        return "Stand on one leg and swing the other, straight: forward and back, out and in, in circles. "
-               "Then the other leg.";
-    case CalibrationStep::WalkIn:
-        return "Your fitted avatar stands at the spot on the top-view screen. Walk into it, stand in its "
-               "T-pose, and press a trigger.";
-    case CalibrationStep::Done:
-        return "Calibrated: this is your body. Move freely in front of the mirror, then follow the prompts: "
-               "touch where they say, then play the basketball game. Close the window to end.";
-    }
-    return "";
-}
-
-const char* titleFor(CalibrationStep step) {
-    switch (step) {
-    case CalibrationStep::TPose: return "Step 1 of 4: T-pose";
-    case CalibrationStep::ArmCircles: return "Step 2 of 4: arm circles";
-    case CalibrationStep::HeadRotations: return "Step 2 of 4: head rotations";
-    case CalibrationStep::LegSwings: return "Step 2 of 4: leg swings";
-    case CalibrationStep::WalkIn: return "Steps 3 and 4: the fitted avatar, walk in";
-    case CalibrationStep::Done: return "Embodiment exercises";
-    }
-    return "";
-}
-
-}  // namespace
-
 bool DesktopSessionState::advanceTo(double time) {
     time_ = time;
     if (exercises_) {
@@ -167,18 +130,7 @@ GuideState DesktopSessionState::guide() const {
     g.sessionSeconds = exercises_ ? time_ : session_.time();
     if (session_.paused()) g.paused = "Paused: " + session_.pausedFor() + " not tracked. Bring it back into view.";
     if (!exercises_) g.status = flow.status();
-    auto progressOf = [](const std::string& label, const SphereCapture& c) {
-        return GuideProgress{label, c.progress(), c.missing()};
-    };
-    if (step == CalibrationStep::ArmCircles) {
-        g.progress.push_back(progressOf("left shoulder", flow.shoulderCapture(true)));
-        g.progress.push_back(progressOf("right shoulder", flow.shoulderCapture(false)));
-    } else if (step == CalibrationStep::HeadRotations) {
-        g.progress.push_back(progressOf("neck", flow.neckCapture()));
-    } else if (step == CalibrationStep::LegSwings) {
-        g.progress.push_back(progressOf("left hip", flow.hipCapture(true)));
-        g.progress.push_back(progressOf("right hip", flow.hipCapture(false)));
-    }
+    g.progress = calibrationProgress(flow, step);
     if (const auto& id = flow.identification())
         for (int part = 0; part < kBodyPartCount; ++part)
             g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +

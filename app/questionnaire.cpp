@@ -108,4 +108,9 @@ void recordResponse(const std::string& path, const QuestionnaireResponse& respon
     writeFileAtomically(path, kept + row + "\n");
 }
 
+std::string fittedConditionOf(const std::string& avatarName) {
+    const bool custom = avatarName.rfind("SA_", 0) != 0 && avatarName.rfind("DA_", 0) != 0;
+    return (custom ? std::string("custom") : avatarName.substr(0, 2)) + "_fitted";
+}
+
 }  // namespace fa

@@ -36,6 +36,10 @@ struct QuestionnaireResponse {
     Answers answers{};
 };
 
+// The condition a fitted avatar is answered under, by its name: "SA_fitted" or "DA_fitted"
+// for the presets of those types (study_design.h), "custom_fitted" for any other avatar.
+std::string fittedConditionOf(const std::string& avatarName);
+
 // CSV in long form, one row per participant and condition, which R, SPSS, JASP or pandas read
 // as is: participant,order,condition,avatar_type,method,avatar,CH1..AG3,change,
 // resize_accuracy,ownership,agency,soe.

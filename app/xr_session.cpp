@@ -4,6 +4,7 @@
 // graphics plugin draws the live stage (xr_session_scene.h) for each eye every frame.
 #include "xr_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +23,7 @@
 #include "xr_device_source.h"
 #include "xr_input.h"
 #include "xr_program.h"
+#include "xr_questionnaire.h"
 #include "xr_session_scene.h"
 #include "xr_spectator.h"
 #include "xr_vulkan_plugin.h"
@@ -46,8 +48,16 @@ bool vulkanValidationRequested() {
     return v && *v && std::string(v) != "0";
 }
 
-// How long the calibrated avatar is shown on the user before the session ends.
+// How long the calibrated avatar is shown on the user before the session ends (or, rendered,
+// before the questionnaire's turn on the headset panel).
 constexpr XrTime kShowCalibratedNs = 1'000'000'000;
+
+// FITTED_AVATARS_XR_PANEL=off: no panel in the headset (the tests' picture without it); the
+// session then ends a moment after calibration, as it did before the panel.
+bool panelWanted() {
+    const char* v = std::getenv("FITTED_AVATARS_XR_PANEL");
+    return !(v && std::string(v) == "off");
+}
 
 }  // namespace
 
@@ -126,6 +136,11 @@ int runXrSession(const XrSessionOptions& options) {
         flow.emplace(source.devices(), wristOffset, CalibrationOptions{}, print);
         std::optional<LiveStage> stage;
         if (rendered) stage.emplace(*avatar, options.avatarName, source.devices());
+        // The panel beside the mirror: the guide while calibrating, then the questionnaire.
+        std::optional<HeadsetPanel> panel;
+        if (rendered && panelWanted())
+            panel.emplace(*plugin.panel(), options.out / "questionnaire.csv", options.avatarName, print);
+        std::optional<XrTime> lastDisplayTime;
         // A device lost for longer than a moment pauses the calibration until it is back
         // (the guided session's rule, dropout_watch.h); the pause is in the recording.
         DropoutWatch dropouts(source.devices().size(), kDropoutSeconds);
@@ -194,8 +209,18 @@ int runXrSession(const XrSessionOptions& options) {
             std::optional<LiveStage::Moment> moment;
             if (stage && (frame.shouldRender || spectator)) moment = stage->moment(*flow);
             // The camera is each eye's (the plugin's), not the shot's.
-            if (moment && frame.shouldRender)
-                plugin.setScene(LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene);
+            if (moment && frame.shouldRender) {
+                render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+                if (panel) {
+                    const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
+                    const bool questionnaireTurn =
+                        calibratedAt && frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs;
+                    panel->frame(*flow, dropouts.paused() ? dropouts.pausedFor() : "", moment->facing, source.lastRead(),
+                                 questionnaireTurn, std::clamp(dt, 0.0, 0.1), scene);
+                }
+                plugin.setScene(std::move(scene));
+            }
+            lastDisplayTime = frame.predictedDisplayTime;
             program.endFrame(frame);
             if (spectator && moment && !spectator->draw(*moment)) {
                 print(formatText("the spectator window was closed after %d frames; the headset session goes on",
@@ -204,19 +229,25 @@ int runXrSession(const XrSessionOptions& options) {
             }
             // Rendered, the user sees the calibrated avatar on them in the mirror for a moment
             // before the session ends; headless there is nothing to see.
+            // With the panel, the questionnaire comes first.
             const XrTime shown = rendered ? kShowCalibratedNs : 0;
-            if (calibratedAt && frame.predictedDisplayTime - *calibratedAt >= shown && !exitAsked) {
+            if (calibratedAt && frame.predictedDisplayTime - *calibratedAt >= shown && !exitAsked &&
+                (!panel || panel->finished())) {
                 program.requestExit();
                 exitAsked = true;
             }
         }
         writer.close();
+        if (panel && profile && !panel->finished())
+            print("the session ended before the questionnaire was answered: nothing written to " +
+                  (options.out / "questionnaire.csv").string());
         if (spectator) {
             std::printf("spectator: %d frames drawn in the window\n", spectator->framesDrawn());
             spectator.reset();  // before the validation layer's count is read
         }
         if (rendered) {
             std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
+            if (panel) std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
             if (const render::GpuContext* context = plugin.context();
                 context && context->validation().warningsAndErrors() > 0) {
                 std::string all;

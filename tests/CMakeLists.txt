@@ -241,4 +241,13 @@ target_compile_options(xr_runtime_test PRIVATE -Wno-missing-field-initializers)
 # The headset panel's geometry (issue 7): plain mathematics, the mirror's placement from fa_render.
 fa_test(panel_layout_test)
 target_link_libraries(panel_layout_test PRIVATE fa_render)
+fa_test(xr_panel_pointer_test)
+target_link_libraries(xr_panel_pointer_test PRIVATE fa_app)
+# The panel in the rendered headset session and the simulated user answering on it.
+fa_test(xr_panel_test ${fa_vulkan_test_properties})
+target_link_libraries(xr_panel_test PRIVATE fa_app)
+target_compile_definitions(xr_panel_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(xr_panel_test fitted-avatars fitted-avatars-simulator)
 target_compile_options(xr_session_test PRIVATE -Wno-missing-field-initializers)

@@ -8,7 +8,7 @@ find_program(FA_GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # pipelines.cpp includes: the executable carries its shaders, nothing is installed beside it.
 # A shader that does not compile fails the build.
 set(fa_shader_headers)
-foreach(shader scene.vert skinned.vert lit.frag avatar.frag mirror.frag)
+foreach(shader scene.vert skinned.vert lit.frag avatar.frag mirror.frag panel.vert panel.frag)
   string(REPLACE "." "_" symbol ${shader})
   set(source ${PROJECT_SOURCE_DIR}/shaders/${shader})
   set(header ${CMAKE_CURRENT_BINARY_DIR}/shaders/${symbol}.h)
@@ -54,6 +54,13 @@ target_compile_options(fa_render_window PRIVATE -Wno-missing-field-initializers)
 
 # The renderer as the OpenXR program's graphics plugin (XR_KHR_vulkan_enable2): a library of its
 # own, so that what draws without a headset never links the OpenXR loader.
+# The headset's in-scene panel: ImGui drawn offscreen and shown as a quad in the eyes.
+add_library(fa_render_panel STATIC scene_panel.cpp)
+target_include_directories(fa_render_panel PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(fa_render_panel PUBLIC fa_render PRIVATE fa::imgui)
+target_compile_options(fa_render_panel PRIVATE -Wno-missing-field-initializers)
+add_dependencies(fa_render_panel fa_render)  # its shaders' headers are made with fa_render
+
 add_library(fa_render_xr STATIC xr_vulkan_plugin.cpp)
-target_link_libraries(fa_render_xr PUBLIC fa_render fa_xr)
+target_link_libraries(fa_render_xr PUBLIC fa_render fa_render_panel fa_xr)
 target_compile_options(fa_render_xr PRIVATE -Wno-missing-field-initializers)

@@ -64,6 +64,21 @@ struct Ring {
     glm::vec3 colour{1.0f};       // linear RGB
 };
 
+// The headset's in-scene panel (panel_layout.h: instructions in large text, the
+// questionnaire) and the controllers' pointing rays. Only a target with a ScenePanel
+// (scene_panel.h: the headset's graphics plugin) draws them, after the scene, depth tested
+// against it; the renderer's own passes (the mirror, the top view) leave them out.
+struct PanelQuad {
+    Vec3 centre{0.0};             // stage space
+    Vec3 right{1, 0, 0}, up{0, 1, 0};  // unit: the picture's +x and its -y
+    double width = 0, height = 0;  // metres
+};
+
+struct PointerRay {
+    Vec3 from{0.0}, to{0.0};      // stage space: the aim pose's origin, where it meets the panel
+    glm::vec3 colour{1.0f};       // linear RGB
+};
+
 struct RenderScene {
     Room room;
     std::optional<Mirror> mirror;
@@ -77,6 +92,8 @@ struct RenderScene {
     std::vector<FittedSphere> fittedSpheres;
     std::vector<ColouredSphere> spheres;  // the exercises' props, empty for none
     std::vector<Ring> rings;
+    std::optional<PanelQuad> panel;      // none: no panel
+    std::vector<PointerRay> pointers;
 };
 
 // The colour of each role's device model, linear RGB: head yellow, left hand red, right hand

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "clip_planes.h"
+#include "panel_layout.h"
 #include "render_formats.h"
 #include "xr_check.h"
 
@@ -70,6 +71,7 @@ XrVulkanPlugin::XrVulkanPlugin(XrVulkanPluginOptions options) : options_(options
 XrVulkanPlugin::~XrVulkanPlugin() {
     // The renderer and its targets before the device they live on (the context, last).
     for (Eye& e : eyes_) e.target.reset();
+    panel_.reset();
     pipelines_.reset();
     renderer_.reset();
 }
@@ -165,6 +167,10 @@ const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId syste
     if (!renderer) throw GpuError(renderer.error());
     renderer_ = std::move(renderer.value());
     if (options_.avatar) renderer_->setAvatar(*options_.avatar);
+    auto panel = ScenePanel::build(*context_, kPanelPixelsWide, kPanelPixelsHigh, kColourFormat,
+                                   context_->depthStencilFormat());
+    if (!panel) throw GpuError(panel.error());
+    panel_ = std::move(panel.value());
 
     binding_.instance = context_->instance();
     binding_.physicalDevice = context_->physicalDevice();
@@ -228,9 +234,14 @@ std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrS
     const Renderer::Prepared left = renderer_->prepare(scene_, cameras[0]);
     const Renderer::Prepared right = renderer_->aimed(left, scene_, cameras[1]);
     context_->submitAndWait([&](VkCommandBuffer cmd) {
+        // The panel's picture first (its last ImGui frame), then each eye: the scene, and the
+        // panel and the pointers over it.
+        if (scene_.panel) panel_->recordPicture(cmd);
         for (int e = 0; e < 2; ++e) {
             const ImageTarget& t = *eyes_[e].target;
-            renderer_->drawInto(cmd, t, t.framebuffer(colourIndex[e], depthIndex[e]), *pipelines_, e == 0 ? left : right);
+            const VkFramebuffer framebuffer = t.framebuffer(colourIndex[e], depthIndex[e]);
+            renderer_->drawInto(cmd, t, framebuffer, *pipelines_, e == 0 ? left : right);
+            panel_->recordInto(cmd, framebuffer, {t.width(), t.height()}, scene_, cameras[e]);
         }
     });
     for (Eye& e : eyes_) {

@@ -26,6 +26,7 @@
 #include "gpu_context.h"
 #include "renderer.h"
 #include "scene.h"
+#include "scene_panel.h"
 #include "xr_graphics.h"
 
 namespace fa::render {
@@ -61,6 +62,9 @@ public:
 
     // What the next frames show, in stage space. Its palette must match the avatar's joints.
     void setScene(RenderScene scene) { scene_ = std::move(scene); }
+    // The in-scene panel (scene_panel.h), drawn where the scene has a PanelQuad: the caller
+    // builds its ImGui frame before endFrame. Null until sessionBinding.
+    ScenePanel* panel() { return panel_.get(); }
     // Null until sessionBinding. The validation log is read from here.
     const GpuContext* context() const { return context_.get(); }
     int framesRendered() const { return framesRendered_; }
@@ -84,6 +88,7 @@ private:
     std::unique_ptr<GpuContext> context_;
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<Pipelines> pipelines_;  // for the eyes' single-sampled render passes
+    std::unique_ptr<ScenePanel> panel_;
     XrGraphicsBindingVulkan2KHR binding_{XR_TYPE_GRAPHICS_BINDING_VULKAN2_KHR};
     std::array<Eye, 2> eyes_;
     uint32_t width_ = 0, height_ = 0;

@@ -20,6 +20,7 @@ DeviceSource::DeviceSource(Input& input) : input_(input) {
 
 std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     const auto states = input_.read(time);
+    lastRead_ = states;
     Frame frame;
     for (int s = 0; s < kDeviceSlotCount; ++s) {
         if (!states[s].tracked) continue;

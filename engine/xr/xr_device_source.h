@@ -5,6 +5,7 @@
 // the session decides what to do with them.
 #include <openxr/openxr.h>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -31,11 +32,15 @@ public:
     // `time` on the clock of Frame::time; nothing before the first frame. For the moments
     // that have no frame (every device lost) but still pass on the session's clock.
     std::optional<double> secondsAt(XrTime time) const;
+    // What the last frameAt read of each device, the controllers' aim poses included (the
+    // headset panel's pointing rays), in DeviceSlot order; all untracked before the first.
+    const std::array<DeviceState, kDeviceSlotCount>& lastRead() const { return lastRead_; }
 
 private:
     Input& input_;
     std::vector<RecordedDevice> devices_;
     std::optional<XrTime> firstTime_;
+    std::array<DeviceState, kDeviceSlotCount> lastRead_{};
 };
 
 }  // namespace fa::xr

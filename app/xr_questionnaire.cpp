@@ -1,0 +1,135 @@
+#include "xr_questionnaire.h"
+
+#include <imgui.h>
+
+#include <cstdio>
+
+#include "desktop_panel.h"
+#include "error.h"
+#include "guide_text.h"
+#include "panel_layout.h"
+#include "text.h"
+
+namespace fa {
+namespace {
+
+static_assert(kPanelQuestionCount == kQuestionCount, "the panel lays out the paper's eleven items");
+
+// How long the scores stay on the panel before the session may end, seconds.
+constexpr double kScoresShownSeconds = 1.5;
+
+const ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
+                                ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
+                                ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings;
+
+render::PanelQuad quadOf(const PanelPlacement& p) { return {p.centre, p.right, p.up, p.width, p.height}; }
+
+}  // namespace
+
+HeadsetPanel::HeadsetPanel(render::ScenePanel& panel, std::filesystem::path csv, std::string avatarName,
+                           CalibrationLog print)
+    : panel_(panel), csv_(std::move(csv)), avatarName_(std::move(avatarName)), print_(std::move(print)) {}
+
+void HeadsetPanel::frame(const CalibrationFlow& flow, const std::string& paused, const Pose& facing,
+                         const std::array<xr::DeviceState, xr::kDeviceSlotCount>& devices, bool questionnaireTurn,
+                         double dt, render::RenderScene& out_scene) {
+    const PanelPlacement placement = panelBesideMirror(facing);
+    // The trigger is the panel's only while no calibration step runs (session-flow.md).
+    const bool accepting = flow.done() && questionnaireTurn && !scores_;
+    std::array<ControllerAim, 2> hands;
+    for (int h = 0; h < 2; ++h) {
+        const xr::DeviceState& d = devices[h == 0 ? int(xr::DeviceSlot::LeftHand) : int(xr::DeviceSlot::RightHand)];
+        hands[h] = {d.tracked, d.aim, d.trigger};
+    }
+    const PanelPointing pointing = pointer_.update(placement, hands, accepting);
+    panel_.beginUi(pointing.mouse ? std::optional<glm::vec2>(glm::vec2(*pointing.mouse)) : std::nullopt,
+                   pointing.mouseDown, dt);
+    if (flow.done() && questionnaireTurn) {
+        drawQuestionnaire();
+    } else {
+        // The desktop guide panel's words and drawing, over the whole panel.
+        GuideState g;
+        const CalibrationStep step = flow.step();
+        g.title = titleFor(step);
+        g.instruction = instructionFor(step, GuideSurface::Headset);
+        g.progress = calibrationProgress(flow, step);
+        g.paused = paused.empty() ? "" : "Paused: " + paused + " not tracked. Bring it back into view.";
+        if (!flow.done()) g.status = flow.status();
+        drawGuidePanel(g, float(kPanelPixelsWide), float(kPanelPixelsHigh));
+    }
+    panel_.endUi();
+    if (scores_ && !finished_) {
+        shownFor_ += dt;
+        finished_ = shownFor_ >= kScoresShownSeconds;
+    }
+    out_scene.panel = quadOf(placement);
+    out_scene.pointers = pointing.rays;
+}
+
+void HeadsetPanel::drawQuestionnaire() {
+    ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+    ImGui::SetNextWindowSize(ImVec2(float(kPanelPixelsWide), float(kPanelPixelsHigh)), ImGuiCond_Always);
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+    ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+    ImGui::Begin("questionnaire", nullptr, kFixed);
+    ImGui::SetCursorPos(ImVec2(12, 8));
+    ImGui::SetWindowFontScale(1.3f);
+    if (scores_) {
+        ImGui::Text("Sense of embodiment %.2f", scores_->soe);
+    } else {
+        ImGui::Text("How did the avatar feel?");
+    }
+    ImGui::SetWindowFontScale(1.0f);
+    ImGui::SetCursorPos(ImVec2(12, 34));
+    if (scores_)
+        ImGui::Text("resize accuracy %.2f, ownership %.2f, agency %.2f; %s", scores_->resizeAccuracy, scores_->ownership,
+                    scores_->agency, savedTo_.c_str());
+    else
+        ImGui::Text("1: strongly disagree ... 7: strongly agree. Point and pull the trigger.");
+    bool complete = true;
+    const ImVec4 chosen(0.85f, 0.55f, 0.15f, 1.0f);
+    for (int i = 0; i < kQuestionCount; ++i) {
+        const Question& q = embodimentQuestions()[i];
+        const PanelRect text = questionnaireItemText(i);
+        ImGui::SetCursorPos(ImVec2(float(text.x), float(text.y)));
+        ImGui::Text("%s  %s", q.id, q.text);
+        ImGui::PushID(i);
+        for (int v = 1; v <= 7; ++v) {
+            const PanelRect r = questionnaireAnswer(i, v);
+            ImGui::SetCursorPos(ImVec2(float(r.x), float(r.y)));
+            const bool selected = answers_[i] == v;
+            if (selected) ImGui::PushStyleColor(ImGuiCol_Button, chosen);
+            char label[4] = {char('0' + v), 0};
+            // Read-only once scored: the answers saved are the ones shown.
+            if (ImGui::Button(label, ImVec2(float(r.width), float(r.height))) && !scores_) answers_[i] = v;
+            if (selected) ImGui::PopStyleColor();
+        }
+        ImGui::PopID();
+        complete = complete && answers_[i] != 0;
+    }
+    const PanelRect done = questionnaireDone();
+    ImGui::SetCursorPos(ImVec2(float(done.x), float(done.y)));
+    if (!scores_ && complete) {
+        if (ImGui::Button("done", ImVec2(float(done.width), float(done.height)))) submit();
+    } else if (!scores_) {
+        ImGui::TextDisabled("answer every item, then press done");
+    }
+    ImGui::End();
+    ImGui::PopStyleVar(2);
+}
+
+void HeadsetPanel::submit() {
+    scores_ = scoreEmbodiment(answers_);
+    print_(formatText("questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",
+                      scores_->change, scores_->resizeAccuracy, scores_->ownership, scores_->agency, scores_->soe));
+    try {
+        recordResponse(csv_.string(), {kHeadsetParticipant, 1, fittedConditionOf(avatarName_), avatarName_, answers_});
+        savedTo_ = "saved to " + csv_.string();
+        print_("questionnaire: saved to " + csv_.string());
+    } catch (const InputError& e) {  // the CSV there is not the questionnaire's: said, never overwritten
+        savedTo_ = "not saved";
+        std::fprintf(stderr, "fitted-avatars session: the questionnaire was not saved: %s\n", e.what());
+    }
+}
+
+}  // namespace fa

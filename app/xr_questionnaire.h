@@ -1,0 +1,61 @@
+#pragma once
+// The headset's in-scene panel as the live session (`session --xr`) uses it: beside the mirror
+// (panel_layout.h), drawn with ImGui into the graphics plugin's ScenePanel. While calibrating it
+// shows the step's title, instruction and progress in large text, the desktop guide panel's
+// words and drawing (guide_text.h, drawGuidePanel); it takes no trigger then. Once the session
+// gives it its turn, it shows the embodiment questionnaire (questionnaire.h): the eleven items,
+// each answered 1-7 by pointing a controller at the answer and pulling the trigger
+// (xr_panel_pointer.h), then "done"; the response is scored as the paper does and added to
+// OUT/questionnaire.csv the way the desktop session adds it (recordResponse), the scores shown.
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "calibration_flow.h"
+#include "questionnaire.h"
+#include "scene.h"
+#include "scene_panel.h"
+#include "xr_input.h"
+#include "xr_panel_pointer.h"
+
+namespace fa {
+
+// The participant the headset's responses are filed under: the headset session has no
+// participant id (the study's flow is not in the headset).
+inline constexpr const char* kHeadsetParticipant = "headset";
+
+class HeadsetPanel {
+public:
+    HeadsetPanel(render::ScenePanel& panel, std::filesystem::path csv, std::string avatarName, CalibrationLog print);
+
+    // One frame. paused: why the session is paused, empty when it is not. facing: the pose the
+    // mirror stands before (LiveStage::Moment::facing), which places the panel. devices: as
+    // DeviceSource::lastRead() has them. questionnaireTurn: the questionnaire's turn has come
+    // (calibrated, and what the session shows before it is over). Adds the panel and the
+    // pointers to `out_scene`.
+    void frame(const CalibrationFlow& flow, const std::string& paused, const Pose& facing,
+               const std::array<xr::DeviceState, xr::kDeviceSlotCount>& devices, bool questionnaireTurn, double dt,
+               render::RenderScene& out_scene);
+    // The questionnaire has been answered and saved (or refused, said on stderr), and its
+    // scores shown for a moment.
+    bool finished() const { return finished_; }
+    const Answers& answers() const { return answers_; }
+
+private:
+    void drawQuestionnaire();
+    void submit();
+
+    render::ScenePanel& panel_;
+    std::filesystem::path csv_;
+    std::string avatarName_;
+    CalibrationLog print_;
+    PanelPointer pointer_;
+    Answers answers_{};
+    std::optional<EmbodimentScores> scores_;
+    std::string savedTo_;
+    double shownFor_ = 0;  // seconds the scores have been shown
+    bool finished_ = false;
+};
+
+}  // namespace fa

@@ -1,0 +1,448 @@
+#include "scene_panel.h"
+
+#include <imgui.h>
+#include <backends/imgui_impl_vulkan.h>
+
+#include <array>
+#include <cfloat>
+#include <cstdint>
+
+#include "vk_check.h"
+
+// SPIR-V made from shaders/panel.{vert,frag} at build time (engine/render/CMakeLists.txt).
+#include "shaders/panel_frag.h"
+#include "shaders/panel_vert.h"
+
+namespace fa::render {
+namespace {
+
+// The panel's own board colour behind ImGui's windows, sRGB-encoded as ImGui's are.
+constexpr VkClearColorValue kBoard = {{0.07f, 0.08f, 0.10f, 1.0f}};
+// A pointing ray's ribbon: wide enough to see at arm's length, thin enough to aim by.
+constexpr double kRayWidthMetres = 0.004;
+
+struct QuadPush {
+    glm::mat4 viewProjection;
+    glm::vec4 corner, across, down, colour;
+};
+static_assert(sizeof(QuadPush) == 128, "panel.vert's push block; 128 bytes is every device's minimum");
+
+// ImGui's backend reports its VkResults here; a failure is kept and thrown after the call.
+VkResult gUiResult = VK_SUCCESS;
+void onUiResult(VkResult r) {
+    if (r != VK_SUCCESS) gUiResult = r;
+}
+void checkUi(const char* origin) {
+    const VkResult r = gUiResult;
+    gUiResult = VK_SUCCESS;
+    vkCheck(r, origin);
+}
+
+VkShaderModule makeModule(VkDevice device, const uint32_t* code, size_t bytes) {
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = bytes;
+    info.pCode = code;
+    VkShaderModule m = VK_NULL_HANDLE;
+    vkCheck(vkCreateShaderModule(device, &info, nullptr, &m), "vkCreateShaderModule (panel)");
+    return m;
+}
+
+// The picture's pass: cleared to the board, left ready to sample. The previous frame's
+// sampling must be done before it is drawn over (a write after read: execution only).
+VkRenderPass makePicturePass(VkDevice device) {
+    VkAttachmentDescription a{};
+    a.format = VK_FORMAT_R8G8B8A8_UNORM;
+    a.samples = VK_SAMPLE_COUNT_1_BIT;
+    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    a.finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription sub{};
+    sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    sub.colorAttachmentCount = 1;
+    sub.pColorAttachments = &ref;
+    std::array<VkSubpassDependency, 2> deps{};
+    deps[0] = {VK_SUBPASS_EXTERNAL, 0, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+               0, VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, 0};
+    deps[1] = {0, VK_SUBPASS_EXTERNAL, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT, VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
+               VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT, VK_ACCESS_SHADER_READ_BIT, 0};
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = 1;
+    info.pAttachments = &a;
+    info.subpassCount = 1;
+    info.pSubpasses = &sub;
+    info.dependencyCount = uint32_t(deps.size());
+    info.pDependencies = deps.data();
+    VkRenderPass pass = VK_NULL_HANDLE;
+    vkCheck(vkCreateRenderPass(device, &info, nullptr, &pass), "vkCreateRenderPass (panel picture)");
+    return pass;
+}
+
+// Over the eye's image: what the scene's pass stored is loaded, not cleared; compatible with
+// ImageTarget's pass (same formats, one sample), so its framebuffers serve.
+VkRenderPass makeOverlayPass(VkDevice device, VkFormat colour, VkFormat depth) {
+    std::array<VkAttachmentDescription, 2> a{};
+    a[0].format = colour;
+    a[0].samples = VK_SAMPLE_COUNT_1_BIT;
+    a[0].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    a[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    a[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    a[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    a[0].initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    a[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    a[1] = a[0];
+    a[1].format = depth;
+    // The stencil (the mirror's mask) is not kept by the scene's pass, nor needed here.
+    a[1].initialLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    a[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription sub{};
+    sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    sub.colorAttachmentCount = 1;
+    sub.pColorAttachments = &colourRef;
+    sub.pDepthStencilAttachment = &depthRef;
+    // Its one dependency is ImageTarget's, word for word: render passes are compatible only
+    // when their dependencies are identical. What the scene's pass wrote just before is made
+    // visible to this one by a barrier of its own (recordInto).
+    VkSubpassDependency dep{};
+    dep.srcSubpass = VK_SUBPASS_EXTERNAL;
+    dep.dstSubpass = 0;
+    dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
+                       VK_PIPELINE_STAGE_TRANSFER_BIT;
+    dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
+    dep.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
+                        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+    std::array<VkSubpassDependency, 1> deps{dep};
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = uint32_t(a.size());
+    info.pAttachments = a.data();
+    info.subpassCount = 1;
+    info.pSubpasses = &sub;
+    info.dependencyCount = uint32_t(deps.size());
+    info.pDependencies = deps.data();
+    VkRenderPass pass = VK_NULL_HANDLE;
+    vkCheck(vkCreateRenderPass(device, &info, nullptr, &pass), "vkCreateRenderPass (panel overlay)");
+    return pass;
+}
+
+VkPipeline makeQuadPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass pass) {
+    const VkShaderModule vert = makeModule(device, fa_spv_panel_vert, sizeof(fa_spv_panel_vert));
+    VkShaderModule frag = VK_NULL_HANDLE;
+    try {
+        frag = makeModule(device, fa_spv_panel_frag, sizeof(fa_spv_panel_frag));
+    } catch (...) {
+        vkDestroyShaderModule(device, vert, nullptr);
+        throw;
+    }
+    VkPipelineShaderStageCreateInfo stages[2]{};
+    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main",
+                 nullptr};
+    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag,
+                 "main", nullptr};
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    viewport.viewportCount = 1;
+    viewport.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    // Both faces: a board is seen from behind too, and a ribbon has no front.
+    raster.cullMode = VK_CULL_MODE_NONE;
+    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    raster.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    VkPipelineColorBlendAttachmentState blend{};
+    blend.colorWriteMask =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    VkPipelineColorBlendStateCreateInfo blending{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    blending.attachmentCount = 1;
+    blending.pAttachments = &blend;
+    const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamics;
+    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    info.stageCount = 2;
+    info.pStages = stages;
+    info.pVertexInputState = &vertexInput;
+    info.pInputAssemblyState = &assembly;
+    info.pViewportState = &viewport;
+    info.pRasterizationState = &raster;
+    info.pMultisampleState = &multisample;
+    info.pDepthStencilState = &depth;
+    info.pColorBlendState = &blending;
+    info.pDynamicState = &dynamic;
+    info.layout = layout;
+    info.renderPass = pass;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(device, vert, nullptr);
+    vkDestroyShaderModule(device, frag, nullptr);
+    vkCheck(r, "vkCreateGraphicsPipelines (panel)");
+    return pipeline;
+}
+
+glm::vec4 point(const Vec3& v, float w) { return glm::vec4(glm::vec3(v), w); }
+
+// FNV-1a over what ImGui would draw: its vertices, indices and draw commands. Two frames with
+// the same hash draw the same picture, so the second need not be drawn (a 640x720 picture costs
+// lavapipe more than both eyes at the test's view size).
+std::uint64_t hashOf(const ImDrawData& data) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto add = [&h](const void* bytes, size_t n) {
+        const auto* b = static_cast<const unsigned char*>(bytes);
+        for (size_t i = 0; i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    for (int l = 0; l < data.CmdListsCount; ++l) {
+        const ImDrawList& list = *data.CmdLists[l];
+        add(list.VtxBuffer.Data, size_t(list.VtxBuffer.Size) * sizeof(ImDrawVert));
+        add(list.IdxBuffer.Data, size_t(list.IdxBuffer.Size) * sizeof(ImDrawIdx));
+        for (const ImDrawCmd& c : list.CmdBuffer) {
+            add(&c.ClipRect, sizeof c.ClipRect);
+            add(&c.TextureId, sizeof c.TextureId);
+            add(&c.VtxOffset, sizeof c.VtxOffset);
+            add(&c.IdxOffset, sizeof c.IdxOffset);
+            add(&c.ElemCount, sizeof c.ElemCount);
+        }
+        add(&l, sizeof l);  // where one list ends
+    }
+    return h;
+}
+
+}  // namespace
+
+Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, uint32_t width, uint32_t height,
+                                                     VkFormat colourFormat, VkFormat depthFormat) {
+    using Result = Built<std::unique_ptr<ScenePanel>>;
+    std::unique_ptr<ScenePanel> p(new ScenePanel(context));
+    const VkDevice d = context.device();
+    try {
+        p->width_ = width;
+        p->height_ = height;
+        p->arena_ = std::make_unique<GpuArena>(context, VkDeviceSize(4) << 20);
+        p->picture_ = createImage(context, *p->arena_, width, height, VK_FORMAT_R8G8B8A8_UNORM,
+                                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                  VK_IMAGE_ASPECT_COLOR_BIT);
+        p->picturePass_ = makePicturePass(d);
+        p->overlayPass_ = makeOverlayPass(d, colourFormat, depthFormat);
+        VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+        fb.renderPass = p->picturePass_;
+        fb.attachmentCount = 1;
+        fb.pAttachments = &p->picture_.view;
+        fb.width = width;
+        fb.height = height;
+        fb.layers = 1;
+        vkCheck(vkCreateFramebuffer(d, &fb, nullptr, &p->pictureFramebuffer_), "vkCreateFramebuffer (panel)");
+
+        VkSamplerCreateInfo s{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        s.magFilter = VK_FILTER_LINEAR;
+        s.minFilter = VK_FILTER_LINEAR;
+        s.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        s.addressModeU = s.addressModeV = s.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        s.maxLod = 0.0f;
+        vkCheck(vkCreateSampler(d, &s, nullptr, &p->sampler_), "vkCreateSampler (panel)");
+        // ImGui's font set and the picture's own.
+        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
+        VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+        pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+        pool.maxSets = 4;
+        pool.poolSizeCount = 1;
+        pool.pPoolSizes = &size;
+        vkCheck(vkCreateDescriptorPool(d, &pool, nullptr, &p->pool_), "vkCreateDescriptorPool (panel)");
+        VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                             nullptr};
+        VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        setInfo.bindingCount = 1;
+        setInfo.pBindings = &binding;
+        vkCheck(vkCreateDescriptorSetLayout(d, &setInfo, nullptr, &p->setLayout_), "vkCreateDescriptorSetLayout (panel)");
+        VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        alloc.descriptorPool = p->pool_;
+        alloc.descriptorSetCount = 1;
+        alloc.pSetLayouts = &p->setLayout_;
+        vkCheck(vkAllocateDescriptorSets(d, &alloc, &p->pictureSet_), "vkAllocateDescriptorSets (panel)");
+        VkDescriptorImageInfo image{p->sampler_, p->picture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        write.dstSet = p->pictureSet_;
+        write.descriptorCount = 1;
+        write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        write.pImageInfo = &image;
+        vkUpdateDescriptorSets(d, 1, &write, 0, nullptr);
+        VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(QuadPush)};
+        VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        layout.setLayoutCount = 1;
+        layout.pSetLayouts = &p->setLayout_;
+        layout.pushConstantRangeCount = 1;
+        layout.pPushConstantRanges = &push;
+        vkCheck(vkCreatePipelineLayout(d, &layout, nullptr, &p->layout_), "vkCreatePipelineLayout (panel)");
+        p->pipeline_ = makeQuadPipeline(d, p->layout_, p->overlayPass_);
+
+        // ImGui: a context of the panel's own, so a window's ImGui (if any) is left alone.
+        ImGuiContext* before = ImGui::GetCurrentContext();
+        p->ui_ = ImGui::CreateContext();
+        ImGui::SetCurrentContext(p->ui_);
+        ImGuiIO& io = ImGui::GetIO();
+        io.IniFilename = nullptr;
+        io.DisplaySize = ImVec2(float(width), float(height));
+        ImGui::StyleColorsDark();
+        ImGui_ImplVulkan_InitInfo info{};
+        info.Instance = context.instance();
+        info.PhysicalDevice = context.physicalDevice();
+        info.Device = d;
+        info.QueueFamily = context.queueFamily();
+        info.Queue = context.queue();
+        info.DescriptorPool = p->pool_;
+        info.Subpass = 0;
+        // The picture is drawn and waited for every frame: the backend's per-frame buffers
+        // need no more than its minimum.
+        info.MinImageCount = 2;
+        info.ImageCount = 2;
+        info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+        info.CheckVkResultFn = onUiResult;
+        const bool initialised = ImGui_ImplVulkan_Init(&info, p->picturePass_);
+        p->backend_ = initialised;
+        if (initialised) {
+            context.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+            ImGui_ImplVulkan_DestroyFontUploadObjects();
+        }
+        ImGui::SetCurrentContext(before);
+        if (!initialised) throw GpuError("ImGui_ImplVulkan_Init failed for the headset panel");
+        checkUi("ImGui_ImplVulkan_CreateFontsTexture (panel)");
+    } catch (const GpuError& e) {
+        return Result::fail(e.what());
+    }
+    return Result::ok(std::move(p));
+}
+
+ScenePanel::~ScenePanel() { destroy(); }
+
+void ScenePanel::destroy() {
+    const VkDevice d = context_.device();
+    context_.waitIdle();
+    if (ui_) {
+        ImGuiContext* before = ImGui::GetCurrentContext();
+        ImGui::SetCurrentContext(ui_);
+        if (frameOpen_) ImGui::EndFrame();
+        if (backend_) ImGui_ImplVulkan_Shutdown();
+        ImGui::DestroyContext(ui_);
+        ImGui::SetCurrentContext(before == ui_ ? nullptr : before);
+        ui_ = nullptr;
+    }
+    if (pipeline_) vkDestroyPipeline(d, pipeline_, nullptr);
+    if (layout_) vkDestroyPipelineLayout(d, layout_, nullptr);
+    if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
+    if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);
+    if (sampler_) vkDestroySampler(d, sampler_, nullptr);
+    if (pictureFramebuffer_) vkDestroyFramebuffer(d, pictureFramebuffer_, nullptr);
+    if (overlayPass_) vkDestroyRenderPass(d, overlayPass_, nullptr);
+    if (picturePass_) vkDestroyRenderPass(d, picturePass_, nullptr);
+    if (picture_.image) destroyImage(context_, picture_);
+    arena_.reset();
+}
+
+void ScenePanel::beginUi(std::optional<glm::vec2> mouse, bool mouseDown, double dt) {
+    previous_ = ImGui::GetCurrentContext();
+    ImGui::SetCurrentContext(ui_);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(width_), float(height_));
+    io.DeltaTime = dt > 0 ? float(dt) : 1.0f / 90.0f;
+    // ImGui's "no mouse" is -FLT_MAX; a ray off the panel is such a mouse.
+    io.MousePos = mouse ? ImVec2(mouse->x, mouse->y) : ImVec2(-FLT_MAX, -FLT_MAX);
+    io.MouseDown[0] = mouse && mouseDown;
+    ImGui_ImplVulkan_NewFrame();
+    ImGui::NewFrame();
+    frameOpen_ = true;
+}
+
+void ScenePanel::endUi() {
+    ImGui::Render();
+    frameOpen_ = false;
+    const std::uint64_t h = hashOf(*ImGui::GetDrawData());
+    frameEnded_ = !pictureDrawn_ || h != drawnHash_;
+    pendingHash_ = h;
+    ImGui::SetCurrentContext(previous_);
+}
+
+void ScenePanel::recordPicture(VkCommandBuffer cmd) {
+    if (!frameEnded_) return;
+    ImGuiContext* before = ImGui::GetCurrentContext();
+    ImGui::SetCurrentContext(ui_);
+    VkClearValue clear{};
+    clear.color = kBoard;
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = picturePass_;
+    begin.framebuffer = pictureFramebuffer_;
+    begin.renderArea = {{0, 0}, {width_, height_}};
+    begin.clearValueCount = 1;
+    begin.pClearValues = &clear;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    if (ImDrawData* data = ImGui::GetDrawData()) ImGui_ImplVulkan_RenderDrawData(data, cmd);
+    vkCmdEndRenderPass(cmd);
+    ImGui::SetCurrentContext(before);
+    checkUi("ImGui_ImplVulkan_RenderDrawData (panel)");
+    frameEnded_ = false;
+    pictureDrawn_ = true;
+    drawnHash_ = pendingHash_;
+    ++picturesDrawn_;
+}
+
+void ScenePanel::recordInto(VkCommandBuffer cmd, VkFramebuffer framebuffer, VkExtent2D extent, const RenderScene& scene,
+                            const Camera& camera) const {
+    if (!scene.panel || !pictureDrawn_) return;
+    // The scene's pass wrote the colour and the depth this pass loads, tests and blends over.
+    VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    written.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    written.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+                         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                             VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
+                         0, 1, &written, 0, nullptr, 0, nullptr);
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = overlayPass_;
+    begin.framebuffer = framebuffer;
+    begin.renderArea = {{0, 0}, extent};
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, extent};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &pictureSet_, 0, nullptr);
+    QuadPush push{};
+    push.viewProjection = glm::mat4(camera.viewProjection());
+    auto draw = [&] {
+        vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
+        vkCmdDraw(cmd, 6, 1, 0, 0);
+    };
+    const PanelQuad& q = *scene.panel;
+    push.corner = point(q.centre - 0.5 * q.width * q.right + 0.5 * q.height * q.up, 1.0f);
+    push.across = point(q.width * q.right, 0.0f);
+    push.down = point(-q.height * q.up, 0.0f);
+    draw();
+    for (const PointerRay& r : scene.pointers) {
+        const Vec3 along = r.to - r.from;
+        Vec3 side = glm::cross(along, camera.eye - r.from);
+        // Seen end on, a ribbon has no width to show.
+        if (glm::length(side) < 1e-9) continue;
+        side = kRayWidthMetres * glm::normalize(side);
+        push.corner = point(r.from - 0.5 * side, 0.0f);
+        push.across = point(side, 0.0f);
+        push.down = point(along, 0.0f);
+        push.colour = glm::vec4(r.colour, 1.0f);
+        draw();
+    }
+    vkCmdEndRenderPass(cmd);
+}
+
+}  // namespace fa::render
