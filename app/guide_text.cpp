@@ -21,13 +21,18 @@ const char* instructionFor(CalibrationStep step, GuideSurface surface) {
         return "Your fitted avatar stands at the spot on the top-view screen. Walk into it, stand in its "
                "T-pose, and press a trigger.";
     case CalibrationStep::Done:
+        if (surface == GuideSurface::Headset)
+            return "Calibrated: this is your body in the mirror. The questionnaire follows on this panel: point a "
+                   "controller at an answer and pull the trigger.";
         return "Calibrated: this is your body. Move freely in front of the mirror, then follow the prompts: "
                "touch where they say, then play the basketball game. Close the window to end.";
     }
     return "";
 }
 
-const char* titleFor(CalibrationStep step) {
+const char* titleFor(CalibrationStep step, GuideSurface surface) {
+    // The headset has no exercises yet: calibrated, the questionnaire comes next.
+    if (step == CalibrationStep::Done && surface == GuideSurface::Headset) return "Calibrated";
     switch (step) {
     case CalibrationStep::TPose: return "Step 1 of 4: T-pose";
     case CalibrationStep::ArmCircles: return "Step 2 of 4: arm circles";

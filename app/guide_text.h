@@ -12,9 +12,10 @@ namespace fa {
 enum class GuideSurface { Window, Headset };
 
 // "Step 2 of 4: arm circles".
-const char* titleFor(CalibrationStep step);
-// What to do, in a sentence or two. The walk-in's differs: the window shows the avatar's spot
-// on its top-view screen, the headset has none.
+const char* titleFor(CalibrationStep step, GuideSurface surface = GuideSurface::Window);
+// What to do, in a sentence or two. The walk-in's and the calibrated one's differ: the window
+// shows the avatar's spot on its top-view screen and the exercises follow there; the headset
+// has no top-view screen, and its questionnaire follows on the panel.
 const char* instructionFor(CalibrationStep step, GuideSurface surface = GuideSurface::Window);
 // Step 2's captures, each with its label, how far it is and what is still missing.
 std::vector<GuideProgress> calibrationProgress(const CalibrationFlow& flow, CalibrationStep step);

@@ -50,7 +50,7 @@ void HeadsetPanel::frame(const CalibrationFlow& flow, const std::string& paused,
         // The desktop guide panel's words and drawing, over the whole panel.
         GuideState g;
         const CalibrationStep step = flow.step();
-        g.title = titleFor(step);
+        g.title = titleFor(step, GuideSurface::Headset);
         g.instruction = instructionFor(step, GuideSurface::Headset);
         g.progress = calibrationProgress(flow, step);
         g.paused = paused.empty() ? "" : "Paused: " + paused + " not tracked. Bring it back into view.";

@@ -69,9 +69,11 @@ Vec3 pixelRay(const Pose& eye, double x, double y) {
 
 class XrPanel : public ScratchDirTest {
 protected:
-    CommandResult session(const std::string& recording, const std::string& tag, int every) {
+    // every: keep every every-th frame's eye images, 0 none. view: WxH a view.
+    CommandResult session(const std::string& recording, const std::string& tag, int every,
+                          const std::string& view = std::to_string(kWidth) + "x" + std::to_string(kHeight)) {
         useSimulatorRuntime(dir / ("validation_" + tag + ".txt"), recording);
-        setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(kWidth) + "x" + std::to_string(kHeight)).c_str(), 1);
+        setenv("FITTED_AVATARS_SIM_VIEW", view.c_str(), 1);
         if (every > 0) {
             setenv("FITTED_AVATARS_SIM_FRAMES", path("frames_" + tag).c_str(), 1);
             setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every).c_str(), 1);
@@ -171,7 +173,8 @@ TEST_F(XrPanel, ThePanelIsInBothEyesWhereItsLayoutStandsIt) {
 TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
     const Answers answers = {4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7};
     setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5,6,7,1,2,3,4,5,6,7", 1);
-    const CommandResult s = session("", "pointed", 0);
+    // Small eyes: the pictures are not looked at here, the whole calibration is drawn.
+    const CommandResult s = session("", "pointed", 0, "96x108");
     unsetenv("FITTED_AVATARS_SIM_ANSWERS");
     ASSERT_EQ(s.status, 0) << s.err;
     const std::string csv = readWholeFile(path("live_pointed/questionnaire.csv"));
