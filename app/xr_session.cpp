@@ -1,7 +1,8 @@
 // The guided calibration, live: the OpenXR program's frame loop feeds the devices at each
 // predicted display time to the recording and to the calibration flow, until the flow is done
 // (then the session asks the runtime to end) or the runtime ends the session. Rendered, the
-// graphics plugin draws the live stage (xr_session_scene.h) for each eye every frame.
+// graphics plugin draws the live stage (xr_session_scene.h) for each eye every frame, with the
+// headset panel (xr_questionnaire.h): the guide, then the questionnaire, before the session ends.
 #include "xr_session.h"
 
 #include <algorithm>
