@@ -1,5 +1,6 @@
 #include "sim_pointing.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 
