@@ -29,6 +29,7 @@ DeviceSource::DeviceSource(Input& input, CalibrationLog say)
 
 std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     const auto states = input_.read(time);
+    lastRead_ = states;
     Frame frame;
     for (int s = 0; s < kDeviceSlotCount; ++s) {
         if (!states[s].tracked) continue;
