@@ -1,7 +1,6 @@
 # The program a person runs: one executable, one verb per job. What the verbs share and the
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
-  basketball_game.cpp
   desktop_session_choice.cpp
   desktop_session_exercises.cpp
   dropout_watch.cpp
@@ -11,7 +10,6 @@ add_library(fa_app STATIC
   guided_session.cpp
   study_session.cpp
   study_design.cpp
-  touch_prompts.cpp
 )
 target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
@@ -32,6 +30,7 @@ add_executable(fitted-avatars
   verb_session.cpp
   verb_simulate.cpp
   verb_study.cpp
+  xr_exercises.cpp
   xr_session.cpp
   xr_session_scene.cpp
   xr_spectator.cpp

@@ -17,15 +17,6 @@ constexpr double kOverRim = 0.05;          // m above the rim the ball is carrie
 constexpr double kReleaseWithin = 0.05;    // m: over the rim's centre this near, the user lets go
 constexpr double kMirrorFollow = 0.05;     // per sample: how fast the user's aim follows what the mirror shows
 
-SimPlacement homeOf(const SimPlacement& calibration) {
-    // Where the walk-in left the user: on the spot, as far off it as they stood.
-    SimPlacement home = calibration;
-    home.origin = calibration.walkinSpot + calibration.walkinMisalignment;
-    home.origin.y = 0;
-    home.yaw = calibration.walkinYaw;
-    return home;
-}
-
 BasketballRoom roomAround(const SimPlacement& home) {
     BasketballRoom room;
     room.centre = home.origin;
@@ -38,8 +29,8 @@ SimulationOptions exerciseNoise(SimulationOptions o) {
     return o;
 }
 
-FittedSkeleton fittedFor(Profile& profile, const Avatar& avatar, const std::string& name) {
-    return coupleAvatar(profile, avatar.skeleton, name, ScalingMethod::Fitted, WalkinMode::Measured);
+FittedSkeleton fittedFor(Profile& profile, const Skeleton& skeleton, const std::string& name) {
+    return coupleAvatar(profile, skeleton, name, ScalingMethod::Fitted, WalkinMode::Measured);
 }
 
 }  // namespace
@@ -58,20 +49,30 @@ const char* exercisePhaseName(ExercisePhase p) {
 EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const GuidedSessionResult& r,
                                          const Avatar& avatar, const std::string& avatarName, const ExercisePlan& plan,
                                          CalibrationLog print)
-    : plan_(plan), print_(std::move(print)), profile_(r.profile), fitted_(fittedFor(profile_, avatar, avatarName)),
+    : plan_(plan), print_(std::move(print)), profile_(r.profile), fitted_(fittedFor(profile_, avatar.skeleton, avatarName)),
       solver_(fitted_, *profile_.offsets, profile_, r.recording.wristOffset),
-      stream_(o.body, o.seed, exerciseNoise(o.simulation)),
-      user_(o.body, stream_.style(), homeOf(stream_.placement())),
+      stream_(std::in_place, o.body, o.seed, exerciseNoise(o.simulation)),
+      user_(std::in_place, o.body, stream_->style(), homeAfterWalkin(stream_->placement())),
       touches_(o.seed),
-      game_(roomAround(homeOf(stream_.placement())), o.seed),
+      game_(roomAround(homeAfterWalkin(stream_->placement())), o.seed),
       wristOffset_(r.recording.wristOffset), avatarName_(avatarName), seed_(o.seed) {
-    for (const RecordedDevice& d : stream_.devices()) {
+    for (const RecordedDevice& d : stream_->devices()) {
         int part = -1;
         for (int p = 0; p < kBodyPartCount; ++p)
             if (profile_.roles[p] == d.id) part = p;
         partOf_.push_back(part);
     }
-    user_.moveFreely(0.0, plan_.freeSeconds);
+    user_->moveFreely(0.0, plan_.freeSeconds);
+    say("the embodiment exercises: free movement in front of the mirror");
+}
+
+EmbodimentExercises::EmbodimentExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
+                                         const Vec3& wristOffset, const BasketballRoom& room, std::uint64_t seed,
+                                         const ExercisePlan& plan, CalibrationLog print)
+    : plan_(plan), print_(std::move(print)), profile_(profile), fitted_(fittedFor(profile_, skeleton, avatarName)),
+      solver_(fitted_, *profile_.offsets, profile_, wristOffset), touches_(seed), game_(room, seed),
+      wristOffset_(wristOffset), avatarName_(avatarName), seed_(seed) {
+    plan_.simulatedUserAnswers = false;  // nobody simulated here: whoever wears the devices answers
     say("the embodiment exercises: free movement in front of the mirror");
 }
 
@@ -86,19 +87,31 @@ std::array<Vec3, 2> EmbodimentExercises::avatarPalms() const {
 }
 
 void EmbodimentExercises::advanceTo(double seconds) {
-    if (!pending_) pending_ = stream_.nextTime();
-    while (*pending_ <= seconds) {
-        step(*pending_);
-        pending_ = stream_.nextTime();
+    if (stream_) {
+        if (!pending_) pending_ = stream_->nextTime();
+        while (*pending_ <= seconds) {
+            step(*pending_);
+            pending_ = stream_->nextTime();
+        }
     }
     time_ = std::max(time_, seconds);
+}
+
+void EmbodimentExercises::addDevices(double seconds, const PerBodyPart<Pose>& devices, const std::array<bool, 2>& triggers) {
+    devices_ = devices;
+    seen_.fill(true);
+    trigger_ = triggers;
+    time_ = std::max(time_, seconds);
+    judge(seconds, nullptr);
 }
 
 void EmbodimentExercises::enter(ExercisePhase phase, double t) {
     phase_ = phase;
     phaseStart_ = promptStart_ = roundStart_ = t;
-    user_.rest(0);
-    user_.rest(1);
+    if (user_) {
+        user_->rest(0);
+        user_->rest(1);
+    }
     if (phase == ExercisePhase::TouchPrompts) say("touch prompts: " + touches_.current().text);
     if (phase == ExercisePhase::Basketball)
         say("basketball: grab the ball with the hand of its colour (left red, right blue), drop it in the basket");
@@ -117,7 +130,7 @@ void EmbodimentExercises::enter(ExercisePhase phase, double t) {
 
 void EmbodimentExercises::step(double t) {
     SimJoints user;
-    const Frame frame = stream_.frame(t, user_.stateAt(t), user);
+    const Frame frame = stream_->frame(t, user_->stateAt(t), user);
     for (const DeviceSample& s : frame.samples) {
         const int part = partOf_[s.device];
         if (part < 0) continue;
@@ -126,6 +139,10 @@ void EmbodimentExercises::step(double t) {
         if (part == index(BodyPart::LeftHand)) trigger_[0] = s.trigger;
         if (part == index(BodyPart::RightHand)) trigger_[1] = s.trigger;
     }
+    judge(t, &user);
+}
+
+void EmbodimentExercises::judge(double t, const SimJoints* user) {
     posed_ = posed_ || std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
     if (!posed_) return;
     solver_.solve(devices_, world_);
@@ -138,8 +155,9 @@ void EmbodimentExercises::step(double t) {
     // What the user sees in the mirror against where their hands are: the aim of a reach
     // into the room follows it, as a person's does.
     const std::array<Vec3, 2> palms = avatarPalms();
-    for (int side = 0; side < 2; ++side)
-        correction_[side] += kMirrorFollow * ((simPalm(user, side) - palms[side]) - correction_[side]);
+    if (user)
+        for (int side = 0; side < 2; ++side)
+            correction_[side] += kMirrorFollow * ((simPalm(*user, side) - palms[side]) - correction_[side]);
 
     switch (phase_) {
         case ExercisePhase::FreeMovement:
@@ -148,29 +166,29 @@ void EmbodimentExercises::step(double t) {
                                              : plan_.balls > 0 ? ExercisePhase::Basketball : afterGame(), t);
             break;
         case ExercisePhase::TouchPrompts: playTouches(t, user); break;
-        case ExercisePhase::Basketball: playBasketball(t, user); break;
+        case ExercisePhase::Basketball: playBasketball(t); break;
         case ExercisePhase::Questionnaire: playQuestionnaire(t); break;
         case ExercisePhase::Done: break;
     }
 }
 
-void EmbodimentExercises::playTouches(double t, const SimJoints& user) {
+void EmbodimentExercises::playTouches(double t, const SimJoints* user) {
     const TouchPrompt prompt = touches_.current();
     const int side = prompt.hand == HumanBone::LeftHand ? 0 : 1;
-    if (plan_.simulatedUserAnswers && t >= promptStart_ + plan_.readSeconds) user_.touch(side, prompt.target);
+    if (user_ && plan_.simulatedUserAnswers && t >= promptStart_ + plan_.readSeconds) user_->touch(side, prompt.target);
     const bool met = touches_.update(fitted_.skeleton, world_, t);
     const bool givenUp = !met && t - promptStart_ > plan_.touchGiveUpSeconds;
     if (!met && !givenUp) return;
     TouchOutcome outcome{prompt.text, met, t - promptStart_, 0.0};
-    if (const std::optional<Vec3> joint = simJoint(user, prompt.target))
-        outcome.userPalmToJoint = glm::distance(simPalm(user, side), *joint);
+    if (const std::optional<Vec3> joint = user ? simJoint(*user, prompt.target) : std::nullopt)
+        outcome.userPalmToJoint = glm::distance(simPalm(*user, side), *joint);
     outcomes_.push_back(outcome);
     char line[200];
     std::snprintf(line, sizeof line, "touch prompt %s in %.1f s: %s", met ? "met" : "passed over", outcome.seconds,
                   prompt.text.c_str());
     say(line);
     if (givenUp) touches_.skip();
-    user_.rest(side);
+    if (user_) user_->rest(side);
     promptStart_ = t;
     if (int(outcomes_.size()) < plan_.touchPrompts) {
         say("touch prompts: " + touches_.current().text);
@@ -184,15 +202,17 @@ void EmbodimentExercises::playTouches(double t, const SimJoints& user) {
     enter(plan_.balls > 0 ? ExercisePhase::Basketball : afterGame(), t);
 }
 
-void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
+void EmbodimentExercises::playBasketball(double t) {
     const std::array<Vec3, 2> palms = avatarPalms();
     game_.update(palms, trigger_);
     if (ballsPlayed() != lastBalls_) {  // that round ended: a new ball and basket
         lastBalls_ = ballsPlayed();
         roundStart_ = t;
         pressedSince_.reset();
-        user_.rest(0);
-        user_.rest(1);
+        if (user_) {
+            user_->rest(0);
+            user_->rest(1);
+        }
         char line[120];
         std::snprintf(line, sizeof line, "basketball: %d in, %d missed", game_.score(), game_.misses());
         say(line);
@@ -204,17 +224,17 @@ void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
         enter(afterGame(), t);
         return;
     }
-    if (!plan_.simulatedUserAnswers || t < roundStart_ + plan_.readSeconds) return;
+    if (!user_ || !plan_.simulatedUserAnswers || t < roundStart_ + plan_.readSeconds) return;
     const BasketballGame::Ball& ball = game_.ball();
     const int own = ball.colour == BasketballGame::Hand::Left ? 0 : 1;
-    user_.rest(1 - own);
+    user_->rest(1 - own);
     if (!ball.held) {
         // To the ball, the trigger up; pressed once the avatar's hand is on it in the mirror.
         const bool near = glm::distance(palms[own], ball.position) < kPressWithin;
         if (near && !pressedSince_) pressedSince_ = t;
         if (pressedSince_ && t - *pressedSince_ > kRetryPressSeconds + 0.3) pressedSince_.reset();
         const bool press = pressedSince_ && t - *pressedSince_ < kRetryPressSeconds;
-        user_.reach(own, ball.position + correction_[own], press);
+        user_->reach(own, ball.position + correction_[own], press);
         return;
     }
     // Carried over the rim, then let go.
@@ -222,7 +242,7 @@ void EmbodimentExercises::playBasketball(double t, const SimJoints&) {
     const Vec3 over = game_.basket() + Vec3(0, kOverRim, 0);
     const Vec3 d = palms[own] - over;
     const bool there = std::hypot(d.x, d.z) < kReleaseWithin && std::abs(d.y) < kReleaseWithin;
-    user_.reach(own, over + correction_[own], !there);
+    user_->reach(own, over + correction_[own], !there);
 }
 
 }  // namespace fa

@@ -51,9 +51,19 @@ public:
     // body and seed make the user). Throws InputError as coupleAvatar does.
     EmbodimentExercises(const GuidedSessionOptions& options, const GuidedSessionResult& result, const Avatar& avatar,
                         const std::string& avatarName, const ExercisePlan& plan = {}, CalibrationLog print = {});
+    // Live, with nobody simulated here (the headset, xr_exercises.h): the devices come from
+    // outside through addDevices. `profile`: the calibrated one (coupled here to `skeleton`);
+    // `room`: where the game puts its balls and baskets; `seed`: the prompts' order and the
+    // game's rounds. plan.simulatedUserAnswers is taken as false. Throws as coupleAvatar does.
+    EmbodimentExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
+                        const Vec3& wristOffset, const BasketballRoom& room, std::uint64_t seed, const ExercisePlan& plan,
+                        CalibrationLog print = {});
 
-    // Plays up to `seconds` of exercise time (from 0, non-decreasing).
+    // Simulated: plays up to `seconds` of exercise time (from 0, non-decreasing).
     void advanceTo(double seconds);
+    // Live: every device's pose by role (stage space) and the controllers' triggers (left,
+    // right) at `seconds` of exercise time (non-decreasing); judged at once.
+    void addDevices(double seconds, const PerBodyPart<Pose>& devices, const std::array<bool, 2>& triggers);
 
     ExercisePhase phase() const { return phase_; }
     double time() const { return time_; }
@@ -85,8 +95,10 @@ public:
 
 private:
     void step(double t);
-    void playTouches(double t, const SimJoints& user);
-    void playBasketball(double t, const SimJoints& user);
+    // One sample of the devices, judged; `user`: the simulated user's joints then, or null live.
+    void judge(double t, const SimJoints* user);
+    void playTouches(double t, const SimJoints* user);
+    void playBasketball(double t);
     void playQuestionnaire(double t);
     void enter(ExercisePhase phase, double t);
     ExercisePhase afterGame() const;  // the questionnaire, or the end
@@ -97,8 +109,8 @@ private:
     Profile profile_;
     FittedSkeleton fitted_;
     PoseSolver solver_;
-    SimulatedDeviceStream stream_;
-    ExercisingSimUser user_;
+    std::optional<SimulatedDeviceStream> stream_;  // none live
+    std::optional<ExercisingSimUser> user_;
     std::vector<int> partOf_;  // body part by device index, -1 for none
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};

@@ -20,6 +20,7 @@
 #include "text.h"
 #include "xr_check.h"
 #include "xr_device_source.h"
+#include "xr_exercises.h"
 #include "xr_input.h"
 #include "xr_program.h"
 #include "xr_session_scene.h"
@@ -45,9 +46,6 @@ bool vulkanValidationRequested() {
     const char* v = std::getenv("FA_VULKAN_VALIDATION");
     return v && *v && std::string(v) != "0";
 }
-
-// How long the calibrated avatar is shown on the user before the session ends.
-constexpr XrTime kShowCalibratedNs = 1'000'000'000;
 
 }  // namespace
 
@@ -133,7 +131,7 @@ int runXrSession(const XrSessionOptions& options) {
         bool spotChosen = false;
         print("stand in a T-pose and press a trigger");
         bool exitAsked = false;
-        std::optional<XrTime> calibratedAt;
+        std::optional<XrExercises> exercises;  // once calibrated (xr_exercises.h)
         while (program.pollEvents()) {
             if (!program.sessionRunning()) {
                 // IDLE or waiting for READY: nothing to show, so do not spin.
@@ -152,6 +150,7 @@ int runXrSession(const XrSessionOptions& options) {
                         latest[s.device] = s.pose;
                     }
                     if (stage) stage->addFrame(*f);
+                    if (exercises) exercises->addFrame(*f);
                 }
                 // After the frame, as the recording's order has it (recording_playback.h).
                 if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && !flow->done())
@@ -188,29 +187,31 @@ int runXrSession(const XrSessionOptions& options) {
                 writeProfile(options.out / "profile.json", *profile);
                 std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
                 if (stage) stage->calibrated(*profile, wristOffset);
-                calibratedAt = frame.predictedDisplayTime;
+                exercises.emplace(*profile, skeleton, options.avatarName, wristOffset, source.devices(), print);
             }
             // One moment for the eyes and the window: the pose solver runs once a frame.
             std::optional<LiveStage::Moment> moment;
             if (stage && (frame.shouldRender || spectator)) moment = stage->moment(*flow);
             // The camera is each eye's (the plugin's), not the shot's.
-            if (moment && frame.shouldRender)
-                plugin.setScene(LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene);
+            if (moment && frame.shouldRender) {
+                render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+                if (exercises) exercises->addProps(scene);
+                plugin.setScene(scene);
+            }
             program.endFrame(frame);
             if (spectator && moment && !spectator->draw(*moment)) {
                 print(formatText("the spectator window was closed after %d frames; the headset session goes on",
                                  spectator->framesDrawn()));
                 spectator.reset();
             }
-            // Rendered, the user sees the calibrated avatar on them in the mirror for a moment
-            // before the session ends; headless there is nothing to see.
-            const XrTime shown = rendered ? kShowCalibratedNs : 0;
-            if (calibratedAt && frame.predictedDisplayTime - *calibratedAt >= shown && !exitAsked) {
+            // The exercises over, the session ends (the runtime may end it first).
+            if (exercises && exercises->done() && !exitAsked) {
                 program.requestExit();
                 exitAsked = true;
             }
         }
         writer.close();
+        if (exercises) print(exercises->summary());
         if (spectator) {
             std::printf("spectator: %d frames drawn in the window\n", spectator->framesDrawn());
             spectator.reset();  // before the validation layer's count is read

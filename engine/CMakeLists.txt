@@ -7,10 +7,12 @@ add_library(fa_engine STATIC
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp
+  basketball_game.cpp
   avatar_gltf_file.cpp
   avatar_gltf_mesh.cpp
   calibration_truth.cpp
   glb_writer.cpp
+  headset_exercises.cpp
   humanoid_mapping.cpp
   joints_csv.cpp
   mesh_simplify.cpp
@@ -33,6 +35,7 @@ add_library(fa_engine STATIC
   simulation_prompted_exercises.cpp
   skinning.cpp
   svg_plot.cpp
+  touch_prompts.cpp
   two_bone_ik.cpp
   two_bone_ik_x4.cpp
 )

@@ -86,6 +86,14 @@ std::optional<Vec3> simJoint(const SimJoints& j, HumanBone bone) {
     return std::nullopt;
 }
 
+SimPlacement homeAfterWalkin(const SimPlacement& calibration) {
+    SimPlacement home = calibration;
+    home.origin = calibration.walkinSpot + calibration.walkinMisalignment;
+    home.origin.y = 0;
+    home.yaw = calibration.walkinYaw;
+    return home;
+}
+
 ExercisingSimUser::ExercisingSimUser(const SimulatedBody& body, const SimStyle& style, const SimPlacement& home)
     : body_(body), style_(style), home_(home) {}
 

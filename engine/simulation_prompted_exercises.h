@@ -23,6 +23,10 @@ Vec3 simPalm(const SimJoints& joints, int side);
 // the simulated body does not have (fingers, eyes, toes' ends).
 std::optional<Vec3> simJoint(const SimJoints& joints, HumanBone bone);
 
+// Where the walk-in left the user of `calibration`'s placement: on the walk-in spot, as far
+// off it as they stood, facing as the spot does. The home of the exercises after calibration.
+SimPlacement homeAfterWalkin(const SimPlacement& calibration);
+
 class ExercisingSimUser {
 public:
     // `home`: where it stands (origin and yaw; the walk-in spot once calibrated).

@@ -229,6 +229,13 @@ target_compile_definitions(xr_render_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(xr_render_test fitted-avatars fitted-avatars-simulator)
+# The headset's embodiment exercises (issue 7): headless and rendered, the runtime's user
+# following its exercise script.
+fa_test(xr_exercises_test ${fa_vulkan_test_properties})
+target_compile_definitions(xr_exercises_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(xr_exercises_test fitted-avatars fitted-avatars-simulator)
 # XR_KHR_vulkan_enable2 by the raw API: the runtime's Vulkan instance, device, swapchains.
 fa_test(xr_swapchain_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_swapchain_test PRIVATE fa_xr fa_render)

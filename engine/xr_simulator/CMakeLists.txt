@@ -6,6 +6,7 @@ add_library(fitted-avatars-simulator SHARED
   runtime_entry.cpp
   sim_actions.cpp
   sim_instance.cpp
+  sim_exercises.cpp
   sim_layers.cpp
   sim_playback.cpp
   sim_session.cpp

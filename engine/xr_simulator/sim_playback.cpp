@@ -119,11 +119,15 @@ Playback loadPlayback() {
     const std::vector<SimOutage> outages = simOutagesFromEnvironment();
     Playback p;
     if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file) {
+        if (const char* e = std::getenv("FITTED_AVATARS_SIM_EXERCISES"); e && *e)
+            throw InputError("simulator: FITTED_AVATARS_SIM_EXERCISES needs the built-in simulated user, not "
+                             "FITTED_AVATARS_SIM_RECORDING's file");
         p = makePlayback(readRecording(file));
     } else {
         std::uint64_t seed = 1;
         if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
-        p = makePlayback(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording);
+        p = makePlayback(
+            appendSimExercises(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording, SimulatedBody{}, seed));
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
     return p;

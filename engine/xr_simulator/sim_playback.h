@@ -46,6 +46,13 @@ struct Playback {
 // or a bad dropout list.
 Playback loadPlayback();
 
+// FITTED_AVATARS_SIM_EXERCISES (sim_exercises.cpp): `calibration`, the built-in user's
+// calibration script (`body`, `seed`), with the same user's embodiment exercises after it, as
+// headset_exercises.h has the session ask for them: `play` does them, `stand` stands still
+// through them (every prompt and round then runs out). Unset or empty: `calibration` as it is.
+// Throws InputError for another value.
+Recording appendSimExercises(Recording calibration, const SimulatedBody& body, std::uint64_t seed);
+
 // Takes the device of each outage's role out of the frames in its time span, as a device
 // that lost tracking (recording-v1.md: no row). Returns what it did, for the log.
 std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outages);

@@ -39,6 +39,10 @@ public:
     int score() const { return score_; }
     int misses() const { return misses_; }          // balls let go outside the basket
     int wrongHand() const { return wrongHand_; }    // grabs tried with the other hand
+    // The next ball and basket without playing this one (neither in nor missed), as the game
+    // draws them from its seed: what a script that must know the rounds ahead walks through
+    // on a copy (sim_exercises.cpp, the simulator runtime's user).
+    void skipRound() { newRound(); }
 
 private:
     void newRound();

@@ -1,0 +1,90 @@
+#include "xr_exercises.h"
+
+#include <algorithm>
+
+#include "error.h"
+#include "text.h"
+
+namespace fa {
+
+ExercisePlan headsetExercisePlan() {
+    const HeadsetExerciseTimes t;
+    ExercisePlan plan;
+    plan.freeSeconds = t.freeSeconds;
+    plan.touchPrompts = t.touchPrompts;
+    plan.touchGiveUpSeconds = t.touchGiveUpSeconds;
+    plan.balls = t.balls;
+    plan.ballGiveUpSeconds = t.ballGiveUpSeconds;
+    plan.readSeconds = t.readSeconds;
+    plan.questionnaire = false;  // the in-scene panel's, after these (xr_session.cpp)
+    return plan;
+}
+
+namespace {
+
+const Profile& walkedIn(const Profile& profile) {
+    if (!profile.walkin) throw std::logic_error("XrExercises before the walk-in");
+    return profile;
+}
+
+}  // namespace
+
+XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
+                         const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, CalibrationLog print)
+    : exercises_(walkedIn(profile), skeleton, avatarName, wristOffset,
+                 exerciseRoomAt(profile.walkin->devices[index(BodyPart::Root)], profile.walkin->devices[index(BodyPart::Head)]),
+                 exerciseSeedFromEnvironment(), headsetExercisePlan(), std::move(print)),
+      pressTime_(profile.walkin->time) {
+    for (const RecordedDevice& d : devices) {
+        int part = -1;
+        for (int p = 0; p < kBodyPartCount; ++p)
+            if (profile.roles[p] == d.id) part = p;
+        partOf_.push_back(part);
+    }
+    for (int p = 0; p < kBodyPartCount; ++p)
+        if (std::find(partOf_.begin(), partOf_.end(), p) == partOf_.end())
+            throw InputError("the session's profile names a " + std::string(bodyPartName(static_cast<BodyPart>(p))) +
+                             " device '" + profile.roles[p] + "' the session does not have");
+}
+
+void XrExercises::addFrame(const Frame& frame) {
+    for (const DeviceSample& s : frame.samples) {
+        if (s.device < 0 || s.device >= static_cast<int>(partOf_.size())) continue;
+        const int part = partOf_[s.device];
+        if (part < 0) continue;
+        devices_[part] = s.pose;
+        seen_[part] = true;
+        if (part == index(BodyPart::LeftHand)) triggers_[0] = s.trigger;
+        if (part == index(BodyPart::RightHand)) triggers_[1] = s.trigger;
+    }
+    if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return;
+    exercises_.addDevices(frame.time - pressTime_, devices_, triggers_);
+}
+
+void XrExercises::addProps(render::RenderScene& scene) const {
+    // The colours of the game (basketball_game.h): red for the left hand, blue for the right.
+    const glm::vec3 red(0.80f, 0.06f, 0.05f), blue(0.06f, 0.18f, 0.85f);
+    if (exercises_.phase() == ExercisePhase::TouchPrompts && exercises_.posed()) {
+        const TouchPrompt& p = exercises_.touches().current();
+        const Skeleton& s = exercises_.fitted().skeleton;
+        if (s.has(p.target))
+            scene.spheres.push_back({Vec3(exercises_.joints()[s.bone[index(p.target)]][3]), 0.05,
+                                     p.hand == HumanBone::LeftHand ? red : blue});
+    }
+    if (exercises_.phase() == ExercisePhase::Basketball) {
+        const BasketballGame& game = exercises_.game();
+        scene.spheres.push_back({game.ball().position, BasketballGame::kBallRadius,
+                                 game.ball().colour == BasketballGame::Hand::Left ? red : blue});
+        scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
+    }
+}
+
+std::string XrExercises::summary() const {
+    int met = 0;
+    for (const TouchOutcome& o : exercises_.touchOutcomes()) met += o.met;
+    return formatText("exercises: %d of %d touch prompts met, %d balls in and %d missed, ended in %s", met,
+                      int(exercises_.touchOutcomes().size()), exercises_.game().score(), exercises_.game().misses(),
+                      exercisePhaseName(exercises_.phase()));
+}
+
+}  // namespace fa

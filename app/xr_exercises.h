@@ -1,0 +1,50 @@
+#pragma once
+// The embodiment exercises in the headset (§4.2.2), after `session --xr`'s calibration: free
+// movement in front of the mirror, the touch prompts, the basketball game, with the times,
+// seed and room of headset_exercises.h, judged on the avatar's joints by the same logic as the
+// desktop session's (EmbodimentExercises, live: the devices are the runtime's). Each prompt is
+// printed as a line and shown in the scene as a sphere on the avatar's joint to touch, in the
+// colour of the hand to touch it with (left red, right blue, as the game's balls); the
+// questionnaire panel in the scene is not here (it follows the exercises in xr_session.cpp).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "desktop_session_exercises.h"
+#include "headset_exercises.h"
+#include "recording.h"
+#include "scene.h"
+
+namespace fa {
+
+class XrExercises {
+public:
+    // `profile`: the session's, calibrated (its walk-in press is the exercises' clock's zero and
+    // the room's place); `devices`: the session's, in DeviceSlot order. Throws InputError where
+    // the profile names a device the session lacks, or for a bad FITTED_AVATARS_EXERCISE_SEED.
+    XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName, const Vec3& wristOffset,
+                const std::vector<RecordedDevice>& devices, CalibrationLog print);
+
+    // One frame of the session's devices (Frame::time on the calibration's clock). A device
+    // not in the frame holds its last pose; nothing is judged before all six have been seen.
+    void addFrame(const Frame& frame);
+    bool done() const { return exercises_.phase() == ExercisePhase::Done; }
+    ExercisePhase phase() const { return exercises_.phase(); }
+    // The props for the eyes: the prompt's sphere, or the ball and the basket.
+    void addProps(render::RenderScene& scene) const;
+    // One line: prompts met, balls in, for the end of the session.
+    std::string summary() const;
+
+private:
+    EmbodimentExercises exercises_;
+    double pressTime_;
+    std::vector<int> partOf_;  // body part by device slot, -1 for none
+    PerBodyPart<Pose> devices_{};
+    PerBodyPart<bool> seen_{};
+    std::array<bool, 2> triggers_{};
+};
+
+// The headset's plan (headset_exercises.h's times), no questionnaire.
+ExercisePlan headsetExercisePlan();
+
+}  // namespace fa

@@ -1,0 +1,160 @@
+// The simulator runtime's user doing the headset's embodiment exercises (headset_exercises.h)
+// after its calibration script. The runtime cannot hear the session's prompts, so the user
+// follows a script made from what both sides know: the exercise seed gives the prompts' order
+// and the game's rounds, the times give when each comes, and the walk-in press (found in the
+// calibration recording, as the session's profile keeps it) is the clock's zero and the
+// room's place. Prompt k is touched in its slot (free movement + k slots), then the hand rests;
+// ball r is reached in its slot after the prompts, the trigger pressed once the user's own palm
+// is on the ball, carried over the basket and let go. The session judges all of it on the
+// avatar's joints, so a prompt or a ball the avatar misses is missed, as it would be for a
+// person who trusted the mirror less than their hands.
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "error.h"
+#include "headset_exercises.h"
+#include "sim_playback.h"
+#include "simulation_prompted_exercises.h"
+#include "touch_prompts.h"
+
+namespace fa::xrsim {
+namespace {
+
+constexpr double kOnTarget = 0.03;       // m: the user's own palm this near the ball or the rim's middle
+constexpr double kHoldBeforeCarry = 0.3;  // s the trigger is held on the ball before carrying it
+constexpr double kGiveUpReach = 3.0;      // s: a reach that does not get there presses or lets go anyway
+constexpr double kOverRim = 0.05;         // m above the rim the ball is let go
+
+struct Round {
+    int side = 0;  // 0 left, 1 right: the ball's colour
+    Vec3 ball{0.0}, over{0.0};
+};
+
+// The walk-in press: the last trigger of either controller going down, and the frame it is in.
+int walkinPressFrame(const Recording& rec) {
+    std::vector<bool> down(rec.devices.size(), false);
+    int press = -1;
+    for (size_t f = 0; f < rec.frames.size(); ++f)
+        for (const DeviceSample& s : rec.frames[f].samples) {
+            if (s.trigger && !down[s.device]) press = static_cast<int>(f);
+            down[s.device] = s.trigger;
+        }
+    if (press < 0) throw InputError("simulator: the calibration recording has no trigger press for the exercises' clock");
+    return press;
+}
+
+// The pose of device `id` at frame `f` or, lost there, the nearest frame before it that has it.
+Pose poseAt(const Recording& rec, int f, const std::string& id) {
+    int device = -1;
+    for (size_t d = 0; d < rec.devices.size(); ++d)
+        if (rec.devices[d].id == id) device = static_cast<int>(d);
+    for (; f >= 0 && device >= 0; --f)
+        for (const DeviceSample& s : rec.frames[f].samples)
+            if (s.device == device) return s.pose;
+    throw InputError("simulator: device '" + id + "' is not in the calibration recording");
+}
+
+}  // namespace
+
+Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint64_t seed) {
+    const char* mode = std::getenv("FITTED_AVATARS_SIM_EXERCISES");
+    if (!mode || !*mode) return rec;
+    const std::string m = mode;
+    if (m != "play" && m != "stand")
+        throw InputError("FITTED_AVATARS_SIM_EXERCISES '" + m + "' is not play or stand");
+    const bool play = m == "play";
+    if (rec.frames.empty()) return rec;
+
+    const HeadsetExerciseTimes times;
+    const std::uint64_t exerciseSeed = exerciseSeedFromEnvironment();
+    // The same person as the calibration's (simulation.h: one seed, one person, one set of
+    // devices), reporting with the same noise and no outages of the calibration's.
+    SimulatedDeviceStream stream(body, seed, SimulationOptions{});
+    std::vector<int> toRecording;
+    for (const RecordedDevice& d : stream.devices()) {
+        int found = -1;
+        for (size_t i = 0; i < rec.devices.size(); ++i)
+            if (rec.devices[i].id == d.id) found = static_cast<int>(i);
+        if (found < 0) throw std::logic_error("simulator: the exercise stream's device " + d.id + " is not the calibration's");
+        toRecording.push_back(found);
+    }
+    const int pressFrame = walkinPressFrame(rec);
+    const double press = rec.frames[pressFrame].time;
+    const BasketballRoom room = exerciseRoomAt(poseAt(rec, pressFrame, stream.ids()[index(BodyPart::Root)]),
+                                               poseAt(rec, pressFrame, stream.ids()[index(BodyPart::Head)]));
+
+    // The script, in seconds since the press.
+    std::vector<TouchPrompt> prompts;
+    TouchPromptSequence order(exerciseSeed);
+    for (int k = 0; k < times.touchPrompts; ++k, order.skip()) prompts.push_back(order.current());
+    std::vector<Round> rounds;
+    BasketballGame game(room, exerciseSeed);
+    for (int r = 0; r < times.balls; ++r, game.skipRound())
+        rounds.push_back({game.ball().colour == BasketballGame::Hand::Left ? 0 : 1, game.ball().position,
+                          game.basket() + Vec3(0, kOverRim, 0)});
+    const double touchesFrom = times.freeSeconds;
+    const double ballsFrom = touchesFrom + times.touchPrompts * times.touchSlotSeconds;
+    // Standing still, long enough for every prompt and the first round to run out at the session.
+    const double until = play ? ballsFrom + times.balls * times.ballSlotSeconds + 1.0
+                              : times.freeSeconds + times.touchPrompts * times.touchGiveUpSeconds +
+                                    times.ballGiveUpSeconds + 2.0;
+
+    ExercisingSimUser user(body, stream.style(), homeAfterWalkin(stream.placement()));
+    const double end = rec.frames.back().time;
+    if (play) user.moveFreely(end, press + times.freeSeconds - end);
+    double t = stream.nextTime();
+    while (t <= end) t = stream.nextTime();
+    SimJoints last;
+    bool haveLast = false;
+    int round = -1;
+    enum class Hand { ToBall, OnBall, ToBasket, LetGo } hand = Hand::ToBall;
+    double since = 0;
+    auto palmNear = [&](int side, const Vec3& p) { return haveLast && glm::distance(simPalm(last, side), p) < kOnTarget; };
+    for (; t - press < until; t = stream.nextTime()) {
+        const double s = t - press;
+        if (play && s >= touchesFrom && s < ballsFrom) {
+            const int k = static_cast<int>((s - touchesFrom) / times.touchSlotSeconds);
+            const double inSlot = s - touchesFrom - k * times.touchSlotSeconds;
+            user.rest(0);
+            user.rest(1);
+            if (inSlot >= times.readSeconds)
+                user.touch(prompts[k].hand == HumanBone::LeftHand ? 0 : 1, prompts[k].target);
+        } else if (play && s >= ballsFrom && s < ballsFrom + times.balls * times.ballSlotSeconds) {
+            const int r = static_cast<int>((s - ballsFrom) / times.ballSlotSeconds);
+            const double inSlot = s - ballsFrom - r * times.ballSlotSeconds;
+            const Round& b = rounds[r];
+            if (r != round) {
+                round = r;
+                hand = Hand::ToBall;
+                user.rest(0);
+                user.rest(1);
+            }
+            if (inSlot < times.readSeconds) {
+                since = t;
+            } else if (hand == Hand::ToBall) {
+                user.reach(b.side, b.ball, false);
+                if (palmNear(b.side, b.ball) || t - since > kGiveUpReach) hand = Hand::OnBall, since = t;
+            } else if (hand == Hand::OnBall) {
+                user.reach(b.side, b.ball, true);
+                if (t - since > kHoldBeforeCarry) hand = Hand::ToBasket, since = t;
+            } else if (hand == Hand::ToBasket) {
+                user.reach(b.side, b.over, true);
+                if (palmNear(b.side, b.over) || t - since > kGiveUpReach) hand = Hand::LetGo, since = t;
+            } else {
+                user.reach(b.side, b.over, false);
+                if (t - since > 0.5) user.rest(b.side);
+            }
+        } else if (play && s >= ballsFrom) {
+            user.rest(0);
+            user.rest(1);
+        }
+        Frame frame = stream.frame(t, user.stateAt(t), last);
+        haveLast = true;
+        for (DeviceSample& d : frame.samples) d.device = toRecording[d.device];
+        rec.frames.push_back(std::move(frame));
+    }
+    return rec;
+}
+
+}  // namespace fa::xrsim
