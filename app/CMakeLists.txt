@@ -4,6 +4,7 @@ add_library(fa_app STATIC
   desktop_session_choice.cpp
   desktop_session_exercises.cpp
   dropout_watch.cpp
+  exercise_scene.cpp
   questionnaire.cpp
   session_pictures.cpp
   session_with_profile.cpp
@@ -19,6 +20,7 @@ add_executable(fitted-avatars
   desktop_panel.cpp
   desktop_session.cpp
   desktop_session_state.cpp
+  desktop_study.cpp
   questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp

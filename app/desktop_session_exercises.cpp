@@ -29,8 +29,8 @@ SimulationOptions exerciseNoise(SimulationOptions o) {
     return o;
 }
 
-FittedSkeleton fittedFor(Profile& profile, const Skeleton& skeleton, const std::string& name) {
-    return coupleAvatar(profile, skeleton, name, ScalingMethod::Fitted, WalkinMode::Measured);
+FittedSkeleton fittedFor(Profile& profile, const Skeleton& skeleton, const std::string& name, ScalingMethod method) {
+    return coupleAvatar(profile, skeleton, name, method, WalkinMode::Measured);
 }
 
 }  // namespace
@@ -49,7 +49,7 @@ const char* exercisePhaseName(ExercisePhase p) {
 EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const GuidedSessionResult& r,
                                          const Avatar& avatar, const std::string& avatarName, const ExercisePlan& plan,
                                          CalibrationLog print)
-    : plan_(plan), print_(std::move(print)), profile_(r.profile), fitted_(fittedFor(profile_, avatar.skeleton, avatarName)),
+    : plan_(plan), print_(std::move(print)), profile_(r.profile), fitted_(fittedFor(profile_, avatar.skeleton, avatarName, plan.scaling)),
       solver_(fitted_, *profile_.offsets, profile_, r.recording.wristOffset),
       stream_(std::in_place, o.body, o.seed, exerciseNoise(o.simulation)),
       user_(std::in_place, o.body, stream_->style(), homeAfterWalkin(stream_->placement())),
@@ -62,6 +62,12 @@ EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const Gu
             if (profile_.roles[p] == d.id) part = p;
         partOf_.push_back(part);
     }
+    // A profile of another calibration (the study's): the user wears its devices, each in the
+    // role the profile gives it, as session_with_profile's exercises do (wearProfileDevices).
+    if (std::count(partOf_.begin(), partOf_.end(), -1) == static_cast<long>(partOf_.size()))
+        for (size_t d = 0; d < partOf_.size(); ++d)
+            for (int p = 0; p < kBodyPartCount; ++p)
+                if (stream_->ids()[p] == stream_->devices()[d].id) partOf_[d] = p;
     user_->moveFreely(0.0, plan_.freeSeconds);
     say("the embodiment exercises: free movement in front of the mirror");
 }
@@ -69,7 +75,7 @@ EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const Gu
 EmbodimentExercises::EmbodimentExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
                                          const Vec3& wristOffset, const BasketballRoom& room, std::uint64_t seed,
                                          const ExercisePlan& plan, CalibrationLog print)
-    : plan_(plan), print_(std::move(print)), profile_(profile), fitted_(fittedFor(profile_, skeleton, avatarName)),
+    : plan_(plan), print_(std::move(print)), profile_(profile), fitted_(fittedFor(profile_, skeleton, avatarName, plan.scaling)),
       solver_(fitted_, *profile_.offsets, profile_, wristOffset), touches_(seed), game_(room, seed),
       wristOffset_(wristOffset), avatarName_(avatarName), seed_(seed) {
     plan_.simulatedUserAnswers = false;  // nobody simulated here: whoever wears the devices answers
@@ -271,7 +277,8 @@ bool EmbodimentExercises::submit() {
         if (a == 0) return false;
     const bool custom = avatarName_.rfind("SA_", 0) != 0 && avatarName_.rfind("DA_", 0) != 0;
     const std::string type = custom ? "custom" : avatarName_.substr(0, 2);
-    response_ = QuestionnaireResponse{"simulated-" + std::to_string(seed_), 1, type + "_fitted", avatarName_, answers_};
+    response_ = QuestionnaireResponse{"simulated-" + std::to_string(seed_), 1, type + "_" + scalingMethodName(plan_.scaling),
+                                      avatarName_, answers_};
     const EmbodimentScores s = scoreEmbodiment(answers_);
     char line[200];
     std::snprintf(line, sizeof line, "questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",
@@ -283,7 +290,7 @@ bool EmbodimentExercises::submit() {
 
 void EmbodimentExercises::playQuestionnaire(double t) {
     time_ = std::max(time_, t);
-    if (!plan_.simulatedUserAnswers) return;
+    if (!plan_.simulatedUserAnswers || !plan_.simulatedUserAnswersItems) return;
     if (t < phaseStart_ + plan_.readSeconds || t < lastAnswer_ + plan_.answerSeconds) return;
     // One item at a time, in order, skipping those already answered (at the desk).
     for (int i = 0; i < kQuestionCount; ++i)

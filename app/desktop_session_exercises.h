@@ -33,6 +33,8 @@ struct ExercisePlan {
     bool simulatedUserAnswers = true; // false: the user stands through the prompts (the tests' control)
     bool questionnaire = true;        // the eleven items at the end
     double answerSeconds = 0.6;       // the simulated user's time for one item
+    bool simulatedUserAnswersItems = true;  // false: only answer() fills the questionnaire (the mouse)
+    ScalingMethod scaling = ScalingMethod::Fitted;  // how the avatar is fitted (the study's uniform conditions)
 };
 
 enum class ExercisePhase { FreeMovement, TouchPrompts, Basketball, Questionnaire, Done };

@@ -4,6 +4,7 @@
 
 #include "desktop_session_choice.h"
 #include "error.h"
+#include "exercise_scene.h"
 #include "questionnaire_panel.h"
 #include "session_pictures.h"
 #include "skinning.h"
@@ -129,13 +130,7 @@ void DesktopSessionState::addCaptures(render::RenderScene& scene) const {
 }
 
 void DesktopSessionState::addProps(render::RenderScene& scene) const {
-    if (!exercises_ || exercises_->phase() != ExercisePhase::Basketball) return;
-    const BasketballGame& game = exercises_->game();
-    // The game's colours (basketball_game.h): red for the left hand, blue for the right; the rim orange.
-    const bool left = game.ball().colour == BasketballGame::Hand::Left;
-    scene.spheres.push_back({game.ball().position, BasketballGame::kBallRadius,
-                             left ? glm::vec3(0.80f, 0.06f, 0.05f) : glm::vec3(0.06f, 0.18f, 0.85f)});
-    scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
+    if (exercises_) addExerciseProps(*exercises_, scene, false);  // the panel says the prompt
 }
 
 void DesktopSessionState::questionnaire(float x, float y, float width, float height, const std::filesystem::path& csv) {

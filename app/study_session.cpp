@@ -30,7 +30,7 @@ double meanOf(const std::vector<double>& v) {
 // How far the avatar shown is from the participant. `fitted` is the fitted rule's result, whose
 // report gives each chain both ways: `fitted` the participant's, `original` the avatar's own
 // scaled by eye height, which is what the uniform rule shows.
-double proportionMismatch(const FittedSkeleton& fitted, ScalingMethod method) {
+double mismatchOf(const FittedSkeleton& fitted, ScalingMethod method) {
     // Weighted by length, so the short neck's large relative changes do not swamp the limbs.
     double off = 0, total = 0;
     for (const ChainReport& c : fitted.chains) {
@@ -48,6 +48,31 @@ std::uint64_t participantSeed(const std::string& id, int condition) {
 }
 
 }  // namespace
+
+double proportionMismatch(const Skeleton& avatar, const Profile& participant, ScalingMethod method) {
+    return mismatchOf(fitSkeleton(avatar, participant, ScalingMethod::Fitted), method);
+}
+
+std::uint64_t conditionAnswerSeed(const std::string& participant, const StudyCondition& c) {
+    return participantSeed(participant, static_cast<int>(c.avatar == StudyAvatar::DA) * 2 + (c.method == ScalingMethod::Fitted));
+}
+
+void requireWalkin(const Profile& profile) {
+    if (!profile.walkin)
+        throw InputError("profile: walkin: missing; every condition's offsets come from the walk-in (fitted-avatars "
+                         "session --profile FILE --redo 4 takes it)");
+}
+
+StudyAvatars makeStudyAvatars(const StudyParticipant& who, const std::filesystem::path& dir) {
+    StudyAvatars a;
+    a.saName = std::string("SA_") + (who.gender == BodyGender::Male ? "male" : "female");
+    a.sa = resolveAvatar(a.saName);
+    const DifferentAvatar da = differentAvatar(who.profile, who.gender);
+    a.daName = da.name;
+    a.da = makeProceduralAvatar(da.proportions, da.name);  // as make-avatar makes it
+    writeFileAtomically(dir / (who.id + "_" + da.name + ".glb"), formatGlb(a.da));
+    return a;
+}
 
 Answers simulatedAnswers(const SimulatedImpression& im, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
@@ -80,15 +105,8 @@ int participantsBefore(const std::filesystem::path& csv, const std::string& id) 
 
 std::vector<StudyConditionResult> runStudySession(const StudyParticipant& who, const std::filesystem::path& csv,
                                                   const std::filesystem::path& dir) {
-    if (!who.profile.walkin)
-        throw InputError("profile: walkin: missing; every condition's offsets come from the walk-in (fitted-avatars "
-                         "session --profile FILE --redo 4 takes it)");
-    const char* gender = who.gender == BodyGender::Male ? "male" : "female";
-    const std::string saName = std::string("SA_") + gender;
-    const Avatar sa = resolveAvatar(saName);
-    const DifferentAvatar da = differentAvatar(who.profile, who.gender);
-    const Avatar daAvatar = makeProceduralAvatar(da.proportions, da.name);  // as make-avatar makes it
-    writeFileAtomically(dir / (who.id + "_" + da.name + ".glb"), formatGlb(daAvatar));
+    requireWalkin(who.profile);
+    const StudyAvatars avatars = makeStudyAvatars(who, dir);
 
     const SimulatedExercises simulated = simulateExercises(who.profile, who.body);
     const RecordedExercise arms{samplesByRole(simulated.arms, who.profile, "the profile", "the arms exercise"),
@@ -100,8 +118,8 @@ std::vector<StudyConditionResult> runStudySession(const StudyParticipant& who, c
     const std::vector<StudyCondition> order = conditionOrder(who.index);
     for (size_t k = 0; k < order.size(); ++k) {
         const StudyCondition& c = order[k];
-        const Avatar& avatar = c.avatar == StudyAvatar::SA ? sa : daAvatar;
-        const std::string avatarName = c.avatar == StudyAvatar::SA ? saName : da.name;
+        const Avatar& avatar = avatars.of(c.avatar);
+        const std::string& avatarName = avatars.nameOf(c.avatar);
         // The exercises with this avatar and method, then the questionnaire.
         const EvaluationCondition run = evaluateCondition(who.profile, avatar.skeleton, avatarName, c.method, arms, legs);
         StudyConditionResult r;
@@ -109,10 +127,8 @@ std::vector<StudyConditionResult> runStudySession(const StudyParticipant& who, c
         r.condition = c;
         r.avatar = avatarName;
         r.impression.handErrorMetres = 0.5 * (meanOf(run.arms.handDist[0]) + meanOf(run.arms.handDist[1]));
-        r.impression.proportionMismatch = proportionMismatch(fitSkeleton(avatar.skeleton, who.profile, ScalingMethod::Fitted),
-                                                           c.method);
-        const int conditionIndex = static_cast<int>(c.avatar == StudyAvatar::DA) * 2 + (c.method == ScalingMethod::Fitted);
-        const Answers answers = simulatedAnswers(r.impression, participantSeed(who.id, conditionIndex));
+        r.impression.proportionMismatch = proportionMismatch(avatar.skeleton, who.profile, c.method);
+        const Answers answers = simulatedAnswers(r.impression, conditionAnswerSeed(who.id, c));
         r.scores = scoreEmbodiment(answers);
         recordResponse(csv.string(), {who.id, r.order, c.name(), avatarName, answers});
         std::printf("  %d. %-10s %-22s hands %.1f cm off, proportions %.1f %% off: change %.1f, ownership %.1f, "

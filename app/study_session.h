@@ -10,9 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "avatar.h"
 #include "profile.h"
 #include "questionnaire.h"
 #include "simulated_body.h"
+#include "skeleton_fit.h"
 #include "study_design.h"
 
 namespace fa {
@@ -44,6 +46,25 @@ struct StudyConditionResult {
     SimulatedImpression impression;
     EmbodimentScores scores;
 };
+
+// The participant's two avatars: SA of their gender, and DA made for them from their profile
+// (as make-avatar makes it), written as `dir/<id>_<DA name>.glb`.
+struct StudyAvatars {
+    std::string saName, daName;
+    Avatar sa, da;
+    const Avatar& of(StudyAvatar a) const { return a == StudyAvatar::SA ? sa : da; }
+    const std::string& nameOf(StudyAvatar a) const { return a == StudyAvatar::SA ? saName : daName; }
+};
+StudyAvatars makeStudyAvatars(const StudyParticipant& participant, const std::filesystem::path& dir);
+
+// How far `avatar` shown with `method` is from the participant (SimulatedImpression's).
+double proportionMismatch(const Skeleton& avatar, const Profile& participant, ScalingMethod method);
+// The seed of the participant's own turn in a condition's modelled answers.
+std::uint64_t conditionAnswerSeed(const std::string& participant, const StudyCondition& condition);
+
+// Throws InputError naming the field when the profile has no walk-in (every condition's
+// offsets come from it).
+void requireWalkin(const Profile& profile);
 
 // Runs the four conditions, writing each answer into `csv` (recordResponse: atomically, the
 // same participant and condition replacing the earlier row) and DA's avatar as

@@ -1,8 +1,10 @@
 // `fitted-avatars study`: one participant's part of the perceptual study (study_session.h).
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "arguments.h"
+#include "desktop_study.h"
 #include "error.h"
 #include "profile_io.h"
 #include "study_session.h"
@@ -13,14 +15,20 @@ namespace fa {
 
 static constexpr const char* kStudyHelp = R"(usage: fitted-avatars study --profile P.json --participant ID --gender male|female
                             [--index N] [--simulate BODY.json] [--csv STUDY.csv] [--out DIR]
+                            [--desktop|--headless]
 
 One participant's part of the seed paper's perceptual study (section 4.2.2): the four
 conditions SA_uniform, SA_fitted, DA_uniform and DA_fitted in the participant's row of the
 balanced Latin square, DA made for them from their profile (as make-avatar makes avatars), the
 arms and legs exercises with each avatar, then the embodiment questionnaire, each answer saved
 to the study's CSV as it is given (one long-form file for the whole study; a condition answered
-again replaces its row). Today it runs headless with the simulated user as the participant, and
-the answers come from a model of what it felt (README, "The study flow"): they are not data.
+again replaces its row). The simulated user plays the participant in the exercises.
+(default)   in a desktop window where there is a display (as --desktop), else headless
+--desktop   in a GLFW window: each condition's avatar in the mirror doing the touch prompts and
+            the basketball game, then the questionnaire answered with the mouse; with no
+            display it says so and runs headless
+--headless  no window: the arms and legs exercises, and the answers come from a model of what
+            the simulated user felt (README, "The study flow"): they are not data
 --profile    the participant's calibration (session's profile.json); it needs the walk-in
 --participant  the CSV's participant column: no commas, no line breaks
 --gender     which SA, and DA's shape: SA_male or SA_female
@@ -31,12 +39,14 @@ the answers come from a model of what it felt (README, "The study flow"): they a
 )";
 
 int runStudy(const VerbArgs& argv) {
-    const Arguments args(argv, {"--profile", "--participant", "--gender", "--index", "--simulate", "--csv", "--out"});
+    const Arguments args(argv, {"--profile", "--participant", "--gender", "--index", "--simulate", "--csv", "--out"},
+                         {"--desktop", "--headless"});
     if (args.help()) {
         std::fputs(kStudyHelp, stdout);
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    if (args.has("--desktop") && args.has("--headless")) throw UsageError("--desktop and --headless: one or the other");
     StudyParticipant who;
     who.id = args.required("--participant");
     if (who.id.empty() || who.id.find_first_of(",\n\r") != std::string::npos)
@@ -65,12 +75,18 @@ int runStudy(const VerbArgs& argv) {
     std::filesystem::create_directories(out, ec);
     if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
 
-    std::printf("fitted-avatars study: participant %s (index %d), headless with the simulated user and its modelled "
-                "answers\n",
-                who.id.c_str(), who.index);
-    runStudySession(who, csv, out);
-    std::printf("answers saved to %s\n", csv.c_str());
-    return 0;
+    auto headless = [&] {
+        std::printf("fitted-avatars study: participant %s (index %d), headless with the simulated user and its "
+                    "modelled answers\n",
+                    who.id.c_str(), who.index);
+        runStudySession(who, csv, out);
+        std::printf("answers saved to %s\n", csv.c_str());
+        return 0;
+    };
+    // As `session`: a window where there is a display, else headless.
+    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+    if (args.has("--desktop") || (!args.has("--headless") && display)) return runDesktopStudy(who, csv, out, headless);
+    return headless();
 }
 
 }  // namespace fa

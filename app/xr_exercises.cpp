@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "error.h"
+#include "exercise_scene.h"
 #include "text.h"
 
 namespace fa {
@@ -61,23 +62,7 @@ void XrExercises::addFrame(const Frame& frame) {
     exercises_.addDevices(frame.time - pressTime_, devices_, triggers_);
 }
 
-void XrExercises::addProps(render::RenderScene& scene) const {
-    // The colours of the game (basketball_game.h): red for the left hand, blue for the right.
-    const glm::vec3 red(0.80f, 0.06f, 0.05f), blue(0.06f, 0.18f, 0.85f);
-    if (exercises_.phase() == ExercisePhase::TouchPrompts && exercises_.posed()) {
-        const TouchPrompt& p = exercises_.touches().current();
-        const Skeleton& s = exercises_.fitted().skeleton;
-        if (s.has(p.target))
-            scene.spheres.push_back({Vec3(exercises_.joints()[s.bone[index(p.target)]][3]), 0.05,
-                                     p.hand == HumanBone::LeftHand ? red : blue});
-    }
-    if (exercises_.phase() == ExercisePhase::Basketball) {
-        const BasketballGame& game = exercises_.game();
-        scene.spheres.push_back({game.ball().position, BasketballGame::kBallRadius,
-                                 game.ball().colour == BasketballGame::Hand::Left ? red : blue});
-        scene.rings.push_back({game.basket(), BasketballGame::kBasketRadius, 0.012, glm::vec3(0.95f, 0.35f, 0.05f)});
-    }
-}
+void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }
 
 std::string XrExercises::summary() const {
     int met = 0;
