@@ -8,7 +8,8 @@
 // devices report as in the session (noise, dropouts), the fitted avatar is solved from them,
 // and every prompt and every ball is judged on the avatar's joints, as the user sees them in
 // the mirror. No window here: the desktop session draws what this holds, and the tests run it
-// on its own.
+// on its own. Live (the second constructor) nobody is simulated: the headset session hands in
+// the runtime's devices each frame (xr_exercises.h) and the same rules judge them.
 #include <optional>
 #include <string>
 #include <vector>
