@@ -60,7 +60,9 @@ SA_male) and take the walk-in offsets.
             simulator runtime"), drawn for each eye through XR_KHR_vulkan_enable2: the room,
             the mirror, the devices and, from step 3, the avatar. Prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
-            calibration ends; exit status 1 with the XrResult when no runtime can be loaded.
+            calibration ends; then the embodiment exercises (free movement, four touch
+            prompts, three balls, each prompt printed as it comes), and the session ends;
+            exit status 1 with the XrResult when no runtime can be loaded.
             FA_VULKAN_VALIDATION=1: the Vulkan validation layer on, any message fails it
             Where there is a display, the desktop window shows the mirror and the top view
             beside the headset (the spectator view, on the runtime's Vulkan device)
