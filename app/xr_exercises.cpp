@@ -23,18 +23,18 @@ ExercisePlan headsetExercisePlan() {
 
 namespace {
 
-const Profile& walkedIn(const Profile& profile) {
+// The game's room from the devices at the walk-in press (headset_exercises.h).
+BasketballRoom roomOf(const Profile& profile) {
     if (!profile.walkin) throw std::logic_error("XrExercises before the walk-in");
-    return profile;
+    return exerciseRoomAt(profile.walkin->devices[index(BodyPart::Root)], profile.walkin->devices[index(BodyPart::Head)]);
 }
 
 }  // namespace
 
 XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
                          const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, CalibrationLog print)
-    : exercises_(walkedIn(profile), skeleton, avatarName, wristOffset,
-                 exerciseRoomAt(profile.walkin->devices[index(BodyPart::Root)], profile.walkin->devices[index(BodyPart::Head)]),
-                 exerciseSeedFromEnvironment(), headsetExercisePlan(), std::move(print)),
+    : exercises_(profile, skeleton, avatarName, wristOffset, roomOf(profile), exerciseSeedFromEnvironment(),
+                 headsetExercisePlan(), std::move(print)),
       pressTime_(profile.walkin->time) {
     for (const RecordedDevice& d : devices) {
         int part = -1;

@@ -10,7 +10,9 @@
 // person who trusted the mirror less than their hands.
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "error.h"
 #include "headset_exercises.h"
