@@ -1,17 +1,16 @@
 # The program a person runs: one executable, one verb per job. What the verbs share and the
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
-  basketball_game.cpp
   desktop_session_choice.cpp
   desktop_session_exercises.cpp
   dropout_watch.cpp
+  exercise_scene.cpp
   questionnaire.cpp
   session_pictures.cpp
   session_with_profile.cpp
   guided_session.cpp
   study_session.cpp
   study_design.cpp
-  touch_prompts.cpp
   xr_panel_pointer.cpp
 )
 target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,6 +22,7 @@ add_executable(fitted-avatars
   desktop_panel.cpp
   desktop_session.cpp
   desktop_session_state.cpp
+  desktop_study.cpp
   questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp
@@ -34,6 +34,7 @@ add_executable(fitted-avatars
   verb_session.cpp
   verb_simulate.cpp
   verb_study.cpp
+  xr_exercises.cpp
   xr_session.cpp
   xr_session_scene.cpp
   xr_questionnaire.cpp

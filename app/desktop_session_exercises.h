@@ -8,7 +8,8 @@
 // devices report as in the session (noise, dropouts), the fitted avatar is solved from them,
 // and every prompt and every ball is judged on the avatar's joints, as the user sees them in
 // the mirror. No window here: the desktop session draws what this holds, and the tests run it
-// on its own.
+// on its own. Live (the second constructor) nobody is simulated: the headset session hands in
+// the runtime's devices each frame (xr_exercises.h) and the same rules judge them.
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,8 @@ struct ExercisePlan {
     bool simulatedUserAnswers = true; // false: the user stands through the prompts (the tests' control)
     bool questionnaire = true;        // the eleven items at the end
     double answerSeconds = 0.6;       // the simulated user's time for one item
+    bool simulatedUserAnswersItems = true;  // false: only answer() fills the questionnaire (the mouse)
+    ScalingMethod scaling = ScalingMethod::Fitted;  // how the avatar is fitted (the study's uniform conditions)
 };
 
 enum class ExercisePhase { FreeMovement, TouchPrompts, Basketball, Questionnaire, Done };
@@ -51,9 +54,19 @@ public:
     // body and seed make the user). Throws InputError as coupleAvatar does.
     EmbodimentExercises(const GuidedSessionOptions& options, const GuidedSessionResult& result, const Avatar& avatar,
                         const std::string& avatarName, const ExercisePlan& plan = {}, CalibrationLog print = {});
+    // Live, with nobody simulated here (the headset, xr_exercises.h): the devices come from
+    // outside through addDevices. `profile`: the calibrated one (coupled here to `skeleton`);
+    // `room`: where the game puts its balls and baskets; `seed`: the prompts' order and the
+    // game's rounds. plan.simulatedUserAnswers is taken as false. Throws as coupleAvatar does.
+    EmbodimentExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
+                        const Vec3& wristOffset, const BasketballRoom& room, std::uint64_t seed, const ExercisePlan& plan,
+                        CalibrationLog print = {});
 
-    // Plays up to `seconds` of exercise time (from 0, non-decreasing).
+    // Simulated: plays up to `seconds` of exercise time (from 0, non-decreasing).
     void advanceTo(double seconds);
+    // Live: every device's pose by role (stage space) and the controllers' triggers (left,
+    // right) at `seconds` of exercise time (non-decreasing); judged at once.
+    void addDevices(double seconds, const PerBodyPart<Pose>& devices, const std::array<bool, 2>& triggers);
 
     ExercisePhase phase() const { return phase_; }
     double time() const { return time_; }
@@ -85,8 +98,10 @@ public:
 
 private:
     void step(double t);
-    void playTouches(double t, const SimJoints& user);
-    void playBasketball(double t, const SimJoints& user);
+    // One sample of the devices, judged; `user`: the simulated user's joints then, or null live.
+    void judge(double t, const SimJoints* user);
+    void playTouches(double t, const SimJoints* user);
+    void playBasketball(double t);
     void playQuestionnaire(double t);
     void enter(ExercisePhase phase, double t);
     ExercisePhase afterGame() const;  // the questionnaire, or the end
@@ -97,8 +112,8 @@ private:
     Profile profile_;
     FittedSkeleton fitted_;
     PoseSolver solver_;
-    SimulatedDeviceStream stream_;
-    ExercisingSimUser user_;
+    std::optional<SimulatedDeviceStream> stream_;  // none live
+    std::optional<ExercisingSimUser> user_;
     std::vector<int> partOf_;  // body part by device index, -1 for none
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};

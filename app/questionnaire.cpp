@@ -108,9 +108,9 @@ void recordResponse(const std::string& path, const QuestionnaireResponse& respon
     writeFileAtomically(path, kept + row + "\n");
 }
 
-std::string fittedConditionOf(const std::string& avatarName) {
+std::string conditionOf(const std::string& avatarName, const std::string& method) {
     const bool custom = avatarName.rfind("SA_", 0) != 0 && avatarName.rfind("DA_", 0) != 0;
-    return (custom ? std::string("custom") : avatarName.substr(0, 2)) + "_fitted";
+    return (custom ? std::string("custom") : avatarName.substr(0, 2)) + "_" + method;
 }
 
 }  // namespace fa

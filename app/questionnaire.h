@@ -36,9 +36,11 @@ struct QuestionnaireResponse {
     Answers answers{};
 };
 
-// The condition a fitted avatar is answered under, by its name: "SA_fitted" or "DA_fitted"
-// for the presets of those types (study_design.h), "custom_fitted" for any other avatar.
-std::string fittedConditionOf(const std::string& avatarName);
+// The condition an avatar is answered under, by its name and method ("fitted", "uniform"):
+// "SA_fitted" or "DA_uniform" for the presets of those types (study_design.h),
+// "custom_fitted" for any other avatar.
+std::string conditionOf(const std::string& avatarName, const std::string& method);
+inline std::string fittedConditionOf(const std::string& avatarName) { return conditionOf(avatarName, "fitted"); }
 
 // CSV in long form, one row per participant and condition, which R, SPSS, JASP or pandas read
 // as is: participant,order,condition,avatar_type,method,avatar,CH1..AG3,change,

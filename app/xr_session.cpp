@@ -1,8 +1,9 @@
 // The guided calibration, live: the OpenXR program's frame loop feeds the devices at each
-// predicted display time to the recording and to the calibration flow, until the flow is done
-// (then the session asks the runtime to end) or the runtime ends the session. Rendered, the
-// graphics plugin draws the live stage (xr_session_scene.h) for each eye every frame, with the
-// headset panel (xr_questionnaire.h): the guide, then the questionnaire, before the session ends.
+// predicted display time to the recording and to the calibration flow until the flow is done,
+// then to the embodiment exercises (xr_exercises.h), and, rendered, the questionnaire on the
+// headset panel; then the session asks the runtime to end (the runtime may end it first).
+// Rendered, the graphics plugin draws the live stage (xr_session_scene.h) for each eye every
+// frame, with the headset panel (xr_questionnaire.h): the guide while calibrating.
 #include "xr_session.h"
 
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "text.h"
 #include "xr_check.h"
 #include "xr_device_source.h"
+#include "xr_exercises.h"
 #include "xr_input.h"
 #include "xr_program.h"
 #include "xr_questionnaire.h"
@@ -150,6 +152,7 @@ int runXrSession(const XrSessionOptions& options) {
         print("stand in a T-pose and press a trigger");
         bool exitAsked = false;
         std::optional<XrTime> calibratedAt;
+        std::optional<XrExercises> exercises;  // once calibrated (xr_exercises.h)
         while (program.pollEvents()) {
             if (!program.sessionRunning()) {
                 // IDLE or waiting for READY: nothing to show, so do not spin.
@@ -168,6 +171,7 @@ int runXrSession(const XrSessionOptions& options) {
                         latest[s.device] = s.pose;
                     }
                     if (stage) stage->addFrame(*f);
+                    if (exercises) exercises->addFrame(*f);
                 }
                 // After the frame, as the recording's order has it (recording_playback.h).
                 if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && !flow->done())
@@ -205,6 +209,7 @@ int runXrSession(const XrSessionOptions& options) {
                 std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
                 if (stage) stage->calibrated(*profile, wristOffset);
                 calibratedAt = frame.predictedDisplayTime;
+                exercises.emplace(*profile, skeleton, options.avatarName, wristOffset, source.devices(), print);
             }
             // One moment for the eyes and the window: the pose solver runs once a frame.
             std::optional<LiveStage::Moment> moment;
@@ -212,10 +217,14 @@ int runXrSession(const XrSessionOptions& options) {
             // The camera is each eye's (the plugin's), not the shot's.
             if (moment && frame.shouldRender) {
                 render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+                if (exercises) exercises->addProps(scene);
                 if (panel) {
                     const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
-                    const bool questionnaireTurn =
-                        calibratedAt && frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs;
+                    // The questionnaire's turn comes when the exercises are over (they begin at
+                    // calibration, with the calibrated avatar in the mirror).
+                    const bool questionnaireTurn = calibratedAt &&
+                                                   frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs &&
+                                                   exercises && exercises->done();
                     panel->frame(*flow, dropouts.paused() ? dropouts.pausedFor() : "", moment->facing, source.lastRead(),
                                  questionnaireTurn, std::clamp(dt, 0.0, 0.1), scene);
                 }
@@ -228,17 +237,15 @@ int runXrSession(const XrSessionOptions& options) {
                                  spectator->framesDrawn()));
                 spectator.reset();
             }
-            // Rendered, the user sees the calibrated avatar on them in the mirror for a moment
-            // before the session ends; headless there is nothing to see.
-            // With the panel, the questionnaire comes first.
-            const XrTime shown = rendered ? kShowCalibratedNs : 0;
-            if (calibratedAt && frame.predictedDisplayTime - *calibratedAt >= shown && !exitAsked &&
-                (!panel || panel->finished())) {
+            // The exercises over and, with the panel, the questionnaire answered, the session ends
+            // (the runtime may end it first).
+            if (exercises && exercises->done() && (!panel || panel->finished()) && !exitAsked) {
                 program.requestExit();
                 exitAsked = true;
             }
         }
         writer.close();
+        if (exercises) print(exercises->summary());
         if (panel && profile && !panel->finished())
             print("the session ended before the questionnaire was answered: nothing written to " +
                   (options.out / "questionnaire.csv").string());

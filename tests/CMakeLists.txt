@@ -192,6 +192,12 @@ target_include_directories(desktop_chooser_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(desktop_chooser_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
                       fa::imgui GTest::gtest_main Threads::Threads)
 fa_xvfb_test(desktop_chooser_test)
+# `study --desktop` (issue 7): the real executable under xvfb-run, like the desktop session.
+add_executable(desktop_study_test desktop_study_test.cpp)
+target_link_libraries(desktop_study_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
+target_compile_definitions(desktop_study_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(desktop_study_test fitted-avatars)
+fa_xvfb_test(desktop_study_test)
 # The headset session's spectator window: the real executable through the loader, under
 # xvfb-run like the desktop session.
 add_executable(xr_spectator_test xr_spectator_test.cpp)
@@ -233,6 +239,13 @@ target_compile_definitions(xr_render_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(xr_render_test fitted-avatars fitted-avatars-simulator)
+# The headset's embodiment exercises (issue 7): headless and rendered, the runtime's user
+# following its exercise script.
+fa_test(xr_exercises_test ${fa_vulkan_test_properties})
+target_compile_definitions(xr_exercises_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(xr_exercises_test fitted-avatars fitted-avatars-simulator)
 # XR_KHR_vulkan_enable2 by the raw API: the runtime's Vulkan instance, device, swapchains.
 fa_test(xr_swapchain_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_swapchain_test PRIVATE fa_xr fa_render)

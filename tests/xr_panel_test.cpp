@@ -173,9 +173,12 @@ TEST_F(XrPanel, ThePanelIsInBothEyesWhereItsLayoutStandsIt) {
 TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
     const Answers answers = {4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7};
     setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5,6,7,1,2,3,4,5,6,7", 1);
+    // The questionnaire's turn comes after the exercises, which the user plays first.
+    setenv("FITTED_AVATARS_SIM_EXERCISES", "play", 1);
     // Small eyes: the pictures are not looked at here, the whole calibration is drawn.
     const CommandResult s = session("", "pointed", 0, "96x108");
     unsetenv("FITTED_AVATARS_SIM_ANSWERS");
+    unsetenv("FITTED_AVATARS_SIM_EXERCISES");
     ASSERT_EQ(s.status, 0) << s.err;
     const std::string csv = readWholeFile(path("live_pointed/questionnaire.csv"));
     EXPECT_EQ(csv, questionnaireCsvHeader() + "\n" +

@@ -1,0 +1,75 @@
+#include "xr_exercises.h"
+
+#include <algorithm>
+
+#include "error.h"
+#include "exercise_scene.h"
+#include "text.h"
+
+namespace fa {
+
+ExercisePlan headsetExercisePlan() {
+    const HeadsetExerciseTimes t;
+    ExercisePlan plan;
+    plan.freeSeconds = t.freeSeconds;
+    plan.touchPrompts = t.touchPrompts;
+    plan.touchGiveUpSeconds = t.touchGiveUpSeconds;
+    plan.balls = t.balls;
+    plan.ballGiveUpSeconds = t.ballGiveUpSeconds;
+    plan.readSeconds = t.readSeconds;
+    plan.questionnaire = false;  // the in-scene panel's, after these (xr_session.cpp)
+    return plan;
+}
+
+namespace {
+
+// The game's room from the devices at the walk-in press (headset_exercises.h).
+BasketballRoom roomOf(const Profile& profile) {
+    if (!profile.walkin) throw std::logic_error("XrExercises before the walk-in");
+    return exerciseRoomAt(profile.walkin->devices[index(BodyPart::Root)], profile.walkin->devices[index(BodyPart::Head)]);
+}
+
+}  // namespace
+
+XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
+                         const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, CalibrationLog print)
+    : exercises_(profile, skeleton, avatarName, wristOffset, roomOf(profile), exerciseSeedFromEnvironment(),
+                 headsetExercisePlan(), std::move(print)),
+      pressTime_(profile.walkin->time) {
+    for (const RecordedDevice& d : devices) {
+        int part = -1;
+        for (int p = 0; p < kBodyPartCount; ++p)
+            if (profile.roles[p] == d.id) part = p;
+        partOf_.push_back(part);
+    }
+    for (int p = 0; p < kBodyPartCount; ++p)
+        if (std::find(partOf_.begin(), partOf_.end(), p) == partOf_.end())
+            throw InputError("the session's profile names a " + std::string(bodyPartName(static_cast<BodyPart>(p))) +
+                             " device '" + profile.roles[p] + "' the session does not have");
+}
+
+void XrExercises::addFrame(const Frame& frame) {
+    for (const DeviceSample& s : frame.samples) {
+        if (s.device < 0 || s.device >= static_cast<int>(partOf_.size())) continue;
+        const int part = partOf_[s.device];
+        if (part < 0) continue;
+        devices_[part] = s.pose;
+        seen_[part] = true;
+        if (part == index(BodyPart::LeftHand)) triggers_[0] = s.trigger;
+        if (part == index(BodyPart::RightHand)) triggers_[1] = s.trigger;
+    }
+    if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return;
+    exercises_.addDevices(frame.time - pressTime_, devices_, triggers_);
+}
+
+void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }
+
+std::string XrExercises::summary() const {
+    int met = 0;
+    for (const TouchOutcome& o : exercises_.touchOutcomes()) met += o.met;
+    return formatText("exercises: %d of %d touch prompts met, %d balls in and %d missed, ended in %s", met,
+                      int(exercises_.touchOutcomes().size()), exercises_.game().score(), exercises_.game().misses(),
+                      exercisePhaseName(exercises_.phase()));
+}
+
+}  // namespace fa
