@@ -1,17 +1,18 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// The room, the mirror's body, the devices and step 2's dots, lit (lighting.glsl); the floor's
+// The room, the mirror's body, the devices and step 2's dots, lit by scene.vert; the floor's
 // grid. With kTranslucent (Pass::Translucent, the fitted spheres' shells) the vertex alpha is
 // the surface's opacity and is blended; otherwise alpha 0 marks the floor.
-layout(location = 0) in vec3 inWorld;
-layout(location = 1) in vec3 inNormal;
-layout(location = 2) in vec4 inColour;
+layout(location = 0) in vec4 inColour;  // lit linear RGB, alpha
+layout(location = 1) in vec2 inFloor;   // stage x and z, metres
 
 layout(location = 0) out vec4 outColour;
 
 layout(constant_id = 0) const bool kTranslucent = false;
 
 #include "lighting.glsl"
+
+const vec3 kGridAlbedo = vec3(0.25, 0.21, 0.17);
 
 // Lines every 0.5 m, a pixel or so wide at any distance (screen-space derivatives).
 float gridLine(vec2 xz) {
@@ -21,7 +22,10 @@ float gridLine(vec2 xz) {
 }
 
 void main() {
-    vec3 albedo = inColour.rgb;
-    if (!kTranslucent && inColour.a < 0.5) albedo = mix(albedo, vec3(0.25, 0.21, 0.17), gridLine(inWorld.xz));
-    outColour = vec4(lightSurface(albedo, normalize(inNormal)), kTranslucent ? inColour.a : 1.0);
+    vec3 colour = inColour.rgb;
+    // The floor faces up, so its lines are lit as it is (the light is linear in the albedo:
+    // mixing the lit colours is mixing the albedos, then lighting).
+    if (!kTranslucent && inColour.a < 0.5)
+        colour = mix(colour, kGridAlbedo * lightOf(vec3(0.0, 1.0, 0.0)), gridLine(inFloor));
+    outColour = vec4(colour, kTranslucent ? inColour.a : 1.0);
 }

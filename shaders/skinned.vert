@@ -1,6 +1,8 @@
 #version 450
+#extension GL_GOOGLE_include_directive : require
 // The avatar: linear blend skinning on the GPU from the joint palette (engine/skinning.h's,
-// each joint's rest model space to stage space), four joints a vertex.
+// each joint's rest model space to stage space), four joints a vertex; lit here
+// (lighting.glsl says why per vertex).
 layout(location = 0) in vec3 inPosition;  // rest pose, the avatar's model space
 layout(location = 1) in vec3 inNormal;
 layout(location = 2) in uvec4 inJoints;
@@ -17,25 +19,23 @@ layout(push_constant) uniform Push {
     vec4 colour;  // the material's base colour, linear
 } pc;
 
-layout(location = 0) out vec3 outWorld;
-layout(location = 1) out vec3 outNormal;
-layout(location = 2) out vec4 outColour;
-layout(location = 3) out vec2 outUv;
+layout(location = 0) out vec3 outLit;  // the material's colour times lightOf, linear RGB
+layout(location = 1) out vec2 outUv;
 
 out gl_PerVertex {
     vec4 gl_Position;
     float gl_ClipDistance[1];
 };
 
+#include "lighting.glsl"
+
 void main() {
     mat4 skin = inWeights.x * palette.joint[inJoints.x] + inWeights.y * palette.joint[inJoints.y] +
                 inWeights.z * palette.joint[inJoints.z] + inWeights.w * palette.joint[inJoints.w];
     vec4 world = skin * vec4(inPosition, 1.0);
-    outWorld = world.xyz;
     // The bones' stretch along their axes (step 3) is mild, so the blended matrix's upper 3x3
-    // turns normals well enough; the fragment shader normalises.
-    outNormal = mat3(skin) * inNormal;
-    outColour = vec4(pc.colour.rgb, 1.0);
+    // turns normals well enough, normalised after.
+    outLit = pc.colour.rgb * lightOf(normalize(mat3(skin) * inNormal));
     outUv = inUv;
     gl_ClipDistance[0] = dot(pc.clipPlane, world);
     gl_Position = pc.viewProjection * world;

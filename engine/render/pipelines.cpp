@@ -24,6 +24,7 @@ struct PipelineDesc {
     bool skinned = false;  // skinned.vert and avatar.frag
     bool glass = false;  // mirror.frag, else lit.frag
     bool translucent = false;  // lit.frag's kTranslucent: blended by the vertex alpha
+    bool untextured = false;  // avatar.frag without kTextured: the material's colour alone
     bool mirrored = false;
     bool depthTest = true, depthWrite = true;
     bool colourWrite = true, blend = false;
@@ -42,14 +43,17 @@ VkShaderModule makeModule(VkDevice device, const uint32_t* code, size_t bytes) {
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass, VkSampleCountFlagBits samples,
                         VkShaderModule vert, VkShaderModule frag, const PipelineDesc& d) {
     VkPipelineShaderStageCreateInfo stages[2]{};
+    // scene.vert's constant_id 1, kUnlit (the glass); lit.frag's constant_id 0, kTranslucent, or
+    // avatar.frag's, kTextured.
+    const VkBool32 unlit = d.glass ? VK_TRUE : VK_FALSE;
+    const VkBool32 fragmentFlag = (d.skinned ? !d.untextured : d.translucent) ? VK_TRUE : VK_FALSE;
+    const VkSpecializationMapEntry vertexEntry{1, 0, sizeof(VkBool32)}, fragmentEntry{0, 0, sizeof(VkBool32)};
+    const VkSpecializationInfo vertexSpecialization{1, &vertexEntry, sizeof unlit, &unlit};
+    const VkSpecializationInfo fragmentSpecialization{1, &fragmentEntry, sizeof fragmentFlag, &fragmentFlag};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert,
-                 "main", nullptr};
-    // lit.frag's constant_id 0, kTranslucent.
-    const VkBool32 translucent = d.translucent ? VK_TRUE : VK_FALSE;
-    const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
-    const VkSpecializationInfo specialization{1, &entry, sizeof translucent, &translucent};
+                 "main", d.skinned ? nullptr : &vertexSpecialization};
     stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag,
-                 "main", d.translucent ? &specialization : nullptr};
+                 "main", d.glass ? nullptr : &fragmentSpecialization};
 
     VkVertexInputBindingDescription binding{};
     VkVertexInputAttributeDescription attributes[5]{};
@@ -197,6 +201,9 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         build(Pass::SceneOnTop, {.depthTest = false, .depthWrite = false});
         build(Pass::Avatar, {.skinned = true});
         build(Pass::AvatarMirrored, {.skinned = true, .mirrored = true, .stencil = Stencil::EqualOne});
+        build(Pass::AvatarUntextured, {.skinned = true, .untextured = true});
+        build(Pass::AvatarUntexturedMirrored,
+              {.skinned = true, .untextured = true, .mirrored = true, .stencil = Stencil::EqualOne});
         build(Pass::MirrorMask, {.glass = true, .depthWrite = false, .colourWrite = false, .stencil = Stencil::WriteOne});
         build(Pass::MirrorGlass, {.glass = true, .blend = true, .stencil = Stencil::EqualOne});
         // Only the shell's outer faces (back faces culled), so each pixel is tinted once; a

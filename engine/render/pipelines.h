@@ -29,8 +29,10 @@ enum class Pass {
     MirrorGlass,    // the glass's tint over the reflection, writing its depth
     Translucent,    // the fitted spheres' shells: blended, depth tested, not written, outer faces
     TranslucentMirrored,
+    AvatarUntextured,  // Avatar and AvatarMirrored for a material without a texture: no sampling
+    AvatarUntexturedMirrored,
 };
-constexpr int kPassCount = 9;
+constexpr int kPassCount = 11;
 
 class Pipelines {
 public:

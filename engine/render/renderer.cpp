@@ -157,7 +157,13 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pas
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+    // A material without a texture is drawn without sampling the white fallback (the picture
+    // is the same, lavapipe's fragments cheaper).
+    const Pass untextured = pass == Pass::Avatar ? Pass::AvatarUntextured : Pass::AvatarUntexturedMirrored;
+    VkPipeline bound = pipelines.get(pass);
     for (const AvatarDraw& d : avatarDraws_) {
+        const VkPipeline pipeline = pipelines.get(d.texture < 0 ? untextured : pass);
+        if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
         const VkDescriptorSet texture = textures_->set(d.texture);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 1, 1, &texture, 0, nullptr);
         PushConstants push = base;

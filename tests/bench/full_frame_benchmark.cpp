@@ -294,6 +294,7 @@ int main(int argc, char** argv) {
     const int problems = gpu.validation().warningsAndErrors();
     if (problems) {
         std::fprintf(stderr, "full-frame-benchmark: %d validation warnings or errors\n", problems);
+        for (const std::string& m : gpu.validation().messages()) std::fprintf(stderr, "  %s\n", m.c_str());
         return 1;
     }
     return status;
