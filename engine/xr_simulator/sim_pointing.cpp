@@ -60,8 +60,9 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers) {
     for (size_t f = 1; f < p.frames.size(); ++f)
         for (int role : {int(SimRole::LeftHand), right})
             if (pressedAt(p, f, role)) {
-                ++presses;
-                if (p.frames[f][head]) facing = p.frames[f][head]->pose;
+                // The second press is step 4's, where the session places the mirror and the
+                // panel; later ones (grabbing balls in the exercises) face anywhere.
+                if (++presses == 2 && p.frames[f][head]) facing = p.frames[f][head]->pose;
                 break;  // both at one sample are one press (session-flow.md)
             }
     if (presses < 2 || !facing)
