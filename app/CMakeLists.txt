@@ -38,6 +38,8 @@ add_executable(fitted-avatars
   xr_session.cpp
   xr_session_scene.cpp
   xr_questionnaire.cpp
+  panel_ui.cpp
+  xr_profile_start.cpp
   guide_text.cpp
   xr_spectator.cpp
 )

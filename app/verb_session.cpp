@@ -31,6 +31,7 @@ namespace fa {
 
 static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
                                 [--avatar NAME|FILE] [--profile IN.json [--redo STEP]] [--out DIR]
+                                [--participant ID]
 
 The guided calibration session with the built-in simulated user (the standard body, or
 BODY.json), who follows the session's prompts: T-pose and trigger, arm circles until the
@@ -61,14 +62,22 @@ SA_male) and take the walk-in offsets.
             the mirror, the devices and, from step 3, the avatar. Prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
             calibration ends; then the embodiment exercises (free movement, four touch
-            prompts, three balls, each prompt printed as it comes), and the session ends;
+            prompts, three balls, each prompt printed as it comes), then the embodiment
+            questionnaire on the panel beside the mirror, answered by pointing a controller
+            and pulling the trigger, scored into DIR/questionnaire.csv, and the session ends;
             exit status 1 with the XrResult when no runtime can be loaded.
             FA_VULKAN_VALIDATION=1: the Vulkan validation layer on, any message fails it
             Where there is a display, the desktop window shows the mirror and the top view
             beside the headset (the spectator view, on the runtime's Vulkan device)
 --xr --no-spectator  the same without the desktop window
---xr --headless  the same in a headless session (XR_MND_headless), nothing drawn
---xr with --simulate, --desktop or --profile: not joined yet (README, "Status")
+--xr --headless  the same in a headless session (XR_MND_headless), nothing drawn: the
+            panel's questionnaire is laid out and answered all the same
+--xr --profile IN.json  no calibration: the exercises and the questionnaire with IN.json's
+            (its roles name the runtime's devices, checked for kind; it needs a walk-in);
+            DIR gets questionnaire.csv only
+--participant ID  with --xr: questionnaire.csv's participant column (default headset); no
+            commas, no line breaks
+--xr with --simulate or --desktop: not joined yet (README, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
 FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time),
@@ -206,7 +215,7 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
 }  // namespace
 
 int runSession(const VerbArgs& argv) {
-    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out"},
+    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant"},
                          {"--xr", "--desktop", "--headless", "--no-spectator"});
     if (args.help()) {
         std::fputs(kSessionHelp, stdout);
@@ -215,15 +224,26 @@ int runSession(const VerbArgs& argv) {
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
     if (args.has("--no-spectator") && (!args.has("--xr") || args.has("--headless")))
         throw UsageError("--no-spectator turns off the desktop window of the headset session: only with --xr, not --headless");
-    if (args.has("--xr") && !args.has("--desktop") && !args.has("--profile") && !args.has("--simulate")) {
+    if (args.has("--participant") && !args.has("--xr"))
+        throw UsageError("--participant files the headset's questionnaire: only with --xr");
+    if (args.has("--xr") && args.has("--redo"))
+        throw UsageError("--redo redoes a step of the simulated user's calibration: not with --xr");
+    if (args.has("--xr") && !args.has("--desktop") && !args.has("--simulate")) {
+        const std::string participant = args.value("--participant").value_or(kHeadsetParticipant);
+        if (participant.empty() || participant.find_first_of(",\n\r\"") != std::string::npos)
+            throw UsageError("--participant '" + participant + "' must be non-empty, without commas, quotes or line breaks");
+        std::optional<std::filesystem::path> profile;
+        if (auto p = args.value("--profile")) profile = *p;
         return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                              .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
                              .headless = args.has("--headless"),
-                             .spectator = !args.has("--no-spectator")});
+                             .spectator = !args.has("--no-spectator"),
+                             .profile = profile,
+                             .participant = participant});
     }
     if (args.has("--xr")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr with --simulate, --desktop or --profile is not implemented "
-                             "yet; run --xr [--headless], or --desktop, or headless with the simulated user\n");
+        std::fprintf(stderr, "fitted-avatars session: --xr with --simulate or --desktop is not implemented yet; run "
+                             "--xr [--headless] [--profile P.json], or --desktop, or headless with the simulated user\n");
         return 1;
     }
     if (args.has("--desktop") && (args.has("--headless") || args.has("--profile")))

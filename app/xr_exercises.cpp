@@ -21,21 +21,18 @@ ExercisePlan headsetExercisePlan() {
     return plan;
 }
 
-namespace {
-
-// The game's room from the devices at the walk-in press (headset_exercises.h).
-BasketballRoom roomOf(const Profile& profile) {
+ExerciseStart exerciseStartAtWalkin(const Profile& profile) {
     if (!profile.walkin) throw std::logic_error("XrExercises before the walk-in");
-    return exerciseRoomAt(profile.walkin->devices[index(BodyPart::Root)], profile.walkin->devices[index(BodyPart::Head)]);
+    return {profile.walkin->time, profile.walkin->devices[index(BodyPart::Root)],
+            profile.walkin->devices[index(BodyPart::Head)]};
 }
 
-}  // namespace
-
 XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
-                         const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, CalibrationLog print)
-    : exercises_(profile, skeleton, avatarName, wristOffset, roomOf(profile), exerciseSeedFromEnvironment(),
-                 headsetExercisePlan(), std::move(print)),
-      pressTime_(profile.walkin->time) {
+                         const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
+                         CalibrationLog print)
+    : exercises_(profile, skeleton, avatarName, wristOffset, exerciseRoomAt(start.root, start.hmd),
+                 exerciseSeedFromEnvironment(), headsetExercisePlan(), std::move(print)),
+      startTime_(start.time) {
     for (const RecordedDevice& d : devices) {
         int part = -1;
         for (int p = 0; p < kBodyPartCount; ++p)
@@ -59,7 +56,7 @@ void XrExercises::addFrame(const Frame& frame) {
         if (part == index(BodyPart::RightHand)) triggers_[1] = s.trigger;
     }
     if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return;
-    exercises_.addDevices(frame.time - pressTime_, devices_, triggers_);
+    exercises_.addDevices(frame.time - startTime_, devices_, triggers_);
 }
 
 void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }

@@ -17,13 +17,21 @@
 
 namespace fa {
 
+// Where the exercises begin (headset_exercises.h): the clock's zero and the room's place.
+struct ExerciseStart {
+    double time = 0;  // seconds, Frame::time's clock
+    Pose root, hmd;   // stage space: the room stands under the root, facing where the HMD faces
+};
+// Calibrated in this session: the walk-in press (profile.walkin), which the simulator's user knows too.
+ExerciseStart exerciseStartAtWalkin(const Profile& profile);
+
 class XrExercises {
 public:
-    // `profile`: the session's, calibrated (its walk-in press is the exercises' clock's zero and
-    // the room's place); `devices`: the session's, in DeviceSlot order. Throws InputError where
-    // the profile names a device the session lacks, or for a bad FITTED_AVATARS_EXERCISE_SEED.
+    // `profile`: the session's, calibrated; `start`: where the exercises begin; `devices`: the
+    // session's, in DeviceSlot order. Throws InputError where the profile names a device the
+    // session lacks, or for a bad FITTED_AVATARS_EXERCISE_SEED.
     XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName, const Vec3& wristOffset,
-                const std::vector<RecordedDevice>& devices, CalibrationLog print);
+                const std::vector<RecordedDevice>& devices, const ExerciseStart& start, CalibrationLog print);
 
     // One frame of the session's devices (Frame::time on the calibration's clock). A device
     // not in the frame holds its last pose; nothing is judged before all six have been seen.
@@ -37,7 +45,7 @@ public:
 
 private:
     EmbodimentExercises exercises_;
-    double pressTime_;
+    double startTime_;  // ExerciseStart::time
     std::vector<int> partOf_;  // body part by device slot, -1 for none
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};

@@ -26,16 +26,16 @@ render::PanelQuad quadOf(const PanelPlacement& p) { return {p.centre, p.right, p
 
 }  // namespace
 
-HeadsetPanel::HeadsetPanel(render::ScenePanel& panel, std::filesystem::path csv, std::string avatarName,
-                           CalibrationLog print)
-    : panel_(panel), csv_(std::move(csv)), avatarName_(std::move(avatarName)), print_(std::move(print)) {}
+HeadsetPanel::HeadsetPanel(PanelUi& panel, std::filesystem::path csv, QuestionnaireResponse filed, CalibrationLog print)
+    : panel_(panel), csv_(std::move(csv)), filed_(std::move(filed)), print_(std::move(print)) {}
 
-void HeadsetPanel::frame(const CalibrationFlow& flow, const std::string& paused, const Pose& facing,
+void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused, const Pose& facing,
                          const std::array<xr::DeviceState, xr::kDeviceSlotCount>& devices, bool questionnaireTurn,
                          double dt, render::RenderScene& out_scene) {
     const PanelPlacement placement = panelBesideMirror(facing);
     // The trigger is the panel's only while no calibration step runs (session-flow.md).
-    const bool accepting = flow.done() && questionnaireTurn && !scores_;
+    const bool calibrated = !flow || flow->done();
+    const bool accepting = calibrated && questionnaireTurn && !scores_;
     std::array<ControllerAim, 2> hands;
     for (int h = 0; h < 2; ++h) {
         const xr::DeviceState& d = devices[h == 0 ? int(xr::DeviceSlot::LeftHand) : int(xr::DeviceSlot::RightHand)];
@@ -44,17 +44,18 @@ void HeadsetPanel::frame(const CalibrationFlow& flow, const std::string& paused,
     const PanelPointing pointing = pointer_.update(placement, hands, accepting);
     panel_.beginUi(pointing.mouse ? std::optional<glm::vec2>(glm::vec2(*pointing.mouse)) : std::nullopt,
                    pointing.mouseDown, dt);
-    if (flow.done() && questionnaireTurn) {
+    if (calibrated && questionnaireTurn) {
         drawQuestionnaire();
     } else {
-        // The desktop guide panel's words and drawing, over the whole panel.
+        // The desktop guide panel's words and drawing, over the whole panel; with the
+        // calibration skipped, the calibrated step's (the exercises).
         GuideState g;
-        const CalibrationStep step = flow.step();
+        const CalibrationStep step = flow ? flow->step() : CalibrationStep::Done;
         g.title = titleFor(step, GuideSurface::Headset);
         g.instruction = instructionFor(step, GuideSurface::Headset);
-        g.progress = calibrationProgress(flow, step);
+        if (flow) g.progress = calibrationProgress(*flow, step);
         g.paused = paused.empty() ? "" : "Paused: " + paused + " not tracked. Bring it back into view.";
-        if (!flow.done()) g.status = flow.status();
+        if (!calibrated) g.status = flow->status();
         drawGuidePanel(g, float(kPanelPixelsWide), float(kPanelPixelsHigh));
     }
     panel_.endUi();
@@ -123,7 +124,9 @@ void HeadsetPanel::submit() {
     print_(formatText("questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",
                       scores_->change, scores_->resizeAccuracy, scores_->ownership, scores_->agency, scores_->soe));
     try {
-        recordResponse(csv_.string(), {kHeadsetParticipant, 1, fittedConditionOf(avatarName_), avatarName_, answers_});
+        QuestionnaireResponse row = filed_;
+        row.answers = answers_;
+        recordResponse(csv_.string(), row);
         savedTo_ = "saved to " + csv_.string();
         print_("questionnaire: saved to " + csv_.string());
     } catch (const InputError& e) {  // the CSV there is not the questionnaire's: said, never overwritten

@@ -1,6 +1,7 @@
 #pragma once
 // The headset's in-scene panel as the live session (`session --xr`) uses it: beside the mirror
-// (panel_layout.h), drawn with ImGui into the graphics plugin's ScenePanel. While calibrating it
+// (panel_layout.h), its ImGui frames drawn into the graphics plugin's ScenePanel or, headless,
+// laid out and clicked without drawing (panel_ui.h): the same questionnaire. While calibrating it
 // shows the step's title, instruction and progress in large text, the desktop guide panel's
 // words and drawing (guide_text.h, drawGuidePanel); it takes no trigger then. Once the session
 // gives it its turn, it shows the embodiment questionnaire (questionnaire.h): the eleven items,
@@ -15,26 +16,24 @@
 #include "calibration_flow.h"
 #include "questionnaire.h"
 #include "scene.h"
-#include "scene_panel.h"
+#include "panel_ui.h"
 #include "xr_input.h"
 #include "xr_panel_pointer.h"
 
 namespace fa {
 
-// The participant the headset's responses are filed under: the headset session has no
-// participant id (the study's flow is not in the headset).
-inline constexpr const char* kHeadsetParticipant = "headset";
-
 class HeadsetPanel {
 public:
-    HeadsetPanel(render::ScenePanel& panel, std::filesystem::path csv, std::string avatarName, CalibrationLog print);
+    // `filed`: the CSV row's participant, order, condition and avatar (its answers are the
+    // panel's); `csv`: the file the row goes into (recordResponse).
+    HeadsetPanel(PanelUi& panel, std::filesystem::path csv, QuestionnaireResponse filed, CalibrationLog print);
 
-    // One frame. paused: why the session is paused, empty when it is not. facing: the pose the
+    // One frame. flow: the calibration, nullptr where the session skipped it (--profile). paused: why the session is paused, empty when it is not. facing: the pose the
     // mirror stands before (LiveStage::Moment::facing), which places the panel. devices: as
     // DeviceSource::lastRead() has them. questionnaireTurn: the questionnaire's turn has come
     // (calibrated, and what the session shows before it is over). Adds the panel and the
     // pointers to `out_scene`.
-    void frame(const CalibrationFlow& flow, const std::string& paused, const Pose& facing,
+    void frame(const CalibrationFlow* flow, const std::string& paused, const Pose& facing,
                const std::array<xr::DeviceState, xr::kDeviceSlotCount>& devices, bool questionnaireTurn, double dt,
                render::RenderScene& out_scene);
     // The questionnaire has been answered and saved (or refused, said on stderr), and its
@@ -46,9 +45,9 @@ private:
     void drawQuestionnaire();
     void submit();
 
-    render::ScenePanel& panel_;
+    PanelUi& panel_;
     std::filesystem::path csv_;
-    std::string avatarName_;
+    QuestionnaireResponse filed_;
     CalibrationLog print_;
     PanelPointer pointer_;
     Answers answers_{};

@@ -1,9 +1,11 @@
 // The guided calibration, live: the OpenXR program's frame loop feeds the devices at each
-// predicted display time to the recording and to the calibration flow until the flow is done,
-// then to the embodiment exercises (xr_exercises.h), and, rendered, the questionnaire on the
-// headset panel; then the session asks the runtime to end (the runtime may end it first).
-// Rendered, the graphics plugin draws the live stage (xr_session_scene.h) for each eye every
-// frame, with the headset panel (xr_questionnaire.h): the guide while calibrating.
+// predicted display time to the recording and to the calibration flow until the flow is done
+// (with --profile there is no calibration: xr_profile_start.h), then to the embodiment
+// exercises (xr_exercises.h), then the questionnaire on the headset panel; then the session
+// asks the runtime to end (the runtime may end it first). Rendered, the graphics plugin draws
+// the live stage (xr_session_scene.h) for each eye every frame, with the headset panel
+// (xr_questionnaire.h): the guide while calibrating. Headless the panel runs the same, undrawn
+// (panel_ui.h).
 #include "xr_session.h"
 
 #include <algorithm>
@@ -18,13 +20,17 @@
 #include "controller_models.h"
 #include "dropout_watch.h"
 #include "error.h"
+#include "panel_layout.h"
+#include "panel_ui.h"
 #include "profile_io.h"
 #include "recording_io.h"
+#include "session_with_profile.h"
 #include "text.h"
 #include "xr_check.h"
 #include "xr_device_source.h"
 #include "xr_exercises.h"
 #include "xr_input.h"
+#include "xr_profile_start.h"
 #include "xr_program.h"
 #include "xr_questionnaire.h"
 #include "xr_session_scene.h"
@@ -56,16 +62,35 @@ bool vulkanValidationRequested() {
 constexpr XrTime kShowCalibratedNs = 1'000'000'000;
 
 // FITTED_AVATARS_XR_PANEL=off: no panel in the headset (the tests' picture without it); the
-// session then ends a moment after calibration, as it did before the panel.
+// session then ends once the exercises are over.
 bool panelWanted() {
     const char* v = std::getenv("FITTED_AVATARS_XR_PANEL");
     return !(v && std::string(v) == "off");
+}
+
+// Headless, no avatar waits at a walk-in spot (the recording's spot is the format's default),
+// so coupleAvatar's distance from the avatar's joints to the user means nothing: its line is
+// said without it. The offsets are the measured joints carried to the press (WalkinMode::Measured),
+// which need no avatar there.
+CalibrationLog withoutStandingOff(CalibrationLog print) {
+    return [print](const std::string& line) {
+        const std::string said = "step 4, walk-in offsets (";
+        if (line.rfind(said, 0) != 0) return print(line);
+        const size_t feet = line.find("; root offset");
+        print("step 4, walk-in offsets (measured joints at the press; headless, no avatar waited at a walk-in spot, "
+              "so there is no distance from one to report)" +
+              (feet == std::string::npos ? std::string() : line.substr(feet)));
+    };
 }
 
 }  // namespace
 
 int runXrSession(const XrSessionOptions& options) {
     const bool rendered = !options.headless;
+    // --profile: read before any runtime is asked for anything, so a bad file fails at once.
+    std::optional<Profile> loaded;
+    if (options.profile) loaded = readHeadsetProfile(options.profile->string());
+    const CalibrationLog sayOffsets = rendered ? CalibrationLog(print) : withoutStandingOff(print);
     // Rendering needs the avatar's mesh; headless only its skeleton (step 3).
     std::optional<Avatar> avatar;
     if (rendered) avatar = resolveAvatar(options.avatarName);
@@ -126,33 +151,68 @@ int runXrSession(const XrSessionOptions& options) {
         if (ec) throw InputError("cannot create '" + options.out.string() + "': " + ec.message());
 
         const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
+        // With --profile: the devices it names, checked against the runtime's (xr_profile_start.h).
+        PerBodyPart<int> profileDevice{};
+        if (loaded) {
+            profileDevice = profileDevicesIn(*loaded, source.devices(), options.profile->string());
+            print("fitted-avatars: loaded " + options.profile->string() + ", skipping calibration");
+            for (const std::string& line : describeProfile(*loaded)) print(line);
+            print("the profile's roles are the runtime's devices (OpenXR gives the roles; step 1 found them so "
+                  "last time): worn as then, its tracker offsets hold");
+        }
         char offset[96];
         std::snprintf(offset, sizeof offset, "%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z);
         // The metadata's walk-in spot is the format's default, the stage origin facing -Z: headless
         // there is no avatar to walk into; rendered, the session places the avatar when step 4
         // begins and records a `walkin_spot` event then (below).
-        RecordingWriter writer(recordingPath,
-                               {{"source", std::string("fitted-avatars session --xr") + (rendered ? "" : " --headless") +
-                                               " (" + program.runtimeName() + ")"},
-                                {"wrist_offset", offset}},
-                               wristOffset);
-        flow.emplace(source.devices(), wristOffset, CalibrationOptions{}, print);
+        // The recording is the calibration's (recording-v1.md); with --profile there is none.
+        std::optional<RecordingWriter> writer;
+        if (!loaded) {
+            writer.emplace(recordingPath,
+                           std::vector<std::pair<std::string, std::string>>{
+                               {"source", std::string("fitted-avatars session --xr") + (rendered ? "" : " --headless") +
+                                              " (" + program.runtimeName() + ")"},
+                               {"wrist_offset", offset}},
+                           wristOffset);
+            flow.emplace(source.devices(), wristOffset, CalibrationOptions{}, print);
+        }
         std::optional<LiveStage> stage;
         if (rendered) stage.emplace(*avatar, options.avatarName, source.devices());
-        // The panel beside the mirror: the guide while calibrating, then the questionnaire.
+        // The panel beside the mirror: the guide while calibrating, then the questionnaire;
+        // drawn into the plugin's panel, or headless laid out and clicked all the same.
+        std::unique_ptr<PanelUi> panelUi;
         std::optional<HeadsetPanel> panel;
-        if (rendered && panelWanted())
-            panel.emplace(*plugin.panel(), options.out / "questionnaire.csv", options.avatarName, print);
+        if (panelWanted()) {
+            if (rendered) panelUi = std::make_unique<DrawnPanelUi>(*plugin.panel());
+            else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
+            panel.emplace(*panelUi, options.out / "questionnaire.csv",
+                          QuestionnaireResponse{options.participant, 1, fittedConditionOf(options.avatarName),
+                                                options.avatarName, {}},
+                          print);
+        }
         std::optional<XrTime> lastDisplayTime;
         // A device lost for longer than a moment pauses the calibration until it is back
         // (the guided session's rule, dropout_watch.h); the pause is in the recording.
         DropoutWatch dropouts(source.devices().size(), kDropoutSeconds);
         std::vector<std::optional<Pose>> latest(source.devices().size());  // each device's last pose
         bool spotChosen = false;
-        print("stand in a T-pose and press a trigger");
+        print(loaded ? "the exercises begin once every device of the profile is tracked"
+                     : "stand in a T-pose and press a trigger");
         bool exitAsked = false;
         std::optional<XrTime> calibratedAt;
         std::optional<XrExercises> exercises;  // once calibrated (xr_exercises.h)
+        // The mirror, and the panel beside it, stand before the HMD's first pose, then before
+        // the HMD where the exercises begin (LiveStage's rule, kept here for the headless panel).
+        std::optional<Pose> mirrorFacing;
+        const CalibrationFlow* calibration = flow ? &*flow : nullptr;
+        auto calibrating = [&] { return flow && !flow->done(); };
+        // Calibrated (the profile saved or loaded): the avatar on the user, and the exercises.
+        auto beginExercises = [&](const ExerciseStart& start, XrTime at) {
+            if (stage) stage->calibrated(*profile, wristOffset, start.hmd);
+            mirrorFacing = start.hmd;
+            calibratedAt = at;
+            exercises.emplace(*profile, skeleton, options.avatarName, wristOffset, source.devices(), start, print);
+        };
         while (program.pollEvents()) {
             if (!program.sessionRunning()) {
                 // IDLE or waiting for READY: nothing to show, so do not spin.
@@ -162,28 +222,39 @@ int runXrSession(const XrSessionOptions& options) {
             const XrFrameState frame = program.beginFrame();
             if (program.focused()) {
                 if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
-                    if (!flow->done()) {
-                        writer.writeFrame(*f, source.devices());
+                    if (calibrating()) {
+                        writer->writeFrame(*f, source.devices());
                         flow->addFrame(*f);  // while paused the flow passes it over
                     }
                     for (const DeviceSample& s : f->samples) {
                         dropouts.seen(s.device, f->time);
                         latest[s.device] = s.pose;
                     }
+                    if (!mirrorFacing) mirrorFacing = latest[index(BodyPart::Head)];
                     if (stage) stage->addFrame(*f);
+                    // --profile: the exercises begin where every device it names is first seen.
+                    if (loaded && !profile)
+                        if (const std::optional<ExerciseStart> start =
+                                exerciseStartFromProfile(profileDevice, latest, f->time)) {
+                            for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
+                            profile = *loaded;
+                            coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted,
+                                         profile->tpose ? WalkinMode::Measured : WalkinMode::Paper, sayOffsets);
+                            beginExercises(*start, frame.predictedDisplayTime);
+                        }
                     if (exercises) exercises->addFrame(*f);
                 }
                 // After the frame, as the recording's order has it (recording_playback.h).
-                if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && !flow->done())
+                if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && calibrating())
                     if (std::optional<RecordingEvent> e = dropouts.check(*now, source.devices(), flow->identification(), print)) {
-                        writer.writeEvent(*e);
+                        writer->writeEvent(*e);
                         flow->addEvent(*e);
                     }
                 // Step 4 begins: the avatar waits beside the user (rendered; headless there is
                 // nothing to walk into). The spot goes into the recording as a `walkin_spot`
                 // event, so that `calibrate` on it takes the walk-in where the session did.
                 const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime);
-                if (stage && !spotChosen && now && flow->step() == CalibrationStep::WalkIn) {
+                if (stage && !spotChosen && now && calibrating() && flow->step() == CalibrationStep::WalkIn) {
                     const TrackerIdentification& id = *flow->identification();
                     const std::optional<Pose>& root = latest[id.device[index(BodyPart::Root)]];
                     const std::optional<Pose>& hmd = latest[id.device[index(BodyPart::Head)]];
@@ -191,7 +262,7 @@ int runXrSession(const XrSessionOptions& options) {
                         const WalkinSpot spot = walkinSpotBeside(*root, *hmd);
                         const RecordingEvent e{*now, "walkin_spot",
                                                formatText("%.17g,%.17g,%.17g", spot.x, spot.z, spot.yawDeg)};
-                        writer.writeEvent(e);
+                        writer->writeEvent(e);
                         flow->addEvent(e);
                         stage->setWalkinSpot(spot);
                         spotChosen = true;
@@ -201,34 +272,37 @@ int runXrSession(const XrSessionOptions& options) {
                     }
                 }
             }
-            if (flow->done() && !profile) {
+            if (flow && flow->done() && !profile) {
                 // Calibrated: the profile is saved at once, whatever happens to the session next.
                 profile = flow->profile();
-                coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print);
+                coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted, WalkinMode::Measured,
+                             sayOffsets);
                 writeProfile(options.out / "profile.json", *profile);
                 std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
-                if (stage) stage->calibrated(*profile, wristOffset);
-                calibratedAt = frame.predictedDisplayTime;
-                exercises.emplace(*profile, skeleton, options.avatarName, wristOffset, source.devices(), print);
+                beginExercises(exerciseStartAtWalkin(*profile), frame.predictedDisplayTime);
             }
             // One moment for the eyes and the window: the pose solver runs once a frame.
             std::optional<LiveStage::Moment> moment;
-            if (stage && (frame.shouldRender || spectator)) moment = stage->moment(*flow);
+            if (stage && (frame.shouldRender || spectator)) moment = stage->moment(calibration);
+            const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
+            // The questionnaire's turn comes when the exercises are over (they begin at
+            // calibration, with the calibrated avatar in the mirror).
+            const bool questionnaireTurn = calibratedAt &&
+                                           frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs &&
+                                           exercises && exercises->done();
+            auto panelFrame = [&](const Pose& facing, render::RenderScene& scene) {
+                panel->frame(calibration, dropouts.paused() ? dropouts.pausedFor() : "", facing, source.lastRead(),
+                             questionnaireTurn, std::clamp(dt, 0.0, 0.1), scene);
+            };
             // The camera is each eye's (the plugin's), not the shot's.
             if (moment && frame.shouldRender) {
                 render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
                 if (exercises) exercises->addProps(scene);
-                if (panel) {
-                    const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
-                    // The questionnaire's turn comes when the exercises are over (they begin at
-                    // calibration, with the calibrated avatar in the mirror).
-                    const bool questionnaireTurn = calibratedAt &&
-                                                   frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs &&
-                                                   exercises && exercises->done();
-                    panel->frame(*flow, dropouts.paused() ? dropouts.pausedFor() : "", moment->facing, source.lastRead(),
-                                 questionnaireTurn, std::clamp(dt, 0.0, 0.1), scene);
-                }
+                if (panel) panelFrame(moment->facing, scene);
                 plugin.setScene(std::move(scene));
+            } else if (panel && !rendered && mirrorFacing && program.focused()) {
+                render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
+                panelFrame(*mirrorFacing, undrawn);
             }
             lastDisplayTime = frame.predictedDisplayTime;
             program.endFrame(frame);
@@ -244,7 +318,7 @@ int runXrSession(const XrSessionOptions& options) {
                 exitAsked = true;
             }
         }
-        writer.close();
+        if (writer) writer->close();
         if (exercises) print(exercises->summary());
         if (panel && profile && !panel->finished())
             print("the session ended before the questionnaire was answered: nothing written to " +
@@ -274,7 +348,10 @@ int runXrSession(const XrSessionOptions& options) {
         if (dynamic_cast<const InputError*>(&e)) throw;
         return fail(e.what());
     }
-    std::printf("recording written to %s\n", recordingPath.c_str());
+    if (!loaded) std::printf("recording written to %s\n", recordingPath.c_str());
+    if (!profile && loaded)
+        return fail("the OpenXR session ended before every device the profile names was tracked, so the exercises "
+                    "never began");
     if (!profile)
         return fail("the OpenXR session ended before calibration did, during " +
                     (flow ? flow->status() : std::string("the start")));

@@ -10,7 +10,7 @@
 namespace fa {
 
 struct LiveStage::Posed {
-    Pose facing;  // the HMD at the walk-in press: the mirror stands before it
+    Pose facing;  // LiveStage::calibrated's: the mirror stands before it
     std::array<int, kBodyPartCount> deviceOfRole{};
     std::unique_ptr<PoseSolver> solver;
     std::unique_ptr<SkinningPalette> skinning;
@@ -45,10 +45,10 @@ void LiveStage::addFrame(const Frame& frame) {
     if (!firstFacing_ && latest_[index(BodyPart::Head)]) firstFacing_ = latest_[index(BodyPart::Head)];
 }
 
-void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset) {
+void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset, const Pose& facing) {
     if (!profile.walkin) throw std::logic_error("LiveStage::calibrated before the walk-in");
     auto p = std::make_unique<Posed>();
-    p->facing = profile.walkin->devices[index(BodyPart::Head)];
+    p->facing = facing;
     for (int part = 0; part < kBodyPartCount; ++part) {
         p->deviceOfRole[part] = -1;
         for (size_t d = 0; d < devices_.size(); ++d)
@@ -67,7 +67,7 @@ void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset) {
     posed_ = std::move(p);
 }
 
-std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow& flow) {
+std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow* flow) {
     if (!firstFacing_) return std::nullopt;
     Moment m;
     for (int part = 0; part < kBodyPartCount; ++part) {
@@ -82,8 +82,8 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow& flow) 
         posed_->skinning->run(posed_->model, posed_->palette);
         m.palette = posed_->palette;
         m.facing = posed_->facing;
-    } else if (flow.step() == CalibrationStep::WalkIn) {
-        if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow.profile(), spot_);
+    } else if (flow && flow->step() == CalibrationStep::WalkIn) {
+        if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow->profile(), spot_);
         m.palette = waiting_;
     }
     return m;

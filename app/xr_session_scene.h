@@ -11,7 +11,8 @@
 //                      the mirror as they do);
 //   calibrated         the avatar on the user, posed from the devices by the pose solver with
 //                      the measured walk-in offsets, before a mirror in front of where they
-//                      faced at the walk-in press (as step4_walkin_mirror.png shows it).
+//                      faced at the walk-in press (as step4_walkin_mirror.png shows it), or,
+//                      with --profile, where they faced when the exercises began.
 #include <array>
 #include <memory>
 #include <optional>
@@ -45,9 +46,11 @@ public:
     // Where the avatar waits in step 4 (the flow's `walkin_spot`); the stage origin facing -Z,
     // the format's default, until set.
     void setWalkinSpot(const WalkinSpot& spot) { spot_ = spot; }
-    // Once calibration is done: the profile coupled to the avatar (coupleAvatar), whose roles
-    // name the session's devices. Throws InputError where the profile cannot drive the avatar.
-    void calibrated(const Profile& profile, const Vec3& wristOffset);
+    // Once calibration is done (or, with --profile, once the exercises begin): the profile
+    // coupled to the avatar (coupleAvatar), whose roles name the session's devices; the mirror
+    // stands before `facing` from then on (the HMD at the walk-in press, or where the exercises
+    // began). Throws InputError where the profile cannot drive the avatar.
+    void calibrated(const Profile& profile, const Vec3& wristOffset, const Pose& facing);
     // What the stage holds now, for any camera (the eyes, the spectator window's mirror and
     // top view). Nothing before the HMD has been seen.
     struct Moment {
@@ -56,7 +59,8 @@ public:
         Pose facing;                               // the mirror stands in front of it
         std::vector<glm::mat4> palette;            // the avatar's; empty for none
     };
-    std::optional<Moment> moment(const CalibrationFlow& flow);
+    // flow: nullptr where the session skipped calibration (--profile).
+    std::optional<Moment> moment(const CalibrationFlow* flow);
     // The moment from one of stage_scene.h's cameras, with only the shown devices.
     static render::Shot shotOf(const Moment& moment, render::View view, double aspect);
 

@@ -242,6 +242,7 @@ add_dependencies(xr_render_test fitted-avatars fitted-avatars-simulator)
 # The headset's embodiment exercises (issue 7): headless and rendered, the runtime's user
 # following its exercise script.
 fa_test(xr_exercises_test ${fa_vulkan_test_properties})
+target_link_libraries(xr_exercises_test PRIVATE fa_app)
 target_compile_definitions(xr_exercises_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")

@@ -9,13 +9,11 @@
 #include <cstdlib>
 #include <map>
 
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-
 #include "atomic_file.h"
 #include "avatar_coupling.h"
 #include "avatar_source.h"
 #include "command_support.h"
+#include "png_fixture.h"
 #include "session_pictures.h"
 #include "simulation.h"
 #include "scene.h"
@@ -23,22 +21,8 @@
 namespace fa {
 namespace {
 
-struct Picture {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgb;
-};
-
-Picture load(const std::filesystem::path& file) {
-    const std::string png = readWholeFile(file);
-    Picture p;
-    int channels = 0;
-    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()), int(png.size()),
-                                                &p.width, &p.height, &channels, 3);
-    if (!data) ADD_FAILURE() << file << " is not a PNG";
-    if (data) p.rgb.assign(data, data + size_t(p.width) * p.height * 3);
-    stbi_image_free(data);
-    return p;
-}
+using testing_support::Picture;
+using testing_support::loadPicture;
 
 // The share of pixels whose colour differs by more than a little (lighting is deterministic,
 // so equal scenes give equal pixels; 12 levels of 255 absorb rasterisation at the edges).
@@ -104,7 +88,7 @@ TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
     ASSERT_EQ(written.size(), 7u);
     std::map<std::string, Picture> p;
     for (const StepPicture& w : written) {
-        p[w.file] = load(dir / w.file);
+        p[w.file] = loadPicture(dir / w.file);
         EXPECT_GT(p[w.file].width, 0) << w.file;
     }
     // Step 3 is step 2c's moment and view with the fitted avatar added: they differ where it
@@ -124,14 +108,14 @@ TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
     std::filesystem::create_directories(bare);
     writeStepPictures(sim.recording, profile, avatar, "SA_female", none, bare);
     EXPECT_GT(strongly(p["step2a_arm_circles.png"], BodyPart::LeftHand),
-              strongly(load(bare / "step2a_arm_circles.png"), BodyPart::LeftHand) + 100);
+              strongly(loadPicture(bare / "step2a_arm_circles.png"), BodyPart::LeftHand) + 100);
     EXPECT_GT(strongly(p["step2a_arm_circles.png"], BodyPart::RightHand),
-              strongly(load(bare / "step2a_arm_circles.png"), BodyPart::RightHand) + 100);
+              strongly(loadPicture(bare / "step2a_arm_circles.png"), BodyPart::RightHand) + 100);
     EXPECT_GT(strongly(p["step2b_head_rotations.png"], BodyPart::Head),
-              strongly(load(bare / "step2b_head_rotations.png"), BodyPart::Head) + 50);
+              strongly(loadPicture(bare / "step2b_head_rotations.png"), BodyPart::Head) + 50);
     // And only those two: the others are the same with or without the captures.
     for (const char* same : {"step1_tpose.png", "step2c_leg_swings.png", "step4_walkin_top.png"})
-        EXPECT_EQ(differing(p[same], load(bare / same)), 0.0) << same;
+        EXPECT_EQ(differing(p[same], loadPicture(bare / same)), 0.0) << same;
     unsetenv("FA_VULKAN_VALIDATION");
 }
 

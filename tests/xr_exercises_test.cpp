@@ -3,6 +3,9 @@
 // (FITTED_AVATARS_SIM_EXERCISES, sim_exercises.cpp) does what headset_exercises.h has the
 // session ask: the prompts are met and the balls scored on the avatar's joints, and a user who
 // stands still through them leaves every prompt and the game to run out, ending the session.
+// With --profile the session skips calibration and the runtime's user, calibrated before
+// (FITTED_AVATARS_SIM_START=exercises), begins at once; the drawn session runs so, drawing only
+// the exercises and the questionnaire.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-
 #include "atomic_file.h"
 #include "command_support.h"
+#include "png_fixture.h"
+#include "profile_io.h"
+#include "questionnaire.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -51,31 +54,26 @@ Summary summaryOf(const std::string& out) {
 // The basket's rim (linear 0.95, 0.35, 0.05, lit) in an 8-bit sRGB eye image.
 bool rimOrange(const unsigned char* p) { return p[0] > 170 && p[0] > p[1] + 50 && p[1] > p[2] + 40 && p[2] < 120; }
 
-// The rim-orange pixels in the left eye's image of playback frame `frame` (FITTED_AVATARS_SIM_FRAMES).
+// The rim-orange pixels in an eye image (FITTED_AVATARS_SIM_FRAMES).
 int orangeIn(const std::filesystem::path& file) {
-    const std::string png = readWholeFile(file);
-    int w = 0, h = 0, channels = 0;
-    unsigned char* data =
-        stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()), int(png.size()), &w, &h, &channels, 3);
-    if (!data) {
-        ADD_FAILURE() << file << " is not a PNG";
-        return 0;
-    }
+    const Picture p = loadPicture(file);
     int n = 0;
-    for (int i = 0; i < w * h; ++i) n += rimOrange(data + 3 * i);
-    stbi_image_free(data);
+    for (int i = 0; i < p.width * p.height; ++i) n += rimOrange(p.rgb.data() + 3 * i);
     return n;
 }
 
 class XrExercises : public ScratchDirTest {
 protected:
-    CommandResult session(const std::string& how, const std::string& args, const std::string& tag) {
+    // `how`: FITTED_AVATARS_SIM_EXERCISES; `start`: FITTED_AVATARS_SIM_START.
+    CommandResult session(const std::string& how, const std::string& args, const std::string& tag,
+                          const std::string& start = "calibration") {
         useSimulatorRuntime(dir / "validation.txt");
         setenv("FITTED_AVATARS_SIM_EXERCISES", how.c_str(), 1);
+        setenv("FITTED_AVATARS_SIM_START", start.c_str(), 1);
         setenv("FITTED_AVATARS_EXERCISE_SEED", "3", 1);
         const CommandResult r = runFittedAvatars("session --xr " + args + " --out " + path("live"), dir, tag);
-        unsetenv("FITTED_AVATARS_SIM_EXERCISES");
-        unsetenv("FITTED_AVATARS_EXERCISE_SEED");
+        for (const char* v : {"FITTED_AVATARS_SIM_EXERCISES", "FITTED_AVATARS_SIM_START", "FITTED_AVATARS_EXERCISE_SEED"})
+            unsetenv(v);
         return r;
     }
     void expectNoValidationMessages(const CommandResult& r) {
@@ -83,17 +81,34 @@ protected:
         for (const std::string* text : {&r.out, &r.err})
             for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"}) EXPECT_TRUE(linesContaining(*text, prefix).empty()) << *text;
     }
+    // A session that ran its exercises to the end: status 0, nothing from the validation layer,
+    // the four prompts asked; its summary.
+    Summary finished(const CommandResult& r) {
+        EXPECT_EQ(r.status, 0) << r.out << r.err;
+        expectNoValidationMessages(r);
+        const Summary s = summaryOf(r.out);
+        EXPECT_EQ(s.asked, 4) << r.out;
+        EXPECT_EQ(s.endedIn, "done") << r.out;
+        return s;
+    }
+    // The runtime's user 1 calibrated in a headless session of its own, answering nothing:
+    // the profile a returning user brings (its roles the runtime's device ids).
+    std::string calibratedProfile() {
+        useSimulatorRuntime(dir / "validation_calibrate.txt");
+        setenv("FITTED_AVATARS_SIM_ANSWERS", "none", 1);
+        const CommandResult r = runFittedAvatars("session --xr --headless --out " + path("calibrated"), dir, "calibrate");
+        unsetenv("FITTED_AVATARS_SIM_ANSWERS");
+        EXPECT_EQ(r.status, 0) << r.out << r.err;
+        EXPECT_EQ(validationMessages(dir / "validation_calibrate.txt"), "");
+        return path("calibrated/profile.json");
+    }
 };
 
 TEST_F(XrExercises, RuntimeUserMeetsEveryPromptAndScoresHeadless) {
     const CommandResult r = session("play", "--headless", "play");
-    ASSERT_EQ(r.status, 0) << r.out << r.err;
-    expectNoValidationMessages(r);
-    const Summary s = summaryOf(r.out);
-    EXPECT_EQ(s.asked, 4) << r.out;
+    const Summary s = finished(r);
     EXPECT_EQ(s.met, 4) << r.out;
     EXPECT_EQ(s.in, 3) << r.out;
-    EXPECT_EQ(s.endedIn, "done") << r.out;
     // Each prompt said as it comes, and met on the avatar.
     EXPECT_EQ(linesContaining(r.out, "touch prompts: Touch your").size(), 4u) << r.out;
     EXPECT_EQ(linesContaining(r.out, "touch prompt met in").size(), 4u) << r.out;
@@ -102,13 +117,9 @@ TEST_F(XrExercises, RuntimeUserMeetsEveryPromptAndScoresHeadless) {
 
 TEST_F(XrExercises, UserWhoStandsStillLetsEveryPromptAndTheGameRunOut) {
     const CommandResult r = session("stand", "--headless", "stand");
-    ASSERT_EQ(r.status, 0) << r.out << r.err;
-    expectNoValidationMessages(r);
-    const Summary s = summaryOf(r.out);
-    EXPECT_EQ(s.asked, 4) << r.out;
+    const Summary s = finished(r);
     EXPECT_EQ(s.met, 0) << r.out;
     EXPECT_EQ(s.in + s.missed, 0) << r.out;
-    EXPECT_EQ(s.endedIn, "done") << r.out;
     EXPECT_EQ(linesContaining(r.out, "touch prompt passed over in").size(), 4u) << r.out;
     EXPECT_EQ(linesContaining(r.out, "the ball was not played in time").size(), 1u) << r.out;
 }
@@ -117,39 +128,96 @@ TEST_F(XrExercises, BadExerciseModeIsNamed) {
     const CommandResult r = session("dance", "--headless", "bad");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("FITTED_AVATARS_SIM_EXERCISES 'dance' is not play or stand"), std::string::npos) << r.err;
+    const CommandResult start = session("play", "--headless", "badstart", "walkin");
+    EXPECT_EQ(start.status, 1);
+    EXPECT_NE(start.err.find("FITTED_AVATARS_SIM_START 'walkin' is not calibration or exercises"), std::string::npos)
+        << start.err;
 }
 
-// Drawn for each eye (small views) with the Vulkan validation layer: the same user meets the
-// same prompts, and the basket's rim shows in the eyes once the game is on. The left foot's
-// tracker is nearly the rim's orange, so the game's frames are held against the frames of the
-// free movement and the prompts before it (the walk-in press is playback frame 7065 or so for
-// user 1: the game begins some 21 s, 1900 frames, later).
+// --profile: no calibration, no recording, no new profile; the exercises begin once the
+// profile's devices are tracked, and the same user meets the same prompts and scores the same
+// balls, then answers the questionnaire (the built-in user's answers).
+TEST_F(XrExercises, WithAProfileTheExercisesBeginAtOnceHeadless) {
+    const std::string profile = calibratedProfile();
+    const CommandResult r = session("play", "--headless --profile " + profile, "profile", "exercises");
+    const Summary s = finished(r);
+    EXPECT_EQ(s.met, 4) << r.out;
+    EXPECT_EQ(s.in, 3) << r.out;
+    EXPECT_NE(r.out.find("skipping calibration"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("stand in a T-pose"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("arm circles"), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(path("live") + "/recording.csv"));
+    EXPECT_FALSE(fs::exists(path("live") + "/profile.json"));
+    const Answers defaults = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};  // the built-in user's (sim_pointing.h)
+    EXPECT_EQ(readWholeFile(path("live/questionnaire.csv")),
+              questionnaireCsvHeader() + "\n" + questionnaireCsvRow({"headset", 1, "SA_fitted", "SA_male", defaults}) + "\n");
+}
+
+// A profile whose roles do not fit this runtime's devices is refused, naming the part and the
+// device; so is one without a walk-in (no offsets to drive the avatar with).
+TEST_F(XrExercises, AProfileTheDevicesDoNotFitIsRefused) {
+    Profile p = readProfile(calibratedProfile());
+    Profile swapped = p, foreign = p, noWalkin = p;
+    std::swap(swapped.roles[index(BodyPart::LeftHand)], swapped.roles[index(BodyPart::Root)]);
+    foreign.roles[index(BodyPart::RightFoot)] = "user_vive_tracker_htcx_role_chest";
+    noWalkin.walkin.reset();
+    noWalkin.offsets.reset();
+    writeProfile(path("swapped.json"), swapped);
+    writeProfile(path("foreign.json"), foreign);
+    writeProfile(path("nowalkin.json"), noWalkin);
+    const CommandResult a = session("play", "--headless --profile " + path("swapped.json"), "swapped", "exercises");
+    EXPECT_EQ(a.status, 2) << "bad input";
+    EXPECT_NE(a.err.find("the profile's left_hand device '" + p.roles[index(BodyPart::Root)] +
+                         "' is a tracker in this session, not a controller"),
+              std::string::npos)
+        << a.err;
+    const CommandResult b = session("play", "--headless --profile " + path("foreign.json"), "foreign", "exercises");
+    EXPECT_EQ(b.status, 2) << "bad input";
+    EXPECT_NE(b.err.find("the profile's right_foot device 'user_vive_tracker_htcx_role_chest' is not one of this OpenXR "
+                         "session's devices"),
+              std::string::npos)
+        << b.err;
+    const CommandResult c = session("play", "--headless --profile " + path("nowalkin.json"), "nowalkin", "exercises");
+    EXPECT_EQ(c.status, 2) << "bad input";
+    EXPECT_NE(c.err.find("nowalkin.json: the profile has no walk-in"), std::string::npos) << c.err;
+    for (const CommandResult* r : {&a, &b, &c}) EXPECT_FALSE(fs::exists(path("live") + "/questionnaire.csv")) << r->err;
+}
+
+// Drawn for each eye (small views) with the Vulkan validation layer, with --profile so that only
+// the exercises and the questionnaire are drawn: the same user meets the same prompts, the
+// basket's rim shows in the eyes once the game is on, and the answers pointed at on the drawn
+// panel arrive. The left foot's tracker is nearly the rim's orange, so the game's frames are
+// held against the frames of the free movement and the prompts before it (the playback begins
+// at the walk-in press; the game begins some 22 s, 2000 frames, later).
 TEST_F(XrExercises, RenderedPerEyeWithValidation) {
+    const std::string profile = calibratedProfile();
     setenv("FITTED_AVATARS_SIM_VIEW", "128x96", 1);
     setenv("FA_VULKAN_VALIDATION", "1", 1);
     setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
     setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", "45", 1);
-    const CommandResult r = session("play", "--no-spectator", "rendered");
+    setenv("FITTED_AVATARS_SIM_ANSWERS", "3,3,3,3,3,5,5,5,5,5,5", 1);
+    const CommandResult r = session("play", "--no-spectator --profile " + profile, "rendered", "exercises");
     for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FA_VULKAN_VALIDATION", "FITTED_AVATARS_SIM_FRAMES",
-                          "FITTED_AVATARS_SIM_FRAMES_EVERY"})
+                          "FITTED_AVATARS_SIM_FRAMES_EVERY", "FITTED_AVATARS_SIM_ANSWERS"})
         unsetenv(v);
-    ASSERT_EQ(r.status, 0) << r.out << r.err;
-    expectNoValidationMessages(r);
+    const Summary s = finished(r);
     EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
-    const Summary s = summaryOf(r.out);
+    EXPECT_NE(r.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << r.out;
     EXPECT_EQ(s.met, 4) << r.out;
     EXPECT_EQ(s.in, 3) << r.out;
-    EXPECT_EQ(s.endedIn, "done") << r.out;
     int before = 0, during = 0, frames = 0;
     for (const auto& e : fs::directory_iterator(path("frames"))) {
         const std::string name = e.path().filename().string();
         if (name.size() != 21 || name.substr(12) != "_left.png") continue;
         const int frame = std::stoi(name.substr(6, 6));
-        if (frame >= 7200 && frame < 8900) before = std::max(before, orangeIn(e.path()));
-        if (frame >= 9100) during = std::max(during, orangeIn(e.path())), ++frames;
+        if (frame >= 135 && frame < 1835) before = std::max(before, orangeIn(e.path()));
+        if (frame >= 2035) during = std::max(during, orangeIn(e.path())), ++frames;
     }
     ASSERT_GT(frames, 10);
     EXPECT_GT(during, 3 * before + 20) << "before the game " << before << ", during it " << during;
+    const Answers pointed = {3, 3, 3, 3, 3, 5, 5, 5, 5, 5, 5};
+    EXPECT_EQ(readWholeFile(path("live/questionnaire.csv")),
+              questionnaireCsvHeader() + "\n" + questionnaireCsvRow({"headset", 1, "SA_fitted", "SA_male", pointed}) + "\n");
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 // The headset's in-scene panel (issue 7) in `fitted-avatars session --xr`, through the real
-// loader with the core validation layer and the Vulkan validation layer on (any message fails):
-// the panel is in both eyes' images where panel_layout.h stands it (against the same session
-// drawn without it, FITTED_AVATARS_XR_PANEL=off), and the simulator's simulated user, after its
-// calibration, answers the questionnaire by pointing its controller at the panel's buttons and
-// pulling the trigger, its answers arriving in questionnaire.csv with the paper's scores.
+// loader with the core validation layer (and, drawn, the Vulkan validation layer; any message
+// fails): the panel is in both eyes' images where panel_layout.h stands it (against the same
+// session drawn without it, FITTED_AVATARS_XR_PANEL=off), and the simulator's simulated user,
+// after its calibration and exercises, answers the questionnaire by pointing its controller at
+// the panel's buttons and pulling the trigger, its answers arriving in questionnaire.csv with
+// the paper's scores. The answering runs headless: the panel's ImGui frames are laid out and
+// clicked without drawing (panel_ui.h); xr_exercises_test's drawn session answers too.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,12 +14,10 @@
 #include <regex>
 #include <sstream>
 
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-
 #include "atomic_file.h"
 #include "command_support.h"
 #include "panel_layout.h"
+#include "png_fixture.h"
 #include "questionnaire.h"
 #include "recording_io.h"
 #include "xr_test_support.h"
@@ -28,29 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing_support;
 
-// The simulator's eyes (sim_spaces.cpp, README): 32 mm either side of the HMD, and the tangents
-// of its field of view.
-constexpr double kHalfIpd = 0.032;
-const double kTanLeft = std::tan(-0.87), kTanRight = std::tan(0.87), kTanUp = std::tan(0.96), kTanDown = std::tan(-0.96);
 constexpr int kWidth = 160, kHeight = 180;
-
-struct Picture {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgb;
-    const unsigned char* at(int x, int y) const { return &rgb[(size_t(y) * width + x) * 3]; }
-};
-
-Picture load(const fs::path& file) {
-    const std::string png = readWholeFile(file);
-    Picture p;
-    int channels = 0;
-    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()), int(png.size()),
-                                                &p.width, &p.height, &channels, 3);
-    if (!data) ADD_FAILURE() << file << " is not a PNG";
-    if (data) p.rgb.assign(data, data + size_t(p.width) * p.height * 3);
-    stbi_image_free(data);
-    return p;
-}
 
 std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
     std::istringstream in(text);
@@ -60,18 +38,11 @@ std::vector<std::string> linesStartingWith(const std::string& text, const std::s
     return found;
 }
 
-// Where the ray through pixel (x, y) of an eye at `eye` (stage space) goes.
-Vec3 pixelRay(const Pose& eye, double x, double y) {
-    const double tx = kTanLeft + x / kWidth * (kTanRight - kTanLeft);
-    const double ty = kTanUp - y / kHeight * (kTanUp - kTanDown);
-    return eye.rotation * Vec3(tx, ty, -1.0);
-}
-
 class XrPanel : public ScratchDirTest {
 protected:
     // every: keep every every-th frame's eye images, 0 none. view: WxH a view.
-    CommandResult session(const std::string& recording, const std::string& tag, int every,
-                          const std::string& view = std::to_string(kWidth) + "x" + std::to_string(kHeight)) {
+    CommandResult session(const std::string& recording, const std::string& tag, int every) {
+        const std::string view = std::to_string(kWidth) + "x" + std::to_string(kHeight);
         useSimulatorRuntime(dir / ("validation_" + tag + ".txt"), recording);
         setenv("FITTED_AVATARS_SIM_VIEW", view.c_str(), 1);
         if (every > 0) {
@@ -131,21 +102,21 @@ TEST_F(XrPanel, ThePanelIsInBothEyesWhereItsLayoutStandsIt) {
             std::snprintf(name, sizeof name, "frame_%06zu_%s.png", k, side);
             ASSERT_TRUE(fs::exists(path("frames_panel") + "/" + name)) << name;
             ASSERT_TRUE(fs::exists(path("frames_plain") + "/" + name)) << name;
-            const Picture a = load(path("frames_panel") + "/" + name), b = load(path("frames_plain") + "/" + name);
+            const Picture a = loadPicture(path("frames_panel") + "/" + name), b = loadPicture(path("frames_plain") + "/" + name);
             ASSERT_EQ(a.width, kWidth);
             ASSERT_EQ(b.width, kWidth);
-            const Pose eye = compose(*head, Pose{Vec3(side[0] == 'l' ? -kHalfIpd : kHalfIpd, 0, 0), Quat(1, 0, 0, 0)});
+            const Pose eye = simEyePose(*head, side[0] == 'l' ? 0 : 1);
             int inside = 0, insideDiffer = 0, outside = 0, outsideDiffer = 0;
             for (int y = 0; y < kHeight; ++y)
                 for (int x = 0; x < kWidth; ++x) {
                     // Well inside: the ray through the pixel's middle meets the panel 8 panel
                     // pixels (8 mm) or more from its edge. Well outside: no ray through the
                     // pixel or its neighbours' middles meets it.
-                    const std::optional<glm::dvec2> hit = rayHitPanel(panel, eye.position, pixelRay(eye, x + 0.5, y + 0.5));
+                    const std::optional<glm::dvec2> hit = rayHitPanel(panel, eye.position, simPixelRay(eye, x + 0.5, y + 0.5, kWidth, kHeight));
                     bool near = false;
                     for (int dy = -1; dy <= 1; ++dy)
                         for (int dx = -1; dx <= 1; ++dx)
-                            near = near || rayHitPanel(panel, eye.position, pixelRay(eye, x + 0.5 + dx, y + 0.5 + dy));
+                            near = near || rayHitPanel(panel, eye.position, simPixelRay(eye, x + 0.5 + dx, y + 0.5 + dy, kWidth, kHeight));
                     const unsigned char *p = a.at(x, y), *q = b.at(x, y);
                     const bool differ = std::abs(p[0] - q[0]) > 8 || std::abs(p[1] - q[1]) > 8 || std::abs(p[2] - q[2]) > 8;
                     if (hit && hit->x > 8 && hit->x < kPanelPixelsWide - 8 && hit->y > 8 && hit->y < kPanelPixelsHigh - 8) {
@@ -167,34 +138,8 @@ TEST_F(XrPanel, ThePanelIsInBothEyesWhereItsLayoutStandsIt) {
     EXPECT_GE(compared, 6);
 }
 
-// The built-in simulated user calibrates, then answers the questionnaire by pointing: the
-// answers asked of it (FITTED_AVATARS_SIM_ANSWERS) arrive in questionnaire.csv, scored as the
-// paper does, filed as the desktop session files them; and only after the profile was saved.
-TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
-    const Answers answers = {4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7};
-    setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5,6,7,1,2,3,4,5,6,7", 1);
-    // The questionnaire's turn comes after the exercises, which the user plays first.
-    setenv("FITTED_AVATARS_SIM_EXERCISES", "play", 1);
-    // Small eyes: the pictures are not looked at here, the whole calibration is drawn.
-    const CommandResult s = session("", "pointed", 0, "96x108");
-    unsetenv("FITTED_AVATARS_SIM_ANSWERS");
-    unsetenv("FITTED_AVATARS_SIM_EXERCISES");
-    ASSERT_EQ(s.status, 0) << s.err;
-    const std::string csv = readWholeFile(path("live_pointed/questionnaire.csv"));
-    EXPECT_EQ(csv, questionnaireCsvHeader() + "\n" +
-                       questionnaireCsvRow({"headset", 1, "SA_fitted", "SA_male", answers}) + "\n")
-        << csv;
-    const EmbodimentScores want = scoreEmbodiment(answers);
-    char line[200];
-    std::snprintf(line, sizeof line, "questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",
-                  want.change, want.resizeAccuracy, want.ownership, want.agency, want.soe);
-    const size_t scored = s.out.find(line), saved = s.out.find("profile written to");
-    ASSERT_NE(scored, std::string::npos) << s.out;
-    ASSERT_NE(saved, std::string::npos) << s.out;
-    EXPECT_LT(saved, scored) << "the questionnaire came after the calibration";
-    // The simulator said it pointed, and the recording holds only the calibration's two presses.
-    EXPECT_NE(s.err.find("answers the questionnaire by pointing (4,5,6,7,1,2,3,4,5,6,7)"), std::string::npos) << s.err;
-    const Recording kept = readRecording(path("live_pointed/recording.csv"));
+// How many times a controller's trigger goes down in the recording (both at one row are one press).
+int triggerPresses(const Recording& kept) {
     int presses = 0;
     std::vector<int> before(kept.devices.size(), -1);  // -1: not seen on the last row
     for (const Frame& f : kept.frames) {
@@ -206,7 +151,68 @@ TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
         presses += pressed;
         before = now;
     }
-    EXPECT_EQ(presses, 2) << "the T-pose's and the walk-in's: the questionnaire's presses are not the calibration's";
+    return presses;
+}
+
+// The questionnaire line the session prints for `answers`, scored as the paper does.
+std::string scoredLine(const Answers& answers) {
+    const EmbodimentScores want = scoreEmbodiment(answers);
+    char line[200];
+    std::snprintf(line, sizeof line, "questionnaire: change %.1f, resize accuracy %.1f, ownership %.1f, agency %.1f, SoE %.2f",
+                  want.change, want.resizeAccuracy, want.ownership, want.agency, want.soe);
+    return line;
+}
+
+// The built-in simulated user calibrates, plays the exercises, then answers the questionnaire
+// by pointing, in a headless session (nothing drawn, the panel's ImGui frames laid out and
+// clicked all the same): the answers asked of it (FITTED_AVATARS_SIM_ANSWERS) arrive in
+// questionnaire.csv, scored as the paper does, filed under --participant; and only after the
+// profile was saved.
+TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
+    const Answers answers = {4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7};
+    useSimulatorRuntime(dir / "validation_pointed.txt");
+    setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5,6,7,1,2,3,4,5,6,7", 1);
+    // The questionnaire's turn comes after the exercises, which the user plays first.
+    setenv("FITTED_AVATARS_SIM_EXERCISES", "play", 1);
+    const CommandResult s =
+        runFittedAvatars("session --xr --headless --participant P07 --out " + path("live_pointed"), dir, "pointed");
+    unsetenv("FITTED_AVATARS_SIM_ANSWERS");
+    unsetenv("FITTED_AVATARS_SIM_EXERCISES");
+    ASSERT_EQ(s.status, 0) << s.out << s.err;
+    EXPECT_EQ(validationMessages(dir / "validation_pointed.txt"), "");
+    const std::string csv = readWholeFile(path("live_pointed/questionnaire.csv"));
+    EXPECT_EQ(csv, questionnaireCsvHeader() + "\n" + questionnaireCsvRow({"P07", 1, "SA_fitted", "SA_male", answers}) + "\n")
+        << csv;
+    const size_t scored = s.out.find(scoredLine(answers)), saved = s.out.find("profile written to");
+    ASSERT_NE(scored, std::string::npos) << s.out;
+    ASSERT_NE(saved, std::string::npos) << s.out;
+    EXPECT_LT(saved, scored) << "the questionnaire came after the calibration";
+    // The simulator said it pointed, and the recording holds only the calibration's two presses.
+    EXPECT_NE(s.err.find("answers the questionnaire by pointing (4,5,6,7,1,2,3,4,5,6,7)"), std::string::npos) << s.err;
+    EXPECT_EQ(triggerPresses(readRecording(path("live_pointed/recording.csv"))), 2)
+        << "the T-pose's and the walk-in's: the questionnaire's presses are not the calibration's";
+    // Headless there is no walk-in spot to measure from: no distance from it is claimed.
+    EXPECT_EQ(s.out.find("cm from the avatar's joints"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("no avatar waited at a walk-in spot"), std::string::npos) << s.out;
+}
+
+// Without --participant the answers are filed under "headset"; a participant id the CSV
+// cannot hold is refused before any runtime is asked for anything.
+TEST_F(XrPanel, WithoutParticipantTheAnswersAreFiledUnderHeadset) {
+    useSimulatorRuntime(dir / "validation_plain.txt");
+    setenv("FITTED_AVATARS_SIM_EXERCISES", "stand", 1);
+    const CommandResult s = runFittedAvatars("session --xr --headless --out " + path("live"), dir, "plain");
+    const CommandResult bad = runFittedAvatars("session --xr --headless --participant a,b --out " + path("bad"), dir, "bad");
+    unsetenv("FITTED_AVATARS_SIM_EXERCISES");
+    ASSERT_EQ(s.status, 0) << s.out << s.err;
+    const std::string csv = readWholeFile(path("live/questionnaire.csv"));
+    const Answers defaults = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};  // the built-in user's (sim_pointing.h)
+    EXPECT_EQ(csv, questionnaireCsvHeader() + "\n" + questionnaireCsvRow({"headset", 1, "SA_fitted", "SA_male", defaults}) +
+                       "\n")
+        << csv;
+    EXPECT_EQ(bad.status, 2) << bad.err;
+    EXPECT_NE(bad.err.find("--participant 'a,b' must be non-empty, without commas"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(path("bad")));
 }
 
 // A bad answer list fails the runtime's instance creation, naming the item.

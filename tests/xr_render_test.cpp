@@ -14,13 +14,11 @@
 #include <regex>
 #include <sstream>
 
-#define STB_IMAGE_IMPLEMENTATION
-#include <stb/stb_image.h>
-
 #include "atomic_file.h"
 #include "avatar_source.h"
 #include "camera.h"
 #include "command_support.h"
+#include "png_fixture.h"
 #include "pose_solver.h"
 #include "profile_io.h"
 #include "recording_io.h"
@@ -34,30 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing_support;
 
-// The simulator's eyes (sim_spaces.cpp, README): 32 mm either side of the HMD, and the tangents
-// of its field of view.
-constexpr double kHalfIpd = 0.032;
-const double kTanLeft = std::tan(-0.87), kTanRight = std::tan(0.87), kTanUp = std::tan(0.96), kTanDown = std::tan(-0.96);
 constexpr int kWidth = 256, kHeight = 288;
 constexpr int kEvery = 30;  // FITTED_AVATARS_SIM_FRAMES_EVERY
-
-struct Picture {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgb;
-    const unsigned char* at(int x, int y) const { return &rgb[(size_t(y) * width + x) * 3]; }
-};
-
-Picture load(const fs::path& file) {
-    const std::string png = readWholeFile(file);
-    Picture p;
-    int channels = 0;
-    unsigned char* data = stbi_load_from_memory(reinterpret_cast<const unsigned char*>(png.data()), int(png.size()),
-                                                &p.width, &p.height, &channels, 3);
-    if (!data) ADD_FAILURE() << file << " is not a PNG";
-    if (data) p.rgb.assign(data, data + size_t(p.width) * p.height * 3);
-    stbi_image_free(data);
-    return p;
-}
 
 // SA_male's shirt (linear 0.12, 0.24, 0.55), lit: clearly blue. Nothing else in the room is:
 // the walls and the sky are grey-blue at most (blue a few levels over red), the floor and the
@@ -121,8 +97,7 @@ PerBodyPart<Pose> devicesAt(const Recording& rec, const Profile& roles, int k) {
 }
 
 render::Camera eyeCamera(const Pose& head, int eye) {
-    const Pose eyePose = compose(head, Pose{Vec3(eye == 0 ? -kHalfIpd : kHalfIpd, 0, 0), Quat(1, 0, 0, 0)});
-    return render::frustumCamera(eyePose, kTanLeft, kTanRight, kTanUp, kTanDown);
+    return render::frustumCamera(simEyePose(head, eye), kSimTanLeft, kSimTanRight, kSimTanUp, kSimTanDown);
 }
 
 // The share of shirt-blue pixels in a (2r+1)^2 window, and their mean x (NaN for none).
@@ -251,12 +226,12 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     for (int k : frames)
         if (rec.frames[k].time > pressed + 0.05) after = k;
     ASSERT_GE(after, 0) << "no eye image written after the walk-in press";
-    const Picture left = load(path("frames") + "/" + [&] {
+    const Picture left = loadPicture(path("frames") + "/" + [&] {
         char n[40];
         std::snprintf(n, sizeof n, "frame_%06d_left.png", after);
         return std::string(n);
     }());
-    const Picture right = load(path("frames") + "/" + [&] {
+    const Picture right = loadPicture(path("frames") + "/" + [&] {
         char n[40];
         std::snprintf(n, sizeof n, "frame_%06d_right.png", after);
         return std::string(n);
@@ -294,7 +269,7 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     const glm::dvec3 earlyAt = reflectedTorso(early, firstHead, 0);
     char n[40];
     std::snprintf(n, sizeof n, "frame_%06d_left.png", early);
-    const Picture before = load(path("frames") + "/" + n);
+    const Picture before = loadPicture(path("frames") + "/" + n);
     ASSERT_TRUE(earlyAt.z > 0 && earlyAt.z < 1 && earlyAt.x > 3 && earlyAt.x < kWidth - 3 && earlyAt.y > 3 &&
                 earlyAt.y < kHeight - 3);
     EXPECT_LT(shirtAround(before, earlyAt, 3).first, 0.2) << "frame " << early;

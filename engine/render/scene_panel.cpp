@@ -4,9 +4,9 @@
 #include <backends/imgui_impl_vulkan.h>
 
 #include <array>
-#include <cfloat>
 #include <cstdint>
 
+#include "panel_imgui.h"
 #include "vk_check.h"
 
 // SPIR-V made from shaders/panel.{vert,frag} at build time (engine/render/CMakeLists.txt).
@@ -289,12 +289,8 @@ Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, 
 
         // ImGui: a context of the panel's own, so a window's ImGui (if any) is left alone.
         ImGuiContext* before = ImGui::GetCurrentContext();
-        p->ui_ = ImGui::CreateContext();
+        p->ui_ = createPanelContext(int(width), int(height));
         ImGui::SetCurrentContext(p->ui_);
-        ImGuiIO& io = ImGui::GetIO();
-        io.IniFilename = nullptr;
-        io.DisplaySize = ImVec2(float(width), float(height));
-        ImGui::StyleColorsDark();
         ImGui_ImplVulkan_InitInfo info{};
         info.Instance = context.instance();
         info.PhysicalDevice = context.physicalDevice();
@@ -353,12 +349,7 @@ void ScenePanel::destroy() {
 void ScenePanel::beginUi(std::optional<glm::vec2> mouse, bool mouseDown, double dt) {
     previous_ = ImGui::GetCurrentContext();
     ImGui::SetCurrentContext(ui_);
-    ImGuiIO& io = ImGui::GetIO();
-    io.DisplaySize = ImVec2(float(width_), float(height_));
-    io.DeltaTime = dt > 0 ? float(dt) : 1.0f / 90.0f;
-    // ImGui's "no mouse" is -FLT_MAX; a ray off the panel is such a mouse.
-    io.MousePos = mouse ? ImVec2(mouse->x, mouse->y) : ImVec2(-FLT_MAX, -FLT_MAX);
-    io.MouseDown[0] = mouse && mouseDown;
+    feedPanelInput(int(width_), int(height_), mouse, mouseDown, dt);
     ImGui_ImplVulkan_NewFrame();
     ImGui::NewFrame();
     frameOpen_ = true;

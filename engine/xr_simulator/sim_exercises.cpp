@@ -9,6 +9,7 @@
 // avatar's joints, so a prompt or a ball the avatar misses is missed, as it would be for a
 // person who trusted the mirror less than their hands.
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -33,11 +34,12 @@ struct Round {
     Vec3 ball{0.0}, over{0.0};
 };
 
-// The walk-in press: the last trigger of either controller going down, and the frame it is in.
-int walkinPressFrame(const Recording& rec) {
+// The walk-in press: the last trigger of either controller going down in the calibration's
+// first `frames` frames (all of them by default), and the frame it is in.
+int walkinPressFrame(const Recording& rec, size_t frames = SIZE_MAX) {
     std::vector<bool> down(rec.devices.size(), false);
     int press = -1;
-    for (size_t f = 0; f < rec.frames.size(); ++f)
+    for (size_t f = 0; f < rec.frames.size() && f < frames; ++f)
         for (const DeviceSample& s : rec.frames[f].samples) {
             if (s.trigger && !down[s.device]) press = static_cast<int>(f);
             down[s.device] = s.trigger;
@@ -58,6 +60,31 @@ Pose poseAt(const Recording& rec, int f, const std::string& id) {
 }
 
 }  // namespace
+
+Recording fromWalkinPress(Recording rec, size_t calibrationFrames) {
+    const int press = walkinPressFrame(rec, calibrationFrames);
+    Frame first = rec.frames[press];
+    for (size_t d = 0; d < rec.devices.size(); ++d) {
+        bool held = false;
+        for (const DeviceSample& s : first.samples) held = held || s.device == static_cast<int>(d);
+        if (!held) first.samples.push_back({static_cast<int>(d), poseAt(rec, press, rec.devices[d].id), false});
+    }
+    rec.frames.erase(rec.frames.begin(), rec.frames.begin() + press);
+    rec.frames.front() = std::move(first);
+    // The press's trigger stays down a few frames: let go from the start, as one still user.
+    std::vector<bool> released(rec.devices.size(), false);
+    for (Frame& f : rec.frames) {
+        bool anyHeld = false;
+        for (DeviceSample& s : f.samples) {
+            if (!s.trigger) released[s.device] = true;
+            if (!released[s.device]) s.trigger = false, anyHeld = true;
+        }
+        if (!anyHeld && &f != &rec.frames.front()) break;
+    }
+    for (auto& [key, value] : rec.metadata)
+        if (key == "source") value += " (from the walk-in press: FITTED_AVATARS_SIM_START=exercises)";
+    return rec;
+}
 
 Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint64_t seed) {
     const char* mode = std::getenv("FITTED_AVATARS_SIM_EXERCISES");

@@ -77,6 +77,15 @@ std::array<int, kSimRoleCount> chooseRoles(const Recording& rec, std::string& ou
     return roles;
 }
 
+// FITTED_AVATARS_SIM_START: `calibration` (or unset) from the calibration's first frame,
+// `exercises` from the walk-in press (fromWalkinPress).
+bool simStartsAtExercises() {
+    const char* v = std::getenv("FITTED_AVATARS_SIM_START");
+    if (!v || !*v || std::string(v) == "calibration") return false;
+    if (std::string(v) == "exercises") return true;
+    throw InputError(std::string("FITTED_AVATARS_SIM_START '") + v + "' is not calibration or exercises");
+}
+
 }  // namespace
 
 Playback makePlayback(Recording recording) {
@@ -120,8 +129,12 @@ Playback loadPlayback() {
     const std::vector<SimOutage> outages = simOutagesFromEnvironment();
     const char* swapText = std::getenv("FITTED_AVATARS_SIM_SWAP");
     const std::vector<SimRoleSwap> swaps = parseSimRoleSwaps(swapText ? swapText : "");
+    const bool calibrationSkipped = simStartsAtExercises();
     Playback p;
     if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file) {
+        if (calibrationSkipped)
+            throw InputError("simulator: FITTED_AVATARS_SIM_START=exercises needs the built-in simulated user, not "
+                             "FITTED_AVATARS_SIM_RECORDING's file");
         if (const char* e = std::getenv("FITTED_AVATARS_SIM_EXERCISES"); e && *e)
             throw InputError("simulator: FITTED_AVATARS_SIM_EXERCISES needs the built-in simulated user, not "
                              "FITTED_AVATARS_SIM_RECORDING's file");
@@ -129,14 +142,17 @@ Playback loadPlayback() {
     } else {
         std::uint64_t seed = 1;
         if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
-        p = makePlayback(
-            appendSimExercises(simulate(SimScript::Calibration, SimulatedBody{}, seed).recording, SimulatedBody{}, seed));
+        Recording calibration = simulate(SimScript::Calibration, SimulatedBody{}, seed).recording;
+        const size_t calibrationFrames = calibration.frames.size();
+        Recording rec = appendSimExercises(std::move(calibration), SimulatedBody{}, seed);
+        if (calibrationSkipped) rec = fromWalkinPress(std::move(rec), calibrationFrames);
+        p = makePlayback(std::move(rec));
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
     // After its calibration the simulated user answers the session's questionnaire (sim_pointing.h).
     const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING");
     if (const std::optional<SimAnswers> answers = simAnswersFromEnvironment(!file || !*file))
-        p.roleRule += "; " + appendPointingUser(p, *answers);
+        p.roleRule += "; " + appendPointingUser(p, *answers, calibrationSkipped);
     // Last: from START the roles trade devices, the pointing user's frames too.
     if (!swaps.empty()) p.roleRule += "; FITTED_AVATARS_SIM_SWAP: " + applyRoleSwaps(p, swaps);
     return p;

@@ -53,6 +53,15 @@ Playback loadPlayback();
 // Throws InputError for another value.
 Recording appendSimExercises(Recording calibration, const SimulatedBody& body, std::uint64_t seed);
 
+// FITTED_AVATARS_SIM_START=exercises: the user calibrated in an earlier session, so the
+// playback begins at the walk-in press (the last in the first `calibrationFrames` frames, the
+// calibration's, before the exercises' ball grabs), where the exercises' script has its zero (a session
+// with --profile begins its exercises at the first moment it tracks every device). The first
+// frame holds every device (each at its last pose where the press frame lacks it) and no
+// trigger is down until the press's is let go, so the session sees one still user and no press.
+// Throws InputError where the recording has no press.
+Recording fromWalkinPress(Recording recording, size_t calibrationFrames);
+
 // Takes the device of each outage's role out of the frames in its time span, as a device
 // that lost tracking (recording-v1.md: no row). Returns what it did, for the log.
 std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outages);

@@ -53,11 +53,15 @@ std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser) {
     return answers;
 }
 
-std::string appendPointingUser(Playback& p, const SimAnswers& answers) {
+std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool calibrationSkipped) {
     constexpr int right = int(SimRole::RightHand), head = int(SimRole::Head);
     int presses = 0;
     std::optional<Pose> facing;
-    for (size_t f = 1; f < p.frames.size(); ++f)
+    if (calibrationSkipped && !p.frames.empty() && p.frames.front()[head]) {
+        facing = p.frames.front()[head]->pose;
+        presses = 2;  // the calibration's, before the playback
+    }
+    for (size_t f = 1; f < p.frames.size() && !calibrationSkipped; ++f)
         for (int role : {int(SimRole::LeftHand), right})
             if (pressedAt(p, f, role)) {
                 // The second press is step 4's, where the session places the mirror and the
@@ -121,8 +125,9 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers) {
         if (!list.empty()) list += ',';
         list += std::to_string(a);
     }
-    return formatText("after the calibration the simulated user answers the questionnaire by pointing (%s): %zu frames",
-                      list.c_str(), p.frames.size() - before);
+    return formatText("at the end of the playback the simulated user answers the questionnaire by pointing (%s), the "
+                      "panel placed for the HMD at %s: %zu frames",
+                      list.c_str(), calibrationSkipped ? "the first frame" : "the walk-in press", p.frames.size() - before);
 }
 
 }  // namespace fa::xrsim

@@ -30,10 +30,12 @@ constexpr SimAnswers kDefaultSimAnswers = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};
 std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser);
 
 // Adds the pointing user's frames after the recording's last frame, with the panel placed for
-// the HMD at the recording's last trigger press (the walk-in press, after which the session's
-// mirror stands before that pose). A recording with fewer than two presses (the T-pose's and
-// the walk-in's) did not finish the calibration: nothing is added. Returns what it did, for
-// the log.
-std::string appendPointingUser(Playback& playback, const SimAnswers& answers);
+// the HMD at the recording's second trigger press (the walk-in press, after which the
+// session's mirror stands before that pose). A recording with fewer than two presses (the
+// T-pose's and the walk-in's) did not finish the calibration: nothing is added. With
+// `calibrationSkipped` (FITTED_AVATARS_SIM_START=exercises) the playback begins at the walk-in
+// press, where a session with --profile begins its exercises, and the panel is placed for the
+// HMD of its first frame. Returns what it did, for the log.
+std::string appendPointingUser(Playback& playback, const SimAnswers& answers, bool calibrationSkipped = false);
 
 }  // namespace fa::xrsim
