@@ -25,6 +25,11 @@ Profile readHeadsetProfile(const std::string& path) {
     if (!p.walkin)
         throw InputError(path + ": the profile has no walk-in, so no tracker offsets to drive the avatar with "
                                 "(fitted-avatars session --profile " + path + " --redo 4 takes them)");
+    // The avatar is posed with the measured joints carried to the walk-in (WalkinMode::Measured),
+    // which needs step 1's record; an older profile has none.
+    if (!p.tpose)
+        throw InputError(path + ": the profile has no T-pose record (an older profile), so the measured joints cannot "
+                                "be carried to the walk-in; " + kCalibrateAfresh);
     return p;
 }
 

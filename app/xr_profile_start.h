@@ -25,8 +25,9 @@
 
 namespace fa {
 
-// The profile at `path` for the headset: InputError naming the file where it cannot be read
-// or has no walk-in (no tracker offsets: `session --profile P --redo 4` takes them).
+// The profile at `path` for the headset: InputError naming the file where it cannot be read,
+// has no walk-in (no tracker offsets: `session --profile P --redo 4` takes them) or no T-pose
+// record (an older profile: its measured joints cannot be carried to the walk-in).
 Profile readHeadsetProfile(const std::string& path);
 
 // Each body part's device index among `devices` (the session's, DeviceSlot order). Throws

@@ -239,7 +239,7 @@ int runXrSession(const XrSessionOptions& options) {
                             for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
                             profile = *loaded;
                             coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted,
-                                         profile->tpose ? WalkinMode::Measured : WalkinMode::Paper, sayOffsets);
+                                         WalkinMode::Measured, sayOffsets);
                             beginExercises(*start, frame.predictedDisplayTime);
                         }
                     if (exercises) exercises->addFrame(*f);

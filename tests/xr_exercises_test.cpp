@@ -154,7 +154,8 @@ TEST_F(XrExercises, WithAProfileTheExercisesBeginAtOnceHeadless) {
 }
 
 // A profile whose roles do not fit this runtime's devices is refused, naming the part and the
-// device; so is one without a walk-in (no offsets to drive the avatar with).
+// device; so is one without a walk-in (no offsets to drive the avatar with) or, older, without
+// the T-pose record the measured joints are carried with.
 TEST_F(XrExercises, AProfileTheDevicesDoNotFitIsRefused) {
     Profile p = readProfile(calibratedProfile());
     Profile swapped = p, foreign = p, noWalkin = p;
@@ -180,7 +181,13 @@ TEST_F(XrExercises, AProfileTheDevicesDoNotFitIsRefused) {
     const CommandResult c = session("play", "--headless --profile " + path("nowalkin.json"), "nowalkin", "exercises");
     EXPECT_EQ(c.status, 2) << "bad input";
     EXPECT_NE(c.err.find("nowalkin.json: the profile has no walk-in"), std::string::npos) << c.err;
-    for (const CommandResult* r : {&a, &b, &c}) EXPECT_FALSE(fs::exists(path("live") + "/questionnaire.csv")) << r->err;
+    Profile older = p;  // from before the T-pose record
+    older.tpose.reset();
+    writeProfile(path("older.json"), older);
+    const CommandResult d = session("play", "--headless --profile " + path("older.json"), "older", "exercises");
+    EXPECT_EQ(d.status, 2) << "bad input";
+    EXPECT_NE(d.err.find("older.json: the profile has no T-pose record"), std::string::npos) << d.err;
+    for (const CommandResult* r : {&a, &b, &c, &d}) EXPECT_FALSE(fs::exists(path("live") + "/questionnaire.csv")) << r->err;
 }
 
 // Drawn for each eye (small views) with the Vulkan validation layer, with --profile so that only
