@@ -12,6 +12,7 @@ add_library(fa_app STATIC
   study_session.cpp
   study_design.cpp
   xr_panel_pointer.cpp
+  xr_profile_start.cpp
 )
 target_include_directories(fa_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
@@ -39,7 +40,6 @@ add_executable(fitted-avatars
   xr_session_scene.cpp
   xr_questionnaire.cpp
   panel_ui.cpp
-  xr_profile_start.cpp
   guide_text.cpp
   xr_spectator.cpp
 )

@@ -261,6 +261,9 @@ fa_test(panel_layout_test)
 target_link_libraries(panel_layout_test PRIVATE fa_render)
 fa_test(xr_panel_pointer_test)
 target_link_libraries(xr_panel_pointer_test PRIVATE fa_app)
+# session --xr --profile's start: the profile's roles among the runtime's devices.
+fa_test(xr_profile_start_test)
+target_link_libraries(xr_profile_start_test PRIVATE fa_app)
 # The panel in the rendered headset session and the simulated user answering on it.
 fa_test(xr_panel_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_panel_test PRIVATE fa_app)

@@ -146,6 +146,8 @@ TEST_F(XrExercises, WithAProfileTheExercisesBeginAtOnceHeadless) {
     EXPECT_NE(r.out.find("skipping calibration"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("stand in a T-pose"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("arm circles"), std::string::npos) << r.out;
+    // The runtime's user wears its devices as when it calibrated: no warning.
+    EXPECT_EQ(r.out.find("calibrate afresh"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(path("live") + "/recording.csv"));
     EXPECT_FALSE(fs::exists(path("live") + "/profile.json"));
     const Answers defaults = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};  // the built-in user's (sim_pointing.h)
