@@ -73,10 +73,11 @@ SA_male) and take the walk-in offsets.
 --xr --headless  the same in a headless session (XR_MND_headless), nothing drawn: the
             panel's questionnaire is laid out and answered all the same
 --xr --profile IN.json  no calibration: the exercises and the questionnaire with IN.json's
-            (its roles name the runtime's devices, checked for kind; it needs a walk-in);
+            (its roles name the runtime's devices, checked for kind; it needs a walk-in
+            and the T-pose record);
             DIR gets questionnaire.csv only
 --participant ID  with --xr: questionnaire.csv's participant column (default headset); no
-            commas, no line breaks
+            commas, quotes or line breaks
 --xr with --simulate or --desktop: not joined yet (README, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
