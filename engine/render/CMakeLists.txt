@@ -38,6 +38,7 @@ add_library(fa_render STATIC
   scene_geometry.cpp
   scene_pass.cpp
   stage_scene.cpp
+  vk_builders.cpp
   vk_check.cpp
   ${fa_shader_headers}
 )

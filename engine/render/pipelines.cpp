@@ -6,6 +6,7 @@
 #include "avatar.h"
 #include "gpu_context.h"
 #include "scene_geometry.h"
+#include "vk_builders.h"
 
 // SPIR-V made from shaders/*.{vert,frag} by glslangValidator at build time
 // (engine/render/CMakeLists.txt): embedded, so the executable needs no files beside it.
@@ -31,18 +32,9 @@ struct PipelineDesc {
     Stencil stencil = Stencil::Off;
 };
 
-VkShaderModule makeModule(VkDevice device, const uint32_t* code, size_t bytes) {
-    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = bytes;
-    info.pCode = code;
-    VkShaderModule m = VK_NULL_HANDLE;
-    vkCheck(vkCreateShaderModule(device, &info, nullptr, &m), "vkCreateShaderModule");
-    return m;
-}
-
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass, VkSampleCountFlagBits samples,
                         VkShaderModule vert, VkShaderModule frag, const PipelineDesc& d) {
-    VkPipelineShaderStageCreateInfo stages[2]{};
+    PipelineState state;
     // scene.vert's constant_id 1, kUnlit (the glass); lit.frag's constant_id 0, kTranslucent, or
     // avatar.frag's, kTextured.
     const VkBool32 unlit = d.glass ? VK_TRUE : VK_FALSE;
@@ -50,10 +42,8 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     const VkSpecializationMapEntry vertexEntry{1, 0, sizeof(VkBool32)}, fragmentEntry{0, 0, sizeof(VkBool32)};
     const VkSpecializationInfo vertexSpecialization{1, &vertexEntry, sizeof unlit, &unlit};
     const VkSpecializationInfo fragmentSpecialization{1, &fragmentEntry, sizeof fragmentFlag, &fragmentFlag};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert,
-                 "main", d.skinned ? nullptr : &vertexSpecialization};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag,
-                 "main", d.glass ? nullptr : &fragmentSpecialization};
+    state.stages[0] = shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert, d.skinned ? nullptr : &vertexSpecialization);
+    state.stages[1] = shaderStage(VK_SHADER_STAGE_FRAGMENT_BIT, frag, d.glass ? nullptr : &fragmentSpecialization);
 
     VkVertexInputBindingDescription binding{};
     VkVertexInputAttributeDescription attributes[5]{};
@@ -73,32 +63,19 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
         attributes[2] = {2, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(SceneVertex, colour)};
         attributeCount = 3;
     }
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    vertexInput.vertexBindingDescriptionCount = 1;
-    vertexInput.pVertexBindingDescriptions = &binding;
-    vertexInput.vertexAttributeDescriptionCount = attributeCount;
-    vertexInput.pVertexAttributeDescriptions = attributes;
+    state.vertexInput.vertexBindingDescriptionCount = 1;
+    state.vertexInput.pVertexBindingDescriptions = &binding;
+    state.vertexInput.vertexAttributeDescriptionCount = attributeCount;
+    state.vertexInput.pVertexAttributeDescriptions = attributes;
 
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
-    raster.cullMode = VK_CULL_MODE_BACK_BIT;
+    state.cullMode = VK_CULL_MODE_BACK_BIT;
     // Counter-clockwise triangles (glTF's front faces) stay counter-clockwise on screen: the
     // projection's Y flip (camera.h) and Vulkan's downward framebuffer Y cancel. The reflection
     // mirrors the picture, so there the front faces are the clockwise ones.
-    raster.frontFace = d.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    raster.lineWidth = 1.0f;
+    state.frontFace = d.mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    state.samples = samples;
 
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = samples;
-
-    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineDepthStencilStateCreateInfo& depth = state.depthStencil;
     depth.depthTestEnable = d.depthTest;
     depth.depthWriteEnable = d.depthWrite;
     depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
@@ -114,7 +91,7 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     depth.front = s;
     depth.back = s;
 
-    VkPipelineColorBlendAttachmentState blend{};
+    VkPipelineColorBlendAttachmentState& blend = state.blend;
     blend.colorWriteMask = d.colourWrite ? (VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
                                             VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT)
                                          : 0;
@@ -125,32 +102,7 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
     blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
     blend.alphaBlendOp = VK_BLEND_OP_ADD;
-    VkPipelineColorBlendStateCreateInfo blending{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blending.attachmentCount = 1;
-    blending.pAttachments = &blend;
-
-    const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
-    dynamic.pDynamicStates = dynamics;
-
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    info.stageCount = 2;
-    info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
-    info.pColorBlendState = &blending;
-    info.pDynamicState = &dynamic;
-    info.layout = layout;
-    info.renderPass = renderPass;
-    info.subpass = 0;
-    VkPipeline p = VK_NULL_HANDLE;
-    vkCheck(vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &p), "vkCreateGraphicsPipelines");
-    return p;
+    return makeGraphicsPipeline(device, layout, renderPass, state, "scene");
 }
 
 }  // namespace
@@ -185,11 +137,11 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         layoutInfo.pPushConstantRanges = &push;
         vkCheck(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
 
-        modules[0] = makeModule(device, fa_spv_scene_vert, sizeof(fa_spv_scene_vert));
-        modules[1] = makeModule(device, fa_spv_skinned_vert, sizeof(fa_spv_skinned_vert));
-        modules[2] = makeModule(device, fa_spv_lit_frag, sizeof(fa_spv_lit_frag));
-        modules[3] = makeModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag));
-        modules[4] = makeModule(device, fa_spv_avatar_frag, sizeof(fa_spv_avatar_frag));
+        modules[0] = makeShaderModule(device, fa_spv_scene_vert, sizeof(fa_spv_scene_vert), "scene.vert");
+        modules[1] = makeShaderModule(device, fa_spv_skinned_vert, sizeof(fa_spv_skinned_vert), "skinned.vert");
+        modules[2] = makeShaderModule(device, fa_spv_lit_frag, sizeof(fa_spv_lit_frag), "lit.frag");
+        modules[3] = makeShaderModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag), "mirror.frag");
+        modules[4] = makeShaderModule(device, fa_spv_avatar_frag, sizeof(fa_spv_avatar_frag), "avatar.frag");
 
         auto build = [&](Pass pass, PipelineDesc d) {
             const VkShaderModule frag = d.skinned ? modules[4] : d.glass ? modules[3] : modules[2];

@@ -1,6 +1,7 @@
 #include "render_target.h"
 
 #include <cstring>
+#include <string>
 
 #include "gpu_context.h"
 #include "render_formats.h"
@@ -83,49 +84,11 @@ ImageTarget::ImageTarget(const GpuContext& context, uint32_t width, uint32_t hei
         for (VkImage i : colourImages) view(i, colourFormat, VK_IMAGE_ASPECT_COLOR_BIT);
         for (VkImage i : depthImages) view(i, depthStencilFormat, VK_IMAGE_ASPECT_DEPTH_BIT | VK_IMAGE_ASPECT_STENCIL_BIT);
 
-        VkAttachmentDescription attachments[2]{};
-        attachments[0].format = colourFormat;
-        attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
-        attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-        attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-        attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[0].initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-        attachments[1].format = depthStencilFormat;
-        attachments[1].samples = VK_SAMPLE_COUNT_1_BIT;
-        attachments[1].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // the depth is the runtime's to use
-        attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-        attachments[1].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-        attachments[1].initialLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-        attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-        VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-        VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
-        VkSubpassDescription subpass{};
-        subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-        subpass.colorAttachmentCount = 1;
-        subpass.pColorAttachments = &colourRef;
-        subpass.pDepthStencilAttachment = &depthRef;
-        // The clears wait for whatever last wrote or read the images (the previous frame, the
-        // runtime's copy); after the pass, the runtime's reads wait on its own barrier.
-        VkSubpassDependency dep{};
-        dep.srcSubpass = VK_SUBPASS_EXTERNAL;
-        dep.dstSubpass = 0;
-        dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
-                           VK_PIPELINE_STAGE_TRANSFER_BIT;
-        dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-        dep.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-        dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
-        VkRenderPassCreateInfo rp{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-        rp.attachmentCount = 2;
-        rp.pAttachments = attachments;
-        rp.subpassCount = 1;
-        rp.pSubpasses = &subpass;
-        rp.dependencyCount = 1;
-        rp.pDependencies = &dep;
-        vkCheck(vkCreateRenderPass(d, &rp, nullptr, &renderPass_), "vkCreateRenderPass");
+        // The pass the other targets draw in, over images handed over and back as they are.
+        if (depthStencilFormat != context.depthStencilFormat())
+            throw GpuError("the depth-stencil images' format " + std::to_string(depthStencilFormat) +
+                           " is not the renderer's " + std::to_string(context.depthStencilFormat()));
+        renderPass_ = makeScenePass(context, colourFormat, VK_SAMPLE_COUNT_1_BIT, PictureUse::Handed);
 
         for (size_t c = 0; c < colourImages.size(); ++c)
             for (size_t k = 0; k < depthImages.size(); ++k) {

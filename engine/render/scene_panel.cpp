@@ -7,6 +7,7 @@
 #include <cfloat>
 #include <cstdint>
 
+#include "vk_builders.h"
 #include "vk_check.h"
 
 // SPIR-V made from shaders/panel.{vert,frag} at build time (engine/render/CMakeLists.txt).
@@ -36,15 +37,6 @@ void checkUi(const char* origin) {
     const VkResult r = gUiResult;
     gUiResult = VK_SUCCESS;
     vkCheck(r, origin);
-}
-
-VkShaderModule makeModule(VkDevice device, const uint32_t* code, size_t bytes) {
-    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-    info.codeSize = bytes;
-    info.pCode = code;
-    VkShaderModule m = VK_NULL_HANDLE;
-    vkCheck(vkCreateShaderModule(device, &info, nullptr, &m), "vkCreateShaderModule (panel)");
-    return m;
 }
 
 // The picture's pass: cleared to the board, left ready to sample. The previous frame's
@@ -131,65 +123,34 @@ VkRenderPass makeOverlayPass(VkDevice device, VkFormat colour, VkFormat depth) {
 }
 
 VkPipeline makeQuadPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass pass) {
-    const VkShaderModule vert = makeModule(device, fa_spv_panel_vert, sizeof(fa_spv_panel_vert));
+    const VkShaderModule vert = makeShaderModule(device, fa_spv_panel_vert, sizeof(fa_spv_panel_vert), "panel.vert");
     VkShaderModule frag = VK_NULL_HANDLE;
     try {
-        frag = makeModule(device, fa_spv_panel_frag, sizeof(fa_spv_panel_frag));
+        frag = makeShaderModule(device, fa_spv_panel_frag, sizeof(fa_spv_panel_frag), "panel.frag");
     } catch (...) {
         vkDestroyShaderModule(device, vert, nullptr);
         throw;
     }
-    VkPipelineShaderStageCreateInfo stages[2]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vert, "main",
-                 nullptr};
-    stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, frag,
-                 "main", nullptr};
-    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
-    VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-    assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
-    viewport.viewportCount = 1;
-    viewport.scissorCount = 1;
-    VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-    raster.polygonMode = VK_POLYGON_MODE_FILL;
+    PipelineState state;
+    state.stages[0] = shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert);
+    state.stages[1] = shaderStage(VK_SHADER_STAGE_FRAGMENT_BIT, frag);
     // Both faces: a board is seen from behind too, and a ribbon has no front.
-    raster.cullMode = VK_CULL_MODE_NONE;
-    raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
-    raster.lineWidth = 1.0f;
-    VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-    multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
-    VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-    depth.depthTestEnable = VK_TRUE;
-    depth.depthWriteEnable = VK_TRUE;
-    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
-    VkPipelineColorBlendAttachmentState blend{};
-    blend.colorWriteMask =
+    state.cullMode = VK_CULL_MODE_NONE;
+    state.depthStencil.depthTestEnable = VK_TRUE;
+    state.depthStencil.depthWriteEnable = VK_TRUE;
+    state.depthStencil.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    state.blend.colorWriteMask =
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-    VkPipelineColorBlendStateCreateInfo blending{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    blending.attachmentCount = 1;
-    blending.pAttachments = &blend;
-    const VkDynamicState dynamics[2] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
-    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-    dynamic.dynamicStateCount = 2;
-    dynamic.pDynamicStates = dynamics;
-    VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
-    info.stageCount = 2;
-    info.pStages = stages;
-    info.pVertexInputState = &vertexInput;
-    info.pInputAssemblyState = &assembly;
-    info.pViewportState = &viewport;
-    info.pRasterizationState = &raster;
-    info.pMultisampleState = &multisample;
-    info.pDepthStencilState = &depth;
-    info.pColorBlendState = &blending;
-    info.pDynamicState = &dynamic;
-    info.layout = layout;
-    info.renderPass = pass;
     VkPipeline pipeline = VK_NULL_HANDLE;
-    const VkResult r = vkCreateGraphicsPipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    try {
+        pipeline = makeGraphicsPipeline(device, layout, pass, state, "panel");
+    } catch (...) {
+        vkDestroyShaderModule(device, vert, nullptr);
+        vkDestroyShaderModule(device, frag, nullptr);
+        throw;
+    }
     vkDestroyShaderModule(device, vert, nullptr);
     vkDestroyShaderModule(device, frag, nullptr);
-    vkCheck(r, "vkCreateGraphicsPipelines (panel)");
     return pipeline;
 }
 
@@ -253,13 +214,7 @@ Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, 
         s.maxLod = 0.0f;
         vkCheck(vkCreateSampler(d, &s, nullptr, &p->sampler_), "vkCreateSampler (panel)");
         // ImGui's font set and the picture's own.
-        VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 4};
-        VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-        pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-        pool.maxSets = 4;
-        pool.poolSizeCount = 1;
-        pool.pPoolSizes = &size;
-        vkCheck(vkCreateDescriptorPool(d, &pool, nullptr, &p->pool_), "vkCreateDescriptorPool (panel)");
+        p->pool_ = makeSamplerPool(d, 4, "panel");
         VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                                              nullptr};
         VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};

@@ -6,7 +6,8 @@ namespace fa::render {
 
 VkRenderPass makeScenePass(const GpuContext& context, VkFormat colour, VkSampleCountFlagBits samples, PictureUse use) {
     const bool msaa = samples != VK_SAMPLE_COUNT_1_BIT;
-    const bool readback = use == PictureUse::Readback;
+    const bool readback = use == PictureUse::Readback, handed = use == PictureUse::Handed;
+    if (handed && msaa) throw GpuError("a scene pass into handed-over images is single-sampled");
     VkAttachmentDescription attachments[3]{};
     attachments[0].format = colour;
     attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
@@ -16,11 +17,14 @@ VkRenderPass makeScenePass(const GpuContext& context, VkFormat colour, VkSampleC
     attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     attachments[0].finalLayout = readback ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    if (handed) attachments[0].initialLayout = attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     attachments[1] = attachments[0];
     attachments[1].format = context.depthStencilFormat();
     attachments[1].samples = samples;
-    attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    // Handed over, the depth is the runtime's to use after the pass.
+    attachments[1].storeOp = handed ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
     attachments[1].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    if (handed) attachments[1].initialLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     attachments[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
     if (msaa) {
         // Attachment 0 is then the multisampled colour, dropped after the pass; 2 the resolved
@@ -61,6 +65,12 @@ VkRenderPass makeScenePass(const GpuContext& context, VkFormat colour, VkSampleC
         deps[1].srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
         deps[1].dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
         depCount = 2;
+    } else if (handed) {
+        // The clears wait for whatever last wrote or read the images (the previous frame, the
+        // runtime's copy); after the pass, the runtime's reads wait on its own barrier.
+        deps[0].srcStageMask |= VK_PIPELINE_STAGE_TRANSFER_BIT;
+        deps[0].srcAccessMask |= VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+        deps[0].dstAccessMask |= VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
     } else if (msaa) {
         // A swapchain image is new to each frame (the clear waits for the acquire's semaphore,
         // signalled at the colour output stage, and for the last frame's depth writes), but the

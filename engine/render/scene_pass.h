@@ -18,9 +18,12 @@ class GpuContext;
 enum class PictureUse {
     Readback,  // copied to a buffer after the pass (TRANSFER_SRC_OPTIMAL), the same image each picture
     Present,   // a swapchain image (PRESENT_SRC_KHR), acquired before the pass
+    // Another's image, handed over and back in COLOR_ATTACHMENT_OPTIMAL, single-sampled, with a
+    // depth-stencil image of theirs whose depth is kept (an OpenXR runtime's swapchains).
+    Handed,
 };
 
-// Throws GpuError.
+// Throws GpuError. Handed wants one sample.
 VkRenderPass makeScenePass(const GpuContext& context, VkFormat colour, VkSampleCountFlagBits samples, PictureUse use);
 
 // The depth-stencil and, when multisampled, the multisampled colour: what a target holds

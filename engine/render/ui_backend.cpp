@@ -3,6 +3,7 @@
 #include <imgui.h>
 #include <backends/imgui_impl_vulkan.h>
 
+#include "vk_builders.h"
 #include "vk_check.h"
 
 namespace fa::render {
@@ -25,13 +26,7 @@ void checkUiResult(const char* origin) {
 std::unique_ptr<UiBackend> UiBackend::start(const GpuContext& context, const Setup& setup) {
     std::unique_ptr<UiBackend> b(new UiBackend(context));
     // Combined image samplers: the font texture's, and room for a few more.
-    VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 16};
-    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    poolInfo.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
-    poolInfo.maxSets = 16;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &size;
-    vkCheck(vkCreateDescriptorPool(context.device(), &poolInfo, nullptr, &b->pool_), "vkCreateDescriptorPool");
+    b->pool_ = makeSamplerPool(context.device(), 16, "the window's ImGui");
     ImGui_ImplVulkan_InitInfo info{};
     info.Instance = context.instance();
     info.PhysicalDevice = context.physicalDevice();

@@ -1,0 +1,40 @@
+#pragma once
+// The Vulkan objects every drawing part of the renderer makes the same way: shader modules,
+// graphics pipelines over the fixed state they all share, and descriptor pools of image
+// samplers. One place for the boilerplate; what differs between the scene's pipelines
+// (pipelines.cpp) and the headset panel's (scene_panel.cpp) is PipelineState. Each throws
+// GpuError naming the call and `what` it was for.
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+#include <cstdint>
+
+namespace fa::render {
+
+// SPIR-V embedded at build time (engine/render/CMakeLists.txt), `bytes` long.
+VkShaderModule makeShaderModule(VkDevice device, const uint32_t* code, size_t bytes, const char* what);
+
+// The state that differs from one pipeline to the next. The rest is shared: triangle lists, one
+// viewport and one scissor (both dynamic), filled polygons, one colour attachment at subpass 0.
+struct PipelineState {
+    VkPipelineShaderStageCreateInfo stages[2]{};  // vertex, fragment
+    VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkCullModeFlags cullMode = VK_CULL_MODE_BACK_BIT;
+    VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the render pass's attachments'
+    VkPipelineDepthStencilStateCreateInfo depthStencil{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    VkPipelineColorBlendAttachmentState blend{};
+};
+
+// A shader stage running `module`'s main, with its specialisation (may be null).
+VkPipelineShaderStageCreateInfo shaderStage(VkShaderStageFlagBits stage, VkShaderModule module,
+                                            const VkSpecializationInfo* specialization = nullptr);
+
+VkPipeline makeGraphicsPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass,
+                                const PipelineState& state, const char* what);
+
+// A pool of `sets` sets of one combined image sampler each, sets freeable one by one (as Dear
+// ImGui's Vulkan backend frees its font's).
+VkDescriptorPool makeSamplerPool(VkDevice device, uint32_t sets, const char* what);
+
+}  // namespace fa::render
