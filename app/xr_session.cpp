@@ -102,7 +102,7 @@ int runXrSession(const XrSessionOptions& options) {
                 print("no spectator window: the runtime's Vulkan device cannot draw for it (" + plugin.windowRefusal() +
                       ")");
             } else if (windows.available()) {
-                auto opened = XrSpectator::open(*plugin.context(), *avatar);
+                auto opened = XrSpectator::open(*plugin.context(), *avatar, plugin.panel());
                 if (opened) {
                     spectator = std::move(opened.value());
                     print("spectator window: the mirror and the top view beside the headset (--no-spectator turns it off)");
@@ -232,7 +232,7 @@ int runXrSession(const XrSessionOptions& options) {
             }
             lastDisplayTime = frame.predictedDisplayTime;
             program.endFrame(frame);
-            if (spectator && moment && !spectator->draw(*moment)) {
+            if (spectator && moment && !spectator->draw(*moment, plugin.scene())) {
                 print(formatText("the spectator window was closed after %d frames; the headset session goes on",
                                  spectator->framesDrawn()));
                 spectator.reset();

@@ -56,7 +56,10 @@ struct XrSpectator::Parts {
     // pictures are never drawn, so they are tiny.
     std::unique_ptr<render::Renderer> mirror, top;
     std::unique_ptr<render::WindowTarget> target;
+    const render::ScenePanel* panel = nullptr;
+    std::unique_ptr<render::PanelPipelines> panelPipelines;  // for the window's render pass
     ~Parts() {
+        panelPipelines.reset();
         target.reset();  // the swapchain and the surface before the window
         top.reset();
         mirror.reset();
@@ -68,7 +71,8 @@ XrSpectator::XrSpectator(std::unique_ptr<Parts> parts) : parts_(std::move(parts)
 
 XrSpectator::~XrSpectator() = default;
 
-render::Built<std::unique_ptr<XrSpectator>> XrSpectator::open(const render::GpuContext& context, const Avatar& avatar) {
+render::Built<std::unique_ptr<XrSpectator>> XrSpectator::open(const render::GpuContext& context, const Avatar& avatar,
+                                                              const render::ScenePanel* panel) {
     using Result = render::Built<std::unique_ptr<XrSpectator>>;
     auto p = std::make_unique<Parts>();
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
@@ -85,10 +89,18 @@ render::Built<std::unique_ptr<XrSpectator>> XrSpectator::open(const render::GpuC
     p->target = std::move(target.value());
     p->mirror->setAvatar(avatar);
     p->top->setAvatar(avatar);
+    if (panel) {
+        try {
+            p->panelPipelines = panel->pipelinesFor(p->target->renderPass(), p->target->samples());
+        } catch (const render::GpuError& e) {
+            return Result::fail(e.what());
+        }
+        p->panel = panel;
+    }
     return Result::ok(std::unique_ptr<XrSpectator>(new XrSpectator(std::move(p))));
 }
 
-bool XrSpectator::draw(const LiveStage::Moment& moment) {
+bool XrSpectator::draw(const LiveStage::Moment& moment, const render::RenderScene& eyes) {
     Parts& p = *parts_;
     glfwPollEvents();
     if (glfwWindowShouldClose(p.window)) return false;
@@ -97,15 +109,17 @@ bool XrSpectator::draw(const LiveStage::Moment& moment) {
     const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
     if (fb.width == 0 || fb.height == 0) return true;  // minimised: nothing to draw
     const VkRect2D whole{{0, 0}, fb};
-    const render::Shot mirror = LiveStage::shotOf(moment, render::View::Mirror, double(fb.width) / fb.height);
-    std::vector<render::WindowTarget::View> views = {{p.mirror.get(), &mirror.scene, mirror.camera, whole}};
+    render::Shot mirror = LiveStage::shotOf(moment, render::View::Mirror, double(fb.width) / fb.height);
+    render::Shot top = LiveStage::shotOf(moment, render::View::Top, 1.0);
+    render::addEyesExtras(eyes, render::View::Mirror, mirror.scene);
+    render::addEyesExtras(eyes, render::View::Top, top.scene);
+    render::SceneExtras panel;
+    if (p.panel) panel = p.panel->extras(*p.panelPipelines, mirror.scene, mirror.camera);
+    std::vector<render::WindowTarget::View> views = {{p.mirror.get(), &mirror.scene, mirror.camera, whole, &panel}};
     // The top-view screen in the upper right corner, as in the desktop session.
     const uint32_t side = uint32_t(0.36 * std::min(fb.width, fb.height));
-    render::Shot top;
-    if (fb.width > side + 24 && fb.height > side + 24) {
-        top = LiveStage::shotOf(moment, render::View::Top, 1.0);
+    if (fb.width > side + 24 && fb.height > side + 24)
         views.push_back({p.top.get(), &top.scene, top.camera, {{int32_t(fb.width - side - 12), 12}, {side, side}}});
-    }
     if (p.target->drawFrame(views, fb)) ++framesDrawn_;
     return true;
 }

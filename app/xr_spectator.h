@@ -1,7 +1,10 @@
 #pragma once
 // The desktop window as a spectator view while `session --xr` runs in the headset (issue 6):
 // the mirror as the user sees it and, in a corner, the top-view screen with the avatar and the
-// devices (as the desktop session shows them), drawn on the runtime's own Vulkan device. The
+// devices (as the desktop session shows them), drawn on the runtime's own Vulkan device; with
+// what the eyes' scene adds to the stage (issue 7): the exercises' props in both views, the
+// headset's panel (its picture, and its reflection in the glass) and the pointers' rays in the
+// mirror view (the top view sees the upright panel edge on, so it is left out there). The
 // plugin asks the runtime for the window's surface and swapchain extensions when it has it
 // create that device (xrCreateVulkanInstanceKHR, xrCreateVulkanDeviceKHR), which is why the
 // window system is set up before the session. Only where a display exists; `--no-spectator`
@@ -12,6 +15,8 @@
 
 #include "avatar.h"
 #include "gpu_context.h"
+#include "scene.h"
+#include "scene_panel.h"
 #include "vk_check.h"
 #include "xr_session_scene.h"
 
@@ -40,15 +45,19 @@ private:
 class XrSpectator {
 public:
     // The window and its two views' renderers on `context`, which must have been built with
-    // the window system's presentTo. Fails with the reason (no window, no swapchain).
-    static render::Built<std::unique_ptr<XrSpectator>> open(const render::GpuContext& context, const Avatar& avatar);
+    // the window system's presentTo; `panel`: the headset's (the graphics plugin's, on the same
+    // context), drawn in the mirror view; null for none. Fails with the reason (no window, no
+    // swapchain).
+    static render::Built<std::unique_ptr<XrSpectator>> open(const render::GpuContext& context, const Avatar& avatar,
+                                                            const render::ScenePanel* panel);
     ~XrSpectator();
     XrSpectator(const XrSpectator&) = delete;
     XrSpectator& operator=(const XrSpectator&) = delete;
 
-    // One frame of both views of the stage's moment. False once the user closed the window
-    // (nothing is drawn then). Throws GpuError.
-    bool draw(const LiveStage::Moment& moment);
+    // One frame of both views of the stage's moment, with the eyes' scene's props and panel
+    // (stage_scene.h's addEyesExtras; the panel's picture as the eyes' frame last drew it). False once the
+    // user closed the window (nothing is drawn then). Throws GpuError.
+    bool draw(const LiveStage::Moment& moment, const render::RenderScene& eyes);
     int framesDrawn() const { return framesDrawn_; }
 
 private:

@@ -3,10 +3,10 @@
 // its colours), decoded to linear for the eyes' sRGB images; or a ray's flat colour.
 layout(push_constant) uniform Push {
     mat4 viewProjection;
-    vec4 corner;  // w: 1 textured, 0 flat colour
+    vec4 corner;
     vec4 across;
     vec4 down;
-    vec4 colour;  // linear RGB
+    vec4 colour;  // rgb: linear RGB; w: 1 textured, 0 flat colour
 } pc;
 
 layout(set = 0, binding = 0) uniform sampler2D panelPicture;
@@ -15,7 +15,7 @@ layout(location = 0) in vec2 inUv;
 layout(location = 0) out vec4 outColour;
 
 void main() {
-    if (pc.corner.w > 0.5) {
+    if (pc.colour.w > 0.5) {
         vec3 encoded = texture(panelPicture, inUv).rgb;
         outColour = vec4(pow(encoded, vec3(2.2)), 1.0);
     } else {

@@ -142,6 +142,9 @@ foreach(render_test render_capture_test render_texture_test render_bad_input_tes
   fa_test(${render_test} ${fa_vulkan_test_properties})
   target_link_libraries(${render_test} PRIVATE fa_render)
 endforeach()
+# The headset's panel in the mirror, drawn through the renderer with the panel's extras.
+fa_test(render_panel_test ${fa_vulkan_test_properties})
+target_link_libraries(render_panel_test PRIVATE fa_render_panel fa_render fa::imgui)
 fa_test(render_cli_test ${fa_vulkan_test_properties})
 target_compile_definitions(render_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(render_cli_test fitted-avatars)

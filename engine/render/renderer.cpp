@@ -245,11 +245,13 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     return p;
 }
 
-void Renderer::record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkExtent2D extent) const {
-    recordArea(cmd, pipelines, p, VkRect2D{{0, 0}, extent});
+void Renderer::record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkExtent2D extent,
+                      const SceneExtras* extras) const {
+    recordArea(cmd, pipelines, p, VkRect2D{{0, 0}, extent}, extras);
 }
 
-void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkRect2D area) const {
+void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& p, VkRect2D area,
+                          const SceneExtras* extras) const {
     const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
                               float(area.extent.height), 0.0f, 1.0f};
     const VkRect2D scissor = area;
@@ -278,6 +280,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                              // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
             if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored);
+            if (extras && extras->reflected) extras->reflected(cmd);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
             vkCmdSetScissor(cmd, 0, 1, &scissor);
@@ -294,11 +297,12 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
         if (!p.hideHmd) drawRange(pass, p.direct, p.hmdBegin, p.end);
     };
     if (!p.devicesOnTop) devices(Pass::Scene);
+    if (extras && extras->direct) extras->direct(cmd);
     drawRange(Pass::Translucent, p.direct, p.shellsBegin, p.hideHmd ? p.headsetShellsBegin : p.shellsEnd);
     if (p.devicesOnTop) devices(Pass::SceneOnTop);
 }
 
-RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {
+RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera, const SceneExtras* extras) {
     const Prepared prepared = prepare(scene, camera);
     context_.submitAndWait([&](VkCommandBuffer cmd) {
         VkClearValue clears[2];
@@ -311,7 +315,7 @@ RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera) {
         begin.clearValueCount = 2;
         begin.pClearValues = clears;
         vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-        record(cmd, *pipelines_, prepared, {target_->width(), target_->height()});
+        record(cmd, *pipelines_, prepared, {target_->width(), target_->height()}, extras);
         vkCmdEndRenderPass(cmd);
         target_->recordReadback(cmd);
     });
@@ -331,7 +335,7 @@ Renderer::Prepared Renderer::aimed(Prepared p, const RenderScene& scene, const C
 }
 
 void Renderer::drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFramebuffer framebuffer,
-                        const Pipelines& pipelines, const Prepared& prepared) const {
+                        const Pipelines& pipelines, const Prepared& prepared, const SceneExtras* extras) const {
     VkClearValue clears[2];
     clears[0].color = kBackground;
     clears[1].depthStencil = {1.0f, 0};
@@ -342,7 +346,7 @@ void Renderer::drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFrameb
     begin.clearValueCount = 2;
     begin.pClearValues = clears;
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    record(cmd, pipelines, prepared, {target.width(), target.height()});
+    record(cmd, pipelines, prepared, {target.width(), target.height()}, extras);
     vkCmdEndRenderPass(cmd);
 }
 

@@ -16,6 +16,7 @@
 // blended last, over everything opaque (the top view's device markers excepted, which stay on
 // top of everything).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -36,6 +37,16 @@ constexpr VkClearColorValue kBackground = {{0.55f, 0.60f, 0.68f, 1.0f}};
 // Behind a panel drawn over another view (the window's top-view screen): darker, so it reads
 // as a screen standing apart from the room.
 constexpr VkClearColorValue kPanelColour = {{0.12f, 0.13f, 0.16f, 1.0f}};
+
+// Draws of another part's, with pipelines it made for the same render pass, recorded among the
+// scene's (the headset's panel, scene_panel.h) under the renderer's viewport and scissor:
+// `reflected` inside the mirror's step 2 (the glass marked in the stencil, the reflected avatar
+// drawn, the glass's tint not yet), `direct` after step 4's opaque draws (the translucent shells
+// blend over it after). Either may be empty. The renderer binds its own pipeline, buffers and push
+// constants again after each.
+struct SceneExtras {
+    std::function<void(VkCommandBuffer)> reflected, direct;
+};
 
 class Renderer {
 public:
@@ -60,17 +71,21 @@ public:
 
     // Throws GpuError; std::invalid_argument when the scene's palette does not match the
     // avatar (a bug in the caller, not bad input).
-    RgbaImage render(const RenderScene& scene, const Camera& camera);
+    // extras: made for renderPass() with the context's pictureSamples().
+    RgbaImage render(const RenderScene& scene, const Camera& camera, const SceneExtras* extras = nullptr);
+    VkRenderPass renderPass() const { return target_->renderPass(); }
 
     // For another target (window_target.h): the scene's buffers written and its draws
     // recorded into a render pass already begun on `cmd`, with pipelines made for that pass.
     // The previous picture's commands must have completed (the buffers are rewritten).
     struct Prepared;
     Prepared prepare(const RenderScene& scene, const Camera& camera);
-    void record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkExtent2D extent) const;
+    void record(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkExtent2D extent,
+                const SceneExtras* extras = nullptr) const;
     // The same into one rectangle of the target (the window's top-view panel); what was drawn
     // there before must have been cleared by the caller.
-    void recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkRect2D area) const;
+    void recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const Prepared& prepared, VkRect2D area,
+                    const SceneExtras* extras = nullptr) const;
 
     // The same prepared scene seen from another camera (the other eye): only the cameras'
     // push constants change; the buffers prepare() wrote are shared.
@@ -79,7 +94,7 @@ public:
     // pass begun with the background and cleared depth, the prepared scene recorded, the pass
     // ended. `pipelines` made for the target's render pass with one sample.
     void drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFramebuffer framebuffer,
-                  const Pipelines& pipelines, const Prepared& prepared) const;
+                  const Pipelines& pipelines, const Prepared& prepared, const SceneExtras* extras = nullptr) const;
 
     uint32_t width() const { return target_->width(); }
     uint32_t height() const { return target_->height(); }

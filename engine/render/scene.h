@@ -65,9 +65,9 @@ struct Ring {
 };
 
 // The headset's in-scene panel (panel_layout.h: instructions in large text, the
-// questionnaire) and the controllers' pointing rays. Only a target with a ScenePanel
-// (scene_panel.h: the headset's graphics plugin) draws them, after the scene, depth tested
-// against it; the renderer's own passes (the mirror, the top view) leave them out.
+// questionnaire) and the controllers' pointing rays. Only a picture drawn with a ScenePanel's
+// extras (scene_panel.h: the headset's eyes, the spectator window's mirror view) shows them,
+// the panel also in the mirror; without them the renderer leaves them out.
 struct PanelQuad {
     Vec3 centre{0.0};             // stage space
     Vec3 right{1, 0, 0}, up{0, 1, 0};  // unit: the picture's +x and its -y

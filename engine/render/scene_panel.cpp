@@ -73,56 +73,11 @@ VkRenderPass makePicturePass(VkDevice device) {
     return pass;
 }
 
-// Over the eye's image: what the scene's pass stored is loaded, not cleared; compatible with
-// ImageTarget's pass (same formats, one sample), so its framebuffers serve.
-VkRenderPass makeOverlayPass(VkDevice device, VkFormat colour, VkFormat depth) {
-    std::array<VkAttachmentDescription, 2> a{};
-    a[0].format = colour;
-    a[0].samples = VK_SAMPLE_COUNT_1_BIT;
-    a[0].loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-    a[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    a[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    a[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    a[0].initialLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    a[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    a[1] = a[0];
-    a[1].format = depth;
-    // The stencil (the mirror's mask) is not kept by the scene's pass, nor needed here.
-    a[1].initialLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    a[1].finalLayout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
-    VkAttachmentReference colourRef{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkAttachmentReference depthRef{1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
-    VkSubpassDescription sub{};
-    sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    sub.colorAttachmentCount = 1;
-    sub.pColorAttachments = &colourRef;
-    sub.pDepthStencilAttachment = &depthRef;
-    // Its one dependency is ImageTarget's, word for word: render passes are compatible only
-    // when their dependencies are identical. What the scene's pass wrote just before is made
-    // visible to this one by a barrier of its own (recordInto).
-    VkSubpassDependency dep{};
-    dep.srcSubpass = VK_SUBPASS_EXTERNAL;
-    dep.dstSubpass = 0;
-    dep.srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT |
-                       VK_PIPELINE_STAGE_TRANSFER_BIT;
-    dep.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT;
-    dep.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    dep.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT |
-                        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
-    std::array<VkSubpassDependency, 1> deps{dep};
-    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
-    info.attachmentCount = uint32_t(a.size());
-    info.pAttachments = a.data();
-    info.subpassCount = 1;
-    info.pSubpasses = &sub;
-    info.dependencyCount = uint32_t(deps.size());
-    info.pDependencies = deps.data();
-    VkRenderPass pass = VK_NULL_HANDLE;
-    vkCheck(vkCreateRenderPass(device, &info, nullptr, &pass), "vkCreateRenderPass (panel overlay)");
-    return pass;
-}
-
-VkPipeline makeQuadPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass pass) {
+// The quad's pipeline in `pass`: depth tested and writing depth as any object in the room.
+// Reflected: only inside the glass the stencil marks (pipelines.cpp's Stencil::EqualOne); the
+// clip distance the push constants give keeps the user's side of the glass's plane.
+VkPipeline makeQuadPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass pass, VkSampleCountFlagBits samples,
+                            bool reflected) {
     const VkShaderModule vert = makeShaderModule(device, fa_spv_panel_vert, sizeof(fa_spv_panel_vert), "panel.vert");
     VkShaderModule frag = VK_NULL_HANDLE;
     try {
@@ -134,16 +89,29 @@ VkPipeline makeQuadPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPa
     PipelineState state;
     state.stages[0] = shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert);
     state.stages[1] = shaderStage(VK_SHADER_STAGE_FRAGMENT_BIT, frag);
-    // Both faces: a board is seen from behind too, and a ribbon has no front.
+    // Both faces: a board is seen from behind too, and a ribbon has no front (so the
+    // reflection's turned winding needs nothing either).
     state.cullMode = VK_CULL_MODE_NONE;
-    state.depthStencil.depthTestEnable = VK_TRUE;
-    state.depthStencil.depthWriteEnable = VK_TRUE;
-    state.depthStencil.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    state.samples = samples;
+    VkPipelineDepthStencilStateCreateInfo& depth = state.depthStencil;
+    depth.depthTestEnable = VK_TRUE;
+    depth.depthWriteEnable = VK_TRUE;
+    depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+    if (reflected) {
+        depth.stencilTestEnable = VK_TRUE;
+        VkStencilOpState inside{};
+        inside.failOp = inside.passOp = inside.depthFailOp = VK_STENCIL_OP_KEEP;
+        inside.compareOp = VK_COMPARE_OP_EQUAL;
+        inside.compareMask = 0xff;
+        inside.writeMask = 0;
+        inside.reference = 1;
+        depth.front = depth.back = inside;
+    }
     state.blend.colorWriteMask =
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     VkPipeline pipeline = VK_NULL_HANDLE;
     try {
-        pipeline = makeGraphicsPipeline(device, layout, pass, state, "panel");
+        pipeline = makeGraphicsPipeline(device, layout, pass, state, reflected ? "panel, reflected" : "panel");
     } catch (...) {
         vkDestroyShaderModule(device, vert, nullptr);
         vkDestroyShaderModule(device, frag, nullptr);
@@ -183,8 +151,12 @@ std::uint64_t hashOf(const ImDrawData& data) {
 
 }  // namespace
 
-Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, uint32_t width, uint32_t height,
-                                                     VkFormat colourFormat, VkFormat depthFormat) {
+PanelPipelines::~PanelPipelines() {
+    if (direct_) vkDestroyPipeline(device_, direct_, nullptr);
+    if (reflected_) vkDestroyPipeline(device_, reflected_, nullptr);
+}
+
+Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, uint32_t width, uint32_t height) {
     using Result = Built<std::unique_ptr<ScenePanel>>;
     std::unique_ptr<ScenePanel> p(new ScenePanel(context));
     const VkDevice d = context.device();
@@ -196,7 +168,6 @@ Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, 
                                   VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                   VK_IMAGE_ASPECT_COLOR_BIT);
         p->picturePass_ = makePicturePass(d);
-        p->overlayPass_ = makeOverlayPass(d, colourFormat, depthFormat);
         VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         fb.renderPass = p->picturePass_;
         fb.attachmentCount = 1;
@@ -240,7 +211,6 @@ Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, 
         layout.pushConstantRangeCount = 1;
         layout.pPushConstantRanges = &push;
         vkCheck(vkCreatePipelineLayout(d, &layout, nullptr, &p->layout_), "vkCreatePipelineLayout (panel)");
-        p->pipeline_ = makeQuadPipeline(d, p->layout_, p->overlayPass_);
 
         // ImGui: a context of the panel's own, so a window's ImGui (if any) is left alone.
         ImGuiContext* before = ImGui::GetCurrentContext();
@@ -293,13 +263,11 @@ void ScenePanel::destroy() {
         ImGui::SetCurrentContext(before == ui_ ? nullptr : before);
         ui_ = nullptr;
     }
-    if (pipeline_) vkDestroyPipeline(d, pipeline_, nullptr);
     if (layout_) vkDestroyPipelineLayout(d, layout_, nullptr);
     if (setLayout_) vkDestroyDescriptorSetLayout(d, setLayout_, nullptr);
     if (pool_) vkDestroyDescriptorPool(d, pool_, nullptr);
     if (sampler_) vkDestroySampler(d, sampler_, nullptr);
     if (pictureFramebuffer_) vkDestroyFramebuffer(d, pictureFramebuffer_, nullptr);
-    if (overlayPass_) vkDestroyRenderPass(d, overlayPass_, nullptr);
     if (picturePass_) vkDestroyRenderPass(d, picturePass_, nullptr);
     if (picture_.image) destroyImage(context_, picture_);
     arena_.reset();
@@ -351,53 +319,63 @@ void ScenePanel::recordPicture(VkCommandBuffer cmd) {
     ++picturesDrawn_;
 }
 
-void ScenePanel::recordInto(VkCommandBuffer cmd, VkFramebuffer framebuffer, VkExtent2D extent, const RenderScene& scene,
-                            const Camera& camera) const {
-    if (!scene.panel || !pictureDrawn_) return;
-    // The scene's pass wrote the colour and the depth this pass loads, tests and blends over.
-    VkMemoryBarrier written{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    written.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    written.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-                         VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
-                             VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT,
-                         0, 1, &written, 0, nullptr, 0, nullptr);
-    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    begin.renderPass = overlayPass_;
-    begin.framebuffer = framebuffer;
-    begin.renderArea = {{0, 0}, extent};
-    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-    const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, extent};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &pictureSet_, 0, nullptr);
-    QuadPush push{};
-    push.viewProjection = glm::mat4(camera.viewProjection());
-    auto draw = [&] {
+std::unique_ptr<PanelPipelines> ScenePanel::pipelinesFor(VkRenderPass renderPass, VkSampleCountFlagBits samples) const {
+    const VkDevice d = context_.device();
+    std::unique_ptr<PanelPipelines> p(new PanelPipelines(d));
+    p->direct_ = makeQuadPipeline(d, layout_, renderPass, samples, false);
+    p->reflected_ = makeQuadPipeline(d, layout_, renderPass, samples, true);
+    return p;
+}
+
+SceneExtras ScenePanel::extras(const PanelPipelines& pipelines, const RenderScene& scene, const Camera& camera) const {
+    if (!scene.panel || !pictureDrawn_) return {};
+    const PanelQuad& q = *scene.panel;
+    const Vec3 corner = q.centre - 0.5 * q.width * q.right + 0.5 * q.height * q.up;
+    const Vec3 across = q.width * q.right, down = -q.height * q.up;
+    // The picture's quad with the clip distance at its corner and its change along each edge
+    // (the distance is linear over the quad): `plane` as mirrorPlane's, none keeps everything.
+    auto quad = [=](const glm::dmat4& viewProjection, const glm::dvec4& plane) {
+        QuadPush push{};
+        push.viewProjection = glm::mat4(viewProjection);
+        push.corner = point(corner, float(glm::dot(plane, glm::dvec4(corner, 1.0))));
+        push.across = point(across, float(glm::dot(Vec3(plane), across)));
+        push.down = point(down, float(glm::dot(Vec3(plane), down)));
+        push.colour = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // w: textured
+        return push;
+    };
+    const glm::dvec4 keepAll(0.0, 0.0, 0.0, 1.0);
+    auto draw = [this](VkCommandBuffer cmd, VkPipeline pipeline, const QuadPush& push) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &pictureSet_, 0, nullptr);
         vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
         vkCmdDraw(cmd, 6, 1, 0, 0);
     };
-    const PanelQuad& q = *scene.panel;
-    push.corner = point(q.centre - 0.5 * q.width * q.right + 0.5 * q.height * q.up, 1.0f);
-    push.across = point(q.width * q.right, 0.0f);
-    push.down = point(-q.height * q.up, 0.0f);
-    draw();
-    for (const PointerRay& r : scene.pointers) {
-        const Vec3 along = r.to - r.from;
-        Vec3 side = glm::cross(along, camera.eye - r.from);
-        // Seen end on, a ribbon has no width to show.
-        if (glm::length(side) < 1e-9) continue;
-        side = kRayWidthMetres * glm::normalize(side);
-        push.corner = point(r.from - 0.5 * side, 0.0f);
-        push.across = point(side, 0.0f);
-        push.down = point(along, 0.0f);
-        push.colour = glm::vec4(r.colour, 1.0f);
-        draw();
+    SceneExtras out;
+    if (scene.mirror) {
+        const QuadPush reflected =
+            quad(reflectedCamera(camera, *scene.mirror).viewProjection(), mirrorPlane(*scene.mirror));
+        out.reflected = [draw, reflected, &pipelines](VkCommandBuffer cmd) { draw(cmd, pipelines.reflected_, reflected); };
     }
-    vkCmdEndRenderPass(cmd);
+    const QuadPush direct = quad(camera.viewProjection(), keepAll);
+    out.direct = [this, draw, direct, &pipelines, &scene, &camera](VkCommandBuffer cmd) {
+        draw(cmd, pipelines.direct_, direct);
+        QuadPush push = direct;
+        for (const PointerRay& r : scene.pointers) {
+            const Vec3 along = r.to - r.from;
+            Vec3 side = glm::cross(along, camera.eye - r.from);
+            // Seen end on, a ribbon has no width to show.
+            if (glm::length(side) < 1e-9) continue;
+            side = kRayWidthMetres * glm::normalize(side);
+            push.corner = point(r.from - 0.5 * side, 1.0f);  // w: kept
+            push.across = point(side, 0.0f);
+            push.down = point(along, 0.0f);
+            push.colour = glm::vec4(r.colour, 0.0f);  // w: flat
+            vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push,
+                               &push);
+            vkCmdDraw(cmd, 6, 1, 0, 0);
+        }
+    };
+    return out;
 }
 
 }  // namespace fa::render

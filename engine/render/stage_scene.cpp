@@ -63,4 +63,12 @@ Shot stageShot(const PerBodyPart<Pose>& devices, const Pose& facing, std::vector
     return shot;
 }
 
+void addEyesExtras(const RenderScene& eyes, View view, RenderScene& out) {
+    out.spheres.insert(out.spheres.end(), eyes.spheres.begin(), eyes.spheres.end());
+    out.rings.insert(out.rings.end(), eyes.rings.begin(), eyes.rings.end());
+    if (view == View::Top) return;
+    out.panel = eyes.panel;
+    out.pointers.insert(out.pointers.end(), eyes.pointers.begin(), eyes.pointers.end());
+}
+
 }  // namespace fa::render

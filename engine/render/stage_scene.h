@@ -28,4 +28,10 @@ struct Shot {
 Shot stageShot(const PerBodyPart<Pose>& devices, const Pose& facing, std::vector<glm::mat4> palette, View view,
                double aspect);
 
+// What a live session's eyes' scene holds beyond the moment (the exercises' props, the headset's
+// panel and its pointers' rays) that a picture of `view` shows too, added to `out_scene`: the
+// props in every view; the panel and the rays in the mirror and first-person views (the top view
+// sees the upright panel edge on). For the spectator window beside the headset.
+void addEyesExtras(const RenderScene& eyes, View view, RenderScene& out_scene);
+
 }  // namespace fa::render

@@ -270,7 +270,7 @@ bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuf
             const VkClearRect rect{area, 0, 1};
             vkCmdClearAttachments(cmd_, 2, clear, 1, &rect);
         }
-        views[i].renderer->recordArea(cmd_, *pipelines_, prepared[i], area);
+        views[i].renderer->recordArea(cmd_, *pipelines_, prepared[i], area, views[i].extras);
     }
     if (ui) ImGui_ImplVulkan_RenderDrawData(ui, cmd_);
     vkCmdEndRenderPass(cmd_);

@@ -58,6 +58,7 @@ public:
         const RenderScene* scene = nullptr;
         Camera camera;
         VkRect2D area{};
+        const SceneExtras* extras = nullptr;  // made for renderPass() with samples(); none for none
     };
     bool drawFrame(const std::vector<View>& views, VkExtent2D framebuffer);
 
@@ -65,6 +66,7 @@ public:
     VkFormat format() const { return surfaceFormat_.format; }
     int swapchainsMade() const { return swapchainsMade_; }
     VkSampleCountFlagBits samples() const { return samples_; }
+    VkRenderPass renderPass() const { return renderPass_; }  // the same for every swapchain
 
 private:
     explicit WindowTarget(const GpuContext& context);  // in the .cpp, where UiBackend is whole

@@ -71,6 +71,7 @@ XrVulkanPlugin::XrVulkanPlugin(XrVulkanPluginOptions options) : options_(options
 XrVulkanPlugin::~XrVulkanPlugin() {
     // The renderer and its targets before the device they live on (the context, last).
     for (Eye& e : eyes_) e.target.reset();
+    panelPipelines_.reset();
     panel_.reset();
     pipelines_.reset();
     renderer_.reset();
@@ -167,8 +168,7 @@ const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId syste
     if (!renderer) throw GpuError(renderer.error());
     renderer_ = std::move(renderer.value());
     if (options_.avatar) renderer_->setAvatar(*options_.avatar);
-    auto panel = ScenePanel::build(*context_, kPanelPixelsWide, kPanelPixelsHigh, kColourFormat,
-                                   context_->depthStencilFormat());
+    auto panel = ScenePanel::build(*context_, kPanelPixelsWide, kPanelPixelsHigh);
     if (!panel) throw GpuError(panel.error());
     panel_ = std::move(panel.value());
 
@@ -202,6 +202,7 @@ void XrVulkanPlugin::createSwapchains(XrSession session) {
                                                  context_->depthStencilFormat(), e.depthImages);
     }
     pipelines_ = std::make_unique<Pipelines>(*context_, eyes_[0].target->renderPass(), VK_SAMPLE_COUNT_1_BIT);
+    panelPipelines_ = panel_->pipelinesFor(eyes_[0].target->renderPass(), VK_SAMPLE_COUNT_1_BIT);
 }
 
 std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrSession session, const XrFrameState& frame,
@@ -234,14 +235,14 @@ std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrS
     const Renderer::Prepared left = renderer_->prepare(scene_, cameras[0]);
     const Renderer::Prepared right = renderer_->aimed(left, scene_, cameras[1]);
     context_->submitAndWait([&](VkCommandBuffer cmd) {
-        // The panel's picture first (its last ImGui frame), then each eye: the scene, and the
-        // panel and the pointers over it.
+        // The panel's picture first (its last ImGui frame), then each eye: the scene with the
+        // panel, its reflection and the pointers.
         if (scene_.panel) panel_->recordPicture(cmd);
         for (int e = 0; e < 2; ++e) {
             const ImageTarget& t = *eyes_[e].target;
             const VkFramebuffer framebuffer = t.framebuffer(colourIndex[e], depthIndex[e]);
-            renderer_->drawInto(cmd, t, framebuffer, *pipelines_, e == 0 ? left : right);
-            panel_->recordInto(cmd, framebuffer, {t.width(), t.height()}, scene_, cameras[e]);
+            const SceneExtras panelDraws = panel_->extras(*panelPipelines_, scene_, cameras[e]);
+            renderer_->drawInto(cmd, t, framebuffer, *pipelines_, e == 0 ? left : right, &panelDraws);
         }
     });
     for (Eye& e : eyes_) {

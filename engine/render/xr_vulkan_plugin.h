@@ -62,8 +62,9 @@ public:
 
     // What the next frames show, in stage space. Its palette must match the avatar's joints.
     void setScene(RenderScene scene) { scene_ = std::move(scene); }
-    // The in-scene panel (scene_panel.h), drawn where the scene has a PanelQuad: the caller
-    // builds its ImGui frame before endFrame. Null until sessionBinding.
+    const RenderScene& scene() const { return scene_; }
+    // The in-scene panel (scene_panel.h), drawn where the scene has a PanelQuad, and in the
+    // mirror: the caller builds its ImGui frame before endFrame. Null until sessionBinding.
     ScenePanel* panel() { return panel_.get(); }
     // Null until sessionBinding. The validation log is read from here.
     const GpuContext* context() const { return context_.get(); }
@@ -89,6 +90,7 @@ private:
     std::unique_ptr<Renderer> renderer_;
     std::unique_ptr<Pipelines> pipelines_;  // for the eyes' single-sampled render passes
     std::unique_ptr<ScenePanel> panel_;
+    std::unique_ptr<PanelPipelines> panelPipelines_;  // for the eyes' render passes
     XrGraphicsBindingVulkan2KHR binding_{XR_TYPE_GRAPHICS_BINDING_VULKAN2_KHR};
     std::array<Eye, 2> eyes_;
     uint32_t width_ = 0, height_ = 0;
