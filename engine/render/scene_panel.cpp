@@ -152,6 +152,9 @@ std::uint64_t hashOf(const ImDrawData& data) {
 }  // namespace
 
 PanelPipelines::~PanelPipelines() {
+    // A frame still in flight may draw with them (a window's); what the wait returns does not
+    // change what is to be done, and a destructor cannot throw it.
+    (void)vkDeviceWaitIdle(device_);
     if (direct_) vkDestroyPipeline(device_, direct_, nullptr);
     if (reflected_) vkDestroyPipeline(device_, reflected_, nullptr);
 }
