@@ -23,6 +23,7 @@ add_executable(fitted-avatars
   desktop_session.cpp
   desktop_session_state.cpp
   desktop_study.cpp
+  desktop_window.cpp
   questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp

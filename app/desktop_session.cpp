@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <optional>
 #include <utility>
 
@@ -17,32 +16,16 @@
 #include "desktop_chooser.h"
 #include "desktop_panel.h"
 #include "desktop_session_state.h"
+#include "desktop_window.h"
 #include "error.h"
 #include "profile_io.h"
 #include "stage_scene.h"
-#include "vk_check.h"
-#include "window_target.h"
 
 namespace fa {
 namespace {
 
 constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast
 constexpr int kFramesAfterCalibration = 8;    // FITTED_AVATARS_DESKTOP_EXIT=calibrated, or =exercises after them
-
-bool envIs(const char* name, const char* value) {
-    const char* v = std::getenv(name);
-    return v && std::strcmp(v, value) == 0;
-}
-
-VkExtent2D windowSize() {
-    const char* v = std::getenv("FITTED_AVATARS_WINDOW");
-    if (!v || !*v) return {1280, 720};
-    unsigned w = 0, h = 0;
-    char extra = 0;
-    if (std::sscanf(v, "%ux%u%c", &w, &h, &extra) != 2 || w < 160 || h < 120 || w > 8192 || h > 8192)
-        throw InputError(std::string("FITTED_AVATARS_WINDOW: '") + v + "' is not WxH (160x120 to 8192x8192)");
-    return {w, h};
-}
 
 // Where a device is seen in the mirror: its reflection, when the line from the eye to that
 // reflection passes through the glass. Returns false when it does not show there.
@@ -62,24 +45,16 @@ bool seenInMirror(const render::Camera& camera, const render::Mirror& m, const V
     return true;
 }
 
-struct Glfw {
-    GLFWwindow* window = nullptr;
-    ~Glfw() {
-        if (window) glfwDestroyWindow(window);
-        glfwTerminate();
-    }
-};
-
 }  // namespace
 
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
                       const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
                       const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
                       const std::filesystem::path& out) {
-    const VkExtent2D size = windowSize();
-    const bool fast = envIs("FITTED_AVATARS_SIM_PACE", "fast");
-    const bool exitWhenCalibrated = envIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
-    const bool exitAfterExercises = envIs("FITTED_AVATARS_DESKTOP_EXIT", "exercises");
+    const VkExtent2D size = desktopWindowSize();
+    const bool fast = environmentIs("FITTED_AVATARS_SIM_PACE", "fast");
+    const bool exitWhenCalibrated = environmentIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
+    const bool exitAfterExercises = environmentIs("FITTED_AVATARS_DESKTOP_EXIT", "exercises");
     // FITTED_AVATARS_DESKTOP_REDO=STEP: once calibrated, redo that step as if it were clicked.
     std::optional<std::string> scriptedRedo;
     if (const char* r = std::getenv("FITTED_AVATARS_DESKTOP_REDO"); r && *r) {
@@ -87,45 +62,21 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: '") + r + "' is not a step (1, 2a, 2b, 2c or 4)");
         scriptedRedo = r;
     }
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    const bool validation = v && *v && std::strcmp(v, "0") != 0;
 
     std::optional<GuidedSessionResult> result;
     int status = 1;
     bool fallBack = false;
     {
-        Glfw glfw;
-        const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-        if (display && glfwInit() && glfwVulkanSupported()) {
-            glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-            glfw.window = glfwCreateWindow(int(size.width), int(size.height), "fitted-avatars: guided calibration",
-                                           nullptr, nullptr);
-        }
-        if (!glfw.window) {
-            std::printf("fitted-avatars: no display to open a window on; running headless instead\n");
-            fallBack = true;
-        }
-        auto context = fallBack ? render::Built<std::unique_ptr<render::GpuContext>>::fail("no window")
-                                : render::GpuContextBuilder()
-                                      .requestValidation(validation)
-                                      .presentTo(render::windowInstanceExtensions(), render::glfwPresentSupport())
-                                      .build();
         // One renderer per view (a renderer holds one scene at a time): the mirror and the
-        // top-view screen. Their own pictures are never drawn, so they are tiny.
-        auto mirror = context ? render::Renderer::build(*context.value(), 16, 16)
-                              : render::Built<std::unique_ptr<render::Renderer>>::fail(context.error());
-        auto top = mirror ? render::Renderer::build(*context.value(), 16, 16)
-                          : render::Built<std::unique_ptr<render::Renderer>>::fail(mirror.error());
-        auto target = top ? render::WindowTarget::build(*context.value(), glfw.window, true)
-                          : render::Built<std::unique_ptr<render::WindowTarget>>::fail(top.error());
-        if (!fallBack && !target) {
-            std::printf("fitted-avatars: no Vulkan device for the window (%s); running headless instead\n",
-                        target.error().c_str());
-            fallBack = true;
-        }
+        // top-view screen.
+        DesktopWindow desktop(size, "fitted-avatars: guided calibration", 2);
+        fallBack = !desktop.openElseSay("running headless instead");
         if (!fallBack) {
-            mirror.value()->setAvatar(avatar);
-            top.value()->setAvatar(avatar);
+            render::Renderer& mirror = desktop.renderer(0);
+            render::Renderer& top = desktop.renderer(1);
+            render::WindowTarget& target = desktop.target();
+            mirror.setAvatar(avatar);
+            top.setAvatar(avatar);
             std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
                         fast ? " (fast pace)" : "");
             std::fflush(stdout);
@@ -140,7 +91,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             int afterCalibration = 0, afterExercises = 0;
             std::vector<double> frameMs;  // each presented frame, for the figure printed at the end
             auto last = start;
-            while (!glfwWindowShouldClose(glfw.window)) {
+            while (!glfwWindowShouldClose(desktop.window())) {
                 glfwPollEvents();
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 const double clock = fast ? kFastSecondsPerFrame * double(frame) : wall;
@@ -153,7 +104,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     session->startExercises(*result);
                 }
                 int w = 0, h = 0;
-                glfwGetFramebufferSize(glfw.window, &w, &h);
+                glfwGetFramebufferSize(desktop.window(), &w, &h);
                 const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
                 const float panel = std::min(0.34f * float(fb.width), 460.0f);
 
@@ -170,7 +121,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                 session->addCaptures(mirrorShot.scene);
                 session->addProps(mirrorShot.scene);
                 std::vector<render::WindowTarget::View> views = {
-                    {mirror.value().get(), &mirrorShot.scene, mirrorShot.camera, main}};
+                    {&mirror, &mirrorShot.scene, mirrorShot.camera, main}};
                 render::Shot topShot;
                 const uint32_t side = uint32_t(0.36 * std::min(main.extent.width, main.extent.height));
                 const VkRect2D topArea{{int32_t(fb.width) - int32_t(side) - 12, 12}, {side, side}};
@@ -178,16 +129,16 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     topShot = render::stageShot(devices, session->facing(), std::move(palette), render::View::Top, 1.0);
                     session->addCaptures(topShot.scene);
                     session->addProps(topShot.scene);
-                    views.push_back({top.value().get(), &topShot.scene, topShot.camera, topArea});
+                    views.push_back({&top, &topShot.scene, topShot.camera, topArea});
                 }
 
-                target.value()->beginUi();
+                target.beginUi();
                 std::optional<std::string> redo;
                 if (!chosen) {
                     const AvatarChooserPanel::Outcome in = chooser.frame(clock, panel, float(fb.height));
                     if (in.avatarChanged) {
-                        mirror.value()->setAvatar(choice.avatar());
-                        top.value()->setAvatar(choice.avatar());
+                        mirror.setAvatar(choice.avatar());
+                        top.setAvatar(choice.avatar());
                         session->setAvatar(choice.avatar(), choice.name());
                     }
                     if (in.started) {
@@ -214,7 +165,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     }
                     drawDeviceLabels(labels);
                 }
-                if (!target.value()->drawFrame(views, fb)) {
+                if (!target.drawFrame(views, fb)) {
                     glfwWaitEventsTimeout(0.05);  // minimised
                 } else {
                     const auto now = std::chrono::steady_clock::now();
@@ -253,21 +204,13 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                 // panel, presented): the README's window figure. The first frame sets up.
                 std::vector<double> sorted(frameMs.begin() + 1, frameMs.end());
                 std::sort(sorted.begin(), sorted.end());
-                std::printf("window: %s, %ux%u, %zu frames, median %.1f ms a frame\n", context.value()->deviceName().c_str(),
-                            target.value()->extent().width, target.value()->extent().height, sorted.size(),
+                std::printf("window: %s, %ux%u, %zu frames, median %.1f ms a frame\n", desktop.context().deviceName().c_str(),
+                            target.extent().width, target.extent().height, sorted.size(),
                             sorted[sorted.size() / 2]);
             }
-            vkDeviceWaitIdle(context.value()->device());
+            vkDeviceWaitIdle(desktop.context().device());
         }
-        target = render::Built<std::unique_ptr<render::WindowTarget>>::fail("closed");
-        top = render::Built<std::unique_ptr<render::Renderer>>::fail("closed");
-        mirror = render::Built<std::unique_ptr<render::Renderer>>::fail("closed");
-        if (context && context.value()->validation().warningsAndErrors() > 0) {
-            for (const std::string& m : context.value()->validation().messages()) std::fprintf(stderr, "%s\n", m.c_str());
-            std::fprintf(stderr, "fitted-avatars session: %d Vulkan validation warnings or errors\n",
-                         int(context.value()->validation().warningsAndErrors()));
-            status = 1;
-        }
+        if (desktop.close("fitted-avatars session") > 0) status = 1;
     }
     if (fallBack) return headless();
     return result ? status : 1;

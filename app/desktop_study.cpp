@@ -14,34 +14,19 @@
 #include <imgui.h>
 
 #include "desktop_panel.h"
+#include "desktop_window.h"
 #include "error.h"
 #include "exercise_scene.h"
 #include "questionnaire_panel.h"
 #include "skinning.h"
 #include "stage_scene.h"
 #include "text.h"
-#include "window_target.h"
 
 namespace fa {
 namespace {
 
 constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast, as the session's
 constexpr int kFramesBetween = 4;             // frames the saved scores stay before the next condition
-
-bool envIs(const char* name, const char* value) {
-    const char* v = std::getenv(name);
-    return v && std::strcmp(v, value) == 0;
-}
-
-VkExtent2D windowSize() {
-    const char* v = std::getenv("FITTED_AVATARS_WINDOW");
-    if (!v || !*v) return {1280, 720};
-    unsigned w = 0, h = 0;
-    char extra = 0;
-    if (std::sscanf(v, "%ux%u%c", &w, &h, &extra) != 2 || w < 160 || h < 120 || w > 8192 || h > 8192)
-        throw InputError(std::string("FITTED_AVATARS_WINDOW: '") + v + "' is not WxH (160x120 to 8192x8192)");
-    return {w, h};
-}
 
 bool simulatedAnswering() {
     const char* v = std::getenv("FITTED_AVATARS_STUDY_ANSWERS");
@@ -50,14 +35,6 @@ bool simulatedAnswering() {
         throw InputError(std::string("FITTED_AVATARS_STUDY_ANSWERS: '") + v + "' is not 'simulated'");
     return true;
 }
-
-struct Glfw {
-    GLFWwindow* window = nullptr;
-    ~Glfw() {
-        if (window) glfwDestroyWindow(window);
-        glfwTerminate();
-    }
-};
 
 // One condition running: its avatar's exercises, the mirror's stand, what was saved.
 struct ConditionRun {
@@ -89,40 +66,18 @@ ExercisePlan studyExercisePlan(ScalingMethod method) {
 int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& csv, const std::filesystem::path& dir,
                     const std::function<int()>& headless) {
     requireWalkin(who.profile);
-    const VkExtent2D size = windowSize();
-    const bool fast = envIs("FITTED_AVATARS_SIM_PACE", "fast");
+    const VkExtent2D size = desktopWindowSize();
+    const bool fast = environmentIs("FITTED_AVATARS_SIM_PACE", "fast");
     const bool modelledAnswers = simulatedAnswering();
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    const bool validation = v && *v && std::strcmp(v, "0") != 0;
 
     int status = 1;
     bool fallBack = false;
     {
-        Glfw glfw;
-        const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-        if (display && glfwInit() && glfwVulkanSupported()) {
-            glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-            glfw.window = glfwCreateWindow(int(size.width), int(size.height), "fitted-avatars: study", nullptr, nullptr);
-        }
-        if (!glfw.window) {
-            std::printf("fitted-avatars: no display to open a window on; running the study headless instead\n");
-            fallBack = true;
-        }
-        auto context = fallBack ? render::Built<std::unique_ptr<render::GpuContext>>::fail("no window")
-                                : render::GpuContextBuilder()
-                                      .requestValidation(validation)
-                                      .presentTo(render::windowInstanceExtensions(), render::glfwPresentSupport())
-                                      .build();
-        auto mirror = context ? render::Renderer::build(*context.value(), 16, 16)
-                              : render::Built<std::unique_ptr<render::Renderer>>::fail(context.error());
-        auto target = mirror ? render::WindowTarget::build(*context.value(), glfw.window, true)
-                             : render::Built<std::unique_ptr<render::WindowTarget>>::fail(mirror.error());
-        if (!fallBack && !target) {
-            std::printf("fitted-avatars: no Vulkan device for the window (%s); running the study headless instead\n",
-                        target.error().c_str());
-            fallBack = true;
-        }
+        DesktopWindow desktop(size, "fitted-avatars: study", 1);
+        fallBack = !desktop.openElseSay("running the study headless instead");
         if (!fallBack) {
+            render::Renderer& mirror = desktop.renderer(0);
+            render::WindowTarget& target = desktop.target();
             std::printf("fitted-avatars study: participant %s (index %d) in a desktop window, the simulated user doing "
                         "the exercises%s; the questionnaire %s\n",
                         who.id.c_str(), who.index, fast ? " (fast pace)" : "",
@@ -149,7 +104,7 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
             int answeredConditions = 0;
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
-            while (!glfwWindowShouldClose(glfw.window)) {
+            while (!glfwWindowShouldClose(desktop.window())) {
                 glfwPollEvents();
                 const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 const double clock = fast ? kFastSecondsPerFrame * double(frame) : wall;
@@ -167,7 +122,7 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                     run->exercises = std::make_unique<EmbodimentExercises>(options, calibrated, *run->avatar,
                                                                            run->avatarName, studyExercisePlan(c.method), note);
                     run->startedAt = clock;
-                    mirror.value()->setAvatar(*run->avatar);
+                    mirror.setAvatar(*run->avatar);
                     ++next;
                 }
                 EmbodimentExercises& ex = *run->exercises;
@@ -188,7 +143,7 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                 }
 
                 int w = 0, h = 0;
-                glfwGetFramebufferSize(glfw.window, &w, &h);
+                glfwGetFramebufferSize(desktop.window(), &w, &h);
                 const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
                 const float panel = std::min(0.34f * float(fb.width), 460.0f);
                 const VkRect2D main{{int32_t(panel), 0},
@@ -208,9 +163,9 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                                                       double(main.extent.width) / main.extent.height);
                 if (!ex.posed()) shot.scene.devices.clear();
                 addExerciseProps(ex, shot.scene, false);
-                const std::vector<render::WindowTarget::View> views = {{mirror.value().get(), &shot.scene, shot.camera, main}};
+                const std::vector<render::WindowTarget::View> views = {{&mirror, &shot.scene, shot.camera, main}};
 
-                target.value()->beginUi();
+                target.beginUi();
                 GuideState g;
                 g.title = formatText("Condition %d of %zu: %s", run->order, order.size(), run->condition.name().c_str());
                 g.instruction = "Your avatar now: " + run->avatarName + " (" + scalingMethodName(run->condition.method) +
@@ -247,7 +202,7 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                                     run->order, run->condition.name().c_str(), run->avatarName.c_str(),
                                     1000 * ex.meanHandError(), s.change, s.ownership, s.agency, s.soe, csv.c_str()));
                 }
-                if (!target.value()->drawFrame(views, fb)) glfwWaitEventsTimeout(0.05);  // minimised
+                if (!target.drawFrame(views, fb)) glfwWaitEventsTimeout(0.05);  // minimised
                 ++frame;
             }
             status = answeredConditions == int(order.size()) ? 0 : 1;
@@ -255,16 +210,9 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                 std::fprintf(stderr, "fitted-avatars study: the window was closed after %d of %zu conditions; the "
                                      "answers given are saved in %s\n",
                              answeredConditions, order.size(), csv.c_str());
-            vkDeviceWaitIdle(context.value()->device());
+            vkDeviceWaitIdle(desktop.context().device());
         }
-        target = render::Built<std::unique_ptr<render::WindowTarget>>::fail("closed");
-        mirror = render::Built<std::unique_ptr<render::Renderer>>::fail("closed");
-        if (context && context.value()->validation().warningsAndErrors() > 0) {
-            for (const std::string& m : context.value()->validation().messages()) std::fprintf(stderr, "%s\n", m.c_str());
-            std::fprintf(stderr, "fitted-avatars study: %d Vulkan validation warnings or errors\n",
-                         int(context.value()->validation().warningsAndErrors()));
-            status = 1;
-        }
+        if (desktop.close("fitted-avatars study") > 0) status = 1;
     }
     if (fallBack) return headless();
     return status;
