@@ -1,6 +1,6 @@
 #pragma once
 // Running the real fitted-avatars executable from a test, and a scratch folder per test: one
-// way for every command-line test. FA_EXECUTABLE is set by tests/CMakeLists.txt.
+// way for every command-line test (scratch_dir.h). FA_EXECUTABLE is set by tests/CMakeLists.txt.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -11,6 +11,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
+#include "scratch_dir.h"
 
 namespace fa::testing_support {
 
@@ -35,20 +37,5 @@ inline CommandResult runFittedAvatars(const std::string& args, const std::filesy
     };
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
 }
-
-// A fresh folder for each test, removed afterwards.
-class ScratchDirTest : public ::testing::Test {
-protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir = std::filesystem::temp_directory_path() /
-              ("fa_test_" + std::to_string(getpid()) + "_" + info->test_suite_name() + "_" + info->name());
-        std::filesystem::remove_all(dir);
-        std::filesystem::create_directories(dir);
-    }
-    void TearDown() override { std::filesystem::remove_all(dir); }
-    std::string path(const std::string& name) const { return (dir / name).string(); }
-    std::filesystem::path dir;
-};
 
 }  // namespace fa::testing_support

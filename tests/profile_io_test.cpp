@@ -2,17 +2,15 @@
 #include "profile_io.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <algorithm>
-#include <bit>
-#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "error.h"
+#include "scratch_dir.h"
 #include "test_support.h"
 
 namespace fa {
@@ -20,8 +18,6 @@ namespace {
 
 using namespace testing_support;
 using Json = nlohmann::ordered_json;
-
-bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
 
 // Every double of a profile in a fixed order, so that two profiles compare bit for bit.
 std::vector<double> allNumbers(const Profile& p) {
@@ -304,47 +300,26 @@ TEST(ProfileIo, RefusesMalformedJson) {
     }
 }
 
-class ProfileFile : public testing::Test {
-protected:
-    void SetUp() override {
-        std::string pattern = (std::filesystem::temp_directory_path() / "fa-profile-io-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-        directory_ = pattern;
-    }
-    void TearDown() override { std::filesystem::remove_all(directory_); }
-    std::filesystem::path directory_;
-};
+using ProfileFile = ScratchDirTest;
 
 TEST_F(ProfileFile, WriteThenReadGivesTheSameProfile) {
     Profile original = fullProfile();
-    writeProfile(directory_ / "user.json", original);
-    expectSameProfile(original, readProfile(directory_ / "user.json"));
+    writeProfile(dir / "user.json", original);
+    expectSameProfile(original, readProfile(dir / "user.json"));
 }
 
 TEST_F(ProfileFile, ErrorsNameThePath) {
-    std::filesystem::path path = directory_ / "user.json";
-    try {
-        readProfile(path);
-        FAIL() << "read a missing file";
-    } catch (const InputError& error) {
-        EXPECT_EQ(std::string(error.what()), "cannot read '" + path.string() + "': No such file or directory");
-    }
+    std::filesystem::path path = dir / "user.json";
+    EXPECT_EQ(inputErrorOf([&] { readProfile(path); }),
+              "cannot read '" + path.string() + "': No such file or directory");
     std::ofstream(path) << "{\"format\": \"x\"}";
-    EXPECT_THROW(
-        {
-            try {
-                readProfile(path);
-            } catch (const InputError& error) {
-                EXPECT_EQ(std::string(error.what()), path.string() + ": format: 'x' is not 'fitted-avatars profile v1'");
-                throw;
-            }
-        },
-        InputError);
+    EXPECT_EQ(inputErrorOf([&] { readProfile(path); }),
+              path.string() + ": format: 'x' is not 'fitted-avatars profile v1'");
 }
 
 TEST_F(ProfileFile, WritingIntoAMissingDirectoryThrows) {
-    EXPECT_THROW(writeProfile(directory_ / "no" / "user.json", minimalProfile()), InputError);
-    EXPECT_TRUE(std::filesystem::is_empty(directory_));
+    EXPECT_THROW(writeProfile(dir / "no" / "user.json", minimalProfile()), InputError);
+    EXPECT_TRUE(std::filesystem::is_empty(dir));
 }
 
 }  // namespace

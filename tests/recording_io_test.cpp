@@ -2,12 +2,9 @@
 #include "recording_io.h"
 
 #include <gtest/gtest.h>
-#include <stdlib.h>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -15,11 +12,13 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "scratch_dir.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
-bool sameBits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+using namespace testing_support;
 
 void expectSameBits(double expected, double actual, const std::string& what) {
     EXPECT_TRUE(sameBits(expected, actual)) << what << ": expected " << expected << " got " << actual;
@@ -279,27 +278,18 @@ class BrokenRecording : public testing::TestWithParam<BrokenCase> {};
 
 TEST_P(BrokenRecording, IsRefusedNamingTheLineAndTheFault) {
     const BrokenCase& broken = GetParam();
-    try {
-        parseRecording(broken.text, "test.csv");
-        FAIL() << "accepted";
-    } catch (const InputError& error) {
-        std::string message = error.what();
-        std::string prefix = "test.csv: line " + std::to_string(broken.line) + ": ";
-        EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
-        EXPECT_NE(message.find(broken.fault), std::string::npos) << message;
-    }
+    const std::string message = inputErrorOf([&] { parseRecording(broken.text, "test.csv"); });
+    const std::string prefix = "test.csv: line " + std::to_string(broken.line) + ": ";
+    EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
+    EXPECT_NE(message.find(broken.fault), std::string::npos) << message;
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryRule, BrokenRecording, testing::ValuesIn(brokenCases()),
                          [](const testing::TestParamInfo<BrokenCase>& info) { return info.param.name; });
 
 TEST(ParseRecording, MessageHasTheDocumentedForm) {
-    try {
-        parseRecording(withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"), "rec.csv");
-        FAIL() << "accepted";
-    } catch (const InputError& error) {
-        EXPECT_STREQ(error.what(), "rec.csv: line 8: kind 'trackr' is not hmd, controller or tracker");
-    }
+    EXPECT_EQ(inputErrorOf([] { parseRecording(withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"), "rec.csv"); }),
+              "rec.csv: line 8: kind 'trackr' is not hmd, controller or tracker");
 }
 
 // Doubles that a printf-style writer would not bring back bit for bit.
@@ -393,25 +383,16 @@ TEST(FormatRecording, RewritesTheLastWalkinSpotEventFromTheStruct) {
     EXPECT_EQ(parseRecording(text, "t.csv").walkinSpot.z, 5.0);
 }
 
-// A fresh directory under the system's temporary directory, removed afterwards.
-class TemporaryDirectory : public testing::Test {
+// A scratch folder, and the names in it.
+class TemporaryDirectory : public ScratchDirTest {
 protected:
-    void SetUp() override {
-        std::string pattern = (std::filesystem::temp_directory_path() / "fa-recording-io-XXXXXX").string();
-        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
-        directory_ = pattern;
-    }
-    void TearDown() override { std::filesystem::remove_all(directory_); }
-
     std::vector<std::string> entries() const {
         std::vector<std::string> names;
-        for (const auto& entry : std::filesystem::directory_iterator(directory_))
+        for (const auto& entry : std::filesystem::directory_iterator(dir))
             names.push_back(entry.path().filename().string());
         std::sort(names.begin(), names.end());
         return names;
     }
-
-    std::filesystem::path directory_;
 };
 
 std::string contentsOf(const std::filesystem::path& path) {
@@ -422,18 +403,14 @@ std::string contentsOf(const std::filesystem::path& path) {
 using AtomicFile = TemporaryDirectory;
 
 TEST_F(AtomicFile, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
-    std::filesystem::path target = directory_ / "missing" / "x.csv";
-    try {
-        writeFileAtomically(target, "data");
-        FAIL() << "wrote into a missing directory";
-    } catch (const InputError& error) {
-        EXPECT_EQ(std::string(error.what()), "cannot write '" + target.string() + "': No such file or directory");
-    }
+    std::filesystem::path target = dir / "missing" / "x.csv";
+    EXPECT_EQ(inputErrorOf([&] { writeFileAtomically(target, "data"); }),
+              "cannot write '" + target.string() + "': No such file or directory");
     EXPECT_TRUE(entries().empty());
 }
 
 TEST_F(AtomicFile, OverwritingReplacesTheContentAndLeavesNoTemporaryFile) {
-    std::filesystem::path target = directory_ / "x.csv";
+    std::filesystem::path target = dir / "x.csv";
     writeFileAtomically(target, "a much longer first version\n");
     writeFileAtomically(target, "second\n");
     EXPECT_EQ(contentsOf(target), "second\n");
@@ -442,45 +419,37 @@ TEST_F(AtomicFile, OverwritingReplacesTheContentAndLeavesNoTemporaryFile) {
 
 TEST_F(AtomicFile, AFailedRenameRemovesTheTemporaryFile) {
     // The temporary file is written, but a directory cannot be replaced by a file.
-    std::filesystem::create_directory(directory_ / "taken");
-    std::ofstream(directory_ / "taken" / "inside") << "keep";
-    EXPECT_THROW(writeFileAtomically(directory_ / "taken", "data"), InputError);
+    std::filesystem::create_directory(dir / "taken");
+    std::ofstream(dir / "taken" / "inside") << "keep";
+    EXPECT_THROW(writeFileAtomically(dir / "taken", "data"), InputError);
     EXPECT_EQ(entries(), std::vector<std::string>{"taken"});
-    EXPECT_EQ(contentsOf(directory_ / "taken" / "inside"), "keep");
+    EXPECT_EQ(contentsOf(dir / "taken" / "inside"), "keep");
 }
 
 TEST_F(AtomicFile, ReadingAMissingFileNamesIt) {
-    std::filesystem::path path = directory_ / "nope.csv";
-    try {
-        readRecording(path);
-        FAIL() << "read a missing file";
-    } catch (const InputError& error) {
-        EXPECT_EQ(std::string(error.what()), "cannot read '" + path.string() + "': No such file or directory");
-    }
+    std::filesystem::path path = dir / "nope.csv";
+    EXPECT_EQ(inputErrorOf([&] { readRecording(path); }),
+              "cannot read '" + path.string() + "': No such file or directory");
 }
 
 using RecordingFile = TemporaryDirectory;
 
 TEST_F(RecordingFile, WriteThenReadGivesTheSameRecording) {
     Recording original = awkwardRecording();
-    writeRecording(directory_ / "r.csv", original);
-    expectSameRecording(original, readRecording(directory_ / "r.csv"));
+    writeRecording(dir / "r.csv", original);
+    expectSameRecording(original, readRecording(dir / "r.csv"));
 }
 
 TEST_F(RecordingFile, ErrorsNameThePath) {
-    std::filesystem::path path = directory_ / "bad.csv";
+    std::filesystem::path path = dir / "bad.csv";
     writeFileAtomically(path, withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"));
-    try {
-        readRecording(path);
-        FAIL() << "accepted";
-    } catch (const InputError& error) {
-        EXPECT_EQ(std::string(error.what()).rfind(path.string() + ": line 8: kind", 0), 0u) << error.what();
-    }
+    const std::string message = inputErrorOf([&] { readRecording(path); });
+    EXPECT_EQ(message.rfind(path.string() + ": line 8: kind", 0), 0u) << message;
 }
 
 TEST_F(RecordingFile, StreamingWriterMatchesFormatRecording) {
     Recording original = awkwardRecording();
-    std::filesystem::path path = directory_ / "live.csv";
+    std::filesystem::path path = dir / "live.csv";
     RecordingWriter writer(path, original.metadata, original.wristOffset);
     const std::string expected = formatRecording(original);
     size_t next = 0;
@@ -503,14 +472,14 @@ TEST_F(RecordingFile, StreamingWriterMatchesFormatRecording) {
 
 TEST_F(RecordingFile, StreamingWriterRefusesFramesOutOfOrderAndAnOldPartialFile) {
     Recording original = awkwardRecording();
-    std::filesystem::path path = directory_ / "live.csv";
+    std::filesystem::path path = dir / "live.csv";
     {
         RecordingWriter writer(path, {}, Vec3(0.0));
         writer.writeFrame(original.frames[1], original.devices);
         EXPECT_THROW(writer.writeFrame(original.frames[1], original.devices), std::invalid_argument);
         EXPECT_THROW(writer.writeEvent(RecordingEvent{0.0, "late", ""}), std::invalid_argument);
     }  // no close(): as after a crash, the .partial file stays
-    EXPECT_TRUE(std::filesystem::exists(directory_ / "live.csv.partial"));
+    EXPECT_TRUE(std::filesystem::exists(dir / "live.csv.partial"));
     EXPECT_THROW({ RecordingWriter again(path, {}, Vec3(0.0)); }, InputError);
 }
 

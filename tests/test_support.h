@@ -1,8 +1,10 @@
-// What the tests share: one deterministic random number generator and one way to capture an
-// InputError's message, so that every test draws the same streams the same way and reads a
-// refusal the same way, instead of each file keeping its own copy.
+// What the tests share: one deterministic random number generator, one way to capture an
+// InputError's message and one bit-for-bit comparison of doubles, so that every test draws the
+// same streams the same way and reads a refusal the same way, instead of each file keeping its
+// own copy.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -52,6 +54,12 @@ std::string inputErrorOf(F&& f) {
         return e.what();
     }
     return "(no InputError was thrown)";
+}
+
+// Whether a and b are the same double to the bit (-0 is not 0, a NaN is itself): what a
+// round trip through a file must keep.
+inline bool sameBits(double a, double b) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
 }  // namespace fa::testing_support
