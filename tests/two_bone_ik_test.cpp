@@ -41,6 +41,12 @@ struct Frame {
         return rotation * v;
     }
     Vec3 point(const Vec3& p) const { return offset + scale * direction(p); }
+    // point() undone: mirror(conj(rotation) * (p - offset) / scale).
+    Vec3 untransformed(const Vec3& p) const {
+        Vec3 v = glm::conjugate(rotation) * (p - offset) / scale;
+        if (mirror) v.x = -v.x;
+        return v;
+    }
 };
 
 // A chain and its goal in the untransformed frame, metres.
@@ -127,6 +133,20 @@ double poleSideOf(const Solved& s, const Vec3& axis) {
 // pole's perpendicular normal.
 double poleSide(const Solved& s) { return poleSideOf(s, glm::normalize(s.job.target - s.job.root)); }
 
+// Step `i` of a sweep whose every solve starts from the last: solves `c` in `f`, checks that
+// the middle moved less than `maxStep` (metres before scaling) from `previousMiddle`, and feeds
+// the result back into `c`, in the untransformed frame the chain is described in.
+Solved sweepStep(Chain& c, const Frame& f, int i, double maxStep, Vec3& previousMiddle) {
+    const Solved s = solve(c, f, /*equivariant=*/i == 0);
+    if (i > 0) {
+        EXPECT_LT(glm::length(s.middle - previousMiddle), maxStep * f.scale) << "metres";
+    }
+    previousMiddle = s.middle;
+    c.middle = f.untransformed(s.middle);
+    c.end = f.untransformed(s.end);
+    return s;
+}
+
 class TwoBoneIk : public ::testing::TestWithParam<Frame> {
 protected:
     void SetUp() override { cpu::use(GetParam().path); }
@@ -187,20 +207,9 @@ TEST_P(TwoBoneIk, RadialSweepThroughFullExtensionIsContinuous) {
     for (int i = 0; i <= 700; ++i) {
         SCOPED_TRACE("step " + std::to_string(i));
         c.target = c.root + (0.06 + 0.001 * i) * dir;
-        const Solved s = solve(c, f, /*equivariant=*/i == 0);
+        const Solved s = sweepStep(c, f, i, 0.03, previousMiddle);
         EXPECT_EQ(s.job.reached, 0.06 + 0.001 * i <= 0.55 + 1e-4);
         EXPECT_GT(poleSide(s), -1e-9 * f.scale);
-        if (i > 0) {
-            EXPECT_LT(glm::length(s.middle - previousMiddle), 0.03 * f.scale) << "metres";
-        }
-        previousMiddle = s.middle;
-        const auto back = [&](const Vec3& p) {
-            Vec3 v = glm::conjugate(f.rotation) * (p - f.offset) / f.scale;
-            if (f.mirror) v.x = -v.x;
-            return v;
-        };
-        c.middle = back(s.middle);
-        c.end = back(s.end);
     }
 }
 
@@ -343,23 +352,10 @@ TEST_P(TwoBoneIk, SweepNeverSnapsAcrossThePolePlane) {
         SCOPED_TRACE("step " + std::to_string(i));
         const double angle = (-30.0 + 300.0 * i / 999.0) * kRadians;
         c.target = Vec3(0.1, -0.42 * std::sin(angle + kPi / 2), 0.42 * std::cos(angle + kPi / 2));
-        const Solved s = solve(c, f, /*equivariant=*/i == 0);
+        // Target steps are ~2.2 mm; the middle moving more than 2 cm in one step is a snap.
+        const Solved s = sweepStep(c, f, i, 0.02, previousMiddle);
         EXPECT_TRUE(s.job.reached);
         EXPECT_GT(poleSide(s), 0.0);
-        // Target steps are ~2.2 mm; the middle moving more than 2 cm in one step is a snap.
-        if (i > 0) {
-            EXPECT_LT(glm::length(s.middle - previousMiddle), 0.02 * f.scale);
-        }
-        previousMiddle = s.middle;
-        // Feed the result back, in the untransformed frame the chain is described in: undo f,
-        // mirror(conj(rotation) * (p - offset) / scale).
-        const auto back = [&](const Vec3& p) {
-            Vec3 v = glm::conjugate(f.rotation) * (p - f.offset) / f.scale;
-            if (f.mirror) v.x = -v.x;
-            return v;
-        };
-        c.middle = back(s.middle);
-        c.end = back(s.end);
     }
 }
 
