@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "calibration_flow.h"
+#include "calibration_goals.h"
 #include "calibration_truth.h"
 #include "error.h"
 #include "recording_playback.h"
@@ -14,23 +15,11 @@
 namespace fa {
 namespace {
 
-// The worst-case goals (README, "Accuracy"): shoulder centres within 2 cm, arms and
-// neck within 1.5 cm, eye height within 3 mm.
-constexpr double kShoulderTolerance = 0.02;
-constexpr double kArmTolerance = 0.015;
-constexpr double kNeckTolerance = 0.015;
-constexpr double kEyeTolerance = 0.003;
+using namespace testing_support;
 
 void expectCalibrated(const Simulation& sim, const std::string& name, StoppingRule rule = StoppingRule::Fitted) {
     const Profile p = calibrateRecording(sim.recording, {rule});
-    const CalibrationErrors e = compareWithTruth(p, sim.calibration);
-    EXPECT_TRUE(e.rolesRight) << name;
-    for (int side = 0; side < 2; ++side) {
-        EXPECT_LT(e.shoulderCentre[side], kShoulderTolerance) << name << " side " << side;
-        EXPECT_LT(std::abs(e.armLength[side]), kArmTolerance) << name << " side " << side;
-    }
-    EXPECT_LT(e.neckCentre, kNeckTolerance) << name;
-    EXPECT_LT(std::abs(e.eyeHeight), kEyeTolerance) << name;
+    expectWithinGoals(compareWithTruth(p, sim.calibration), name, HipGoal::Unchecked);
     EXPECT_TRUE(p.walkin.has_value()) << name;
 }
 

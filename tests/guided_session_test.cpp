@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "calibration_goals.h"
 #include "calibration_truth.h"
 #include "error.h"
 #include "guided_session.h"
@@ -12,24 +13,10 @@
 namespace fa {
 namespace {
 
-// The worst-case goals, as calibration_flow_test checks them on the fixed script.
-constexpr double kShoulderTolerance = 0.02;
-constexpr double kArmTolerance = 0.015;
-constexpr double kNeckTolerance = 0.015;
-constexpr double kEyeTolerance = 0.003;
-constexpr double kHipTolerance = 0.01;
+using namespace testing_support;
 
 void expectWithinGoals(const Profile& p, const CalibrationTruth& truth, const std::string& name) {
-    const CalibrationErrors e = compareWithTruth(p, truth);
-    EXPECT_TRUE(e.rolesRight) << name;
-    for (int side = 0; side < 2; ++side) {
-        EXPECT_LT(e.shoulderCentre[side], kShoulderTolerance) << name << " side " << side;
-        EXPECT_LT(std::abs(e.armLength[side]), kArmTolerance) << name << " side " << side;
-        ASSERT_TRUE(e.hipCentre[side]) << name;
-        EXPECT_LT(*e.hipCentre[side], kHipTolerance) << name << " side " << side;
-    }
-    EXPECT_LT(e.neckCentre, kNeckTolerance) << name;
-    EXPECT_LT(std::abs(e.eyeHeight), kEyeTolerance) << name;
+    testing_support::expectWithinGoals(compareWithTruth(p, truth), name, HipGoal::Checked);
 }
 
 double promptTime(const GuidedSessionResult& r, SessionPrompt p) {
