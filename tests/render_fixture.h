@@ -1,4 +1,4 @@
-// What the renderer's newer test files share (render_capture_test, render_props_test,
+// What the renderer's test files share (render_test, render_capture_test, render_props_test,
 // render_texture_test, render_bad_input_test): one Vulkan context with the validation layer on
 // and one renderer per suite, every test failing on any warning or error the layer reports, a
 // front view with its pixels' rays, and comparisons of two pictures pixel by pixel.

@@ -8,6 +8,7 @@
 #include <cstring>
 
 #include "avatar_source.h"
+#include "render_fixture.h"
 #include "renderer.h"
 #include "skinning.h"
 #include "stage_scene.h"
@@ -16,9 +17,8 @@
 namespace fa::render {
 namespace {
 
+using namespace gpu_test;
 using testing_support::kRadians;
-
-constexpr uint32_t kW = 400, kH = 300;
 
 // An avatar standing at the origin facing -Z in its rest T-pose, one arm optionally raised
 // straight up (its upper arm's subtree turned about the shoulder), and devices where a user's
@@ -60,43 +60,21 @@ Posed posed(const Avatar& avatar, std::optional<HumanBone> raisedUpperArm = std:
     return p;
 }
 
-int difference(const RgbaImage& a, const RgbaImage& b, int x, int y) {
-    int d = 0;
-    for (int c = 0; c < 3; ++c) d += std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c]));
-    return d;
-}
-
-bool inside(const glm::dvec3& px) {
-    return px.z >= 0 && px.z <= 1 && px.x >= 0 && px.y >= 0 && px.x < kW && px.y < kH;
-}
-
-class Render : public ::testing::Test {
+// The suite's context and renderer (render_fixture.h), with the SA avatar set.
+class Render : public GpuSuite {
 protected:
     static void SetUpTestSuite() {
-        auto c = GpuContextBuilder().requestValidation(true).build();
-        ASSERT_TRUE(c) << c.error();
-        context_ = std::move(c.value()).release();
-        auto r = Renderer::build(*context_, kW, kH);
-        ASSERT_TRUE(r) << r.error();
-        renderer_ = std::move(r.value()).release();
+        GpuSuite::SetUpTestSuite();
+        ASSERT_NE(renderer_, nullptr);
         // Vulkan requires 4 samples of every framebuffer format: pictures are always antialiased.
         ASSERT_EQ(context_->pictureSamples(), VK_SAMPLE_COUNT_4_BIT);
         avatar_ = new Avatar(resolveAvatar("SA_male"));
         renderer_->setAvatar(*avatar_);
     }
     static void TearDownTestSuite() {
-        delete renderer_;
+        GpuSuite::TearDownTestSuite();  // the renderer first: it draws the avatar
         delete avatar_;
-        delete context_;
-        renderer_ = nullptr;
         avatar_ = nullptr;
-        context_ = nullptr;
-    }
-    void TearDown() override {
-        ASSERT_NE(context_, nullptr);
-        const ValidationLog& log = context_->validation();
-        EXPECT_EQ(log.warningsAndErrors(), 0);
-        for (const std::string& m : log.messages()) ADD_FAILURE() << m;
     }
     // Every skinned vertex of the avatar through a palette, stage space.
     static std::vector<Vec3> skinnedVertices(const Posed& p) {
@@ -112,7 +90,7 @@ protected:
                                          int reach, size_t& out_differing) {
         std::vector<bool> near(size_t(kW) * kH, false);
         for (const glm::dvec3& px : points) {
-            if (!inside(px)) continue;
+            if (!onPicture(px)) continue;
             for (int dy = -reach; dy <= reach; ++dy)
                 for (int dx = -reach; dx <= reach; ++dx) {
                     const int x = int(px.x) + dx, y = int(px.y) + dy;
@@ -123,19 +101,15 @@ protected:
         size_t stray = 0;
         for (int y = 0; y < int(kH); ++y)
             for (int x = 0; x < int(kW); ++x)
-                if (difference(a, b, x, y) > 6) {
+                if (difference(a, b, x, y) > kDiffers) {
                     ++out_differing;
                     if (!near[size_t(y) * kW + x]) ++stray;
                 }
         EXPECT_EQ(stray, 0u) << "of " << out_differing << " differing pixels";
     }
 
-    static GpuContext* context_;
-    static Renderer* renderer_;
     static Avatar* avatar_;
 };
-GpuContext* Render::context_ = nullptr;
-Renderer* Render::renderer_ = nullptr;
 Avatar* Render::avatar_ = nullptr;
 
 const HumanBone kBodyJoints[] = {
@@ -154,7 +128,7 @@ TEST_F(Render, TheSilhouetteCoversEveryProjectedJointAndNothingElse) {
     const RgbaImage without = renderer_->render(scene, camera);
     for (HumanBone b : kBodyJoints) {
         const glm::dvec3 px = projectToPixel(camera, Vec3(p.world[avatar_->skeleton.bone[index(b)]][3]), kW, kH);
-        ASSERT_TRUE(inside(px)) << humanBoneName(b);
+        ASSERT_TRUE(onPicture(px)) << humanBoneName(b);
         EXPECT_GT(difference(with, without, int(px.x), int(px.y)), 30) << humanBoneName(b) << " at " << px.x << ","
                                                                          << px.y;
     }
@@ -166,13 +140,13 @@ TEST_F(Render, TheSilhouetteCoversEveryProjectedJointAndNothingElse) {
     // And every vertex not hidden lands on the silhouette (or within a pixel of its edge).
     size_t covered = 0, total = 0;
     for (const glm::dvec3& px : mesh) {
-        if (!inside(px)) continue;
+        if (!onPicture(px)) continue;
         ++total;
         bool hit = false;
         for (int dy = -1; dy <= 1 && !hit; ++dy)
             for (int dx = -1; dx <= 1 && !hit; ++dx) {
                 const int x = std::clamp(int(px.x) + dx, 0, int(kW) - 1), y = std::clamp(int(px.y) + dy, 0, int(kH) - 1);
-                hit = difference(with, without, x, y) > 6;
+                hit = difference(with, without, x, y) > kDiffers;
             }
         covered += hit;
     }
@@ -196,7 +170,7 @@ TEST_F(Render, RaisingTheLeftArmRaisesTheArmOnTheLeftOfTheMirror) {
         int top = kH;
         for (int y = 0; y < int(kH); ++y)
             for (int x = 0; x < int(kW); ++x)
-                if (difference(restPicture, raisedPicture, x, y) > 6) {
+                if (difference(restPicture, raisedPicture, x, y) > kDiffers) {
                     sumX += x;
                     ++n;
                     top = std::min(top, y);
@@ -215,7 +189,7 @@ TEST_F(Render, RaisingTheLeftArmRaisesTheArmOnTheLeftOfTheMirror) {
         };
         const HumanBone hand = left ? HumanBone::LeftHand : HumanBone::RightHand;
         const glm::dvec3 handImage = image(raised, hand), shoulderImage = image(rest, arm);
-        ASSERT_TRUE(inside(handImage));
+        ASSERT_TRUE(onPicture(handImage));
         EXPECT_EQ(handImage.x < kW / 2.0, left);
         EXPECT_LT(handImage.y, shoulderImage.y);
         EXPECT_LE(top, handImage.y);
@@ -287,7 +261,7 @@ TEST_F(Render, TheMirrorShowsWhatACameraBehindTheGlassSeesTurnedLeftForRight) {
             }
             const bool ok = d <= 12;
             close += ok;
-            if (difference(seen, seenWithoutAvatar, fx, y) > 6) {
+            if (difference(seen, seenWithoutAvatar, fx, y) > kDiffers) {
                 ++avatarPixels;
                 avatarClose += ok;
             }
@@ -330,7 +304,7 @@ TEST_F(Render, TheTopViewShowsTheAvatarAndTrackersAtTheirFloorPositions) {
     for (int part = 0; part < kBodyPartCount; ++part) {
         const Vec3 d = moved.devices[part].position;
         const glm::dvec3 px = projectToPixel(shot.camera, Vec3(d.x, 0, d.z), kW, kH);
-        ASSERT_TRUE(inside(px)) << bodyPartName(BodyPart(part));
+        ASSERT_TRUE(onPicture(px)) << bodyPartName(BodyPart(part));
         EXPECT_EQ(nearestRole(all.at(int(px.x), int(px.y))), part) << bodyPartName(BodyPart(part));
     }
     // The avatar: its shoulders, elbows and hands from above, against the empty floor.
@@ -343,7 +317,7 @@ TEST_F(Render, TheTopViewShowsTheAvatarAndTrackersAtTheirFloorPositions) {
                         HumanBone::RightLowerArm, HumanBone::LeftHand, HumanBone::RightHand, HumanBone::Head}) {
         const Vec3 j(moved.world[s.bone[index(b)]][3]);
         const glm::dvec3 px = projectToPixel(shot.camera, Vec3(j.x, 0, j.z), kW, kH);
-        ASSERT_TRUE(inside(px));
+        ASSERT_TRUE(onPicture(px));
         EXPECT_GT(difference(avatarOnly, floor, int(px.x), int(px.y)), 30) << humanBoneName(b);
     }
     // The user faces up the picture: the left hand on the left, the right on the right.
