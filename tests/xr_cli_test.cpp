@@ -21,25 +21,22 @@ namespace {
 namespace fs = std::filesystem;
 using namespace testing_support;
 
-// The lines of `text` that begin with `prefix`: the runtime, the layer and the loader write
-// lines of their own to stderr beside ours.
-std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
-    std::istringstream in(text);
-    std::vector<std::string> found;
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind(prefix, 0) == 0) found.push_back(line);
-    return found;
-}
-
 class XrCli : public ScratchDirTest {
 protected:
     CommandResult run(const std::string& args, const std::string& tag) { return runFittedAvatars(args, dir, tag); }
-    // No line of the validation layer's log, and no warning or error through the messenger.
+    // `session --xr --headless --out live` on the simulator runtime playing `recording` (its
+    // built-in user when empty), the environment variable `name` (if any) set to `value` for
+    // this run only.
+    CommandResult headlessSession(const std::string& recording, const char* name = nullptr,
+                                  const std::string& value = "") {
+        useSimulatorRuntime(dir / "validation.txt", recording);
+        if (name) setenv(name, value.c_str(), 1);
+        const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+        if (name) unsetenv(name);
+        return s;
+    }
     void expectNoValidationMessages(const CommandResult& r) {
-        EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
-        for (const std::string* text : {&r.out, &r.err})
-            for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"})
-                EXPECT_TRUE(linesStartingWith(*text, prefix).empty()) << *text;
+        expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
     }
 };
 
@@ -74,8 +71,7 @@ void expectSameMeasurements(const Profile& a, const Profile& b, double tolerance
 // calibrates to the session's profile.
 TEST_F(XrCli, LiveCalibrationMatchesCalibrateOnTheSameRecording) {
     ASSERT_EQ(run("simulate calibration --seed 4 --out " + path("rec.csv"), "simulate").status, 0);
-    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    const CommandResult s = headlessSession(path("rec.csv"));
     ASSERT_EQ(s.status, 0) << s.err;
     for (const char* step : {"step 1, T-pose identification", "step 2a, arm circles", "step 2b, head rotations",
                              "step 2c, leg swings", "step 3, skeleton adjustment", "step 4, walk-in"})
@@ -100,10 +96,7 @@ TEST_F(XrCli, LiveCalibrationMatchesCalibrateOnTheSameRecording) {
 // devices apart by geometry and the body comes out the same.
 TEST_F(XrCli, WrongRolesFromTheRuntimeDoNotMatter) {
     ASSERT_EQ(run("simulate calibration --seed 6 --out " + path("rec.csv"), "simulate").status, 0);
-    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
-    setenv("FITTED_AVATARS_SIM_ROLES", "order", 1);
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-    unsetenv("FITTED_AVATARS_SIM_ROLES");
+    const CommandResult s = headlessSession(path("rec.csv"), "FITTED_AVATARS_SIM_ROLES", "order");
     ASSERT_EQ(s.status, 0) << s.err;
     expectNoValidationMessages(s);
     ASSERT_EQ(run("calibrate " + path("rec.csv") + " --out " + path("offline.json"), "calibrate").status, 0);
@@ -126,8 +119,7 @@ TEST_F(XrCli, TheRuntimeEndingTheSessionEndsItCleanly) {
     rec.frames.resize(rec.frames.size() / 3);  // into the head rotations or so
     rec.events.clear();
     writeRecording(path("short.csv"), rec);
-    useSimulatorRuntime(dir / "validation.txt", path("short.csv"));
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    const CommandResult s = headlessSession(path("short.csv"));
     EXPECT_EQ(s.status, 1) << s.err;
     const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
     ASSERT_EQ(ours.size(), 1u) << s.err;
@@ -155,8 +147,7 @@ TEST_F(XrCli, ADeviceDroppingOutDoesNotBreakTheSession) {
                                            [&](const DeviceSample& s) { return s.device == lost; }),
                             f.samples.end());
     writeRecording(path("dropout.csv"), rec);
-    useSimulatorRuntime(dir / "validation.txt", path("dropout.csv"));
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    const CommandResult s = headlessSession(path("dropout.csv"));
     EXPECT_EQ(s.status, 0) << s.err;
     expectNoValidationMessages(s);
     EXPECT_TRUE(fs::exists(path("live/profile.json")));
@@ -176,10 +167,8 @@ TEST_F(XrCli, ADropoutMidStepPausesNamesTheRoleAndResumes) {
     const Recording rec = readRecording(path("rec.csv"));
     // One second into the arm circles, on the runtime's clock (from the first frame).
     const double start = tpose - rec.frames.front().time + 1.0;
-    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
-    setenv("FITTED_AVATARS_SIM_DROPOUT", ("right_hand:" + std::to_string(start) + ":1.5").c_str(), 1);
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    const CommandResult s =
+        headlessSession(path("rec.csv"), "FITTED_AVATARS_SIM_DROPOUT", "right_hand:" + std::to_string(start) + ":1.5");
     ASSERT_EQ(s.status, 0) << s.err;
     expectNoValidationMessages(s);
 
@@ -230,11 +219,9 @@ TEST_F(XrCli, RolesHandedToOtherDevicesMidSessionKeepTheBody) {
     // On the runtime's clock (from the first frame): 2 s into the circles, 5 s into the head's.
     const double hands = timeline.armCirclesStart + 2.0 - rec.frames.front().time;
     const double trackers = timeline.headStart + 5.0 - rec.frames.front().time;
-    useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
-    setenv("FITTED_AVATARS_SIM_SWAP",
-           ("left_hand:right_hand:" + std::to_string(hands) + ",root:left_foot:" + std::to_string(trackers)).c_str(), 1);
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-    unsetenv("FITTED_AVATARS_SIM_SWAP");
+    const CommandResult s = headlessSession(
+        path("rec.csv"), "FITTED_AVATARS_SIM_SWAP",
+        "left_hand:right_hand:" + std::to_string(hands) + ",root:left_foot:" + std::to_string(trackers));
     ASSERT_EQ(s.status, 0) << s.err;
     expectNoValidationMessages(s);
     const size_t first = s.out.find("the runtime gave roles to other devices");
@@ -252,18 +239,13 @@ TEST_F(XrCli, RolesHandedToOtherDevicesMidSessionKeepTheBody) {
 }
 
 TEST_F(XrCli, ABadRoleSwapListIsRefusedNamingIt) {
-    useSimulatorRuntime(dir / "validation.txt");
-    setenv("FITTED_AVATARS_SIM_SWAP", "left_hand:root:3", 1);
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-    unsetenv("FITTED_AVATARS_SIM_SWAP");
+    const CommandResult s = headlessSession("", "FITTED_AVATARS_SIM_SWAP", "left_hand:root:3");
     EXPECT_NE(s.status, 0);
     EXPECT_NE((s.out + s.err).find("FITTED_AVATARS_SIM_SWAP: 'left_hand:root:3'"), std::string::npos) << s.out << s.err;
 }
 
 TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {
-    useSimulatorRuntime(dir / "validation.txt");
-    setenv("XR_RUNTIME_JSON", path("nowhere/runtime.json").c_str(), 1);
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
+    const CommandResult s = headlessSession("", "XR_RUNTIME_JSON", path("nowhere/runtime.json"));
     EXPECT_EQ(s.status, 1);
     // One line of ours; the loader adds lines of its own ("Error [GENERAL | ...] : failed to
     // open ...") before it, which are its to print.
@@ -277,10 +259,7 @@ TEST_F(XrCli, NoRuntimeIsOneClearLineAndExitOne) {
 
 // A runtime without XR_HTCX_vive_tracker_interaction: said in one line, pointing at the README.
 TEST_F(XrCli, ARuntimeWithoutTrackersIsSaidSo) {
-    useSimulatorRuntime(dir / "validation.txt");
-    setenv("FITTED_AVATARS_SIM_TRACKERS", "none", 1);
-    const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-    unsetenv("FITTED_AVATARS_SIM_TRACKERS");
+    const CommandResult s = headlessSession("", "FITTED_AVATARS_SIM_TRACKERS", "none");
     EXPECT_EQ(s.status, 1);
     const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
     ASSERT_EQ(ours.size(), 1u) << s.err;

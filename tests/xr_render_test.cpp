@@ -64,14 +64,6 @@ Picture load(const fs::path& file) {
 // wood are warm; only the right foot's tracker is blue, and it is far from the torso.
 bool shirt(const unsigned char* p) { return p[2] > p[0] + 45 && p[2] > p[1] + 20; }
 
-std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
-    std::istringstream in(text);
-    std::vector<std::string> found;
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind(prefix, 0) == 0) found.push_back(line);
-    return found;
-}
-
 class XrRender : public ScratchDirTest {
 protected:
     CommandResult session(const std::string& recording, const std::string& tag) {
@@ -87,10 +79,7 @@ protected:
         return r;
     }
     void expectNoValidationMessages(const CommandResult& r) {
-        EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
-        for (const std::string* text : {&r.out, &r.err})
-            for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"})
-                EXPECT_TRUE(linesStartingWith(*text, prefix).empty()) << *text;
+        expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
         EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
     }
     // The playback frames whose eye images the runtime wrote, in order; each has both eyes.

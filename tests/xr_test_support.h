@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "recording.h"
 
@@ -35,6 +36,26 @@ inline std::string validationMessages(const std::filesystem::path& validationLog
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+// The lines of `text` that begin with `prefix`: the runtime, the layer and the loader write
+// lines of their own to stderr beside ours.
+inline std::vector<std::string> linesStartingWith(const std::string& text, const std::string& prefix) {
+    std::istringstream in(text);
+    std::vector<std::string> found;
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) found.push_back(line);
+    return found;
+}
+
+// No line in the validation layer's log, and no warning or error the loader printed on a
+// program's stdout (`out`) or stderr (`err`).
+inline void expectNoXrValidationMessages(const std::filesystem::path& validationLog, const std::string& out,
+                                         const std::string& err) {
+    EXPECT_EQ(validationMessages(validationLog), "");
+    for (const std::string* text : {&out, &err})
+        for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"})
+            EXPECT_TRUE(linesStartingWith(*text, prefix).empty()) << *text;
 }
 
 // Six devices standing still as a person would in front of the HMD (which faces -Z), in a
