@@ -16,14 +16,13 @@
 
 #include "command_support.h"
 #include "recording_io.h"
+#include "xr_raw_api.h"
 #include "xr_test_support.h"
 
 namespace fa {
 namespace {
 
 using namespace testing_support;
-
-#define XR_OK(call) ASSERT_EQ((call), XR_SUCCESS) << #call
 
 class XrRuntime : public ScratchDirTest {
 protected:
@@ -60,15 +59,19 @@ protected:
         EXPECT_EQ(xrStringToPath(instance, text, &p), XR_SUCCESS) << text;
         return p;
     }
-    void createSession() {
-        XrSessionCreateInfo info{XR_TYPE_SESSION_CREATE_INFO};
-        info.systemId = system;
-        XR_OK(xrCreateSession(instance, &info, &session));
-        XrReferenceSpaceCreateInfo stageInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-        stageInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
-        stageInfo.poseInReferenceSpace.orientation.w = 1;
-        XR_OK(xrCreateReferenceSpace(session, &stageInfo, &stage));
+    // The primary stereo configuration's views, asked for the two-call way: the count, then the views.
+    std::vector<XrViewConfigurationView> stereoViews() {
+        uint32_t n = 0;
+        EXPECT_EQ(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &n,
+                                                    nullptr),
+                  XR_SUCCESS);
+        std::vector<XrViewConfigurationView> views(n, {XR_TYPE_VIEW_CONFIGURATION_VIEW});
+        EXPECT_EQ(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, n, &n,
+                                                    views.data()),
+                  XR_SUCCESS);
+        return views;
     }
+    void createSession() { XR_OK(createSessionWithStage(instance, system, nullptr, session, stage)); }
     // Every queued event; session states in `states`, other events counted by type.
     void poll() {
         for (;;) {
@@ -144,13 +147,8 @@ TEST_F(XrRuntime, OffersTheExtensionsTheApplicationUses) {
     XR_OK(xrGetInstanceProperties(instance, &ip));
     EXPECT_STREQ(ip.runtimeName, "fitted-avatars simulator");
     // The recommended view size: the small default, FITTED_AVATARS_SIM_VIEW otherwise.
-    uint32_t views = 0;
-    XR_OK(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &views,
-                                            nullptr));
-    ASSERT_EQ(views, 2u);
-    std::vector<XrViewConfigurationView> v(2, {XR_TYPE_VIEW_CONFIGURATION_VIEW});
-    XR_OK(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &views,
-                                            v.data()));
+    const std::vector<XrViewConfigurationView> v = stereoViews();
+    ASSERT_EQ(v.size(), 2u);
     EXPECT_EQ(v[0].recommendedImageRectWidth, 320u);
     EXPECT_EQ(v[0].recommendedImageRectHeight, 360u);
 }
@@ -159,10 +157,8 @@ TEST_F(XrRuntime, ViewSizeFromTheEnvironment) {
     setenv("FITTED_AVATARS_SIM_VIEW", "640x480", 1);
     createInstance();
     unsetenv("FITTED_AVATARS_SIM_VIEW");
-    uint32_t views = 2;
-    std::vector<XrViewConfigurationView> v(2, {XR_TYPE_VIEW_CONFIGURATION_VIEW});
-    XR_OK(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &views,
-                                            v.data()));
+    const std::vector<XrViewConfigurationView> v = stereoViews();
+    ASSERT_EQ(v.size(), 2u);
     EXPECT_EQ(v[1].recommendedImageRectWidth, 640u);
     EXPECT_EQ(v[1].recommendedImageRectHeight, 480u);
 }

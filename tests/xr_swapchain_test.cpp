@@ -20,6 +20,7 @@
 #include "atomic_file.h"
 #include "command_support.h"
 #include "recording_io.h"
+#include "xr_raw_api.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -27,7 +28,6 @@ namespace {
 
 using namespace testing_support;
 
-#define XR_OK(call) ASSERT_EQ((call), XR_SUCCESS) << #call
 #define VK_OK(call) ASSERT_EQ((call), VK_SUCCESS) << #call
 
 class XrSwapchains : public ScratchDirTest {
@@ -112,14 +112,7 @@ protected:
         binding.instance = vk;
         binding.physicalDevice = pd;
         binding.device = device;
-        XrSessionCreateInfo si{XR_TYPE_SESSION_CREATE_INFO};
-        si.next = &binding;
-        si.systemId = system;
-        XR_OK(xrCreateSession(instance, &si, &session));
-        XrReferenceSpaceCreateInfo stageInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-        stageInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
-        stageInfo.poseInReferenceSpace.orientation.w = 1;
-        XR_OK(xrCreateReferenceSpace(session, &stageInfo, &stage));
+        XR_OK(createSessionWithStage(instance, system, &binding, session, stage));
     }
     // IDLE, READY: begin; then the session is FOCUSED at once.
     void beginSession() {
