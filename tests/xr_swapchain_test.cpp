@@ -21,6 +21,7 @@
 #include "command_support.h"
 #include "recording_io.h"
 #include "xr_raw_api.h"
+#include "xr_swapchain_info.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -128,15 +129,7 @@ protected:
         }
     }
     XrSwapchain makeSwapchain(int64_t format, XrSwapchainUsageFlags usage, uint32_t w = 64, uint32_t h = 48) {
-        XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-        info.usageFlags = usage;
-        info.format = format;
-        info.sampleCount = 1;
-        info.width = w;
-        info.height = h;
-        info.faceCount = 1;
-        info.arraySize = 1;
-        info.mipCount = 1;
+        const XrSwapchainCreateInfo info = xr::swapchainCreateInfo(format, usage, w, h);
         XrSwapchain s = XR_NULL_HANDLE;
         EXPECT_EQ(xrCreateSwapchain(session, &info, &s), XR_SUCCESS);
         return s;
@@ -294,11 +287,8 @@ TEST_F(XrSwapchains, FormatsAndTheImageCycle) {
     XR_OK(xrAcquireSwapchainImage(colour, nullptr, &i));
     EXPECT_EQ(xrReleaseSwapchainImage(colour, nullptr), XR_ERROR_CALL_ORDER_INVALID);  // not waited on
     // A depth format with colour usage, and a format not offered, are refused.
-    XrSwapchainCreateInfo bad{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-    bad.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT;
-    bad.format = VK_FORMAT_D32_SFLOAT_S8_UINT;
-    bad.sampleCount = bad.faceCount = bad.arraySize = bad.mipCount = 1;
-    bad.width = bad.height = 16;
+    XrSwapchainCreateInfo bad =
+        xr::swapchainCreateInfo(VK_FORMAT_D32_SFLOAT_S8_UINT, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, 16, 16);
     XrSwapchain s = XR_NULL_HANDLE;
     EXPECT_EQ(xrCreateSwapchain(session, &bad, &s), XR_ERROR_FEATURE_UNSUPPORTED);
     bad.format = VK_FORMAT_R16G16B16A16_SFLOAT;

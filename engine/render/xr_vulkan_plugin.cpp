@@ -8,6 +8,7 @@
 #include "panel_layout.h"
 #include "render_formats.h"
 #include "xr_check.h"
+#include "xr_swapchain_info.h"
 
 namespace fa::render {
 namespace {
@@ -28,15 +29,7 @@ Pose poseOf(const XrPosef& p) {
 
 XrSwapchain createSwapchain(XrSession session, int64_t format, XrSwapchainUsageFlags usage, uint32_t width,
                             uint32_t height, std::vector<VkImage>& out_images) {
-    XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-    info.usageFlags = usage;
-    info.format = format;
-    info.sampleCount = 1;
-    info.width = width;
-    info.height = height;
-    info.faceCount = 1;
-    info.arraySize = 1;
-    info.mipCount = 1;
+    const XrSwapchainCreateInfo info = xr::swapchainCreateInfo(format, usage, width, height);
     XrSwapchain swapchain = XR_NULL_HANDLE;
     check(xrCreateSwapchain(session, &info, &swapchain), "xrCreateSwapchain");
     uint32_t n = 0;
