@@ -193,11 +193,8 @@ TEST_F(XrRuntime, PathsRoundTripAndMalformedOnesAreRefused) {
 TEST_F(XrRuntime, FastPacingPlaysEveryFrameOnceThenEndsTheSession) {
     createInstance();
     createSession();
-    XrReferenceSpaceCreateInfo viewInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-    viewInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
-    viewInfo.poseInReferenceSpace.orientation.w = 1;
     XrSpace view = XR_NULL_HANDLE;
-    XR_OK(xrCreateReferenceSpace(session, &viewInfo, &view));
+    XR_OK(createReferenceSpace(session, XR_REFERENCE_SPACE_TYPE_VIEW, view));
     poll();
     ASSERT_EQ(states, (std::vector<XrSessionState>{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_READY,
                                                    XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_VISIBLE,
@@ -225,11 +222,8 @@ TEST_F(XrRuntime, FastPacingPlaysEveryFrameOnceThenEndsTheSession) {
             EXPECT_NEAR(eyes[1].pose.position.x - eyes[0].pose.position.x, 0.064, 1e-3);
             EXPECT_NEAR(eyes[0].pose.position.y, 1.6, 1e-6);
             // LOCAL: the HMD's first pose, upright, so the head starts at its origin.
-            XrReferenceSpaceCreateInfo localInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-            localInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
-            localInfo.poseInReferenceSpace.orientation.w = 1;
             XrSpace local = XR_NULL_HANDLE;
-            XR_OK(xrCreateReferenceSpace(session, &localInfo, &local));
+            XR_OK(createReferenceSpace(session, XR_REFERENCE_SPACE_TYPE_LOCAL, local));
             XrSpaceLocation inLocal{XR_TYPE_SPACE_LOCATION};
             XR_OK(xrLocateSpace(view, local, state.predictedDisplayTime, &inLocal));
             EXPECT_NEAR(inLocal.pose.position.y, 0.0, 1e-6);
@@ -427,11 +421,8 @@ TEST_F(XrRuntime, ADropoutFromTheEnvironmentUntracksThatRole) {
     createInstance();
     unsetenv("FITTED_AVATARS_SIM_DROPOUT");
     createSession();
-    XrReferenceSpaceCreateInfo viewInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-    viewInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
-    viewInfo.poseInReferenceSpace.orientation.w = 1;
     XrSpace view = XR_NULL_HANDLE;
-    XR_OK(xrCreateReferenceSpace(session, &viewInfo, &view));
+    XR_OK(createReferenceSpace(session, XR_REFERENCE_SPACE_TYPE_VIEW, view));
     poll();
     for (int f = 0; f < 8; ++f) {
         const XrFrameState state = frame();
