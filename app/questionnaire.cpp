@@ -65,6 +65,12 @@ std::pair<std::string, std::string> splitCondition(const std::string& condition)
     return {condition.substr(0, at), condition.substr(at + 1)};
 }
 
+// The first line of `text`, the file at `path`, must be the header.
+void checkHeader(const std::string& text, const std::string& path) {
+    if (text.substr(0, text.find('\n')) != questionnaireCsvHeader())
+        throw InputError(path + ":1: not the study's questionnaire CSV (header differs)");
+}
+
 }  // namespace
 
 std::string questionnaireCsvRow(const QuestionnaireResponse& r) {
@@ -89,8 +95,8 @@ void recordResponse(const std::string& path, const QuestionnaireResponse& respon
     std::string kept = header + "\n";
     if (std::filesystem::exists(path)) {
         const std::string text = readWholeFile(path);
+        checkHeader(text, path);
         size_t at = text.find('\n');
-        if (text.substr(0, at) != header) throw InputError(path + ":1: not the study's questionnaire CSV (header differs)");
         const std::string key = response.participant + ",";
         while (at != std::string::npos && at + 1 < text.size()) {
             const size_t end = text.find('\n', at + 1);
@@ -106,6 +112,10 @@ void recordResponse(const std::string& path, const QuestionnaireResponse& respon
         }
     }
     writeFileAtomically(path, kept + row + "\n");
+}
+
+void requireQuestionnaireCsv(const std::string& path) {
+    if (std::filesystem::exists(path)) checkHeader(readWholeFile(path), path);
 }
 
 std::string conditionOf(const std::string& avatarName, const std::string& method) {

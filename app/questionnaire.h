@@ -54,4 +54,9 @@ std::string questionnaireCsvRow(const QuestionnaireResponse& response);
 // the file exists and is not such a CSV.
 void recordResponse(const std::string& path, const QuestionnaireResponse& response);
 
+// Throws InputError, as recordResponse would, when the file at `path` exists and is not the
+// questionnaire's CSV: for a verb to refuse a wrong file before the participant answers
+// anything, not after the first condition.
+void requireQuestionnaireCsv(const std::string& path);
+
 }  // namespace fa

@@ -57,6 +57,7 @@ int runStudy(const VerbArgs& argv) {
     else throw UsageError("--gender '" + gender + "' is not male or female");
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-study");
     const std::filesystem::path csv = args.value("--csv").value_or((out / "study.csv").string());
+    requireQuestionnaireCsv(csv.string());  // before the index is counted from it, or a condition is run
     if (auto index = args.value("--index")) {
         size_t used = 0;
         int n = -1;

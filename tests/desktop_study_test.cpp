@@ -107,5 +107,23 @@ TEST_F(DesktopStudy, ABadAnswersSettingIsNamed) {
     EXPECT_FALSE(std::filesystem::exists(path("study.csv")));
 }
 
+// A --csv that is not the study's is refused before anything runs: before the window opens
+// (once only after the first condition's exercises and questionnaire), before the different
+// avatar is made, and the same headless; the file is left as it was.
+TEST_F(DesktopStudy, ACsvThatIsNotTheStudysIsRefusedBeforeAnyCondition) {
+    const std::string text = "name,age\nAda,36\n";
+    std::ofstream(path("people.csv")) << text;
+    for (const char* how : {"--desktop", "--headless"}) {
+        SCOPED_TRACE(how);
+        const auto r = runFittedAvatars(study(how, "people.csv"), dir, "notstudy", kScripted);
+        EXPECT_EQ(r.status, 2) << r.out << r.err;
+        EXPECT_EQ(r.err, path("people.csv") + ":1: not the study's questionnaire CSV (header differs)\n");
+        EXPECT_EQ(r.out.find("condition 1"), std::string::npos) << r.out;
+        EXPECT_FALSE(std::filesystem::exists(path("out"))) << "made the avatars of a study that cannot be saved";
+        std::ifstream in(path("people.csv"));
+        EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), text);
+    }
+}
+
 }  // namespace
 }  // namespace fa
