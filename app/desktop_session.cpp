@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <utility>
 
@@ -83,7 +84,8 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             AvatarChooserPanel chooser(avatarName, avatar, fast ? 3 * kFastSecondsPerFrame : 10.0);
             const AvatarChoice& choice = chooser.choice();
             bool chosen = false;
-            std::optional<Profile> previous;  // a step redone: the profile it is redone of
+            // A step redone: the profile it is redone of, where the session's options point.
+            std::unique_ptr<Profile> previous;
             auto session = std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
@@ -175,15 +177,17 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                 ++frame;
                 if (redo) {
                     // The step again, the others kept (session --redo): from the profile just saved.
+                    // The new session is made before the old one goes: a profile that does not
+                    // fit the redo (GuidedSession throws) leaves the window's session as it was.
                     try {
-                        Profile saved = readProfile(out / "profile.json");
-                        session.reset();
-                        previous = std::move(saved);
+                        auto saved = std::make_unique<Profile>(readProfile(out / "profile.json"));
                         GuidedSessionOptions again = options;
-                        again.previous = &*previous;
+                        again.previous = saved.get();
                         again.redo = parseRedoStep(*redo);
+                        auto next = std::make_unique<DesktopSessionState>(again, choice.avatar(), choice.name(), print);
                         std::printf("fitted-avatars: redoing step %s in the window\n", redo->c_str());
-                        session = std::make_unique<DesktopSessionState>(again, choice.avatar(), choice.name(), print);
+                        session = std::move(next);
+                        previous = std::move(saved);  // the old session, which pointed at the old one, is gone
                         result.reset();
                         startedAt = clock;
                         afterCalibration = afterExercises = 0;
