@@ -20,6 +20,8 @@
 #include "atomic_file.h"
 #include "command_support.h"
 #include "recording_io.h"
+#include "xr_raw_api.h"
+#include "xr_swapchain_info.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -27,7 +29,6 @@ namespace {
 
 using namespace testing_support;
 
-#define XR_OK(call) ASSERT_EQ((call), XR_SUCCESS) << #call
 #define VK_OK(call) ASSERT_EQ((call), VK_SUCCESS) << #call
 
 class XrSwapchains : public ScratchDirTest {
@@ -112,14 +113,7 @@ protected:
         binding.instance = vk;
         binding.physicalDevice = pd;
         binding.device = device;
-        XrSessionCreateInfo si{XR_TYPE_SESSION_CREATE_INFO};
-        si.next = &binding;
-        si.systemId = system;
-        XR_OK(xrCreateSession(instance, &si, &session));
-        XrReferenceSpaceCreateInfo stageInfo{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
-        stageInfo.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
-        stageInfo.poseInReferenceSpace.orientation.w = 1;
-        XR_OK(xrCreateReferenceSpace(session, &stageInfo, &stage));
+        XR_OK(createSessionWithStage(instance, system, &binding, session, stage));
     }
     // IDLE, READY: begin; then the session is FOCUSED at once.
     void beginSession() {
@@ -135,15 +129,7 @@ protected:
         }
     }
     XrSwapchain makeSwapchain(int64_t format, XrSwapchainUsageFlags usage, uint32_t w = 64, uint32_t h = 48) {
-        XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-        info.usageFlags = usage;
-        info.format = format;
-        info.sampleCount = 1;
-        info.width = w;
-        info.height = h;
-        info.faceCount = 1;
-        info.arraySize = 1;
-        info.mipCount = 1;
+        const XrSwapchainCreateInfo info = xr::swapchainCreateInfo(format, usage, w, h);
         XrSwapchain s = XR_NULL_HANDLE;
         EXPECT_EQ(xrCreateSwapchain(session, &info, &s), XR_SUCCESS);
         return s;
@@ -301,11 +287,8 @@ TEST_F(XrSwapchains, FormatsAndTheImageCycle) {
     XR_OK(xrAcquireSwapchainImage(colour, nullptr, &i));
     EXPECT_EQ(xrReleaseSwapchainImage(colour, nullptr), XR_ERROR_CALL_ORDER_INVALID);  // not waited on
     // A depth format with colour usage, and a format not offered, are refused.
-    XrSwapchainCreateInfo bad{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-    bad.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT;
-    bad.format = VK_FORMAT_D32_SFLOAT_S8_UINT;
-    bad.sampleCount = bad.faceCount = bad.arraySize = bad.mipCount = 1;
-    bad.width = bad.height = 16;
+    XrSwapchainCreateInfo bad =
+        xr::swapchainCreateInfo(VK_FORMAT_D32_SFLOAT_S8_UINT, XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT, 16, 16);
     XrSwapchain s = XR_NULL_HANDLE;
     EXPECT_EQ(xrCreateSwapchain(session, &bad, &s), XR_ERROR_FEATURE_UNSUPPORTED);
     bad.format = VK_FORMAT_R16G16B16A16_SFLOAT;
