@@ -18,6 +18,7 @@ target_link_libraries(fa_app PUBLIC fa_render fa_engine fa_calibration)
 
 add_executable(fitted-avatars
   arguments.cpp
+  desktop_adjustment_panel.cpp
   desktop_chooser.cpp
   desktop_panel.cpp
   desktop_session.cpp
@@ -26,6 +27,7 @@ add_executable(fitted-avatars
   questionnaire_panel.cpp
   evaluation_report.cpp
   main.cpp
+  verb_adjust.cpp
   verb_animate.cpp
   verb_calibrate.cpp
   verb_evaluate.cpp

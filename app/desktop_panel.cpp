@@ -92,6 +92,7 @@ GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHei
             if (ImGui::Button(step.c_str())) input.redo = step;
         }
     }
+    if (s.adjustment) input.adjustment = drawFineAdjustment(*s.adjustment);
     ImGui::Separator();
     ImGui::Text("simulated user, %.1f s", s.sessionSeconds);
     ImGui::End();

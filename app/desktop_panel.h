@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "desktop_adjustment_panel.h"
 #include "profile.h"
 
 namespace fa {
@@ -44,11 +45,13 @@ struct GuideState {
     std::optional<Basketball> basketball;  // from the game on
     double sessionSeconds = 0;       // the simulated user's clock
     std::vector<std::string> redoable;  // once calibrated: the steps that can be redone ("2a")
+    std::optional<FineAdjustmentView> adjustment;  // once calibrated: the fine adjustment's sliders
 };
 
 // What the mouse chose in the panel this frame.
 struct GuideInput {
     std::optional<std::string> redo;  // a step to redo, as --redo names it
+    FineAdjustmentInput adjustment;   // a slider moved, Reset or Save
 };
 
 struct ChooserInput {

@@ -87,6 +87,8 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
             throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: '") + r + "' is not a step (1, 2a, 2b, 2c or 4)");
         scriptedRedo = r;
     }
+    // FITTED_AVATARS_DESKTOP_ADJUST=KEY=METRES[,...]: once calibrated, those sliders moved and Save.
+    std::optional<AdjustmentChange> scriptedAdjust = scriptedAdjustment();
     const char* v = std::getenv("FA_VULKAN_VALIDATION");
     const bool validation = v && *v && std::strcmp(v, "0") != 0;
 
@@ -197,7 +199,14 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                         std::fflush(stdout);
                     }
                 } else {
-                    redo = drawGuidePanel(session->guide(), panel, float(fb.height)).redo;
+                    const GuideInput in = drawGuidePanel(session->guide(), panel, float(fb.height));
+                    redo = in.redo;
+                    if (in.adjustment.changed) session->adjust(*in.adjustment.changed);  // the mirror's avatar refitted
+                    if (in.adjustment.save) session->saveAdjustment(out / "profile.json");
+                }
+                if (session->calibrated() && scriptedAdjust) {
+                    session->adjust(*std::exchange(scriptedAdjust, std::nullopt));
+                    session->saveAdjustment(out / "profile.json");
                 }
                 if (session->calibrated() && scriptedRedo) redo = std::exchange(scriptedRedo, std::nullopt);
                 const float margin = 0.04f * float(main.extent.width);
@@ -240,7 +249,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                         std::fprintf(stderr, "fitted-avatars session: cannot redo step %s: %s\n", redo->c_str(), e.what());
                     }
                 }
-                const bool redoPending = scriptedRedo.has_value();
+                const bool redoPending = scriptedRedo.has_value() || scriptedAdjust.has_value();
                 if (result && exitWhenCalibrated && !redoPending && ++afterCalibration >= kFramesAfterCalibration) break;
                 if (exitAfterExercises && !redoPending && session->exercisesDone() && ++afterExercises >= kFramesAfterCalibration)
                     break;

@@ -14,6 +14,8 @@
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
 //   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
 //   FITTED_AVATARS_DESKTOP_REDO=STEP       once calibrated, redo STEP (1, 2a, 2b, 2c, 4) as if clicked
+//   FITTED_AVATARS_DESKTOP_ADJUST=K=M,...  once calibrated, the fine adjustment's sliders moved and
+//                                          Save pressed (desktop_session_state.h)
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
 #include <filesystem>

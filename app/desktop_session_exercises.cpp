@@ -6,6 +6,7 @@
 
 #include "avatar_coupling.h"
 #include "error.h"
+#include "profile_adjustment.h"
 #include "study_session.h"
 
 namespace fa {
@@ -55,7 +56,7 @@ EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const Gu
       user_(std::in_place, o.body, stream_->style(), homeAfterWalkin(stream_->placement())),
       touches_(o.seed),
       game_(roomAround(homeAfterWalkin(stream_->placement())), o.seed),
-      wristOffset_(r.recording.wristOffset), avatarName_(avatarName), seed_(o.seed) {
+      wristOffset_(r.recording.wristOffset), avatarName_(avatarName), skeleton_(avatar.skeleton), seed_(o.seed) {
     for (const RecordedDevice& d : stream_->devices()) {
         int part = -1;
         for (int p = 0; p < kBodyPartCount; ++p)
@@ -77,9 +78,19 @@ EmbodimentExercises::EmbodimentExercises(const Profile& profile, const Skeleton&
                                          const ExercisePlan& plan, CalibrationLog print)
     : plan_(plan), print_(std::move(print)), profile_(profile), fitted_(fittedFor(profile_, skeleton, avatarName, plan.scaling)),
       solver_(fitted_, *profile_.offsets, profile_, wristOffset), touches_(seed), game_(room, seed),
-      wristOffset_(wristOffset), avatarName_(avatarName), seed_(seed) {
+      wristOffset_(wristOffset), avatarName_(avatarName), skeleton_(skeleton), seed_(seed) {
     plan_.simulatedUserAnswers = false;  // nobody simulated here: whoever wears the devices answers
     say("the embodiment exercises: free movement in front of the mirror");
+}
+
+void EmbodimentExercises::refit(const AdjustmentChange& change) {
+    // adjustProfile counts the change from the measured body it keeps in profile_.adjustments,
+    // so refitting on every move of a slider never adds one change to the last.
+    Profile adjusted = adjustProfile(profile_, change, &skeleton_);
+    FittedSkeleton fitted = fitSkeleton(skeleton_, adjusted, plan_.scaling);
+    solver_ = PoseSolver(fitted, *adjusted.offsets, adjusted, wristOffset_);
+    profile_ = std::move(adjusted);
+    fitted_ = std::move(fitted);
 }
 
 void EmbodimentExercises::say(const std::string& line) const {

@@ -74,6 +74,12 @@ public:
     const PerBodyPart<Pose>& devices() const { return devices_; }  // by role, stage space
     const std::vector<glm::dmat4>& joints() const { return world_; }  // the avatar's, stage space
     const FittedSkeleton& fitted() const { return fitted_; }
+    // The profile the avatar is fitted to (coupled to it here), adjusted where refit() was.
+    const Profile& profile() const { return profile_; }
+    // The user's fine adjustment (profile_adjustment.h), live: the avatar fitted again (step 3)
+    // and the walk-in offsets taken again with the change from what calibration measured; the
+    // exercises go on where they were. Throws InputError as adjustProfile does, the fit kept.
+    void refit(const AdjustmentChange& change);
     const TouchPromptSequence& touches() const { return touches_; }
     const std::vector<TouchOutcome>& touchOutcomes() const { return outcomes_; }
     const BasketballGame& game() const { return game_; }
@@ -133,6 +139,7 @@ private:
     double handErrorSum_ = 0;
     long handErrorSamples_ = 0;
     std::string avatarName_;
+    Skeleton skeleton_;  // the avatar's own, which refit() fits again
     std::uint64_t seed_ = 0;
     Answers answers_{}, modelled_{};
     double lastAnswer_ = 0;

@@ -1,17 +1,54 @@
 #include "desktop_session_state.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "desktop_session_choice.h"
 #include "error.h"
 #include "exercise_scene.h"
 #include "guide_text.h"
+#include "plausibility.h"
+#include "profile_adjustment.h"
+#include "profile_io.h"
 #include "questionnaire_panel.h"
 #include "session_pictures.h"
 #include "skinning.h"
 #include "stage_scene.h"
 
 namespace fa {
+
+std::optional<AdjustmentChange> scriptedAdjustment() {
+    const char* v = std::getenv("FITTED_AVATARS_DESKTOP_ADJUST");
+    if (!v || !*v) return std::nullopt;
+    const std::string text = v;
+    auto bad = [&](const std::string& why) {
+        return InputError("FITTED_AVATARS_DESKTOP_ADJUST: '" + text + "': " + why);
+    };
+    AdjustmentChange change;
+    size_t start = 0;
+    while (start <= text.size()) {
+        const size_t comma = std::min(text.find(',', start), text.size());
+        const std::string item = text.substr(start, comma - start);
+        const size_t eq = item.find('=');
+        if (eq == std::string::npos) throw bad("'" + item + "' is not KEY=METRES");
+        const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+        char* end = nullptr;
+        const double metres = std::strtod(value.c_str(), &end);
+        if (value.empty() || *end || !std::isfinite(metres)) throw bad("'" + value + "' is not a number of metres");
+        double* target = nullptr;
+        for (int k = 0; k < kAdjustedLengthCount; ++k)
+            if (key == adjustedLengthKey(AdjustedLength(k))) target = &lengthChange(change, AdjustedLength(k));
+        for (int axis = 0; axis < 3; ++axis)
+            if (key == std::string("head_center_") + "xyz"[axis]) target = &change.headCenter[axis];
+        if (!target) throw bad("'" + key + "' is not a length the fine adjustment changes");
+        *target = metres;
+        start = comma + 1;
+    }
+    return change;
+}
+
 bool DesktopSessionState::advanceTo(double time) {
     time_ = time;
     if (exercises_) {
@@ -143,8 +180,40 @@ GuideState DesktopSessionState::guide() const {
                             exercises_->phase() == ExercisePhase::Basketball};
         }
     }
+    if (exercises_)
+        g.adjustment = FineAdjustmentView{adjustment_, measuredBody(exercises_->profile()).measurements, adjustmentNote_};
     g.log.assign(log_.begin(), log_.end());
     return g;
+}
+
+void DesktopSessionState::adjust(const AdjustmentChange& change) {
+    if (!exercises_) return;
+    try {
+        exercises_->refit(change);
+        adjustment_ = change;
+        adjustmentNote_.clear();
+    } catch (const InputError& e) {
+        adjustmentNote_ = e.what();
+    }
+}
+
+bool DesktopSessionState::saveAdjustment(const std::filesystem::path& file) {
+    try {
+        // The profile as saved when calibration ended, coupled to the avatar chosen: the
+        // change made to it as `adjust` makes it.
+        const Profile adjusted = adjustProfile(readProfile(file), adjustment_, &avatar_->skeleton);
+        writeProfile(file, adjusted);
+        std::printf("fine adjustment: saved to %s\n", file.c_str());
+        for (const PlausibilityWarning& w : checkPlausibility(adjusted))
+            std::printf("%s\n", warningLine(w, file.string()).c_str());
+        std::fflush(stdout);
+        adjustmentNote_ = "saved to " + file.string();
+        return true;
+    } catch (const InputError& e) {
+        adjustmentNote_ = std::string("not saved: ") + e.what();
+        std::fprintf(stderr, "fitted-avatars session: fine adjustment not saved: %s\n", e.what());
+        return false;
+    }
 }
 
 }  // namespace fa

@@ -18,6 +18,12 @@
 
 namespace fa {
 
+// FITTED_AVATARS_DESKTOP_ADJUST=KEY=METRES[,KEY=METRES...] (keys: arm_length_left,
+// arm_length_right, leg_length, torso_length, shoulder_width, head_center_x, _y, _z): the fine
+// adjustment a scripted run makes once calibrated, as if those sliders were moved and Save
+// pressed. None when unset; InputError naming the variable for a bad one.
+std::optional<AdjustmentChange> scriptedAdjustment();
+
 class DesktopSessionState {
 public:
     DesktopSessionState(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
@@ -45,6 +51,12 @@ public:
         avatarName_ = name;
     }
     bool calibrated() const { return exercises_.has_value(); }
+    // Once calibrated: the fine adjustment's change (profile_adjustment.h), the avatar in the
+    // mirror refitted with it at once; a change refused is said in the panel, the fit kept.
+    void adjust(const AdjustmentChange& change);
+    // The change made to the profile saved at `file` (the calibration's), written atomically,
+    // said in the panel and on stdout with the plausibility warnings. False when refused.
+    bool saveAdjustment(const std::filesystem::path& file);
     // The basketball game's ball and basket, once it has begun (seen in the mirror and the top view).
     void addProps(render::RenderScene& scene) const;
     // The questionnaire over the mirror in its phase and after (its scores): the mouse's
@@ -81,6 +93,8 @@ private:
     std::optional<EmbodimentExercises> exercises_;     // after the walk-in
     bool exerciseFacing_ = false;
     std::string savedTo_;  // the questionnaire's CSV, once written
+    AdjustmentChange adjustment_;  // the fine adjustment's sliders
+    std::string adjustmentNote_;   // what the last save or refusal said
 };
 
 }  // namespace fa

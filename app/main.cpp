@@ -22,6 +22,7 @@ usage: fitted-avatars [VERB] [ARGS...]     (every verb takes --help)
   evaluate      the paper's accuracy evaluation (Table 1, evaluation.json, figures)
   render        a picture of a recorded moment: mirror, top or first-person view
   make-avatar   a procedural humanoid as a skinned glTF
+  adjust        fine adjustment of a profile's lengths after calibration
   study         one participant's four conditions and questionnaires (the simulated user, headless)
 
 Exit status: 0 done, 2 bad arguments or bad input (one line on stderr naming the file, the
@@ -50,6 +51,7 @@ int main(int argc, char** argv) {
         if (verb == "evaluate") return fa::runEvaluate(args);
         if (verb == "render") return fa::runRender(args);
         if (verb == "study") return fa::runStudy(args);
+        if (verb == "adjust") return fa::runAdjust(args);
         std::fprintf(stderr, "fitted-avatars: unknown verb '%s'; try fitted-avatars --help\n", verb.c_str());
         return 2;
     } catch (const fa::UsageError& e) {

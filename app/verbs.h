@@ -16,5 +16,6 @@ int runMakeAvatar(const VerbArgs& args);
 int runEvaluate(const VerbArgs& args);
 int runRender(const VerbArgs& args);
 int runStudy(const VerbArgs& args);
+int runAdjust(const VerbArgs& args);  // not in cli.md: fine adjustment after calibration
 
 }  // namespace fa

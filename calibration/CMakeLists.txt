@@ -11,6 +11,7 @@ add_library(fa_calibration STATIC
   plane_fit.cpp
   plausibility.cpp
   profile.cpp
+  profile_adjustment.cpp
   recording.cpp
   shoulder_fit.cpp
   skeleton_fit.cpp

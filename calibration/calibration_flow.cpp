@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "measurements.h"
+#include "profile_adjustment.h"
 #include "recording_playback.h"
 #include "text.h"
 
@@ -117,7 +118,9 @@ void CalibrationFlow::addEvent(const RecordingEvent& event) {
 
 void CalibrationFlow::redo(const Profile& previous, CalibrationStep step) {
     if (step == CalibrationStep::Done) throw InputError("--redo: 'done' is not a step");
-    previous_ = previous;
+    // The steps not redone keep what calibration measured, not a fine adjustment made since
+    // (profile_adjustment.h): the redone profile is a measured one.
+    previous_ = measuredProfile(previous);
     if (step == CalibrationStep::WalkIn) {
         TrackerIdentification id;
         for (int part = 0; part < kBodyPartCount; ++part) {

@@ -86,6 +86,34 @@ struct TrackerOffsets {
     Pose rightFoot;
 };
 
+// Beyond profile-v1.md (readers ignore keys they do not know): the user's fine adjustment after
+// calibration (profile_adjustment.h). Signed changes, metres, to what calibration measured.
+struct AdjustmentChange {
+    double armLengthLeft = 0;   // L_arm left
+    double armLengthRight = 0;  // L_arm right
+    double legLength = 0;       // L_leg, and the hip joints' height where 2c measured them
+    double torsoLength = 0;     // L_torso: the shoulder joints' height
+    double shoulderWidth = 0;   // d
+    Vec3 headCenter{0.0};       // C_head, in the HMD's local frame
+    bool operator==(const AdjustmentChange&) const = default;
+};
+
+// Every field of the profile an adjustment changes, as calibration measured it, so that the
+// adjustment can be undone exactly and made again on a profile measured anew.
+struct MeasuredBody {
+    Measurements measurements;
+    JointCentres joints;
+    Vec3 headCenter{0.0};
+    std::optional<HipsInRoot> hips;
+    std::optional<double> standingOff;      // walkin.standing_off
+    std::optional<TrackerOffsets> offsets;  // taken with the measured body
+};
+
+struct Adjustments {
+    AdjustmentChange change;
+    MeasuredBody measured;
+};
+
 struct Profile {
     PerBodyPart<std::string> roles;  // device ids by body part
     Measurements measurements;
@@ -96,6 +124,7 @@ struct Profile {
     std::optional<TPoseRecord> tpose;
     std::optional<Walkin> walkin;
     std::optional<TrackerOffsets> offsets;
+    std::optional<Adjustments> adjustments;  // none: the profile is as calibration measured it
 };
 
 }  // namespace fa

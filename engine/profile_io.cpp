@@ -10,6 +10,7 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "profile_adjustment.h"
 #include "recording_io.h"
 #include "text_fields.h"
 
@@ -72,24 +73,15 @@ public:
             }
         }
 
-        const Json& measurements = object(member(root, "", "measurements"), "measurements");
-        for (const MeasurementField& field : kMeasurementFields)
-            profile.measurements.*field.member =
-                number(member(measurements, "measurements", field.key), childPath("measurements", field.key));
-
-        const Json& joints = object(member(root, "", "joints"), "joints");
-        profile.joints.leftShoulder = vec3(member(joints, "joints", "left_shoulder"), "joints.left_shoulder");
-        profile.joints.rightShoulder = vec3(member(joints, "joints", "right_shoulder"), "joints.right_shoulder");
-        profile.joints.neck = vec3(member(joints, "joints", "neck"), "joints.neck");
-        if (joints.contains("left_hip")) profile.joints.leftHip = vec3(joints["left_hip"], "joints.left_hip");
-        if (joints.contains("right_hip")) profile.joints.rightHip = vec3(joints["right_hip"], "joints.right_hip");
-
+        profile.measurements = measurements(member(root, "", "measurements"), "measurements");
+        profile.joints = joints(member(root, "", "joints"), "joints");
         profile.headCenter = vec3(member(root, "", "head_center"), "head_center");
         if (root.contains("hips")) profile.hips = hips(root["hips"], "hips");
         if (root.contains("fit")) readFits(root["fit"], "fit", profile);
         if (root.contains("tpose")) profile.tpose = tpose(root["tpose"], "tpose");
         if (root.contains("walkin")) profile.walkin = walkin(root["walkin"], "walkin");
         if (root.contains("offsets")) profile.offsets = offsets(root["offsets"], "offsets");
+        if (root.contains("adjustments")) profile.adjustments = adjustments(root["adjustments"], "adjustments");
         return profile;
     }
 
@@ -168,6 +160,49 @@ private:
 
     Vec3 vec3At(const Json& object, const std::string& path, const char* key) const {
         return vec3(member(object, path, key), childPath(path, key));
+    }
+
+    Measurements measurements(const Json& value, const std::string& path) const {
+        object(value, path);
+        Measurements out;
+        for (const MeasurementField& field : kMeasurementFields)
+            out.*field.member = numberAt(value, path, field.key);
+        return out;
+    }
+
+    JointCentres joints(const Json& value, const std::string& path) const {
+        object(value, path);
+        JointCentres out;
+        out.leftShoulder = vec3At(value, path, "left_shoulder");
+        out.rightShoulder = vec3At(value, path, "right_shoulder");
+        out.neck = vec3At(value, path, "neck");
+        if (value.contains("left_hip")) out.leftHip = vec3At(value, path, "left_hip");
+        if (value.contains("right_hip")) out.rightHip = vec3At(value, path, "right_hip");
+        return out;
+    }
+
+    // profile_adjustment.h: the changes (a missing one is no change) and the measured body, whose
+    // measurements bound them.
+    Adjustments adjustments(const Json& value, const std::string& path) const {
+        object(value, path);
+        Adjustments out;
+        for (int k = 0; k < kAdjustedLengthCount; ++k) {
+            const char* key = adjustedLengthKey(static_cast<AdjustedLength>(k));
+            if (value.contains(key)) lengthChange(out.change, static_cast<AdjustedLength>(k)) = numberAt(value, path, key);
+        }
+        if (value.contains("head_center")) out.change.headCenter = vec3At(value, path, "head_center");
+        const std::string measuredPath = childPath(path, "measured");
+        const Json& measured = object(member(value, path, "measured"), measuredPath);
+        MeasuredBody& m = out.measured;
+        m.measurements = measurements(member(measured, measuredPath, "measurements"), childPath(measuredPath, "measurements"));
+        m.joints = joints(member(measured, measuredPath, "joints"), childPath(measuredPath, "joints"));
+        m.headCenter = vec3At(measured, measuredPath, "head_center");
+        if (measured.contains("hips")) m.hips = hips(measured["hips"], childPath(measuredPath, "hips"));
+        if (measured.contains("standing_off")) m.standingOff = numberAt(measured, measuredPath, "standing_off");
+        if (measured.contains("offsets")) m.offsets = offsets(measured["offsets"], childPath(measuredPath, "offsets"));
+        if (const auto fault = findAdjustmentFault(out.change, m.measurements))
+            fail(childPath(path, fault->field), fault->message);
+        return out;
     }
 
     HipsInRoot hips(const Json& value, const std::string& path) const {
@@ -303,15 +338,58 @@ OrderedJson toJson(const Pose& pose) {
     return out;
 }
 
+OrderedJson toJson(const Measurements& m) {
+    OrderedJson out;
+    for (const MeasurementField& field : kMeasurementFields) out[field.key] = m.*field.member;
+    return out;
+}
+
+OrderedJson toJson(const JointCentres& j) {
+    OrderedJson out;
+    out["left_shoulder"] = toJson(j.leftShoulder);
+    out["right_shoulder"] = toJson(j.rightShoulder);
+    out["neck"] = toJson(j.neck);
+    if (j.leftHip) out["left_hip"] = toJson(*j.leftHip);
+    if (j.rightHip) out["right_hip"] = toJson(*j.rightHip);
+    return out;
+}
+
+OrderedJson toJson(const HipsInRoot& hips) {
+    OrderedJson json;
+    json["left_in_root"] = toJson(hips.leftInRoot);
+    json["right_in_root"] = toJson(hips.rightInRoot);
+    json["left_leg_length"] = hips.leftLegLength;
+    json["right_leg_length"] = hips.rightLegLength;
+    return json;
+}
+
+OrderedJson toJson(const TrackerOffsets& offsets) {
+    OrderedJson json;
+    json["avatar"] = offsets.avatar;
+    json["method"] = offsets.method;
+    json["root"] = toJson(offsets.root);
+    json["left_foot"] = toJson(offsets.leftFoot);
+    json["right_foot"] = toJson(offsets.rightFoot);
+    return json;
+}
+
+OrderedJson toJson(const Adjustments& a) {
+    OrderedJson json;
+    for (int k = 0; k < kAdjustedLengthCount; ++k)
+        json[adjustedLengthKey(static_cast<AdjustedLength>(k))] = lengthChange(a.change, static_cast<AdjustedLength>(k));
+    json["head_center"] = toJson(a.change.headCenter);
+    OrderedJson& measured = json["measured"];
+    measured["measurements"] = toJson(a.measured.measurements);
+    measured["joints"] = toJson(a.measured.joints);
+    measured["head_center"] = toJson(a.measured.headCenter);
+    if (a.measured.hips) measured["hips"] = toJson(*a.measured.hips);
+    if (a.measured.standingOff) measured["standing_off"] = *a.measured.standingOff;
+    if (a.measured.offsets) measured["offsets"] = toJson(*a.measured.offsets);
+    return json;
+}
+
 OrderedJson optionalSections(const Profile& profile, OrderedJson out) {
-    if (profile.hips) {
-        const HipsInRoot& hips = *profile.hips;
-        OrderedJson& json = out["hips"];
-        json["left_in_root"] = toJson(hips.leftInRoot);
-        json["right_in_root"] = toJson(hips.rightInRoot);
-        json["left_leg_length"] = hips.leftLegLength;
-        json["right_leg_length"] = hips.rightLegLength;
-    }
+    if (profile.hips) out["hips"] = toJson(*profile.hips);
     for (int fit = 0; fit < kFitCount; ++fit) {
         if (!profile.fit[fit]) continue;
         const FitSummary& summary = *profile.fit[fit];
@@ -336,15 +414,8 @@ OrderedJson optionalSections(const Profile& profile, OrderedJson out) {
             json["devices"][bodyPartName(static_cast<BodyPart>(part))] = toJson(walkin.devices[part]);
         if (walkin.standingOff) json["standing_off"] = *walkin.standingOff;
     }
-    if (profile.offsets) {
-        const TrackerOffsets& offsets = *profile.offsets;
-        OrderedJson& json = out["offsets"];
-        json["avatar"] = offsets.avatar;
-        json["method"] = offsets.method;
-        json["root"] = toJson(offsets.root);
-        json["left_foot"] = toJson(offsets.leftFoot);
-        json["right_foot"] = toJson(offsets.rightFoot);
-    }
+    if (profile.offsets) out["offsets"] = toJson(*profile.offsets);
+    if (profile.adjustments) out["adjustments"] = toJson(*profile.adjustments);
     return out;
 }
 
@@ -379,14 +450,8 @@ std::string formatProfile(const Profile& profile) {
     out["format"] = kFormat;
     for (int part = 0; part < kBodyPartCount; ++part)
         out["roles"][bodyPartName(static_cast<BodyPart>(part))] = profile.roles[part];
-    for (const MeasurementField& field : kMeasurementFields)
-        out["measurements"][field.key] = profile.measurements.*field.member;
-    OrderedJson& joints = out["joints"];
-    joints["left_shoulder"] = toJson(profile.joints.leftShoulder);
-    joints["right_shoulder"] = toJson(profile.joints.rightShoulder);
-    joints["neck"] = toJson(profile.joints.neck);
-    if (profile.joints.leftHip) joints["left_hip"] = toJson(*profile.joints.leftHip);
-    if (profile.joints.rightHip) joints["right_hip"] = toJson(*profile.joints.rightHip);
+    out["measurements"] = toJson(profile.measurements);
+    out["joints"] = toJson(profile.joints);
     out["head_center"] = toJson(profile.headCenter);
     out = optionalSections(profile, std::move(out));
     try {

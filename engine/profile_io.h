@@ -13,7 +13,9 @@ namespace fa {
 // "p.json: not valid JSON: ..."). Unknown keys are ignored. Rotations are [x, y, z, w] and
 // are normalised (normalizedFromFile in recording_io.h); a zero one is refused. Beyond
 // profile-v1.md it refuses role ids that could not appear in a recording (empty, blanks,
-// commas), one device in two roles, and an offsets.method other than fitted or uniform.
+// commas), one device in two roles, and an offsets.method other than fitted or uniform. Its own
+// `adjustments` (profile_adjustment.h) it reads strictly: its `measured` body is required and a
+// change beyond its bounds is refused naming it ("adjustments.leg_length: ...").
 Profile parseProfile(std::string_view json, const std::string& sourceName);
 
 // parseProfile on the file's contents, sourceName = the path; InputError if unreadable.

@@ -41,6 +41,7 @@ target_link_libraries(tracker_identification_test PRIVATE GTest::gmock)
 target_link_libraries(sphere_capture_test PRIVATE GTest::gmock)
 fa_test(shoulder_fit_test)
 fa_test(skeleton_fit_test)
+fa_test(profile_adjustment_test)
 fa_test(walkin_offsets_test)
 fa_test(pose_solver_test)
 # The solver as it was before it was rewritten for speed: the reference the rewrite must match.
@@ -74,6 +75,10 @@ add_subdirectory(fuzz)
 
 target_compile_definitions(cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(cli_test fitted-avatars)
+# `adjust`: the fine adjustment of a saved profile, the real executable.
+fa_test(adjust_cli_test)
+target_compile_definitions(adjust_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(adjust_cli_test fitted-avatars)
 # The session with a saved profile, a step redone, dropouts, prompts (issue 7): draws pictures.
 fa_test(session_cli_test ${fa_vulkan_test_properties})
 target_link_libraries(session_cli_test PRIVATE fa::json)
@@ -151,7 +156,8 @@ if(FA_BENCHMARKS)
   # Issue 5's goal: the full scene (mirror, top view, ImGui panel) headless; frame_vs_vkcube.sh
   # runs it beside vkcube.
   # The session's own guide panel (desktop_panel.cpp is the executable's, not fa_app's).
-  add_executable(full-frame-benchmark bench/full_frame_benchmark.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp)
+  add_executable(full-frame-benchmark bench/full_frame_benchmark.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp
+                 ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)
   target_link_libraries(full-frame-benchmark PRIVATE fa_app fa_render_ui fa_render fa_engine fa_calibration fa::imgui)
   target_compile_options(full-frame-benchmark PRIVATE -Wno-missing-field-initializers)
   add_executable(render-window bench/render_window.cpp)
@@ -187,11 +193,18 @@ fa_xvfb_test(desktop_session_test)
 # The desktop window's avatar chooser clicked through ImGui's input, in a real window under
 # xvfb-run (its panel and the chooser are the executable's sources, not fa_app's).
 add_executable(desktop_chooser_test desktop_chooser_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_chooser.cpp
-               ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp)
+               ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)
 target_include_directories(desktop_chooser_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(desktop_chooser_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
                       fa::imgui GTest::gtest_main Threads::Threads)
 fa_xvfb_test(desktop_chooser_test)
+# The guide panel's fine adjustment sliders dragged through ImGui's input, like the chooser.
+add_executable(desktop_adjustment_test desktop_adjustment_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp
+               ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)
+target_include_directories(desktop_adjustment_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(desktop_adjustment_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
+                      fa::imgui GTest::gtest_main Threads::Threads)
+fa_xvfb_test(desktop_adjustment_test)
 # `study --desktop` (issue 7): the real executable under xvfb-run, like the desktop session.
 add_executable(desktop_study_test desktop_study_test.cpp)
 target_link_libraries(desktop_study_test PRIVATE fa_engine fa_calibration GTest::gtest_main)

@@ -139,5 +139,35 @@ TEST(EmbodimentExercises, AnswersGivenAtTheDeskStandAndBadOnesAreNamed) {
     EXPECT_NEAR(s.resizeAccuracy, 7.0 - s.change, 1e-12);
 }
 
+double leftReach(const Skeleton& s, const std::vector<glm::dmat4>* posed = nullptr) {
+    auto at = [&](HumanBone b) {
+        return posed ? Vec3((*posed)[s.bone[index(b)]][3]) : restPosition(s, b);
+    };
+    return glm::distance(at(HumanBone::LeftUpperArm), at(HumanBone::LeftLowerArm)) +
+           glm::distance(at(HumanBone::LeftLowerArm), at(HumanBone::LeftHand));
+}
+
+TEST(EmbodimentExercises, FineAdjustmentRefitsTheAvatarLiveCountingFromTheMeasured) {
+    const Calibrated& c = calibrated();
+    EmbodimentExercises e(c.options, c.result, c.avatar, "SA_male", planOf(30, 0, 0));
+    e.advanceTo(1.0);
+    const double before = leftReach(e.fitted().skeleton);
+    e.refit({.armLengthLeft = 0.02});
+    EXPECT_NEAR(leftReach(e.fitted().skeleton) - before, 0.02, 1e-9);
+    e.refit({.armLengthLeft = 0.02});  // a slider held still: the same change, not twice it
+    EXPECT_NEAR(leftReach(e.fitted().skeleton) - before, 0.02, 1e-9);
+    ASSERT_TRUE(e.profile().adjustments);
+    // The solver drives the refitted avatar: its posed arm is the new length (no stretching).
+    e.advanceTo(2.0);
+    ASSERT_TRUE(e.posed());
+    EXPECT_NEAR(leftReach(e.fitted().skeleton, &e.joints()), before + 0.02, 1e-6);
+    // Out of bounds: refused, the fit kept; zero: the measured fit again.
+    EXPECT_THROW(e.refit({.legLength = 0.5}), InputError);
+    EXPECT_NEAR(leftReach(e.fitted().skeleton) - before, 0.02, 1e-9);
+    e.refit({});
+    EXPECT_NEAR(leftReach(e.fitted().skeleton), before, 1e-12);
+    EXPECT_FALSE(e.profile().adjustments);
+}
+
 }  // namespace
 }  // namespace fa

@@ -98,6 +98,32 @@ TEST_F(DesktopSession, TheAvatarChosenIsFittedAndAStepIsRedoneInTheWindow) {
     EXPECT_NE(bad.err.find("FITTED_AVATARS_DESKTOP_REDO"), std::string::npos) << bad.err;
 }
 
+TEST_F(DesktopSession, FineAdjustmentIsMadeLiveAndSavedInTheWindow) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
+    // Once calibrated, the sliders moved and Save pressed (FITTED_AVATARS_DESKTOP_ADJUST does
+    // it as desktop_adjustment_test's mouse does): the profile saved again with the change.
+    const auto r = runWithEnv(std::string(kScripted) + "FITTED_AVATARS_DESKTOP_ADJUST=arm_length_left=0.02,head_center_z=-0.01 ",
+                              "session --desktop --out " + path("s"), dir, "adjust");
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("fine adjustment: saved to " + path("s/profile.json")), std::string::npos) << r.out;
+    EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
+    const Profile p = readProfile(dir / "s" / "profile.json");
+    ASSERT_TRUE(p.adjustments);
+    EXPECT_EQ(p.adjustments->change.armLengthLeft, 0.02);
+    EXPECT_EQ(p.adjustments->change.headCenter.z, -0.01);
+    EXPECT_NEAR(p.measurements.armLengthLeft - p.adjustments->measured.measurements.armLengthLeft, 0.02, 1e-12);
+    ASSERT_TRUE(p.offsets);
+    EXPECT_EQ(p.offsets->avatar, "SA_male");
+}
+
+TEST_F(DesktopSession, BadScriptedAdjustmentIsNamed) {
+    const auto r = runWithEnv("FITTED_AVATARS_DESKTOP_ADJUST=neck_length=0.01 ", "session --desktop --out " + path("s"),
+                              dir, "bad-adjust");
+    EXPECT_EQ(r.status, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("FITTED_AVATARS_DESKTOP_ADJUST: 'neck_length=0.01': 'neck_length' is not a length"),
+              std::string::npos) << r.err;
+}
+
 TEST_F(DesktopSession, BadWindowSizeIsNamed) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
     const auto r = runWithEnv("FITTED_AVATARS_WINDOW=big ", "session --desktop --out " + path("s"), dir, "size");
