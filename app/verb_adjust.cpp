@@ -80,20 +80,20 @@ void printComparison(const Profile& before, const Profile& after) {
     const AdjustmentChange none{};
     const AdjustmentChange& was = before.adjustments ? before.adjustments->change : none;
     const AdjustmentChange& now = after.adjustments ? after.adjustments->change : none;
-    std::printf("%-17s %9s  %9s -> %9s  %s\n", "", "measured", "change", "change", "fitted to");
+    std::printf("  %-17s %9s  %9s -> %9s  %s\n", "", "measured", "change", "change", "fitted to");
     for (int k = 0; k < kAdjustedLengthCount; ++k) {
         const auto length = static_cast<AdjustedLength>(k);
-        std::printf("  %-15s %7.3f m  %9s -> %9s  %.3f m\n", adjustedLengthKey(length),
+        std::printf("  %-17s %7.3f m  %9s -> %9s  %.3f m\n", adjustedLengthKey(length),
                     measuredLength(measured.measurements, length), signedCm(lengthChange(was, length)).c_str(),
                     signedCm(lengthChange(now, length)).c_str(), measuredLength(after.measurements, length));
     }
-    std::printf("  %-15s %7.3f m  %9s -> %9s  %.3f m  (what the torso leaves below the neck centre)\n", "neck_length",
+    std::printf("  %-17s %7.3f m  %9s    %9s  %.3f m  (what the torso leaves below the neck centre)\n", "neck_length",
                 measured.measurements.neckLength, "", "", after.measurements.neckLength);
     const Vec3 c = after.headCenter;
-    std::printf("  %-15s (%.3f, %.3f, %.3f) m in the HMD's frame, moved (%s, %s, %s) from the measured\n", "head_center",
+    std::printf("  %-17s (%.3f, %.3f, %.3f) m in the HMD's frame, moved (%s, %s, %s) from the measured\n", "head_center",
                 c.x, c.y, c.z, signedCm(now.headCenter.x).c_str(), signedCm(now.headCenter.y).c_str(),
                 signedCm(now.headCenter.z).c_str());
-    std::printf("  %-15s %7.3f m  (the headset's height: not adjusted)\n", "eye_height", after.measurements.eyeHeight);
+    std::printf("  %-17s %7.3f m  (the headset's height: not adjusted)\n", "eye_height", after.measurements.eyeHeight);
 }
 
 }  // namespace
