@@ -68,21 +68,6 @@ bool panelWanted() {
     return !(v && std::string(v) == "off");
 }
 
-// Headless, no avatar waits at a walk-in spot (the recording's spot is the format's default),
-// so coupleAvatar's distance from the avatar's joints to the user means nothing: its line is
-// said without it. The offsets are the measured joints carried to the press (WalkinMode::Measured),
-// which need no avatar there.
-CalibrationLog withoutStandingOff(CalibrationLog print) {
-    return [print](const std::string& line) {
-        const std::string said = "step 4, walk-in offsets (";
-        if (line.rfind(said, 0) != 0) return print(line);
-        const size_t feet = line.find("; root offset");
-        print("step 4, walk-in offsets (measured joints at the press; headless, no avatar waited at a walk-in spot, "
-              "so there is no distance from one to report)" +
-              (feet == std::string::npos ? std::string() : line.substr(feet)));
-    };
-}
-
 }  // namespace
 
 int runXrSession(const XrSessionOptions& options) {
@@ -90,7 +75,8 @@ int runXrSession(const XrSessionOptions& options) {
     // --profile: read before any runtime is asked for anything, so a bad file fails at once.
     std::optional<Profile> loaded;
     if (options.profile) loaded = readHeadsetProfile(options.profile->string());
-    const CalibrationLog sayOffsets = rendered ? CalibrationLog(print) : withoutStandingOff(print);
+    // Headless no avatar waits at a walk-in spot: no distance from one is said (avatar_coupling.h).
+    const WalkinSpotShown spotShown = rendered ? WalkinSpotShown::Yes : WalkinSpotShown::No;
     // Rendering needs the avatar's mesh; headless only its skeleton (step 3).
     std::optional<Avatar> avatar;
     if (rendered) avatar = resolveAvatar(options.avatarName);
@@ -239,7 +225,7 @@ int runXrSession(const XrSessionOptions& options) {
                             for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
                             profile = *loaded;
                             coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted,
-                                         WalkinMode::Measured, sayOffsets);
+                                         WalkinMode::Measured, print, spotShown);
                             beginExercises(*start, frame.predictedDisplayTime);
                         }
                     if (exercises) exercises->addFrame(*f);
@@ -276,7 +262,7 @@ int runXrSession(const XrSessionOptions& options) {
                 // Calibrated: the profile is saved at once, whatever happens to the session next.
                 profile = flow->profile();
                 coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted, WalkinMode::Measured,
-                             sayOffsets);
+                             print, spotShown);
                 writeProfile(options.out / "profile.json", *profile);
                 std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
                 beginExercises(exerciseStartAtWalkin(*profile), frame.predictedDisplayTime);

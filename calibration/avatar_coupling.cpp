@@ -4,7 +4,8 @@
 
 namespace fa {
 FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std::string& avatarName,
-                            ScalingMethod method, WalkinMode mode, const CalibrationLog& log) {
+                            ScalingMethod method, WalkinMode mode, const CalibrationLog& log,
+                            WalkinSpotShown spotShown) {
     auto say = [&](const std::string& text) {
         if (log) log(text);
     };
@@ -18,10 +19,14 @@ FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std:
     const WalkinResult walkin = computeWalkinOffsets(profile, fitted, avatarName, method, mode);
     profile.offsets = walkin.offsets;
     profile.walkin->standingOff = walkin.standingOff;
-    say(formatText("step 4, walk-in offsets (%s): the user stood %.1f cm from the avatar's joints; root offset %.1f cm, "
-             "feet %.1f / %.1f cm",
-             walkinModeName(mode), walkin.standingOff * 100, glm::length(walkin.offsets.root.position) * 100,
-             glm::length(walkin.offsets.leftFoot.position) * 100, glm::length(walkin.offsets.rightFoot.position) * 100));
+    const std::string where =
+        spotShown == WalkinSpotShown::Yes
+            ? formatText("%s): the user stood %.1f cm from the avatar's joints", walkinModeName(mode), walkin.standingOff * 100)
+            : std::string("measured joints at the press; headless, no avatar waited at a walk-in spot, so there is no "
+                          "distance from one to report)");
+    say(formatText("step 4, walk-in offsets (%s; root offset %.1f cm, feet %.1f / %.1f cm", where.c_str(),
+                   glm::length(walkin.offsets.root.position) * 100, glm::length(walkin.offsets.leftFoot.position) * 100,
+                   glm::length(walkin.offsets.rightFoot.position) * 100));
     return fitted;
 }
 
