@@ -12,6 +12,7 @@
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "calibration_truth.h"
+#include "profile_adjustment.h"
 #include "profile_io.h"
 #include "plausibility.h"
 #include "recording_io.h"
@@ -25,6 +26,7 @@
 #include "usage_error.h"
 #include "vk_check.h"
 #include "verbs.h"
+#include "xr_runtime_probe.h"
 #include "xr_session.h"
 
 namespace fa {
@@ -40,7 +42,9 @@ trigger again. The calibration flow follows every step and prints it, a device m
 0.25 s pauses the session until it is back, and at the end it prints the measured body beside
 the simulated user's true one and the exercise time. Steps 3 and 4 fit the avatar (default
 SA_male) and take the walk-in offsets.
-(default)   in a desktop window where there is a display (as --desktop), else headless
+(default)   in the headset where a live OpenXR runtime has one (as --xr), else in a desktop
+            window where there is a display (as --desktop), else headless; --simulate and
+            --redo choose the simulated user
 --desktop   in a GLFW window: the mirror or top view and the prompts (ImGui); with no display
             it says so and runs headless
 --headless  no window: a picture of each step, drawn on the Vulkan device there is (lavapipe
@@ -196,6 +200,17 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
     const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
     if (!profile.tpose) std::printf("the profile has no T-pose record: walk-in offsets as the paper takes them\n");
     coupleAvatar(profile, avatar.skeleton, avatarName, ScalingMethod::Fitted, mode, kPrint);
+    // The user's fine adjustment of the old profile, made again on what was measured anew.
+    CarriedAdjustment carried = carryAdjustment(profile, before, &avatar.skeleton);
+    if (carried.carried)
+        std::printf("fine adjustment of %s made again on the new measurements: %s (fitted-avatars adjust %s --reset "
+                    "undoes it)\n",
+                    file.c_str(), describeChange(*carried.carried).c_str(), file.c_str());
+    if (carried.dropped)
+        std::printf("warning: the fine adjustment of %s is not made again: adjustments.%s: %s; the profile is as "
+                    "measured (fitted-avatars adjust %s sets a new one)\n",
+                    file.c_str(), carried.dropped->field.c_str(), carried.dropped->message.c_str(), file.c_str());
+    profile = std::move(carried.profile);
     writeProfile(file, profile);  // atomically: the old profile stays whole until the new one is
     const Measurements& a = before.measurements;
     const Measurements& b = profile.measurements;
@@ -223,13 +238,27 @@ int runSession(const VerbArgs& argv) {
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
-    if (args.has("--no-spectator") && (!args.has("--xr") || args.has("--headless")))
+    // cli.md: with no choice made, a live OpenXR runtime with a headset takes the session; the
+    // simulated user (--simulate) and --redo are the desktop's and headless's only.
+    bool xr = args.has("--xr");
+    if (!xr && !args.has("--desktop") && !args.has("--headless") && !args.has("--simulate") && !args.has("--redo")) {
+        const xr::RuntimeProbe probe = xr::probeRuntime();
+        if (probe.headset)
+            std::printf("fitted-avatars: the OpenXR runtime '%s' has a headset: the session runs in it (--desktop or "
+                        "--headless for the simulated user instead)\n",
+                        probe.runtime.c_str());
+        else
+            std::printf("fitted-avatars: no headset: %s; the simulated user instead\n", probe.reason.c_str());
+        std::fflush(stdout);
+        xr = probe.headset;
+    }
+    if (args.has("--no-spectator") && (!xr || args.has("--headless")))
         throw UsageError("--no-spectator turns off the desktop window of the headset session: only with --xr, not --headless");
-    if (args.has("--participant") && !args.has("--xr"))
+    if (args.has("--participant") && !xr)
         throw UsageError("--participant files the headset's questionnaire: only with --xr");
-    if (args.has("--xr") && args.has("--redo"))
+    if (xr && args.has("--redo"))
         throw UsageError("--redo redoes a step of the simulated user's calibration: not with --xr");
-    if (args.has("--xr") && !args.has("--desktop") && !args.has("--simulate")) {
+    if (xr && !args.has("--desktop") && !args.has("--simulate")) {
         const std::string participant = args.value("--participant").value_or(kHeadsetParticipant);
         if (participant.empty() || participant.find_first_of(",\n\r\"") != std::string::npos)
             throw UsageError("--participant '" + participant + "' must be non-empty, without commas, quotes or line breaks");

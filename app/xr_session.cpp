@@ -160,7 +160,7 @@ int runXrSession(const XrSessionOptions& options) {
                                               " (" + program.runtimeName() + ")"},
                                {"wrist_offset", offset}},
                            wristOffset);
-            flow.emplace(source.devices(), wristOffset, CalibrationOptions{}, print);
+            flow.emplace(source.devices(), wristOffset, CalibrationOptions{.spotShown = spotShown}, print);
         }
         std::optional<LiveStage> stage;
         if (rendered) stage.emplace(*avatar, options.avatarName, source.devices());

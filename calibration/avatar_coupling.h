@@ -10,11 +10,6 @@
 
 namespace fa {
 
-// Whether an avatar stood at the walk-in spot when the trigger was pressed. A headless live
-// session shows none (its spot is the format's default), so the distance from the avatar's
-// joints to the user means nothing there and is not said; the offsets do not depend on it.
-enum class WalkinSpotShown { Yes, No };
-
 // Writes profile.offsets and profile.walkin->standingOff; returns the fitted skeleton.
 FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std::string& avatarName,
                             ScalingMethod method, WalkinMode mode, const CalibrationLog& log = {},

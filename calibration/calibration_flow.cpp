@@ -137,7 +137,7 @@ void CalibrationFlow::redo(const Profile& previous, CalibrationStep step) {
             tposeTime_ = previous.tpose->time;
             tpose_ = previous.tpose->devices;
         }
-        profile_ = previous;
+        profile_ = previous_;  // as measured: an adjustment is made again after the redo (carryAdjustment)
         profile_.walkin.reset();
         profile_.offsets.reset();
         haveProfile_ = true;
@@ -398,8 +398,11 @@ void CalibrationFlow::tryWalkIn(double time) {
         w.devices[part] = latest_[device].pose;
     }
     profile_.walkin = w;
-    say(formatText("walk-in: the trigger pressed at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
-               w.spot.x, w.spot.z, w.spot.yawDeg));
+    if (options_.spotShown == WalkinSpotShown::Yes)
+        say(formatText("walk-in: the trigger pressed at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
+                       w.spot.x, w.spot.z, w.spot.yawDeg));
+    else
+        say(formatText("walk-in: the trigger pressed at %.2f s (no avatar stood at a walk-in spot)", time));
     step_ = CalibrationStep::Done;
 }
 

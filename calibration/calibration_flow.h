@@ -21,8 +21,15 @@ enum class CalibrationStep { TPose, ArmCircles, HeadRotations, LegSwings, WalkIn
 // "1, T-pose identification", "2a, arm circles", ... as messages name them.
 const char* calibrationStepLabel(CalibrationStep step);
 
+// Whether an avatar stood at the walk-in spot when the trigger was pressed. A headless live
+// session shows none (its spot is the format's default), so the spot and the distance from the
+// avatar's joints to the user mean nothing there and are not said; the offsets do not depend
+// on them.
+enum class WalkinSpotShown { Yes, No };
+
 struct CalibrationOptions {
     StoppingRule stopping = StoppingRule::Fitted;
+    WalkinSpotShown spotShown = WalkinSpotShown::Yes;  // only what the walk-in's line says
 };
 
 using CalibrationLog = std::function<void(const std::string&)>;

@@ -161,4 +161,25 @@ Profile adjustProfile(const Profile& profile, const AdjustmentChange& change, co
     return p;
 }
 
+std::string describeChange(const AdjustmentChange& change) {
+    std::string out;
+    auto add = [&](const std::string& part) { out += (out.empty() ? "" : ", ") + part; };
+    for (int k = 0; k < kAdjustedLengthCount; ++k) {
+        const auto length = static_cast<AdjustedLength>(k);
+        if (lengthChange(change, length) != 0)
+            add(formatText("%s %+.1f cm", adjustedLengthKey(length), lengthChange(change, length) * 100.0));
+    }
+    const Vec3& c = change.headCenter;
+    if (c != Vec3(0.0)) add(formatText("head_center (%+.1f, %+.1f, %+.1f) cm", c.x * 100.0, c.y * 100.0, c.z * 100.0));
+    return out.empty() ? "no change" : out;
+}
+
+CarriedAdjustment carryAdjustment(const Profile& redone, const Profile& before, const Skeleton* avatar) {
+    if (!before.adjustments || isZero(before.adjustments->change)) return {redone, std::nullopt, std::nullopt};
+    const AdjustmentChange& change = before.adjustments->change;
+    if (auto fault = findAdjustmentFault(change, measuredBody(redone).measurements))
+        return {redone, std::nullopt, std::move(fault)};
+    return {adjustProfile(redone, change, avatar), change, std::nullopt};
+}
+
 }  // namespace fa

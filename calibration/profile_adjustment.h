@@ -65,4 +65,20 @@ Profile measuredProfile(const Profile& profile);
 // does for a body step 3 cannot fit.
 Profile adjustProfile(const Profile& profile, const AdjustmentChange& change, const Skeleton* avatar);
 
+// A step redone (session --redo) measures the body anew: the user's fine adjustment of the
+// profile before it is made again on the new measurement, as `adjust --adjustments-of` makes it,
+// so a redo does not silently undo what the user set in the mirror. Where the change is out of
+// the new measurement's bounds it is dropped, and `dropped` says which change and why: the
+// profile is then as measured. `redone` is measured (no adjustments) and, where it has offsets,
+// they are for `avatar` (as adjustProfile asks).
+struct CarriedAdjustment {
+    Profile profile;
+    std::optional<AdjustmentChange> carried;   // the change made again, where there was one
+    std::optional<AdjustmentFault> dropped;    // the change's first fault on the new measurement
+};
+// The non-zero parts of a change, for a line: "arm_length_left +2.0 cm, head_center (+0.0, +0.0,
+// -1.0) cm"; "no change" when there are none.
+std::string describeChange(const AdjustmentChange& change);
+CarriedAdjustment carryAdjustment(const Profile& redone, const Profile& before, const Skeleton* avatar);
+
 }  // namespace fa

@@ -16,6 +16,8 @@
 #include "avatar_coupling.h"
 #include "avatar_source.h"
 #include "command_support.h"
+#include "calibration_flow.h"
+#include "profile_adjustment.h"
 #include "profile_io.h"
 #include "recording_io.h"
 #include "simulation.h"
@@ -147,6 +149,42 @@ TEST_F(SessionCli, ABadProfileIsExitTwoNamingTheField) {
     EXPECT_NE(r.err.find("--redo needs --profile"), std::string::npos) << r.err;
 }
 
+
+// A fine adjustment is the user's, not a measurement: redoing a step measures anew and makes the
+// same change again (carryAdjustment), as `adjust --adjustments-of` would.
+TEST_F(SessionCli, RedoingAStepMakesTheFineAdjustmentAgainOnTheNewMeasurement) {
+    const Skeleton avatar = resolveAvatarSkeleton(kDefaultAvatar);
+    Profile measured = calibrateRecording(simulate(SimScript::Calibration, SimulatedBody{}, 1).recording, {});
+    coupleAvatar(measured, avatar, kDefaultAvatar, ScalingMethod::Fitted, WalkinMode::Measured);
+    const AdjustmentChange change{.armLengthLeft = 0.02, .headCenter = Vec3(0, 0, -0.01)};
+    writeProfile(path("p.json"), adjustProfile(measured, change, &avatar));
+    CommandResult r = run("session --headless --profile " + path("p.json") + " --redo 4 --out " + path("redo"));
+    ASSERT_EQ(r.status, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("fine adjustment of " + path("p.json") +
+                         " made again on the new measurements: arm_length_left +2.0 cm, head_center (+0.0, +0.0, -1.0) cm"),
+              std::string::npos) << r.out;
+    const Profile after = readProfile(path("p.json"));
+    ASSERT_TRUE(after.adjustments && after.walkin && after.offsets);
+    EXPECT_EQ(after.adjustments->change, change);
+    // Counted from what this run measured: the measured record is the redo's walk-in, not the old one.
+    const Profile remeasured = measuredProfile(after);
+    ASSERT_TRUE(remeasured.walkin);
+    EXPECT_EQ(remeasured.walkin->time, after.walkin->time);
+    EXPECT_NEAR(after.measurements.armLengthLeft - remeasured.measurements.armLengthLeft, 0.02, 1e-12);
+    EXPECT_FALSE(remeasured.adjustments);
+
+    // A change the new measurement cannot take is dropped, saying so: a shoulder width of 8.5 cm
+    // more, made when it measured 0.45 m (bound 9 cm), on the user's true width measured anew by
+    // the arm circles (about 0.37 m: bound 7.4 cm).
+    Profile broad = measured;
+    broad.measurements.shoulderWidth = 0.45;
+    writeProfile(path("w.json"), adjustProfile(broad, {.shoulderWidth = 0.085}, &avatar));
+    r = run("session --headless --profile " + path("w.json") + " --redo 2a --out " + path("redo-w"));
+    ASSERT_EQ(r.status, 0) << r.err << r.out;
+    EXPECT_NE(r.out.find("warning: the fine adjustment of " + path("w.json") + " is not made again: adjustments.shoulder_width"),
+              std::string::npos) << r.out;
+    EXPECT_FALSE(readProfile(path("w.json")).adjustments);
+}
 
 TEST_F(SessionCli, TheSessionPrintsTheExerciseTimeAndRedoingAStepRewritesTheProfile) {
     CommandResult r = run("session --headless --out " + path("first"));

@@ -194,6 +194,8 @@ TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
     // Headless there is no walk-in spot to measure from: no distance from it is claimed.
     EXPECT_EQ(s.out.find("cm from the avatar's joints"), std::string::npos) << s.out;
     EXPECT_NE(s.out.find("no avatar waited at a walk-in spot"), std::string::npos) << s.out;
+    EXPECT_EQ(s.out.find("with the avatar at x"), std::string::npos) << "the format's default spot is not an avatar's";
+    EXPECT_NE(s.out.find("(no avatar stood at a walk-in spot)"), std::string::npos) << s.out;
 }
 
 // Without --participant the answers are filed under "headset"; a participant id the CSV

@@ -42,13 +42,13 @@ bool shirt(const unsigned char* p) { return p[2] > p[0] + 45 && p[2] > p[1] + 20
 
 class XrRender : public ScratchDirTest {
 protected:
-    CommandResult session(const std::string& recording, const std::string& tag) {
+    CommandResult session(const std::string& recording, const std::string& tag, const std::string& command = "session --xr") {
         useSimulatorRuntime(dir / "validation.txt", recording);
         setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(kWidth) + "x" + std::to_string(kHeight)).c_str(), 1);
         setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
         setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(kEvery).c_str(), 1);
         setenv("FA_VULKAN_VALIDATION", "1", 1);
-        const CommandResult r = runFittedAvatars("session --xr --out " + path("live"), dir, tag);
+        const CommandResult r = runFittedAvatars(command + " --out " + path("live"), dir, tag);
         for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY",
                               "FA_VULKAN_VALIDATION"})
             unsetenv(v);
@@ -289,6 +289,25 @@ TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
             if (rec.devices[d.device].kind == DeviceKind::Hmd) ++expected;
     EXPECT_LT(expected, (rec.frames.size() + kEvery - 1) / kEvery);  // this recording has such a frame
     EXPECT_EQ(writtenFrames().size(), expected);
+}
+
+// The main job with no choice made (cli.md): a live runtime with a headset takes the session,
+// drawn for the eyes, and says so; here one short enough to end in the T-pose.
+TEST_F(XrRender, TheMainJobRunsInTheHeadsetOfALiveRuntime) {
+    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
+    Recording rec = readRecording(path("rec.csv"));
+    rec.frames.resize(rec.frames.size() / 40);
+    rec.events.clear();
+    writeRecording(path("short.csv"), rec);
+    const CommandResult s = session(path("short.csv"), "main", "");
+    EXPECT_EQ(s.status, 1) << s.err;
+    EXPECT_NE(s.out.find("has a headset: the session runs in it"), std::string::npos) << s.out;
+    EXPECT_NE(s.out.find("frames rendered for both eyes"), std::string::npos) << s.out;
+    const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
+    ASSERT_EQ(ours.size(), 1u) << s.err;
+    EXPECT_NE(ours[0].find("ended before calibration did, during 1"), std::string::npos) << s.err;
+    expectNoValidationMessages(s);
+    EXPECT_FALSE(writtenFrames().empty());
 }
 
 // A runtime without XR_KHR_composition_layer_depth (FITTED_AVATARS_SIM_DEPTH=none): the session

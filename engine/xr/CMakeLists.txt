@@ -6,6 +6,7 @@ add_library(fa_xr STATIC
   xr_device_source.cpp
   xr_input.cpp
   xr_program.cpp
+  xr_runtime_probe.cpp
 )
 target_include_directories(fa_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_xr PUBLIC fa_calibration fa::openxr_loader)
