@@ -58,6 +58,16 @@ protected:
         expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
         EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
     }
+    // The first 1/divisor of simulated user 2's calibration, without its events, as short.csv:
+    // a recording the runtime ends before calibration does.
+    Recording shortRecording(size_t divisor) {
+        EXPECT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
+        Recording rec = readRecording(path("rec.csv"));
+        rec.frames.resize(rec.frames.size() / divisor);
+        rec.events.clear();
+        writeRecording(path("short.csv"), rec);
+        return rec;
+    }
     // The playback frames whose eye images the runtime wrote, in order; each has both eyes.
     std::vector<int> writtenFrames() {
         std::vector<int> frames;
@@ -268,11 +278,7 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
 // cleanly (swapchains, session, Vulkan device in that order, nothing for either validation
 // layer to say), keeps what it recorded and says which step it stopped in.
 TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
-    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
-    Recording rec = readRecording(path("rec.csv"));
-    rec.frames.resize(rec.frames.size() / 6);  // into the arm circles
-    rec.events.clear();
-    writeRecording(path("short.csv"), rec);
+    const Recording rec = shortRecording(6);  // into the arm circles
     const CommandResult s = session(path("short.csv"), "session");
     EXPECT_EQ(s.status, 1) << s.err;
     const std::vector<std::string> ours = linesStartingWith(s.err, "fitted-avatars session:");
@@ -294,11 +300,7 @@ TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
 // The main job with no choice made (cli.md): a live runtime with a headset takes the session,
 // drawn for the eyes, and says so; here one short enough to end in the T-pose.
 TEST_F(XrRender, TheMainJobRunsInTheHeadsetOfALiveRuntime) {
-    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
-    Recording rec = readRecording(path("rec.csv"));
-    rec.frames.resize(rec.frames.size() / 40);
-    rec.events.clear();
-    writeRecording(path("short.csv"), rec);
+    shortRecording(40);
     const CommandResult s = session(path("short.csv"), "main", "");
     EXPECT_EQ(s.status, 1) << s.err;
     EXPECT_NE(s.out.find("has a headset: the session runs in it"), std::string::npos) << s.out;
@@ -313,11 +315,7 @@ TEST_F(XrRender, TheMainJobRunsInTheHeadsetOfALiveRuntime) {
 // A runtime without XR_KHR_composition_layer_depth (FITTED_AVATARS_SIM_DEPTH=none): the session
 // says so and submits its layers without depth, which the runtime would refuse otherwise.
 TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
-    ASSERT_EQ(runFittedAvatars("simulate calibration --seed 2 --out " + path("rec.csv"), dir, "simulate").status, 0);
-    Recording rec = readRecording(path("rec.csv"));
-    rec.frames.resize(rec.frames.size() / 20);
-    rec.events.clear();
-    writeRecording(path("short.csv"), rec);
+    const Recording rec = shortRecording(20);
     setenv("FITTED_AVATARS_SIM_DEPTH", "none", 1);
     const CommandResult s = session(path("short.csv"), "session");
     unsetenv("FITTED_AVATARS_SIM_DEPTH");
