@@ -31,13 +31,17 @@ XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const
                          const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
                          CalibrationLog print)
     : exercises_(profile, skeleton, avatarName, wristOffset, exerciseRoomAt(start.root, start.hmd),
-                 exerciseSeedFromEnvironment(), headsetExercisePlan(), std::move(print)),
-      startTime_(start.time) {
+                 exerciseSeedFromEnvironment(), headsetExercisePlan(), print),
+      startTime_(start.time),
+      byPart_(kBodyPartCount),
+      dropouts_(kBodyPartCount, kDropoutSeconds),
+      print_(std::move(print)) {
     for (const RecordedDevice& d : devices) {
         int part = -1;
         for (int p = 0; p < kBodyPartCount; ++p)
             if (profile.roles[p] == d.id) part = p;
         partOf_.push_back(part);
+        if (part >= 0) byPart_[part] = d;
     }
     for (int p = 0; p < kBodyPartCount; ++p)
         if (std::find(partOf_.begin(), partOf_.end(), p) == partOf_.end())
@@ -52,11 +56,22 @@ void XrExercises::addFrame(const Frame& frame) {
         if (part < 0) continue;
         devices_[part] = s.pose;
         seen_[part] = true;
+        dropouts_.seen(part, frame.time);
         if (part == index(BodyPart::LeftHand)) triggers_[0] = s.trigger;
         if (part == index(BodyPart::RightHand)) triggers_[1] = s.trigger;
     }
     if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return;
-    exercises_.addDevices(frame.time - startTime_, devices_, triggers_);
+    // The roles are the profile's: device k of byPart_ is body part k.
+    TrackerIdentification roles;
+    for (int p = 0; p < kBodyPartCount; ++p) roles.device[p] = p;
+    auto say = [this](const std::string& line) {
+        if (print_) print_("exercises: " + line);
+    };
+    dropouts_.check(frame.time, byPart_, roles, say);
+    if (dropouts_.paused()) return;
+    // The exercises' clock leaves the pauses out (the moment before each, with the last poses
+    // held, still counts).
+    exercises_.addDevices(frame.time - startTime_ - dropouts_.pausedSeconds(), devices_, triggers_);
 }
 
 void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }

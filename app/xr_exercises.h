@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "desktop_session_exercises.h"
+#include "dropout_watch.h"
 #include "headset_exercises.h"
 #include "recording.h"
 #include "scene.h"
@@ -35,7 +36,13 @@ public:
 
     // One frame of the session's devices (Frame::time on the calibration's clock). A device
     // not in the frame holds its last pose; nothing is judged before all six have been seen.
+    // Once they have, a device gone for longer than the session's moment (dropout_watch.h)
+    // pauses the exercises, said with the device's role: their clock stops, so a prompt or a
+    // ball does not run out while the user cannot be seen, and goes on when every device is back.
     void addFrame(const Frame& frame);
+    bool paused() const { return dropouts_.paused(); }
+    const std::string& pausedFor() const { return dropouts_.pausedFor(); }  // the missing devices, by role
+    int pauses() const { return dropouts_.pauses(); }
     bool done() const { return exercises_.phase() == ExercisePhase::Done; }
     ExercisePhase phase() const { return exercises_.phase(); }
     // The props for the eyes: the prompt's sphere, or the ball and the basket.
@@ -47,6 +54,9 @@ private:
     EmbodimentExercises exercises_;
     double startTime_;  // ExerciseStart::time
     std::vector<int> partOf_;  // body part by device slot, -1 for none
+    std::vector<RecordedDevice> byPart_;  // the profile's six devices, in BodyPart order
+    DropoutWatch dropouts_;              // over byPart_: device k is body part k
+    CalibrationLog print_;
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};
     std::array<bool, 2> triggers_{};

@@ -277,7 +277,10 @@ int runXrSession(const XrSessionOptions& options) {
                                            frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs &&
                                            exercises && exercises->done();
             auto panelFrame = [&](const Pose& facing, render::RenderScene& scene) {
-                panel->frame(calibration, dropouts.paused() ? dropouts.pausedFor() : "", facing, source.lastRead(),
+                const std::string paused = dropouts.paused()                  ? dropouts.pausedFor()
+                                           : exercises && exercises->paused() ? exercises->pausedFor()
+                                                                              : std::string();
+                panel->frame(calibration, paused, facing, source.lastRead(),
                              questionnaireTurn, std::clamp(dt, 0.0, 0.1), scene);
             };
             // The camera is each eye's (the plugin's), not the shot's.

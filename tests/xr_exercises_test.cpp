@@ -155,6 +155,27 @@ TEST_F(XrExercises, WithAProfileTheExercisesBeginAtOnceHeadless) {
               questionnaireCsvHeader() + "\n" + questionnaireCsvRow({"headset", 1, "SA_fitted", "SA_male", defaults}) + "\n");
 }
 
+// A controller lost for 1.5 s in the free movement pauses the exercises, saying which, and they
+// go on when it is back: their clock stops meanwhile, so nothing runs out on the user. The
+// runtime's user does not wait (its script is timed), and the prompts' slack absorbs the lag.
+TEST_F(XrExercises, ADeviceDroppingOutPausesTheExercisesAndTheyGoOn) {
+    const std::string profile = calibratedProfile();
+    setenv("FITTED_AVATARS_SIM_DROPOUT", "right_hand:2:1.5", 1);
+    const CommandResult r = session("play", "--headless --profile " + profile, "dropout", "exercises");
+    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    const Summary s = finished(r);
+    const std::vector<std::string> paused = linesContaining(r.out, "exercises: session paused at");
+    ASSERT_EQ(paused.size(), 1u) << r.out;
+    EXPECT_NE(paused[0].find("the right controller (user_hand_right) is not tracked"), std::string::npos) << paused[0];
+    const std::vector<std::string> resumed = linesContaining(r.out, "exercises: session resumed at");
+    ASSERT_EQ(resumed.size(), 1u) << r.out;
+    // 1.5 s gone, a quarter second and a frame of it before the pause.
+    const double pausedFor = std::stod(resumed[0].substr(resumed[0].find("after ") + 6));
+    EXPECT_NEAR(pausedFor, 1.25, 0.06) << resumed[0];
+    EXPECT_EQ(s.met, 4) << r.out;
+    EXPECT_EQ(s.in, 3) << r.out;
+}
+
 // A profile whose roles do not fit this runtime's devices is refused, naming the part and the
 // device; so is one without a walk-in (no offsets to drive the avatar with) or, older, without
 // the T-pose record the measured joints are carried with.
