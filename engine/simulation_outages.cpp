@@ -9,7 +9,7 @@
 
 namespace fa {
 
-std::vector<SimOutage> parseSimOutages(const std::string& all) {
+std::vector<SimOutage> parseSimOutages(const std::string& all, const std::string& variable) {
     std::vector<SimOutage> out;
     if (all.empty()) return out;
     size_t pos = 0;
@@ -29,7 +29,7 @@ std::vector<SimOutage> parseSimOutages(const std::string& all) {
                 known = true;
             }
         if (!ok || !known)
-            throw InputError("FITTED_AVATARS_SIM_DROPOUT: '" + item +
+            throw InputError(variable + ": '" + item +
                              "' is not ROLE:START:SECONDS (ROLE head, left_hand, right_hand, root, left_foot or "
                              "right_foot; seconds positive)");
         o.start = start;

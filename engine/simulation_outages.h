@@ -12,7 +12,8 @@ namespace fa {
 // ROLE is a profile role name (head, left_hand, right_hand, root, left_foot, right_foot),
 // START and SECONDS simulated seconds (START >= 0, SECONDS > 0). Empty text: no outage. Throws
 // InputError naming the item that is not of that form.
-std::vector<SimOutage> parseSimOutages(const std::string& text);
+// `variable` names the list in the message (FITTED_AVATARS_SIM_GARBAGE reads the same form).
+std::vector<SimOutage> parseSimOutages(const std::string& text, const std::string& variable = "FITTED_AVATARS_SIM_DROPOUT");
 
 // The variable's outages; none where it is unset.
 std::vector<SimOutage> simOutagesFromEnvironment();

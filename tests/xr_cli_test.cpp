@@ -206,6 +206,34 @@ TEST_F(XrCli, ADropoutMidStepPausesNamesTheRoleAndResumes) {
     EXPECT_EQ(profile.roles, again.roles);
 }
 
+// A driver that reports poses that are not numbers, flagged tracked (FITTED_AVATARS_SIM_GARBAGE):
+// the session says so once, takes them as not tracked, pauses as for a device lost, and nothing
+// that is not a number reaches the recording or the profile.
+TEST_F(XrCli, PosesThatAreNotNumbersAreTakenAsNotTracked) {
+    const CommandResult s = headlessSession("", "FITTED_AVATARS_SIM_GARBAGE", "right_hand:12:1.5");
+    ASSERT_EQ(s.status, 0) << s.out << s.err;
+    expectNoValidationMessages(s);
+    const std::vector<std::string> said = linesStartingWith(s.out, "OpenXR: the runtime reported a tracked pose of");
+    ASSERT_EQ(said.size(), 1u) << s.out;
+    EXPECT_NE(said[0].find("/user/hand/right that is not a finite number: taken as not tracked"), std::string::npos)
+        << said[0];
+    EXPECT_NE(s.out.find("the right controller (user_hand_right) is not tracked; waiting for it"), std::string::npos)
+        << s.out;
+    EXPECT_NE(s.out.find("session resumed at"), std::string::npos) << s.out;
+    for (const char* file : {"live/recording.csv", "live/profile.json"}) {
+        std::ifstream in(path(file));
+        std::stringstream text;
+        text << in.rdbuf();
+        EXPECT_EQ(text.str().find("nan"), std::string::npos) << file;
+    }
+    EXPECT_NO_THROW(readProfile(path("live/profile.json")));
+    // A bad span is named with its variable.
+    const CommandResult bad = headlessSession("", "FITTED_AVATARS_SIM_GARBAGE", "right_hand:12");
+    EXPECT_EQ(bad.status, 1);
+    EXPECT_NE(bad.err.find("FITTED_AVATARS_SIM_GARBAGE: 'right_hand:12' is not ROLE:START:SECONDS"), std::string::npos)
+        << bad.err;
+}
+
 // The runtime hands the controllers' roles to each other during the arm circles, and the root
 // tracker's to the left foot's during the head rotations (FITTED_AVATARS_SIM_SWAP, as SteamVR
 // does when a device is switched off and on): the session says so, keeps each device, and

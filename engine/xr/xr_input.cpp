@@ -1,6 +1,8 @@
 #include "xr_input.h"
 
+#include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "xr_check.h"
 
@@ -22,6 +24,21 @@ Pose poseFromXr(const XrPosef& p) {
 }
 
 void setName(char* out, size_t size, const char* text) { std::snprintf(out, size, "%s", text); }
+
+// What a pose the runtime calls tracked must be before it is taken: finite, its quaternion of
+// about unit length (the spec asks for unit; a float's rounding is far within 1 %), within a
+// kilometre of the stage's origin. Empty when usable, else why not.
+std::string unusable(const XrPosef& p) {
+    const float v[7] = {p.position.x, p.position.y, p.position.z, p.orientation.x,
+                        p.orientation.y, p.orientation.z, p.orientation.w};
+    for (float x : v)
+        if (!std::isfinite(x)) return "not a finite number";
+    const double q = std::sqrt(double(v[3]) * v[3] + double(v[4]) * v[4] + double(v[5]) * v[5] + double(v[6]) * v[6]);
+    if (std::abs(q - 1.0) > 0.01) return "a quaternion of length " + std::to_string(q);
+    if (std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]) > 1000.0)
+        return "more than a kilometre from the stage's origin";
+    return "";
+}
 
 }  // namespace
 
@@ -194,18 +211,36 @@ std::array<DeviceState, kDeviceSlotCount> Input::read(XrTime time) {
     sync.activeActionSets = &active;
     if (check(xrSyncActions(program_.session(), &sync), "xrSyncActions") == XR_SESSION_NOT_FOCUSED) return out;
 
-    auto locate = [&](XrSpace space, DeviceState& state, Pose& into) {
+    auto locate = [&](XrSpace space, DeviceState& state, Pose& into) -> std::string {
         XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
         check(xrLocateSpace(space, program_.stageSpace(), time, &location), "xrLocateSpace");
         state.tracked = (location.locationFlags & kTrackedFlags) == kTrackedFlags;
-        if (state.tracked) into = poseFromXr(location.pose);
+        if (!state.tracked) return "";
+        if (std::string why = unusable(location.pose); !why.empty()) {
+            state.tracked = false;
+            return why;
+        }
+        into = poseFromXr(location.pose);
+        return "";
     };
     for (int s = 0; s < kDeviceSlotCount; ++s) {
         if (isTracker(s) && !trackers_) continue;
-        locate(s == 0 ? view_ : spaces_[s], out[s], out[s].pose);
+        std::string why = locate(s == 0 ? view_ : spaces_[s], out[s], out[s].pose);
         if (isHand(s) && out[s].tracked) {
             DeviceState aim;
-            locate(aimSpaces_[s - 1], aim, out[s].aim);
+            why = locate(aimSpaces_[s - 1], aim, out[s].aim);
+            if (!why.empty()) out[s].tracked = false;  // a grip without its aim is not a device to trust
+        }
+        if (!why.empty()) {
+            ++unusable_;
+            if (!refusing_[s] && log_)
+                log_(std::string("OpenXR: the runtime reported a tracked pose of ") + slotUserPath(DeviceSlot(s)) +
+                     " that is " + why + ": taken as not tracked");
+        }
+        // Said again only after a usable pose came between (a frame lost meanwhile does not count).
+        if (!why.empty()) refusing_[s] = true;
+        else if (out[s].tracked) refusing_[s] = false;
+        if (isHand(s) && out[s].tracked) {
             XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
             get.action = trigger_;
             get.subactionPath = userPaths_[s];

@@ -40,8 +40,13 @@ public:
     void onEvent(const XrEventDataBuffer& event);
 
     // xrSyncActions, then every device's pose in the stage space at `time` and the triggers.
-    // Out of focus, every device is reported untracked.
+    // Out of focus, every device is reported untracked. A pose the runtime calls tracked that
+    // is not usable (a coordinate not a finite number, a quaternion far from unit length, a
+    // place more than a kilometre away) is reported untracked too, and said once per device
+    // and run of such poses: the session pauses for it as for any device lost.
     std::array<DeviceState, kDeviceSlotCount> read(XrTime time);
+    // How many tracked poses were refused so, all devices together.
+    int unusablePoses() const { return unusable_; }
 
     // Whether the runtime offers trackers at all (XR_HTCX_vive_tracker_interaction).
     bool hasTrackers() const { return trackers_; }
@@ -65,6 +70,8 @@ private:
     XrSpace view_ = XR_NULL_HANDLE;
     std::array<XrSpace, kDeviceSlotCount> spaces_{};  // [Head] unused: the view space
     std::array<XrSpace, 2> aimSpaces_{};
+    int unusable_ = 0;
+    std::array<bool, kDeviceSlotCount> refusing_{};  // the last pose of that slot was refused
 };
 
 }  // namespace fa::xr

@@ -7,6 +7,7 @@ add_library(fitted-avatars-simulator SHARED
   sim_actions.cpp
   sim_instance.cpp
   sim_exercises.cpp
+  sim_garbage.cpp
   sim_layers.cpp
   sim_playback.cpp
   sim_pointing.cpp

@@ -149,6 +149,8 @@ Playback loadPlayback() {
         p = makePlayback(std::move(rec));
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
+    if (const std::string garbage = applyGarbagePoses(p); !garbage.empty())
+        p.roleRule += "; FITTED_AVATARS_SIM_GARBAGE: " + garbage;
     // After its calibration the simulated user answers the session's questionnaire (sim_pointing.h).
     const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING");
     if (const std::optional<SimAnswers> answers = simAnswersFromEnvironment(!file || !*file))

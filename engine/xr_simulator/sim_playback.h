@@ -66,6 +66,12 @@ Recording fromWalkinPress(Recording recording, size_t calibrationFrames);
 // that lost tracking (recording-v1.md: no row). Returns what it did, for the log.
 std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outages);
 
+// FITTED_AVATARS_SIM_GARBAGE=ROLE:START:SECONDS[,...] (sim_garbage.cpp): the device in that role
+// reports poses that are not numbers (NaN position and orientation) with every tracking flag
+// set, as a faulty driver might, for SECONDS from START. Read as FITTED_AVATARS_SIM_DROPOUT's
+// list (simulation_outages.h); throws InputError naming the variable for a bad one.
+std::string applyGarbagePoses(Playback& playback);
+
 // FITTED_AVATARS_SIM_SWAP=ROLE:ROLE:START[,...] (sim_swaps.cpp): from START (seconds after the
 // first frame) the two roles report each other's device, as a runtime that hands a role to
 // another device. Roles as FITTED_AVATARS_SIM_DROPOUT names them, two of one kind.
