@@ -14,13 +14,17 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "avatar_source.h"
 #include "desktop_chooser.h"
 #include "desktop_panel.h"
 #include "desktop_session_state.h"
 #include "desktop_window.h"
 #include "error.h"
+#include "profile_adjustment.h"
 #include "profile_io.h"
+#include "session_with_profile.h"
 #include "stage_scene.h"
+#include "text.h"
 
 namespace fa {
 namespace {
@@ -46,12 +50,30 @@ bool seenInMirror(const render::Camera& camera, const render::Mirror& m, const V
     return true;
 }
 
-}  // namespace
+// The change an adjusted profile holds, the lengths and the head centre that moved:
+// "arm_length_left +2.0 cm, head_center (+0.0, +0.0, -1.0) cm"; "none" when nothing did.
+std::string describeAdjustment(const AdjustmentChange& change) {
+    std::string out;
+    for (int k = 0; k < kAdjustedLengthCount; ++k)
+        if (const double d = lengthChange(change, AdjustedLength(k)); d != 0)
+            out += formatText("%s%s %+.1f cm", out.empty() ? "" : ", ", adjustedLengthKey(AdjustedLength(k)), d * 100);
+    if (change.headCenter != Vec3(0.0))
+        out += formatText("%shead_center (%+.1f, %+.1f, %+.1f) cm", out.empty() ? "" : ", ", change.headCenter.x * 100,
+                          change.headCenter.y * 100, change.headCenter.z * 100);
+    return out.empty() ? "none" : out;
+}
 
-int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
-                      const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
-                      const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
-                      const std::filesystem::path& out) {
+// A session begun from a saved profile: the profile, and the file Save rewrites.
+struct FromProfile {
+    const Profile* profile = nullptr;
+    std::filesystem::path file;
+};
+
+// The window's loop for both: a calibration (from == null), or the exercises from a profile.
+int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
+              const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
+              const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
+              const std::filesystem::path& out, const FromProfile* from) {
     const VkExtent2D size = desktopWindowSize();
     const bool fast = environmentIs("FITTED_AVATARS_SIM_PACE", "fast");
     const bool exitWhenCalibrated = environmentIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
@@ -61,10 +83,16 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
     if (const char* r = std::getenv("FITTED_AVATARS_DESKTOP_REDO"); r && *r) {
         if (!parseRedoStep(r))
             throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: '") + r + "' is not a step (1, 2a, 2b, 2c or 4)");
+        // The window redoes a step of the calibration it made and saved in DIR; a loaded
+        // profile's step is redone by `session --profile P.json --redo STEP`.
+        if (from)
+            throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: not with --profile (fitted-avatars session --profile ") +
+                             from->file.string() + " --redo " + r + " redoes a step of it)");
         scriptedRedo = r;
     }
-    // FITTED_AVATARS_DESKTOP_ADJUST=KEY=METRES[,...]: once calibrated, those sliders moved and Save.
-    std::optional<AdjustmentChange> scriptedAdjust = scriptedAdjustment();
+    // FITTED_AVATARS_DESKTOP_ADJUST=KEY=METRES[,...]: once calibrated, those sliders moved and
+    // Save; read now so that a bad one is named before the window opens.
+    bool scriptedAdjust = scriptedAdjustment().has_value();
 
     std::optional<GuidedSessionResult> result;
     int status = 1;
@@ -72,23 +100,32 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
     {
         // One renderer per view (a renderer holds one scene at a time): the mirror and the
         // top-view screen.
-        DesktopWindow desktop(size, "fitted-avatars: guided calibration", 2);
-        fallBack = !desktop.openElseSay("running headless instead");
+        DesktopWindow desktop(size, from ? "fitted-avatars: exercises with a saved profile" : "fitted-avatars: guided calibration", 2);
+        fallBack = !desktop.openElseSay(from ? "running the headless profile session instead" : "running headless instead");
         if (!fallBack) {
             render::Renderer& mirror = desktop.renderer(0);
             render::Renderer& top = desktop.renderer(1);
             render::WindowTarget& target = desktop.target();
             mirror.setAvatar(avatar);
             top.setAvatar(avatar);
-            std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
-                        fast ? " (fast pace)" : "");
+            if (from) {
+                printLoadedProfile(*from->profile, from->file);
+                std::printf("fitted-avatars: the exercises in a desktop window, the simulated user wearing the "
+                            "profile's devices%s\n", fast ? " (fast pace)" : "");
+            } else {
+                std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
+                            fast ? " (fast pace)" : "");
+            }
             std::fflush(stdout);
+            // Where Save writes the fine adjustment: the profile this window saved, or the one loaded.
+            const std::filesystem::path profileFile = from ? from->file : out / "profile.json";
             AvatarChooserPanel chooser(avatarName, avatar, fast ? 3 * kFastSecondsPerFrame : 10.0);
             const AvatarChoice& choice = chooser.choice();
             bool chosen = false;
             // A step redone: the profile it is redone of, where the session's options point.
             std::unique_ptr<Profile> previous;
-            auto session = std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
+            auto session = from ? std::make_unique<DesktopSessionState>(options, *from->profile, choice.avatar(), choice.name(), print)
+                                : std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
             const auto start = std::chrono::steady_clock::now();
             long frame = 0;
             double startedAt = 0;  // the simulated user's clock starts when the avatar is chosen
@@ -155,11 +192,11 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                     const GuideInput in = drawGuidePanel(session->guide(), panel, float(fb.height));
                     redo = in.redo;
                     if (in.adjustment.changed) session->adjust(*in.adjustment.changed);  // the mirror's avatar refitted
-                    if (in.adjustment.save) session->saveAdjustment(out / "profile.json");
+                    if (in.adjustment.save) session->saveAdjustment(profileFile);
                 }
-                if (session->calibrated() && scriptedAdjust) {
-                    session->adjust(*std::exchange(scriptedAdjust, std::nullopt));
-                    session->saveAdjustment(out / "profile.json");
+                if (session->calibrated() && std::exchange(scriptedAdjust, false)) {
+                    session->adjust(*scriptedAdjustment(session->adjustment()));  // the others where they stand
+                    session->saveAdjustment(profileFile);
                 }
                 if (session->calibrated() && scriptedRedo) redo = std::exchange(scriptedRedo, std::nullopt);
                 const float margin = 0.04f * float(main.extent.width);
@@ -204,12 +241,14 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                         std::fprintf(stderr, "fitted-avatars session: cannot redo step %s: %s\n", redo->c_str(), e.what());
                     }
                 }
-                const bool redoPending = scriptedRedo.has_value() || scriptedAdjust.has_value();
+                const bool redoPending = scriptedRedo.has_value() || scriptedAdjust;
                 if (result && exitWhenCalibrated && !redoPending && ++afterCalibration >= kFramesAfterCalibration) break;
                 if (exitAfterExercises && !redoPending && session->exercisesDone() && ++afterExercises >= kFramesAfterCalibration)
                     break;
             }
-            if (!result)
+            if (!result && from)
+                std::fprintf(stderr, "fitted-avatars session: the window was closed before the exercises began\n");
+            else if (!result)
                 std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "
                                      "nothing was saved\n");
             if (frameMs.size() > 2) {
@@ -227,6 +266,40 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
     }
     if (fallBack) return headless();
     return result ? status : 1;
+}
+
+}  // namespace
+
+int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
+                      const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
+                      const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
+                      const std::filesystem::path& out) {
+    return runWindow(options, print, save, headless, avatar, avatarName, out, nullptr);
+}
+
+int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSessionOptions& user, const CalibrationLog& print) {
+    const Profile profile = readProfile(o.profile);
+    if (const std::optional<std::string> why = whyNoExercisesInWindow(profile, o.profile)) {
+        std::printf("fitted-avatars: %s cannot go to the exercises in a window: %s; running the headless profile "
+                    "session instead\n", o.profile.c_str(), why->c_str());
+        std::fflush(stdout);
+        return runProfileSession(o);
+    }
+    const Avatar avatar = resolveAvatar(o.avatarName);
+    std::error_code ec;
+    std::filesystem::create_directories(o.out, ec);  // questionnaire.csv goes there
+    if (ec) throw InputError("cannot create '" + o.out.string() + "': " + ec.message());
+    const FromProfile from{&profile, o.profile};
+    // Nothing to save when the exercises begin (the profile is saved already): the avatar chosen
+    // fitted, as the headless profile session prints it, and the adjustment the sliders start from.
+    auto begin = [&](const GuidedSessionResult&, const Avatar& chosen, const std::string& name) {
+        printFittedAvatar(profile, chosen.skeleton, name);
+        if (profile.adjustments)
+            std::printf("fine adjustment: the sliders start from %s's (%s)\n", o.profile.c_str(),
+                        describeAdjustment(profile.adjustments->change).c_str());
+        return 0;
+    };
+    return runWindow(user, print, begin, [&] { return runProfileSession(o); }, avatar, o.avatarName, o.out, &from);
 }
 
 }  // namespace fa

@@ -24,6 +24,7 @@
 
 #include "avatar.h"
 #include "guided_session.h"
+#include "session_with_profile.h"
 
 namespace fa {
 
@@ -40,5 +41,19 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                       const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
                       const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
                       const std::filesystem::path& out);
+
+// `session --desktop --profile FILE` (and `session --profile FILE` where there is a display):
+// the same window with no calibration (cli.md: "--profile skips calibration and goes to the
+// exercises"). It prints the profile as the headless profile session does, offers the avatars,
+// fits the one chosen from the profile, and the simulated user of `user` (its body and seed),
+// wearing the profile's devices, does the exercises and the questionnaire (added to
+// out/questionnaire.csv); the fine adjustment's sliders start from the profile's adjustment
+// and Save rewrites FILE atomically, as `adjust` does. A profile the exercises cannot drive
+// the avatar with (no walk-in, or no T-pose record: whyNoExercisesInWindow) is said so, with
+// the command that mends it, and the headless profile session runs instead; so it does where
+// no window opens. The window's redo is not offered: `--profile FILE --redo STEP` redoes a
+// step of FILE headless. InputError for a profile that cannot be read.
+int runDesktopProfileSession(const ProfileSessionOptions& options, const GuidedSessionOptions& user,
+                             const CalibrationLog& print);
 
 }  // namespace fa

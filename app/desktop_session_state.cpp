@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "avatar_source.h"
 #include "desktop_session_choice.h"
 #include "error.h"
 #include "exercise_scene.h"
@@ -14,19 +15,22 @@
 #include "profile_io.h"
 #include "questionnaire_panel.h"
 #include "session_pictures.h"
+#include "simulated_user.h"
+#include "simulation.h"
+#include "simulation_prompted_exercises.h"
 #include "skinning.h"
 #include "stage_scene.h"
 
 namespace fa {
 
-std::optional<AdjustmentChange> scriptedAdjustment() {
+std::optional<AdjustmentChange> scriptedAdjustment(const AdjustmentChange& from) {
     const char* v = std::getenv("FITTED_AVATARS_DESKTOP_ADJUST");
     if (!v || !*v) return std::nullopt;
     const std::string text = v;
     auto bad = [&](const std::string& why) {
         return InputError("FITTED_AVATARS_DESKTOP_ADJUST: '" + text + "': " + why);
     };
-    AdjustmentChange change;
+    AdjustmentChange change = from;
     size_t start = 0;
     while (start <= text.size()) {
         const size_t comma = std::min(text.find(',', start), text.size());
@@ -49,19 +53,41 @@ std::optional<AdjustmentChange> scriptedAdjustment() {
     return change;
 }
 
+DesktopSessionState::DesktopSessionState(const GuidedSessionOptions& o, const Profile& profile, const Avatar& avatar,
+                                         const std::string& avatarName, const CalibrationLog& print)
+    : o_(o), avatar_(&avatar), avatarName_(avatarName), print_(print), saved_(profile) {
+    // Before the exercises the chooser's mirror is seen from where the user will stand, at the
+    // profile's eye height, as the exercises place them (homeAfterWalkin), not from the floor.
+    const SimPlacement home = homeAfterWalkin(SimulatedDeviceStream(o.body, o.seed).placement());
+    facing_ = Pose{home.origin + Vec3(0.0, profile.measurements.eyeHeight, 0.0), yawRotation(home.yaw)};
+    haveFacing_ = tposeFacing_ = true;
+}
+
+GuidedSessionResult DesktopSessionState::finish() {
+    if (session_) return session_->finish();
+    // What EmbodimentExercises takes from a calibration: its profile and the user's wrists
+    // (the controllers' wrist point, which the profile does not keep), as the study does.
+    GuidedSessionResult r;
+    r.profile = *saved_;
+    r.recording.wristOffset = o_.body.wristOffset;
+    return r;
+}
+
 bool DesktopSessionState::advanceTo(double time) {
     time_ = time;
     if (exercises_) {
         exercises_->advanceTo(time - calibratedAt_);
         return false;
     }
+    if (!session_) return false;  // from a profile: nothing to calibrate
+    GuidedSession& session = *session_;
     // At least one sample, so the chooser's mirror is seen from the user's eyes, not the floor.
-    while (running_ && (session_.time() < time || session_.recording().frames.empty())) running_ = session_.advance();
-    const Recording& rec = session_.recording();
+    while (running_ && (session.time() < time || session.recording().frames.empty())) running_ = session.advance();
+    const Recording& rec = session.recording();
     latest_.resize(rec.devices.size());
     for (; framesSeen_ < rec.frames.size(); ++framesSeen_)
         for (const DeviceSample& s : rec.frames[framesSeen_].samples) latest_[s.device] = s.pose;
-    const CalibrationFlow& flow = session_.flow();
+    const CalibrationFlow& flow = session.flow();
     if (!haveFacing_)
         for (size_t d = 0; d < latest_.size(); ++d)
             if (latest_[d] && rec.devices[d].kind == DeviceKind::Hmd) {
@@ -86,6 +112,9 @@ void DesktopSessionState::startExercises(const GuidedSessionResult& r) {
     // The same simulated user, wearing the same devices, where the walk-in left them.
     exercises_.emplace(o_, r, *avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
     calibratedAt_ = time_;
+    // A profile adjusted before (`adjust`, or Save here last time): the sliders start where it
+    // left them, and the avatar is already fitted with them (the profile holds the change).
+    if (r.profile.adjustments) adjustment_ = r.profile.adjustments->change;
 }
 
 bool DesktopSessionState::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>& palette) {
@@ -101,7 +130,8 @@ bool DesktopSessionState::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::m
             palette.emplace_back(j);
         return true;
     }
-    const auto& id = session_.flow().identification();
+    if (!session_) return false;
+    const auto& id = session_->flow().identification();
     if (!id) return false;
     for (int part = 0; part < kBodyPartCount; ++part) {
         const std::optional<Pose>& p = latest_[id->device[part]];
@@ -113,8 +143,8 @@ bool DesktopSessionState::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::m
 }
 
 void DesktopSessionState::addCaptures(render::RenderScene& scene) const {
-    if (exercises_) return;
-    const CalibrationFlow& flow = session_.flow();
+    if (exercises_ || !session_) return;
+    const CalibrationFlow& flow = session_->flow();
     auto add = [&](const SphereCapture& c, BodyPart device) {
         const glm::vec3 colour = render::roleColour(device);
         const bool headset = device == BodyPart::Head;
@@ -154,21 +184,29 @@ void DesktopSessionState::questionnaire(float x, float y, float width, float hei
 
 GuideState DesktopSessionState::guide() const {
     GuideState g;
-    const CalibrationFlow& flow = session_.flow();
-    const CalibrationStep step = exercises_ ? CalibrationStep::Done : flow.step();
+    const CalibrationStep step = exercises_ || !session_ ? CalibrationStep::Done : session_->flow().step();
     g.title = titleFor(step);
-    g.prompt = exercises_ ? "" : sessionPromptText(session_.prompt());
-    g.instruction = instructionFor(step);
-    g.sessionSeconds = exercises_ ? time_ : session_.time();
-    if (session_.paused()) g.paused = "Paused: " + session_.pausedFor() + " not tracked. Bring it back into view.";
-    if (!exercises_) g.status = flow.status();
-    g.progress = calibrationProgress(flow, step);
-    if (const auto& id = flow.identification())
+    g.instruction = saved_ ? instructionFromProfile() : instructionFor(step);
+    g.sessionSeconds = exercises_ || !session_ ? time_ : session_->time();
+    if (session_) {
+        const CalibrationFlow& flow = session_->flow();
+        if (!exercises_) {
+            g.prompt = sessionPromptText(session_->prompt());
+            g.status = flow.status();
+        }
+        if (session_->paused()) g.paused = "Paused: " + session_->pausedFor() + " not tracked. Bring it back into view.";
+        g.progress = calibrationProgress(flow, step);
+        if (const auto& id = flow.identification())
+            for (int part = 0; part < kBodyPartCount; ++part)
+                g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
+                                  session_->recording().devices[id->device[part]].id + "'");
+        // A redo runs from the profile this window saved: not offered for one it loaded.
+        if (exercises_)
+            for (const auto& [label, redoStep] : redoableSteps()) g.redoable.push_back(label);
+    } else {
         for (int part = 0; part < kBodyPartCount; ++part)
-            g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" +
-                              session_.recording().devices[id->device[part]].id + "'");
-    if (exercises_)
-        for (const auto& [label, step] : redoableSteps()) g.redoable.push_back(label);
+            g.roles.push_back(std::string(bodyPartName(BodyPart(part))) + ": '" + saved_->roles[part] + "'");
+    }
     if (exercises_) {
         for (const ChainReport& c : exercises_->fitted().chains) g.measurements.push_back({c.chain, c.fitted, c.original});
         g.exercise = exercisePhaseName(exercises_->phase());
@@ -200,8 +238,13 @@ void DesktopSessionState::adjust(const AdjustmentChange& change) {
 bool DesktopSessionState::saveAdjustment(const std::filesystem::path& file) {
     try {
         // The profile as saved when calibration ended, coupled to the avatar chosen: the
-        // change made to it as `adjust` makes it.
-        const Profile adjusted = adjustProfile(readProfile(file), adjustment_, &avatar_->skeleton);
+        // change made to it as `adjust` makes it. A profile loaded (session --profile) may name
+        // another avatar than the one chosen here: its offsets are taken again for that one,
+        // as `adjust` takes them, so the file keeps describing the avatar it names.
+        const Profile before = readProfile(file);
+        std::optional<Skeleton> named;
+        if (before.offsets && before.offsets->avatar != avatarName_) named = resolveAvatarSkeleton(before.offsets->avatar);
+        const Profile adjusted = adjustProfile(before, adjustment_, named ? &*named : &avatar_->skeleton);
         writeProfile(file, adjusted);
         std::printf("fine adjustment: saved to %s\n", file.c_str());
         for (const PlausibilityWarning& w : checkPlausibility(adjusted))

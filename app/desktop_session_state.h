@@ -3,6 +3,8 @@
 // simulated user, what the window has seen of each device, the avatar it shows, after the
 // walk-in the embodiment exercises, and what the guide panel and the questionnaire show. The
 // window loop draws what this holds; this draws only the questionnaire, which it answers.
+// From a saved profile (`session --profile FILE` in the window) there is no calibration: the
+// profile stands for its result, and the exercises begin as soon as the window starts them.
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -21,20 +23,27 @@ namespace fa {
 // FITTED_AVATARS_DESKTOP_ADJUST=KEY=METRES[,KEY=METRES...] (keys: arm_length_left,
 // arm_length_right, leg_length, torso_length, shoulder_width, head_center_x, _y, _z): the fine
 // adjustment a scripted run makes once calibrated, as if those sliders were moved and Save
-// pressed. None when unset; InputError naming the variable for a bad one.
-std::optional<AdjustmentChange> scriptedAdjustment();
+// pressed: `from` (the sliders as they stand) with the named ones set. None when unset;
+// InputError naming the variable for a bad one.
+std::optional<AdjustmentChange> scriptedAdjustment(const AdjustmentChange& from = {});
 
 class DesktopSessionState {
 public:
     DesktopSessionState(const GuidedSessionOptions& o, const Avatar& avatar, const std::string& avatarName,
                         const CalibrationLog& print)
         : o_(o), avatar_(&avatar), avatarName_(avatarName),
-          print_(print), session_(o, [this](const std::string& line) { note(line); }) {}
+          print_(print), session_(std::in_place, o, [this](const std::string& line) { note(line); }) {}
+    // From `profile`, saved by an earlier calibration (its walk-in gives the offsets): the
+    // simulated user of `o` wears its devices, as the study's user does (EmbodimentExercises).
+    DesktopSessionState(const GuidedSessionOptions& o, const Profile& profile, const Avatar& avatar,
+                        const std::string& avatarName, const CalibrationLog& print);
 
     // Plays the simulated user up to `time` (seconds). Returns false once the calibration has
-    // ended (the session then has its result).
+    // ended (the session then has its result); from a profile, at once.
     bool advanceTo(double time);
-    GuidedSessionResult finish() { return session_.finish(); }
+    // The calibration's result; from a profile, the profile with the simulated user's wrists.
+    GuidedSessionResult finish();
+    bool fromProfile() const { return !session_; }
     // After save(): the exercises (free movement, the touch prompts, the basketball game), the
     // fitted avatar driven by the simulated user doing them.
     void startExercises(const GuidedSessionResult& r);
@@ -51,6 +60,8 @@ public:
         avatarName_ = name;
     }
     bool calibrated() const { return exercises_.has_value(); }
+    // The fine adjustment's sliders now (a loaded profile's own change to begin with).
+    const AdjustmentChange& adjustment() const { return adjustment_; }
     // Once calibrated: the fine adjustment's change (profile_adjustment.h), the avatar in the
     // mirror refitted with it at once; a change refused is said in the panel, the fit kept.
     void adjust(const AdjustmentChange& change);
@@ -82,7 +93,8 @@ private:
     std::string avatarName_;
     CalibrationLog print_;
     std::deque<std::string> log_;
-    GuidedSession session_;
+    std::optional<GuidedSession> session_;  // none from a profile
+    std::optional<Profile> saved_;          // the profile, when the session started from one
     bool running_ = true;
     size_t framesSeen_ = 0;
     std::vector<std::optional<Pose>> latest_;  // by recording device: its last pose

@@ -30,6 +30,11 @@ const char* instructionFor(CalibrationStep step, GuideSurface surface) {
     return "";
 }
 
+const char* instructionFromProfile() {
+    return "Your saved profile, no calibration this time: this is your body. Move freely in front of the mirror, "
+           "then follow the prompts: touch where they say, then play the basketball game. Close the window to end.";
+}
+
 const char* titleFor(CalibrationStep step, GuideSurface surface) {
     // The headset has no exercises yet: calibrated, the questionnaire comes next.
     if (step == CalibrationStep::Done && surface == GuideSurface::Headset) return "Calibrated";

@@ -17,6 +17,9 @@ const char* titleFor(CalibrationStep step, GuideSurface surface = GuideSurface::
 // shows the avatar's spot on its top-view screen and the exercises follow there; the headset
 // has no top-view screen, and its questionnaire follows on the panel.
 const char* instructionFor(CalibrationStep step, GuideSurface surface = GuideSurface::Window);
+// The window's words in place of the calibrated one's when the session began from a saved
+// profile (`session --profile`): the same exercises, nothing calibrated.
+const char* instructionFromProfile();
 // Step 2's captures, each with its label, how far it is and what is still missing.
 std::vector<GuideProgress> calibrationProgress(const CalibrationFlow& flow, CalibrationStep step);
 

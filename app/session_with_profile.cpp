@@ -91,18 +91,34 @@ std::vector<std::string> plausibilityLines(const Profile& profile, const std::fi
     return out;
 }
 
+void printLoadedProfile(const Profile& profile, const std::filesystem::path& file) {
+    std::printf("fitted-avatars: loaded %s, skipping calibration\n", file.c_str());
+    for (const std::string& line : describeProfile(profile)) std::printf("%s\n", line.c_str());
+    for (const std::string& line : plausibilityLines(profile, file)) std::printf("%s\n", line.c_str());
+}
+
+void printFittedAvatar(const Profile& profile, const Skeleton& avatar, const std::string& avatarName) {
+    const FittedSkeleton fitted = fitSkeleton(avatar, profile, ScalingMethod::Fitted);
+    std::printf("step 3, skeleton adjustment of %s (fitted): uniform scale %.3f\n", avatarName.c_str(), fitted.uniformScale);
+    for (const ChainReport& c : fitted.chains)
+        std::printf("  %-15s %.3f m -> %.3f m  (%s)\n", c.chain.c_str(), c.original, c.fitted, c.target.c_str());
+}
+
+std::optional<std::string> whyNoExercisesInWindow(const Profile& profile, const std::filesystem::path& file) {
+    if (!profile.walkin)
+        return "it has no walk-in, so no tracker offsets to drive the avatar with (fitted-avatars session --profile " +
+               file.string() + " --redo 4 takes them)";
+    if (!profile.tpose)
+        return std::string("it has no T-pose record (an older profile), so its measured joints cannot be carried to the "
+                           "walk-in (a new calibration, fitted-avatars session, makes one)");
+    return std::nullopt;
+}
+
 int runProfileSession(const ProfileSessionOptions& o) {
     const Profile profile = readProfile(o.profile);
     const Avatar avatar = resolveAvatar(o.avatarName);
-    std::printf("fitted-avatars: loaded %s, skipping calibration\n", o.profile.c_str());
-    for (const std::string& line : describeProfile(profile)) std::printf("%s\n", line.c_str());
-    for (const std::string& line : plausibilityLines(profile, o.profile)) std::printf("%s\n", line.c_str());
-
-    const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted);
-    std::printf("step 3, skeleton adjustment of %s (fitted): uniform scale %.3f\n", o.avatarName.c_str(),
-                fitted.uniformScale);
-    for (const ChainReport& c : fitted.chains)
-        std::printf("  %-15s %.3f m -> %.3f m  (%s)\n", c.chain.c_str(), c.original, c.fitted, c.target.c_str());
+    printLoadedProfile(profile, o.profile);
+    printFittedAvatar(profile, avatar.skeleton, o.avatarName);
 
     // The exercises, by the simulated user wearing the profile's devices.
     std::printf("exercises: the simulated user does the arms exercise (circles, up, forward), then the legs "

@@ -5,9 +5,11 @@
 // fitted from the profile.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "humanoid.h"
 #include "profile.h"
 #include "recording.h"
 #include "simulated_body.h"
@@ -29,6 +31,16 @@ std::vector<std::string> describeProfile(const Profile& profile);
 // The plausibility warnings, each ending in the exact command that repeats its step
 // ("...; repeat step 2a, arm circles: fitted-avatars session --profile P.json --redo 2a").
 std::vector<std::string> plausibilityLines(const Profile& profile, const std::filesystem::path& profilePath);
+
+// "loaded FILE, skipping calibration", then describeProfile's lines and the plausibility
+// lines, on stdout: what every session from a profile says first (headless and in the window).
+void printLoadedProfile(const Profile& profile, const std::filesystem::path& file);
+// Step 3 for `avatar` (fitted), its uniform scale and each chain, on stdout.
+void printFittedAvatar(const Profile& profile, const Skeleton& avatar, const std::string& avatarName);
+// Why the window's embodiment exercises cannot run with the profile at `file` (they drive the
+// avatar with the measured walk-in offsets, EmbodimentExercises): no walk-in, or no T-pose
+// record, each with the command that mends it. None where they can.
+std::optional<std::string> whyNoExercisesInWindow(const Profile& profile, const std::filesystem::path& file);
 
 struct ProfileSessionOptions {
     std::filesystem::path profile;  // the profile to load

@@ -247,15 +247,24 @@ int runSession(const VerbArgs& argv) {
                              "--xr [--headless] [--profile P.json], or --desktop, or headless with the simulated user\n");
         return 1;
     }
-    if (args.has("--desktop") && (args.has("--headless") || args.has("--profile")))
-        throw UsageError("--desktop runs the calibration in a window: not with --headless or --profile");
+    if (args.has("--desktop") && (args.has("--headless") || args.has("--redo")))
+        throw UsageError("--desktop runs the session in a window: not with --headless or --redo (--profile FILE "
+                         "--redo STEP redoes a step headless)");
     if (args.has("--redo") && !args.has("--profile")) throw UsageError("--redo needs --profile FILE, the profile to redo a step of");
     if (args.has("--profile") && !args.has("--redo")) {
-        return runProfileSession({.profile = *args.value("--profile"),
-                                  .out = args.value("--out").value_or("fitted-avatars-session"),
-                                  .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
-                                  .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
-                                                                 : SimulatedBody{}});
+        const ProfileSessionOptions loaded{.profile = *args.value("--profile"),
+                                           .out = args.value("--out").value_or("fitted-avatars-session"),
+                                           .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                                           .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
+                                                                          : SimulatedBody{}};
+        // As without --profile: a window where there is a display, headless where not.
+        if (args.has("--desktop") || (!args.has("--headless") && (std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY")))) {
+            GuidedSessionOptions user;  // who wears the profile's devices in the window
+            user.body = loaded.body;
+            user.seed = simulatedUserSeed();
+            return runDesktopProfileSession(loaded, user, kPrint);
+        }
+        return runProfileSession(loaded);
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");

@@ -193,6 +193,12 @@ target_link_libraries(desktop_session_test PRIVATE fa_engine fa_calibration GTes
 target_compile_definitions(desktop_session_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(desktop_session_test fitted-avatars)
 fa_xvfb_test(desktop_session_test)
+# `session --desktop --profile P.json`: the same executable, straight to the exercises.
+add_executable(desktop_profile_session_test desktop_profile_session_test.cpp)
+target_link_libraries(desktop_profile_session_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
+target_compile_definitions(desktop_profile_session_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(desktop_profile_session_test fitted-avatars)
+fa_xvfb_test(desktop_profile_session_test)
 # The desktop window's avatar chooser clicked through ImGui's input, in a real window under
 # xvfb-run (its panel and the chooser are the executable's sources, not fa_app's).
 add_executable(desktop_chooser_test desktop_chooser_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_chooser.cpp
