@@ -12,10 +12,12 @@
 // Environment, for scripted runs and tests (README, "The desktop session"):
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
+//                                          (from a profile: after the exercises begin)
 //   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
 //   FITTED_AVATARS_DESKTOP_REDO=STEP       once calibrated, redo STEP (1, 2a, 2b, 2c, 4) as if clicked
 //   FITTED_AVATARS_DESKTOP_ADJUST=K=M,...  once calibrated, the fine adjustment's sliders moved and
-//                                          Save pressed (desktop_session_state.h)
+//                                          Save pressed (desktop_session_state.h); the others stay
+//                                          where they stand (a loaded profile's own change)
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
 #include <filesystem>

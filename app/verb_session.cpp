@@ -48,13 +48,19 @@ SA_male) and take the walk-in offsets.
 --avatar    a preset or a .glb, .gltf or .vrm file (calibrate --help lists the presets)
 --out DIR   receives recording.csv, profile.json (saved the moment calibration ends) and the
             pictures (default ./fitted-avatars-session)
---profile IN.json  skip calibration: print what the profile holds, fit the avatar, the
-            simulated user's arms and legs exercises into DIR/recording.csv, and the pictures
-            the profile allows (step3_fitted_avatar.png; exercise_arms.png and
+--profile IN.json  skip calibration: print what the profile holds and fit the avatar. In a
+            window (--desktop, the default where there is a display): the avatar chooser, then
+            straight to the exercises and the questionnaire (DIR/questionnaire.csv), the
+            simulated user wearing the profile's devices; the fine adjustment's sliders start
+            from IN.json's adjustment and Save rewrites IN.json (atomically). A profile without
+            a walk-in or T-pose record, or no display: said so, and headless instead. Headless:
+            the simulated user's arms and legs exercises into DIR/recording.csv, and the
+            pictures the profile allows (step3_fitted_avatar.png; exercise_arms.png and
             exercise_legs.png when it has a walk-in)
---redo STEP with --profile: redo one step, 1 (T-pose), 2a, 2b, 2c or 4 (walk-in): a T-pose
-            (not for 4), that exercise alone, the others kept from IN.json, the skeleton
-            fitted and the walk-in taken again; IN.json is rewritten (atomically)
+--redo STEP with --profile, headless (not with --desktop): redo one step, 1 (T-pose),
+            2a, 2b, 2c or 4 (walk-in): a T-pose (not for 4), that exercise alone, the others
+            kept from IN.json, the skeleton fitted and the walk-in taken again; IN.json is
+            rewritten (atomically)
 --xr        the same flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
             fitted-avatars-simulator.json beside this program, README "OpenXR and the
@@ -82,7 +88,8 @@ SA_male) and take the walk-in offsets.
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
 FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time),
-FITTED_AVATARS_DESKTOP_EXIT=calibrated (the window closes once the profile is saved),
+FITTED_AVATARS_DESKTOP_EXIT=calibrated (the window closes once the profile is saved; with
+--profile, once the exercises begin),
 FITTED_AVATARS_WINDOW=WxH (the window's size, default 1280x720).
 )";
 

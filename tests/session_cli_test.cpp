@@ -250,5 +250,41 @@ TEST_F(SessionCli, TheDesktopSessionRunsInAWindowOrFallsBackToHeadless) {
     EXPECT_EQ(run("session --desktop --headless --out " + path("x")).status, 2);
 }
 
+// --desktop --profile: the window itself is tests/desktop_profile_session_test.cpp (xvfb-run).
+// With no display, and with a profile the window's exercises cannot drive the avatar with (no
+// walk-in), it says why and runs the headless profile session; with --redo it is refused.
+TEST_F(SessionCli, TheDesktopProfileSessionFallsBackToHeadlessOrIsRefused) {
+    writeProfile(path("p.json"), calibratedProfile());
+    const char* display = std::getenv("DISPLAY");
+    const std::string saved = display ? display : "";
+    unsetenv("DISPLAY");
+    CommandResult r = run("session --desktop --profile " + path("p.json") + " --out " + path("nodisplay"));
+    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("no display to open a window on; running the headless profile session instead"), std::string::npos)
+        << r.out;
+    EXPECT_NE(r.out.find("loaded " + path("p.json")), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(path("nodisplay/exercise_arms.png")));
+
+    nlohmann::json j = nlohmann::json::parse(formatProfile(calibratedProfile()));
+    j.erase("walkin");
+    j.erase("offsets");
+    std::ofstream(path("nowalkin.json")) << j.dump(2);
+    r = run("session --desktop --profile " + path("nowalkin.json") + " --out " + path("nowalkin"));
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find(path("nowalkin.json") + " cannot go to the exercises in a window: it has no walk-in, so no "
+                         "tracker offsets to drive the avatar with (fitted-avatars session --profile " +
+                         path("nowalkin.json") + " --redo 4 takes them); running the headless profile session instead"),
+              std::string::npos)
+        << r.out;
+    EXPECT_TRUE(fs::exists(path("nowalkin/step3_fitted_avatar.png")));
+    EXPECT_FALSE(fs::exists(path("nowalkin/questionnaire.csv")));
+
+    r = run("session --desktop --profile " + path("p.json") + " --redo 2a --out " + path("redo"));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--desktop runs the session in a window: not with --headless or --redo"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(path("redo")));
+}
+
 }  // namespace
 }  // namespace fa
