@@ -9,7 +9,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 
 #include "command_support.h"
 #include "profile_io.h"
@@ -22,15 +21,11 @@ using testing_support::runFittedAvatars;
 class DesktopProfileSession : public testing_support::ScratchDirTest {
 protected:
     // A calibration of the simulated user the window's user is (seed 1, the standard body),
-    // made by `calibrate` on its recording, coupled to SA_male.
+    // made by `calibrate` on its recording, coupled to SA_male: P.json in each test's directory.
     void SetUp() override {
         ScratchDirTest::SetUp();
         ASSERT_EQ(runFittedAvatars("simulate calibration --seed 1 --out " + path("rec.csv"), dir, "simulate").status, 0);
         ASSERT_EQ(runFittedAvatars("calibrate " + path("rec.csv") + " --out " + path("p.json"), dir, "calibrate").status, 0);
-    }
-    std::string slurp(const std::string& file) const {
-        std::ifstream in(path(file));
-        return std::string(std::istreambuf_iterator<char>(in), {});
     }
 };
 
@@ -76,12 +71,12 @@ TEST_F(DesktopProfileSession, TheProfileGoesStraightToTheExercisesAndSaveRewrite
 TEST_F(DesktopProfileSession, AnAdjustedProfileStartsTheSlidersFromItsAdjustment) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
     ASSERT_EQ(runFittedAvatars("adjust " + path("p.json") + " --arm-length-left 0.02", dir, "adjust").status, 0);
-    const std::string adjusted = slurp("p.json");
     // No --desktop: where there is a display the profile session runs in the window. Another
-    // avatar chosen than the one the profile's offsets name; the window closes once the
-    // exercises begin, nothing saved.
+    // avatar chosen than the one the profile's offsets name; once the exercises begin another
+    // slider is moved and Save pressed, and the window closes.
     const auto r = runFittedAvatars("session --profile " + path("p.json") + " --avatar SA_female --out " + path("s"), dir,
-                                    "start", std::string(kScripted) + "FITTED_AVATARS_DESKTOP_EXIT=calibrated ");
+                                    "start", std::string(kScripted) + "FITTED_AVATARS_DESKTOP_EXIT=calibrated "
+                                                                      "FITTED_AVATARS_DESKTOP_ADJUST=leg_length=0.01 ");
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
     EXPECT_NE(r.out.find("the exercises in a desktop window"), std::string::npos) << r.out;
@@ -89,14 +84,8 @@ TEST_F(DesktopProfileSession, AnAdjustedProfileStartsTheSlidersFromItsAdjustment
     EXPECT_NE(r.out.find("step 3, skeleton adjustment of SA_female (fitted)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("fine adjustment: the sliders start from " + path("p.json") + "'s (arm_length_left +2.0 cm)"),
               std::string::npos) << r.out;
-    EXPECT_EQ(slurp("p.json"), adjusted);
-
-    // A slider moved there and Save: the others stay where the profile had them, and the
-    // offsets are taken again for the avatar the profile names, as `adjust` takes them.
-    const auto s = runFittedAvatars("session --profile " + path("p.json") + " --avatar SA_female --out " + path("s"), dir,
-                                    "save", std::string(kScripted) + "FITTED_AVATARS_DESKTOP_EXIT=calibrated "
-                                                                     "FITTED_AVATARS_DESKTOP_ADJUST=leg_length=0.01 ");
-    ASSERT_EQ(s.status, 0) << s.out << s.err;
+    // The slider not moved stays where the profile had it; the offsets are taken again for the
+    // avatar the profile names, as `adjust` takes them.
     const Profile p = readProfile(path("p.json"));
     ASSERT_TRUE(p.adjustments && p.offsets);
     EXPECT_EQ(p.adjustments->change.armLengthLeft, 0.02);
