@@ -12,10 +12,12 @@
 // Environment, for scripted runs and tests (README, "The desktop session"):
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
+//                                          (from a profile: after the exercises begin)
 //   FITTED_AVATARS_DESKTOP_EXIT=exercises  close it a few frames after the embodiment exercises end
 //   FITTED_AVATARS_DESKTOP_REDO=STEP       once calibrated, redo STEP (1, 2a, 2b, 2c, 4) as if clicked
 //   FITTED_AVATARS_DESKTOP_ADJUST=K=M,...  once calibrated, the fine adjustment's sliders moved and
-//                                          Save pressed (desktop_session_state.h)
+//                                          Save pressed (desktop_session_state.h); the others stay
+//                                          where they stand (a loaded profile's own change)
 //   FITTED_AVATARS_WINDOW=WxH              the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1                 the Khronos validation layer on; any message fails the run
 #include <filesystem>
@@ -24,6 +26,7 @@
 
 #include "avatar.h"
 #include "guided_session.h"
+#include "session_with_profile.h"
 
 namespace fa {
 
@@ -40,5 +43,19 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                       const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
                       const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
                       const std::filesystem::path& out);
+
+// `session --desktop --profile FILE` (and `session --profile FILE` where there is a display):
+// the same window with no calibration (cli.md: "--profile skips calibration and goes to the
+// exercises"). It prints the profile as the headless profile session does, offers the avatars,
+// fits the one chosen from the profile, and the simulated user of `user` (its body and seed),
+// wearing the profile's devices, does the exercises and the questionnaire (added to
+// out/questionnaire.csv); the fine adjustment's sliders start from the profile's adjustment
+// and Save rewrites FILE atomically, as `adjust` does. A profile the exercises cannot drive
+// the avatar with (no walk-in, or no T-pose record: whyNoExercisesInWindow) is said so, with
+// the command that mends it, and the headless profile session runs instead; so it does where
+// no window opens. The window's redo is not offered: `--profile FILE --redo STEP` redoes a
+// step of FILE headless. InputError for a profile that cannot be read.
+int runDesktopProfileSession(const ProfileSessionOptions& options, const GuidedSessionOptions& user,
+                             const CalibrationLog& print);
 
 }  // namespace fa
