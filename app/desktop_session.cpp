@@ -143,6 +143,22 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
                     status = save(*result, choice.avatar(), choice.name());  // saved the moment calibration ends
                     std::fflush(stdout);
                     session->startExercises(*result);
+                    // A step redone: the profile's fine adjustment made again on what was
+                    // measured anew, as `session --redo` makes it (carryAdjustment's rule).
+                    if (previous && previous->adjustments && !(previous->adjustments->change == AdjustmentChange{})) {
+                        const AdjustmentChange& change = previous->adjustments->change;
+                        if (const auto fault = findAdjustmentFault(change, result->profile.measurements)) {
+                            std::printf("warning: the fine adjustment is not made again: adjustments.%s: %s; the "
+                                        "profile is as measured\n",
+                                        fault->field.c_str(), fault->message.c_str());
+                        } else {
+                            std::printf("fine adjustment made again on the new measurements: %s\n",
+                                        describeChange(change).c_str());
+                            session->adjust(change);
+                            session->saveAdjustment(out / "profile.json");
+                        }
+                        std::fflush(stdout);
+                    }
                 }
                 int w = 0, h = 0;
                 glfwGetFramebufferSize(desktop.window(), &w, &h);

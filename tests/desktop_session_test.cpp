@@ -101,11 +101,20 @@ TEST_F(DesktopSession, TheAvatarChosenIsFittedAndAStepIsRedoneInTheWindow) {
 TEST_F(DesktopSession, FineAdjustmentIsMadeLiveAndSavedInTheWindow) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "no display (ctest runs this test under xvfb-run)";
     // Once calibrated, the sliders moved and Save pressed (FITTED_AVATARS_DESKTOP_ADJUST does
-    // it as desktop_adjustment_test's mouse does): the profile saved again with the change.
-    const auto r = runWithEnv(std::string(kScripted) + "FITTED_AVATARS_DESKTOP_ADJUST=arm_length_left=0.02,head_center_z=-0.01 ",
+    // it as desktop_adjustment_test's mouse does): the profile saved again with the change. Then
+    // the walk-in is redone (FITTED_AVATARS_DESKTOP_REDO), which makes the change again.
+    const auto r = runWithEnv(std::string(kScripted) +
+                                  "FITTED_AVATARS_DESKTOP_ADJUST=arm_length_left=0.02,head_center_z=-0.01 "
+                                  "FITTED_AVATARS_DESKTOP_REDO=4 ",
                               "session --desktop --out " + path("s"), dir, "adjust");
     ASSERT_EQ(r.status, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("fine adjustment: saved to " + path("s/profile.json")), std::string::npos) << r.out;
+    const size_t saved = r.out.find("fine adjustment: saved to " + path("s/profile.json"));
+    ASSERT_NE(saved, std::string::npos) << r.out;
+    const size_t redo = r.out.find("redoing step 4 in the window", saved);
+    ASSERT_NE(redo, std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("fine adjustment made again on the new measurements: arm_length_left +2.0 cm, head_center "
+                         "(+0.0, +0.0, -1.0) cm", redo), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("fine adjustment: saved to " + path("s/profile.json"), redo), std::string::npos) << r.out;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
     const Profile p = readProfile(dir / "s" / "profile.json");
     ASSERT_TRUE(p.adjustments);
