@@ -318,6 +318,10 @@ int runXrSession(const XrSessionOptions& options) {
         }
         if (rendered) {
             std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
+            if (plugin.unusableViews() > 0)
+                std::printf("%d frames not drawn: the runtime located the eyes at views that are not usable (not "
+                            "finite numbers)\n",
+                            plugin.unusableViews());
             if (panel) std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
             if (const render::GpuContext* context = plugin.context();
                 context && context->validation().warningsAndErrors() > 0) {

@@ -301,7 +301,12 @@ TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
 // drawn for the eyes, and says so; here one short enough to end in the T-pose.
 TEST_F(XrRender, TheMainJobRunsInTheHeadsetOfALiveRuntime) {
     shortRecording(40);
+    // A moment of views that are not numbers (the headset's poses so): those frames are not drawn.
+    setenv("FITTED_AVATARS_SIM_GARBAGE", "head:0.2:0.2", 1);
     const CommandResult s = session(path("short.csv"), "main", "");
+    unsetenv("FITTED_AVATARS_SIM_GARBAGE");
+    EXPECT_NE(s.out.find("frames not drawn: the runtime located the eyes at views that are not usable"), std::string::npos)
+        << s.out;
     EXPECT_EQ(s.status, 1) << s.err;
     EXPECT_NE(s.out.find("has a headset: the session runs in it"), std::string::npos) << s.out;
     EXPECT_NE(s.out.find("frames rendered for both eyes"), std::string::npos) << s.out;

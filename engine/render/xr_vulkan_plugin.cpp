@@ -211,6 +211,19 @@ std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrS
     check(xrLocateViews(session, &locate, &state, 2, &n, views.data()), "xrLocateViews");
     const XrViewStateFlags located = XR_VIEW_STATE_POSITION_VALID_BIT | XR_VIEW_STATE_ORIENTATION_VALID_BIT;
     if ((state.viewStateFlags & located) != located || n != 2) return {};
+    // A runtime's fault must not become a camera: such views are passed over like unlocated ones.
+    for (const XrView& v : views) {
+        const float numbers[11] = {v.pose.position.x, v.pose.position.y, v.pose.position.z, v.pose.orientation.x,
+                                   v.pose.orientation.y, v.pose.orientation.z, v.pose.orientation.w, v.fov.angleLeft,
+                                   v.fov.angleRight, v.fov.angleUp, v.fov.angleDown};
+        bool finite = true;
+        for (float x : numbers) finite = finite && std::isfinite(x);
+        const XrQuaternionf& q = v.pose.orientation;
+        if (!finite || std::abs(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w) - 1.0f) > 0.01f) {
+            ++unusableViews_;
+            return {};
+        }
+    }
 
     std::array<Camera, 2> cameras;
     for (int e = 0; e < 2; ++e) {

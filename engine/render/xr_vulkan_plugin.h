@@ -69,6 +69,10 @@ public:
     // Null until sessionBinding. The validation log is read from here.
     const GpuContext* context() const { return context_.get(); }
     int framesRendered() const { return framesRendered_; }
+    // Frames not drawn because the runtime located the eyes at views that are not usable (a
+    // pose or a field of view not finite, a quaternion far from unit length): no layer is
+    // submitted for them, as for views not located.
+    int unusableViews() const { return unusableViews_; }
     // Why the context was made without the window's extensions though they were asked for
     // (XrVulkanPluginOptions::presentSupport); empty when it has them or none were asked.
     const std::string& windowRefusal() const { return windowRefusal_; }
@@ -102,6 +106,7 @@ private:
     std::string windowRefusal_;
     XrCompositionLayerProjection layer_{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
     int framesRendered_ = 0;
+    int unusableViews_ = 0;
 };
 
 }  // namespace fa::render
