@@ -41,6 +41,7 @@ add_executable(fitted-avatars
   xr_exercises.cpp
   xr_session.cpp
   xr_session_scene.cpp
+  xr_study.cpp
   xr_questionnaire.cpp
   panel_ui.cpp
   guide_text.cpp

@@ -10,12 +10,14 @@
 #include "study_session.h"
 #include "usage_error.h"
 #include "verbs.h"
+#include "xr_profile_start.h"
+#include "xr_study.h"
 
 namespace fa {
 
 static constexpr const char* kStudyHelp = R"(usage: fitted-avatars study --profile P.json --participant ID --gender male|female
                             [--index N] [--simulate BODY.json] [--csv STUDY.csv] [--out DIR]
-                            [--desktop|--headless]
+                            [--desktop|--headless|--xr --headless]
 
 One participant's part of the seed paper's perceptual study (section 4.2.2): the four
 conditions SA_uniform, SA_fitted, DA_uniform and DA_fitted in the participant's row of the
@@ -29,6 +31,12 @@ again replaces its row). The simulated user plays the participant in the exercis
             display it says so and runs headless
 --headless  no window: the arms and legs exercises, and the answers come from a model of what
             the simulated user felt (README, "The study flow"): they are not data
+--xr --headless  in one OpenXR session (XR_RUNTIME_JSON picks the runtime), headless: each
+            condition's exercises in the headset, then the questionnaire on the headset panel,
+            answered by pointing a controller; the runtime's user is the participant (the
+            simulator runtime's: FITTED_AVATARS_SIM_CONDITIONS=4, README). The profile's roles
+            must be the runtime's devices (session --xr calibrated it). Drawn in the headset
+            (--xr without --headless) is not built yet
 --profile    the participant's calibration (session's profile.json); it needs the walk-in
 --participant  the CSV's participant column: no commas, no line breaks
 --gender     which SA, and DA's shape: SA_male or SA_female
@@ -40,13 +48,19 @@ again replaces its row). The simulated user plays the participant in the exercis
 
 int runStudy(const VerbArgs& argv) {
     const Arguments args(argv, {"--profile", "--participant", "--gender", "--index", "--simulate", "--csv", "--out"},
-                         {"--desktop", "--headless"});
+                         {"--desktop", "--headless", "--xr"});
     if (args.help()) {
         std::fputs(kStudyHelp, stdout);
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
     if (args.has("--desktop") && args.has("--headless")) throw UsageError("--desktop and --headless: one or the other");
+    const bool xr = args.has("--xr");
+    if (xr && args.has("--desktop")) throw UsageError("--xr and --desktop: one or the other");
+    if (xr && !args.has("--headless"))
+        throw UsageError("study --xr drawn in the headset is not built yet: add --headless");
+    if (xr && args.has("--simulate"))
+        throw UsageError("--simulate with --xr: the OpenXR runtime's user is the participant");
     StudyParticipant who;
     who.id = args.required("--participant");
     if (who.id.empty() || who.id.find_first_of(",\n\r") != std::string::npos)
@@ -70,12 +84,22 @@ int runStudy(const VerbArgs& argv) {
     } else {
         who.index = participantsBefore(csv, who.id);
     }
-    who.profile = readProfile(args.required("--profile"));
+    const std::string profilePath = args.required("--profile");
+    // In the headset the profile also needs the T-pose record (xr_profile_start.h).
+    who.profile = xr ? readHeadsetProfile(profilePath) : readProfile(profilePath);
     if (auto body = args.value("--simulate")) who.body = readSimulatedBody(*body);
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
     if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
 
+    if (xr) {
+        std::printf("fitted-avatars study: participant %s (index %d), in the headset (OpenXR, headless): the "
+                    "runtime's user is the participant and answers on the headset panel\n",
+                    who.id.c_str(), who.index);
+        const int status = runXrStudy(who, profilePath, csv, out);
+        if (status == 0) std::printf("answers saved to %s\n", csv.c_str());
+        return status;
+    }
     auto headless = [&] {
         std::printf("fitted-avatars study: participant %s (index %d), headless with the simulated user and its "
                     "modelled answers\n",

@@ -8,7 +8,7 @@
 
 namespace fa {
 
-ExercisePlan headsetExercisePlan() {
+ExercisePlan headsetExercisePlan(ScalingMethod method) {
     const HeadsetExerciseTimes t;
     ExercisePlan plan;
     plan.freeSeconds = t.freeSeconds;
@@ -18,6 +18,7 @@ ExercisePlan headsetExercisePlan() {
     plan.ballGiveUpSeconds = t.ballGiveUpSeconds;
     plan.readSeconds = t.readSeconds;
     plan.questionnaire = false;  // the in-scene panel's, after these (xr_session.cpp)
+    plan.scaling = method;
     return plan;
 }
 
@@ -29,9 +30,9 @@ ExerciseStart exerciseStartAtWalkin(const Profile& profile) {
 
 XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
                          const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
-                         CalibrationLog print)
+                         CalibrationLog print, ScalingMethod method)
     : exercises_(profile, skeleton, avatarName, wristOffset, exerciseRoomAt(start.root, start.hmd),
-                 exerciseSeedFromEnvironment(), headsetExercisePlan(), std::move(print)),
+                 exerciseSeedFromEnvironment(), headsetExercisePlan(method), std::move(print)),
       startTime_(start.time) {
     for (const RecordedDevice& d : devices) {
         int part = -1;

@@ -28,10 +28,12 @@ ExerciseStart exerciseStartAtWalkin(const Profile& profile);
 class XrExercises {
 public:
     // `profile`: the session's, calibrated; `start`: where the exercises begin; `devices`: the
-    // session's, in DeviceSlot order. Throws InputError where the profile names a device the
+    // session's, in DeviceSlot order; `method`: how the avatar is fitted (the study's uniform
+    // conditions, `study --xr`). Throws InputError where the profile names a device the
     // session lacks, or for a bad FITTED_AVATARS_EXERCISE_SEED.
     XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName, const Vec3& wristOffset,
-                const std::vector<RecordedDevice>& devices, const ExerciseStart& start, CalibrationLog print);
+                const std::vector<RecordedDevice>& devices, const ExerciseStart& start, CalibrationLog print,
+                ScalingMethod method = ScalingMethod::Fitted);
 
     // One frame of the session's devices (Frame::time on the calibration's clock). A device
     // not in the frame holds its last pose; nothing is judged before all six have been seen.
@@ -52,7 +54,7 @@ private:
     std::array<bool, 2> triggers_{};
 };
 
-// The headset's plan (headset_exercises.h's times), no questionnaire.
-ExercisePlan headsetExercisePlan();
+// The headset's plan (headset_exercises.h's times), no questionnaire, the avatar fitted by `method`.
+ExercisePlan headsetExercisePlan(ScalingMethod method = ScalingMethod::Fitted);
 
 }  // namespace fa

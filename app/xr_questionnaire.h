@@ -39,6 +39,8 @@ public:
     // The questionnaire has been answered and saved (or refused, said on stderr), and its
     // scores shown for a moment.
     bool finished() const { return finished_; }
+    // "done" was clicked: the answers are scored (and saved, or refused); from this frame on.
+    bool submitted() const { return scores_.has_value(); }
     const Answers& answers() const { return answers_; }
 
 private:

@@ -29,6 +29,7 @@
 #include "xr_check.h"
 #include "xr_device_source.h"
 #include "xr_exercises.h"
+#include "xr_failure.h"
 #include "xr_input.h"
 #include "xr_profile_start.h"
 #include "xr_program.h"
@@ -325,11 +326,7 @@ int runXrSession(const XrSessionOptions& options) {
             }
         }
     } catch (const xr::XrFailure& e) {
-        if (e.result() == XR_ERROR_RUNTIME_UNAVAILABLE || e.result() == XR_ERROR_RUNTIME_FAILURE)
-            return fail(std::string(e.what()) +
-                        " (no OpenXR runtime could be loaded: start one, or set XR_RUNTIME_JSON to a runtime's "
-                        "manifest, such as the simulator's fitted-avatars-simulator.json beside this program)");
-        return fail(e.what());
+        return fail(xrFailureLine(e));
     } catch (const std::runtime_error& e) {
         if (dynamic_cast<const InputError*>(&e)) throw;
         return fail(e.what());

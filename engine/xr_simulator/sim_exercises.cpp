@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -86,32 +88,27 @@ Recording fromWalkinPress(Recording rec, size_t calibrationFrames) {
     return rec;
 }
 
-Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint64_t seed) {
+std::optional<bool> simExercisesPlayed() {
     const char* mode = std::getenv("FITTED_AVATARS_SIM_EXERCISES");
-    if (!mode || !*mode) return rec;
+    if (!mode || !*mode) return std::nullopt;
     const std::string m = mode;
     if (m != "play" && m != "stand")
         throw InputError("FITTED_AVATARS_SIM_EXERCISES '" + m + "' is not play or stand");
-    const bool play = m == "play";
-    if (rec.frames.empty()) return rec;
+    return m == "play";
+}
 
+SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, double zero, double after,
+                                    const std::function<Pose(const std::string& id)>& poseAtZero) {
     const HeadsetExerciseTimes times;
     const std::uint64_t exerciseSeed = exerciseSeedFromEnvironment();
     // The same person as the calibration's (simulation.h: one seed, one person, one set of
     // devices), reporting with the same noise and no outages of the calibration's.
     SimulatedDeviceStream stream(body, seed, SimulationOptions{});
-    std::vector<int> toRecording;
-    for (const RecordedDevice& d : stream.devices()) {
-        int found = -1;
-        for (size_t i = 0; i < rec.devices.size(); ++i)
-            if (rec.devices[i].id == d.id) found = static_cast<int>(i);
-        if (found < 0) throw std::logic_error("simulator: the exercise stream's device " + d.id + " is not the calibration's");
-        toRecording.push_back(found);
-    }
-    const int pressFrame = walkinPressFrame(rec);
-    const double press = rec.frames[pressFrame].time;
-    const BasketballRoom room = exerciseRoomAt(poseAt(rec, pressFrame, stream.ids()[index(BodyPart::Root)]),
-                                               poseAt(rec, pressFrame, stream.ids()[index(BodyPart::Head)]));
+    SimExerciseFrames out;
+    for (const RecordedDevice& d : stream.devices()) out.ids.push_back(d.id);
+    const double press = zero;
+    const BasketballRoom room = exerciseRoomAt(poseAtZero(stream.ids()[index(BodyPart::Root)]),
+                                               poseAtZero(stream.ids()[index(BodyPart::Head)]));
 
     // The script, in seconds since the press.
     std::vector<TouchPrompt> prompts;
@@ -130,7 +127,7 @@ Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint
                                     times.ballGiveUpSeconds + 2.0;
 
     ExercisingSimUser user(body, stream.style(), homeAfterWalkin(stream.placement()));
-    const double end = rec.frames.back().time;
+    const double end = after;
     if (play) user.moveFreely(end, press + times.freeSeconds - end);
     double t = stream.nextTime();
     while (t <= end) t = stream.nextTime();
@@ -178,8 +175,27 @@ Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint
             user.rest(0);
             user.rest(1);
         }
-        Frame frame = stream.frame(t, user.stateAt(t), last);
+        out.frames.push_back(stream.frame(t, user.stateAt(t), last));
         haveLast = true;
+    }
+    return out;
+}
+
+Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint64_t seed) {
+    const std::optional<bool> play = simExercisesPlayed();
+    if (!play || rec.frames.empty()) return rec;
+    const int pressFrame = walkinPressFrame(rec);
+    SimExerciseFrames script = simExerciseScript(body, seed, *play, rec.frames[pressFrame].time, rec.frames.back().time,
+                                                 [&](const std::string& id) { return poseAt(rec, pressFrame, id); });
+    std::vector<int> toRecording;
+    for (const std::string& id : script.ids) {
+        int found = -1;
+        for (size_t i = 0; i < rec.devices.size(); ++i)
+            if (rec.devices[i].id == id) found = static_cast<int>(i);
+        if (found < 0) throw std::logic_error("simulator: the exercise stream's device " + id + " is not the calibration's");
+        toRecording.push_back(found);
+    }
+    for (Frame& frame : script.frames) {
         for (DeviceSample& d : frame.samples) d.device = toRecording[d.device];
         rec.frames.push_back(std::move(frame));
     }

@@ -7,6 +7,7 @@
 
 #include "error.h"
 #include "recording_io.h"
+#include "sim_conditions.h"
 #include "sim_pointing.h"
 #include "simulation.h"
 #include "simulation_outages.h"
@@ -130,6 +131,15 @@ Playback loadPlayback() {
     const char* swapText = std::getenv("FITTED_AVATARS_SIM_SWAP");
     const std::vector<SimRoleSwap> swaps = parseSimRoleSwaps(swapText ? swapText : "");
     const bool calibrationSkipped = simStartsAtExercises();
+    const int conditions = simConditionsFromEnvironment();
+    const bool builtInUser = !std::getenv("FITTED_AVATARS_SIM_RECORDING") || !*std::getenv("FITTED_AVATARS_SIM_RECORDING");
+    // Read here only for more than one condition: otherwise the modes are as before.
+    const std::optional<bool> play = conditions > 1 && builtInUser ? simExercisesPlayed() : std::nullopt;
+    if (conditions > 1 && !play)
+        throw InputError("simulator: FITTED_AVATARS_SIM_CONDITIONS " + std::to_string(conditions) +
+                         " needs the built-in simulated user with FITTED_AVATARS_SIM_EXERCISES play or stand");
+    std::uint64_t seed = 1;
+    if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
     Playback p;
     if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file) {
         if (calibrationSkipped)
@@ -140,8 +150,6 @@ Playback loadPlayback() {
                              "FITTED_AVATARS_SIM_RECORDING's file");
         p = makePlayback(readRecording(file));
     } else {
-        std::uint64_t seed = 1;
-        if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
         Recording calibration = simulate(SimScript::Calibration, SimulatedBody{}, seed).recording;
         const size_t calibrationFrames = calibration.frames.size();
         Recording rec = appendSimExercises(std::move(calibration), SimulatedBody{}, seed);
@@ -150,9 +158,21 @@ Playback loadPlayback() {
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
     // After its calibration the simulated user answers the session's questionnaire (sim_pointing.h).
-    const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING");
-    if (const std::optional<SimAnswers> answers = simAnswersFromEnvironment(!file || !*file))
-        p.roleRule += "; " + appendPointingUser(p, *answers, calibrationSkipped);
+    // With FITTED_AVATARS_SIM_CONDITIONS it does the exercises and the questionnaire again, each
+    // time from the last "done" (sim_conditions.h).
+    const std::optional<SimAnswers> answers = simAnswersFromEnvironment(builtInUser);
+    if (conditions > 1 && !answers)
+        throw InputError("simulator: FITTED_AVATARS_SIM_CONDITIONS " + std::to_string(conditions) +
+                         " needs the questionnaire answered (FITTED_AVATARS_SIM_ANSWERS is 'none')");
+    if (answers) {
+        size_t doneClick = 0;
+        const std::string said = appendPointingUser(p, *answers, calibrationSkipped, &doneClick);
+        p.roleRule += "; " + said;
+        if (conditions > 1) {
+            if (doneClick == 0) throw InputError("simulator: FITTED_AVATARS_SIM_CONDITIONS: " + said);
+            p.roleRule += "; " + appendLaterConditions(p, conditions, *answers, doneClick, SimulatedBody{}, seed, *play);
+        }
+    }
     // Last: from START the roles trade devices, the pointing user's frames too.
     if (!swaps.empty()) p.roleRule += "; FITTED_AVATARS_SIM_SWAP: " + applyRoleSwaps(p, swaps);
     return p;

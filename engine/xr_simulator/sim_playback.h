@@ -5,6 +5,7 @@
 // exactly the recorded samples.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,6 +53,21 @@ Playback loadPlayback();
 // through them (every prompt and round then runs out). Unset or empty: `calibration` as it is.
 // Throws InputError for another value.
 Recording appendSimExercises(Recording calibration, const SimulatedBody& body, std::uint64_t seed);
+
+// FITTED_AVATARS_SIM_EXERCISES read: nothing where unset or empty, else whether the user plays
+// (`play`) or stands (`stand`). Throws InputError for another value.
+std::optional<bool> simExercisesPlayed();
+
+// The built-in user's exercises script (appendSimExercises's), for any clock zero: `zero` is
+// the press the script counts from (seconds, on the clock of the frames before it), the room
+// placed from the root's and the HMD's poses then (`poseAtZero` of a device id); the frames
+// come from just after `after` (the last frame so far), in the order of `ids`' devices.
+struct SimExerciseFrames {
+    std::vector<std::string> ids;  // the devices' ids, the frames' device indices
+    std::vector<Frame> frames;
+};
+SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, double zero, double after,
+                                    const std::function<Pose(const std::string& id)>& poseAtZero);
 
 // FITTED_AVATARS_SIM_START=exercises: the user calibrated in an earlier session, so the
 // playback begins at the walk-in press (the last in the first `calibrationFrames` frames, the

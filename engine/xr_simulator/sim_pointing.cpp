@@ -53,7 +53,7 @@ std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser) {
     return answers;
 }
 
-std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool calibrationSkipped) {
+std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool calibrationSkipped, size_t* out_doneClick) {
     constexpr int right = int(SimRole::RightHand), head = int(SimRole::Head);
     int presses = 0;
     std::optional<Pose> facing;
@@ -72,16 +72,30 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool cali
     if (presses < 2 || !facing)
         return "no questionnaire pointing: the recording has " + std::to_string(presses) +
                " trigger presses, not the calibration's two";
+    const std::optional<PointingAppended> added = appendPointingFrom(p, answers, *facing);
+    if (!added) return "no questionnaire pointing: the HMD or the right controller was never seen";
+    if (out_doneClick) *out_doneClick = added->doneClick;
+    std::string list;
+    for (int a : answers) {
+        if (!list.empty()) list += ',';
+        list += std::to_string(a);
+    }
+    return formatText("at the end of the playback the simulated user answers the questionnaire by pointing (%s), the "
+                      "panel placed for the HMD at %s: %zu frames",
+                      list.c_str(), calibrationSkipped ? "the first frame" : "the walk-in press", added->frames);
+}
 
+std::optional<PointingAppended> appendPointingFrom(Playback& p, const SimAnswers& answers, const Pose& facing) {
+    constexpr int right = int(SimRole::RightHand), head = int(SimRole::Head);
     // Every device holds its last pose; the right hand does the pointing.
     std::array<std::optional<SimSample>, kSimRoleCount> last;
     for (const auto& frame : p.frames)
         for (int role = 0; role < kSimRoleCount; ++role)
             if (frame[role]) last[role] = frame[role];
-    if (!last[head] || !last[right]) return "no questionnaire pointing: the HMD or the right controller was never seen";
+    if (!last[head] || !last[right]) return std::nullopt;
     for (auto& s : last)
         if (s) s->trigger = false;
-    const PanelPlacement panel = panelBesideMirror(*facing);
+    const PanelPlacement panel = panelBesideMirror(facing);
     // In front of the chest, a little right: where a hand rests to point.
     const Pose hmd = last[head]->pose;
     Vec3 forward = forwardOf(hmd);
@@ -102,6 +116,7 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool cali
             p.frameOffsetNs.push_back(t);
         }
     };
+    // Returns the frame the trigger is let go in: where ImGui clicks the button.
     auto pointAt = [&](const glm::dvec2& pixel) {
         const Pose aimed = gripAimingAt(hand, panelPoint(panel, pixel), kSimAimInGrip);
         // The reach: eased from where the hand was, a frame at a time.
@@ -113,21 +128,16 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool cali
         }
         emit(aimed, false, kSettleSeconds);
         emit(aimed, true, kPressSeconds);
+        const size_t letGo = p.frames.size();
         emit(aimed, false, kReleaseSeconds);
         from = aimed;
+        return letGo;
     };
     const size_t before = p.frames.size();
     for (int item = 0; item < kSimAnswerCount; ++item) pointAt(questionnaireAnswer(item, answers[item]).centre());
-    pointAt(questionnaireDone().centre());
+    const size_t doneClick = pointAt(questionnaireDone().centre());
     emit(from, false, kAfterDoneSeconds);
-    std::string list;
-    for (int a : answers) {
-        if (!list.empty()) list += ',';
-        list += std::to_string(a);
-    }
-    return formatText("at the end of the playback the simulated user answers the questionnaire by pointing (%s), the "
-                      "panel placed for the HMD at %s: %zu frames",
-                      list.c_str(), calibrationSkipped ? "the first frame" : "the walk-in press", p.frames.size() - before);
+    return PointingAppended{p.frames.size() - before, doneClick};
 }
 
 }  // namespace fa::xrsim

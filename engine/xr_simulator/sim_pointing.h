@@ -35,7 +35,19 @@ std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser);
 // T-pose's and the walk-in's) did not finish the calibration: nothing is added. With
 // `calibrationSkipped` (FITTED_AVATARS_SIM_START=exercises) the playback begins at the walk-in
 // press, where a session with --profile begins its exercises, and the panel is placed for the
-// HMD of its first frame. Returns what it did, for the log.
-std::string appendPointingUser(Playback& playback, const SimAnswers& answers, bool calibrationSkipped = false);
+// HMD of its first frame. Returns what it did, for the log; `out_doneClick`, where given and
+// the user pointed, receives the frame "done" is clicked in (appendPointingFrom).
+std::string appendPointingUser(Playback& playback, const SimAnswers& answers, bool calibrationSkipped = false,
+                               size_t* out_doneClick = nullptr);
+
+// The pointing itself, after the playback's last frame, with the panel beside the mirror that
+// stands before `facing`. `doneClick`: the frame the trigger is let go on "done", where the
+// session's panel (ImGui) takes the click; `frames`: how many were added. Nothing (and no
+// frame added) where the HMD or the right controller was never seen.
+struct PointingAppended {
+    size_t frames = 0;
+    size_t doneClick = 0;
+};
+std::optional<PointingAppended> appendPointingFrom(Playback& playback, const SimAnswers& answers, const Pose& facing);
 
 }  // namespace fa::xrsim
