@@ -263,6 +263,14 @@ target_compile_definitions(xr_exercises_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(xr_exercises_test fitted-avatars fitted-avatars-simulator)
+# The study in the headset (issue 7): study --xr --headless, the runtime's user doing the four
+# conditions one after another (FITTED_AVATARS_SIM_CONDITIONS).
+fa_test(xr_study_test)
+target_link_libraries(xr_study_test PRIVATE fa_app)
+target_compile_definitions(xr_study_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(xr_study_test fitted-avatars fitted-avatars-simulator)
 # XR_KHR_vulkan_enable2 by the raw API: the runtime's Vulkan instance, device, swapchains.
 fa_test(xr_swapchain_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_swapchain_test PRIVATE fa_xr fa_render)
