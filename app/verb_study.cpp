@@ -17,7 +17,7 @@ namespace fa {
 
 static constexpr const char* kStudyHelp = R"(usage: fitted-avatars study --profile P.json --participant ID --gender male|female
                             [--index N] [--simulate BODY.json] [--csv STUDY.csv] [--out DIR]
-                            [--desktop|--headless|--xr --headless]
+                            [--desktop|--headless|--xr [--headless]]
 
 One participant's part of the seed paper's perceptual study (section 4.2.2): the four
 conditions SA_uniform, SA_fitted, DA_uniform and DA_fitted in the participant's row of the
@@ -31,12 +31,14 @@ again replaces its row). The simulated user plays the participant in the exercis
             display it says so and runs headless
 --headless  no window: the arms and legs exercises, and the answers come from a model of what
             the simulated user felt (README, "The study flow"): they are not data
---xr --headless  in one OpenXR session (XR_RUNTIME_JSON picks the runtime), headless: each
-            condition's exercises in the headset, then the questionnaire on the headset panel,
-            answered by pointing a controller; the runtime's user is the participant (the
-            simulator runtime's: FITTED_AVATARS_SIM_CONDITIONS=4, README). The profile's roles
-            must be the runtime's devices (session --xr calibrated it). Drawn in the headset
-            (--xr without --headless) is not built yet
+--xr        in one OpenXR session (XR_RUNTIME_JSON picks the runtime), drawn for each eye
+            (no spectator window): each condition's avatar in the mirror doing the headset's
+            exercises, then the questionnaire on the headset panel, answered by pointing a
+            controller; the next condition begins at its "done". The runtime's user is the
+            participant (the simulator runtime's: FITTED_AVATARS_SIM_CONDITIONS=4, README); the
+            profile's roles must be the runtime's devices (session --xr calibrated it)
+--xr --headless  the same session headless (XR_MND_headless): the panel laid out and clicked
+            undrawn
 --profile    the participant's calibration (session's profile.json); it needs the walk-in
 --participant  the CSV's participant column: no commas, no line breaks
 --gender     which SA, and DA's shape: SA_male or SA_female
@@ -57,8 +59,6 @@ int runStudy(const VerbArgs& argv) {
     if (args.has("--desktop") && args.has("--headless")) throw UsageError("--desktop and --headless: one or the other");
     const bool xr = args.has("--xr");
     if (xr && args.has("--desktop")) throw UsageError("--xr and --desktop: one or the other");
-    if (xr && !args.has("--headless"))
-        throw UsageError("study --xr drawn in the headset is not built yet: add --headless");
     if (xr && args.has("--simulate"))
         throw UsageError("--simulate with --xr: the OpenXR runtime's user is the participant");
     StudyParticipant who;
@@ -93,10 +93,11 @@ int runStudy(const VerbArgs& argv) {
     if (ec) throw InputError("cannot create '" + out.string() + "': " + ec.message());
 
     if (xr) {
-        std::printf("fitted-avatars study: participant %s (index %d), in the headset (OpenXR, headless): the "
-                    "runtime's user is the participant and answers on the headset panel\n",
-                    who.id.c_str(), who.index);
-        const int status = runXrStudy(who, profilePath, csv, out);
+        const bool headset = !args.has("--headless");
+        std::printf("fitted-avatars study: participant %s (index %d), in the headset (OpenXR%s): the runtime's user "
+                    "is the participant and answers on the headset panel\n",
+                    who.id.c_str(), who.index, headset ? ", drawn for each eye" : ", headless");
+        const int status = runXrStudy(who, profilePath, csv, out, !headset);
         if (status == 0) std::printf("answers saved to %s\n", csv.c_str());
         return status;
     }

@@ -45,7 +45,7 @@ void LiveStage::addFrame(const Frame& frame) {
     if (!firstFacing_ && latest_[index(BodyPart::Head)]) firstFacing_ = latest_[index(BodyPart::Head)];
 }
 
-void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset, const Pose& facing) {
+void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset, const Pose& facing, ScalingMethod method) {
     if (!profile.walkin) throw std::logic_error("LiveStage::calibrated before the walk-in");
     auto p = std::make_unique<Posed>();
     p->facing = facing;
@@ -57,9 +57,8 @@ void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset, cons
             throw InputError("the session's profile names a " + std::string(bodyPartName(static_cast<BodyPart>(part))) +
                              " device '" + profile.roles[part] + "' the session does not have");
     }
-    const FittedSkeleton fitted = fitSkeleton(avatar_.skeleton, profile, ScalingMethod::Fitted);
-    const TrackerOffsets offsets =
-        computeWalkinOffsets(profile, fitted, avatarName_, ScalingMethod::Fitted, WalkinMode::Measured).offsets;
+    const FittedSkeleton fitted = fitSkeleton(avatar_.skeleton, profile, method);
+    const TrackerOffsets offsets = computeWalkinOffsets(profile, fitted, avatarName_, method, WalkinMode::Measured).offsets;
     p->solver = std::make_unique<PoseSolver>(fitted, offsets, profile, wristOffset);
     p->skinning = std::make_unique<SkinningPalette>(fitted, avatar_.inverseBind);
     p->model.resize(p->solver->jointCount());

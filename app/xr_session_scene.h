@@ -49,8 +49,10 @@ public:
     // Once calibration is done (or, with --profile, once the exercises begin): the profile
     // coupled to the avatar (coupleAvatar), whose roles name the session's devices; the mirror
     // stands before `facing` from then on (the HMD at the walk-in press, or where the exercises
-    // began). Throws InputError where the profile cannot drive the avatar.
-    void calibrated(const Profile& profile, const Vec3& wristOffset, const Pose& facing);
+    // began). `method`: how the avatar is fitted (the study's uniform conditions, `study --xr`).
+    // Throws InputError where the profile cannot drive the avatar.
+    void calibrated(const Profile& profile, const Vec3& wristOffset, const Pose& facing,
+                    ScalingMethod method = ScalingMethod::Fitted);
     // What the stage holds now, for any camera (the eyes, the spectator window's mirror and
     // top view). Nothing before the HMD has been seen.
     struct Moment {

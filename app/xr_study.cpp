@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <memory>
 #include <optional>
 #include <thread>
 
@@ -19,6 +21,8 @@
 #include "xr_profile_start.h"
 #include "xr_program.h"
 #include "xr_questionnaire.h"
+#include "xr_session_scene.h"
+#include "xr_vulkan_plugin.h"
 
 namespace fa {
 namespace {
@@ -33,19 +37,39 @@ int fail(const std::string& line) {
     return 1;
 }
 
+// FA_VULKAN_VALIDATION, as for `session --xr`: the validation layer on the runtime's Vulkan
+// instance, and the study fails on anything it reports.
+bool vulkanValidationRequested() {
+    const char* v = std::getenv("FA_VULKAN_VALIDATION");
+    return v && *v && std::string(v) != "0";
+}
+
 }  // namespace
 
 int runXrStudy(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
-               const std::filesystem::path& dir) {
+               const std::filesystem::path& dir, bool headless) {
     requireWalkin(who.profile);
+    const bool rendered = !headless;
     const std::vector<StudyCondition> order = conditionOrder(who.index);
     int answered = 0;  // questionnaires saved
     int current = -1;  // the condition running, an index into `order`
+    // Made once the runtime is there (below), and declared before the plugin, which they outlive.
+    std::optional<StudyAvatars> made;
     try {
-        xr::Program program({.applicationName = "fitted-avatars", .graphics = nullptr, .debugMessenger = true,
+        // Declared before the program, so that it outlives the session. No avatar yet: each
+        // condition hands it its own.
+        render::XrVulkanPlugin plugin({.avatar = nullptr, .validation = vulkanValidationRequested()});
+        xr::Program program({.applicationName = "fitted-avatars", .graphics = rendered ? &plugin : nullptr,
+                             .debugMessenger = true,
                              .log = print,
                              .debugLog = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }});
         program.createSession();
+        if (rendered) {
+            const render::GpuContext& gpu = *plugin.context();
+            print("Vulkan device (the runtime's choice): " + gpu.deviceName() +
+                  (gpu.validationEnabled() ? ", with VK_LAYER_KHRONOS_validation" : ""));
+            print("no spectator window in the study: each eye only");
+        }
         xr::Input input(program, print);
         if (!input.hasTrackers())
             return fail("the OpenXR runtime '" + program.runtimeName() +
@@ -58,7 +82,7 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         print("fitted-avatars: loaded " + profilePath + ", skipping calibration");
         for (const std::string& line : describeProfile(who.profile)) print(line);
         // Only once a runtime is there and the profile fits it: without one, nothing is left behind.
-        const StudyAvatars avatars = makeStudyAvatars(who, dir);
+        const StudyAvatars& avatars = made.emplace(makeStudyAvatars(who, dir));
         print("DA for " + who.id + ": " + avatars.daName + ", written to " +
               (dir / (who.id + "_" + avatars.daName + ".glb")).string());
         std::string orderLine;
@@ -66,7 +90,10 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         print(formatText("the conditions in row %d of the Latin square: %s", who.index % 4, orderLine.c_str()));
         print("the first condition's exercises begin once every device of the profile is tracked");
 
-        HeadlessPanelUi panelUi(kPanelPixelsWide, kPanelPixelsHigh);
+        std::unique_ptr<PanelUi> panelUi;
+        if (rendered) panelUi = std::make_unique<DrawnPanelUi>(*plugin.panel());
+        else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
+        std::optional<LiveStage> stage;  // rendered: the condition's avatar on the user, in the mirror
         std::optional<XrExercises> exercises;
         std::optional<HeadsetPanel> panel;
         Pose facing;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
@@ -84,8 +111,17 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
             exercises.reset();
             exercises.emplace(who.profile, avatars.of(c.avatar).skeleton, name, wristOffset, source.devices(), start,
                               print, c.method);
+            if (rendered) {
+                // The eyes draw this condition's avatar from now on; nothing of the last one's
+                // palette is left in the scene.
+                plugin.setScene({});
+                plugin.setAvatar(avatars.of(c.avatar));
+                stage.reset();
+                stage.emplace(avatars.of(c.avatar), name, source.devices());
+                stage->calibrated(who.profile, wristOffset, start.hmd, c.method);
+            }
             panel.reset();
-            panel.emplace(panelUi, csv, QuestionnaireResponse{who.id, k + 1, c.name(), name, {}}, print);
+            panel.emplace(*panelUi, csv, QuestionnaireResponse{who.id, k + 1, c.name(), name, {}}, print);
             facing = start.hmd;
             current = k;
         };
@@ -110,21 +146,36 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                             begin(0, *start);
                         }
                     if (exercises) exercises->addFrame(*f);
+                    if (stage) stage->addFrame(*f);
                 }
-                const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
-                if (panel) {
-                    const bool before = panel->submitted();
-                    render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
-                    panel->frame(nullptr, "", facing, source.lastRead(), exercises->done(), std::clamp(dt, 0.0, 0.1),
-                                 undrawn);
-                    if (panel->submitted() && !before) {
-                        ++answered;
-                        print(formatText("condition %d of %zu (%s) over: %s", current + 1, order.size(),
-                                         order[current].name().c_str(), exercises->summary().c_str()));
-                        // The next condition counts from this click, as the runtime's user does.
-                        if (current + 1 < static_cast<int>(order.size())) begin(current + 1, startHere());
-                    }
-                }
+            }
+            const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
+            // The questionnaire's turn comes when the condition's exercises are over; its "done"
+            // ends the condition, and the next begins at that frame.
+            auto panelFrame = [&](const Pose& mirrorFacing, render::RenderScene& scene) {
+                const bool before = panel->submitted();
+                panel->frame(nullptr, "", mirrorFacing, source.lastRead(), exercises->done(), std::clamp(dt, 0.0, 0.1),
+                             scene);
+                if (!panel->submitted() || before) return;
+                ++answered;
+                print(formatText("condition %d of %zu (%s) over: %s", current + 1, order.size(),
+                                 order[current].name().c_str(), exercises->summary().c_str()));
+                // The next condition counts from this click, as the runtime's user does.
+                if (current + 1 < static_cast<int>(order.size())) begin(current + 1, startHere());
+            };
+            std::optional<LiveStage::Moment> moment;
+            if (stage && frame.shouldRender) moment = stage->moment(nullptr);
+            if (moment) {
+                // The camera is each eye's (the plugin's), not the shot's.
+                render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+                exercises->addProps(scene);
+                const int shown = current;
+                panelFrame(moment->facing, scene);
+                // A "done" that began the next condition: its avatar is drawn from its own first moment on.
+                if (current == shown) plugin.setScene(std::move(scene));
+            } else if (panel && !rendered && program.focused()) {
+                render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
+                panelFrame(facing, undrawn);
             }
             lastDisplayTime = frame.predictedDisplayTime;
             program.endFrame(frame);
@@ -133,6 +184,17 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
             if (answered == static_cast<int>(order.size()) && panel->finished() && !exitAsked) {
                 program.requestExit();
                 exitAsked = true;
+            }
+        }
+        if (rendered) {
+            std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
+            std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
+            if (const render::GpuContext* context = plugin.context();
+                context && context->validation().warningsAndErrors() > 0) {
+                std::string all;
+                for (const std::string& m : context->validation().messages()) all += "\n" + m;
+                return fail(std::to_string(context->validation().warningsAndErrors()) +
+                            " Vulkan validation warnings or errors:" + all);
             }
         }
     } catch (const xr::XrFailure& e) {

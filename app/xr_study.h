@@ -1,5 +1,5 @@
 #pragma once
-// `study --xr --headless`: one participant's part of the study (study_session.h) in one OpenXR
+// `study --xr [--headless]`: one participant's part of the study (study_session.h) in one OpenXR
 // session. The four conditions in the participant's Latin-square row, each the headset's
 // exercises (xr_exercises.h) with the condition's avatar fitted as it says, then the
 // embodiment questionnaire on the headset panel (xr_questionnaire.h), answered by pointing
@@ -25,7 +25,11 @@ namespace fa {
 // were answered, 1 when there is no runtime, the runtime failed, it offers no trackers, or the
 // session ended before the last questionnaire was answered (each as one line on stderr, as
 // `session --xr` says them).
+// Rendered (`headless` false) each eye is drawn through the renderer's graphics plugin, the
+// condition's avatar on the user in the mirror (the plugin's avatar switched as each condition
+// begins) and the panel drawn beside it; no spectator window. Exit 1 too where
+// FA_VULKAN_VALIDATION is set and the validation layer reported anything.
 int runXrStudy(const StudyParticipant& participant, const std::string& profilePath, const std::filesystem::path& csv,
-               const std::filesystem::path& dir);
+               const std::filesystem::path& dir, bool headless);
 
 }  // namespace fa

@@ -120,7 +120,7 @@ TEST_F(XrStudy, ASessionEndedEarlyKeepsTheAnswersGiven) {
 
 // Refused up front, before a condition runs: a profile whose devices the runtime lacks (after
 // the runtime is asked), a CSV that is not the study's, a profile without the T-pose record,
-// and the drawn mode, not built.
+// and a simulated body (the runtime's user is the participant).
 TEST_F(XrStudy, WhatCannotRunIsRefused) {
     const std::string profile = calibratedProfile();
     Profile foreign = readProfile(profile), older = readProfile(profile);
@@ -142,9 +142,10 @@ TEST_F(XrStudy, WhatCannotRunIsRefused) {
     const CommandResult c = study("--xr --headless --profile " + profile + who + " --csv " + path("notes.csv"), "csv");
     EXPECT_EQ(c.status, 2);
     EXPECT_NE(c.err.find("notes.csv:1: not the study's questionnaire CSV"), std::string::npos) << c.err;
-    const CommandResult d = study("--xr --profile " + profile + who, "drawn");
+    const CommandResult d = study("--xr --headless --simulate body.json --profile " + profile + who, "simulate");
     EXPECT_EQ(d.status, 2);
-    EXPECT_NE(d.err.find("study --xr drawn in the headset is not built yet: add --headless"), std::string::npos) << d.err;
+    EXPECT_NE(d.err.find("--simulate with --xr: the OpenXR runtime's user is the participant"), std::string::npos)
+        << d.err;
     for (const CommandResult* r : {&a, &b, &c, &d}) {
         EXPECT_FALSE(fs::exists(path("out/study.csv"))) << r->err;
         EXPECT_EQ(linesWith(r->out, "condition 1 of 4"), 0) << r->out;

@@ -173,6 +173,12 @@ const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId syste
     return &binding_;
 }
 
+void XrVulkanPlugin::setAvatar(const Avatar& avatar) {
+    if (!renderer_) throw std::logic_error("XrVulkanPlugin::setAvatar before the session's binding");
+    renderer_->setAvatar(avatar);  // waits for the pictures in flight before it replaces the mesh
+    options_.avatar = &avatar;
+}
+
 void XrVulkanPlugin::createSwapchains(XrSession session) {
     uint32_t n = 0;
     check(xrEnumerateSwapchainFormats(session, 0, &n, nullptr), "xrEnumerateSwapchainFormats");

@@ -60,6 +60,10 @@ public:
                                                                  XrSpace stage) override;
     void releaseSession() override;
 
+    // The avatar the scenes' palettes skin from the next frame on, in place of the options'
+    // (the study's conditions switch it, `study --xr`); it must outlive the plugin. Only after
+    // sessionBinding (std::logic_error before); throws as Renderer::setAvatar does.
+    void setAvatar(const Avatar& avatar);
     // What the next frames show, in stage space. Its palette must match the avatar's joints.
     void setScene(RenderScene scene) { scene_ = std::move(scene); }
     const RenderScene& scene() const { return scene_; }
