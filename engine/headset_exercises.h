@@ -6,10 +6,15 @@
 // times, so the two agree on which prompt comes when and where each ball and basket appear.
 //   the clock      seconds since the walk-in press (profile.walkin->time): the session's
 //                  exercises begin when calibration is done, the runtime knows its own press;
+//                  with --profile, the first frame every device is tracked (the runtime's
+//                  playback begins at its press); in the study (`study --xr`) condition 1 so,
+//                  and condition k+1 at the frame the panel takes the click on condition k's
+//                  "done" (the runtime's user let go of its trigger there: sim_conditions.h);
 //   the seed       FITTED_AVATARS_EXERCISE_SEED (default 1): the touch prompts' order
 //                  (TouchPromptSequence) and the game's rounds (BasketballGame);
-//   the room       under the root tracker at the press, facing where the HMD faced then (the
-//                  mirror), so the balls and baskets are where the runtime's script puts them.
+//   the room       under the root tracker at the press (at the clock's zero), facing where the
+//                  HMD faced then (the mirror), so the balls and baskets are where the
+//                  runtime's script puts them.
 #include <cstdint>
 
 #include "basketball_game.h"
