@@ -105,9 +105,9 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         auto begin = [&](int k, const ExerciseStart& start) {
             const StudyCondition& c = order[k];
             const std::string& name = avatars.nameOf(c.avatar);
-            print(formatText("condition %d of %zu: %s, the avatar %s scaled %s; the exercises begin", k + 1,
-                             order.size(), c.name().c_str(), name.c_str(),
-                             c.method == ScalingMethod::Uniform ? "uniformly" : "fitted"));
+            print(formatText("condition %d of %zu: %s, the avatar %s %s; the exercises begin", k + 1, order.size(),
+                             c.name().c_str(), name.c_str(),
+                             c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
             exercises.reset();
             exercises.emplace(who.profile, avatars.of(c.avatar).skeleton, name, wristOffset, source.devices(), start,
                               print, c.method);
