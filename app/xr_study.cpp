@@ -1,0 +1,215 @@
+#include "xr_study.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "controller_models.h"
+#include "error.h"
+#include "panel_layout.h"
+#include "panel_ui.h"
+#include "session_with_profile.h"
+#include "text.h"
+#include "xr_device_source.h"
+#include "xr_exercises.h"
+#include "xr_failure.h"
+#include "xr_input.h"
+#include "xr_profile_start.h"
+#include "xr_program.h"
+#include "xr_questionnaire.h"
+#include "xr_session_scene.h"
+#include "xr_vulkan_plugin.h"
+
+namespace fa {
+namespace {
+
+void print(const std::string& line) {
+    std::printf("%s\n", line.c_str());
+    std::fflush(stdout);
+}
+
+int fail(const std::string& line) {
+    std::fprintf(stderr, "fitted-avatars study: %s\n", line.c_str());
+    return 1;
+}
+
+// FA_VULKAN_VALIDATION, as for `session --xr`: the validation layer on the runtime's Vulkan
+// instance, and the study fails on anything it reports.
+bool vulkanValidationRequested() {
+    const char* v = std::getenv("FA_VULKAN_VALIDATION");
+    return v && *v && std::string(v) != "0";
+}
+
+}  // namespace
+
+int runXrStudy(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
+               const std::filesystem::path& dir, bool headless) {
+    requireWalkin(who.profile);
+    const bool rendered = !headless;
+    const std::vector<StudyCondition> order = conditionOrder(who.index);
+    int answered = 0;  // questionnaires saved
+    int current = -1;  // the condition running, an index into `order`
+    // Made once the runtime is there (below), and declared before the plugin, which they outlive.
+    std::optional<StudyAvatars> made;
+    try {
+        // Declared before the program, so that it outlives the session. No avatar yet: each
+        // condition hands it its own.
+        render::XrVulkanPlugin plugin({.avatar = nullptr, .validation = vulkanValidationRequested()});
+        xr::Program program({.applicationName = "fitted-avatars", .graphics = rendered ? &plugin : nullptr,
+                             .debugMessenger = true,
+                             .log = print,
+                             .debugLog = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }});
+        program.createSession();
+        if (rendered) {
+            const render::GpuContext& gpu = *plugin.context();
+            print("Vulkan device (the runtime's choice): " + gpu.deviceName() +
+                  (gpu.validationEnabled() ? ", with VK_LAYER_KHRONOS_validation" : ""));
+            print("no spectator window in the study: each eye only");
+        }
+        xr::Input input(program, print);
+        if (!input.hasTrackers())
+            return fail("the OpenXR runtime '" + program.runtimeName() +
+                        "' offers no XR_HTCX_vive_tracker_interaction, and the study's exercises need the three body "
+                        "trackers (README, \"OpenXR and the simulator runtime\")");
+        program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
+        xr::DeviceSource source(input, print);
+        const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
+        const PerBodyPart<int> profileDevice = profileDevicesIn(who.profile, source.devices(), profilePath);
+        print("fitted-avatars: loaded " + profilePath + ", skipping calibration");
+        for (const std::string& line : describeProfile(who.profile)) print(line);
+        // Only once a runtime is there and the profile fits it: without one, nothing is left behind.
+        const StudyAvatars& avatars = made.emplace(makeStudyAvatars(who, dir));
+        print("DA for " + who.id + ": " + avatars.daName + ", written to " +
+              (dir / (who.id + "_" + avatars.daName + ".glb")).string());
+        std::string orderLine;
+        for (const StudyCondition& c : order) orderLine += (orderLine.empty() ? "" : ", ") + c.name();
+        print(formatText("the conditions in row %d of the Latin square: %s", who.index % 4, orderLine.c_str()));
+        print("the first condition's exercises begin once every device of the profile is tracked");
+
+        std::unique_ptr<PanelUi> panelUi;
+        if (rendered) panelUi = std::make_unique<DrawnPanelUi>(*plugin.panel());
+        else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
+        std::optional<LiveStage> stage;  // rendered: the condition's avatar on the user, in the mirror
+        std::optional<XrExercises> exercises;
+        std::optional<HeadsetPanel> panel;
+        Pose facing;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
+        std::vector<std::optional<Pose>> latest(source.devices().size());
+        double lastFrameTime = 0;
+        std::optional<XrTime> lastDisplayTime;
+        bool exitAsked = false;
+        // Condition k begins: its avatar, fitted as it says, in the exercises; its panel.
+        auto begin = [&](int k, const ExerciseStart& start) {
+            const StudyCondition& c = order[k];
+            const std::string& name = avatars.nameOf(c.avatar);
+            print(formatText("condition %d of %zu: %s, the avatar %s %s; the exercises begin", k + 1, order.size(),
+                             c.name().c_str(), name.c_str(),
+                             c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
+            exercises.reset();
+            exercises.emplace(who.profile, avatars.of(c.avatar).skeleton, name, wristOffset, source.devices(), start,
+                              print, c.method);
+            if (rendered) {
+                // The eyes draw this condition's avatar from now on; nothing of the last one's
+                // palette is left in the scene.
+                plugin.setScene({});
+                plugin.setAvatar(avatars.of(c.avatar));
+                stage.reset();
+                stage.emplace(avatars.of(c.avatar), name, source.devices());
+                stage->calibrated(who.profile, wristOffset, start.hmd, c.method);
+            }
+            panel.reset();
+            panel.emplace(*panelUi, csv, QuestionnaireResponse{who.id, k + 1, c.name(), name, {}}, print);
+            facing = start.hmd;
+            current = k;
+        };
+        auto startHere = [&]() -> ExerciseStart {
+            return {lastFrameTime, *latest[profileDevice[index(BodyPart::Root)]],
+                    *latest[profileDevice[index(BodyPart::Head)]]};
+        };
+        while (program.pollEvents()) {
+            if (!program.sessionRunning()) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));  // nothing to show: do not spin
+                continue;
+            }
+            const XrFrameState frame = program.beginFrame();
+            if (program.focused()) {
+                if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
+                    for (const DeviceSample& s : f->samples) latest[s.device] = s.pose;
+                    lastFrameTime = f->time;
+                    if (current < 0)
+                        if (const std::optional<ExerciseStart> start =
+                                exerciseStartFromProfile(profileDevice, latest, f->time)) {
+                            for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
+                            begin(0, *start);
+                        }
+                    if (exercises) exercises->addFrame(*f);
+                    if (stage) stage->addFrame(*f);
+                }
+            }
+            const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
+            // The questionnaire's turn comes when the condition's exercises are over; its "done"
+            // ends the condition, and the next begins at that frame.
+            auto panelFrame = [&](const Pose& mirrorFacing, render::RenderScene& scene) {
+                const bool before = panel->submitted();
+                panel->frame(nullptr, "", mirrorFacing, source.lastRead(), exercises->done(), std::clamp(dt, 0.0, 0.1),
+                             scene);
+                if (!panel->submitted() || before) return;
+                ++answered;
+                print(formatText("condition %d of %zu (%s) over: %s", current + 1, order.size(),
+                                 order[current].name().c_str(), exercises->summary().c_str()));
+                // The next condition counts from this click, as the runtime's user does.
+                if (current + 1 < static_cast<int>(order.size())) begin(current + 1, startHere());
+            };
+            std::optional<LiveStage::Moment> moment;
+            if (stage && frame.shouldRender) moment = stage->moment(nullptr);
+            if (moment) {
+                // The camera is each eye's (the plugin's), not the shot's.
+                render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+                exercises->addProps(scene);
+                const int shown = current;
+                panelFrame(moment->facing, scene);
+                // A "done" that began the next condition: its avatar is drawn from its own first moment on.
+                if (current == shown) plugin.setScene(std::move(scene));
+            } else if (panel && !rendered && program.focused()) {
+                render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
+                panelFrame(facing, undrawn);
+            }
+            lastDisplayTime = frame.predictedDisplayTime;
+            program.endFrame(frame);
+            // The last questionnaire answered and its scores shown, the session ends (the
+            // runtime may end it first).
+            if (answered == static_cast<int>(order.size()) && panel->finished() && !exitAsked) {
+                program.requestExit();
+                exitAsked = true;
+            }
+        }
+        if (rendered) {
+            std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
+            std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
+            if (const render::GpuContext* context = plugin.context();
+                context && context->validation().warningsAndErrors() > 0) {
+                std::string all;
+                for (const std::string& m : context->validation().messages()) all += "\n" + m;
+                return fail(std::to_string(context->validation().warningsAndErrors()) +
+                            " Vulkan validation warnings or errors:" + all);
+            }
+        }
+    } catch (const xr::XrFailure& e) {
+        return fail(xrFailureLine(e));
+    } catch (const std::runtime_error& e) {
+        if (dynamic_cast<const InputError*>(&e)) throw;
+        return fail(e.what());
+    }
+    if (current < 0)
+        return fail("the OpenXR session ended before every device the profile names was tracked, so the exercises "
+                    "never began");
+    if (answered < static_cast<int>(order.size()))
+        return fail(formatText("the OpenXR session ended during condition %d of %zu (%s): %d questionnaires saved to %s",
+                               current + 1, order.size(), order[current].name().c_str(), answered, csv.c_str()));
+    return 0;
+}
+
+}  // namespace fa
