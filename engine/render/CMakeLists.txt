@@ -24,6 +24,7 @@ foreach(shader scene.vert skinned.vert lit.frag avatar.frag mirror.frag panel.ve
 endforeach()
 
 add_library(fa_render STATIC
+  avatar_coarse.cpp
   avatar_textures.cpp
   camera.cpp
   exercise_props.cpp

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "avatar_coarse.h"
 #include "exercise_props.h"
 
 namespace fa::render {
@@ -18,6 +19,19 @@ constexpr size_t kDotVertices = 24;  // appendCapturedDot's octahedron
 // Vertices name their joints in 16 bits (AvatarVertex::joints).
 constexpr size_t kMaxJointIndex = 65536;
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
+// The avatar's coarse mesh (avatar_coarse.h): cubes of 2.5 cm, drawn where such a cube spans at
+// most 3 pixels, which only the orthographic top view comes to (the desktop window's 259-pixel
+// screen shows 2.8 m of floor: 2.3 pixels a cube). SA_male's 26 000 triangles become 7 461, and
+// what changes on screen is the outline, by a pixel or two (render_test's
+// TheTopViewsCoarseAvatarDiffersFromTheFullOneOnlyAtItsOutline); a perspective view (the mirror,
+// the eyes) always draws the full mesh, since its avatar is near and large there.
+constexpr float kCoarseCellMetres = 0.025f;
+constexpr float kCoarseCellPixels = 3.0f;
+
+// The metres an orthographic camera's picture spans from top to bottom; 0 for a perspective one.
+float orthographicHeight(const Camera& camera) {
+    return camera.orthographic ? float(2.0 / std::abs(camera.projection[1][1])) : 0.0f;
+}
 
 // Where the glass lies in the camera's picture, as fractions of its width and height from the
 // top-left corner (x0, y0, x1, y1): the reflection is only ever seen through the glass (the
@@ -111,6 +125,25 @@ void Renderer::setAvatar(const Avatar& avatar) {
         indices.insert(indices.end(), p.indices.begin(), p.indices.end());
         draws.push_back(d);
     }
+    // The coarse copy of each primitive after all the full ones, in the same buffers.
+    std::vector<AvatarDraw> coarseDraws;
+    for (size_t i = 0, d = 0; i < avatar.primitives.size(); ++i) {
+        const AvatarPrimitive& p = avatar.primitives[i];
+        if (p.indices.empty()) continue;
+        AvatarPrimitive coarse;
+        try {
+            coarse = coarsePrimitive(p, kCoarseCellMetres);
+        } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument("avatar '" + avatar.name + "': " + e.what());
+        }
+        AvatarDraw c = draws[d++];
+        c.firstIndex = static_cast<uint32_t>(indices.size());
+        c.indexCount = static_cast<uint32_t>(coarse.indices.size());
+        c.vertexOffset = static_cast<int32_t>(vertices.size());
+        vertices.insert(vertices.end(), coarse.vertices.begin(), coarse.vertices.end());
+        indices.insert(indices.end(), coarse.indices.begin(), coarse.indices.end());
+        if (c.indexCount > 0) coarseDraws.push_back(c);
+    }
     const size_t joints = avatar.skeleton.joints.size();
     if (vertices.empty() || joints == 0) throw std::invalid_argument("avatar '" + avatar.name + "' has no mesh");
     if (joints > maxAvatarJoints())
@@ -138,6 +171,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
     palette_ = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     textures_->replace(avatar.textures, avatar.name);
     avatarDraws_ = std::move(draws);
+    coarseAvatarDraws_ = std::move(coarseDraws);
     jointCount_ = joints;
 
     VkDescriptorBufferInfo info{palette_.buffer, 0, VK_WHOLE_SIZE};
@@ -150,8 +184,8 @@ void Renderer::setAvatar(const Avatar& avatar) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass,
-                            const PushConstants& base) const {
+void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& base,
+                            bool coarse) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.get(pass));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1, &paletteSet_, 0, nullptr);
     const VkDeviceSize zero = 0;
@@ -161,7 +195,7 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pas
     // is the same, lavapipe's fragments cheaper).
     const Pass untextured = pass == Pass::Avatar ? Pass::AvatarUntextured : Pass::AvatarUntexturedMirrored;
     VkPipeline bound = pipelines.get(pass);
-    for (const AvatarDraw& d : avatarDraws_) {
+    for (const AvatarDraw& d : coarse ? coarseAvatarDraws_ : avatarDraws_) {
         const VkPipeline pipeline = pipelines.get(d.texture < 0 ? untextured : pass);
         if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
         const VkDescriptorSet texture = textures_->set(d.texture);
@@ -237,6 +271,7 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     p.devicesOnTop = scene.devicesOnTop;
     p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
     p.mirrored = p.direct;
+    p.orthographicHeight = orthographicHeight(camera);
     if (scene.mirror) {
         p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
@@ -279,7 +314,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &glass);
             drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                              // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
-            if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored);
+            if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored, false);
             if (extras && extras->reflected) extras->reflected(cmd);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
@@ -287,7 +322,10 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
         }
     }
     drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);                              // 4
-    if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct);
+    // The coarse mesh where a cube of it spans few pixels (kCoarseCellPixels).
+    const bool coarse = p.orthographicHeight > 0 &&
+                        kCoarseCellMetres * float(area.extent.height) / p.orthographicHeight <= kCoarseCellPixels;
+    if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct, coarse);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
     // shells do not tint them; depth-tested devices come before, since the shells blend over
@@ -326,6 +364,7 @@ Renderer::Prepared Renderer::aimed(Prepared p, const RenderScene& scene, const C
     // As prepare() aims its camera.
     p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
     p.mirrored = p.direct;
+    p.orthographicHeight = orthographicHeight(camera);
     if (scene.mirror) {
         p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));

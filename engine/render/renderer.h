@@ -111,6 +111,10 @@ public:
         // The glass's bounding rectangle in the picture, fractions of its width and height
         // from the top-left (x0, y0, x1, y1): the mirror's steps are scissored to it.
         glm::vec4 glassOnScreen{0.0f, 0.0f, 1.0f, 1.0f};
+        // The metres the picture spans top to bottom when the camera is orthographic (the top
+        // view), else 0. Where the avatar is that small on screen, recordArea draws its coarse
+        // mesh (avatar_coarse.h); 0 draws the full mesh whatever the size.
+        float orthographicHeight = 0.0f;
     };
 
 private:
@@ -121,7 +125,8 @@ private:
         int texture = -1;  // Avatar::textures, -1: the white fallback
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
-    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push) const;
+    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push,
+                      bool coarse) const;
 
     const GpuContext& context_;
     std::unique_ptr<GpuArena> arena_;
@@ -134,6 +139,7 @@ private:
     std::vector<GpuBuffer> ownedBuffers_;  // every avatar's buffers, destroyed with the renderer
     GpuBuffer avatarVertices_, avatarIndices_, palette_;
     std::vector<AvatarDraw> avatarDraws_;
+    std::vector<AvatarDraw> coarseAvatarDraws_;  // the same materials, avatar_coarse.h's meshes
     size_t jointCount_ = 0;
 };
 
