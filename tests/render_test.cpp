@@ -334,109 +334,122 @@ TEST_F(Render, TheTopViewShowsTheAvatarAndTrackersAtTheirFloorPositions) {
     EXPECT_EQ(difference(avatarOnly, floor, int(px.x), int(px.y)), 0);
 }
 
-// The top view's coarse mesh (avatar_coarse.h) of SA_male at the renderer's 2.5 cm cubes: every
-// vertex it keeps is one of the full mesh's, with its joints and weights, so it bends the same;
-// every vertex of the full mesh has one within two cubes' diagonals (8.7 cm: a cluster lies in
-// one cube, but a part thinner than a cube, a fingertip, may fold away with all its triangles
-// and leave its neighbour's cluster the nearest; SA_male's farthest is 55 mm); and it has under
-// 30 % of the triangles (7461 of 26 000), which is what it is for.
-TEST(AvatarCoarse, KeepsTheFullMeshsVerticesNearEveryOneAndUnderAThirdOfTheTriangles) {
+// The renderer's coarse meshes (avatar_coarse.h) of SA_male, in its 1.25 and 2.5 cm cubes: every
+// vertex one keeps is one of the full mesh's, with its joints and weights, so it bends the same;
+// every vertex of the full mesh has one within two cubes' diagonals (a cluster lies in one
+// cube, but a part thinner than a cube, a fingertip, may fold away with all its triangles and
+// leave a neighbouring cluster the nearest); and they have far fewer triangles, which is what
+// they are for (SA_male's 26 000: 19 558 and 7 461).
+TEST(AvatarCoarse, KeepsTheFullMeshsVerticesNearEveryOneAndFewerTriangles) {
     const Avatar avatar = resolveAvatar("SA_male");
-    constexpr float kCell = 0.025f;
-    size_t fullTriangles = 0, coarseTriangles = 0;
-    double farthest = 0;
-    for (const AvatarPrimitive& prim : avatar.primitives) {
-        const AvatarPrimitive coarse = coarsePrimitive(prim, kCell);
-        EXPECT_EQ(coarse.material, prim.material);
-        fullTriangles += prim.indices.size() / 3;
-        coarseTriangles += coarse.indices.size() / 3;
-        for (uint32_t i : coarse.indices) ASSERT_LT(i, coarse.vertices.size());
-        for (const AvatarVertex& c : coarse.vertices) {
-            const bool original = std::any_of(prim.vertices.begin(), prim.vertices.end(), [&](const AvatarVertex& v) {
-                return v.position == c.position && v.normal == c.normal && v.joints == c.joints && v.weights == c.weights;
-            });
-            ASSERT_TRUE(original) << "a coarse vertex at " << c.position.x << ", " << c.position.y << ", " << c.position.z;
+    for (const auto [cell, share] : {std::pair{0.0125f, 0.8}, std::pair{0.025f, 0.3}}) {
+        size_t fullTriangles = 0, coarseTriangles = 0;
+        double farthest = 0;
+        for (const AvatarPrimitive& prim : avatar.primitives) {
+            const AvatarPrimitive coarse = coarsePrimitive(prim, cell);
+            EXPECT_EQ(coarse.material, prim.material);
+            fullTriangles += prim.indices.size() / 3;
+            coarseTriangles += coarse.indices.size() / 3;
+            for (uint32_t i : coarse.indices) ASSERT_LT(i, coarse.vertices.size());
+            for (const AvatarVertex& c : coarse.vertices) {
+                const bool original = std::any_of(prim.vertices.begin(), prim.vertices.end(), [&](const AvatarVertex& v) {
+                    return v.position == c.position && v.normal == c.normal && v.joints == c.joints &&
+                           v.weights == c.weights;
+                });
+                ASSERT_TRUE(original) << "a coarse vertex at " << c.position.x << ", " << c.position.y << ", "
+                                      << c.position.z;
+            }
+            for (const AvatarVertex& v : prim.vertices) {
+                double nearest = 1e9;
+                for (const AvatarVertex& c : coarse.vertices)
+                    nearest = std::min(nearest, double(glm::distance(v.position, c.position)));
+                farthest = std::max(farthest, nearest);
+            }
         }
-        for (const AvatarVertex& v : prim.vertices) {
-            double nearest = 1e9;
-            for (const AvatarVertex& c : coarse.vertices)
-                nearest = std::min(nearest, double(glm::distance(v.position, c.position)));
-            farthest = std::max(farthest, nearest);
-        }
+        std::printf("SA_male in %.2f cm cubes: %zu triangles of %zu; the farthest full vertex %.1f mm from a coarse one\n",
+                    cell * 100.0, coarseTriangles, fullTriangles, farthest * 1e3);
+        EXPECT_LE(farthest, 2.0 * std::sqrt(3.0) * cell);
+        EXPECT_LT(double(coarseTriangles), share * double(fullTriangles));
     }
-    std::printf("SA_male: %zu triangles, coarse %zu; farthest full vertex from a coarse one %.1f mm\n",
-                fullTriangles, coarseTriangles, farthest * 1e3);
-    EXPECT_LE(farthest, 2.0 * std::sqrt(3.0) * kCell);
-    EXPECT_LT(double(coarseTriangles), 0.3 * double(fullTriangles));
     EXPECT_THROW(coarsePrimitive(avatar.primitives[0], 0.0f), std::invalid_argument);
     EXPECT_THROW(coarsePrimitive(avatar.primitives[0], NAN), std::invalid_argument);
 }
 
-// The top view at the suite's 400x300 spans 2.8 m in 300 pixels, so a 2.5 cm cube is 2.7
-// pixels and the renderer draws the coarse mesh; drawn again with the full mesh (the prepared
-// scene told it is not orthographic), the two avatars' pixels differ only near the avatar's
-// outline: a coarse vertex is one of the full mesh's moved by at most a cube's diagonal, whose
-// span on the floor (3.5 cm, 3.8 pixels) bounds how far the outline moves.
-TEST_F(Render, TheTopViewsCoarseAvatarDiffersFromTheFullOneOnlyAtItsOutline) {
+// The top view and the mirror view at the suite's 400x300 are small enough for the renderer to
+// draw the avatar's coarse meshes (the top view spans 2.8 m in 300 pixels: 2.7 pixels a 2.5 cm
+// cube); drawn again with the full mesh (the prepared scene's scales set to 0), the two avatars'
+// outlines differ only near each other: a coarse vertex is one of the full mesh's moved by at
+// most a cube's diagonal, and the renderer picks cubes of at most 4 pixels, so the outline moves
+// by at most 7 pixels; and a pixel goes in or out of the avatar in under a tenth of its pixels.
+// (Inside, the light differs a little where fewer vertices' normals are interpolated.)
+TEST_F(Render, TheCoarseAvatarDiffersFromTheFullOneOnlyAtItsOutline) {
     const Posed p = posed(*avatar_);
-    Shot shot = stageShot(p.devices, p.devices[index(BodyPart::Head)], p.palette, View::Top, double(kW) / kH);
-    shot.scene.devices.clear();
     GpuArena arena(*context_);
     OffscreenTarget target(*context_, arena, kW, kH);
     Pipelines pipelines(*context_, target.renderPass(), context_->pictureSamples());
-    auto draw = [&](const RenderScene& scene, bool full) {
-        Renderer::Prepared prepared = renderer_->prepare(scene, shot.camera);
-        EXPECT_GT(prepared.orthographicHeight, 2.7f);
-        if (full) prepared.orthographicHeight = 0.0f;
-        context_->submitAndWait([&](VkCommandBuffer cmd) {
-            VkClearValue clears[2];
-            clears[0].color = kBackground;
-            clears[1].depthStencil = {1.0f, 0};
-            VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-            begin.renderPass = target.renderPass();
-            begin.framebuffer = target.framebuffer();
-            begin.renderArea = {{0, 0}, {kW, kH}};
-            begin.clearValueCount = 2;
-            begin.pClearValues = clears;
-            vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
-            renderer_->record(cmd, pipelines, prepared, {kW, kH});
-            vkCmdEndRenderPass(cmd);
-            target.recordReadback(cmd);
-        });
-        return target.read();
-    };
-    const RgbaImage coarse = draw(shot.scene, false), full = draw(shot.scene, true);
-    RenderScene empty = shot.scene;
-    empty.palette.clear();
-    const RgbaImage floor = draw(empty, true);
-    // The full avatar's pixels, and those of them with a floor pixel within 4 pixels (its outline).
-    auto isAvatar = [&](const RgbaImage& a, int x, int y) { return difference(a, floor, x, y) > kDiffers; };
-    size_t avatarPixels = 0, changedInside = 0, changedAway = 0, changed = 0;
-    constexpr int kReach = 4;
-    for (int y = 0; y < int(kH); ++y)
-        for (int x = 0; x < int(kW); ++x) {
-            const bool inFull = isAvatar(full, x, y);
-            avatarPixels += inFull;
-            if (isAvatar(coarse, x, y) == inFull) {
-                if (inFull && difference(coarse, full, x, y) > 60) ++changedInside;
-                continue;
-            }
-            ++changed;
-            bool nearOutline = false;
-            for (int dy = -kReach; dy <= kReach && !nearOutline; ++dy)
-                for (int dx = -kReach; dx <= kReach && !nearOutline; ++dx) {
-                    const int u = x + dx, v = y + dy;
-                    if (u < 0 || v < 0 || u >= int(kW) || v >= int(kH)) continue;
-                    nearOutline = isAvatar(full, u, v) != inFull;
+    for (const View view : {View::Top, View::Mirror}) {
+        SCOPED_TRACE(view == View::Top ? "top view" : "mirror view");
+        Shot shot = stageShot(p.devices, p.devices[index(BodyPart::Head)], p.palette, view, double(kW) / kH);
+        shot.scene.devices.clear();
+        bool coarser = false;
+        auto draw = [&](const RenderScene& scene, bool full) {
+            Renderer::Prepared prepared = renderer_->prepare(scene, shot.camera);
+            // Under 4 pixels a 2.5 cm cube: a coarse mesh, in the view or its mirror.
+            const float scale = view == View::Top ? prepared.directAvatarScale : prepared.mirroredAvatarScale;
+            coarser = 0.025f * scale * float(kH) <= 4.0f;
+            if (full) prepared.directAvatarScale = prepared.mirroredAvatarScale = 0.0f;
+            context_->submitAndWait([&](VkCommandBuffer cmd) {
+                VkClearValue clears[2];
+                clears[0].color = kBackground;
+                clears[1].depthStencil = {1.0f, 0};
+                VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+                begin.renderPass = target.renderPass();
+                begin.framebuffer = target.framebuffer();
+                begin.renderArea = {{0, 0}, {kW, kH}};
+                begin.clearValueCount = 2;
+                begin.pClearValues = clears;
+                vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+                renderer_->record(cmd, pipelines, prepared, {kW, kH});
+                vkCmdEndRenderPass(cmd);
+                target.recordReadback(cmd);
+            });
+            return target.read();
+        };
+        const RgbaImage coarse = draw(shot.scene, false);
+        EXPECT_TRUE(coarser);
+        const RgbaImage full = draw(shot.scene, true);
+        RenderScene empty = shot.scene;
+        empty.palette.clear();
+        const RgbaImage floor = draw(empty, true);
+        // The full avatar's pixels; a change is near its outline when a pixel within reach is
+        // on the other side of it.
+        auto isAvatar = [&](const RgbaImage& a, int x, int y) { return difference(a, floor, x, y) > kDiffers; };
+        size_t avatarPixels = 0, changed = 0, changedAway = 0, shadedOtherwise = 0;
+        constexpr int kReach = 7;
+        for (int y = 0; y < int(kH); ++y)
+            for (int x = 0; x < int(kW); ++x) {
+                const bool inFull = isAvatar(full, x, y);
+                avatarPixels += inFull;
+                if (isAvatar(coarse, x, y) == inFull) {  // the same side of the outline: shaded alike?
+                    shadedOtherwise += inFull && difference(coarse, full, x, y) > 60;
+                    continue;
                 }
-            changedAway += !nearOutline;
-        }
-    std::printf("top view: the avatar %zu pixels; %zu in or out of it with the coarse mesh, %zu of them away from "
-                "the outline; %zu inside shaded differently\n",
-                avatarPixels, changed, changedAway, changedInside);
-    ASSERT_GT(avatarPixels, 500u);
-    EXPECT_EQ(changedAway, 0u);
-    EXPECT_LT(changed * 10, avatarPixels);
+                ++changed;
+                bool nearOutline = false;
+                for (int dy = -kReach; dy <= kReach && !nearOutline; ++dy)
+                    for (int dx = -kReach; dx <= kReach && !nearOutline; ++dx) {
+                        const int u = x + dx, v = y + dy;
+                        if (u >= 0 && v >= 0 && u < int(kW) && v < int(kH)) nearOutline = isAvatar(full, u, v) != inFull;
+                    }
+                changedAway += !nearOutline;
+            }
+        std::printf("the avatar %zu pixels; %zu in or out of it with the coarse mesh, %zu of them away from the "
+                    "outline; %zu inside shaded otherwise (the normals of fewer vertices)\n",
+                    avatarPixels, changed, changedAway, shadedOtherwise);
+        ASSERT_GT(avatarPixels, 500u);
+        EXPECT_EQ(changedAway, 0u);
+        EXPECT_LT(changed * 10, avatarPixels);
+    }
 }
 
 TEST_F(Render, ThePaletteMustMatchTheAvatar) {

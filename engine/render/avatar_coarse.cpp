@@ -12,14 +12,6 @@
 namespace fa::render {
 namespace {
 
-// The joint a vertex follows most: its largest weight's.
-uint16_t leadingJoint(const AvatarVertex& v) {
-    int best = 0;
-    for (int k = 1; k < 4; ++k)
-        if (v.weights[k] > v.weights[best]) best = k;
-    return v.joints[best];
-}
-
 struct Cluster {
     glm::dvec3 sum{0.0};
     int count = 0;
@@ -28,6 +20,13 @@ struct Cluster {
 };
 
 }  // namespace
+
+uint16_t leadingJoint(const AvatarVertex& v) {
+    int best = 0;
+    for (int k = 1; k < 4; ++k)
+        if (v.weights[k] > v.weights[best]) best = k;
+    return v.joints[best];
+}
 
 AvatarPrimitive coarsePrimitive(const AvatarPrimitive& primitive, float cellMetres) {
     if (!(cellMetres > 0) || !std::isfinite(cellMetres))

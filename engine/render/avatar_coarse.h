@@ -12,9 +12,14 @@
 // exactly, so it bends as the full mesh does. Clusters never join vertices led by different
 // joints, so nothing of a hand is welded to the hip it rests beside in the rest pose, which the
 // pose would then stretch apart.
+#include <cstdint>
+
 #include "avatar.h"
 
 namespace fa::render {
+
+// The joint a vertex follows most: its largest weight's (the first of equals).
+uint16_t leadingJoint(const AvatarVertex& v);
 
 // Throws std::invalid_argument for a cell that is not a finite length over 0, or an index past
 // the primitive's vertices.

@@ -1,6 +1,7 @@
 #include "renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -19,18 +20,38 @@ constexpr size_t kDotVertices = 24;  // appendCapturedDot's octahedron
 // Vertices name their joints in 16 bits (AvatarVertex::joints).
 constexpr size_t kMaxJointIndex = 65536;
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
-// The avatar's coarse mesh (avatar_coarse.h): cubes of 2.5 cm, drawn where such a cube spans at
-// most 3 pixels, which only the orthographic top view comes to (the desktop window's 259-pixel
-// screen shows 2.8 m of floor: 2.3 pixels a cube). SA_male's 26 000 triangles become 7 461, and
-// what changes on screen is the outline, by a pixel or two (render_test's
-// TheTopViewsCoarseAvatarDiffersFromTheFullOneOnlyAtItsOutline); a perspective view (the mirror,
-// the eyes) always draws the full mesh, since its avatar is near and large there.
-constexpr float kCoarseCellMetres = 0.025f;
-constexpr float kCoarseCellPixels = 3.0f;
+// The avatar's coarser meshes (avatar_coarse.h), in cubes of these sizes, the full mesh first
+// (0): each view draws the coarsest whose cube spans at most kCoarseCellPixels on screen where
+// the avatar comes nearest the camera, so what the coarse meshes change is the outline, by a
+// pixel or two (render_test's ...CoarseAvatar... test). The desktop window's 259-pixel top-view
+// screen (2.8 m of floor: 2.3 pixels a 2.5 cm cube) draws the 2.5 cm mesh, SA_male's 26 000
+// triangles as 7 461; the reflection in its 1280x720 mirror view (3.4 pixels a 1.25 cm cube
+// where the reflection is nearest) the 1.25 cm one, 19 558 triangles, which changes 490 of the
+// frame's 921 600 pixels by more than 6 levels, all on the reflection's outline; the avatar seen
+// directly from the eyes, too near for either, the full mesh.
+constexpr float kAvatarCellMetres[] = {0.0f, 0.0125f, 0.025f};
+constexpr float kCoarseCellPixels = 4.0f;
 
-// The metres an orthographic camera's picture spans from top to bottom; 0 for a perspective one.
-float orthographicHeight(const Camera& camera) {
-    return camera.orthographic ? float(2.0 / std::abs(camera.projection[1][1])) : 0.0f;
+// The fraction of the picture's height a metre spans where the avatar comes nearest the camera
+// whose clip space viewProjection gives (perspective: at the smallest depth of a joint's
+// vertices; orthographic: anywhere); 0 when the avatar reaches the eye (the full mesh). Each
+// joint's vertices lie within its sphere (Renderer::jointBounds_) in the rest pose, which the
+// palette moves there; a vertex bent between two joints lies near both, a bound good enough to
+// choose a level of detail by.
+float avatarScreenScale(const glm::dmat4& viewProjection, const Camera& camera, const std::vector<glm::mat4>& palette,
+                        const std::vector<glm::vec4>& jointBounds) {
+    const double focal = std::abs(camera.projection[1][1]) / 2.0;  // picture heights a metre at depth 1
+    if (camera.orthographic) return float(focal);
+    double nearest = 1e30;
+    for (size_t j = 0; j < jointBounds.size() && j < palette.size(); ++j) {
+        const glm::vec4& b = jointBounds[j];
+        if (b.w < 0) continue;  // no vertex follows this joint
+        const glm::dmat4 m(palette[j]);
+        const double stretch = std::max({glm::length(Vec3(m[0])), glm::length(Vec3(m[1])), glm::length(Vec3(m[2]))});
+        const double depth = (viewProjection * (m * glm::dvec4(Vec3(b), 1.0))).w;
+        nearest = std::min(nearest, depth - stretch * b.w);
+    }
+    return nearest > 0.05 && nearest < 1e29 ? float(focal / nearest) : 0.0f;
 }
 
 // Where the glass lies in the camera's picture, as fractions of its width and height from the
@@ -125,25 +146,27 @@ void Renderer::setAvatar(const Avatar& avatar) {
         indices.insert(indices.end(), p.indices.begin(), p.indices.end());
         draws.push_back(d);
     }
-    // The coarse copy of each primitive after all the full ones, in the same buffers.
-    std::vector<AvatarDraw> coarseDraws;
-    for (size_t i = 0, d = 0; i < avatar.primitives.size(); ++i) {
-        const AvatarPrimitive& p = avatar.primitives[i];
-        if (p.indices.empty()) continue;
-        AvatarPrimitive coarse;
-        try {
-            coarse = coarsePrimitive(p, kCoarseCellMetres);
-        } catch (const std::invalid_argument& e) {
-            throw std::invalid_argument("avatar '" + avatar.name + "': " + e.what());
+    // The coarser copies of each primitive after all the full ones, in the same buffers.
+    std::array<std::vector<AvatarDraw>, kAvatarLevels> levels;
+    levels[0] = draws;
+    for (int level = 1; level < kAvatarLevels; ++level)
+        for (size_t i = 0, d = 0; i < avatar.primitives.size(); ++i) {
+            const AvatarPrimitive& p = avatar.primitives[i];
+            if (p.indices.empty()) continue;
+            AvatarPrimitive coarse;
+            try {
+                coarse = coarsePrimitive(p, kAvatarCellMetres[level]);
+            } catch (const std::invalid_argument& e) {
+                throw std::invalid_argument("avatar '" + avatar.name + "': " + e.what());
+            }
+            AvatarDraw c = draws[d++];
+            c.firstIndex = static_cast<uint32_t>(indices.size());
+            c.indexCount = static_cast<uint32_t>(coarse.indices.size());
+            c.vertexOffset = static_cast<int32_t>(vertices.size());
+            vertices.insert(vertices.end(), coarse.vertices.begin(), coarse.vertices.end());
+            indices.insert(indices.end(), coarse.indices.begin(), coarse.indices.end());
+            if (c.indexCount > 0) levels[level].push_back(c);
         }
-        AvatarDraw c = draws[d++];
-        c.firstIndex = static_cast<uint32_t>(indices.size());
-        c.indexCount = static_cast<uint32_t>(coarse.indices.size());
-        c.vertexOffset = static_cast<int32_t>(vertices.size());
-        vertices.insert(vertices.end(), coarse.vertices.begin(), coarse.vertices.end());
-        indices.insert(indices.end(), coarse.indices.begin(), coarse.indices.end());
-        if (c.indexCount > 0) coarseDraws.push_back(c);
-    }
     const size_t joints = avatar.skeleton.joints.size();
     if (vertices.empty() || joints == 0) throw std::invalid_argument("avatar '" + avatar.name + "' has no mesh");
     if (joints > maxAvatarJoints())
@@ -155,6 +178,21 @@ void Renderer::setAvatar(const Avatar& avatar) {
             if (v.weights[k] > 0 && v.joints[k] >= joints)
                 throw std::invalid_argument("avatar '" + avatar.name + "': a vertex names joint " +
                                             std::to_string(v.joints[k]) + " of " + std::to_string(joints));
+    // Each joint's sphere round the full mesh's vertices that follow it most, rest pose: its
+    // box's centre and the farthest of them from it (avatarScreenScale).
+    auto leading = [](const AvatarVertex& v) { return size_t(leadingJoint(v)); };
+    std::vector<glm::vec3> low(joints, glm::vec3(1e30f)), high(joints, glm::vec3(-1e30f));
+    for (const AvatarPrimitive& p : avatar.primitives)
+        for (const AvatarVertex& v : p.vertices)
+            if (const size_t j = leading(v); j < joints)
+                low[j] = glm::min(low[j], v.position), high[j] = glm::max(high[j], v.position);
+    std::vector<glm::vec4> bounds(joints, glm::vec4(0.0f, 0.0f, 0.0f, -1.0f));
+    for (size_t j = 0; j < joints; ++j)
+        if (low[j].x <= high[j].x) bounds[j] = glm::vec4(0.5f * (low[j] + high[j]), 0.0f);
+    for (const AvatarPrimitive& p : avatar.primitives)
+        for (const AvatarVertex& v : p.vertices)
+            if (const size_t j = leading(v); j < joints)
+                bounds[j].w = std::max(bounds[j].w, glm::distance(glm::vec3(bounds[j]), v.position));
     textures_->check(avatar.textures, avatar.name);
 
     // Nothing is changed before here. The old textures' images and sets, and the palette's
@@ -170,8 +208,8 @@ void Renderer::setAvatar(const Avatar& avatar) {
     avatarIndices_ = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     palette_ = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     textures_->replace(avatar.textures, avatar.name);
-    avatarDraws_ = std::move(draws);
-    coarseAvatarDraws_ = std::move(coarseDraws);
+    avatarLevels_ = std::move(levels);
+    jointBounds_ = std::move(bounds);
     jointCount_ = joints;
 
     VkDescriptorBufferInfo info{palette_.buffer, 0, VK_WHOLE_SIZE};
@@ -185,7 +223,12 @@ void Renderer::setAvatar(const Avatar& avatar) {
 }
 
 void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& base,
-                            bool coarse) const {
+                            float screenScale, VkRect2D area) const {
+    // The coarsest mesh whose cube spans at most kCoarseCellPixels where the avatar is nearest.
+    int level = 0;
+    if (screenScale > 0)
+        for (int l = 1; l < kAvatarLevels; ++l)
+            if (kAvatarCellMetres[l] * screenScale * float(area.extent.height) <= kCoarseCellPixels) level = l;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.get(pass));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1, &paletteSet_, 0, nullptr);
     const VkDeviceSize zero = 0;
@@ -195,7 +238,7 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pas
     // is the same, lavapipe's fragments cheaper).
     const Pass untextured = pass == Pass::Avatar ? Pass::AvatarUntextured : Pass::AvatarUntexturedMirrored;
     VkPipeline bound = pipelines.get(pass);
-    for (const AvatarDraw& d : coarse ? coarseAvatarDraws_ : avatarDraws_) {
+    for (const AvatarDraw& d : avatarLevels_[level]) {
         const VkPipeline pipeline = pipelines.get(d.texture < 0 ? untextured : pass);
         if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
         const VkDescriptorSet texture = textures_->set(d.texture);
@@ -269,14 +312,7 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     p.mirror = scene.mirror.has_value();
     p.hideHmd = scene.hideHmd;
     p.devicesOnTop = scene.devicesOnTop;
-    p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
-    p.mirrored = p.direct;
-    p.orthographicHeight = orthographicHeight(camera);
-    if (scene.mirror) {
-        p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
-        p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
-        p.glassOnScreen = glassOnScreen(camera, *scene.mirror);
-    }
+    aim(p, scene, camera);
     return p;
 }
 
@@ -314,7 +350,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &glass);
             drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                              // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
-            if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored, false);
+            if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored, p.mirroredAvatarScale, area);
             if (extras && extras->reflected) extras->reflected(cmd);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
@@ -322,10 +358,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
         }
     }
     drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);                              // 4
-    // The coarse mesh where a cube of it spans few pixels (kCoarseCellPixels).
-    const bool coarse = p.orthographicHeight > 0 &&
-                        kCoarseCellMetres * float(area.extent.height) / p.orthographicHeight <= kCoarseCellPixels;
-    if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct, coarse);
+    if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct, p.directAvatarScale, area);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
     // shells do not tint them; depth-tested devices come before, since the shells blend over
@@ -361,16 +394,21 @@ RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera, const
 }
 
 Renderer::Prepared Renderer::aimed(Prepared p, const RenderScene& scene, const Camera& camera) const {
-    // As prepare() aims its camera.
+    aim(p, scene, camera);
+    return p;
+}
+
+void Renderer::aim(Prepared& p, const RenderScene& scene, const Camera& camera) const {
     p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
     p.mirrored = p.direct;
-    p.orthographicHeight = orthographicHeight(camera);
+    p.directAvatarScale = avatarScreenScale(camera.viewProjection(), camera, scene.palette, jointBounds_);
     if (scene.mirror) {
-        p.mirrored.viewProjection = glm::mat4(reflectedCamera(camera, *scene.mirror).viewProjection());
+        const glm::dmat4 reflected = reflectedCamera(camera, *scene.mirror).viewProjection();
+        p.mirroredAvatarScale = avatarScreenScale(reflected, camera, scene.palette, jointBounds_);
+        p.mirrored.viewProjection = glm::mat4(reflected);
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
         p.glassOnScreen = glassOnScreen(camera, *scene.mirror);
     }
-    return p;
 }
 
 void Renderer::drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFramebuffer framebuffer,

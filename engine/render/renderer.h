@@ -15,6 +15,7 @@
 // Step 2's fitted spheres (scene.h) are translucent: in each of steps 2 and 4 their shells are
 // blended last, over everything opaque (the top view's device markers excepted, which stay on
 // top of everything).
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -111,10 +112,10 @@ public:
         // The glass's bounding rectangle in the picture, fractions of its width and height
         // from the top-left (x0, y0, x1, y1): the mirror's steps are scissored to it.
         glm::vec4 glassOnScreen{0.0f, 0.0f, 1.0f, 1.0f};
-        // The metres the picture spans top to bottom when the camera is orthographic (the top
-        // view), else 0. Where the avatar is that small on screen, recordArea draws its coarse
-        // mesh (avatar_coarse.h); 0 draws the full mesh whatever the size.
-        float orthographicHeight = 0.0f;
+        // The fraction of the picture's height a metre spans where the avatar comes nearest the
+        // camera, seen directly and in the mirror: recordArea draws the coarsest of the avatar's
+        // meshes (avatar_coarse.h) whose cube spans at most 4 pixels there; 0 draws the full mesh.
+        float directAvatarScale = 0.0f, mirroredAvatarScale = 0.0f;
     };
 
 private:
@@ -126,7 +127,9 @@ private:
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
     void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push,
-                      bool coarse) const;
+                      float screenScale, VkRect2D area) const;
+    // The cameras' push constants, the glass's rectangle and the avatar's scales for `camera`.
+    void aim(Prepared& prepared, const RenderScene& scene, const Camera& camera) const;
 
     const GpuContext& context_;
     std::unique_ptr<GpuArena> arena_;
@@ -138,8 +141,13 @@ private:
     GpuBuffer sceneVertices_;  // host-visible, rewritten for every picture
     std::vector<GpuBuffer> ownedBuffers_;  // every avatar's buffers, destroyed with the renderer
     GpuBuffer avatarVertices_, avatarIndices_, palette_;
-    std::vector<AvatarDraw> avatarDraws_;
-    std::vector<AvatarDraw> coarseAvatarDraws_;  // the same materials, avatar_coarse.h's meshes
+    // The avatar's draws, the full mesh's first, then avatar_coarse.h's (renderer.cpp's
+    // kAvatarCellMetres), the same materials.
+    static constexpr int kAvatarLevels = 3;
+    std::array<std::vector<AvatarDraw>, kAvatarLevels> avatarLevels_;
+    // Per joint, the sphere (centre, radius; radius -1: none) of the vertices that follow it
+    // most, rest model space: where the avatar comes nearest a camera.
+    std::vector<glm::vec4> jointBounds_;
     size_t jointCount_ = 0;
 };
 
