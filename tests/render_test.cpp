@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <set>
 
 #include "avatar_coarse.h"
 #include "avatar_source.h"
@@ -351,18 +354,35 @@ TEST(AvatarCoarse, KeepsTheFullMeshsVerticesNearEveryOneAndFewerTriangles) {
             fullTriangles += prim.indices.size() / 3;
             coarseTriangles += coarse.indices.size() / 3;
             for (uint32_t i : coarse.indices) ASSERT_LT(i, coarse.vertices.size());
+            // The full mesh's vertices by their every attribute; the coarse ones in cubes of the
+            // bound's size, so the nearest within it is in one of the 27 cubes around a vertex.
+            auto attributes = [](const AvatarVertex& v) {
+                return std::array<float, 16>{v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y,
+                                             v.normal.z, v.uv.x, v.uv.y, float(v.joints[0]), float(v.joints[1]),
+                                             float(v.joints[2]), float(v.joints[3]), v.weights[0], v.weights[1],
+                                             v.weights[2], v.weights[3]};
+            };
+            std::set<std::array<float, 16>> full;
+            for (const AvatarVertex& v : prim.vertices) full.insert(attributes(v));
+            const double bound = 2.0 * std::sqrt(3.0) * cell;
+            auto cubeOf = [&](const glm::vec3& q, int dx = 0, int dy = 0, int dz = 0) {
+                return std::array<int, 3>{int(std::floor(q.x / bound)) + dx, int(std::floor(q.y / bound)) + dy,
+                                          int(std::floor(q.z / bound)) + dz};
+            };
+            std::map<std::array<int, 3>, std::vector<glm::vec3>> near;
             for (const AvatarVertex& c : coarse.vertices) {
-                const bool original = std::any_of(prim.vertices.begin(), prim.vertices.end(), [&](const AvatarVertex& v) {
-                    return v.position == c.position && v.normal == c.normal && v.joints == c.joints &&
-                           v.weights == c.weights;
-                });
-                ASSERT_TRUE(original) << "a coarse vertex at " << c.position.x << ", " << c.position.y << ", "
-                                      << c.position.z;
+                ASSERT_TRUE(full.count(attributes(c)))
+                    << "a coarse vertex at " << c.position.x << ", " << c.position.y << ", " << c.position.z;
+                near[cubeOf(c.position)].push_back(c.position);
             }
             for (const AvatarVertex& v : prim.vertices) {
                 double nearest = 1e9;
-                for (const AvatarVertex& c : coarse.vertices)
-                    nearest = std::min(nearest, double(glm::distance(v.position, c.position)));
+                for (int dx = -1; dx <= 1; ++dx)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dz = -1; dz <= 1; ++dz)
+                            if (auto it = near.find(cubeOf(v.position, dx, dy, dz)); it != near.end())
+                                for (const glm::vec3& c : it->second)
+                                    nearest = std::min(nearest, double(glm::distance(v.position, c)));
                 farthest = std::max(farthest, nearest);
             }
         }
