@@ -85,7 +85,10 @@ SA_male) and take the walk-in offsets.
 --xr --profile IN.json  no calibration: the exercises and the questionnaire with IN.json's
             (its roles name the runtime's devices, checked for kind; it needs a walk-in
             and the T-pose record);
-            DIR gets questionnaire.csv only
+            DIR gets questionnaire.csv and exercises.csv only
+            Every --xr session records the devices through the exercises, with their pauses,
+            as DIR/exercises.csv (recording-v1): `animate DIR/exercises.csv --profile P.json`
+            gives the avatar's joints through them
 --participant ID  with --xr: questionnaire.csv's participant column (default headset); no
             commas, quotes or line breaks
 --xr with --simulate or --desktop: not joined yet (README, "Status")

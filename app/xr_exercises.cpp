@@ -50,7 +50,7 @@ XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const
                              " device '" + profile.roles[p] + "' the session does not have");
 }
 
-void XrExercises::addFrame(const Frame& frame) {
+std::optional<RecordingEvent> XrExercises::addFrame(const Frame& frame) {
     for (const DeviceSample& s : frame.samples) {
         if (s.device < 0 || s.device >= static_cast<int>(partOf_.size())) continue;
         const int part = partOf_[s.device];
@@ -61,18 +61,19 @@ void XrExercises::addFrame(const Frame& frame) {
         if (part == index(BodyPart::LeftHand)) triggers_[0] = s.trigger;
         if (part == index(BodyPart::RightHand)) triggers_[1] = s.trigger;
     }
-    if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return;
+    if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return std::nullopt;
     // The roles are the profile's: device k of byPart_ is body part k.
     TrackerIdentification roles;
     for (int p = 0; p < kBodyPartCount; ++p) roles.device[p] = p;
     auto say = [this](const std::string& line) {
         if (print_) print_("exercises: " + line);
     };
-    dropouts_.check(frame.time, byPart_, roles, say);
-    if (dropouts_.paused()) return;
+    std::optional<RecordingEvent> event = dropouts_.check(frame.time, byPart_, roles, say);
+    if (dropouts_.paused()) return event;
     // The exercises' clock leaves the pauses out (the moment before each, with the last poses
     // held, still counts).
     exercises_.addDevices(frame.time - startTime_ - dropouts_.pausedSeconds(), devices_, triggers_);
+    return event;
 }
 
 void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }

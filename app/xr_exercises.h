@@ -41,7 +41,8 @@ public:
     // Once they have, a device gone for longer than the session's moment (dropout_watch.h)
     // pauses the exercises, said with the device's role: their clock stops, so a prompt or a
     // ball does not run out while the user cannot be seen, and goes on when every device is back.
-    void addFrame(const Frame& frame);
+    // Returns the `pause` or `resume` event of that frame, for the exercises' recording.
+    std::optional<RecordingEvent> addFrame(const Frame& frame);
     bool paused() const { return dropouts_.paused(); }
     const std::string& pausedFor() const { return dropouts_.pausedFor(); }  // the missing devices, by role
     int pauses() const { return dropouts_.pauses(); }

@@ -188,6 +188,9 @@ int runXrSession(const XrSessionOptions& options) {
         bool exitAsked = false;
         std::optional<XrTime> calibratedAt;
         std::optional<XrExercises> exercises;  // once calibrated (xr_exercises.h)
+        // DIR/exercises.csv: the devices while the exercises run, with their pauses, for
+        // `animate` with the profile (the avatar's joints through the exercises).
+        std::optional<RecordingWriter> exerciseWriter;
         // The mirror, and the panel beside it, stand before the HMD's first pose, then before
         // the HMD where the exercises begin (LiveStage's rule, kept here for the headless panel).
         std::optional<Pose> mirrorFacing;
@@ -199,6 +202,12 @@ int runXrSession(const XrSessionOptions& options) {
             mirrorFacing = start.hmd;
             calibratedAt = at;
             exercises.emplace(*profile, skeleton, options.avatarName, wristOffset, source.devices(), start, print);
+            exerciseWriter.emplace(options.out / "exercises.csv",
+                                   std::vector<std::pair<std::string, std::string>>{
+                                       {"source", "fitted-avatars session --xr, the embodiment exercises (" +
+                                                      program.runtimeName() + ")"},
+                                       {"wrist_offset", offset}},
+                                   wristOffset);
         };
         while (program.pollEvents()) {
             if (!program.sessionRunning()) {
@@ -229,7 +238,10 @@ int runXrSession(const XrSessionOptions& options) {
                                          WalkinMode::Measured, print, spotShown);
                             beginExercises(*start, frame.predictedDisplayTime);
                         }
-                    if (exercises) exercises->addFrame(*f);
+                    if (exercises && !exercises->done()) {
+                        exerciseWriter->writeFrame(*f, source.devices());
+                        if (const std::optional<RecordingEvent> e = exercises->addFrame(*f)) exerciseWriter->writeEvent(*e);
+                    }
                 }
                 // After the frame, as the recording's order has it (recording_playback.h).
                 if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && calibrating())
@@ -309,6 +321,10 @@ int runXrSession(const XrSessionOptions& options) {
             }
         }
         if (writer) writer->close();
+        if (exerciseWriter) {
+            exerciseWriter->close();
+            print("the exercises' devices recorded to " + (options.out / "exercises.csv").string());
+        }
         if (exercises) print(exercises->summary());
         if (panel && profile && !panel->finished())
             print("the session ended before the questionnaire was answered: nothing written to " +

@@ -20,6 +20,7 @@
 #include "png_fixture.h"
 #include "profile_io.h"
 #include "questionnaire.h"
+#include "recording_io.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -150,6 +151,15 @@ TEST_F(XrExercises, WithAProfileTheExercisesBeginAtOnceHeadless) {
     EXPECT_EQ(r.out.find("calibrate afresh"), std::string::npos) << r.out;
     EXPECT_FALSE(fs::exists(path("live") + "/recording.csv"));
     EXPECT_FALSE(fs::exists(path("live") + "/profile.json"));
+    // The exercises' devices, recorded: `animate` drives the profile's avatar through them.
+    const Recording exercised = readRecording(path("live/exercises.csv"));
+    EXPECT_GT(exercised.frames.size(), 90u * 30) << "some 40 s of exercises at 90 Hz";
+    EXPECT_EQ(exercised.devices.size(), 6u);
+    const CommandResult a = runFittedAvatars("animate " + path("live/exercises.csv") + " --profile " + profile +
+                                                 " --out " + path("joints.csv"),
+                                             dir, "animate");
+    EXPECT_EQ(a.status, 0) << a.err;
+    EXPECT_TRUE(fs::exists(path("joints.csv")));
     const Answers defaults = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};  // the built-in user's (sim_pointing.h)
     EXPECT_EQ(readWholeFile(path("live/questionnaire.csv")),
               questionnaireCsvHeader() + "\n" + questionnaireCsvRow({"headset", 1, "SA_fitted", "SA_male", defaults}) + "\n");
@@ -172,6 +182,11 @@ TEST_F(XrExercises, ADeviceDroppingOutPausesTheExercisesAndTheyGoOn) {
     // 1.5 s gone, a quarter second and a frame of it before the pause.
     const double pausedFor = std::stod(resumed[0].substr(resumed[0].find("after ") + 6));
     EXPECT_NEAR(pausedFor, 1.25, 0.06) << resumed[0];
+    // The pause is in the exercises' recording.
+    const Recording exercised = readRecording(path("live/exercises.csv"));
+    ASSERT_EQ(exercised.events.size(), 2u);
+    EXPECT_EQ(exercised.events[0].name, "pause");
+    EXPECT_EQ(exercised.events[1].name, "resume");
     EXPECT_EQ(s.met, 4) << r.out;
     EXPECT_EQ(s.in, 3) << r.out;
 }
