@@ -50,19 +50,6 @@ bool seenInMirror(const render::Camera& camera, const render::Mirror& m, const V
     return true;
 }
 
-// The change an adjusted profile holds, the lengths and the head centre that moved:
-// "arm_length_left +2.0 cm, head_center (+0.0, +0.0, -1.0) cm"; "none" when nothing did.
-std::string describeAdjustment(const AdjustmentChange& change) {
-    std::string out;
-    for (int k = 0; k < kAdjustedLengthCount; ++k)
-        if (const double d = lengthChange(change, AdjustedLength(k)); d != 0)
-            out += formatText("%s%s %+.1f cm", out.empty() ? "" : ", ", adjustedLengthKey(AdjustedLength(k)), d * 100);
-    if (change.headCenter != Vec3(0.0))
-        out += formatText("%shead_center (%+.1f, %+.1f, %+.1f) cm", out.empty() ? "" : ", ", change.headCenter.x * 100,
-                          change.headCenter.y * 100, change.headCenter.z * 100);
-    return out.empty() ? "none" : out;
-}
-
 // A session begun from a saved profile: the profile, and the file Save rewrites.
 struct FromProfile {
     const Profile* profile = nullptr;
@@ -151,10 +138,14 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
                             std::printf("warning: the fine adjustment is not made again: adjustments.%s: %s; the "
                                         "profile is as measured\n",
                                         fault->field.c_str(), fault->message.c_str());
+                        } else if (session->adjust(change); !(session->adjustment() == change)) {
+                            // The avatar could not be fitted so (adjust kept the note): as measured.
+                            std::printf("warning: the fine adjustment is not made again: %s; the profile is as "
+                                        "measured\n",
+                                        session->guide().adjustment ? session->guide().adjustment->note.c_str() : "");
                         } else {
                             std::printf("fine adjustment made again on the new measurements: %s\n",
                                         describeChange(change).c_str());
-                            session->adjust(change);
                             session->saveAdjustment(out / "profile.json");
                         }
                         std::fflush(stdout);
@@ -312,7 +303,7 @@ int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSession
         printFittedAvatar(profile, chosen.skeleton, name);
         if (profile.adjustments)
             std::printf("fine adjustment: the sliders start from %s's (%s)\n", o.profile.c_str(),
-                        describeAdjustment(profile.adjustments->change).c_str());
+                        describeChange(profile.adjustments->change).c_str());
         return 0;
     };
     return runWindow(user, print, begin, [&] { return runProfileSession(o); }, avatar, o.avatarName, o.out, &from);

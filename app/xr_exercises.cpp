@@ -51,6 +51,16 @@ XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const
 }
 
 std::optional<RecordingEvent> XrExercises::addFrame(const Frame& frame) {
+    // No frame for longer than the dropout rule's moment: nothing was seen, so nothing is
+    // judged for that time (a pause already running counts it itself).
+    if (lastFrame_ && frame.time - *lastFrame_ > kDropoutSeconds && !dropouts_.paused() && seenAll()) {
+        const double gap = frame.time - *lastFrame_;
+        unseenSeconds_ += gap;
+        if (print_)
+            print_(formatText("exercises: no device seen for %.1f s (to %.2f s): left out of the exercises' time", gap,
+                              frame.time));
+    }
+    lastFrame_ = frame.time;
     for (const DeviceSample& s : frame.samples) {
         if (s.device < 0 || s.device >= static_cast<int>(partOf_.size())) continue;
         const int part = partOf_[s.device];
@@ -61,7 +71,7 @@ std::optional<RecordingEvent> XrExercises::addFrame(const Frame& frame) {
         if (part == index(BodyPart::LeftHand)) triggers_[0] = s.trigger;
         if (part == index(BodyPart::RightHand)) triggers_[1] = s.trigger;
     }
-    if (!std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; })) return std::nullopt;
+    if (!seenAll()) return std::nullopt;
     // The roles are the profile's: device k of byPart_ is body part k.
     TrackerIdentification roles;
     for (int p = 0; p < kBodyPartCount; ++p) roles.device[p] = p;
@@ -72,7 +82,7 @@ std::optional<RecordingEvent> XrExercises::addFrame(const Frame& frame) {
     if (dropouts_.paused()) return event;
     // The exercises' clock leaves the pauses out (the moment before each, with the last poses
     // held, still counts).
-    exercises_.addDevices(frame.time - startTime_ - dropouts_.pausedSeconds(), devices_, triggers_);
+    exercises_.addDevices(frame.time - startTime_ - dropouts_.pausedSeconds() - unseenSeconds_, devices_, triggers_);
     return event;
 }
 

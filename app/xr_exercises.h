@@ -6,6 +6,7 @@
 // printed as a line and shown in the scene as a sphere on the avatar's joint to touch, in the
 // colour of the hand to touch it with (left red, right blue, as the game's balls); the
 // questionnaire panel in the scene is not here (it follows the exercises in xr_session.cpp).
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,8 @@ public:
     // Once they have, a device gone for longer than the session's moment (dropout_watch.h)
     // pauses the exercises, said with the device's role: their clock stops, so a prompt or a
     // ball does not run out while the user cannot be seen, and goes on when every device is back.
+    // A gap with no frame at all (the session out of focus, no device tracked) is left out of
+    // their clock the same way, said when frames come again.
     // Returns the `pause` or `resume` event of that frame, for the exercises' recording.
     std::optional<RecordingEvent> addFrame(const Frame& frame);
     bool paused() const { return dropouts_.paused(); }
@@ -59,6 +62,9 @@ private:
     std::vector<int> partOf_;  // body part by device slot, -1 for none
     std::vector<RecordedDevice> byPart_;  // the profile's six devices, in BodyPart order
     DropoutWatch dropouts_;              // over byPart_: device k is body part k
+    bool seenAll() const { return std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; }); }
+    std::optional<double> lastFrame_;    // Frame::time of the last frame handed in
+    double unseenSeconds_ = 0;           // gaps with no frame at all (out of focus, nothing tracked)
     CalibrationLog print_;
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};

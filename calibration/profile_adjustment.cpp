@@ -179,7 +179,12 @@ CarriedAdjustment carryAdjustment(const Profile& redone, const Profile& before, 
     const AdjustmentChange& change = before.adjustments->change;
     if (auto fault = findAdjustmentFault(change, measuredBody(redone).measurements))
         return {redone, std::nullopt, std::move(fault)};
-    return {adjustProfile(redone, change, avatar), change, std::nullopt};
+    try {
+        return {adjustProfile(redone, change, avatar), change, std::nullopt};
+    } catch (const InputError& e) {
+        // Step 3 cannot fit the adjusted body: the new measurement stays, as measured.
+        return {redone, std::nullopt, AdjustmentFault{"change", e.what()}};
+    }
 }
 
 }  // namespace fa

@@ -69,7 +69,8 @@ Profile adjustProfile(const Profile& profile, const AdjustmentChange& change, co
 // profile before it is made again on the new measurement, as `adjust --adjustments-of` makes it,
 // so a redo does not silently undo what the user set in the mirror. Where the change is out of
 // the new measurement's bounds it is dropped, and `dropped` says which change and why: the
-// profile is then as measured. `redone` is measured (no adjustments) and, where it has offsets,
+// profile is then as measured; so is it, `dropped` naming "change", where step 3 cannot fit the
+// adjusted body. `redone` is measured (no adjustments) and, where it has offsets,
 // they are for `avatar` (as adjustProfile asks).
 struct CarriedAdjustment {
     Profile profile;

@@ -191,6 +191,23 @@ TEST_F(XrExercises, ADeviceDroppingOutPausesTheExercisesAndTheyGoOn) {
     EXPECT_EQ(s.in, 3) << r.out;
 }
 
+// Every device gone at once (the headset taken off, the runtime tracking nothing): no frame
+// reaches the exercises, and that gap is left out of their clock when frames come again.
+TEST_F(XrExercises, AMomentWithNoDeviceAtAllIsLeftOutOfTheExercisesTime) {
+    const std::string profile = calibratedProfile();
+    setenv("FITTED_AVATARS_SIM_DROPOUT",
+           "head:2:1.5,left_hand:2:1.5,right_hand:2:1.5,root:2:1.5,left_foot:2:1.5,right_foot:2:1.5", 1);
+    const CommandResult r = session("play", "--headless --profile " + profile, "nothing", "exercises");
+    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    const Summary s = finished(r);
+    const std::vector<std::string> gap = linesContaining(r.out, "exercises: no device seen for");
+    ASSERT_EQ(gap.size(), 1u) << r.out;
+    const double seconds = std::stod(gap[0].substr(gap[0].find(" for ") + 5));
+    EXPECT_NEAR(seconds, 1.5, 0.05) << gap[0];
+    EXPECT_EQ(s.met, 4) << r.out;
+    EXPECT_EQ(s.in, 3) << r.out;
+}
+
 // A profile whose roles do not fit this runtime's devices is refused, naming the part and the
 // device; so is one without a walk-in (no offsets to drive the avatar with) or, older, without
 // the T-pose record the measured joints are carried with.

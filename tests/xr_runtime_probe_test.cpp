@@ -37,8 +37,8 @@ protected:
             else unsetenv(name);
         ScratchDirTest::TearDown();
     }
-    fs::path manifestUnder(const std::string& configDir) {
-        const fs::path file = dir / configDir / "openxr" / "1" / "active_runtime.json";
+    fs::path manifestUnder(const std::string& configDir, const std::string& name = "active_runtime.json") {
+        const fs::path file = dir / configDir / "openxr" / "1" / name;
         fs::create_directories(file.parent_path());
         std::ofstream(file) << R"({"file_format_version": "1.0.0", "runtime": {"library_path": "./no-such-runtime.so"}})";
         return file;
@@ -56,6 +56,10 @@ TEST_F(RuntimeProbe, TheManifestIsLookedForWhereTheLoaderLooks) {
     EXPECT_EQ(xr::activeRuntimeManifest(), second);
     const fs::path first = manifestUnder("a");
     EXPECT_EQ(xr::activeRuntimeManifest(), first) << "XDG_CONFIG_DIRS in its order";
+#if defined(__x86_64__)
+    const fs::path ownArch = manifestUnder("a", "active_runtime.x86_64.json");
+    EXPECT_EQ(xr::activeRuntimeManifest(), ownArch) << "the architecture's own name first, as newer loaders look";
+#endif
     const fs::path home = manifestUnder("home");
     EXPECT_EQ(xr::activeRuntimeManifest(), home) << "the user's own before the system's";
     setenv("XR_RUNTIME_JSON", "/somewhere/runtime.json", 1);

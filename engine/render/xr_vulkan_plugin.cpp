@@ -225,7 +225,9 @@ std::vector<const XrCompositionLayerBaseHeader*> XrVulkanPlugin::renderFrame(XrS
         bool finite = true;
         for (float x : numbers) finite = finite && std::isfinite(x);
         const XrQuaternionf& q = v.pose.orientation;
-        if (!finite || std::abs(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w) - 1.0f) > 0.01f) {
+        const XrVector3f& p = v.pose.position;
+        if (!finite || std::abs(std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w) - 1.0f) > 0.01f ||
+            std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z) > 1000.0f) {  // as xr::Input takes device poses
             ++unusableViews_;
             return {};
         }

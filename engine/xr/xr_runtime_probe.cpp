@@ -35,9 +35,20 @@ std::optional<std::filesystem::path> activeRuntimeManifest() {
     for (std::string dir; std::getline(configDirs, dir, ':');)
         if (!dir.empty()) dirs.emplace_back(dir);
     dirs.emplace_back("/etc");
+    // Newer loaders look for the architecture's own name first in each folder.
+#if defined(__x86_64__)
+    const char* arch = "active_runtime.x86_64.json";
+#elif defined(__aarch64__)
+    const char* arch = "active_runtime.aarch64.json";
+#elif defined(__i386__)
+    const char* arch = "active_runtime.i686.json";
+#else
+    const char* arch = nullptr;
+#endif
     for (const fs::path& dir : dirs) {
-        const fs::path manifest = dir / "openxr" / "1" / "active_runtime.json";
-        if (fs::exists(manifest, ec)) return manifest;
+        const fs::path folder = dir / "openxr" / "1";
+        if (arch && fs::exists(folder / arch, ec)) return folder / arch;
+        if (fs::exists(folder / "active_runtime.json", ec)) return folder / "active_runtime.json";
     }
     return std::nullopt;
 }
@@ -52,12 +63,15 @@ RuntimeProbe probeRuntime() {
     // The session needs XR_KHR_vulkan_enable2 to draw for the eyes: a runtime without it is not
     // taken, rather than started and refused.
     uint32_t count = 0;
-    bool vulkan = false;
+    bool vulkan = false, trackers = false;
     if (XR_SUCCEEDED(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr))) {
         std::vector<XrExtensionProperties> extensions(count, {XR_TYPE_EXTENSION_PROPERTIES});
         if (XR_SUCCEEDED(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, extensions.data())))
             for (const XrExtensionProperties& e : extensions)
+            {
                 vulkan = vulkan || std::strcmp(e.extensionName, "XR_KHR_vulkan_enable2") == 0;
+                trackers = trackers || std::strcmp(e.extensionName, "XR_HTCX_vive_tracker_interaction") == 0;
+            }
     }
     XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
     std::strncpy(info.applicationInfo.applicationName, "fitted-avatars probe", XR_MAX_APPLICATION_NAME_SIZE - 1);
@@ -79,6 +93,10 @@ RuntimeProbe probeRuntime() {
     } else if (!vulkan) {
         probe.reason = "the OpenXR runtime '" + probe.runtime + "' offers no XR_KHR_vulkan_enable2, which the "
                        "headset session draws through";
+    } else if (!trackers) {
+        // Calibration needs the waist and feet trackers (the session refuses without them).
+        probe.reason = "the OpenXR runtime '" + probe.runtime + "' offers no XR_HTCX_vive_tracker_interaction, "
+                       "and calibration needs the three body trackers";
     } else {
         probe.headset = true;
     }

@@ -12,13 +12,13 @@
 namespace fa::xr {
 
 struct RuntimeProbe {
-    bool headset = false;  // a runtime with a head-mounted system and XR_KHR_vulkan_enable2
+    bool headset = false;  // a runtime with a head-mounted system, XR_KHR_vulkan_enable2 and trackers
     std::string runtime;   // the runtime's name, where an instance was made
     std::string reason;    // why not, for the line the main job prints: "no OpenXR runtime is installed"
 };
 
 // The active runtime's manifest as the loader looks for it on Linux: XR_RUNTIME_JSON, then
-// openxr/1/active_runtime.json under $XDG_CONFIG_HOME (~/.config), each of $XDG_CONFIG_DIRS
+// openxr/1/active_runtime.<arch>.json or active_runtime.json under $XDG_CONFIG_HOME (~/.config), each of $XDG_CONFIG_DIRS
 // (/etc/xdg), and /etc. None when there is none.
 std::optional<std::filesystem::path> activeRuntimeManifest();
 
