@@ -12,6 +12,7 @@
 #include "error.h"
 #include "panel_layout.h"
 #include "panel_ui.h"
+#include "recording_io.h"
 #include "session_with_profile.h"
 #include "text.h"
 #include "xr_device_source.h"
@@ -95,6 +96,16 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
         std::optional<LiveStage> stage;  // rendered: the condition's avatar on the user, in the mirror
         std::optional<XrExercises> exercises;
+        // Each condition's devices through its exercises, as session --xr's exercises.csv:
+        // DIR/<id>_<order>_<condition>_exercises.csv, for `animate` with the condition's avatar.
+        std::optional<RecordingWriter> exerciseWriter;
+        std::vector<std::filesystem::path> recorded;
+        const std::string offset = formatText("%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z);
+        auto closeRecording = [&] {
+            if (!exerciseWriter) return;
+            exerciseWriter->close();
+            exerciseWriter.reset();
+        };
         std::optional<HeadsetPanel> panel;
         Pose facing;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
         std::vector<std::optional<Pose>> latest(source.devices().size());
@@ -111,6 +122,15 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
             exercises.reset();
             exercises.emplace(who.profile, avatars.of(c.avatar).skeleton, name, wristOffset, source.devices(), start,
                               print, c.method);
+            closeRecording();
+            recorded.push_back(dir / formatText("%s_%d_%s_exercises.csv", who.id.c_str(), k + 1, c.name().c_str()));
+            exerciseWriter.emplace(recorded.back(),
+                                   std::vector<std::pair<std::string, std::string>>{
+                                       {"source", "fitted-avatars study --xr, participant " + who.id + ", condition " +
+                                                      c.name() + ", the embodiment exercises (" +
+                                                      program.runtimeName() + ")"},
+                                       {"wrist_offset", offset}},
+                                   wristOffset);
             if (rendered) {
                 // The eyes draw this condition's avatar from now on; nothing of the last one's
                 // palette is left in the scene.
@@ -145,7 +165,10 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                             for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
                             begin(0, *start);
                         }
-                    if (exercises) exercises->addFrame(*f);
+                    if (exercises && !exercises->done()) {
+                        exerciseWriter->writeFrame(*f, source.devices());
+                        if (const std::optional<RecordingEvent> e = exercises->addFrame(*f)) exerciseWriter->writeEvent(*e);
+                    }
                     if (stage) stage->addFrame(*f);
                 }
             }
@@ -154,8 +177,8 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
             // ends the condition, and the next begins at that frame.
             auto panelFrame = [&](const Pose& mirrorFacing, render::RenderScene& scene) {
                 const bool before = panel->submitted();
-                panel->frame(nullptr, "", mirrorFacing, source.lastRead(), exercises->done(), std::clamp(dt, 0.0, 0.1),
-                             scene);
+                panel->frame(nullptr, exercises->paused() ? exercises->pausedFor() : "", mirrorFacing, source.lastRead(),
+                             exercises->done(), std::clamp(dt, 0.0, 0.1), scene);
                 if (!panel->submitted() || before) return;
                 ++answered;
                 print(formatText("condition %d of %zu (%s) over: %s", current + 1, order.size(),
@@ -186,6 +209,8 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                 exitAsked = true;
             }
         }
+        closeRecording();
+        for (const std::filesystem::path& file : recorded) print("the exercises' devices recorded to " + file.string());
         if (rendered) {
             std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
             std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());

@@ -15,6 +15,7 @@
 #include "command_support.h"
 #include "profile_io.h"
 #include "questionnaire.h"
+#include "recording_io.h"
 #include "study_design.h"
 #include "xr_test_support.h"
 
@@ -94,6 +95,12 @@ TEST_F(XrStudy, FourConditionsInTheLatinSquareOrderIntoTheStudyCsv) {
     EXPECT_TRUE(fs::exists(path("out/P2_" + da.name + ".glb")));
     EXPECT_EQ(linesWith(r.out, "touch prompts met, 3 balls in and 0 missed, ended in done"), 4) << r.out;
     EXPECT_EQ(linesWith(r.out, "questionnaire: saved to"), 4) << r.out;
+    // Each condition's exercises recorded, for `animate` with that condition's avatar.
+    for (size_t k = 0; k < order.size(); ++k) {
+        const std::string file = path("out/P2_" + std::to_string(k + 1) + "_" + order[k].name() + "_exercises.csv");
+        ASSERT_TRUE(fs::exists(file)) << file;
+        EXPECT_GT(readRecording(file).frames.size(), 90u * 20) << file;
+    }
 }
 
 // A runtime user who stops after two conditions leaves the study unfinished: said, status 1,
