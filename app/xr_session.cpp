@@ -41,22 +41,8 @@
 namespace fa {
 namespace {
 
-void print(const std::string& line) {
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
-}
-
-int fail(const std::string& line) {
-    std::fprintf(stderr, "fitted-avatars session: %s\n", line.c_str());
-    return 1;
-}
-
-// FA_VULKAN_VALIDATION, as for the headless session's pictures: the Vulkan validation layer on
-// the instance the runtime creates, and the session fails on anything it reports.
-bool vulkanValidationRequested() {
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    return v && *v && std::string(v) != "0";
-}
+void print(const std::string& line) { sayLine(line); }
+int fail(const std::string& line) { return failLine("session", line); }
 
 // How long the calibrated avatar is shown on the user before the session ends (or, rendered,
 // before the questionnaire's turn on the headset panel).

@@ -28,22 +28,8 @@
 namespace fa {
 namespace {
 
-void print(const std::string& line) {
-    std::printf("%s\n", line.c_str());
-    std::fflush(stdout);
-}
-
-int fail(const std::string& line) {
-    std::fprintf(stderr, "fitted-avatars study: %s\n", line.c_str());
-    return 1;
-}
-
-// FA_VULKAN_VALIDATION, as for `session --xr`: the validation layer on the runtime's Vulkan
-// instance, and the study fails on anything it reports.
-bool vulkanValidationRequested() {
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    return v && *v && std::string(v) != "0";
-}
+void print(const std::string& line) { sayLine(line); }
+int fail(const std::string& line) { return failLine("study", line); }
 
 }  // namespace
 

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "command_support.h"
+#include "desktop_exercises_expect.h"
 #include "profile_io.h"
 
 namespace fa {
@@ -46,17 +47,7 @@ TEST_F(DesktopProfileSession, TheProfileGoesStraightToTheExercisesAndSaveRewrite
     EXPECT_EQ(r.out.find("step 1, T-pose"), std::string::npos) << "calibrated again:\n" << r.out;
     EXPECT_EQ(r.out.find("step 2a"), std::string::npos) << r.out;
     // The simulated user in the profile's devices met every prompt on the avatar fitted from it.
-    EXPECT_NE(r.out.find("touch prompts: 6 of 6 met"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("basketball: 5 in, 0 missed"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("questionnaire: saved to " + path("s/questionnaire.csv")), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("the exercises are over"), std::string::npos) << r.out;
-    std::ifstream csv(dir / "s" / "questionnaire.csv");
-    std::string header, row, more;
-    std::getline(csv, header);
-    std::getline(csv, row);
-    EXPECT_EQ(header.rfind("participant,order,condition,avatar_type,method,avatar,CH1,", 0), 0u) << header;
-    EXPECT_EQ(row.rfind("simulated-1,1,SA_fitted,SA,fitted,SA_male,", 0), 0u) << row;
-    EXPECT_FALSE(std::getline(csv, more));
+    testing_support::expectSimulatedUsersExercisesAndRow(r.out, dir / "s" / "questionnaire.csv");
     // Save rewrote the profile loaded, not one in DIR.
     EXPECT_NE(r.out.find("fine adjustment: saved to " + path("p.json")), std::string::npos) << r.out;
     EXPECT_FALSE(std::filesystem::exists(dir / "s" / "profile.json"));

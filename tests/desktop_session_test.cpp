@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "command_support.h"
+#include "desktop_exercises_expect.h"
 #include "profile_io.h"
 
 namespace fa {
@@ -59,19 +60,9 @@ TEST_F(DesktopSession, SimulatedUserDoesTheExercisesInTheWindow) {
     // The window's frame loop drove the simulated user through each exercise, the touch prompts
     // and the balls judged on the avatar's joints (the default plan: 6 prompts, 5 balls).
     EXPECT_NE(r.out.find("the embodiment exercises: free movement"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("touch prompts: 6 of 6 met"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("basketball: 5 in, 0 missed"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("questionnaire: saved to"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("the exercises are over"), std::string::npos) << r.out;
     EXPECT_EQ(r.err.find("validation"), std::string::npos) << r.err;
     // The questionnaire's answers, scored, in the study's CSV: the header and this condition's row.
-    std::ifstream csv(dir / "s" / "questionnaire.csv");
-    std::string header, row, more;
-    std::getline(csv, header);
-    std::getline(csv, row);
-    EXPECT_EQ(header.rfind("participant,order,condition,avatar_type,method,avatar,CH1,", 0), 0u) << header;
-    EXPECT_EQ(row.rfind("simulated-1,1,SA_fitted,SA,fitted,SA_male,", 0), 0u) << row;
-    EXPECT_FALSE(std::getline(csv, more));
+    testing_support::expectSimulatedUsersExercisesAndRow(r.out, dir / "s" / "questionnaire.csv");
 }
 
 TEST_F(DesktopSession, TheAvatarChosenIsFittedAndAStepIsRedoneInTheWindow) {

@@ -21,6 +21,7 @@
 #include "profile_io.h"
 #include "questionnaire.h"
 #include "recording_io.h"
+#include "xr_profile_fixture.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -92,17 +93,7 @@ protected:
         EXPECT_EQ(s.endedIn, "done") << r.out;
         return s;
     }
-    // The runtime's user 1 calibrated in a headless session of its own, answering nothing:
-    // the profile a returning user brings (its roles the runtime's device ids).
-    std::string calibratedProfile() {
-        useSimulatorRuntime(dir / "validation_calibrate.txt");
-        setenv("FITTED_AVATARS_SIM_ANSWERS", "none", 1);
-        const CommandResult r = runFittedAvatars("session --xr --headless --out " + path("calibrated"), dir, "calibrate");
-        unsetenv("FITTED_AVATARS_SIM_ANSWERS");
-        EXPECT_EQ(r.status, 0) << r.out << r.err;
-        EXPECT_EQ(validationMessages(dir / "validation_calibrate.txt"), "");
-        return path("calibrated/profile.json");
-    }
+    std::string calibratedProfile() { return calibratedHeadsetProfile(dir); }
 };
 
 TEST_F(XrExercises, RuntimeUserMeetsEveryPromptAndScoresHeadless) {

@@ -17,6 +17,7 @@
 #include "questionnaire.h"
 #include "recording_io.h"
 #include "study_design.h"
+#include "xr_profile_fixture.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -41,15 +42,7 @@ std::vector<std::string> linesOf(const std::string& text) {
 
 class XrStudy : public ScratchDirTest {
 protected:
-    // The runtime's user 1 calibrated in a headless session of its own, answering nothing.
-    std::string calibratedProfile() {
-        useSimulatorRuntime(dir / "validation_calibrate.txt");
-        setenv("FITTED_AVATARS_SIM_ANSWERS", "none", 1);
-        const CommandResult r = runFittedAvatars("session --xr --headless --out " + path("calibrated"), dir, "calibrate");
-        unsetenv("FITTED_AVATARS_SIM_ANSWERS");
-        EXPECT_EQ(r.status, 0) << r.out << r.err;
-        return path("calibrated/profile.json");
-    }
+    std::string calibratedProfile() { return calibratedHeadsetProfile(dir); }
     // study --xr --headless with the runtime's user doing `conditions` conditions.
     CommandResult study(const std::string& args, const std::string& tag, const std::string& conditions = "4") {
         useSimulatorRuntime(dir / ("validation_" + tag + ".txt"));
