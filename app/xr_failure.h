@@ -8,6 +8,7 @@
 #include <string>
 
 #include "xr_check.h"
+#include "xr_vulkan_plugin.h"
 
 namespace fa {
 
@@ -36,6 +37,23 @@ inline std::string xrFailureLine(const xr::XrFailure& e) {
                " (no OpenXR runtime could be loaded: start one, or set XR_RUNTIME_JSON to a runtime's "
                "manifest, such as the simulator's fitted-avatars-simulator.json beside this program)";
     return e.what();
+}
+
+// A drawn session's last lines: the frames drawn for both eyes (and not drawn, from views
+// that were not usable), the panel's pictures where it had one; then, where the Vulkan
+// validation layer reported anything, the failure line that lists it (empty: none).
+inline std::string finishDrawnSession(render::XrVulkanPlugin& plugin, bool panel) {
+    std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
+    if (plugin.unusableViews() > 0)
+        std::printf("%d frames not drawn: the runtime located the eyes at views that are not usable (not finite "
+                    "numbers)\n",
+                    plugin.unusableViews());
+    if (panel) std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
+    const render::GpuContext* context = plugin.context();
+    if (!context || context->validation().warningsAndErrors() == 0) return "";
+    std::string all;
+    for (const std::string& m : context->validation().messages()) all += "\n" + m;
+    return std::to_string(context->validation().warningsAndErrors()) + " Vulkan validation warnings or errors:" + all;
 }
 
 }  // namespace fa

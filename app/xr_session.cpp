@@ -319,21 +319,9 @@ int runXrSession(const XrSessionOptions& options) {
             std::printf("spectator: %d frames drawn in the window\n", spectator->framesDrawn());
             spectator.reset();  // before the validation layer's count is read
         }
-        if (rendered) {
-            std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
-            if (plugin.unusableViews() > 0)
-                std::printf("%d frames not drawn: the runtime located the eyes at views that are not usable (not "
-                            "finite numbers)\n",
-                            plugin.unusableViews());
-            if (panel) std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
-            if (const render::GpuContext* context = plugin.context();
-                context && context->validation().warningsAndErrors() > 0) {
-                std::string all;
-                for (const std::string& m : context->validation().messages()) all += "\n" + m;
-                return fail(std::to_string(context->validation().warningsAndErrors()) +
-                            " Vulkan validation warnings or errors:" + all);
-            }
-        }
+        if (rendered)
+            if (const std::string failed = finishDrawnSession(plugin, panel.has_value()); !failed.empty())
+                return fail(failed);
     } catch (const xr::XrFailure& e) {
         return fail(xrFailureLine(e));
     } catch (const std::runtime_error& e) {

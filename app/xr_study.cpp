@@ -197,17 +197,8 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         }
         closeRecording();
         for (const std::filesystem::path& file : recorded) print("the exercises' devices recorded to " + file.string());
-        if (rendered) {
-            std::printf("%d frames rendered for both eyes\n", plugin.framesRendered());
-            std::printf("the headset panel's picture drawn %d times\n", plugin.panel()->picturesDrawn());
-            if (const render::GpuContext* context = plugin.context();
-                context && context->validation().warningsAndErrors() > 0) {
-                std::string all;
-                for (const std::string& m : context->validation().messages()) all += "\n" + m;
-                return fail(std::to_string(context->validation().warningsAndErrors()) +
-                            " Vulkan validation warnings or errors:" + all);
-            }
-        }
+        if (rendered)
+            if (const std::string failed = finishDrawnSession(plugin, true); !failed.empty()) return fail(failed);
     } catch (const xr::XrFailure& e) {
         return fail(xrFailureLine(e));
     } catch (const std::runtime_error& e) {
