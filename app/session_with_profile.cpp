@@ -123,7 +123,7 @@ int runProfileSession(const ProfileSessionOptions& o) {
     // The exercises, by the simulated user wearing the profile's devices.
     std::printf("exercises: the simulated user does the arms exercise (circles, up, forward), then the legs "
                 "exercise (squats)\n");
-    const SimulatedExercises simulated = simulateExercises(profile, o.body);
+    const SimulatedExercises simulated = simulateExercises(profile, o.body, o.seed);
     const Recording& recording = simulated.both;
     const double legsStart = simulated.legsStart;
     std::error_code ec;

@@ -47,6 +47,7 @@ struct ProfileSessionOptions {
     std::filesystem::path out;      // recording.csv and the pictures
     std::string avatarName;
     SimulatedBody body;
+    std::uint64_t seed = 1;  // which simulated user (FITTED_AVATARS_SIM_SEED)
 };
 
 // Prints what it loaded, fits the avatar, records the simulated user's arms and legs exercises

@@ -295,7 +295,8 @@ int runSession(const VerbArgs& argv) {
                                            .out = args.value("--out").value_or("fitted-avatars-session"),
                                            .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
                                            .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
-                                                                          : SimulatedBody{}};
+                                                                          : SimulatedBody{},
+                                           .seed = simulatedUserSeed()};
         // As without --profile: a window where there is a display, headless where not.
         if (args.has("--desktop") || (!args.has("--headless") && (std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY")))) {
             GuidedSessionOptions user;  // who wears the profile's devices in the window

@@ -128,6 +128,7 @@ void HeadsetPanel::submit() {
         row.answers = answers_;
         recordResponse(csv_.string(), row);
         savedTo_ = "saved to " + csv_.string();
+        saved_ = true;
         print_("questionnaire: saved to " + csv_.string());
     } catch (const InputError& e) {  // the CSV there is not the questionnaire's: said, never overwritten
         savedTo_ = "not saved";

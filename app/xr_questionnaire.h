@@ -41,6 +41,8 @@ public:
     bool finished() const { return finished_; }
     // "done" was clicked: the answers are scored (and saved, or refused); from this frame on.
     bool submitted() const { return scores_.has_value(); }
+    // Submitted and its row written to the CSV.
+    bool saved() const { return saved_; }
     const Answers& answers() const { return answers_; }
 
 private:
@@ -57,6 +59,7 @@ private:
     std::string savedTo_;
     double shownFor_ = 0;  // seconds the scores have been shown
     bool finished_ = false;
+    bool saved_ = false;
 };
 
 }  // namespace fa

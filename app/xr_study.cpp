@@ -38,7 +38,8 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
     requireWalkin(who.profile);
     const bool rendered = !headless;
     const std::vector<StudyCondition> order = conditionOrder(who.index);
-    int answered = 0;  // questionnaires saved
+    int answered = 0;  // questionnaires submitted ("done" clicked)
+    int saved = 0;     // of them, written to the CSV
     int current = -1;  // the condition running, an index into `order`
     // Made once the runtime is there (below), and declared before the plugin, which they outlive.
     std::optional<StudyAvatars> made;
@@ -167,6 +168,7 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                              exercises->done(), std::clamp(dt, 0.0, 0.1), scene);
                 if (!panel->submitted() || before) return;
                 ++answered;
+                if (panel->saved()) ++saved;
                 print(formatText("condition %d of %zu (%s) over: %s", current + 1, order.size(),
                                  order[current].name().c_str(), exercises->summary().c_str()));
                 // The next condition counts from this click, as the runtime's user does.
@@ -210,7 +212,11 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                     "never began");
     if (answered < static_cast<int>(order.size()))
         return fail(formatText("the OpenXR session ended during condition %d of %zu (%s): %d questionnaires saved to %s",
-                               current + 1, order.size(), order[current].name().c_str(), answered, csv.c_str()));
+                               current + 1, order.size(), order[current].name().c_str(), saved, csv.c_str()));
+    // Every condition ran, but a row that could not be written is a lost answer: not a study.
+    if (saved < answered)
+        return fail(formatText("%d of %zu questionnaires could not be saved to %s (said above); the %d saved are there",
+                               answered - saved, order.size(), csv.c_str(), saved));
     return 0;
 }
 
