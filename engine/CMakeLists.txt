@@ -14,6 +14,7 @@ add_library(fa_engine STATIC
   glb_writer.cpp
   headset_exercises.cpp
   humanoid_mapping.cpp
+  image_decode.cpp
   joints_csv.cpp
   mesh_simplify.cpp
   panel_layout.cpp
@@ -41,7 +42,7 @@ add_library(fa_engine STATIC
   two_bone_ik_x4.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json)
+target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json fa::images)
 # The Vulkan renderer, a library of its own: what needs no GPU does not link Vulkan.
 add_subdirectory(render)
 

@@ -27,6 +27,9 @@ std::string metres(double v) {
 
 // --- The skeleton. -----------------------------------------------------------------------
 
+// How far from the file's origin (the mesh) and from the hips (a joint) an avatar may reach.
+constexpr double kFarthestMetres = 1000;
+
 struct Frame {
     Vec3 position{0.0};
     Quat rotation{1, 0, 0, 0};
@@ -173,6 +176,13 @@ double checkBody(const Avatar& avatar, const std::vector<Frame>& frames, const s
         for (const AvatarVertex& v : p.vertices)
             lowest = glm::min(lowest, glm::dvec3(v.position)), highest = glm::max(highest, glm::dvec3(v.position));
     if (!(highest.y >= lowest.y)) fail(source, "no skinned mesh: nothing to draw or fit");
+    // The mesh's 32-bit coordinates keep a tenth of a millimetre out to a kilometre; farther
+    // from the file's origin the body would come apart in steps of metres.
+    double reach = 0;
+    for (int c = 0; c < 3; ++c) reach = std::max({reach, std::abs(lowest[c]), std::abs(highest[c])});
+    if (reach > kFarthestMetres)
+        fail(source, "the mesh reaches " + metres(reach) + " from the file's origin, where its 32-bit coordinates "
+                     "cannot hold a body's millimetres (1 km at most)");
     const Skeleton& s = avatar.skeleton;
     auto at = [&](HumanBone b) { return frames[s.bone[index(b)]].position; };
     // glTF is +Y up; a Z-up export or a lying pose would be fitted as nonsense.
@@ -265,6 +275,13 @@ Avatar parseAvatar(const std::string& bytes, const std::string& source, const fs
     std::vector<Frame> frames;
     for (int n : built.nodeOfJoint)
         frames.push_back(rigidFrame(graph.global[n], "joint " + describeNode(model, n), source));
+    // A joint no vertex follows (an end bone) is checked by nothing below; one a kilometre off
+    // is no body's, and its inverse bind matrix would lose the joint's rest pose.
+    const Vec3 hipsAt = frames[avatar.skeleton.bone[index(HumanBone::Hips)]].position;
+    for (size_t j = 0; j < frames.size(); ++j)
+        if (const double d = glm::length(frames[j].position - hipsAt); !(d <= kFarthestMetres))
+            fail(source, "joint " + describeNode(model, built.nodeOfJoint[j]) + " is " + metres(d) +
+                             " from the hips (1 km at most)");
     avatar.primitives = readPrimitives(model, graph, built.nodes, meshNodes, source);
     readMaterials(model, source, avatar);
     const double height = checkBody(avatar, frames, source);

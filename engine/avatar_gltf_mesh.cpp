@@ -8,17 +8,8 @@
 #include <limits>
 #include <map>
 
-// stb_image for the base-colour textures, only the two formats core glTF allows, and
-// private to this file. 8192 texels a side is four times what avatars ship with.
-#define STB_IMAGE_IMPLEMENTATION
-#define STB_IMAGE_STATIC
-#define STBI_ONLY_PNG
-#define STBI_ONLY_JPEG
-#define STBI_NO_STDIO
-#define STBI_MAX_DIMENSIONS 8192
-#include <stb/stb_image.h>
-
 #include "avatar_gltf_detail.h"
+#include "image_decode.h"
 
 namespace fa::gltf_detail {
 namespace {
@@ -380,12 +371,6 @@ std::vector<glm::dmat4> restSkinMatrices(const tinygltf::Model& model, int skinI
     return out;
 }
 
-bool isPngOrJpeg(const std::vector<unsigned char>& bytes) {
-    static const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (bytes.size() >= 8 && std::memcmp(bytes.data(), png, 8) == 0) return true;
-    return bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
-}
-
 // The base-colour image as RGBA8, or -1 where it is in a format we do not decode.
 int decodeTexture(const tinygltf::Model& model, int imageIndex, const std::string& source, Avatar& avatar,
                   std::map<int, int>& decoded) {
@@ -394,22 +379,17 @@ int decodeTexture(const tinygltf::Model& model, int imageIndex, const std::strin
     if (image.image.empty() && !image.uri.empty())
         fail(source, "image " + std::to_string(imageIndex) + ": cannot read '" + image.uri + "'");
     int result = -1;
-    if (isPngOrJpeg(image.image)) {
-        if (image.image.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
-            fail(source, "image " + std::to_string(imageIndex) + " is too large");
-        int w = 0, h = 0, channels = 0;
-        stbi_uc* pixels =
-            stbi_load_from_memory(image.image.data(), static_cast<int>(image.image.size()), &w, &h, &channels, 4);
-        if (pixels == nullptr)
-            fail(source, "image " + std::to_string(imageIndex) + " '" + image.name +
-                             "' does not decode: " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown fault"));
-        AvatarTexture texture;
-        texture.width = w, texture.height = h;
-        texture.rgba.assign(pixels, pixels + static_cast<size_t>(w) * h * 4);
-        stbi_image_free(pixels);
-        size_t total = texture.rgba.size();
+    const std::uint8_t* bytes = image.image.data();
+    if (isPng(bytes, image.image.size()) || isJpeg(bytes, image.image.size())) {
+        DecodedImage pixels = decodeImage(bytes, image.image.size());
+        if (!pixels.error.empty())
+            fail(source, "image " + std::to_string(imageIndex) + " '" + image.name + "' does not decode: " + pixels.error);
+        size_t total = pixels.rgba.size();
         for (const AvatarTexture& t : avatar.textures) total += t.rgba.size();
         if (total > kMaxTextureBytes) fail(source, "base-colour textures of more than 1 GiB decoded");
+        AvatarTexture texture;
+        texture.width = pixels.width, texture.height = pixels.height;
+        texture.rgba = std::move(pixels.rgba);
         result = static_cast<int>(avatar.textures.size());
         avatar.textures.push_back(std::move(texture));
     }

@@ -51,6 +51,7 @@ fa_test(calibration_flow_test)
 # The main job draws a picture of each step: a Vulkan test too.
 fa_test(cli_test ${fa_vulkan_test_properties})
 fa_test(avatar_gltf_test)
+fa_test(image_decode_test)
 target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(two_bone_ik_test)
 fa_test(skinning_test)

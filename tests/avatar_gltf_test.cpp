@@ -523,6 +523,20 @@ TEST(AvatarGltf, BaseColorTextureDecodesToRgba) {
     EXPECT_EQ(a.textures[0].rgba, std::vector<std::uint8_t>(pixels, pixels + 16));
 }
 
+TEST(AvatarGltf, TextureThatDoesNotDecodeIsRefusedNamingTheImage) {
+    TestAvatar t = makeAvatar();
+    const unsigned char pixels[4] = {1, 2, 3, 255};
+    std::string png;
+    stbi_write_png_to_func([](void* context, void* data,
+                              int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), size); },
+                           &png, 1, 1, 4, pixels, 4);
+    png[png.size() - 20] ^= 0x55;  // inside the image data: its checksum no longer holds
+    t.doc["images"] = {{{"uri", "data:image/png;base64," + TestAvatar::base64(png)}, {"name", "skin"}}};
+    t.doc["textures"] = {{{"source", 0}}};
+    t.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    EXPECT_THAT(inputErrorOf([&] { parseGltf(t); }), HasSubstr("image 0 'skin' does not decode: PNG: "));
+}
+
 TEST(AvatarGltf, RigidMeshUnderAJointAndUnweightedVertices) {
     TestAvatar t = makeAvatar();
     // Glasses: an unskinned triangle on a node under the head, 10 cm in front of it.

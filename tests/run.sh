@@ -2,7 +2,7 @@
 # The README's test command: installs what is missing (Debian packages), builds, and runs
 #   1. every test in a Release build (GCC), then
 #   2. every test again in a clang build with AddressSanitizer and UndefinedBehaviorSanitizer,
-#      plus the libFuzzer target on the file readers for 30 seconds.
+#      plus both libFuzzer targets, from a fixed seed for a fixed number of inputs.
 # Usage: tests/run.sh        (FA_TESTS_QUICK=1 skips the sanitizer build)
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)

@@ -17,12 +17,17 @@ target_link_options(fuzz_readers PRIVATE -fsanitize=fuzzer,address,undefined)
 # and read the seeds from the source tree after it, so that a test run never dirties sources.
 set(FA_FUZZ_WORK_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/corpus)
 file(MAKE_DIRECTORY ${FA_FUZZ_WORK_CORPUS})
-add_test(NAME fuzz_readers_30s
-  COMMAND fuzz_readers -max_total_time=30
+# CI's run is the same run each time: a fixed seed and a fixed number of inputs (about 30 s on
+# one core of the CI machine), from the seeds alone (the work folder emptied first), capped at
+# 90 s where the machine is slow. tests/fuzz/explore.sh runs them with a random seed, for longer.
+set(FA_FUZZ_FIXED -seed=1 -max_total_time=90)
+add_test(NAME fuzz_readers_fixed
+  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" fuzz
+          ${FA_FUZZ_WORK_CORPUS} $<TARGET_FILE:fuzz_readers> ${FA_FUZZ_FIXED} -runs=250000
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/readers.dict
-          -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/
+          -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/readers-
           ${FA_FUZZ_WORK_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-set_tests_properties(fuzz_readers_30s PROPERTIES TIMEOUT 120)
+set_tests_properties(fuzz_readers_fixed PROPERTIES TIMEOUT 180)
 
 # The glTF avatar loader (engine/avatar_gltf.h), seeded with a tiny valid .glb and .gltf.
 add_executable(fuzz_avatar fuzz_avatar.cpp)
@@ -31,8 +36,9 @@ target_compile_options(fuzz_avatar PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_options(fuzz_avatar PRIVATE -fsanitize=fuzzer,address,undefined)
 set(FA_FUZZ_AVATAR_CORPUS ${CMAKE_CURRENT_BINARY_DIR}/avatar_corpus)
 file(MAKE_DIRECTORY ${FA_FUZZ_AVATAR_CORPUS})
-add_test(NAME fuzz_avatar_30s
-  COMMAND fuzz_avatar -max_total_time=30
+add_test(NAME fuzz_avatar_fixed
+  COMMAND sh -c "rm -rf \"$1\" && mkdir -p \"$1\" && shift && exec \"$@\"" fuzz
+          ${FA_FUZZ_AVATAR_CORPUS} $<TARGET_FILE:fuzz_avatar> ${FA_FUZZ_FIXED} -runs=100000
           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/avatar-
           ${FA_FUZZ_AVATAR_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/avatar_corpus)
-set_tests_properties(fuzz_avatar_30s PROPERTIES TIMEOUT 120)
+set_tests_properties(fuzz_avatar_fixed PROPERTIES TIMEOUT 180)
