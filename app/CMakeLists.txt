@@ -11,6 +11,7 @@ add_library(fa_app STATIC
   guided_session.cpp
   study_session.cpp
   study_design.cpp
+  xr_chooser.cpp
   xr_panel_pointer.cpp
   xr_profile_start.cpp
 )
@@ -42,6 +43,7 @@ add_executable(fitted-avatars
   xr_session.cpp
   xr_session_scene.cpp
   xr_study.cpp
+  xr_chooser_panel.cpp
   xr_questionnaire.cpp
   panel_ui.cpp
   guide_text.cpp

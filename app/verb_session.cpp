@@ -276,6 +276,7 @@ int runSession(const VerbArgs& argv) {
         if (auto p = args.value("--profile")) profile = *p;
         return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                              .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                             .chooseAvatar = !args.has("--avatar"),
                              .headless = args.has("--headless"),
                              .spectator = !args.has("--no-spectator"),
                              .profile = profile,

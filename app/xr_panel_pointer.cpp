@@ -35,4 +35,18 @@ PanelPointing PanelPointer::update(const PanelPlacement& panel, const std::array
     return out;
 }
 
+PanelPointing PanelPointer::hover(const PanelPlacement& panel, const std::array<ControllerAim, 2>& hands) {
+    update(panel, hands, false);  // the trigger is not the panel's now
+    PanelPointing out;
+    for (int h : {1, 0}) {
+        const ControllerAim& c = hands[h];
+        if (!c.tracked) continue;
+        const std::optional<glm::dvec2> hit = rayHitPanel(panel, c.aim.position, forwardOf(c.aim));
+        if (!hit) continue;
+        out.rays.push_back({c.aim.position, panelPoint(panel, *hit), glm::vec3(0.9f, 0.9f, 0.95f)});
+        if (!out.mouse) out.mouse = hit;
+    }
+    return out;
+}
+
 }  // namespace fa

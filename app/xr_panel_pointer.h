@@ -34,6 +34,11 @@ class PanelPointer {
 public:
     // hands: [0] left, [1] right. accepting: the panel takes the trigger now.
     PanelPointing update(const PanelPlacement& panel, const std::array<ControllerAim, 2>& hands, bool accepting);
+    // Pointing without the trigger (the avatar chooser, while step 1's press is the flow's):
+    // the mouse where a ray meets the panel (the right one leading), never down; rays only for
+    // the controllers that meet it, so a user not pointing sees none. The trigger is taken as
+    // not taking input: one held into a later turn counts only once let go.
+    PanelPointing hover(const PanelPlacement& panel, const std::array<ControllerAim, 2>& hands);
 
 private:
     std::array<bool, 2> armed_{};  // the trigger was seen up while the panel took input

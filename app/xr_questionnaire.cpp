@@ -41,10 +41,16 @@ void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused,
         const xr::DeviceState& d = devices[h == 0 ? int(xr::DeviceSlot::LeftHand) : int(xr::DeviceSlot::RightHand)];
         hands[h] = {d.tracked, d.aim, d.trigger};
     }
-    const PanelPointing pointing = pointer_.update(placement, hands, accepting);
+    // The chooser's turn: step 1 waits for its press, and the press is the flow's.
+    const bool choosing = chooser_ && chooser_->open() && flow && flow->step() == CalibrationStep::TPose;
+    const PanelPointing pointing = choosing ? pointer_.hover(placement, hands) : pointer_.update(placement, hands, accepting);
+    if (choosing) chooser_->point(pointing.mouse, dt);
     panel_.beginUi(pointing.mouse ? std::optional<glm::vec2>(glm::vec2(*pointing.mouse)) : std::nullopt,
                    pointing.mouseDown, dt);
-    if (calibrated && questionnaireTurn) {
+    if (choosing) {
+        chooser_->draw(titleFor(CalibrationStep::TPose, GuideSurface::Headset),
+                       instructionFor(CalibrationStep::TPose, GuideSurface::Headset));
+    } else if (calibrated && questionnaireTurn) {
         drawQuestionnaire();
     } else {
         // The desktop guide panel's words and drawing, over the whole panel; with the

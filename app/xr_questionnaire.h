@@ -18,6 +18,7 @@
 #include "scene.h"
 #include "panel_ui.h"
 #include "xr_input.h"
+#include "xr_chooser.h"
 #include "xr_panel_pointer.h"
 
 namespace fa {
@@ -39,6 +40,11 @@ public:
     // The questionnaire has been answered and saved (or refused, said on stderr), and its
     // scores shown for a moment.
     bool finished() const { return finished_; }
+    // The avatar chooser (xr_chooser.h) shown while step 1 waits, pointed at without the
+    // trigger; null for none. It must outlive the panel's frames.
+    void setChooser(HeadsetAvatarChooser* chooser) { chooser_ = chooser; }
+    // The CSV row's participant, order, condition and avatar, where the chooser changed them.
+    void refile(QuestionnaireResponse filed) { filed_ = std::move(filed); }
     // "done" was clicked: the answers are scored (and saved, or refused); from this frame on.
     bool submitted() const { return scores_.has_value(); }
     // Submitted and its row written to the CSV.
@@ -54,6 +60,7 @@ private:
     QuestionnaireResponse filed_;
     CalibrationLog print_;
     PanelPointer pointer_;
+    HeadsetAvatarChooser* chooser_ = nullptr;
     Answers answers_{};
     std::optional<EmbodimentScores> scores_;
     std::string savedTo_;

@@ -27,6 +27,7 @@
 #include "session_with_profile.h"
 #include "text.h"
 #include "xr_check.h"
+#include "xr_chooser.h"
 #include "xr_device_source.h"
 #include "xr_exercises.h"
 #include "xr_failure.h"
@@ -67,7 +68,9 @@ int runXrSession(const XrSessionOptions& options) {
     // Rendering needs the avatar's mesh; headless only its skeleton (step 3).
     std::optional<Avatar> avatar;
     if (rendered) avatar = resolveAvatar(options.avatarName);
-    const Skeleton skeleton = rendered ? avatar->skeleton : resolveAvatarSkeleton(options.avatarName);
+    Skeleton skeleton = rendered ? avatar->skeleton : resolveAvatarSkeleton(options.avatarName);
+    // The headset's chooser may change both, and the name, before step 1's press (xr_chooser.h).
+    std::string avatarName = options.avatarName;
     const std::filesystem::path recordingPath = options.out / "recording.csv";
     std::optional<CalibrationFlow> flow;
     std::optional<Profile> profile;
@@ -150,7 +153,7 @@ int runXrSession(const XrSessionOptions& options) {
             flow.emplace(source.devices(), wristOffset, CalibrationOptions{.spotShown = spotShown}, print);
         }
         std::optional<LiveStage> stage;
-        if (rendered) stage.emplace(*avatar, options.avatarName, source.devices());
+        if (rendered) stage.emplace(*avatar, avatarName, source.devices());
         // The panel beside the mirror: the guide while calibrating, then the questionnaire;
         // drawn into the plugin's panel, or headless laid out and clicked all the same.
         std::unique_ptr<PanelUi> panelUi;
@@ -159,10 +162,36 @@ int runXrSession(const XrSessionOptions& options) {
             if (rendered) panelUi = std::make_unique<DrawnPanelUi>(*plugin.panel());
             else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
             panel.emplace(*panelUi, options.out / "questionnaire.csv",
-                          QuestionnaireResponse{options.participant, 1, fittedConditionOf(options.avatarName),
-                                                options.avatarName, {}},
+                          QuestionnaireResponse{options.participant, 1, fittedConditionOf(avatarName), avatarName, {}},
                           print);
         }
+        // Without --avatar the panel offers the presets while step 1 waits for its press.
+        std::optional<HeadsetAvatarChooser> chooser;
+        if (options.chooseAvatar && !loaded && panel) {
+            chooser.emplace(avatarName, rendered);
+            panel->setChooser(&*chooser);
+            if (stage) stage->setPreview(true);
+            print("avatar chooser: " + avatarName + " for now; point a controller at another on the panel for a "
+                  "second to choose it (the trigger starts step 1)");
+        }
+        std::string buildingSaid;  // the build last said, so each is said once
+        // A chosen avatar built: it replaces the one in use everywhere, before this frame is drawn.
+        auto adoptChosen = [&] {
+            Avatar chosen = chooser->takeAvatar();
+            avatarName = chooser->name();
+            if (rendered) {
+                *avatar = std::move(chosen);  // the object the stage and the renderers were given
+                plugin.setAvatar(*avatar);
+                if (spectator) spectator->setAvatar(*avatar);
+                skeleton = avatar->skeleton;
+            } else {
+                skeleton = std::move(chosen.skeleton);
+            }
+            if (stage) stage->avatarChanged(avatarName);
+            if (panel)
+                panel->refile(QuestionnaireResponse{options.participant, 1, fittedConditionOf(avatarName), avatarName, {}});
+            print("avatar chooser: " + avatarName + " chosen");
+        };
         std::optional<XrTime> lastDisplayTime;
         // A device lost for longer than a moment pauses the calibration until it is back
         // (the guided session's rule, dropout_watch.h); the pause is in the recording.
@@ -187,7 +216,7 @@ int runXrSession(const XrSessionOptions& options) {
             if (stage) stage->calibrated(*profile, wristOffset, start.hmd);
             mirrorFacing = start.hmd;
             calibratedAt = at;
-            exercises.emplace(*profile, skeleton, options.avatarName, wristOffset, source.devices(), start, print);
+            exercises.emplace(*profile, skeleton, avatarName, wristOffset, source.devices(), start, print);
             exerciseWriter.emplace(options.out / "exercises.csv",
                                    std::vector<std::pair<std::string, std::string>>{
                                        {"source", "fitted-avatars session --xr, the embodiment exercises (" +
@@ -220,7 +249,7 @@ int runXrSession(const XrSessionOptions& options) {
                                 exerciseStartFromProfile(profileDevice, latest, f->time)) {
                             for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
                             profile = *loaded;
-                            coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted,
+                            coupleAvatar(*profile, skeleton, avatarName, ScalingMethod::Fitted,
                                          WalkinMode::Measured, print, spotShown);
                             beginExercises(*start, frame.predictedDisplayTime);
                         }
@@ -257,10 +286,30 @@ int runXrSession(const XrSessionOptions& options) {
                     }
                 }
             }
+            if (chooser) {
+                if (chooser->open() && flow->step() != CalibrationStep::TPose) {
+                    chooser->close();
+                    if (stage) stage->setPreview(false);
+                    print("avatar chooser closed: step 1 began with " +
+                          (chooser->building().empty() ? avatarName : chooser->building() + " (still being built)"));
+                }
+                if (!chooser->building().empty() && chooser->building() != buildingSaid) {
+                    buildingSaid = chooser->building();
+                    print("avatar chooser: building " + buildingSaid + "...");
+                }
+                // Step 4 shows the avatar and the calibration's end fits it: it must be there by then.
+                if (!chooser->open() && !chooser->building().empty() && flow->step() >= CalibrationStep::WalkIn)
+                    chooser->waitForBuild();
+                if (chooser->finishBuild()) adoptChosen();
+                else if (!chooser->error().empty() && chooser->error() != buildingSaid) {
+                    buildingSaid = chooser->error();
+                    print("avatar chooser: " + chooser->error() + "; " + avatarName + " stays");
+                }
+            }
             if (flow && flow->done() && !profile) {
                 // Calibrated: the profile is saved at once, whatever happens to the session next.
                 profile = flow->profile();
-                coupleAvatar(*profile, skeleton, options.avatarName, ScalingMethod::Fitted, WalkinMode::Measured,
+                coupleAvatar(*profile, skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured,
                              print, spotShown);
                 writeProfile(options.out / "profile.json", *profile);
                 std::printf("profile written to %s\n", (options.out / "profile.json").c_str());

@@ -14,6 +14,9 @@ inline constexpr const char* kHeadsetParticipant = "headset";
 struct XrSessionOptions {
     std::filesystem::path out;  // receives recording.csv, profile.json and, rendered, questionnaire.csv
     std::string avatarName;     // the avatar fitted in step 3
+    // No --avatar: the headset offers the ten presets while step 1 waits (xr_chooser.h),
+    // starting on avatarName. Not with a profile (it goes straight to the exercises).
+    bool chooseAvatar = false;
     bool headless = true;       // false: rendered for each eye
     bool spectator = true;      // rendered: the desktop window beside the headset, where a display exists
     // A profile from an earlier calibration: no calibration, the exercises and the questionnaire

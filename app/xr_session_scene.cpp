@@ -84,6 +84,12 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow* flow) 
     } else if (flow && flow->step() == CalibrationStep::WalkIn) {
         if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow->profile(), spot_);
         m.palette = waiting_;
+    } else if (preview_) {
+        // At rest every joint's skinning matrix is the placement alone (joint x inverse bind = I).
+        const WalkinSpot spot = walkinSpotBeside(*firstFacing_, *firstFacing_);
+        const glm::mat4 place(glm::translate(glm::dmat4(1.0), Vec3(spot.x, 0.0, spot.z)) *
+                              glm::mat4_cast(glm::angleAxis(glm::radians(spot.yawDeg), Vec3(0, 1, 0))));
+        m.palette.assign(avatar_.inverseBind.size(), place);
     }
     return m;
 }

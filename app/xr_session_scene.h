@@ -61,6 +61,16 @@ public:
         Pose facing;                               // the mirror stands in front of it
         std::vector<glm::mat4> palette;            // the avatar's; empty for none
     };
+    // While the headset's avatar chooser is open (xr_chooser.h): the avatar in use stands in its
+    // rest pose and its own proportions beside where the user first stood (walkinSpotBeside), so
+    // that the mirror shows the choice.
+    void setPreview(bool on) { preview_ = on; }
+    // The avatar object given at construction holds another avatar now (the chooser's): its
+    // name, for step 4's fitting.
+    void avatarChanged(std::string name) {
+        avatarName_ = std::move(name);
+        waiting_.clear();
+    }
     // flow: nullptr where the session skipped calibration (--profile).
     std::optional<Moment> moment(const CalibrationFlow* flow);
     // The moment from one of stage_scene.h's cameras, with only the shown devices.
@@ -76,6 +86,7 @@ private:
     std::optional<Pose> firstFacing_;
     WalkinSpot spot_;
     std::vector<glm::mat4> waiting_;  // the waiting avatar's palette, made once
+    bool preview_ = false;
     // Calibrated: the solver, the palette's constant part, the device of each role.
     struct Posed;
     std::unique_ptr<Posed> posed_;

@@ -124,4 +124,9 @@ bool XrSpectator::draw(const LiveStage::Moment& moment, const render::RenderScen
     return true;
 }
 
+void XrSpectator::setAvatar(const Avatar& avatar) {
+    parts_->mirror->setAvatar(avatar);
+    parts_->top->setAvatar(avatar);
+}
+
 }  // namespace fa

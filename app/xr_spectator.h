@@ -59,6 +59,9 @@ public:
     // user closed the window (nothing is drawn then). Throws GpuError.
     bool draw(const LiveStage::Moment& moment, const render::RenderScene& eyes);
     int framesDrawn() const { return framesDrawn_; }
+    // Both views skin `avatar` from the next frame on (the headset chooser's); it must outlive
+    // the window. Throws as Renderer::setAvatar does.
+    void setAvatar(const Avatar& avatar);
 
 private:
     struct Parts;

@@ -74,6 +74,16 @@ PanelRect questionnaireDone() {
     return {kPanelPixelsWide / 2.0 - 90, top, 180, 40};
 }
 
+PanelRect chooserEntry(int entry) {
+    if (entry < 0 || entry >= kChooserEntryCount)
+        throw std::out_of_range("chooser entry " + std::to_string(entry) + " is not 0.." +
+                                std::to_string(kChooserEntryCount - 1));
+    constexpr double kGap = 16, kRowPitch = 70, kHeight = 58;
+    const double width = (kPanelPixelsWide - 2 * kMargin - kGap) / 2;
+    const int column = entry / 5, row = entry % 5;
+    return {kMargin + column * (width + kGap), kChooserHeaderPixels + row * kRowPitch, width, kHeight};
+}
+
 Pose gripAimingAt(const Vec3& grip, const Vec3& target, const Pose& aimInGrip) {
     // The aim's -Z in the grip's frame; the rotation must carry it onto the direction from the
     // aim's origin to the target. The origin moves with the rotation (the offset is a few cm),

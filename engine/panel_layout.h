@@ -65,6 +65,16 @@ PanelRect questionnaireItemText(int item);
 PanelRect questionnaireAnswer(int item, int value);
 PanelRect questionnaireDone();
 
+// The avatar chooser, while step 1 waits for its press (`session --xr` without --avatar): the
+// ten presets (procedural_avatar.h's presetNames, in that order) in two columns of five under
+// a header, the step's instruction under them. An entry is chosen by pointing at it for
+// kChooserDwellSeconds, without the trigger: the trigger is step 1's (session-flow.md).
+constexpr int kChooserEntryCount = 10;
+constexpr double kChooserDwellSeconds = 1.0;
+constexpr double kChooserHeaderPixels = 190;
+// Entry 0..9 (0-4 down the left column, 5-9 down the right). Throws std::out_of_range outside.
+PanelRect chooserEntry(int entry);
+
 // The grip pose with its position at `grip` whose aim pose (the grip composed with
 // `aimInGrip`, the runtime's aim offset) points its -Z straight at `target`. For a simulated
 // user pointing at a button. `target` must be further from `grip` than the aim offset.

@@ -295,6 +295,13 @@ target_link_libraries(xr_panel_pointer_test PRIVATE fa_app)
 # session --xr --profile's start: the profile's roles among the runtime's devices.
 fa_test(xr_profile_start_test)
 target_link_libraries(xr_profile_start_test PRIVATE fa_app)
+# The avatar chooser in the headset: its dwell rule, and the simulated user choosing on it.
+fa_test(xr_chooser_test ${fa_vulkan_test_properties})
+target_link_libraries(xr_chooser_test PRIVATE fa_app)
+target_compile_definitions(xr_chooser_test PRIVATE
+  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+add_dependencies(xr_chooser_test fitted-avatars fitted-avatars-simulator)
 # The panel in the rendered headset session and the simulated user answering on it.
 fa_test(xr_panel_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_panel_test PRIVATE fa_app)

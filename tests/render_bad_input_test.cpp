@@ -82,6 +82,30 @@ TEST_F(RenderBadInput, AThousandBonesAreDrawnEachByItsOwnJoint) {
     EXPECT_FALSE(drawn(restCentre(kBones - 1)));        // and nothing is left where it was
 }
 
+// The choosers and the study switch avatars on one renderer: each switch frees the last
+// avatar's memory, so a user who switches fifty times holds one avatar's blocks, and the
+// renderer's own arena does not grow; the last avatar is the one drawn.
+TEST_F(RenderBadInput, SwitchingAvatarsFreesTheLastOnesMemory) {
+    Avatar a = thousandBones();
+    renderer_->setAvatar(a);
+    const size_t ownBlocks = renderer_->arena().blockCount();
+    const size_t avatarBlocks = renderer_->avatarMemoryBlocks();
+    ASSERT_GT(avatarBlocks, 0u);
+    for (int k = 0; k < 50; ++k) {
+        a.materials[0].baseColor = k % 2 ? glm::vec4(0.1f, 0.9f, 0.1f, 1.0f) : glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);
+        renderer_->setAvatar(a);
+    }
+    EXPECT_EQ(renderer_->avatarMemoryBlocks(), avatarBlocks);
+    EXPECT_EQ(renderer_->arena().blockCount(), ownBlocks);
+    // The 50th (k = 49, odd): green.
+    RenderScene scene;
+    scene.palette.assign(kBones, glm::mat4(1.0f));
+    const RgbaImage picture = renderer_->render(scene, frontCamera());
+    const glm::dvec3 px = projectToPixel(frontCamera(), restCentre(500), kW, kH);
+    const std::uint8_t* rgba = picture.at(int(px.x), int(px.y));
+    EXPECT_GT(rgba[1], rgba[0] + 60) << "red " << int(rgba[0]) << " green " << int(rgba[1]);
+}
+
 TEST_F(RenderBadInput, MoreJointsThanThePaletteAddressesAreRefusedNamingTheLimit) {
     const Avatar before = thousandBones();
     renderer_->setAvatar(before);

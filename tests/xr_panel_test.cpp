@@ -50,7 +50,10 @@ protected:
             setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every).c_str(), 1);
         }
         setenv("FA_VULKAN_VALIDATION", "1", 1);
-        const CommandResult r = runFittedAvatars("session --xr --no-spectator --out " + path("live_" + tag), dir, tag);
+        // --avatar: no avatar chooser (xr_chooser_test's), whose preview avatar would stand in
+        // the mirror beside the panel, in the session with the panel only.
+        const CommandResult r =
+            runFittedAvatars("session --xr --no-spectator --avatar SA_male --out " + path("live_" + tag), dir, tag);
         for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY",
                               "FA_VULKAN_VALIDATION"})
             unsetenv(v);

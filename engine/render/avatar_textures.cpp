@@ -45,7 +45,7 @@ AvatarTextures::AvatarTextures(const GpuContext& context, GpuArena& arena, VkDes
         info.maxLod = 0.0f;
         vkCheck(vkCreateSampler(context.device(), &info, nullptr, &sampler_), "vkCreateSampler");
         const std::uint8_t white[4] = {255, 255, 255, 255};
-        white_ = upload(1, 1, white);
+        white_ = upload(arena_, 1, 1, white);
         whitePool_ = makePool(context.device(), 1);
         whiteSet_ = allocateSet(whitePool_, white_);
     } catch (...) {
@@ -90,13 +90,14 @@ void AvatarTextures::check(const std::vector<AvatarTexture>& textures, const std
     }
 }
 
-void AvatarTextures::replace(const std::vector<AvatarTexture>& textures, const std::string& avatarName) {
+void AvatarTextures::replace(const std::vector<AvatarTexture>& textures, const std::string& avatarName,
+                             GpuArena& arena) {
     check(textures, avatarName);
     destroyAvatarTextures();
     if (textures.empty()) return;
     avatarPool_ = makePool(context_.device(), uint32_t(textures.size()));
     for (const AvatarTexture& t : textures) {
-        images_.push_back(upload(uint32_t(t.width), uint32_t(t.height), t.rgba.data()));
+        images_.push_back(upload(arena, uint32_t(t.width), uint32_t(t.height), t.rgba.data()));
         sets_.push_back(allocateSet(avatarPool_, images_.back()));
     }
 }
@@ -105,11 +106,11 @@ VkDescriptorSet AvatarTextures::set(int index) const {
     return index >= 0 && size_t(index) < sets_.size() ? sets_[size_t(index)] : whiteSet_;
 }
 
-GpuImage AvatarTextures::upload(uint32_t width, uint32_t height, const std::uint8_t* rgba) {
-    GpuImage image = createImage(context_, arena_, width, height, kTextureFormat,
+GpuImage AvatarTextures::upload(GpuArena& arena, uint32_t width, uint32_t height, const std::uint8_t* rgba) {
+    GpuImage image = createImage(context_, arena, width, height, kTextureFormat,
                                  VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
     // The pixels pass through a staging buffer of an arena of its own, freed when this returns
-    // (the renderer's arena never frees, and a 4096-pixel texture is 64 MiB).
+    // (the avatar's arena lives as long as the avatar, and a 4096-pixel texture is 64 MiB).
     GpuArena staging(context_);
     const VkDeviceSize bytes = VkDeviceSize(width) * height * 4;
     GpuBuffer buffer = createBuffer(context_, staging, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);

@@ -29,10 +29,12 @@ public:
     AvatarTextures& operator=(const AvatarTextures&) = delete;
 
     // Uploads an avatar's textures in place of the last one's, whose images and sets are
-    // destroyed: the caller must have waited for every picture that used them. Throws
-    // std::invalid_argument naming the avatar and the texture when one is larger than the
-    // device's maxImageDimension2D or its pixels are not width x height x 4 bytes; GpuError.
-    void replace(const std::vector<AvatarTexture>& textures, const std::string& avatarName);
+    // destroyed: the caller must have waited for every picture that used them. The images'
+    // memory comes from `arena`, the avatar's own (the caller frees the last avatar's arena
+    // once this returns). Throws std::invalid_argument naming the avatar and the texture when
+    // one is larger than the device's maxImageDimension2D or its pixels are not width x height
+    // x 4 bytes; GpuError.
+    void replace(const std::vector<AvatarTexture>& textures, const std::string& avatarName, GpuArena& arena);
     // replace()'s checks alone, so a caller can refuse an avatar before changing anything.
     void check(const std::vector<AvatarTexture>& textures, const std::string& avatarName) const;
 
@@ -42,13 +44,13 @@ public:
     size_t count() const { return images_.size(); }
 
 private:
-    GpuImage upload(uint32_t width, uint32_t height, const std::uint8_t* rgba);
+    GpuImage upload(GpuArena& arena, uint32_t width, uint32_t height, const std::uint8_t* rgba);
     VkDescriptorSet allocateSet(VkDescriptorPool pool, const GpuImage& image);
     void destroyAvatarTextures();
     void destroyAll();
 
     const GpuContext& context_;
-    GpuArena& arena_;
+    GpuArena& arena_;  // the white texture's (the renderer's own)
     VkDescriptorSetLayout setLayout_;
     VkSampler sampler_ = VK_NULL_HANDLE;
     VkDescriptorPool whitePool_ = VK_NULL_HANDLE;

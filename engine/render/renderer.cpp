@@ -113,12 +113,18 @@ Renderer::~Renderer() {
     const VkDevice d = context_.device();
     context_.waitIdle();
     if (descriptorPool_) vkDestroyDescriptorPool(d, descriptorPool_, nullptr);
-    for (GpuBuffer& b : ownedBuffers_) destroyBuffer(context_, b);
+    destroyAvatarBuffers();
     destroyBuffer(context_, sceneVertices_);
     textures_.reset();
+    avatarArena_.reset();
     pipelines_.reset();
     target_.reset();
     arena_.reset();  // the memory last, once nothing is bound to it
+}
+
+void Renderer::destroyAvatarBuffers() {
+    for (GpuBuffer* b : {&avatarVertices_, &avatarIndices_, &palette_})
+        if (b->buffer) destroyBuffer(context_, *b);
 }
 
 size_t Renderer::maxAvatarJoints() const {
@@ -198,16 +204,32 @@ void Renderer::setAvatar(const Avatar& avatar) {
     // Nothing is changed before here. The old textures' images and sets, and the palette's
     // set, may be in use by a picture still in flight.
     context_.waitIdle();
+    // The new avatar's memory first; the old one's goes once nothing is bound to it. An upload
+    // that fails leaves the old avatar in place.
+    auto arena = std::make_unique<GpuArena>(context_);
+    std::vector<GpuBuffer> made;
     auto upload = [&](const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
-        GpuBuffer b = createBuffer(context_, *arena_, bytes, usage, MemoryUse::HostVisible);
-        ownedBuffers_.push_back(b);
+        GpuBuffer b = createBuffer(context_, *arena, bytes, usage, MemoryUse::HostVisible);
+        made.push_back(b);
         if (data) std::memcpy(b.memory.mapped, data, bytes);
         return b;
     };
-    avatarVertices_ = upload(vertices.data(), vertices.size() * sizeof(AvatarVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    avatarIndices_ = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    palette_ = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    textures_->replace(avatar.textures, avatar.name);
+    GpuBuffer vertexBuffer, indexBuffer, paletteBuffer;
+    try {
+        vertexBuffer = upload(vertices.data(), vertices.size() * sizeof(AvatarVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        indexBuffer = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        paletteBuffer = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        textures_->replace(avatar.textures, avatar.name, *arena);
+    } catch (...) {
+        // Nothing may stay bound to the memory that goes with `arena`: the textures made so far
+        // go too (the old avatar's went in replace; it is drawn untextured, white).
+        textures_->replace({}, avatar.name, *arena);
+        for (GpuBuffer& b : made) destroyBuffer(context_, b);
+        throw;
+    }
+    destroyAvatarBuffers();
+    avatarVertices_ = vertexBuffer, avatarIndices_ = indexBuffer, palette_ = paletteBuffer;
+    avatarArena_ = std::move(arena);  // the old avatar's blocks freed
     avatarLevels_ = std::move(levels);
     jointBounds_ = std::move(bounds);
     jointCount_ = joints;

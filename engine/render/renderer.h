@@ -100,6 +100,8 @@ public:
     uint32_t width() const { return target_->width(); }
     uint32_t height() const { return target_->height(); }
     const GpuArena& arena() const { return *arena_; }
+    // The current avatar's memory blocks (none before setAvatar): the last avatar's are freed.
+    size_t avatarMemoryBlocks() const { return avatarArena_ ? avatarArena_->blockCount() : 0; }
 
     struct Prepared {
         bool mirror = false, avatar = false, hideHmd = false, devicesOnTop = false;
@@ -126,6 +128,7 @@ private:
         int texture = -1;  // Avatar::textures, -1: the white fallback
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
+    void destroyAvatarBuffers();
     void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push,
                       float screenScale, VkRect2D area) const;
     // The cameras' push constants, the glass's rectangle and the avatar's scales for `camera`.
@@ -139,7 +142,9 @@ private:
     VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
     VkDescriptorSet paletteSet_ = VK_NULL_HANDLE;
     GpuBuffer sceneVertices_;  // host-visible, rewritten for every picture
-    std::vector<GpuBuffer> ownedBuffers_;  // every avatar's buffers, destroyed with the renderer
+    // The avatar's buffers and textures in an arena of their own, replaced with the avatar, so
+    // that switching avatars (the choosers, the study's conditions) frees the last one's memory.
+    std::unique_ptr<GpuArena> avatarArena_;
     GpuBuffer avatarVertices_, avatarIndices_, palette_;
     // The avatar's draws, the full mesh's first, then avatar_coarse.h's (renderer.cpp's
     // kAvatarCellMetres), the same materials.

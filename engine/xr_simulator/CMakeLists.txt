@@ -5,6 +5,7 @@ find_package(Vulkan REQUIRED)
 add_library(fitted-avatars-simulator SHARED
   runtime_entry.cpp
   sim_actions.cpp
+  sim_chooser.cpp
   sim_conditions.cpp
   sim_instance.cpp
   sim_exercises.cpp

@@ -131,6 +131,11 @@ Playback loadPlayback() {
     const char* swapText = std::getenv("FITTED_AVATARS_SIM_SWAP");
     const std::vector<SimRoleSwap> swaps = parseSimRoleSwaps(swapText ? swapText : "");
     const bool calibrationSkipped = simStartsAtExercises();
+    const std::optional<std::string> choice = simChoiceFromEnvironment();
+    if (choice && calibrationSkipped)
+        throw InputError("simulator: FITTED_AVATARS_SIM_CHOOSE chooses before calibrating, and "
+                         "FITTED_AVATARS_SIM_START=exercises skips the calibration (a session with --profile shows no "
+                         "chooser)");
     const int conditions = simConditionsFromEnvironment();
     const bool builtInUser = !std::getenv("FITTED_AVATARS_SIM_RECORDING") || !*std::getenv("FITTED_AVATARS_SIM_RECORDING");
     // Read here only for more than one condition: otherwise the modes are as before.
@@ -177,6 +182,8 @@ Playback loadPlayback() {
     }
     // Last: from START the roles trade devices, the pointing user's frames too.
     if (!swaps.empty()) p.roleRule += "; FITTED_AVATARS_SIM_SWAP: " + applyRoleSwaps(p, swaps);
+    // Before everything, so that the times above count from the calibration's own start.
+    if (choice) p.roleRule += "; " + prependChooserPointing(p, *choice);
     return p;
 }
 

@@ -50,4 +50,14 @@ struct PointingAppended {
 };
 std::optional<PointingAppended> appendPointingFrom(Playback& playback, const SimAnswers& answers, const Pose& facing);
 
+// FITTED_AVATARS_SIM_CHOOSE=PRESET (sim_chooser.cpp): before everything else the simulated user
+// chooses PRESET on the session's avatar chooser (xr_chooser.h), standing as in the first
+// frame: it raises its right controller, points at the preset's entry (panel_layout.h's
+// chooserEntry, the panel placed for the first frame's HMD) for the chooser's dwell and a
+// margin, and lowers it again, without the trigger; the whole playback then comes that much
+// later, so every other variable's times still count from its own start. Unset or empty:
+// nothing. Throws InputError for a name that is not a preset.
+std::optional<std::string> simChoiceFromEnvironment();
+std::string prependChooserPointing(Playback& playback, const std::string& preset);
+
 }  // namespace fa::xrsim
