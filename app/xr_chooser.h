@@ -6,7 +6,8 @@
 // own proportions beside the user in the mirror. Pointing a controller at another entry for
 // kChooserDwellSeconds chooses it; the trigger is never the chooser's, since session-flow.md
 // gives every press from the T-pose prompt on to the calibration, so the T-pose press itself
-// takes the avatar shown. A file is chosen with --avatar, before the session.
+// closes the chooser with the avatar chosen (one still being built then is taken when its
+// build ends, seconds into step 2). A file is chosen with --avatar, before the session.
 //
 // A preset's mesh takes seconds to make, so it is built on a thread of its own while the
 // headset keeps its frame rate (the entry says "building"); headless only the skeleton is
@@ -43,6 +44,12 @@ public:
     void waitForBuild();
     // The avatar of the last finished build, once (moved out).
     Avatar takeAvatar();
+    // The session could not use the avatar taken (a renderer refused it): `previous` is in use
+    // again, and the panel says why.
+    void refused(std::string previous, std::string why) {
+        name_ = std::move(previous);
+        error_ = std::move(why);
+    }
 
     // Step 1 began: no more choices (a build in flight still ends).
     void close() { open_ = false; }
@@ -57,8 +64,10 @@ public:
     static const std::vector<std::string>& entries();  // the ten presets, chooserEntry's order
 
     // The chooser drawn into the current ImGui frame over the whole panel: the header, the
-    // entries, and the T-pose instruction under them (xr_chooser_panel.cpp, in the executable).
-    void draw(const std::string& stepTitle, const std::string& stepInstruction) const;
+    // entries, and step 1's title, instruction and status under them, and the pause in red
+    // where there is one (xr_chooser_panel.cpp, in the executable).
+    void draw(const std::string& stepTitle, const std::string& stepInstruction, const std::string& status,
+              const std::string& paused) const;
 
 private:
     std::string name_;

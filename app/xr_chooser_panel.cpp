@@ -7,7 +7,8 @@
 
 namespace fa {
 
-void HeadsetAvatarChooser::draw(const std::string& stepTitle, const std::string& stepInstruction) const {
+void HeadsetAvatarChooser::draw(const std::string& stepTitle, const std::string& stepInstruction,
+                                const std::string& status, const std::string& paused) const {
     const ImGuiWindowFlags fixed = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar |
                                    ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings;
@@ -21,7 +22,7 @@ void HeadsetAvatarChooser::draw(const std::string& stepTitle, const std::string&
     ImGui::SetCursorPos(ImVec2(12, 48));
     ImGui::PushTextWrapPos(float(kPanelPixelsWide) - 12);
     ImGui::TextWrapped("Point a controller at an avatar and hold it there for a second. It stands beside you in the "
-                       "mirror. The trigger starts step 1 with the avatar shown.");
+                       "mirror. The trigger starts step 1 with the avatar chosen.");
     ImGui::PopTextWrapPos();
     ImGui::SetCursorPos(ImVec2(12, 140));
     if (!building_.empty())
@@ -57,6 +58,8 @@ void HeadsetAvatarChooser::draw(const std::string& stepTitle, const std::string&
     ImGui::SetCursorPos(ImVec2(12, float(below) + 34));
     ImGui::PushTextWrapPos(float(kPanelPixelsWide) - 12);
     ImGui::TextWrapped("%s", stepInstruction.c_str());
+    if (!status.empty()) ImGui::TextWrapped("%s", status.c_str());
+    if (!paused.empty()) ImGui::TextColored(ImVec4(1.0f, 0.35f, 0.3f, 1), "%s", paused.c_str());
     ImGui::PopTextWrapPos();
     ImGui::SetWindowFontScale(1.0f);
     ImGui::End();

@@ -47,9 +47,10 @@ void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused,
     if (choosing) chooser_->point(pointing.mouse, dt);
     panel_.beginUi(pointing.mouse ? std::optional<glm::vec2>(glm::vec2(*pointing.mouse)) : std::nullopt,
                    pointing.mouseDown, dt);
+    const std::string pausedLine = paused.empty() ? "" : "Paused: " + paused + " not tracked. Bring it back into view.";
     if (choosing) {
         chooser_->draw(titleFor(CalibrationStep::TPose, GuideSurface::Headset),
-                       instructionFor(CalibrationStep::TPose, GuideSurface::Headset));
+                       instructionFor(CalibrationStep::TPose, GuideSurface::Headset), flow->status(), pausedLine);
     } else if (calibrated && questionnaireTurn) {
         drawQuestionnaire();
     } else {
@@ -60,7 +61,7 @@ void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused,
         g.title = titleFor(step, GuideSurface::Headset);
         g.instruction = instructionFor(step, GuideSurface::Headset);
         if (flow) g.progress = calibrationProgress(*flow, step);
-        g.paused = paused.empty() ? "" : "Paused: " + paused + " not tracked. Bring it back into view.";
+        g.paused = pausedLine;
         if (!calibrated) g.status = flow->status();
         drawGuidePanel(g, float(kPanelPixelsWide), float(kPanelPixelsHigh));
     }

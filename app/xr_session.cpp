@@ -178,15 +178,28 @@ int runXrSession(const XrSessionOptions& options) {
         // A chosen avatar built: it replaces the one in use everywhere, before this frame is drawn.
         auto adoptChosen = [&] {
             Avatar chosen = chooser->takeAvatar();
-            avatarName = chooser->name();
             if (rendered) {
-                *avatar = std::move(chosen);  // the object the stage and the renderers were given
-                plugin.setAvatar(*avatar);
-                if (spectator) spectator->setAvatar(*avatar);
+                // Into the object the stage and the renderers were given; one a renderer refuses
+                // (its checks: joints, textures) is undone, and the avatar before stays.
+                Avatar previous = std::move(*avatar);
+                *avatar = std::move(chosen);
+                try {
+                    plugin.setAvatar(*avatar);
+                    if (spectator) spectator->setAvatar(*avatar);
+                } catch (const std::invalid_argument& e) {
+                    *avatar = std::move(previous);
+                    plugin.setAvatar(*avatar);
+                    if (spectator) spectator->setAvatar(*avatar);
+                    const std::string why = chooser->name() + " cannot be drawn (" + e.what() + ")";
+                    chooser->refused(avatarName, why);
+                    print("avatar chooser: " + why + "; " + avatarName + " stays");
+                    return;
+                }
                 skeleton = avatar->skeleton;
             } else {
                 skeleton = std::move(chosen.skeleton);
             }
+            avatarName = chooser->name();
             if (stage) stage->avatarChanged(avatarName);
             if (panel)
                 panel->refile(QuestionnaireResponse{options.participant, 1, fittedConditionOf(avatarName), avatarName, {}});

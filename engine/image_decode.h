@@ -25,10 +25,11 @@ bool isPng(const std::uint8_t* bytes, size_t size);
 bool isJpeg(const std::uint8_t* bytes, size_t size);
 
 // Decodes a PNG or a JPEG (isPng/isJpeg say which), in 8-bit sRGB RGBA whatever its own
-// format (palette, grey, 16-bit, CMYK...). Never throws for bad bytes: error() says what is
-// wrong. A JPEG whose data ends early or is corrupt in places decodes as libjpeg fills it, as
-// image viewers show it; one with more than 500 progressive scans is refused (a decoder's
-// time, not a picture).
+// format (palette, grey, 16-bit; JPEG's grey, YCbCr, CMYK and YCCK, Adobe's inverted inks
+// too). Never throws for bad bytes: `error` says what is wrong. A JPEG corrupt in places
+// decodes as libjpeg fills it, as image viewers show it; one whose data ends early is refused
+// (the rest would be invented), and so is one with more than 500 progressive scans (a
+// decoder's time, not a picture).
 DecodedImage decodeImage(const std::uint8_t* bytes, size_t size);
 
 }  // namespace fa

@@ -52,6 +52,7 @@ fa_test(calibration_flow_test)
 fa_test(cli_test ${fa_vulkan_test_properties})
 fa_test(avatar_gltf_test)
 fa_test(image_decode_test)
+target_link_libraries(image_decode_test PRIVATE fa::images)  # libjpeg writes the CMYK case
 target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(two_bone_ik_test)
 fa_test(skinning_test)

@@ -12,6 +12,11 @@
 #define STB_IMAGE_WRITE_STATIC
 #include <stb/stb_image_write.h>
 
+#include <cstdio>
+#include <cstdlib>
+// jpeglib.h needs FILE and size_t declared before it.
+#include <jpeglib.h>
+
 namespace fa {
 namespace {
 
@@ -75,17 +80,78 @@ TEST(ImageDecode, JpegDecodesToItsColours) {
         }
 }
 
-TEST(ImageDecode, TruncatedJpegDecodesWithoutFaultOrIsRefused) {
+TEST(ImageDecode, TruncatedJpegIsRefusedNotInvented) {
     std::vector<std::uint8_t> pixels(64 * 64 * 3, 128);
     Bytes b = jpeg(64, 64, 3, pixels);
+    ASSERT_EQ(decode(b).error, "");
     b.resize(b.size() / 2);
     const DecodedImage d = decode(b);
-    // libjpeg fills what is missing (a viewer shows it so); either way no crash and no half answer.
-    if (d.error.empty()) {
-        EXPECT_EQ(d.rgba.size(), size_t(64 * 64 * 4));
-    } else {
-        EXPECT_TRUE(d.rgba.empty());
+    EXPECT_EQ(d.error, "JPEG: Premature end of JPEG file");
+    EXPECT_TRUE(d.rgba.empty());
+}
+
+TEST(ImageDecode, JpegLibraryErrorsComeBackAsTheReason) {
+    // The start-of-image marker, then no marker at all: libjpeg's error_exit, jumped back from.
+    const Bytes b = {0xff, 0xd8, 0xff, 0x00, 0x12, 0x34, 0x56, 0x78, 0x9a, 0xbc, 0xde, 0xf0};
+    const DecodedImage d = decode(b);
+    EXPECT_EQ(d.error.rfind("JPEG: ", 0), 0u) << d.error;
+    EXPECT_GT(d.error.size(), 6u);
+    EXPECT_TRUE(d.rgba.empty());
+}
+
+// CMYK, as print workflows save it: libjpeg writes it with Adobe's marker, whose inks are
+// stored inverted (255: no ink). Full magenta and yellow, no cyan, no black: red.
+TEST(ImageDecode, CmykJpegBecomesRgb) {
+    jpeg_compress_struct info{};
+    jpeg_error_mgr errors{};
+    info.err = jpeg_std_error(&errors);
+    jpeg_create_compress(&info);
+    unsigned char* out = nullptr;
+    unsigned long size = 0;
+    jpeg_mem_dest(&info, &out, &size);
+    info.image_width = 16, info.image_height = 8, info.input_components = 4, info.in_color_space = JCS_CMYK;
+    jpeg_set_defaults(&info);
+    jpeg_set_quality(&info, 100, TRUE);
+    jpeg_start_compress(&info, TRUE);
+    std::vector<std::uint8_t> row;
+    for (int x = 0; x < 16; ++x) row.insert(row.end(), {255, 0, 0, 255});  // inverted: C 0, M 255, Y 255, K 0
+    while (info.next_scanline < info.image_height) {
+        JSAMPROW r = row.data();
+        jpeg_write_scanlines(&info, &r, 1);
     }
+    jpeg_finish_compress(&info);
+    jpeg_destroy_compress(&info);
+    const Bytes b(out, out + size);
+    free(out);
+    const DecodedImage d = decode(b);
+    ASSERT_EQ(d.error, "");
+    ASSERT_EQ(d.width, 16);
+    const std::uint8_t* p = &d.rgba[(4 * 16 + 8) * 4];
+    EXPECT_NEAR(p[0], 255, 6);
+    EXPECT_NEAR(p[1], 0, 6);
+    EXPECT_NEAR(p[2], 0, 6);
+    EXPECT_EQ(p[3], 255);
+}
+
+// A PNG's checksums are those of zlib's CRC-32 (ISO 3309): computed here for the made-up header.
+std::uint32_t crc32(const std::uint8_t* p, size_t n) {
+    std::uint32_t c = 0xffffffffu;
+    for (size_t i = 0; i < n; ++i) {
+        c ^= p[i];
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return c ^ 0xffffffffu;
+}
+
+TEST(ImageDecode, PngWiderThanTheLimitIsRefusedBeforeDecoding) {
+    Bytes b = png(1, 1, 4, {1, 2, 3, 4});
+    // IHDR's width (bytes 16-19), then its CRC over type and data (bytes 12-28) made good again.
+    const std::uint32_t width = 9000;
+    for (int i = 0; i < 4; ++i) b[16 + i] = std::uint8_t(width >> (24 - 8 * i));
+    const std::uint32_t crc = crc32(&b[12], 17);
+    for (int i = 0; i < 4; ++i) b[29 + i] = std::uint8_t(crc >> (24 - 8 * i));
+    const DecodedImage d = decode(b);
+    EXPECT_EQ(d.error, "PNG: 9000 x 1 texels, more than 8192 a side");
 }
 
 TEST(ImageDecode, PictureWiderThanTheLimitIsRefusedBeforeDecoding) {

@@ -87,6 +87,9 @@ TEST_F(RenderBadInput, AThousandBonesAreDrawnEachByItsOwnJoint) {
 // renderer's own arena does not grow; the last avatar is the one drawn.
 TEST_F(RenderBadInput, SwitchingAvatarsFreesTheLastOnesMemory) {
     Avatar a = thousandBones();
+    // A white 1024 x 1024 texture (4 MiB) too: fifty kept would be 200 MiB.
+    a.textures = {AvatarTexture{1024, 1024, std::vector<std::uint8_t>(size_t(1024) * 1024 * 4, 255)}};
+    a.materials[0].baseColorTexture = 0;
     renderer_->setAvatar(a);
     const size_t ownBlocks = renderer_->arena().blockCount();
     const size_t avatarBlocks = renderer_->avatarMemoryBlocks();

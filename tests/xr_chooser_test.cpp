@@ -170,13 +170,14 @@ TEST_F(XrChooser, SimulatorRefusesANameThatIsNoPreset) {
 
 // Drawn: the chooser's avatar replaces the first in the renderer while frames are in flight,
 // and the validation layer says nothing. Only the chooser, the T-pose and the arm circles'
-// start: the recording ends 12 s in (the session then fails, having not calibrated). In real
+// start: the recording ends 20 s in (the session then fails, having not calibrated). In real
 // time, as a person's session runs, so that the avatar's build on its own thread (1.5 s here,
-// 6 s under AddressSanitizer) ends within the playback however fast the frames are drawn.
+// 6 s under AddressSanitizer on an idle machine) ends within the playback however fast the
+// frames are drawn.
 TEST_F(XrChooser, DrawnTheChosenAvatarIsSwappedInWithValidationOn) {
     ASSERT_EQ(runFittedAvatars("simulate calibration --seed 4 --out " + path("rec.csv"), dir, "simulate").status, 0);
     Recording rec = readRecording(path("rec.csv"));
-    rec.frames.resize(12 * 90);
+    rec.frames.resize(20 * 90);
     rec.events.clear();
     writeRecording(path("short.csv"), rec);
     useSimulatorRuntime(dir / "validation.txt", path("short.csv"), "realtime");

@@ -113,7 +113,13 @@ GpuImage AvatarTextures::upload(GpuArena& arena, uint32_t width, uint32_t height
     // (the avatar's arena lives as long as the avatar, and a 4096-pixel texture is 64 MiB).
     GpuArena staging(context_);
     const VkDeviceSize bytes = VkDeviceSize(width) * height * 4;
-    GpuBuffer buffer = createBuffer(context_, staging, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    GpuBuffer buffer;
+    try {
+        buffer = createBuffer(context_, staging, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::HostVisible);
+    } catch (...) {
+        destroyImage(context_, image);
+        throw;
+    }
     std::memcpy(buffer.memory.mapped, rgba, bytes);
     try {
         context_.submitAndWait([&](VkCommandBuffer cmd) {

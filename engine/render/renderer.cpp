@@ -215,15 +215,17 @@ void Renderer::setAvatar(const Avatar& avatar) {
         return b;
     };
     GpuBuffer vertexBuffer, indexBuffer, paletteBuffer;
+    bool texturesReplaced = false;
     try {
         vertexBuffer = upload(vertices.data(), vertices.size() * sizeof(AvatarVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
         indexBuffer = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         paletteBuffer = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+        texturesReplaced = true;  // from here the old avatar's textures are gone
         textures_->replace(avatar.textures, avatar.name, *arena);
     } catch (...) {
-        // Nothing may stay bound to the memory that goes with `arena`: the textures made so far
-        // go too (the old avatar's went in replace; it is drawn untextured, white).
-        textures_->replace({}, avatar.name, *arena);
+        // Nothing may stay bound to the memory that goes with `arena`. Where replace began, the
+        // textures it made go too, and the old mesh is drawn untextured (white).
+        if (texturesReplaced) textures_->replace({}, avatar.name, *arena);
         for (GpuBuffer& b : made) destroyBuffer(context_, b);
         throw;
     }
