@@ -34,14 +34,19 @@ PerBodyPart<Pose> devicesAt(const RoleSamples& samples, double time) {
 }  // namespace
 
 // The fitted avatar standing in its T-pose at the walk-in spot, waiting for the user (§3.4).
-std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
-    const FittedSkeleton fitted = fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted);
+WaitingJoints waitingJointsAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
+    WaitingJoints w{fitSkeleton(avatar.skeleton, profile, ScalingMethod::Fitted), {}};
     const glm::dmat4 place = glm::translate(glm::dmat4(1.0), Vec3(spot.x, 0.0, spot.z)) *
                              glm::mat4_cast(glm::angleAxis(glm::radians(spot.yawDeg), Vec3(0, 1, 0)));
-    std::vector<glm::dmat4> world = modelTransforms(fitted.skeleton);
-    for (glm::dmat4& j : world) j = place * j;
+    w.world = modelTransforms(w.fitted.skeleton);
+    for (glm::dmat4& j : w.world) j = place * j;
+    return w;
+}
+
+std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
+    const WaitingJoints w = waitingJointsAtSpot(avatar, profile, spot);
     std::vector<glm::mat4> palette;
-    for (const glm::dmat4& j : skinningPalette(world, fitted, avatar.inverseBind)) palette.emplace_back(j);
+    for (const glm::dmat4& j : skinningPalette(w.world, w.fitted, avatar.inverseBind)) palette.emplace_back(j);
     return palette;
 }
 

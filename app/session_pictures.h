@@ -22,6 +22,7 @@
 #include "profile.h"
 #include "recording.h"
 #include "scene.h"
+#include "skeleton_fit.h"
 #include "sphere_fit.h"
 
 namespace fa {
@@ -72,6 +73,13 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
 // waiting for the user to walk in (§3.4), in stage space: step 3's picture, the window's and
 // the headset's.
 std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot);
+// The same avatar's joints in stage space (each joint's transform, the fitted skeleton's order)
+// and that skeleton: where its body parts are, for the walk-in's top view.
+struct WaitingJoints {
+    FittedSkeleton fitted;
+    std::vector<glm::dmat4> world;
+};
+WaitingJoints waitingJointsAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot);
 
 // `session --profile` (no calibration): the pictures a loaded profile allows.
 //   step3_fitted_avatar.png     the fitted avatar waiting at `spot`, the user at `exercise`'s start

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "desktop_panel.h"
@@ -23,6 +25,43 @@ const ImGuiWindowFlags kFixed = ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoM
                                 ImGuiWindowFlags_NoScrollWithMouse | ImGuiWindowFlags_NoSavedSettings;
 
 render::PanelQuad quadOf(const PanelPlacement& p) { return {p.centre, p.right, p.up, p.width, p.height}; }
+
+ImU32 roleImColour(BodyPart part, int alpha = 255) {
+    const glm::vec3 linear = render::roleColour(part);
+    auto srgb = [](float c) { return int(255.0f * std::pow(std::clamp(c, 0.0f, 1.0f), 1.0f / 2.2f) + 0.5f); };
+    return IM_COL32(srgb(linear.r), srgb(linear.g), srgb(linear.b), alpha);
+}
+
+// The walk-in's top view (Fig. 9) over the guide: the room from above around the spot, the way
+// the avatar faces up; its bones in grey, a ring where each device belongs, and each device of
+// the user as a dot of its role's colour, so that stepping in means putting dots in rings.
+void drawWalkinTopView(const WalkinTopViewScene& v) {
+    ImDrawList* draw = ImGui::GetForegroundDrawList();
+    const PanelRect r = walkinTopView();
+    const ImVec2 a(float(r.x), float(r.y)), b(float(r.x + r.width), float(r.y + r.height));
+    draw->AddRectFilled(a, b, IM_COL32(22, 26, 34, 255), 6);
+    draw->PushClipRect(a, b, true);
+    auto at = [&](const Vec3& p) {
+        const glm::dvec2 px = walkinTopViewPixel(v.centre, v.forward, p);
+        return ImVec2(float(px.x), float(px.y));
+    };
+    // A half-metre grid on the floor, square to the avatar.
+    const Vec3 f = glm::normalize(Vec3(v.forward.x, 0, v.forward.z)), right(-f.z, 0, f.x);
+    for (int k = -2; k <= 2; ++k) {
+        const double d = 0.5 * k;
+        draw->AddLine(at(v.centre + d * right - 1.2 * f), at(v.centre + d * right + 1.2 * f), IM_COL32(60, 66, 80, 255));
+        draw->AddLine(at(v.centre + d * f - 1.2 * right), at(v.centre + d * f + 1.2 * right), IM_COL32(60, 66, 80, 255));
+    }
+    draw->AddTriangleFilled(at(v.centre + 0.95 * f), at(v.centre + 0.85 * f - 0.06 * right),
+                            at(v.centre + 0.85 * f + 0.06 * right), IM_COL32(150, 150, 170, 255));  // the mirror's way
+    for (const auto& [from, to] : v.bones) draw->AddLine(at(from), at(to), IM_COL32(170, 170, 180, 255), 3);
+    for (int part = 0; part < kBodyPartCount; ++part)
+        draw->AddCircle(at(v.avatarParts[part]), 11, roleImColour(BodyPart(part)), 20, 3);
+    for (int part = 0; part < kBodyPartCount; ++part)
+        if (v.devices[part]) draw->AddCircleFilled(at(*v.devices[part]), 7, roleImColour(BodyPart(part)), 16);
+    draw->PopClipRect();
+    draw->AddText(ImVec2(a.x + 8, a.y + 6), IM_COL32(220, 220, 230, 255), "top view: put each dot in its ring");
+}
 
 }  // namespace
 
@@ -64,6 +103,7 @@ void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused,
         g.paused = pausedLine;
         if (!calibrated) g.status = flow->status();
         drawGuidePanel(g, float(kPanelPixelsWide), float(kPanelPixelsHigh));
+        if (topView_ && step == CalibrationStep::WalkIn) drawWalkinTopView(*topView_);
     }
     panel_.endUi();
     if (scores_ && !finished_) {

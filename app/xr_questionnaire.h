@@ -16,6 +16,7 @@
 #include "calibration_flow.h"
 #include "questionnaire.h"
 #include "scene.h"
+#include "panel_layout.h"
 #include "panel_ui.h"
 #include "xr_input.h"
 #include "xr_chooser.h"
@@ -43,6 +44,9 @@ public:
     // The avatar chooser (xr_chooser.h) shown while step 1 waits, pointed at without the
     // trigger; null for none. It must outlive the panel's frames.
     void setChooser(HeadsetAvatarChooser* chooser) { chooser_ = chooser; }
+    // Step 4's top view (the paper's Fig. 9) under its instruction, each frame it is given;
+    // none: not shown (outside step 4, or headless, where no avatar waits).
+    void setWalkinTopView(std::optional<WalkinTopViewScene> view) { topView_ = std::move(view); }
     // The CSV row's participant, order, condition and avatar, where the chooser changed them.
     void refile(QuestionnaireResponse filed) { filed_ = std::move(filed); }
     // "done" was clicked: the answers are scored (and saved, or refused); from this frame on.
@@ -61,6 +65,7 @@ private:
     CalibrationLog print_;
     PanelPointer pointer_;
     HeadsetAvatarChooser* chooser_ = nullptr;
+    std::optional<WalkinTopViewScene> topView_;
     Answers answers_{};
     std::optional<EmbodimentScores> scores_;
     std::string savedTo_;

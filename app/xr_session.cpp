@@ -338,6 +338,7 @@ int runXrSession(const XrSessionOptions& options) {
                                            frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs &&
                                            exercises && exercises->done();
             auto panelFrame = [&](const Pose& facing, render::RenderScene& scene) {
+                if (stage) panel->setWalkinTopView(stage->walkinTopView(calibration));
                 const std::string paused = dropouts.paused()                  ? dropouts.pausedFor()
                                            : exercises && exercises->paused() ? exercises->pausedFor()
                                                                               : std::string();

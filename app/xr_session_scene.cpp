@@ -82,7 +82,22 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow* flow) 
         m.palette = posed_->palette;
         m.facing = posed_->facing;
     } else if (flow && flow->step() == CalibrationStep::WalkIn) {
-        if (waiting_.empty()) waiting_ = waitingAtSpot(avatar_, flow->profile(), spot_);
+        if (waiting_.empty()) {
+            waiting_ = waitingAtSpot(avatar_, flow->profile(), spot_);
+            // Its joints from above, for the walk-in's top view: the devices' places on it.
+            const WaitingJoints w = waitingJointsAtSpot(avatar_, flow->profile(), spot_);
+            const Skeleton& s = w.fitted.skeleton;
+            WalkinTopViewScene top;
+            top.centre = Vec3(spot_.x, 0.0, spot_.z);
+            top.forward = glm::angleAxis(glm::radians(spot_.yawDeg), Vec3(0, 1, 0)) * Vec3(0, 0, -1);
+            for (size_t j = 0; j < s.joints.size(); ++j)
+                if (s.joints[j].parent >= 0) top.bones.push_back({Vec3(w.world[s.joints[j].parent][3]), Vec3(w.world[j][3])});
+            const HumanBone partBone[kBodyPartCount] = {HumanBone::Head,  HumanBone::LeftHand, HumanBone::RightHand,
+                                                        HumanBone::Hips,  HumanBone::LeftFoot, HumanBone::RightFoot};
+            for (int part = 0; part < kBodyPartCount; ++part)
+                top.avatarParts[part] = Vec3(w.world[s.bone[index(partBone[part])]][3]);
+            waitingTop_ = std::move(top);
+        }
         m.palette = waiting_;
     } else if (preview_) {
         // At rest every joint's skinning matrix is the placement alone (joint x inverse bind = I).
@@ -92,6 +107,14 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow* flow) 
         m.palette.assign(avatar_.inverseBind.size(), place);
     }
     return m;
+}
+
+std::optional<WalkinTopViewScene> LiveStage::walkinTopView(const CalibrationFlow* flow) const {
+    if (!flow || flow->step() != CalibrationStep::WalkIn || !waitingTop_) return std::nullopt;
+    WalkinTopViewScene top = *waitingTop_;
+    for (int part = 0; part < kBodyPartCount; ++part)
+        if (latest_[part] && now_ - seenAt_[part] <= kDropoutSeconds) top.devices[part] = latest_[part]->position;
+    return top;
 }
 
 render::Shot LiveStage::shotOf(const Moment& m, render::View view, double aspect) {

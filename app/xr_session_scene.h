@@ -21,6 +21,7 @@
 
 #include "avatar.h"
 #include "calibration_flow.h"
+#include "panel_layout.h"
 #include "pose_solver.h"
 #include "recording.h"
 #include "scene.h"
@@ -70,9 +71,14 @@ public:
     void avatarChanged(std::string name) {
         avatarName_ = std::move(name);
         waiting_.clear();
+        waitingTop_.reset();
     }
     // flow: nullptr where the session skipped calibration (--profile).
     std::optional<Moment> moment(const CalibrationFlow* flow);
+    // Step 4's top view (panel_layout.h's WalkinTopViewScene): the waiting avatar from above
+    // and the user's devices seen now. Nothing outside step 4, or before moment() made the
+    // waiting avatar.
+    std::optional<WalkinTopViewScene> walkinTopView(const CalibrationFlow* flow) const;
     // The moment from one of stage_scene.h's cameras, with only the shown devices.
     static render::Shot shotOf(const Moment& moment, render::View view, double aspect);
 
@@ -86,6 +92,7 @@ private:
     std::optional<Pose> firstFacing_;
     WalkinSpot spot_;
     std::vector<glm::mat4> waiting_;  // the waiting avatar's palette, made once
+    std::optional<WalkinTopViewScene> waitingTop_;  // its top view's avatar part, made with it
     bool preview_ = false;
     // Calibrated: the solver, the palette's constant part, the device of each role.
     struct Posed;

@@ -84,6 +84,21 @@ PanelRect chooserEntry(int entry) {
     return {kMargin + column * (width + kGap), kChooserHeaderPixels + row * kRowPitch, width, kHeight};
 }
 
+PanelRect walkinTopView() {
+    constexpr double kSide = 340;
+    return {(kPanelPixelsWide - kSide) / 2, kPanelPixelsHigh - kSide - 16, kSide, kSide};
+}
+
+glm::dvec2 walkinTopViewPixel(const Vec3& centre, const Vec3& forward, const Vec3& p) {
+    Vec3 f(forward.x, 0, forward.z);
+    f = glm::length(f) < 1e-9 ? Vec3(0, 0, -1) : glm::normalize(f);
+    const Vec3 right(-f.z, 0, f.x);  // the horizontal right of a user facing f (y up)
+    const Vec3 d = p - centre;
+    const PanelRect area = walkinTopView();
+    const double perMetre = area.width / kWalkinTopViewMetres;
+    return area.centre() + glm::dvec2(glm::dot(d, right), -glm::dot(d, f)) * perMetre;
+}
+
 Pose gripAimingAt(const Vec3& grip, const Vec3& target, const Pose& aimInGrip) {
     // The aim's -Z in the grip's frame; the rotation must carry it onto the direction from the
     // aim's origin to the target. The origin moves with the rotation (the offset is a few cm),

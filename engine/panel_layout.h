@@ -7,7 +7,10 @@
 //
 // Panel pixels: x right and y down from the panel's top-left corner, as ImGui's window
 // coordinates are (one ImGui pixel is one texel of the panel's picture).
+#include <array>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -74,6 +77,27 @@ constexpr double kChooserDwellSeconds = 1.0;
 constexpr double kChooserHeaderPixels = 190;
 // Entry 0..9 (0-4 down the left column, 5-9 down the right). Throws std::out_of_range outside.
 PanelRect chooserEntry(int entry);
+
+// The walk-in's top-view screen on the panel (the paper's Fig. 9, in the headset): a square
+// under step 4's instruction showing the room from above, the avatar waiting at the walk-in
+// spot and the user's devices, so that the user sees whether they stand in front of it or
+// behind. kWalkinTopViewMetres across, centred on the spot, the way the avatar faces (toward
+// the mirror) up the panel and its right to the panel's right.
+constexpr double kWalkinTopViewMetres = 2.0;
+PanelRect walkinTopView();
+// What the top view shows, in stage space: the spot and the way the avatar faces, its bones
+// (parent joint to joint), where each of its body parts is (BodyPart's order: head, hands,
+// root, feet: where the user's devices belong), and each device of the user now (none: not
+// seen, or lost).
+struct WalkinTopViewScene {
+    Vec3 centre{0.0}, forward{0, 0, -1};
+    std::vector<std::pair<Vec3, Vec3>> bones;
+    std::array<Vec3, 6> avatarParts{};
+    std::array<std::optional<Vec3>, 6> devices;
+};
+// The panel pixel of stage point `p` in walkinTopView() for a view centred on `centre` with
+// `forward` (horizontal, any length but zero) up. Height is dropped.
+glm::dvec2 walkinTopViewPixel(const Vec3& centre, const Vec3& forward, const Vec3& p);
 
 // The grip pose with its position at `grip` whose aim pose (the grip composed with
 // `aimInGrip`, the runtime's aim offset) points its -Z straight at `target`. For a simulated

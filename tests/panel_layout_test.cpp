@@ -133,5 +133,27 @@ TEST(PanelLayout, AGripAimedAtAButtonPointsItsAimThere) {
         }
 }
 
+// The walk-in's top view: the way the avatar faces is up the panel, its right to the right, the
+// spot in the middle, kWalkinTopViewMetres across the square; height dropped.
+TEST(PanelLayout, TheWalkinTopViewPutsTheAvatarsForwardUpAndItsRightRight) {
+    const PanelRect area = walkinTopView();
+    EXPECT_EQ(area.width, area.height);
+    EXPECT_LE(area.y + area.height, kPanelPixelsHigh);
+    EXPECT_GE(area.x, 0);
+    const double perMetre = area.width / kWalkinTopViewMetres;
+    // An avatar at (1, 0, 2) facing +X (yaw -90 degrees): its forward is +X, its right +Z.
+    const Vec3 centre(1, 0, 2), forward(3, 0, 0);
+    const glm::dvec2 mid = walkinTopViewPixel(centre, forward, centre + Vec3(0, 1.7, 0));
+    EXPECT_LT(glm::length(mid - area.centre()), 1e-9);
+    const glm::dvec2 ahead = walkinTopViewPixel(centre, forward, centre + Vec3(0.5, 0, 0));
+    EXPECT_LT(glm::length(ahead - (area.centre() + glm::dvec2(0, -0.5 * perMetre))), 1e-9);
+    const glm::dvec2 toItsRight = walkinTopViewPixel(centre, forward, centre + Vec3(0, 0, 0.25));
+    EXPECT_LT(glm::length(toItsRight - (area.centre() + glm::dvec2(0.25 * perMetre, 0))), 1e-9);
+    // Facing -Z (yaw 0), a user 0.8 m to its left (-X) shows left of the middle.
+    const glm::dvec2 user = walkinTopViewPixel(Vec3(0.0), Vec3(0, 0, -1), Vec3(-0.8, 1.6, 0));
+    EXPECT_NEAR(user.x, area.centre().x - 0.8 * perMetre, 1e-9);
+    EXPECT_NEAR(user.y, area.centre().y, 1e-9);
+}
+
 }  // namespace
 }  // namespace fa
