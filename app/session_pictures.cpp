@@ -43,11 +43,14 @@ WaitingJoints waitingJointsAtSpot(const Avatar& avatar, const Profile& profile, 
     return w;
 }
 
-std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
-    const WaitingJoints w = waitingJointsAtSpot(avatar, profile, spot);
+std::vector<glm::mat4> waitingPalette(const WaitingJoints& w, const Avatar& avatar) {
     std::vector<glm::mat4> palette;
     for (const glm::dmat4& j : skinningPalette(w.world, w.fitted, avatar.inverseBind)) palette.emplace_back(j);
     return palette;
+}
+
+std::vector<glm::mat4> waitingAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot) {
+    return waitingPalette(waitingJointsAtSpot(avatar, profile, spot), avatar);
 }
 
 namespace {

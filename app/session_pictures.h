@@ -80,6 +80,8 @@ struct WaitingJoints {
     std::vector<glm::dmat4> world;
 };
 WaitingJoints waitingJointsAtSpot(const Avatar& avatar, const Profile& profile, const WalkinSpot& spot);
+// waitingAtSpot's palette from joints waitingJointsAtSpot made.
+std::vector<glm::mat4> waitingPalette(const WaitingJoints& joints, const Avatar& avatar);
 
 // `session --profile` (no calibration): the pictures a loaded profile allows.
 //   step3_fitted_avatar.png     the fitted avatar waiting at `spot`, the user at `exercise`'s start

@@ -83,9 +83,9 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow* flow) 
         m.facing = posed_->facing;
     } else if (flow && flow->step() == CalibrationStep::WalkIn) {
         if (waiting_.empty()) {
-            waiting_ = waitingAtSpot(avatar_, flow->profile(), spot_);
-            // Its joints from above, for the walk-in's top view: the devices' places on it.
+            // Fitted once: its palette, and its joints from above for the walk-in's top view.
             const WaitingJoints w = waitingJointsAtSpot(avatar_, flow->profile(), spot_);
+            waiting_ = waitingPalette(w, avatar_);
             const Skeleton& s = w.fitted.skeleton;
             WalkinTopViewScene top;
             top.centre = Vec3(spot_.x, 0.0, spot_.z);

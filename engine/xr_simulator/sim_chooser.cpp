@@ -46,11 +46,7 @@ std::string prependChooserPointing(Playback& p, const std::string& preset) {
         if (s) s->trigger = false;
     const Pose hmd = still[head]->pose;
     const PanelPlacement panel = panelBesideMirror(hmd);
-    Vec3 forward = forwardOf(hmd);
-    forward.y = 0;
-    forward = glm::length(forward) < 1e-6 ? Vec3(0, 0, -1) : glm::normalize(forward);
-    const Vec3 hmdRight(-forward.z, 0, forward.x);
-    const Vec3 hand = hmd.position + 0.15 * hmdRight + 0.3 * forward - Vec3(0, 0.4, 0);
+    const Vec3 hand = pointingHandBefore(hmd);
     const Pose rest = still[right]->pose;
     const Pose aimed = gripAimingAt(hand, panelPoint(panel, chooserEntry(entry).centre()), kSimAimInGrip);
 

@@ -28,6 +28,14 @@ bool pressedAt(const Playback& p, size_t f, int role) {
 
 }  // namespace
 
+Vec3 pointingHandBefore(const Pose& hmd) {
+    Vec3 forward = forwardOf(hmd);
+    forward.y = 0;
+    forward = glm::length(forward) < 1e-6 ? Vec3(0, 0, -1) : glm::normalize(forward);
+    const Vec3 hmdRight(-forward.z, 0, forward.x);
+    return hmd.position + 0.15 * hmdRight + 0.3 * forward - Vec3(0, 0.4, 0);
+}
+
 std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser) {
     const char* v = std::getenv("FITTED_AVATARS_SIM_ANSWERS");
     if (!v || !*v) return builtInUser ? std::optional<SimAnswers>(kDefaultSimAnswers) : std::nullopt;
@@ -98,11 +106,7 @@ std::optional<PointingAppended> appendPointingFrom(Playback& p, const SimAnswers
     const PanelPlacement panel = panelBesideMirror(facing);
     // In front of the chest, a little right: where a hand rests to point.
     const Pose hmd = last[head]->pose;
-    Vec3 forward = forwardOf(hmd);
-    forward.y = 0;
-    forward = glm::length(forward) < 1e-6 ? Vec3(0, 0, -1) : glm::normalize(forward);
-    const Vec3 hmdRight(-forward.z, 0, forward.x);
-    const Vec3 hand = hmd.position + 0.15 * hmdRight + 0.3 * forward - Vec3(0, 0.4, 0);
+    const Vec3 hand = pointingHandBefore(hmd);
 
     std::int64_t t = p.frameOffsetNs.empty() ? 0 : p.frameOffsetNs.back();
     Pose from = last[right]->pose;

@@ -17,6 +17,10 @@ namespace fa::xrsim {
 // the origin 5 cm ahead, about where real runtimes put the pointing ray of a VIVE wand.
 inline const Pose kSimAimInGrip{Vec3(0, 0, -0.05), glm::angleAxis(-0.7, Vec3(1, 0, 0))};
 
+// Where the simulated user holds its right controller to point at the panel: in front of the
+// chest, a little right of the HMD `hmd`, level with the way it faces.
+Vec3 pointingHandBefore(const Pose& hmd);
+
 constexpr int kSimAnswerCount = 11;
 using SimAnswers = std::array<int, kSimAnswerCount>;  // 1..7, in the paper's item order
 
