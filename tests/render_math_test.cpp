@@ -1,9 +1,12 @@
 // The renderer's mathematics and choices that need no GPU: device selection against made-up
 // devices (vk-bootstrap's fake-device tests), the cameras, the mirror's reflection, the room's
 // geometry.
+#include <random>
+
 #include <gtest/gtest.h>
 
 #include "camera.h"
+#include "glass_on_screen.h"
 #include "gpu_context.h"
 #include "scene_geometry.h"
 #include "test_support.h"
@@ -70,6 +73,79 @@ TEST(Mirror, ReflectionSwapsSidesAndKeepsThePlane) {
     EXPECT_NEAR(glm::length(Vec3(r * glm::dvec4(onGlass, 1.0)) - onGlass), 0.0, 1e-12);
     EXPECT_GT(glm::dot(mirrorPlane(m), glm::dvec4(hand, 1.0)), 0.0);  // the user's side is kept
     EXPECT_LT(glm::dot(mirrorPlane(m), glm::dvec4(image, 1.0)), 0.0);
+}
+
+// Whether the pixel at fractions (u, v) of camera c's picture sees the glass: its ray from the
+// eye meets the glass's plane inside the glass's rectangle.
+bool seesGlass(const Camera& c, const Mirror& m, double u, double v) {
+    const glm::dmat4 toStage = glm::inverse(c.viewProjection());
+    const glm::dvec4 nearClip = toStage * glm::dvec4(2 * u - 1, 2 * v - 1, 0.0, 1.0);
+    const glm::dvec4 farClip = toStage * glm::dvec4(2 * u - 1, 2 * v - 1, 1.0, 1.0);
+    const Vec3 a = Vec3(nearClip) / nearClip.w, b = Vec3(farClip) / farClip.w;
+    const double da = glm::dot(a - m.centre, m.normal), db = glm::dot(b - m.centre, m.normal);
+    if (da * db > 0) return false;
+    const Vec3 hit = a + (b - a) * (da / (da - db)) - m.centre;
+    return std::abs(glm::dot(hit, m.right())) <= m.width / 2 && std::abs(hit.y) <= m.height / 2;
+}
+
+// Every point of the rectangle (a grid over it, its edges a ten-thousandth of the picture in,
+// where the renderer takes two pixels off: its corners may lie on the outline) sees the glass.
+void expectInsideTheGlass(const Camera& c, const Mirror& m, const glm::vec4& r) {
+    const double e = 1e-4;
+    for (int i = 0; i <= 20; ++i)
+        for (int j = 0; j <= 20; ++j) {
+            const double u = r.x + e + (r.z - r.x - 2 * e) * i / 20.0, v = r.y + e + (r.w - r.y - 2 * e) * j / 20.0;
+            EXPECT_TRUE(seesGlass(c, m, u, v)) << "(" << u << ", " << v << ")";
+        }
+}
+
+TEST(GlassOnScreen, TheInsideRectangleSeesOnlyGlass) {
+    Mirror m;
+    m.centre = {0, 1.05, -1.5};
+    m.normal = {0, 0, 1};
+    // Head on, the whole glass in the picture: the outline is upright and the inside all of it.
+    const Camera ahead = lookAtCamera({0, 1.05, 0.5}, m.centre, 90.0 * kRadians, 1.0);
+    const glm::vec4 outer = glassOnScreen(ahead, m), inner = glassInsideOnScreen(ahead, m);
+    ASSERT_GT(inner.z, inner.x);
+    ASSERT_GT(inner.w, inner.y);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(inner[k], outer[k], 1e-6);
+    expectInsideTheGlass(ahead, m, inner);
+    // From the eyes, looking down at it and from one side: a trapezoid, running off the picture;
+    // the inside is narrower than its bounds and still sees only glass.
+    const Camera oblique = lookAtCamera({0.6, 1.6, 0.0}, {0, 0.9, -1.5}, 70.0 * kRadians, 16.0 / 9.0);
+    const glm::vec4 bounds = glassOnScreen(oblique, m), inside = glassInsideOnScreen(oblique, m);
+    ASSERT_GT(inside.z, inside.x);
+    ASSERT_GT(inside.w, inside.y);
+    EXPECT_LT(inside.z - inside.x, bounds.z - bounds.x - 0.01);
+    expectInsideTheGlass(oblique, m, inside);
+    // Heads anywhere before the glass, turned and rolled every way: a rectangle is only given
+    // where it holds, and it is given for most.
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    int given = 0;
+    for (int k = 0; k < 300; ++k) {
+        const Vec3 eye(1.5 * unit(random), 1.05 + 0.8 * unit(random), -0.9 + 1.4 * unit(random) + 0.6);
+        const Quat turn = glm::angleAxis(50.0 * kRadians * unit(random), Vec3(0, 1, 0)) *
+                          glm::angleAxis(40.0 * kRadians * unit(random), Vec3(1, 0, 0)) *
+                          glm::angleAxis(70.0 * kRadians * unit(random), Vec3(0, 0, 1));
+        const Camera c = poseCamera({eye, turn}, 90.0 * kRadians, 16.0 / 9.0);
+        const glm::vec4 r = glassInsideOnScreen(c, m);
+        if (r.z <= r.x || r.w <= r.y) continue;
+        ++given;
+        expectInsideTheGlass(c, m, r);
+    }
+    EXPECT_GT(given, 100);
+}
+
+TEST(GlassOnScreen, NoInsideFromBehindTheGlassOrLevelWithIt) {
+    Mirror m;
+    m.centre = {0, 1.05, -1.5};
+    m.normal = {0, 0, 1};
+    const glm::vec4 behind = glassInsideOnScreen(lookAtCamera({0, 1.2, -3.0}, m.centre, 70.0 * kRadians, 1.0), m);
+    EXPECT_LE(behind.z, behind.x);  // the glass is culled from behind: nothing hides the room
+    const glm::vec4 level = glassInsideOnScreen(lookAtCamera({3, 1.2, -1.5}, m.centre, 70.0 * kRadians, 1.0), m);
+    EXPECT_LE(level.z, level.x);
+    EXPECT_LE(glassInsideOnScreen(topCamera({0, 0, -1}, {0, 0, -1}, 2.0, 1.0), m).z, 0.0f);  // orthographic
 }
 
 TEST(Camera, LooksAtItsTargetAndPutsTheLeftOnTheLeft) {

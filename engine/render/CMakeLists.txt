@@ -27,6 +27,7 @@ add_library(fa_render STATIC
   avatar_coarse.cpp
   avatar_textures.cpp
   camera.cpp
+  glass_on_screen.cpp
   exercise_props.cpp
   gpu_context.cpp
   gpu_memory.cpp

@@ -9,6 +9,7 @@
 
 #include "avatar_coarse.h"
 #include "exercise_props.h"
+#include "glass_on_screen.h"
 
 namespace fa::render {
 namespace {
@@ -52,27 +53,6 @@ float avatarScreenScale(const glm::dmat4& viewProjection, const Camera& camera, 
         nearest = std::min(nearest, depth - stretch * b.w);
     }
     return nearest > 0.05 && nearest < 1e29 ? float(focal / nearest) : 0.0f;
-}
-
-// Where the glass lies in the camera's picture, as fractions of its width and height from the
-// top-left corner (x0, y0, x1, y1): the reflection is only ever seen through the glass (the
-// stencil), so its steps are scissored to this and the rasteriser skips the rest of the
-// picture. The whole picture when a corner is behind the eye (the bound would not hold).
-glm::vec4 glassOnScreen(const Camera& camera, const Mirror& m) {
-    const glm::dmat4 viewProjection = camera.viewProjection();
-    const Vec3 r = m.right(), up(0, 1, 0);
-    glm::dvec2 low(1.0), high(0.0);
-    for (const double sx : {-0.5, 0.5})
-        for (const double sy : {-0.5, 0.5}) {
-            const glm::dvec4 clip = viewProjection * glm::dvec4(m.centre + sx * m.width * r + sy * m.height * up, 1.0);
-            if (clip.w <= 1e-6) return glm::vec4(0.0f, 0.0f, 1.0f, 1.0f);
-            // Clip space to the picture: x and y from -1..1 to 0..1 (the projection's Y flip
-            // and Vulkan's downward framebuffer Y put -1 at the top).
-            const glm::dvec2 at = 0.5 * (glm::dvec2(clip) / clip.w + 1.0);
-            low = glm::min(low, at);
-            high = glm::max(high, at);
-        }
-    return glm::vec4(glm::clamp(glm::dvec4(low, high), 0.0, 1.0));
 }
 
 }  // namespace
@@ -381,7 +361,32 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
     }
-    drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);                              // 4
+    // 4, the room: inside the glass (glassInsideOnScreen) only its part on the user's side of
+    // the glass's plane, the mirror's frame and the floor before it; around it, all of it.
+    const int32_t ax0 = area.offset.x, ay0 = area.offset.y;
+    const int32_t ax1 = ax0 + int32_t(area.extent.width), ay1 = ay0 + int32_t(area.extent.height);
+    const int32_t ix0 = ax0 + int32_t(std::ceil(p.glassInside.x * float(area.extent.width))) + 2;
+    const int32_t iy0 = ay0 + int32_t(std::ceil(p.glassInside.y * float(area.extent.height))) + 2;
+    const int32_t ix1 = ax0 + int32_t(std::floor(p.glassInside.z * float(area.extent.width))) - 2;
+    const int32_t iy1 = ay0 + int32_t(std::floor(p.glassInside.w * float(area.extent.height))) - 2;
+    if (p.mirror && ix1 > ix0 && iy1 > iy0) {
+        PushConstants userSide = p.direct;
+        userSide.clipPlane = p.mirrored.clipPlane;
+        auto roomIn = [&](int32_t x0, int32_t y0, int32_t x1, int32_t y1, const PushConstants& push) {
+            if (x1 <= x0 || y1 <= y0) return;
+            const VkRect2D part{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            vkCmdSetScissor(cmd, 0, 1, &part);
+            drawRange(Pass::Scene, push, p.roomBegin, p.devicesBegin);
+        };
+        roomIn(ax0, ay0, ax1, iy0, p.direct);  // above the inside,
+        roomIn(ax0, iy1, ax1, ay1, p.direct);  // below it,
+        roomIn(ax0, iy0, ix0, iy1, p.direct);  // left and right of it
+        roomIn(ix1, iy0, ax1, iy1, p.direct);
+        roomIn(ix0, iy0, ix1, iy1, userSide);
+        vkCmdSetScissor(cmd, 0, 1, &scissor);
+    } else {
+        drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);
+    }
     if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct, p.directAvatarScale, area);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
@@ -432,6 +437,7 @@ void Renderer::aim(Prepared& p, const RenderScene& scene, const Camera& camera) 
         p.mirrored.viewProjection = glm::mat4(reflected);
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
         p.glassOnScreen = glassOnScreen(camera, *scene.mirror);
+        p.glassInside = glassInsideOnScreen(camera, *scene.mirror);
     }
 }
 

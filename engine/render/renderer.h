@@ -8,7 +8,9 @@
 //     reflection turns every triangle over) and clipped to the user's side of the plane, so
 //     nothing behind the mirror comes out of it;
 //  3. the glass is drawn over it, a faint tint that also writes the glass's depth;
-//  4. the scene itself is drawn, so whatever stands between the eye and the mirror covers it.
+//  4. the scene itself is drawn, so whatever stands between the eye and the mirror covers it;
+//     inside the glass's outline the room is clipped to the user's side of the plane, since
+//     the glass's depth hides the rest (Prepared::glassInside).
 // Steps 1 to 3 are scissored to the glass's bounding rectangle on screen (Prepared::glassOnScreen):
 // the reflection shows nowhere else, and lavapipe then rasterises none of it elsewhere.
 // What the user sees is then what a real mirror shows: their left hand on the left.
@@ -114,6 +116,9 @@ public:
         // The glass's bounding rectangle in the picture, fractions of its width and height
         // from the top-left (x0, y0, x1, y1): the mirror's steps are scissored to it.
         glm::vec4 glassOnScreen{0.0f, 0.0f, 1.0f, 1.0f};
+        // An upright rectangle inside the glass's outline, the same way (empty where none is
+        // sure): step 4 draws the room there clipped to the user's side of the glass's plane.
+        glm::vec4 glassInside{0.0f};
         // The fraction of the picture's height a metre spans where the avatar comes nearest the
         // camera, seen directly and in the mirror: recordArea draws the coarsest of the avatar's
         // meshes (avatar_coarse.h) whose cube spans at most 4 pixels there; 0 draws the full mesh.
