@@ -27,10 +27,26 @@ struct AvatarPrimitive {
     int material = -1;                   // index into Avatar::materials, -1 for the default
 };
 
+// How a material's alpha (its base colour's, times its texture's) is used: glTF's alphaMode.
+enum class AlphaMode { Opaque, Mask, Blend };
+
+// The base-colour texture's sampler, in glTF's numbers (its samplers' magFilter, minFilter,
+// wrapS, wrapT; -1: the file sets none, which the renderer takes as linear, mipmapped).
+struct AvatarSampler {
+    int magFilter = -1, minFilter = -1;
+    int wrapS = 10497, wrapT = 10497;  // REPEAT, glTF's default
+    bool operator==(const AvatarSampler&) const = default;
+};
+
 struct AvatarMaterial {
     std::string name;
     glm::vec4 baseColor{1.0f};  // linear RGBA
     int baseColorTexture = -1;  // index into Avatar::textures
+    AlphaMode alphaMode = AlphaMode::Opaque;
+    float alphaCutoff = 0.5f;   // Mask: drawn where alpha >= this
+    bool doubleSided = false;   // both faces drawn, the back one lit as facing the other way
+    bool unlit = false;         // KHR_materials_unlit: the base colour as it is, no light
+    AvatarSampler baseColorSampler;
 };
 
 struct AvatarTexture {

@@ -443,6 +443,26 @@ std::vector<AvatarPrimitive> readPrimitives(const tinygltf::Model& model, const 
     return out;
 }
 
+namespace {
+
+// A texture's sampler, its values checked against glTF's lists (a value outside them is
+// refused rather than guessed at).
+AvatarSampler readSampler(const tinygltf::Sampler& s, const std::string& source, const std::string& what) {
+    auto check = [&](int value, std::initializer_list<int> allowed, const char* field) {
+        for (int a : allowed)
+            if (value == a) return value;
+        fail(source, what + ": " + field + " " + std::to_string(value) + " is not one of glTF's");
+    };
+    AvatarSampler out;
+    out.magFilter = check(s.magFilter, {-1, 9728, 9729}, "magFilter");
+    out.minFilter = check(s.minFilter, {-1, 9728, 9729, 9984, 9985, 9986, 9987}, "minFilter");
+    out.wrapS = check(s.wrapS, {33071, 33648, 10497}, "wrapS");
+    out.wrapT = check(s.wrapT, {33071, 33648, 10497}, "wrapT");
+    return out;
+}
+
+}  // namespace
+
 void readMaterials(const tinygltf::Model& model, const std::string& source, Avatar& avatar) {
     std::map<int, int> decoded;  // image -> Avatar::textures index
     for (size_t i = 0; i < model.materials.size(); ++i) {
@@ -464,7 +484,22 @@ void readMaterials(const tinygltf::Model& model, const std::string& source, Avat
                 fail(source, what + ": texture " + std::to_string(t) + " has image " + std::to_string(image) +
                                  ", which does not exist");
             if (image >= 0) out.baseColorTexture = decodeTexture(model, image, source, avatar, decoded);
+            if (const int s = model.textures[t].sampler; s >= 0) {
+                if (s >= static_cast<int>(model.samplers.size()))
+                    fail(source, what + ": texture " + std::to_string(t) + " has sampler " + std::to_string(s) +
+                                     ", which does not exist");
+                out.baseColorSampler = readSampler(model.samplers[s], source, what + ": sampler " + std::to_string(s));
+            }
         }
+        if (m.alphaMode == "MASK") out.alphaMode = AlphaMode::Mask;
+        else if (m.alphaMode == "BLEND") out.alphaMode = AlphaMode::Blend;
+        else if (m.alphaMode != "OPAQUE")
+            fail(source, what + ": alphaMode '" + m.alphaMode + "' is not OPAQUE, MASK or BLEND");
+        if (!std::isfinite(m.alphaCutoff) || m.alphaCutoff < 0)
+            fail(source, what + ": alphaCutoff " + std::to_string(m.alphaCutoff) + " is not a number of 0 or more");
+        out.alphaCutoff = static_cast<float>(m.alphaCutoff);
+        out.doubleSided = m.doubleSided;
+        out.unlit = m.extensions.count("KHR_materials_unlit") > 0;
         avatar.materials.push_back(std::move(out));
     }
 }

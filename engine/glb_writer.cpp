@@ -159,7 +159,8 @@ std::string formatGlb(const Avatar& avatar) {
         primitives.push_back(p);
     }
 
-    json materials = json::array(), textures = json::array(), images = json::array();
+    json materials = json::array(), textures = json::array(), images = json::array(), samplers = json::array();
+    bool unlit = false;
     for (const AvatarMaterial& m : avatar.materials) {
         json pbr = {{"baseColorFactor", {m.baseColor.r, m.baseColor.g, m.baseColor.b, m.baseColor.a}},
                     {"metallicFactor", 0.0},
@@ -172,10 +173,22 @@ std::string formatGlb(const Avatar& avatar) {
             start = b.open();
             b.bin += png;
             images.push_back({{"bufferView", b.closeView(start, 0)}, {"mimeType", "image/png"}});
-            textures.push_back({{"source", images.size() - 1}, {"sampler", 0}});
+            // The material's sampler as it was read (-1, unset, left out: linear, mipmapped).
+            const AvatarSampler& s = m.baseColorSampler;
+            json sampler = {{"wrapS", s.wrapS}, {"wrapT", s.wrapT}};
+            if (s.magFilter >= 0) sampler["magFilter"] = s.magFilter;
+            if (s.minFilter >= 0) sampler["minFilter"] = s.minFilter;
+            samplers.push_back(sampler);
+            textures.push_back({{"source", images.size() - 1}, {"sampler", samplers.size() - 1}});
             pbr["baseColorTexture"] = {{"index", textures.size() - 1}};
         }
-        materials.push_back({{"name", m.name}, {"pbrMetallicRoughness", pbr}});
+        json material = {{"name", m.name}, {"pbrMetallicRoughness", pbr}};
+        if (m.alphaMode != AlphaMode::Opaque) material["alphaMode"] = m.alphaMode == AlphaMode::Mask ? "MASK" : "BLEND";
+        if (m.alphaMode == AlphaMode::Mask) material["alphaCutoff"] = m.alphaCutoff;
+        if (m.doubleSided) material["doubleSided"] = true;
+        if (m.unlit) material["extensions"] = {{"KHR_materials_unlit", json::object()}};
+        unlit = unlit || m.unlit;
+        materials.push_back(material);
     }
     b.align();
 
@@ -205,8 +218,9 @@ std::string formatGlb(const Avatar& avatar) {
     if (!images.empty()) {
         gltf["images"] = images;
         gltf["textures"] = textures;
-        gltf["samplers"] = json::array({{{"magFilter", 9729}, {"minFilter", 9987}}});
+        gltf["samplers"] = samplers;
     }
+    if (unlit) gltf["extensionsUsed"] = json::array({"KHR_materials_unlit"});
     gltf["accessors"] = b.accessors;
     gltf["bufferViews"] = b.bufferViews;
     gltf["buffers"] = json::array({{{"byteLength", b.bin.size()}}});

@@ -262,7 +262,10 @@ Avatar makeProceduralAvatar(const AvatarProportions& p, const std::string& name)
             }
         }
         if (prim.indices.empty()) continue;
-        avatar.materials.push_back({kNames[m], colours[m], -1});
+        AvatarMaterial material;
+        material.name = kNames[m];
+        material.baseColor = colours[m];
+        avatar.materials.push_back(material);
         prim.material = static_cast<int>(avatar.materials.size()) - 1;
         avatar.primitives.push_back(std::move(prim));
     }

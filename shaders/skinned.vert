@@ -16,11 +16,16 @@ layout(std430, set = 0, binding = 0) readonly buffer Palette {
 layout(push_constant) uniform Push {
     mat4 viewProjection;
     vec4 clipPlane;
-    vec4 colour;  // the material's base colour, linear
+    vec4 colour;    // the material's base colour, linear RGBA
+    vec4 material;  // x: the alpha cutoff (avatar.frag); y: 1 for an unlit material
 } pc;
 
-layout(location = 0) out vec3 outLit;  // the material's colour times lightOf, linear RGB
+// A double-sided material: its back faces are lit as facing the other way (glTF's rule).
+layout(constant_id = 2) const bool kTwoSided = false;
+
+layout(location = 0) out vec3 outLit;      // the material's colour times lightOf, linear RGB
 layout(location = 1) out vec2 outUv;
+layout(location = 2) out vec3 outLitBack;  // the same for the back face (kTwoSided)
 
 out gl_PerVertex {
     vec4 gl_Position;
@@ -35,7 +40,10 @@ void main() {
     vec4 world = skin * vec4(inPosition, 1.0);
     // The bones' stretch along their axes (step 3) is mild, so the blended matrix's upper 3x3
     // turns normals well enough, normalised after.
-    outLit = pc.colour.rgb * lightOf(normalize(mat3(skin) * inNormal));
+    const vec3 n = normalize(mat3(skin) * inNormal);
+    const bool unlit = pc.material.y > 0.5;  // KHR_materials_unlit: the colour as it is
+    outLit = pc.colour.rgb * (unlit ? vec3(1.0) : lightOf(n));
+    outLitBack = kTwoSided ? pc.colour.rgb * (unlit ? vec3(1.0) : lightOf(-n)) : vec3(0.0);
     outUv = inUv;
     gl_ClipDistance[0] = dot(pc.clipPlane, world);
     gl_Position = pc.viewProjection * world;

@@ -24,6 +24,7 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "glb_writer.h"
 #include "test_support.h"
 
 namespace fa {
@@ -521,6 +522,80 @@ TEST(AvatarGltf, BaseColorTextureDecodesToRgba) {
     EXPECT_EQ(a.textures[0].width, 2);
     EXPECT_EQ(a.textures[0].height, 2);
     EXPECT_EQ(a.textures[0].rgba, std::vector<std::uint8_t>(pixels, pixels + 16));
+}
+
+// A 1x1 PNG of these bytes, as a data URI.
+std::string pngUri(const unsigned char (&rgba)[4]) {
+    std::string png;
+    stbi_write_png_to_func([](void* context, void* data,
+                              int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), size); },
+                           &png, 1, 1, 4, rgba, 4);
+    return "data:image/png;base64," + TestAvatar::base64(png);
+}
+
+// The avatar's one material, textured through a sampler of these values.
+TestAvatar withSampledMaterial(const Json& sampler) {
+    TestAvatar t = makeAvatar();
+    const unsigned char pixels[4] = {200, 100, 50, 128};
+    t.doc["images"] = {{{"uri", pngUri(pixels)}}};
+    t.doc["samplers"] = {sampler};
+    t.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+    t.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    return t;
+}
+
+TEST(AvatarGltf, AlphaModeSidesUnlitAndTheTexturesSamplerAreRead) {
+    TestAvatar t = withSampledMaterial({{"magFilter", 9728}, {"minFilter", 9984}, {"wrapS", 33071}, {"wrapT", 33648}});
+    Json& m = t.doc["materials"][0];
+    m["alphaMode"] = "MASK";
+    m["alphaCutoff"] = 0.3;
+    m["doubleSided"] = true;
+    m["extensions"] = {{"KHR_materials_unlit", Json::object()}};
+    t.doc["extensionsUsed"] = {"KHR_materials_unlit"};
+    Json blend = {{"name", "Hair"}, {"alphaMode", "BLEND"}};
+    t.doc["materials"].push_back(blend);
+    const Avatar a = parseGltf(t);
+    ASSERT_EQ(a.materials.size(), 2u);
+    const AvatarMaterial& mask = a.materials[0];
+    EXPECT_EQ(mask.alphaMode, AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(mask.alphaCutoff, 0.3f);
+    EXPECT_TRUE(mask.doubleSided);
+    EXPECT_TRUE(mask.unlit);
+    EXPECT_EQ(mask.baseColorSampler, (AvatarSampler{9728, 9984, 33071, 33648}));
+    const AvatarMaterial& hair = a.materials[1];
+    EXPECT_EQ(hair.alphaMode, AlphaMode::Blend);
+    EXPECT_FLOAT_EQ(hair.alphaCutoff, 0.5f);  // glTF's default
+    EXPECT_FALSE(hair.doubleSided);
+    EXPECT_FALSE(hair.unlit);
+    EXPECT_EQ(hair.baseColorSampler, AvatarSampler{});  // no texture: the defaults
+
+    // What make-avatar's writer writes of them reads back the same.
+    const Avatar back = parseAvatar(formatGlb(a), "back.glb", "", true);
+    ASSERT_EQ(back.materials.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {
+        SCOPED_TRACE(i);
+        EXPECT_EQ(back.materials[i].alphaMode, a.materials[i].alphaMode);
+        EXPECT_FLOAT_EQ(back.materials[i].alphaCutoff, a.materials[i].alphaCutoff);
+        EXPECT_EQ(back.materials[i].doubleSided, a.materials[i].doubleSided);
+        EXPECT_EQ(back.materials[i].unlit, a.materials[i].unlit);
+        EXPECT_EQ(back.materials[i].baseColorSampler, a.materials[i].baseColorSampler);
+    }
+}
+
+TEST(AvatarGltfRefuses, AnAlphaModeOrSamplerOutsideGltfsLists) {
+    TestAvatar t = makeAvatar();
+    t.doc["materials"][0]["alphaMode"] = "CUTOUT";
+    EXPECT_THAT(inputErrorOf([&] { parseGltf(t); }),
+                HasSubstr("material 0 'Skin': alphaMode 'CUTOUT' is not OPAQUE, MASK or BLEND"));
+    t = makeAvatar();
+    t.doc["materials"][0]["alphaCutoff"] = -0.5;
+    EXPECT_THAT(inputErrorOf([&] { parseGltf(t); }), HasSubstr("alphaCutoff -0.5"));
+    t = withSampledMaterial({{"wrapS", 1234}});
+    EXPECT_THAT(inputErrorOf([&] { parseGltf(t); }),
+                HasSubstr("material 0 'Skin': sampler 0: wrapS 1234 is not one of glTF's"));
+    t = withSampledMaterial({{"minFilter", 9729}});
+    t.doc["textures"][0]["sampler"] = 3;
+    EXPECT_THAT(inputErrorOf([&] { parseGltf(t); }), HasSubstr("texture 0 has sampler 3, which does not exist"));
 }
 
 TEST(AvatarGltf, TextureThatDoesNotDecodeIsRefusedNamingTheImage) {

@@ -45,7 +45,9 @@ Avatar thousandBones() {
         }
         for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) p.indices.push_back(first + k);
     }
-    a.materials = {{"red", glm::vec4(0.9f, 0.1f, 0.1f, 1.0f), -1}};  // against the grey wall behind
+    a.materials.assign(1, AvatarMaterial{});
+    a.materials[0].name = "red";
+    a.materials[0].baseColor = glm::vec4(0.9f, 0.1f, 0.1f, 1.0f);  // against the grey wall behind
     p.material = 0;
     a.primitives = {p};
     a.inverseBind.assign(kBones, glm::dmat4(1.0));
@@ -171,7 +173,8 @@ TEST(RenderDeviceLoss, ALostDeviceIsAnErrorSayingSoNeverAHang) {
         p.indices = {0, 1, 2};
         p.material = 0;
         textured.primitives = {p};
-        textured.materials = {{"m", glm::vec4(1.0f), 0}};
+        textured.materials.assign(1, AvatarMaterial{});
+        textured.materials[0].baseColorTexture = 0;
         textured.textures = {{1, 1, {1, 2, 3, 255}}};
         EXPECT_THROW(renderer.setAvatar(textured), GpuError);
     }  // the renderer goes without waiting on the lost device

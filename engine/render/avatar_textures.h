@@ -5,10 +5,13 @@
 // factor is the factor, so a texture-less avatar draws in its material colours and needs no
 // second shader or pipeline. That fallback is the documented behaviour, not an error.
 //
-// Sampling: bilinear, repeating (glTF's default wrap), no mipmaps (a texture seen much smaller
-// than its size shimmers a little; the samplers of the file are not read).
+// Sampling: each texture through its file's sampler (glTF's filters and wraps; where the file
+// sets none, trilinear and repeating), with mipmaps made by the GPU at upload (halving with
+// linear filtering; a device that cannot blit the format gets the full size alone), so that a
+// texture seen much smaller than its size does not shimmer in the mirror.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -19,6 +22,13 @@
 namespace fa::render {
 
 class GpuContext;
+
+// One of the avatar's images seen through one sampler: each has its own descriptor set.
+struct TextureBinding {
+    int image = -1;  // Avatar::textures
+    AvatarSampler sampler;
+    bool operator==(const TextureBinding&) const = default;
+};
 
 class AvatarTextures {
 public:
@@ -34,18 +44,26 @@ public:
     // once this returns). Throws std::invalid_argument naming the avatar and the texture when
     // one is larger than the device's maxImageDimension2D or its pixels are not width x height
     // x 4 bytes; GpuError.
-    void replace(const std::vector<AvatarTexture>& textures, const std::string& avatarName, GpuArena& arena);
+    // `bindings` name the images and samplers the materials use; also an std::invalid_argument
+    // for a binding whose image is not one of `textures`.
+    void replace(const std::vector<AvatarTexture>& textures, const std::vector<TextureBinding>& bindings,
+                 const std::string& avatarName, GpuArena& arena);
     // replace()'s checks alone, so a caller can refuse an avatar before changing anything.
-    void check(const std::vector<AvatarTexture>& textures, const std::string& avatarName) const;
+    void check(const std::vector<AvatarTexture>& textures, const std::vector<TextureBinding>& bindings,
+               const std::string& avatarName) const;
 
-    // The set of Avatar::textures[index]; the white texture's for -1 (no texture) or an index
-    // the avatar does not have.
+    // The set of bindings[index]; the white texture's for -1 (no texture) or an index beyond
+    // them.
     VkDescriptorSet set(int index) const;
     size_t count() const { return images_.size(); }
+    // The mip levels textures are made with on this device: all of them, or 1 where the
+    // format cannot be blitted with linear filtering.
+    uint32_t mipLevelsFor(uint32_t width, uint32_t height) const;
 
 private:
     GpuImage upload(GpuArena& arena, uint32_t width, uint32_t height, const std::uint8_t* rgba);
-    VkDescriptorSet allocateSet(VkDescriptorPool pool, const GpuImage& image);
+    VkDescriptorSet allocateSet(VkDescriptorPool pool, const GpuImage& image, VkSampler sampler);
+    VkSampler samplerFor(const AvatarSampler& sampler);
     void destroyAvatarTextures();
     void destroyAll();
 
@@ -58,7 +76,9 @@ private:
     VkDescriptorSet whiteSet_ = VK_NULL_HANDLE;
     VkDescriptorPool avatarPool_ = VK_NULL_HANDLE;  // the current avatar's sets, one per image
     std::vector<GpuImage> images_;
-    std::vector<VkDescriptorSet> sets_;
+    std::vector<VkDescriptorSet> sets_;  // one a binding
+    std::vector<std::pair<AvatarSampler, VkSampler>> samplers_;  // the current avatar's
+    bool mipmaps_ = false;  // the format can be blitted with linear filtering
 };
 
 }  // namespace fa::render

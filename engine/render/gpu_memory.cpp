@@ -104,14 +104,15 @@ void destroyBuffer(const GpuContext& context, GpuBuffer& buffer) {
 }
 
 GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width, uint32_t height, VkFormat format,
-                     VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples) {
+                     VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples,
+                     uint32_t mipLevels) {
     GpuImage out;
     out.format = format;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
     info.extent = {width, height, 1};
-    info.mipLevels = 1;
+    info.mipLevels = mipLevels;
     info.arrayLayers = 1;
     info.samples = samples;
     info.tiling = VK_IMAGE_TILING_OPTIMAL;
@@ -129,7 +130,7 @@ GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width,
         view.image = out.image;
         view.viewType = VK_IMAGE_VIEW_TYPE_2D;
         view.format = format;
-        view.subresourceRange = {aspect, 0, 1, 0, 1};
+        view.subresourceRange = {aspect, 0, mipLevels, 0, 1};
         vkCheck(vkCreateImageView(context.device(), &view, nullptr, &out.view), "vkCreateImageView");
     } catch (...) {
         destroyImage(context, out);

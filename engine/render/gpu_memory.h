@@ -79,7 +79,7 @@ void destroyBuffer(const GpuContext& context, GpuBuffer& buffer);
 // A 2D single-mip image and its view; aspect from the format.
 GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width, uint32_t height, VkFormat format,
                      VkImageUsageFlags usage, VkImageAspectFlags aspect,
-                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+                     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT, uint32_t mipLevels = 1);
 void destroyImage(const GpuContext& context, GpuImage& image);
 
 }  // namespace fa::render

@@ -2,6 +2,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "avatar.h"
 #include "gpu_context.h"
@@ -26,6 +27,8 @@ struct PipelineDesc {
     bool glass = false;  // mirror.frag, else lit.frag
     bool translucent = false;  // lit.frag's kTranslucent: blended by the vertex alpha
     bool untextured = false;  // avatar.frag without kTextured: the material's colour alone
+    bool doubleSided = false;  // no culling; skinned.vert and avatar.frag's kTwoSided
+    AlphaMode alpha = AlphaMode::Opaque;  // avatar.frag's kAlpha
     bool mirrored = false;
     bool depthTest = true, depthWrite = true;
     bool colourWrite = true, blend = false;
@@ -35,14 +38,17 @@ struct PipelineDesc {
 VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass, VkSampleCountFlagBits samples,
                         VkShaderModule vert, VkShaderModule frag, const PipelineDesc& d) {
     PipelineState state;
-    // scene.vert's constant_id 1, kUnlit (the glass); lit.frag's constant_id 0, kTranslucent, or
-    // avatar.frag's, kTextured.
-    const VkBool32 unlit = d.glass ? VK_TRUE : VK_FALSE;
-    const VkBool32 fragmentFlag = (d.skinned ? !d.untextured : d.translucent) ? VK_TRUE : VK_FALSE;
-    const VkSpecializationMapEntry vertexEntry{1, 0, sizeof(VkBool32)}, fragmentEntry{0, 0, sizeof(VkBool32)};
-    const VkSpecializationInfo vertexSpecialization{1, &vertexEntry, sizeof unlit, &unlit};
-    const VkSpecializationInfo fragmentSpecialization{1, &fragmentEntry, sizeof fragmentFlag, &fragmentFlag};
-    state.stages[0] = shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert, d.skinned ? nullptr : &vertexSpecialization);
+    // scene.vert's constant_id 1, kUnlit (the glass), or skinned.vert's 2, kTwoSided; lit.frag's
+    // constant_id 0, kTranslucent, or avatar.frag's 0, 1 and 2: kTextured, kAlpha, kTwoSided.
+    const VkBool32 vertexFlag = (d.skinned ? d.doubleSided : d.glass) ? VK_TRUE : VK_FALSE;
+    const std::uint32_t fragmentFlags[3] = {(d.skinned ? !d.untextured : d.translucent) ? 1u : 0u,
+                                            static_cast<std::uint32_t>(d.alpha), d.doubleSided ? 1u : 0u};
+    const VkSpecializationMapEntry vertexEntry{d.skinned ? 2u : 1u, 0, sizeof(VkBool32)};
+    const VkSpecializationMapEntry fragmentEntries[3] = {{0, 0, 4}, {1, 4, 4}, {2, 8, 4}};
+    const VkSpecializationInfo vertexSpecialization{1, &vertexEntry, sizeof vertexFlag, &vertexFlag};
+    const VkSpecializationInfo fragmentSpecialization{d.skinned ? 3u : 1u, fragmentEntries, sizeof fragmentFlags,
+                                                      fragmentFlags};
+    state.stages[0] = shaderStage(VK_SHADER_STAGE_VERTEX_BIT, vert, &vertexSpecialization);
     state.stages[1] = shaderStage(VK_SHADER_STAGE_FRAGMENT_BIT, frag, d.glass ? nullptr : &fragmentSpecialization);
 
     VkVertexInputBindingDescription binding{};
@@ -68,7 +74,7 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     state.vertexInput.vertexAttributeDescriptionCount = attributeCount;
     state.vertexInput.pVertexAttributeDescriptions = attributes;
 
-    state.cullMode = VK_CULL_MODE_BACK_BIT;
+    state.cullMode = d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT;
     // Counter-clockwise triangles (glTF's front faces) stay counter-clockwise on screen: the
     // projection's Y flip (camera.h) and Vulkan's downward framebuffer Y cancel. The reflection
     // mirrors the picture, so there the front faces are the clockwise ones.
@@ -105,10 +111,14 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     return makeGraphicsPipeline(device, layout, renderPass, state, "scene");
 }
 
+int lookIndex(const AvatarLook& l) {
+    return (l.mirrored ? 1 : 0) + (l.textured ? 2 : 0) + (l.doubleSided ? 4 : 0) + 8 * static_cast<int>(l.alpha);
+}
+
 }  // namespace
 
 Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples)
-    : context_(context) {
+    : context_(context), renderPass_(renderPass), samples_(samples) {
     const VkDevice device = context.device();
     VkShaderModule modules[5] = {};
     try {
@@ -151,11 +161,6 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         build(Pass::Scene, {});
         build(Pass::SceneMirrored, {.mirrored = true, .stencil = Stencil::EqualOne});
         build(Pass::SceneOnTop, {.depthTest = false, .depthWrite = false});
-        build(Pass::Avatar, {.skinned = true});
-        build(Pass::AvatarMirrored, {.skinned = true, .mirrored = true, .stencil = Stencil::EqualOne});
-        build(Pass::AvatarUntextured, {.skinned = true, .untextured = true});
-        build(Pass::AvatarUntexturedMirrored,
-              {.skinned = true, .untextured = true, .mirrored = true, .stencil = Stencil::EqualOne});
         build(Pass::MirrorMask, {.glass = true, .depthWrite = false, .colourWrite = false, .stencil = Stencil::WriteOne});
         build(Pass::MirrorGlass, {.glass = true, .blend = true, .stencil = Stencil::EqualOne});
         // Only the shell's outer faces (back faces culled), so each pixel is tinted once; a
@@ -163,13 +168,38 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         build(Pass::Translucent, {.translucent = true, .depthWrite = false, .blend = true});
         build(Pass::TranslucentMirrored,
               {.translucent = true, .mirrored = true, .depthWrite = false, .blend = true, .stencil = Stencil::EqualOne});
+        skinnedVert_ = std::exchange(modules[1], VK_NULL_HANDLE);
+        avatarFrag_ = std::exchange(modules[4], VK_NULL_HANDLE);
+        for (const bool mirrored : {false, true})
+            for (const bool textured : {false, true}) {
+                const AvatarLook look{mirrored, textured};
+                avatarPipelines_[size_t(lookIndex(look))] = makeAvatar(look);
+            }
     } catch (...) {
         for (VkShaderModule m : modules)
             if (m) vkDestroyShaderModule(device, m, nullptr);
         destroy();
         throw;
     }
-    for (VkShaderModule m : modules) vkDestroyShaderModule(device, m, nullptr);
+    for (VkShaderModule m : modules)
+        if (m) vkDestroyShaderModule(device, m, nullptr);
+}
+
+VkPipeline Pipelines::makeAvatar(const AvatarLook& look) const {
+    PipelineDesc d{.skinned = true, .untextured = !look.textured, .doubleSided = look.doubleSided, .alpha = look.alpha,
+                   .mirrored = look.mirrored};
+    if (look.mirrored) d.stencil = Stencil::EqualOne;
+    // Blended surfaces are drawn after the opaque ones (Renderer::setAvatar orders them) and
+    // write no depth, so that one does not hide another drawn after it behind it.
+    if (look.alpha == AlphaMode::Blend) d.blend = true, d.depthWrite = false;
+    return makePipeline(context_.device(), layout_, renderPass_, samples_, skinnedVert_, avatarFrag_, d);
+}
+
+VkPipeline Pipelines::avatar(const AvatarLook& look) const {
+    const std::lock_guard<std::mutex> lock(avatarMutex_);
+    VkPipeline& p = avatarPipelines_[size_t(lookIndex(look))];
+    if (!p) p = makeAvatar(look);
+    return p;
 }
 
 Pipelines::~Pipelines() { destroy(); }
@@ -179,6 +209,14 @@ void Pipelines::destroy() {
     for (VkPipeline& p : pipelines_) {
         if (p) vkDestroyPipeline(device, p, nullptr);
         p = VK_NULL_HANDLE;
+    }
+    for (VkPipeline& p : avatarPipelines_) {
+        if (p) vkDestroyPipeline(device, p, nullptr);
+        p = VK_NULL_HANDLE;
+    }
+    for (VkShaderModule* m : {&skinnedVert_, &avatarFrag_}) {
+        if (*m) vkDestroyShaderModule(device, *m, nullptr);
+        *m = VK_NULL_HANDLE;
     }
     if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
     if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);

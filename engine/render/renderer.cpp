@@ -117,6 +117,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
     std::vector<AvatarVertex> vertices;
     std::vector<uint32_t> indices;
     std::vector<AvatarDraw> draws;
+    std::vector<TextureBinding> bindings;  // each image with each sampler it is seen through
     for (const AvatarPrimitive& p : avatar.primitives) {
         if (p.indices.empty()) continue;
         AvatarDraw d;
@@ -124,8 +125,20 @@ void Renderer::setAvatar(const Avatar& avatar) {
         d.indexCount = static_cast<uint32_t>(p.indices.size());
         d.vertexOffset = static_cast<int32_t>(vertices.size());
         if (p.material >= 0 && p.material < static_cast<int>(avatar.materials.size())) {
-            d.colour = avatar.materials[p.material].baseColor;
-            d.texture = avatar.materials[p.material].baseColorTexture;
+            const AvatarMaterial& m = avatar.materials[p.material];
+            d.colour = m.baseColor;
+            d.look.doubleSided = m.doubleSided;
+            d.look.alpha = m.alphaMode;
+            d.material = glm::vec4(m.alphaCutoff, m.unlit ? 1.0f : 0.0f, 0.0f, 0.0f);
+            if (m.baseColorTexture >= 0 && m.baseColorTexture < static_cast<int>(avatar.textures.size())) {
+                const TextureBinding b{m.baseColorTexture, m.baseColorSampler};
+                auto at = std::find(bindings.begin(), bindings.end(), b);
+                d.texture = static_cast<int>(at - bindings.begin());
+                if (at == bindings.end()) bindings.push_back(b);
+            }
+            // A surface its alpha hides everywhere (no texture to change it) is not drawn.
+            d.hidden = d.texture < 0 && ((m.alphaMode == AlphaMode::Mask && m.baseColor.a < m.alphaCutoff) ||
+                                         (m.alphaMode == AlphaMode::Blend && m.baseColor.a <= 0.0f));
         } else
             d.colour = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
         vertices.insert(vertices.end(), p.vertices.begin(), p.vertices.end());
@@ -153,6 +166,16 @@ void Renderer::setAvatar(const Avatar& avatar) {
             indices.insert(indices.end(), coarse.indices.begin(), coarse.indices.end());
             if (c.indexCount > 0) levels[level].push_back(c);
         }
+    // Blended surfaces after the opaque and masked ones, so that what lies behind them is
+    // there to blend over; each kind in the file's order. They write no depth, so none hides
+    // another, but where two overlap on screen they blend in the file's order, not back to
+    // front (no sorting: hair over a face is the usual case, and draws right).
+    for (std::vector<AvatarDraw>& level : levels) {
+        level.erase(std::remove_if(level.begin(), level.end(), [](const AvatarDraw& d) { return d.hidden; }),
+                    level.end());
+        std::stable_partition(level.begin(), level.end(),
+                              [](const AvatarDraw& d) { return d.look.alpha != AlphaMode::Blend; });
+    }
     const size_t joints = avatar.skeleton.joints.size();
     if (vertices.empty() || joints == 0) throw std::invalid_argument("avatar '" + avatar.name + "' has no mesh");
     if (joints > maxAvatarJoints())
@@ -179,7 +202,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
         for (const AvatarVertex& v : p.vertices)
             if (const size_t j = leading(v); j < joints)
                 bounds[j].w = std::max(bounds[j].w, glm::distance(glm::vec3(bounds[j]), v.position));
-    textures_->check(avatar.textures, avatar.name);
+    textures_->check(avatar.textures, bindings, avatar.name);
 
     // Nothing is changed before here. The old textures' images and sets, and the palette's
     // set, may be in use by a picture still in flight.
@@ -201,11 +224,11 @@ void Renderer::setAvatar(const Avatar& avatar) {
         indexBuffer = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         paletteBuffer = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
         texturesReplaced = true;  // from here the old avatar's textures are gone
-        textures_->replace(avatar.textures, avatar.name, *arena);
+        textures_->replace(avatar.textures, bindings, avatar.name, *arena);
     } catch (...) {
         // Nothing may stay bound to the memory that goes with `arena`. Where replace began, the
         // textures it made go too, and the old mesh is drawn untextured (white).
-        if (texturesReplaced) textures_->replace({}, avatar.name, *arena);
+        if (texturesReplaced) textures_->replace({}, {}, avatar.name, *arena);
         for (GpuBuffer& b : made) destroyBuffer(context_, b);
         throw;
     }
@@ -226,29 +249,38 @@ void Renderer::setAvatar(const Avatar& avatar) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& base,
+void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, const PushConstants& base,
                             float screenScale, VkRect2D area) const {
     // The coarsest mesh whose cube spans at most kCoarseCellPixels where the avatar is nearest.
     int level = 0;
     if (screenScale > 0)
         for (int l = 1; l < kAvatarLevels; ++l)
             if (kAvatarCellMetres[l] * screenScale * float(area.extent.height) <= kCoarseCellPixels) level = l;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.get(pass));
+    const std::vector<AvatarDraw>& draws = avatarLevels_[level];
+    if (draws.empty()) return;
+    // The descriptor sets are bound once a pipeline of the layout is: the first draw's.
+    AvatarLook look = draws.front().look;
+    look.mirrored = mirrored;
+    look.textured = draws.front().texture >= 0;
+    VkPipeline bound = pipelines.avatar(look);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1, &paletteSet_, 0, nullptr);
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
-    // A material without a texture is drawn without sampling the white fallback (the picture
-    // is the same, lavapipe's fragments cheaper).
-    const Pass untextured = pass == Pass::Avatar ? Pass::AvatarUntextured : Pass::AvatarUntexturedMirrored;
-    VkPipeline bound = pipelines.get(pass);
-    for (const AvatarDraw& d : avatarLevels_[level]) {
-        const VkPipeline pipeline = pipelines.get(d.texture < 0 ? untextured : pass);
+    for (const AvatarDraw& d : draws) {
+        // A material without a texture is drawn without sampling the white fallback (the
+        // picture is the same, lavapipe's fragments cheaper).
+        look = d.look;
+        look.mirrored = mirrored;
+        look.textured = d.texture >= 0;
+        const VkPipeline pipeline = pipelines.avatar(look);
         if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
         const VkDescriptorSet texture = textures_->set(d.texture);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 1, 1, &texture, 0, nullptr);
         PushConstants push = base;
         push.colour = d.colour;
+        push.material = d.material;
         vkCmdPushConstants(cmd, pipelines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            sizeof push, &push);
         vkCmdDrawIndexed(cmd, d.indexCount, 1, d.firstIndex, d.vertexOffset, 0);
@@ -354,7 +386,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &glass);
             drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                              // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
-            if (p.avatar) recordAvatar(cmd, pipelines, Pass::AvatarMirrored, p.mirrored, p.mirroredAvatarScale, area);
+            if (p.avatar) recordAvatar(cmd, pipelines, true, p.mirrored, p.mirroredAvatarScale, area);
             if (extras && extras->reflected) extras->reflected(cmd);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
@@ -387,7 +419,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
     } else {
         drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);
     }
-    if (p.avatar) recordAvatar(cmd, pipelines, Pass::Avatar, p.direct, p.directAvatarScale, area);
+    if (p.avatar) recordAvatar(cmd, pipelines, false, p.direct, p.directAvatarScale, area);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
     // shells do not tint them; depth-tested devices come before, since the shells blend over

@@ -104,6 +104,10 @@ public:
     const GpuArena& arena() const { return *arena_; }
     // The current avatar's memory blocks (none before setAvatar): the last avatar's are freed.
     size_t avatarMemoryBlocks() const { return avatarArena_ ? avatarArena_->blockCount() : 0; }
+    // The mip levels an avatar's texture of that size is made with (avatar_textures.h).
+    uint32_t avatarTextureMipLevels(uint32_t width, uint32_t height) const {
+        return textures_->mipLevelsFor(width, height);
+    }
 
     struct Prepared {
         bool mirror = false, avatar = false, hideHmd = false, devicesOnTop = false;
@@ -130,11 +134,14 @@ private:
         uint32_t firstIndex = 0, indexCount = 0;
         int32_t vertexOffset = 0;
         glm::vec4 colour{1.0f};
-        int texture = -1;  // Avatar::textures, -1: the white fallback
+        glm::vec4 material{0.5f, 0.0f, 0.0f, 0.0f};  // PushConstants::material
+        int texture = -1;  // a TextureBinding of AvatarTextures, -1: none (the colour alone)
+        AvatarLook look;   // its alpha mode and sides; recordAvatar fills in the rest
+        bool hidden = false;  // its alpha hides it everywhere: not drawn
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
     void destroyAvatarBuffers();
-    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, Pass pass, const PushConstants& push,
+    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, const PushConstants& push,
                       float screenScale, VkRect2D area) const;
     // The cameras' push constants, the glass's rectangle and the avatar's scales for `camera`.
     void aim(Prepared& prepared, const RenderScene& scene, const Camera& camera) const;
