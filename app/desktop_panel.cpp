@@ -2,11 +2,13 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string>
 
 #include "panel_window.h"
+#include "renderer.h"
 #include "scene.h"
 
 namespace fa {
@@ -21,10 +23,24 @@ ImVec4 colourOf(BodyPart role) {
 
 }  // namespace
 
+render::Backdrop sidePanelBackdrop(float panelWidth, float windowHeight) {
+    ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+    c.w = kSidePanelAlpha;
+    const ImU32 packed = ImGui::ColorConvertFloat4ToU32(c);
+    auto channel = [&](int shift) { return float((packed >> shift) & 0xff) / 255.0f; };
+    const float a = channel(IM_COL32_A_SHIFT);
+    render::Backdrop b;
+    b.area = {{0, 0}, {uint32_t(std::max(0.0f, panelWidth)), uint32_t(std::max(0.0f, windowHeight))}};
+    const int shifts[3] = {IM_COL32_R_SHIFT, IM_COL32_G_SHIFT, IM_COL32_B_SHIFT};
+    for (int i = 0; i < 3; ++i) b.colour.float32[i] = a * channel(shifts[i]) + (1 - a) * render::kBackground.float32[i];
+    b.colour.float32[3] = 1.0f;
+    return b;
+}
+
 GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
     GuideInput input;
     // Large text: the user reads it from where they stand (issue 7), not from a desk.
-    beginFixedPanel("fitted-avatars", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), 0.82f, 1.6f);
+    beginFixedPanel("fitted-avatars", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), kSidePanelAlpha, 1.6f, true);
     ImGui::TextWrapped("%s", s.title.c_str());
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();
@@ -104,7 +120,7 @@ ChooserInput drawAvatarChooser(const std::string& chosen, const std::string& bui
                                std::optional<double> secondsLeft, char* path, size_t pathSize, float panelWidth,
                                float windowHeight) {
     ChooserInput input;
-    beginFixedPanel("choose an avatar", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), 0.82f, 1.6f);
+    beginFixedPanel("choose an avatar", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), kSidePanelAlpha, 1.6f, true);
     ImGui::TextWrapped("Choose your avatar");
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();

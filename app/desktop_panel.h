@@ -8,6 +8,7 @@
 
 #include <glm/glm.hpp>
 
+#include "backdrop.h"
 #include "desktop_adjustment_panel.h"
 #include "profile.h"
 
@@ -66,6 +67,8 @@ struct DeviceLabel {
 };
 
 // Both inside an ImGui frame (WindowTarget::beginUi). panelWidth: pixels on the window's left.
+// Neither draws its background: the frame clears sidePanelBackdrop first (no view lies under
+// the panel, so the colour ImGui would blend is the same at every pixel).
 GuideInput drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
 // Before step 1, in the panel's place: the presets, a file's path (typed into `path`, a
 // buffer of `pathSize`), Start, and the seconds left before it starts by itself (none once
@@ -75,6 +78,12 @@ ChooserInput drawAvatarChooser(const std::string& chosen, const std::string& bui
                                const std::vector<std::string>& presets,
                                const std::string& error, std::optional<double> secondsLeft, char* path,
                                size_t pathSize, float panelWidth, float windowHeight);
+// How opaque the side panels' background is: the scene's background shows through a little.
+constexpr float kSidePanelAlpha = 0.82f;
+// The side panel's background for WindowTarget::drawFrame: 82 % of ImGui's window colour over
+// the window's background, in linear light as the sRGB attachment blends, from the colours as
+// ImGui packs them into bytes; inside an ImGui frame (it reads the style).
+render::Backdrop sidePanelBackdrop(float panelWidth, float windowHeight);
 void drawDeviceLabels(const std::vector<DeviceLabel>& labels);
 
 }  // namespace fa

@@ -220,7 +220,7 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
                     }
                     drawDeviceLabels(labels);
                 }
-                if (!target.drawFrame(views, fb)) {
+                if (!target.drawFrame(views, fb, {sidePanelBackdrop(panel, float(fb.height))})) {
                     glfwWaitEventsTimeout(0.05);  // minimised
                 } else {
                     const auto now = std::chrono::steady_clock::now();

@@ -202,7 +202,8 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                                     run->order, run->condition.name().c_str(), run->avatarName.c_str(),
                                     1000 * ex.meanHandError(), s.change, s.ownership, s.agency, s.soe, csv.c_str()));
                 }
-                if (!target.drawFrame(views, fb)) glfwWaitEventsTimeout(0.05);  // minimised
+                if (!target.drawFrame(views, fb, {sidePanelBackdrop(panel, float(fb.height))}))
+                    glfwWaitEventsTimeout(0.05);  // minimised
                 ++frame;
             }
             status = answeredConditions == int(order.size()) ? 0 : 1;

@@ -210,6 +210,14 @@ target_include_directories(desktop_chooser_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
 target_link_libraries(desktop_chooser_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
                       fa::imgui GTest::gtest_main Threads::Threads)
 fa_xvfb_test(desktop_chooser_test)
+# The side panel over its cleared backdrop gives ImGui's own blended background's pixels:
+# offscreen, no window.
+fa_test(desktop_panel_backdrop_test ${fa_vulkan_test_properties})
+target_sources(desktop_panel_backdrop_test PRIVATE ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp
+               ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)
+target_include_directories(desktop_panel_backdrop_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
+target_link_libraries(desktop_panel_backdrop_test PRIVATE fa_app fa_render_ui fa_render fa::imgui)
+target_compile_options(desktop_panel_backdrop_test PRIVATE -Wno-missing-field-initializers)
 # The guide panel's fine adjustment sliders dragged through ImGui's input, like the chooser.
 add_executable(desktop_adjustment_test desktop_adjustment_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp
                ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)

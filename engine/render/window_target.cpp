@@ -206,7 +206,8 @@ bool WindowTarget::drawFrame(Renderer& renderer, const RenderScene& scene, const
     return drawFrame({View{&renderer, &scene, camera, {{0, 0}, framebuffer}}}, framebuffer);
 }
 
-bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuffer) {
+bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuffer,
+                             const std::vector<Backdrop>& backdrops) {
     for (size_t i = 0; i < views.size(); ++i)
         for (size_t j = 0; j < i; ++j)
             if (views[i].renderer == views[j].renderer)
@@ -251,6 +252,7 @@ bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuf
     pass.clearValueCount = 2;
     pass.pClearValues = clears;
     vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
+    recordBackdrops(cmd_, backdrops, extent_);
     for (size_t i = 0; i < views.size(); ++i) {
         // The views' rectangles were given for `framebuffer`; the swapchain was just made at
         // that size, so they fit (clamped all the same: a rectangle outside is a validation error).

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "backdrop.h"
 #include "gpu_context.h"
 #include "gpu_memory.h"
 #include "pipelines.h"
@@ -60,7 +61,8 @@ public:
         VkRect2D area{};
         const SceneExtras* extras = nullptr;  // made for renderPass() with samples(); none for none
     };
-    bool drawFrame(const std::vector<View>& views, VkExtent2D framebuffer);
+    // backdrops: cleared before the views (backdrop.h).
+    bool drawFrame(const std::vector<View>& views, VkExtent2D framebuffer, const std::vector<Backdrop>& backdrops = {});
 
     VkExtent2D extent() const { return extent_; }
     VkFormat format() const { return surfaceFormat_.format; }

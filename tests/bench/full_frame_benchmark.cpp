@@ -35,6 +35,7 @@
 #include <backends/imgui_impl_vulkan.h>
 
 #include "atomic_file.h"
+#include "backdrop.h"
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "desktop_panel.h"
@@ -191,6 +192,8 @@ int main(int argc, char** argv) {
                 drawGuidePanel(guide, float(panel), float(height));
                 drawDeviceLabels(labels);
             }
+            // The panel's background as the session clears it (WindowTarget's backdrops).
+            const std::vector<render::Backdrop> backdrops = {sidePanelBackdrop(float(panel), float(height))};
             ImGui::Render();
             const render::Renderer::Prepared mirrorView = mirror.value()->prepare(mirrorShot.scene, mirrorShot.camera);
             const render::Renderer::Prepared topView =
@@ -206,6 +209,7 @@ int main(int argc, char** argv) {
                 begin.clearValueCount = 2;
                 begin.pClearValues = clears;
                 vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+                if (withUi) render::recordBackdrops(cmd, backdrops, {width, height});
                 mirror.value()->recordArea(cmd, pipelines, mirrorView, mainArea);
                 // The top-view screen over the mirror view, as WindowTarget::drawFrame draws a
                 // later view: its rectangle cleared first.
