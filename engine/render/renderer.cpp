@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -373,6 +374,29 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
                            sizeof push, &push);
         vkCmdDraw(cmd, last - first, 1, first, 0);
     };
+    // An upright rectangle inside the glass's outline (glassInsideOnScreen), whole pixels, two in
+    // from its edges; empty where there is none.
+    const int32_t ix0 = area.offset.x + int32_t(std::ceil(p.glassInside.x * float(area.extent.width))) + 2;
+    const int32_t iy0 = area.offset.y + int32_t(std::ceil(p.glassInside.y * float(area.extent.height))) + 2;
+    const int32_t ix1 = area.offset.x + int32_t(std::floor(p.glassInside.z * float(area.extent.width))) - 2;
+    const int32_t iy1 = area.offset.y + int32_t(std::floor(p.glassInside.w * float(area.extent.height))) - 2;
+    const bool inside = p.mirror && ix1 > ix0 && iy1 > iy0;
+    const VkRect2D insideRect{{ix0, iy0}, {uint32_t(std::max(0, ix1 - ix0)), uint32_t(std::max(0, iy1 - iy0))}};
+    // `draw` scissored to each of the (up to four) bands of `whole` around the inside rectangle.
+    auto aroundInside = [&](const VkRect2D& whole, const std::function<void()>& draw) {
+        const int32_t x0 = whole.offset.x, y0 = whole.offset.y;
+        const int32_t x1 = x0 + int32_t(whole.extent.width), y1 = y0 + int32_t(whole.extent.height);
+        const int32_t bands[4][4] = {{x0, y0, x1, std::min(y1, iy0)},   // above it,
+                                     {x0, std::max(y0, iy1), x1, y1},   // below it,
+                                     {x0, std::max(y0, iy0), std::min(x1, ix0), std::min(y1, iy1)},  // left and
+                                     {std::max(x0, ix1), std::max(y0, iy0), x1, std::min(y1, iy1)}};  // right
+        for (const auto& b : bands) {
+            if (b[2] <= b[0] || b[3] <= b[1]) continue;
+            const VkRect2D part{{b[0], b[1]}, {uint32_t(b[2] - b[0]), uint32_t(b[3] - b[1])}};
+            vkCmdSetScissor(cmd, 0, 1, &part);
+            draw();
+        }
+    };
     // The mirror's steps (renderer.h), scissored to the glass's rectangle on screen (a pixel
     // wider each way than its projection, whole pixels).
     if (p.mirror) {
@@ -383,8 +407,18 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
         const int32_t y1 = int32_t(std::min(h, std::ceil(p.glassOnScreen.w * h) + 1.0f));
         if (x1 > x0 && y1 > y0) {
             const VkRect2D glass{{area.offset.x + x0, area.offset.y + y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
+            if (inside) {
+                // 1, inside the glass's outline a clear of the stencil to 1 (as the mask would
+                // leave it: nothing is drawn in this area before it), the glass's mask around it.
+                VkClearAttachment mark{};
+                mark.aspectMask = VK_IMAGE_ASPECT_STENCIL_BIT;
+                mark.clearValue.depthStencil = {1.0f, 1};
+                const VkClearRect rect{insideRect, 0, 1};
+                vkCmdClearAttachments(cmd, 1, &mark, 1, &rect);
+                aroundInside(glass, [&] { drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin); });
+            }
             vkCmdSetScissor(cmd, 0, 1, &glass);
-            drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                              // 1
+            if (!inside) drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                 // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
             if (p.avatar) recordAvatar(cmd, pipelines, true, p.mirrored, p.mirroredAvatarScale, area);
             if (extras && extras->reflected) extras->reflected(cmd);
@@ -393,28 +427,14 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &scissor);
         }
     }
-    // 4, the room: inside the glass (glassInsideOnScreen) only its part on the user's side of
-    // the glass's plane, the mirror's frame and the floor before it; around it, all of it.
-    const int32_t ax0 = area.offset.x, ay0 = area.offset.y;
-    const int32_t ax1 = ax0 + int32_t(area.extent.width), ay1 = ay0 + int32_t(area.extent.height);
-    const int32_t ix0 = ax0 + int32_t(std::ceil(p.glassInside.x * float(area.extent.width))) + 2;
-    const int32_t iy0 = ay0 + int32_t(std::ceil(p.glassInside.y * float(area.extent.height))) + 2;
-    const int32_t ix1 = ax0 + int32_t(std::floor(p.glassInside.z * float(area.extent.width))) - 2;
-    const int32_t iy1 = ay0 + int32_t(std::floor(p.glassInside.w * float(area.extent.height))) - 2;
-    if (p.mirror && ix1 > ix0 && iy1 > iy0) {
+    // 4, the room: inside the glass's outline only its part on the user's side of the glass's
+    // plane, the mirror's frame and the floor before it; around it, all of it.
+    if (inside) {
+        aroundInside(area, [&] { drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin); });
         PushConstants userSide = p.direct;
         userSide.clipPlane = p.mirrored.clipPlane;
-        auto roomIn = [&](int32_t x0, int32_t y0, int32_t x1, int32_t y1, const PushConstants& push) {
-            if (x1 <= x0 || y1 <= y0) return;
-            const VkRect2D part{{x0, y0}, {uint32_t(x1 - x0), uint32_t(y1 - y0)}};
-            vkCmdSetScissor(cmd, 0, 1, &part);
-            drawRange(Pass::Scene, push, p.roomBegin, p.devicesBegin);
-        };
-        roomIn(ax0, ay0, ax1, iy0, p.direct);  // above the inside,
-        roomIn(ax0, iy1, ax1, ay1, p.direct);  // below it,
-        roomIn(ax0, iy0, ix0, iy1, p.direct);  // left and right of it
-        roomIn(ix1, iy0, ax1, iy1, p.direct);
-        roomIn(ix0, iy0, ix1, iy1, userSide);
+        vkCmdSetScissor(cmd, 0, 1, &insideRect);
+        drawRange(Pass::Scene, userSide, p.roomBegin, p.devicesBegin);
         vkCmdSetScissor(cmd, 0, 1, &scissor);
     } else {
         drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);

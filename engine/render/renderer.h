@@ -2,7 +2,9 @@
 // Draws a RenderScene from a Camera into the offscreen target and reads the picture back.
 //
 // The mirror (a planar reflection, drawn in one render pass with the stencil):
-//  1. the glass is drawn into the stencil only, marking the pixels where the mirror is seen;
+//  1. the glass is drawn into the stencil only, marking the pixels where the mirror is seen
+//     (inside an upright rectangle within its outline, Prepared::glassInside, the stencil is
+//     cleared to the mark instead, and the glass drawn only around it);
 //  2. the whole scene (room, devices, avatar) is drawn again inside those pixels, through the
 //     reflection about the glass's plane (camera.h), with front faces wound the other way (a
 //     reflection turns every triangle over) and clipped to the user's side of the plane, so
