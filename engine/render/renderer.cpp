@@ -9,6 +9,7 @@
 #include <string>
 
 #include "avatar_coarse.h"
+#include "avatar_parts.h"
 #include "exercise_props.h"
 #include "glass_on_screen.h"
 
@@ -142,30 +143,42 @@ void Renderer::setAvatar(const Avatar& avatar) {
                                          (m.alphaMode == AlphaMode::Blend && m.baseColor.a <= 0.0f));
         } else
             d.colour = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
-        vertices.insert(vertices.end(), p.vertices.begin(), p.vertices.end());
-        indices.insert(indices.end(), p.indices.begin(), p.indices.end());
         draws.push_back(d);
     }
-    // The coarser copies of each primitive after all the full ones, in the same buffers.
+    // Each primitive at each level (the coarser copies after all the full ones, in the same
+    // buffers), a draw for each of its body parts (avatar_parts.h).
+    const std::vector<int> parts = jointParts(avatar.skeleton);
     std::array<std::vector<AvatarDraw>, kAvatarLevels> levels;
-    levels[0] = draws;
-    for (int level = 1; level < kAvatarLevels; ++level)
+    auto append = [&](int level, const AvatarDraw& material, const std::vector<AvatarVertex>& v,
+                      std::vector<uint32_t> triangles) {
+        const uint32_t first = static_cast<uint32_t>(indices.size());
+        const int32_t offset = static_cast<int32_t>(vertices.size());
+        for (AvatarPart& part : splitIntoParts(triangles, v, parts)) {
+            AvatarDraw d = material;
+            d.firstIndex = first + part.firstIndex;
+            d.indexCount = part.indexCount;
+            d.vertexOffset = offset;
+            d.part = std::move(part);
+            levels[size_t(level)].push_back(std::move(d));
+        }
+        vertices.insert(vertices.end(), v.begin(), v.end());
+        indices.insert(indices.end(), triangles.begin(), triangles.end());
+    };
+    for (int level = 0; level < kAvatarLevels; ++level)
         for (size_t i = 0, d = 0; i < avatar.primitives.size(); ++i) {
             const AvatarPrimitive& p = avatar.primitives[i];
             if (p.indices.empty()) continue;
+            if (level == 0) {
+                append(level, draws[d++], p.vertices, p.indices);
+                continue;
+            }
             AvatarPrimitive coarse;
             try {
                 coarse = coarsePrimitive(p, kAvatarCellMetres[level]);
             } catch (const std::invalid_argument& e) {
                 throw std::invalid_argument("avatar '" + avatar.name + "': " + e.what());
             }
-            AvatarDraw c = draws[d++];
-            c.firstIndex = static_cast<uint32_t>(indices.size());
-            c.indexCount = static_cast<uint32_t>(coarse.indices.size());
-            c.vertexOffset = static_cast<int32_t>(vertices.size());
-            vertices.insert(vertices.end(), coarse.vertices.begin(), coarse.vertices.end());
-            indices.insert(indices.end(), coarse.indices.begin(), coarse.indices.end());
-            if (c.indexCount > 0) levels[level].push_back(c);
+            append(level, draws[d++], coarse.vertices, std::move(coarse.indices));
         }
     // Blended surfaces after the opaque and masked ones, so that what lies behind them is
     // there to blend over; each kind in the file's order. They write no depth, so none hides
@@ -251,7 +264,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
 }
 
 void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, const PushConstants& base,
-                            float screenScale, VkRect2D area) const {
+                            float screenScale, VkRect2D area, const std::vector<glm::mat4>& palette) const {
     // The coarsest mesh whose cube spans at most kCoarseCellPixels where the avatar is nearest.
     int level = 0;
     if (screenScale > 0)
@@ -270,6 +283,7 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, boo
     vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (const AvatarDraw& d : draws) {
+        if (cullParts_ && !partMayBeSeen(d.part, palette, base.viewProjection)) continue;
         // A material without a texture is drawn without sampling the white fallback (the
         // picture is the same, lavapipe's fragments cheaper).
         look = d.look;
@@ -345,6 +359,7 @@ Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& cam
     if (v.size() > kSceneVertexCapacity) throw overCapacity(v.size());
     std::memcpy(sceneVertices_.memory.mapped, v.data(), v.size() * sizeof(SceneVertex));
     if (p.avatar) std::memcpy(palette_.memory.mapped, scene.palette.data(), scene.palette.size() * sizeof(glm::mat4));
+    p.palette = scene.palette;
 
     p.mirror = scene.mirror.has_value();
     p.hideHmd = scene.hideHmd;
@@ -420,7 +435,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &glass);
             if (!inside) drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                 // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
-            if (p.avatar) recordAvatar(cmd, pipelines, true, p.mirrored, p.mirroredAvatarScale, area);
+            if (p.avatar) recordAvatar(cmd, pipelines, true, p.mirrored, p.mirroredAvatarScale, area, p.palette);
             if (extras && extras->reflected) extras->reflected(cmd);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
@@ -439,7 +454,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
     } else {
         drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);
     }
-    if (p.avatar) recordAvatar(cmd, pipelines, false, p.direct, p.directAvatarScale, area);
+    if (p.avatar) recordAvatar(cmd, pipelines, false, p.direct, p.directAvatarScale, area, p.palette);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
     // shells do not tint them; depth-tested devices come before, since the shells blend over

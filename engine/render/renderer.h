@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "avatar.h"
+#include "avatar_parts.h"
 #include "avatar_textures.h"
 #include "camera.h"
 #include "gpu_context.h"
@@ -106,6 +107,9 @@ public:
     const GpuArena& arena() const { return *arena_; }
     // The current avatar's memory blocks (none before setAvatar): the last avatar's are freed.
     size_t avatarMemoryBlocks() const { return avatarArena_ ? avatarArena_->blockCount() : 0; }
+    // Whether each view leaves out the avatar's body parts it cannot see (avatar_parts.h); on
+    // unless a test turns it off to compare the pictures.
+    void setPartCulling(bool on) { cullParts_ = on; }
     // The mip levels an avatar's texture of that size is made with (avatar_textures.h).
     uint32_t avatarTextureMipLevels(uint32_t width, uint32_t height) const {
         return textures_->mipLevelsFor(width, height);
@@ -129,6 +133,8 @@ public:
         // camera, seen directly and in the mirror: recordArea draws the coarsest of the avatar's
         // meshes (avatar_coarse.h) whose cube spans at most 4 pixels there; 0 draws the full mesh.
         float directAvatarScale = 0.0f, mirroredAvatarScale = 0.0f;
+        // The avatar's pose: which of its parts each view may see (avatar_parts.h).
+        std::vector<glm::mat4> palette;
     };
 
 private:
@@ -140,14 +146,16 @@ private:
         int texture = -1;  // a TextureBinding of AvatarTextures, -1: none (the colour alone)
         AvatarLook look;   // its alpha mode and sides; recordAvatar fills in the rest
         bool hidden = false;  // its alpha hides it everywhere: not drawn
+        AvatarPart part;      // the body part's bound; its index range is firstIndex's
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
     void destroyAvatarBuffers();
     void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, const PushConstants& push,
-                      float screenScale, VkRect2D area) const;
+                      float screenScale, VkRect2D area, const std::vector<glm::mat4>& palette) const;
     // The cameras' push constants, the glass's rectangle and the avatar's scales for `camera`.
     void aim(Prepared& prepared, const RenderScene& scene, const Camera& camera) const;
 
+    bool cullParts_ = true;
     const GpuContext& context_;
     std::unique_ptr<GpuArena> arena_;
     std::unique_ptr<OffscreenTarget> target_;
