@@ -37,10 +37,10 @@ render::Backdrop sidePanelBackdrop(float panelWidth, float windowHeight) {
     return b;
 }
 
-GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight) {
+GuideInput drawGuidePanel(const GuideState& s, float panelWidth, float windowHeight, bool backdrop) {
     GuideInput input;
     // Large text: the user reads it from where they stand (issue 7), not from a desk.
-    beginFixedPanel("fitted-avatars", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), kSidePanelAlpha, 1.6f, true);
+    beginFixedPanel("fitted-avatars", ImVec2(0, 0), ImVec2(panelWidth, windowHeight), kSidePanelAlpha, 1.6f, backdrop);
     ImGui::TextWrapped("%s", s.title.c_str());
     ImGui::SetWindowFontScale(1.3f);
     ImGui::Separator();

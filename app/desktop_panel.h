@@ -67,9 +67,10 @@ struct DeviceLabel {
 };
 
 // Both inside an ImGui frame (WindowTarget::beginUi). panelWidth: pixels on the window's left.
-// Neither draws its background: the frame clears sidePanelBackdrop first (no view lies under
-// the panel, so the colour ImGui would blend is the same at every pixel).
-GuideInput drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight);
+// With `backdrop` (the desktop window's), neither draws its background: the frame clears
+// sidePanelBackdrop first (no view lies under the panel, so the colour ImGui would blend is the
+// same at every pixel); the headset's panel, drawn into a texture of its own, draws its own.
+GuideInput drawGuidePanel(const GuideState& state, float panelWidth, float windowHeight, bool backdrop = true);
 // Before step 1, in the panel's place: the presets, a file's path (typed into `path`, a
 // buffer of `pathSize`), Start, and the seconds left before it starts by itself (none once
 // someone has touched it). `chosen`, `building` and `error` as AvatarChoice says them: while an

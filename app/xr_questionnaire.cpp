@@ -102,7 +102,7 @@ void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused,
         if (flow) g.progress = calibrationProgress(*flow, step);
         g.paused = pausedLine;
         if (!calibrated) g.status = flow->status();
-        drawGuidePanel(g, float(kPanelPixelsWide), float(kPanelPixelsHigh));
+        drawGuidePanel(g, float(kPanelPixelsWide), float(kPanelPixelsHigh), false);  // its own background
         if (topView_ && step == CalibrationStep::WalkIn) drawWalkinTopView(*topView_);
     }
     panel_.endUi();

@@ -155,6 +155,32 @@ TEST_F(RenderMaterial, ADoubleSidedSurfaceIsSeenFromBehindLitAsFacingTheViewer) 
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(back[c], ahead[c], 1) << "channel " << c;
 }
 
+TEST_F(RenderMaterial, ABlendedSurfaceListedFirstIsStillDrawnOverWhatIsBehindIt) {
+    const Avatar base = resolveAvatar("SA_male");
+    // The square turned to face the camera, before the chest, its material the file's first.
+    auto withSquare = [&](AlphaMode mode) {
+        Avatar a = withSquareFacingAway(base, false);
+        AvatarPrimitive square = a.primitives.back();
+        a.primitives.pop_back();
+        square.indices = {0, 1, 2, 0, 2, 3};
+        for (AvatarVertex& v : square.vertices) v.normal = glm::vec3(0.0f, 0.0f, 1.0f);
+        a.materials.back().alphaMode = mode;
+        a.materials.back().baseColor.a = 0.5f;
+        a.primitives.insert(a.primitives.begin(), square);
+        return a;
+    };
+    const glm::dvec3 middle = projectToPixel(frontCamera(), Vec3(0.0, 0.95, 0.5), kW, kH);
+    const int x = int(middle.x), y = int(middle.y);
+    const RgbaImage body = pictures(*renderer_, base).with;
+    const RgbaImage square = pictures(*renderer_, withSquare(AlphaMode::Opaque)).with;
+    const RgbaImage blended = pictures(*renderer_, withSquare(AlphaMode::Blend)).with;
+    ASSERT_NE(hueOf(square.at(x, y)), hueOf(body.at(x, y)));  // green over the shirt
+    for (int c = 0; c < 3; ++c) {
+        const double want = 0.5 * linear(square.at(x, y)[c]) + 0.5 * linear(body.at(x, y)[c]);
+        EXPECT_NEAR(linear(blended.at(x, y)[c]), want, 0.02) << "channel " << c;
+    }
+}
+
 TEST_F(RenderMaterial, AnUnlitMaterialShowsItsColourExactly) {
     Avatar a = withMaterial(resolveAvatar("SA_male"), glm::vec4(0.6f, 0.3f, 0.1f, 1.0f), -1);
     // The colour in sRGB: 0.6, 0.3, 0.1 linear.

@@ -146,6 +146,18 @@ TEST(GlassOnScreen, NoInsideFromBehindTheGlassOrLevelWithIt) {
     const glm::vec4 level = glassInsideOnScreen(lookAtCamera({3, 1.2, -1.5}, m.centre, 70.0 * kRadians, 1.0), m);
     EXPECT_LE(level.z, level.x);
     EXPECT_LE(glassInsideOnScreen(topCamera({0, 0, -1}, {0, 0, -1}, 2.0, 1.0), m).z, 0.0f);  // orthographic
+    // Leaning into the glass, nearer than the near plane (5 cm) from some of it or all: the near
+    // plane cuts the glass, which then hides nothing there.
+    for (const double gap : {0.03, 0.08}) {
+        SCOPED_TRACE(gap);
+        const Camera leaning = lookAtCamera({0.3, 1.2, -1.5 + gap}, {0.0, 1.05, -1.5}, 90.0 * kRadians, 1.0);
+        const glm::vec4 r = glassInsideOnScreen(leaning, m);
+        if (r.z > r.x && r.w > r.y) expectInsideTheGlass(leaning, m, r);
+        const Camera ahead = lookAtCamera({0, 1.05, -1.5 + gap}, {0, 1.05, -3}, 90.0 * kRadians, 1.0);
+        const glm::vec4 straight = glassInsideOnScreen(ahead, m);
+        if (gap < 0.05) EXPECT_LE(straight.z, straight.x);  // all of it nearer than the near plane
+        else expectInsideTheGlass(ahead, m, straight);
+    }
 }
 
 TEST(Camera, LooksAtItsTargetAndPutsTheLeftOnTheLeft) {

@@ -1,7 +1,9 @@
-// The avatar split by body part and each part left out of a view that cannot see it
-// (avatar_parts.h): the bounds hold every skinned vertex, a view from the eyes leaves most parts
-// out, and the pictures with and without the culling are the same pixel for pixel, from the
-// eyes, in the mirror, from above and close up, on a real Vulkan device with validation on.
+// What the renderer leaves out of a picture because it cannot be seen, on a real Vulkan device
+// with validation on. The avatar split by body part and each part left out of a view that
+// cannot see it (avatar_parts.h): the bounds hold every skinned vertex, a view from the eyes
+// leaves most parts out, and the pictures with and without the culling are the same pixel for
+// pixel, from the eyes, in the mirror, from above and close up. And the mirror's shortcuts
+// inside the glass's outline (renderer.h): the same pictures, near the glass and far.
 #include <random>
 #include <set>
 
@@ -147,6 +149,44 @@ TEST_F(RenderParts, PicturesWithAndWithoutTheCullingAreTheSame) {
         seen += partMayBeSeen(part, r.palette, glm::mat4(cameras[0].viewProjection()));
     }
     EXPECT_LE(seen + 4, parts) << seen << " of " << parts << " parts seen from the eyes";
+}
+
+TEST_F(RenderParts, TheMirrorsShortcutsInsideTheGlassChangeNoPixel) {
+    const Avatar a = resolveAvatar("SA_male");
+    renderer_->setAvatar(a);
+    const Rest r = rest(a);
+    RenderScene scene;
+    scene.palette = r.palette;
+    Mirror mirror;
+    mirror.centre = {0, 1.05, -1.5};
+    mirror.normal = {0, 0, 1};
+    scene.mirror = mirror;
+    // A prop through the glass's plane: inside the outline its far half is clipped, not hidden
+    // by the glass's depth.
+    scene.spheres = {{Vec3(0.3, 1.2, -1.5), 0.15, glm::vec3(0.8f, 0.2f, 0.1f)}};
+    const double aspect = double(kW) / kH;
+    const Camera cameras[] = {
+        lookAtCamera({0, 1.6, 0}, {0, 1.2, -1.5}, 70.0 * kRadians, aspect),        // the user's eyes
+        lookAtCamera({0.8, 1.4, -0.4}, {0, 1.0, -1.5}, 60.0 * kRadians, aspect),   // from the side
+        lookAtCamera({0.1, 1.1, -1.42}, {0, 1.05, -1.6}, 90.0 * kRadians, aspect), // leaning in, 8 cm
+        lookAtCamera({0, 1.05, -1.47}, {0, 1.05, -3.0}, 90.0 * kRadians, aspect),  // 3 cm: near-clipped
+        poseCamera({{0, 1.5, 0}, glm::angleAxis(0.6, Vec3(0, 0, 1))}, 70.0 * kRadians, aspect),  // rolled
+    };
+    int index = 0;
+    for (const Camera& c : cameras) {
+        SCOPED_TRACE(index++);
+        renderer_->setMirrorShortcuts(true);
+        const RgbaImage shortcut = renderer_->render(scene, c);
+        renderer_->setMirrorShortcuts(false);
+        const RgbaImage full = renderer_->render(scene, c);
+        size_t differing = 0;
+        for (int y = 0; y < int(kH); ++y)
+            for (int x = 0; x < int(kW); ++x) differing += difference(shortcut, full, x, y) > 0;
+        // None, the prop's cut by the plane included (its clipped edge falls where the glass's
+        // depth hid the rest).
+        EXPECT_EQ(differing, 0u);
+    }
+    renderer_->setMirrorShortcuts(true);
 }
 
 }  // namespace

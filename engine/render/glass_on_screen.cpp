@@ -34,7 +34,10 @@ glm::vec4 glassInsideOnScreen(const Camera& camera, const Mirror& m) {
     for (int i = 0; i < 4; ++i) {
         const glm::dvec4 clip =
             viewProjection * glm::dvec4(m.centre + sides[i][0] * m.width * r + sides[i][1] * m.height * up, 1.0);
-        if (clip.w <= 1e-6) return none;
+        // The whole glass between the near and far planes: where the near plane cuts it (an
+        // eye a few centimetres from it), the glass is not drawn there and hides nothing.
+        // Depth is affine over the flat glass, so its corners tell.
+        if (clip.w <= 1e-6 || clip.z < 1e-6 * clip.w || clip.z > clip.w) return none;
         at[i] = 0.5 * (glm::dvec2(clip) / clip.w + 1.0);
     }
     // The candidate: between the second and third of the corners' xs and of their ys, which for

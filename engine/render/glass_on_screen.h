@@ -20,7 +20,8 @@ glm::vec4 glassOnScreen(const Camera& camera, const Mirror& m);
 // of the plane, and lavapipe rasterises none of the wall behind the mirror only to fail its
 // depth test.
 // Empty (x1 <= x0) where no such rectangle is sure: the eye behind the glass or level with it
-// (the glass is culled), a corner behind the eye, an orthographic camera, a glass turned so far
+// (the glass is culled), a corner behind the eye or nearer than the near plane (an eye leaning
+// into the glass: the near plane cuts it), an orthographic camera, a glass turned so far
 // on screen (a rolled head) that the candidate's corners leave its outline.
 glm::vec4 glassInsideOnScreen(const Camera& camera, const Mirror& m);
 

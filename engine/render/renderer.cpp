@@ -180,8 +180,9 @@ void Renderer::setAvatar(const Avatar& avatar) {
             }
             append(level, draws[d++], coarse.vertices, std::move(coarse.indices));
         }
-    // Blended surfaces after the opaque and masked ones, so that what lies behind them is
-    // there to blend over; each kind in the file's order. They write no depth, so none hides
+    // Blended surfaces after the opaque and masked ones (recordAvatar draws them after all else
+    // opaque in the view), so that what lies behind them is there to blend over; each kind in
+    // the file's order. They write no depth, so none hides
     // another, but where two overlap on screen they blend in the file's order, not back to
     // front (no sorting: hair over a face is the usual case, and draws right).
     for (std::vector<AvatarDraw>& level : levels) {
@@ -263,26 +264,33 @@ void Renderer::setAvatar(const Avatar& avatar) {
     vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
 }
 
-void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, const PushConstants& base,
-                            float screenScale, VkRect2D area, const std::vector<glm::mat4>& palette) const {
+void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended,
+                            const PushConstants& base, float screenScale, VkRect2D area,
+                            const std::vector<glm::mat4>& palette) const {
     // The coarsest mesh whose cube spans at most kCoarseCellPixels where the avatar is nearest.
     int level = 0;
     if (screenScale > 0)
         for (int l = 1; l < kAvatarLevels; ++l)
             if (kAvatarCellMetres[l] * screenScale * float(area.extent.height) <= kCoarseCellPixels) level = l;
-    const std::vector<AvatarDraw>& draws = avatarLevels_[level];
-    if (draws.empty()) return;
+    // The blended surfaces (setAvatar put them last) or the others.
+    const std::vector<AvatarDraw>& all = avatarLevels_[level];
+    const auto firstBlended = std::find_if(all.begin(), all.end(), [](const AvatarDraw& d) {
+        return d.look.alpha == AlphaMode::Blend;
+    });
+    const auto begin = blended ? firstBlended : all.begin(), end = blended ? all.end() : firstBlended;
+    if (begin == end) return;
     // The descriptor sets are bound once a pipeline of the layout is: the first draw's.
-    AvatarLook look = draws.front().look;
+    AvatarLook look = begin->look;
     look.mirrored = mirrored;
-    look.textured = draws.front().texture >= 0;
+    look.textured = begin->texture >= 0;
     VkPipeline bound = pipelines.avatar(look);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1, &paletteSet_, 0, nullptr);
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
-    for (const AvatarDraw& d : draws) {
+    for (auto at = begin; at != end; ++at) {
+        const AvatarDraw& d = *at;
         if (cullParts_ && !partMayBeSeen(d.part, palette, base.viewProjection)) continue;
         // A material without a texture is drawn without sampling the white fallback (the
         // picture is the same, lavapipe's fragments cheaper).
@@ -435,8 +443,10 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &glass);
             if (!inside) drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                 // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
-            if (p.avatar) recordAvatar(cmd, pipelines, true, p.mirrored, p.mirroredAvatarScale, area, p.palette);
+            if (p.avatar) recordAvatar(cmd, pipelines, true, false, p.mirrored, p.mirroredAvatarScale, area, p.palette);
             if (extras && extras->reflected) extras->reflected(cmd);
+            // The avatar's blended surfaces after everything opaque, the shells last.
+            if (p.avatar) recordAvatar(cmd, pipelines, true, true, p.mirrored, p.mirroredAvatarScale, area, p.palette);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
             vkCmdSetScissor(cmd, 0, 1, &scissor);
@@ -454,7 +464,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
     } else {
         drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);
     }
-    if (p.avatar) recordAvatar(cmd, pipelines, false, p.direct, p.directAvatarScale, area, p.palette);
+    if (p.avatar) recordAvatar(cmd, pipelines, false, false, p.direct, p.directAvatarScale, area, p.palette);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
     // shells do not tint them; depth-tested devices come before, since the shells blend over
@@ -465,6 +475,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
     };
     if (!p.devicesOnTop) devices(Pass::Scene);
     if (extras && extras->direct) extras->direct(cmd);
+    if (p.avatar) recordAvatar(cmd, pipelines, false, true, p.direct, p.directAvatarScale, area, p.palette);
     drawRange(Pass::Translucent, p.direct, p.shellsBegin, p.hideHmd ? p.headsetShellsBegin : p.shellsEnd);
     if (p.devicesOnTop) devices(Pass::SceneOnTop);
 }
@@ -504,7 +515,7 @@ void Renderer::aim(Prepared& p, const RenderScene& scene, const Camera& camera) 
         p.mirrored.viewProjection = glm::mat4(reflected);
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
         p.glassOnScreen = glassOnScreen(camera, *scene.mirror);
-        p.glassInside = glassInsideOnScreen(camera, *scene.mirror);
+        if (mirrorShortcuts_) p.glassInside = glassInsideOnScreen(camera, *scene.mirror);
     }
 }
 

@@ -110,6 +110,8 @@ public:
     // Whether each view leaves out the avatar's body parts it cannot see (avatar_parts.h); on
     // unless a test turns it off to compare the pictures.
     void setPartCulling(bool on) { cullParts_ = on; }
+    // Likewise the mirror's shortcuts inside the glass's outline (Prepared::glassInside).
+    void setMirrorShortcuts(bool on) { mirrorShortcuts_ = on; }
     // The mip levels an avatar's texture of that size is made with (avatar_textures.h).
     uint32_t avatarTextureMipLevels(uint32_t width, uint32_t height) const {
         return textures_->mipLevelsFor(width, height);
@@ -150,12 +152,14 @@ private:
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
     void destroyAvatarBuffers();
-    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, const PushConstants& push,
-                      float screenScale, VkRect2D area, const std::vector<glm::mat4>& palette) const;
+    // The avatar's blended surfaces (drawn after everything opaque in the view) or the others.
+    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended,
+                      const PushConstants& push, float screenScale, VkRect2D area,
+                      const std::vector<glm::mat4>& palette) const;
     // The cameras' push constants, the glass's rectangle and the avatar's scales for `camera`.
     void aim(Prepared& prepared, const RenderScene& scene, const Camera& camera) const;
 
-    bool cullParts_ = true;
+    bool cullParts_ = true, mirrorShortcuts_ = true;
     const GpuContext& context_;
     std::unique_ptr<GpuArena> arena_;
     std::unique_ptr<OffscreenTarget> target_;

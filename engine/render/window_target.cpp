@@ -234,7 +234,6 @@ bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuf
     }
     if (acquired == VK_SUBOPTIMAL_KHR) stale_ = true;
     else vkCheck(acquired, "vkAcquireNextImageKHR");
-    vkCheck(vkResetFences(d, 1, &frameDone_), "vkResetFences");
 
     std::vector<Renderer::Prepared> prepared;  // after the fence: nothing reads their buffers now
     for (const View& v : views) prepared.push_back(v.renderer->prepare(*v.scene, v.camera));
@@ -288,6 +287,9 @@ bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuf
     submit.pCommandBuffers = &cmd_;
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &renderDone_[image];
+    // Reset only now: a frame whose recording threw (a pipeline that could not be made, a scene
+    // refused) leaves the fence signalled, so the next frame does not wait on it forever.
+    vkCheck(vkResetFences(d, 1, &frameDone_), "vkResetFences");
     vkCheck(context_.submit(submit, frameDone_), "vkQueueSubmit");
 
     VkPresentInfoKHR present{VK_STRUCTURE_TYPE_PRESENT_INFO_KHR};
