@@ -538,7 +538,7 @@ TestAvatar withSampledMaterial(const Json& sampler) {
     TestAvatar t = makeAvatar();
     const unsigned char pixels[4] = {200, 100, 50, 128};
     t.doc["images"] = {{{"uri", pngUri(pixels)}}};
-    t.doc["samplers"] = {sampler};
+    t.doc["samplers"] = Json::array({sampler});  // not {sampler}: Clang takes that for a copy
     t.doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
     t.doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
     return t;
@@ -551,7 +551,7 @@ TEST(AvatarGltf, AlphaModeSidesUnlitAndTheTexturesSamplerAreRead) {
     m["alphaCutoff"] = 0.3;
     m["doubleSided"] = true;
     m["extensions"] = {{"KHR_materials_unlit", Json::object()}};
-    t.doc["extensionsUsed"] = {"KHR_materials_unlit"};
+    t.doc["extensionsUsed"] = Json::array({"KHR_materials_unlit"});
     Json blend = {{"name", "Hair"}, {"alphaMode", "BLEND"}};
     t.doc["materials"].push_back(blend);
     const Avatar a = parseGltf(t);

@@ -51,16 +51,8 @@ TEST(SidePanelBackdrop, GivesThePixelsOfImGuisOwnBackgroundAndBorder) {
             const std::vector<render::Backdrop> backdrops = {sidePanelBackdrop(kPanel, float(kHeight))};
             ImGui::Render();
             gpu.submitAndWait([&](VkCommandBuffer cmd) {
-                VkClearValue clears[2];
-                clears[0].color = render::kBackground;
-                clears[1].depthStencil = {1.0f, 0};
-                VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-                begin.renderPass = target.renderPass();
-                begin.framebuffer = target.framebuffer();
-                begin.renderArea = {{0, 0}, {kWidth, kHeight}};
-                begin.clearValueCount = 2;
-                begin.pClearValues = clears;
-                vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+                render::beginScenePass(cmd, target.renderPass(), target.framebuffer(), {kWidth, kHeight},
+                                       render::kBackground);
                 if (backdrop) render::recordBackdrops(cmd, backdrops, {kWidth, kHeight});
                 ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd);
                 vkCmdEndRenderPass(cmd);

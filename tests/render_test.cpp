@@ -419,16 +419,7 @@ TEST_F(Render, TheCoarseAvatarDiffersFromTheFullOneOnlyAtItsOutline) {
             coarser = 0.025f * scale * float(kH) <= 4.0f;
             if (full) prepared.directAvatarScale = prepared.mirroredAvatarScale = 0.0f;
             context_->submitAndWait([&](VkCommandBuffer cmd) {
-                VkClearValue clears[2];
-                clears[0].color = kBackground;
-                clears[1].depthStencil = {1.0f, 0};
-                VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-                begin.renderPass = target.renderPass();
-                begin.framebuffer = target.framebuffer();
-                begin.renderArea = {{0, 0}, {kW, kH}};
-                begin.clearValueCount = 2;
-                begin.pClearValues = clears;
-                vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+                beginScenePass(cmd, target.renderPass(), target.framebuffer(), {kW, kH}, kBackground);
                 renderer_->record(cmd, pipelines, prepared, {kW, kH});
                 vkCmdEndRenderPass(cmd);
                 target.recordReadback(cmd);

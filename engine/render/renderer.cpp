@@ -483,16 +483,8 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
 RgbaImage Renderer::render(const RenderScene& scene, const Camera& camera, const SceneExtras* extras) {
     const Prepared prepared = prepare(scene, camera);
     context_.submitAndWait([&](VkCommandBuffer cmd) {
-        VkClearValue clears[2];
-        clears[0].color = kBackground;
-        clears[1].depthStencil = {1.0f, 0};
-        VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-        begin.renderPass = target_->renderPass();
-        begin.framebuffer = target_->framebuffer();
-        begin.renderArea = {{0, 0}, {target_->width(), target_->height()}};
-        begin.clearValueCount = 2;
-        begin.pClearValues = clears;
-        vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+        beginScenePass(cmd, target_->renderPass(), target_->framebuffer(), {target_->width(), target_->height()},
+                       kBackground);
         record(cmd, *pipelines_, prepared, {target_->width(), target_->height()}, extras);
         vkCmdEndRenderPass(cmd);
         target_->recordReadback(cmd);
@@ -521,16 +513,7 @@ void Renderer::aim(Prepared& p, const RenderScene& scene, const Camera& camera) 
 
 void Renderer::drawInto(VkCommandBuffer cmd, const ImageTarget& target, VkFramebuffer framebuffer,
                         const Pipelines& pipelines, const Prepared& prepared, const SceneExtras* extras) const {
-    VkClearValue clears[2];
-    clears[0].color = kBackground;
-    clears[1].depthStencil = {1.0f, 0};
-    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    begin.renderPass = target.renderPass();
-    begin.framebuffer = framebuffer;
-    begin.renderArea = {{0, 0}, {target.width(), target.height()}};
-    begin.clearValueCount = 2;
-    begin.pClearValues = clears;
-    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    beginScenePass(cmd, target.renderPass(), framebuffer, {target.width(), target.height()}, kBackground);
     record(cmd, pipelines, prepared, {target.width(), target.height()}, extras);
     vkCmdEndRenderPass(cmd);
 }

@@ -112,6 +112,20 @@ void destroySceneAttachments(const GpuContext& context, SceneAttachments& a) {
     destroyImage(context, a.depth);
 }
 
+void beginScenePass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer, VkExtent2D extent,
+                    const VkClearColorValue& background) {
+    VkClearValue clears[2];
+    clears[0].color = background;
+    clears[1].depthStencil = {1.0f, 0};
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = pass;
+    begin.framebuffer = framebuffer;
+    begin.renderArea = {{0, 0}, extent};
+    begin.clearValueCount = 2;  // a multisampled pass's resolved picture is not cleared
+    begin.pClearValues = clears;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+}
+
 VkFramebuffer makeSceneFramebuffer(const GpuContext& context, VkRenderPass pass, const SceneAttachments& a,
                                    VkImageView picture, VkExtent2D extent) {
     const bool msaa = a.multisampled.view != VK_NULL_HANDLE;

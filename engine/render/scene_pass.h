@@ -36,6 +36,11 @@ SceneAttachments createSceneAttachments(const GpuContext& context, GpuArena& are
                                         VkSampleCountFlagBits samples);
 void destroySceneAttachments(const GpuContext& context, SceneAttachments& attachments);
 
+// Begins the pass on `framebuffer` over the whole of `extent`: the colour cleared to
+// `background`, the depth to 1 and the stencil to 0 (the state every scene's steps start from).
+void beginScenePass(VkCommandBuffer cmd, VkRenderPass pass, VkFramebuffer framebuffer, VkExtent2D extent,
+                    const VkClearColorValue& background);
+
 // A framebuffer of the pass, the picture's view in its place.
 VkFramebuffer makeSceneFramebuffer(const GpuContext& context, VkRenderPass pass, const SceneAttachments& attachments,
                                    VkImageView picture, VkExtent2D extent);

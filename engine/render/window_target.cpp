@@ -241,16 +241,7 @@ bool WindowTarget::drawFrame(const std::vector<View>& views, VkExtent2D framebuf
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vkCheck(vkBeginCommandBuffer(cmd_, &begin), "vkBeginCommandBuffer");
-    VkClearValue clears[2];
-    clears[0].color = kBackground;
-    clears[1].depthStencil = {1.0f, 0};
-    VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-    pass.renderPass = renderPass_;
-    pass.framebuffer = framebuffers_[image];
-    pass.renderArea = {{0, 0}, extent_};
-    pass.clearValueCount = 2;
-    pass.pClearValues = clears;
-    vkCmdBeginRenderPass(cmd_, &pass, VK_SUBPASS_CONTENTS_INLINE);
+    beginScenePass(cmd_, renderPass_, framebuffers_[image], extent_, kBackground);
     recordBackdrops(cmd_, backdrops, extent_);
     for (size_t i = 0; i < views.size(); ++i) {
         // The views' rectangles were given for `framebuffer`; the swapchain was just made at

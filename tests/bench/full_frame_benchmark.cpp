@@ -199,16 +199,8 @@ int main(int argc, char** argv) {
             const render::Renderer::Prepared topView =
                 withTop ? top.value()->prepare(topShot.scene, topShot.camera) : render::Renderer::Prepared{};
             gpu.submitAndWait([&](VkCommandBuffer cmd) {
-                VkClearValue clears[2];
-                clears[0].color = render::kBackground;
-                clears[1].depthStencil = {1.0f, 0};
-                VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
-                begin.renderPass = target.renderPass();
-                begin.framebuffer = target.framebuffer();
-                begin.renderArea = {{0, 0}, {width, height}};
-                begin.clearValueCount = 2;
-                begin.pClearValues = clears;
-                vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+                render::beginScenePass(cmd, target.renderPass(), target.framebuffer(), {width, height},
+                                       render::kBackground);
                 if (withUi) render::recordBackdrops(cmd, backdrops, {width, height});
                 mirror.value()->recordArea(cmd, pipelines, mirrorView, mainArea);
                 // The top-view screen over the mirror view, as WindowTarget::drawFrame draws a
