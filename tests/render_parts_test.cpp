@@ -4,6 +4,7 @@
 // leaves most parts out, and the pictures with and without the culling are the same pixel for
 // pixel, from the eyes, in the mirror, from above and close up. And the mirror's shortcuts
 // inside the glass's outline (renderer.h): the same pictures, near the glass and far.
+#include <functional>
 #include <random>
 #include <set>
 
@@ -108,6 +109,21 @@ TEST(AvatarParts, APartIsLeftOutOnlyWhenWhollyOutsideTheView) {
 
 using RenderParts = AvatarPictureSuite;
 
+// The number of pixels that differ between the scene drawn from `camera` with a shortcut on and
+// off (`set` turns it on or off); left on.
+size_t differingWithout(Renderer& renderer, const RenderScene& scene, const Camera& camera,
+                        const std::function<void(Renderer&, bool)>& set) {
+    set(renderer, true);
+    const RgbaImage with = renderer.render(scene, camera);
+    set(renderer, false);
+    const RgbaImage without = renderer.render(scene, camera);
+    set(renderer, true);
+    size_t differing = 0;
+    for (int y = 0; y < int(kH); ++y)
+        for (int x = 0; x < int(kW); ++x) differing += difference(with, without, x, y) > 0;
+    return differing;
+}
+
 TEST_F(RenderParts, PicturesWithAndWithoutTheCullingAreTheSame) {
     const Avatar a = resolveAvatar("SA_male");
     renderer_->setAvatar(a);
@@ -130,16 +146,8 @@ TEST_F(RenderParts, PicturesWithAndWithoutTheCullingAreTheSame) {
     int index = 0;
     for (const Camera& c : cameras) {
         SCOPED_TRACE(index++);
-        renderer_->setPartCulling(true);
-        const RgbaImage culled = renderer_->render(scene, c);
-        renderer_->setPartCulling(false);
-        const RgbaImage all = renderer_->render(scene, c);
-        size_t differing = 0;
-        for (int y = 0; y < int(kH); ++y)
-            for (int x = 0; x < int(kW); ++x) differing += difference(culled, all, x, y) > 0;
-        EXPECT_EQ(differing, 0u);
+        EXPECT_EQ(differingWithout(*renderer_, scene, c, [](Renderer& r, bool on) { r.setPartCulling(on); }), 0u);
     }
-    renderer_->setPartCulling(true);
     // From the eyes at the mirror, the parts below the picture (the legs, the lower body) are
     // left out of the direct view: 6 of SA_male's 14 primitives' parts here.
     std::vector<std::vector<uint32_t>> indices;
@@ -175,18 +183,10 @@ TEST_F(RenderParts, TheMirrorsShortcutsInsideTheGlassChangeNoPixel) {
     int index = 0;
     for (const Camera& c : cameras) {
         SCOPED_TRACE(index++);
-        renderer_->setMirrorShortcuts(true);
-        const RgbaImage shortcut = renderer_->render(scene, c);
-        renderer_->setMirrorShortcuts(false);
-        const RgbaImage full = renderer_->render(scene, c);
-        size_t differing = 0;
-        for (int y = 0; y < int(kH); ++y)
-            for (int x = 0; x < int(kW); ++x) differing += difference(shortcut, full, x, y) > 0;
         // None, the prop's cut by the plane included (its clipped edge falls where the glass's
         // depth hid the rest).
-        EXPECT_EQ(differing, 0u);
+        EXPECT_EQ(differingWithout(*renderer_, scene, c, [](Renderer& r, bool on) { r.setMirrorShortcuts(on); }), 0u);
     }
-    renderer_->setMirrorShortcuts(true);
 }
 
 }  // namespace

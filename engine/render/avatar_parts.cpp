@@ -85,31 +85,29 @@ std::vector<AvatarPart> splitIntoParts(std::vector<std::uint32_t>& indices, cons
 
 bool partMayBeSeen(const AvatarPart& part, const std::vector<glm::mat4>& palette, const glm::mat4& viewProjection) {
     if (part.spheres.empty()) return true;
-    auto row = [&](int i) { return glm::vec4(viewProjection[0][i], viewProjection[1][i], viewProjection[2][i], viewProjection[3][i]); };
+    auto row = [&](int i) {
+        return glm::vec4(viewProjection[0][i], viewProjection[1][i], viewProjection[2][i], viewProjection[3][i]);
+    };
     const glm::vec4 planes[6] = {row(3) + row(0), row(3) - row(0), row(3) + row(1), row(3) - row(1), row(2),
                                  row(3) - row(2)};
-    // Each sphere moved by its joint, in stage space.
-    std::vector<glm::vec4> moved;
-    moved.reserve(part.spheres.size());
+    float norms[6];
+    for (int k = 0; k < 6; ++k) norms[k] = glm::length(glm::vec3(planes[k]));
+    // One pass over the spheres (this runs for every part of every view each frame): the
+    // planes some sphere is not wholly beyond. The part is left out if one plane has none.
+    unsigned reached = 0;
     for (const PartSphere& s : part.spheres) {
         if (s.joint >= palette.size()) return true;
         const glm::mat4& m = palette[s.joint];
-        const float stretch = std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
-        moved.emplace_back(glm::vec3(m * glm::vec4(s.centre, 1.0f)), stretch * s.radius);
+        const float stretch =
+            std::max({glm::length(glm::vec3(m[0])), glm::length(glm::vec3(m[1])), glm::length(glm::vec3(m[2]))});
+        const glm::vec4 centre(glm::vec3(m * glm::vec4(s.centre, 1.0f)), 1.0f);
+        const float radius = stretch * s.radius;
         // A palette that is not finite bounds nothing: drawn, never silently left out.
-        if (!std::isfinite(moved.back().x + moved.back().y + moved.back().z + moved.back().w)) return true;
+        if (!std::isfinite(centre.x + centre.y + centre.z + radius)) return true;
+        for (int k = 0; k < 6; ++k)
+            if (glm::dot(planes[k], centre) >= -radius * norms[k]) reached |= 1u << k;
     }
-    for (const glm::vec4& plane : planes) {
-        const float norm = glm::length(glm::vec3(plane));
-        bool allOutside = true;
-        for (const glm::vec4& s : moved)
-            if (glm::dot(plane, glm::vec4(glm::vec3(s), 1.0f)) >= -s.w * norm) {
-                allOutside = false;
-                break;
-            }
-        if (allOutside) return false;
-    }
-    return true;
+    return reached == 0x3fu;
 }
 
 }  // namespace fa::render
