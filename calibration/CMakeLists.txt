@@ -6,8 +6,10 @@ add_library(fa_calibration STATIC
   recording_playback.cpp
   head_centre.cpp
   humanoid.cpp
+  jump_filter.cpp
   linear_algebra.cpp
   measurements.cpp
+  outlier_rule.cpp
   plane_fit.cpp
   plausibility.cpp
   profile.cpp

@@ -1,5 +1,7 @@
 #include "calibration_flow.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -39,11 +41,12 @@ CalibrationFlow::CalibrationFlow(std::vector<RecordedDevice> devices, Vec3 wrist
       log_(std::move(log)),
       presses_(static_cast<int>(devices_.size())),
       latest_(devices_.size()),
-      leftShoulder_(shoulderCaptureParams(), options.stopping),
-      rightShoulder_(shoulderCaptureParams(), options.stopping),
-      neck_(neckCaptureParams(), options.stopping),
-      leftHip_(hipCaptureParams(), options.stopping),
-      rightHip_(hipCaptureParams(), options.stopping) {}
+      jumps_(devices_.size()),
+      leftShoulder_(options.shoulders, options.stopping),
+      rightShoulder_(options.shoulders, options.stopping),
+      neck_(options.neck, options.stopping),
+      leftHip_(options.hips, options.stopping),
+      rightHip_(options.hips, options.stopping) {}
 
 void CalibrationFlow::say(const std::string& message) const {
     if (log_) log_(message);
@@ -56,26 +59,111 @@ const DeviceSample* CalibrationFlow::sampleOf(const Frame& frame, BodyPart part)
     return nullptr;
 }
 
+// The frame without the samples that are tracking jumps, for the fitted rule's fits; the
+// paper's rule takes every sample, as published. A press is read from the whole frame: the
+// trigger is a button, not a tracked pose.
+Frame CalibrationFlow::withoutJumps(const Frame& frame) {
+    Frame kept{frame.time, {}};
+    kept.samples.reserve(frame.samples.size());
+    for (const DeviceSample& s : frame.samples)
+        if (s.device < 0 || s.device >= static_cast<int>(jumps_.size()) || !jumps_[s.device].now ||
+            options_.stopping == StoppingRule::Paper)
+            kept.samples.push_back(s);
+    return kept;
+}
+
+int CalibrationFlow::jumpCount(std::initializer_list<BodyPart> parts) const {
+    int n = 0;
+    for (BodyPart part : parts) n += jumps_[identification_->device[index(part)]].inStep;
+    return n;
+}
+
+// "; 1 tracking jump left out (right hand, 27 cm)", or nothing when the step saw none.
+std::string CalibrationFlow::jumpsInStep(std::initializer_list<BodyPart> parts) const {
+    std::string names;
+    double largest = 0;
+    for (BodyPart part : parts) {
+        const DeviceJumps& j = jumps_[identification_->device[index(part)]];
+        if (!j.inStep) continue;
+        names += formatText("%s%s %d", names.empty() ? "" : ", ", bodyPartName(part), j.inStep);
+        largest = std::max(largest, j.largestInStep);
+    }
+    const int n = jumpCount(parts);
+    if (!n) return "";
+    return formatText("; %d tracking jump%s left out (%s; up to %.0f cm)", n, n == 1 ? "" : "s", names.c_str(),
+                      largest * 100);
+}
+
+// The devices whose sample at a press is a jump: their pose before it is used, and said.
+std::string CalibrationFlow::pressJumps(double time) const {
+    std::string text;
+    for (size_t d = 0; d < devices_.size(); ++d) {
+        const DeviceJumps& j = jumps_[d];
+        if (!j.now) continue;
+        std::string who = formatText("%s '%s'", deviceKindName(devices_[d].kind), devices_[d].id.c_str());
+        if (identification_)
+            for (int part = 0; part < kBodyPartCount; ++part)
+                if (identification_->device[part] == static_cast<int>(d))
+                    who = formatText("%s (%s)", bodyPartName(static_cast<BodyPart>(part)), devices_[d].id.c_str());
+        text += formatText("; the %s jumped %.0f cm at the press (a tracking glitch): its pose from %.3f s before is used",
+                           who.c_str(), j.nowSize * 100, time - latest_[d].time);
+    }
+    return text;
+}
+
+FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const {
+    const SphereFit& f = *c.fit();
+    FitSummary out;
+    out.points = c.points();
+    out.radius = f.radius;
+    out.rms = f.rms;
+    out.seconds = c.secondsToConverge();
+    out.outliers = c.outliers();
+    out.jumps = fitJumps_[static_cast<int>(name)];
+    if (std::isfinite(f.centreStdError)) out.centreStdError = f.centreStdError;
+    if (std::isfinite(f.centreUncertainty)) out.centreUncertainty = f.centreUncertainty;
+    return out;
+}
+
+// ", 2 outliers, centre +-1.2 mm (+-4.1 mm with the residuals' correlation)": what each fit's line adds.
+static std::string fitQuality(const SphereCapture& c) {
+    const SphereFit& f = *c.fit();
+    std::string text = formatText(", %d outlier%s", c.outliers(), c.outliers() == 1 ? "" : "s");
+    if (std::isfinite(f.centreStdError)) text += formatText(", centre +-%.1f mm", f.centreStdError * 1000);
+    if (std::isfinite(f.centreUncertainty)) text += formatText(" (+-%.1f mm with the residuals' correlation)", f.centreUncertainty * 1000);
+    return text;
+}
+
 void CalibrationFlow::addFrame(const Frame& frame) {
     if (paused_) return;
     for (const DeviceSample& s : frame.samples) {
         if (s.device < 0 || s.device >= static_cast<int>(latest_.size())) continue;
-        latest_[s.device] = {s.pose, frame.time};
+        DeviceJumps& j = jumps_[s.device];
+        j.now = j.filter.isJump(s.pose.position, frame.time);
+        if (j.now) {
+            j.nowSize = glm::distance(s.pose.position, latest_[s.device].pose.position);
+            if (!j.wasInJump) ++j.inStep;
+            j.largestInStep = std::max(j.largestInStep, j.nowSize);
+        } else {
+            latest_[s.device] = {s.pose, frame.time};
+        }
+        j.wasInJump = j.now;
     }
     const bool pressed = presses_.pressedAt(frame, devices_);
+    const Frame kept = withoutJumps(frame);
     switch (step_) {
         case CalibrationStep::TPose:
             if (pressed) tryTPose(frame.time);
             break;
-        case CalibrationStep::ArmCircles: armCircles(frame); break;
-        case CalibrationStep::HeadRotations: headRotations(frame); break;
+        case CalibrationStep::ArmCircles: armCircles(kept); break;
+        case CalibrationStep::HeadRotations: headRotations(kept); break;
         case CalibrationStep::LegSwings:
             if (pressed) {
                 say(formatText("step 2c, leg swings: ended by a trigger press at %.2f s, without hip joints", frame.time));
                 finishStep2(frame.time);
                 tryWalkIn(frame.time);
             } else {
-                legSwings(frame);
+                legSwings(kept);
             }
             break;
         case CalibrationStep::WalkIn:
@@ -102,6 +190,11 @@ void CalibrationFlow::addEvent(const RecordingEvent& event) {
         paused_ = false;
         stepStart_ += event.time - pausedSince_;  // the exercise's seconds leave the pause out
         presses_ = TriggerPressDetector(static_cast<int>(devices_.size()));
+        // The devices moved while the session waited: no motion to predict a jump from.
+        for (DeviceJumps& j : jumps_) {
+            j.filter = JumpFilter();
+            j.now = j.wasInJump = false;
+        }
         say(formatText("%s: resumed at %.2f s after %.1f s", calibrationStepLabel(step_), event.time,
                        event.time - pausedSince_));
         return;
@@ -192,6 +285,10 @@ void CalibrationFlow::enter(CalibrationStep step, double time) {
     step_ = step;
     stepStart_ = time;
     lastRefusal_.clear();
+    for (DeviceJumps& j : jumps_) {
+        j.inStep = 0;
+        j.largestInStep = 0;
+    }
     if (step == CalibrationStep::HeadRotations && skip2b_) return enter(CalibrationStep::LegSwings, time);
     if (step == CalibrationStep::LegSwings && skip2c_) {
         say(formatText("step 2c, leg swings: skipped at %.2f s; legs use L_leg", time));
@@ -222,7 +319,7 @@ void CalibrationFlow::tryTPose(double time) {
     for (int p = 0; p < kBodyPartCount; ++p)
         roles += formatText("%s%s %s", p ? ", " : "", bodyPartName(static_cast<BodyPart>(p)),
                         devices_[identification_->device[p]].id.c_str());
-    say(formatText("step 1, T-pose identification at %.2f s: %s", time, roles.c_str()));
+    say(formatText("step 1, T-pose identification at %.2f s: %s%s", time, roles.c_str(), pressJumps(time).c_str()));
     if (options_.stopping == StoppingRule::Fitted) {
         leftShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
         rightShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
@@ -276,9 +373,12 @@ void CalibrationFlow::armCircles(const Frame& frame) {
         // The wrist point, not the grip: the arm's sphere ends at the wrist (§3.2).
         if (capture.offer(transformPoint(s->pose, wristOffset_) - sway, t)) {
             const SphereFit& f = *capture.fit();
-            say(formatText("step 2a, arm circles: %s shoulder after %.1f s, %d points, arm %.3f m, rms %.1f mm",
-                       hand == BodyPart::LeftHand ? "left" : "right", t, capture.points(), f.radius,
-                       f.rms * 1000));
+            fitJumps_[static_cast<int>(hand == BodyPart::LeftHand ? FitName::LeftShoulder : FitName::RightShoulder)] =
+                jumpCount({hand, BodyPart::Root, BodyPart::Head});
+            say(formatText("step 2a, arm circles: %s shoulder after %.1f s, %d points, arm %.3f m, rms %.1f mm%s%s",
+                           hand == BodyPart::LeftHand ? "left" : "right", t, capture.points(), f.radius,
+                           f.rms * 1000, fitQuality(capture).c_str(),
+                           jumpsInStep({hand, BodyPart::Root, BodyPart::Head}).c_str()));
         }
     }
     if (leftShoulder_.converged() && rightShoulder_.converged()) enter(CalibrationStep::HeadRotations, frame.time);
@@ -293,8 +393,10 @@ void CalibrationFlow::headRotations(const Frame& frame) {
     still.position -= sway;
     headGrid_.addHmdPose(still);
     if (neck_.offer(still.position, frame.time - stepStart_)) {
-        say(formatText("step 2b, head rotations: neck after %.1f s, %d points, radius %.3f m, rms %.1f mm",
-                   neck_.secondsToConverge(), neck_.points(), neck_.fit()->radius, neck_.fit()->rms * 1000));
+        fitJumps_[static_cast<int>(FitName::Neck)] = jumpCount({BodyPart::Head, BodyPart::Root});
+        say(formatText("step 2b, head rotations: neck after %.1f s, %d points, radius %.3f m, rms %.1f mm%s%s",
+                       neck_.secondsToConverge(), neck_.points(), neck_.fit()->radius, neck_.fit()->rms * 1000,
+                       fitQuality(neck_).c_str(), jumpsInStep({BodyPart::Head, BodyPart::Root}).c_str()));
         enter(CalibrationStep::LegSwings, frame.time);
     }
 }
@@ -311,9 +413,12 @@ void CalibrationFlow::legSwings(const Frame& frame) {
         // In the root tracker's frame the pelvis stands still, and the foot moves on a sphere
         // around the hip joint (the functional hip-joint method).
         if (capture.offer(inverseTransformPoint(root->pose, s->pose.position), t)) {
-            say(formatText("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm",
-                       foot == BodyPart::LeftFoot ? "left" : "right", t, capture.points(),
-                       capture.fit()->radius, capture.fit()->rms * 1000));
+            fitJumps_[static_cast<int>(foot == BodyPart::LeftFoot ? FitName::LeftHip : FitName::RightHip)] =
+                jumpCount({foot, BodyPart::Root});
+            say(formatText("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm%s%s",
+                           foot == BodyPart::LeftFoot ? "left" : "right", t, capture.points(),
+                           capture.fit()->radius, capture.fit()->rms * 1000, fitQuality(capture).c_str(),
+                           jumpsInStep({foot, BodyPart::Root}).c_str()));
         }
     }
     if (leftHip_.converged() && rightHip_.converged()) finishStep2(frame.time);
@@ -325,9 +430,6 @@ void CalibrationFlow::finishStep2(double time) {
     p.tpose = TPoseRecord{tposeTime_, tpose_};
 
     const Pose& hmd = tpose_[index(BodyPart::Head)];
-    auto summary = [](const SphereCapture& c) {
-        return FitSummary{c.points(), c.fit()->radius, c.fit()->rms, c.secondsToConverge()};
-    };
     // What each step measured, or with --redo, what the previous profile had for the others.
     const bool all = !redo_;
     double armLeft = previous_.measurements.armLengthLeft, armRight = previous_.measurements.armLengthRight;
@@ -339,15 +441,15 @@ void CalibrationFlow::finishStep2(double time) {
         p.joints.rightShoulder = right.centre;
         armLeft = left.radius;
         armRight = right.radius;
-        p.fit[static_cast<int>(FitName::LeftShoulder)] = summary(leftShoulder_);
-        p.fit[static_cast<int>(FitName::RightShoulder)] = summary(rightShoulder_);
+        p.fit[static_cast<int>(FitName::LeftShoulder)] = summary(leftShoulder_, FitName::LeftShoulder);
+        p.fit[static_cast<int>(FitName::RightShoulder)] = summary(rightShoulder_, FitName::RightShoulder);
     }
     if (all || *redo_ == CalibrationStep::HeadRotations) {
         p.fit[static_cast<int>(FitName::Neck)].reset();
         if (neck_.converged()) {
             p.joints.neck = neck_.fit()->centre;
             p.headCenter = headGrid_.headCentre();
-            p.fit[static_cast<int>(FitName::Neck)] = summary(neck_);
+            p.fit[static_cast<int>(FitName::Neck)] = summary(neck_, FitName::Neck);
         } else {
             p.joints.neck = defaultNeckCentre(hmd);
             p.headCenter = defaultHeadCentre(hmd.position.y);
@@ -367,8 +469,8 @@ void CalibrationFlow::finishStep2(double time) {
         p.joints.leftHip = transformPoint(root, hips.leftInRoot);
         p.joints.rightHip = transformPoint(root, hips.rightInRoot);
         p.hips = hips;
-        p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_);
-        p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_);
+        p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
+        p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
     }
     haveProfile_ = true;
 
@@ -398,11 +500,13 @@ void CalibrationFlow::tryWalkIn(double time) {
         w.devices[part] = latest_[device].pose;
     }
     profile_.walkin = w;
+    const std::string glitches = pressJumps(time);
     if (options_.spotShown == WalkinSpotShown::Yes)
-        say(formatText("walk-in: the trigger pressed at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg", time,
-                       w.spot.x, w.spot.z, w.spot.yawDeg));
+        say(formatText("walk-in: the trigger pressed at %.2f s with the avatar at x %.2f, z %.2f, yaw %.0f deg%s", time,
+                       w.spot.x, w.spot.z, w.spot.yawDeg, glitches.c_str()));
     else
-        say(formatText("walk-in: the trigger pressed at %.2f s (no avatar stood at a walk-in spot)", time));
+        say(formatText("walk-in: the trigger pressed at %.2f s (no avatar stood at a walk-in spot)%s", time,
+                       glitches.c_str()));
     step_ = CalibrationStep::Done;
 }
 

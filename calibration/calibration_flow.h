@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "head_centre.h"
+#include "jump_filter.h"
 #include "profile.h"
 #include "recording.h"
 #include "sphere_capture.h"
@@ -30,6 +31,11 @@ enum class WalkinSpotShown { Yes, No };
 struct CalibrationOptions {
     StoppingRule stopping = StoppingRule::Fitted;
     WalkinSpotShown spotShown = WalkinSpotShown::Yes;  // only what the walk-in's line says
+    // Each exercise's capture: the defaults are the tuned ones (sphere_capture.h); the tuning
+    // command (tests/bench/cohort_tuning.cpp) tries others.
+    CaptureParams shoulders = shoulderCaptureParams();
+    CaptureParams neck = neckCaptureParams();
+    CaptureParams hips = hipCaptureParams();
 };
 
 using CalibrationLog = std::function<void(const std::string&)>;
@@ -80,6 +86,20 @@ private:
         Pose pose;
         double time = -1e300;  // never seen
     };
+    // A device's tracking jumps (jump_filter.h): the filter, and what this step has seen.
+    struct DeviceJumps {
+        JumpFilter filter;
+        bool now = false;            // the latest sample was a jump
+        double nowSize = 0;          // ...this far from where the device was going, metres
+        int inStep = 0;              // jumps that began since the step started
+        double largestInStep = 0;    // metres
+        bool wasInJump = false;
+    };
+    Frame withoutJumps(const Frame& frame);
+    std::string jumpsInStep(std::initializer_list<BodyPart> parts) const;
+    std::string pressJumps(double time) const;
+    FitSummary summary(const SphereCapture& capture, FitName name) const;
+    int jumpCount(std::initializer_list<BodyPart> parts) const;
 
     void tryTPose(double time);
     void armCircles(const Frame& frame);
@@ -98,7 +118,9 @@ private:
     CalibrationOptions options_;
     CalibrationLog log_;
     TriggerPressDetector presses_;
-    std::vector<LatestPose> latest_;
+    std::vector<LatestPose> latest_;       // the latest pose that was not a jump
+    std::vector<DeviceJumps> jumps_;
+    std::array<int, kFitCount> fitJumps_{};  // the jumps each fit's step had seen when it converged
     WalkinSpot walkinSpot_;
 
     CalibrationStep step_ = CalibrationStep::TPose;

@@ -57,6 +57,11 @@ struct FitSummary {
     double radius = 0;
     double rms = 0;      // RMS geometric residual, metres
     double seconds = 0;  // seconds of exercise from the step's start to convergence
+    // Beyond profile-v1.md (its readers ignore unknown keys); absent in older profiles.
+    std::optional<int> outliers;             // captured points the fit left out
+    std::optional<int> jumps;                // tracking jumps of the fit's devices left out during the step
+    std::optional<double> centreStdError;    // metres, the centre's standard error
+    std::optional<double> centreUncertainty;   // metres, SphereFit::centreUncertainty
 };
 
 enum class FitName { LeftShoulder, RightShoulder, Neck, LeftHip, RightHip };

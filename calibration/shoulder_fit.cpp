@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "linear_algebra.h"
 
@@ -13,10 +14,18 @@ namespace {
 constexpr double kRisePrior = 0.05;
 constexpr double kMaxRise = 0.06;  // metres: more than any shoulder shrugs
 
+// How far the girdle has moved, as a fraction of its full rise, for an arm whose direction
+// has this component along up (or forward).
+double girdleLaw(double along, GirdleShape shape) {
+    const double h = std::max(0.0, along);
+    return shape == GirdleShape::Linear ? h : h * h;
+}
+
 }  // namespace
 
-ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, const Vec3& forward) {
+ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, const Vec3& forward, GirdleShape shape) {
     ShoulderFit out;
+    out.shape = shape;
     out.sphere = fitSphere(points);  // the start, and all the checks on the input
     Vec3 c0 = out.sphere.centre;
     double radius = out.sphere.radius, kUp = 0, kForward = 0;
@@ -29,8 +38,8 @@ ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, cons
         for (const Vec3& p : points) {
             // The arm's direction from the level shoulder decides how far the girdle moved.
             const Vec3 u = glm::normalize(p - c0);
-            const double hUp = std::max(0.0, glm::dot(u, up));
-            const double hForward = std::max(0.0, glm::dot(u, forward));
+            const double hUp = girdleLaw(glm::dot(u, up), shape);
+            const double hForward = girdleLaw(glm::dot(u, forward), shape);
             const Vec3 centre = c0 + kUp * hUp * up + kForward * hForward * forward;
             const Vec3 v = p - centre;
             const double len = glm::length(v);
@@ -62,22 +71,29 @@ ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, cons
     }
     if (!(radius > 0) || !isFinite(c0)) return out;  // keep the sphere fit
 
-    double sumSquares = 0;
-    for (const Vec3& p : points) {
-        const Vec3 u = glm::normalize(p - c0);
-        const Vec3 centre = c0 + kUp * std::max(0.0, glm::dot(u, up)) * up +
-                            kForward * std::max(0.0, glm::dot(u, forward)) * forward;
-        const double r = glm::length(p - centre) - radius;
-        sumSquares += r * r;
-    }
     SphereFit& s = out.sphere;
     s.centre = c0;
     s.radius = radius;
-    s.rms = std::sqrt(sumSquares / static_cast<double>(n));
-    setFitUncertainty<6>(s, jtj, sumSquares, n);
     out.riseUp = kUp;
     out.riseForward = kForward;
+    double sumSquares = 0;
+    std::vector<double> residuals(n);
+    for (size_t i = 0; i < n; ++i) {
+        residuals[i] = shoulderResidual(out, points[i], up, forward);
+        sumSquares += residuals[i] * residuals[i];
+    }
+    s.rms = std::sqrt(sumSquares / static_cast<double>(n));
+    s.residualCorrelation = lagOneCorrelation(residuals);
+    setFitUncertainty<6>(s, jtj, sumSquares, n);
     return out;
+}
+
+double shoulderResidual(const ShoulderFit& fit, const Vec3& p, const Vec3& up, const Vec3& forward) {
+    const Vec3& c0 = fit.sphere.centre;
+    const Vec3 u = glm::normalize(p - c0);
+    const Vec3 centre = c0 + fit.riseUp * girdleLaw(glm::dot(u, up), fit.shape) * up +
+                        fit.riseForward * girdleLaw(glm::dot(u, forward), fit.shape) * forward;
+    return glm::length(p - centre) - fit.sphere.radius;
 }
 
 }  // namespace fa

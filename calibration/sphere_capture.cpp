@@ -6,6 +6,7 @@
 
 #include "error.h"
 #include "linear_algebra.h"
+#include "outlier_rule.h"
 #include "shoulder_fit.h"
 
 namespace fa {
@@ -15,14 +16,67 @@ constexpr double kDegrees = 180.0 / 3.14159265358979323846;
 
 }  // namespace
 
-std::optional<SphereFit> SphereCapture::fitPoints() const {
-    if (points_.size() < 4) return std::nullopt;
+std::optional<SphereFit> SphereCapture::fitOnce(std::span<const Vec3> points, ShoulderFit& out_girdle) const {
+    if (points.size() < 4) return std::nullopt;
     try {
-        if (girdle_ && points_.size() > 6) return fitShoulderSphere(points_, up_, forward_).sphere;
-        return fitSphere(points_);
+        if (girdle_ && points.size() > 6) {
+            out_girdle = fitShoulderSphere(points, up_, forward_);
+            return out_girdle.sphere;
+        }
+        out_girdle = ShoulderFit{fitSphere(points)};
+        return out_girdle.sphere;
     } catch (const InputError&) {
         return std::nullopt;  // not yet determined (a first arc is nearly planar): keep capturing
     }
+}
+
+// With the fitted rule the fit leaves out the points its own residuals call outliers (a jump
+// the jump filter did not catch: one after a dropout, one slower than a sample): fit all,
+// flag, fit the rest, flag again against that fit, until the flags hold. Every point is
+// flagged afresh each time, so a point flagged while the fit was still poor comes back.
+std::optional<SphereFit> SphereCapture::fitPoints() {
+    outlier_.assign(points_.size(), 0);
+    ShoulderFit model;
+    std::optional<SphereFit> fit = fitOnce(points_, model);
+    if (!fit || rule_ == StoppingRule::Paper || static_cast<int>(points_.size()) < kRobustFrom) return fit;
+    std::vector<double> residuals(points_.size());
+    std::vector<char> flags;
+    for (int round = 0; round < 4; ++round) {
+        for (size_t i = 0; i < points_.size(); ++i) residuals[i] = shoulderResidual(model, points_[i], up_, forward_);
+        flagOutliers(residuals, params_.outliers, flags);
+        if (flags == outlier_) break;
+        outlier_ = flags;
+        const std::vector<Vec3> kept = inlierPoints();
+        ShoulderFit refit;
+        const std::optional<SphereFit> again = fitOnce(kept, refit);
+        if (!again) break;  // keep the last fit that could be made
+        fit = again;
+        model = refit;
+    }
+    fit->outliers = static_cast<int>(std::count(outlier_.begin(), outlier_.end(), 1));
+    if (girdle_ && model.shape == GirdleShape::Linear && points() > 6) {
+        // What the girdle is assumed to do moves the centre by this much on these points.
+        try {
+            const ShoulderFit other = fitShoulderSphere(inlierPoints(), up_, forward_, GirdleShape::Square);
+            fit->girdleSpread = glm::distance(other.sphere.centre, fit->centre);
+            fit->centreUncertainty = std::hypot(fit->centreUncertainty, fit->girdleSpread);
+        } catch (const InputError&) {
+            fit->centreUncertainty = INFINITY;
+        }
+    }
+    return fit;
+}
+
+std::vector<Vec3> SphereCapture::inlierPoints() const {
+    std::vector<Vec3> kept;
+    kept.reserve(points_.size());
+    for (size_t i = 0; i < points_.size(); ++i)
+        if (i >= outlier_.size() || !outlier_[i]) kept.push_back(points_[i]);
+    return kept;
+}
+
+int SphereCapture::points() const {
+    return static_cast<int>(points_.size()) - static_cast<int>(std::count(outlier_.begin(), outlier_.end(), 1));
 }
 
 void SphereCapture::useShoulderGirdle(const Vec3& up, const Vec3& forward) {
@@ -77,17 +131,19 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
         seconds_ = secondsIntoExercise;
         return true;
     }
-    // Algorithm 2, line 2: only points at least d from every captured point.
-    for (const Vec3& p : points_)
-        if (glm::distance(p, point) < params_.d) return false;
+    // Algorithm 2, line 2: only points at least d from every captured point (an outlier
+    // holds no place: the point beside it may be the good one).
+    for (size_t i = 0; i < points_.size(); ++i)
+        if ((i >= outlier_.size() || !outlier_[i]) && glm::distance(points_[i], point) < params_.d) return false;
 
     const std::optional<SphereFit> before = fit_;
     points_.push_back(point);  // line 3: P' = P ∪ {p}
+    outlier_.push_back(0);
     fit_ = fitPoints();
     if (fit_) centreHistory_.push_back(fit_->centre);
     if (fit_) capDeg_ = capOf(*fit_);
     const int minimum = requiredPoints();
-    if (static_cast<int>(points_.size()) < minimum || !fit_) return false;  // line 4
+    if (points() < minimum || !fit_) return false;  // line 4
 
     const bool done = rule_ == StoppingRule::Paper
                           ? (before && paperConverged(*before, *fit_))
@@ -112,6 +168,7 @@ bool SphereCapture::paperConverged(const SphereFit& before, const SphereFit& aft
 bool SphereCapture::fittedConverged(const SphereFit& after) {
     if (capDeg_ < params_.minCapDeg) return false;
     if (!(after.centreStdError <= params_.maxCentreStdError)) return false;
+    if (params_.maxCentreUncertainty > 0 && !(after.centreUncertainty <= params_.maxCentreUncertainty)) return false;
     const int k = params_.stableOver;
     if (static_cast<int>(centreHistory_.size()) <= k) return false;
     const auto last = centreHistory_.end() - 1;
@@ -135,7 +192,7 @@ double SphereCapture::capOf(const SphereFit& fit) const {
     std::vector<Vec3> directions;
     directions.reserve(points_.size());
     Vec3 mean(0.0);
-    for (const Vec3& p : points_) {
+    for (const Vec3& p : inlierPoints()) {
         const Vec3 d = p - fit.centre;
         const double len = glm::length(d);
         if (len > 1e-9) {
@@ -155,10 +212,11 @@ double SphereCapture::capOf(const SphereFit& fit) const {
 double SphereCapture::sweepDegrees() const {
     if (!fit_) return 0;
     double widest = 0;
-    for (size_t i = 0; i < points_.size(); ++i) {
-        const Vec3 a = glm::normalize(points_[i] - fit_->centre);
-        for (size_t j = i + 1; j < points_.size(); ++j) {
-            const Vec3 b = glm::normalize(points_[j] - fit_->centre);
+    const std::vector<Vec3> kept = inlierPoints();
+    for (size_t i = 0; i < kept.size(); ++i) {
+        const Vec3 a = glm::normalize(kept[i] - fit_->centre);
+        for (size_t j = i + 1; j < kept.size(); ++j) {
+            const Vec3 b = glm::normalize(kept[j] - fit_->centre);
             widest = std::max(widest, std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)));
         }
     }
@@ -197,6 +255,22 @@ std::string SphereCapture::missing() const {
         return "keep the leg straight: the points do not lie on a sphere";
     if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg)
         return "swing the leg further";
+    if (rule_ == StoppingRule::Fitted && fit_) {
+        // What the fit cannot yet tell: the centre's standard error, or its uncertainty with
+        // the residuals' correlation and the girdle's law.
+        const double error = fit_->centreStdError, bound = params_.maxCentreStdError;
+        if (!(error <= bound)) {
+            std::snprintf(text, sizeof text, "keep going: the centre is known to %.1f of %.1f mm", error * 1000,
+                          bound * 1000);
+            return text;
+        }
+        const double u = fit_->centreUncertainty, most = params_.maxCentreUncertainty;
+        if (most > 0 && !(u <= most)) {
+            std::snprintf(text, sizeof text, "%s: the centre is known to %.1f of %.1f mm",
+                          params_.exercise[0] == 'h' ? "keep going" : "keep going, wider", u * 1000, most * 1000);
+            return text;
+        }
+    }
     return "keep going: the centre is still moving";
 }
 

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "outlier_rule.h"
+#include "shoulder_fit.h"
 #include "sphere_fit.h"
 
 namespace fa {
@@ -43,6 +45,12 @@ struct CaptureParams {
     // few circles can pass every test above while its centre still sits a centimetre inward
     // (README, "Accuracy"). 0 disables.
     double minSeconds = 0;
+    // The fitted rule's bound on the centre's uncertainty allowing for residuals correlated
+    // along the path (SphereFit::centreUncertainty): what the body does that the model does
+    // not is a bias, which more points of the same movement do not average away. 0 disables.
+    double maxCentreUncertainty = 0;  // metres
+    // The fitted rule leaves out the points its residuals call outliers.
+    OutlierRule outliers;
 };
 
 // Algorithm 2's parameters for each exercise (§3.2.1, §3.2.2, session-flow.md).
@@ -64,10 +72,15 @@ public:
 
     const CaptureParams& params() const { return params_; }
     bool converged() const { return converged_; }
-    int points() const { return static_cast<int>(points_.size()); }
+    // The points in the fit: captured and not outliers.
+    int points() const;
+    // Captured points the fit leaves out (fitted rule, outlier_rule.h).
+    int outliers() const { return points_.empty() ? 0 : static_cast<int>(points_.size()) - points(); }
     // The points the rule needs before it looks at the fit: n, or fittedMinPoints.
     int requiredPoints() const { return rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints; }
+    // Every captured point, outliers too; outlierFlags()[i] says which.
     const std::vector<Vec3>& capturedPoints() const { return points_; }
+    const std::vector<char>& outlierFlags() const { return outlier_; }
     // The latest fit (empty before 4 points); after convergence, the final one.
     const std::optional<SphereFit>& fit() const { return fit_; }
     double secondsToConverge() const { return seconds_; }
@@ -87,13 +100,18 @@ private:
     bool acceptable(const SphereFit& fit) const;
     double capOf(const SphereFit& fit) const;
 
-    std::optional<SphereFit> fitPoints() const;
+    // Outliers are looked for once a fit has this many points: fewer give no residual scale.
+    static constexpr int kRobustFrom = 12;
+    std::optional<SphereFit> fitOnce(std::span<const Vec3> points, ShoulderFit& out_girdle) const;
+    std::optional<SphereFit> fitPoints();
+    std::vector<Vec3> inlierPoints() const;
 
     CaptureParams params_;
     StoppingRule rule_;
     bool girdle_ = false;
     Vec3 up_{0, 1, 0}, forward_{0, 0, -1};
     std::vector<Vec3> points_;
+    std::vector<char> outlier_;  // parallel to points_
     std::optional<SphereFit> fit_;
     std::vector<Vec3> centreHistory_;  // centre after each accepted point (fitted rule)
     bool converged_ = false;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "error.h"
 #include "linear_algebra.h"
@@ -34,6 +35,15 @@ bool algebraicFit(std::span<const Vec3> points, const Vec3& mean, Vec3& out_cent
 }
 
 }  // namespace
+
+double lagOneCorrelation(std::span<const double> residuals) {
+    double lagged = 0, squares = 0;
+    for (size_t i = 0; i < residuals.size(); ++i) {
+        squares += residuals[i] * residuals[i];
+        if (i + 1 < residuals.size()) lagged += residuals[i] * residuals[i + 1];
+    }
+    return squares > 0 ? lagged / squares : 0.0;
+}
 
 SphereFit fitSphere(std::span<const Vec3> points) {
     const size_t n = points.size();
@@ -82,11 +92,13 @@ SphereFit fitSphere(std::span<const Vec3> points) {
         throw InputError("sphere fit: the points do not determine a sphere");
 
     double sumSquares = 0;
-    for (const Vec3& p : points) {
-        const double r = glm::length(p - fit.centre) - fit.radius;
-        sumSquares += r * r;
+    std::vector<double> residuals(n);
+    for (size_t i = 0; i < n; ++i) {
+        residuals[i] = glm::length(points[i] - fit.centre) - fit.radius;
+        sumSquares += residuals[i] * residuals[i];
     }
     fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
+    fit.residualCorrelation = lagOneCorrelation(residuals);
 
     setFitUncertainty<4>(fit, jtj, sumSquares, n);
     return fit;

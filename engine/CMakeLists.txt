@@ -44,6 +44,7 @@ add_library(fa_engine STATIC
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json fa::images)
 # The Vulkan renderer, a library of its own: what needs no GPU does not link Vulkan.
+add_subdirectory(cohort)
 add_subdirectory(render)
 
 # The simulator runtime (a shared library) links this code too.

@@ -218,9 +218,16 @@ private:
             if (!value.contains(name)) continue;
             std::string fitPath = childPath(path, name);
             const Json& summary = object(value[name], fitPath);
-            profile.fit[fit] = FitSummary{count(member(summary, fitPath, "points"), childPath(fitPath, "points")),
-                                          numberAt(summary, fitPath, "radius"), numberAt(summary, fitPath, "rms"),
-                                          numberAt(summary, fitPath, "seconds")};
+            FitSummary f;
+            f.points = count(member(summary, fitPath, "points"), childPath(fitPath, "points"));
+            f.radius = numberAt(summary, fitPath, "radius");
+            f.rms = numberAt(summary, fitPath, "rms");
+            f.seconds = numberAt(summary, fitPath, "seconds");
+            if (summary.contains("outliers")) f.outliers = count(summary["outliers"], childPath(fitPath, "outliers"));
+            if (summary.contains("jumps")) f.jumps = count(summary["jumps"], childPath(fitPath, "jumps"));
+            if (summary.contains("centre_std_error")) f.centreStdError = numberAt(summary, fitPath, "centre_std_error");
+            if (summary.contains("centre_uncertainty")) f.centreUncertainty = numberAt(summary, fitPath, "centre_uncertainty");
+            profile.fit[fit] = f;
         }
     }
 
@@ -398,6 +405,10 @@ OrderedJson optionalSections(const Profile& profile, OrderedJson out) {
         json["radius"] = summary.radius;
         json["rms"] = summary.rms;
         json["seconds"] = summary.seconds;
+        if (summary.outliers) json["outliers"] = *summary.outliers;
+        if (summary.jumps) json["jumps"] = *summary.jumps;
+        if (summary.centreStdError) json["centre_std_error"] = *summary.centreStdError;
+        if (summary.centreUncertainty) json["centre_uncertainty"] = *summary.centreUncertainty;
     }
     if (profile.tpose) {
         OrderedJson& json = out["tpose"];

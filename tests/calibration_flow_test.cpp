@@ -232,6 +232,12 @@ TEST(CalibrationFlow, PausedFramesDoNotCountAndThePauseLeavesTheSeconds) {
         if (f.time > resume) f.time -= resume - pause;
     for (RecordingEvent& e : removed.events)
         if (e.time > resume) e.time -= resume - pause;
+    // The splice is where the devices came back: there the hands leap to where they went in
+    // the meantime, which the jump filter would leave out as a tracking jump for a few
+    // samples. A pause of no length marks it, as the live session's resume does.
+    removed.events.push_back({pause, "pause", "splice"});
+    removed.events.push_back({pause, "resume", ""});
+    std::stable_sort(removed.events.begin(), removed.events.end(), [](auto& a, auto& b) { return a.time < b.time; });
     std::vector<std::string> log;
     const Profile a = calibrateRecording(paused, {}, [&](const std::string& l) { log.push_back(l); });
     const Profile b = calibrateRecording(removed, {});

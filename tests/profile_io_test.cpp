@@ -67,7 +67,14 @@ void expectSameProfile(const Profile& expected, const Profile& actual) {
     EXPECT_EQ(expected.joints.leftHip.has_value(), actual.joints.leftHip.has_value());
     EXPECT_EQ(expected.joints.rightHip.has_value(), actual.joints.rightHip.has_value());
     EXPECT_EQ(expected.hips.has_value(), actual.hips.has_value());
-    for (int fit = 0; fit < kFitCount; ++fit) EXPECT_EQ(expected.fit[fit].has_value(), actual.fit[fit].has_value());
+    for (int fit = 0; fit < kFitCount; ++fit) {
+        ASSERT_EQ(expected.fit[fit].has_value(), actual.fit[fit].has_value());
+        if (!expected.fit[fit]) continue;
+        EXPECT_EQ(expected.fit[fit]->outliers, actual.fit[fit]->outliers) << fit;
+        EXPECT_EQ(expected.fit[fit]->jumps, actual.fit[fit]->jumps) << fit;
+        EXPECT_EQ(expected.fit[fit]->centreStdError, actual.fit[fit]->centreStdError) << fit;
+        EXPECT_EQ(expected.fit[fit]->centreUncertainty, actual.fit[fit]->centreUncertainty) << fit;
+    }
     EXPECT_EQ(expected.tpose.has_value(), actual.tpose.has_value());
     ASSERT_EQ(expected.walkin.has_value(), actual.walkin.has_value());
     if (expected.walkin) {
@@ -104,7 +111,13 @@ Profile fullProfile() {
     p.joints.leftHip = Vec3(-0.09, 0.93, 5e-324);
     p.joints.rightHip = Vec3(0.09, 0.93, 1.7976931348623157e308);
     p.hips = HipsInRoot{Vec3(-0.09, -0.05, 0.1), Vec3(0.09, -0.05, 0.1), 0.86, 0.8600000000000001};
-    for (int fit = 0; fit < kFitCount; ++fit) p.fit[fit] = FitSummary{70 - fit, 0.61, 0.004 + fit * 1e-4, 9.5};
+    for (int fit = 0; fit < kFitCount; ++fit) p.fit[fit] = FitSummary{70 - fit, 0.61, 0.004 + fit * 1e-4, 9.5, {}, {}, {}, {}};
+    // The fits' quality beyond profile-v1.md, on two of them (older profiles have none).
+    p.fit[0]->outliers = 3;
+    p.fit[0]->jumps = 1;
+    p.fit[0]->centreStdError = 0.0012;
+    p.fit[0]->centreUncertainty = 0.1 + 0.2;
+    p.fit[3]->outliers = 0;
     Walkin walkin;
     walkin.time = 52.5;
     walkin.spot = WalkinSpot{0.6, -0.0, 33.3};
@@ -130,6 +143,22 @@ TEST(ProfileIo, FullProfileRoundTripsBitForBit) {
     Profile reread = parseProfile(text, "p.json");
     expectSameProfile(original, reread);
     EXPECT_EQ(formatProfile(reread), text);
+}
+
+// The fits' quality keys beyond profile-v1.md: written only where known, so a profile of an
+// older version rewrites as it was; a count that is not a whole number is refused by name.
+TEST(ProfileIo, FitQualityKeysAreWrittenWhereKnownAndCheckedWhenRead) {
+    const std::string text = formatProfile(fullProfile());
+    const Json json = Json::parse(text);
+    EXPECT_EQ(json["fit"]["left_shoulder"]["outliers"], 3);
+    EXPECT_EQ(json["fit"]["left_shoulder"]["jumps"], 1);
+    EXPECT_DOUBLE_EQ(json["fit"]["left_shoulder"]["centre_std_error"].get<double>(), 0.0012);
+    EXPECT_FALSE(json["fit"]["right_shoulder"].contains("outliers"));
+    EXPECT_FALSE(json["fit"]["right_shoulder"].contains("centre_uncertainty"));
+    Json bad = json;
+    bad["fit"]["left_hip"]["outliers"] = 1.5;
+    const std::string message = inputErrorOf([&] { parseProfile(bad.dump(), "p.json"); });
+    EXPECT_NE(message.find("fit.left_hip.outliers"), std::string::npos) << message;
 }
 
 TEST(ProfileIo, MinimalProfileRoundTripsWithoutOptionalSections) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "capture_overrides.h"
 #include "calibration_truth.h"
 #include "error.h"
 #include "random_users.h"
@@ -24,6 +25,7 @@ namespace {
 using namespace fa;
 
 double gShrugScale = 1.0;
+CalibrationOptions gFitted{StoppingRule::Fitted};
 
 SimulatedBody randomBody(std::uint64_t seed, int i, int users) {
     return bench::randomBody(seed, i, users, gShrugScale);
@@ -39,7 +41,7 @@ struct Result {
 Result run(const Simulation& sim, StoppingRule rule) {
     Result r;
     try {
-        const Profile p = calibrateRecording(sim.recording, {rule});
+        const Profile p = calibrateRecording(sim.recording, rule == StoppingRule::Fitted ? gFitted : CalibrationOptions{rule});
         r.e = compareWithTruth(p, sim.calibration);
         r.shoulderSeconds = std::max(p.fit[0]->seconds, p.fit[1]->seconds);
         r.neckSeconds = p.fit[2] ? p.fit[2]->seconds : 0;
@@ -67,7 +69,8 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) first = std::strtoull(argv[++i], nullptr, 10);
         else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
         else if (!std::strcmp(argv[i], "--shrug") && i + 1 < argc) gShrugScale = std::atof(argv[++i]);
-        else { std::fprintf(stderr, "usage: calibration-accuracy [--users N] [--first-seed S] [--shrug SCALE] [--verbose]\n"); return 2; }
+        else if (!std::strcmp(argv[i], "--set") && i + 1 < argc && bench::setCaptureParam(gFitted, argv[i + 1])) ++i;
+        else { std::fprintf(stderr, "usage: calibration-accuracy [--users N] [--first-seed S] [--shrug SCALE] [--verbose] [--set shoulders|neck|hips.FIELD=VALUE]\n"); return 2; }
     }
 
     const StoppingRule rules[2] = {StoppingRule::Fitted, StoppingRule::Paper};

@@ -1,0 +1,137 @@
+// Tracking jumps in a calibration (jump_filter.h, outlier_rule.h): a controller leaping 27 cm
+// for two samples, as a Lighthouse reflection does, is left out and said in its step's line,
+// and the profile is the one the clean recording gives, within 2 mm; a jump at a trigger press
+// is caught and said; the paper's rule takes every sample, as published.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "calibration_flow.h"
+#include "error.h"
+#include "simulation.h"
+
+namespace fa {
+namespace {
+
+using ::testing::HasSubstr;
+
+int deviceOf(const Simulation& sim, BodyPart part) {
+    for (size_t d = 0; d < sim.recording.devices.size(); ++d)
+        if (sim.recording.devices[d].id == sim.calibration.roles[index(part)]) return static_cast<int>(d);
+    return -1;
+}
+
+// Moves `device` by `offset` in `samples` consecutive frames from the first at or after `time`.
+Recording withJump(Recording r, int device, double time, int samples, const Vec3& offset) {
+    int left = samples;
+    for (Frame& f : r.frames) {
+        if (f.time < time || left == 0) continue;
+        for (DeviceSample& s : f.samples)
+            if (s.device == device) {
+                s.pose.position += offset;
+                --left;
+            }
+    }
+    return r;
+}
+
+double largestJointChange(const Profile& a, const Profile& b) {
+    double worst = std::max(glm::distance(a.joints.leftShoulder, b.joints.leftShoulder),
+                            glm::distance(a.joints.rightShoulder, b.joints.rightShoulder));
+    worst = std::max(worst, glm::distance(a.joints.neck, b.joints.neck));
+    if (a.hips && b.hips)
+        worst = std::max({worst, glm::distance(a.hips->leftInRoot, b.hips->leftInRoot),
+                          glm::distance(a.hips->rightInRoot, b.hips->rightInRoot)});
+    return worst;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+    std::string all;
+    for (const std::string& l : lines) all += l + "\n";
+    return all;
+}
+
+TEST(CalibrationGlitch, AControllerJumpDuringTheArmCirclesIsLeftOutAndSaid) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 3);
+    const int right = deviceOf(sim, BodyPart::RightHand);
+    const double during = sim.calibration.tposeTime + 3.0;
+    const Recording glitched = withJump(sim.recording, right, during, 2, Vec3(0.17, 0.2, -0.06));
+    std::vector<std::string> log;
+    const Profile clean = calibrateRecording(sim.recording, {});
+    const Profile p = calibrateRecording(glitched, {}, [&](const std::string& l) { log.push_back(l); });
+    EXPECT_LT(largestJointChange(clean, p), 0.002) << "metres";
+    EXPECT_NEAR(p.measurements.armLengthRight, clean.measurements.armLengthRight, 0.002);
+    EXPECT_THAT(joined(log), HasSubstr("right shoulder after"));
+    EXPECT_THAT(joined(log), HasSubstr("1 tracking jump left out (right_hand 1; up to 2"));
+    ASSERT_TRUE(p.fit[static_cast<int>(FitName::RightShoulder)]);
+    EXPECT_EQ(p.fit[static_cast<int>(FitName::RightShoulder)]->jumps, 1);
+    EXPECT_EQ(p.fit[static_cast<int>(FitName::LeftShoulder)]->jumps, 0);
+}
+
+TEST(CalibrationGlitch, AWaistTrackerJumpDuringTheLegSwingsMovesNoHip) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 4);
+    const Profile clean = calibrateRecording(sim.recording, {});
+    ASSERT_TRUE(clean.hips && clean.fit[static_cast<int>(FitName::LeftHip)]);
+    // 50 s: the simulated user swings the left leg from 47 s to 57 s (README, "The simulated user").
+    const Recording glitched =
+        withJump(sim.recording, deviceOf(sim, BodyPart::Root), 50.0, 3, Vec3(0.0, 0.3, 0.0));
+    const Profile p = calibrateRecording(glitched, {});
+    ASSERT_TRUE(p.hips);
+    EXPECT_LT(largestJointChange(clean, p), 0.002) << "metres";
+}
+
+TEST(CalibrationGlitch, AJumpAtTheTPosePressIsCaughtAndSaid) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 5);
+    const int right = deviceOf(sim, BodyPart::RightHand);
+    const Recording glitched = withJump(sim.recording, right, sim.calibration.tposeTime, 1, Vec3(0.0, 0.0, 0.3));
+    std::vector<std::string> log;
+    const Profile clean = calibrateRecording(sim.recording, {});
+    const Profile p = calibrateRecording(glitched, {}, [&](const std::string& l) { log.push_back(l); });
+    EXPECT_EQ(p.roles, sim.calibration.roles);
+    EXPECT_THAT(joined(log), HasSubstr("jumped 30 cm at the press (a tracking glitch): its pose from 0.0"));
+    ASSERT_TRUE(p.tpose && clean.tpose);
+    EXPECT_LT(glm::distance(p.tpose->devices[index(BodyPart::RightHand)].position,
+                            clean.tpose->devices[index(BodyPart::RightHand)].position),
+              0.02)
+        << "the pose from before the jump, the hand held still in the T-pose";
+    EXPECT_LT(largestJointChange(clean, p), 0.002) << "metres";
+}
+
+TEST(CalibrationGlitch, TheWalkinPressTakesNoJumpedPose) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 6);
+    const Profile clean = calibrateRecording(sim.recording, {});
+    ASSERT_TRUE(clean.walkin);
+    const Recording glitched =
+        withJump(sim.recording, deviceOf(sim, BodyPart::LeftFoot), clean.walkin->time, 1, Vec3(0.25, 0.0, 0.0));
+    std::vector<std::string> log;
+    const Profile p = calibrateRecording(glitched, {}, [&](const std::string& l) { log.push_back(l); });
+    ASSERT_TRUE(p.walkin);
+    EXPECT_THAT(joined(log), HasSubstr("the left_foot ("));
+    EXPECT_LT(glm::distance(p.walkin->devices[index(BodyPart::LeftFoot)].position,
+                            clean.walkin->devices[index(BodyPart::LeftFoot)].position),
+              0.01);
+}
+
+TEST(CalibrationGlitch, ThePapersRuleTakesEverySampleAsPublished) {
+    const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 3);
+    const int right = deviceOf(sim, BodyPart::RightHand);
+    const Recording glitched = withJump(sim.recording, right, sim.calibration.tposeTime + 3.0, 2, Vec3(0.17, 0.2, -0.06));
+    std::vector<std::string> log;
+    try {
+        const Profile p = calibrateRecording(glitched, {StoppingRule::Paper}, [&](const std::string& l) { log.push_back(l); });
+        ASSERT_TRUE(p.fit[static_cast<int>(FitName::RightShoulder)]);
+        EXPECT_EQ(p.fit[static_cast<int>(FitName::RightShoulder)]->outliers, 0);
+    } catch (const InputError&) {
+        // the jump spoilt Algorithm 2 altogether: also as published
+    }
+    for (const std::string& line : log) {
+        if (line.find("2a") != std::string::npos) {
+            EXPECT_THAT(line, HasSubstr(" 0 outliers")) << "none rejected";
+        }
+    }
+}
+
+}  // namespace
+}  // namespace fa
