@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <stdexcept>
 
@@ -18,7 +19,16 @@ namespace {
 // A device must have reported within this long before a press for its pose to count
 // (session-flow.md, step 1).
 constexpr double kFreshSeconds = 1.0;
-
+// A foot stands on the floor (legSwings) when it stayed within kStandingMetres for
+// kStandingSeconds, or when it is within kFloorMetres of its T-pose height moving slower than
+// kStandingSpeed: a swinging leg's foot clears the floor by centimetres at the bottom of the
+// swing, at a metre or two a second.
+constexpr double kStandingSeconds = 0.3;
+constexpr double kStandingMetres = 0.01;
+constexpr double kFloorMetres = 0.015;
+constexpr double kStandingSpeed = 0.3;  // m/s
+// A foot off the floor this long during 2b: the person has gone on to the leg swings.
+constexpr double kMovedOnSeconds = 0.5;
 }  // namespace
 
 const char* calibrationStepLabel(CalibrationStep step) {
@@ -280,7 +290,8 @@ void CalibrationFlow::enter(CalibrationStep step, double time) {
     if (step_ == CalibrationStep::HeadRotations && step != CalibrationStep::HeadRotations && !neck_.converged() &&
         (!redo_ || *redo_ == CalibrationStep::HeadRotations)) {
         neckSkipped_ = true;
-        say(formatText("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
+        if (!movedOn_)
+            say(formatText("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
     }
     step_ = step;
     stepStart_ = time;
@@ -389,6 +400,7 @@ void CalibrationFlow::headRotations(const Frame& frame) {
     bool present = false;
     const Vec3 sway = swayAt(frame, 0.0, false, present);
     if (!s || !present) return;
+    if (options_.stopping == StoppingRule::Fitted && movedOnToLegSwings(frame)) return;
     Pose still = s->pose;  // the head's pose with the body's sway taken out
     still.position -= sway;
     headGrid_.addHmdPose(still);
@@ -401,6 +413,46 @@ void CalibrationFlow::headRotations(const Frame& frame) {
     }
 }
 
+// A recording made elsewhere does not wait for the neck to converge: when its head rotations
+// were too small to tell the neck, the person goes on to the leg swings while the flow still
+// waits in 2b, and the recording ends there. With the fitted rule a foot off the floor for
+// kMovedOnSeconds during 2b (footStanding false all along: it swings, or walks) ends 2b as a
+// `skip 2b` would, said, and the leg swings count from that frame. Live, the session asks for
+// head rotations and nobody swings a leg then.
+bool CalibrationFlow::movedOnToLegSwings(const Frame& frame) {
+    const BodyPart feet[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
+    for (int i = 0; i < 2; ++i) {
+        const DeviceSample* s = sampleOf(frame, feet[i]);
+        if (!s) continue;
+        if (footStanding(feet[i], frame.time, s->pose.position)) {
+            footOffSince_[i] = -1;
+            continue;
+        }
+        if (footOffSince_[i] < 0) footOffSince_[i] = frame.time;
+        if (frame.time - footOffSince_[i] < kMovedOnSeconds) continue;
+        say(formatText("step 2b, head rotations: ended at %.2f s without the neck (%s): the %s has been off the floor "
+                       "for %.1f s, the leg swings begun; neck and head centre take their defaults",
+                       frame.time, neck_.missing().empty() ? "not converged" : neck_.missing().c_str(),
+                       i == 0 ? "left foot" : "right foot", frame.time - footOffSince_[i]));
+        movedOn_ = true;
+        enter(CalibrationStep::LegSwings, frame.time);
+        return true;
+    }
+    return false;
+}
+
+bool CalibrationFlow::footStanding(BodyPart foot, double time, const Vec3& position) {
+    std::deque<std::pair<double, Vec3>>& recent = footRecent_[foot == BodyPart::LeftFoot ? 0 : 1];
+    recent.emplace_back(time, position);
+    while (recent.size() > 1 && time - recent[1].first >= kStandingSeconds) recent.pop_front();
+    if (time - recent.front().first < 0.5 * kStandingSeconds) return false;  // too little to tell
+    bool still = time - recent.front().first >= kStandingSeconds;
+    for (const auto& [t, p] : recent) still &= glm::distance(p, position) < kStandingMetres;
+    const double speed = glm::distance(position, recent.front().second) / (time - recent.front().first);
+    const double low = position.y - tpose_[index(foot)].position.y;
+    return still || (low < kFloorMetres && speed < kStandingSpeed);
+}
+
 void CalibrationFlow::legSwings(const Frame& frame) {
     const DeviceSample* root = sampleOf(frame, BodyPart::Root);
     if (!root) return;
@@ -410,6 +462,13 @@ void CalibrationFlow::legSwings(const Frame& frame) {
         const DeviceSample* s = sampleOf(frame, foot);
         SphereCapture& capture = foot == BodyPart::LeftFoot ? leftHip_ : rightHip_;
         if (!s || capture.converged()) continue;
+        // A foot on the floor tells nothing of its hip: the pelvis moving above it (the weight
+        // shifting while the other leg swings) moves it in the root tracker's frame, on a
+        // sphere of the standing leg's bent length. With the fitted rule a foot is taken to
+        // stand when it is near the floor, as low as in step 1's T-pose, and slow, or when it
+        // has not moved for a while. A swinging foot is fast where it passes low and high
+        // where it turns.
+        if (options_.stopping == StoppingRule::Fitted && footStanding(foot, frame.time, s->pose.position)) continue;
         // In the root tracker's frame the pelvis stands still, and the foot moves on a sphere
         // around the hip joint (the functional hip-joint method).
         if (capture.offer(inverseTransformPoint(root->pose, s->pose.position), t)) {

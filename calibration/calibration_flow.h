@@ -2,6 +2,8 @@
 // The calibration flow of session-flow.md, one frame at a time, so a live session and
 // `calibrate` on its recording run the same code and reach the same profile. It advances on
 // what the devices do and on `skip` events, never on the clock.
+#include <array>
+#include <deque>
 #include <functional>
 #include <optional>
 #include <string>
@@ -105,6 +107,8 @@ private:
     void armCircles(const Frame& frame);
     void headRotations(const Frame& frame);
     void legSwings(const Frame& frame);
+    bool footStanding(BodyPart foot, double time, const Vec3& position);
+    bool movedOnToLegSwings(const Frame& frame);
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
@@ -120,7 +124,10 @@ private:
     TriggerPressDetector presses_;
     std::vector<LatestPose> latest_;       // the latest pose that was not a jump
     std::vector<DeviceJumps> jumps_;
-    std::array<int, kFitCount> fitJumps_{};  // the jumps each fit's step had seen when it converged
+    std::array<int, kFitCount> fitJumps_{};
+    std::array<std::deque<std::pair<double, Vec3>>, 2> footRecent_;
+    std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
+    bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged
     WalkinSpot walkinSpot_;
 
     CalibrationStep step_ = CalibrationStep::TPose;

@@ -16,16 +16,12 @@ constexpr double kMaxRise = 0.06;  // metres: more than any shoulder shrugs
 
 // How far the girdle has moved, as a fraction of its full rise, for an arm whose direction
 // has this component along up (or forward).
-double girdleLaw(double along, GirdleShape shape) {
-    const double h = std::max(0.0, along);
-    return shape == GirdleShape::Linear ? h : h * h;
-}
+double girdleLaw(double along) { return std::max(0.0, along); }
 
 }  // namespace
 
-ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, const Vec3& forward, GirdleShape shape) {
+ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, const Vec3& forward) {
     ShoulderFit out;
-    out.shape = shape;
     out.sphere = fitSphere(points);  // the start, and all the checks on the input
     Vec3 c0 = out.sphere.centre;
     double radius = out.sphere.radius, kUp = 0, kForward = 0;
@@ -38,8 +34,8 @@ ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, cons
         for (const Vec3& p : points) {
             // The arm's direction from the level shoulder decides how far the girdle moved.
             const Vec3 u = glm::normalize(p - c0);
-            const double hUp = girdleLaw(glm::dot(u, up), shape);
-            const double hForward = girdleLaw(glm::dot(u, forward), shape);
+            const double hUp = girdleLaw(glm::dot(u, up));
+            const double hForward = girdleLaw(glm::dot(u, forward));
             const Vec3 centre = c0 + kUp * hUp * up + kForward * hForward * forward;
             const Vec3 v = p - centre;
             const double len = glm::length(v);
@@ -91,8 +87,8 @@ ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, cons
 double shoulderResidual(const ShoulderFit& fit, const Vec3& p, const Vec3& up, const Vec3& forward) {
     const Vec3& c0 = fit.sphere.centre;
     const Vec3 u = glm::normalize(p - c0);
-    const Vec3 centre = c0 + fit.riseUp * girdleLaw(glm::dot(u, up), fit.shape) * up +
-                        fit.riseForward * girdleLaw(glm::dot(u, forward), fit.shape) * forward;
+    const Vec3 centre = c0 + fit.riseUp * girdleLaw(glm::dot(u, up)) * up +
+                        fit.riseForward * girdleLaw(glm::dot(u, forward)) * forward;
     return glm::length(p - centre) - fit.sphere.radius;
 }
 

@@ -13,25 +13,16 @@
 
 namespace fa {
 
-// How the girdle's displacement grows with the arm's direction: h = max(0, u·up) as above, or
-// its square, a rise that starts later and grows faster. Real shoulders do neither exactly.
-// Where the points cannot tell the two apart (a small cap, the arm never far above level)
-// their centres differ, and by how much says how far the centre depends on what the girdle
-// is assumed to do (sphere_capture.h: the fitted rule waits for that to be small).
-enum class GirdleShape { Linear, Square };
-
 struct ShoulderFit {
     SphereFit sphere;        // centre = c0, radius = the arm's length, covariance of c0
     double riseUp = 0;       // k_up, metres of rise with the arm straight up
     double riseForward = 0;  // k_forward, metres forward with the arm straight forward
-    GirdleShape shape = GirdleShape::Linear;
 };
 
 // up and forward: unit vectors of the user's frame from step 1. Throws InputError as fitSphere
 // does. When the points do not reach above the horizontal or in front, the rise terms are held
 // near zero by a weak prior and the fit is a sphere fit.
-ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, const Vec3& forward,
-                              GirdleShape shape = GirdleShape::Linear);
+ShoulderFit fitShoulderSphere(std::span<const Vec3> points, const Vec3& up, const Vec3& forward);
 
 // A point's geometric residual under the model: |p - c(u)| - radius, metres.
 double shoulderResidual(const ShoulderFit& fit, const Vec3& p, const Vec3& up, const Vec3& forward);

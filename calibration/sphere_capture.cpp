@@ -12,7 +12,8 @@
 namespace fa {
 namespace {
 
-constexpr double kDegrees = 180.0 / 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegrees = 180.0 / kPi;
 
 }  // namespace
 
@@ -54,16 +55,6 @@ std::optional<SphereFit> SphereCapture::fitPoints() {
         model = refit;
     }
     fit->outliers = static_cast<int>(std::count(outlier_.begin(), outlier_.end(), 1));
-    if (girdle_ && model.shape == GirdleShape::Linear && points() > 6) {
-        // What the girdle is assumed to do moves the centre by this much on these points.
-        try {
-            const ShoulderFit other = fitShoulderSphere(inlierPoints(), up_, forward_, GirdleShape::Square);
-            fit->girdleSpread = glm::distance(other.sphere.centre, fit->centre);
-            fit->centreUncertainty = std::hypot(fit->centreUncertainty, fit->girdleSpread);
-        } catch (const InputError&) {
-            fit->centreUncertainty = INFINITY;
-        }
-    }
     return fit;
 }
 
@@ -89,13 +80,17 @@ const char* stoppingRuleName(StoppingRule rule) {
     return rule == StoppingRule::Paper ? "paper" : "fitted";
 }
 
+// The fitted rule's constants were chosen on the tuning half of the second family of
+// simulated people (engine/cohort/README.md; tests/bench/cohort_accuracy.cpp --half tuning),
+// never on the people the README reports (its testing half, and the first family); the README
+// ("The fitted rule") says what each choice cost and bought there.
 CaptureParams shoulderCaptureParams() {
     CaptureParams p;
     p.exercise = "arm circles";
     p.n = 70; p.d = 0.05; p.tau = 0.02;  // §3.2.1
-    p.fittedMinPoints = 50;
-    p.minCapDeg = 34; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.008;
-    p.minSeconds = 8;  // 3.5 to 5.5 circles at the simulated users' 0.45-0.7 Hz
+    p.fittedMinPoints = 20; p.fittedD = 0.03;
+    p.minCapDeg = 28; p.maxCentreStdError = 0.004; p.stableOver = 10; p.stableWithin = 0.008;
+    p.minTurns = 4;
     return p;
 }
 
@@ -103,8 +98,8 @@ CaptureParams neckCaptureParams() {
     CaptureParams p;
     p.exercise = "head rotations";
     p.n = 60; p.d = 0.015; p.tau = 0.02;  // §3.2.2
-    p.fittedMinPoints = 40;
-    p.minCapDeg = 15; p.maxCentreStdError = 0.003; p.stableOver = 10; p.stableWithin = 0.004;
+    p.fittedMinPoints = 40; p.fittedD = 0.008;
+    p.minCapDeg = 10; p.maxCentreStdError = 0.005; p.stableOver = 10; p.stableWithin = 0.004;
     return p;
 }
 
@@ -112,8 +107,11 @@ CaptureParams hipCaptureParams() {
     CaptureParams p;
     p.exercise = "leg swings";
     p.n = 50; p.d = 0.03; p.tau = 0.01;  // session-flow.md
-    p.fittedMinPoints = 50;
-    p.minCapDeg = 12; p.maxCentreStdError = 0.004; p.stableOver = 10; p.stableWithin = 0.005;
+    p.fittedMinPoints = 20; p.fittedD = 0.01;
+    // A swing forward and back hardly to the side is a thin band: 3 degrees in the narrower
+    // direction is what a 10 degree sideways swing gives; under it the band is an arc, and an
+    // arc lies on a whole line of spheres.
+    p.minCapDeg = 3; p.maxCentreStdError = 0.006; p.stableOver = 10; p.stableWithin = 0.01;
     p.maxRms = 0.015; p.minSweepDeg = 40;
     return p;
 }
@@ -123,10 +121,11 @@ SphereCapture::SphereCapture(CaptureParams params, StoppingRule rule) : params_(
 bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     if (converged_ || !isFinite(point)) return false;
     lastSeconds_ = secondsIntoExercise;
-    // The fit was ready but the exercise too short: once it has lasted minSeconds, any point
+    countTurns(point);
+    // The fit was ready but the limb had not gone round often enough: once it has, any point
     // finishes it. By then the cap is often full, every new position within d of a captured
     // one, so waiting for a captured point could take a minute.
-    if (readyButForTime_ && secondsIntoExercise >= params_.minSeconds) {
+    if (readyButForTurns_ && turns() >= params_.minTurns) {
         converged_ = true;
         seconds_ = secondsIntoExercise;
         return true;
@@ -134,7 +133,7 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     // Algorithm 2, line 2: only points at least d from every captured point (an outlier
     // holds no place: the point beside it may be the good one).
     for (size_t i = 0; i < points_.size(); ++i)
-        if ((i >= outlier_.size() || !outlier_[i]) && glm::distance(points_[i], point) < params_.d) return false;
+        if ((i >= outlier_.size() || !outlier_[i]) && glm::distance(points_[i], point) < spacing()) return false;
 
     const std::optional<SphereFit> before = fit_;
     points_.push_back(point);  // line 3: P' = P ∪ {p}
@@ -148,10 +147,10 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     const bool done = rule_ == StoppingRule::Paper
                           ? (before && paperConverged(*before, *fit_))
                           : fittedConverged(*fit_);
-    readyButForTime_ = false;
+    readyButForTurns_ = false;
     if (done && acceptable(*fit_)) {
-        if (rule_ == StoppingRule::Fitted && secondsIntoExercise < params_.minSeconds) {
-            readyButForTime_ = true;
+        if (rule_ == StoppingRule::Fitted && turns() < params_.minTurns) {
+            readyButForTurns_ = true;
             return false;
         }
         converged_ = true;
@@ -159,6 +158,36 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     }
     return converged_;
 }
+
+// Turns of the limb around the captured cap's axis (from the fit's centre to the points'
+// mean direction), from every point offered, captured or not: the azimuth's changes, each
+// taken the short way round, added up whatever their sense, so that circles reversed halfway
+// count in full. The axis settles within the first turn; until there is a fit there is
+// nothing to turn around.
+void SphereCapture::countTurns(const Vec3& point) {
+    if (!fit_ || points() < 4) return;
+    Vec3 mean(0.0);
+    for (const Vec3& p : inlierPoints()) mean += p;
+    const Vec3 axisVector = mean / static_cast<double>(points()) - fit_->centre;
+    const Vec3 toPoint = point - fit_->centre;
+    if (glm::length(axisVector) < 1e-9 || glm::length(toPoint) < 1e-9) return;
+    const Vec3 axis = glm::normalize(axisVector);
+    const Vec3 helper = std::abs(axis.y) < 0.9 ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
+    const Vec3 u = glm::normalize(glm::cross(axis, helper)), v = glm::cross(axis, u);
+    const Vec3 d = glm::normalize(toPoint);
+    if (glm::length(glm::cross(axis, d)) < 0.02) return;  // on the axis: no azimuth
+    const double azimuth = std::atan2(glm::dot(d, v), glm::dot(d, u));
+    if (haveAzimuth_) {
+        double step = azimuth - lastAzimuth_;
+        while (step > kPi) step -= 2 * kPi;
+        while (step < -kPi) step += 2 * kPi;
+        turnedRadians_ += std::abs(step);
+    }
+    lastAzimuth_ = azimuth;
+    haveAzimuth_ = true;
+}
+
+double SphereCapture::turns() const { return turnedRadians_ / (2 * kPi); }
 
 bool SphereCapture::paperConverged(const SphereFit& before, const SphereFit& after) const {
     // Lines 5-7: the centre moved less than tau when the new point was added.
@@ -168,7 +197,6 @@ bool SphereCapture::paperConverged(const SphereFit& before, const SphereFit& aft
 bool SphereCapture::fittedConverged(const SphereFit& after) {
     if (capDeg_ < params_.minCapDeg) return false;
     if (!(after.centreStdError <= params_.maxCentreStdError)) return false;
-    if (params_.maxCentreUncertainty > 0 && !(after.centreUncertainty <= params_.maxCentreUncertainty)) return false;
     const int k = params_.stableOver;
     if (static_cast<int>(centreHistory_.size()) <= k) return false;
     const auto last = centreHistory_.end() - 1;
@@ -229,7 +257,7 @@ double SphereCapture::progress() const {
     double p = std::min(1.0, points() / static_cast<double>(minimum));
     if (rule_ == StoppingRule::Fitted && params_.minCapDeg > 0)
         p = std::min(p, capDeg_ / params_.minCapDeg);
-    if (rule_ == StoppingRule::Fitted && params_.minSeconds > 0) p = std::min(p, lastSeconds_ / params_.minSeconds);
+    if (rule_ == StoppingRule::Fitted && params_.minTurns > 0) p = std::min(p, turns() / params_.minTurns);
     return std::min(p, 0.99);
 }
 
@@ -247,8 +275,8 @@ std::string SphereCapture::missing() const {
                       params_.minCapDeg);
         return text;
     }
-    if (rule_ == StoppingRule::Fitted && lastSeconds_ < params_.minSeconds) {
-        std::snprintf(text, sizeof text, "keep going: %.0f of %.0f seconds", std::floor(lastSeconds_), params_.minSeconds);
+    if (rule_ == StoppingRule::Fitted && turns() < params_.minTurns) {
+        std::snprintf(text, sizeof text, "keep circling: %.1f of %.0f circles", turns(), params_.minTurns);
         return text;
     }
     if (fit_ && params_.maxRms > 0 && !(fit_->rms < params_.maxRms))
@@ -256,18 +284,11 @@ std::string SphereCapture::missing() const {
     if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg)
         return "swing the leg further";
     if (rule_ == StoppingRule::Fitted && fit_) {
-        // What the fit cannot yet tell: the centre's standard error, or its uncertainty with
-        // the residuals' correlation and the girdle's law.
+        // What the fit cannot yet tell: the centre's standard error.
         const double error = fit_->centreStdError, bound = params_.maxCentreStdError;
         if (!(error <= bound)) {
             std::snprintf(text, sizeof text, "keep going: the centre is known to %.1f of %.1f mm", error * 1000,
                           bound * 1000);
-            return text;
-        }
-        const double u = fit_->centreUncertainty, most = params_.maxCentreUncertainty;
-        if (most > 0 && !(u <= most)) {
-            std::snprintf(text, sizeof text, "%s: the centre is known to %.1f of %.1f mm",
-                          params_.exercise[0] == 'h' ? "keep going" : "keep going, wider", u * 1000, most * 1000);
             return text;
         }
     }

@@ -32,6 +32,10 @@ struct CaptureParams {
     // The fitted rule's criteria. It may finish with fewer than n points: a child's head
     // sweeps a smaller sphere, with room for fewer points d apart.
     int fittedMinPoints = 70;
+    // The fitted rule's spacing of captured points (0: d). Its rule looks at the fit, not at
+    // a count, so points closer than Algorithm 2's d only help: a small cone of circles lies
+    // on one track, where points d apart run out.
+    double fittedD = 0;  // metres
     double minCapDeg = 25;          // effective half-angle of the captured cap, both ways
     double maxCentreStdError = 0.003;  // metres
     int stableOver = 10;            // points over which the centre must hold still...
@@ -40,15 +44,11 @@ struct CaptureParams {
     // counts only below this RMS and when the limb swept at least this angle. 0 disables.
     double maxRms = 0;
     double minSweepDeg = 0;
-    // The fitted rule finishes no sooner than this many seconds into the exercise. Arm
-    // circles start small and grow, and the girdle rises with them: a fit of only the first
-    // few circles can pass every test above while its centre still sits a centimetre inward
-    // (README, "Accuracy"). 0 disables.
-    double minSeconds = 0;
-    // The fitted rule's bound on the centre's uncertainty allowing for residuals correlated
-    // along the path (SphereFit::centreUncertainty): what the body does that the model does
-    // not is a bias, which more points of the same movement do not average away. 0 disables.
-    double maxCentreUncertainty = 0;  // metres
+    // The fitted rule finishes no sooner than the limb has gone this many times round the
+    // cap's axis (arm circles): the first circle is the arm easing in from the T-pose, and a
+    // cap one circle wide can pass every test of the fit with its centre a centimetre off.
+    // Counted in circles, not seconds, so that it holds at any pace. 0 disables.
+    double minTurns = 0;
     // The fitted rule leaves out the points its residuals call outliers.
     OutlierRule outliers;
 };
@@ -78,6 +78,8 @@ public:
     int outliers() const { return points_.empty() ? 0 : static_cast<int>(points_.size()) - points(); }
     // The points the rule needs before it looks at the fit: n, or fittedMinPoints.
     int requiredPoints() const { return rule_ == StoppingRule::Paper ? params_.n : params_.fittedMinPoints; }
+    // The spacing of captured points this rule uses, metres.
+    double spacing() const { return rule_ == StoppingRule::Fitted && params_.fittedD > 0 ? params_.fittedD : params_.d; }
     // Every captured point, outliers too; outlierFlags()[i] says which.
     const std::vector<Vec3>& capturedPoints() const { return points_; }
     const std::vector<char>& outlierFlags() const { return outlier_; }
@@ -91,11 +93,14 @@ public:
     // Effective half-angle of the captured cap in its narrower direction, degrees.
     double capDegrees() const { return capDeg_; }
     double sweepDegrees() const;
+    // Times the limb has gone round the captured cap's axis so far (every point offered).
+    double turns() const;
     // Seconds into the exercise of the latest point offered (captured or not).
     double secondsOffered() const { return lastSeconds_; }
 
 private:
     bool paperConverged(const SphereFit& before, const SphereFit& after) const;
+    void countTurns(const Vec3& point);
     bool fittedConverged(const SphereFit& after);
     bool acceptable(const SphereFit& fit) const;
     double capOf(const SphereFit& fit) const;
@@ -115,10 +120,12 @@ private:
     std::optional<SphereFit> fit_;
     std::vector<Vec3> centreHistory_;  // centre after each accepted point (fitted rule)
     bool converged_ = false;
-    bool readyButForTime_ = false;  // the fitted rule passed at the last captured point, but before minSeconds
+    bool readyButForTurns_ = false;  // the fitted rule passed at the last captured point, but before minTurns
     double seconds_ = 0;
     double lastSeconds_ = 0;
     double capDeg_ = 0;
+    double turnedRadians_ = 0, lastAzimuth_ = 0;
+    bool haveAzimuth_ = false;
 };
 
 }  // namespace fa

@@ -31,11 +31,6 @@ struct SphereFit {
     // whole length onto the centre.
     double residualCorrelation = 0;  // lag-one, of the residuals in the order the points came
     double centreUncertainty = 0;    // metres: centreStdError * sqrt((1 + rho) / (1 - rho))
-    // The shoulders' girdle model (shoulder_fit.h): how far the centre moves when the girdle
-    // is assumed to follow another law. Residuals cannot show this: on a small cap either law
-    // fits the points to the jitter, with centres a centimetre apart. The capture adds it to
-    // centreUncertainty (in quadrature).
-    double girdleSpread = 0;         // metres
     int outliers = 0;              // points left out of the fit (outlier_rule.h)
 };
 

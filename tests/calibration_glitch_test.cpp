@@ -10,6 +10,7 @@
 
 #include "calibration_flow.h"
 #include "error.h"
+#include "recording_io.h"
 #include "simulation.h"
 
 namespace fa {
@@ -131,6 +132,65 @@ TEST(CalibrationGlitch, ThePapersRuleTakesEverySampleAsPublished) {
             EXPECT_THAT(line, HasSubstr(" 0 outliers")) << "none rejected";
         }
     }
+}
+
+// The fixture: a person of the second family (engine/cohort, style tune-scheduled, seed
+// 1005011; tests/fixtures/cohort_glitch_truth.txt), a fixed script that does not wait for
+// prompts, whose right controller jumps 27 cm for 2 samples at 11.30 s in the arm circles and
+// whose left controller jumps 12 cm at the walk-in press. Its truth, from that file:
+const Vec3 kFixtureShoulders[2] = {Vec3(-0.7556, 1.4168, 0.7633), Vec3(-0.7831, 1.4181, 1.1522)};
+
+Recording fixture() { return readRecording(std::string(FA_SOURCE_DIR) + "/tests/fixtures/cohort_glitch.csv"); }
+
+int deviceWithId(const Recording& r, const std::string& id) {
+    for (size_t d = 0; d < r.devices.size(); ++d)
+        if (r.devices[d].id == id) return static_cast<int>(d);
+    return -1;
+}
+
+// The device's rows from `time` on, `count` of them, each put back midway between the rows
+// before and after the run: the recording as it would have been without the jump.
+Recording withoutJump(Recording r, int device, double time, int count) {
+    std::vector<DeviceSample*> rows;
+    for (Frame& f : r.frames)
+        for (DeviceSample& s : f.samples)
+            if (s.device == device) rows.push_back(&s);
+    size_t first = 0;
+    for (Frame& f : r.frames)
+        for (DeviceSample& s : f.samples)
+            if (s.device == device && f.time < time) ++first;
+    const Pose before = rows[first - 1]->pose, after = rows[first + count]->pose;
+    for (int k = 0; k < count; ++k) {
+        const double w = (k + 1.0) / (count + 1.0);
+        rows[first + k]->pose.position = glm::mix(before.position, after.position, w);
+        rows[first + k]->pose.rotation = glm::slerp(before.rotation, after.rotation, w);
+    }
+    return r;
+}
+
+TEST(CalibrationGlitch, TheSecondFamilysGlitchRecordingCalibratesAsWithoutItsJumps) {
+    const Recording glitched = fixture();
+    std::vector<std::string> log;
+    const Profile p = calibrateRecording(glitched, {}, [&](const std::string& l) { log.push_back(l); });
+    EXPECT_THAT(joined(log), HasSubstr("right shoulder after"));
+    EXPECT_THAT(joined(log), HasSubstr("1 tracking jump left out (right_hand 1; up to 30 cm)"));
+    EXPECT_THAT(joined(log), HasSubstr("the left_hand (LHR-7FBFAA80) jumped 12 cm at the press"));
+    for (int side = 0; side < 2; ++side)
+        EXPECT_LT(glm::distance(side ? p.joints.rightShoulder : p.joints.leftShoulder, kFixtureShoulders[side]), 0.02)
+            << "side " << side;
+
+    Recording clean = withoutJump(glitched, deviceWithId(glitched, "LHR-0FF94882"), 11.30, 2);
+    ASSERT_TRUE(p.walkin);
+    clean = withoutJump(clean, deviceWithId(glitched, "LHR-7FBFAA80"), p.walkin->time, 1);
+    std::vector<std::string> cleanLog;
+    const Profile q = calibrateRecording(clean, {}, [&](const std::string& l) { cleanLog.push_back(l); });
+    EXPECT_THAT(joined(cleanLog), ::testing::Not(HasSubstr("tracking jump")));
+    EXPECT_THAT(joined(cleanLog), ::testing::Not(HasSubstr("at the press (a tracking glitch)")));
+    EXPECT_LT(largestJointChange(p, q), 0.002) << "metres";
+    ASSERT_TRUE(q.walkin);
+    EXPECT_LT(glm::distance(p.walkin->devices[index(BodyPart::LeftHand)].position,
+                            q.walkin->devices[index(BodyPart::LeftHand)].position),
+              0.005);
 }
 
 }  // namespace

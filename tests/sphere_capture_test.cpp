@@ -169,9 +169,11 @@ TEST(SphereCapture, FittedRuleOnANarrowRingDoesNotConvergeAndAsksForWider) {
     }
     CaptureParams params = shoulderCaptureParams();
     params.d = 0.01;
+    params.fittedD = 0.01;
     SphereCapture capture(params, StoppingRule::Fitted);
     offerAll(capture, points);
     EXPECT_GE(capture.points(), params.n) << "the ring did supply n points";
+    EXPECT_GE(capture.turns(), 1.6) << "and went round twice (counted from the first fit)";
     EXPECT_FALSE(capture.converged());
     EXPECT_LT(capture.capDegrees(), params.minCapDeg);
     // A ring of half-angle 10 degrees is an effective cap of about sqrt(2) 10 = 14 degrees.
@@ -200,6 +202,7 @@ TEST(SphereCapture, ThinBandAlongALongArcIsANarrowCap) {
     }
     CaptureParams params = shoulderCaptureParams();
     params.d = 0.02;  // so that the band can hold n points
+    params.fittedD = 0.02;
     SphereCapture capture(params, StoppingRule::Fitted);
     offerAll(capture, points);
     EXPECT_GE(capture.points(), params.n);
@@ -226,26 +229,36 @@ TEST(SphereCapture, FittedRuleOnAWideCapConvergesWithinFiveMillimetres) {
     EXPECT_EQ(capture.missing(), "");
 }
 
-// The same wide cap offered in two seconds: every test of the fit passes, but the arm circles
-// have not lasted minSeconds, so the capture waits and says how long; the first new point
-// after that finishes it.
-TEST(SphereCapture, FittedRuleWaitsForMinSecondsAndSaysHowLong) {
+// Arm circles on a cone of 40 degrees, a point every degree of azimuth with 0.3 mm of noise:
+// after the first circle every test of the fit passes, but the arm has gone round only once, so
+// the capture waits and says how often; the point that completes the fourth circle finishes
+// it, though by then it falls within d of a captured one.
+TEST(SphereCapture, FittedRuleWaitsForItsCirclesAndSaysHowMany) {
     Rng rng(4);
-    std::vector<Vec3> points = randomCap(rng, kShoulder, 0.6, Vec3(1, -0.2, 0.1), 60, 3000);
-    for (Vec3& p : points) p += rng.gaussian3(0.0003);
+    const AxisFrame frame(Vec3(1, -0.2, 0.1));
     SphereCapture capture(shoulderCaptureParams(), StoppingRule::Fitted);
-    ASSERT_GT(capture.params().minSeconds, 2.0);
-    const size_t early = 2500;
-    for (size_t i = 0; i < early; ++i) capture.offer(points[i], 2.0 * static_cast<double>(i) / early);
-    EXPECT_FALSE(capture.converged());
-    EXPECT_GE(capture.capDegrees(), capture.params().minCapDeg) << "the fit itself is ready";
-    EXPECT_LE(capture.fit()->centreStdError, capture.params().maxCentreStdError);
-    EXPECT_THAT(capture.missing(), HasSubstr("1 of 8 seconds"));
-    EXPECT_NEAR(capture.progress(), 2.0 / capture.params().minSeconds, 0.01);
+    ASSERT_EQ(capture.params().minTurns, 4.0);
     bool done = false;
-    for (size_t i = early; i < points.size() && !done; ++i) done = capture.offer(points[i], capture.params().minSeconds);
+    int degree = 0;
+    for (; degree < 6 * 360 && !done; ++degree) {
+        const Vec3 p = kShoulder + 0.6 * frame.direction(40.0 + 10.0 * std::sin(degree * kRadians * 3.1), degree) +
+                       rng.gaussian3(0.0003);
+        done = capture.offer(p, degree / 360.0);
+        if (degree == 900) {
+            EXPECT_FALSE(capture.converged()) << "two and a half circles";
+            EXPECT_GE(capture.capDegrees(), capture.params().minCapDeg) << "the fit itself is ready";
+            EXPECT_LE(capture.fit()->centreStdError, capture.params().maxCentreStdError);
+            // Counted from the first fit, a few points in: a little under the circles made.
+            EXPECT_THAT(capture.missing(), HasSubstr("keep circling: 2."));
+            EXPECT_THAT(capture.missing(), HasSubstr(" of 4 circles"));
+            EXPECT_NEAR(capture.progress(), capture.turns() / 4.0, 1e-12);
+            EXPECT_NEAR(capture.turns(), 2.5, 0.2);
+        }
+    }
     ASSERT_TRUE(done);
-    EXPECT_DOUBLE_EQ(capture.secondsToConverge(), capture.params().minSeconds);
+    EXPECT_GE(degree, 4 * 360) << "not before the fourth circle's last degree";
+    EXPECT_LE(degree, 4 * 360 + 90) << "nor long after it";
+    EXPECT_NEAR(capture.turns(), 4.0, 0.01);
     EXPECT_LT(glm::distance(capture.fit()->centre, kShoulder), 0.005) << "metres";
 }
 

@@ -20,9 +20,9 @@ inline bool setCaptureParam(CalibrationOptions& o, const std::string& assignment
     else if (field == "maxCentreStdError") p->maxCentreStdError = v;
     else if (field == "stableOver") p->stableOver = static_cast<int>(v);
     else if (field == "stableWithin") p->stableWithin = v;
-    else if (field == "minSeconds") p->minSeconds = v;
-    else if (field == "maxCentreUncertainty") p->maxCentreUncertainty = v;
     else if (field == "d") p->d = v;
+    else if (field == "fittedD") p->fittedD = v;
+    else if (field == "minTurns") p->minTurns = v;
     else if (field == "maxRms") p->maxRms = v;
     else if (field == "minSweepDeg") p->minSweepDeg = v;
     else if (field == "outliers.k") p->outliers.k = v;

@@ -6,10 +6,10 @@
 // The stop rules' constants are chosen on --half tuning; the README reports --half testing.
 //
 // usage: cohort-accuracy [--half tuning|testing] [--people N] [--style NAME] [--verbose] [--no-walkin]
-//                        [--only 2a|2b] [--fitted-only]
+//                        [--only 2a|2b|2c] [--fitted-only] [--glitch]
 //                        [--set shoulders|neck|hips.FIELD=VALUE]...
 // --set overrides a capture parameter of the fitted rule for tuning (fields: fittedMinPoints,
-// minCapDeg, maxCentreStdError, stableOver, stableWithin, minSeconds, maxCentreUncertainty, d,
+// minCapDeg, maxCentreStdError, stableOver, stableWithin, minTurns, d, fittedD,
 // maxRms, minSweepDeg, outliers.k, outliers.floor).
 #include <algorithm>
 #include <cmath>
@@ -65,15 +65,16 @@ void addWalkin(Figures& f, const Profile& profile, const cohort::Truth& truth) {
     }
 }
 
-// --only 2a|2b: the later exercises skipped from the start (`skip` events at 0 s), so that one
-// exercise's rule is measured without the next one's failures hiding it.
+// --only 2a|2b|2c: the other exercises skipped from the start (`skip` events at 0 s), so that
+// one exercise's rule is measured without another's failures hiding it (2a always runs: the
+// flow needs the shoulders before anything else).
 std::string gOnly;
 bool gFittedOnly = false;
 
 Recording onlyUpTo(Recording r) {
     if (gOnly.empty()) return r;
     std::vector<RecordingEvent> skips;
-    if (gOnly == "2a") skips.push_back({0.0, "skip", "2b"});
+    if (gOnly == "2a" || gOnly == "2c") skips.push_back({0.0, "skip", "2b"});
     if (gOnly == "2a" || gOnly == "2b") skips.push_back({0.0, "skip", "2c"});
     r.events.insert(r.events.begin(), skips.begin(), skips.end());
     return r;
@@ -122,6 +123,58 @@ void run(Figures& f, const cohort::Take& take, const CalibrationOptions& options
                     f.seconds2a.back());
 }
 
+// --glitch: every take again with one more tracking jump, 30 cm for 2 samples, on the right
+// controller halfway through the arm circles (a reflection), against the take without it:
+// whether it still calibrates, and how far each joint moved.
+struct GlitchFigures {
+    int takes = 0, calibrated = 0;
+    std::vector<double> moved;  // millimetres, the largest joint movement of each take
+};
+
+Recording withJump(Recording r, const std::string& deviceId, double time, int samples, const Vec3& offset) {
+    int device = -1;
+    for (size_t d = 0; d < r.devices.size(); ++d)
+        if (r.devices[d].id == deviceId) device = static_cast<int>(d);
+    for (Frame& f : r.frames) {
+        if (f.time < time || samples == 0) continue;
+        for (DeviceSample& s : f.samples)
+            if (s.device == device) {
+                s.pose.position += offset;
+                --samples;
+            }
+    }
+    return r;
+}
+
+void runGlitch(GlitchFigures& g, const cohort::Take& take, const CalibrationOptions& options) {
+    double start = 0, end = 0;
+    for (const cohort::Phase& p : take.phases)
+        if (p.name == "arm_circles") { start = p.settled; end = p.end; }
+    const Recording glitched =
+        withJump(take.recording, take.truth.roles[index(BodyPart::RightHand)], 0.5 * (start + end), 2, Vec3(0.18, 0.2, -0.1));
+    ++g.takes;
+    Profile clean, p;
+    try {
+        clean = calibrateRecording(take.recording, options);
+    } catch (const InputError&) {
+        --g.takes;  // not calibrated without the jump either: nothing to compare
+        return;
+    }
+    try {
+        p = calibrateRecording(glitched, options);
+    } catch (const InputError&) {
+        return;
+    }
+    ++g.calibrated;
+    double worst = std::max({glm::distance(p.joints.leftShoulder, clean.joints.leftShoulder),
+                             glm::distance(p.joints.rightShoulder, clean.joints.rightShoulder),
+                             glm::distance(p.joints.neck, clean.joints.neck)});
+    if (p.hips && clean.hips)
+        worst = std::max({worst, glm::distance(p.hips->leftInRoot, clean.hips->leftInRoot),
+                          glm::distance(p.hips->rightInRoot, clean.hips->rightInRoot)});
+    g.moved.push_back(1000 * worst);
+}
+
 void printRow(const char* label, const Figures& f) {
     std::printf("%-22s %3d/%-3d %3d %5.2f/%5.2f %5.2f/%5.2f %5.2f/%5.2f %3d %5.2f/%5.2f %5.2f %5.2f %5.2f %5.1f/%5.1f %5.1f %5.1f\n",
                 label, f.calibrated, f.people, f.rolesRight, median(f.shoulder), worst(f.shoulder), median(f.arm),
@@ -149,7 +202,7 @@ void merge(Figures& into, const Figures& f) {
 int main(int argc, char** argv) {
     cohort::Half half = cohort::Half::Testing;
     int people = 6;
-    bool verbose = false, walkin = true;
+    bool verbose = false, walkin = true, glitch = false;
     std::string only;
     CalibrationOptions fitted{StoppingRule::Fitted};
     for (int i = 1; i < argc; ++i) {
@@ -164,11 +217,12 @@ int main(int argc, char** argv) {
         else if (a == "--no-walkin") walkin = false;
         else if (a == "--only" && i + 1 < argc) gOnly = argv[++i];
         else if (a == "--fitted-only") gFittedOnly = true;
+        else if (a == "--glitch") glitch = true;
         else if (a == "--set" && i + 1 < argc) {
             if (!bench::setCaptureParam(fitted, argv[++i])) { std::fprintf(stderr, "--set: cannot set '%s'\n", argv[i]); return 2; }
         } else {
             std::fprintf(stderr, "usage: cohort-accuracy [--half tuning|testing] [--people N] [--style NAME] [--verbose] "
-                                 "[--no-walkin] [--only 2a|2b] [--fitted-only] [--set shoulders|neck|hips.FIELD=VALUE]...\n");
+                                 "[--no-walkin] [--only 2a|2b|2c] [--fitted-only] [--glitch] [--set shoulders|neck|hips.FIELD=VALUE]...\n");
             return 2;
         }
     }
@@ -215,6 +269,17 @@ int main(int argc, char** argv) {
                         median(all.walkAnkle), worst(all.walkAnkle));
         std::printf("\n");
         total[static_cast<int>(rule)] = all;
+    }
+    if (glitch) {
+        GlitchFigures g;
+        for (size_t k = 0; k < styles.size(); ++k)
+            for (int n = 0; n < people; ++n) {
+                const std::uint64_t seed = firstSeed + k * 1000 + static_cast<std::uint64_t>(n);
+                runGlitch(g, cohort::record(cohort::drawPerson(seed), styles[k], seed), fitted);
+            }
+        std::printf("a 30 cm jump of 2 samples on the right controller in the arm circles (fitted rule): %d of %d takes "
+                    "that calibrate without it still calibrate; the largest joint movement median %.2f mm, worst %.2f mm\n\n",
+                    g.calibrated, g.takes, median(g.moved), worst(g.moved));
     }
     std::printf("styles:\n");
     for (const cohort::Style& s : styles) std::printf("  %s\n", s.describe().c_str());

@@ -1,0 +1,128 @@
+// How long the second family's people exercise in a live session (README, "Accuracy on people
+// the tuning never saw"): each person follows the prompts of the calibration flow as it runs
+// (engine/cohort's LiveUser), sample by sample, so an exercise lasts until the flow's rule is
+// satisfied, as it would with a person in the headset. The exercise time is 2a + 2b + 2c, each
+// from the moment the session shows its prompt to the moment the flow moves past it.
+//
+// usage: cohort-exercise-time [--half tuning|testing] [--people N]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "calibration_flow.h"
+#include "cohort.h"
+#include "cohort_compare.h"
+#include "error.h"
+
+namespace {
+
+using namespace fa;
+
+cohort::Prompt promptFor(CalibrationStep step) {
+    switch (step) {
+        case CalibrationStep::TPose: return cohort::Prompt::TPose;
+        case CalibrationStep::ArmCircles: return cohort::Prompt::ArmCircles;
+        case CalibrationStep::HeadRotations: return cohort::Prompt::HeadRotations;
+        case CalibrationStep::LegSwings: return cohort::Prompt::LegSwings;
+        case CalibrationStep::WalkIn: return cohort::Prompt::WalkIn;
+        case CalibrationStep::Done: return cohort::Prompt::Done;
+    }
+    return cohort::Prompt::None;
+}
+
+struct Session {
+    bool done = false;
+    std::string failure;
+    double exercise[3] = {0, 0, 0};  // 2a, 2b, 2c seconds
+    std::optional<cohort::Errors> errors;
+};
+
+Session runLive(const cohort::Person& person, const cohort::Style& style, std::uint64_t seed, double maxSeconds) {
+    Session out;
+    cohort::LiveUser user(person, style, seed);
+    CalibrationFlow flow(user.devices(), user.wristOffset(), {});
+    CalibrationStep shown = CalibrationStep::TPose;
+    double shownAt = 0;
+    user.prompt(cohort::Prompt::TPose, 0.0);
+    while (user.nextTime() < maxSeconds) {
+        const double t = user.nextTime();
+        flow.addFrame(user.next());
+        if (flow.step() == shown) continue;
+        // The flow moved on: the exercise that was shown took this long.
+        const int k = shown == CalibrationStep::ArmCircles ? 0 : shown == CalibrationStep::HeadRotations ? 1
+                      : shown == CalibrationStep::LegSwings ? 2 : -1;
+        if (k >= 0) out.exercise[k] = t - shownAt;
+        if (flow.step() == CalibrationStep::LegSwings && shown == CalibrationStep::ArmCircles) out.exercise[1] = 0;
+        shown = flow.step();
+        shownAt = t;
+        user.prompt(promptFor(shown), t);
+        if (flow.done()) break;
+    }
+    if (!flow.done()) {
+        out.failure = "not done after " + std::to_string(static_cast<int>(maxSeconds)) + " s: " + flow.status();
+        return out;
+    }
+    out.done = true;
+    if (const std::optional<cohort::Truth> truth = user.truth()) out.errors = cohort::compare(flow.profile(), *truth);
+    return out;
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    return 0.5 * (v[v.size() / 2] + v[(v.size() - 1) / 2]);
+}
+double worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cohort::Half half = cohort::Half::Testing;
+    int people = 3;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--half" && i + 1 < argc) half = std::string(argv[++i]) == "tuning" ? cohort::Half::Tuning : cohort::Half::Testing;
+        else if (a == "--people" && i + 1 < argc) people = std::atoi(argv[++i]);
+        else { std::fprintf(stderr, "usage: cohort-exercise-time [--half tuning|testing] [--people N]\n"); return 2; }
+    }
+    const std::uint64_t first = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
+    std::printf("live sessions, the cohort's %s half, %d people a style: exercise seconds (2a + 2b + 2c)\n\n",
+                half == cohort::Half::Tuning ? "tuning" : "testing", people);
+    std::printf("%-22s %5s %13s %6s %6s %6s %13s\n", "style", "done", "exercise s", "2a s", "2b s", "2c s", "shoulder cm");
+    std::printf("%-22s %5s %13s %6s %6s %6s %13s\n", "", "", "med / max", "med", "med", "med", "med / max");
+    std::vector<double> all, allShoulder;
+    int done = 0, total = 0;
+    const std::vector<cohort::Style>& styles = cohort::styles(half);
+    for (size_t k = 0; k < styles.size(); ++k) {
+        std::vector<double> exercise, a, b, c, shoulder;
+        int ok = 0;
+        for (int n = 0; n < people; ++n) {
+            // Seeds of their own, apart from cohort-accuracy's recordings of the same half.
+            const std::uint64_t seed = first + 500000 + k * 1000 + static_cast<std::uint64_t>(n);
+            const Session s = runLive(cohort::drawPerson(seed), styles[k], seed, 300.0);
+            ++total;
+            if (!s.done) {
+                std::printf("  %s #%llu: %s\n", styles[k].name.c_str(), static_cast<unsigned long long>(seed), s.failure.c_str());
+                continue;
+            }
+            ++ok;
+            exercise.push_back(s.exercise[0] + s.exercise[1] + s.exercise[2]);
+            a.push_back(s.exercise[0]);
+            b.push_back(s.exercise[1]);
+            c.push_back(s.exercise[2]);
+            if (s.errors)
+                for (int side = 0; side < 2; ++side) shoulder.push_back(100 * s.errors->shoulderCentre[side]);
+        }
+        done += ok;
+        all.insert(all.end(), exercise.begin(), exercise.end());
+        allShoulder.insert(allShoulder.end(), shoulder.begin(), shoulder.end());
+        std::printf("%-22s %2d/%-2d %6.1f/%6.1f %6.1f %6.1f %6.1f %6.2f/%6.2f\n", styles[k].name.c_str(), ok, people,
+                    median(exercise), worst(exercise), median(a), median(b), median(c), median(shoulder), worst(shoulder));
+    }
+    std::printf("%-22s %2d/%-2d %6.1f/%6.1f %27s %6.2f/%6.2f\n", "all", done, total, median(all), worst(all), "",
+                median(allShoulder), worst(allShoulder));
+    return 0;
+}
