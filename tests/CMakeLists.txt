@@ -77,7 +77,7 @@ if(FA_BENCHMARKS)
   add_executable(cohort-simulate bench/cohort_simulate.cpp)
   target_link_libraries(cohort-simulate PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-exercise-time bench/cohort_exercise_time.cpp)
-  target_link_libraries(cohort-exercise-time PRIVATE fa_cohort fa_calibration)
+  target_link_libraries(cohort-exercise-time PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(motion-accuracy bench/motion_accuracy.cpp)
   target_link_libraries(motion-accuracy PRIVATE fa_engine fa_calibration)
   # What a frame costs (README, "Performance"): Google Benchmark, run by hand, never by ctest.

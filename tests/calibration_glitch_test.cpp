@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/recording_edits.h"
 #include "calibration_flow.h"
 #include "error.h"
 #include "recording_io.h"
@@ -17,25 +18,13 @@ namespace fa {
 namespace {
 
 using ::testing::HasSubstr;
+using bench::deviceWithId;
+using bench::withJump;
 
 int deviceOf(const Simulation& sim, BodyPart part) {
     for (size_t d = 0; d < sim.recording.devices.size(); ++d)
         if (sim.recording.devices[d].id == sim.calibration.roles[index(part)]) return static_cast<int>(d);
     return -1;
-}
-
-// Moves `device` by `offset` in `samples` consecutive frames from the first at or after `time`.
-Recording withJump(Recording r, int device, double time, int samples, const Vec3& offset) {
-    int left = samples;
-    for (Frame& f : r.frames) {
-        if (f.time < time || left == 0) continue;
-        for (DeviceSample& s : f.samples)
-            if (s.device == device) {
-                s.pose.position += offset;
-                --left;
-            }
-    }
-    return r;
 }
 
 double largestJointChange(const Profile& a, const Profile& b) {
@@ -141,12 +130,6 @@ TEST(CalibrationGlitch, ThePapersRuleTakesEverySampleAsPublished) {
 const Vec3 kFixtureShoulders[2] = {Vec3(-0.7556, 1.4168, 0.7633), Vec3(-0.7831, 1.4181, 1.1522)};
 
 Recording fixture() { return readRecording(std::string(FA_SOURCE_DIR) + "/tests/fixtures/cohort_glitch.csv"); }
-
-int deviceWithId(const Recording& r, const std::string& id) {
-    for (size_t d = 0; d < r.devices.size(); ++d)
-        if (r.devices[d].id == id) return static_cast<int>(d);
-    return -1;
-}
 
 // The device's rows from `time` on, `count` of them, each put back midway between the rows
 // before and after the run: the recording as it would have been without the jump.

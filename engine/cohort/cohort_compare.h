@@ -1,27 +1,15 @@
 #pragma once
 // How far a calibrated profile is from a cohort person's truth: the cohort's counterpart of
-// engine/calibration_truth.h, for the accuracy commands and tests.
-#include <cmath>
-#include <optional>
-
+// engine/calibration_truth.h, for the accuracy commands and tests (which link fa_engine for
+// calibration_errors.h; the cohort's own library does not need it).
+#include "calibration_errors.h"
 #include "cohort.h"
 #include "profile.h"
 
 namespace fa::cohort {
 
-struct Errors {
-    bool rolesRight = false;
-    double shoulderCentre[2] = {0, 0};   // metres, left and right
-    double armLength[2] = {0, 0};        // signed, measured - true
-    double neckCentre = 0;
-    double headCentre = 0;               // in the HMD's frame
-    double eyeHeight = 0;                // signed
-    double shoulderWidth = 0;            // signed
-    std::optional<double> hipCentre[2];  // in the root tracker's frame, when measured
-};
-
-inline Errors compare(const Profile& p, const Truth& t) {
-    Errors e;
+inline CalibrationErrors compare(const Profile& p, const Truth& t) {
+    CalibrationErrors e;
     e.rolesRight = p.roles == t.roles;
     const Vec3 shoulders[2] = {p.joints.leftShoulder, p.joints.rightShoulder};
     const double arms[2] = {p.measurements.armLengthLeft, p.measurements.armLengthRight};

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "figures.h"
 #include "procedural_avatar.h"
 #include "simulation.h"
 #include "walkin_offsets.h"
@@ -39,12 +40,8 @@ struct Errors {
     std::vector<double> shoulder, wrist, hip, knee, ankle;
 };
 
-double median(std::vector<double> v) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    return 0.5 * (v[v.size() / 2] + v[(v.size() - 1) / 2]);
-}
-double worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+using bench::median;
+using bench::worst;
 
 }  // namespace
 

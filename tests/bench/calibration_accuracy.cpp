@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "figures.h"
 #include "capture_overrides.h"
 #include "calibration_truth.h"
 #include "error.h"
@@ -52,11 +53,8 @@ Result run(const Simulation& sim, StoppingRule rule) {
     return r;
 }
 
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    return v.empty() ? NAN : v[v.size() / 2] * 0.5 + v[(v.size() - 1) / 2] * 0.5;
-}
-double worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+using bench::median;
+using bench::worst;
 
 }  // namespace
 

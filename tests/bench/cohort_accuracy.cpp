@@ -21,6 +21,8 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "figures.h"
+#include "recording_edits.h"
 #include "capture_overrides.h"
 #include "cohort.h"
 #include "cohort_compare.h"
@@ -33,12 +35,8 @@ namespace {
 
 using namespace fa;
 
-double median(std::vector<double> v) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    return 0.5 * (v[v.size() / 2] + v[(v.size() - 1) / 2]);
-}
-double worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+using bench::median;
+using bench::worst;
 
 struct Figures {
     int people = 0, calibrated = 0, rolesRight = 0, withHips = 0;
@@ -91,7 +89,7 @@ void run(Figures& f, const cohort::Take& take, const CalibrationOptions& options
         return;
     }
     ++f.calibrated;
-    const cohort::Errors e = cohort::compare(p, take.truth);
+    const CalibrationErrors e = cohort::compare(p, take.truth);
     f.rolesRight += e.rolesRight;
     for (int s = 0; s < 2; ++s) {
         f.shoulder.push_back(100 * e.shoulderCentre[s]);
@@ -131,27 +129,12 @@ struct GlitchFigures {
     std::vector<double> moved;  // millimetres, the largest joint movement of each take
 };
 
-Recording withJump(Recording r, const std::string& deviceId, double time, int samples, const Vec3& offset) {
-    int device = -1;
-    for (size_t d = 0; d < r.devices.size(); ++d)
-        if (r.devices[d].id == deviceId) device = static_cast<int>(d);
-    for (Frame& f : r.frames) {
-        if (f.time < time || samples == 0) continue;
-        for (DeviceSample& s : f.samples)
-            if (s.device == device) {
-                s.pose.position += offset;
-                --samples;
-            }
-    }
-    return r;
-}
-
 void runGlitch(GlitchFigures& g, const cohort::Take& take, const CalibrationOptions& options) {
     double start = 0, end = 0;
     for (const cohort::Phase& p : take.phases)
         if (p.name == "arm_circles") { start = p.settled; end = p.end; }
-    const Recording glitched =
-        withJump(take.recording, take.truth.roles[index(BodyPart::RightHand)], 0.5 * (start + end), 2, Vec3(0.18, 0.2, -0.1));
+    const int hand = bench::deviceWithId(take.recording, take.truth.roles[index(BodyPart::RightHand)]);
+    const Recording glitched = bench::withJump(take.recording, hand, 0.5 * (start + end), 2, Vec3(0.18, 0.2, -0.1));
     ++g.takes;
     Profile clean, p;
     try {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "figures.h"
 #include "cohort.h"
 #include "cohort_compare.h"
 #include "error.h"
@@ -37,7 +38,7 @@ struct Session {
     bool done = false;
     std::string failure;
     double exercise[3] = {0, 0, 0};  // 2a, 2b, 2c seconds
-    std::optional<cohort::Errors> errors;
+    std::optional<CalibrationErrors> errors;
 };
 
 Session runLive(const cohort::Person& person, const cohort::Style& style, std::uint64_t seed, double maxSeconds) {
@@ -70,12 +71,8 @@ Session runLive(const cohort::Person& person, const cohort::Style& style, std::u
     return out;
 }
 
-double median(std::vector<double> v) {
-    if (v.empty()) return NAN;
-    std::sort(v.begin(), v.end());
-    return 0.5 * (v[v.size() / 2] + v[(v.size() - 1) / 2]);
-}
-double worst(const std::vector<double>& v) { return v.empty() ? NAN : *std::max_element(v.begin(), v.end()); }
+using bench::median;
+using bench::worst;
 
 }  // namespace
 
