@@ -88,7 +88,7 @@ int CalibrationFlow::jumpCount(std::initializer_list<BodyPart> parts) const {
     return n;
 }
 
-// "; 1 tracking jump left out (right hand, 27 cm)", or nothing when the step saw none.
+// "; 1 tracking jump left out (right_hand 1; up to 27 cm)", or nothing when the step saw none.
 std::string CalibrationFlow::jumpsInStep(std::initializer_list<BodyPart> parts) const {
     std::string names;
     double largest = 0;
@@ -100,8 +100,10 @@ std::string CalibrationFlow::jumpsInStep(std::initializer_list<BodyPart> parts) 
     }
     const int n = jumpCount(parts);
     if (!n) return "";
-    return formatText("; %d tracking jump%s left out (%s; up to %.0f cm)", n, n == 1 ? "" : "s", names.c_str(),
-                      largest * 100);
+    return formatText("; %d tracking jump%s %s (%s; up to %.0f cm)", n, n == 1 ? "" : "s",
+                      options_.stopping == StoppingRule::Paper ? "taken in, as the paper's rule takes every sample"
+                                                               : "left out",
+                      names.c_str(), largest * 100);
 }
 
 // The devices whose sample at a press is a jump: their pose before it is used, and said.

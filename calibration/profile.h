@@ -59,7 +59,7 @@ struct FitSummary {
     double seconds = 0;  // seconds of exercise from the step's start to convergence
     // Beyond profile-v1.md (its readers ignore unknown keys); absent in older profiles.
     std::optional<int> outliers;             // captured points the fit left out
-    std::optional<int> jumps;                // tracking jumps of the fit's devices left out during the step
+    std::optional<int> jumps;                // tracking jumps of the fit's devices during its step (the fitted rule leaves them out)
     std::optional<double> centreStdError;    // metres, the centre's standard error
     std::optional<double> centreUncertainty;   // metres, SphereFit::centreUncertainty
 };

@@ -119,8 +119,10 @@ TEST(CalibrationGlitch, ThePapersRuleTakesEverySampleAsPublished) {
     for (const std::string& line : log) {
         if (line.find("2a") != std::string::npos) {
             EXPECT_THAT(line, HasSubstr(" 0 outliers")) << "none rejected";
+            EXPECT_THAT(line, ::testing::Not(HasSubstr("left out")));
         }
     }
+    EXPECT_THAT(joined(log), HasSubstr("1 tracking jump taken in, as the paper's rule takes every sample (right_hand 1"));
 }
 
 // The fixture: a person of the second family (engine/cohort, style tune-scheduled, seed

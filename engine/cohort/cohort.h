@@ -218,6 +218,11 @@ public:
     void prompt(Prompt p, double time);
     // Where the session placed the walk-in avatar; without it the person picks a spot.
     void placeWalkinAvatar(const WalkinSpot& spot);
+    // The session tells the person the movement is too small (`circle wider`, `turn the head
+    // wider`, `swing the leg further`): from `time` on they widen what they do by 8 degrees
+    // (legs 4), easing into it over 1.5 s, as a person who reads the prompt does; again each
+    // time they are told. A fixed script (record) is never told.
+    void encourage(double time);
     WalkinSpot walkinSpot() const;
 
     double nextTime() const;  // the time of the next sample

@@ -72,8 +72,31 @@ struct LiveUser::State {
     Joints joints;
     std::vector<Phase> phases;
 
+    // Told that the movement is too small (encourage), the person widens it by kWiden degrees
+    // each time, easing into the new size over kWidenSeconds.
+    static constexpr double kWiden = 8.0, kWidenSeconds = 1.5;
+    double widenFrom = 0, widenTo = 0, widenStart = -kNever;
+
+    double widening(double t) const {
+        return widenFrom + (widenTo - widenFrom) * smoothstep((t - widenStart) / kWidenSeconds);
+    }
+
+    // The style as the person performs it at t: wider where they were told to widen.
+    Style performed(double t) const {
+        const double w = widening(t);
+        if (w <= 0) return style;
+        Style st = style;
+        st.circleStartDeg = std::min(70.0, st.circleStartDeg + w);
+        st.circleEndDeg = std::min(70.0, st.circleEndDeg + w);
+        st.headAmplitudeDeg = std::min(50.0, st.headAmplitudeDeg + w);
+        st.legForwardDeg = std::min(40.0, st.legForwardDeg + 0.5 * w);
+        st.legBackDeg = std::min(35.0, st.legBackDeg + 0.5 * w);
+        st.legSideDeg = std::min(30.0, st.legSideDeg + 0.5 * w);
+        return st;
+    }
+
     BodyState evaluate(double t) const {
-        const BodyState target = perform(person, style, current, t - start, t);
+        const BodyState target = perform(person, performed(t), current, t - start, t);
         if (!easing) return target;
         return blend(from, target, smoothstep((t - start) / person.easeSeconds));
     }
@@ -228,6 +251,13 @@ const std::vector<Phase>& LiveUser::phases() const { return state_->phases; }
 bool LiveUser::tposePressed() const { return state_->haveTPose; }
 bool LiveUser::walkinPressed() const { return state_->haveWalkin; }
 WalkinSpot LiveUser::walkinSpot() const { return state_->spot; }
+void LiveUser::encourage(double time) {
+    State& s = *state_;
+    s.widenFrom = s.widening(time);
+    s.widenTo = s.widenFrom + State::kWiden;
+    s.widenStart = time;
+}
+
 void LiveUser::placeWalkinAvatar(const WalkinSpot& spot) { state_->spot = spot; }
 
 std::optional<Truth> LiveUser::truth() const {

@@ -1,7 +1,9 @@
 // How long the second family's people exercise in a live session (README, "Accuracy on people
 // the tuning never saw"): each person follows the prompts of the calibration flow as it runs
 // (engine/cohort's LiveUser), sample by sample, so an exercise lasts until the flow's rule is
-// satisfied, as it would with a person in the headset. The exercise time is 2a + 2b + 2c, each
+// satisfied, as it would with a person in the headset; told that the movement is too small
+// (`circle wider`, `swing the leg further`), the person widens it, and after 45 s of head
+// rotations or leg swings that have not converged they skip them, as the session offers. The exercise time is 2a + 2b + 2c, each
 // from the moment the session shows its prompt to the moment the flow moves past it.
 //
 // usage: cohort-exercise-time [--half tuning|testing] [--people N]
@@ -34,7 +36,11 @@ cohort::Prompt promptFor(CalibrationStep step) {
     return cohort::Prompt::None;
 }
 
+// How long a person goes on with an exercise that can be skipped before skipping it.
+constexpr double kGiveUpSeconds = 45.0;
+
 struct Session {
+    int skipped = 0;  // exercises skipped (2b, 2c)
     bool done = false;
     std::string failure;
     double exercise[3] = {0, 0, 0};  // 2a, 2b, 2c seconds
@@ -46,11 +52,26 @@ Session runLive(const cohort::Person& person, const cohort::Style& style, std::u
     cohort::LiveUser user(person, style, seed);
     CalibrationFlow flow(user.devices(), user.wristOffset(), {});
     CalibrationStep shown = CalibrationStep::TPose;
-    double shownAt = 0;
+    double shownAt = 0, toldAt = -1e9;
     user.prompt(cohort::Prompt::TPose, 0.0);
     while (user.nextTime() < maxSeconds) {
         const double t = user.nextTime();
         flow.addFrame(user.next());
+        // What the session's panel says while the step waits; a person told to move wider
+        // does, once they have had a moment to see that it was not enough (every 3 s).
+        const std::string status = flow.status();
+        if ((status.find("wider") != std::string::npos || status.find("further") != std::string::npos) &&
+            t - toldAt > 3.0 && t - shownAt > 3.0) {
+            user.encourage(t);
+            toldAt = t;
+        }
+        // The session offers to skip 2b and 2c; a person whose head rotations or leg swings
+        // have not converged after kGiveUpSeconds takes it.
+        if ((shown == CalibrationStep::HeadRotations || shown == CalibrationStep::LegSwings) &&
+            t - shownAt > kGiveUpSeconds) {
+            flow.addEvent({t, "skip", shown == CalibrationStep::HeadRotations ? "2b" : "2c"});
+            ++out.skipped;
+        }
         if (flow.step() == shown) continue;
         // The flow moved on: the exercise that was shown took this long.
         const int k = shown == CalibrationStep::ArmCircles ? 0 : shown == CalibrationStep::HeadRotations ? 1
@@ -88,14 +109,15 @@ int main(int argc, char** argv) {
     const std::uint64_t first = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
     std::printf("live sessions, the cohort's %s half, %d people a style: exercise seconds (2a + 2b + 2c)\n\n",
                 half == cohort::Half::Tuning ? "tuning" : "testing", people);
-    std::printf("%-22s %5s %13s %6s %6s %6s %13s\n", "style", "done", "exercise s", "2a s", "2b s", "2c s", "shoulder cm");
+    std::printf("%-22s %5s %13s %6s %6s %6s %13s %6s\n", "style", "done", "exercise s", "2a s", "2b s", "2c s", "shoulder cm",
+                "skips");
     std::printf("%-22s %5s %13s %6s %6s %6s %13s\n", "", "", "med / max", "med", "med", "med", "med / max");
     std::vector<double> all, allShoulder;
-    int done = 0, total = 0;
+    int done = 0, total = 0, totalSkips = 0;
     const std::vector<cohort::Style>& styles = cohort::styles(half);
     for (size_t k = 0; k < styles.size(); ++k) {
         std::vector<double> exercise, a, b, c, shoulder;
-        int ok = 0;
+        int ok = 0, skips = 0;
         for (int n = 0; n < people; ++n) {
             // Seeds of their own, apart from cohort-accuracy's recordings of the same half.
             const std::uint64_t seed = first + 500000 + k * 1000 + static_cast<std::uint64_t>(n);
@@ -106,6 +128,7 @@ int main(int argc, char** argv) {
                 continue;
             }
             ++ok;
+            skips += s.skipped;
             exercise.push_back(s.exercise[0] + s.exercise[1] + s.exercise[2]);
             a.push_back(s.exercise[0]);
             b.push_back(s.exercise[1]);
@@ -114,12 +137,14 @@ int main(int argc, char** argv) {
                 for (int side = 0; side < 2; ++side) shoulder.push_back(100 * s.errors->shoulderCentre[side]);
         }
         done += ok;
+        totalSkips += skips;
         all.insert(all.end(), exercise.begin(), exercise.end());
         allShoulder.insert(allShoulder.end(), shoulder.begin(), shoulder.end());
-        std::printf("%-22s %2d/%-2d %6.1f/%6.1f %6.1f %6.1f %6.1f %6.2f/%6.2f\n", styles[k].name.c_str(), ok, people,
-                    median(exercise), worst(exercise), median(a), median(b), median(c), median(shoulder), worst(shoulder));
+        std::printf("%-22s %2d/%-2d %6.1f/%6.1f %6.1f %6.1f %6.1f %6.2f/%6.2f %6d\n", styles[k].name.c_str(), ok, people,
+                    median(exercise), worst(exercise), median(a), median(b), median(c), median(shoulder), worst(shoulder),
+                    skips);
     }
-    std::printf("%-22s %2d/%-2d %6.1f/%6.1f %27s %6.2f/%6.2f\n", "all", done, total, median(all), worst(all), "",
-                median(allShoulder), worst(allShoulder));
+    std::printf("%-22s %2d/%-2d %6.1f/%6.1f %20s %6.2f/%6.2f %6d\n", "all", done, total, median(all), worst(all), "",
+                median(allShoulder), worst(allShoulder), totalSkips);
     return 0;
 }
