@@ -284,10 +284,15 @@ std::string SphereCapture::missing() const {
     if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg)
         return "swing the leg further";
     if (rule_ == StoppingRule::Fitted && fit_) {
-        // What the fit cannot yet tell: the centre's standard error.
+        // What the fit cannot yet tell: the centre's standard error. A wider movement is what
+        // lowers it fastest (the error along the limb falls with the cap's width, and more of
+        // the same only slowly), so that is what the user is asked for.
         const double error = fit_->centreStdError, bound = params_.maxCentreStdError;
         if (!(error <= bound)) {
-            std::snprintf(text, sizeof text, "keep going: the centre is known to %.1f of %.1f mm", error * 1000,
+            const char* ask = params_.exercise[0] == 'h'   ? "turn the head further"
+                              : params_.exercise[0] == 'l' ? "swing the leg further"
+                                                           : "circle wider";
+            std::snprintf(text, sizeof text, "%s: the centre is known to %.1f of %.1f mm", ask, error * 1000,
                           bound * 1000);
             return text;
         }
