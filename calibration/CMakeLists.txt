@@ -3,6 +3,7 @@
 add_library(fa_calibration STATIC
   avatar_coupling.cpp
   calibration_flow.cpp
+  calibration_flow_devices.cpp
   recording_playback.cpp
   head_centre.cpp
   humanoid.cpp

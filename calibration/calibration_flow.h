@@ -101,6 +101,7 @@ private:
     std::string jumpsInStep(std::initializer_list<BodyPart> parts) const;
     std::string pressJumps(double time) const;
     FitSummary summary(const SphereCapture& capture, FitName name) const;
+    static std::string fitQuality(const SphereCapture& capture);
     int jumpCount(std::initializer_list<BodyPart> parts) const;
 
     void tryTPose(double time);
