@@ -269,7 +269,7 @@ target_compile_definitions(session_pictures_test PRIVATE FA_EXECUTABLE="$<TARGET
 
 # OpenXR: the simulator runtime and the OpenXR program, through Debian's loader with the core
 # validation layer (xr_test_support.h sets the environment in each test process).
-foreach(xr_test xr_runtime_test xr_session_test xr_cli_test xr_runtime_probe_test)
+foreach(xr_test xr_runtime_test xr_profiles_test xr_session_test xr_cli_test xr_runtime_probe_test)
   fa_test(${xr_test})
   target_link_libraries(${xr_test} PRIVATE fa_xr)
   target_compile_definitions(${xr_test} PRIVATE
@@ -333,3 +333,38 @@ target_compile_definitions(xr_panel_test PRIVATE
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(xr_panel_test fitted-avatars fitted-avatars-simulator)
 target_compile_options(xr_session_test PRIVATE -Wno-missing-field-initializers)
+
+# Khronos's hello_xr (Debian's libopenxr-utils) on the simulator runtime (issue 20): both
+# Vulkan bindings, each reference space, through the loader with the core validation layer.
+# One short recording for all six: the first 10 s of the simulated user's calibration.
+find_program(FA_HELLO_XR hello_xr)
+if(NOT FA_HELLO_XR)
+  set(FA_HELLO_XR hello_xr-not-installed)
+endif()
+set(fa_hello_xr_dir ${CMAKE_CURRENT_BINARY_DIR}/hello_xr)
+add_test(NAME hello_xr.recording
+  COMMAND sh -c "mkdir -p \"$2\" && \"$1\" simulate calibration --seed 4 --out \"$2/full.csv\" >/dev/null && awk -F, '/^#/ || /^time,/ || $1 < 10' \"$2/full.csv\" >\"$2/10s.csv\""
+          fixture $<TARGET_FILE:fitted-avatars> ${fa_hello_xr_dir})
+set_tests_properties(hello_xr.recording PROPERTIES FIXTURES_SETUP hello_xr_recording)
+set(fa_hello_xr_env)
+if(FA_SANITIZE OR FA_FUZZ)
+  # The instrumented runtime in an uninstrumented program needs the sanitizer's runtime first.
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(fa_asan_name libclang_rt.asan-x86_64.so)
+  else()
+    set(fa_asan_name libasan.so)
+  endif()
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=${fa_asan_name}
+                  OUTPUT_VARIABLE fa_asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(fa_hello_xr_env ENVIRONMENT "FA_ASAN_RUNTIME=${fa_asan_runtime}")
+endif()
+foreach(graphics Vulkan2 Vulkan)
+  foreach(space Stage Local View)
+    add_test(NAME hello_xr.${graphics}.${space}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hello_xr_run.sh ${FA_HELLO_XR} ${FA_XR_SIMULATOR_MANIFEST}
+              ${fa_hello_xr_dir}/10s.csv ${fa_hello_xr_dir}/${graphics}-${space} ${graphics} ${space})
+    set_tests_properties(hello_xr.${graphics}.${space} PROPERTIES FIXTURES_REQUIRED hello_xr_recording
+                         TIMEOUT 320 ${fa_hello_xr_env})
+  endforeach()
+endforeach()
+target_compile_options(xr_profiles_test PRIVATE -Wno-missing-field-initializers)

@@ -14,6 +14,7 @@ add_library(fitted-avatars-simulator SHARED
   sim_playback.cpp
   sim_pointing.cpp
   sim_session.cpp
+  sim_sources.cpp
   sim_spaces.cpp
   sim_swapchain.cpp
   sim_swaps.cpp

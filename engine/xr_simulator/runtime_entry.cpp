@@ -115,6 +115,9 @@ const Entry kInstance[] = {
     FA_XRSIM_ENTRY(xrGetActionStateBoolean),
     FA_XRSIM_ENTRY(xrGetActionStateFloat),
     FA_XRSIM_ENTRY(xrGetActionStatePose),
+    FA_XRSIM_ENTRY(xrGetActionStateVector2f),
+    FA_XRSIM_ENTRY(xrEnumerateBoundSourcesForAction),
+    FA_XRSIM_ENTRY(xrGetInputSourceLocalizedName),
     FA_XRSIM_ENTRY(xrApplyHapticFeedback),
     FA_XRSIM_ENTRY(xrStopHapticFeedback),
 };
@@ -128,6 +131,12 @@ const Entry kVulkan[] = {
     FA_XRSIM_ENTRY(xrCreateVulkanInstanceKHR),
     FA_XRSIM_ENTRY(xrGetVulkanGraphicsDevice2KHR),
     FA_XRSIM_ENTRY(xrCreateVulkanDeviceKHR),
+};
+const Entry kVulkan1[] = {
+    FA_XRSIM_ENTRY(xrGetVulkanGraphicsRequirementsKHR),
+    FA_XRSIM_ENTRY(xrGetVulkanInstanceExtensionsKHR),
+    FA_XRSIM_ENTRY(xrGetVulkanDeviceExtensionsKHR),
+    FA_XRSIM_ENTRY(xrGetVulkanGraphicsDeviceKHR),
 };
 
 #undef FA_XRSIM_ENTRY
@@ -155,6 +164,7 @@ XrResult XRAPI_CALL xrGetInstanceProcAddr(XrInstance instance, const char* name,
     if (PFN_xrVoidFunction f = lookUp(kInstance, name)) *function = f;
     else if (PFN_xrVoidFunction t = lookUp(kTrackers, name); t && inst->trackersEnabled) *function = t;
     else if (PFN_xrVoidFunction v = lookUp(kVulkan, name); v && inst->vulkanEnabled) *function = v;
+    else if (PFN_xrVoidFunction v1 = lookUp(kVulkan1, name); v1 && inst->vulkan1Enabled) *function = v1;
     return *function ? XR_SUCCESS : XR_ERROR_FUNCTION_UNSUPPORTED;
 }
 

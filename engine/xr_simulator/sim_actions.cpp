@@ -10,34 +10,70 @@
 namespace fa::xrsim {
 namespace {
 
-struct ProfileSpec {
-    const char* path;
-    bool trackers;  // top-level paths /user/vive_tracker_htcx/role/*, else /user/hand/left|right
-    std::vector<std::string_view> components;  // after /input/ (or /output/ for haptic)
+// The top-level user paths an interaction profile is for (spec §6.4).
+enum class ProfileUser { Hands, Head, Gamepad, Trackers };
+
+struct ProfileComponent {
+    std::string_view path;       // after /input/ (or /output/ for haptics)
+    std::string_view onlyOn{};   // a top-level path, where the profile has it on one hand only
 };
 
-// The controllers a simulated user can be holding, in the order the runtime prefers them when
-// the application suggests bindings for several: the recording is of a VIVE-tracked room.
+struct ProfileSpec {
+    const char* path;
+    ProfileUser user;
+    std::vector<ProfileComponent> components;
+};
+
+// Every interaction profile of the OpenXR 1.0 core specification (§6.4), with every binding
+// path it defines, and XR_HTCX_vive_tracker_interaction's. An application may suggest bindings
+// for any of them, present or not (§11.4). The order is the runtime's preference where the
+// application suggested several for the hands: the recording is of a VIVE-tracked room, and
+// every controller below it can stand in for a VIVE controller (FITTED_AVATARS_SIM_CONTROLLER
+// picks one). The VIVE Pro's headset buttons and the Xbox gamepad are accepted but never
+// present: the simulated user has neither.
 const std::vector<ProfileSpec>& profiles() {
+    constexpr std::string_view left = "/user/hand/left", right = "/user/hand/right";
     static const std::vector<ProfileSpec> specs = {
-        {"/interaction_profiles/htc/vive_controller", false,
-         {"system/click", "squeeze/click", "menu/click", "trigger/click", "trigger/value", "trackpad", "trackpad/x",
-          "trackpad/y", "trackpad/click", "trackpad/touch", "grip/pose", "aim/pose", "haptic"}},
-        {"/interaction_profiles/valve/index_controller", false,
-         {"system/click", "system/touch", "a/click", "a/touch", "b/click", "b/touch", "squeeze/value",
-          "squeeze/force", "trigger/click", "trigger/value", "trigger/touch", "thumbstick", "thumbstick/x",
-          "thumbstick/y", "thumbstick/click", "thumbstick/touch", "trackpad", "trackpad/x", "trackpad/y",
-          "trackpad/force", "trackpad/touch", "grip/pose", "aim/pose", "haptic"}},
-        {"/interaction_profiles/oculus/touch_controller", false,
-         {"x/click", "x/touch", "y/click", "y/touch", "menu/click", "a/click", "a/touch", "b/click", "b/touch",
-          "system/click", "squeeze/value", "trigger/value", "trigger/touch", "thumbstick", "thumbstick/x",
-          "thumbstick/y", "thumbstick/click", "thumbstick/touch", "thumbrest/touch", "grip/pose", "aim/pose",
-          "haptic"}},
-        {"/interaction_profiles/khr/simple_controller", false,
-         {"select/click", "menu/click", "grip/pose", "aim/pose", "haptic"}},
-        {"/interaction_profiles/htc/vive_tracker_htcx", true,
-         {"system/click", "menu/click", "trigger/click", "squeeze/click", "trigger/value", "trackpad", "trackpad/x",
-          "trackpad/y", "trackpad/click", "trackpad/touch", "grip/pose", "haptic"}},
+        {"/interaction_profiles/htc/vive_controller", ProfileUser::Hands,
+         {{"system/click"}, {"squeeze/click"}, {"menu/click"}, {"trigger/click"}, {"trigger/value"}, {"trackpad"},
+          {"trackpad/x"}, {"trackpad/y"}, {"trackpad/click"}, {"trackpad/touch"}, {"grip/pose"}, {"aim/pose"},
+          {"haptic"}}},
+        {"/interaction_profiles/valve/index_controller", ProfileUser::Hands,
+         {{"system/click"}, {"system/touch"}, {"a/click"}, {"a/touch"}, {"b/click"}, {"b/touch"}, {"squeeze/value"},
+          {"squeeze/force"}, {"trigger/click"}, {"trigger/value"}, {"trigger/touch"}, {"thumbstick"},
+          {"thumbstick/x"}, {"thumbstick/y"}, {"thumbstick/click"}, {"thumbstick/touch"}, {"trackpad"},
+          {"trackpad/x"}, {"trackpad/y"}, {"trackpad/force"}, {"trackpad/touch"}, {"grip/pose"}, {"aim/pose"},
+          {"haptic"}}},
+        {"/interaction_profiles/oculus/touch_controller", ProfileUser::Hands,
+         {{"x/click", left}, {"x/touch", left}, {"y/click", left}, {"y/touch", left}, {"menu/click", left},
+          {"a/click", right}, {"a/touch", right}, {"b/click", right}, {"b/touch", right}, {"system/click", right},
+          {"squeeze/value"}, {"trigger/value"}, {"trigger/touch"}, {"thumbstick"}, {"thumbstick/x"},
+          {"thumbstick/y"}, {"thumbstick/click"}, {"thumbstick/touch"}, {"thumbrest/touch"}, {"grip/pose"},
+          {"aim/pose"}, {"haptic"}}},
+        {"/interaction_profiles/khr/simple_controller", ProfileUser::Hands,
+         {{"select/click"}, {"menu/click"}, {"grip/pose"}, {"aim/pose"}, {"haptic"}}},
+        {"/interaction_profiles/microsoft/motion_controller", ProfileUser::Hands,
+         {{"menu/click"}, {"squeeze/click"}, {"trigger/value"}, {"thumbstick"}, {"thumbstick/x"}, {"thumbstick/y"},
+          {"thumbstick/click"}, {"trackpad"}, {"trackpad/x"}, {"trackpad/y"}, {"trackpad/click"},
+          {"trackpad/touch"}, {"grip/pose"}, {"aim/pose"}, {"haptic"}}},
+        {"/interaction_profiles/oculus/go_controller", ProfileUser::Hands,
+         {{"system/click"}, {"trigger/click"}, {"back/click"}, {"trackpad"}, {"trackpad/x"}, {"trackpad/y"},
+          {"trackpad/click"}, {"trackpad/touch"}, {"grip/pose"}, {"aim/pose"}}},
+        {"/interaction_profiles/google/daydream_controller", ProfileUser::Hands,
+         {{"select/click"}, {"trackpad"}, {"trackpad/x"}, {"trackpad/y"}, {"trackpad/click"}, {"trackpad/touch"},
+          {"grip/pose"}, {"aim/pose"}}},
+        {"/interaction_profiles/htc/vive_pro", ProfileUser::Head,
+         {{"system/click"}, {"volume_up/click"}, {"volume_down/click"}, {"mute_mic/click"}}},
+        {"/interaction_profiles/microsoft/xbox_controller", ProfileUser::Gamepad,
+         {{"menu/click"}, {"view/click"}, {"a/click"}, {"b/click"}, {"x/click"}, {"y/click"}, {"dpad_down/click"},
+          {"dpad_right/click"}, {"dpad_up/click"}, {"dpad_left/click"}, {"shoulder_left/click"},
+          {"shoulder_right/click"}, {"thumbstick_left/click"}, {"thumbstick_right/click"}, {"trigger_left/value"},
+          {"trigger_right/value"}, {"thumbstick_left"}, {"thumbstick_left/x"}, {"thumbstick_left/y"},
+          {"thumbstick_right"}, {"thumbstick_right/x"}, {"thumbstick_right/y"}, {"haptic_left"}, {"haptic_right"},
+          {"haptic_left_trigger"}, {"haptic_right_trigger"}}},
+        {"/interaction_profiles/htc/vive_tracker_htcx", ProfileUser::Trackers,
+         {{"system/click"}, {"menu/click"}, {"trigger/click"}, {"squeeze/click"}, {"trigger/value"}, {"trackpad"},
+          {"trackpad/x"}, {"trackpad/y"}, {"trackpad/click"}, {"trackpad/touch"}, {"grip/pose"}, {"haptic"}}},
     };
     return specs;
 }
@@ -71,29 +107,36 @@ struct ParsedBinding {
     std::string_view component;  // resolved from the spec's shorthand ("trigger" -> "trigger/value")
 };
 
+bool profileHasUser(const ProfileSpec& profile, std::string_view top) {
+    switch (profile.user) {
+        case ProfileUser::Hands: return top == "/user/hand/left" || top == "/user/hand/right";
+        case ProfileUser::Head: return top == "/user/head";
+        case ProfileUser::Gamepad: return top == "/user/gamepad";
+        case ProfileUser::Trackers:
+            return top.starts_with(kTrackerRolePrefix) && top.size() > kTrackerRolePrefix.size();
+    }
+    return false;
+}
+
 // "/user/hand/left/input/trigger/value" against a profile; nothing where the profile has no
-// such input (XR_ERROR_PATH_UNSUPPORTED for the caller).
+// such input (XR_ERROR_PATH_UNSUPPORTED for the caller). A component named without its last
+// element (".../input/trigger") is its value, else its click, else its pose (spec §6.3.2).
 std::optional<ParsedBinding> parseBinding(const ProfileSpec& profile, std::string_view path) {
-    size_t at = path.find("/input/");
-    size_t skip = 7;
-    if (at == std::string_view::npos) {
-        at = path.find("/output/");
-        skip = 8;
-    }
+    const bool output = path.find("/output/") != std::string_view::npos;
+    const size_t at = path.find(output ? "/output/" : "/input/");
     if (at == std::string_view::npos) return std::nullopt;
-    const std::string_view top = path.substr(0, at), rest = path.substr(at + skip);
-    if (profile.trackers ? !top.starts_with(kTrackerRolePrefix) || top.size() == kTrackerRolePrefix.size()
-                         : top != "/user/hand/left" && top != "/user/hand/right")
+    const std::string_view top = path.substr(0, at), rest = path.substr(at + (output ? 8 : 7));
+    if (!profileHasUser(profile, top)) return std::nullopt;
+    auto find = [&](std::string_view name) -> std::optional<std::string_view> {
+        for (const ProfileComponent& c : profile.components) {
+            const bool isOutput = c.path.starts_with("haptic");
+            if (c.path == name && isOutput == output && (c.onlyOn.empty() || c.onlyOn == top)) return c.path;
+        }
         return std::nullopt;
-    auto has = [&](std::string_view c) {
-        return std::find(profile.components.begin(), profile.components.end(), c) != profile.components.end();
     };
-    if (has(rest)) return ParsedBinding{top, *std::find(profile.components.begin(), profile.components.end(), rest)};
-    for (std::string_view suffix : {"/value", "/click", "/pose"}) {
-        const std::string full = std::string(rest) + std::string(suffix);
-        for (std::string_view c : profile.components)
-            if (c == full) return ParsedBinding{top, c};
-    }
+    if (const auto exact = find(rest)) return ParsedBinding{top, *exact};
+    for (std::string_view suffix : {"/value", "/click", "/pose"})
+        if (const auto full = find(std::string(rest) + std::string(suffix))) return ParsedBinding{top, *full};
     return std::nullopt;
 }
 
@@ -134,6 +177,11 @@ XrResult actionForState(XrSession handle, const XrActionStateGetInfo* info, XrAc
 }
 
 }  // namespace
+
+bool isHandProfile(std::string_view path) {
+    const ProfileSpec* p = profileNamed(path);
+    return p && p->user == ProfileUser::Hands;
+}
 
 const std::vector<Binding>* bindingsOf(const Session& session, const Action* action) {
     auto it = session.bindings.find(action);
@@ -220,7 +268,8 @@ XrResult XRAPI_CALL xrSuggestInteractionProfileBindings(XrInstance instanceHandl
     if (suggested->interactionProfile == XR_NULL_PATH || suggested->interactionProfile >= instance->paths.size())
         return XR_ERROR_PATH_INVALID;
     const ProfileSpec* profile = profileNamed(instance->paths[suggested->interactionProfile]);
-    if (!profile || (profile->trackers && !instance->trackersEnabled)) return XR_ERROR_PATH_UNSUPPORTED;
+    if (!profile || (profile->user == ProfileUser::Trackers && !instance->trackersEnabled))
+        return XR_ERROR_PATH_UNSUPPORTED;
     for (const ActionSet* set : instance->actionSets)
         if (set->attached) return XR_ERROR_ACTIONSETS_ALREADY_ATTACHED;
     std::vector<XrActionSuggestedBinding> list;
@@ -258,9 +307,12 @@ XrResult XRAPI_CALL xrAttachSessionActionSets(XrSession handle, const XrSessionA
     s->attachedSets = sets;
     // The first profile in the runtime's order that the application suggested bindings for.
     for (const ProfileSpec& p : profiles()) {
+        if (p.user == ProfileUser::Head || p.user == ProfileUser::Gamepad) continue;  // not present
+        if (p.user == ProfileUser::Hands && !instance.onlyHandProfile.empty() && instance.onlyHandProfile != p.path)
+            continue;
         auto it = instance.suggested.find(instance.path(p.path));
         if (it == instance.suggested.end()) continue;
-        XrPath& chosen = p.trackers ? s->trackerProfile : s->handProfile;
+        XrPath& chosen = p.user == ProfileUser::Trackers ? s->trackerProfile : s->handProfile;
         if (chosen != XR_NULL_PATH) continue;
         chosen = it->first;
         for (const XrActionSuggestedBinding& b : it->second) {
@@ -268,7 +320,7 @@ XrResult XRAPI_CALL xrAttachSessionActionSets(XrSession handle, const XrSessionA
             if (!action || !attachedTo(*s, action)) continue;
             const auto parsed = parseBinding(p, instance.paths[b.binding]);
             if (const auto role = roleOfUserPath(parsed->topLevel))
-                s->bindings[action].push_back({*role, sourceOf(parsed->component)});
+                s->bindings[action].push_back({*role, sourceOf(parsed->component), b.binding, it->first});
         }
     }
     if (s->handProfile != XR_NULL_PATH || s->trackerProfile != XR_NULL_PATH) {
@@ -378,6 +430,21 @@ XrResult XRAPI_CALL xrGetActionStateFloat(XrSession handle, const XrActionStateG
     state->changedSinceLastSync = v.changed;
     state->lastChangeTime = v.lastChange;
     state->isActive = v.active;
+    return XR_SUCCESS;
+}
+
+// The simulated controllers' thumbsticks and trackpads rest at the centre.
+XrResult XRAPI_CALL xrGetActionStateVector2f(XrSession handle, const XrActionStateGetInfo* info,
+                                             XrActionStateVector2f* state) {
+    std::lock_guard guard(runtime().lock);
+    Session* s = nullptr;
+    Action* a = nullptr;
+    if (XrResult r = actionForState(handle, info, XR_ACTION_TYPE_VECTOR2F_INPUT, s, a); r != XR_SUCCESS) return r;
+    if (!state || state->type != XR_TYPE_ACTION_STATE_VECTOR2F) return XR_ERROR_VALIDATION_FAILURE;
+    state->currentState = {0.0f, 0.0f};
+    state->changedSinceLastSync = XR_FALSE;
+    state->lastChangeTime = 0;
+    state->isActive = s->values[{a, info->subactionPath}].active;
     return XR_SUCCESS;
 }
 

@@ -62,8 +62,18 @@ XrResult XRAPI_CALL xrGetVulkanGraphicsDevice2KHR(XrInstance instance, const XrV
                                                   VkPhysicalDevice* physicalDevice);
 XrResult XRAPI_CALL xrCreateVulkanDeviceKHR(XrInstance instance, const XrVulkanDeviceCreateInfoKHR* info,
                                             VkDevice* vulkanDevice, VkResult* vulkanResult);
+// sim_vulkan.cpp (XR_KHR_vulkan_enable: the application creates its Vulkan objects itself)
+XrResult XRAPI_CALL xrGetVulkanGraphicsRequirementsKHR(XrInstance instance, XrSystemId systemId,
+                                                       XrGraphicsRequirementsVulkanKHR* requirements);
+XrResult XRAPI_CALL xrGetVulkanInstanceExtensionsKHR(XrInstance instance, XrSystemId systemId, uint32_t capacity,
+                                                     uint32_t* count, char* buffer);
+XrResult XRAPI_CALL xrGetVulkanDeviceExtensionsKHR(XrInstance instance, XrSystemId systemId, uint32_t capacity,
+                                                   uint32_t* count, char* buffer);
+XrResult XRAPI_CALL xrGetVulkanGraphicsDeviceKHR(XrInstance instance, XrSystemId systemId, VkInstance vulkanInstance,
+                                                 VkPhysicalDevice* physicalDevice);
 // xrCreateSession's graphics binding: XR_SUCCESS and `out_session.graphics` filled when the
-// chain holds a valid XrGraphicsBindingVulkan2KHR, XR_EVENT_UNAVAILABLE when it holds none.
+// chain holds a valid XrGraphicsBindingVulkanKHR (the same structure for both extensions),
+// XR_EVENT_UNAVAILABLE when it holds none.
 XrResult bindVulkan(Instance& instance, const void* next, Session& out_session);
 // Destroys what bindVulkan made (the swapchains are gone by then).
 void unbindVulkan(Session& session);
@@ -124,7 +134,16 @@ XrResult XRAPI_CALL xrGetActionStatePose(XrSession session, const XrActionStateG
 XrResult XRAPI_CALL xrApplyHapticFeedback(XrSession session, const XrHapticActionInfo* info,
                                           const XrHapticBaseHeader* feedback);
 XrResult XRAPI_CALL xrStopHapticFeedback(XrSession session, const XrHapticActionInfo* info);
+XrResult XRAPI_CALL xrGetActionStateVector2f(XrSession session, const XrActionStateGetInfo* info,
+                                             XrActionStateVector2f* state);
+// sim_sources.cpp
+XrResult XRAPI_CALL xrEnumerateBoundSourcesForAction(XrSession session, const XrBoundSourcesForActionEnumerateInfo* info,
+                                                     uint32_t capacity, uint32_t* count, XrPath* sources);
+XrResult XRAPI_CALL xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLocalizedNameGetInfo* info,
+                                                  uint32_t capacity, uint32_t* count, char* buffer);
 
+// Whether the path names one of the hand controllers' interaction profiles the runtime knows.
+bool isHandProfile(std::string_view path);
 // What an action with this binding reads in this session; sim_spaces.cpp locates action spaces.
 const std::vector<Binding>* bindingsOf(const Session& session, const Action* action);
 

@@ -25,6 +25,7 @@ constexpr ExtensionOffer kExtensions[] = {
     {XR_MND_HEADLESS_EXTENSION_NAME, XR_MND_headless_SPEC_VERSION},
     {XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME, XR_HTCX_vive_tracker_interaction_SPEC_VERSION},
     {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_vulkan_enable2_SPEC_VERSION},
+    {XR_KHR_VULKAN_ENABLE_EXTENSION_NAME, XR_KHR_vulkan_enable_SPEC_VERSION},
     {XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME, XR_KHR_composition_layer_depth_SPEC_VERSION},
 };
 
@@ -137,6 +138,7 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
         if (name == XR_MND_HEADLESS_EXTENSION_NAME) instance->headlessEnabled = true;
         if (name == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME) instance->trackersEnabled = true;
         if (name == XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME) instance->vulkanEnabled = true;
+        if (name == XR_KHR_VULKAN_ENABLE_EXTENSION_NAME) instance->vulkan1Enabled = true;
         if (name == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) instance->depthEnabled = true;
     }
     recommendedViewSize(instance->viewWidth, instance->viewHeight);
@@ -155,6 +157,16 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
     else if (pace && *pace && std::string_view(pace) != "realtime") {
         logLine(std::string("FITTED_AVATARS_SIM_PACE '") + pace + "' is not fast or realtime");
         return XR_ERROR_INITIALIZATION_FAILED;
+    }
+    // FITTED_AVATARS_SIM_CONTROLLER=PROFILE: the controllers are of that one kind, as on a
+    // runtime that binds only its own controllers' profile (a Windows Mixed Reality headset).
+    if (const char* only = std::getenv("FITTED_AVATARS_SIM_CONTROLLER"); only && *only) {
+        if (!isHandProfile(only)) {
+            logLine(std::string("FITTED_AVATARS_SIM_CONTROLLER '") + only +
+                    "' is not a hand controller's interaction profile of the core specification");
+            return XR_ERROR_INITIALIZATION_FAILED;
+        }
+        instance->onlyHandProfile = only;
     }
     // The recording is read here, not at session start, so that a bad file fails as early as
     // possible, with the runtime's reason on stderr.

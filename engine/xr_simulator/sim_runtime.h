@@ -35,6 +35,8 @@ enum class InputSource { GripPose, AimPose, Trigger, Other };
 struct Binding {
     SimRole role;
     InputSource source;
+    XrPath path = XR_NULL_PATH;     // the suggested binding, ".../input/trigger/value"
+    XrPath profile = XR_NULL_PATH;  // the interaction profile it was suggested for
 };
 
 struct ActionSet;
@@ -57,19 +59,21 @@ struct ActionSet {
 struct Instance {
     bool headlessEnabled = false;
     bool trackersEnabled = false;
-    bool vulkanEnabled = false;
+    bool vulkanEnabled = false;   // XR_KHR_vulkan_enable2
+    bool vulkan1Enabled = false;  // XR_KHR_vulkan_enable: the application makes its own objects
     bool depthEnabled = false;  // XR_KHR_composition_layer_depth
     // XR_KHR_vulkan_enable2 (sim_vulkan.cpp): a session may only be made with Vulkan objects
     // the runtime created for the application, after the requirements were asked for.
     bool vulkanRequirementsQueried = false;
     std::vector<VkInstance> vulkanInstances;
-    std::vector<std::pair<VkInstance, VkPhysicalDevice>> vulkanPhysicalDevices;  // as handed out
+    std::vector<std::pair<VkInstance, VkPhysicalDevice>> vulkanPhysicalDevices;  // as handed out (either extension)
     std::vector<std::pair<VkPhysicalDevice, VkDevice>> vulkanDevices;
     // FITTED_AVATARS_SIM_FRAMES=DIR: every framesEvery-th playback frame's eye images as PNG.
     std::string framesDir;
     int framesEvery = 90;
     Pacing pacing = Pacing::RealTime;
     uint32_t viewWidth = 320, viewHeight = 360;  // FITTED_AVATARS_SIM_VIEW=WxH, read at xrCreateInstance
+    std::string onlyHandProfile;  // FITTED_AVATARS_SIM_CONTROLLER: the one the hands can have; "" any
     std::vector<std::string> paths{""};        // XrPath n is paths[n]; 0 is XR_NULL_PATH
     std::map<std::string, XrPath> pathIds;
     std::deque<XrEventDataBuffer> events;

@@ -1,7 +1,9 @@
-// XR_KHR_vulkan_enable2 in the simulator runtime: the runtime creates the Vulkan instance and
-// device the application describes (adding nothing: it composites nothing, it only reads the
-// submitted images back on the application's own device), chooses the physical device, and
-// checks a session's XrGraphicsBindingVulkan2KHR against what it handed out.
+// XR_KHR_vulkan_enable2 and XR_KHR_vulkan_enable in the simulator runtime. With _enable2 the
+// runtime creates the Vulkan instance and device the application describes (adding nothing: it
+// composites nothing, it only reads the submitted images back on the application's own
+// device); with _enable the application creates them, with the extensions the runtime names
+// (none). Either way the runtime chooses the physical device, and checks a session's
+// XrGraphicsBindingVulkanKHR against what it handed out.
 #include <algorithm>
 #include <cstring>
 
@@ -10,12 +12,40 @@
 namespace fa::xrsim {
 namespace {
 
-Instance* vulkanInstance(XrInstance handle, XrResult& out_result) {
+enum class VulkanExtension { Enable, Enable2 };
+
+Instance* vulkanInstance(XrInstance handle, XrResult& out_result, VulkanExtension which = VulkanExtension::Enable2) {
     Instance* instance = runtime().instances.find(handle);
-    out_result = !instance                 ? XR_ERROR_HANDLE_INVALID
-                 : !instance->vulkanEnabled ? XR_ERROR_FUNCTION_UNSUPPORTED
-                                            : XR_SUCCESS;
+    const bool enabled = instance && (which == VulkanExtension::Enable2 ? instance->vulkanEnabled : instance->vulkan1Enabled);
+    out_result = !instance ? XR_ERROR_HANDLE_INVALID : !enabled ? XR_ERROR_FUNCTION_UNSUPPORTED : XR_SUCCESS;
     return XR_SUCCEEDED(out_result) ? instance : nullptr;
+}
+
+// Both extensions' requirements: Vulkan 1.0 is all the readback needs; lavapipe in Debian 12
+// speaks 1.3. (The structure and its type value are the same for both.)
+XrResult fillRequirements(Instance& instance, XrSystemId systemId, XrGraphicsRequirementsVulkanKHR* requirements) {
+    if (systemId != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+    if (!requirements || requirements->type != XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN_KHR)
+        return XR_ERROR_VALIDATION_FAILURE;
+    requirements->minApiVersionSupported = XR_MAKE_VERSION(1, 0, 0);
+    requirements->maxApiVersionSupported = XR_MAKE_VERSION(1, 3, 0);
+    instance.vulkanRequirementsQueried = true;
+    return XR_SUCCESS;
+}
+
+// XR_KHR_vulkan_enable's extension lists: the runtime needs no Vulkan extension, so the list
+// is the empty string (one byte, its terminator), by the two-call idiom.
+XrResult noExtensions(XrInstance handle, XrSystemId systemId, uint32_t capacity, uint32_t* count, char* buffer) {
+    std::lock_guard guard(runtime().lock);
+    XrResult result;
+    if (!vulkanInstance(handle, result, VulkanExtension::Enable)) return result;
+    if (systemId != kSystemId) return XR_ERROR_SYSTEM_INVALID;
+    if (!count) return XR_ERROR_VALIDATION_FAILURE;
+    *count = 1;
+    if (capacity == 0) return XR_SUCCESS;
+    if (!buffer) return XR_ERROR_VALIDATION_FAILURE;
+    buffer[0] = '\0';
+    return XR_SUCCESS;
 }
 
 // lavapipe where it is there: the simulator's eye images then come out the same on every
@@ -56,13 +86,45 @@ XrResult XRAPI_CALL xrGetVulkanGraphicsRequirements2KHR(XrInstance handle, XrSys
     XrResult result;
     Instance* instance = vulkanInstance(handle, result);
     if (!instance) return result;
+    return fillRequirements(*instance, systemId, requirements);
+}
+
+XrResult XRAPI_CALL xrGetVulkanGraphicsRequirementsKHR(XrInstance handle, XrSystemId systemId,
+                                                       XrGraphicsRequirementsVulkanKHR* requirements) {
+    std::lock_guard guard(runtime().lock);
+    XrResult result;
+    Instance* instance = vulkanInstance(handle, result, VulkanExtension::Enable);
+    if (!instance) return result;
+    return fillRequirements(*instance, systemId, requirements);
+}
+
+XrResult XRAPI_CALL xrGetVulkanInstanceExtensionsKHR(XrInstance handle, XrSystemId systemId, uint32_t capacity,
+                                                     uint32_t* count, char* buffer) {
+    return noExtensions(handle, systemId, capacity, count, buffer);
+}
+
+XrResult XRAPI_CALL xrGetVulkanDeviceExtensionsKHR(XrInstance handle, XrSystemId systemId, uint32_t capacity,
+                                                   uint32_t* count, char* buffer) {
+    return noExtensions(handle, systemId, capacity, count, buffer);
+}
+
+// The application's own VkInstance: any, since it made it (the runtime cannot tell it from
+// another); the device chosen is remembered for the session's binding.
+XrResult XRAPI_CALL xrGetVulkanGraphicsDeviceKHR(XrInstance handle, XrSystemId systemId, VkInstance vulkanInstance,
+                                                 VkPhysicalDevice* out) {
+    std::lock_guard guard(runtime().lock);
+    XrResult result;
+    Instance* instance = ::fa::xrsim::vulkanInstance(handle, result, VulkanExtension::Enable);
+    if (!instance) return result;
     if (systemId != kSystemId) return XR_ERROR_SYSTEM_INVALID;
-    if (!requirements || requirements->type != XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR)
-        return XR_ERROR_VALIDATION_FAILURE;
-    // Vulkan 1.0 is all the readback needs; lavapipe in Debian 12 speaks 1.3.
-    requirements->minApiVersionSupported = XR_MAKE_VERSION(1, 0, 0);
-    requirements->maxApiVersionSupported = XR_MAKE_VERSION(1, 3, 0);
-    instance->vulkanRequirementsQueried = true;
+    if (!out || vulkanInstance == VK_NULL_HANDLE) return XR_ERROR_VALIDATION_FAILURE;
+    if (!instance->vulkanRequirementsQueried) return XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING;
+    *out = choosePhysicalDevice(vulkanInstance);
+    if (!*out) {
+        logLine("no Vulkan physical device with a graphics queue");
+        return XR_ERROR_RUNTIME_FAILURE;
+    }
+    instance->vulkanPhysicalDevices.emplace_back(vulkanInstance, *out);
     return XR_SUCCESS;
 }
 
@@ -133,20 +195,29 @@ XrResult XRAPI_CALL xrCreateVulkanDeviceKHR(XrInstance handle, const XrVulkanDev
 }
 
 XrResult bindVulkan(Instance& instance, const void* next, Session& out_session) {
-    const XrGraphicsBindingVulkan2KHR* binding = nullptr;
+    const XrGraphicsBindingVulkanKHR* binding = nullptr;
     for (auto* n = static_cast<const XrBaseInStructure*>(next); n; n = n->next)
-        if (n->type == XR_TYPE_GRAPHICS_BINDING_VULKAN2_KHR) binding = reinterpret_cast<const XrGraphicsBindingVulkan2KHR*>(n);
+        if (n->type == XR_TYPE_GRAPHICS_BINDING_VULKAN_KHR) binding = reinterpret_cast<const XrGraphicsBindingVulkanKHR*>(n);
     if (!binding) return XR_EVENT_UNAVAILABLE;
-    if (!instance.vulkanEnabled) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
+    if (!instance.vulkanEnabled && !instance.vulkan1Enabled) return XR_ERROR_GRAPHICS_DEVICE_INVALID;
     if (!instance.vulkanRequirementsQueried) return XR_ERROR_GRAPHICS_REQUIREMENTS_CALL_MISSING;
     const auto& devices = instance.vulkanDevices;
-    const bool ours = std::find(instance.vulkanInstances.begin(), instance.vulkanInstances.end(), binding->instance) !=
+    const auto& handed = instance.vulkanPhysicalDevices;
+    const bool made = std::find(instance.vulkanInstances.begin(), instance.vulkanInstances.end(), binding->instance) !=
                           instance.vulkanInstances.end() &&
                       std::find(devices.begin(), devices.end(), std::pair(binding->physicalDevice, binding->device)) !=
                           devices.end();
-    if (!ours) {
-        logLine("xrCreateSession: the binding's VkInstance, VkPhysicalDevice and VkDevice must be the ones "
-                "xrCreateVulkanInstanceKHR, xrGetVulkanGraphicsDevice2KHR and xrCreateVulkanDeviceKHR gave");
+    // XR_KHR_vulkan_enable: the application's own instance and device, on the physical device
+    // xrGetVulkanGraphicsDeviceKHR chose for that instance.
+    const bool chosen = instance.vulkan1Enabled && binding->device != VK_NULL_HANDLE &&
+                        std::find(handed.begin(), handed.end(), std::pair(binding->instance, binding->physicalDevice)) !=
+                            handed.end();
+    if (!made && !chosen) {
+        logLine(instance.vulkan1Enabled
+                    ? "xrCreateSession: the binding's VkPhysicalDevice must be the one xrGetVulkanGraphicsDeviceKHR "
+                      "gave for its VkInstance"
+                    : "xrCreateSession: the binding's VkInstance, VkPhysicalDevice and VkDevice must be the ones "
+                      "xrCreateVulkanInstanceKHR, xrGetVulkanGraphicsDevice2KHR and xrCreateVulkanDeviceKHR gave");
         return XR_ERROR_GRAPHICS_DEVICE_INVALID;
     }
     uint32_t n = 0;
