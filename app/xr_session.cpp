@@ -118,7 +118,7 @@ int runXrSession(const XrSessionOptions& options) {
         if (!input.hasTrackers())
             return fail("the OpenXR runtime '" + program.runtimeName() +
                         "' offers no XR_HTCX_vive_tracker_interaction, and calibration needs the three body "
-                        "trackers (README, \"OpenXR and the simulator runtime\")");
+                        "trackers (engine/xr/README.md, \"Real runtimes\")");
         program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
         xr::DeviceSource source(input, print);
         // Only once a runtime is there: without one, nothing is left behind.

@@ -62,7 +62,7 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         if (!input.hasTrackers())
             return fail("the OpenXR runtime '" + program.runtimeName() +
                         "' offers no XR_HTCX_vive_tracker_interaction, and the study's exercises need the three body "
-                        "trackers (README, \"OpenXR and the simulator runtime\")");
+                        "trackers (engine/xr/README.md, \"Real runtimes\")");
         program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
         xr::DeviceSource source(input, print);
         const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());

@@ -269,7 +269,7 @@ target_compile_definitions(session_pictures_test PRIVATE FA_EXECUTABLE="$<TARGET
 
 # OpenXR: the simulator runtime and the OpenXR program, through Debian's loader with the core
 # validation layer (xr_test_support.h sets the environment in each test process).
-foreach(xr_test xr_runtime_test xr_profiles_test xr_session_test xr_cli_test xr_runtime_probe_test)
+foreach(xr_test xr_runtime_test xr_profiles_test xr_session_test xr_cli_test xr_runtimes_test xr_runtime_probe_test)
   fa_test(${xr_test})
   target_link_libraries(${xr_test} PRIVATE fa_xr)
   target_compile_definitions(${xr_test} PRIVATE

@@ -13,6 +13,7 @@
 #include "profile_io.h"
 #include "recording_io.h"
 #include "simulation_scripts.h"
+#include "xr_cli_fixture.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -20,51 +21,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace testing_support;
-
-class XrCli : public ScratchDirTest {
-protected:
-    CommandResult run(const std::string& args, const std::string& tag) { return runFittedAvatars(args, dir, tag); }
-    // `session --xr --headless --out live` on the simulator runtime playing `recording` (its
-    // built-in user when empty), the environment variable `name` (if any) set to `value` for
-    // this run only.
-    CommandResult headlessSession(const std::string& recording, const char* name = nullptr,
-                                  const std::string& value = "") {
-        useSimulatorRuntime(dir / "validation.txt", recording);
-        if (name) setenv(name, value.c_str(), 1);
-        const CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-        if (name) unsetenv(name);
-        return s;
-    }
-    void expectNoValidationMessages(const CommandResult& r) {
-        expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
-    }
-};
-
-void expectSameMeasurements(const Profile& a, const Profile& b, double tolerance, const char* what) {
-    const Measurements &x = a.measurements, &y = b.measurements;
-    const std::pair<const char*, std::pair<double, double>> fields[] = {
-        {"eye height", {x.eyeHeight, y.eyeHeight}},
-        {"root height", {x.rootHeight, y.rootHeight}},
-        {"left foot height", {x.leftFootHeight, y.leftFootHeight}},
-        {"right foot height", {x.rightFootHeight, y.rightFootHeight}},
-        {"left arm", {x.armLengthLeft, y.armLengthLeft}},
-        {"right arm", {x.armLengthRight, y.armLengthRight}},
-        {"leg", {x.legLength, y.legLength}},
-        {"torso", {x.torsoLength, y.torsoLength}},
-        {"neck", {x.neckLength, y.neckLength}},
-        {"eyes", {x.eyesLength, y.eyesLength}},
-        {"shoulder width", {x.shoulderWidth, y.shoulderWidth}},
-    };
-    for (const auto& [name, v] : fields) EXPECT_NEAR(v.first, v.second, tolerance) << what << ": " << name;
-    EXPECT_LT(glm::length(a.joints.leftShoulder - b.joints.leftShoulder), tolerance) << what;
-    EXPECT_LT(glm::length(a.joints.rightShoulder - b.joints.rightShoulder), tolerance) << what;
-    EXPECT_LT(glm::length(a.joints.neck - b.joints.neck), tolerance) << what;
-    ASSERT_EQ(a.joints.leftHip.has_value(), b.joints.leftHip.has_value()) << what;
-    if (a.joints.leftHip) {
-        EXPECT_LT(glm::length(*a.joints.leftHip - *b.joints.leftHip), tolerance) << what;
-        EXPECT_LT(glm::length(*a.joints.rightHip - *b.joints.rightHip), tolerance) << what;
-    }
-}
 
 // The whole guided calibration driven by the simulator runtime from a recording, fast: the
 // same body as `calibrate` finds on that recording, and the session's own recording

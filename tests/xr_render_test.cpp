@@ -44,7 +44,7 @@ class XrRender : public ScratchDirTest {
 protected:
     CommandResult session(const std::string& recording, const std::string& tag, const std::string& command = "session --xr") {
         useSimulatorRuntime(dir / "validation.txt", recording);
-        setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(kWidth) + "x" + std::to_string(kHeight)).c_str(), 1);
+        setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(width) + "x" + std::to_string(height)).c_str(), 1);
         setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
         setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(kEvery).c_str(), 1);
         setenv("FA_VULKAN_VALIDATION", "1", 1);
@@ -54,6 +54,7 @@ protected:
             unsetenv(v);
         return r;
     }
+    int width = kWidth, height = kHeight;  // the runtime's recommended view size
     void expectNoValidationMessages(const CommandResult& r) {
         expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
         EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
@@ -333,6 +334,27 @@ TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
                     &withDepth, &views);
     EXPECT_GT(views, 0) << s.err;
     EXPECT_EQ(withDepth, 0) << s.err;
+}
+
+// A runtime unlike the simulator's defaults (issue 20): an odd recommended view size, wider
+// than tall, and its swapchain formats in the reverse order of preference. The session picks
+// its own formats from the list and draws at the size asked for.
+TEST_F(XrRender, AnOddViewSizeAndFormatsInAnotherOrderAreDrawn) {
+    shortRecording(20);
+    width = 317;
+    height = 201;
+    setenv("FITTED_AVATARS_SIM_FORMATS", "reversed", 1);
+    const CommandResult s = session(path("short.csv"), "session");
+    unsetenv("FITTED_AVATARS_SIM_FORMATS");
+    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
+    expectNoValidationMessages(s);
+    const std::vector<int> frames = writtenFrames();
+    ASSERT_FALSE(frames.empty());
+    char name[64];
+    std::snprintf(name, sizeof name, "/frame_%06d_left.png", frames.front());
+    const Picture eye = loadPicture(path("frames") + name);
+    EXPECT_EQ(eye.width, 317);
+    EXPECT_EQ(eye.height, 201);
 }
 
 }  // namespace

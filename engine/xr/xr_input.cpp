@@ -61,7 +61,7 @@ Input::Input(Program& program, XrLog log)
         if (!isTracker(s) || trackers_) userPaths_[s] = path(slotUserPath(static_cast<DeviceSlot>(s)));
     if (!trackers_ && log_)
         log_("the OpenXR runtime offers no XR_HTCX_vive_tracker_interaction: the three body trackers cannot be "
-             "read (README, \"OpenXR and the simulator runtime\")");
+             "read (engine/xr/README.md, \"Real runtimes\")");
 
     XrActionSetCreateInfo setInfo{XR_TYPE_ACTION_SET_CREATE_INFO};
     setName(setInfo.actionSetName, sizeof setInfo.actionSetName, "calibration");
@@ -82,25 +82,41 @@ Input::Input(Program& program, XrLog log)
     makeAction(gripPose_, "grip_pose", "Hand pose", XR_ACTION_TYPE_POSE_INPUT, hands, 2);
     makeAction(aimPose_, "aim_pose", "Pointing pose", XR_ACTION_TYPE_POSE_INPUT, hands, 2);
     makeAction(trigger_, "trigger", "Trigger", XR_ACTION_TYPE_BOOLEAN_INPUT, hands, 2);
+    gamepad_ = path("/user/gamepad");
+    makeAction(operatorPress_, "operator_press", "Operator's press", XR_ACTION_TYPE_BOOLEAN_INPUT, &gamepad_, 1);
     if (trackers_) makeAction(trackerPose_, "tracker_pose", "Tracker pose", XR_ACTION_TYPE_POSE_INPUT,
                               &userPaths_[3], 3);
 
-    // The trigger (or, on the simple controller, select) is the one button the flow uses
-    // (session-flow.md). Touch has no trigger click: a boolean bound to the value is pressed
-    // past the runtime's threshold.
-    auto handBindings = [&](const char* triggerComponent) {
+    // The trigger (or, without one, select) is the one button the flow uses (session-flow.md).
+    // Bindings are suggested for every hand controller of the core specification, so that any
+    // runtime has one to give (a Windows Mixed Reality headset binds only its own). Touch and
+    // the Mixed Reality controller have no trigger click: a boolean bound to the value is
+    // pressed past the runtime's threshold.
+    struct HandProfile {
+        const char* path;
+        const char* trigger;
+    };
+    constexpr HandProfile kHandProfiles[] = {
+        {"/interaction_profiles/htc/vive_controller", "trigger/click"},
+        {"/interaction_profiles/valve/index_controller", "trigger/click"},
+        {"/interaction_profiles/oculus/touch_controller", "trigger/value"},
+        {"/interaction_profiles/khr/simple_controller", "select/click"},
+        {"/interaction_profiles/microsoft/motion_controller", "trigger/value"},
+        {"/interaction_profiles/oculus/go_controller", "trigger/click"},
+        {"/interaction_profiles/google/daydream_controller", "select/click"},
+    };
+    for (const HandProfile& p : kHandProfiles) {
         std::vector<std::pair<XrAction, std::string>> list;
         for (const char* hand : {"/user/hand/left", "/user/hand/right"}) {
             list.emplace_back(gripPose_, std::string(hand) + "/input/grip/pose");
             list.emplace_back(aimPose_, std::string(hand) + "/input/aim/pose");
-            list.emplace_back(trigger_, std::string(hand) + "/input/" + triggerComponent);
+            list.emplace_back(trigger_, std::string(hand) + "/input/" + p.trigger);
         }
-        return list;
-    };
-    suggest("/interaction_profiles/htc/vive_controller", handBindings("trigger/click"));
-    suggest("/interaction_profiles/valve/index_controller", handBindings("trigger/click"));
-    suggest("/interaction_profiles/oculus/touch_controller", handBindings("trigger/value"));
-    suggest("/interaction_profiles/khr/simple_controller", handBindings("select/click"));
+        suggest(p.path, list);
+    }
+    // An operator's Xbox gamepad: its A presses for the user, taken as the right controller's
+    // trigger so that the recording replays the same (engine/xr/README.md, "Real runtimes").
+    suggest("/interaction_profiles/microsoft/xbox_controller", {{operatorPress_, "/user/gamepad/input/a/click"}});
     if (trackers_) {
         std::vector<std::pair<XrAction, std::string>> list;
         for (int s = 3; s < kDeviceSlotCount; ++s)
@@ -249,6 +265,11 @@ std::array<DeviceState, kDeviceSlotCount> Input::read(XrTime time) {
             out[s].trigger = pressed.isActive && pressed.currentState;
         }
     }
+    XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
+    get.action = operatorPress_;
+    XrActionStateBoolean pressed{XR_TYPE_ACTION_STATE_BOOLEAN};
+    check(xrGetActionStateBoolean(program_.session(), &get, &pressed), "xrGetActionStateBoolean");
+    if (pressed.isActive && pressed.currentState && out[2].tracked) out[2].trigger = true;
     return out;
 }
 

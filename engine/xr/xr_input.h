@@ -1,7 +1,7 @@
 #pragma once
 // The six tracked devices through OpenXR actions: the HMD as the VIEW space, both controllers'
-// grip and aim poses and triggers from one action set with suggested bindings for the VIVE,
-// Index, Touch and simple controllers, and three VIVE trackers by role
+// grip and aim poses and triggers from one action set with suggested bindings for every hand
+// controller of the core specification (and an operator's Xbox gamepad), and three VIVE trackers by role
 // (XR_HTCX_vive_tracker_interaction) where the runtime offers them. Roles come from the
 // runtime, but calibration does not trust them: step 1 identifies every device by geometry.
 #include <openxr/openxr.h>
@@ -66,6 +66,8 @@ private:
     XrActionSet set_ = XR_NULL_HANDLE;
     XrAction gripPose_ = XR_NULL_HANDLE, aimPose_ = XR_NULL_HANDLE, trigger_ = XR_NULL_HANDLE;
     XrAction trackerPose_ = XR_NULL_HANDLE;
+    XrAction operatorPress_ = XR_NULL_HANDLE;  // the Xbox gamepad's A, for the right controller's trigger
+    XrPath gamepad_ = XR_NULL_PATH;
     std::array<XrPath, kDeviceSlotCount> userPaths_{};
     XrSpace view_ = XR_NULL_HANDLE;
     std::array<XrSpace, kDeviceSlotCount> spaces_{};  // [Head] unused: the view space

@@ -12,6 +12,7 @@ add_library(fitted-avatars-simulator SHARED
   sim_garbage.cpp
   sim_layers.cpp
   sim_playback.cpp
+  sim_reserial.cpp
   sim_pointing.cpp
   sim_session.cpp
   sim_sources.cpp

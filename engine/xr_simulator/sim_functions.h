@@ -142,6 +142,9 @@ XrResult XRAPI_CALL xrEnumerateBoundSourcesForAction(XrSession session, const Xr
 XrResult XRAPI_CALL xrGetInputSourceLocalizedName(XrSession session, const XrInputSourceLocalizedNameGetInfo* info,
                                                   uint32_t capacity, uint32_t* count, char* buffer);
 
+// sim_reserial.cpp: the trackers found again under a new serial by the session's current
+// frame, each said once by an XrEventDataViveTrackerConnectedHTCX.
+void announceReconnects(Session& session);
 // Whether the path names one of the hand controllers' interaction profiles the runtime knows.
 bool isHandProfile(std::string_view path);
 // What an action with this binding reads in this session; sim_spaces.cpp locates action spaces.

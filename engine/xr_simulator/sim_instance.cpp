@@ -154,10 +154,26 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
     }
     const char* pace = std::getenv("FITTED_AVATARS_SIM_PACE");
     if (pace && std::string_view(pace) == "fast") instance->pacing = Pacing::Fast;
+    else if (pace && std::string_view(pace) == "irregular") instance->pacing = Pacing::Irregular;
     else if (pace && *pace && std::string_view(pace) != "realtime") {
-        logLine(std::string("FITTED_AVATARS_SIM_PACE '") + pace + "' is not fast or realtime");
+        logLine(std::string("FITTED_AVATARS_SIM_PACE '") + pace + "' is not fast, irregular or realtime");
         return XR_ERROR_INITIALIZATION_FAILED;
     }
+    // Two more ways a runtime may differ (for tests): no STAGE space, and the swapchain
+    // formats in another order of preference.
+    auto oneWord = [](const char* variable, std::string_view word, bool& out_set) {
+        const char* v = std::getenv(variable);
+        if (!v || !*v) return true;
+        if (std::string_view(v) != word) {
+            logLine(std::string(variable) + " '" + v + "' is not " + std::string(word));
+            return false;
+        }
+        out_set = true;
+        return true;
+    };
+    if (!oneWord("FITTED_AVATARS_SIM_SPACES", "local", instance->noStage) ||
+        !oneWord("FITTED_AVATARS_SIM_FORMATS", "reversed", instance->formatsReversed))
+        return XR_ERROR_INITIALIZATION_FAILED;
     // FITTED_AVATARS_SIM_CONTROLLER=PROFILE: the controllers are of that one kind, as on a
     // runtime that binds only its own controllers' profile (a Windows Mixed Reality headset).
     if (const char* only = std::getenv("FITTED_AVATARS_SIM_CONTROLLER"); only && *only) {
@@ -178,7 +194,9 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
     }
     const Playback& playback = *instance->playback;
     logLine(std::to_string(playback.frames.size()) + " frames to play, " +
-            (instance->pacing == Pacing::Fast ? "fast" : "in real time") + "; " + playback.roleRule);
+            (instance->pacing == Pacing::Fast        ? "fast"
+                                     : instance->pacing == Pacing::Irregular ? "fast with irregular frames"
+                                                                             : "in real time") + "; " + playback.roleRule);
     for (int t = 0; t < 3; ++t) {
         const SimRole role = static_cast<SimRole>(static_cast<int>(SimRole::Waist) + t);
         // A persistent path of the kind SteamVR gives (/devices/htc/vive_trackerLHR-...), made

@@ -162,6 +162,7 @@ Playback loadPlayback() {
         p = makePlayback(std::move(rec));
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
+    if (const std::string lost = applyReserials(p); !lost.empty()) p.roleRule += "; FITTED_AVATARS_SIM_RESERIAL: " + lost;
     if (const std::string garbage = applyGarbagePoses(p); !garbage.empty())
         p.roleRule += "; FITTED_AVATARS_SIM_GARBAGE: " + garbage;
     // After its calibration the simulated user answers the session's questionnaire (sim_pointing.h).

@@ -26,6 +26,13 @@ struct SimSample {
     bool trigger = false;  // controllers only
 };
 
+// FITTED_AVATARS_SIM_RESERIAL (sim_reserial.cpp): a tracker found again under a new serial at
+// that frame.
+struct SimReconnect {
+    int role = 0;   // a SimRole, one of the trackers'
+    int frame = 0;  // the first frame it is back in
+};
+
 struct Playback {
     Recording recording;
     // Per frame of the recording and per role: the sample, or nothing where that device was
@@ -34,6 +41,7 @@ struct Playback {
     std::vector<std::int64_t> frameOffsetNs;  // frame time minus the first frame's, nanoseconds
     std::array<std::string, kSimRoleCount> deviceIds;  // the recording's id in each role
     std::string roleRule;                              // how the roles were chosen, for the log
+    std::vector<SimReconnect> reconnects;              // in frame order
 
     // The last frame at or before offsetNs; -1 before the first.
     int frameAt(std::int64_t offsetNs) const;
@@ -87,6 +95,11 @@ std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outag
 // set, as a faulty driver might, for SECONDS from START. Read as FITTED_AVATARS_SIM_DROPOUT's
 // list (simulation_outages.h); throws InputError naming the variable for a bad one.
 std::string applyGarbagePoses(Playback& playback);
+
+// FITTED_AVATARS_SIM_RESERIAL=ROLE:START:SECONDS[,...] (sim_reserial.cpp): the tracker in
+// that role lost for SECONDS from START and found again as another device (a new serial).
+// Throws InputError naming the variable for a bad list or a role that is not a tracker's.
+std::string applyReserials(Playback& playback);
 
 // FITTED_AVATARS_SIM_SWAP=ROLE:ROLE:START[,...] (sim_swaps.cpp): from START (seconds after the
 // first frame) the two roles report each other's device, as a runtime that hands a role to

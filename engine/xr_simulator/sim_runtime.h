@@ -27,7 +27,7 @@ namespace fa::xrsim {
 constexpr std::int64_t kFramePeriodNs = 11'111'111;  // 90 Hz, the display the simulator pretends to have
 constexpr XrSystemId kSystemId = 1;
 
-enum class Pacing { RealTime, Fast };
+enum class Pacing { RealTime, Fast, Irregular };
 
 // What a binding path's component feeds an action with.
 enum class InputSource { GripPose, AimPose, Trigger, Other };
@@ -74,6 +74,8 @@ struct Instance {
     Pacing pacing = Pacing::RealTime;
     uint32_t viewWidth = 320, viewHeight = 360;  // FITTED_AVATARS_SIM_VIEW=WxH, read at xrCreateInstance
     std::string onlyHandProfile;  // FITTED_AVATARS_SIM_CONTROLLER: the one the hands can have; "" any
+    bool noStage = false;         // FITTED_AVATARS_SIM_SPACES=local: VIEW and LOCAL only
+    bool formatsReversed = false; // FITTED_AVATARS_SIM_FORMATS=reversed: the swapchain formats' order turned round
     std::vector<std::string> paths{""};        // XrPath n is paths[n]; 0 is XR_NULL_PATH
     std::map<std::string, XrPath> pathIds;
     std::deque<XrEventDataBuffer> events;
@@ -111,6 +113,8 @@ struct Session {
     std::map<std::pair<const Action*, XrPath>, ActionValue> values;
     std::int64_t epochNs = 0;   // XrTime of the recording's first frame
     int nextFrame = 0;          // fast pacing: the frame the next xrWaitFrame hands out
+    int waits = 0;              // irregular pacing: xrWaitFrame calls so far
+    size_t reconnectsAnnounced = 0;  // of playback->reconnects (sim_reserial.cpp)
     int currentFrame = -1;      // the frame of the last xrWaitFrame's predicted time
     bool waited = false, begun = false;
     bool endQueued = false;

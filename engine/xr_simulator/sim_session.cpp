@@ -8,10 +8,13 @@
 //   fast                xrWaitFrame does not block; each predicted display time is the next
 //                       frame of the recording, so the application sees every recorded sample
 //                       once, in order, as fast as it goes.
+//   irregular           as fast, but some frames come late by one or two display periods:
+//                       the recorded frames between are skipped, as a loaded compositor does.
 // When the recording has been played to its end the runtime ends the session: FOCUSED ->
 // VISIBLE -> SYNCHRONIZED -> STOPPING, and after xrEndSession IDLE -> EXITING.
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -46,9 +49,18 @@ void stop(Session& s, XrTime time) {
     if (s.state == XR_SESSION_STATE_SYNCHRONIZED) s.setState(XR_SESSION_STATE_STOPPING, time);
 }
 
+// Irregular pacing: of every twenty frames, thirteen come on time, four late by one display
+// period and two by two (the recording's frames in the skipped periods are never shown), and
+// one early, half a period after the last, still showing the last recorded frame; in an
+// order that looks random and is the same every run.
+int irregularStep(Session& s) {
+    static constexpr int kSteps[20] = {0, 0, 1, 0, -1, 0, 2, 0, 0, 1, 0, 0, 0, 0, 1, 0, 2, 0, 0, 1};
+    return kSteps[s.waits++ % 20];
+}
+
 bool playedToTheEnd(const Session& s) {
     const Playback& p = *s.instance->playback;
-    if (s.instance->pacing == Pacing::Fast) return s.nextFrame >= static_cast<int>(p.frames.size());
+    if (s.instance->pacing != Pacing::RealTime) return s.nextFrame >= static_cast<int>(p.frames.size());
     return p.frames.empty() || s.lastPredicted - s.epochNs >= p.frameOffsetNs.back();
 }
 
@@ -199,7 +211,17 @@ XrResult XRAPI_CALL xrWaitFrame(XrSession handle, const XrFrameWaitInfo* info, X
         if (!s->running) return XR_ERROR_SESSION_NOT_RUNNING;
         const Playback& p = *s->instance->playback;
         XrTime predicted = 0;
-        if (s->instance->pacing == Pacing::Fast) {
+        const int step = s->instance->pacing == Pacing::Irregular ? irregularStep(*s) : 0;
+        const bool more = s->nextFrame < static_cast<int>(p.frames.size());
+        // Early: halfway to the next recorded frame (at most half a period), the last one shown again.
+        const XrTime halfway =
+            more ? std::min(s->lastPredicted + kFramePeriodNs / 2,
+                            s->lastPredicted + (s->epochNs + p.frameOffsetNs[s->nextFrame] - s->lastPredicted) / 2)
+                 : 0;
+        if (step < 0 && s->currentFrame >= 0 && more && halfway > s->lastPredicted) {
+            predicted = halfway;
+        } else if (s->instance->pacing != Pacing::RealTime) {
+            s->nextFrame += std::max(step, 0);
             if (s->nextFrame < static_cast<int>(p.frames.size())) {
                 s->currentFrame = s->nextFrame++;
                 predicted = s->epochNs + p.frameOffsetNs[s->currentFrame];
@@ -216,6 +238,7 @@ XrResult XRAPI_CALL xrWaitFrame(XrSession handle, const XrFrameWaitInfo* info, X
         }
         s->lastPredicted = predicted;
         s->waited = true;
+        announceReconnects(*s);
         state->predictedDisplayTime = predicted;
         state->predictedDisplayPeriod = kFramePeriodNs;
         state->shouldRender = (s->state == XR_SESSION_STATE_VISIBLE || s->state == XR_SESSION_STATE_FOCUSED);

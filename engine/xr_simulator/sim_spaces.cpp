@@ -65,10 +65,12 @@ XrResult XRAPI_CALL xrEnumerateReferenceSpaces(XrSession handle, uint32_t capaci
     static constexpr XrReferenceSpaceType kTypes[] = {XR_REFERENCE_SPACE_TYPE_VIEW, XR_REFERENCE_SPACE_TYPE_LOCAL,
                                                       XR_REFERENCE_SPACE_TYPE_STAGE};
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
-    *count = 3;
+    const uint32_t n = runtime().sessions.find(handle)->instance->noStage ? 2 : 3;
+    *count = n;
     if (capacity == 0) return XR_SUCCESS;
-    if (capacity < 3) return XR_ERROR_SIZE_INSUFFICIENT;
-    std::copy(std::begin(kTypes), std::end(kTypes), spaces);
+    if (capacity < n) return XR_ERROR_SIZE_INSUFFICIENT;
+    if (!spaces) return XR_ERROR_VALIDATION_FAILURE;
+    std::copy(std::begin(kTypes), std::begin(kTypes) + n, spaces);
     return XR_SUCCESS;
 }
 
@@ -80,6 +82,8 @@ XrResult XRAPI_CALL xrCreateReferenceSpace(XrSession handle, const XrReferenceSp
     if (info->referenceSpaceType != XR_REFERENCE_SPACE_TYPE_VIEW &&
         info->referenceSpaceType != XR_REFERENCE_SPACE_TYPE_LOCAL &&
         info->referenceSpaceType != XR_REFERENCE_SPACE_TYPE_STAGE)
+        return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
+    if (info->referenceSpaceType == XR_REFERENCE_SPACE_TYPE_STAGE && s->instance->noStage)
         return XR_ERROR_REFERENCE_SPACE_UNSUPPORTED;
     if (!validPose(info->poseInReferenceSpace)) return XR_ERROR_POSE_INVALID;
     auto space = std::make_unique<Space>();
@@ -95,7 +99,7 @@ XrResult XRAPI_CALL xrGetReferenceSpaceBoundsRect(XrSession handle, XrReferenceS
     std::lock_guard guard(runtime().lock);
     if (!runtime().sessions.find(handle)) return XR_ERROR_HANDLE_INVALID;
     if (!bounds) return XR_ERROR_VALIDATION_FAILURE;
-    if (type != XR_REFERENCE_SPACE_TYPE_STAGE) {
+    if (type != XR_REFERENCE_SPACE_TYPE_STAGE || runtime().sessions.find(handle)->instance->noStage) {
         *bounds = {0, 0};
         return XR_SPACE_BOUNDS_UNAVAILABLE;
     }

@@ -223,8 +223,9 @@ XrResult XRAPI_CALL xrEnumerateSwapchainFormats(XrSession handle, uint32_t capac
     Session* s = runtime().sessions.find(handle);
     if (!s) return XR_ERROR_HANDLE_INVALID;
     if (!count) return XR_ERROR_VALIDATION_FAILURE;
-    const std::vector<FormatOffer> offers = s->headless() ? std::vector<FormatOffer>{}  // nothing to render into
-                                                          : offeredFormats(s->graphics.physicalDevice);
+    std::vector<FormatOffer> offers = s->headless() ? std::vector<FormatOffer>{}  // nothing to render into
+                                                    : offeredFormats(s->graphics.physicalDevice);
+    if (s->instance->formatsReversed) std::reverse(offers.begin(), offers.end());
     *count = static_cast<uint32_t>(offers.size());
     if (capacity == 0) return XR_SUCCESS;
     if (capacity < offers.size()) return XR_ERROR_SIZE_INSUFFICIENT;
