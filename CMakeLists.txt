@@ -19,9 +19,12 @@ if(FA_SANITIZE)
 endif()
 
 if(FA_FUZZ)
-  # Coverage for libFuzzer in every library; only the targets in tests/fuzz link the fuzzer.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # ASan and UBSan on everything. libFuzzer's coverage only on the readers the fuzzers exercise
+  # (FA_FUZZ_COVERAGE in engine/CMakeLists.txt): elsewhere it would only slow the tests down.
+  # Only the targets in tests/fuzz link the fuzzer.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(FA_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)

@@ -42,6 +42,13 @@ add_library(fa_engine STATIC
   two_bone_ik_x4.cpp
 )
 target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The fuzzers' readers (tests/fuzz): recordings, profiles, JOINTS.csv, glTF and VRM avatars
+# with their images. Coverage for libFuzzer here only.
+if(FA_FUZZ)
+  set_source_files_properties(recording_io.cpp profile_io.cpp joints_csv.cpp avatar_gltf.cpp avatar_gltf_file.cpp
+                              avatar_gltf_mesh.cpp humanoid_mapping.cpp image_decode.cpp
+                              PROPERTIES COMPILE_OPTIONS "${FA_FUZZ_COVERAGE}")
+endif()
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json fa::images)
 # The Vulkan renderer, a library of its own: what needs no GPU does not link Vulkan.
 add_subdirectory(cohort)

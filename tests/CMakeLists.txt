@@ -24,6 +24,13 @@ if(FA_SANITIZE OR FA_FUZZ)
   endif()
 endif()
 
+# The longest tests start first: on a clean clone CTest has no timings of its own yet and runs
+# the highest COST first, so that a long test does not start last and run alone.
+set(fa_long_vulkan_test_properties PROPERTIES COST 40)
+if(fa_vulkan_test_properties)
+  set(fa_long_vulkan_test_properties ${fa_vulkan_test_properties} COST 40)
+endif()
+
 fa_test(recording_io_test)
 fa_test(profile_io_test)
 fa_test(linear_algebra_test)
@@ -279,7 +286,7 @@ foreach(xr_test xr_runtime_test xr_profiles_test xr_session_test xr_cli_test xr_
 endforeach()
 # The rendered session (XR_KHR_vulkan_enable2): a Vulkan test as well, lavapipe preloaded under
 # the sanitizers like the others.
-fa_test(xr_render_test ${fa_vulkan_test_properties})
+fa_test(xr_render_test ${fa_long_vulkan_test_properties})
 target_link_libraries(xr_render_test PRIVATE fa_render fa_engine)
 target_compile_definitions(xr_render_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
@@ -287,7 +294,7 @@ target_compile_definitions(xr_render_test PRIVATE
 add_dependencies(xr_render_test fitted-avatars fitted-avatars-simulator)
 # The headset's embodiment exercises (issue 7): headless and rendered, the runtime's user
 # following its exercise script.
-fa_test(xr_exercises_test ${fa_vulkan_test_properties})
+fa_test(xr_exercises_test ${fa_long_vulkan_test_properties})
 target_link_libraries(xr_exercises_test PRIVATE fa_app)
 target_compile_definitions(xr_exercises_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
@@ -319,7 +326,7 @@ target_link_libraries(xr_panel_pointer_test PRIVATE fa_app)
 fa_test(xr_profile_start_test)
 target_link_libraries(xr_profile_start_test PRIVATE fa_app)
 # The avatar chooser in the headset: its dwell rule, and the simulated user choosing on it.
-fa_test(xr_chooser_test ${fa_vulkan_test_properties})
+fa_test(xr_chooser_test ${fa_long_vulkan_test_properties})
 target_link_libraries(xr_chooser_test PRIVATE fa_app)
 target_compile_definitions(xr_chooser_test PRIVATE
   FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
@@ -368,3 +375,10 @@ foreach(graphics Vulkan2 Vulkan)
   endforeach()
 endforeach()
 target_compile_options(xr_profiles_test PRIVATE -Wno-missing-field-initializers)
+
+# The long tests that are not discovered from gtest (fa_long_vulkan_test_properties above).
+foreach(long desktop_session_test xr_spectator_test desktop_study_test)
+  if(TEST ${long})
+    set_tests_properties(${long} PROPERTIES COST 30)
+  endif()
+endforeach()

@@ -8,15 +8,22 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 cd "$here"
 
+# Each stage's wall time, for CI's log.
+stage_start=$(date +%s)
+stage() { echo "== $1 took $(( $(date +%s) - stage_start )) s"; stage_start=$(date +%s); }
+
 bash third_party/setup.sh build
+stage "setup and the Release build"
 echo "== tests (Release)"
 ctest --test-dir build --output-on-failure -j "$(nproc)"
+stage "the Release tests"
 
 if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
   echo "== tests (clang, ASan + UBSan, libFuzzer)"
   CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DFA_FUZZ=ON -DFA_BENCHMARKS=OFF >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
+  stage "the sanitizer build"
   # Leaks inside system libraries are suppressed (tests/lsan.supp: Debian's OpenXR loader leaks
   # of its own per instance); the project's own code has none.
   # verify_asan_link_order=0: the Vulkan tests preload lavapipe so that LeakSanitizer does not
@@ -24,4 +31,5 @@ if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$here/tests/lsan.supp" \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+  stage "the sanitizer tests"
 fi

@@ -403,59 +403,52 @@ XrResult XRAPI_CALL xrSyncActions(XrSession handle, const XrActionsSyncInfo* inf
     return focused ? XR_SUCCESS : XR_SESSION_NOT_FOCUSED;
 }
 
-XrResult XRAPI_CALL xrGetActionStateBoolean(XrSession handle, const XrActionStateGetInfo* info,
-                                            XrActionStateBoolean* state) {
+namespace {
+
+// xrGetActionState*'s common part: the checks, then `fill` with the action's value as of the
+// last xrSyncActions, and when it changed (a pose's state has no such fields).
+template <class State, class Fill>
+XrResult actionState(XrSession handle, const XrActionStateGetInfo* info, XrActionType actionType,
+                     XrStructureType stateType, State* state, Fill fill) {
     std::lock_guard guard(runtime().lock);
     Session* s = nullptr;
     Action* a = nullptr;
-    if (XrResult r = actionForState(handle, info, XR_ACTION_TYPE_BOOLEAN_INPUT, s, a); r != XR_SUCCESS) return r;
-    if (!state || state->type != XR_TYPE_ACTION_STATE_BOOLEAN) return XR_ERROR_VALIDATION_FAILURE;
+    if (XrResult r = actionForState(handle, info, actionType, s, a); r != XR_SUCCESS) return r;
+    if (!state || state->type != stateType) return XR_ERROR_VALIDATION_FAILURE;
     const ActionValue& v = s->values[{a, info->subactionPath}];
-    state->currentState = v.boolean;
-    state->changedSinceLastSync = v.changed;
-    state->lastChangeTime = v.lastChange;
+    fill(v, *state);
+    if constexpr (requires { state->changedSinceLastSync; }) {
+        state->changedSinceLastSync = v.changed;
+        state->lastChangeTime = v.lastChange;
+    }
     state->isActive = v.active;
     return XR_SUCCESS;
 }
 
+}  // namespace
+
+XrResult XRAPI_CALL xrGetActionStateBoolean(XrSession handle, const XrActionStateGetInfo* info,
+                                            XrActionStateBoolean* state) {
+    return actionState(handle, info, XR_ACTION_TYPE_BOOLEAN_INPUT, XR_TYPE_ACTION_STATE_BOOLEAN, state,
+                       [](const ActionValue& v, XrActionStateBoolean& out) { out.currentState = v.boolean; });
+}
+
 XrResult XRAPI_CALL xrGetActionStateFloat(XrSession handle, const XrActionStateGetInfo* info,
                                           XrActionStateFloat* state) {
-    std::lock_guard guard(runtime().lock);
-    Session* s = nullptr;
-    Action* a = nullptr;
-    if (XrResult r = actionForState(handle, info, XR_ACTION_TYPE_FLOAT_INPUT, s, a); r != XR_SUCCESS) return r;
-    if (!state || state->type != XR_TYPE_ACTION_STATE_FLOAT) return XR_ERROR_VALIDATION_FAILURE;
-    const ActionValue& v = s->values[{a, info->subactionPath}];
-    state->currentState = v.number;
-    state->changedSinceLastSync = v.changed;
-    state->lastChangeTime = v.lastChange;
-    state->isActive = v.active;
-    return XR_SUCCESS;
+    return actionState(handle, info, XR_ACTION_TYPE_FLOAT_INPUT, XR_TYPE_ACTION_STATE_FLOAT, state,
+                       [](const ActionValue& v, XrActionStateFloat& out) { out.currentState = v.number; });
 }
 
 // The simulated controllers' thumbsticks and trackpads rest at the centre.
 XrResult XRAPI_CALL xrGetActionStateVector2f(XrSession handle, const XrActionStateGetInfo* info,
                                              XrActionStateVector2f* state) {
-    std::lock_guard guard(runtime().lock);
-    Session* s = nullptr;
-    Action* a = nullptr;
-    if (XrResult r = actionForState(handle, info, XR_ACTION_TYPE_VECTOR2F_INPUT, s, a); r != XR_SUCCESS) return r;
-    if (!state || state->type != XR_TYPE_ACTION_STATE_VECTOR2F) return XR_ERROR_VALIDATION_FAILURE;
-    state->currentState = {0.0f, 0.0f};
-    state->changedSinceLastSync = XR_FALSE;
-    state->lastChangeTime = 0;
-    state->isActive = s->values[{a, info->subactionPath}].active;
-    return XR_SUCCESS;
+    return actionState(handle, info, XR_ACTION_TYPE_VECTOR2F_INPUT, XR_TYPE_ACTION_STATE_VECTOR2F, state,
+                       [](const ActionValue&, XrActionStateVector2f& out) { out.currentState = {0.0f, 0.0f}; });
 }
 
 XrResult XRAPI_CALL xrGetActionStatePose(XrSession handle, const XrActionStateGetInfo* info, XrActionStatePose* state) {
-    std::lock_guard guard(runtime().lock);
-    Session* s = nullptr;
-    Action* a = nullptr;
-    if (XrResult r = actionForState(handle, info, XR_ACTION_TYPE_POSE_INPUT, s, a); r != XR_SUCCESS) return r;
-    if (!state || state->type != XR_TYPE_ACTION_STATE_POSE) return XR_ERROR_VALIDATION_FAILURE;
-    state->isActive = s->values[{a, info->subactionPath}].active;
-    return XR_SUCCESS;
+    return actionState(handle, info, XR_ACTION_TYPE_POSE_INPUT, XR_TYPE_ACTION_STATE_POSE, state,
+                       [](const ActionValue&, XrActionStatePose&) {});
 }
 
 XrResult XRAPI_CALL xrApplyHapticFeedback(XrSession handle, const XrHapticActionInfo* info,

@@ -1,6 +1,7 @@
 # libFuzzer target for the file readers: `CXX=clang++-14 cmake -DFA_FUZZ=ON ...`. The top-level
-# CMakeLists then builds every library with -fsanitize=fuzzer-no-link,address,undefined so
-# that the fuzzer sees coverage inside them; only this target links the fuzzer itself.
+# CMakeLists then builds every library with ASan and UBSan, and the readers the fuzzers call
+# (engine/CMakeLists.txt) with -fsanitize=fuzzer-no-link as well, so that the fuzzer sees
+# coverage inside them; only these targets link the fuzzer itself.
 if(NOT FA_FUZZ)
   return()
 endif()
@@ -27,7 +28,7 @@ add_test(NAME fuzz_readers_fixed
           -dict=${CMAKE_CURRENT_SOURCE_DIR}/readers.dict
           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/readers-
           ${FA_FUZZ_WORK_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
-set_tests_properties(fuzz_readers_fixed PROPERTIES TIMEOUT 180)
+set_tests_properties(fuzz_readers_fixed PROPERTIES TIMEOUT 180 COST 100)
 
 # The glTF avatar loader (engine/avatar_gltf.h), seeded with a tiny valid .glb and .gltf.
 add_executable(fuzz_avatar fuzz_avatar.cpp)
@@ -41,4 +42,4 @@ add_test(NAME fuzz_avatar_fixed
           ${FA_FUZZ_AVATAR_CORPUS} $<TARGET_FILE:fuzz_avatar> ${FA_FUZZ_FIXED} -runs=100000
           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/avatar-
           ${FA_FUZZ_AVATAR_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/avatar_corpus)
-set_tests_properties(fuzz_avatar_fixed PROPERTIES TIMEOUT 180)
+set_tests_properties(fuzz_avatar_fixed PROPERTIES TIMEOUT 180 COST 100)
