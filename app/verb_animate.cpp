@@ -1,11 +1,14 @@
 // `fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform]
-//  --out JOINTS.csv`
+//  --out JOINTS.csv [--bvh MOTION.bvh]`
 #include <charconv>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 
 #include "arguments.h"
 #include "atomic_file.h"
 #include "avatar_source.h"
+#include "bvh_writer.h"
 #include "joints_csv.h"
 #include "pose_solver.h"
 #include "profile_io.h"
@@ -17,7 +20,7 @@
 
 namespace fa {
 
-static constexpr const char* kAnimateHelp = R"(usage: fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform] --out JOINTS.csv
+static constexpr const char* kAnimateHelp = R"(usage: fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform] --out JOINTS.csv [--bvh MOTION.bvh]
 
 Drives an avatar from a recording with the profile's calibration and writes every humanoid
 joint at every sample (time,joint,x,y,z; stage space, metres; VRM bone names, where each bone
@@ -28,7 +31,14 @@ out holds its last pose.
 --method   fitted (default): steps 3's chains; uniform: the eye-height scale only
 Offsets are recomputed from the profile's walk-in for the avatar and method asked for (from
 the measured joints where the profile has its T-pose record, else as the paper takes them).
+--bvh      also the motion on the fitted skeleton as BVH: Y up, metres, ZXY Euler angles in
+           degrees; frame 0 the fitted T-pose, then one frame every 1/90 s from JOINTS.csv's
+           first sample, each the pose of the last sample at or before its time
 )";
+
+// animate --bvh's frame rate (app/README.md): the headsets' usual 90 Hz, fixed, so that a
+// file's frames do not depend on the recorder's sampling.
+constexpr double kBvhRate = 90.0;
 
 namespace {
 
@@ -41,7 +51,7 @@ void appendNumber(std::string& out, double v) {
 }  // namespace
 
 int runAnimate(const VerbArgs& argv) {
-    const Arguments args(argv, {"--profile", "--avatar", "--method", "--out"});
+    const Arguments args(argv, {"--profile", "--avatar", "--method", "--out", "--bvh"});
     if (args.help()) {
         std::fputs(kAnimateHelp, stdout);
         return 0;
@@ -69,8 +79,25 @@ int runAnimate(const VerbArgs& argv) {
     std::string csv = "time,joint,x,y,z\n";
     std::vector<glm::dmat4> world;
     const std::vector<HumanBone> joints = jointsCsvBones(fitted.skeleton);
+    const std::optional<std::string> bvhPath = args.value("--bvh");
+    const double t0 = samples.times.empty() ? 0.0 : samples.times.front();
+    // Frame i >= 1 is at t0 + (i - 1) / rate; a microsecond's slack keeps a sample that falls on
+    // a frame's time from being missed by rounding.
+    const size_t motionFrames =
+        samples.times.empty() ? 0 : static_cast<size_t>(std::floor((samples.times.back() - t0) * kBvhRate + 1e-6)) + 1;
+    std::optional<BvhWriter> bvh;
+    if (bvhPath) {
+        bvh.emplace(fitted.skeleton, motionFrames + 1, 1.0 / kBvhRate);
+        bvh->frame(modelTransforms(fitted.skeleton));
+    }
+    size_t nextFrame = 0;  // of the motion frames
     for (size_t k = 0; k < samples.times.size(); ++k) {
         solver.solve(samples.devices[k], world);
+        const double until = k + 1 < samples.times.size() ? samples.times[k + 1] : samples.times[k] + 1.0;
+        while (bvh && nextFrame < motionFrames && t0 + nextFrame / kBvhRate < until - 1e-6) {
+            bvh->frame(world);
+            ++nextFrame;
+        }
         for (HumanBone b : joints) {
             const Vec3 p(world[fitted.skeleton.bone[index(b)]][3]);
             appendNumber(csv, samples.times[k]);
@@ -83,9 +110,15 @@ int runAnimate(const VerbArgs& argv) {
             csv += '\n';
         }
     }
+    const std::string motion = bvh ? bvh->finish() : std::string();
     writeFileAtomically(out, csv);
     std::printf("animate: %s (%s) over %zu samples, %zu joints each, written to %s\n", avatarName.c_str(),
                 scalingMethodName(method), samples.times.size(), joints.size(), out.c_str());
+    if (bvh) {
+        writeFileAtomically(*bvhPath, motion);
+        std::printf("animate: BVH of %zu joints, the T-pose and %zu frames at %g Hz, written to %s\n",
+                    fitted.skeleton.joints.size(), motionFrames, kBvhRate, bvhPath->c_str());
+    }
     return 0;
 }
 

@@ -30,7 +30,7 @@ ExerciseStart exerciseStartAtWalkin(const Profile& profile);
 class XrExercises {
 public:
     // `profile`: the session's, calibrated; `start`: where the exercises begin; `devices`: the
-    // session's, in DeviceSlot order; `method`: how the avatar is fitted (the study's uniform
+    // session's, in UserPath order; `method`: how the avatar is fitted (the study's uniform
     // conditions, `study --xr`). Throws InputError where the profile names a device the
     // session lacks, or for a bad FITTED_AVATARS_EXERCISE_SEED.
     XrExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName, const Vec3& wristOffset,

@@ -30,7 +30,7 @@ namespace fa {
 // record (an older profile: its measured joints cannot be carried to the walk-in).
 Profile readHeadsetProfile(const std::string& path);
 
-// Each body part's device index among `devices` (the session's, DeviceSlot order). Throws
+// Each body part's device index among `devices` (the session's, UserPath order). Throws
 // InputError naming the part, the id and the profile where a role's device is missing or of
 // another kind than that body part wears.
 PerBodyPart<int> profileDevicesIn(const Profile& profile, const std::vector<RecordedDevice>& devices,

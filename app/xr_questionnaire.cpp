@@ -69,7 +69,7 @@ HeadsetPanel::HeadsetPanel(PanelUi& panel, std::filesystem::path csv, Questionna
     : panel_(panel), csv_(std::move(csv)), filed_(std::move(filed)), print_(std::move(print)) {}
 
 void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused, const Pose& facing,
-                         const std::array<xr::DeviceState, xr::kDeviceSlotCount>& devices, bool questionnaireTurn,
+                         const std::array<xr::DeviceState, kUserPathCount>& devices, bool questionnaireTurn,
                          double dt, render::RenderScene& out_scene) {
     const PanelPlacement placement = panelBesideMirror(facing);
     // The trigger is the panel's only while no calibration step runs (session-flow.md).
@@ -77,7 +77,7 @@ void HeadsetPanel::frame(const CalibrationFlow* flow, const std::string& paused,
     const bool accepting = calibrated && questionnaireTurn && !scores_;
     std::array<ControllerAim, 2> hands;
     for (int h = 0; h < 2; ++h) {
-        const xr::DeviceState& d = devices[h == 0 ? int(xr::DeviceSlot::LeftHand) : int(xr::DeviceSlot::RightHand)];
+        const xr::DeviceState& d = devices[h == 0 ? int(UserPath::LeftHand) : int(UserPath::RightHand)];
         hands[h] = {d.tracked, d.aim, d.trigger};
     }
     // The chooser's turn: step 1 waits for its press, and the press is the flow's.

@@ -36,7 +36,7 @@ public:
     // (calibrated, and what the session shows before it is over). Adds the panel and the
     // pointers to `out_scene`.
     void frame(const CalibrationFlow* flow, const std::string& paused, const Pose& facing,
-               const std::array<xr::DeviceState, xr::kDeviceSlotCount>& devices, bool questionnaireTurn, double dt,
+               const std::array<xr::DeviceState, kUserPathCount>& devices, bool questionnaireTurn, double dt,
                render::RenderScene& out_scene);
     // The questionnaire has been answered and saved (or refused, said on stderr), and its
     // scores shown for a moment.

@@ -38,7 +38,7 @@ WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd);
 
 class LiveStage {
 public:
-    // devices: the session's, in DeviceSlot order (xr_device_source.h), which is BodyPart's.
+    // devices: the session's, in UserPath order (xr_device_source.h), which is BodyPart's.
     LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices);
     ~LiveStage();
 
@@ -57,7 +57,7 @@ public:
     // What the stage holds now, for any camera (the eyes, the spectator window's mirror and
     // top view). Nothing before the HMD has been seen.
     struct Moment {
-        PerBodyPart<Pose> devices;                 // stage space, by DeviceSlot (BodyPart's order)
+        PerBodyPart<Pose> devices;                 // stage space, by UserPath (BodyPart's order)
         std::array<bool, kBodyPartCount> shown{};  // seen, and not lost now
         Pose facing;                               // the mirror stands in front of it
         std::vector<glm::mat4> palette;            // the avatar's; empty for none
@@ -86,7 +86,7 @@ private:
     const Avatar& avatar_;
     std::string avatarName_;
     std::vector<RecordedDevice> devices_;
-    std::array<std::optional<Pose>, kBodyPartCount> latest_;  // by DeviceSlot
+    std::array<std::optional<Pose>, kBodyPartCount> latest_;  // by UserPath
     std::array<double, kBodyPartCount> seenAt_{};             // seconds, Frame::time's clock
     double now_ = 0;                                          // the last frame's time
     std::optional<Pose> firstFacing_;

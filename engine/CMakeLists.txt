@@ -8,6 +8,7 @@ add_library(fa_engine STATIC
   avatar_source.cpp
   avatar_gltf.cpp
   basketball_game.cpp
+  bvh_writer.cpp
   avatar_gltf_file.cpp
   avatar_gltf_mesh.cpp
   calibration_truth.cpp
@@ -50,6 +51,10 @@ if(FA_FUZZ)
                               PROPERTIES COMPILE_OPTIONS "${FA_FUZZ_COVERAGE}")
 endif()
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json fa::images)
+# The six user paths' one vocabulary (user_path.h), header only, for engine/xr and the simulator.
+add_library(fa_user_path INTERFACE)
+target_include_directories(fa_user_path INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fa_user_path INTERFACE fa_calibration)
 # The Vulkan renderer, a library of its own: what needs no GPU does not link Vulkan.
 add_subdirectory(cohort)
 add_subdirectory(render)

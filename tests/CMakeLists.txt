@@ -136,6 +136,8 @@ endforeach()
 # The accuracy evaluation (evaluate): its metrics, JOINTS.csv, the figures and the verb.
 fa_test(accuracy_evaluation_test)
 fa_test(joints_csv_test)
+fa_test(bvh_writer_test)
+target_link_libraries(bvh_writer_test PRIVATE GTest::gmock)
 target_link_libraries(joints_csv_test PRIVATE GTest::gmock)
 fa_test(svg_plot_test)
 fa_test(evaluate_cli_test)

@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -235,6 +237,64 @@ TEST_F(Cli, AnimateWritesEveryJointAtEverySample) {
     EXPECT_EQ(wrong.status, 2);
     EXPECT_NE(wrong.err.find("roles."), std::string::npos) << wrong.err;
     EXPECT_FALSE(fs::exists(path("k.csv")));
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+// animate --bvh (app/README.md): the T-pose as frame 0, then a frame every 1/90 s from the
+// first sample, each holding the last sample at or before its time: the root's channels are
+// that sample's hips (SA_male's root joint is its hips).
+TEST_F(Cli, AnimateBvhHoldsTheJointsCsvSamplesAtNinetyHertz) {
+    ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
+    ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
+    ASSERT_EQ(run("simulate legs --seed 3 --out " + path("legs.csv")).status, 0);
+    const CommandResult a = run("animate " + path("legs.csv") + " --profile " + path("p.json") + " --out " +
+                                path("j.csv") + " --bvh " + path("m.bvh"));
+    ASSERT_EQ(a.status, 0) << a.err;
+    std::map<double, Vec3> hips;
+    std::ifstream csv(path("j.csv"));
+    std::string line;
+    std::getline(csv, line);
+    while (std::getline(csv, line)) {
+        std::istringstream fields(line);
+        std::string time, joint, x, y, z;
+        std::getline(fields, time, ',') && std::getline(fields, joint, ',') && std::getline(fields, x, ',') &&
+            std::getline(fields, y, ',') && std::getline(fields, z, ',');
+        if (joint == "hips") hips[std::stod(time)] = Vec3(std::stod(x), std::stod(y), std::stod(z));
+    }
+    ASSERT_GT(hips.size(), 100u);
+    std::ifstream bvh(path("m.bvh"));
+    std::getline(bvh, line);
+    EXPECT_EQ(line, "HIERARCHY");
+    std::getline(bvh, line);
+    EXPECT_EQ(line, "ROOT hips");
+    while (std::getline(bvh, line) && line != "MOTION") {}
+    size_t frames = 0;
+    double frameTime = 0;
+    std::getline(bvh, line);
+    std::sscanf(line.c_str(), "Frames: %zu", &frames);
+    std::getline(bvh, line);
+    std::sscanf(line.c_str(), "Frame Time: %lf", &frameTime);
+    EXPECT_NEAR(frameTime, 1.0 / 90, 1e-9);
+    const double t0 = hips.begin()->first, last = hips.rbegin()->first;
+    EXPECT_EQ(frames, static_cast<size_t>(std::floor((last - t0) * 90 + 1e-6)) + 2);
+    for (size_t f = 0; f < frames && std::getline(bvh, line); ++f) {
+        Vec3 root;
+        ASSERT_EQ(std::sscanf(line.c_str(), "%lf %lf %lf", &root.x, &root.y, &root.z), 3) << f;
+        if (f == 0) {
+            EXPECT_NEAR(root.x, 0, 1e-9);  // the T-pose, on the model's origin
+            EXPECT_NEAR(root.z, 0, 1e-9);
+            continue;
+        }
+        const double t = t0 + (f - 1) / 90.0;
+        const auto held = std::prev(hips.upper_bound(t + 1e-6));
+        EXPECT_LT(glm::length(root - held->second), 2e-6) << "frame " << f << " at " << t << " s";
+    }
+    EXPECT_FALSE(std::getline(bvh, line) && !line.empty()) << "more frames than announced";
 }
 
 }  // namespace

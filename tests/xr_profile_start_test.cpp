@@ -12,7 +12,7 @@
 namespace fa {
 namespace {
 
-// The session's devices in DeviceSlot order (head, hands, waist, feet), as DeviceSource names them.
+// The session's devices in UserPath order (head, hands, waist, feet), as DeviceSource names them.
 std::vector<RecordedDevice> sessionDevices() {
     return {{"user_head", DeviceKind::Hmd},
             {"user_hand_left", DeviceKind::Controller},

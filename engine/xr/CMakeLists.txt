@@ -9,7 +9,7 @@ add_library(fa_xr STATIC
   xr_runtime_probe.cpp
 )
 target_include_directories(fa_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fa_xr PUBLIC fa_calibration fa::openxr_loader)
+target_link_libraries(fa_xr PUBLIC fa_calibration fa_user_path fa::openxr_loader)
 # OpenXR structures are filled the way the spec's samples do, `XrFoo info{XR_TYPE_FOO};`,
 # which value-initialises the rest; -Wextra would warn at every one.
 target_compile_options(fa_xr PRIVATE -Wno-missing-field-initializers)

@@ -15,9 +15,9 @@ namespace {
 
 std::vector<RecordedDevice> slotDevices() {
     std::vector<RecordedDevice> devices;
-    for (int s = 0; s < kDeviceSlotCount; ++s) {
+    for (int s = 0; s < kUserPathCount; ++s) {
         const DeviceKind kind = s == 0 ? DeviceKind::Hmd : s <= 2 ? DeviceKind::Controller : DeviceKind::Tracker;
-        devices.push_back({deviceIdOfUserPath(slotUserPath(static_cast<DeviceSlot>(s))), kind});
+        devices.push_back({deviceIdOfUserPath(userPathText(static_cast<UserPath>(s))), kind});
     }
     return devices;
 }
@@ -31,7 +31,7 @@ std::optional<Frame> DeviceSource::frameAt(XrTime time) {
     const auto states = input_.read(time);
     lastRead_ = states;
     Frame frame;
-    for (int s = 0; s < kDeviceSlotCount; ++s) {
+    for (int s = 0; s < kUserPathCount; ++s) {
         if (!states[s].tracked) continue;
         frame.samples.push_back({s, states[s].pose, devices_[s].kind == DeviceKind::Controller && states[s].trigger});
     }

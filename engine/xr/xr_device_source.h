@@ -26,7 +26,7 @@ public:
     // devices keep their ids, so the frames and the recording stay the physical devices'.
     explicit DeviceSource(Input& input, CalibrationLog say = {});
 
-    // The six devices, named after the DeviceSlot each was first seen in; Frame samples index
+    // The six devices, named after the UserPath each was first seen in; Frame samples index
     // into this.
     const std::vector<RecordedDevice>& devices() const { return devices_; }
 
@@ -38,8 +38,8 @@ public:
     // that have no frame (every device lost) but still pass on the session's clock.
     std::optional<double> secondsAt(XrTime time) const;
     // What the last frameAt read of each device, the controllers' aim poses included (the
-    // headset panel's pointing rays), in DeviceSlot order; all untracked before the first.
-    const std::array<DeviceState, kDeviceSlotCount>& lastRead() const { return lastRead_; }
+    // headset panel's pointing rays), in UserPath order; all untracked before the first.
+    const std::array<DeviceState, kUserPathCount>& lastRead() const { return lastRead_; }
 
 private:
     Input& input_;
@@ -47,7 +47,7 @@ private:
     std::vector<RecordedDevice> devices_;
     DeviceContinuity continuity_;  // after devices_, which it is made from
     std::optional<XrTime> firstTime_;
-    std::array<DeviceState, kDeviceSlotCount> lastRead_{};
+    std::array<DeviceState, kUserPathCount> lastRead_{};
 };
 
 }  // namespace fa::xr

@@ -13,8 +13,8 @@ constexpr XrSpaceLocationFlags kTrackedFlags =
     XR_SPACE_LOCATION_POSITION_VALID_BIT | XR_SPACE_LOCATION_ORIENTATION_VALID_BIT |
     XR_SPACE_LOCATION_POSITION_TRACKED_BIT | XR_SPACE_LOCATION_ORIENTATION_TRACKED_BIT;
 
-bool isHand(int slot) { return slot == 1 || slot == 2; }
-bool isTracker(int slot) { return slot >= 3; }
+bool isHand(int slot) { return fa::isHand(static_cast<UserPath>(slot)); }
+bool isTracker(int slot) { return fa::isTracker(static_cast<UserPath>(slot)); }
 
 // Quaternions arrive as floats; normalised in double here, so that the recording written from
 // them reads back bit for bit (recording_io.h keeps a quaternion that is unit to 1e-12).
@@ -42,23 +42,11 @@ std::string unusable(const XrPosef& p) {
 
 }  // namespace
 
-const char* slotUserPath(DeviceSlot slot) {
-    switch (slot) {
-        case DeviceSlot::Head: return "/user/head";
-        case DeviceSlot::LeftHand: return "/user/hand/left";
-        case DeviceSlot::RightHand: return "/user/hand/right";
-        case DeviceSlot::Waist: return "/user/vive_tracker_htcx/role/waist";
-        case DeviceSlot::LeftFoot: return "/user/vive_tracker_htcx/role/left_foot";
-        case DeviceSlot::RightFoot: return "/user/vive_tracker_htcx/role/right_foot";
-    }
-    return "";
-}
-
 Input::Input(Program& program, XrLog log)
     : program_(program), log_(std::move(log)),
       trackers_(program.extensionEnabled(XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME)) {
-    for (int s = 0; s < kDeviceSlotCount; ++s)
-        if (!isTracker(s) || trackers_) userPaths_[s] = path(slotUserPath(static_cast<DeviceSlot>(s)));
+    for (int s = 0; s < kUserPathCount; ++s)
+        if (!isTracker(s) || trackers_) userPaths_[s] = path(userPathText(static_cast<UserPath>(s)));
     if (!trackers_ && log_)
         log_("the OpenXR runtime offers no XR_HTCX_vive_tracker_interaction: the three body trackers cannot be "
              "read (engine/xr/README.md, \"Real runtimes\")");
@@ -119,8 +107,8 @@ Input::Input(Program& program, XrLog log)
     suggest("/interaction_profiles/microsoft/xbox_controller", {{operatorPress_, "/user/gamepad/input/a/click"}});
     if (trackers_) {
         std::vector<std::pair<XrAction, std::string>> list;
-        for (int s = 3; s < kDeviceSlotCount; ++s)
-            list.emplace_back(trackerPose_, std::string(slotUserPath(static_cast<DeviceSlot>(s))) + "/input/grip/pose");
+        for (int s = 3; s < kUserPathCount; ++s)
+            list.emplace_back(trackerPose_, std::string(userPathText(static_cast<UserPath>(s))) + "/input/grip/pose");
         suggest("/interaction_profiles/htc/vive_tracker_htcx", list);
     }
 
@@ -138,7 +126,7 @@ Input::Input(Program& program, XrLog log)
         aimSpaces_[h] = actionSpace(aimPose_, hands[h]);
     }
     if (trackers_) {
-        for (int s = 3; s < kDeviceSlotCount; ++s) spaces_[s] = actionSpace(trackerPose_, userPaths_[s]);
+        for (int s = 3; s < kUserPathCount; ++s) spaces_[s] = actionSpace(trackerPose_, userPaths_[s]);
         reportTrackerRoles();
     }
 }
@@ -193,11 +181,11 @@ void Input::reportTrackerRoles() {
     check(enumerate(program_.instance(), 0, &count, nullptr), "xrEnumerateViveTrackerPathsHTCX");
     std::vector<XrViveTrackerPathsHTCX> paths(count, {XR_TYPE_VIVE_TRACKER_PATHS_HTCX});
     check(enumerate(program_.instance(), count, &count, paths.data()), "xrEnumerateViveTrackerPathsHTCX");
-    for (int s = 3; s < kDeviceSlotCount; ++s) {
+    for (int s = 3; s < kUserPathCount; ++s) {
         bool found = false;
         for (uint32_t i = 0; i < count; ++i) found = found || paths[i].rolePath == userPaths_[s];
         if (!found && log_)
-            log_(std::string("no VIVE tracker has the role ") + slotUserPath(static_cast<DeviceSlot>(s)) +
+            log_(std::string("no VIVE tracker has the role ") + userPathText(static_cast<UserPath>(s)) +
                  " yet: give each tracker a role (SteamVR: Manage Trackers; waist, left foot, right foot)");
     }
 }
@@ -219,8 +207,8 @@ std::string Input::handProfile() const {
     return pathText(state.interactionProfile);
 }
 
-std::array<DeviceState, kDeviceSlotCount> Input::read(XrTime time) {
-    std::array<DeviceState, kDeviceSlotCount> out{};
+std::array<DeviceState, kUserPathCount> Input::read(XrTime time) {
+    std::array<DeviceState, kUserPathCount> out{};
     XrActiveActionSet active{set_, XR_NULL_PATH};
     XrActionsSyncInfo sync{XR_TYPE_ACTIONS_SYNC_INFO};
     sync.countActiveActionSets = 1;
@@ -239,7 +227,7 @@ std::array<DeviceState, kDeviceSlotCount> Input::read(XrTime time) {
         into = poseFromXr(location.pose);
         return "";
     };
-    for (int s = 0; s < kDeviceSlotCount; ++s) {
+    for (int s = 0; s < kUserPathCount; ++s) {
         if (isTracker(s) && !trackers_) continue;
         std::string why = locate(s == 0 ? view_ : spaces_[s], out[s], out[s].pose);
         if (isHand(s) && out[s].tracked) {
@@ -250,7 +238,7 @@ std::array<DeviceState, kDeviceSlotCount> Input::read(XrTime time) {
         if (!why.empty()) {
             ++unusable_;
             if (!refusing_[s] && log_)
-                log_(std::string("OpenXR: the runtime reported a tracked pose of ") + slotUserPath(DeviceSlot(s)) +
+                log_(std::string("OpenXR: the runtime reported a tracked pose of ") + userPathText(UserPath(s)) +
                      " that is " + why + ": taken as not tracked");
         }
         // Said again only after a usable pose came between (a frame lost meanwhile does not count).

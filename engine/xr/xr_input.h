@@ -11,14 +11,12 @@
 #include <vector>
 
 #include "pose.h"
+#include "user_path.h"
 #include "xr_program.h"
 
 namespace fa::xr {
 
-// In the order Input::read reports them.
-enum class DeviceSlot { Head, LeftHand, RightHand, Waist, LeftFoot, RightFoot };
-constexpr int kDeviceSlotCount = 6;
-const char* slotUserPath(DeviceSlot slot);  // "/user/head", "/user/hand/left", ...
+// Input::read reports the devices in UserPath's order (user_path.h).
 
 struct DeviceState {
     bool tracked = false;  // position and orientation both valid and tracked at that time
@@ -44,7 +42,7 @@ public:
     // is not usable (a coordinate not a finite number, a quaternion far from unit length, a
     // place more than a kilometre away) is reported untracked too, and said once per device
     // and run of such poses: the session pauses for it as for any device lost.
-    std::array<DeviceState, kDeviceSlotCount> read(XrTime time);
+    std::array<DeviceState, kUserPathCount> read(XrTime time);
     // How many tracked poses were refused so, all devices together.
     int unusablePoses() const { return unusable_; }
 
@@ -68,12 +66,12 @@ private:
     XrAction trackerPose_ = XR_NULL_HANDLE;
     XrAction operatorPress_ = XR_NULL_HANDLE;  // the Xbox gamepad's A, for the right controller's trigger
     XrPath gamepad_ = XR_NULL_PATH;
-    std::array<XrPath, kDeviceSlotCount> userPaths_{};
+    std::array<XrPath, kUserPathCount> userPaths_{};
     XrSpace view_ = XR_NULL_HANDLE;
-    std::array<XrSpace, kDeviceSlotCount> spaces_{};  // [Head] unused: the view space
+    std::array<XrSpace, kUserPathCount> spaces_{};  // [Head] unused: the view space
     std::array<XrSpace, 2> aimSpaces_{};
     int unusable_ = 0;
-    std::array<bool, kDeviceSlotCount> refusing_{};  // the last pose of that slot was refused
+    std::array<bool, kUserPathCount> refusing_{};  // the last pose of that slot was refused
 };
 
 }  // namespace fa::xr

@@ -86,9 +86,9 @@ const ProfileSpec* profileNamed(std::string_view path) {
     return nullptr;
 }
 
-std::optional<SimRole> roleOfUserPath(std::string_view path) {
-    for (int r = 0; r < kSimRoleCount; ++r)
-        if (path == simRoleUserPath(static_cast<SimRole>(r))) return static_cast<SimRole>(r);
+std::optional<UserPath> roleOfUserPath(std::string_view path) {
+    for (int r = 0; r < kUserPathCount; ++r)
+        if (path == userPathText(static_cast<UserPath>(r))) return static_cast<UserPath>(r);
     return std::nullopt;
 }
 
@@ -376,7 +376,7 @@ XrResult XRAPI_CALL xrSyncActions(XrSession handle, const XrActionsSyncInfo* inf
                 bool sawValue = false;
                 const auto* bindings = bindingsOf(*s, action);
                 for (const Binding& b : bindings ? *bindings : std::vector<Binding>{}) {
-                    const XrPath top = instance.path(simRoleUserPath(b.role));
+                    const XrPath top = instance.path(userPathText(b.role));
                     if (key != XR_NULL_PATH && key != top) continue;
                     const bool setActive = std::any_of(active.begin(), active.end(), [&](const auto& a) {
                         return a.first == set && (a.second == XR_NULL_PATH || a.second == top);

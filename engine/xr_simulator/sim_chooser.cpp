@@ -32,7 +32,7 @@ std::optional<std::string> simChoiceFromEnvironment() {
 }
 
 std::string prependChooserPointing(Playback& p, const std::string& preset) {
-    constexpr int right = int(SimRole::RightHand), head = int(SimRole::Head);
+    constexpr int right = int(UserPath::RightHand), head = int(UserPath::Head);
     if (p.frames.empty() || !p.frames.front()[head] || !p.frames.front()[right])
         throw InputError("FITTED_AVATARS_SIM_CHOOSE: the playback's first frame lacks the HMD or the right controller");
     const std::vector<std::string>& presets = presetNames();
@@ -41,7 +41,7 @@ std::string prependChooserPointing(Playback& p, const std::string& preset) {
 
     // The user stands as in the first frame, the trigger up; the session's panel stands beside
     // the mirror placed from that HMD pose (xr_session_scene.h).
-    std::array<std::optional<SimSample>, kSimRoleCount> still = p.frames.front();
+    std::array<std::optional<SimSample>, kUserPathCount> still = p.frames.front();
     for (auto& s : still)
         if (s) s->trigger = false;
     const Pose hmd = still[head]->pose;
@@ -50,7 +50,7 @@ std::string prependChooserPointing(Playback& p, const std::string& preset) {
     const Pose rest = still[right]->pose;
     const Pose aimed = gripAimingAt(hand, panelPoint(panel, chooserEntry(entry).centre()), kSimAimInGrip);
 
-    std::vector<std::array<std::optional<SimSample>, kSimRoleCount>> before;
+    std::vector<std::array<std::optional<SimSample>, kUserPathCount>> before;
     auto emit = [&](const Pose& rightPose, int frames) {
         for (int i = 0; i < frames; ++i) {
             auto frame = still;

@@ -14,7 +14,7 @@ namespace {
 // The pose of the device with recording id `id` at frame `f`, or the last frame before it
 // that has it.
 Pose poseAt(const Playback& p, size_t f, const std::string& id) {
-    for (int role = 0; role < kSimRoleCount; ++role) {
+    for (int role = 0; role < kUserPathCount; ++role) {
         if (p.deviceIds[role] != id) continue;
         for (size_t g = f + 1; g-- > 0;)
             if (p.frames[g][role]) return p.frames[g][role]->pose;
@@ -54,7 +54,7 @@ std::string appendLaterConditions(Playback& p, int conditions, const SimAnswers&
             p.frameOffsetNs.push_back(std::max<std::int64_t>(p.frameOffsetNs.back() + 1, std::llround(frame.time * 1e9)));
         }
         const std::optional<PointingAppended> added =
-            appendPointingFrom(p, answers, poseAt(p, doneClick, p.deviceIds[int(SimRole::Head)]));
+            appendPointingFrom(p, answers, poseAt(p, doneClick, p.deviceIds[int(UserPath::Head)]));
         if (!added) throw InputError("simulator: the HMD or the right controller was never seen");
         doneClick = added->doneClick;
     }

@@ -17,7 +17,7 @@ std::string applyGarbagePoses(Playback& p) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::string said;
     for (const SimOutage& o : spans) {
-        const int role = index(o.part);  // BodyPart and SimRole list the six places in the same order
+        const int role = static_cast<int>(userPathOf(o.part));
         const auto from = std::llround(o.start * 1e9), to = std::llround((o.start + o.seconds) * 1e9);
         int spoilt = 0;
         for (size_t f = 0; f < p.frames.size(); ++f)
@@ -26,7 +26,7 @@ std::string applyGarbagePoses(Playback& p) {
                 ++spoilt;
             }
         said += formatText("%s%s reports poses that are not numbers from %.2f s to %.2f s (%d frames)",
-                           said.empty() ? "" : "; ", simRoleUserPath(static_cast<SimRole>(role)), o.start,
+                           said.empty() ? "" : "; ", userPathText(static_cast<UserPath>(role)), o.start,
                            o.start + o.seconds, spoilt);
     }
     return said;

@@ -198,7 +198,7 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
                                      : instance->pacing == Pacing::Irregular ? "fast with irregular frames"
                                                                              : "in real time") + "; " + playback.roleRule);
     for (int t = 0; t < 3; ++t) {
-        const SimRole role = static_cast<SimRole>(static_cast<int>(SimRole::Waist) + t);
+        const UserPath role = static_cast<UserPath>(static_cast<int>(UserPath::Waist) + t);
         // A persistent path of the kind SteamVR gives (/devices/htc/vive_trackerLHR-...), made
         // from the recording's id, which may hold characters a path may not.
         std::string serial;
@@ -210,7 +210,7 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
         paths.type = XR_TYPE_VIVE_TRACKER_PATHS_HTCX;
         paths.next = nullptr;
         paths.persistentPath = instance->path("/devices/htc/vive_tracker" + serial);
-        paths.rolePath = instance->path(simRoleUserPath(role));
+        paths.rolePath = instance->path(userPathText(role));
     }
     std::lock_guard guard(runtime().lock);
     *out = toHandle<XrInstance>(runtime().instances.add(std::move(instance)));

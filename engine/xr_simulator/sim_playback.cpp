@@ -15,18 +15,6 @@
 
 namespace fa::xrsim {
 
-const char* simRoleUserPath(SimRole role) {
-    switch (role) {
-        case SimRole::Head: return "/user/head";
-        case SimRole::LeftHand: return "/user/hand/left";
-        case SimRole::RightHand: return "/user/hand/right";
-        case SimRole::Waist: return "/user/vive_tracker_htcx/role/waist";
-        case SimRole::LeftFoot: return "/user/vive_tracker_htcx/role/left_foot";
-        case SimRole::RightFoot: return "/user/vive_tracker_htcx/role/right_foot";
-    }
-    return "";
-}
-
 int Playback::frameAt(std::int64_t offsetNs) const {
     auto it = std::upper_bound(frameOffsetNs.begin(), frameOffsetNs.end(), offsetNs);
     return static_cast<int>(it - frameOffsetNs.begin()) - 1;
@@ -42,7 +30,7 @@ namespace {
 // The application must not rely on these roles (session-flow.md: step 1 decides), which is
 // why a guess from geometry is good enough here. FITTED_AVATARS_SIM_ROLES=order skips the
 // geometry, so that tests can hand the application roles that are wrong.
-std::array<int, kSimRoleCount> chooseRoles(const Recording& rec, std::string& out_rule) {
+std::array<int, kUserPathCount> chooseRoles(const Recording& rec, std::string& out_rule) {
     std::vector<int> controllers, trackers;
     int hmd = -1;
     for (int i = 0; i < static_cast<int>(rec.devices.size()); ++i) {
@@ -54,12 +42,12 @@ std::array<int, kSimRoleCount> chooseRoles(const Recording& rec, std::string& ou
     }
     if (hmd < 0 || controllers.size() != 2 || trackers.size() != 3)
         throw InputError("simulator: the recording needs one hmd, two controllers and three trackers");
-    std::array<int, kSimRoleCount> roles = {hmd, controllers[0], controllers[1], trackers[0], trackers[1], trackers[2]};
+    std::array<int, kUserPathCount> roles = {hmd, controllers[0], controllers[1], trackers[0], trackers[1], trackers[2]};
     out_rule = "roles in the recording's device order";
     const char* rule = std::getenv("FITTED_AVATARS_SIM_ROLES");
     if (rule && std::string(rule) == "order") return roles;
     for (const Frame& frame : rec.frames) {
-        if (frame.samples.size() != static_cast<size_t>(kSimRoleCount)) continue;
+        if (frame.samples.size() != static_cast<size_t>(kUserPathCount)) continue;
         std::vector<const Pose*> pose(rec.devices.size());
         for (const DeviceSample& s : frame.samples) pose[s.device] = &s.pose;
         Vec3 right = rightOf(*pose[hmd]);
@@ -92,9 +80,9 @@ bool simStartsAtExercises() {
 Playback makePlayback(Recording recording) {
     Playback p;
     p.recording = std::move(recording);
-    const std::array<int, kSimRoleCount> roles = chooseRoles(p.recording, p.roleRule);
+    const std::array<int, kUserPathCount> roles = chooseRoles(p.recording, p.roleRule);
     std::vector<int> roleOfDevice(p.recording.devices.size(), -1);
-    for (int r = 0; r < kSimRoleCount; ++r) {
+    for (int r = 0; r < kUserPathCount; ++r) {
         roleOfDevice[roles[r]] = r;
         p.deviceIds[r] = p.recording.devices[roles[r]].id;
     }
@@ -110,8 +98,7 @@ Playback makePlayback(Recording recording) {
 std::string applyOutages(Playback& p, const std::vector<SimOutage>& outages) {
     std::string said;
     for (const SimOutage& o : outages) {
-        // BodyPart and SimRole list the six places in the same order.
-        const int role = index(o.part);
+        const int role = static_cast<int>(userPathOf(o.part));
         const auto from = std::llround(o.start * 1e9), to = std::llround((o.start + o.seconds) * 1e9);
         int taken = 0;
         for (size_t f = 0; f < p.frames.size(); ++f)
@@ -120,7 +107,7 @@ std::string applyOutages(Playback& p, const std::vector<SimOutage>& outages) {
                 ++taken;
             }
         said += formatText("%s%s not tracked from %.2f s to %.2f s (%d frames)", said.empty() ? "" : "; ",
-                           simRoleUserPath(static_cast<SimRole>(role)), o.start, o.start + o.seconds, taken);
+                           userPathText(static_cast<UserPath>(role)), o.start, o.start + o.seconds, taken);
     }
     return said;
 }

@@ -13,13 +13,11 @@
 #include "pose.h"
 #include "recording.h"
 #include "simulation.h"
+#include "user_path.h"
 
 namespace fa::xrsim {
 
-// The six places a device can have in the OpenXR path tree, in this order.
-enum class SimRole { Head, LeftHand, RightHand, Waist, LeftFoot, RightFoot };
-constexpr int kSimRoleCount = 6;
-const char* simRoleUserPath(SimRole role);  // "/user/head", "/user/hand/left", ...
+// The six places a device can have in the OpenXR path tree: UserPath (user_path.h).
 
 struct SimSample {
     Pose pose;             // stage space; controllers: grip pose
@@ -29,7 +27,7 @@ struct SimSample {
 // FITTED_AVATARS_SIM_RESERIAL (sim_reserial.cpp): a tracker found again under a new serial at
 // that frame.
 struct SimReconnect {
-    int role = 0;   // a SimRole, one of the trackers'
+    int role = 0;   // a UserPath, one of the trackers'
     int frame = 0;  // the first frame it is back in
 };
 
@@ -37,9 +35,9 @@ struct Playback {
     Recording recording;
     // Per frame of the recording and per role: the sample, or nothing where that device was
     // not tracked at that frame.
-    std::vector<std::array<std::optional<SimSample>, kSimRoleCount>> frames;
+    std::vector<std::array<std::optional<SimSample>, kUserPathCount>> frames;
     std::vector<std::int64_t> frameOffsetNs;  // frame time minus the first frame's, nanoseconds
-    std::array<std::string, kSimRoleCount> deviceIds;  // the recording's id in each role
+    std::array<std::string, kUserPathCount> deviceIds;  // the recording's id in each role
     std::string roleRule;                              // how the roles were chosen, for the log
     std::vector<SimReconnect> reconnects;              // in frame order
 
@@ -105,7 +103,7 @@ std::string applyReserials(Playback& playback);
 // first frame) the two roles report each other's device, as a runtime that hands a role to
 // another device. Roles as FITTED_AVATARS_SIM_DROPOUT names them, two of one kind.
 struct SimRoleSwap {
-    int a = 0, b = 0;  // BodyPart indices (the SimRole order)
+    UserPath a = UserPath::LeftHand, b = UserPath::RightHand;
     double start = 0;
 };
 std::vector<SimRoleSwap> parseSimRoleSwaps(const std::string& text);  // throws InputError

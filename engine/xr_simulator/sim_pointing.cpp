@@ -62,7 +62,7 @@ std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser) {
 }
 
 std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool calibrationSkipped, size_t* out_doneClick) {
-    constexpr int right = int(SimRole::RightHand), head = int(SimRole::Head);
+    constexpr int right = int(UserPath::RightHand), head = int(UserPath::Head);
     int presses = 0;
     std::optional<Pose> facing;
     if (calibrationSkipped && !p.frames.empty() && p.frames.front()[head]) {
@@ -70,7 +70,7 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool cali
         presses = 2;  // the calibration's, before the playback
     }
     for (size_t f = 1; f < p.frames.size() && !calibrationSkipped; ++f)
-        for (int role : {int(SimRole::LeftHand), right})
+        for (int role : {int(UserPath::LeftHand), right})
             if (pressedAt(p, f, role)) {
                 // The second press is step 4's, where the session places the mirror and the
                 // panel; later ones (grabbing balls in the exercises) face anywhere.
@@ -94,11 +94,11 @@ std::string appendPointingUser(Playback& p, const SimAnswers& answers, bool cali
 }
 
 std::optional<PointingAppended> appendPointingFrom(Playback& p, const SimAnswers& answers, const Pose& facing) {
-    constexpr int right = int(SimRole::RightHand), head = int(SimRole::Head);
+    constexpr int right = int(UserPath::RightHand), head = int(UserPath::Head);
     // Every device holds its last pose; the right hand does the pointing.
-    std::array<std::optional<SimSample>, kSimRoleCount> last;
+    std::array<std::optional<SimSample>, kUserPathCount> last;
     for (const auto& frame : p.frames)
-        for (int role = 0; role < kSimRoleCount; ++role)
+        for (int role = 0; role < kUserPathCount; ++role)
             if (frame[role]) last[role] = frame[role];
     if (!last[head] || !last[right]) return std::nullopt;
     for (auto& s : last)

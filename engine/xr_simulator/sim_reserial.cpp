@@ -22,8 +22,8 @@ std::string applyReserials(Playback& p) {
     const std::vector<SimOutage> spans = parseSimOutages(text ? text : "", "FITTED_AVATARS_SIM_RESERIAL");
     std::string said;
     for (const SimOutage& o : spans) {
-        const int role = index(o.part);  // BodyPart and SimRole list the six places in the same order
-        if (role < static_cast<int>(SimRole::Waist))
+        const int role = static_cast<int>(userPathOf(o.part));
+        if (role < static_cast<int>(UserPath::Waist))
             throw InputError("simulator: FITTED_AVATARS_SIM_RESERIAL: " + std::string(bodyPartName(o.part)) +
                              " is not a tracker's role (root, left_foot, right_foot): a controller has no serial in "
                              "OpenXR's paths");
@@ -35,7 +35,7 @@ std::string applyReserials(Playback& p) {
         }
         if (back >= 0) p.reconnects.push_back({role, back});
         said += formatText("%s%s lost from %.2f s and found again as a new device at %.2f s", said.empty() ? "" : "; ",
-                           simRoleUserPath(static_cast<SimRole>(role)), o.start, o.start + o.seconds);
+                           userPathText(static_cast<UserPath>(role)), o.start, o.start + o.seconds);
     }
     std::sort(p.reconnects.begin(), p.reconnects.end(),
               [](const SimReconnect& a, const SimReconnect& b) { return a.frame < b.frame; });
@@ -49,7 +49,7 @@ void announceReconnects(Session& s) {
     for (; s.reconnectsAnnounced < reconnects.size(); ++s.reconnectsAnnounced) {
         const SimReconnect& r = reconnects[s.reconnectsAnnounced];
         if (s.currentFrame < r.frame) return;
-        XrViveTrackerPathsHTCX& paths = instance.trackerPaths[r.role - static_cast<int>(SimRole::Waist)];
+        XrViveTrackerPathsHTCX& paths = instance.trackerPaths[r.role - static_cast<int>(UserPath::Waist)];
         paths.persistentPath = instance.path(instance.paths[paths.persistentPath] + "_spare");
         XrEventDataViveTrackerConnectedHTCX event{XR_TYPE_EVENT_DATA_VIVE_TRACKER_CONNECTED_HTCX};
         event.paths = &paths;

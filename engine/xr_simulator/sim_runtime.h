@@ -33,7 +33,7 @@ enum class Pacing { RealTime, Fast, Irregular };
 enum class InputSource { GripPose, AimPose, Trigger, Other };
 
 struct Binding {
-    SimRole role;
+    UserPath role;
     InputSource source;
     XrPath path = XR_NULL_PATH;     // the suggested binding, ".../input/trigger/value"
     XrPath profile = XR_NULL_PATH;  // the interaction profile it was suggested for
@@ -197,7 +197,7 @@ H toHandle(T* object) { return reinterpret_cast<H>(object); }
 std::optional<Pose> spaceInStage(const Space& space, XrTime time, bool& out_tracked);
 
 // The sample of `role` at `frame`, if that device was tracked then.
-const SimSample* sampleAt(const Session& session, int frame, SimRole role);
+const SimSample* sampleAt(const Session& session, int frame, UserPath role);
 
 // A one-line diagnostic on stderr, for what a runtime would log.
 void logLine(const std::string& text);

@@ -32,7 +32,7 @@ std::int64_t monotonicNs() {
 // The first pose of the HMD, turned upright: the LOCAL space's origin.
 Pose firstUprightHead(const Playback& playback) {
     for (const auto& frame : playback.frames) {
-        if (const auto& head = frame[static_cast<int>(SimRole::Head)]) {
+        if (const auto& head = frame[static_cast<int>(UserPath::Head)]) {
             Vec3 forward = forwardOf(head->pose);
             forward.y = 0;
             if (glm::length(forward) < 1e-6) forward = Vec3(0, 0, -1);
@@ -98,7 +98,7 @@ int Session::frameAt(XrTime time) const {
     return p.frameAt(offset);
 }
 
-const SimSample* sampleAt(const Session& session, int frame, SimRole role) {
+const SimSample* sampleAt(const Session& session, int frame, UserPath role) {
     const Playback& p = *session.instance->playback;
     if (frame < 0 || frame >= static_cast<int>(p.frames.size())) return nullptr;
     const auto& slot = p.frames[frame][static_cast<int>(role)];

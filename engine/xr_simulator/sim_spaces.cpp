@@ -33,7 +33,7 @@ std::optional<Pose> spaceInStage(const Space& space, XrTime time, bool& out_trac
             case XR_REFERENCE_SPACE_TYPE_STAGE: return space.offset;
             case XR_REFERENCE_SPACE_TYPE_LOCAL: return compose(s.localInStage, space.offset);
             case XR_REFERENCE_SPACE_TYPE_VIEW: {
-                const SimSample* head = sampleAt(s, s.frameAt(time), SimRole::Head);
+                const SimSample* head = sampleAt(s, s.frameAt(time), UserPath::Head);
                 if (!head) return std::nullopt;
                 out_tracked = true;
                 return compose(head->pose, space.offset);
@@ -46,7 +46,7 @@ std::optional<Pose> spaceInStage(const Space& space, XrTime time, bool& out_trac
     const XrPath sub = space.subactionPath;
     for (const Binding& b : *bindings) {
         if (b.source != InputSource::GripPose && b.source != InputSource::AimPose) continue;
-        if (sub != XR_NULL_PATH && s.instance->paths[sub] != simRoleUserPath(b.role)) continue;
+        if (sub != XR_NULL_PATH && s.instance->paths[sub] != userPathText(b.role)) continue;
         // The first binding that matches is the one the action space follows (spec §11.5:
         // without a subaction path the runtime picks one).
         const SimSample* sample = sampleAt(s, s.frameAt(time), b.role);

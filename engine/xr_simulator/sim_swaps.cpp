@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "error.h"
@@ -15,10 +16,10 @@ namespace fa::xrsim {
 std::vector<SimRoleSwap> parseSimRoleSwaps(const std::string& all) {
     std::vector<SimRoleSwap> out;
     if (all.empty()) return out;
-    auto partNamed = [](const std::string& name) -> int {
+    auto pathNamed = [](const std::string& name) -> std::optional<UserPath> {
         for (int part = 0; part < kBodyPartCount; ++part)
-            if (name == bodyPartName(static_cast<BodyPart>(part))) return part;
-        return -1;
+            if (name == bodyPartName(static_cast<BodyPart>(part))) return userPathOf(static_cast<BodyPart>(part));
+        return std::nullopt;
     };
     size_t pos = 0;
     while (pos <= all.size()) {
@@ -27,18 +28,18 @@ std::vector<SimRoleSwap> parseSimRoleSwaps(const std::string& all) {
         char a[32] = {}, b[32] = {};
         double start = 0;
         char extra = 0;
-        SimRoleSwap swap;
         const bool read = std::sscanf(item.c_str(), "%31[a-z_]:%31[a-z_]:%lf%c", a, b, &start, &extra) == 3 &&
                           std::isfinite(start) && start >= 0;
-        swap.a = read ? partNamed(a) : -1;
-        swap.b = read ? partNamed(b) : -1;
-        swap.start = start;
+        const std::optional<UserPath> first = read ? pathNamed(a) : std::nullopt;
+        const std::optional<UserPath> second = read ? pathNamed(b) : std::nullopt;
         // Only devices of one kind can trade roles: the two hands, or two of the trackers.
-        auto kindOf = [](int part) { return part == 0 ? 0 : part <= 2 ? 1 : 2; };
-        if (swap.a < 0 || swap.b < 0 || swap.a == swap.b || kindOf(swap.a) != kindOf(swap.b) || kindOf(swap.a) == 0)
+        const bool oneKind = first && second && *first != *second &&
+                             ((isHand(*first) && isHand(*second)) || (isTracker(*first) && isTracker(*second)));
+        if (!oneKind)
             throw InputError("FITTED_AVATARS_SIM_SWAP: '" + item +
                              "' is not ROLE:ROLE:START (two different roles of one kind: left_hand and right_hand, "
                              "or two of root, left_foot and right_foot; START seconds, not negative)");
+        const SimRoleSwap swap{*first, *second, start};
         out.push_back(swap);
         pos = comma + 1;
     }
@@ -48,13 +49,12 @@ std::vector<SimRoleSwap> parseSimRoleSwaps(const std::string& all) {
 std::string applyRoleSwaps(Playback& p, const std::vector<SimRoleSwap>& swaps) {
     std::string said;
     for (const SimRoleSwap& s : swaps) {
-        // BodyPart and SimRole list the six places in the same order.
         const auto from = std::llround(s.start * 1e9);
+        const int a = static_cast<int>(s.a), b = static_cast<int>(s.b);
         for (size_t f = 0; f < p.frames.size(); ++f)
-            if (p.frameOffsetNs[f] >= from) std::swap(p.frames[f][s.a], p.frames[f][s.b]);
-        said += formatText("%s%s and %s trade devices from %.2f s", said.empty() ? "" : "; ",
-                           simRoleUserPath(static_cast<SimRole>(s.a)), simRoleUserPath(static_cast<SimRole>(s.b)),
-                           s.start);
+            if (p.frameOffsetNs[f] >= from) std::swap(p.frames[f][a], p.frames[f][b]);
+        said += formatText("%s%s and %s trade devices from %.2f s", said.empty() ? "" : "; ", userPathText(s.a),
+                           userPathText(s.b), s.start);
     }
     return said;
 }
