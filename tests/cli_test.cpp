@@ -28,7 +28,15 @@ CommandResult run(const std::string& args) {
     return runFittedAvatars(args, captures, std::to_string(counter++));
 }
 
-class Cli : public ScratchDirTest {};
+class Cli : public ScratchDirTest {
+protected:
+    // Simulated user 3 calibrated (p.json) and then swinging its legs (legs.csv).
+    void calibratedLegs() {
+        ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
+        ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
+        ASSERT_EQ(run("simulate legs --seed 3 --out " + path("legs.csv")).status, 0);
+    }
+};
 
 TEST_F(Cli, SimulateThenCalibrate) {
     CommandResult s = run("simulate calibration --seed 3 --out " + path("rec.csv") + " --truth " + path("truth.csv"));
@@ -209,9 +217,7 @@ namespace fa {
 namespace {
 
 TEST_F(Cli, AnimateWritesEveryJointAtEverySample) {
-    ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
-    ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
-    ASSERT_EQ(run("simulate legs --seed 3 --out " + path("legs.csv")).status, 0);
+    ASSERT_NO_FATAL_FAILURE(calibratedLegs());
     const CommandResult a = run("animate " + path("legs.csv") + " --profile " + path("p.json") + " --out " + path("j.csv"));
     ASSERT_EQ(a.status, 0) << a.err;
     std::ifstream in(path("j.csv"));
@@ -249,9 +255,7 @@ namespace {
 // first sample, each holding the last sample at or before its time: the root's channels are
 // that sample's hips (SA_male's root joint is its hips).
 TEST_F(Cli, AnimateBvhHoldsTheJointsCsvSamplesAtNinetyHertz) {
-    ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
-    ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
-    ASSERT_EQ(run("simulate legs --seed 3 --out " + path("legs.csv")).status, 0);
+    ASSERT_NO_FATAL_FAILURE(calibratedLegs());
     const CommandResult a = run("animate " + path("legs.csv") + " --profile " + path("p.json") + " --out " +
                                 path("j.csv") + " --bvh " + path("m.bvh"));
     ASSERT_EQ(a.status, 0) << a.err;
