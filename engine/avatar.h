@@ -21,10 +21,19 @@ struct AvatarVertex {
     glm::vec4 weights{1.0f, 0.0f, 0.0f, 0.0f};  // sum to 1
 };
 
+// Which views show a primitive, VRM's first-person annotation (VRM 0.x firstPersonFlag, VRM
+// 1.0 firstPerson.meshAnnotations' type). The eye views (the headset's eyes, the window's and
+// `render`'s views from the eyes) are first person; the reflection, the top view and the
+// spectator are third person. Auto, the default for a glTF or Mixamo avatar with no
+// annotation: the renderer hides from the eye views the triangles skinned to the head
+// (engine/render/README.md, "First person").
+enum class FirstPersonUse { Auto, Both, ThirdPersonOnly, FirstPersonOnly };
+
 struct AvatarPrimitive {
     std::vector<AvatarVertex> vertices;
     std::vector<std::uint32_t> indices;  // triangles
     int material = -1;                   // index into Avatar::materials, -1 for the default
+    FirstPersonUse firstPerson = FirstPersonUse::Auto;
 };
 
 // How a material's alpha (its base colour's, times its texture's) is used: glTF's alphaMode.
@@ -62,6 +71,9 @@ struct Avatar {
     // rest.
     std::vector<glm::dmat4> inverseBind;
     std::vector<AvatarPrimitive> primitives;
+    // The joint whose subtree Auto hides from the eyes: VRM 0.x's firstPersonBone, else the
+    // head's joint; -1: the head's.
+    int firstPersonJoint = -1;
     std::vector<AvatarMaterial> materials;
     std::vector<AvatarTexture> textures;
 };

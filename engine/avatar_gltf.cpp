@@ -282,7 +282,10 @@ Avatar parseAvatar(const std::string& bytes, const std::string& source, const fs
         if (const double d = glm::length(frames[j].position - hipsAt); !(d <= kFarthestMetres))
             fail(source, "joint " + describeNode(model, built.nodeOfJoint[j]) + " is " + metres(d) +
                              " from the hips (1 km at most)");
-    avatar.primitives = readPrimitives(model, graph, built.nodes, meshNodes, source);
+    avatar.primitives = readPrimitives(model, graph, built.nodes, meshNodes, firstPersonUses(model, source), source);
+    if (const std::optional<FirstPersonOffset> fp = firstPersonOffset(model, source); fp && fp->node >= 0)
+        for (size_t j = 0; j < built.nodeOfJoint.size(); ++j)
+            if (built.nodeOfJoint[j] == fp->node) avatar.firstPersonJoint = static_cast<int>(j);
     readMaterials(model, source, avatar);
     const double height = checkBody(avatar, frames, source);
 

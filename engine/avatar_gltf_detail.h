@@ -3,6 +3,7 @@
 // interface and every convention are in avatar_gltf.h.
 #include <array>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,9 +58,14 @@ struct SkeletonNodes {
 // The triangles of `meshNodes` posed into the rest pose, still in file space: positions and
 // normals by each vertex's weighted skinning matrices, joints as Skeleton::joints indices.
 // Images stay undecoded (Image::image holds the file's bytes) until readMaterials.
+// Each primitive's first-person use (firstPersonUses below) is set from its node and mesh.
+struct FirstPersonUses {
+    std::map<int, FirstPersonUse> byMesh;  // VRM 0.x: meshAnnotations[].mesh
+    std::map<int, FirstPersonUse> byNode;  // VRM 1.0: meshAnnotations[].node
+};
 std::vector<AvatarPrimitive> readPrimitives(const tinygltf::Model& model, const NodeGraph& graph,
                                             const SkeletonNodes& skeleton, const std::vector<int>& meshNodes,
-                                            const std::string& source);
+                                            const FirstPersonUses& uses, const std::string& source);
 
 // Materials and the base-colour textures they use, into avatar.materials and
 // avatar.textures.
@@ -79,5 +85,12 @@ struct FirstPersonOffset {
 // VRM 0.x firstPerson.firstPersonBone + firstPersonBoneOffset, or VRM 1.0
 // lookAt.offsetFromHeadBone; nullopt where absent or zero.
 std::optional<FirstPersonOffset> firstPersonOffset(const tinygltf::Model& model, const std::string& source);
+
+// VRM's first-person mesh annotations: VRM 0.x firstPerson.meshAnnotations (mesh,
+// firstPersonFlag: Auto, Both, ThirdPersonOnly, FirstPersonOnly) or VRM 1.0
+// VRMC_vrm.firstPerson.meshAnnotations (node, type: auto, both, thirdPersonOnly,
+// firstPersonOnly). Empty for other files. Throws InputError for an annotation that names no
+// mesh or node, or a flag VRM does not define.
+FirstPersonUses firstPersonUses(const tinygltf::Model& model, const std::string& source);
 
 }  // namespace fa::gltf_detail

@@ -401,7 +401,7 @@ int decodeTexture(const tinygltf::Model& model, int imageIndex, const std::strin
 
 std::vector<AvatarPrimitive> readPrimitives(const tinygltf::Model& model, const NodeGraph& graph,
                                             const SkeletonNodes& skeleton, const std::vector<int>& meshNodes,
-                                            const std::string& source) {
+                                            const FirstPersonUses& uses, const std::string& source) {
     std::vector<AvatarPrimitive> out;
     std::map<int, std::vector<glm::dmat4>> skinMatrices;
     std::map<int, std::vector<int>> skinJoints;
@@ -435,6 +435,8 @@ std::vector<AvatarPrimitive> readPrimitives(const tinygltf::Model& model, const 
             const std::string what =
                 "mesh " + std::to_string(n.mesh) + " '" + mesh.name + "' primitive " + std::to_string(i);
             out.push_back(readPrimitive(model, p, bind, what, source));
+            if (auto u = uses.byNode.find(node); u != uses.byNode.end()) out.back().firstPerson = u->second;
+            else if (auto m = uses.byMesh.find(n.mesh); m != uses.byMesh.end()) out.back().firstPerson = m->second;
             vertexCount += out.back().vertices.size();
             if (vertexCount > kMaxVertices)
                 fail(source, "more than " + std::to_string(kMaxVertices) + " vertices; not an avatar");

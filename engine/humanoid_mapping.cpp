@@ -172,4 +172,36 @@ std::optional<FirstPersonOffset> firstPersonOffset(const tinygltf::Model& model,
     return out;
 }
 
+FirstPersonUses firstPersonUses(const tinygltf::Model& model, const std::string& source) {
+    FirstPersonUses out;
+    const Value* vrm1 = extension(model, "VRMC_vrm");
+    const Value* vrm0 = vrm1 ? nullptr : extension(model, "VRM");
+    const Value* firstPerson = vrm1 ? member(*vrm1, "firstPerson") : vrm0 ? member(*vrm0, "firstPerson") : nullptr;
+    const Value* list = firstPerson ? member(*firstPerson, "meshAnnotations") : nullptr;
+    if (list == nullptr) return out;
+    const std::string where = vrm1 ? "extensions.VRMC_vrm.firstPerson.meshAnnotations" : "extensions.VRM.firstPerson.meshAnnotations";
+    if (!list->IsArray()) fail(source, where + " is not an array");
+    const char* key = vrm1 ? "node" : "mesh";
+    const int count = static_cast<int>(vrm1 ? model.nodes.size() : model.meshes.size());
+    for (size_t i = 0; i < list->ArrayLen(); ++i) {
+        const Value& a = list->Get(static_cast<int>(i));
+        const std::string at = where + "[" + std::to_string(i) + "]";
+        const Value* target = a.IsObject() ? member(a, key) : nullptr;
+        const Value* flag = a.IsObject() ? member(a, vrm1 ? "type" : "firstPersonFlag") : nullptr;
+        if (!target || !target->IsInt() || target->GetNumberAsInt() < 0 || target->GetNumberAsInt() >= count)
+            fail(source, at + " names no " + key + " of the file");
+        const std::string f = flag && flag->IsString() ? flag->Get<std::string>() : "";
+        FirstPersonUse use;
+        if (f == "Auto" || f == "auto") use = FirstPersonUse::Auto;
+        else if (f == "Both" || f == "both") use = FirstPersonUse::Both;
+        else if (f == "ThirdPersonOnly" || f == "thirdPersonOnly") use = FirstPersonUse::ThirdPersonOnly;
+        else if (f == "FirstPersonOnly" || f == "firstPersonOnly") use = FirstPersonUse::FirstPersonOnly;
+        else
+            fail(source, at + (vrm1 ? ".type '" : ".firstPersonFlag '") + f +
+                             "' is not one of VRM's (auto, both, thirdPersonOnly, firstPersonOnly)");
+        (vrm1 ? out.byNode : out.byMesh)[target->GetNumberAsInt()] = use;
+    }
+    return out;
+}
+
 }  // namespace fa::gltf_detail

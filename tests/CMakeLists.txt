@@ -168,7 +168,7 @@ target_link_libraries(render_test PRIVATE fa_render)
 # Step 2's point clouds and spheres, avatars' textures and materials, what bad input does to the
 # renderer, and the exercises' props.
 foreach(render_test render_capture_test render_texture_test render_material_test render_parts_test
-        render_bad_input_test render_props_test)
+        render_bad_input_test render_props_test render_first_person_test)
   fa_test(${render_test} ${fa_vulkan_test_properties})
   target_link_libraries(${render_test} PRIVATE fa_render)
 endforeach()

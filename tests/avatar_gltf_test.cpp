@@ -506,6 +506,34 @@ TEST(AvatarGltf, Vrm0MappingFacingMinusZWithFirstPersonOffset) {
     EXPECT_EQ(a.skeleton.eyeHeightSource, "head estimate");
 }
 
+// VRM's first-person annotations (issue 21): VRM 0.x by mesh, VRM 1.0 by node; none is Auto.
+TEST(AvatarGltf, FirstPersonAnnotationsMarkTheirPrimitives) {
+    TestAvatar t = unnamedRig({});
+    Json bones = Json::array();
+    for (const auto& [mixamo, vrm] : kVrmOfMixamo) bones.push_back({{"bone", vrm}, {"node", t.node(mixamo)}});
+    t.doc["extensions"]["VRM"] = {{"humanoid", {{"humanBones", bones}}}};
+    EXPECT_EQ(parseGltf(t).primitives.at(0).firstPerson, FirstPersonUse::Auto);
+    t.doc["extensions"]["VRM"]["firstPerson"] = {
+        {"meshAnnotations", {{{"mesh", 0}, {"firstPersonFlag", "ThirdPersonOnly"}}}}};
+    EXPECT_EQ(parseGltf(t).primitives.at(0).firstPerson, FirstPersonUse::ThirdPersonOnly);
+    t.doc["extensions"]["VRM"]["firstPerson"]["meshAnnotations"][0]["firstPersonFlag"] = "Sideways";
+    EXPECT_THROW(
+        try { parseGltf(t); } catch (const InputError& e) {
+            EXPECT_THAT(e.what(), HasSubstr("extensions.VRM.firstPerson.meshAnnotations[0].firstPersonFlag 'Sideways' "
+                                            "is not one of VRM's"));
+            throw;
+        },
+        InputError);
+    t.doc["extensions"]["VRM"]["firstPerson"]["meshAnnotations"][0] = {{"mesh", 7}, {"firstPersonFlag", "Both"}};
+    EXPECT_THROW(parseGltf(t), InputError);  // no mesh 7
+
+    TestAvatar u = unnamedRig({});
+    addVrm1(u);
+    u.doc["extensions"]["VRMC_vrm"]["firstPerson"] = {
+        {"meshAnnotations", {{{"node", 1}, {"type", "firstPersonOnly"}}}}};  // node 1: Body
+    EXPECT_EQ(parseAvatar(u.glb(), "avatar.vrm", {}, true).primitives.at(0).firstPerson, FirstPersonUse::FirstPersonOnly);
+}
+
 TEST(AvatarGltf, BaseColorTextureDecodesToRgba) {
     TestAvatar t = makeAvatar();
     const unsigned char pixels[2 * 2 * 4] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 10, 20, 30, 40};

@@ -26,6 +26,7 @@ endforeach()
 add_library(fa_render STATIC
   avatar_coarse.cpp
   avatar_parts.cpp
+  first_person.cpp
   avatar_textures.cpp
   camera.cpp
   glass_on_screen.cpp

@@ -10,6 +10,7 @@
 
 #include "avatar_coarse.h"
 #include "avatar_parts.h"
+#include "first_person.h"
 #include "exercise_props.h"
 #include "glass_on_screen.h"
 
@@ -147,29 +148,37 @@ void Renderer::setAvatar(const Avatar& avatar) {
     }
     // Each primitive at each level (the coarser copies after all the full ones, in the same
     // buffers), a draw for each of its body parts (avatar_parts.h).
+    // Each body part's run split again by the views that show it (first_person.h).
     const std::vector<int> parts = jointParts(avatar.skeleton);
+    const std::vector<bool> head = firstPersonHeadJoints(avatar);
     std::array<std::vector<AvatarDraw>, kAvatarLevels> levels;
-    auto append = [&](int level, const AvatarDraw& material, const std::vector<AvatarVertex>& v,
-                      std::vector<uint32_t> triangles) {
-        const uint32_t first = static_cast<uint32_t>(indices.size());
+    auto append = [&](int level, const AvatarDraw& material, FirstPersonUse use, const std::vector<AvatarVertex>& v,
+                      const std::vector<uint32_t>& all) {
         const int32_t offset = static_cast<int32_t>(vertices.size());
-        for (AvatarPart& part : splitIntoParts(triangles, v, parts)) {
-            AvatarDraw d = material;
-            d.firstIndex = first + part.firstIndex;
-            d.indexCount = part.indexCount;
-            d.vertexOffset = offset;
-            d.part = std::move(part);
-            levels[size_t(level)].push_back(std::move(d));
+        FirstPersonSplit split = splitForFirstPerson(use, v, all, head);
+        for (auto [seen, triangles] : {std::pair{FirstPersonUse::Both, &split.both},
+                                       std::pair{FirstPersonUse::ThirdPersonOnly, &split.thirdPersonOnly},
+                                       std::pair{FirstPersonUse::FirstPersonOnly, &split.firstPersonOnly}}) {
+            const uint32_t first = static_cast<uint32_t>(indices.size());
+            for (AvatarPart& part : splitIntoParts(*triangles, v, parts)) {
+                AvatarDraw d = material;
+                d.firstIndex = first + part.firstIndex;
+                d.indexCount = part.indexCount;
+                d.vertexOffset = offset;
+                d.part = std::move(part);
+                d.seenBy = seen;
+                levels[size_t(level)].push_back(std::move(d));
+            }
+            indices.insert(indices.end(), triangles->begin(), triangles->end());
         }
         vertices.insert(vertices.end(), v.begin(), v.end());
-        indices.insert(indices.end(), triangles.begin(), triangles.end());
     };
     for (int level = 0; level < kAvatarLevels; ++level)
         for (size_t i = 0, d = 0; i < avatar.primitives.size(); ++i) {
             const AvatarPrimitive& p = avatar.primitives[i];
             if (p.indices.empty()) continue;
             if (level == 0) {
-                append(level, draws[d++], p.vertices, p.indices);
+                append(level, draws[d++], p.firstPerson, p.vertices, p.indices);
                 continue;
             }
             AvatarPrimitive coarse;
@@ -178,7 +187,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
             } catch (const std::invalid_argument& e) {
                 throw std::invalid_argument("avatar '" + avatar.name + "': " + e.what());
             }
-            append(level, draws[d++], coarse.vertices, std::move(coarse.indices));
+            append(level, draws[d++], p.firstPerson, coarse.vertices, coarse.indices);
         }
     // Blended surfaces after the opaque and masked ones (recordAvatar draws them after all else
     // opaque in the view), so that what lies behind them is there to blend over; each kind in
@@ -265,8 +274,11 @@ void Renderer::setAvatar(const Avatar& avatar) {
 }
 
 void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended,
-                            const PushConstants& base, float screenScale, VkRect2D area,
+                            bool fromTheEyes, const PushConstants& base, float screenScale, VkRect2D area,
                             const std::vector<glm::mat4>& palette) const {
+    // The eyes' own view leaves out what is for the third person only; every other view
+    // (the reflection too) what is for the first person only.
+    const FirstPersonUse unseen = fromTheEyes ? FirstPersonUse::ThirdPersonOnly : FirstPersonUse::FirstPersonOnly;
     // The coarsest mesh whose cube spans at most kCoarseCellPixels where the avatar is nearest.
     int level = 0;
     if (screenScale > 0)
@@ -291,6 +303,7 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, boo
     vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (auto at = begin; at != end; ++at) {
         const AvatarDraw& d = *at;
+        if (d.seenBy == unseen) continue;
         if (cullParts_ && !partMayBeSeen(d.part, palette, base.viewProjection)) continue;
         // A material without a texture is drawn without sampling the white fallback (the
         // picture is the same, lavapipe's fragments cheaper).
@@ -443,10 +456,10 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
             vkCmdSetScissor(cmd, 0, 1, &glass);
             if (!inside) drawRange(Pass::MirrorMask, p.direct, 0, p.roomBegin);                 // 1
             drawRange(Pass::SceneMirrored, p.mirrored, p.roomBegin, p.headsetMarksEnd);         // 2, the HMD too
-            if (p.avatar) recordAvatar(cmd, pipelines, true, false, p.mirrored, p.mirroredAvatarScale, area, p.palette);
+            if (p.avatar) recordAvatar(cmd, pipelines, true, false, false, p.mirrored, p.mirroredAvatarScale, area, p.palette);
             if (extras && extras->reflected) extras->reflected(cmd);
             // The avatar's blended surfaces after everything opaque, the shells last.
-            if (p.avatar) recordAvatar(cmd, pipelines, true, true, p.mirrored, p.mirroredAvatarScale, area, p.palette);
+            if (p.avatar) recordAvatar(cmd, pipelines, true, true, false, p.mirrored, p.mirroredAvatarScale, area, p.palette);
             drawRange(Pass::TranslucentMirrored, p.mirrored, p.shellsBegin, p.shellsEnd);       //   shells last
             drawRange(Pass::MirrorGlass, p.direct, 0, p.roomBegin);                             // 3
             vkCmdSetScissor(cmd, 0, 1, &scissor);
@@ -464,7 +477,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
     } else {
         drawRange(Pass::Scene, p.direct, p.roomBegin, p.devicesBegin);
     }
-    if (p.avatar) recordAvatar(cmd, pipelines, false, false, p.direct, p.directAvatarScale, area, p.palette);
+    if (p.avatar) recordAvatar(cmd, pipelines, false, false, p.hideHmd, p.direct, p.directAvatarScale, area, p.palette);
     if (!p.hideHmd) drawRange(Pass::Scene, p.direct, p.end, p.headsetMarksEnd);
     // Devices as markers on top of everything (the top view) come after the shells, so the
     // shells do not tint them; depth-tested devices come before, since the shells blend over
@@ -475,7 +488,7 @@ void Renderer::recordArea(VkCommandBuffer cmd, const Pipelines& pipelines, const
     };
     if (!p.devicesOnTop) devices(Pass::Scene);
     if (extras && extras->direct) extras->direct(cmd);
-    if (p.avatar) recordAvatar(cmd, pipelines, false, true, p.direct, p.directAvatarScale, area, p.palette);
+    if (p.avatar) recordAvatar(cmd, pipelines, false, true, p.hideHmd, p.direct, p.directAvatarScale, area, p.palette);
     drawRange(Pass::Translucent, p.direct, p.shellsBegin, p.hideHmd ? p.headsetShellsBegin : p.shellsEnd);
     if (p.devicesOnTop) devices(Pass::SceneOnTop);
 }

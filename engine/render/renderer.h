@@ -149,11 +149,13 @@ private:
         AvatarLook look;   // its alpha mode and sides; recordAvatar fills in the rest
         bool hidden = false;  // its alpha hides it everywhere: not drawn
         AvatarPart part;      // the body part's bound; its index range is firstIndex's
+        FirstPersonUse seenBy = FirstPersonUse::Both;  // Both, or the one view that shows it (first_person.h)
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
     void destroyAvatarBuffers();
-    // The avatar's blended surfaces (drawn after everything opaque in the view) or the others.
-    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended,
+    // The avatar's blended surfaces (drawn after everything opaque in the view) or the others;
+    // fromTheEyes: the direct view of a camera at the eyes (the scene's hideHmd).
+    void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended, bool fromTheEyes,
                       const PushConstants& push, float screenScale, VkRect2D area,
                       const std::vector<glm::mat4>& palette) const;
     // The cameras' push constants, the glass's rectangle and the avatar's scales for `camera`.

@@ -87,7 +87,9 @@ struct RenderScene {
     std::vector<glm::mat4> palette;
     std::vector<DeviceModel> devices;
     bool devicesOnTop = false;  // the top view: devices drawn over everything, as markers
-    bool hideHmd = false;       // first person: the camera is inside it
+    // First person: the camera is inside the HMD, at the eyes. The HMD is not drawn, nor, in
+    // the direct view, the avatar's triangles for the third person only (first_person.h).
+    bool hideHmd = false;
     std::vector<CapturedPoints> capturedPoints;  // step 2's point clouds, empty for none
     std::vector<FittedSphere> fittedSpheres;
     std::vector<ColouredSphere> spheres;  // the exercises' props, empty for none
