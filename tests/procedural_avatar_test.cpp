@@ -18,6 +18,7 @@
 #include "command_support.h"
 #include "atomic_file.h"
 #include "avatar_gltf.h"
+#include "avatar_source.h"
 #include "error.h"
 #include "glb_writer.h"
 #include "procedural_avatar.h"
@@ -510,6 +511,35 @@ TEST(Glb, WritesRotationsTexturesAndInverseBindsOfAnyAvatar) {
 }
 
 // ---- The proportions file -------------------------------------------------------------
+
+// A preset as verbs resolve it comes from the .glb the build made (avatar_source.cpp), with
+// make-avatar's own skeleton: the same avatar as made anew, its mesh to a float's rounding.
+TEST(Presets, TheBuiltGlbGivesTheSameAvatarAsMakingItAnew) {
+    const fs::path built = fs::read_symlink("/proc/self/exe").parent_path().parent_path() / "assets" / "avatars" / "N_SA_female.glb";
+    ASSERT_TRUE(fs::exists(built)) << built << ": the build makes the presets (app/CMakeLists.txt)";
+    const Avatar resolved = resolveAvatar("N_SA_female");
+    const Avatar made = makeProceduralAvatar(*presetProportions("N_SA_female"), "N_SA_female");
+    EXPECT_EQ(resolved.name, "N_SA_female");
+    ASSERT_EQ(resolved.skeleton.joints.size(), made.skeleton.joints.size());
+    for (size_t j = 0; j < made.skeleton.joints.size(); ++j) {
+        EXPECT_EQ(resolved.skeleton.joints[j].translation, made.skeleton.joints[j].translation) << j;
+        EXPECT_EQ(resolved.skeleton.joints[j].rotation, made.skeleton.joints[j].rotation) << j;
+        EXPECT_EQ(resolved.inverseBind[j], made.inverseBind[j]) << j;
+    }
+    EXPECT_EQ(resolved.skeleton.eyeHeight, made.skeleton.eyeHeight);
+    ASSERT_EQ(resolved.primitives.size(), made.primitives.size());
+    for (size_t p = 0; p < made.primitives.size(); ++p) {
+        ASSERT_EQ(resolved.primitives[p].vertices.size(), made.primitives[p].vertices.size()) << p;
+        EXPECT_EQ(resolved.primitives[p].indices, made.primitives[p].indices) << p;
+        for (size_t v = 0; v < made.primitives[p].vertices.size(); ++v) {
+            const AvatarVertex &a = resolved.primitives[p].vertices[v], &b = made.primitives[p].vertices[v];
+            ASSERT_LT(glm::length(a.position - b.position), 1e-6f) << p << " " << v;
+            ASSERT_EQ(a.joints, b.joints) << p << " " << v;
+        }
+    }
+    ASSERT_EQ(resolved.materials.size(), made.materials.size());
+    for (size_t m = 0; m < made.materials.size(); ++m) EXPECT_EQ(resolved.materials[m].name, made.materials[m].name);
+}
 
 TEST(ProportionsFile, EmptyObjectIsTheStandardMale) {
     const AvatarProportions p = parseProportions("{}", "p.json"), sa = *presetProportions("SA_male");
