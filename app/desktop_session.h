@@ -9,7 +9,7 @@
 // the embodiment exercises (desktop_session_exercises.h: free movement, the touch prompts the
 // simulated user answers, the basketball game it plays) until the window is closed.
 //
-// Environment, for scripted runs and tests (README, "The desktop session"):
+// Environment, for scripted runs and tests (app/README.md, "The desktop session"):
 //   FITTED_AVATARS_SIM_PACE=fast           0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_DESKTOP_EXIT=calibrated close the window a few frames after the profile is saved
 //                                          (from a profile: after the exercises begin)

@@ -8,7 +8,7 @@
 // study's CSV as `study` writes it (recordResponse). Where no window can be opened (no display,
 // no Vulkan device that presents) `headless` runs instead, said so on stdout.
 //
-// Environment (README, "The study flow"):
+// Environment (app/README.md, "The study flow"):
 //   FITTED_AVATARS_SIM_PACE=fast             0.2 s of the simulated user per frame, not the clock's
 //   FITTED_AVATARS_STUDY_ANSWERS=simulated   the simulated participant answers each item itself,
 //                                            one a frame, with the study's modelled answers

@@ -1,6 +1,6 @@
 #pragma once
-// The session's rule for devices that drop out of tracking (issue 7; README, "A device drops
-// out"): a device with no row for longer than a moment pauses the session, which says which
+// The session's rule for devices that drop out of tracking (issue 7; app/README.md, "The guided
+// session"): a device with no row for longer than a moment pauses the session, which says which
 // device is missing (by role once step 1 gave roles, by kind before), and resumes when every
 // device reports again. The pause and the resume are `pause`/`resume` events that the session
 // writes into its recording and hands to the calibration flow, which leaves the frames between

@@ -26,7 +26,7 @@ struct SimulatedImpression {
                                     // neck) are from the participant's, summed, over their sum
 };
 
-// A model, documented in the README: the body feels changed with the proportions' mismatch;
+// A model, documented in app/README.md ("The study flow"): the body feels changed with the proportions' mismatch;
 // ownership falls with the mismatch and with hands that miss the controllers; agency with the
 // latter. Each answer takes a participant's own -1/0/+1 (seeded), clamped to 1..7.
 Answers simulatedAnswers(const SimulatedImpression& impression, std::uint64_t seed);

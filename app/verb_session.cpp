@@ -67,8 +67,8 @@ SA_male) and take the walk-in offsets.
             rewritten (atomically)
 --xr        the same flow live through the OpenXR loader, with whatever runtime
             XR_RUNTIME_JSON or the system names (a real headset, or the simulator runtime
-            fitted-avatars-simulator.json beside this program, README "OpenXR and the
-            simulator runtime"), drawn for each eye through XR_KHR_vulkan_enable2: the room,
+            fitted-avatars-simulator.json beside this program, engine/xr_simulator/
+            README.md), drawn for each eye through XR_KHR_vulkan_enable2: the room,
             the mirror, the devices and, from step 3, the avatar. Prints each step as it
             passes, records DIR/recording.csv as it goes and writes DIR/profile.json when
             calibration ends; then the embodiment exercises (free movement, four touch
@@ -91,7 +91,7 @@ SA_male) and take the walk-in offsets.
             gives the avatar's joints through them
 --participant ID  with --xr: questionnaire.csv's participant column (default headset); no
             commas, quotes or line breaks
---xr with --simulate or --desktop: not joined yet (README, "Status")
+--xr with --simulate or --desktop: not joined yet (README.md, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
 FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time),

@@ -22,7 +22,7 @@ SCRIPT       calibration  T-pose and trigger, arm circles, head rotations, leg s
              arms         the paper's ArmsMovExercise: arm circles, arms up and forward (22 s)
              legs         hands on the top of the legs, squats (17 s)
              free         free movement in front of the mirror (30 s)
---body F     the body's dimensions (README, "Body file"); default: the standard body
+--body F     the body's dimensions (engine/README.md, "Body file"); default: the standard body
 --seed N     the person's place, devices and style (default 1); the same seed gives the
              same devices in the same place in every script
 --out F      the recording

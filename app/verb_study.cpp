@@ -30,12 +30,12 @@ again replaces its row). The simulated user plays the participant in the exercis
             the basketball game, then the questionnaire answered with the mouse; with no
             display it says so and runs headless
 --headless  no window: the arms and legs exercises, and the answers come from a model of what
-            the simulated user felt (README, "The study flow"): they are not data
+            the simulated user felt (app/README.md, "The study flow"): they are not data
 --xr        in one OpenXR session (XR_RUNTIME_JSON picks the runtime), drawn for each eye
             (no spectator window): each condition's avatar in the mirror doing the headset's
             exercises, then the questionnaire on the headset panel, answered by pointing a
             controller; the next condition begins at its "done". The runtime's user is the
-            participant (the simulator runtime's: FITTED_AVATARS_SIM_CONDITIONS=4, README); the
+            participant (the simulator runtime's: FITTED_AVATARS_SIM_CONDITIONS=4, engine/xr_simulator/README.md); the
             profile's roles must be the runtime's devices (session --xr calibrated it)
 --xr --headless  the same session headless (XR_MND_headless): the panel laid out and clicked
             undrawn

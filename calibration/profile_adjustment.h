@@ -24,8 +24,8 @@
 
 namespace fa {
 
-// The bounds. The fitted rule's worst length error over 64 simulated users is 0.6 cm (README,
-// Accuracy) and the mirror shows a misfit of a centimetre or two; a change beyond 10 cm, or a
+// The bounds. The fitted rule's worst length error over 64 simulated users is 0.6 cm (tests/bench/README.md,
+// "Accuracy") and the mirror shows a misfit of a centimetre or two; a change beyond 10 cm, or a
 // fifth of the length (7 cm of a 37 cm shoulder width), is a wrong measurement, which the
 // plausibility warnings name a step to redo for, not a matter of taste.
 constexpr double kMaxLengthChange = 0.10;          // metres

@@ -82,8 +82,8 @@ const char* stoppingRuleName(StoppingRule rule) {
 
 // The fitted rule's constants were chosen on the tuning half of the second family of
 // simulated people (engine/cohort/README.md; tests/bench/cohort_accuracy.cpp --half tuning),
-// never on the people the README reports (its testing half, and the first family); the README
-// ("The fitted rule") says what each choice cost and bought there.
+// never on the people tests/bench/README.md reports (its testing half, and the first family);
+// calibration/README.md ("The fitted rule") says what each choice cost and bought there.
 CaptureParams shoulderCaptureParams() {
     CaptureParams p;
     p.exercise = "arm circles";

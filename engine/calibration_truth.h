@@ -1,6 +1,6 @@
 #pragma once
 // How far a calibrated profile is from what a simulated user really is: the comparison
-// behind the README's accuracy figures and the main job's printout.
+// behind tests/bench/README.md's accuracy figures and the main job's printout.
 #include "calibration_errors.h"
 #include "profile.h"
 #include "simulation.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The simulated user's body: a parametric human whose joints are known exactly, so every
 // measurement of calibration can be checked against the truth. Fields are the `--body`
-// JSON's (README, "Body file"); metres.
+// JSON's (engine/README.md, "Body file"); metres.
 #include <filesystem>
 #include <string>
 

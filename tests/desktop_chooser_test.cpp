@@ -108,11 +108,13 @@ TEST(DesktopChooser, APresetClickedIsBuiltWhileTheWindowDrawsThenUsedAndStarted)
     ASSERT_TRUE(female) << "no SA_female button in the chooser";
     const AvatarChooserPanel::Outcome clicked = w.click(*female);
     EXPECT_FALSE(clicked.started);
-    // Building (seconds): the window goes on drawing frames, and the chosen avatar stays until done.
+    // Building (a moment where the build's .glb is there, seconds where the preset is made
+    // anew): the click returns at once, the window goes on drawing frames, and the chosen
+    // avatar stays until done.
     EXPECT_EQ(w.chooser->choice().building(), "SA_female");
     EXPECT_EQ(w.chooser->choice().name(), "SA_male");
     EXPECT_TRUE(w.drawUntilBuilt(120.0));
-    EXPECT_GT(w.framesWhileBuilding, 1);
+    EXPECT_GE(w.framesWhileBuilding, 1);
     EXPECT_TRUE(w.chooser->choice().building().empty());
     EXPECT_TRUE(w.chooser->choice().error().empty()) << w.chooser->choice().error();
     // The avatar used from here (the renderer has it, as the session's do) is the preset's.
