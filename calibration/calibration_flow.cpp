@@ -83,7 +83,10 @@ void CalibrationFlow::addFrame(const Frame& frame) {
         case CalibrationStep::HeadRotations: headRotations(kept); break;
         case CalibrationStep::LegSwings:
             if (pressed) {
-                say(formatText("step 2c, leg swings: ended by a trigger press at %.2f s, without hip joints", frame.time));
+                const bool one = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
+                say(formatText("step 2c, leg swings: ended by a trigger press at %.2f s, %s (%s)", frame.time,
+                               one ? "with one hip joint" : "without hip joints",
+                               status().substr(std::string(calibrationStepLabel(step_)).size() + 2).c_str()));
                 finishStep2(frame.time);
                 tryWalkIn(frame.time);
             } else {
@@ -331,6 +334,8 @@ void CalibrationFlow::legSwings(const Frame& frame) {
     const DeviceSample* root = sampleOf(frame, BodyPart::Root);
     if (!root) return;
     const double t = frame.time - stepStart_;
+    // A walk moves the feet in the root tracker's frame with the knees bent, off any sphere.
+    if (options_.stopping == StoppingRule::Fitted && walking(frame.time, root->pose.position)) return;
     const BodyPart feet[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
     for (BodyPart foot : feet) {
         const DeviceSample* s = sampleOf(frame, foot);
@@ -384,7 +389,7 @@ void CalibrationFlow::finishStep2(double time) {
             p.headCenter = headGrid_.headCentre();
             p.fit[static_cast<int>(FitName::Neck)] = summary(neck_, FitName::Neck);
         } else {
-            p.joints.neck = defaultNeckCentre(hmd);
+            p.joints.neck = neckFromTooLittle(hmd);
             p.headCenter = defaultHeadCentre(hmd.position.y);
         }
     }
@@ -395,15 +400,27 @@ void CalibrationFlow::finishStep2(double time) {
                                          armRight);
 
     // Leg swings redone without both hips converging keep the hips the profile had.
-    if ((all || *redo_ == CalibrationStep::LegSwings) && leftHip_.converged() && rightHip_.converged()) {
-        HipsInRoot hips{leftHip_.fit()->centre, rightHip_.fit()->centre, leftHip_.fit()->radius,
-                        rightHip_.fit()->radius};
+    const bool oneHip = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
+    if ((all || *redo_ == CalibrationStep::LegSwings) && ((leftHip_.converged() && rightHip_.converged()) || oneHip)) {
+        const bool left = leftHip_.converged();
+        const SphereFit& found = *(left ? leftHip_ : rightHip_).fit();
+        const Vec3 other = mirroredHip(found.centre);
+        HipsInRoot hips{left ? found.centre : other, left ? (rightHip_.converged() ? rightHip_.fit()->centre : other)
+                                                          : found.centre,
+                        found.radius, found.radius};
+        if (left && rightHip_.converged()) hips.rightLegLength = rightHip_.fit()->radius;
+        if (!left) hips.leftInRoot = other;
         const Pose& root = tpose_[index(BodyPart::Root)];
         p.joints.leftHip = transformPoint(root, hips.leftInRoot);
         p.joints.rightHip = transformPoint(root, hips.rightInRoot);
         p.hips = hips;
-        p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
-        p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
+        if (leftHip_.converged()) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
+        if (rightHip_.converged()) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
+        if (oneHip)
+            say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own fit: "
+                           "%s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
+                           left ? "right" : "left", left ? "left" : "right",
+                           (left ? rightHip_ : leftHip_).missing().c_str()));
     }
     haveProfile_ = true;
 
@@ -417,6 +434,45 @@ void CalibrationFlow::finishStep2(double time) {
     step_ = CalibrationStep::WalkIn;
     stepStart_ = time;
     lastRefusal_.clear();
+}
+
+// The neck when 2b ended before its fit converged (skipped, or a recording gone on to the leg
+// swings): with the fitted rule and at least kNeckPriorPoints captured, the head rotations so
+// far with the documented default as a prior of kNeckPriorStdDev (adults' neck pivots differ
+// from the eye-height-scaled default by a centimetre or two each way); the default alone
+// otherwise. Small head rotations fix the neck across the head's path but hardly along it;
+// the prior fills in only what they leave open.
+Vec3 CalibrationFlow::neckFromTooLittle(const Pose& hmd) {
+    constexpr int kNeckPriorPoints = 20;
+    constexpr double kNeckPriorStdDev = 0.02;
+    const Vec3 fallback = defaultNeckCentre(hmd);
+    if (options_.stopping != StoppingRule::Fitted || neck_.points() < kNeckPriorPoints) return fallback;
+    try {
+        const std::vector<Vec3> points = neck_.inlierPoints();
+        const SphereFit fit = fitSphereNear(points, fallback, kNeckPriorStdDev);
+        say(formatText("step 2b, head rotations: the neck from %d points of too little movement, with the default "
+                       "as a prior: %.1f cm from the default, rms %.1f mm",
+                       static_cast<int>(points.size()), glm::distance(fit.centre, fallback) * 100, fit.rms * 1000));
+        return fit.centre;
+    } catch (const InputError&) {
+        return fallback;
+    }
+}
+
+// A hip joint mirrored across the body's middle, in the root tracker's frame: the vertical
+// plane through the HMD at step 1's T-pose, square to the line from the left hand to the
+// right. Standing straight with the arms out, the head is over the pelvis's middle within
+// millimetres, nearer than the feet (a stance is seldom even) or the root tracker (worn where
+// the strap sits). A leg swing that only one leg finished (a recording that went on before
+// the other converged) then still gives both hips, rather than L_leg for both.
+Vec3 CalibrationFlow::mirroredHip(const Vec3& hipInRoot) const {
+    const Pose& root = tpose_[index(BodyPart::Root)];
+    Vec3 across = tpose_[index(BodyPart::RightHand)].position - tpose_[index(BodyPart::LeftHand)].position;
+    across.y = 0;
+    const Vec3 middle = tpose_[index(BodyPart::Head)].position;
+    const Vec3 hip = transformPoint(root, hipInRoot);
+    const Vec3 n = glm::length(across) > 1e-6 ? glm::normalize(across) : Vec3(1, 0, 0);
+    return inverseTransformPoint(root, hip - 2.0 * glm::dot(hip - middle, n) * n);
 }
 
 void CalibrationFlow::tryWalkIn(double time) {

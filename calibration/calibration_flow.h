@@ -109,7 +109,11 @@ private:
     void headRotations(const Frame& frame);
     void legSwings(const Frame& frame);
     bool footStanding(BodyPart foot, double time, const Vec3& position);
+    // The root tracker has travelled over the floor lately (a walk), legSwings.
+    bool walking(double time, const Vec3& rootPosition);
     bool movedOnToLegSwings(const Frame& frame);
+    Vec3 mirroredHip(const Vec3& hipInRoot) const;
+    Vec3 neckFromTooLittle(const Pose& hmd);
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
@@ -127,6 +131,7 @@ private:
     std::vector<DeviceJumps> jumps_;
     std::array<int, kFitCount> fitJumps_{};
     std::array<std::deque<std::pair<double, Vec3>>, 2> footRecent_;
+    std::deque<std::pair<double, Vec3>> rootRecent_;  // the root tracker's recent positions (walking)
     std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
     bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged
     WalkinSpot walkinSpot_;

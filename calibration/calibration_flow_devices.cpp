@@ -13,13 +13,16 @@ namespace fa {
 namespace {
 
 // A foot stands on the floor (legSwings) when it stayed within kStandingMetres for
-// kStandingSeconds, or when it is within kFloorMetres of its T-pose height moving slower than
-// kStandingSpeed: a swinging leg's foot clears the floor by centimetres at the bottom of the
-// swing, at a metre or two a second.
+// kStandingSeconds: a planted foot does not move in the room while the pelvis shifts above it.
+// Height is no test: a leg swung out to the side keeps its foot within a centimetre of the
+// floor, slowly, and those few points are the ones that fix the hip's side position.
 constexpr double kStandingSeconds = 0.3;
 constexpr double kStandingMetres = 0.01;
-constexpr double kFloorMetres = 0.015;
-constexpr double kStandingSpeed = 0.3;  // m/s
+// The person is walking (legSwings takes no foot then) while the root tracker has gone more
+// than kWalkingMetres over the floor in the last kWalkingSeconds: a slow walk covers 25 cm in
+// that time, a pelvis swaying over a standing leg a few centimetres.
+constexpr double kWalkingSeconds = 0.5;
+constexpr double kWalkingMetres = 0.1;
 // A foot off the floor this long during 2b: the person has gone on to the leg swings.
 constexpr double kMovedOnSeconds = 0.5;
 }  // namespace
@@ -136,9 +139,15 @@ bool CalibrationFlow::footStanding(BodyPart foot, double time, const Vec3& posit
     if (time - recent.front().first < 0.5 * kStandingSeconds) return false;  // too little to tell
     bool still = time - recent.front().first >= kStandingSeconds;
     for (const auto& [t, p] : recent) still &= glm::distance(p, position) < kStandingMetres;
-    const double speed = glm::distance(position, recent.front().second) / (time - recent.front().first);
-    const double low = position.y - tpose_[index(foot)].position.y;
-    return still || (low < kFloorMetres && speed < kStandingSpeed);
+    return still;
+}
+
+bool CalibrationFlow::walking(double time, const Vec3& rootPosition) {
+    rootRecent_.emplace_back(time, rootPosition);
+    while (rootRecent_.size() > 1 && time - rootRecent_[1].first >= kWalkingSeconds) rootRecent_.pop_front();
+    for (const auto& [t, p] : rootRecent_)
+        if (std::hypot(p.x - rootPosition.x, p.z - rootPosition.z) > kWalkingMetres) return true;
+    return false;
 }
 
 }  // namespace fa

@@ -111,7 +111,8 @@ CaptureParams hipCaptureParams() {
     // A swing forward and back hardly to the side is a thin band: 3 degrees in the narrower
     // direction is what a 10 degree sideways swing gives; under it the band is an arc, and an
     // arc lies on a whole line of spheres.
-    p.minCapDeg = 3; p.maxCentreStdError = 0.006; p.stableOver = 10; p.stableWithin = 0.01;
+    p.minCapDeg = 6; p.capByExtent = true;
+    p.maxCentreStdError = 0.006; p.stableOver = 10; p.stableWithin = 0.01;
     p.maxRms = 0.015; p.minSweepDeg = 40;
     return p;
 }
@@ -233,6 +234,14 @@ double SphereCapture::capOf(const SphereFit& fit) const {
     for (Vec3& d : directions) d -= glm::dot(d, mean) * mean;
     const SymmetricEigen3 e = eigenSymmetric(scatterOf(directions).matrix);
     // values[0] is the (near-zero) spread along the mean; values[1] the narrower tangent one.
+    if (params_.capByExtent) {
+        std::vector<double> along;
+        along.reserve(directions.size());
+        for (const Vec3& d : directions) along.push_back(glm::dot(d, e.vectors[1]));
+        std::sort(along.begin(), along.end());
+        const size_t n = along.size();
+        return std::asin(std::clamp(along[n - 2] - along[1], -1.0, 1.0)) * kDegrees;
+    }
     const double lambda = std::max(0.0, e.values[1]) / static_cast<double>(directions.size());
     return 2.0 * std::sqrt(lambda) * kDegrees;
 }
@@ -270,9 +279,11 @@ std::string SphereCapture::missing() const {
         return text;
     }
     if (rule_ == StoppingRule::Fitted && capDeg_ < params_.minCapDeg) {
-        std::snprintf(text, sizeof text, "%s wider: the movement covers %.0f of %.0f degrees",
-                      params_.exercise[0] == 'h' ? "turn the head" : "circle", capDeg_,
-                      params_.minCapDeg);
+        std::snprintf(text, sizeof text, "%s: the movement covers %.0f of %.0f degrees",
+                      params_.exercise[0] == 'h'   ? "turn the head wider"
+                      : params_.exercise[0] == 'l' ? "swing the leg further out to the side"
+                                                   : "circle wider",
+                      capDeg_, params_.minCapDeg);
         return text;
     }
     if (rule_ == StoppingRule::Fitted && turns() < params_.minTurns) {

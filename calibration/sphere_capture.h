@@ -37,6 +37,12 @@ struct CaptureParams {
     // on one track, where points d apart run out.
     double fittedD = 0;  // metres
     double minCapDeg = 25;          // effective half-angle of the captured cap, both ways
+    // How the cap's narrower direction is measured. false: twice its RMS angle (a filled cap
+    // of half-angle theta counts theta), for movements that fill a cap (circles). true: the
+    // angle it spans there, end to end, leaving out the one point furthest at each end, for
+    // movements made of arcs (leg swings: a long arc forward and back and a short one out to
+    // the side, whose few points the RMS hardly sees though they fix the centre).
+    bool capByExtent = false;
     double maxCentreStdError = 0.003;  // metres
     int stableOver = 10;            // points over which the centre must hold still...
     double stableWithin = 0.004;    // ...within this many metres
@@ -88,6 +94,8 @@ public:
     double secondsToConverge() const { return seconds_; }
     // 0..1, for a progress bar.
     double progress() const;
+    // The captured points the fit keeps (outliers left out), in the order they came.
+    std::vector<Vec3> inlierPoints() const;
     // What the user still has to do, in words ("circle wider"); empty once converged.
     std::string missing() const;
     // Effective half-angle of the captured cap in its narrower direction, degrees.
@@ -109,7 +117,6 @@ private:
     static constexpr int kRobustFrom = 12;
     std::optional<SphereFit> fitOnce(std::span<const Vec3> points, ShoulderFit& out_girdle) const;
     std::optional<SphereFit> fitPoints();
-    std::vector<Vec3> inlierPoints() const;
 
     CaptureParams params_;
     StoppingRule rule_;

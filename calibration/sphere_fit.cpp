@@ -104,4 +104,68 @@ SphereFit fitSphere(std::span<const Vec3> points) {
     return fit;
 }
 
+SphereFit fitSphereNear(std::span<const Vec3> points, const Vec3& priorCentre, double priorStdDev) {
+    const size_t n = points.size();
+    if (n < 4) throw InputError("sphere fit needs at least 4 points, got " + std::to_string(n));
+    for (size_t i = 0; i < n; ++i)
+        if (!isFinite(points[i]))
+            throw InputError("sphere fit: point " + std::to_string(i) + " is not finite");
+    if (!(priorStdDev > 0) || !isFinite(priorCentre))
+        throw InputError("sphere fit: the prior's centre and deviation must be finite and the deviation positive");
+    // Tracking jitter is a fraction of a millimetre; a residual scale below this would let a
+    // near-perfect fit overrule the prior in directions it does not determine.
+    constexpr double kNoiseFloor = 0.0005;
+
+    SphereFit fit;
+    fit.centre = priorCentre;
+    double mean = 0;
+    for (const Vec3& p : points) mean += glm::length(p - fit.centre);
+    fit.radius = mean / static_cast<double>(n);
+    double sigma = kNoiseFloor * 4;  // a first scale; the fit's own RMS replaces it
+    Mat4 jtj{};
+    for (int iteration = 0; iteration < 50; ++iteration) {
+        jtj = Mat4{};
+        Vec4 jtr{};
+        double sumSquares = 0;
+        for (const Vec3& p : points) {
+            const Vec3 d = p - fit.centre;
+            const double len = glm::length(d);
+            if (len < 1e-12) continue;
+            const Vec3 u = d / len;
+            const double row[4] = {-u.x, -u.y, -u.z, -1.0};
+            const double r = len - fit.radius;
+            sumSquares += r * r;
+            for (int a = 0; a < 4; ++a) {
+                for (int b = 0; b < 4; ++b) jtj[a][b] += row[a] * row[b];
+                jtr[a] += row[a] * r;
+            }
+        }
+        // The prior as pseudo-observations on the centre, in units of the residuals' scale.
+        const double w = (sigma / priorStdDev) * (sigma / priorStdDev);
+        for (int a = 0; a < 3; ++a) {
+            jtj[a][a] += w;
+            jtr[a] += w * (fit.centre[a] - priorCentre[a]);
+        }
+        Vec4 step{};
+        for (double& v : jtr) v = -v;
+        if (!solve4(jtj, jtr, step)) break;
+        fit.centre += Vec3(step[0], step[1], step[2]);
+        fit.radius += step[3];
+        sigma = std::max(kNoiseFloor, std::sqrt(sumSquares / static_cast<double>(n)));
+        if (std::abs(step[0]) + std::abs(step[1]) + std::abs(step[2]) + std::abs(step[3]) < 1e-10) break;
+    }
+    if (!(fit.radius > 0) || !isFinite(fit.centre))
+        throw InputError("sphere fit: the points do not determine a sphere, even with the prior");
+    double sumSquares = 0;
+    std::vector<double> residuals(n);
+    for (size_t i = 0; i < n; ++i) {
+        residuals[i] = glm::length(points[i] - fit.centre) - fit.radius;
+        sumSquares += residuals[i] * residuals[i];
+    }
+    fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
+    fit.residualCorrelation = lagOneCorrelation(residuals);
+    setFitUncertainty<4>(fit, jtj, sumSquares, n);
+    return fit;
+}
+
 }  // namespace fa

@@ -68,4 +68,12 @@ void setFitUncertainty(SphereFit& fit, const MatN<N>& jtj, double sumSquares, si
 // determine a sphere (identical, collinear or coplanar).
 SphereFit fitSphere(std::span<const Vec3> points);
 
+// A sphere through points that may not determine it (a small cap: the centre is known across
+// the limb but hardly along it), with a prior on the centre: the maximum a posteriori centre
+// under residuals of the fit's own RMS (at least kNoiseFloor) and an isotropic Gaussian prior
+// of standard deviation priorStdDev around priorCentre. Where the points fix a direction the
+// prior hardly moves it; where they do not, the prior decides. Throws InputError for fewer
+// than 4 or non-finite points, or a non-positive prior deviation.
+SphereFit fitSphereNear(std::span<const Vec3> points, const Vec3& priorCentre, double priorStdDev);
+
 }  // namespace fa
