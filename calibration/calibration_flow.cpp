@@ -293,6 +293,7 @@ void CalibrationFlow::armCircles(const Frame& frame) {
         0.5 * (tpose_[index(BodyPart::LeftHand)].position.y + tpose_[index(BodyPart::RightHand)].position.y);
     const Vec3 sway = swayAt(frame, shoulderHeight, true, present);
     if (!present) return;
+    if (options_.stopping == StoppingRule::Fitted && movedOnFromArmCircles(frame)) return;
     const BodyPart hands[2] = {BodyPart::LeftHand, BodyPart::RightHand};
     for (BodyPart hand : hands) {
         const DeviceSample* s = sampleOf(frame, hand);

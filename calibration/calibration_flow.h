@@ -112,6 +112,7 @@ private:
     // The root tracker has travelled over the floor lately (a walk), legSwings.
     bool walking(double time, const Vec3& rootPosition);
     bool movedOnToLegSwings(const Frame& frame);
+    bool movedOnFromArmCircles(const Frame& frame);
     Vec3 mirroredHip(const Vec3& hipInRoot) const;
     Vec3 neckFromTooLittle(const Pose& hmd);
     void tryWalkIn(double time);
@@ -131,7 +132,9 @@ private:
     std::vector<DeviceJumps> jumps_;
     std::array<int, kFitCount> fitJumps_{};
     std::array<std::deque<std::pair<double, Vec3>>, 2> footRecent_;
-    std::deque<std::pair<double, Vec3>> rootRecent_;  // the root tracker's recent positions (walking)
+    std::array<std::deque<std::pair<double, Vec3>>, 2> handRecent_;  // wrist points (2a moved on)
+    std::deque<std::pair<double, Vec3>> rootRecent_;
+    std::array<std::string, 2> shoulderUnfinished_;  // 2a ended before this shoulder converged: what it lacked  // the root tracker's recent positions (walking)
     std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
     bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged
     WalkinSpot walkinSpot_;

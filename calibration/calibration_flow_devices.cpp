@@ -23,6 +23,14 @@ constexpr double kStandingMetres = 0.01;
 // that time, a pelvis swaying over a standing leg a few centimetres.
 constexpr double kWalkingSeconds = 0.5;
 constexpr double kWalkingMetres = 0.1;
+// Both arms hanging (the wrist points this far below their T-pose height) and still (within
+// kArmsStillMetres for kArmsDownSeconds) during 2a: the person has stopped circling. A
+// circling hand is never still: a 10 degree cone at 0.3 Hz moves it 10 cm in a second.
+constexpr double kArmsDownMetres = 0.3;
+constexpr double kArmsStillMetres = 0.05;
+constexpr double kArmsDownSeconds = 1.0;
+// A shoulder whose centre is known worse than this when the circles stop is no measurement.
+constexpr double kUnfinishedShoulderStdError = 0.02;
 // A foot off the floor this long during 2b: the person has gone on to the leg swings.
 constexpr double kMovedOnSeconds = 0.5;
 }  // namespace
@@ -92,6 +100,8 @@ FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const 
     out.jumps = fitJumps_[static_cast<int>(name)];
     if (std::isfinite(f.centreStdError)) out.centreStdError = f.centreStdError;
     if (std::isfinite(f.centreUncertainty)) out.centreUncertainty = f.centreUncertainty;
+    if (name == FitName::LeftShoulder && !shoulderUnfinished_[0].empty()) out.unfinished = shoulderUnfinished_[0];
+    if (name == FitName::RightShoulder && !shoulderUnfinished_[1].empty()) out.unfinished = shoulderUnfinished_[1];
     return out;
 }
 
@@ -130,6 +140,49 @@ bool CalibrationFlow::movedOnToLegSwings(const Frame& frame) {
         return true;
     }
     return false;
+}
+
+// A recording whose person stopped circling before both shoulders converged (our choice where
+// session-flow.md is silent; README "A recording whose person has moved on"): once the arms
+// have hung still for kArmsDownSeconds, a shoulder not converged is taken as its fit stands,
+// if it has the points the rule needs and its centre is known to kUnfinishedShoulderStdError,
+// said, with what it lacked, in its line and in the profile's fit entry (`unfinished`), and
+// 2b begins. Otherwise the flow waits as before, and a recording that ends there fails.
+bool CalibrationFlow::movedOnFromArmCircles(const Frame& frame) {
+    const BodyPart hands[2] = {BodyPart::LeftHand, BodyPart::RightHand};
+    bool down = true;
+    for (int i = 0; i < 2; ++i) {
+        const DeviceSample* s = sampleOf(frame, hands[i]);
+        if (!s) return false;  // a hand not seen: nothing to tell
+        const Vec3 wrist = transformPoint(s->pose, wristOffset_);
+        const Vec3 atTPose = transformPoint(tpose_[index(hands[i])], wristOffset_);
+        std::deque<std::pair<double, Vec3>>& recent = handRecent_[i];
+        recent.emplace_back(frame.time, wrist);
+        while (recent.size() > 1 && frame.time - recent[1].first >= kArmsDownSeconds) recent.pop_front();
+        bool still = wrist.y < atTPose.y - kArmsDownMetres && frame.time - recent.front().first >= 0.9 * kArmsDownSeconds;
+        for (const auto& [t, p] : recent) still &= glm::distance(p, wrist) < kArmsStillMetres;
+        down &= still;
+    }
+    if (!down) return false;
+    SphereCapture* captures[2] = {&leftShoulder_, &rightShoulder_};
+    for (SphereCapture* c : captures)
+        if (!c->converged() && !(c->fit() && c->points() >= c->requiredPoints() &&
+                                 c->fit()->centreStdError <= kUnfinishedShoulderStdError))
+            return false;  // no measurement yet: wait, as the rule does
+    for (int i = 0; i < 2; ++i) {
+        SphereCapture& c = *captures[i];
+        if (c.converged()) continue;
+        shoulderUnfinished_[i] = c.missing();
+        const SphereFit& f = *c.fit();
+        fitJumps_[static_cast<int>(i == 0 ? FitName::LeftShoulder : FitName::RightShoulder)] =
+            jumpCount({hands[i], BodyPart::Root, BodyPart::Head});
+        say(formatText("step 2a, arm circles: ended at %.2f s before the %s shoulder converged (%s): the arms have "
+                       "hung still for %.1f s, the circles over; its fit as it stands: %d points, arm %.3f m, rms %.1f mm%s",
+                       frame.time, i == 0 ? "left" : "right", shoulderUnfinished_[i].c_str(),
+                       kArmsDownSeconds, c.points(), f.radius, f.rms * 1000, fitQuality(c).c_str()));
+    }
+    enter(CalibrationStep::HeadRotations, frame.time);
+    return true;
 }
 
 bool CalibrationFlow::footStanding(BodyPart foot, double time, const Vec3& position) {

@@ -69,6 +69,15 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
                                           centimetres(arms[s]).c_str()),
                  kArmCircles);
     }
+    for (FitName shoulder : {FitName::LeftShoulder, FitName::RightShoulder}) {
+        const auto& fit = p.fit[static_cast<int>(shoulder)];
+        if (fit && fit->unfinished)
+            warn(shoulder == FitName::LeftShoulder ? "fit.left_shoulder" : "fit.right_shoulder",
+                 formatText("the arm circles stopped before the %s shoulder converged (%s): its centre may be "
+                            "centimetres off along the arm",
+                            shoulder == FitName::LeftShoulder ? "left" : "right", fit->unfinished->c_str()),
+                 kArmCircles);
+    }
     if (std::abs(m.armLengthLeft - m.armLengthRight) > 0.08)
         warn("measurements.arm_length_left",
              "the arms differ by " + centimetres(std::abs(m.armLengthLeft - m.armLengthRight)) +

@@ -227,6 +227,7 @@ private:
             if (summary.contains("jumps")) f.jumps = count(summary["jumps"], childPath(fitPath, "jumps"));
             if (summary.contains("centre_std_error")) f.centreStdError = numberAt(summary, fitPath, "centre_std_error");
             if (summary.contains("centre_uncertainty")) f.centreUncertainty = numberAt(summary, fitPath, "centre_uncertainty");
+            if (summary.contains("unfinished")) f.unfinished = text(summary["unfinished"], childPath(fitPath, "unfinished"));
             profile.fit[fit] = f;
         }
     }
@@ -409,6 +410,7 @@ OrderedJson optionalSections(const Profile& profile, OrderedJson out) {
         if (summary.jumps) json["jumps"] = *summary.jumps;
         if (summary.centreStdError) json["centre_std_error"] = *summary.centreStdError;
         if (summary.centreUncertainty) json["centre_uncertainty"] = *summary.centreUncertainty;
+        if (summary.unfinished) json["unfinished"] = *summary.unfinished;
     }
     if (profile.tpose) {
         OrderedJson& json = out["tpose"];

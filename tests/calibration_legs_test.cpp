@@ -11,6 +11,7 @@
 #include "calibration_flow.h"
 #include "cohort.h"
 #include "error.h"
+#include "plausibility.h"
 #include "sphere_fit.h"
 
 namespace fa {
@@ -106,6 +107,42 @@ TEST(FitSphereNear, ThePriorDecidesOnlyWhatThePointsLeaveOpen) {
     const SphereFit full = fitSphereNear(pointsOnCap(80), prior, 0.02);
     EXPECT_LT(glm::distance(full.centre, centre), 0.002);
     EXPECT_THROW(fitSphereNear(pointsOnCap(12), prior, 0.0), InputError);
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+// A recording whose person circles a 20 degree cone and never wider (the fitted rule wants 28)
+// and then lowers the arms: 2a ends with the fits as they stand, said, and the profile says
+// what each lacked; the shoulders are still within a few centimetres.
+TEST(CalibrationArms, SmallCirclesThatStopGiveShouldersMarkedUnfinished) {
+    cohort::Style s = *cohort::findStyle("report");
+    s.name = "small-cone";
+    s.circleStartDeg = s.circleEndDeg = 20;
+    s.circleSeconds = 16;
+    for (std::uint64_t seed : {7101u, 7102u}) {
+        const cohort::Take take = cohort::record(cohort::drawPerson(seed), s, seed);
+        Profile p;
+        const std::string log = calibrated(take.recording, p);
+        EXPECT_THAT(log, HasSubstr("the arms have hung still for 1.0 s, the circles over")) << seed;
+        bool unfinished = false;
+        for (FitName f : {FitName::LeftShoulder, FitName::RightShoulder}) {
+            ASSERT_TRUE(p.fit[static_cast<int>(f)]) << seed;
+            unfinished |= p.fit[static_cast<int>(f)]->unfinished.has_value();
+        }
+        EXPECT_TRUE(unfinished) << seed;
+        for (int side = 0; side < 2; ++side)
+            EXPECT_LT(glm::distance(side ? p.joints.rightShoulder : p.joints.leftShoulder, take.truth.shoulderCentre[side]),
+                      0.02)
+                << "seed " << seed << " side " << side;
+        bool warned = false;
+        for (const PlausibilityWarning& w : checkPlausibility(p))
+            warned |= w.measurement.rfind("fit.", 0) == 0 && w.message.find("stopped before") != std::string::npos;
+        EXPECT_TRUE(warned) << "the profile's check warns of the unfinished shoulder, seed " << seed;
+    }
 }
 
 }  // namespace

@@ -74,6 +74,7 @@ void expectSameProfile(const Profile& expected, const Profile& actual) {
         EXPECT_EQ(expected.fit[fit]->jumps, actual.fit[fit]->jumps) << fit;
         EXPECT_EQ(expected.fit[fit]->centreStdError, actual.fit[fit]->centreStdError) << fit;
         EXPECT_EQ(expected.fit[fit]->centreUncertainty, actual.fit[fit]->centreUncertainty) << fit;
+        EXPECT_EQ(expected.fit[fit]->unfinished, actual.fit[fit]->unfinished) << fit;
     }
     EXPECT_EQ(expected.tpose.has_value(), actual.tpose.has_value());
     ASSERT_EQ(expected.walkin.has_value(), actual.walkin.has_value());
@@ -111,13 +112,14 @@ Profile fullProfile() {
     p.joints.leftHip = Vec3(-0.09, 0.93, 5e-324);
     p.joints.rightHip = Vec3(0.09, 0.93, 1.7976931348623157e308);
     p.hips = HipsInRoot{Vec3(-0.09, -0.05, 0.1), Vec3(0.09, -0.05, 0.1), 0.86, 0.8600000000000001};
-    for (int fit = 0; fit < kFitCount; ++fit) p.fit[fit] = FitSummary{70 - fit, 0.61, 0.004 + fit * 1e-4, 9.5, {}, {}, {}, {}};
+    for (int fit = 0; fit < kFitCount; ++fit) p.fit[fit] = FitSummary{70 - fit, 0.61, 0.004 + fit * 1e-4, 9.5, {}, {}, {}, {}, {}};
     // The fits' quality beyond profile-v1.md, on two of them (older profiles have none).
     p.fit[0]->outliers = 3;
     p.fit[0]->jumps = 1;
     p.fit[0]->centreStdError = 0.0012;
     p.fit[0]->centreUncertainty = 0.1 + 0.2;
     p.fit[3]->outliers = 0;
+    p.fit[1]->unfinished = "circle wider: the movement covers 19 of 28 degrees";
     Walkin walkin;
     walkin.time = 52.5;
     walkin.spot = WalkinSpot{0.6, -0.0, 33.3};
