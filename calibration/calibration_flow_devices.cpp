@@ -95,7 +95,7 @@ FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const 
     out.points = c.points();
     out.radius = f.radius;
     out.rms = f.rms;
-    out.seconds = c.secondsToConverge();
+    out.seconds = c.converged() ? c.secondsToConverge() : c.secondsOffered();  // unfinished: when its step ended
     out.outliers = c.outliers();
     out.jumps = fitJumps_[static_cast<int>(name)];
     if (std::isfinite(f.centreStdError)) out.centreStdError = f.centreStdError;

@@ -122,6 +122,7 @@ SphereCapture::SphereCapture(CaptureParams params, StoppingRule rule) : params_(
 bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     if (converged_ || !isFinite(point)) return false;
     lastSeconds_ = secondsIntoExercise;
+    if (params_.minSweepDeg > 0) offered_.push_back(point);
     countTurns(point);
     // The fit was ready but the limb had not gone round often enough: once it has, any point
     // finishes it. By then the cap is often full, every new position within d of a captured
@@ -250,13 +251,36 @@ double SphereCapture::sweepDegrees() const {
     if (!fit_) return 0;
     double widest = 0;
     const std::vector<Vec3> kept = inlierPoints();
+    Vec3 mean(0.0);
     for (size_t i = 0; i < kept.size(); ++i) {
         const Vec3 a = glm::normalize(kept[i] - fit_->centre);
+        mean += a;
         for (size_t j = i + 1; j < kept.size(); ++j) {
             const Vec3 b = glm::normalize(kept[j] - fit_->centre);
             widest = std::max(widest, std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)));
         }
     }
+    if (offered_.empty() || glm::length(mean) < 1e-9) return widest * kDegrees;
+    // The offered points on the sphere (within maxRms of it, or 1.5 cm), as angles about the
+    // centre along the captured points' wider tangent direction: the swing's whole range.
+    mean = glm::normalize(mean);
+    std::vector<Vec3> tangents;
+    tangents.reserve(kept.size());
+    for (const Vec3& p : kept) {
+        const Vec3 d = glm::normalize(p - fit_->centre);
+        tangents.push_back(d - glm::dot(d, mean) * mean);
+    }
+    const Vec3 along = eigenSymmetric(scatterOf(tangents).matrix).vectors[2];
+    const double onSphere = params_.maxRms > 0 ? params_.maxRms : 0.015;
+    double lowest = INFINITY, highest = -INFINITY;
+    for (const Vec3& p : offered_) {
+        const Vec3 d = p - fit_->centre;
+        if (!(std::abs(glm::length(d) - fit_->radius) < onSphere)) continue;
+        const double angle = std::atan2(glm::dot(d, along), glm::dot(d, mean));
+        lowest = std::min(lowest, angle);
+        highest = std::max(highest, angle);
+    }
+    if (highest > lowest) widest = std::max(widest, highest - lowest);
     return widest * kDegrees;
 }
 
@@ -292,8 +316,11 @@ std::string SphereCapture::missing() const {
     }
     if (fit_ && params_.maxRms > 0 && !(fit_->rms < params_.maxRms))
         return "keep the leg straight: the points do not lie on a sphere";
-    if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg)
-        return "swing the leg further";
+    if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg) {
+        std::snprintf(text, sizeof text, "swing the leg further: it swept %.0f of %.0f degrees", sweepDegrees(),
+                      params_.minSweepDeg);
+        return text;
+    }
     if (rule_ == StoppingRule::Fitted && fit_) {
         // What the fit cannot yet tell: the centre's standard error. A wider movement is what
         // lowers it fastest (the error along the limb falls with the cap's width, and more of

@@ -130,6 +130,10 @@ private:
     bool readyButForTurns_ = false;  // the fitted rule passed at the last captured point, but before minTurns
     double seconds_ = 0;
     double lastSeconds_ = 0;
+    // Every point offered, captured or not, where a sweep is required (minSweepDeg): a swing's
+    // turning points are seldom captured (a point within d of a captured one is not), and
+    // the captured points alone under-read a 40 degree swing by a degree or two.
+    std::vector<Vec3> offered_;
     double capDeg_ = 0;
     double turnedRadians_ = 0, lastAzimuth_ = 0;
     bool haveAzimuth_ = false;

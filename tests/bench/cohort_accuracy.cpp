@@ -103,7 +103,7 @@ void run(Figures& f, const cohort::Take& take, const CalibrationOptions& options
     f.width.push_back(100 * std::abs(e.shoulderWidth));
     auto seconds = [&](FitName a, std::optional<FitName> b) {
         double s = p.fit[static_cast<int>(a)] ? p.fit[static_cast<int>(a)]->seconds : NAN;
-        if (b && p.fit[static_cast<int>(*b)]) s = std::max(s, p.fit[static_cast<int>(*b)]->seconds);
+        if (b && p.fit[static_cast<int>(*b)]) s = std::fmax(s, p.fit[static_cast<int>(*b)]->seconds);  // one hip may be mirrored, with no fit
         return s;
     };
     f.seconds2a.push_back(seconds(FitName::LeftShoulder, FitName::RightShoulder));
