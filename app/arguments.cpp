@@ -40,4 +40,12 @@ std::string Arguments::required(const std::string& option) const {
 
 bool Arguments::has(const std::string& option) const { return values_.count(option) > 0; }
 
+bool Arguments::onOff(const std::string& option, bool fallback) const {
+    const std::optional<std::string> v = value(option);
+    if (!v) return fallback;
+    if (*v == "on") return true;
+    if (*v == "off") return false;
+    throw UsageError(option + " '" + *v + "' is neither on nor off");
+}
+
 }  // namespace fa

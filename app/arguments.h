@@ -20,6 +20,8 @@ public:
     std::optional<std::string> value(const std::string& option) const;
     std::string required(const std::string& option) const;  // UsageError when absent
     bool has(const std::string& option) const;
+    // An `--option on|off` value; `fallback` where absent. UsageError for anything else.
+    bool onOff(const std::string& option, bool fallback) const;
     bool help() const { return help_; }
 
 private:

@@ -57,6 +57,9 @@ EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const Gu
       touches_(o.seed),
       game_(roomAround(homeAfterWalkin(stream_->placement())), o.seed),
       wristOffset_(r.recording.wristOffset), avatarName_(avatarName), skeleton_(avatar.skeleton), seed_(o.seed) {
+    springBones_ = avatar.springBones;
+    springBonesOn_ = o.springBones;
+    springs_ = SpringBoneAnimator(springBones_, fitted_, springBonesOn_);
     for (const RecordedDevice& d : stream_->devices()) {
         int part = -1;
         for (int p = 0; p < kBodyPartCount; ++p)
@@ -91,6 +94,7 @@ void EmbodimentExercises::refit(const AdjustmentChange& change) {
     solver_ = PoseSolver(fitted, *adjusted.offsets, adjusted, wristOffset_);
     profile_ = std::move(adjusted);
     fitted_ = std::move(fitted);
+    springs_ = SpringBoneAnimator(springBones_, fitted_, springBonesOn_);  // at rest on the new fit
 }
 
 void EmbodimentExercises::say(const std::string& line) const {
@@ -163,6 +167,7 @@ void EmbodimentExercises::judge(double t, const SimJoints* user) {
     posed_ = posed_ || std::all_of(seen_.begin(), seen_.end(), [](bool b) { return b; });
     if (!posed_) return;
     solver_.solve(devices_, world_);
+    springs_.animate(t, world_);
     for (int side = 0; side < 2; ++side) {
         const Pose& grip = devices_[index(side ? BodyPart::RightHand : BodyPart::LeftHand)];
         const int wrist = fitted_.skeleton.bone[index(side ? HumanBone::RightHand : HumanBone::LeftHand)];

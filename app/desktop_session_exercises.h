@@ -20,6 +20,7 @@
 #include "pose_solver.h"
 #include "questionnaire.h"
 #include "simulation_prompted_exercises.h"
+#include "spring_bone_animator.h"
 #include "touch_prompts.h"
 
 namespace fa {
@@ -72,7 +73,9 @@ public:
     double time() const { return time_; }
     bool posed() const { return posed_; }                   // all six devices seen
     const PerBodyPart<Pose>& devices() const { return devices_; }  // by role, stage space
-    const std::vector<glm::dmat4>& joints() const { return world_; }  // the avatar's, stage space
+    // The avatar's, stage space; with options.springBones, its spring bones swung on them
+    // (the humanoid joints the exercises judge are never spring joints).
+    const std::vector<glm::dmat4>& joints() const { return world_; }
     const FittedSkeleton& fitted() const { return fitted_; }
     // The profile the avatar is fitted to (coupled to it here), adjusted where refit() was.
     const Profile& profile() const { return profile_; }
@@ -125,6 +128,9 @@ private:
     PerBodyPart<bool> seen_{};
     std::array<bool, 2> trigger_{};  // as the controllers report it
     std::vector<glm::dmat4> world_;
+    SpringBones springBones_;      // the avatar's; none live (the headset's stage swings its own)
+    bool springBonesOn_ = false;
+    SpringBoneAnimator springs_;   // on world_, each sample
     bool posed_ = false;
     TouchPromptSequence touches_;
     std::vector<TouchOutcome> outcomes_;

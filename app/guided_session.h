@@ -28,6 +28,7 @@ struct GuidedSessionOptions {
     double dropoutSeconds = kDropoutSeconds;  // a device missing this long pauses the session (the
                                    // simulated user's own dropouts last at most 5 samples)
     double maxSeconds = 300;       // of simulated time; a session not done by then is an error
+    bool springBones = true;       // --spring-bones: the avatar's hair and skirts swing where it is drawn
 };
 
 struct ExerciseTime {

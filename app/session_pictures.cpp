@@ -113,7 +113,8 @@ void StepTimes::note(CalibrationStep ended, double time) {
 
 std::vector<StepPicture> writeStepPictures(const Recording& recording, const Profile& profile, const Avatar& avatar,
                                            const std::string& avatarName, const StepTimes& times,
-                                           const std::filesystem::path& dir, const std::set<std::string>& only) {
+                                           const std::filesystem::path& dir, const std::set<std::string>& only,
+                                           bool springBones) {
     auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
     if (!context) throw render::GpuError(context.error());
     auto renderer = render::Renderer::build(*context.value(), kWidth, kHeight);
@@ -153,7 +154,7 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
         if (p.avatar == Planned::Waiting) palette = waitingAtSpot(avatar, profile, spot);
         if (p.avatar == Planned::Posed) {
             render::RecordedMoment m = render::recordedMoment(recording, "the session's recording", profile,
-                                                              "the session's profile", avatar, avatarName, p.picture.time);
+                                                              "the session's profile", avatar, avatarName, p.picture.time, springBones);
             palette = std::move(m.palette);
             devices = m.devices;
         }
@@ -173,7 +174,7 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
 
 std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avatar& avatar, const std::string& avatarName,
                                               const WalkinSpot& spot, const std::vector<ExerciseRecording>& exercises,
-                                              const std::filesystem::path& dir) {
+                                              const std::filesystem::path& dir, bool springBones) {
     if (exercises.empty() || !exercises.front().recording)
         throw std::logic_error("writeProfilePictures: no exercise recording to place the user");
     auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
@@ -199,7 +200,7 @@ std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avat
     if (profile.walkin) {
         for (const ExerciseRecording& e : exercises) {
             render::RecordedMoment m = render::recordedMoment(*e.recording, "the exercise recording", profile,
-                                                              "the loaded profile", avatar, avatarName, e.time);
+                                                              "the loaded profile", avatar, avatarName, e.time, springBones);
             // The mirror where the user faces now, not where the profile's walk-in was.
             write({e.file, e.caption, e.time}, render::stageShot(m.devices, devices[index(BodyPart::Head)],
                                                                  std::move(m.palette), render::View::Mirror, aspect));

@@ -65,9 +65,11 @@ struct StepPicture {
 // std::runtime_error) when there is no Vulkan device, or when FA_VULKAN_VALIDATION is set and
 // the validation layer reported a warning or an error.
 // `only`, when not empty: the files to write, the others left out (a redone step's session).
+// springBones: the avatar's spring bones swing in the posed pictures (render::recordedMoment).
 std::vector<StepPicture> writeStepPictures(const Recording& recording, const Profile& profile, const Avatar& avatar,
                                            const std::string& avatarName, const StepTimes& times,
-                                           const std::filesystem::path& dir, const std::set<std::string>& only = {});
+                                           const std::filesystem::path& dir, const std::set<std::string>& only,
+                                           bool springBones);
 
 // The skinning palette of the avatar fitted to `profile` standing in its T-pose at `spot`,
 // waiting for the user to walk in (§3.4), in stage space: step 3's picture, the window's and
@@ -96,6 +98,6 @@ struct ExerciseRecording {
 };
 std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avatar& avatar, const std::string& avatarName,
                                               const WalkinSpot& spot, const std::vector<ExerciseRecording>& exercises,
-                                              const std::filesystem::path& dir);
+                                              const std::filesystem::path& dir, bool springBones);
 
 }  // namespace fa

@@ -142,7 +142,7 @@ int runProfileSession(const ProfileSessionOptions& o) {
                     "(fitted-avatars session --profile %s --redo 4 takes them)\n",
                     o.profile.c_str());
     try {
-        for (const StepPicture& p : writeProfilePictures(profile, avatar, o.avatarName, spot, exercises, o.out))
+        for (const StepPicture& p : writeProfilePictures(profile, avatar, o.avatarName, spot, exercises, o.out, o.springBones))
             std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
     } catch (const render::GpuError& e) {
         std::fprintf(stderr, "fitted-avatars session: no pictures: %s\n", e.what());

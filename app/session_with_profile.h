@@ -48,6 +48,7 @@ struct ProfileSessionOptions {
     std::string avatarName;
     SimulatedBody body;
     std::uint64_t seed = 1;  // which simulated user (FITTED_AVATARS_SIM_SEED)
+    bool springBones = true; // --spring-bones: the avatar's hair and skirts swing in the pictures
 };
 
 // Prints what it loaded, fits the avatar, records the simulated user's arms and legs exercises

@@ -24,6 +24,7 @@
 namespace fa {
 
 static constexpr const char* kRenderHelp = R"(usage: fitted-avatars render REC.csv --time T --profile P.json [--avatar NAME|FILE] --view mirror|top|first-person --out SHOT.png
+                              [--spring-bones on|off]
 
 A picture (PNG, 1280x720) of the recorded moment T (seconds into the recording): the avatar,
 fitted and posed from the devices with the profile's calibration as `animate` does, in a room
@@ -38,6 +39,9 @@ foot orange, right foot blue. Each device holds its last pose before T.
            walk-in facing up the picture, the devices drawn over everything
 --avatar   a preset or a .glb, .gltf or .vrm file; default the avatar of the profile's
            offsets, else SA_male (fitted method)
+--spring-bones on|off  the avatar's spring bones (a VRM's hair, skirts), stepped at 90 Hz from
+           the moment all six devices were first seen up to T, so the same T gives the same
+           picture (default on); off: the pose solver's pose alone
 Headless: needs no display; runs on the best Vulkan device (a discrete GPU, else lavapipe).
 With FA_VULKAN_VALIDATION=1 in the environment the Khronos validation layer is enabled and any
 warning or error it reports makes the verb fail (exit status 1).
@@ -71,7 +75,7 @@ bool validationRequested() {
 }  // namespace
 
 int runRender(const VerbArgs& argv) {
-    const Arguments args(argv, {"--time", "--profile", "--avatar", "--view", "--out"});
+    const Arguments args(argv, {"--time", "--profile", "--avatar", "--view", "--out", "--spring-bones"});
     if (args.help()) {
         std::fputs(kRenderHelp, stdout);
         return 0;
@@ -82,6 +86,7 @@ int runRender(const VerbArgs& argv) {
     const std::string out = args.required("--out");
     const std::string profilePath = args.required("--profile");
     const std::string recordingPath = args.positionals()[0];
+    const bool springBones = args.onOff("--spring-bones", true);
     const Recording recording = readRecording(recordingPath);
     const Profile profile = readProfile(profilePath);
     const std::string avatarName =
@@ -97,7 +102,7 @@ int runRender(const VerbArgs& argv) {
 
     const Avatar avatar = resolveAvatar(avatarName);
     render::RecordedMoment moment =
-        render::recordedMoment(recording, recordingPath, profile, profilePath, avatar, avatarName, time);
+        render::recordedMoment(recording, recordingPath, profile, profilePath, avatar, avatarName, time, springBones);
     const render::Shot shot =
         render::stageShot(moment.devices, moment.facing, std::move(moment.palette), view, double(kWidth) / kHeight);
 

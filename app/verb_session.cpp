@@ -33,7 +33,7 @@ namespace fa {
 
 static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
                                 [--avatar NAME|FILE] [--profile IN.json [--redo STEP]] [--out DIR]
-                                [--participant ID]
+                                [--participant ID] [--spring-bones on|off]
 
 The guided calibration session with the built-in simulated user (the standard body, or
 BODY.json), who follows the session's prompts: T-pose and trigger, arm circles until the
@@ -91,6 +91,9 @@ SA_male) and take the walk-in offsets.
             gives the avatar's joints through them
 --participant ID  with --xr: questionnaire.csv's participant column (default headset); no
             commas, quotes or line breaks
+--spring-bones on|off  the avatar's spring bones (a VRM's hair, skirts) swing in the mirror,
+            the window's and the headset's and the pictures', at 90 Hz (default on); off: the
+            pose solver's pose alone (engine/README.md, "Spring bones")
 --xr with --simulate or --desktop: not joined yet (README.md, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
@@ -148,7 +151,8 @@ std::filesystem::path makeOut(const std::filesystem::path& out) {
 }
 
 int drawPictures(const GuidedSessionResult& r, const Profile& profile, const Avatar& avatar,
-                 const std::string& avatarName, const std::filesystem::path& out, std::optional<CalibrationStep> redo = {}) {
+                 const std::string& avatarName, const std::filesystem::path& out, bool springBones,
+                 std::optional<CalibrationStep> redo = {}) {
     // A redone step has the pictures of the steps that ran: its own, the T-pose before it (not
     // for the walk-in alone), the fitted avatar and the walk-in.
     std::set<std::string> only;
@@ -160,7 +164,7 @@ int drawPictures(const GuidedSessionResult& r, const Profile& profile, const Ava
         if (*redo == CalibrationStep::LegSwings) only.insert("step2c_leg_swings.png");
     }
     try {
-        for (const StepPicture& p : writeStepPictures(r.recording, profile, avatar, avatarName, r.times, out, only))
+        for (const StepPicture& p : writeStepPictures(r.recording, profile, avatar, avatarName, r.times, out, only, springBones))
             std::printf("  %-26s %5.1f s  %s\n", p.file.c_str(), p.time, p.caption.c_str());
     } catch (const render::GpuError& e) {
         std::fprintf(stderr, "fitted-avatars session: the profile is saved, but no pictures: %s\n", e.what());
@@ -174,7 +178,7 @@ const auto kPrint = [](const std::string& line) { std::printf("%s\n", line.c_str
 // Steps 3 and 4 on the session's calibration, the profile and recording saved, the body and
 // the exercise time printed; with pictures, a picture of each step.
 int saveCalibration(const GuidedSessionResult& r, const std::filesystem::path& out, const Avatar& avatar,
-                    const std::string& avatarName, bool pictures) {
+                    const std::string& avatarName, bool pictures, bool springBones) {
     makeOut(out);
     writeRecording(out / "recording.csv", r.recording);
     Profile profile = r.profile;
@@ -184,7 +188,7 @@ int saveCalibration(const GuidedSessionResult& r, const std::filesystem::path& o
         std::printf("%s\n", warningLine(w, (out / "profile.json").string()).c_str());
     if (r.truth) printBody(profile, *r.truth, compareWithTruth(profile, *r.truth));
     std::printf("\nwrote %s and %s\n", (out / "recording.csv").c_str(), (out / "profile.json").c_str());
-    const int status = pictures ? drawPictures(r, profile, avatar, avatarName, out) : 0;
+    const int status = pictures ? drawPictures(r, profile, avatar, avatarName, out, springBones) : 0;
     printExerciseTimes(r);
     return status;
 }
@@ -192,7 +196,7 @@ int saveCalibration(const GuidedSessionResult& r, const std::filesystem::path& o
 int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& out, const Avatar& avatar,
               const std::string& avatarName) {
     std::printf("fitted-avatars: running headless with the simulated user\n");
-    return saveCalibration(runGuidedSession(session, kPrint), out, avatar, avatarName, true);
+    return saveCalibration(runGuidedSession(session, kPrint), out, avatar, avatarName, true, session.springBones);
 }
 
 // --profile FILE --redo STEP: that step's exercise alone, then steps 3 and 4 again, FILE rewritten.
@@ -233,7 +237,7 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
                 a.eyesLength, b.torsoLength, b.neckLength, b.eyesLength);
     for (const PlausibilityWarning& w : checkPlausibility(profile)) std::printf("%s\n", warningLine(w, file.string()).c_str());
     std::printf("\nrewrote %s; wrote %s\n", file.c_str(), (out / "recording.csv").c_str());
-    const int status = drawPictures(r, profile, avatar, avatarName, out, session.redo);
+    const int status = drawPictures(r, profile, avatar, avatarName, out, session.springBones, session.redo);
     printExerciseTimes(r);
     return status;
 }
@@ -241,13 +245,14 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
 }  // namespace
 
 int runSession(const VerbArgs& argv) {
-    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant"},
+    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant", "--spring-bones"},
                          {"--xr", "--desktop", "--headless", "--no-spectator"});
     if (args.help()) {
         std::fputs(kSessionHelp, stdout);
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    const bool springBones = args.onOff("--spring-bones", true);
     // cli.md: with no choice made, a live OpenXR runtime with a headset takes the session; the
     // simulated user (--simulate) and --redo are the desktop's and headless's only.
     bool xr = args.has("--xr");
@@ -280,7 +285,8 @@ int runSession(const VerbArgs& argv) {
                              .headless = args.has("--headless"),
                              .spectator = !args.has("--no-spectator"),
                              .profile = profile,
-                             .participant = participant});
+                             .participant = participant,
+                             .springBones = springBones});
     }
     if (args.has("--xr")) {
         std::fprintf(stderr, "fitted-avatars session: --xr with --simulate or --desktop is not implemented yet; run "
@@ -297,12 +303,14 @@ int runSession(const VerbArgs& argv) {
                                            .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
                                            .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
                                                                           : SimulatedBody{},
-                                           .seed = simulatedUserSeed()};
+                                           .seed = simulatedUserSeed(),
+                                           .springBones = springBones};
         // As without --profile: a window where there is a display, headless where not.
         if (args.has("--desktop") || (!args.has("--headless") && (std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY")))) {
             GuidedSessionOptions user;  // who wears the profile's devices in the window
             user.body = loaded.body;
             user.seed = simulatedUserSeed();
+            user.springBones = springBones;
             return runDesktopProfileSession(loaded, user, kPrint);
         }
         return runProfileSession(loaded);
@@ -313,6 +321,7 @@ int runSession(const VerbArgs& argv) {
     session.body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
     session.seed = simulatedUserSeed();
     session.simulation.outages = simOutagesFromEnvironment();
+    session.springBones = springBones;
     std::optional<Profile> previous;
     if (auto redo = args.value("--redo")) {
         session.redo = parseRedoStep(*redo);
@@ -327,7 +336,7 @@ int runSession(const VerbArgs& argv) {
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
     if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
         return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r, const Avatar& chosen, const std::string& name) {
-            return saveCalibration(r, out, chosen, name, false);
+            return saveCalibration(r, out, chosen, name, false, session.springBones);
         }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName, out);
     }
     return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)

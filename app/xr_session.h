@@ -23,6 +23,7 @@ struct XrSessionOptions {
     // with it (xr_profile_start.h); no recording.csv nor profile.json then.
     std::optional<std::filesystem::path> profile;
     std::string participant = kHeadsetParticipant;  // questionnaire.csv's participant column
+    bool springBones = true;    // --spring-bones: the avatar's hair and skirts swing in the mirror
 };
 
 // A panel beside the mirror (drawn, or headless laid out and clicked undrawn) guides the

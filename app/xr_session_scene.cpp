@@ -5,6 +5,7 @@
 #include "dropout_watch.h"
 #include "error.h"
 #include "session_pictures.h"
+#include "spring_bone_animator.h"
 #include "walkin_offsets.h"
 
 namespace fa {
@@ -14,6 +15,7 @@ struct LiveStage::Posed {
     std::array<int, kBodyPartCount> deviceOfRole{};
     std::unique_ptr<PoseSolver> solver;
     std::unique_ptr<SkinningPalette> skinning;
+    SpringBoneAnimator springs;  // on the solved pose, before the palette
     std::vector<glm::mat4> model, palette;  // per joint, rewritten every frame
 };
 
@@ -30,8 +32,8 @@ WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd) {
     return {at.x, at.z, glm::degrees(yaw)};
 }
 
-LiveStage::LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices)
-    : avatar_(avatar), avatarName_(std::move(avatarName)), devices_(std::move(devices)) {}
+LiveStage::LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices, bool springBones)
+    : avatar_(avatar), avatarName_(std::move(avatarName)), devices_(std::move(devices)), springBones_(springBones) {}
 
 LiveStage::~LiveStage() = default;
 
@@ -61,6 +63,7 @@ void LiveStage::calibrated(const Profile& profile, const Vec3& wristOffset, cons
     const TrackerOffsets offsets = computeWalkinOffsets(profile, fitted, avatarName_, method, WalkinMode::Measured).offsets;
     p->solver = std::make_unique<PoseSolver>(fitted, offsets, profile, wristOffset);
     p->skinning = std::make_unique<SkinningPalette>(fitted, avatar_.inverseBind);
+    p->springs = SpringBoneAnimator(avatar_.springBones, fitted, springBones_);
     p->model.resize(p->solver->jointCount());
     p->palette.resize(p->solver->jointCount());
     posed_ = std::move(p);
@@ -78,6 +81,7 @@ std::optional<LiveStage::Moment> LiveStage::moment(const CalibrationFlow* flow) 
         PerBodyPart<Pose> byRole;
         for (int part = 0; part < kBodyPartCount; ++part) byRole[part] = m.devices[posed_->deviceOfRole[part]];
         posed_->solver->solve(byRole, posed_->model);
+        posed_->springs.animate(now_, posed_->model);
         posed_->skinning->run(posed_->model, posed_->palette);
         m.palette = posed_->palette;
         m.facing = posed_->facing;

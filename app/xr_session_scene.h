@@ -39,7 +39,8 @@ WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd);
 class LiveStage {
 public:
     // devices: the session's, in UserPath order (xr_device_source.h), which is BodyPart's.
-    LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices);
+    // springBones: the avatar's spring bones swing on the posed avatar (--spring-bones).
+    LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices, bool springBones);
     ~LiveStage();
 
     // Each device holds its latest pose.
@@ -94,6 +95,7 @@ private:
     std::vector<glm::mat4> waiting_;  // the waiting avatar's palette, made once
     std::optional<WalkinTopViewScene> waitingTop_;  // its top view's avatar part, made with it
     bool preview_ = false;
+    bool springBones_;
     // Calibrated: the solver, the palette's constant part, the device of each role.
     struct Posed;
     std::unique_ptr<Posed> posed_;

@@ -124,7 +124,8 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                 plugin.setScene({});
                 plugin.setAvatar(avatars.of(c.avatar));
                 stage.reset();
-                stage.emplace(avatars.of(c.avatar), name, source.devices());
+                // The study has no --spring-bones switch yet: every condition's avatar swings alike.
+                stage.emplace(avatars.of(c.avatar), name, source.devices(), true);
                 stage->calibrated(who.profile, wristOffset, start.hmd, c.method);
             }
             panel.reset();

@@ -37,6 +37,9 @@ add_library(fa_engine STATIC
   simulation_prompted.cpp
   simulation_prompted_exercises.cpp
   skinning.cpp
+  spring_bone_job.cpp
+  spring_bone_animator.cpp
+  spring_bones_gltf.cpp
   svg_plot.cpp
   touch_prompts.cpp
   two_bone_ik.cpp
@@ -47,7 +50,7 @@ target_include_directories(fa_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # with their images. Coverage for libFuzzer here only.
 if(FA_FUZZ)
   set_source_files_properties(recording_io.cpp profile_io.cpp joints_csv.cpp avatar_gltf.cpp avatar_gltf_file.cpp
-                              avatar_gltf_mesh.cpp humanoid_mapping.cpp image_decode.cpp
+                              avatar_gltf_mesh.cpp humanoid_mapping.cpp spring_bones_gltf.cpp image_decode.cpp
                               PROPERTIES COMPILE_OPTIONS "${FA_FUZZ_COVERAGE}")
 endif()
 target_link_libraries(fa_engine PUBLIC fa_calibration PRIVATE fa::json fa::images)

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "humanoid.h"
+#include "spring_bones.h"
 
 namespace fa {
 
@@ -76,6 +77,8 @@ struct Avatar {
     int firstPersonJoint = -1;
     std::vector<AvatarMaterial> materials;
     std::vector<AvatarTexture> textures;
+    // VRM's spring bones (hair, skirts), empty for a file without them and for the presets.
+    SpringBones springBones;
 };
 
 }  // namespace fa

@@ -304,8 +304,9 @@ Avatar parseAvatar(const std::string& bytes, const std::string& source, const fs
     placeJoints(model, graph, built, frames, turn, shift, avatar);
 
     const glm::dmat4 toModel = glm::translate(glm::dmat4(1.0), shift) * glm::mat4_cast(turn);
-    setEyeHeight(model, graph, boneNode, toModel, avatar, modelTransforms(avatar.skeleton), height, source,
-                 avatar.skeleton);
+    const std::vector<glm::dmat4> jointModel = modelTransforms(avatar.skeleton);
+    setEyeHeight(model, graph, boneNode, toModel, avatar, jointModel, height, source, avatar.skeleton);
+    avatar.springBones = readSpringBones(model, graph, built.nodes.jointOfNode, toModel, avatar.skeleton, jointModel, source);
     return avatar;
 }
 

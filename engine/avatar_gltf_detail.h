@@ -28,6 +28,14 @@ namespace fa::gltf_detail {
     throw InputError(source + ": " + what);
 }
 
+// A member of a JSON object (nullptr where absent or `object` is no object), and a top-level
+// extension of the file (nullptr where absent) (humanoid_mapping.cpp).
+const tinygltf::Value* member(const tinygltf::Value& object, const char* key);
+const tinygltf::Value* extension(const tinygltf::Model& model, const char* name);
+// Three numbers: VRM 1.0's [x, y, z] or VRM 0.x's {"x": .., "y": .., "z": ..} (absent members
+// zero). False where `v` is neither.
+bool readVector(const tinygltf::Value& v, glm::dvec3& out);
+
 // "node 12 'mixamorig:Head'": how messages name a node.
 std::string describeNode(const tinygltf::Model& model, int node);
 
@@ -92,5 +100,14 @@ std::optional<FirstPersonOffset> firstPersonOffset(const tinygltf::Model& model,
 // firstPersonOnly). Empty for other files. Throws InputError for an annotation that names no
 // mesh or node, or a flag VRM does not define.
 FirstPersonUses firstPersonUses(const tinygltf::Model& model, const std::string& source);
+
+// VRM 0.x extensions.VRM.secondaryAnimation or VRM 1.0 extensions.VRMC_springBone into the
+// model space (spring_bones_gltf.cpp; avatar_gltf.h says what is refused). jointOfNode: per
+// node, its Skeleton::joints index or -1. toModel: file space to model space. skeleton: the
+// avatar's, in model space, its humanoid bones mapped; jointModel: every joint's rest model
+// transform (rigid). Empty for a file without spring bones.
+SpringBones readSpringBones(const tinygltf::Model& model, const NodeGraph& graph, const std::vector<int>& jointOfNode,
+                            const glm::dmat4& toModel, const Skeleton& skeleton,
+                            const std::vector<glm::dmat4>& jointModel, const std::string& source);
 
 }  // namespace fa::gltf_detail

@@ -11,16 +11,6 @@ namespace {
 
 using tinygltf::Value;
 
-const Value* member(const Value& object, const char* key) {
-    if (!object.IsObject() || !object.Has(key)) return nullptr;
-    return &object.Get(key);
-}
-
-const Value* extension(const tinygltf::Model& model, const char* name) {
-    auto it = model.extensions.find(name);
-    return it == model.extensions.end() ? nullptr : &it->second;
-}
-
 // Records `node` as `boneName`'s; bones humanoid.h does not know (fingers, jaw) are ignored.
 void assign(std::array<int, kHumanBoneCount>& nodes, const std::string& boneName, const Value* node,
             const tinygltf::Model& model, const std::string& source, const char* where) {
@@ -108,6 +98,18 @@ void mapMixamoNames(const tinygltf::Model& model, const std::vector<int>& candid
     }
 }
 
+}  // namespace
+
+const Value* member(const Value& object, const char* key) {
+    if (!object.IsObject() || !object.Has(key)) return nullptr;
+    return &object.Get(key);
+}
+
+const Value* extension(const tinygltf::Model& model, const char* name) {
+    auto it = model.extensions.find(name);
+    return it == model.extensions.end() ? nullptr : &it->second;
+}
+
 bool readVector(const Value& v, glm::dvec3& out) {
     if (v.IsArray() && v.ArrayLen() == 3) {  // VRM 1.0: [x, y, z]
         for (int i = 0; i < 3; ++i) {
@@ -128,7 +130,6 @@ bool readVector(const Value& v, glm::dvec3& out) {
     return false;
 }
 
-}  // namespace
 
 std::array<int, kHumanBoneCount> mapHumanoidNodes(const tinygltf::Model& model, const std::vector<int>& candidates,
                                                   const std::string& source) {

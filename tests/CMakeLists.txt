@@ -68,6 +68,9 @@ fa_test(image_decode_test)
 target_link_libraries(image_decode_test PRIVATE fa::images)  # libjpeg writes the CMYK case
 target_link_libraries(avatar_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(two_bone_ik_test)
+fa_test(spring_bone_job_test)
+fa_test(spring_bones_gltf_test)
+target_link_libraries(spring_bones_gltf_test PRIVATE GTest::gmock fa::json)
 fa_test(skinning_test)
 
 # The accuracy evaluation of steps 1 and 2 (README, "Accuracy"): a command, not a timed test.

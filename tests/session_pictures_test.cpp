@@ -84,7 +84,7 @@ TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
     EXPECT_LT(glm::length(times.rightShoulder.fit->centre - profile.joints.rightShoulder), 1e-9);
     EXPECT_LT(glm::length(times.neck.fit->centre - profile.joints.neck), 1e-9);
 
-    const std::vector<StepPicture> written = writeStepPictures(sim.recording, profile, avatar, "SA_female", times, dir);
+    const std::vector<StepPicture> written = writeStepPictures(sim.recording, profile, avatar, "SA_female", times, dir, {}, true);
     ASSERT_EQ(written.size(), 7u);
     std::map<std::string, Picture> p;
     for (const StepPicture& w : written) {
@@ -106,7 +106,7 @@ TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
     const StepTimes none{times.tpose, times.armCircles, times.headRotations, times.legSwings, times.walkin, {}, {}, {}};
     const std::filesystem::path bare = dir / "without";
     std::filesystem::create_directories(bare);
-    writeStepPictures(sim.recording, profile, avatar, "SA_female", none, bare);
+    writeStepPictures(sim.recording, profile, avatar, "SA_female", none, bare, {}, true);
     EXPECT_GT(strongly(p["step2a_arm_circles.png"], BodyPart::LeftHand),
               strongly(loadPicture(bare / "step2a_arm_circles.png"), BodyPart::LeftHand) + 100);
     EXPECT_GT(strongly(p["step2a_arm_circles.png"], BodyPart::RightHand),

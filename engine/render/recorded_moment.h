@@ -23,9 +23,12 @@ struct RecordedMoment {
 
 // recordingName, profileName: for messages. Throws InputError naming the file and field when a
 // role's device is not in the recording, when a device has not been seen by `time`, or when
-// the profile cannot drive the avatar (no walk-in).
+// the profile cannot drive the avatar (no walk-in). springBones: the avatar's spring bones
+// (spring_bone_animator.h) stepped at 90 Hz from the first moment every device has been seen
+// up to `time`, on the pose solved at every step, so the same moment always gives the same
+// picture; false: the pose solver's pose as it is (the `--spring-bones off` switch).
 RecordedMoment recordedMoment(const Recording& recording, const std::string& recordingName, const Profile& profile,
                               const std::string& profileName, const Avatar& avatar, const std::string& avatarName,
-                              double time);
+                              double time, bool springBones = true);
 
 }  // namespace fa::render

@@ -11,6 +11,8 @@
 #include "reference_pose_solver.h"
 #include "skinning.h"
 #include "solver_fixture.h"
+#include "spring_avatar.h"
+#include "spring_bone_job.h"
 #include "two_bone_ik.h"
 
 namespace fa {
@@ -135,6 +137,45 @@ void BM_ReferenceSolveAndPalette(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_ReferenceSolveAndPalette);
+
+// Spring bones (engine/spring_bone_job.h): one 90 Hz step of 100 spring joints (ten strands of
+// ten) with 10 sphere colliders, on the fixture's preset with hair added, each pose solved
+// beforehand so that only the step is timed.
+void BM_SpringBoneStep(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    Avatar avatar;
+    avatar.skeleton = f.fitted.skeleton;  // the hair is hung on the fitted skeleton's head
+    avatar.inverseBind = f.inverseBind;
+    testing_support::addHair(avatar, {.strands = 10, .jointsPerStrand = 10, .colliders = 10});
+    FittedSkeleton fitted = f.fitted;
+    fitted.skeleton = avatar.skeleton;
+    const PoseSolver solver(fitted, *f.profile.offsets, f.profile, f.wristOffset);
+    const SpringBoneRig rig(avatar.springBones, fitted);
+    std::vector<std::vector<glm::mat4>> models;
+    for (size_t k = 0; k < f.frames.size(); k += f.frames.size() / 32 + 1) {
+        models.emplace_back(solver.jointCount());
+        solver.solve(f.frames[k], std::span<glm::mat4>(models.back()));
+    }
+    SpringBoneState springs;
+    springs.reset(rig);
+    SpringBoneJob job;
+    job.rig = &rig;
+    job.state = &springs;
+    job.model = models[0];
+    job.Run();  // the tails at rest
+    job.deltaTime = 1.0f / 90.0f;
+    size_t k = 0;
+    for (auto _ : state) {
+        job.model = models[k];
+        job.Run();
+        benchmark::DoNotOptimize(springs.currentTail.data());
+        benchmark::ClobberMemory();
+        if (++k == models.size()) k = 0;
+    }
+    state.counters["spring_joints"] = double(rig.boneCount());
+    state.counters["colliders"] = double(rig.colliderCount());
+}
+BENCHMARK(BM_SpringBoneStep);
 
 }  // namespace
 }  // namespace fa
