@@ -153,7 +153,7 @@ int runXrSession(const XrSessionOptions& options) {
             flow.emplace(source.devices(), wristOffset, CalibrationOptions{.spotShown = spotShown}, print);
         }
         std::optional<LiveStage> stage;
-        if (rendered) stage.emplace(*avatar, avatarName, source.devices(), o.springBones);
+        if (rendered) stage.emplace(*avatar, avatarName, source.devices(), options.springBones);
         // The panel beside the mirror: the guide while calibrating, then the questionnaire;
         // drawn into the plugin's panel, or headless laid out and clicked all the same.
         std::unique_ptr<PanelUi> panelUi;

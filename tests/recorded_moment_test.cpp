@@ -2,10 +2,13 @@
 // that puts the avatar's joints where the pose solver put them.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "recorded_moment.h"
 #include "simulation.h"
+#include "spring_avatar.h"
 #include "test_support.h"
 
 namespace fa::render {
@@ -66,6 +69,39 @@ TEST(RecordedMoment, ARoleWhoseDeviceIsMissingNamesTheProfileField) {
     p.roles[index(BodyPart::Root)] = "LHR-NOBODY";
     const std::string e = inputErrorOf([&] { recordedMoment(c.sim.recording, "cal.csv", p, "p.json", c.avatar, "SA_male", 10); });
     EXPECT_NE(e.find("p.json: roles.root: device 'LHR-NOBODY' is not in cal.csv"), std::string::npos) << e;
+}
+
+bool same(const glm::mat4& a, const glm::mat4& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Spring bones (issue 21), on the preset with hair hung from its head: the springs stepped from
+// the recording's start give the same palette every time; off, the pose is the solver's.
+TEST(RecordedMoment, SpringBonesGiveTheSamePaletteAtTheSameMomentAndOffTheSolversPose) {
+    const Calibrated& c = calibrated();
+    Avatar hair = c.avatar;
+    testing_support::addHair(hair);
+    const double t = c.profile.walkin->time + 0.5;  // just after the walk-in: the user still
+    const RecordedMoment on = recordedMoment(c.sim.recording, "cal.csv", c.profile, "p.json", hair, "SA_male", t);
+    const RecordedMoment again = recordedMoment(c.sim.recording, "cal.csv", c.profile, "p.json", hair, "SA_male", t);
+    const RecordedMoment off = recordedMoment(c.sim.recording, "cal.csv", c.profile, "p.json", hair, "SA_male", t, false);
+    const RecordedMoment plain = recordedMoment(c.sim.recording, "cal.csv", c.profile, "p.json", c.avatar, "SA_male", t);
+    ASSERT_EQ(on.palette.size(), hair.skeleton.joints.size());
+    for (size_t j = 0; j < on.palette.size(); ++j) ASSERT_TRUE(same(on.palette[j], again.palette[j])) << "joint " << j;
+    // The body is the solver's whether the hair swings or not, bit for bit.
+    const size_t body = c.avatar.skeleton.joints.size();
+    for (size_t j = 0; j < body; ++j) {
+        ASSERT_TRUE(same(off.palette[j], plain.palette[j])) << "joint " << j;
+        ASSERT_TRUE(same(on.palette[j], plain.palette[j])) << "joint " << j;
+    }
+    // Off, the hair is rigid to the head as it rests (its palette the head's); on, it hangs
+    // lower than it rests, gravity against stiffness (spring_bone_job_test has the angle).
+    const int head = hair.skeleton.bone[index(HumanBone::Head)];
+    double swung = 0;
+    for (size_t j = body; j < hair.skeleton.joints.size(); ++j) {
+        const glm::vec4 probe(glm::vec3(glm::inverse(hair.inverseBind[j])[3]), 1.0f);
+        EXPECT_LT(glm::length(off.palette[j] * probe - off.palette[head] * probe), 1e-5f) << "joint " << j;
+        swung = std::max(swung, double(glm::length(on.palette[j] * probe - off.palette[j] * probe)));
+    }
+    EXPECT_GT(swung, 0.005) << "metres: the hair's farthest joint moved this little";
 }
 
 }  // namespace

@@ -14,6 +14,9 @@
 #pragma GCC diagnostic pop
 
 #include "command_support.h"
+#include "procedural_avatar.h"
+#include "spring_avatar.h"
+#include "spring_vrm.h"
 
 namespace fa {
 namespace {
@@ -140,6 +143,38 @@ TEST_F(RenderCli, HelpDescribesTheViews) {
     EXPECT_EQ(r.status, 0);
     for (const char* word : {"--time", "--profile", "--avatar", "mirror", "first-person", "top", "FA_VULKAN_VALIDATION"})
         EXPECT_NE(r.out.find(word), std::string::npos) << word;
+}
+
+std::string bytesOf(const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Spring bones (issue 21): a VRM 0.x avatar with hair cards on spring joints. The springs are
+// stepped from the recording's start, so the same moment gives the same picture, byte for
+// byte; off, the hair rests as modelled, which is another picture.
+TEST_F(RenderCli, SpringBonesGiveTheSamePictureAtTheSameMomentAndTheSwitchTurnsThemOff) {
+    Avatar hair = makeProceduralAvatar(*presetProportions("SA_male"), "SA_male");
+    const int firstHair = static_cast<int>(hair.skeleton.joints.size());
+    testing_support::addHair(hair, {.strands = 8, .jointsPerStrand = 4, .colliders = 1, .drawn = true});
+    std::vector<int> roots;
+    for (int s = 0; s < 8; ++s) roots.push_back(firstHair + 4 * s);
+    {
+        std::ofstream out(path("hair.vrm"), std::ios::binary);
+        out << testing_support::joinGlb(testing_support::vrm0WithSprings(hair, roots));
+    }
+    const std::string common = "--time 78 --view mirror --avatar " + path("hair.vrm");
+    for (const char* name : {"on1.png", "on2.png"}) {
+        const CommandResult r = run(render(common + " --out " + path(name)));
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    const CommandResult off = run(render(common + " --spring-bones off --out " + path("off.png")));
+    ASSERT_EQ(off.status, 0) << off.err;
+    EXPECT_EQ(bytesOf(path("on1.png")), bytesOf(path("on2.png")));
+    EXPECT_NE(bytesOf(path("on1.png")), bytesOf(path("off.png")));
+    const CommandResult bad = run(render(common + " --spring-bones sideways --out " + path("bad.png")));
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_NE(bad.err.find("--spring-bones 'sideways' is neither on nor off"), std::string::npos) << bad.err;
 }
 
 }  // namespace

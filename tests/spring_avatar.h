@@ -18,6 +18,7 @@ struct HairOptions {
     int colliders = 1;           // spheres, spread over the head, neck and chest
     double segment = 0.04;       // metres between joints along a strand
     float stiffness = 1.0f, gravityPower = 0.5f, dragForce = 0.4f, hitRadius = 0.01f;
+    bool drawn = false;          // a small card skinned to each hair joint, so pictures show the hair
 };
 
 // Appends the strands to `avatar`'s skeleton (parents before children still: they come last),
@@ -38,6 +39,7 @@ inline void addHair(Avatar& avatar, const HairOptions& o = {}) {
         springs.colliders.push_back(collider);
         springs.jointColliders.push_back(c);
     }
+    AvatarPrimitive cards;
     for (int k = 0; k < o.strands; ++k) {
         const double a = 2 * 3.14159265358979 * (k + 0.5) / o.strands;
         const Vec3 out(std::cos(a), 0, std::sin(a));
@@ -64,10 +66,22 @@ inline void addHair(Avatar& avatar, const HairOptions& o = {}) {
             spring.colliderCount = o.colliders;
             springs.joints.push_back(spring);
             parent = spring.joint;
+            // A 3 cm card about the joint, both windings, wholly the joint's.
+            const glm::vec3 p(at), side(glm::cross(glm::vec3(out), glm::vec3(0, 1, 0)));
+            for (const glm::vec3& v : {p - 0.015f * side, p + 0.015f * side, p + glm::vec3(0, -0.03f, 0)}) {
+                AvatarVertex vertex;
+                vertex.position = v;
+                vertex.normal = glm::vec3(out);
+                vertex.joints = glm::u16vec4(static_cast<std::uint16_t>(spring.joint), 0, 0, 0);
+                cards.vertices.push_back(vertex);
+            }
+            const auto first = static_cast<std::uint32_t>(cards.vertices.size() - 3);
+            for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 1u}) cards.indices.push_back(first + i);
             at += Vec3(spring.tail);
         }
     }
     avatar.springBones = std::move(springs);
+    if (o.drawn) avatar.primitives.push_back(std::move(cards));
 }
 
 }  // namespace fa::testing_support

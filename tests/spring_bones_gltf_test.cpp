@@ -13,6 +13,7 @@
 #include "glb_writer.h"
 #include "procedural_avatar.h"
 #include "spring_avatar.h"
+#include "spring_vrm.h"
 #include "test_support.h"
 
 namespace fa {
@@ -34,31 +35,10 @@ const Avatar& hairy() {
     return a;
 }
 
-struct Glb {
-    Json json;
-    std::string bin;
-};
-
-Glb split(const std::string& glb) {
-    std::uint32_t jsonLength = 0, binLength = 0;
-    std::memcpy(&jsonLength, glb.data() + 12, 4);
-    std::memcpy(&binLength, glb.data() + 20 + jsonLength, 4);
-    return {Json::parse(glb.substr(20, jsonLength)), glb.substr(28 + jsonLength, binLength)};
-}
-
-std::string join(const Glb& g, const std::string& replaceFrom = "", const std::string& replaceTo = "") {
-    std::string json = g.json.dump();
-    if (!replaceFrom.empty()) json.replace(json.find(replaceFrom), replaceFrom.size(), replaceTo);
-    while (json.size() % 4) json += ' ';
-    std::string out = "glTF";
-    auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
-    u32(2);
-    u32(static_cast<std::uint32_t>(12 + 8 + json.size() + 8 + g.bin.size()));
-    u32(static_cast<std::uint32_t>(json.size()));
-    out += "JSON" + json;
-    u32(static_cast<std::uint32_t>(g.bin.size()));
-    out += std::string("BIN\0", 4) + g.bin;
-    return out;
+using testing_support::Glb;
+Glb split(const std::string& glb) { return testing_support::splitGlb(glb); }
+std::string join(const Glb& g, const std::string& from = "", const std::string& to = "") {
+    return testing_support::joinGlb(g, from, to);
 }
 
 int hairJoint(int strand, int k) {
@@ -67,30 +47,11 @@ int hairJoint(int strand, int k) {
 }
 int bone(HumanBone b) { return hairy().skeleton.bone[index(b)]; }
 
-Json vrm0Humanoid() {
-    Json bones = Json::array();
-    for (int b = 0; b < kHumanBoneCount; ++b)
-        if (hairy().skeleton.bone[b] >= 0)
-            bones.push_back({{"bone", humanBoneName(static_cast<HumanBone>(b))}, {"node", hairy().skeleton.bone[b]}});
-    return {{"humanBones", bones}};
-}
-
 // VRM 0.x: one bone group naming each strand's root; a collider group on the head.
 Glb vrm0() {
-    Glb g = split(formatGlb(hairy()));
-    Json roots = Json::array();
+    std::vector<int> roots;
     for (int s = 0; s < kHair.strands; ++s) roots.push_back(hairJoint(s, 0));
-    g.json["extensionsUsed"] = {"VRM"};
-    g.json["extensions"]["VRM"] = {
-        {"humanoid", vrm0Humanoid()},
-        {"secondaryAnimation",
-         {{"boneGroups",
-           {{{"stiffiness", 0.75}, {"gravityPower", 0.25}, {"gravityDir", {{"x", 0}, {"y", -1}, {"z", 0}}},
-             {"dragForce", 0.3}, {"hitRadius", 0.015}, {"center", -1}, {"bones", roots}, {"colliderGroups", {0}}}}},
-          {"colliderGroups",
-           {{{"node", bone(HumanBone::Head)},
-             {"colliders", {{{"offset", {{"x", 0.01}, {"y", 0.02}, {"z", 0.03}}}, {"radius", 0.09}}}}}}}}}};
-    return g;
+    return testing_support::vrm0WithSprings(hairy(), roots);
 }
 
 // VRM 1.0: one spring per strand, a sphere on the head and a capsule on the chest.
