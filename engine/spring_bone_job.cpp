@@ -9,22 +9,29 @@
 namespace fa {
 namespace {
 
+// The helpers are inlined into each compiled copy of the step (FA_INLINE, FA_KERNEL).
 // Below this a vector has no direction to speak of (a micrometre of bone, of push).
 constexpr float kNoLength = 1e-6f;
 
-// The shortest-arc turn from unit a to unit b; about any axis across a when they are opposite.
-glm::quat fromTo(const glm::vec3& a, const glm::vec3& b) {
+// The shortest-arc turn from unit a to unit b as a matrix (Rodrigues' formula with the axis
+// a x b unnormalised: I + [v]x + [v]x^2 / (1 + a.b), no square root); about an axis across a
+// when they are opposite.
+FA_INLINE glm::mat3 fromTo(const glm::vec3& a, const glm::vec3& b) {
     const float d = glm::dot(a, b);
     if (d < -0.999999f) {
         const glm::vec3 other = std::abs(a.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-        return glm::angleAxis(3.14159265f, glm::normalize(glm::cross(a, other)));
+        return glm::mat3_cast(glm::angleAxis(3.14159265f, glm::normalize(glm::cross(a, other))));
     }
-    const glm::vec3 c = glm::cross(a, b);
-    return glm::normalize(glm::quat(1.0f + d, c.x, c.y, c.z));
+    const glm::vec3 v = glm::cross(a, b);
+    const float k = 1.0f / (1.0f + d);
+    // Column-major: m[column][row].
+    return glm::mat3(v.x * v.x * k + d, v.x * v.y * k + v.z, v.x * v.z * k - v.y,
+                     v.y * v.x * k - v.z, v.y * v.y * k + d, v.y * v.z * k + v.x,
+                     v.z * v.x * k + v.y, v.z * v.y * k - v.x, v.z * v.z * k + d);
 }
 
 // `tail` put back at `length` from the joint at p, along `fallback` where it sits on p.
-glm::vec3 atLength(const glm::vec3& p, const glm::vec3& tail, float length, const glm::vec3& fallback) {
+FA_INLINE glm::vec3 atLength(const glm::vec3& p, const glm::vec3& tail, float length, const glm::vec3& fallback) {
     const glm::vec3 v = tail - p;
     const float l = glm::length(v);
     return p + (l > kNoLength ? v / l : fallback) * length;
@@ -53,7 +60,8 @@ SpringBoneRig::SpringBoneRig(const SpringBones& springs, const FittedSkeleton& f
         Bone b;
         b.joint = s.joint;
         b.parent = j.parent;
-        b.restLocalRotation = glm::quat(j.rotation);
+        b.restLocalRotation = glm::mat3_cast(glm::quat(j.rotation));
+        b.restTurned = b.restLocalRotation != glm::mat3(1.0f);
         b.restLocalTranslation = glm::vec3(j.translation);
         b.length = glm::length(s.tail) * scale;
         b.axis = glm::length(s.tail) > 0 ? glm::normalize(s.tail) : glm::vec3(0, 1, 0);
@@ -114,8 +122,7 @@ bool SpringBoneJob::Validate() const {
            std::isfinite(deltaTime) && deltaTime >= 0.0f;
 }
 
-bool SpringBoneJob::Run() const {
-    if (!Validate()) return false;
+FA_INLINE void SpringBoneJob::step() const {
     const SpringBoneRig& r = *rig;
     SpringBoneState& s = *state;
     // The colliders where the pose puts them at the start of the step.
@@ -135,55 +142,81 @@ bool SpringBoneJob::Run() const {
         const SpringBoneRig::Bone& b = r.bones_[item.bone];
         const glm::mat4& parent = model[b.parent];
         const glm::vec3 p(parent * glm::vec4(b.restLocalTranslation, 1.0f));
-        const glm::mat3 rest = glm::mat3(parent) * glm::mat3_cast(b.restLocalRotation);
+        // VRM 1.0's normalised models rest with every node unturned: no product for those.
+        const glm::mat3 rest = b.restTurned ? glm::mat3(parent) * b.restLocalRotation : glm::mat3(parent);
         const glm::vec3 restDir = rest * b.axis;
-        glm::mat3 centre(1.0f);
-        glm::vec3 centreAt(0.0f);
-        if (b.center >= 0) {
-            centre = glm::mat3(model[b.center]);
-            centreAt = glm::vec3(model[b.center][3]);
-        }
-        const glm::mat3 fromCentre = glm::transpose(centre);  // rigid: the inverse turn
+        // The tails in the centre's frame (rigid, so its inverse is the transposed turn); with
+        // no centre, in stage space as they are.
+        const bool centred = b.center >= 0;
+        const glm::mat3 centre = centred ? glm::mat3(model[b.center]) : glm::mat3(1.0f);
+        const glm::vec3 centreAt = centred ? glm::vec3(model[b.center][3]) : glm::vec3(0.0f);
+        auto toStage = [&](const glm::vec3& v) { return centred ? centre * v + centreAt : v; };
+        auto toCentre = [&](const glm::vec3& v) { return centred ? glm::transpose(centre) * (v - centreAt) : v; };
         glm::vec3& current = s.currentTail[item.bone];
         glm::vec3& previous = s.previousTail[item.bone];
         glm::vec3 next;
+        float toTail = 0.0f;  // |next - p| where known, else 0
         if (start) {
             next = p + restDir * b.length;
-            current = previous = fromCentre * (next - centreAt);
+            current = previous = toCentre(next);
         } else if (deltaTime > 0.0f) {
-            const glm::vec3 now = centre * current + centreAt;
-            const glm::vec3 before = centre * previous + centreAt;
+            const glm::vec3 now = toStage(current);
+            const glm::vec3 before = toStage(previous);
             next = now + (now - before) * (1.0f - b.dragForce) + (deltaTime * b.stiffness) * restDir +
                    (deltaTime * b.gravityPower) * b.gravityDir;
             next = atLength(p, next, b.length, restDir);
             for (int k = 0; k < b.colliderCount; ++k) {
                 const int c = r.jointColliders_[b.firstCollider + k];
+                const SpringCollider& collider = r.colliders_[c];
                 const glm::vec3 head = s.colliderHead[c];
-                const glm::vec3 axis = s.colliderTail[c] - head;
-                const float axis2 = glm::dot(axis, axis);
-                const float t = axis2 > 0.0f ? glm::clamp(glm::dot(next - head, axis) / axis2, 0.0f, 1.0f) : 0.0f;
-                const glm::vec3 nearest = head + axis * t;
-                const float reach = r.colliders_[c].radius + b.hitRadius;
+                glm::vec3 nearest = head;
+                if (collider.capsule) {
+                    const glm::vec3 axis = s.colliderTail[c] - head;
+                    const float axis2 = glm::dot(axis, axis);
+                    if (axis2 > 0.0f) nearest += axis * glm::clamp(glm::dot(next - head, axis) / axis2, 0.0f, 1.0f);
+                }
+                const float reach = collider.radius + b.hitRadius;
                 const glm::vec3 out = next - nearest;
-                const float d = glm::length(out);
-                if (d >= reach) continue;
+                const float d2 = glm::dot(out, out);
+                // Most tails are clear of most colliders: no square root for those.
+                if (d2 >= reach * reach) continue;
+                const float d = std::sqrt(d2);
                 // A tail exactly on the axis has no way out of its own: it leaves along the rest direction.
                 next = nearest + (d > kNoLength ? out / d : restDir) * reach;
                 next = atLength(p, next, b.length, restDir);
             }
-            previous = fromCentre * (now - centreAt);
-            current = fromCentre * (next - centreAt);
+            previous = toCentre(now);
+            current = toCentre(next);
+            toTail = b.length;
         } else {
-            next = centre * current + centreAt;
+            next = toStage(current);
         }
         const glm::vec3 toward = next - p;
-        const float l = glm::length(toward);
-        const glm::mat3 turned = l > kNoLength ? glm::mat3_cast(fromTo(restDir, toward / l)) * rest : rest;
+        const float l = toTail > 0.0f ? toTail : glm::length(toward);
+        const glm::mat3 turned = l > kNoLength ? fromTo(restDir, toward / l) * rest : rest;
         glm::mat4& out = model[b.joint];
         out = glm::mat4(turned);
         out[3] = glm::vec4(p, 1.0f);
     }
     s.started = true;
+}
+
+// The step compiled twice from one source (engine/cpu_dispatch.h), as the pose solver is: the
+// x86-64-v3 copy fuses its many multiply-adds.
+FA_KERNEL void SpringBoneJob::runPortable() const { step(); }
+#if FA_HAS_X86_64_V3
+FA_KERNEL void SpringBoneJob::runX86_64_v3() const { step(); }
+#endif
+
+bool SpringBoneJob::Run() const {
+    if (!Validate()) return false;
+#if FA_HAS_X86_64_V3
+    if (cpu::current() != cpu::Path::Portable) {
+        runX86_64_v3();
+        return true;
+    }
+#endif
+    runPortable();
     return true;
 }
 

@@ -22,6 +22,7 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "cpu_dispatch.h"
 #include "skeleton_fit.h"
 #include "spring_bones.h"
 
@@ -48,7 +49,8 @@ private:
     friend struct SpringBoneJob;
     struct Bone {
         int joint, parent;              // skeleton indices; parent >= 0 always
-        glm::quat restLocalRotation;    // relative to the parent's frame
+        glm::mat3 restLocalRotation;    // relative to the parent's frame
+        bool restTurned;                // restLocalRotation is not the identity
         glm::vec3 restLocalTranslation; // metres, in the parent's frame
         glm::vec3 axis;                 // unit: the tail's direction in the joint's rest frame
         float length;                   // metres: joint to tail
@@ -101,6 +103,13 @@ struct SpringBoneJob {
     bool Validate() const;
     // False (and nothing changed) where Validate() is.
     bool Run() const;
+
+private:
+    void step() const;  // the body, inlined into each copy below
+    void runPortable() const;
+#if FA_HAS_X86_64_V3
+    FA_TARGET_X86_64_V3 void runX86_64_v3() const;
+#endif
 };
 
 }  // namespace fa

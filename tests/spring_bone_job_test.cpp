@@ -255,6 +255,33 @@ TEST(SpringBoneJob, ValidateRefusesAPoseOfTheWrongSizeAndABadTimeStep) {
     EXPECT_FALSE(s.job.Validate());
 }
 
+TEST(SpringBoneJob, EveryInstructionSetGivesTheSameTails) {
+    // The portable copy and the x86-64-v3 one (engine/cpu_dispatch.h) on a swaying chain with
+    // a collider: the same tails to a micrometre (FMA rounds differently, no more).
+    Chain c = makeChain(4, 0.04f, 0.8f, 0.3f, 0.3f);
+    SpringCollider collider;
+    collider.joint = 0;
+    collider.offset = glm::vec3(0.1f, -0.05f, 0.0f);
+    collider.radius = 0.04f;
+    c.springs.colliders.push_back(collider);
+    c.springs.jointColliders.push_back(0);
+    for (SpringJoint& j : c.springs.joints) j.colliderCount = 1;
+    const cpu::Path best = cpu::best();
+    std::vector<std::vector<glm::vec3>> tails;
+    for (cpu::Path path : {cpu::Path::Portable, best}) {
+        cpu::use(path);
+        Stepper s(c);
+        std::vector<glm::mat4> model;
+        for (int n = 0; n < 300; ++n) {
+            model = restPose(c, glm::translate(glm::mat4(1.0f), glm::vec3(0.1f * std::sin(0.05f * n), 0, 0)));
+            s.step(model);
+        }
+        tails.push_back(s.state.currentTail);
+    }
+    cpu::use(best);
+    for (size_t b = 0; b < tails[0].size(); ++b) EXPECT_LT(glm::length(tails[0][b] - tails[1][b]), 1e-6f) << "bone " << b;
+}
+
 TEST(SpringBoneAnimator, OffLeavesThePoseExactlyAsSolved) {
     const Chain c = makeChain(3, 0.05f, 1.0f, 0.6f, 0.4f);
     SpringBoneAnimator off(c.springs, c.fitted, false);
