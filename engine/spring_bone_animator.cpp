@@ -18,6 +18,7 @@ void SpringBoneAnimator::animate(double time, std::span<glm::mat4> model) {
     job.model = model;
     job.state = &state_;
     if (!job.Validate()) throw std::invalid_argument("SpringBoneAnimator: the pose has a different joint count than the rig");
+    if (!std::isfinite(time)) throw std::invalid_argument("SpringBoneAnimator: the frame's time is not finite");
     if (!state_.started || time < start_ + double(steps_) / kStepHz) {
         // The first frame, or time went back (another recording, a reset clock): at rest.
         state_.started = false;

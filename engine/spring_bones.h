@@ -24,7 +24,7 @@ struct SpringJoint {
     // Where the bone's tail rests, in the joint's rest frame (metres): the next joint of the
     // chain, or for a VRM 0.x end joint 7 cm on along the bone from its parent (UniVRM's rule).
     glm::vec3 tail{0.0f, 0.1f, 0.0f};
-    float stiffness = 1.0f;        // pull back toward the rest direction, per second (VRM's stiffness)
+    float stiffness = 1.0f;        // metres per second of tail travel back along the rest direction
     float gravityPower = 0.0f;     // metres per second of tail travel along gravityDir
     glm::vec3 gravityDir{0.0f, -1.0f, 0.0f};  // model space, unit (zero where the file gives none)
     float dragForce = 0.5f;        // 0 to 1: the share of last step's motion lost each step

@@ -286,6 +286,10 @@ TEST_F(SessionCli, TheDesktopSessionRunsInAWindowOrFallsBackToHeadless) {
     EXPECT_TRUE(fs::exists(path("nodisplay/profile.json")));
     EXPECT_TRUE(fs::exists(path("nodisplay/step1_tpose.png")));
     EXPECT_EQ(run("session --desktop --headless --out " + path("x")).status, 2);
+    // The spring-bone switch takes on or off, nothing else (before anything runs).
+    const CommandResult springs = run("session --headless --spring-bones maybe --out " + path("x"));
+    EXPECT_EQ(springs.status, 2);
+    EXPECT_NE(springs.err.find("--spring-bones 'maybe' is neither on nor off"), std::string::npos) << springs.err;
 }
 
 // --desktop --profile: the window itself is tests/desktop_profile_session_test.cpp (xvfb-run).
