@@ -20,6 +20,9 @@ constexpr double kVrm0EndTailMetres = 0.07;
 // A spring bone shorter than this has no direction to swing in: a tenth of a millimetre is
 // far below any hair strand or skirt panel.
 constexpr double kShortestSpringMetres = 1e-4;
+// The largest magnitude of any number read (a stiffness, a radius, an offset's coordinate): far
+// beyond any avatar's, and well inside float, to which the step rounds them.
+constexpr double kLargestNumber = 1e6;
 
 class Reader {
 public:
@@ -52,7 +55,7 @@ private:
 
     // A finite number >= low (and <= high), `fallback` where absent.
     double number(const Value& object, const char* key, double fallback, const std::string& where, double low,
-                  double high = INFINITY) const {
+                  double high = kLargestNumber) const {
         const Value* v = member(object, key);
         if (v == nullptr) return fallback;
         if (!v->IsNumber()) refuse(where + "." + key, "not a number");
@@ -60,7 +63,7 @@ private:
         if (!std::isfinite(x)) refuse(where + "." + key, "not finite");
         if (x < low || x > high) {
             char text[96];
-            if (std::isinf(high)) std::snprintf(text, sizeof text, "%g is below %g", x, low);
+            if (x < low) std::snprintf(text, sizeof text, "%g is below %g", x, low);
             else std::snprintf(text, sizeof text, "%g is outside %g to %g", x, low, high);
             refuse(where + "." + key, text);
         }
@@ -73,6 +76,8 @@ private:
         glm::dvec3 out;
         if (!readVector(*v, out)) refuse(where + "." + key, "not three numbers");
         if (!std::isfinite(out.x) || !std::isfinite(out.y) || !std::isfinite(out.z)) refuse(where + "." + key, "not finite");
+        if (glm::any(glm::greaterThan(glm::abs(out), glm::dvec3(kLargestNumber))))
+            refuse(where + "." + key, "a coordinate beyond 1e6");
         return out;
     }
 

@@ -235,6 +235,9 @@ TEST(SpringBonesGltfRefuses, NaNOrOutOfRangeParameters) {
     vrm1Joint(overflow, 0, 1)["gravityPower"] = 12345.5;
     const std::string e = refusal(overflow, "12345.5", "1e999");
     EXPECT_THAT(e, HasSubstr("hair.vrm: ")) << e;  // refused, by tinygltf's reader or ours
+    Glb huge = vrm1();
+    vrm1Joint(huge, 0, 0)["stiffness"] = 1e7;  // no avatar's; beyond it float would lose the step
+    EXPECT_THAT(refusal(huge), HasSubstr("springs[0].joints[0].stiffness: 1e+07 is outside 0 to 1e+06"));
     Glb drag = vrm0();
     drag.json["extensions"]["VRM"]["secondaryAnimation"]["boneGroups"][0]["dragForce"] = 1.5;
     EXPECT_THAT(refusal(drag), HasSubstr("boneGroups[0].dragForce: 1.5 is outside 0 to 1"));
