@@ -64,7 +64,7 @@ ExercisePlan studyExercisePlan(ScalingMethod method) {
 }
 
 int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& csv, const std::filesystem::path& dir,
-                    const std::function<int()>& headless) {
+                    const std::function<int()>& headless, bool springBones) {
     requireWalkin(who.profile);
     const VkExtent2D size = desktopWindowSize();
     const bool fast = environmentIs("FITTED_AVATARS_SIM_PACE", "fast");
@@ -96,6 +96,7 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
             GuidedSessionOptions options;
             options.body = who.body;
             options.seed = static_cast<std::uint64_t>(who.index) + 1;
+            options.springBones = springBones;
             GuidedSessionResult calibrated;
             calibrated.profile = who.profile;
             calibrated.recording.wristOffset = who.body.wristOffset;

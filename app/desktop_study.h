@@ -25,8 +25,9 @@ namespace fa {
 // Exit status: 0 when all four conditions were answered and saved; 1 when the window was closed
 // before (what was answered by then is saved) or the validation layer reported something.
 // Throws InputError for a profile without the walk-in or a bad environment value.
+// springBones: the conditions' avatars' spring bones swing in the mirror (--spring-bones).
 int runDesktopStudy(const StudyParticipant& participant, const std::filesystem::path& csv,
-                    const std::filesystem::path& dir, const std::function<int()>& headless);
+                    const std::filesystem::path& dir, const std::function<int()>& headless, bool springBones);
 
 // The exercises of one condition: shorter than the session's (four conditions in a row).
 ExercisePlan studyExercisePlan(ScalingMethod method);

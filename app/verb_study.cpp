@@ -17,7 +17,7 @@ namespace fa {
 
 static constexpr const char* kStudyHelp = R"(usage: fitted-avatars study --profile P.json --participant ID --gender male|female
                             [--index N] [--simulate BODY.json] [--csv STUDY.csv] [--out DIR]
-                            [--desktop|--headless|--xr [--headless]]
+                            [--desktop|--headless|--xr [--headless]] [--spring-bones on|off]
 
 One participant's part of the seed paper's perceptual study (section 4.2.2): the four
 conditions SA_uniform, SA_fitted, DA_uniform and DA_fitted in the participant's row of the
@@ -46,16 +46,20 @@ again replaces its row). The simulated user plays the participant in the exercis
              (default: the number of other participants already in the CSV)
 --csv        the study's questionnaire CSV (default DIR/study.csv)
 --out DIR    receives DA's avatar, ID_DA_....glb (default ./fitted-avatars-study)
+--spring-bones on|off  drawn (the window, the headset): a VRM avatar's spring bones swing in
+             the mirror at 90 Hz (default on; the presets have none); off, the pose alone
 )";
 
 int runStudy(const VerbArgs& argv) {
-    const Arguments args(argv, {"--profile", "--participant", "--gender", "--index", "--simulate", "--csv", "--out"},
+    const Arguments args(argv, {"--profile", "--participant", "--gender", "--index", "--simulate", "--csv", "--out",
+                                "--spring-bones"},
                          {"--desktop", "--headless", "--xr"});
     if (args.help()) {
         std::fputs(kStudyHelp, stdout);
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    const bool springBones = args.onOff("--spring-bones", true);
     if (args.has("--desktop") && args.has("--headless")) throw UsageError("--desktop and --headless: one or the other");
     const bool xr = args.has("--xr");
     if (xr && args.has("--desktop")) throw UsageError("--xr and --desktop: one or the other");
@@ -97,7 +101,7 @@ int runStudy(const VerbArgs& argv) {
         std::printf("fitted-avatars study: participant %s (index %d), in the headset (OpenXR%s): the runtime's user "
                     "is the participant and answers on the headset panel\n",
                     who.id.c_str(), who.index, headset ? ", drawn for each eye" : ", headless");
-        const int status = runXrStudy(who, profilePath, csv, out, !headset);
+        const int status = runXrStudy(who, profilePath, csv, out, !headset, springBones);
         if (status == 0) std::printf("answers saved to %s\n", csv.c_str());
         return status;
     }
@@ -111,7 +115,7 @@ int runStudy(const VerbArgs& argv) {
     };
     // As `session`: a window where there is a display, else headless.
     const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-    if (args.has("--desktop") || (!args.has("--headless") && display)) return runDesktopStudy(who, csv, out, headless);
+    if (args.has("--desktop") || (!args.has("--headless") && display)) return runDesktopStudy(who, csv, out, headless, springBones);
     return headless();
 }
 

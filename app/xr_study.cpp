@@ -34,7 +34,7 @@ int fail(const std::string& line) { return failLine("study", line); }
 }  // namespace
 
 int runXrStudy(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
-               const std::filesystem::path& dir, bool headless) {
+               const std::filesystem::path& dir, bool headless, bool springBones) {
     requireWalkin(who.profile);
     const bool rendered = !headless;
     const std::vector<StudyCondition> order = conditionOrder(who.index);
@@ -124,8 +124,7 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                 plugin.setScene({});
                 plugin.setAvatar(avatars.of(c.avatar));
                 stage.reset();
-                // The study has no --spring-bones switch yet: every condition's avatar swings alike.
-                stage.emplace(avatars.of(c.avatar), name, source.devices(), true);
+                stage.emplace(avatars.of(c.avatar), name, source.devices(), springBones);
                 stage->calibrated(who.profile, wristOffset, start.hmd, c.method);
             }
             panel.reset();

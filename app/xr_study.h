@@ -29,7 +29,8 @@ namespace fa {
 // condition's avatar on the user in the mirror (the plugin's avatar switched as each condition
 // begins) and the panel drawn beside it; no spectator window. Exit 1 too where
 // FA_VULKAN_VALIDATION is set and the validation layer reported anything.
+// springBones: the avatars' spring bones swing in the mirror (--spring-bones).
 int runXrStudy(const StudyParticipant& participant, const std::string& profilePath, const std::filesystem::path& csv,
-               const std::filesystem::path& dir, bool headless);
+               const std::filesystem::path& dir, bool headless, bool springBones);
 
 }  // namespace fa
