@@ -9,7 +9,12 @@ namespace fa {
 
 std::uint64_t exerciseSeedFromEnvironment() {
     const char* v = std::getenv("FITTED_AVATARS_EXERCISE_SEED");
-    if (!v || !*v) return 1;
+    return parseExerciseSeed(v ? v : "");
+}
+
+std::uint64_t parseExerciseSeed(const std::string& text) {
+    if (text.empty()) return 1;
+    const char* v = text.c_str();
     char* end = nullptr;
     const unsigned long long seed = std::strtoull(v, &end, 10);
     if (*end || v[0] == '-' || v[0] == '+')

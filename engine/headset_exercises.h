@@ -39,6 +39,8 @@ struct HeadsetExerciseTimes {
 // FITTED_AVATARS_EXERCISE_SEED, a whole number; 1 when unset. Throws InputError naming the
 // variable for anything else.
 std::uint64_t exerciseSeedFromEnvironment();
+// The same from the variable's text (empty: unset), for a caller that read it already.
+std::uint64_t parseExerciseSeed(const std::string& text);
 
 // The game's room from the root tracker's and the HMD's poses at the walk-in press (stage
 // space): centred on the floor under the root tracker, facing the HMD's horizontal forward

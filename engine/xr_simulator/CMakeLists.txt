@@ -7,6 +7,7 @@ add_library(fitted-avatars-simulator SHARED
   sim_actions.cpp
   sim_chooser.cpp
   sim_conditions.cpp
+  sim_environment.cpp
   sim_instance.cpp
   sim_exercises.cpp
   sim_garbage.cpp

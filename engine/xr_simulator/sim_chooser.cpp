@@ -19,9 +19,9 @@ constexpr double kReachSeconds = 0.4, kHoldSeconds = kChooserDwellSeconds + 0.6,
 
 }  // namespace
 
-std::optional<std::string> simChoiceFromEnvironment() {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_CHOOSE");
-    if (!v || !*v) return std::nullopt;
+std::optional<std::string> simChoice(const std::string& choose) {
+    if (choose.empty()) return std::nullopt;
+    const char* v = choose.c_str();
     const std::vector<std::string>& presets = presetNames();
     if (std::find(presets.begin(), presets.end(), std::string(v)) == presets.end()) {
         std::string list;

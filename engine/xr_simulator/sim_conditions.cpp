@@ -24,9 +24,9 @@ Pose poseAt(const Playback& p, size_t f, const std::string& id) {
 
 }  // namespace
 
-int simConditionsFromEnvironment() {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_CONDITIONS");
-    if (!v || !*v) return 1;
+int simConditions(const std::string& conditions) {
+    if (conditions.empty()) return 1;
+    const char* v = conditions.c_str();
     char* end = nullptr;
     const long n = std::strtol(v, &end, 10);
     if (*end || n < 1 || n > 8)
@@ -35,11 +35,11 @@ int simConditionsFromEnvironment() {
 }
 
 std::string appendLaterConditions(Playback& p, int conditions, const SimAnswers& answers, size_t doneClick,
-                                  const SimulatedBody& body, std::uint64_t seed, bool play) {
+                                  const SimulatedBody& body, std::uint64_t seed, bool play, std::uint64_t exerciseSeed) {
     size_t before = p.frames.size();
     for (int k = 2; k <= conditions; ++k) {
         const double zero = p.frameOffsetNs[doneClick] * 1e-9, after = p.frameOffsetNs.back() * 1e-9;
-        SimExerciseFrames script = simExerciseScript(body, seed, play, zero, after,
+        SimExerciseFrames script = simExerciseScript(body, seed, play, exerciseSeed, zero, after,
                                                      [&](const std::string& id) { return poseAt(p, doneClick, id); });
         std::vector<int> roleOf;
         for (const std::string& id : script.ids) {

@@ -17,7 +17,7 @@ namespace fa::xrsim {
 
 // FITTED_AVATARS_SIM_CONDITIONS: 1 when unset or empty (every session as before), else a whole
 // number 1..8. Throws InputError naming the variable for anything else.
-int simConditionsFromEnvironment();
+int simConditions(const std::string& conditions);  // FITTED_AVATARS_SIM_CONDITIONS's text
 
 // Conditions 2..`conditions` after the first's questionnaire, whose "done" click is at frame
 // `doneClick`: for each, the exercises' script of the built-in user (`body`, `seed`; `play`
@@ -25,6 +25,6 @@ int simConditionsFromEnvironment();
 // answering `answers` with the panel placed for the HMD at that click. Returns what it did,
 // for the log.
 std::string appendLaterConditions(Playback& playback, int conditions, const SimAnswers& answers, size_t doneClick,
-                                  const SimulatedBody& body, std::uint64_t seed, bool play);
+                                  const SimulatedBody& body, std::uint64_t seed, bool play, std::uint64_t exerciseSeed);
 
 }  // namespace fa::xrsim

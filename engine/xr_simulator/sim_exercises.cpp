@@ -88,19 +88,18 @@ Recording fromWalkinPress(Recording rec, size_t calibrationFrames) {
     return rec;
 }
 
-std::optional<bool> simExercisesPlayed() {
-    const char* mode = std::getenv("FITTED_AVATARS_SIM_EXERCISES");
-    if (!mode || !*mode) return std::nullopt;
-    const std::string m = mode;
+std::optional<bool> simExercisesPlayed(const std::string& exercises) {
+    if (exercises.empty()) return std::nullopt;
+    const std::string& m = exercises;
     if (m != "play" && m != "stand")
         throw InputError("FITTED_AVATARS_SIM_EXERCISES '" + m + "' is not play or stand");
     return m == "play";
 }
 
-SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, double zero, double after,
+SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, std::uint64_t exerciseSeed,
+                                    double zero, double after,
                                     const std::function<Pose(const std::string& id)>& poseAtZero) {
     const HeadsetExerciseTimes times;
-    const std::uint64_t exerciseSeed = exerciseSeedFromEnvironment();
     // The same person as the calibration's (simulation.h: one seed, one person, one set of
     // devices), reporting with the same noise and no outages of the calibration's.
     SimulatedDeviceStream stream(body, seed, SimulationOptions{});
@@ -181,11 +180,12 @@ SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t see
     return out;
 }
 
-Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint64_t seed) {
-    const std::optional<bool> play = simExercisesPlayed();
+Recording appendSimExercises(Recording rec, const SimulatedBody& body, std::uint64_t seed, const SimEnvironment& environment) {
+    const std::optional<bool> play = simExercisesPlayed(environment.exercises);
     if (!play || rec.frames.empty()) return rec;
     const int pressFrame = walkinPressFrame(rec);
-    SimExerciseFrames script = simExerciseScript(body, seed, *play, rec.frames[pressFrame].time, rec.frames.back().time,
+    SimExerciseFrames script = simExerciseScript(body, seed, *play, parseExerciseSeed(environment.exerciseSeed),
+                                                 rec.frames[pressFrame].time, rec.frames.back().time,
                                                  [&](const std::string& id) { return poseAt(rec, pressFrame, id); });
     std::vector<int> toRecording;
     for (const std::string& id : script.ids) {

@@ -11,9 +11,8 @@
 
 namespace fa::xrsim {
 
-std::string applyGarbagePoses(Playback& p) {
-    const char* text = std::getenv("FITTED_AVATARS_SIM_GARBAGE");
-    const std::vector<SimOutage> spans = parseSimOutages(text ? text : "", "FITTED_AVATARS_SIM_GARBAGE");
+std::string applyGarbagePoses(Playback& p, const std::string& garbage) {
+    const std::vector<SimOutage> spans = parseSimOutages(garbage, "FITTED_AVATARS_SIM_GARBAGE");
     const double nan = std::numeric_limits<double>::quiet_NaN();
     std::string said;
     for (const SimOutage& o : spans) {

@@ -60,16 +60,16 @@ bool wellFormedPath(std::string_view p) {
 
 Instance* findInstance(XrInstance handle) { return runtime().instances.find(handle); }
 
-void recommendedViewSize(uint32_t& out_width, uint32_t& out_height) {
+void recommendedViewSize(const std::string& view, uint32_t& out_width, uint32_t& out_height) {
     out_width = 320;
     out_height = 360;
-    if (const char* v = std::getenv("FITTED_AVATARS_SIM_VIEW")) {
+    if (!view.empty()) {
         unsigned w = 0, h = 0;
-        if (std::sscanf(v, "%ux%u", &w, &h) == 2 && w > 0 && h > 0 && w <= 8192 && h <= 8192) {
+        if (std::sscanf(view.c_str(), "%ux%u", &w, &h) == 2 && w > 0 && h > 0 && w <= 8192 && h <= 8192) {
             out_width = w;
             out_height = h;
         } else {
-            logLine(std::string("FITTED_AVATARS_SIM_VIEW '") + v + "' is not WxH; using 320x360");
+            logLine("FITTED_AVATARS_SIM_VIEW '" + view + "' is not WxH; using 320x360");
         }
     }
 }
@@ -77,15 +77,14 @@ void recommendedViewSize(uint32_t& out_width, uint32_t& out_height) {
 // FITTED_AVATARS_SIM_TRACKERS=none: a runtime without the trackers extension, as many are,
 // so that the application's answer to one can be tried; FITTED_AVATARS_SIM_DEPTH=none the same
 // for XR_KHR_composition_layer_depth.
-std::vector<ExtensionOffer> offeredExtensions() {
+std::vector<ExtensionOffer> offeredExtensions(const SimEnvironment& env) {
     std::vector<ExtensionOffer> offers(std::begin(kExtensions), std::end(kExtensions));
-    auto withhold = [&](const char* variable, const char* extension) {
-        const char* v = std::getenv(variable);
-        if (v && std::string_view(v) == "none")
+    auto withhold = [&](const std::string& value, const char* extension) {
+        if (value == "none")
             std::erase_if(offers, [&](const ExtensionOffer& e) { return std::string_view(e.name) == extension; });
     };
-    withhold("FITTED_AVATARS_SIM_TRACKERS", XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME);
-    withhold("FITTED_AVATARS_SIM_DEPTH", XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
+    withhold(env.trackers, XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME);
+    withhold(env.depth, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME);
     return offers;
 }
 
@@ -110,7 +109,7 @@ const char* enumName(XrStructureType value) {
 XrResult XRAPI_CALL xrEnumerateInstanceExtensionProperties(const char* layerName, uint32_t capacity, uint32_t* count,
                                                            XrExtensionProperties* properties) {
     if (layerName && *layerName) return XR_ERROR_API_LAYER_NOT_PRESENT;
-    const std::vector<ExtensionOffer> offers = offeredExtensions();
+    const std::vector<ExtensionOffer> offers = offeredExtensions(readSimEnvironment());
     return twoCall(capacity, count, properties, static_cast<uint32_t>(offers.size()),
                    [&](XrExtensionProperties& p, uint32_t i) {
                        std::snprintf(p.extensionName, sizeof p.extensionName, "%s", offers[i].name);
@@ -129,9 +128,10 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
     if (XR_VERSION_MAJOR(info->applicationInfo.apiVersion) != 1) return XR_ERROR_API_VERSION_UNSUPPORTED;
     if (info->enabledApiLayerCount > 0) return XR_ERROR_API_LAYER_NOT_PRESENT;
     auto instance = std::make_unique<Instance>();
+    const SimEnvironment env = readSimEnvironment();
+    const std::vector<ExtensionOffer> offers = offeredExtensions(env);
     for (uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
         const std::string_view name = info->enabledExtensionNames[i];
-        const std::vector<ExtensionOffer> offers = offeredExtensions();
         const bool known = std::any_of(offers.begin(), offers.end(),
                                        [&](const ExtensionOffer& e) { return name == e.name; });
         if (!known) return XR_ERROR_EXTENSION_NOT_PRESENT;
@@ -141,44 +141,43 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
         if (name == XR_KHR_VULKAN_ENABLE_EXTENSION_NAME) instance->vulkan1Enabled = true;
         if (name == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) instance->depthEnabled = true;
     }
-    recommendedViewSize(instance->viewWidth, instance->viewHeight);
-    if (const char* dir = std::getenv("FITTED_AVATARS_SIM_FRAMES")) instance->framesDir = dir;
-    if (const char* every = std::getenv("FITTED_AVATARS_SIM_FRAMES_EVERY")) {
+    recommendedViewSize(env.view, instance->viewWidth, instance->viewHeight);
+    instance->framesDir = env.frames;
+    if (!env.framesEvery.empty()) {
+        const char* every = env.framesEvery.c_str();
         char* end = nullptr;
         const long n = std::strtol(every, &end, 10);
         if (end == every || *end || n < 1 || n > 1'000'000) {
-            logLine(std::string("FITTED_AVATARS_SIM_FRAMES_EVERY '") + every + "' is not a whole number of frames, 1 or more");
+            logLine("FITTED_AVATARS_SIM_FRAMES_EVERY '" + env.framesEvery + "' is not a whole number of frames, 1 or more");
             return XR_ERROR_INITIALIZATION_FAILED;
         }
         instance->framesEvery = static_cast<int>(n);
     }
-    const char* pace = std::getenv("FITTED_AVATARS_SIM_PACE");
-    if (pace && std::string_view(pace) == "fast") instance->pacing = Pacing::Fast;
-    else if (pace && std::string_view(pace) == "irregular") instance->pacing = Pacing::Irregular;
-    else if (pace && *pace && std::string_view(pace) != "realtime") {
-        logLine(std::string("FITTED_AVATARS_SIM_PACE '") + pace + "' is not fast, irregular or realtime");
+    if (env.pace == "fast") instance->pacing = Pacing::Fast;
+    else if (env.pace == "irregular") instance->pacing = Pacing::Irregular;
+    else if (!env.pace.empty() && env.pace != "realtime") {
+        logLine("FITTED_AVATARS_SIM_PACE '" + env.pace + "' is not fast, irregular or realtime");
         return XR_ERROR_INITIALIZATION_FAILED;
     }
     // Two more ways a runtime may differ (for tests): no STAGE space, and the swapchain
     // formats in another order of preference.
-    auto oneWord = [](const char* variable, std::string_view word, bool& out_set) {
-        const char* v = std::getenv(variable);
-        if (!v || !*v) return true;
-        if (std::string_view(v) != word) {
-            logLine(std::string(variable) + " '" + v + "' is not " + std::string(word));
+    auto oneWord = [](const char* variable, const std::string& value, std::string_view word, bool& out_set) {
+        if (value.empty()) return true;
+        if (value != word) {
+            logLine(std::string(variable) + " '" + value + "' is not " + std::string(word));
             return false;
         }
         out_set = true;
         return true;
     };
-    if (!oneWord("FITTED_AVATARS_SIM_SPACES", "local", instance->noStage) ||
-        !oneWord("FITTED_AVATARS_SIM_FORMATS", "reversed", instance->formatsReversed))
+    if (!oneWord("FITTED_AVATARS_SIM_SPACES", env.spaces, "local", instance->noStage) ||
+        !oneWord("FITTED_AVATARS_SIM_FORMATS", env.formats, "reversed", instance->formatsReversed))
         return XR_ERROR_INITIALIZATION_FAILED;
     // FITTED_AVATARS_SIM_CONTROLLER=PROFILE: the controllers are of that one kind, as on a
     // runtime that binds only its own controllers' profile (a Windows Mixed Reality headset).
-    if (const char* only = std::getenv("FITTED_AVATARS_SIM_CONTROLLER"); only && *only) {
+    if (const std::string& only = env.controller; !only.empty()) {
         if (!isHandProfile(only)) {
-            logLine(std::string("FITTED_AVATARS_SIM_CONTROLLER '") + only +
+            logLine("FITTED_AVATARS_SIM_CONTROLLER '" + only +
                     "' is not a hand controller's interaction profile of the core specification");
             return XR_ERROR_INITIALIZATION_FAILED;
         }
@@ -187,7 +186,7 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
     // The recording is read here, not at session start, so that a bad file fails as early as
     // possible, with the runtime's reason on stderr.
     try {
-        instance->playback = std::make_shared<const Playback>(loadPlayback());
+        instance->playback = std::make_shared<const Playback>(loadPlayback(env));
     } catch (const std::exception& e) {
         logLine(e.what());
         return XR_ERROR_RUNTIME_FAILURE;

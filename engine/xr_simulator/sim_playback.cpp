@@ -6,6 +6,7 @@
 #include <string>
 
 #include "error.h"
+#include "headset_exercises.h"
 #include "recording_io.h"
 #include "sim_conditions.h"
 #include "sim_pointing.h"
@@ -30,7 +31,7 @@ namespace {
 // The application must not rely on these roles (session-flow.md: step 1 decides), which is
 // why a guess from geometry is good enough here. FITTED_AVATARS_SIM_ROLES=order skips the
 // geometry, so that tests can hand the application roles that are wrong.
-std::array<int, kUserPathCount> chooseRoles(const Recording& rec, std::string& out_rule) {
+std::array<int, kUserPathCount> chooseRoles(const Recording& rec, bool inOrder, std::string& out_rule) {
     std::vector<int> controllers, trackers;
     int hmd = -1;
     for (int i = 0; i < static_cast<int>(rec.devices.size()); ++i) {
@@ -44,8 +45,7 @@ std::array<int, kUserPathCount> chooseRoles(const Recording& rec, std::string& o
         throw InputError("simulator: the recording needs one hmd, two controllers and three trackers");
     std::array<int, kUserPathCount> roles = {hmd, controllers[0], controllers[1], trackers[0], trackers[1], trackers[2]};
     out_rule = "roles in the recording's device order";
-    const char* rule = std::getenv("FITTED_AVATARS_SIM_ROLES");
-    if (rule && std::string(rule) == "order") return roles;
+    if (inOrder) return roles;
     for (const Frame& frame : rec.frames) {
         if (frame.samples.size() != static_cast<size_t>(kUserPathCount)) continue;
         std::vector<const Pose*> pose(rec.devices.size());
@@ -68,19 +68,18 @@ std::array<int, kUserPathCount> chooseRoles(const Recording& rec, std::string& o
 
 // FITTED_AVATARS_SIM_START: `calibration` (or unset) from the calibration's first frame,
 // `exercises` from the walk-in press (fromWalkinPress).
-bool simStartsAtExercises() {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_START");
-    if (!v || !*v || std::string(v) == "calibration") return false;
-    if (std::string(v) == "exercises") return true;
-    throw InputError(std::string("FITTED_AVATARS_SIM_START '") + v + "' is not calibration or exercises");
+bool simStartsAtExercises(const std::string& start) {
+    if (start.empty() || start == "calibration") return false;
+    if (start == "exercises") return true;
+    throw InputError("FITTED_AVATARS_SIM_START '" + start + "' is not calibration or exercises");
 }
 
 }  // namespace
 
-Playback makePlayback(Recording recording) {
+Playback makePlayback(Recording recording, bool rolesInOrder) {
     Playback p;
     p.recording = std::move(recording);
-    const std::array<int, kUserPathCount> roles = chooseRoles(p.recording, p.roleRule);
+    const std::array<int, kUserPathCount> roles = chooseRoles(p.recording, rolesInOrder, p.roleRule);
     std::vector<int> roleOfDevice(p.recording.devices.size(), -1);
     for (int r = 0; r < kUserPathCount; ++r) {
         roleOfDevice[roles[r]] = r;
@@ -112,50 +111,49 @@ std::string applyOutages(Playback& p, const std::vector<SimOutage>& outages) {
     return said;
 }
 
-Playback loadPlayback() {
+Playback loadPlayback(const SimEnvironment& env) {
     // Read first, so that a bad list fails before a long simulation.
-    const std::vector<SimOutage> outages = simOutagesFromEnvironment();
-    const char* swapText = std::getenv("FITTED_AVATARS_SIM_SWAP");
-    const std::vector<SimRoleSwap> swaps = parseSimRoleSwaps(swapText ? swapText : "");
-    const bool calibrationSkipped = simStartsAtExercises();
-    const std::optional<std::string> choice = simChoiceFromEnvironment();
+    const std::vector<SimOutage> outages = parseSimOutages(env.dropout);
+    const std::vector<SimRoleSwap> swaps = parseSimRoleSwaps(env.swap);
+    const bool calibrationSkipped = simStartsAtExercises(env.start);
+    const std::optional<std::string> choice = simChoice(env.choose);
     if (choice && calibrationSkipped)
         throw InputError("simulator: FITTED_AVATARS_SIM_CHOOSE chooses before calibrating, and "
                          "FITTED_AVATARS_SIM_START=exercises skips the calibration (a session with --profile shows no "
                          "chooser)");
-    const int conditions = simConditionsFromEnvironment();
-    const bool builtInUser = !std::getenv("FITTED_AVATARS_SIM_RECORDING") || !*std::getenv("FITTED_AVATARS_SIM_RECORDING");
+    const int conditions = simConditions(env.conditions);
+    const bool builtInUser = env.recording.empty();
     // Read here only for more than one condition: otherwise the modes are as before.
-    const std::optional<bool> play = conditions > 1 && builtInUser ? simExercisesPlayed() : std::nullopt;
+    const std::optional<bool> play = conditions > 1 && builtInUser ? simExercisesPlayed(env.exercises) : std::nullopt;
     if (conditions > 1 && !play)
         throw InputError("simulator: FITTED_AVATARS_SIM_CONDITIONS " + std::to_string(conditions) +
                          " needs the built-in simulated user with FITTED_AVATARS_SIM_EXERCISES play or stand");
     std::uint64_t seed = 1;
-    if (const char* s = std::getenv("FITTED_AVATARS_SIM_SEED"); s && *s) seed = std::strtoull(s, nullptr, 10);
+    if (!env.seed.empty()) seed = std::strtoull(env.seed.c_str(), nullptr, 10);
     Playback p;
-    if (const char* file = std::getenv("FITTED_AVATARS_SIM_RECORDING"); file && *file) {
+    if (!env.recording.empty()) {
         if (calibrationSkipped)
             throw InputError("simulator: FITTED_AVATARS_SIM_START=exercises needs the built-in simulated user, not "
                              "FITTED_AVATARS_SIM_RECORDING's file");
-        if (const char* e = std::getenv("FITTED_AVATARS_SIM_EXERCISES"); e && *e)
+        if (!env.exercises.empty())
             throw InputError("simulator: FITTED_AVATARS_SIM_EXERCISES needs the built-in simulated user, not "
                              "FITTED_AVATARS_SIM_RECORDING's file");
-        p = makePlayback(readRecording(file));
+        p = makePlayback(readRecording(env.recording), env.roles == "order");
     } else {
         Recording calibration = simulate(SimScript::Calibration, SimulatedBody{}, seed).recording;
         const size_t calibrationFrames = calibration.frames.size();
-        Recording rec = appendSimExercises(std::move(calibration), SimulatedBody{}, seed);
+        Recording rec = appendSimExercises(std::move(calibration), SimulatedBody{}, seed, env);
         if (calibrationSkipped) rec = fromWalkinPress(std::move(rec), calibrationFrames);
-        p = makePlayback(std::move(rec));
+        p = makePlayback(std::move(rec), env.roles == "order");
     }
     if (!outages.empty()) p.roleRule += "; FITTED_AVATARS_SIM_DROPOUT: " + applyOutages(p, outages);
-    if (const std::string lost = applyReserials(p); !lost.empty()) p.roleRule += "; FITTED_AVATARS_SIM_RESERIAL: " + lost;
-    if (const std::string garbage = applyGarbagePoses(p); !garbage.empty())
+    if (const std::string lost = applyReserials(p, env.reserial); !lost.empty()) p.roleRule += "; FITTED_AVATARS_SIM_RESERIAL: " + lost;
+    if (const std::string garbage = applyGarbagePoses(p, env.garbage); !garbage.empty())
         p.roleRule += "; FITTED_AVATARS_SIM_GARBAGE: " + garbage;
     // After its calibration the simulated user answers the session's questionnaire (sim_pointing.h).
     // With FITTED_AVATARS_SIM_CONDITIONS it does the exercises and the questionnaire again, each
     // time from the last "done" (sim_conditions.h).
-    const std::optional<SimAnswers> answers = simAnswersFromEnvironment(builtInUser);
+    const std::optional<SimAnswers> answers = simAnswers(env.answers, builtInUser);
     if (conditions > 1 && !answers)
         throw InputError("simulator: FITTED_AVATARS_SIM_CONDITIONS " + std::to_string(conditions) +
                          " needs the questionnaire answered (FITTED_AVATARS_SIM_ANSWERS is 'none')");
@@ -165,7 +163,8 @@ Playback loadPlayback() {
         p.roleRule += "; " + said;
         if (conditions > 1) {
             if (doneClick == 0) throw InputError("simulator: FITTED_AVATARS_SIM_CONDITIONS: " + said);
-            p.roleRule += "; " + appendLaterConditions(p, conditions, *answers, doneClick, SimulatedBody{}, seed, *play);
+            p.roleRule += "; " + appendLaterConditions(p, conditions, *answers, doneClick, SimulatedBody{}, seed, *play,
+                                                          parseExerciseSeed(env.exerciseSeed));
         }
     }
     // Last: from START the roles trade devices, the pointing user's frames too.

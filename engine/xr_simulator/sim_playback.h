@@ -13,6 +13,7 @@
 #include "pose.h"
 #include "recording.h"
 #include "simulation.h"
+#include "sim_environment.h"
 #include "user_path.h"
 
 namespace fa::xrsim {
@@ -51,18 +52,19 @@ struct Playback {
 // role is not tracked for SECONDS from START (seconds after the first frame). Throws
 // InputError for a bad file, a recording without one hmd, two controllers and three trackers,
 // or a bad dropout list; FITTED_AVATARS_SIM_SWAP (below) is applied last.
-Playback loadPlayback();
+Playback loadPlayback(const SimEnvironment& environment);
 
 // FITTED_AVATARS_SIM_EXERCISES (sim_exercises.cpp): `calibration`, the built-in user's
 // calibration script (`body`, `seed`), with the same user's embodiment exercises after it, as
 // headset_exercises.h has the session ask for them: `play` does them, `stand` stands still
 // through them (every prompt and round then runs out). Unset or empty: `calibration` as it is.
 // Throws InputError for another value.
-Recording appendSimExercises(Recording calibration, const SimulatedBody& body, std::uint64_t seed);
+Recording appendSimExercises(Recording calibration, const SimulatedBody& body, std::uint64_t seed,
+                             const SimEnvironment& environment);
 
 // FITTED_AVATARS_SIM_EXERCISES read: nothing where unset or empty, else whether the user plays
 // (`play`) or stands (`stand`). Throws InputError for another value.
-std::optional<bool> simExercisesPlayed();
+std::optional<bool> simExercisesPlayed(const std::string& exercises);
 
 // The built-in user's exercises script (appendSimExercises's), for any clock zero: `zero` is
 // the press the script counts from (seconds, on the clock of the frames before it), the room
@@ -72,7 +74,8 @@ struct SimExerciseFrames {
     std::vector<std::string> ids;  // the devices' ids, the frames' device indices
     std::vector<Frame> frames;
 };
-SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, double zero, double after,
+SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, std::uint64_t exerciseSeed,
+                                    double zero, double after,
                                     const std::function<Pose(const std::string& id)>& poseAtZero);
 
 // FITTED_AVATARS_SIM_START=exercises: the user calibrated in an earlier session, so the
@@ -92,12 +95,12 @@ std::string applyOutages(Playback& playback, const std::vector<SimOutage>& outag
 // reports poses that are not numbers (NaN position and orientation) with every tracking flag
 // set, as a faulty driver might, for SECONDS from START. Read as FITTED_AVATARS_SIM_DROPOUT's
 // list (simulation_outages.h); throws InputError naming the variable for a bad one.
-std::string applyGarbagePoses(Playback& playback);
+std::string applyGarbagePoses(Playback& playback, const std::string& garbage);
 
 // FITTED_AVATARS_SIM_RESERIAL=ROLE:START:SECONDS[,...] (sim_reserial.cpp): the tracker in
 // that role lost for SECONDS from START and found again as another device (a new serial).
 // Throws InputError naming the variable for a bad list or a role that is not a tracker's.
-std::string applyReserials(Playback& playback);
+std::string applyReserials(Playback& playback, const std::string& reserial);
 
 // FITTED_AVATARS_SIM_SWAP=ROLE:ROLE:START[,...] (sim_swaps.cpp): from START (seconds after the
 // first frame) the two roles report each other's device, as a runtime that hands a role to
@@ -110,6 +113,7 @@ std::vector<SimRoleSwap> parseSimRoleSwaps(const std::string& text);  // throws 
 std::string applyRoleSwaps(Playback& playback, const std::vector<SimRoleSwap>& swaps);
 
 // Roles from geometry (sim_playback.cpp says how). Exposed for the tests.
-Playback makePlayback(Recording recording);
+// `rolesInOrder` (FITTED_AVATARS_SIM_ROLES=order): the recording's device order instead.
+Playback makePlayback(Recording recording, bool rolesInOrder = false);
 
 }  // namespace fa::xrsim

@@ -36,10 +36,9 @@ Vec3 pointingHandBefore(const Pose& hmd) {
     return hmd.position + 0.15 * hmdRight + 0.3 * forward - Vec3(0, 0.4, 0);
 }
 
-std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser) {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_ANSWERS");
-    if (!v || !*v) return builtInUser ? std::optional<SimAnswers>(kDefaultSimAnswers) : std::nullopt;
-    const std::string text = v;
+std::optional<SimAnswers> simAnswers(const std::string& written, bool builtInUser) {
+    if (written.empty()) return builtInUser ? std::optional<SimAnswers>(kDefaultSimAnswers) : std::nullopt;
+    const std::string& text = written;
     if (text == "none") return std::nullopt;
     SimAnswers answers{};
     std::istringstream in(text);

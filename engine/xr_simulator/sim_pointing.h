@@ -31,7 +31,7 @@ constexpr SimAnswers kDefaultSimAnswers = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};
 // FITTED_AVATARS_SIM_ANSWERS: `none` (no pointing), or eleven answers 1..7 separated by commas.
 // Unset: the default answers for the built-in user, none for a recording from a file (a
 // person's session as recorded ends where it ends). Throws InputError naming a bad item.
-std::optional<SimAnswers> simAnswersFromEnvironment(bool builtInUser);
+std::optional<SimAnswers> simAnswers(const std::string& answers, bool builtInUser);  // FITTED_AVATARS_SIM_ANSWERS's text
 
 // Adds the pointing user's frames after the recording's last frame, with the panel placed for
 // the HMD at the recording's second trigger press (the walk-in press, after which the
@@ -61,7 +61,7 @@ std::optional<PointingAppended> appendPointingFrom(Playback& playback, const Sim
 // margin, and lowers it again, without the trigger; the whole playback then comes that much
 // later, so every other variable's times still count from its own start. Unset or empty:
 // nothing. Throws InputError for a name that is not a preset.
-std::optional<std::string> simChoiceFromEnvironment();
+std::optional<std::string> simChoice(const std::string& choose);  // FITTED_AVATARS_SIM_CHOOSE's text
 std::string prependChooserPointing(Playback& playback, const std::string& preset);
 
 }  // namespace fa::xrsim

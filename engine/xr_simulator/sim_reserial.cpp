@@ -17,9 +17,8 @@
 
 namespace fa::xrsim {
 
-std::string applyReserials(Playback& p) {
-    const char* text = std::getenv("FITTED_AVATARS_SIM_RESERIAL");
-    const std::vector<SimOutage> spans = parseSimOutages(text ? text : "", "FITTED_AVATARS_SIM_RESERIAL");
+std::string applyReserials(Playback& p, const std::string& reserial) {
+    const std::vector<SimOutage> spans = parseSimOutages(reserial, "FITTED_AVATARS_SIM_RESERIAL");
     std::string said;
     for (const SimOutage& o : spans) {
         const int role = static_cast<int>(userPathOf(o.part));
