@@ -1,6 +1,7 @@
 # The program a person runs: one executable, one verb per job. What the verbs share and the
 # tests check on their own (the study's design and questionnaire) is a library.
 add_library(fa_app STATIC
+  app_environment.cpp
   desktop_session_choice.cpp
   desktop_session_exercises.cpp
   dropout_watch.cpp

@@ -14,6 +14,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app_environment.h"
 #include "avatar_source.h"
 #include "desktop_chooser.h"
 #include "desktop_panel.h"
@@ -62,12 +63,13 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
               const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
               const std::filesystem::path& out, const FromProfile* from) {
     const VkExtent2D size = desktopWindowSize();
-    const bool fast = environmentIs("FITTED_AVATARS_SIM_PACE", "fast");
-    const bool exitWhenCalibrated = environmentIs("FITTED_AVATARS_DESKTOP_EXIT", "calibrated");
-    const bool exitAfterExercises = environmentIs("FITTED_AVATARS_DESKTOP_EXIT", "exercises");
+    const bool fast = appHook(AppHook::SimPace) == "fast";
+    const bool exitWhenCalibrated = appHook(AppHook::DesktopExit) == "calibrated";
+    const bool exitAfterExercises = appHook(AppHook::DesktopExit) == "exercises";
     // FITTED_AVATARS_DESKTOP_REDO=STEP: once calibrated, redo that step as if it were clicked.
     std::optional<std::string> scriptedRedo;
-    if (const char* r = std::getenv("FITTED_AVATARS_DESKTOP_REDO"); r && *r) {
+    if (const std::string redo = appHook(AppHook::DesktopRedo); !redo.empty()) {
+        const char* r = redo.c_str();
         if (!parseRedoStep(r))
             throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: '") + r + "' is not a step (1, 2a, 2b, 2c or 4)");
         // The window redoes a step of the calibration it made and saved in DIR; a loaded

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "app_environment.h"
 #include "avatar_source.h"
 #include "desktop_session_choice.h"
 #include "error.h"
@@ -24,9 +25,8 @@
 namespace fa {
 
 std::optional<AdjustmentChange> scriptedAdjustment(const AdjustmentChange& from) {
-    const char* v = std::getenv("FITTED_AVATARS_DESKTOP_ADJUST");
-    if (!v || !*v) return std::nullopt;
-    const std::string text = v;
+    const std::string text = appHook(AppHook::DesktopAdjust);
+    if (text.empty()) return std::nullopt;
     auto bad = [&](const std::string& why) {
         return InputError("FITTED_AVATARS_DESKTOP_ADJUST: '" + text + "': " + why);
     };

@@ -13,6 +13,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "app_environment.h"
 #include "desktop_panel.h"
 #include "desktop_window.h"
 #include "error.h"
@@ -29,10 +30,9 @@ constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast, a
 constexpr int kFramesBetween = 4;             // frames the saved scores stay before the next condition
 
 bool simulatedAnswering() {
-    const char* v = std::getenv("FITTED_AVATARS_STUDY_ANSWERS");
-    if (!v || !*v) return false;
-    if (std::strcmp(v, "simulated") != 0)
-        throw InputError(std::string("FITTED_AVATARS_STUDY_ANSWERS: '") + v + "' is not 'simulated'");
+    const std::string v = appHook(AppHook::StudyAnswers);
+    if (v.empty()) return false;
+    if (v != "simulated") throw InputError("FITTED_AVATARS_STUDY_ANSWERS: '" + v + "' is not 'simulated'");
     return true;
 }
 
@@ -67,7 +67,7 @@ int runDesktopStudy(const StudyParticipant& who, const std::filesystem::path& cs
                     const std::function<int()>& headless, bool springBones) {
     requireWalkin(who.profile);
     const VkExtent2D size = desktopWindowSize();
-    const bool fast = environmentIs("FITTED_AVATARS_SIM_PACE", "fast");
+    const bool fast = appHook(AppHook::SimPace) == "fast";
     const bool modelledAnswers = simulatedAnswering();
 
     int status = 1;

@@ -7,18 +7,15 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "app_environment.h"
 #include "error.h"
 
 namespace fa {
 
-bool environmentIs(const char* name, const char* value) {
-    const char* v = std::getenv(name);
-    return v && std::strcmp(v, value) == 0;
-}
-
 VkExtent2D desktopWindowSize() {
-    const char* v = std::getenv("FITTED_AVATARS_WINDOW");
-    if (!v || !*v) return {1280, 720};
+    const std::string text = appHook(AppHook::Window);
+    if (text.empty()) return {1280, 720};
+    const char* v = text.c_str();
     unsigned w = 0, h = 0;
     char extra = 0;
     if (std::sscanf(v, "%ux%u%c", &w, &h, &extra) != 2 || w < 160 || h < 120 || w > 8192 || h > 8192)
@@ -27,8 +24,7 @@ VkExtent2D desktopWindowSize() {
 }
 
 DesktopWindow::DesktopWindow(VkExtent2D size, const char* title, int views) {
-    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-    if (display) glfwStarted_ = glfwInit();
+    if (displayAvailable()) glfwStarted_ = glfwInit();
     if (glfwStarted_ && glfwVulkanSupported()) {
         glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
         window_ = glfwCreateWindow(int(size.width), int(size.height), title, nullptr, nullptr);
@@ -37,9 +33,8 @@ DesktopWindow::DesktopWindow(VkExtent2D size, const char* title, int views) {
         failure_ = "no display to open a window on";
         return;
     }
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
     auto context = render::GpuContextBuilder()
-                       .requestValidation(v && *v && std::strcmp(v, "0") != 0)
+                       .requestValidation(vulkanValidationRequested())
                        .presentTo(render::windowInstanceExtensions(), render::glfwPresentSupport())
                        .build();
     if (!context) {

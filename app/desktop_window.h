@@ -22,7 +22,6 @@ struct GLFWwindow;
 namespace fa {
 
 // Whether the environment variable `name` is set to exactly `value`.
-bool environmentIs(const char* name, const char* value);
 
 // FITTED_AVATARS_WINDOW's size, 1280x720 when unset. Throws InputError for anything but WxH
 // within 160x120 to 8192x8192.

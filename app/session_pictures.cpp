@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "app_environment.h"
 #include "atomic_file.h"
 #include "gpu_context.h"
 #include "png_file.h"
@@ -18,11 +19,6 @@ namespace fa {
 namespace {
 
 constexpr uint32_t kWidth = 960, kHeight = 540;
-
-bool validationRequested() {
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    return v && std::strcmp(v, "") != 0 && std::strcmp(v, "0") != 0;
-}
 
 // Every device's latest pose at `time` (each holding its last pose, as animate does).
 PerBodyPart<Pose> devicesAt(const RoleSamples& samples, double time) {
@@ -115,7 +111,7 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
                                            const std::string& avatarName, const StepTimes& times,
                                            const std::filesystem::path& dir, const std::set<std::string>& only,
                                            bool springBones) {
-    auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
+    auto context = render::GpuContextBuilder().requestValidation(vulkanValidationRequested()).build();
     if (!context) throw render::GpuError(context.error());
     auto renderer = render::Renderer::build(*context.value(), kWidth, kHeight);
     if (!renderer) throw render::GpuError(renderer.error());
@@ -177,7 +173,7 @@ std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avat
                                               const std::filesystem::path& dir, bool springBones) {
     if (exercises.empty() || !exercises.front().recording)
         throw std::logic_error("writeProfilePictures: no exercise recording to place the user");
-    auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
+    auto context = render::GpuContextBuilder().requestValidation(vulkanValidationRequested()).build();
     if (!context) throw render::GpuError(context.error());
     auto renderer = render::Renderer::build(*context.value(), kWidth, kHeight);
     if (!renderer) throw render::GpuError(renderer.error());

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "app_environment.h"
 #include "arguments.h"
 #include "atomic_file.h"
 #include "avatar_source.h"
@@ -67,11 +68,6 @@ double parseTime(const std::string& text) {
     return t;
 }
 
-bool validationRequested() {
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    return v && std::strcmp(v, "") != 0 && std::strcmp(v, "0") != 0;
-}
-
 }  // namespace
 
 int runRender(const VerbArgs& argv) {
@@ -107,7 +103,7 @@ int runRender(const VerbArgs& argv) {
         render::stageShot(moment.devices, moment.facing, std::move(moment.palette), view, double(kWidth) / kHeight);
 
     // A GPU failure is status 1 (cli.md): not the input's fault.
-    auto context = render::GpuContextBuilder().requestValidation(validationRequested()).build();
+    auto context = render::GpuContextBuilder().requestValidation(vulkanValidationRequested()).build();
     if (!context) {
         std::fprintf(stderr, "fitted-avatars render: %s\n", context.error().c_str());
         return 1;

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <set>
 
+#include "app_environment.h"
 #include "arguments.h"
 #include "avatar_coupling.h"
 #include "avatar_source.h"
@@ -125,8 +126,9 @@ void printBody(const Profile& p, const CalibrationTruth& t, const CalibrationErr
 
 // FITTED_AVATARS_SIM_SEED (as the simulator runtime reads it): which simulated user; default 1.
 std::uint64_t simulatedUserSeed() {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_SEED");
-    if (!v || !*v) return 1;
+    const std::string text = appHook(AppHook::SimSeed);
+    if (text.empty()) return 1;
+    const char* v = text.c_str();
     char* end = nullptr;
     const unsigned long long seed = std::strtoull(v, &end, 10);
     if (*end || v[0] == '-') throw InputError(std::string("FITTED_AVATARS_SIM_SEED: '") + v + "' is not a seed (0, 1, 2, ...)");
@@ -306,7 +308,7 @@ int runSession(const VerbArgs& argv) {
                                            .seed = simulatedUserSeed(),
                                            .springBones = springBones};
         // As without --profile: a window where there is a display, headless where not.
-        if (args.has("--desktop") || (!args.has("--headless") && (std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY")))) {
+        if (args.has("--desktop") || (!args.has("--headless") && displayAvailable())) {
             GuidedSessionOptions user;  // who wears the profile's devices in the window
             user.body = loaded.body;
             user.seed = simulatedUserSeed();
@@ -320,7 +322,7 @@ int runSession(const VerbArgs& argv) {
     GuidedSessionOptions session;
     session.body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate")) : SimulatedBody{};
     session.seed = simulatedUserSeed();
-    session.simulation.outages = simOutagesFromEnvironment();
+    session.simulation.outages = parseSimOutages(appHook(AppHook::SimDropout));
     session.springBones = springBones;
     std::optional<Profile> previous;
     if (auto redo = args.value("--redo")) {
@@ -333,7 +335,7 @@ int runSession(const VerbArgs& argv) {
     }
     const Avatar avatar = resolveAvatar(avatarName);
     // cli.md: with no runtime, a desktop window; with no display either, headless.
-    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
+    const bool display = displayAvailable();
     if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
         return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r, const Avatar& chosen, const std::string& name) {
             return saveCalibration(r, out, chosen, name, false, session.springBones);

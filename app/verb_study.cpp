@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "app_environment.h"
 #include "arguments.h"
 #include "desktop_study.h"
 #include "error.h"
@@ -114,8 +115,7 @@ int runStudy(const VerbArgs& argv) {
         return 0;
     };
     // As `session`: a window where there is a display, else headless.
-    const bool display = std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY");
-    if (args.has("--desktop") || (!args.has("--headless") && display)) return runDesktopStudy(who, csv, out, headless, springBones);
+    if (args.has("--desktop") || (!args.has("--headless") && displayAvailable())) return runDesktopStudy(who, csv, out, headless, springBones);
     return headless();
 }
 

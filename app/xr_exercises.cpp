@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "app_environment.h"
 #include "error.h"
 #include "exercise_scene.h"
 #include "text.h"
@@ -32,7 +33,7 @@ XrExercises::XrExercises(const Profile& profile, const Skeleton& skeleton, const
                          const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
                          CalibrationLog print, ScalingMethod method)
     : exercises_(profile, skeleton, avatarName, wristOffset, exerciseRoomAt(start.root, start.hmd),
-                 exerciseSeedFromEnvironment(), headsetExercisePlan(method), print),
+                 parseExerciseSeed(appHook(AppHook::ExerciseSeed)), headsetExercisePlan(method), print),
       startTime_(start.time),
       byPart_(kBodyPartCount),
       dropouts_(kBodyPartCount, kDropoutSeconds),

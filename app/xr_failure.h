@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "app_environment.h"
 #include "xr_check.h"
 #include "xr_vulkan_plugin.h"
 
@@ -22,13 +23,6 @@ inline void sayLine(const std::string& line) {
 inline int failLine(const char* verb, const std::string& line) {
     std::fprintf(stderr, "fitted-avatars %s: %s\n", verb, line.c_str());
     return 1;
-}
-
-// FA_VULKAN_VALIDATION, as for the headless session's pictures: the Vulkan validation layer on
-// the instance the runtime creates, and the run fails on anything it reports.
-inline bool vulkanValidationRequested() {
-    const char* v = std::getenv("FA_VULKAN_VALIDATION");
-    return v && *v && std::string(v) != "0";
 }
 
 inline std::string xrFailureLine(const xr::XrFailure& e) {

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "app_environment.h"
 #include "avatar_coupling.h"
 #include "avatar_source.h"
 #include "calibration_flow.h"
@@ -52,8 +53,7 @@ constexpr XrTime kShowCalibratedNs = 1'000'000'000;
 // FITTED_AVATARS_XR_PANEL=off: no panel in the headset (the tests' picture without it); the
 // session then ends once the exercises are over.
 bool panelWanted() {
-    const char* v = std::getenv("FITTED_AVATARS_XR_PANEL");
-    return !(v && std::string(v) == "off");
+    return appHook(AppHook::XrPanel) != "off";
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "app_environment.h"
 #include "renderer.h"
 #include "stage_scene.h"
 #include "window_target.h"
@@ -24,7 +25,7 @@ SpectatorWindowSystem::SpectatorWindowSystem(bool wanted) {
         reason_ = "turned off (--no-spectator)";
         return;
     }
-    if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    if (!displayAvailable()) {
         reason_ = "no display (DISPLAY and WAYLAND_DISPLAY unset)";
         return;
     }

@@ -7,11 +7,6 @@
 
 namespace fa {
 
-std::uint64_t exerciseSeedFromEnvironment() {
-    const char* v = std::getenv("FITTED_AVATARS_EXERCISE_SEED");
-    return parseExerciseSeed(v ? v : "");
-}
-
 std::uint64_t parseExerciseSeed(const std::string& text) {
     if (text.empty()) return 1;
     const char* v = text.c_str();

@@ -16,6 +16,7 @@
 //                  HMD faced then (the mirror), so the balls and baskets are where the
 //                  runtime's script puts them.
 #include <cstdint>
+#include <string>
 
 #include "basketball_game.h"
 #include "pose.h"
@@ -36,10 +37,8 @@ struct HeadsetExerciseTimes {
     double ballSlotSeconds = 8;
 };
 
-// FITTED_AVATARS_EXERCISE_SEED, a whole number; 1 when unset. Throws InputError naming the
-// variable for anything else.
-std::uint64_t exerciseSeedFromEnvironment();
-// The same from the variable's text (empty: unset), for a caller that read it already.
+// FITTED_AVATARS_EXERCISE_SEED's text (the app and the simulator runtime each read it): a
+// whole number; 1 when empty. Throws InputError naming the variable for anything else.
 std::uint64_t parseExerciseSeed(const std::string& text);
 
 // The game's room from the root tracker's and the HMD's poses at the walk-in press (stage

@@ -40,9 +40,4 @@ std::vector<SimOutage> parseSimOutages(const std::string& all, const std::string
     return out;
 }
 
-std::vector<SimOutage> simOutagesFromEnvironment() {
-    const char* v = std::getenv("FITTED_AVATARS_SIM_DROPOUT");
-    return parseSimOutages(v ? v : "");
-}
-
 }  // namespace fa

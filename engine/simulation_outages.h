@@ -15,7 +15,4 @@ namespace fa {
 // `variable` names the list in the message (FITTED_AVATARS_SIM_GARBAGE reads the same form).
 std::vector<SimOutage> parseSimOutages(const std::string& text, const std::string& variable = "FITTED_AVATARS_SIM_DROPOUT");
 
-// The variable's outages; none where it is unset.
-std::vector<SimOutage> simOutagesFromEnvironment();
-
 }  // namespace fa
