@@ -32,6 +32,7 @@ add_executable(fitted-avatars
   main.cpp
   verb_adjust.cpp
   verb_animate.cpp
+  vmc_option.cpp
   verb_calibrate.cpp
   verb_evaluate.cpp
   verb_make_avatar.cpp

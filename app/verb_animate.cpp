@@ -1,9 +1,12 @@
 // `fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform]
-//  --out JOINTS.csv [--bvh MOTION.bvh]`
+//  --out JOINTS.csv [--bvh MOTION.bvh] [--vmc HOST:PORT|default [--vmc-unbundled] [--vmc-rate HZ]]`
+#include <chrono>
 #include <charconv>
 #include <cmath>
 #include <optional>
 #include <cstdio>
+#include <memory>
+#include <thread>
 
 #include "arguments.h"
 #include "atomic_file.h"
@@ -16,11 +19,13 @@
 #include "role_samples.h"
 #include "usage_error.h"
 #include "verbs.h"
+#include "vmc_option.h"
 #include "walkin_offsets.h"
 
 namespace fa {
 
 static constexpr const char* kAnimateHelp = R"(usage: fitted-avatars animate REC.csv --profile P.json [--avatar NAME|FILE] [--method fitted|uniform] --out JOINTS.csv [--bvh MOTION.bvh]
+                        [--vmc HOST:PORT|default [--vmc-unbundled] [--vmc-rate HZ]]
 
 Drives an avatar from a recording with the profile's calibration and writes every humanoid
 joint at every sample (time,joint,x,y,z; stage space, metres; VRM bone names, where each bone
@@ -34,6 +39,13 @@ the measured joints where the profile has its T-pose record, else as the paper t
 --bvh      also the motion on the fitted skeleton as BVH: Y up, metres, ZXY Euler angles in
            degrees; frame 0 the fitted T-pose, then one frame every 1/90 s from JOINTS.csv's
            first sample, each the pose of the last sample at or before its time
+--vmc      also the pose live by the VMC protocol (OSC over UDP) to HOST:PORT, paced in real
+           time by the recording's times; `default` is 127.0.0.1:39539, VMC's usual receiver
+           port. Root/Pos, a Bone/Pos for each humanoid bone (Unity's HumanBodyBones names,
+           Unity's left-handed frame, rotations local to the rest pose), OK and T a frame,
+           one OSC bundle a frame (split to stay under 1400 bytes a datagram)
+--vmc-unbundled  one datagram a message instead of bundles
+--vmc-rate HZ    at most HZ frames a second (default 60)
 )";
 
 // animate --bvh's frame rate (app/README.md): the headsets' usual 90 Hz, fixed, so that a
@@ -51,7 +63,8 @@ void appendNumber(std::string& out, double v) {
 }  // namespace
 
 int runAnimate(const VerbArgs& argv) {
-    const Arguments args(argv, {"--profile", "--avatar", "--method", "--out", "--bvh"});
+    const Arguments args(argv, {"--profile", "--avatar", "--method", "--out", "--bvh", kVmcOption, kVmcRateOption},
+                         {kVmcUnbundledSwitch});
     if (args.help()) {
         std::fputs(kAnimateHelp, stdout);
         return 0;
@@ -63,6 +76,7 @@ int runAnimate(const VerbArgs& argv) {
         else if (*m != "fitted") throw UsageError("--method '" + *m + "' is not fitted or uniform");
     }
     const std::string out = args.required("--out");
+    const std::optional<VmcRequest> vmcAsked = vmcRequest(args);
     const Recording recording = readRecording(args.positionals()[0]);
     const std::string profilePath = args.required("--profile");
     const Profile profile = readProfile(profilePath);
@@ -90,9 +104,18 @@ int runAnimate(const VerbArgs& argv) {
         bvh.emplace(fitted.skeleton, motionFrames + 1, 1.0 / kBvhRate);
         bvh->frame(modelTransforms(fitted.skeleton));
     }
+    std::unique_ptr<VmcSender> vmc;
+    if (vmcAsked) vmc = openVmcSender(*vmcAsked, fitted.skeleton, "animate");
+    // The stream is paced by the recording: sample k leaves at the start plus its time from t0.
+    const auto wallStart = std::chrono::steady_clock::now();
     size_t nextFrame = 0;  // of the motion frames
     for (size_t k = 0; k < samples.times.size(); ++k) {
         solver.solve(samples.devices[k], world);
+        if (vmc) {
+            std::this_thread::sleep_until(wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(samples.times[k] - t0)));
+            vmc->send(world, samples.times[k], VmcCalibrationState::Calibrated);
+        }
         const double until = k + 1 < samples.times.size() ? samples.times[k + 1] : samples.times[k] + 1.0;
         while (bvh && nextFrame < motionFrames && t0 + nextFrame / kBvhRate < until - 1e-6) {
             bvh->frame(world);
@@ -119,6 +142,9 @@ int runAnimate(const VerbArgs& argv) {
         std::printf("animate: BVH of %zu joints, the T-pose and %zu frames at %g Hz, written to %s\n",
                     fitted.skeleton.joints.size(), motionFrames, kBvhRate, bvhPath->c_str());
     }
+    if (vmc)
+        std::printf("animate: VMC, %zu frames sent to %s, %zu datagrams failed\n", vmc->framesSent(),
+                    vmc->describe().c_str(), vmc->failedSends());
     return 0;
 }
 

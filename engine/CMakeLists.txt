@@ -9,6 +9,9 @@ add_library(fa_engine STATIC
   avatar_gltf.cpp
   basketball_game.cpp
   bvh_writer.cpp
+  osc_packet.cpp
+  vmc_pose.cpp
+  vmc_sender.cpp
   avatar_gltf_file.cpp
   avatar_gltf_mesh.cpp
   calibration_truth.cpp

@@ -142,6 +142,10 @@ endforeach()
 fa_test(accuracy_evaluation_test)
 fa_test(joints_csv_test)
 fa_test(bvh_writer_test)
+# The VMC stream (engine/vmc_*.h, osc_packet.h); vmc_oscdump below checks it with liblo.
+fa_test(osc_packet_test)
+fa_test(vmc_pose_test)
+fa_test(vmc_sender_test)
 target_link_libraries(bvh_writer_test PRIVATE GTest::gmock)
 target_link_libraries(joints_csv_test PRIVATE GTest::gmock)
 fa_test(svg_plot_test)
@@ -347,6 +351,17 @@ target_compile_definitions(xr_panel_test PRIVATE
   FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
 add_dependencies(xr_panel_test fitted-avatars fitted-avatars-simulator)
 target_compile_options(xr_session_test PRIVATE -Wno-missing-field-initializers)
+
+# animate --vmc received by liblo's oscdump (Debian's liblo-tools, installed by
+# third_party/setup.sh): a missing oscdump fails the test, as a missing hello_xr does.
+find_program(FA_OSCDUMP oscdump)
+if(NOT FA_OSCDUMP)
+  set(FA_OSCDUMP oscdump-not-installed)
+endif()
+add_test(NAME vmc_oscdump
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vmc_oscdump.sh $<TARGET_FILE:fitted-avatars> ${FA_OSCDUMP}
+          ${CMAKE_CURRENT_BINARY_DIR}/vmc_oscdump)
+set_tests_properties(vmc_oscdump PROPERTIES TIMEOUT 120)
 
 # Khronos's hello_xr (Debian's libopenxr-utils) on the simulator runtime (issue 20): both
 # Vulkan bindings, each reference space, through the loader with the core validation layer.

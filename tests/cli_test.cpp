@@ -303,3 +303,27 @@ TEST_F(Cli, AnimateBvhHoldsTheJointsCsvSamplesAtNinetyHertz) {
 
 }  // namespace
 }  // namespace fa
+
+namespace fa {
+namespace {
+
+// animate --vmc's bad values (app/README.md, "`--vmc`"): usage errors naming the value, found
+// before any file is read, and nothing written.
+TEST_F(Cli, AnimateVmcBadTargetOrRateIsExitTwoNamingIt) {
+    const std::string base = "animate " + path("none.csv") + " --profile " + path("none.json") + " --out " + path("j.csv");
+    for (const char* bad : {"127.0.0.1", "127.0.0.1:70000", "localhost:", ":39539"}) {
+        const CommandResult c = run(base + " --vmc '" + bad + "'");
+        EXPECT_EQ(c.status, 2) << bad;
+        EXPECT_NE(c.err.find(std::string("--vmc '") + bad + "'"), std::string::npos) << c.err;
+    }
+    const CommandResult rate = run(base + " --vmc default --vmc-rate fast");
+    EXPECT_EQ(rate.status, 2);
+    EXPECT_NE(rate.err.find("--vmc-rate 'fast'"), std::string::npos) << rate.err;
+    const CommandResult alone = run(base + " --vmc-unbundled");
+    EXPECT_EQ(alone.status, 2);
+    EXPECT_NE(alone.err.find("only with --vmc"), std::string::npos) << alone.err;
+    EXPECT_FALSE(fs::exists(path("j.csv")));
+}
+
+}  // namespace
+}  // namespace fa
