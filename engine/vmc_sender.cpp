@@ -79,9 +79,9 @@ VmcSender::VmcSender(const VmcTarget& target, const Skeleton& fitted, const VmcS
     if (const int rc = getaddrinfo(target.host.c_str(), port.c_str(), &hints, &found); rc != 0 || !found)
         throw InputError("VMC target '" + describe() + "': " + gai_strerror(rc));
     socket_ = ::socket(found->ai_family, SOCK_DGRAM, 0);
-    if (socket_ >= 0) {
-        const auto* bytes = reinterpret_cast<const std::uint8_t*>(found->ai_addr);
-        address_.assign(bytes, bytes + found->ai_addrlen);
+    if (socket_ >= 0 && found->ai_addrlen <= sizeof address_) {
+        std::memcpy(&address_, found->ai_addr, found->ai_addrlen);
+        addressSize_ = found->ai_addrlen;
     }
     const int socketErrno = errno;
     freeaddrinfo(found);
@@ -106,8 +106,7 @@ bool VmcSender::send(const std::vector<glm::dmat4>& world, double time, VmcCalib
     job_.convert(world, pose_);
     for (const auto& datagram : vmcDatagrams({&pose_, time, state, tracking}, options_.bundled)) {
         const ssize_t sent = ::sendto(socket_, datagram.data(), datagram.size(), MSG_DONTWAIT | MSG_NOSIGNAL,
-                                      reinterpret_cast<const sockaddr*>(address_.data()),
-                                      static_cast<socklen_t>(address_.size()));
+                                      reinterpret_cast<const sockaddr*>(&address_), addressSize_);
         if (sent == static_cast<ssize_t>(datagram.size())) continue;
         if (failedSends_++ == 0 && warn_)
             warn_("VMC: sending to " + describe() + " failed (" + (sent < 0 ? std::strerror(errno) : "short send") +

@@ -5,6 +5,8 @@
 // and /VMC/Ext/T, bundled (timetag "immediately", split so no datagram passes
 // kVmcMaxDatagram) or one datagram a message. UDP is fire and forget: a send that fails is
 // counted and reported once, never fatal, and never waits.
+#include <sys/socket.h>
+
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -75,7 +77,8 @@ private:
     VmcPoseJob job_;
     VmcPose pose_;
     int socket_ = -1;
-    std::vector<std::uint8_t> address_;  // the resolved sockaddr
+    sockaddr_storage address_{};         // the resolved host and port
+    socklen_t addressSize_ = 0;
     std::optional<double> nextDue_;      // the rate cap's next slot, stream seconds
     size_t framesSent_ = 0, failedSends_ = 0;
 };
