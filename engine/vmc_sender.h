@@ -1,6 +1,6 @@
 #pragma once
 // The live VMC stream (the Virtual Motion Capture protocol, OSC 1.0 over UDP): what `animate
-// --vmc` and `session --vmc` send once a frame (app/README.md, "`--vmc`"). One frame is
+// --vmc` sends once a frame (app/README.md, "`--vmc`"; `session --vmc` is not built). One frame is
 // /VMC/Ext/Root/Pos, a /VMC/Ext/Bone/Pos for every humanoid bone the avatar has, /VMC/Ext/OK
 // and /VMC/Ext/T, bundled (timetag "immediately", split so no datagram passes
 // kVmcMaxDatagram) or one datagram a message. UDP is fire and forget: a send that fails is
