@@ -34,6 +34,13 @@ bool algebraicFit(std::span<const Vec3> points, const Vec3& mean, Vec3& out_cent
     return true;
 }
 
+void checkPoints(std::span<const Vec3> points) {
+    if (points.size() < 4) throw InputError("sphere fit needs at least 4 points, got " + std::to_string(points.size()));
+    for (size_t i = 0; i < points.size(); ++i)
+        if (!isFinite(points[i]))
+            throw InputError("sphere fit: point " + std::to_string(i) + " is not finite");
+}
+
 }  // namespace
 
 double lagOneCorrelation(std::span<const double> residuals) {
@@ -45,12 +52,27 @@ double lagOneCorrelation(std::span<const double> residuals) {
     return squares > 0 ? lagged / squares : 0.0;
 }
 
-SphereFit fitSphere(std::span<const Vec3> points) {
+namespace {
+
+// The fit's residuals, RMS, their lag-one correlation and the centre's uncertainty, from the
+// last Gauss-Newton normal matrix.
+void finishFit(std::span<const Vec3> points, const Mat4& jtj, SphereFit& fit) {
     const size_t n = points.size();
-    if (n < 4) throw InputError("sphere fit needs at least 4 points, got " + std::to_string(n));
-    for (size_t i = 0; i < n; ++i)
-        if (!isFinite(points[i]))
-            throw InputError("sphere fit: point " + std::to_string(i) + " is not finite");
+    double sumSquares = 0;
+    std::vector<double> residuals(n);
+    for (size_t i = 0; i < n; ++i) {
+        residuals[i] = glm::length(points[i] - fit.centre) - fit.radius;
+        sumSquares += residuals[i] * residuals[i];
+    }
+    fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
+    fit.residualCorrelation = lagOneCorrelation(residuals);
+    setFitUncertainty<4>(fit, jtj, sumSquares, n);
+}
+
+}  // namespace
+
+SphereFit fitSphere(std::span<const Vec3> points) {
+    checkPoints(points);
 
     const Scatter s = scatterOf(points);
     const SymmetricEigen3 spread = eigenSymmetric(s.matrix);
@@ -91,25 +113,13 @@ SphereFit fitSphere(std::span<const Vec3> points) {
     if (!(fit.radius > 0) || !isFinite(fit.centre))
         throw InputError("sphere fit: the points do not determine a sphere");
 
-    double sumSquares = 0;
-    std::vector<double> residuals(n);
-    for (size_t i = 0; i < n; ++i) {
-        residuals[i] = glm::length(points[i] - fit.centre) - fit.radius;
-        sumSquares += residuals[i] * residuals[i];
-    }
-    fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
-    fit.residualCorrelation = lagOneCorrelation(residuals);
-
-    setFitUncertainty<4>(fit, jtj, sumSquares, n);
+    finishFit(points, jtj, fit);
     return fit;
 }
 
 SphereFit fitSphereNear(std::span<const Vec3> points, const Vec3& priorCentre, double priorStdDev) {
     const size_t n = points.size();
-    if (n < 4) throw InputError("sphere fit needs at least 4 points, got " + std::to_string(n));
-    for (size_t i = 0; i < n; ++i)
-        if (!isFinite(points[i]))
-            throw InputError("sphere fit: point " + std::to_string(i) + " is not finite");
+    checkPoints(points);
     if (!(priorStdDev > 0) || !isFinite(priorCentre))
         throw InputError("sphere fit: the prior's centre and deviation must be finite and the deviation positive");
     // Tracking jitter is a fraction of a millimetre; a residual scale below this would let a
@@ -156,15 +166,7 @@ SphereFit fitSphereNear(std::span<const Vec3> points, const Vec3& priorCentre, d
     }
     if (!(fit.radius > 0) || !isFinite(fit.centre))
         throw InputError("sphere fit: the points do not determine a sphere, even with the prior");
-    double sumSquares = 0;
-    std::vector<double> residuals(n);
-    for (size_t i = 0; i < n; ++i) {
-        residuals[i] = glm::length(points[i] - fit.centre) - fit.radius;
-        sumSquares += residuals[i] * residuals[i];
-    }
-    fit.rms = std::sqrt(sumSquares / static_cast<double>(n));
-    fit.residualCorrelation = lagOneCorrelation(residuals);
-    setFitUncertainty<4>(fit, jtj, sumSquares, n);
+    finishFit(points, jtj, fit);
     return fit;
 }
 
