@@ -404,13 +404,14 @@ void CalibrationFlow::finishStep2(double time) {
     const bool oneHip = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
     if ((all || *redo_ == CalibrationStep::LegSwings) && ((leftHip_.converged() && rightHip_.converged()) || oneHip)) {
         const bool left = leftHip_.converged();
-        const SphereFit& found = *(left ? leftHip_ : rightHip_).fit();
-        const Vec3 other = mirroredHip(found.centre);
-        HipsInRoot hips{left ? found.centre : other, left ? (rightHip_.converged() ? rightHip_.fit()->centre : other)
-                                                          : found.centre,
-                        found.radius, found.radius};
-        if (left && rightHip_.converged()) hips.rightLegLength = rightHip_.fit()->radius;
-        if (!left) hips.leftInRoot = other;
+        // One hip found gives the other by mirroring, with the found leg's length.
+        const SphereFit* leftFit = left ? &*leftHip_.fit() : nullptr;
+        const SphereFit* rightFit = rightHip_.converged() ? &*rightHip_.fit() : nullptr;
+        HipsInRoot hips;
+        hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
+        hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
+        hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
+        hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
         const Pose& root = tpose_[index(BodyPart::Root)];
         p.joints.leftHip = transformPoint(root, hips.leftInRoot);
         p.joints.rightHip = transformPoint(root, hips.rightInRoot);

@@ -404,3 +404,21 @@ foreach(long desktop_session_test xr_spectator_test desktop_study_test)
     set_tests_properties(${long} PROPERTIES COST 30)
   endif()
 endforeach()
+
+# Test files compile at -O0 with one precompiled header (tests/test_pch.h). The code under test
+# is in the libraries, which keep the build's optimisation; a test file's own code is thin, and
+# at -O3 its gtest macros took most of the build's time (tests/README.md, "CI time"). Every
+# gtest executable of this folder reuses the one header, so the flags it is built with are the
+# ones they all share.
+add_library(fa_test_pch OBJECT test_pch.cpp)
+target_link_libraries(fa_test_pch PRIVATE GTest::gtest GTest::gmock fa_glm)
+target_compile_options(fa_test_pch PRIVATE -O0)
+target_precompile_headers(fa_test_pch PRIVATE test_pch.h)
+get_property(fa_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(t ${fa_test_targets})
+  get_target_property(fa_links ${t} LINK_LIBRARIES)
+  if(fa_links MATCHES "GTest::gtest" AND NOT t STREQUAL fa_test_pch)
+    target_compile_options(${t} PRIVATE -O0)
+    target_precompile_headers(${t} REUSE_FROM fa_test_pch)
+  endif()
+endforeach()

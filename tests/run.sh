@@ -20,7 +20,11 @@ stage "the Release tests"
 
 if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
   echo "== tests (clang, ASan + UBSan, libFuzzer)"
+  # Line tables are all a sanitizer's report needs (file, line, inlined frames); full debug
+  # information took a seventh more compile time and a third larger objects (profile_io.cpp).
   CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
     -DFA_FUZZ=ON -DFA_BENCHMARKS=OFF >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
   stage "the sanitizer build"
