@@ -1,4 +1,4 @@
-// The BVH writer (engine/bvh_writer.h): its Euler angles, and a file read back by a small
+// The BVH writer (engine/io/bvh_writer.h): its Euler angles, and a file read back by a small
 // reader of the format's grammar here, whose forward kinematics must put every joint where
 // the frames had it. Blender's reading of `animate --bvh` is checked by
 // tests/bench/blender_bvh_check.py (tests/bench/README.md).

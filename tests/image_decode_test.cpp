@@ -1,4 +1,4 @@
-// engine/image_decode.h: the avatars' textures through libpng and libjpeg-turbo, and the
+// engine/avatar/image_decode.h: the avatars' textures through libpng and libjpeg-turbo, and the
 // bytes that made stb_image misbehave refused with a reason.
 #include "image_decode.h"
 

@@ -1,4 +1,4 @@
-// The OSC 1.0 packer (engine/osc_packet.h), byte for byte against messages and a bundle written
+// The OSC 1.0 packer (engine/vmc/osc_packet.h), byte for byte against messages and a bundle written
 // out by hand from the specification: big-endian, every field padded to 4 bytes, strings ended by
 // at least one NUL.
 #include <gtest/gtest.h>

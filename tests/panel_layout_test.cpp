@@ -1,4 +1,4 @@
-// The headset panel's geometry (engine/panel_layout.h): where it stands beside the mirror, a
+// The headset panel's geometry (engine/exercises/panel_layout.h): where it stands beside the mirror, a
 // ray's hit as panel pixels (and the misses: outside, parallel, behind, from the back), the
 // questionnaire's buttons, and the simulated user's aim at a button.
 #include <gtest/gtest.h>

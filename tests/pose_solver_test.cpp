@@ -135,7 +135,7 @@ TEST(PoseSolver, MatchesTheReferenceSolverOverWholeExercises) {
     expectSameAsReference(SimScript::Arms, 5, "N_SA_female");
 }
 
-// The portable copy of the solve (what a processor without AVX2 runs; engine/cpu_dispatch.h)
+// The portable copy of the solve (what a processor without AVX2 runs; engine/anim/cpu_dispatch.h)
 // against the reference too, and against the AVX2 copy: the same joints to rounding.
 TEST(PoseSolver, PortableCopyMatchesTheReferenceSolver) {
     cpu::use(cpu::Path::Portable);

@@ -1,5 +1,5 @@
-// The spring-bone step (engine/spring_bone_job.h) and its fixed-rate clock
-// (engine/spring_bone_animator.h) against the VRM specification's algorithm: where a chain
+// The spring-bone step (engine/anim/spring_bone_job.h) and its fixed-rate clock
+// (engine/anim/spring_bone_animator.h) against the VRM specification's algorithm: where a chain
 // settles under gravity (the balance of stiffness and gravity, worked out here), that it comes
 // to rest when its parent stands still, colliders, the centre frame, and the off switch.
 #include <gtest/gtest.h>
@@ -256,7 +256,7 @@ TEST(SpringBoneJob, ValidateRefusesAPoseOfTheWrongSizeAndABadTimeStep) {
 }
 
 TEST(SpringBoneJob, EveryInstructionSetGivesTheSameTails) {
-    // The portable copy and the x86-64-v3 one (engine/cpu_dispatch.h) on a swaying chain with
+    // The portable copy and the x86-64-v3 one (engine/anim/cpu_dispatch.h) on a swaying chain with
     // a collider: the same tails to a micrometre (FMA rounds differently, no more).
     Chain c = makeChain(4, 0.04f, 0.8f, 0.3f, 0.3f);
     SpringCollider collider;

@@ -1,4 +1,4 @@
-// Spring bones from VRM files (engine/spring_bones_gltf.cpp, issue 21): VRM 0.x
+// Spring bones from VRM files (engine/avatar/spring_bones_gltf.cpp, issue 21): VRM 0.x
 // secondaryAnimation and VRM 1.0 VRMC_springBone parse into the same model, and each kind of
 // bad spring is refused naming the field and the node. The files are written here: a preset
 // with hair (spring_avatar.h) through the project's GLB writer, its JSON given the extension.

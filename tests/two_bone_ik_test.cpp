@@ -4,7 +4,7 @@
 // whole setup under identity, translated, rotated, uniformly scaled and mirrored parents; each
 // run is also checked against the identity solution carried through the same transform. The
 // whole suite runs twice: with the processor's best instruction set, and with the portable copy
-// of the solve that processors without AVX2 run (engine/cpu_dispatch.h).
+// of the solve that processors without AVX2 run (engine/anim/cpu_dispatch.h).
 #include "two_bone_ik.h"
 
 #include <gtest/gtest.h>

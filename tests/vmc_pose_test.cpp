@@ -1,4 +1,4 @@
-// The solved pose as VMC carries it (engine/vmc_pose.h): the mirror into Unity's left-handed
+// The solved pose as VMC carries it (engine/vmc/vmc_pose.h): the mirror into Unity's left-handed
 // frame, the rest pose as identity rotations, and the stream rebuilt into the solver's joints.
 // The rebuild is the end-to-end check there can be without a VRM export: a receiver that sets
 // each bone's local rotation on a normalised humanoid of the fitted proportions puts every joint

@@ -1,4 +1,4 @@
-// The VMC stream's sender (engine/vmc_sender.h): the target's grammar, the frame's messages and
+// The VMC stream's sender (engine/vmc/vmc_sender.h): the target's grammar, the frame's messages and
 // their split into datagrams, and the sender over a real UDP socket on this machine: what
 // arrives, the rate cap, and a send that fails without stopping the stream.
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #pragma once
 // How far a calibrated profile is from a cohort person's truth: the cohort's counterpart of
-// engine/calibration_truth.h, for the accuracy commands and tests (which link fa_engine for
+// engine/sim/calibration_truth.h, for the accuracy commands and tests (which link fa_engine for
 // calibration_errors.h; the cohort's own library does not need it).
 #include "calibration_errors.h"
 #include "cohort.h"

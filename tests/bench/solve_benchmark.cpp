@@ -138,7 +138,7 @@ void BM_ReferenceSolveAndPalette(benchmark::State& state) {
 }
 BENCHMARK(BM_ReferenceSolveAndPalette);
 
-// Spring bones (engine/spring_bone_job.h): one 90 Hz step of 100 spring joints (ten strands of
+// Spring bones (engine/anim/spring_bone_job.h): one 90 Hz step of 100 spring joints (ten strands of
 // ten) with 10 sphere colliders, on the fixture's preset with hair added, each pose solved
 // beforehand so that only the step is timed.
 void BM_SpringBoneStep(benchmark::State& state) {

@@ -30,7 +30,7 @@ add_test(NAME fuzz_readers_fixed
           ${FA_FUZZ_WORK_CORPUS} ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 set_tests_properties(fuzz_readers_fixed PROPERTIES TIMEOUT 180 COST 100)
 
-# The glTF avatar loader (engine/avatar_gltf.h), seeded with a tiny valid .glb and .gltf.
+# The glTF avatar loader (engine/avatar/avatar_gltf.h), seeded with a tiny valid .glb and .gltf.
 add_executable(fuzz_avatar fuzz_avatar.cpp)
 target_link_libraries(fuzz_avatar PRIVATE fa_engine fa_calibration)
 target_compile_options(fuzz_avatar PRIVATE -fsanitize=fuzzer,address,undefined)

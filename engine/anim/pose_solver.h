@@ -53,7 +53,7 @@ private:
     // (model to stage at the hips).
     using Work = std::array<Rigid, kMaxChainJoints + 1>;
 
-    // The solve, compiled twice (engine/cpu_dispatch.h): solve() calls one of these.
+    // The solve, compiled twice (engine/anim/cpu_dispatch.h): solve() calls one of these.
     void solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const;
     void solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const;
 #if FA_HAS_X86_64_V3

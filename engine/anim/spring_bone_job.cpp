@@ -201,7 +201,7 @@ FA_INLINE void SpringBoneJob::step() const {
     s.started = true;
 }
 
-// The step compiled twice from one source (engine/cpu_dispatch.h), as the pose solver is: the
+// The step compiled twice from one source (engine/anim/cpu_dispatch.h), as the pose solver is: the
 // x86-64-v3 copy fuses its many multiply-adds.
 FA_KERNEL void SpringBoneJob::runPortable() const { step(); }
 #if FA_HAS_X86_64_V3

@@ -1,6 +1,6 @@
 #pragma once
 // The two-bone IK's solve (two_bone_ik.h), in a header so that every caller compiled for a
-// wider instruction set (engine/cpu_dispatch.h: TwoBoneIkJob::Run's own copies, the pose
+// wider instruction set (engine/anim/cpu_dispatch.h: TwoBoneIkJob::Run's own copies, the pose
 // solver's) gets it inlined with that instruction set. Callers use TwoBoneIkJob::Run().
 #include <algorithm>
 #include <cmath>

@@ -47,8 +47,8 @@ struct TwoBoneIkPositions {
 TwoBoneIkPositions applyTwoBoneIk(const TwoBoneIkJob& job);
 
 // Runs four jobs (the pose solver's arms and legs): the outputs each job's Run() gives, to
-// rounding. With AVX2 (engine/cpu_dispatch.h) the four are solved side by side in the lanes of
-// one register (engine/two_bone_ik_x4.cpp); elsewhere one after another.
+// rounding. With AVX2 (engine/anim/cpu_dispatch.h) the four are solved side by side in the lanes of
+// one register (engine/anim/two_bone_ik_x4.cpp); elsewhere one after another.
 void runTwoBoneIkJobs(std::array<TwoBoneIkJob, 4>& jobs);
 
 }  // namespace fa

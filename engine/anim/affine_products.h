@@ -2,7 +2,7 @@
 // Many products of float affine matrices, the per-frame work of placing the joints off the
 // solved chains and of the skinning palette. On a processor with AVX-512 the four columns are
 // made per instruction, with AVX2 and FMA two; elsewhere the portable loop runs. Which one is
-// engine/cpu_dispatch.h's choice, so the same program runs on any x86-64 (and any other) processor.
+// engine/anim/cpu_dispatch.h's choice, so the same program runs on any x86-64 (and any other) processor.
 #include <cstddef>
 #include <cstdint>
 

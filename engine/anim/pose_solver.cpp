@@ -257,7 +257,7 @@ FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w
     // Within a pass the head centre is rigid to the top spine joint: it is carried by each turn
     // with the head's offset to it (headOffset, turned as the pass turns), and the next pass
     // starts from it with that offset put back as the HMD has it. Each turn's vectors wait only
-    // on the turn's two scalars (engine/pose_solver_turns.h); the joints' rotations, which no
+    // on the turn's two scalars (engine/anim/pose_solver_turns.h); the joints' rotations, which no
     // later turn reads, follow off that chain.
     const int* spine = spineTargets_.data();
     const Rigid& top = w[spine[n - 1]];
