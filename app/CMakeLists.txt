@@ -34,6 +34,7 @@ add_executable(fitted-avatars
   verb_adjust.cpp
   verb_animate.cpp
   vmc_option.cpp
+  vmc_session_stream.cpp
   verb_calibrate.cpp
   verb_evaluate.cpp
   verb_make_avatar.cpp

@@ -24,7 +24,7 @@ enum class AppHook {
     StudyAnswers,   // FITTED_AVATARS_STUDY_ANSWERS=simulated: the window's questionnaire answers itself
     XrPanel,        // FITTED_AVATARS_XR_PANEL=off: no panel in the headset
     SimSeed,        // FITTED_AVATARS_SIM_SEED=N: which simulated user (the runtime reads it too)
-    SimPace,        // FITTED_AVATARS_SIM_PACE=fast: the window's simulated user as fast as it draws
+    SimPace,        // FITTED_AVATARS_SIM_PACE=fast: the window's simulated user as fast as it draws (and the headless --vmc session)
     SimDropout,     // FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS,...: the simulated user's outages
     ExerciseSeed,   // FITTED_AVATARS_EXERCISE_SEED=N: the exercises' prompts (the runtime reads it too)
 };

@@ -61,7 +61,7 @@ struct FromProfile {
 int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
               const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
               const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
-              const std::filesystem::path& out, const FromProfile* from) {
+              const std::filesystem::path& out, const FromProfile* from, VmcSessionStream& vmc) {
     const VkExtent2D size = desktopWindowSize();
     const bool fast = appHook(AppHook::SimPace) == "fast";
     const bool exitWhenCalibrated = appHook(AppHook::DesktopExit) == "calibrated";
@@ -161,6 +161,8 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
                 PerBodyPart<Pose> devices;
                 std::vector<glm::mat4> palette;
                 const bool posed = session->poseNow(devices, palette);
+                if (chosen) session->streamTo(vmc, clock);
+                else vmc.status(clock, VmcCalibrationState::Uncalibrated, true);  // the chooser, before step 1
                 if (!posed)  // before the T-pose press: the room and the mirror, from the HMD
                     for (Pose& d : devices) d = session->facing();
                 const VkRect2D main{{int32_t(panel), 0},
@@ -260,6 +262,7 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
             else if (!result)
                 std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "
                                      "nothing was saved\n");
+            vmc.summary();
             if (frameMs.size() > 2) {
                 // The whole frame (the simulated user, the flow, the solver, both views, the
                 // panel, presented): the README's window figure. The first frame sets up.
@@ -282,17 +285,23 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
                       const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
                       const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
-                      const std::filesystem::path& out) {
-    return runWindow(options, print, save, headless, avatar, avatarName, out, nullptr);
+                      const std::filesystem::path& out, VmcSessionStream& vmc) {
+    return runWindow(options, print, save, headless, avatar, avatarName, out, nullptr, vmc);
 }
 
-int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSessionOptions& user, const CalibrationLog& print) {
+int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSessionOptions& user, const CalibrationLog& print,
+                             VmcSessionStream& vmc) {
     const Profile profile = readProfile(o.profile);
+    // The headless profile session has no stream (verb_session.cpp refuses --vmc for it).
+    auto headless = [&] {
+        if (vmc) std::printf("fitted-avatars: the headless profile session sends no VMC stream\n");
+        return runProfileSession(o);
+    };
     if (const std::optional<std::string> why = whyNoExercisesInWindow(profile, o.profile)) {
         std::printf("fitted-avatars: %s cannot go to the exercises in a window: %s; running the headless profile "
                     "session instead\n", o.profile.c_str(), why->c_str());
         std::fflush(stdout);
-        return runProfileSession(o);
+        return headless();
     }
     const Avatar avatar = resolveAvatar(o.avatarName);
     std::error_code ec;
@@ -308,7 +317,7 @@ int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSession
                         describeChange(profile.adjustments->change).c_str());
         return 0;
     };
-    return runWindow(user, print, begin, [&] { return runProfileSession(o); }, avatar, o.avatarName, o.out, &from);
+    return runWindow(user, print, begin, headless, avatar, o.avatarName, o.out, &from, vmc);
 }
 
 }  // namespace fa

@@ -27,6 +27,7 @@
 #include "avatar.h"
 #include "guided_session.h"
 #include "session_with_profile.h"
+#include "vmc_session_stream.h"
 
 namespace fa {
 
@@ -38,11 +39,12 @@ namespace fa {
 // device that presents), said so on stdout. Closing the window before calibration ends saves
 // nothing and gives 1. The questionnaire's answers, once given, are added to
 // `out`/questionnaire.csv (recordResponse: atomically, the same participant and condition
-// replacing an earlier row). Throws InputError for a bad FITTED_AVATARS_WINDOW.
+// replacing an earlier row). `vmc` is sent each frame drawn (DesktopSessionState::streamTo).
+// Throws InputError for a bad FITTED_AVATARS_WINDOW.
 int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog& print,
                       const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
                       const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
-                      const std::filesystem::path& out);
+                      const std::filesystem::path& out, VmcSessionStream& vmc);
 
 // `session --desktop --profile FILE` (and `session --profile FILE` where there is a display):
 // the same window with no calibration (cli.md: "--profile skips calibration and goes to the
@@ -56,6 +58,6 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
 // no window opens. The window's redo is not offered: `--profile FILE --redo STEP` redoes a
 // step of FILE headless. InputError for a profile that cannot be read.
 int runDesktopProfileSession(const ProfileSessionOptions& options, const GuidedSessionOptions& user,
-                             const CalibrationLog& print);
+                             const CalibrationLog& print, VmcSessionStream& vmc);
 
 }  // namespace fa

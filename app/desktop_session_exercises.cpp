@@ -1,6 +1,7 @@
 #include "desktop_session_exercises.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 #include <cstdio>
 
@@ -124,6 +125,14 @@ void EmbodimentExercises::addDevices(double seconds, const PerBodyPart<Pose>& de
     trigger_ = triggers;
     time_ = std::max(time_, seconds);
     judge(seconds, nullptr);
+}
+
+void EmbodimentExercises::follow(double seconds, const PerBodyPart<Pose>& devices) {
+    if (phase_ != ExercisePhase::Done) throw std::logic_error("EmbodimentExercises::follow before the exercises ended");
+    devices_ = devices;
+    time_ = std::max(time_, seconds);
+    solver_.solve(devices_, world_);
+    springs_.animate(time_, world_);
 }
 
 void EmbodimentExercises::enter(ExercisePhase phase, double t) {

@@ -68,6 +68,9 @@ public:
     // Live: every device's pose by role (stage space) and the controllers' triggers (left,
     // right) at `seconds` of exercise time (non-decreasing); judged at once.
     void addDevices(double seconds, const PerBodyPart<Pose>& devices, const std::array<bool, 2>& triggers);
+    // Live, once the exercises are over (phase Done): the avatar posed on the devices and
+    // nothing judged or counted (the VMC stream goes on through the questionnaire).
+    void follow(double seconds, const PerBodyPart<Pose>& devices);
 
     ExercisePhase phase() const { return phase_; }
     double time() const { return time_; }

@@ -117,6 +117,12 @@ void DesktopSessionState::startExercises(const GuidedSessionResult& r) {
     if (r.profile.adjustments) adjustment_ = r.profile.adjustments->change;
 }
 
+void DesktopSessionState::streamTo(VmcSessionStream& vmc, double clock) const {
+    if (exercises_ && exercises_->posed()) vmc.posed(clock, exercises_->fitted().skeleton, exercises_->joints(), true);
+    else if (session_ && !exercises_) vmc.calibrating(clock, session_->flow().step(), !session_->paused());
+    else vmc.status(clock, VmcCalibrationState::Calibrated, false);
+}
+
 bool DesktopSessionState::poseNow(PerBodyPart<Pose>& devices, std::vector<glm::mat4>& palette) {
     palette.clear();
     if (exercises_) {

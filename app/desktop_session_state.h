@@ -17,6 +17,7 @@
 #include "desktop_session_exercises.h"
 #include "guided_session.h"
 #include "scene.h"
+#include "vmc_session_stream.h"
 
 namespace fa {
 
@@ -50,6 +51,10 @@ public:
     // The exercises are over (the user then stands in front of the mirror).
     bool exercisesDone() const { return exercises_ && exercises_->phase() == ExercisePhase::Done; }
 
+    // This frame for the VMC stream (vmc_session_stream.h), at `clock` seconds: the avatar's
+    // pose once the exercises pose it, else the calibration's state (from a profile, calibrated
+    // with no pose until every device is seen).
+    void streamTo(VmcSessionStream& vmc, double clock) const;
     // The devices by role and the avatar's palette now; false before the roles are known.
     bool poseNow(PerBodyPart<Pose>& out_devices, std::vector<glm::mat4>& out_palette);
     const Pose& facing() const { return facing_; }

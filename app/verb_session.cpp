@@ -27,6 +27,7 @@
 #include "usage_error.h"
 #include "vk_check.h"
 #include "verbs.h"
+#include "vmc_session_stream.h"
 #include "xr_runtime_probe.h"
 #include "xr_session.h"
 
@@ -35,6 +36,7 @@ namespace fa {
 static constexpr const char* kSessionHelp = R"(usage: fitted-avatars [session] [--xr|--desktop|--headless] [--simulate BODY.json]
                                 [--avatar NAME|FILE] [--profile IN.json [--redo STEP]] [--out DIR]
                                 [--participant ID] [--spring-bones on|off]
+                                [--vmc HOST:PORT|default [--vmc-unbundled] [--vmc-rate HZ]]
 
 The guided calibration session with the built-in simulated user (the standard body, or
 BODY.json), who follows the session's prompts: T-pose and trigger, arm circles until the
@@ -95,10 +97,21 @@ SA_male) and take the walk-in offsets.
 --spring-bones on|off  the avatar's spring bones (a VRM's hair, skirts) swing in the mirror,
             the window's and the headset's and the pictures', at 90 Hz (default on); off: the
             pose solver's pose alone (engine/README.md, "Spring bones")
+--vmc       also the pose live by the VMC protocol (OSC over UDP) to HOST:PORT, as animate
+            --vmc sends it (`default` is 127.0.0.1:39539): while calibrating, each frame's
+            OK says loaded 0 and the calibration state (1 waiting for the T-pose press, 2
+            calibrating); once the avatar is fitted and posed (headless after the walk-in
+            press, in the window and the headset through the exercises), every humanoid
+            bone and OK calibrated (3). Headless, the session is then paced in real time by the
+            simulated user's clock (FITTED_AVATARS_SIM_PACE=fast: as fast as it computes);
+            not with --redo nor the headless --profile session
+--vmc-unbundled  one datagram a message instead of bundles
+--vmc-rate HZ    at most HZ frames a second of the session's clock (default 60)
 --xr with --simulate or --desktop: not joined yet (README.md, "Status")
 Environment: FITTED_AVATARS_SIM_SEED=N (which simulated user, default 1),
 FITTED_AVATARS_SIM_DROPOUT=ROLE:START:SECONDS[,...] (a device out of tracking),
-FITTED_AVATARS_SIM_PACE=fast (the window's simulated user not in real time),
+FITTED_AVATARS_SIM_PACE=fast (the window's simulated user, and the headless one with --vmc,
+not in real time),
 FITTED_AVATARS_DESKTOP_EXIT=calibrated (the window closes once the profile is saved; with
 --profile, once the exercises begin),
 FITTED_AVATARS_WINDOW=WxH (the window's size, default 1280x720).
@@ -196,9 +209,14 @@ int saveCalibration(const GuidedSessionResult& r, const std::filesystem::path& o
 }
 
 int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& out, const Avatar& avatar,
-              const std::string& avatarName) {
+              const std::string& avatarName, VmcSessionStream& vmc) {
     std::printf("fitted-avatars: running headless with the simulated user\n");
-    return saveCalibration(runGuidedSession(session, kPrint), out, avatar, avatarName, true, session.springBones);
+    // Streamed, the session is paced in real time, unless the tests' hook asks for it fast.
+    const bool paced = appHook(AppHook::SimPace) != "fast";
+    const GuidedSessionResult r = vmc ? runGuidedSessionStreaming(session, kPrint, avatar.skeleton, avatarName, vmc, paced)
+                                      : runGuidedSession(session, kPrint);
+    vmc.summary();
+    return saveCalibration(r, out, avatar, avatarName, true, session.springBones);
 }
 
 // --profile FILE --redo STEP: that step's exercise alone, then steps 3 and 4 again, FILE rewritten.
@@ -247,14 +265,19 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
 }  // namespace
 
 int runSession(const VerbArgs& argv) {
-    const Arguments args(argv, {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant", "--spring-bones"},
-                         {"--xr", "--desktop", "--headless", "--no-spectator"});
+    const Arguments args(argv,
+                         {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant", "--spring-bones",
+                          kVmcOption, kVmcRateOption},
+                         {"--xr", "--desktop", "--headless", "--no-spectator", kVmcUnbundledSwitch});
     if (args.help()) {
         std::fputs(kSessionHelp, stdout);
         return 0;
     }
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
     const bool springBones = args.onOff("--spring-bones", true);
+    const std::optional<VmcRequest> vmcAsked = vmcRequest(args);
+    if (vmcAsked && args.has("--redo"))
+        throw UsageError("--vmc streams a session's calibration and exercises: not with --redo (not built)");
     // cli.md: with no choice made, a live OpenXR runtime with a headset takes the session; the
     // simulated user (--simulate) and --redo are the desktop's and headless's only.
     bool xr = args.has("--xr");
@@ -281,6 +304,7 @@ int runSession(const VerbArgs& argv) {
             throw UsageError("--participant '" + participant + "' must be non-empty, without commas, quotes or line breaks");
         std::optional<std::filesystem::path> profile;
         if (auto p = args.value("--profile")) profile = *p;
+        VmcSessionStream vmc(vmcAsked);
         return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
                              .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
                              .chooseAvatar = !args.has("--avatar"),
@@ -288,7 +312,8 @@ int runSession(const VerbArgs& argv) {
                              .spectator = !args.has("--no-spectator"),
                              .profile = profile,
                              .participant = participant,
-                             .springBones = springBones});
+                             .springBones = springBones,
+                             .vmc = &vmc});
     }
     if (args.has("--xr")) {
         std::fprintf(stderr, "fitted-avatars session: --xr with --simulate or --desktop is not implemented yet; run "
@@ -313,8 +338,12 @@ int runSession(const VerbArgs& argv) {
             user.body = loaded.body;
             user.seed = simulatedUserSeed();
             user.springBones = springBones;
-            return runDesktopProfileSession(loaded, user, kPrint);
+            VmcSessionStream vmc(vmcAsked);
+            return runDesktopProfileSession(loaded, user, kPrint, vmc);
         }
+        if (vmcAsked)
+            throw UsageError("--vmc streams a session's calibration and exercises: not with the headless --profile "
+                             "session (not built; the window's and the headset's stream it)");
         return runProfileSession(loaded);
     }
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
@@ -334,15 +363,16 @@ int runSession(const VerbArgs& argv) {
         session.previous = &*previous;
     }
     const Avatar avatar = resolveAvatar(avatarName);
+    VmcSessionStream vmc(vmcAsked);
     // cli.md: with no runtime, a desktop window; with no display either, headless.
     const bool display = displayAvailable();
     if (args.has("--desktop") || (!args.has("--headless") && !previous && display)) {
         return runDesktopSession(session, kPrint, [&](const GuidedSessionResult& r, const Avatar& chosen, const std::string& name) {
             return saveCalibration(r, out, chosen, name, false, session.springBones);
-        }, [&] { return calibrate(session, out, avatar, avatarName); }, avatar, avatarName, out);
+        }, [&] { return calibrate(session, out, avatar, avatarName, vmc); }, avatar, avatarName, out, vmc);
     }
     return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
-                    : calibrate(session, out, avatar, avatarName);
+                    : calibrate(session, out, avatar, avatarName, vmc);
 }
 
 }  // namespace fa

@@ -33,15 +33,28 @@ std::optional<VmcRequest> vmcRequest(const Arguments& args) {
     return r;
 }
 
-std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const Skeleton& fitted, const char* verb) {
-    const std::string prefix = std::string("fitted-avatars ") + verb + ": warning: ";
-    auto sender = std::make_unique<VmcSender>(request.target, fitted, request.options, [prefix](const std::string& line) {
-        std::fprintf(stderr, "%s%s\n", prefix.c_str(), line.c_str());
-    });
+namespace {
+
+std::unique_ptr<VmcSender> said(std::unique_ptr<VmcSender> sender, const VmcRequest& request, const char* verb) {
     std::printf("%s: the VMC stream to %s, %s, at most %g Hz\n", verb, sender->describe().c_str(),
                 request.options.bundled ? "bundled" : "unbundled", request.options.maxRate);
     std::fflush(stdout);
     return sender;
+}
+
+std::function<void(const std::string&)> warnAs(const char* verb) {
+    const std::string prefix = std::string("fitted-avatars ") + verb + ": warning: ";
+    return [prefix](const std::string& line) { std::fprintf(stderr, "%s%s\n", prefix.c_str(), line.c_str()); };
+}
+
+}  // namespace
+
+std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const Skeleton& fitted, const char* verb) {
+    return said(std::make_unique<VmcSender>(request.target, fitted, request.options, warnAs(verb)), request, verb);
+}
+
+std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const char* verb) {
+    return said(std::make_unique<VmcSender>(request.target, request.options, warnAs(verb)), request, verb);
 }
 
 }  // namespace fa

@@ -25,5 +25,7 @@ std::optional<VmcRequest> vmcRequest(const Arguments& args);
 
 // The sender for the fitted skeleton; its one warning goes to standard error, named by verb.
 std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const Skeleton& fitted, const char* verb);
+// The same before there is a fitted skeleton (a session): VmcSender::setSkeleton later.
+std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const char* verb);
 
 }  // namespace fa

@@ -87,6 +87,13 @@ std::optional<RecordingEvent> XrExercises::addFrame(const Frame& frame) {
     return event;
 }
 
+void XrExercises::follow(const Frame& frame) {
+    for (const DeviceSample& s : frame.samples)
+        if (s.device >= 0 && s.device < static_cast<int>(partOf_.size()) && partOf_[s.device] >= 0)
+            devices_[partOf_[s.device]] = s.pose;
+    exercises_.follow(frame.time - startTime_ - dropouts_.pausedSeconds() - unseenSeconds_, devices_);
+}
+
 void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }
 
 std::string XrExercises::summary() const {

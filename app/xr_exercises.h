@@ -46,11 +46,19 @@ public:
     // their clock the same way, said when frames come again.
     // Returns the `pause` or `resume` event of that frame, for the exercises' recording.
     std::optional<RecordingEvent> addFrame(const Frame& frame);
+    // Once done(): the frame's devices pose the avatar, nothing judged (the VMC stream's pose
+    // through the questionnaire).
+    void follow(const Frame& frame);
     bool paused() const { return dropouts_.paused(); }
     const std::string& pausedFor() const { return dropouts_.pausedFor(); }  // the missing devices, by role
     int pauses() const { return dropouts_.pauses(); }
     bool done() const { return exercises_.phase() == ExercisePhase::Done; }
     ExercisePhase phase() const { return exercises_.phase(); }
+    // The avatar's pose (EmbodimentExercises::joints) on its fitted skeleton, once all six
+    // devices have been seen; held through a pause.
+    bool posed() const { return exercises_.posed(); }
+    const std::vector<glm::dmat4>& joints() const { return exercises_.joints(); }
+    const Skeleton& fittedSkeleton() const { return exercises_.fitted().skeleton; }
     // The props for the eyes: the prompt's sphere, or the ball and the basket.
     void addProps(render::RenderScene& scene) const;
     // One line: prompts met, balls in, for the end of the session.

@@ -38,6 +38,7 @@
 #include "xr_questionnaire.h"
 #include "xr_session_scene.h"
 #include "xr_spectator.h"
+#include "vmc_session_stream.h"
 #include "xr_vulkan_plugin.h"
 
 namespace fa {
@@ -269,6 +270,8 @@ int runXrSession(const XrSessionOptions& options) {
                     if (exercises && !exercises->done()) {
                         exerciseWriter->writeFrame(*f, source.devices());
                         if (const std::optional<RecordingEvent> e = exercises->addFrame(*f)) exerciseWriter->writeEvent(*e);
+                    } else if (exercises && options.vmc && *options.vmc) {
+                        exercises->follow(*f);  // the stream's pose through the questionnaire
                     }
                 }
                 // After the frame, as the recording's order has it (recording_playback.h).
@@ -328,6 +331,14 @@ int runXrSession(const XrSessionOptions& options) {
                 std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
                 beginExercises(exerciseStartAtWalkin(*profile), frame.predictedDisplayTime);
             }
+            // The VMC stream: the exercises' pose once they have one, else the calibration's state.
+            if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime);
+                options.vmc && now && program.focused()) {
+                if (exercises && exercises->posed())
+                    options.vmc->posed(*now, exercises->fittedSkeleton(), exercises->joints(), !exercises->paused());
+                else if (calibrating()) options.vmc->calibrating(*now, flow->step(), !dropouts.paused());
+                else options.vmc->status(*now, VmcCalibrationState::Calibrated, false);
+            }
             // One moment for the eyes and the window: the pose solver runs once a frame.
             std::optional<LiveStage::Moment> moment;
             if (stage && (frame.shouldRender || spectator)) moment = stage->moment(calibration);
@@ -375,6 +386,7 @@ int runXrSession(const XrSessionOptions& options) {
             print("the exercises' devices recorded to " + (options.out / "exercises.csv").string());
         }
         if (exercises) print(exercises->summary());
+        if (options.vmc) options.vmc->summary();
         if (panel && profile && !panel->finished())
             print("the session ended before the questionnaire was answered: nothing written to " +
                   (options.out / "questionnaire.csv").string());

@@ -7,6 +7,8 @@
 
 namespace fa {
 
+class VmcSessionStream;
+
 // The participant the headset's questionnaire is filed under when `session --xr` is given no
 // --participant.
 inline constexpr const char* kHeadsetParticipant = "headset";
@@ -24,6 +26,7 @@ struct XrSessionOptions {
     std::optional<std::filesystem::path> profile;
     std::string participant = kHeadsetParticipant;  // questionnaire.csv's participant column
     bool springBones = true;    // --spring-bones: the avatar's hair and skirts swing in the mirror
+    VmcSessionStream* vmc = nullptr;  // --vmc: sent once a frame while focused (vmc_session_stream.h)
 };
 
 // A panel beside the mirror (drawn, or headless laid out and clicked undrawn) guides the

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <stdexcept>
 
 #include "error.h"
 #include "osc_packet.h"
@@ -39,12 +40,15 @@ std::vector<std::uint8_t> boneMessage(const char* name, const glm::vec3& p, cons
 
 std::vector<std::vector<std::uint8_t>> vmcDatagrams(const VmcFrame& frame, bool bundled) {
     std::vector<std::vector<std::uint8_t>> messages;
-    messages.reserve(frame.pose->bones.size() + 3);
-    messages.push_back(boneMessage("root", frame.pose->rootPosition, frame.pose->rootRotation));
-    for (const VmcBone& b : frame.pose->bones) messages.push_back(boneMessage(unityBoneName(b.bone), b.position, b.rotation));
-    // VMC's OK: loaded, calibration state, calibration mode (0, normal), tracking status.
+    messages.reserve((frame.pose ? frame.pose->bones.size() : 0) + 3);
+    if (frame.pose) {
+        messages.push_back(boneMessage("root", frame.pose->rootPosition, frame.pose->rootRotation));
+        for (const VmcBone& b : frame.pose->bones) messages.push_back(boneMessage(unityBoneName(b.bone), b.position, b.rotation));
+    }
+    // VMC's OK: loaded (whether the bones come), calibration state, calibration mode (0,
+    // normal), tracking status.
     messages.push_back(OscMessage("/VMC/Ext/OK")
-                           .add(std::int32_t{1})
+                           .add(std::int32_t{frame.pose ? 1 : 0})
                            .add(static_cast<std::int32_t>(frame.state))
                            .add(std::int32_t{0})
                            .add(std::int32_t{frame.tracking ? 1 : 0})
@@ -68,7 +72,12 @@ std::vector<std::vector<std::uint8_t>> vmcDatagrams(const VmcFrame& frame, bool 
 
 VmcSender::VmcSender(const VmcTarget& target, const Skeleton& fitted, const VmcSendOptions& options,
                      std::function<void(const std::string&)> warn)
-    : target_(target), options_(options), warn_(std::move(warn)), job_(fitted) {
+    : VmcSender(target, options, std::move(warn)) {
+    setSkeleton(fitted);
+}
+
+VmcSender::VmcSender(const VmcTarget& target, const VmcSendOptions& options, std::function<void(const std::string&)> warn)
+    : target_(target), options_(options), warn_(std::move(warn)) {
     if (!(options.maxRate > 0)) throw InputError("VMC: the rate cap must be above 0 Hz");
     addrinfo hints{};
     hints.ai_family = AF_UNSPEC;
@@ -97,14 +106,19 @@ std::string VmcSender::describe() const {
     return (v6 ? "[" + target_.host + "]" : target_.host) + ":" + std::to_string(target_.port);
 }
 
-bool VmcSender::send(const std::vector<glm::dmat4>& world, double time, VmcCalibrationState state, bool tracking) {
+void VmcSender::setSkeleton(const Skeleton& fitted) { job_.emplace(fitted); }
+
+bool VmcSender::due(double time) {
     // The cap keeps a schedule of slots 1/maxRate apart rather than a minimum gap, so that a
     // source a little faster than the cap still gives the cap's rate; a stall starts it afresh.
     const double period = 1.0 / options_.maxRate;
     if (nextDue_ && time < *nextDue_ - 1e-6) return false;
     nextDue_ = (!nextDue_ || time > *nextDue_ + period) ? time + period : *nextDue_ + period;
-    job_.convert(world, pose_);
-    for (const auto& datagram : vmcDatagrams({&pose_, time, state, tracking}, options_.bundled)) {
+    return true;
+}
+
+void VmcSender::transmit(const VmcFrame& frame) {
+    for (const auto& datagram : vmcDatagrams(frame, options_.bundled)) {
         const ssize_t sent = ::sendto(socket_, datagram.data(), datagram.size(), MSG_DONTWAIT | MSG_NOSIGNAL,
                                       reinterpret_cast<const sockaddr*>(&address_), addressSize_);
         if (sent == static_cast<ssize_t>(datagram.size())) continue;
@@ -113,6 +127,19 @@ bool VmcSender::send(const std::vector<glm::dmat4>& world, double time, VmcCalib
                   "); the stream goes on, failures are counted");
     }
     ++framesSent_;
+}
+
+bool VmcSender::send(const std::vector<glm::dmat4>& world, double time, VmcCalibrationState state, bool tracking) {
+    if (!job_) throw std::logic_error("VmcSender::send before a skeleton was set");
+    if (!due(time)) return false;
+    job_->convert(world, pose_);
+    transmit({&pose_, time, state, tracking});
+    return true;
+}
+
+bool VmcSender::sendStatus(double time, VmcCalibrationState state, bool tracking) {
+    if (!due(time)) return false;
+    transmit({nullptr, time, state, tracking});
     return true;
 }
 

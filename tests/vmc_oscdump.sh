@@ -8,6 +8,7 @@
 # Usage: vmc_oscdump.sh FITTED_AVATARS OSCDUMP WORK_DIR
 set -uo pipefail
 fa=$1 oscdump=$2 work=$3
+here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "vmc_oscdump: $*" >&2; exit 1; }
 # A test dependency (third_party/setup.sh installs it): missing is a failure, not a skip.
 [ -x "$oscdump" ] || fail "oscdump is not installed (Debian's liblo-tools); run third_party/setup.sh"
@@ -18,35 +19,11 @@ rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 "$fa" simulate legs --seed 3 --out legs.csv >/dev/null || fail "simulate legs failed"
 awk -F, '/^#/ || /^time,/ || $1 < 2' legs.csv >short.csv
 
-dumper=
-trap '[ -n "$dumper" ] && kill $dumper 2>/dev/null' EXIT
-# oscdump on a port of its own: one from a range chosen by this shell's pid, the next one where
-# oscdump cannot bind it (it exits at once).
-listen() {
-  local out=$1
-  for try in 0 1 2 3 4 5 6 7 8 9; do
-    port=$(( 20000 + ($$ * 7 + try * 131 + RANDOM) % 40000 ))
-    "$oscdump" -L "$port" >"$out" 2>"$out.err" &
-    dumper=$!
-    sleep 0.3
-    kill -0 $dumper 2>/dev/null && return 0
-    dumper=
-  done
-  fail "oscdump could not listen on any of ten ports; last: $(cat "$out.err")"
-}
-stop() { sleep 0.3; kill $dumper 2>/dev/null; wait $dumper 2>/dev/null; dumper=; }
+. "$here/oscdump_support.sh"
 
 # check DUMP JOINTS RATE: the frames in oscdump's lines ("TIMETAG ADDRESS TYPES ARGS...").
 check() {
-  awk -v rate="$3" -v dump="$1" '
-    FNR == 1 { file++ }
-    file == 1 && FNR > 1 {
-      split($0, f, ",")
-      name = toupper(substr(f[2], 1, 1)) substr(f[2], 2)
-      bones[name] = 1
-      if (f[2] == "hips") { hx[f[1] + 0] = f[3]; hy[f[1] + 0] = f[4]; hz[f[1] + 0] = f[5]; times[++nt] = f[1] + 0 }
-      next
-    }
+  awk -v rate="$3" -v dump="$1" "$joints_awk"'
     function bad(what) { printf "vmc_oscdump: %s: frame %d: %s\n", dump, frames, what > "/dev/stderr"; errors++ }
     file == 2 && $2 == "/VMC/Ext/Root/Pos" {
       if (open) bad("Root/Pos before the last frame'"'"'s T")
@@ -66,12 +43,10 @@ check() {
       if ($3 != "f") bad("T has type tags " $3)
       for (b in bones) if (!(b in seen)) bad("no Bone/Pos " b)
       if (!ok) bad("no OK")
-      t = $4 + 0; best = -1
-      for (i = 1; i <= nt; i++) if (best < 0 || (times[i] - t) ^ 2 < (times[best] - t) ^ 2) best = i
-      if ((times[best] - t) ^ 2 > 1e-8) bad("T " t " is no sample time of JOINTS.csv")
-      split(hips, h, " "); s = times[best]
-      d = sqrt((h[1] - hx[s]) ^ 2 + (h[2] - hy[s]) ^ 2 + (h[3] + hz[s]) ^ 2)
-      if (hips == "" || d > 0.001) bad(sprintf("Hips (%s) is %.4f m from JOINTS.csv'"'"'s hips (x, y, -z)", hips, d))
+      t = $4 + 0; s = sampleAt(t)
+      if (s < 0) bad("T " t " is no sample time of JOINTS.csv")
+      else if (hips == "" || hipsOff(hips, s) > 0.001)
+        bad(sprintf("Hips (%s) is %.4f m from JOINTS.csv'"'"'s hips (x, y, -z)", hips, hipsOff(hips, s)))
       if (first == "") first = t
       last = t; open = 0; ok = 0
       next

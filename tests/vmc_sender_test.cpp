@@ -8,6 +8,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <stdexcept>
 #include <string>
 
 #include "error.h"
@@ -155,6 +156,66 @@ TEST(VmcSender, FailedSendsAreCountedAndWarnedOnceNotFatal) {
     EXPECT_GE(sender.failedSends(), 10u);
     EXPECT_EQ(warnings, 1);
     EXPECT_NE(said.find("255.255.255.255:39539"), std::string::npos) << said;
+}
+
+// A session still calibrating has no pose: its frame is OK, saying no bones follow (loaded 0)
+// and the state, and T; the bytes written out by hand from OSC 1.0's rules.
+TEST(VmcDatagrams, AFrameWithoutAPoseIsOkLoadedZeroAndT) {
+    const auto single = vmcDatagrams({nullptr, 2.0, VmcCalibrationState::Calibrating, false}, false);
+    ASSERT_EQ(single.size(), 2u);
+    const std::vector<std::uint8_t> ok = {'/', 'V', 'M', 'C', '/', 'E', 'x', 't', '/', 'O', 'K', 0,
+                                          ',', 'i', 'i', 'i', 'i', 0, 0, 0,  //
+                                          0, 0, 0, 0,   // loaded 0
+                                          0, 0, 0, 2,   // calibrating
+                                          0, 0, 0, 0,   // mode normal
+                                          0, 0, 0, 0};  // tracking bad
+    EXPECT_EQ(single[0], ok);
+    EXPECT_EQ(single[1], OscMessage("/VMC/Ext/T").add(2.0f).bytes());
+    EXPECT_EQ(vmcDatagrams({nullptr, 2.0, VmcCalibrationState::Calibrating, false}, true),
+              std::vector<std::vector<std::uint8_t>>{oscBundle(single)});
+}
+
+// The protocol's numbers (protocol.vmc.info, "Marionette"): a receiver reads them as such.
+TEST(VmcDatagrams, TheCalibrationStatesAreTheProtocols) {
+    EXPECT_EQ(static_cast<int>(VmcCalibrationState::Uncalibrated), 0);
+    EXPECT_EQ(static_cast<int>(VmcCalibrationState::WaitingForCalibration), 1);
+    EXPECT_EQ(static_cast<int>(VmcCalibrationState::Calibrating), 2);
+    EXPECT_EQ(static_cast<int>(VmcCalibrationState::Calibrated), 3);
+    const Skeleton s = presetSkeleton();
+    VmcPoseJob job(s);
+    VmcPose pose;
+    job.convert(modelTransforms(s), pose);
+    const auto all = vmcDatagrams({&pose, 1.0, VmcCalibrationState::Calibrated, true}, false);
+    EXPECT_EQ(all[all.size() - 2], OscMessage("/VMC/Ext/OK")
+                                       .add(std::int32_t{1})
+                                       .add(std::int32_t{3})
+                                       .add(std::int32_t{0})
+                                       .add(std::int32_t{1})
+                                       .bytes());
+}
+
+// A sender made before the avatar is fitted: status frames under the same rate cap, then the
+// pose once it has the skeleton; a pose before that is a bug, not a frame.
+TEST(VmcSender, StatusFramesUntilTheSkeletonThenThePose) {
+    Receiver rx;
+    VmcSender sender({"127.0.0.1", rx.port}, {.bundled = true, .maxRate = 60}, nullptr);
+    EXPECT_FALSE(sender.hasSkeleton());
+    const Skeleton s = presetSkeleton();
+    const std::vector<glm::dmat4> rest = modelTransforms(s);
+    EXPECT_THROW(sender.send(rest, 0.0, VmcCalibrationState::Calibrated), std::logic_error);
+    size_t sent = 0;
+    for (int k = 0; k < 90; ++k) sent += sender.sendStatus(k / 90.0, VmcCalibrationState::Calibrating);
+    EXPECT_EQ(sent, 60u);
+    std::vector<std::vector<std::uint8_t>> received = rx.drain();
+    ASSERT_EQ(received.size(), 60u);
+    EXPECT_EQ(received.front(), vmcDatagrams({nullptr, 0.0, VmcCalibrationState::Calibrating, true}, true).front());
+    sender.setSkeleton(s);
+    ASSERT_TRUE(sender.send(rest, 1.0, VmcCalibrationState::Calibrated));
+    VmcPoseJob job(s);
+    VmcPose pose;
+    job.convert(rest, pose);
+    EXPECT_EQ(rx.drain(), vmcDatagrams({&pose, 1.0, VmcCalibrationState::Calibrated, true}, true));
+    EXPECT_EQ(sender.framesSent(), 61u);
 }
 
 }  // namespace
