@@ -84,27 +84,29 @@ check() {
 }
 sentIn() { sed -n 's/^session: VMC, \([0-9]*\) frames sent to .*, 0 datagrams failed$/\1/p' "$1"; }
 
-# The headless session, bundled, at 20 Hz of its clock.
-listen headless.txt
-FITTED_AVATARS_SIM_PACE=fast "$fa" session --headless --out s --vmc "127.0.0.1:$port" --vmc-rate 20 >session.out 2>&1 \
-  || fail "session --headless --vmc failed: $(cat session.out)"
-stop
-sent=$(sentIn session.out)
-[ -n "$sent" ] || fail "the session did not say it sent its frames without a failure: $(grep VMC session.out)"
-"$fa" animate s/recording.csv --profile s/profile.json --out s/joints.csv >/dev/null || fail "animate on the session's recording failed"
-check headless.txt s/joints.csv 20 "$sent" || fail "the headless session's stream is wrong (above)"
+# streamed LABEL RATE RECORDED DIR ARGS...: oscdump listens while `session ARGS` streams to it,
+# bundled at RATE Hz of the session's clock, into DIR; then `animate` on DIR/RECORDED with the
+# profile the session saved gives the joints the check compares the stream with.
+streamed() {
+  local label=$1 rate=$2 recorded=$3 dir=$4 sent
+  shift 4
+  listen "$label.txt"
+  "$fa" session "$@" --out "$dir" --vmc "127.0.0.1:$port" --vmc-rate "$rate" >"$label.out" 2>&1 \
+    || fail "session $* --vmc failed: $(cat "$label.out")"
+  stop
+  sent=$(sentIn "$label.out")
+  [ -n "$sent" ] || fail "the $label session did not say it sent its frames without a failure: $(grep VMC "$label.out")"
+  "$fa" animate "$dir/$recorded" --profile "$dir/profile.json" --out "$dir/joints.csv" >/dev/null \
+    || fail "animate on the $label session's $recorded failed"
+  check "$label.txt" "$dir/joints.csv" "$rate" "$sent" || fail "the $label session's stream is wrong (above)"
+}
 
+# The headless session, at 20 Hz.
+FITTED_AVATARS_SIM_PACE=fast streamed headless 20 recording.csv s --headless
 # The headset session through the simulator runtime, headless, no panel: calibration, then the
 # exercises (their devices in exercises.csv, which animate replays with the saved profile).
-listen headset.txt
 XR_RUNTIME_JSON=$manifest FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_XR_PANEL=off FITTED_AVATARS_SIM_EXERCISES=play \
-  "$fa" session --xr --headless --out x --vmc "127.0.0.1:$port" --vmc-rate 2 >headset.out 2>&1 \
-  || fail "session --xr --headless --vmc failed: $(cat headset.out)"
-stop
-sent=$(sentIn headset.out)
-[ -n "$sent" ] || fail "the headset session did not say it sent its frames without a failure: $(grep VMC headset.out)"
-"$fa" animate x/exercises.csv --profile x/profile.json --out x/joints.csv >/dev/null || fail "animate on the exercises failed"
-check headset.txt x/joints.csv 2 "$sent" || fail "the headset session's stream is wrong (above)"
+  streamed headset 2 exercises.csv x --xr --headless
 
 # Bad values: exit 2 naming the value, before anything is written.
 for bad in 127.0.0.1:70000 no-such-host.invalid:39539; do
