@@ -43,6 +43,7 @@ add_executable(fitted-avatars
   verb_simulate.cpp
   verb_study.cpp
   xr_exercises.cpp
+  xr_headset.cpp
   xr_session.cpp
   xr_session_scene.cpp
   xr_study.cpp
@@ -77,7 +78,7 @@ foreach(preset IN LISTS FA_AVATAR_PRESETS)
 endforeach()
 add_custom_target(preset-avatars ALL DEPENDS ${preset_files})
 set(FA_PRESET_AVATAR_FILES ${preset_files} CACHE INTERNAL "the ten preset avatars made at build time")
-# xr_session.cpp and xr_study.cpp fill OpenXR structures as the spec's samples do (XrFoo info{XR_TYPE_FOO}).
-set_source_files_properties(xr_session.cpp xr_study.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
+# xr_headset.cpp, xr_session.cpp and xr_study.cpp fill OpenXR structures as the spec's samples do (XrFoo info{XR_TYPE_FOO}).
+set_source_files_properties(xr_headset.cpp xr_session.cpp xr_study.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)
 # Vulkan's structures aggregate-initialised in part (VkClearAttachment and the like).
 set_source_files_properties(desktop_session.cpp PROPERTIES COMPILE_OPTIONS -Wno-missing-field-initializers)

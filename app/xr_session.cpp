@@ -6,13 +6,15 @@
 // the live stage (xr_session_scene.h) for each eye every frame, with the headset panel
 // (xr_questionnaire.h): the guide while calibrating. Headless the panel runs the same, undrawn
 // (panel_ui.h).
+//
+// Two parts: XrSessionOutcome is what the session leaves (the calibration and the profile, read
+// after the headset is gone); XrSessionRun is the live part, the runtime, the views and what the
+// frame loop keeps, one named step per method.
 #include "xr_session.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <thread>
 
 #include "app_environment.h"
 #include "avatar_coupling.h"
@@ -27,19 +29,15 @@
 #include "recording_io.h"
 #include "session_with_profile.h"
 #include "text.h"
-#include "xr_check.h"
+#include "vmc_session_stream.h"
 #include "xr_chooser.h"
-#include "xr_device_source.h"
 #include "xr_exercises.h"
 #include "xr_failure.h"
-#include "xr_input.h"
+#include "xr_headset.h"
 #include "xr_profile_start.h"
-#include "xr_program.h"
 #include "xr_questionnaire.h"
 #include "xr_session_scene.h"
 #include "xr_spectator.h"
-#include "vmc_session_stream.h"
-#include "xr_vulkan_plugin.h"
 
 namespace fa {
 namespace {
@@ -57,353 +55,38 @@ bool panelWanted() {
     return appHook(AppHook::XrPanel) != "off";
 }
 
-}  // namespace
+// What the session leaves, read once the headset is gone: the avatar it fits, the calibration
+// and the profile (calibrated, or loaded with --profile).
+struct XrSessionOutcome {
+    explicit XrSessionOutcome(const XrSessionOptions& o);
 
-int runXrSession(const XrSessionOptions& options) {
-    const bool rendered = !options.headless;
-    // --profile: read before any runtime is asked for anything, so a bad file fails at once.
-    std::optional<Profile> loaded;
-    if (options.profile) loaded = readHeadsetProfile(options.profile->string());
+    const XrSessionOptions& options;
+    bool rendered;
+    std::optional<Profile> loaded;   // --profile: read before any runtime is asked for anything
     // Headless no avatar waits at a walk-in spot: no distance from one is said (avatar_coupling.h).
-    const WalkinSpotShown spotShown = rendered ? WalkinSpotShown::Yes : WalkinSpotShown::No;
-    // Rendering needs the avatar's mesh; headless only its skeleton (step 3).
+    WalkinSpotShown spotShown;
+    // Rendering needs the avatar's mesh; headless only its skeleton (step 3). The headset's
+    // chooser may change both, and the name, before step 1's press (xr_chooser.h).
     std::optional<Avatar> avatar;
-    if (rendered) avatar = resolveAvatar(options.avatarName);
-    Skeleton skeleton = rendered ? avatar->skeleton : resolveAvatarSkeleton(options.avatarName);
-    // The headset's chooser may change both, and the name, before step 1's press (xr_chooser.h).
-    std::string avatarName = options.avatarName;
-    const std::filesystem::path recordingPath = options.out / "recording.csv";
+    Skeleton skeleton;
+    std::string avatarName;
     std::optional<CalibrationFlow> flow;
     std::optional<Profile> profile;
-    try {
-        // The spectator window's system first: the runtime makes the Vulkan instance and device
-        // with the window's extensions, so they must be known before the session.
-        SpectatorWindowSystem windows(rendered && options.spectator);
-        // Declared before the program, so that it outlives the session (its swapchains are the
-        // session's, its Vulkan device is under them).
-        render::XrVulkanPlugin plugin(
-            {.avatar = avatar ? &*avatar : nullptr,
-             .validation = vulkanValidationRequested(),
-             .windowExtensions = windows.available() ? windows.instanceExtensions() : std::vector<std::string>{},
-             .presentSupport = windows.available() ? windows.presentSupport() : render::GpuContextBuilder::PresentSupport{}});
-        // What the runtime or an API layer complains of goes to stderr as it comes.
-        xr::Program program({.applicationName = "fitted-avatars", .graphics = rendered ? &plugin : nullptr,
-                             .debugMessenger = true, .log = print,
-                             .debugLog = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }});
-        program.createSession();
-        if (rendered) {
-            const render::GpuContext& gpu = *plugin.context();
-            print("Vulkan device (the runtime's choice): " + gpu.deviceName() +
-                  (gpu.validationEnabled() ? ", with VK_LAYER_KHRONOS_validation" : ""));
-            print(plugin.submitsDepth() ? "each eye's depth goes to the runtime with its image (XR_KHR_composition_layer_depth)"
-                                        : "the runtime offers no XR_KHR_composition_layer_depth: the eyes' images go without depth");
-        }
-        std::unique_ptr<XrSpectator> spectator;
-        if (rendered) {
-            if (!plugin.windowRefusal().empty()) {
-                print("no spectator window: the runtime's Vulkan device cannot draw for it (" + plugin.windowRefusal() +
-                      ")");
-            } else if (windows.available()) {
-                auto opened = XrSpectator::open(*plugin.context(), *avatar, plugin.panel());
-                if (opened) {
-                    spectator = std::move(opened.value());
-                    print("spectator window: the mirror and the top view beside the headset (--no-spectator turns it off)");
-                } else {
-                    print("no spectator window: " + opened.error());
-                }
-            } else {
-                print("no spectator window: " + windows.reason());
-            }
-        }
-        xr::Input input(program, print);
-        if (!input.hasTrackers())
-            return fail("the OpenXR runtime '" + program.runtimeName() +
-                        "' offers no XR_HTCX_vive_tracker_interaction, and calibration needs the three body "
-                        "trackers (engine/xr/README.md, \"Real runtimes\")");
-        program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
-        xr::DeviceSource source(input, print);
-        // Only once a runtime is there: without one, nothing is left behind.
-        std::error_code ec;
-        std::filesystem::create_directories(options.out, ec);
-        if (ec) throw InputError("cannot create '" + options.out.string() + "': " + ec.message());
 
-        const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
-        // With --profile: the devices it names, checked against the runtime's (xr_profile_start.h).
-        PerBodyPart<int> profileDevice{};
-        if (loaded) {
-            profileDevice = profileDevicesIn(*loaded, source.devices(), options.profile->string());
-            print("fitted-avatars: loaded " + options.profile->string() + ", skipping calibration");
-            for (const std::string& line : describeProfile(*loaded)) print(line);
-            print("the profile's roles are the runtime's devices (OpenXR gives the roles; step 1 found them so "
-                  "last time): worn as then, its tracker offsets hold");
-        }
-        char offset[96];
-        std::snprintf(offset, sizeof offset, "%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z);
-        // The metadata's walk-in spot is the format's default, the stage origin facing -Z: headless
-        // there is no avatar to walk into; rendered, the session places the avatar when step 4
-        // begins and records a `walkin_spot` event then (below).
-        // The recording is the calibration's (recording-v1.md); with --profile there is none.
-        std::optional<RecordingWriter> writer;
-        if (!loaded) {
-            writer.emplace(recordingPath,
-                           std::vector<std::pair<std::string, std::string>>{
-                               {"source", std::string("fitted-avatars session --xr") + (rendered ? "" : " --headless") +
-                                              " (" + program.runtimeName() + ")"},
-                               {"wrist_offset", offset}},
-                           wristOffset);
-            flow.emplace(source.devices(), wristOffset, CalibrationOptions{.spotShown = spotShown}, print);
-        }
-        std::optional<LiveStage> stage;
-        if (rendered) stage.emplace(*avatar, avatarName, source.devices(), options.springBones);
-        // The panel beside the mirror: the guide while calibrating, then the questionnaire;
-        // drawn into the plugin's panel, or headless laid out and clicked all the same.
-        std::unique_ptr<PanelUi> panelUi;
-        std::optional<HeadsetPanel> panel;
-        if (panelWanted()) {
-            if (rendered) panelUi = std::make_unique<DrawnPanelUi>(*plugin.panel());
-            else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
-            panel.emplace(*panelUi, options.out / "questionnaire.csv",
-                          QuestionnaireResponse{options.participant, 1, fittedConditionOf(avatarName), avatarName, {}},
-                          print);
-        }
-        // Without --avatar the panel offers the presets while step 1 waits for its press.
-        std::optional<HeadsetAvatarChooser> chooser;
-        if (options.chooseAvatar && !loaded && panel) {
-            chooser.emplace(avatarName, rendered);
-            panel->setChooser(&*chooser);
-            if (stage) stage->setPreview(true);
-            print("avatar chooser: " + avatarName + " for now; point a controller at another on the panel for a "
-                  "second to choose it (the trigger starts step 1)");
-        }
-        std::string buildingSaid;  // the build last said, so each is said once
-        // A chosen avatar built: it replaces the one in use everywhere, before this frame is drawn.
-        auto adoptChosen = [&] {
-            Avatar chosen = chooser->takeAvatar();
-            if (rendered) {
-                // Into the object the stage and the renderers were given; one a renderer refuses
-                // (its checks: joints, textures) is undone, and the avatar before stays.
-                Avatar previous = std::move(*avatar);
-                *avatar = std::move(chosen);
-                try {
-                    plugin.setAvatar(*avatar);
-                    if (spectator) spectator->setAvatar(*avatar);
-                } catch (const std::invalid_argument& e) {
-                    *avatar = std::move(previous);
-                    plugin.setAvatar(*avatar);
-                    if (spectator) spectator->setAvatar(*avatar);
-                    const std::string why = chooser->name() + " cannot be drawn (" + e.what() + ")";
-                    chooser->refused(avatarName, why);
-                    print("avatar chooser: " + why + "; " + avatarName + " stays");
-                    return;
-                }
-                skeleton = avatar->skeleton;
-            } else {
-                skeleton = std::move(chosen.skeleton);
-            }
-            avatarName = chooser->name();
-            if (stage) stage->avatarChanged(avatarName);
-            if (panel)
-                panel->refile(QuestionnaireResponse{options.participant, 1, fittedConditionOf(avatarName), avatarName, {}});
-            print("avatar chooser: " + avatarName + " chosen");
-        };
-        std::optional<XrTime> lastDisplayTime;
-        // A device lost for longer than a moment pauses the calibration until it is back
-        // (the guided session's rule, dropout_watch.h); the pause is in the recording.
-        DropoutWatch dropouts(source.devices().size(), kDropoutSeconds);
-        std::vector<std::optional<Pose>> latest(source.devices().size());  // each device's last pose
-        bool spotChosen = false;
-        print(loaded ? "the exercises begin once every device of the profile is tracked"
-                     : "stand in a T-pose and press a trigger");
-        bool exitAsked = false;
-        std::optional<XrTime> calibratedAt;
-        std::optional<XrExercises> exercises;  // once calibrated (xr_exercises.h)
-        // DIR/exercises.csv: the devices while the exercises run, with their pauses, for
-        // `animate` with the profile (the avatar's joints through the exercises).
-        std::optional<RecordingWriter> exerciseWriter;
-        // The mirror, and the panel beside it, stand before the HMD's first pose, then before
-        // the HMD where the exercises begin (LiveStage's rule, kept here for the headless panel).
-        std::optional<Pose> mirrorFacing;
-        const CalibrationFlow* calibration = flow ? &*flow : nullptr;
-        auto calibrating = [&] { return flow && !flow->done(); };
-        // Calibrated (the profile saved or loaded): the avatar on the user, and the exercises.
-        auto beginExercises = [&](const ExerciseStart& start, XrTime at) {
-            if (stage) stage->calibrated(*profile, wristOffset, start.hmd);
-            mirrorFacing = start.hmd;
-            calibratedAt = at;
-            exercises.emplace(*profile, skeleton, avatarName, wristOffset, source.devices(), start, print);
-            exerciseWriter.emplace(options.out / "exercises.csv",
-                                   std::vector<std::pair<std::string, std::string>>{
-                                       {"source", "fitted-avatars session --xr, the embodiment exercises (" +
-                                                      program.runtimeName() + ")"},
-                                       {"wrist_offset", offset}},
-                                   wristOffset);
-        };
-        while (program.pollEvents()) {
-            if (!program.sessionRunning()) {
-                // IDLE or waiting for READY: nothing to show, so do not spin.
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
-                continue;
-            }
-            const XrFrameState frame = program.beginFrame();
-            if (program.focused()) {
-                if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
-                    if (calibrating()) {
-                        writer->writeFrame(*f, source.devices());
-                        flow->addFrame(*f);  // while paused the flow passes it over
-                    }
-                    for (const DeviceSample& s : f->samples) {
-                        dropouts.seen(s.device, f->time);
-                        latest[s.device] = s.pose;
-                    }
-                    if (!mirrorFacing) mirrorFacing = latest[index(BodyPart::Head)];
-                    if (stage) stage->addFrame(*f);
-                    // --profile: the exercises begin where every device it names is first seen.
-                    if (loaded && !profile)
-                        if (const std::optional<ExerciseStart> start =
-                                exerciseStartFromProfile(profileDevice, latest, f->time)) {
-                            for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
-                            profile = *loaded;
-                            coupleAvatar(*profile, skeleton, avatarName, ScalingMethod::Fitted,
-                                         WalkinMode::Measured, print, spotShown);
-                            beginExercises(*start, frame.predictedDisplayTime);
-                        }
-                    if (exercises && !exercises->done()) {
-                        exerciseWriter->writeFrame(*f, source.devices());
-                        if (const std::optional<RecordingEvent> e = exercises->addFrame(*f)) exerciseWriter->writeEvent(*e);
-                    } else if (exercises && options.vmc && *options.vmc) {
-                        exercises->follow(*f);  // the stream's pose through the questionnaire
-                    }
-                }
-                // After the frame, as the recording's order has it (recording_playback.h).
-                if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && calibrating())
-                    if (std::optional<RecordingEvent> e = dropouts.check(*now, source.devices(), flow->identification(), print)) {
-                        writer->writeEvent(*e);
-                        flow->addEvent(*e);
-                    }
-                // Step 4 begins: the avatar waits beside the user (rendered; headless there is
-                // nothing to walk into). The spot goes into the recording as a `walkin_spot`
-                // event, so that `calibrate` on it takes the walk-in where the session did.
-                const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime);
-                if (stage && !spotChosen && now && calibrating() && flow->step() == CalibrationStep::WalkIn) {
-                    const TrackerIdentification& id = *flow->identification();
-                    const std::optional<Pose>& root = latest[id.device[index(BodyPart::Root)]];
-                    const std::optional<Pose>& hmd = latest[id.device[index(BodyPart::Head)]];
-                    if (root && hmd) {
-                        const WalkinSpot spot = walkinSpotBeside(*root, *hmd);
-                        const RecordingEvent e{*now, "walkin_spot",
-                                               formatText("%.17g,%.17g,%.17g", spot.x, spot.z, spot.yawDeg)};
-                        writer->writeEvent(e);
-                        flow->addEvent(e);
-                        stage->setWalkinSpot(spot);
-                        spotChosen = true;
-                        print(formatText("step 4, walk-in: your avatar waits %.1f m to your right, at x %.2f m, z %.2f m "
-                                         "facing %.0f degrees; step into it, stand in a T-pose and press a trigger",
-                                         kWalkinBesideMetres, spot.x, spot.z, spot.yawDeg));
-                    }
-                }
-            }
-            if (chooser) {
-                if (chooser->open() && flow->step() != CalibrationStep::TPose) {
-                    chooser->close();
-                    if (stage) stage->setPreview(false);
-                    print("avatar chooser closed: step 1 began with " +
-                          (chooser->building().empty() ? avatarName : chooser->building() + " (still being built)"));
-                }
-                if (!chooser->building().empty() && chooser->building() != buildingSaid) {
-                    buildingSaid = chooser->building();
-                    print("avatar chooser: building " + buildingSaid + "...");
-                }
-                // Step 4 shows the avatar and the calibration's end fits it: it must be there by then.
-                if (!chooser->open() && !chooser->building().empty() && flow->step() >= CalibrationStep::WalkIn)
-                    chooser->waitForBuild();
-                if (chooser->finishBuild()) adoptChosen();
-                else if (!chooser->error().empty() && chooser->error() != buildingSaid) {
-                    buildingSaid = chooser->error();
-                    print("avatar chooser: " + chooser->error() + "; " + avatarName + " stays");
-                }
-            }
-            if (flow && flow->done() && !profile) {
-                // Calibrated: the profile is saved at once, whatever happens to the session next.
-                profile = flow->profile();
-                coupleAvatar(*profile, skeleton, avatarName, ScalingMethod::Fitted, WalkinMode::Measured,
-                             print, spotShown);
-                writeProfile(options.out / "profile.json", *profile);
-                std::printf("profile written to %s\n", (options.out / "profile.json").c_str());
-                beginExercises(exerciseStartAtWalkin(*profile), frame.predictedDisplayTime);
-            }
-            // The VMC stream: the exercises' pose once they have one, else the calibration's state.
-            if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime);
-                options.vmc && now && program.focused()) {
-                if (exercises && exercises->posed())
-                    options.vmc->posed(*now, exercises->fittedSkeleton(), exercises->joints(), !exercises->paused());
-                else if (calibrating()) options.vmc->calibrating(*now, flow->step(), !dropouts.paused());
-                else options.vmc->status(*now, VmcCalibrationState::Calibrated, false);
-            }
-            // One moment for the eyes and the window: the pose solver runs once a frame.
-            std::optional<LiveStage::Moment> moment;
-            if (stage && (frame.shouldRender || spectator)) moment = stage->moment(calibration);
-            const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
-            // The questionnaire's turn comes when the exercises are over (they begin at
-            // calibration, with the calibrated avatar in the mirror).
-            const bool questionnaireTurn = calibratedAt &&
-                                           frame.predictedDisplayTime - *calibratedAt >= kShowCalibratedNs &&
-                                           exercises && exercises->done();
-            auto panelFrame = [&](const Pose& facing, render::RenderScene& scene) {
-                if (stage) panel->setWalkinTopView(stage->walkinTopView(calibration));
-                const std::string paused = dropouts.paused()                  ? dropouts.pausedFor()
-                                           : exercises && exercises->paused() ? exercises->pausedFor()
-                                                                              : std::string();
-                panel->frame(calibration, paused, facing, source.lastRead(),
-                             questionnaireTurn, std::clamp(dt, 0.0, 0.1), scene);
-            };
-            // The camera is each eye's (the plugin's), not the shot's.
-            if (moment && frame.shouldRender) {
-                render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
-                if (exercises) exercises->addProps(scene);
-                if (panel) panelFrame(moment->facing, scene);
-                plugin.setScene(std::move(scene));
-            } else if (panel && !rendered && mirrorFacing && program.focused()) {
-                render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
-                panelFrame(*mirrorFacing, undrawn);
-            }
-            lastDisplayTime = frame.predictedDisplayTime;
-            program.endFrame(frame);
-            if (spectator && moment && !spectator->draw(*moment, plugin.scene())) {
-                print(formatText("the spectator window was closed after %d frames; the headset session goes on",
-                                 spectator->framesDrawn()));
-                spectator.reset();
-            }
-            // The exercises over and, with the panel, the questionnaire answered, the session ends
-            // (the runtime may end it first).
-            if (exercises && exercises->done() && (!panel || panel->finished()) && !exitAsked) {
-                program.requestExit();
-                exitAsked = true;
-            }
-        }
-        if (writer) writer->close();
-        if (exerciseWriter) {
-            exerciseWriter->close();
-            print("the exercises' devices recorded to " + (options.out / "exercises.csv").string());
-        }
-        if (exercises) print(exercises->summary());
-        if (options.vmc) options.vmc->summary();
-        if (panel && profile && !panel->finished())
-            print("the session ended before the questionnaire was answered: nothing written to " +
-                  (options.out / "questionnaire.csv").string());
-        if (spectator) {
-            std::printf("spectator: %d frames drawn in the window\n", spectator->framesDrawn());
-            spectator.reset();  // before the validation layer's count is read
-        }
-        if (rendered)
-            if (const std::string failed = finishDrawnSession(plugin, panel.has_value()); !failed.empty())
-                return fail(failed);
-    } catch (const xr::XrFailure& e) {
-        return fail(xrFailureLine(e));
-    } catch (const std::runtime_error& e) {
-        if (dynamic_cast<const InputError*>(&e)) throw;
-        return fail(e.what());
-    }
-    if (!loaded) std::printf("recording written to %s\n", recordingPath.c_str());
+    std::filesystem::path recordingPath() const { return options.out / "recording.csv"; }
+    int status() const;  // once the session is over
+};
+
+XrSessionOutcome::XrSessionOutcome(const XrSessionOptions& o)
+    : options(o), rendered(!o.headless), spotShown(rendered ? WalkinSpotShown::Yes : WalkinSpotShown::No),
+      avatarName(o.avatarName) {
+    if (o.profile) loaded = readHeadsetProfile(o.profile->string());
+    if (rendered) avatar = resolveAvatar(o.avatarName);
+    skeleton = rendered ? avatar->skeleton : resolveAvatarSkeleton(o.avatarName);
+}
+
+int XrSessionOutcome::status() const {
+    if (!loaded) std::printf("recording written to %s\n", recordingPath().c_str());
     if (!profile && loaded)
         return fail("the OpenXR session ended before every device the profile names was tracked, so the exercises "
                     "never began");
@@ -411,6 +94,397 @@ int runXrSession(const XrSessionOptions& options) {
         return fail("the OpenXR session ended before calibration did, during " +
                     (flow ? flow->status() : std::string("the start")));
     return 0;
+}
+
+// The live session: declared in the order they must outlive each other (the spectator
+// window's system first, then the plugin, whose Vulkan device is under the program's
+// swapchains, then the program).
+class XrSessionRun {
+public:
+    explicit XrSessionRun(XrSessionOutcome& s);
+    // "" where the runtime can calibrate, else the refusal.
+    std::string openInput() { return headset_.openInput("calibration needs"); }
+    // Everything the loop needs once the runtime is there: DIR, the recording, the flow, the
+    // stage, the panel, the chooser.
+    void prepare();
+    void frame(const XrFrameState& frame);
+    // Closes the recordings and says how it went; a drawn session's failure line, or "".
+    std::string finish();
+    xr::Program& program() { return headset_.program(); }
+
+private:
+    void openSpectator();
+    void openPanel();
+    void readDevices(const XrFrameState& frame);
+    void placeWalkinSpot(const XrFrameState& frame);
+    void tendChooser();
+    void adoptChosen();
+    void saveWhenCalibrated(const XrFrameState& frame);
+    void beginExercises(const ExerciseStart& start, XrTime at);
+    void streamVmc(const XrFrameState& frame);
+    void showFrame(const XrFrameState& frame);
+    void panelFrame(const Pose& facing, render::RenderScene& scene, bool questionnaireTurn, double dt);
+    bool calibrating() const { return s_.flow && !s_.flow->done(); }
+    const CalibrationFlow* calibration() const { return s_.flow ? &*s_.flow : nullptr; }
+
+    XrSessionOutcome& s_;
+    const XrSessionOptions& o_;
+    const bool rendered_;
+    SpectatorWindowSystem windows_;
+    render::XrVulkanPlugin plugin_;
+    XrHeadset headset_;
+    std::unique_ptr<XrSpectator> spectator_;
+    Vec3 wristOffset_{0.0};
+    std::string offset_;  // the recordings' wrist_offset
+    PerBodyPart<int> profileDevice_{};  // --profile: the devices it names (xr_profile_start.h)
+    std::optional<RecordingWriter> writer_;  // the calibration's (recording-v1.md); none with --profile
+    std::optional<LiveStage> stage_;         // rendered
+    // The panel beside the mirror: the guide while calibrating, then the questionnaire; drawn
+    // into the plugin's panel, or headless laid out and clicked all the same.
+    std::unique_ptr<PanelUi> panelUi_;
+    std::optional<HeadsetPanel> panel_;
+    std::optional<HeadsetAvatarChooser> chooser_;  // without --avatar, while step 1 waits
+    std::string buildingSaid_;  // the build last said, so each is said once
+    std::optional<XrTime> lastDisplayTime_;
+    // A device lost for longer than a moment pauses the calibration until it is back (the
+    // guided session's rule, dropout_watch.h); the pause is in the recording.
+    std::optional<DropoutWatch> dropouts_;
+    std::vector<std::optional<Pose>> latest_;  // each device's last pose
+    bool spotChosen_ = false, exitAsked_ = false;
+    std::optional<XrTime> calibratedAt_;
+    std::optional<XrExercises> exercises_;  // once calibrated (xr_exercises.h)
+    // DIR/exercises.csv: the devices while the exercises run, with their pauses, for `animate`
+    // with the profile (the avatar's joints through the exercises).
+    std::optional<RecordingWriter> exerciseWriter_;
+    // The mirror, and the panel beside it, stand before the HMD's first pose, then before the
+    // HMD where the exercises begin (LiveStage's rule, kept here for the headless panel).
+    std::optional<Pose> mirrorFacing_;
+};
+
+XrSessionRun::XrSessionRun(XrSessionOutcome& s)
+    : s_(s), o_(s.options), rendered_(s.rendered),
+      // The spectator window's system first: the runtime makes the Vulkan instance and device
+      // with the window's extensions, so they must be known before the session.
+      windows_(rendered_ && o_.spectator),
+      plugin_({.avatar = s.avatar ? &*s.avatar : nullptr,
+               .validation = vulkanValidationRequested(),
+               .windowExtensions = windows_.available() ? windows_.instanceExtensions() : std::vector<std::string>{},
+               .presentSupport = windows_.available() ? windows_.presentSupport()
+                                                      : render::GpuContextBuilder::PresentSupport{}}),
+      headset_(plugin_, rendered_) {
+    if (rendered_) {
+        print(plugin_.submitsDepth() ? "each eye's depth goes to the runtime with its image (XR_KHR_composition_layer_depth)"
+                                     : "the runtime offers no XR_KHR_composition_layer_depth: the eyes' images go without depth");
+        openSpectator();
+    }
+}
+
+void XrSessionRun::openSpectator() {
+    if (!plugin_.windowRefusal().empty()) {
+        print("no spectator window: the runtime's Vulkan device cannot draw for it (" + plugin_.windowRefusal() + ")");
+    } else if (windows_.available()) {
+        auto opened = XrSpectator::open(*plugin_.context(), *s_.avatar, plugin_.panel());
+        if (opened) {
+            spectator_ = std::move(opened.value());
+            print("spectator window: the mirror and the top view beside the headset (--no-spectator turns it off)");
+        } else {
+            print("no spectator window: " + opened.error());
+        }
+    } else {
+        print("no spectator window: " + windows_.reason());
+    }
+}
+
+void XrSessionRun::prepare() {
+    xr::DeviceSource& source = headset_.source();
+    // Only once a runtime is there: without one, nothing is left behind.
+    std::error_code ec;
+    std::filesystem::create_directories(o_.out, ec);
+    if (ec) throw InputError("cannot create '" + o_.out.string() + "': " + ec.message());
+    wristOffset_ = xr::wristOffsetOf(headset_.input().handProfile());
+    if (s_.loaded) {
+        profileDevice_ = profileDevicesIn(*s_.loaded, source.devices(), o_.profile->string());
+        print("fitted-avatars: loaded " + o_.profile->string() + ", skipping calibration");
+        for (const std::string& line : describeProfile(*s_.loaded)) print(line);
+        print("the profile's roles are the runtime's devices (OpenXR gives the roles; step 1 found them so "
+              "last time): worn as then, its tracker offsets hold");
+    }
+    offset_ = formatText("%.17g,%.17g,%.17g", wristOffset_.x, wristOffset_.y, wristOffset_.z);
+    // The metadata's walk-in spot is the format's default, the stage origin facing -Z: headless
+    // there is no avatar to walk into; rendered, the session places the avatar when step 4
+    // begins and records a `walkin_spot` event then (placeWalkinSpot).
+    if (!s_.loaded) {
+        writer_.emplace(s_.recordingPath(),
+                        std::vector<std::pair<std::string, std::string>>{
+                            {"source", std::string("fitted-avatars session --xr") + (rendered_ ? "" : " --headless") +
+                                           " (" + headset_.program().runtimeName() + ")"},
+                            {"wrist_offset", offset_}},
+                        wristOffset_);
+        s_.flow.emplace(source.devices(), wristOffset_, CalibrationOptions{.spotShown = s_.spotShown}, print);
+    }
+    if (rendered_) stage_.emplace(*s_.avatar, s_.avatarName, source.devices(), o_.springBones);
+    openPanel();
+    dropouts_.emplace(source.devices().size(), kDropoutSeconds);
+    latest_.resize(source.devices().size());
+    print(s_.loaded ? "the exercises begin once every device of the profile is tracked"
+                    : "stand in a T-pose and press a trigger");
+}
+
+void XrSessionRun::openPanel() {
+    if (panelWanted()) {
+        if (rendered_) panelUi_ = std::make_unique<DrawnPanelUi>(*plugin_.panel());
+        else panelUi_ = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
+        panel_.emplace(*panelUi_, o_.out / "questionnaire.csv",
+                       QuestionnaireResponse{o_.participant, 1, fittedConditionOf(s_.avatarName), s_.avatarName, {}},
+                       print);
+    }
+    // Without --avatar the panel offers the presets while step 1 waits for its press.
+    if (o_.chooseAvatar && !s_.loaded && panel_) {
+        chooser_.emplace(s_.avatarName, rendered_);
+        panel_->setChooser(&*chooser_);
+        if (stage_) stage_->setPreview(true);
+        print("avatar chooser: " + s_.avatarName + " for now; point a controller at another on the panel for a "
+              "second to choose it (the trigger starts step 1)");
+    }
+}
+
+// A chosen avatar built: it replaces the one in use everywhere, before this frame is drawn.
+void XrSessionRun::adoptChosen() {
+    Avatar chosen = chooser_->takeAvatar();
+    if (rendered_) {
+        // Into the object the stage and the renderers were given; one a renderer refuses (its
+        // checks: joints, textures) is undone, and the avatar before stays.
+        Avatar previous = std::move(*s_.avatar);
+        *s_.avatar = std::move(chosen);
+        try {
+            plugin_.setAvatar(*s_.avatar);
+            if (spectator_) spectator_->setAvatar(*s_.avatar);
+        } catch (const std::invalid_argument& e) {
+            *s_.avatar = std::move(previous);
+            plugin_.setAvatar(*s_.avatar);
+            if (spectator_) spectator_->setAvatar(*s_.avatar);
+            const std::string why = chooser_->name() + " cannot be drawn (" + e.what() + ")";
+            chooser_->refused(s_.avatarName, why);
+            print("avatar chooser: " + why + "; " + s_.avatarName + " stays");
+            return;
+        }
+        s_.skeleton = s_.avatar->skeleton;
+    } else {
+        s_.skeleton = std::move(chosen.skeleton);
+    }
+    s_.avatarName = chooser_->name();
+    if (stage_) stage_->avatarChanged(s_.avatarName);
+    if (panel_) panel_->refile(QuestionnaireResponse{o_.participant, 1, fittedConditionOf(s_.avatarName), s_.avatarName, {}});
+    print("avatar chooser: " + s_.avatarName + " chosen");
+}
+
+// Calibrated (the profile saved or loaded): the avatar on the user, and the exercises.
+void XrSessionRun::beginExercises(const ExerciseStart& start, XrTime at) {
+    if (stage_) stage_->calibrated(*s_.profile, wristOffset_, start.hmd);
+    mirrorFacing_ = start.hmd;
+    calibratedAt_ = at;
+    exercises_.emplace(*s_.profile, s_.skeleton, s_.avatarName, wristOffset_, headset_.source().devices(), start, print);
+    exerciseWriter_.emplace(o_.out / "exercises.csv",
+                            std::vector<std::pair<std::string, std::string>>{
+                                {"source", "fitted-avatars session --xr, the embodiment exercises (" +
+                                               headset_.program().runtimeName() + ")"},
+                                {"wrist_offset", offset_}},
+                            wristOffset_);
+}
+
+// The frame's devices: into the recording and the flow while calibrating, the stage, the
+// exercises (or, --profile, their start where every device it names is first seen); then the
+// dropout rule, after the frame as the recording's order has it (recording_playback.h).
+void XrSessionRun::readDevices(const XrFrameState& frame) {
+    xr::DeviceSource& source = headset_.source();
+    if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
+        if (calibrating()) {
+            writer_->writeFrame(*f, source.devices());
+            s_.flow->addFrame(*f);  // while paused the flow passes it over
+        }
+        for (const DeviceSample& d : f->samples) {
+            dropouts_->seen(d.device, f->time);
+            latest_[d.device] = d.pose;
+        }
+        if (!mirrorFacing_) mirrorFacing_ = latest_[index(BodyPart::Head)];
+        if (stage_) stage_->addFrame(*f);
+        if (s_.loaded && !s_.profile)
+            if (const std::optional<ExerciseStart> start = exerciseStartFromProfile(profileDevice_, latest_, f->time)) {
+                for (const std::string& w : roleWarnings(profileDevice_, latest_)) print(w);
+                s_.profile = *s_.loaded;
+                coupleAvatar(*s_.profile, s_.skeleton, s_.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print,
+                             s_.spotShown);
+                beginExercises(*start, frame.predictedDisplayTime);
+            }
+        if (exercises_ && !exercises_->done()) {
+            exerciseWriter_->writeFrame(*f, source.devices());
+            if (const std::optional<RecordingEvent> e = exercises_->addFrame(*f)) exerciseWriter_->writeEvent(*e);
+        } else if (exercises_ && o_.vmc && *o_.vmc) {
+            exercises_->follow(*f);  // the stream's pose through the questionnaire
+        }
+    }
+    if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && calibrating())
+        if (std::optional<RecordingEvent> e = dropouts_->check(*now, source.devices(), s_.flow->identification(), print)) {
+            writer_->writeEvent(*e);
+            s_.flow->addEvent(*e);
+        }
+}
+
+// Step 4 begins: the avatar waits beside the user (rendered; headless there is nothing to walk
+// into). The spot goes into the recording as a `walkin_spot` event, so that `calibrate` on it
+// takes the walk-in where the session did.
+void XrSessionRun::placeWalkinSpot(const XrFrameState& frame) {
+    const std::optional<double> now = headset_.source().secondsAt(frame.predictedDisplayTime);
+    if (!stage_ || spotChosen_ || !now || !calibrating() || s_.flow->step() != CalibrationStep::WalkIn) return;
+    const TrackerIdentification& id = *s_.flow->identification();
+    const std::optional<Pose>& root = latest_[id.device[index(BodyPart::Root)]];
+    const std::optional<Pose>& hmd = latest_[id.device[index(BodyPart::Head)]];
+    if (!root || !hmd) return;
+    const WalkinSpot spot = walkinSpotBeside(*root, *hmd);
+    const RecordingEvent e{*now, "walkin_spot", formatText("%.17g,%.17g,%.17g", spot.x, spot.z, spot.yawDeg)};
+    writer_->writeEvent(e);
+    s_.flow->addEvent(e);
+    stage_->setWalkinSpot(spot);
+    spotChosen_ = true;
+    print(formatText("step 4, walk-in: your avatar waits %.1f m to your right, at x %.2f m, z %.2f m facing %.0f "
+                     "degrees; step into it, stand in a T-pose and press a trigger",
+                     kWalkinBesideMetres, spot.x, spot.z, spot.yawDeg));
+}
+
+void XrSessionRun::tendChooser() {
+    if (!chooser_) return;
+    const CalibrationFlow& flow = *s_.flow;
+    if (chooser_->open() && flow.step() != CalibrationStep::TPose) {
+        chooser_->close();
+        if (stage_) stage_->setPreview(false);
+        print("avatar chooser closed: step 1 began with " +
+              (chooser_->building().empty() ? s_.avatarName : chooser_->building() + " (still being built)"));
+    }
+    if (!chooser_->building().empty() && chooser_->building() != buildingSaid_) {
+        buildingSaid_ = chooser_->building();
+        print("avatar chooser: building " + buildingSaid_ + "...");
+    }
+    // Step 4 shows the avatar and the calibration's end fits it: it must be there by then.
+    if (!chooser_->open() && !chooser_->building().empty() && flow.step() >= CalibrationStep::WalkIn)
+        chooser_->waitForBuild();
+    if (chooser_->finishBuild()) {
+        adoptChosen();
+    } else if (!chooser_->error().empty() && chooser_->error() != buildingSaid_) {
+        buildingSaid_ = chooser_->error();
+        print("avatar chooser: " + chooser_->error() + "; " + s_.avatarName + " stays");
+    }
+}
+
+// Calibrated: the profile is saved at once, whatever happens to the session next.
+void XrSessionRun::saveWhenCalibrated(const XrFrameState& frame) {
+    if (!s_.flow || !s_.flow->done() || s_.profile) return;
+    s_.profile = s_.flow->profile();
+    coupleAvatar(*s_.profile, s_.skeleton, s_.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print,
+                 s_.spotShown);
+    writeProfile(o_.out / "profile.json", *s_.profile);
+    std::printf("profile written to %s\n", (o_.out / "profile.json").c_str());
+    beginExercises(exerciseStartAtWalkin(*s_.profile), frame.predictedDisplayTime);
+}
+
+// The VMC stream: the exercises' pose once they have one, else the calibration's state.
+void XrSessionRun::streamVmc(const XrFrameState& frame) {
+    const std::optional<double> now = headset_.source().secondsAt(frame.predictedDisplayTime);
+    if (!o_.vmc || !now || !headset_.program().focused()) return;
+    if (exercises_ && exercises_->posed())
+        o_.vmc->posed(*now, exercises_->fittedSkeleton(), exercises_->joints(), !exercises_->paused());
+    else if (calibrating())
+        o_.vmc->calibrating(*now, s_.flow->step(), !dropouts_->paused());
+    else
+        o_.vmc->status(*now, VmcCalibrationState::Calibrated, false);
+}
+
+void XrSessionRun::panelFrame(const Pose& facing, render::RenderScene& scene, bool questionnaireTurn, double dt) {
+    if (stage_) panel_->setWalkinTopView(stage_->walkinTopView(calibration()));
+    const std::string paused = dropouts_->paused()                   ? dropouts_->pausedFor()
+                               : exercises_ && exercises_->paused() ? exercises_->pausedFor()
+                                                                    : std::string();
+    panel_->frame(calibration(), paused, facing, headset_.source().lastRead(), questionnaireTurn,
+                  std::clamp(dt, 0.0, 0.1), scene);
+}
+
+// One moment for the eyes and the window (the pose solver runs once a frame), the panel, the
+// frame ended; then the spectator window, and the session's end asked for once it is over.
+void XrSessionRun::showFrame(const XrFrameState& frame) {
+    std::optional<LiveStage::Moment> moment;
+    if (stage_ && (frame.shouldRender || spectator_)) moment = stage_->moment(calibration());
+    const double dt = lastDisplayTime_ ? (frame.predictedDisplayTime - *lastDisplayTime_) * 1e-9 : 0.0;
+    // The questionnaire's turn comes when the exercises are over (they begin at calibration,
+    // with the calibrated avatar in the mirror).
+    const bool questionnaireTurn = calibratedAt_ && frame.predictedDisplayTime - *calibratedAt_ >= kShowCalibratedNs &&
+                                   exercises_ && exercises_->done();
+    // The camera is each eye's (the plugin's), not the shot's.
+    if (moment && frame.shouldRender) {
+        render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+        if (exercises_) exercises_->addProps(scene);
+        if (panel_) panelFrame(moment->facing, scene, questionnaireTurn, dt);
+        plugin_.setScene(std::move(scene));
+    } else if (panel_ && !rendered_ && mirrorFacing_ && headset_.program().focused()) {
+        render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
+        panelFrame(*mirrorFacing_, undrawn, questionnaireTurn, dt);
+    }
+    lastDisplayTime_ = frame.predictedDisplayTime;
+    headset_.program().endFrame(frame);
+    if (spectator_ && moment && !spectator_->draw(*moment, plugin_.scene())) {
+        print(formatText("the spectator window was closed after %d frames; the headset session goes on",
+                         spectator_->framesDrawn()));
+        spectator_.reset();
+    }
+    // The exercises over and, with the panel, the questionnaire answered, the session ends (the
+    // runtime may end it first).
+    if (exercises_ && exercises_->done() && (!panel_ || panel_->finished()) && !exitAsked_) {
+        headset_.program().requestExit();
+        exitAsked_ = true;
+    }
+}
+
+void XrSessionRun::frame(const XrFrameState& frame) {
+    if (headset_.program().focused()) {
+        readDevices(frame);
+        placeWalkinSpot(frame);
+    }
+    tendChooser();
+    saveWhenCalibrated(frame);
+    streamVmc(frame);
+    showFrame(frame);
+}
+
+std::string XrSessionRun::finish() {
+    if (writer_) writer_->close();
+    if (exerciseWriter_) {
+        exerciseWriter_->close();
+        print("the exercises' devices recorded to " + (o_.out / "exercises.csv").string());
+    }
+    if (exercises_) print(exercises_->summary());
+    if (o_.vmc) o_.vmc->summary();
+    if (panel_ && s_.profile && !panel_->finished())
+        print("the session ended before the questionnaire was answered: nothing written to " +
+              (o_.out / "questionnaire.csv").string());
+    if (spectator_) {
+        std::printf("spectator: %d frames drawn in the window\n", spectator_->framesDrawn());
+        spectator_.reset();  // before the validation layer's count is read
+    }
+    return rendered_ ? finishDrawnSession(plugin_, panel_.has_value()) : std::string();
+}
+
+}  // namespace
+
+int runXrSession(const XrSessionOptions& options) {
+    XrSessionOutcome outcome(options);
+    try {
+        XrSessionRun run(outcome);
+        if (const std::string refused = run.openInput(); !refused.empty()) return fail(refused);
+        run.prepare();
+        runXrFrames(run.program(), [&](const XrFrameState& frame) { run.frame(frame); });
+        if (const std::string failed = run.finish(); !failed.empty()) return fail(failed);
+    } catch (const std::runtime_error&) {
+        return xrFailureStatus("session");
+    }
+    return outcome.status();
 }
 
 }  // namespace fa

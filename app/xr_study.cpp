@@ -1,12 +1,10 @@
 #include "xr_study.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <optional>
-#include <thread>
 
 #include "controller_models.h"
 #include "error.h"
@@ -15,15 +13,12 @@
 #include "recording_io.h"
 #include "session_with_profile.h"
 #include "text.h"
-#include "xr_device_source.h"
 #include "xr_exercises.h"
 #include "xr_failure.h"
-#include "xr_input.h"
+#include "xr_headset.h"
 #include "xr_profile_start.h"
-#include "xr_program.h"
 #include "xr_questionnaire.h"
 #include "xr_session_scene.h"
-#include "xr_vulkan_plugin.h"
 
 namespace fa {
 namespace {
@@ -31,182 +26,16 @@ namespace {
 void print(const std::string& line) { sayLine(line); }
 int fail(const std::string& line) { return failLine("study", line); }
 
-}  // namespace
-
-int runXrStudy(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
-               const std::filesystem::path& dir, bool headless, bool springBones) {
-    requireWalkin(who.profile);
-    const bool rendered = !headless;
-    const std::vector<StudyCondition> order = conditionOrder(who.index);
+// What the study leaves, read once the headset is gone: how far it came.
+struct XrStudyOutcome {
+    std::vector<StudyCondition> order;
     int answered = 0;  // questionnaires submitted ("done" clicked)
     int saved = 0;     // of them, written to the CSV
     int current = -1;  // the condition running, an index into `order`
-    // Made once the runtime is there (below), and declared before the plugin, which they outlive.
-    std::optional<StudyAvatars> made;
-    try {
-        // Declared before the program, so that it outlives the session. No avatar yet: each
-        // condition hands it its own.
-        render::XrVulkanPlugin plugin({.avatar = nullptr, .validation = vulkanValidationRequested()});
-        xr::Program program({.applicationName = "fitted-avatars", .graphics = rendered ? &plugin : nullptr,
-                             .debugMessenger = true,
-                             .log = print,
-                             .debugLog = [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); }});
-        program.createSession();
-        if (rendered) {
-            const render::GpuContext& gpu = *plugin.context();
-            print("Vulkan device (the runtime's choice): " + gpu.deviceName() +
-                  (gpu.validationEnabled() ? ", with VK_LAYER_KHRONOS_validation" : ""));
-            print("no spectator window in the study: each eye only");
-        }
-        xr::Input input(program, print);
-        if (!input.hasTrackers())
-            return fail("the OpenXR runtime '" + program.runtimeName() +
-                        "' offers no XR_HTCX_vive_tracker_interaction, and the study's exercises need the three body "
-                        "trackers (engine/xr/README.md, \"Real runtimes\")");
-        program.onEvent = [&input](const XrEventDataBuffer& event) { input.onEvent(event); };
-        xr::DeviceSource source(input, print);
-        const Vec3 wristOffset = xr::wristOffsetOf(input.handProfile());
-        const PerBodyPart<int> profileDevice = profileDevicesIn(who.profile, source.devices(), profilePath);
-        print("fitted-avatars: loaded " + profilePath + ", skipping calibration");
-        for (const std::string& line : describeProfile(who.profile)) print(line);
-        // Only once a runtime is there and the profile fits it: without one, nothing is left behind.
-        const StudyAvatars& avatars = made.emplace(makeStudyAvatars(who, dir));
-        print("DA for " + who.id + ": " + avatars.daName + ", written to " +
-              (dir / (who.id + "_" + avatars.daName + ".glb")).string());
-        std::string orderLine;
-        for (const StudyCondition& c : order) orderLine += (orderLine.empty() ? "" : ", ") + c.name();
-        print(formatText("the conditions in row %d of the Latin square: %s", who.index % 4, orderLine.c_str()));
-        print("the first condition's exercises begin once every device of the profile is tracked");
+    int status(const std::filesystem::path& csv) const;
+};
 
-        std::unique_ptr<PanelUi> panelUi;
-        if (rendered) panelUi = std::make_unique<DrawnPanelUi>(*plugin.panel());
-        else panelUi = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
-        std::optional<LiveStage> stage;  // rendered: the condition's avatar on the user, in the mirror
-        std::optional<XrExercises> exercises;
-        // Each condition's devices through its exercises, as session --xr's exercises.csv:
-        // DIR/<id>_<order>_<condition>_exercises.csv, for `animate` with the condition's avatar.
-        std::optional<RecordingWriter> exerciseWriter;
-        std::vector<std::filesystem::path> recorded;
-        const std::string offset = formatText("%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z);
-        auto closeRecording = [&] {
-            if (!exerciseWriter) return;
-            exerciseWriter->close();
-            exerciseWriter.reset();
-        };
-        std::optional<HeadsetPanel> panel;
-        Pose facing;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
-        std::vector<std::optional<Pose>> latest(source.devices().size());
-        double lastFrameTime = 0;
-        std::optional<XrTime> lastDisplayTime;
-        bool exitAsked = false;
-        // Condition k begins: its avatar, fitted as it says, in the exercises; its panel.
-        auto begin = [&](int k, const ExerciseStart& start) {
-            const StudyCondition& c = order[k];
-            const std::string& name = avatars.nameOf(c.avatar);
-            print(formatText("condition %d of %zu: %s, the avatar %s %s; the exercises begin", k + 1, order.size(),
-                             c.name().c_str(), name.c_str(),
-                             c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
-            exercises.reset();
-            exercises.emplace(who.profile, avatars.of(c.avatar).skeleton, name, wristOffset, source.devices(), start,
-                              print, c.method);
-            closeRecording();
-            recorded.push_back(dir / formatText("%s_%d_%s_exercises.csv", who.id.c_str(), k + 1, c.name().c_str()));
-            exerciseWriter.emplace(recorded.back(),
-                                   std::vector<std::pair<std::string, std::string>>{
-                                       {"source", "fitted-avatars study --xr, participant " + who.id + ", condition " +
-                                                      c.name() + ", the embodiment exercises (" +
-                                                      program.runtimeName() + ")"},
-                                       {"wrist_offset", offset}},
-                                   wristOffset);
-            if (rendered) {
-                // The eyes draw this condition's avatar from now on; nothing of the last one's
-                // palette is left in the scene.
-                plugin.setScene({});
-                plugin.setAvatar(avatars.of(c.avatar));
-                stage.reset();
-                stage.emplace(avatars.of(c.avatar), name, source.devices(), springBones);
-                stage->calibrated(who.profile, wristOffset, start.hmd, c.method);
-            }
-            panel.reset();
-            panel.emplace(*panelUi, csv, QuestionnaireResponse{who.id, k + 1, c.name(), name, {}}, print);
-            facing = start.hmd;
-            current = k;
-        };
-        auto startHere = [&]() -> ExerciseStart {
-            return {lastFrameTime, *latest[profileDevice[index(BodyPart::Root)]],
-                    *latest[profileDevice[index(BodyPart::Head)]]};
-        };
-        while (program.pollEvents()) {
-            if (!program.sessionRunning()) {
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));  // nothing to show: do not spin
-                continue;
-            }
-            const XrFrameState frame = program.beginFrame();
-            if (program.focused()) {
-                if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
-                    for (const DeviceSample& s : f->samples) latest[s.device] = s.pose;
-                    lastFrameTime = f->time;
-                    if (current < 0)
-                        if (const std::optional<ExerciseStart> start =
-                                exerciseStartFromProfile(profileDevice, latest, f->time)) {
-                            for (const std::string& w : roleWarnings(profileDevice, latest)) print(w);
-                            begin(0, *start);
-                        }
-                    if (exercises && !exercises->done()) {
-                        exerciseWriter->writeFrame(*f, source.devices());
-                        if (const std::optional<RecordingEvent> e = exercises->addFrame(*f)) exerciseWriter->writeEvent(*e);
-                    }
-                    if (stage) stage->addFrame(*f);
-                }
-            }
-            const double dt = lastDisplayTime ? (frame.predictedDisplayTime - *lastDisplayTime) * 1e-9 : 0.0;
-            // The questionnaire's turn comes when the condition's exercises are over; its "done"
-            // ends the condition, and the next begins at that frame.
-            auto panelFrame = [&](const Pose& mirrorFacing, render::RenderScene& scene) {
-                const bool before = panel->submitted();
-                panel->frame(nullptr, exercises->paused() ? exercises->pausedFor() : "", mirrorFacing, source.lastRead(),
-                             exercises->done(), std::clamp(dt, 0.0, 0.1), scene);
-                if (!panel->submitted() || before) return;
-                ++answered;
-                if (panel->saved()) ++saved;
-                print(formatText("condition %d of %zu (%s) over: %s", current + 1, order.size(),
-                                 order[current].name().c_str(), exercises->summary().c_str()));
-                // The next condition counts from this click, as the runtime's user does.
-                if (current + 1 < static_cast<int>(order.size())) begin(current + 1, startHere());
-            };
-            std::optional<LiveStage::Moment> moment;
-            if (stage && frame.shouldRender) moment = stage->moment(nullptr);
-            if (moment) {
-                // The camera is each eye's (the plugin's), not the shot's.
-                render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
-                exercises->addProps(scene);
-                const int shown = current;
-                panelFrame(moment->facing, scene);
-                // A "done" that began the next condition: its avatar is drawn from its own first moment on.
-                if (current == shown) plugin.setScene(std::move(scene));
-            } else if (panel && !rendered && program.focused()) {
-                render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
-                panelFrame(facing, undrawn);
-            }
-            lastDisplayTime = frame.predictedDisplayTime;
-            program.endFrame(frame);
-            // The last questionnaire answered and its scores shown, the session ends (the
-            // runtime may end it first).
-            if (answered == static_cast<int>(order.size()) && panel->finished() && !exitAsked) {
-                program.requestExit();
-                exitAsked = true;
-            }
-        }
-        closeRecording();
-        for (const std::filesystem::path& file : recorded) print("the exercises' devices recorded to " + file.string());
-        if (rendered)
-            if (const std::string failed = finishDrawnSession(plugin, true); !failed.empty()) return fail(failed);
-    } catch (const xr::XrFailure& e) {
-        return fail(xrFailureLine(e));
-    } catch (const std::runtime_error& e) {
-        if (dynamic_cast<const InputError*>(&e)) throw;
-        return fail(e.what());
-    }
+int XrStudyOutcome::status(const std::filesystem::path& csv) const {
     if (current < 0)
         return fail("the OpenXR session ended before every device the profile names was tracked, so the exercises "
                     "never began");
@@ -218,6 +47,213 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
         return fail(formatText("%d of %zu questionnaires could not be saved to %s (said above); the %d saved are there",
                                answered - saved, order.size(), csv.c_str(), saved));
     return 0;
+}
+
+// The live study: the runtime, the eyes' views and what the frame loop keeps, one named step
+// per method. The plugin is declared before the program, so that it outlives the session; no
+// avatar yet: each condition hands it its own.
+class XrStudyRun {
+public:
+    XrStudyRun(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
+               const std::filesystem::path& dir, bool rendered, bool springBones, XrStudyOutcome& outcome);
+    std::string openInput() { return headset_.openInput("the study's exercises need"); }
+    // The profile's devices found, the avatars made, the order said.
+    void prepare();
+    void frame(const XrFrameState& frame);
+    // Closes the recordings; a drawn study's failure line, or "".
+    std::string finish();
+    xr::Program& program() { return headset_.program(); }
+
+private:
+    void begin(int k, const ExerciseStart& start);
+    void beginRecording(int k);
+    ExerciseStart startHere() const;
+    void readDevices(const XrFrameState& frame);
+    void panelFrame(const Pose& mirrorFacing, render::RenderScene& scene, double dt);
+    void closeRecording();
+
+    const StudyParticipant& who_;
+    const std::string& profilePath_;
+    const std::filesystem::path &csv_, &dir_;
+    const bool rendered_, springBones_;
+    XrStudyOutcome& o_;
+    std::optional<StudyAvatars> made_;  // once the runtime is there; outlives the plugin
+    render::XrVulkanPlugin plugin_;
+    XrHeadset headset_;
+    Vec3 wristOffset_{0.0};
+    std::string offset_;
+    PerBodyPart<int> profileDevice_{};
+    std::unique_ptr<PanelUi> panelUi_;
+    std::optional<LiveStage> stage_;  // rendered: the condition's avatar on the user, in the mirror
+    std::optional<XrExercises> exercises_;
+    // Each condition's devices through its exercises, as session --xr's exercises.csv:
+    // DIR/<id>_<order>_<condition>_exercises.csv, for `animate` with the condition's avatar.
+    std::optional<RecordingWriter> exerciseWriter_;
+    std::vector<std::filesystem::path> recorded_;
+    std::optional<HeadsetPanel> panel_;
+    Pose facing_;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
+    std::vector<std::optional<Pose>> latest_;
+    double lastFrameTime_ = 0;
+    std::optional<XrTime> lastDisplayTime_;
+    bool exitAsked_ = false;
+};
+
+XrStudyRun::XrStudyRun(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
+                       const std::filesystem::path& dir, bool rendered, bool springBones, XrStudyOutcome& outcome)
+    : who_(who), profilePath_(profilePath), csv_(csv), dir_(dir), rendered_(rendered), springBones_(springBones),
+      o_(outcome), plugin_({.avatar = nullptr, .validation = vulkanValidationRequested()}), headset_(plugin_, rendered) {
+    if (rendered) print("no spectator window in the study: each eye only");
+}
+
+void XrStudyRun::prepare() {
+    xr::DeviceSource& source = headset_.source();
+    wristOffset_ = xr::wristOffsetOf(headset_.input().handProfile());
+    profileDevice_ = profileDevicesIn(who_.profile, source.devices(), profilePath_);
+    print("fitted-avatars: loaded " + profilePath_ + ", skipping calibration");
+    for (const std::string& line : describeProfile(who_.profile)) print(line);
+    // Only once a runtime is there and the profile fits it: without one, nothing is left behind.
+    const StudyAvatars& avatars = made_.emplace(makeStudyAvatars(who_, dir_));
+    print("DA for " + who_.id + ": " + avatars.daName + ", written to " +
+          (dir_ / (who_.id + "_" + avatars.daName + ".glb")).string());
+    std::string orderLine;
+    for (const StudyCondition& c : o_.order) orderLine += (orderLine.empty() ? "" : ", ") + c.name();
+    print(formatText("the conditions in row %d of the Latin square: %s", who_.index % 4, orderLine.c_str()));
+    print("the first condition's exercises begin once every device of the profile is tracked");
+    if (rendered_) panelUi_ = std::make_unique<DrawnPanelUi>(*plugin_.panel());
+    else panelUi_ = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
+    offset_ = formatText("%.17g,%.17g,%.17g", wristOffset_.x, wristOffset_.y, wristOffset_.z);
+    latest_.resize(source.devices().size());
+}
+
+void XrStudyRun::closeRecording() {
+    if (!exerciseWriter_) return;
+    exerciseWriter_->close();
+    exerciseWriter_.reset();
+}
+
+void XrStudyRun::beginRecording(int k) {
+    const StudyCondition& c = o_.order[k];
+    closeRecording();
+    recorded_.push_back(dir_ / formatText("%s_%d_%s_exercises.csv", who_.id.c_str(), k + 1, c.name().c_str()));
+    exerciseWriter_.emplace(recorded_.back(),
+                            std::vector<std::pair<std::string, std::string>>{
+                                {"source", "fitted-avatars study --xr, participant " + who_.id + ", condition " + c.name() +
+                                               ", the embodiment exercises (" + headset_.program().runtimeName() + ")"},
+                                {"wrist_offset", offset_}},
+                            wristOffset_);
+}
+
+// Condition k begins: its avatar, fitted as it says, in the exercises; its panel.
+void XrStudyRun::begin(int k, const ExerciseStart& start) {
+    const StudyCondition& c = o_.order[k];
+    const StudyAvatars& avatars = *made_;
+    const std::string& name = avatars.nameOf(c.avatar);
+    print(formatText("condition %d of %zu: %s, the avatar %s %s; the exercises begin", k + 1, o_.order.size(),
+                     c.name().c_str(), name.c_str(), c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
+    exercises_.reset();
+    exercises_.emplace(who_.profile, avatars.of(c.avatar).skeleton, name, wristOffset_, headset_.source().devices(), start,
+                       print, c.method);
+    beginRecording(k);
+    if (rendered_) {
+        // The eyes draw this condition's avatar from now on; nothing of the last one's palette
+        // is left in the scene.
+        plugin_.setScene({});
+        plugin_.setAvatar(avatars.of(c.avatar));
+        stage_.reset();
+        stage_.emplace(avatars.of(c.avatar), name, headset_.source().devices(), springBones_);
+        stage_->calibrated(who_.profile, wristOffset_, start.hmd, c.method);
+    }
+    panel_.reset();
+    panel_.emplace(*panelUi_, csv_, QuestionnaireResponse{who_.id, k + 1, c.name(), name, {}}, print);
+    facing_ = start.hmd;
+    o_.current = k;
+}
+
+ExerciseStart XrStudyRun::startHere() const {
+    return {lastFrameTime_, *latest_[profileDevice_[index(BodyPart::Root)]], *latest_[profileDevice_[index(BodyPart::Head)]]};
+}
+
+void XrStudyRun::readDevices(const XrFrameState& frame) {
+    std::optional<Frame> f = headset_.source().frameAt(frame.predictedDisplayTime);
+    if (!f) return;
+    for (const DeviceSample& s : f->samples) latest_[s.device] = s.pose;
+    lastFrameTime_ = f->time;
+    if (o_.current < 0)
+        if (const std::optional<ExerciseStart> start = exerciseStartFromProfile(profileDevice_, latest_, f->time)) {
+            for (const std::string& w : roleWarnings(profileDevice_, latest_)) print(w);
+            begin(0, *start);
+        }
+    if (exercises_ && !exercises_->done()) {
+        exerciseWriter_->writeFrame(*f, headset_.source().devices());
+        if (const std::optional<RecordingEvent> e = exercises_->addFrame(*f)) exerciseWriter_->writeEvent(*e);
+    }
+    if (stage_) stage_->addFrame(*f);
+}
+
+// The questionnaire's turn comes when the condition's exercises are over; its "done" ends the
+// condition, and the next begins at that frame.
+void XrStudyRun::panelFrame(const Pose& mirrorFacing, render::RenderScene& scene, double dt) {
+    const bool before = panel_->submitted();
+    panel_->frame(nullptr, exercises_->paused() ? exercises_->pausedFor() : "", mirrorFacing,
+                  headset_.source().lastRead(), exercises_->done(), std::clamp(dt, 0.0, 0.1), scene);
+    if (!panel_->submitted() || before) return;
+    ++o_.answered;
+    if (panel_->saved()) ++o_.saved;
+    print(formatText("condition %d of %zu (%s) over: %s", o_.current + 1, o_.order.size(),
+                     o_.order[o_.current].name().c_str(), exercises_->summary().c_str()));
+    // The next condition counts from this click, as the runtime's user does.
+    if (o_.current + 1 < static_cast<int>(o_.order.size())) begin(o_.current + 1, startHere());
+}
+
+void XrStudyRun::frame(const XrFrameState& frame) {
+    if (headset_.program().focused()) readDevices(frame);
+    const double dt = lastDisplayTime_ ? (frame.predictedDisplayTime - *lastDisplayTime_) * 1e-9 : 0.0;
+    std::optional<LiveStage::Moment> moment;
+    if (stage_ && frame.shouldRender) moment = stage_->moment(nullptr);
+    if (moment) {
+        // The camera is each eye's (the plugin's), not the shot's.
+        render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
+        exercises_->addProps(scene);
+        const int shown = o_.current;
+        panelFrame(moment->facing, scene, dt);
+        // A "done" that began the next condition: its avatar is drawn from its own first moment on.
+        if (o_.current == shown) plugin_.setScene(std::move(scene));
+    } else if (panel_ && !rendered_ && headset_.program().focused()) {
+        render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
+        panelFrame(facing_, undrawn, dt);
+    }
+    lastDisplayTime_ = frame.predictedDisplayTime;
+    headset_.program().endFrame(frame);
+    // The last questionnaire answered and its scores shown, the session ends (the runtime may
+    // end it first).
+    if (o_.answered == static_cast<int>(o_.order.size()) && panel_->finished() && !exitAsked_) {
+        headset_.program().requestExit();
+        exitAsked_ = true;
+    }
+}
+
+std::string XrStudyRun::finish() {
+    closeRecording();
+    for (const std::filesystem::path& file : recorded_) print("the exercises' devices recorded to " + file.string());
+    return rendered_ ? finishDrawnSession(plugin_, true) : std::string();
+}
+
+}  // namespace
+
+int runXrStudy(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
+               const std::filesystem::path& dir, bool headless, bool springBones) {
+    requireWalkin(who.profile);
+    XrStudyOutcome outcome{conditionOrder(who.index)};
+    try {
+        XrStudyRun run(who, profilePath, csv, dir, !headless, springBones, outcome);
+        if (const std::string refused = run.openInput(); !refused.empty()) return fail(refused);
+        run.prepare();
+        runXrFrames(run.program(), [&](const XrFrameState& frame) { run.frame(frame); });
+        if (const std::string failed = run.finish(); !failed.empty()) return fail(failed);
+    } catch (const std::runtime_error&) {
+        return xrFailureStatus("study");
+    }
+    return outcome.status(csv);
 }
 
 }  // namespace fa

@@ -1,0 +1,46 @@
+#pragma once
+// What the two headset verbs (`session --xr`, xr_session.h; `study --xr`, xr_study.h) open and
+// run the same way: the OpenXR program and its session, drawn through the renderer's graphics
+// plugin or headless; the input with the body trackers both need, and the device source; the
+// frame loop; and the exit status of an OpenXR or renderer failure.
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "xr_device_source.h"
+#include "xr_input.h"
+#include "xr_program.h"
+#include "xr_vulkan_plugin.h"
+
+namespace fa {
+
+class XrHeadset {
+public:
+    // The program (its messages on stderr as they come) and its session; drawn (`rendered`),
+    // the Vulkan device the runtime chose is said. XrFailure where the runtime fails.
+    XrHeadset(render::XrVulkanPlugin& plugin, bool rendered);
+    // The input and the device source, the session's events handed to the input. Returns the
+    // refusal line where the runtime has no body trackers (naming what `needsThem`), else "".
+    std::string openInput(const std::string& needsThem);
+
+    xr::Program& program() { return program_; }
+    xr::Input& input() { return *input_; }
+    xr::DeviceSource& source() { return *source_; }
+
+private:
+    xr::Program program_;
+    std::optional<xr::Input> input_;
+    std::optional<xr::DeviceSource> source_;
+};
+
+// Polls the session's events and, for each frame begun while it runs, calls `frame` (which
+// ends it); while it does not run (IDLE, waiting for READY) there is nothing to show, so it
+// sleeps rather than spin. Returns once the session has ended for good.
+void runXrFrames(xr::Program& program, const std::function<void(const XrFrameState&)>& frame);
+
+// Inside a catch: the exit status for the exception in flight, said on stderr for `verb`: an
+// XrFailure by its XrResult (xrFailureLine), another runtime_error by its text; an InputError
+// (bad input, exit status 2) is thrown on.
+int xrFailureStatus(const char* verb);
+
+}  // namespace fa
