@@ -41,6 +41,20 @@ void runXrFrames(xr::Program& program, const std::function<void(const XrFrameSta
     }
 }
 
+int runXrLive(const char* verb, const std::string& needsTrackers, const std::function<std::unique_ptr<XrLive>()>& make) {
+    try {
+        const std::unique_ptr<XrLive> live = make();
+        if (const std::string refused = live->headset().openInput(needsTrackers); !refused.empty())
+            return failLine(verb, refused);
+        live->prepare();
+        runXrFrames(live->headset().program(), [&](const XrFrameState& frame) { live->frame(frame); });
+        if (const std::string failed = live->finish(); !failed.empty()) return failLine(verb, failed);
+    } catch (const std::runtime_error&) {
+        return xrFailureStatus(verb);
+    }
+    return 0;
+}
+
 int xrFailureStatus(const char* verb) {
     try {
         throw;

@@ -4,6 +4,7 @@
 // plugin or headless; the input with the body trackers both need, and the device source; the
 // frame loop; and the exit status of an OpenXR or renderer failure.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -32,6 +33,25 @@ private:
     std::optional<xr::Input> input_;
     std::optional<xr::DeviceSource> source_;
 };
+
+// A headset verb's live part (XrSessionRun, XrStudyRun), as runXrLive runs it.
+class XrLive {
+public:
+    virtual ~XrLive() = default;
+    virtual XrHeadset& headset() = 0;
+    // What the frame loop needs, once the runtime has given the input.
+    virtual void prepare() = 0;
+    // One frame begun (runXrFrames): it ends it.
+    virtual void frame(const XrFrameState& frame) = 0;
+    // After the loop: closes what it wrote; "" or a drawn session's failure line.
+    virtual std::string finish() = 0;
+};
+
+// Makes the live part, opens its input and runs it to the session's end. 0 where it ran to its
+// end; 1 with the line on stderr for `verb` where the runtime lacks the trackers (which
+// `needsTrackers` names: XrHeadset::openInput), the live part finished with a failure, or an
+// OpenXR or renderer failure ended it (xrFailureStatus; an InputError is thrown on).
+int runXrLive(const char* verb, const std::string& needsTrackers, const std::function<std::unique_ptr<XrLive>()>& make);
 
 // Polls the session's events and, for each frame begun while it runs, calls `frame` (which
 // ends it); while it does not run (IDLE, waiting for READY) there is nothing to show, so it

@@ -99,18 +99,15 @@ int XrSessionOutcome::status() const {
 // The live session: declared in the order they must outlive each other (the spectator
 // window's system first, then the plugin, whose Vulkan device is under the program's
 // swapchains, then the program).
-class XrSessionRun {
+class XrSessionRun : public XrLive {
 public:
     explicit XrSessionRun(XrSessionOutcome& s);
-    // "" where the runtime can calibrate, else the refusal.
-    std::string openInput() { return headset_.openInput("calibration needs"); }
-    // Everything the loop needs once the runtime is there: DIR, the recording, the flow, the
-    // stage, the panel, the chooser.
-    void prepare();
-    void frame(const XrFrameState& frame);
-    // Closes the recordings and says how it went; a drawn session's failure line, or "".
-    std::string finish();
-    xr::Program& program() { return headset_.program(); }
+    XrHeadset& headset() override { return headset_; }
+    // DIR, the recording, the flow, the stage, the panel, the chooser.
+    void prepare() override;
+    void frame(const XrFrameState& frame) override;
+    // Also says how the exercises and the stream went.
+    std::string finish() override;
 
 private:
     void openSpectator();
@@ -475,15 +472,7 @@ std::string XrSessionRun::finish() {
 
 int runXrSession(const XrSessionOptions& options) {
     XrSessionOutcome outcome(options);
-    try {
-        XrSessionRun run(outcome);
-        if (const std::string refused = run.openInput(); !refused.empty()) return fail(refused);
-        run.prepare();
-        runXrFrames(run.program(), [&](const XrFrameState& frame) { run.frame(frame); });
-        if (const std::string failed = run.finish(); !failed.empty()) return fail(failed);
-    } catch (const std::runtime_error&) {
-        return xrFailureStatus("session");
-    }
+    if (const int failed = runXrLive("session", "calibration needs", [&] { return std::make_unique<XrSessionRun>(outcome); })) return failed;
     return outcome.status();
 }
 

@@ -52,17 +52,15 @@ int XrStudyOutcome::status(const std::filesystem::path& csv) const {
 // The live study: the runtime, the eyes' views and what the frame loop keeps, one named step
 // per method. The plugin is declared before the program, so that it outlives the session; no
 // avatar yet: each condition hands it its own.
-class XrStudyRun {
+class XrStudyRun : public XrLive {
 public:
     XrStudyRun(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
                const std::filesystem::path& dir, bool rendered, bool springBones, XrStudyOutcome& outcome);
-    std::string openInput() { return headset_.openInput("the study's exercises need"); }
+    XrHeadset& headset() override { return headset_; }
     // The profile's devices found, the avatars made, the order said.
-    void prepare();
-    void frame(const XrFrameState& frame);
-    // Closes the recordings; a drawn study's failure line, or "".
-    std::string finish();
-    xr::Program& program() { return headset_.program(); }
+    void prepare() override;
+    void frame(const XrFrameState& frame) override;
+    std::string finish() override;
 
 private:
     void begin(int k, const ExerciseStart& start);
@@ -244,15 +242,8 @@ int runXrStudy(const StudyParticipant& who, const std::string& profilePath, cons
                const std::filesystem::path& dir, bool headless, bool springBones) {
     requireWalkin(who.profile);
     XrStudyOutcome outcome{conditionOrder(who.index)};
-    try {
-        XrStudyRun run(who, profilePath, csv, dir, !headless, springBones, outcome);
-        if (const std::string refused = run.openInput(); !refused.empty()) return fail(refused);
-        run.prepare();
-        runXrFrames(run.program(), [&](const XrFrameState& frame) { run.frame(frame); });
-        if (const std::string failed = run.finish(); !failed.empty()) return fail(failed);
-    } catch (const std::runtime_error&) {
-        return xrFailureStatus("study");
-    }
+    const auto make = [&] { return std::make_unique<XrStudyRun>(who, profilePath, csv, dir, !headless, springBones, outcome); };
+    if (const int failed = runXrLive("study", "the study's exercises need", make)) return failed;
     return outcome.status(csv);
 }
 
