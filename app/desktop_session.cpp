@@ -57,17 +57,21 @@ struct FromProfile {
     std::filesystem::path file;
 };
 
-// The window's loop for both: a calibration (from == null), or the exercises from a profile.
-int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
-              const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
-              const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
-              const std::filesystem::path& out, const FromProfile* from, VmcSessionStream& vmc) {
-    const VkExtent2D size = desktopWindowSize();
-    const bool fast = appHook(AppHook::SimPace) == "fast";
-    const bool exitWhenCalibrated = appHook(AppHook::DesktopExit) == "calibrated";
-    const bool exitAfterExercises = appHook(AppHook::DesktopExit) == "exercises";
-    // FITTED_AVATARS_DESKTOP_REDO=STEP: once calibrated, redo that step as if it were clicked.
-    std::optional<std::string> scriptedRedo;
+// The test hooks the window reads before it opens (app/README.md, "The desktop session"), so
+// that a bad one is named first.
+struct WindowHooks {
+    bool fast = false;                 // FITTED_AVATARS_SIM_PACE=fast
+    bool exitWhenCalibrated = false;   // FITTED_AVATARS_DESKTOP_EXIT=calibrated
+    bool exitAfterExercises = false;   // FITTED_AVATARS_DESKTOP_EXIT=exercises
+    std::optional<std::string> redo;   // FITTED_AVATARS_DESKTOP_REDO=STEP: once calibrated, as if clicked
+    bool adjust = false;               // FITTED_AVATARS_DESKTOP_ADJUST: once calibrated, moved and saved
+};
+
+WindowHooks readWindowHooks(const FromProfile* from) {
+    WindowHooks h;
+    h.fast = appHook(AppHook::SimPace) == "fast";
+    h.exitWhenCalibrated = appHook(AppHook::DesktopExit) == "calibrated";
+    h.exitAfterExercises = appHook(AppHook::DesktopExit) == "exercises";
     if (const std::string redo = appHook(AppHook::DesktopRedo); !redo.empty()) {
         const char* r = redo.c_str();
         if (!parseRedoStep(r))
@@ -77,13 +81,277 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
         if (from)
             throw InputError(std::string("FITTED_AVATARS_DESKTOP_REDO: not with --profile (fitted-avatars session --profile ") +
                              from->file.string() + " --redo " + r + " redoes a step of it)");
-        scriptedRedo = r;
+        h.redo = r;
     }
-    // FITTED_AVATARS_DESKTOP_ADJUST=KEY=METRES[,...]: once calibrated, those sliders moved and
-    // Save; read now so that a bad one is named before the window opens.
-    bool scriptedAdjust = scriptedAdjustment().has_value();
+    h.adjust = scriptedAdjustment().has_value();
+    return h;
+}
 
-    std::optional<GuidedSessionResult> result;
+// The window's calls for both: save each calibration as it ends, or run headless instead.
+struct WindowCalls {
+    const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save;
+    const std::function<int()>& headless;
+};
+
+// What one frame draws: the mirror filling the window right of the panel, the top-view screen
+// in its corner once the roles are known.
+struct WindowViews {
+    float panel = 0;             // the side panel's width, pixels
+    VkRect2D main{}, topArea{};
+    bool posed = false;          // the roles known: the devices and the avatar are drawn
+    PerBodyPart<Pose> devices{};
+    render::Shot mirrorShot, topShot;
+    std::vector<render::WindowTarget::View> views;
+};
+
+// The window's loop for both: a calibration (from == null), or the exercises from a profile.
+// One method a step of each frame; the state they share is the members.
+class WindowRun {
+public:
+    WindowRun(DesktopWindow& desktop, const GuidedSessionOptions& options, const CalibrationLog& print,
+              const WindowCalls& calls, const Avatar& avatar, const std::string& avatarName,
+              const std::filesystem::path& out, const FromProfile* from, VmcSessionStream& vmc, WindowHooks hooks);
+    // Until the window is closed (or a hook closes it); the session's status.
+    int run();
+
+private:
+    void advance(double clock);
+    void redoneAdjustment();
+    void buildViews(const VkExtent2D& fb, double clock, WindowViews& v);
+    std::optional<std::string> sidePanel(double clock, const WindowViews& v, const VkExtent2D& fb);
+    void deviceLabels(const WindowViews& v) const;
+    void redo(const std::string& step, double clock);
+    bool hookCloses();
+    void report() const;
+
+    DesktopWindow& desktop_;
+    const GuidedSessionOptions& options_;
+    const CalibrationLog& print_;
+    const WindowCalls& calls_;
+    const std::filesystem::path& out_;
+    const FromProfile* from_;
+    VmcSessionStream& vmc_;
+    WindowHooks hooks_;
+    // Where Save writes the fine adjustment: the profile this window saved, or the one loaded.
+    const std::filesystem::path profileFile_;
+    AvatarChooserPanel chooser_;
+    bool chosen_ = false;
+    // A step redone: the profile it is redone of, where the session's options point.
+    std::unique_ptr<Profile> previous_;
+    std::unique_ptr<DesktopSessionState> session_;
+    std::optional<GuidedSessionResult> result_;
+    int status_ = 1;
+    double startedAt_ = 0;  // the simulated user's clock starts when the avatar is chosen
+    int afterCalibration_ = 0, afterExercises_ = 0;
+    std::vector<double> frameMs_;  // each presented frame, for the figure printed at the end
+};
+
+WindowRun::WindowRun(DesktopWindow& desktop, const GuidedSessionOptions& options, const CalibrationLog& print,
+                     const WindowCalls& calls, const Avatar& avatar, const std::string& avatarName,
+                     const std::filesystem::path& out, const FromProfile* from, VmcSessionStream& vmc, WindowHooks hooks)
+    : desktop_(desktop), options_(options), print_(print), calls_(calls), out_(out), from_(from), vmc_(vmc),
+      hooks_(std::move(hooks)), profileFile_(from ? from->file : out / "profile.json"),
+      chooser_(avatarName, avatar, hooks_.fast ? 3 * kFastSecondsPerFrame : 10.0) {
+    const AvatarChoice& choice = chooser_.choice();
+    session_ = from ? std::make_unique<DesktopSessionState>(options, *from->profile, choice.avatar(), choice.name(), print)
+                    : std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
+}
+
+// The simulated user up to the clock; the calibration's end saved the moment it comes, then
+// the exercises.
+void WindowRun::advance(double clock) {
+    if (!chosen_) {
+        session_->advanceTo(0.0);  // the first sample: where the user stands, for the mirror
+        return;
+    }
+    if (session_->advanceTo(clock - startedAt_) || result_) return;
+    const AvatarChoice& choice = chooser_.choice();
+    result_ = session_->finish();
+    status_ = calls_.save(*result_, choice.avatar(), choice.name());  // saved the moment calibration ends
+    std::fflush(stdout);
+    session_->startExercises(*result_);
+    redoneAdjustment();
+}
+
+// A step redone: the profile's fine adjustment made again on what was measured anew, as
+// `session --redo` makes it (carryAdjustment's rule).
+void WindowRun::redoneAdjustment() {
+    if (!previous_ || !previous_->adjustments || previous_->adjustments->change == AdjustmentChange{}) return;
+    const AdjustmentChange& change = previous_->adjustments->change;
+    if (const auto fault = findAdjustmentFault(change, result_->profile.measurements)) {
+        std::printf("warning: the fine adjustment is not made again: adjustments.%s: %s; the profile is as measured\n",
+                    fault->field.c_str(), fault->message.c_str());
+    } else if (session_->adjust(change); !(session_->adjustment() == change)) {
+        // The avatar could not be fitted so (adjust kept the note): as measured.
+        std::printf("warning: the fine adjustment is not made again: %s; the profile is as measured\n",
+                    session_->guide().adjustment ? session_->guide().adjustment->note.c_str() : "");
+    } else {
+        std::printf("fine adjustment made again on the new measurements: %s\n", describeChange(change).c_str());
+        session_->saveAdjustment(out_ / "profile.json");
+    }
+    std::fflush(stdout);
+}
+
+void WindowRun::buildViews(const VkExtent2D& fb, double clock, WindowViews& v) {
+    v.panel = std::min(0.34f * float(fb.width), 460.0f);
+    std::vector<glm::mat4> palette;
+    v.posed = session_->poseNow(v.devices, palette);
+    if (chosen_) session_->streamTo(vmc_, clock);
+    else vmc_.status(clock, VmcCalibrationState::Uncalibrated, true);  // the chooser, before step 1
+    if (!v.posed)  // before the T-pose press: the room and the mirror, from the HMD
+        for (Pose& d : v.devices) d = session_->facing();
+    v.main = {{int32_t(v.panel), 0}, {uint32_t(std::max(1.0f, float(fb.width) - v.panel)), std::max(fb.height, 1u)}};
+    v.mirrorShot = render::stageShot(v.devices, session_->facing(), palette, render::View::Mirror,
+                                     double(v.main.extent.width) / v.main.extent.height);
+    if (!v.posed) v.mirrorShot.scene.devices.clear();
+    session_->addCaptures(v.mirrorShot.scene);
+    session_->addProps(v.mirrorShot.scene);
+    v.views = {{&desktop_.renderer(0), &v.mirrorShot.scene, v.mirrorShot.camera, v.main}};
+    const uint32_t side = uint32_t(0.36 * std::min(v.main.extent.width, v.main.extent.height));
+    v.topArea = {{int32_t(fb.width) - int32_t(side) - 12, 12}, {side, side}};
+    if (v.posed && fb.width > side + 24) {
+        v.topShot = render::stageShot(v.devices, session_->facing(), std::move(palette), render::View::Top, 1.0);
+        session_->addCaptures(v.topShot.scene);
+        session_->addProps(v.topShot.scene);
+        v.views.push_back({&desktop_.renderer(1), &v.topShot.scene, v.topShot.camera, v.topArea});
+    }
+}
+
+// The side panel: the avatar chooser before step 1, then the guide (and its redo and fine
+// adjustment); the scripted adjustment and redo once calibrated; the questionnaire over the
+// mirror. Returns the step to redo, if one was asked for.
+std::optional<std::string> WindowRun::sidePanel(double clock, const WindowViews& v, const VkExtent2D& fb) {
+    std::optional<std::string> redo;
+    if (!chosen_) {
+        const AvatarChooserPanel::Outcome in = chooser_.frame(clock, v.panel, float(fb.height));
+        const AvatarChoice& choice = chooser_.choice();
+        if (in.avatarChanged) {
+            desktop_.renderer(0).setAvatar(choice.avatar());
+            desktop_.renderer(1).setAvatar(choice.avatar());
+            session_->setAvatar(choice.avatar(), choice.name());
+        }
+        if (in.started) {
+            chosen_ = true;
+            startedAt_ = clock;
+            std::printf("avatar: %s\n", choice.name().c_str());
+            std::fflush(stdout);
+        }
+    } else {
+        const GuideInput in = drawGuidePanel(session_->guide(), v.panel, float(fb.height));
+        redo = in.redo;
+        if (in.adjustment.changed) session_->adjust(*in.adjustment.changed);  // the mirror's avatar refitted
+        if (in.adjustment.save) session_->saveAdjustment(profileFile_);
+    }
+    if (session_->calibrated() && std::exchange(hooks_.adjust, false)) {
+        session_->adjust(*scriptedAdjustment(session_->adjustment()));  // the others where they stand
+        session_->saveAdjustment(profileFile_);
+    }
+    if (session_->calibrated() && hooks_.redo) redo = std::exchange(hooks_.redo, std::nullopt);
+    const float margin = 0.04f * float(v.main.extent.width);
+    session_->questionnaire(float(v.main.offset.x) + margin, margin, float(v.main.extent.width) - 2 * margin,
+                            float(v.main.extent.height) - 2 * margin, out_ / "questionnaire.csv");
+    return redo;
+}
+
+// Each device's role where the mirror shows it, not under the top-view screen (nor over the
+// questionnaire's text).
+void WindowRun::deviceLabels(const WindowViews& v) const {
+    if (!v.posed || session_->questionnaireShown()) return;
+    std::vector<DeviceLabel> labels;
+    for (int part = 0; part < kBodyPartCount; ++part) {
+        glm::vec2 pixel;
+        if (seenInMirror(v.mirrorShot.camera, *v.mirrorShot.scene.mirror, v.devices[part].position, v.main, pixel) &&
+            !(v.views.size() > 1 && pixel.x >= float(v.topArea.offset.x) - 90 &&
+              pixel.y <= float(v.topArea.offset.y + int32_t(v.topArea.extent.height)) + 10))
+            labels.push_back({pixel, BodyPart(part)});
+    }
+    drawDeviceLabels(labels);
+}
+
+// The step again, the others kept (session --redo): from the profile just saved. The new
+// session is made before the old one goes: a profile that does not fit the redo
+// (GuidedSession throws) leaves the window's session as it was.
+void WindowRun::redo(const std::string& step, double clock) {
+    try {
+        auto saved = std::make_unique<Profile>(readProfile(out_ / "profile.json"));
+        GuidedSessionOptions again = options_;
+        again.previous = saved.get();
+        again.redo = parseRedoStep(step);
+        const AvatarChoice& choice = chooser_.choice();
+        auto next = std::make_unique<DesktopSessionState>(again, choice.avatar(), choice.name(), print_);
+        std::printf("fitted-avatars: redoing step %s in the window\n", step.c_str());
+        session_ = std::move(next);
+        previous_ = std::move(saved);  // the old session, which pointed at the old one, is gone
+        result_.reset();
+        startedAt_ = clock;
+        afterCalibration_ = afterExercises_ = 0;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "fitted-avatars session: cannot redo step %s: %s\n", step.c_str(), e.what());
+    }
+}
+
+// FITTED_AVATARS_DESKTOP_EXIT: a few frames after the profile is saved or the exercises end,
+// once no scripted redo or adjustment is still to come.
+bool WindowRun::hookCloses() {
+    const bool pending = hooks_.redo.has_value() || hooks_.adjust;
+    if (result_ && hooks_.exitWhenCalibrated && !pending && ++afterCalibration_ >= kFramesAfterCalibration) return true;
+    return hooks_.exitAfterExercises && !pending && session_->exercisesDone() &&
+           ++afterExercises_ >= kFramesAfterCalibration;
+}
+
+void WindowRun::report() const {
+    if (!result_ && from_)
+        std::fprintf(stderr, "fitted-avatars session: the window was closed before the exercises began\n");
+    else if (!result_)
+        std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; nothing was saved\n");
+    vmc_.summary();
+    if (frameMs_.size() <= 2) return;
+    // The whole frame (the simulated user, the flow, the solver, both views, the panel,
+    // presented): the README's window figure. The first frame sets up.
+    std::vector<double> sorted(frameMs_.begin() + 1, frameMs_.end());
+    std::sort(sorted.begin(), sorted.end());
+    std::printf("window: %s, %ux%u, %zu frames, median %.1f ms a frame\n", desktop_.context().deviceName().c_str(),
+                desktop_.target().extent().width, desktop_.target().extent().height, sorted.size(),
+                sorted[sorted.size() / 2]);
+}
+
+int WindowRun::run() {
+    const auto start = std::chrono::steady_clock::now();
+    auto last = start;
+    for (long frame = 0; !glfwWindowShouldClose(desktop_.window()); ++frame) {
+        glfwPollEvents();
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const double clock = hooks_.fast ? kFastSecondsPerFrame * double(frame) : wall;
+        advance(clock);
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(desktop_.window(), &w, &h);
+        const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+        WindowViews v;
+        buildViews(fb, clock, v);
+        desktop_.target().beginUi();
+        const std::optional<std::string> redoAsked = sidePanel(clock, v, fb);
+        deviceLabels(v);
+        if (!desktop_.target().drawFrame(v.views, fb, {sidePanelBackdrop(v.panel, float(fb.height))})) {
+            glfwWaitEventsTimeout(0.05);  // minimised
+        } else {
+            const auto now = std::chrono::steady_clock::now();
+            frameMs_.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+            last = now;
+        }
+        if (redoAsked) redo(*redoAsked, clock);
+        if (hookCloses()) break;
+    }
+    report();
+    vkDeviceWaitIdle(desktop_.context().device());
+    return result_ ? status_ : 1;
+}
+
+// Opens the window and runs it; where it cannot be opened, the headless fallback instead.
+int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print, const WindowCalls& calls,
+              const Avatar& avatar, const std::string& avatarName, const std::filesystem::path& out,
+              const FromProfile* from, VmcSessionStream& vmc) {
+    const VkExtent2D size = desktopWindowSize();
+    WindowHooks hooks = readWindowHooks(from);
     int status = 1;
     bool fallBack = false;
     {
@@ -92,192 +360,22 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print,
         DesktopWindow desktop(size, from ? "fitted-avatars: exercises with a saved profile" : "fitted-avatars: guided calibration", 2);
         fallBack = !desktop.openElseSay(from ? "running the headless profile session instead" : "running headless instead");
         if (!fallBack) {
-            render::Renderer& mirror = desktop.renderer(0);
-            render::Renderer& top = desktop.renderer(1);
-            render::WindowTarget& target = desktop.target();
-            mirror.setAvatar(avatar);
-            top.setAvatar(avatar);
+            desktop.renderer(0).setAvatar(avatar);
+            desktop.renderer(1).setAvatar(avatar);
             if (from) {
                 printLoadedProfile(*from->profile, from->file);
                 std::printf("fitted-avatars: the exercises in a desktop window, the simulated user wearing the "
-                            "profile's devices%s\n", fast ? " (fast pace)" : "");
+                            "profile's devices%s\n", hooks.fast ? " (fast pace)" : "");
             } else {
                 std::printf("fitted-avatars: the guided session in a desktop window, with the simulated user%s\n",
-                            fast ? " (fast pace)" : "");
+                            hooks.fast ? " (fast pace)" : "");
             }
             std::fflush(stdout);
-            // Where Save writes the fine adjustment: the profile this window saved, or the one loaded.
-            const std::filesystem::path profileFile = from ? from->file : out / "profile.json";
-            AvatarChooserPanel chooser(avatarName, avatar, fast ? 3 * kFastSecondsPerFrame : 10.0);
-            const AvatarChoice& choice = chooser.choice();
-            bool chosen = false;
-            // A step redone: the profile it is redone of, where the session's options point.
-            std::unique_ptr<Profile> previous;
-            auto session = from ? std::make_unique<DesktopSessionState>(options, *from->profile, choice.avatar(), choice.name(), print)
-                                : std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
-            const auto start = std::chrono::steady_clock::now();
-            long frame = 0;
-            double startedAt = 0;  // the simulated user's clock starts when the avatar is chosen
-            int afterCalibration = 0, afterExercises = 0;
-            std::vector<double> frameMs;  // each presented frame, for the figure printed at the end
-            auto last = start;
-            while (!glfwWindowShouldClose(desktop.window())) {
-                glfwPollEvents();
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-                const double clock = fast ? kFastSecondsPerFrame * double(frame) : wall;
-                if (!chosen) {
-                    session->advanceTo(0.0);  // the first sample: where the user stands, for the mirror
-                } else if (!session->advanceTo(clock - startedAt) && !result) {
-                    result = session->finish();
-                    status = save(*result, choice.avatar(), choice.name());  // saved the moment calibration ends
-                    std::fflush(stdout);
-                    session->startExercises(*result);
-                    // A step redone: the profile's fine adjustment made again on what was
-                    // measured anew, as `session --redo` makes it (carryAdjustment's rule).
-                    if (previous && previous->adjustments && !(previous->adjustments->change == AdjustmentChange{})) {
-                        const AdjustmentChange& change = previous->adjustments->change;
-                        if (const auto fault = findAdjustmentFault(change, result->profile.measurements)) {
-                            std::printf("warning: the fine adjustment is not made again: adjustments.%s: %s; the "
-                                        "profile is as measured\n",
-                                        fault->field.c_str(), fault->message.c_str());
-                        } else if (session->adjust(change); !(session->adjustment() == change)) {
-                            // The avatar could not be fitted so (adjust kept the note): as measured.
-                            std::printf("warning: the fine adjustment is not made again: %s; the profile is as "
-                                        "measured\n",
-                                        session->guide().adjustment ? session->guide().adjustment->note.c_str() : "");
-                        } else {
-                            std::printf("fine adjustment made again on the new measurements: %s\n",
-                                        describeChange(change).c_str());
-                            session->saveAdjustment(out / "profile.json");
-                        }
-                        std::fflush(stdout);
-                    }
-                }
-                int w = 0, h = 0;
-                glfwGetFramebufferSize(desktop.window(), &w, &h);
-                const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
-                const float panel = std::min(0.34f * float(fb.width), 460.0f);
-
-                PerBodyPart<Pose> devices;
-                std::vector<glm::mat4> palette;
-                const bool posed = session->poseNow(devices, palette);
-                if (chosen) session->streamTo(vmc, clock);
-                else vmc.status(clock, VmcCalibrationState::Uncalibrated, true);  // the chooser, before step 1
-                if (!posed)  // before the T-pose press: the room and the mirror, from the HMD
-                    for (Pose& d : devices) d = session->facing();
-                const VkRect2D main{{int32_t(panel), 0},
-                                    {uint32_t(std::max(1.0f, float(fb.width) - panel)), std::max(fb.height, 1u)}};
-                render::Shot mirrorShot = render::stageShot(devices, session->facing(), palette, render::View::Mirror,
-                                                            double(main.extent.width) / main.extent.height);
-                if (!posed) mirrorShot.scene.devices.clear();
-                session->addCaptures(mirrorShot.scene);
-                session->addProps(mirrorShot.scene);
-                std::vector<render::WindowTarget::View> views = {
-                    {&mirror, &mirrorShot.scene, mirrorShot.camera, main}};
-                render::Shot topShot;
-                const uint32_t side = uint32_t(0.36 * std::min(main.extent.width, main.extent.height));
-                const VkRect2D topArea{{int32_t(fb.width) - int32_t(side) - 12, 12}, {side, side}};
-                if (posed && fb.width > side + 24) {
-                    topShot = render::stageShot(devices, session->facing(), std::move(palette), render::View::Top, 1.0);
-                    session->addCaptures(topShot.scene);
-                    session->addProps(topShot.scene);
-                    views.push_back({&top, &topShot.scene, topShot.camera, topArea});
-                }
-
-                target.beginUi();
-                std::optional<std::string> redo;
-                if (!chosen) {
-                    const AvatarChooserPanel::Outcome in = chooser.frame(clock, panel, float(fb.height));
-                    if (in.avatarChanged) {
-                        mirror.setAvatar(choice.avatar());
-                        top.setAvatar(choice.avatar());
-                        session->setAvatar(choice.avatar(), choice.name());
-                    }
-                    if (in.started) {
-                        chosen = true;
-                        startedAt = clock;
-                        std::printf("avatar: %s\n", choice.name().c_str());
-                        std::fflush(stdout);
-                    }
-                } else {
-                    const GuideInput in = drawGuidePanel(session->guide(), panel, float(fb.height));
-                    redo = in.redo;
-                    if (in.adjustment.changed) session->adjust(*in.adjustment.changed);  // the mirror's avatar refitted
-                    if (in.adjustment.save) session->saveAdjustment(profileFile);
-                }
-                if (session->calibrated() && std::exchange(scriptedAdjust, false)) {
-                    session->adjust(*scriptedAdjustment(session->adjustment()));  // the others where they stand
-                    session->saveAdjustment(profileFile);
-                }
-                if (session->calibrated() && scriptedRedo) redo = std::exchange(scriptedRedo, std::nullopt);
-                const float margin = 0.04f * float(main.extent.width);
-                session->questionnaire(float(main.offset.x) + margin, margin, float(main.extent.width) - 2 * margin,
-                                      float(main.extent.height) - 2 * margin, out / "questionnaire.csv");
-                if (posed && !session->questionnaireShown()) {  // the labels would lie over its text
-                    std::vector<DeviceLabel> labels;
-                    for (int part = 0; part < kBodyPartCount; ++part) {
-                        glm::vec2 pixel;
-                        if (seenInMirror(mirrorShot.camera, *mirrorShot.scene.mirror, devices[part].position, main, pixel) &&
-                            !(views.size() > 1 && pixel.x >= float(topArea.offset.x) - 90 &&
-                              pixel.y <= float(topArea.offset.y + int32_t(topArea.extent.height)) + 10))
-                            labels.push_back({pixel, BodyPart(part)});  // not under the top-view screen
-                    }
-                    drawDeviceLabels(labels);
-                }
-                if (!target.drawFrame(views, fb, {sidePanelBackdrop(panel, float(fb.height))})) {
-                    glfwWaitEventsTimeout(0.05);  // minimised
-                } else {
-                    const auto now = std::chrono::steady_clock::now();
-                    frameMs.push_back(std::chrono::duration<double, std::milli>(now - last).count());
-                    last = now;
-                }
-                ++frame;
-                if (redo) {
-                    // The step again, the others kept (session --redo): from the profile just saved.
-                    // The new session is made before the old one goes: a profile that does not
-                    // fit the redo (GuidedSession throws) leaves the window's session as it was.
-                    try {
-                        auto saved = std::make_unique<Profile>(readProfile(out / "profile.json"));
-                        GuidedSessionOptions again = options;
-                        again.previous = saved.get();
-                        again.redo = parseRedoStep(*redo);
-                        auto next = std::make_unique<DesktopSessionState>(again, choice.avatar(), choice.name(), print);
-                        std::printf("fitted-avatars: redoing step %s in the window\n", redo->c_str());
-                        session = std::move(next);
-                        previous = std::move(saved);  // the old session, which pointed at the old one, is gone
-                        result.reset();
-                        startedAt = clock;
-                        afterCalibration = afterExercises = 0;
-                    } catch (const InputError& e) {
-                        std::fprintf(stderr, "fitted-avatars session: cannot redo step %s: %s\n", redo->c_str(), e.what());
-                    }
-                }
-                const bool redoPending = scriptedRedo.has_value() || scriptedAdjust;
-                if (result && exitWhenCalibrated && !redoPending && ++afterCalibration >= kFramesAfterCalibration) break;
-                if (exitAfterExercises && !redoPending && session->exercisesDone() && ++afterExercises >= kFramesAfterCalibration)
-                    break;
-            }
-            if (!result && from)
-                std::fprintf(stderr, "fitted-avatars session: the window was closed before the exercises began\n");
-            else if (!result)
-                std::fprintf(stderr, "fitted-avatars session: the window was closed before calibration ended; "
-                                     "nothing was saved\n");
-            vmc.summary();
-            if (frameMs.size() > 2) {
-                // The whole frame (the simulated user, the flow, the solver, both views, the
-                // panel, presented): the README's window figure. The first frame sets up.
-                std::vector<double> sorted(frameMs.begin() + 1, frameMs.end());
-                std::sort(sorted.begin(), sorted.end());
-                std::printf("window: %s, %ux%u, %zu frames, median %.1f ms a frame\n", desktop.context().deviceName().c_str(),
-                            target.extent().width, target.extent().height, sorted.size(),
-                            sorted[sorted.size() / 2]);
-            }
-            vkDeviceWaitIdle(desktop.context().device());
+            status = WindowRun(desktop, options, print, calls, avatar, avatarName, out, from, vmc, std::move(hooks)).run();
         }
         if (desktop.close("fitted-avatars session") > 0) status = 1;
     }
-    if (fallBack) return headless();
-    return result ? status : 1;
+    return fallBack ? calls.headless() : status;
 }
 
 }  // namespace
@@ -286,7 +384,7 @@ int runDesktopSession(const GuidedSessionOptions& options, const CalibrationLog&
                       const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)>& save,
                       const std::function<int()>& headless, const Avatar& avatar, const std::string& avatarName,
                       const std::filesystem::path& out, VmcSessionStream& vmc) {
-    return runWindow(options, print, save, headless, avatar, avatarName, out, nullptr, vmc);
+    return runWindow(options, print, {save, headless}, avatar, avatarName, out, nullptr, vmc);
 }
 
 int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSessionOptions& user, const CalibrationLog& print,
@@ -317,7 +415,9 @@ int runDesktopProfileSession(const ProfileSessionOptions& o, const GuidedSession
                         describeChange(profile.adjustments->change).c_str());
         return 0;
     };
-    return runWindow(user, print, begin, headless, avatar, o.avatarName, o.out, &from, vmc);
+    const std::function<int(const GuidedSessionResult&, const Avatar&, const std::string&)> save = begin;
+    const std::function<int()> fallBack = headless;
+    return runWindow(user, print, {save, fallBack}, avatar, o.avatarName, o.out, &from, vmc);
 }
 
 }  // namespace fa
