@@ -262,90 +262,67 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
     return status;
 }
 
-}  // namespace
+// cli.md: with no choice made, a live OpenXR runtime with a headset takes the session; the
+// simulated user (--simulate) and --redo are the desktop's and headless's only.
+bool headsetChosen(const Arguments& args) {
+    if (args.has("--xr")) return true;
+    if (args.has("--desktop") || args.has("--headless") || args.has("--simulate") || args.has("--redo")) return false;
+    const xr::RuntimeProbe probe = xr::probeRuntime();
+    if (probe.headset)
+        std::printf("fitted-avatars: the OpenXR runtime '%s' has a headset: the session runs in it (--desktop or "
+                    "--headless for the simulated user instead)\n",
+                    probe.runtime.c_str());
+    else
+        std::printf("fitted-avatars: no headset: %s; the simulated user instead\n", probe.reason.c_str());
+    std::fflush(stdout);
+    return probe.headset;
+}
 
-int runSession(const VerbArgs& argv) {
-    const Arguments args(argv,
-                         {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant", "--spring-bones",
-                          kVmcOption, kVmcRateOption},
-                         {"--xr", "--desktop", "--headless", "--no-spectator", kVmcUnbundledSwitch});
-    if (args.help()) {
-        std::fputs(kSessionHelp, stdout);
-        return 0;
-    }
-    if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
-    const bool springBones = args.onOff("--spring-bones", true);
-    const std::optional<VmcRequest> vmcAsked = vmcRequest(args);
-    if (vmcAsked && args.has("--redo"))
-        throw UsageError("--vmc streams a session's calibration and exercises: not with --redo (not built)");
-    // cli.md: with no choice made, a live OpenXR runtime with a headset takes the session; the
-    // simulated user (--simulate) and --redo are the desktop's and headless's only.
-    bool xr = args.has("--xr");
-    if (!xr && !args.has("--desktop") && !args.has("--headless") && !args.has("--simulate") && !args.has("--redo")) {
-        const xr::RuntimeProbe probe = xr::probeRuntime();
-        if (probe.headset)
-            std::printf("fitted-avatars: the OpenXR runtime '%s' has a headset: the session runs in it (--desktop or "
-                        "--headless for the simulated user instead)\n",
-                        probe.runtime.c_str());
-        else
-            std::printf("fitted-avatars: no headset: %s; the simulated user instead\n", probe.reason.c_str());
-        std::fflush(stdout);
-        xr = probe.headset;
-    }
-    if (args.has("--no-spectator") && (!xr || args.has("--headless")))
-        throw UsageError("--no-spectator turns off the desktop window of the headset session: only with --xr, not --headless");
-    if (args.has("--participant") && !xr)
-        throw UsageError("--participant files the headset's questionnaire: only with --xr");
-    if (xr && args.has("--redo"))
-        throw UsageError("--redo redoes a step of the simulated user's calibration: not with --xr");
-    if (xr && !args.has("--desktop") && !args.has("--simulate")) {
-        const std::string participant = args.value("--participant").value_or(kHeadsetParticipant);
-        if (participant.empty() || participant.find_first_of(",\n\r\"") != std::string::npos)
-            throw UsageError("--participant '" + participant + "' must be non-empty, without commas, quotes or line breaks");
-        std::optional<std::filesystem::path> profile;
-        if (auto p = args.value("--profile")) profile = *p;
+// `session --xr` (xr_session.h).
+int headsetSession(const Arguments& args, bool springBones, const std::optional<VmcRequest>& vmcAsked) {
+    const std::string participant = args.value("--participant").value_or(kHeadsetParticipant);
+    if (participant.empty() || participant.find_first_of(",\n\r\"") != std::string::npos)
+        throw UsageError("--participant '" + participant + "' must be non-empty, without commas, quotes or line breaks");
+    std::optional<std::filesystem::path> profile;
+    if (auto p = args.value("--profile")) profile = *p;
+    VmcSessionStream vmc(vmcAsked);
+    return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
+                         .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                         .chooseAvatar = !args.has("--avatar"),
+                         .headless = args.has("--headless"),
+                         .spectator = !args.has("--no-spectator"),
+                         .profile = profile,
+                         .participant = participant,
+                         .springBones = springBones,
+                         .vmc = &vmc});
+}
+
+// `session --profile FILE` without --redo: the window's exercises, or headless the profile session.
+int profileSession(const Arguments& args, bool springBones, const std::optional<VmcRequest>& vmcAsked) {
+    const ProfileSessionOptions loaded{.profile = *args.value("--profile"),
+                                       .out = args.value("--out").value_or("fitted-avatars-session"),
+                                       .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
+                                       .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
+                                                                      : SimulatedBody{},
+                                       .seed = simulatedUserSeed(),
+                                       .springBones = springBones};
+    // As without --profile: a window where there is a display, headless where not.
+    if (args.has("--desktop") || (!args.has("--headless") && displayAvailable())) {
+        GuidedSessionOptions user;  // who wears the profile's devices in the window
+        user.body = loaded.body;
+        user.seed = simulatedUserSeed();
+        user.springBones = springBones;
         VmcSessionStream vmc(vmcAsked);
-        return runXrSession({.out = args.value("--out").value_or("fitted-avatars-session"),
-                             .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
-                             .chooseAvatar = !args.has("--avatar"),
-                             .headless = args.has("--headless"),
-                             .spectator = !args.has("--no-spectator"),
-                             .profile = profile,
-                             .participant = participant,
-                             .springBones = springBones,
-                             .vmc = &vmc});
+        return runDesktopProfileSession(loaded, user, kPrint, vmc);
     }
-    if (args.has("--xr")) {
-        std::fprintf(stderr, "fitted-avatars session: --xr with --simulate or --desktop is not implemented yet; run "
-                             "--xr [--headless] [--profile P.json], or --desktop, or headless with the simulated user\n");
-        return 1;
-    }
-    if (args.has("--desktop") && (args.has("--headless") || args.has("--redo")))
-        throw UsageError("--desktop runs the session in a window: not with --headless or --redo (--profile FILE "
-                         "--redo STEP redoes a step headless)");
-    if (args.has("--redo") && !args.has("--profile")) throw UsageError("--redo needs --profile FILE, the profile to redo a step of");
-    if (args.has("--profile") && !args.has("--redo")) {
-        const ProfileSessionOptions loaded{.profile = *args.value("--profile"),
-                                           .out = args.value("--out").value_or("fitted-avatars-session"),
-                                           .avatarName = args.value("--avatar").value_or(kDefaultAvatar),
-                                           .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
-                                                                          : SimulatedBody{},
-                                           .seed = simulatedUserSeed(),
-                                           .springBones = springBones};
-        // As without --profile: a window where there is a display, headless where not.
-        if (args.has("--desktop") || (!args.has("--headless") && displayAvailable())) {
-            GuidedSessionOptions user;  // who wears the profile's devices in the window
-            user.body = loaded.body;
-            user.seed = simulatedUserSeed();
-            user.springBones = springBones;
-            VmcSessionStream vmc(vmcAsked);
-            return runDesktopProfileSession(loaded, user, kPrint, vmc);
-        }
-        if (vmcAsked)
-            throw UsageError("--vmc streams a session's calibration and exercises: not with the headless --profile "
-                             "session (not built; the window's and the headset's stream it)");
-        return runProfileSession(loaded);
-    }
+    if (vmcAsked)
+        throw UsageError("--vmc streams a session's calibration and exercises: not with the headless --profile "
+                         "session (not built; the window's and the headset's stream it)");
+    return runProfileSession(loaded);
+}
+
+// The simulated user's calibration (or, --redo, one step of it): in the window, or headless.
+int simulatedSession(const Arguments& args, bool springBones, const std::optional<VmcRequest>& vmcAsked) {
     const std::string avatarName = args.value("--avatar").value_or(kDefaultAvatar);
     const std::filesystem::path out = args.value("--out").value_or("fitted-avatars-session");
     GuidedSessionOptions session;
@@ -373,6 +350,43 @@ int runSession(const VerbArgs& argv) {
     }
     return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
                     : calibrate(session, out, avatar, avatarName, vmc);
+}
+
+}  // namespace
+
+int runSession(const VerbArgs& argv) {
+    const Arguments args(argv,
+                         {"--simulate", "--avatar", "--profile", "--redo", "--out", "--participant", "--spring-bones",
+                          kVmcOption, kVmcRateOption},
+                         {"--xr", "--desktop", "--headless", "--no-spectator", kVmcUnbundledSwitch});
+    if (args.help()) {
+        std::fputs(kSessionHelp, stdout);
+        return 0;
+    }
+    if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
+    const bool springBones = args.onOff("--spring-bones", true);
+    const std::optional<VmcRequest> vmcAsked = vmcRequest(args);
+    if (vmcAsked && args.has("--redo"))
+        throw UsageError("--vmc streams a session's calibration and exercises: not with --redo (not built)");
+    const bool xr = headsetChosen(args);
+    if (args.has("--no-spectator") && (!xr || args.has("--headless")))
+        throw UsageError("--no-spectator turns off the desktop window of the headset session: only with --xr, not --headless");
+    if (args.has("--participant") && !xr)
+        throw UsageError("--participant files the headset's questionnaire: only with --xr");
+    if (xr && args.has("--redo"))
+        throw UsageError("--redo redoes a step of the simulated user's calibration: not with --xr");
+    if (xr && !args.has("--desktop") && !args.has("--simulate")) return headsetSession(args, springBones, vmcAsked);
+    if (args.has("--xr")) {
+        std::fprintf(stderr, "fitted-avatars session: --xr with --simulate or --desktop is not implemented yet; run "
+                             "--xr [--headless] [--profile P.json], or --desktop, or headless with the simulated user\n");
+        return 1;
+    }
+    if (args.has("--desktop") && (args.has("--headless") || args.has("--redo")))
+        throw UsageError("--desktop runs the session in a window: not with --headless or --redo (--profile FILE "
+                         "--redo STEP redoes a step headless)");
+    if (args.has("--redo") && !args.has("--profile")) throw UsageError("--redo needs --profile FILE, the profile to redo a step of");
+    if (args.has("--profile") && !args.has("--redo")) return profileSession(args, springBones, vmcAsked);
+    return simulatedSession(args, springBones, vmcAsked);
 }
 
 }  // namespace fa
