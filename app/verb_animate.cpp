@@ -60,6 +60,22 @@ void appendNumber(std::string& out, double v) {
     out.append(buffer, end);
 }
 
+// JOINTS.csv's rows of one sample: time,joint,x,y,z for each of `joints`, where each begins.
+void appendJointRows(std::string& csv, double time, const std::vector<glm::dmat4>& world, const Skeleton& skeleton,
+                     const std::vector<HumanBone>& joints) {
+    for (HumanBone b : joints) {
+        const Vec3 p(world[skeleton.bone[index(b)]][3]);
+        appendNumber(csv, time);
+        csv += ',';
+        csv += humanBoneName(b);
+        for (int i = 0; i < 3; ++i) {
+            csv += ',';
+            appendNumber(csv, p[i]);
+        }
+        csv += '\n';
+    }
+}
+
 }  // namespace
 
 int runAnimate(const VerbArgs& argv) {
@@ -121,17 +137,7 @@ int runAnimate(const VerbArgs& argv) {
             bvh->frame(world);
             ++nextFrame;
         }
-        for (HumanBone b : joints) {
-            const Vec3 p(world[fitted.skeleton.bone[index(b)]][3]);
-            appendNumber(csv, samples.times[k]);
-            csv += ',';
-            csv += humanBoneName(b);
-            for (int i = 0; i < 3; ++i) {
-                csv += ',';
-                appendNumber(csv, p[i]);
-            }
-            csv += '\n';
-        }
+        appendJointRows(csv, samples.times[k], world, fitted.skeleton, joints);
     }
     const std::string motion = bvh ? bvh->finish() : std::string();
     writeFileAtomically(out, csv);
