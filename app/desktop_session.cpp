@@ -30,7 +30,6 @@
 namespace fa {
 namespace {
 
-constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast
 constexpr int kFramesAfterCalibration = 8;    // FITTED_AVATARS_DESKTOP_EXIT=calibrated, or =exercises after them
 
 // Where a device is seen in the mirror: its reflection, when the line from the eye to that
@@ -97,7 +96,7 @@ struct WindowCalls {
 // in its corner once the roles are known.
 struct WindowViews {
     float panel = 0;             // the side panel's width, pixels
-    VkRect2D main{}, topArea{};
+    VkRect2D main{}, topArea{};  // the mirror's, right of the panel; the top-view screen's
     bool posed = false;          // the roles known: the devices and the avatar are drawn
     PerBodyPart<Pose> devices{};
     render::Shot mirrorShot, topShot;
@@ -117,7 +116,7 @@ public:
 private:
     void advance(double clock);
     void redoneAdjustment();
-    void buildViews(const VkExtent2D& fb, double clock, WindowViews& v);
+    void buildViews(const WindowLayout& layout, double clock, WindowViews& v);
     std::optional<std::string> sidePanel(double clock, const WindowViews& v, const VkExtent2D& fb);
     void deviceLabels(const WindowViews& v) const;
     void redo(const std::string& step, double clock);
@@ -151,7 +150,7 @@ WindowRun::WindowRun(DesktopWindow& desktop, const GuidedSessionOptions& options
                      const std::filesystem::path& out, const FromProfile* from, VmcSessionStream& vmc, WindowHooks hooks)
     : desktop_(desktop), options_(options), print_(print), calls_(calls), out_(out), from_(from), vmc_(vmc),
       hooks_(std::move(hooks)), profileFile_(from ? from->file : out / "profile.json"),
-      chooser_(avatarName, avatar, hooks_.fast ? 3 * kFastSecondsPerFrame : 10.0) {
+      chooser_(avatarName, avatar, hooks_.fast ? 3 * kFastPaceSecondsPerFrame : 10.0) {
     const AvatarChoice& choice = chooser_.choice();
     session_ = from ? std::make_unique<DesktopSessionState>(options, *from->profile, choice.avatar(), choice.name(), print)
                     : std::make_unique<DesktopSessionState>(options, choice.avatar(), choice.name(), print);
@@ -192,15 +191,16 @@ void WindowRun::redoneAdjustment() {
     std::fflush(stdout);
 }
 
-void WindowRun::buildViews(const VkExtent2D& fb, double clock, WindowViews& v) {
-    v.panel = std::min(0.34f * float(fb.width), 460.0f);
+void WindowRun::buildViews(const WindowLayout& layout, double clock, WindowViews& v) {
+    const VkExtent2D& fb = layout.framebuffer;
+    v.panel = layout.panel;
     std::vector<glm::mat4> palette;
     v.posed = session_->poseNow(v.devices, palette);
     if (chosen_) session_->streamTo(vmc_, clock);
     else vmc_.status(clock, VmcCalibrationState::Uncalibrated, true);  // the chooser, before step 1
     if (!v.posed)  // before the T-pose press: the room and the mirror, from the HMD
         for (Pose& d : v.devices) d = session_->facing();
-    v.main = {{int32_t(v.panel), 0}, {uint32_t(std::max(1.0f, float(fb.width) - v.panel)), std::max(fb.height, 1u)}};
+    v.main = layout.main;
     v.mirrorShot = render::stageShot(v.devices, session_->facing(), palette, render::View::Mirror,
                                      double(v.main.extent.width) / v.main.extent.height);
     if (!v.posed) v.mirrorShot.scene.devices.clear();
@@ -316,18 +316,16 @@ void WindowRun::report() const {
 }
 
 int WindowRun::run() {
-    const auto start = std::chrono::steady_clock::now();
-    auto last = start;
-    for (long frame = 0; !glfwWindowShouldClose(desktop_.window()); ++frame) {
+    WindowClock clocks(hooks_.fast);
+    auto last = std::chrono::steady_clock::now();
+    while (!glfwWindowShouldClose(desktop_.window())) {
         glfwPollEvents();
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double clock = hooks_.fast ? kFastSecondsPerFrame * double(frame) : wall;
+        const double clock = clocks.next();
         advance(clock);
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(desktop_.window(), &w, &h);
-        const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+        const WindowLayout layout = windowLayout(desktop_.window());
+        const VkExtent2D& fb = layout.framebuffer;
         WindowViews v;
-        buildViews(fb, clock, v);
+        buildViews(layout, clock, v);
         desktop_.target().beginUi();
         const std::optional<std::string> redoAsked = sidePanel(clock, v, fb);
         deviceLabels(v);

@@ -26,7 +26,6 @@
 namespace fa {
 namespace {
 
-constexpr double kFastSecondsPerFrame = 0.2;  // FITTED_AVATARS_SIM_PACE=fast, as the session's
 constexpr int kFramesBetween = 4;             // frames the saved scores stay before the next condition
 
 bool simulatedAnswering() {
@@ -200,20 +199,18 @@ void StudyWindowRun::saveResponse(const EmbodimentExercises& ex) {
 }
 
 int StudyWindowRun::run() {
-    const auto start = std::chrono::steady_clock::now();
-    for (long frame = 0; !glfwWindowShouldClose(desktop_.window()); ++frame) {
+    WindowClock clocks(fast_);
+    while (!glfwWindowShouldClose(desktop_.window())) {
         glfwPollEvents();
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        const double clock = fast_ ? kFastSecondsPerFrame * double(frame) : wall;
+        const double clock = clocks.next();
         if (!nextCondition(clock)) break;
         EmbodimentExercises& ex = *run_->exercises;
         ex.advanceTo(clock - run_->startedAt);
         modelAnswers(ex);
-        int w = 0, h = 0;
-        glfwGetFramebufferSize(desktop_.window(), &w, &h);
-        const VkExtent2D fb{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
-        const float panel = std::min(0.34f * float(fb.width), 460.0f);
-        const VkRect2D main{{int32_t(panel), 0}, {uint32_t(std::max(1.0f, float(fb.width) - panel)), std::max(fb.height, 1u)}};
+        const WindowLayout layout = windowLayout(desktop_.window());
+        const VkExtent2D& fb = layout.framebuffer;
+        const float panel = layout.panel;
+        const VkRect2D& main = layout.main;
         const render::Shot shot = mirrorShot(ex, main);
         const std::vector<render::WindowTarget::View> views = {{&desktop_.renderer(0), &shot.scene, shot.camera, main}};
         desktop_.target().beginUi();

@@ -1,5 +1,6 @@
 #include "desktop_window.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -11,6 +12,17 @@
 #include "error.h"
 
 namespace fa {
+
+WindowLayout windowLayout(GLFWwindow* window) {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    WindowLayout l;
+    l.framebuffer = {uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+    l.panel = std::min(0.34f * float(l.framebuffer.width), 460.0f);
+    l.main = {{int32_t(l.panel), 0},
+              {uint32_t(std::max(1.0f, float(l.framebuffer.width) - l.panel)), std::max(l.framebuffer.height, 1u)}};
+    return l;
+}
 
 VkExtent2D desktopWindowSize() {
     const std::string text = appHook(AppHook::Window);

@@ -7,6 +7,7 @@
 // Environment (README):
 //   FITTED_AVATARS_WINDOW=WxH   the window's size (default 1280x720)
 //   FA_VULKAN_VALIDATION=1      the Khronos validation layer on (close() reports what it found)
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -62,5 +63,35 @@ private:
     std::unique_ptr<render::WindowTarget> target_;
     std::string failure_;
 };
+
+// What the session's and the study's window loops share each frame (desktop_session.cpp,
+// desktop_study.cpp).
+//
+// The simulated user's clock: the wall clock since the first frame, or at the tests' fast pace
+// (FITTED_AVATARS_SIM_PACE=fast) kFastPaceSecondsPerFrame a frame, however long it took.
+constexpr double kFastPaceSecondsPerFrame = 0.2;
+class WindowClock {
+public:
+    explicit WindowClock(bool fast) : fast_(fast), start_(std::chrono::steady_clock::now()) {}
+    // This frame's time, seconds; call once a frame.
+    double next() {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        return fast_ ? kFastPaceSecondsPerFrame * double(frames_++) : wall;
+    }
+
+private:
+    bool fast_;
+    std::chrono::steady_clock::time_point start_;
+    long frames_ = 0;
+};
+
+// One frame's layout: the framebuffer now (zero when minimised), the side panel along the left
+// (a third of the width, at most 460 pixels) and the main view right of it.
+struct WindowLayout {
+    VkExtent2D framebuffer{};
+    float panel = 0;
+    VkRect2D main{};
+};
+WindowLayout windowLayout(GLFWwindow* window);
 
 }  // namespace fa
