@@ -94,6 +94,29 @@ void XrExercises::follow(const Frame& frame) {
     exercises_.follow(frame.time - startTime_ - dropouts_.pausedSeconds() - unseenSeconds_, devices_);
 }
 
+RecordedXrExercises::RecordedXrExercises(const File& file, const Profile& profile, const Skeleton& skeleton,
+                                         const std::string& avatarName, const Vec3& wristOffset,
+                                         const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
+                                         CalibrationLog print, ScalingMethod method)
+    : XrExercises(profile, skeleton, avatarName, wristOffset, devices, start, std::move(print), method),
+      file_(file.path),
+      writer_(file.path,
+              {{"source", file.source},
+               {"wrist_offset", formatText("%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z)}},
+              wristOffset) {}
+
+void RecordedXrExercises::record(const Frame& frame, const std::vector<RecordedDevice>& devices) {
+    if (done() || closed_) return;
+    writer_.writeFrame(frame, devices);
+    if (const std::optional<RecordingEvent> e = addFrame(frame)) writer_.writeEvent(*e);
+}
+
+void RecordedXrExercises::close() {
+    if (closed_) return;
+    writer_.close();
+    closed_ = true;
+}
+
 void XrExercises::addProps(render::RenderScene& scene) const { addExerciseProps(exercises_, scene, true); }
 
 std::string XrExercises::summary() const {

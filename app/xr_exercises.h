@@ -7,6 +7,7 @@
 // colour of the hand to touch it with (left red, right blue, as the game's balls); the
 // questionnaire panel in the scene is not here (it follows the exercises in xr_session.cpp).
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "dropout_watch.h"
 #include "headset_exercises.h"
 #include "recording.h"
+#include "recording_io.h"
 #include "scene.h"
 
 namespace fa {
@@ -77,6 +79,31 @@ private:
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};
     std::array<bool, 2> triggers_{};
+};
+
+// The exercises with their recording, as both headset verbs keep them (session --xr's
+// DIR/exercises.csv, study --xr's one a condition): each frame handed to record() while they
+// run is written (recording-v1.md) with the pause or resume event the exercises give it, for
+// `animate` with the profile (the avatar's joints through the exercises).
+class RecordedXrExercises : public XrExercises {
+public:
+    struct File {
+        std::filesystem::path path;  // whole once close() has renamed it
+        std::string source;          // its `source` line
+    };
+    // XrExercises' arguments after the file. Throws as XrExercises does, before the file is made.
+    RecordedXrExercises(const File& file, const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
+                        const Vec3& wristOffset, const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
+                        CalibrationLog print, ScalingMethod method = ScalingMethod::Fitted);
+    // Until done(): the frame written (`devices`: what its samples index into), then judged.
+    void record(const Frame& frame, const std::vector<RecordedDevice>& devices);
+    void close();  // nothing is written after; a second call does nothing
+    const std::filesystem::path& file() const { return file_; }
+
+private:
+    std::filesystem::path file_;
+    RecordingWriter writer_;
+    bool closed_ = false;
 };
 
 // The headset's plan (headset_exercises.h's times), no questionnaire, the avatar fitted by `method`.

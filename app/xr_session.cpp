@@ -132,7 +132,7 @@ private:
     XrHeadset headset_;
     std::unique_ptr<XrSpectator> spectator_;
     Vec3 wristOffset_{0.0};
-    std::string offset_;  // the recordings' wrist_offset
+    std::string offset_;  // the recording's wrist_offset
     PerBodyPart<int> profileDevice_{};  // --profile: the devices it names (xr_profile_start.h)
     std::optional<RecordingWriter> writer_;  // the calibration's (recording-v1.md); none with --profile
     std::optional<LiveStage> stage_;         // rendered
@@ -149,10 +149,8 @@ private:
     std::vector<std::optional<Pose>> latest_;  // each device's last pose
     bool spotChosen_ = false, exitAsked_ = false;
     std::optional<XrTime> calibratedAt_;
-    std::optional<XrExercises> exercises_;  // once calibrated (xr_exercises.h)
-    // DIR/exercises.csv: the devices while the exercises run, with their pauses, for `animate`
-    // with the profile (the avatar's joints through the exercises).
-    std::optional<RecordingWriter> exerciseWriter_;
+    // Once calibrated (xr_exercises.h), recorded to DIR/exercises.csv.
+    std::optional<RecordedXrExercises> exercises_;
     // The mirror, and the panel beside it, stand before the HMD's first pose, then before the
     // HMD where the exercises begin (LiveStage's rule, kept here for the headless panel).
     std::optional<Pose> mirrorFacing_;
@@ -280,13 +278,11 @@ void XrSessionRun::beginExercises(const ExerciseStart& start, XrTime at) {
     if (stage_) stage_->calibrated(*s_.profile, wristOffset_, start.hmd);
     mirrorFacing_ = start.hmd;
     calibratedAt_ = at;
-    exercises_.emplace(*s_.profile, s_.skeleton, s_.avatarName, wristOffset_, headset_.source().devices(), start, print);
-    exerciseWriter_.emplace(o_.out / "exercises.csv",
-                            std::vector<std::pair<std::string, std::string>>{
-                                {"source", "fitted-avatars session --xr, the embodiment exercises (" +
-                                               headset_.program().runtimeName() + ")"},
-                                {"wrist_offset", offset_}},
-                            wristOffset_);
+    const RecordedXrExercises::File file{
+        o_.out / "exercises.csv",
+        "fitted-avatars session --xr, the embodiment exercises (" + headset_.program().runtimeName() + ")"};
+    exercises_.emplace(file, *s_.profile, s_.skeleton, s_.avatarName, wristOffset_, headset_.source().devices(), start,
+                       print);
 }
 
 // The frame's devices: into the recording and the flow while calibrating, the stage, the
@@ -314,8 +310,7 @@ void XrSessionRun::readDevices(const XrFrameState& frame) {
                 beginExercises(*start, frame.predictedDisplayTime);
             }
         if (exercises_ && !exercises_->done()) {
-            exerciseWriter_->writeFrame(*f, source.devices());
-            if (const std::optional<RecordingEvent> e = exercises_->addFrame(*f)) exerciseWriter_->writeEvent(*e);
+            exercises_->record(*f, source.devices());
         } else if (exercises_ && o_.vmc && *o_.vmc) {
             exercises_->follow(*f);  // the stream's pose through the questionnaire
         }
@@ -452,9 +447,9 @@ void XrSessionRun::frame(const XrFrameState& frame) {
 
 std::string XrSessionRun::finish() {
     if (writer_) writer_->close();
-    if (exerciseWriter_) {
-        exerciseWriter_->close();
-        print("the exercises' devices recorded to " + (o_.out / "exercises.csv").string());
+    if (exercises_) {
+        exercises_->close();
+        print("the exercises' devices recorded to " + exercises_->file().string());
     }
     if (exercises_) print(exercises_->summary());
     if (o_.vmc) o_.vmc->summary();

@@ -64,11 +64,9 @@ public:
 
 private:
     void begin(int k, const ExerciseStart& start);
-    void beginRecording(int k);
     ExerciseStart startHere() const;
     void readDevices(const XrFrameState& frame);
     void panelFrame(const Pose& mirrorFacing, render::RenderScene& scene, double dt);
-    void closeRecording();
 
     const StudyParticipant& who_;
     const std::string& profilePath_;
@@ -79,14 +77,12 @@ private:
     render::XrVulkanPlugin plugin_;
     XrHeadset headset_;
     Vec3 wristOffset_{0.0};
-    std::string offset_;
     PerBodyPart<int> profileDevice_{};
     std::unique_ptr<PanelUi> panelUi_;
     std::optional<LiveStage> stage_;  // rendered: the condition's avatar on the user, in the mirror
-    std::optional<XrExercises> exercises_;
-    // Each condition's devices through its exercises, as session --xr's exercises.csv:
+    // Each condition's, recorded as session --xr's exercises.csv are:
     // DIR/<id>_<order>_<condition>_exercises.csv, for `animate` with the condition's avatar.
-    std::optional<RecordingWriter> exerciseWriter_;
+    std::optional<RecordedXrExercises> exercises_;
     std::vector<std::filesystem::path> recorded_;
     std::optional<HeadsetPanel> panel_;
     Pose facing_;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
@@ -119,26 +115,7 @@ void XrStudyRun::prepare() {
     print("the first condition's exercises begin once every device of the profile is tracked");
     if (rendered_) panelUi_ = std::make_unique<DrawnPanelUi>(*plugin_.panel());
     else panelUi_ = std::make_unique<HeadlessPanelUi>(kPanelPixelsWide, kPanelPixelsHigh);
-    offset_ = formatText("%.17g,%.17g,%.17g", wristOffset_.x, wristOffset_.y, wristOffset_.z);
     latest_.resize(source.devices().size());
-}
-
-void XrStudyRun::closeRecording() {
-    if (!exerciseWriter_) return;
-    exerciseWriter_->close();
-    exerciseWriter_.reset();
-}
-
-void XrStudyRun::beginRecording(int k) {
-    const StudyCondition& c = o_.order[k];
-    closeRecording();
-    recorded_.push_back(dir_ / formatText("%s_%d_%s_exercises.csv", who_.id.c_str(), k + 1, c.name().c_str()));
-    exerciseWriter_.emplace(recorded_.back(),
-                            std::vector<std::pair<std::string, std::string>>{
-                                {"source", "fitted-avatars study --xr, participant " + who_.id + ", condition " + c.name() +
-                                               ", the embodiment exercises (" + headset_.program().runtimeName() + ")"},
-                                {"wrist_offset", offset_}},
-                            wristOffset_);
 }
 
 // Condition k begins: its avatar, fitted as it says, in the exercises; its panel.
@@ -148,10 +125,15 @@ void XrStudyRun::begin(int k, const ExerciseStart& start) {
     const std::string& name = avatars.nameOf(c.avatar);
     print(formatText("condition %d of %zu: %s, the avatar %s %s; the exercises begin", k + 1, o_.order.size(),
                      c.name().c_str(), name.c_str(), c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
+    if (exercises_) exercises_->close();
     exercises_.reset();
-    exercises_.emplace(who_.profile, avatars.of(c.avatar).skeleton, name, wristOffset_, headset_.source().devices(), start,
-                       print, c.method);
-    beginRecording(k);
+    const RecordedXrExercises::File file{
+        dir_ / formatText("%s_%d_%s_exercises.csv", who_.id.c_str(), k + 1, c.name().c_str()),
+        "fitted-avatars study --xr, participant " + who_.id + ", condition " + c.name() +
+            ", the embodiment exercises (" + headset_.program().runtimeName() + ")"};
+    exercises_.emplace(file, who_.profile, avatars.of(c.avatar).skeleton, name, wristOffset_, headset_.source().devices(),
+                       start, print, c.method);
+    recorded_.push_back(file.path);
     if (rendered_) {
         // The eyes draw this condition's avatar from now on; nothing of the last one's palette
         // is left in the scene.
@@ -181,10 +163,7 @@ void XrStudyRun::readDevices(const XrFrameState& frame) {
             for (const std::string& w : roleWarnings(profileDevice_, latest_)) print(w);
             begin(0, *start);
         }
-    if (exercises_ && !exercises_->done()) {
-        exerciseWriter_->writeFrame(*f, headset_.source().devices());
-        if (const std::optional<RecordingEvent> e = exercises_->addFrame(*f)) exerciseWriter_->writeEvent(*e);
-    }
+    if (exercises_) exercises_->record(*f, headset_.source().devices());
     if (stage_) stage_->addFrame(*f);
 }
 
@@ -231,7 +210,7 @@ void XrStudyRun::frame(const XrFrameState& frame) {
 }
 
 std::string XrStudyRun::finish() {
-    closeRecording();
+    if (exercises_) exercises_->close();
     for (const std::filesystem::path& file : recorded_) print("the exercises' devices recorded to " + file.string());
     return rendered_ ? finishDrawnSession(plugin_, true) : std::string();
 }
