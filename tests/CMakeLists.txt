@@ -142,7 +142,7 @@ endforeach()
 fa_test(accuracy_evaluation_test)
 fa_test(joints_csv_test)
 fa_test(bvh_writer_test)
-# The VMC stream (engine/vmc_*.h, osc_packet.h); vmc_oscdump below checks it with liblo.
+# The VMC stream (engine/vmc/); vmc_oscdump below checks it with liblo.
 fa_test(osc_packet_test)
 fa_test(vmc_pose_test)
 fa_test(vmc_sender_test)
