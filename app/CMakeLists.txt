@@ -32,6 +32,7 @@ add_executable(fitted-avatars
   evaluation_report.cpp
   main.cpp
   verb_adjust.cpp
+  verb_export.cpp
   verb_animate.cpp
   vmc_option.cpp
   verb_calibrate.cpp

@@ -23,6 +23,7 @@ usage: fitted-avatars [VERB] [ARGS...]     (every verb takes --help)
   render        a picture of a recorded moment: mirror, top or first-person view
   make-avatar   a procedural humanoid as a skinned glTF
   adjust        fine adjustment of a profile's lengths after calibration
+  export        the fitted avatar as a .glb or .vrm for other engines and applications
   study         one participant's four conditions and questionnaires (the simulated user, headless)
 
 Exit status: 0 done, 2 bad arguments or bad input (one line on stderr naming the file, the
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
         if (verb == "render") return fa::runRender(args);
         if (verb == "study") return fa::runStudy(args);
         if (verb == "adjust") return fa::runAdjust(args);
+        if (verb == "export") return fa::runExport(args);
         std::fprintf(stderr, "fitted-avatars: unknown verb '%s'; try fitted-avatars --help\n", verb.c_str());
         return 2;
     } catch (const fa::UsageError& e) {

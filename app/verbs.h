@@ -17,5 +17,6 @@ int runEvaluate(const VerbArgs& args);
 int runRender(const VerbArgs& args);
 int runStudy(const VerbArgs& args);
 int runAdjust(const VerbArgs& args);  // not in cli.md: fine adjustment after calibration
+int runExport(const VerbArgs& args);  // not in cli.md: the fitted avatar as a .glb or .vrm
 
 }  // namespace fa

@@ -7,6 +7,10 @@ add_library(fa_engine STATIC
   atomic_file.cpp
   avatar_source.cpp
   avatar_gltf.cpp
+  avatar_export.cpp
+  avatar_export_bake.cpp
+  avatar_export_extras.cpp
+  avatar_export_vrm.cpp
   basketball_game.cpp
   bvh_writer.cpp
   osc_packet.cpp

@@ -248,9 +248,10 @@ void placeJoints(const tinygltf::Model& model, const NodeGraph& graph, const Bui
 
 }  // namespace
 
-Avatar parseAvatar(const std::string& bytes, const std::string& source, const fs::path& baseDir, bool binary) {
-    const tinygltf::Model model = readModel(bytes, source, baseDir, binary);
-    const NodeGraph graph = buildGraph(model, source);
+Avatar gltf_detail::parseAvatarDocument(const std::string& bytes, const std::string& source, const fs::path& baseDir, bool binary,
+                           AvatarDocument* out) {
+    tinygltf::Model model = readModel(bytes, source, baseDir, binary);
+    NodeGraph graph = buildGraph(model, source);
     if (model.skins.empty()) fail(source, "no skin: the file has no rigged mesh to fit");
 
     // The meshes of the scene and the skins they use (the first skin where they use none).
@@ -307,7 +308,12 @@ Avatar parseAvatar(const std::string& bytes, const std::string& source, const fs
     const std::vector<glm::dmat4> jointModel = modelTransforms(avatar.skeleton);
     setEyeHeight(model, graph, boneNode, toModel, avatar, jointModel, height, source, avatar.skeleton);
     avatar.springBones = readSpringBones(model, graph, built.nodes.jointOfNode, toModel, avatar.skeleton, jointModel, source);
+    if (out) *out = {std::move(model), std::move(graph), built.nodeOfJoint, toModel};
     return avatar;
+}
+
+Avatar parseAvatar(const std::string& bytes, const std::string& source, const fs::path& baseDir, bool binary) {
+    return parseAvatarDocument(bytes, source, baseDir, binary, nullptr);
 }
 
 Avatar loadAvatar(const fs::path& file) {

@@ -1,6 +1,7 @@
 #pragma once
-// Inside avatar_gltf: the pieces its four files share. Not for use elsewhere; the public
-// interface and every convention are in avatar_gltf.h.
+// Inside avatar_gltf: the pieces its four files share, and the document the exporter edits
+// (avatar_export*.cpp). Not for use elsewhere; the public interface and every convention are in
+// avatar_gltf.h.
 #include <array>
 #include <filesystem>
 #include <map>
@@ -56,6 +57,44 @@ NodeGraph buildGraph(const tinygltf::Model& model, const std::string& source);
 
 // Every node of the scene (the default one, else the first, else every root), parents first.
 std::vector<int> sceneNodes(const tinygltf::Model& model, const NodeGraph& graph, const std::string& source);
+
+// Which element and component types an attribute allows (TINYGLTF_TYPE_*,
+// TINYGLTF_COMPONENT_TYPE_*).
+struct AccessorRule {
+    std::vector<int> types;
+    std::vector<int> componentTypes;
+};
+inline const AccessorRule kVec3Rule{
+    {TINYGLTF_TYPE_VEC3},
+    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+     TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}};
+inline const AccessorRule kUvRule{{TINYGLTF_TYPE_VEC2}, kVec3Rule.componentTypes};
+inline const AccessorRule kJointsRule{{TINYGLTF_TYPE_VEC4},
+                               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}};
+inline const AccessorRule kWeightsRule{
+    {TINYGLTF_TYPE_VEC4},
+    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}};
+inline const AccessorRule kIndexRule{{TINYGLTF_TYPE_SCALAR},
+                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}};
+inline const AccessorRule kMatrixRule{{TINYGLTF_TYPE_MAT4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}};
+
+// The accessor as count x components doubles (integer components normalised where the
+// accessor says so), sparse substitution applied; every bound checked, every float finite
+// (avatar_gltf_mesh.cpp). InputError "source: what (accessor 3): ..." otherwise.
+std::vector<double> readAccessor(const tinygltf::Model& model, int index, const AccessorRule& rule,
+                                 const std::string& what, const std::string& source, int* outComponents = nullptr);
+
+// The file as avatar_export.h edits it, beside the Avatar parsed from it.
+struct AvatarDocument {
+    tinygltf::Model model;
+    NodeGraph graph;
+    std::vector<int> nodeOfJoint;   // per Skeleton joint: its node
+    glm::dmat4 toModel{1.0};        // file (scene) space to the normalised model space: a turn and a shift
+};
+// parseAvatar(), keeping the document in `out` (nullptr: not kept).
+Avatar parseAvatarDocument(const std::string& bytes, const std::string& source, const std::filesystem::path& baseDir,
+                           bool binary, AvatarDocument* out);
 
 // What the mesh reader needs of the skeleton.
 struct SkeletonNodes {

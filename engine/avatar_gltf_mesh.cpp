@@ -96,15 +96,12 @@ const unsigned char* viewBytes(const tinygltf::Model& model, int viewIndex, size
     return model.buffers[view.buffer].data.data() + view.byteOffset + offset;
 }
 
-struct AccessorRule {
-    std::vector<int> types;           // allowed TINYGLTF_TYPE_*
-    std::vector<int> componentTypes;  // allowed TINYGLTF_COMPONENT_TYPE_*
-};
+}  // namespace
 
 // The accessor as count x components doubles (integer components normalised where the
 // accessor says so), sparse substitution applied; every float finite.
 std::vector<double> readAccessor(const tinygltf::Model& model, int index, const AccessorRule& rule,
-                                 const std::string& what, const std::string& source, int* outComponents = nullptr) {
+                                 const std::string& what, const std::string& source, int* outComponents) {
     const std::string name = what + " (accessor " + std::to_string(index) + ")";
     if (index < 0 || index >= static_cast<int>(model.accessors.size()))
         fail(source, what + ": accessor " + std::to_string(index) + " does not exist");
@@ -171,20 +168,8 @@ std::vector<double> readAccessor(const tinygltf::Model& model, int index, const 
     return out;
 }
 
-const AccessorRule kVec3Rule{
-    {TINYGLTF_TYPE_VEC3},
-    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-     TINYGLTF_COMPONENT_TYPE_SHORT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}};
-const AccessorRule kUvRule{{TINYGLTF_TYPE_VEC2}, kVec3Rule.componentTypes};
-const AccessorRule kJointsRule{{TINYGLTF_TYPE_VEC4},
-                               {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}};
-const AccessorRule kWeightsRule{
-    {TINYGLTF_TYPE_VEC4},
-    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT}};
-const AccessorRule kIndexRule{{TINYGLTF_TYPE_SCALAR},
-                              {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                               TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT}};
-const AccessorRule kMatrixRule{{TINYGLTF_TYPE_MAT4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}};
+
+namespace {
 
 int attribute(const tinygltf::Primitive& p, const char* name) {
     auto it = p.attributes.find(name);

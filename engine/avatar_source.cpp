@@ -4,7 +4,9 @@
 #include <optional>
 #include <system_error>
 
+#include "atomic_file.h"
 #include "avatar_gltf.h"
+#include "glb_writer.h"
 #include "error.h"
 #include "procedural_avatar.h"
 
@@ -65,6 +67,18 @@ Avatar resolveAvatar(const std::string& nameOrFile) {
     }
     checkFile(nameOrFile);
     return loadAvatar(nameOrFile);
+}
+
+AvatarSourceBytes resolveAvatarSource(const std::string& nameOrFile) {
+    if (auto preset = presetProportions(nameOrFile)) {
+        const std::string name = nameOrFile + " (preset)";
+        if (const auto file = builtPreset(nameOrFile)) return {readWholeFile(*file), name, {}, true};
+        return {formatGlb(makeProceduralAvatar(*preset, nameOrFile)), name, {}, true};
+    }
+    checkFile(nameOrFile);
+    const std::filesystem::path path(nameOrFile);
+    return {readWholeFile(path), nameOrFile, path.parent_path().empty() ? "." : path.parent_path(),
+            path.extension() != ".gltf"};
 }
 
 Skeleton resolveAvatarSkeleton(const std::string& nameOrFile) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "avatar.h"
+#include "avatar_export.h"
 
 namespace fa {
 
@@ -15,5 +16,9 @@ Avatar resolveAvatar(const std::string& nameOrFile);
 
 // Only the skeleton, without building a mesh: what calibration needs.
 Skeleton resolveAvatarSkeleton(const std::string& nameOrFile);
+
+// The avatar's file as bytes, for the exporter (avatar_export.h): a preset's .glb as the build
+// made it (made anew where there is none), or the file. InputError as resolveAvatar.
+AvatarSourceBytes resolveAvatarSource(const std::string& nameOrFile);
 
 }  // namespace fa

@@ -404,3 +404,45 @@ foreach(long desktop_session_test xr_spectator_test desktop_study_test)
     set_tests_properties(${long} PROPERTIES COST 30)
   endif()
 endforeach()
+
+# export (issue 19): the document edit in process, then the files of the ten presets,
+# cryptovoxels.vrm and a VRM 1.0 avatar written here, made once by the export.files fixture and
+# checked by their consumers: the Khronos validator, Debian's blender (one run for every file:
+# it takes seconds to start) and step 3 run again on each exported avatar (export_cli_test).
+fa_test(avatar_export_test)
+target_link_libraries(avatar_export_test PRIVATE GTest::gmock fa::json)
+add_executable(write-vrm1-avatar write_vrm1_avatar.cpp)
+target_link_libraries(write-vrm1-avatar PRIVATE fa_engine fa_calibration fa::json)
+set(fa_export_dir ${CMAKE_CURRENT_BINARY_DIR}/export)
+add_test(NAME export.files
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/export_files.sh $<TARGET_FILE:fitted-avatars>
+          $<TARGET_FILE:write-vrm1-avatar> ${CMAKE_SOURCE_DIR}/../shared ${fa_export_dir})
+set_tests_properties(export.files PROPERTIES FIXTURES_SETUP export_files COST 20 LABELS export TIMEOUT 300)
+set(fa_export_files)
+foreach(preset SA_male SA_female N_SA_male N_SA_female W_SA_male W_SA_female L_LA_male L_LA_female S_LA_male S_LA_female)
+  list(APPEND fa_export_files ${fa_export_dir}/${preset}.glb)
+endforeach()
+list(APPEND fa_export_files ${fa_export_dir}/cryptovoxels.vrm ${fa_export_dir}/vrm1.vrm)
+if(FA_NODE)
+  add_test(NAME export.gltf_validator
+           COMMAND ${FA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/validate_gltf.mjs ${fa_validator_dirs} ${fa_export_files})
+else()
+  add_test(NAME export.gltf_validator
+           COMMAND sh -c "echo 'export.gltf_validator: node is not installed; run third_party/setup.sh' >&2; exit 1")
+endif()
+set_tests_properties(export.gltf_validator PROPERTIES FIXTURES_REQUIRED export_files LABELS export)
+find_program(FA_BLENDER blender)
+if(NOT FA_BLENDER)
+  set(FA_BLENDER blender-not-installed)
+endif()
+add_test(NAME export.blender
+  COMMAND ${FA_BLENDER} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py --
+          --gltf ${fa_export_dir}/SA_male.glb --gltf ${fa_export_dir}/S_LA_female.glb
+          --gltf ${fa_export_dir}/cryptovoxels.vrm --gltf ${fa_export_dir}/vrm1.vrm
+          --bvh ${fa_export_dir}/motion.bvh ${fa_export_dir}/joints.csv)
+set_tests_properties(export.blender PROPERTIES FIXTURES_REQUIRED export_files COST 30 LABELS "export;blender" TIMEOUT 300)
+fa_test(export_cli_test PROPERTIES FIXTURES_REQUIRED export_files LABELS export)
+target_link_libraries(export_cli_test PRIVATE fa::json)
+target_compile_definitions(export_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>"
+                           FA_EXPORT_DIR="${fa_export_dir}")
+add_dependencies(export_cli_test fitted-avatars write-vrm1-avatar)
