@@ -6,7 +6,8 @@
 # usage: blender -b --factory-startup --python-exit-code 1 --python tests/blender_check.py --
 #            [--gltf FITTED.glb]... [--bvh MOTION.bvh JOINTS.csv]... [--tolerance-mm 1]
 #
-# --gltf: each humanoid joint's bone head (armature rest, world space) against
+# --gltf: each humanoid joint's bone head (world space), at rest (from the inverse bind matrices)
+#         and as the nodes pose it, against
 #         extras.fittedAvatars.joints of the default scene (the fitted skeleton in scene space,
 #         which avatar_export_test checks against step 3's fit).
 # --bvh:  the joints in a few frames against JOINTS.csv: BVH frame 0 is the T-pose, frame i >= 1
@@ -77,10 +78,14 @@ def check_gltf(path):
         bone = arm.data.bones.get(node_name)
         if bone is None:
             raise RuntimeError(f"{path}: no Blender bone for {bone_name} (node {node} '{node_name}')")
-        head = y_up(arm.matrix_world @ bone.head_local)
-        error = distance(head, extras["joints"][bone_name])
-        if error > worst:
-            worst, worst_joint = error, bone_name
+        # The rest bone (Blender builds it from the inverse bind matrices) and the posed one (the
+        # nodes' own transforms): both must stand on the fitted joint.
+        want = extras["joints"][bone_name]
+        for what, head in (("rest", arm.matrix_world @ bone.head_local),
+                           ("node", arm.matrix_world @ arm.pose.bones[node_name].head)):
+            error = distance(y_up(head), want)
+            if error > worst:
+                worst, worst_joint = error, f"{bone_name}, {what}"
     print(f"blender_check: {path}: {len(extras['humanoid_nodes'])} humanoid joints, largest error "
           f"{worst * 1000:.4f} mm ({worst_joint})")
     return worst
