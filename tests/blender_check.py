@@ -10,13 +10,16 @@
 #         and as the nodes pose it, against
 #         extras.fittedAvatars.joints of the default scene (the fitted skeleton in scene space,
 #         which avatar_export_test checks against step 3's fit).
-# --bvh:  the joints in a few frames against JOINTS.csv: BVH frame 0 is the T-pose, frame i >= 1
-#         the last sample at or before t0 + (i - 1) / 90 s (app/README.md, "animate --bvh").
+# --bvh:  each bone's head at every frame after the T-pose against the JOINTS.csv row that frame
+#         holds: BVH frame i >= 1 is the last sample at or before t0 + (i - 1) / 90 s (app/README.md,
+#         "animate --bvh"). Prints the largest and the median distance.
 # Debian's Python 3.11 and numpy 1.24 are newer than Blender 3.4's importers expect: two shims
 # below. Blender is Z-up: its importers turn glTF's and BVH's (x, y, z) into (x, -z, y), taken back here.
+import bisect
 import csv
 import json
 import math
+import statistics
 import struct
 import sys
 
@@ -102,38 +105,31 @@ def read_joints_csv(path):
 
 def check_bvh(path, joints_csv):
     samples = read_joints_csv(joints_csv)
-    t0 = samples[0][0]
+    times = [t for t, _ in samples]
     fresh_scene()
     bpy.ops.import_anim.bvh(filepath=path, global_scale=1.0, frame_start=1, use_fps_scale=False,
                             update_scene_fps=False, update_scene_duration=True, rotate_mode="NATIVE",
                             axis_forward="-Z", axis_up="Y")
     arm = armatures()[0]
-    frames = int(round(arm.animation_data.action.frame_range[1]))  # Blender frame of the last BVH frame
-    last_bvh = frames - 1
+    frames = int(round(arm.animation_data.action.frame_range[1]))  # Blender's frame of the last BVH frame
+    errors = []
     worst, where = 0.0, ""
-    checked = 0
-    for bvh_frame in sorted({1, 2, last_bvh // 3, last_bvh // 2, last_bvh}):
-        if bvh_frame < 1:
-            continue
-        t = t0 + (bvh_frame - 1) / BVH_RATE
-        sample = None
-        for time, joints in samples:
-            if time <= t + 1e-6:
-                sample = (time, joints)
-            else:
-                break
+    for bvh_frame in range(1, frames):  # BVH frame 0, the T-pose, is Blender's frame 1
+        t = times[0] + (bvh_frame - 1) / BVH_RATE
+        sample = bisect.bisect_right(times, t + 1e-6) - 1
         bpy.context.scene.frame_set(1 + bvh_frame)
-        for name, want in sample[1].items():
+        for name, want in samples[sample][1].items():
             pose_bone = arm.pose.bones.get(name)
             if pose_bone is None:
                 raise RuntimeError(f"{path}: no bone {name} of JOINTS.csv")
-            got = y_up(arm.matrix_world @ pose_bone.head)
-            error = distance(got, want)
-            checked += 1
+            error = distance(y_up(arm.matrix_world @ pose_bone.head), want)
+            errors.append(error)
             if error > worst:
-                worst, where = error, f"{name} at BVH frame {bvh_frame} (t = {sample[0]:.4f} s)"
-    print(f"blender_check: {path}: {checked} joint positions in 5 frames against {joints_csv}, largest error "
-          f"{worst * 1000:.4f} mm ({where})")
+                worst, where = error, f"{name} at BVH frame {bvh_frame}, t = {times[sample]:.4f} s"
+    if not errors:
+        raise RuntimeError(f"{path}: no frame after the T-pose")
+    print(f"blender_check: {path}: {len(errors)} joint positions over {frames - 1} frames against {joints_csv}; "
+          f"largest {worst * 1000:.4f} mm ({where}), median {statistics.median(errors) * 1000:.4f} mm")
     return worst
 
 

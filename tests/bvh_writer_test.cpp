@@ -1,7 +1,7 @@
 // The BVH writer (engine/bvh_writer.h): its Euler angles, and a file read back by a small
 // reader of the format's grammar here, whose forward kinematics must put every joint where
-// the frames had it. Blender's reading of `animate --bvh` is checked by
-// tests/bench/blender_bvh_check.py (tests/bench/README.md).
+// the frames had it. Blender's reading of `animate --bvh` is checked by tests/blender_check.py
+// (CTest export.blender; tests/bench/README.md, "BVH in Blender").
 #include <gtest/gtest.h>
 #include <gmock/gmock.h>
 
