@@ -9,6 +9,8 @@
 #include "atomic_file.h"
 #include "avatar_gltf.h"
 #include "avatar_source.h"
+#include "glb_writer.h"
+#include "procedural_avatar.h"
 #include "command_support.h"
 #include "profile_io.h"
 #include "skeleton_fit.h"
@@ -127,6 +129,40 @@ TEST_F(ExportRefusals, BadAvatarsProfilesOutputsAndLicencesAreRefusedNamingWhatI
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("cannot write"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(path("no/such/dir")));
+}
+
+}  // namespace
+}  // namespace fa
+
+namespace fa {
+namespace {
+
+class ExportGltf : public testing_support::ScratchDirTest {};
+
+// A .gltf whose buffer and image are files beside it: one GLB comes out, the image's bytes in it.
+TEST_F(ExportGltf, AGltfWithExternalFilesBecomesOneGlbWithTheirBytes) {
+    testing_support::Glb g = testing_support::splitGlb(formatGlb(makeProceduralAvatar(*presetProportions("SA_male"), "SA_male")));
+    writeFileAtomically(path("avatar.bin"), g.bin);
+    g.json["buffers"][0]["uri"] = "avatar.bin";
+    const std::string image = std::string("\x89PNG", 4) + " bytes no base colour decodes";
+    writeFileAtomically(path("emissive.png"), image);
+    g.json["images"] = {{{"uri", "emissive.png"}}};
+    g.json["textures"] = {{{"source", 0}}};
+    g.json["materials"][0]["emissiveTexture"] = {{"index", 0}};
+    writeFileAtomically(path("avatar.gltf"), g.json.dump());
+    const auto r = runFittedAvatars("export " + (kDir / "profile.json").string() + " --avatar " + path("avatar.gltf") +
+                                        " --out " + path("out.glb"),
+                                    dir);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const testing_support::Glb out = testing_support::splitGlb(readWholeFile(path("out.glb")));
+    ASSERT_EQ(out.json["buffers"].size(), 1u);
+    EXPECT_FALSE(out.json["buffers"][0].contains("uri"));
+    const nlohmann::json& img = out.json["images"][0];
+    EXPECT_FALSE(img.contains("uri"));
+    EXPECT_EQ(img["mimeType"], "image/png");
+    const nlohmann::json& view = out.json["bufferViews"][img["bufferView"].get<int>()];
+    EXPECT_EQ(out.bin.substr(view["byteOffset"], view["byteLength"]), image);
+    EXPECT_NO_THROW(loadAvatar(path("out.glb")));
 }
 
 }  // namespace
