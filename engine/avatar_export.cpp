@@ -175,6 +175,63 @@ AvatarFormat checkExportable(const AvatarSourceBytes& source) {
     return format;
 }
 
+namespace {
+
+// The moved joints' nodes given their new local translations; returns how many.
+size_t moveJointNodes(const AvatarDocument& doc, const std::vector<bool>& moved, const std::vector<glm::dmat4>& world,
+                      Json& gltf) {
+    size_t count = 0;
+    for (int node : doc.nodeOfJoint) {
+        if (!moved[node]) continue;
+        const int parent = doc.graph.parent[node];
+        const glm::dvec3 local = parent >= 0 ? glm::dvec3(glm::inverse(world[parent]) * world[node][3]) : glm::dvec3(world[node][3]);
+        Json& n = gltf["nodes"][node];
+        if (n.contains("matrix")) {
+            for (int c = 0; c < 3; ++c) n["matrix"][12 + c] = local[c];
+        } else {
+            n["translation"] = {local.x, local.y, local.z};
+        }
+        ++count;
+    }
+    return count;
+}
+
+// Each skin's inverse bind matrices from its joints' new world matrices (the last row exactly
+// 0 0 0 1, as glTF's validator wants of an affine matrix).
+void writeInverseBinds(const AvatarDocument& doc, const std::set<int>& skins, const std::vector<glm::dmat4>& world,
+                       Json& gltf, BinBuilder& bin) {
+    for (int s : skins) {
+        std::vector<float> matrices;
+        for (int joint : doc.model.skins[s].joints) {
+            const glm::dmat4 inverse = glm::inverse(world[joint]);
+            for (int c = 0; c < 4; ++c)
+                for (int r = 0; r < 4; ++r) matrices.push_back(static_cast<float>(r == 3 ? (c == 3 ? 1.0 : 0.0) : inverse[c][r]));
+        }
+        gltf["skins"][s]["inverseBindMatrices"] = bin.addFloatAccessor(matrices, 16, false, 0);
+    }
+}
+
+// The caller's extras with each humanoid bone's node and where it stands in the fitted rest
+// pose, scene space: what another engine (and tests/blender_check.py) can check the nodes against.
+Json extrasWithJoints(const std::string& extrasJson, const Skeleton& skeleton, const AvatarDocument& doc,
+                      const std::vector<glm::dmat4>& world) {
+    Json extras = Json::parse(extrasJson, nullptr, false);
+    if (extras.is_discarded() || !extras.is_object())
+        throw std::invalid_argument("exportFittedAvatar: the extras are not a JSON object");
+    Json& nodes = extras["humanoid_nodes"] = Json::object();
+    Json& at = extras["joints"] = Json::object();
+    for (int b = 0; b < kHumanBoneCount; ++b) {
+        if (skeleton.bone[b] < 0) continue;
+        const int node = doc.nodeOfJoint[skeleton.bone[b]];
+        const char* name = humanBoneName(static_cast<HumanBone>(b));
+        nodes[name] = node;
+        at[name] = {world[node][3].x, world[node][3].y, world[node][3].z};
+    }
+    return extras;
+}
+
+}  // namespace
+
 ExportedAvatar exportFittedAvatar(const AvatarSourceBytes& source, const FittedSkeleton& fitted,
                                   const std::string& extrasJson) {
     ExportedAvatar out;
@@ -186,36 +243,16 @@ ExportedAvatar exportFittedAvatar(const AvatarSourceBytes& source, const FittedS
     BinBuilder bin(gltf);
     mergeBuffers(doc.model, source.name, gltf, bin);
 
-    // The joints' nodes where the fitted skeleton stands.
     const std::vector<glm::dmat4> fittedModel = modelTransforms(fitted.skeleton);
     const std::vector<bool> moved = movedNodes(doc);
     const std::vector<glm::dmat4> world = fittedWorld(doc, fittedModel, moved);
-    for (int node : doc.nodeOfJoint) {
-        if (!moved[node]) continue;
-        const int parent = doc.graph.parent[node];
-        const glm::dvec3 local = parent >= 0 ? glm::dvec3(glm::inverse(world[parent]) * world[node][3]) : glm::dvec3(world[node][3]);
-        Json& n = gltf["nodes"][node];
-        if (n.contains("matrix")) {
-            for (int c = 0; c < 3; ++c) n["matrix"][12 + c] = local[c];
-        } else {
-            n["translation"] = {local.x, local.y, local.z};
-        }
-        ++out.movedJoints;
-    }
+    out.movedJoints = moveJointNodes(doc, moved, world, gltf);
 
-    // The skins the scene's meshes use: their inverse binds from the new joint world matrices.
+    // The skins the scene's meshes use are the ones baked and given new inverse binds.
     std::set<int> skins;
     for (int node : sceneNodes(doc.model, doc.graph, source.name))
         if (doc.model.nodes[node].mesh >= 0 && doc.model.nodes[node].skin >= 0) skins.insert(doc.model.nodes[node].skin);
-    for (int s : skins) {
-        std::vector<float> matrices;
-        for (int joint : doc.model.skins[s].joints) {
-            const glm::dmat4 inverse = glm::inverse(world[joint]);
-            for (int c = 0; c < 4; ++c)
-                for (int r = 0; r < 4; ++r) matrices.push_back(static_cast<float>(c == 3 && r == 3 ? 1.0 : r == 3 ? 0.0 : inverse[c][r]));
-        }
-        gltf["skins"][s]["inverseBindMatrices"] = bin.addFloatAccessor(matrices, 16, false, 0);
-    }
+    writeInverseBinds(doc, skins, world, gltf, bin);
 
     // The fitted palette (skinning.h, model space) seen from file space.
     const std::vector<glm::dmat4> palette = skinningPalette(fittedModel, fitted, avatar.inverseBind);
@@ -225,21 +262,7 @@ ExportedAvatar exportFittedAvatar(const AvatarSourceBytes& source, const FittedS
     bakeSkinnedMeshes(doc, filePalette, skins, source.name, gltf, bin, out);
 
     scaleVrmLengths(gltf, out.format, fitted.uniformScale);
-    Json extras = Json::parse(extrasJson, nullptr, false);
-    if (extras.is_discarded() || !extras.is_object())
-        throw std::invalid_argument("exportFittedAvatar: the extras are not a JSON object");
-    Json& bones = extras["humanoid_nodes"] = Json::object();
-    for (int b = 0; b < kHumanBoneCount; ++b)
-        if (avatar.skeleton.bone[b] >= 0) bones[humanBoneName(static_cast<HumanBone>(b))] = doc.nodeOfJoint[avatar.skeleton.bone[b]];
-    // Where each humanoid joint stands in the fitted rest pose, scene space: what another engine
-    // (and tests/blender_check.py) can check the file's nodes against.
-    Json& at = extras["joints"] = Json::object();
-    for (int b = 0; b < kHumanBoneCount; ++b)
-        if (avatar.skeleton.bone[b] >= 0) {
-            const glm::dvec4 p = world[doc.nodeOfJoint[avatar.skeleton.bone[b]]][3];
-            at[humanBoneName(static_cast<HumanBone>(b))] = {p.x, p.y, p.z};
-        }
-    putExtras(gltf, std::move(extras), source.name);
+    putExtras(gltf, extrasWithJoints(extrasJson, avatar.skeleton, doc, world), source.name);
     while (bin.bin.size() % 4) bin.bin.push_back('\0');
     gltf["buffers"] = Json::array({Json{{"byteLength", bin.bin.size()}}});
     out.glb = glbOf(gltf, std::move(bin.bin));
