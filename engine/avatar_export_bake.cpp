@@ -4,6 +4,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <stdexcept>
 
 #include "avatar_export_detail.h"
 
@@ -86,6 +87,8 @@ NodeSkinning nodeSkinning(const AvatarDocument& doc, int node, const std::vector
         glm::dmat4 inverseBind(1.0);
         if (!ibm.empty()) std::memcpy(&inverseBind[0][0], &ibm[16 * k], 16 * sizeof(double));
         const int joint = jointOfNode[skin.joints[k]];
+        if (joint < 0)  // the loader's skeleton holds every joint of the scene's skins: a broken invariant
+            throw std::logic_error("avatar_export: a skin joint outside the skeleton");
         out.toFitted.push_back(fitPalette[joint] * doc.graph.global[skin.joints[k]] * inverseBind);
     }
     // The loader's rule for a vertex without weights: the mesh node's own transform, then its
@@ -212,7 +215,7 @@ std::map<std::string, int> bakeTarget(const tinygltf::Model& model, const std::m
 std::string vertexKey(int skin, const tinygltf::Primitive& p) {
     std::string key = std::to_string(skin);
     for (const char* name : {"POSITION", "NORMAL", "TANGENT", "JOINTS_0", "WEIGHTS_0", "JOINTS_1", "WEIGHTS_1"})
-        key += "," + std::to_string(attribute(p.attributes, name));
+        key.append(1, ',').append(std::to_string(attribute(p.attributes, name)));
     return key;
 }
 

@@ -13,6 +13,7 @@
 #include "avatar_export.h"
 #include "avatar_gltf.h"
 #include "glb_writer.h"
+#include "avatar_source.h"
 #include "procedural_avatar.h"
 #include "spring_avatar.h"
 #include "spring_vrm.h"
@@ -31,9 +32,9 @@ using ::testing::HasSubstr;
 
 constexpr double kArmStretch = 1.1;
 
-// Made once: building a preset's mesh takes a second.
+// Made once (the build's preset .glb, or the preset made anew where there is none).
 const Avatar& maleAvatar() {
-    static const Avatar a = makeProceduralAvatar(*presetProportions("SA_male"), "SA_male");
+    static const Avatar a = resolveAvatar("SA_male");
     return a;
 }
 Glb saMale() {
@@ -190,7 +191,6 @@ TEST(AvatarExport, NormalsStayUnitAndTurnWhereTheFileRestsOffItsBindPose) {
     // vrm1Avatar's nodes are turned 180 degrees about +Y from its bind pose.
     const Exported e = exportOf(vrm1());
     const glm::dmat3 turn = glm::mat3_cast(glm::dquat(0, 0, 1, 0));
-    const std::vector<glm::dmat4> now = worlds(e.out.json);
     int checked = 0;
     const std::vector<Vertex> a = vertices(e.in, 0), b = vertices(e.out, 0);
     for (size_t i = 0; i < a.size(); ++i) {
@@ -203,11 +203,12 @@ TEST(AvatarExport, NormalsStayUnitAndTurnWhereTheFileRestsOffItsBindPose) {
     // Its morph target (1 cm along the bind pose's +x) turned and scaled with its vertices.
     const Json& target = e.out.json["meshes"][0]["primitives"][0]["targets"][0];
     const std::vector<float> d = floats(e.out, target["POSITION"]);
-    for (size_t i = 0; i < a.size(); ++i)
-        if (a[i].joint == e.avatar.skeleton.bone[index(HumanBone::Head)])
+    for (size_t i = 0; i < a.size(); ++i) {
+        if (a[i].joint == e.avatar.skeleton.bone[index(HumanBone::Head)]) {
             EXPECT_LT(glm::length(at(d, i) - e.fitted.uniformScale * turn * glm::dvec3(0.01, 0, 0)), 1e-7) << i;
+        }
+    }
     EXPECT_EQ(e.result.bakedMorphTargets, e.in.json["meshes"][0]["primitives"].size());
-    (void)now;
 }
 
 TEST(AvatarExport, InverseBindMatricesTimesTheNewJointWorldsAreIdentityAtRest) {

@@ -106,7 +106,7 @@ TEST_F(ExportRefusals, BadAvatarsProfilesOutputsAndLicencesAreRefusedNamingWhatI
     refused(profile_, path("a.gltf"), "is neither a .glb nor a .vrm");
 
     // A VRM whose humanoid map lacks a bone step 3 needs.
-    Avatar male = makeProceduralAvatar(*presetProportions("SA_male"), "SA_male");
+    Avatar male = resolveAvatar("SA_male");
     testing_support::addHair(male, {.strands = 1, .jointsPerStrand = 2, .colliders = 1});
     testing_support::Glb g = testing_support::vrm0WithSprings(male, {static_cast<int>(male.skeleton.joints.size()) - 2});
     nlohmann::json& bones = g.json["extensions"]["VRM"]["humanoid"]["humanBones"];
@@ -141,7 +141,7 @@ class ExportGltf : public testing_support::ScratchDirTest {};
 
 // A .gltf whose buffer and image are files beside it: one GLB comes out, the image's bytes in it.
 TEST_F(ExportGltf, AGltfWithExternalFilesBecomesOneGlbWithTheirBytes) {
-    testing_support::Glb g = testing_support::splitGlb(formatGlb(makeProceduralAvatar(*presetProportions("SA_male"), "SA_male")));
+    testing_support::Glb g = testing_support::splitGlb(formatGlb(resolveAvatar("SA_male")));
     writeFileAtomically(path("avatar.bin"), g.bin);
     g.json["buffers"][0]["uri"] = "avatar.bin";
     const std::string image = std::string("\x89PNG", 4) + " bytes no base colour decodes";

@@ -1,5 +1,6 @@
 #pragma once
-// A VRM 1.0 avatar written by the tests (no VRM 1.0 file is at hand): SA_female with hair,
+// A VRM 1.0 avatar written by the tests (no VRM 1.0 file is at hand): SA_female (avatar_source.h:
+// the build's preset .glb, or made anew) with hair,
 // through the project's GLB writer, its JSON given VRMC_vrm 1.0 (meta, humanoid, lookAt, an
 // expression) and VRMC_springBone (a sphere on the head, a capsule on the chest, one spring per
 // strand), one morph target on each primitive, and turned to face +Z as VRM 1.0 asks: its
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glb_writer.h"
+#include "avatar_source.h"
 #include "procedural_avatar.h"
 #include "spring_avatar.h"
 #include "spring_vrm.h"
@@ -22,7 +24,7 @@ inline constexpr double kVrm1LookAtY = 0.06;  // lookAt.offsetFromHeadBone's y, 
 // `modification`: VRMC_vrm.meta.modification ("" leaves it out).
 inline Glb vrm1Avatar(const std::string& modification = "allowModification") {
     using nlohmann::json;
-    Avatar a = makeProceduralAvatar(*presetProportions("SA_female"), "SA_female");
+    Avatar a = resolveAvatar("SA_female");
     addHair(a, {.strands = 2, .jointsPerStrand = 3, .colliders = 1});
     Glb g = splitGlb(formatGlb(a));
     const Skeleton& s = a.skeleton;
