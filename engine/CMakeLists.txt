@@ -8,7 +8,7 @@ add_subdirectory(exercises)
 add_subdirectory(eval)
 add_subdirectory(vmc)
 add_library(fa_engine INTERFACE)
-target_link_libraries(fa_engine INTERFACE fa_io fa_avatar fa_avatar_make fa_anim fa_sim fa_exercises fa_eval fa_vmc
+target_link_libraries(fa_engine INTERFACE fa_io fa_avatar fa_avatar_make fa_avatar_export fa_anim fa_sim fa_exercises fa_eval fa_vmc
                                            fa_calibration)
 # The six user paths' one vocabulary (user_path.h), header only, for engine/xr and the simulator.
 add_library(fa_user_path INTERFACE)
@@ -19,7 +19,7 @@ add_subdirectory(cohort)
 add_subdirectory(render)
 
 # The simulator runtime (a shared library) links this code too.
-set_target_properties(fa_io fa_avatar fa_avatar_make fa_anim fa_sim fa_exercises fa_eval fa_vmc
+set_target_properties(fa_io fa_avatar fa_avatar_make fa_avatar_export fa_anim fa_sim fa_exercises fa_eval fa_vmc
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(fa_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(fa_render PROPERTIES POSITION_INDEPENDENT_CODE ON)  # for encodePng, vkResultName
