@@ -3,6 +3,11 @@
 // a simulated user and driven by the arms exercise's device poses. The frames are cycled so
 // that no two consecutive iterations see the same pose (the branch predictor and the caches
 // must not learn one frame). A command, not a timed test: nothing here asserts on time.
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <benchmark/benchmark.h>
 
 #include <span>
@@ -14,6 +19,7 @@
 #include "spring_avatar.h"
 #include "spring_bone_job.h"
 #include "two_bone_ik.h"
+#include "vmc_sender.h"
 
 namespace fa {
 namespace {
@@ -176,6 +182,42 @@ void BM_SpringBoneStep(benchmark::State& state) {
     state.counters["colliders"] = double(rig.colliderCount());
 }
 BENCHMARK(BM_SpringBoneStep);
+
+// Issue 19's VMC figure: one frame from the solved pose to its datagrams on the wire, bundled
+// (the bones' rotations relative to the rest pose, Unity's frame, OSC packing, sendto), to a
+// UDP socket of this process on loopback that is never read: the kernel drops what does not
+// fit, as a receiver that falls behind would, and the send costs the same.
+void BM_VmcFrame(benchmark::State& state) {
+    const SolverFixture& f = fixture();
+    const int receiver = socket(AF_INET, SOCK_DGRAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof address;
+    if (receiver < 0 || bind(receiver, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+        getsockname(receiver, reinterpret_cast<sockaddr*>(&address), &length) != 0) {
+        state.SkipWithError("no loopback UDP socket");
+        return;
+    }
+    // No rate cap: every iteration is a frame sent.
+    VmcSender sender({"127.0.0.1", ntohs(address.sin_port)}, f.fitted.skeleton, {.bundled = true, .maxRate = 1e9},
+                     [](const std::string&) {});
+    std::vector<std::vector<glm::dmat4>> worlds;
+    for (size_t k = 0; k < f.frames.size(); k += f.frames.size() / 32 + 1) {
+        worlds.emplace_back();
+        f.solver->solve(f.frames[k], worlds.back());
+    }
+    size_t k = 0;
+    double time = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(sender.send(worlds[k], time, VmcCalibrationState::Calibrated));
+        time += 1.0 / 90.0;
+        if (++k == worlds.size()) k = 0;
+    }
+    state.counters["failed_sends"] = double(sender.failedSends());
+    close(receiver);
+}
+BENCHMARK(BM_VmcFrame);
 
 }  // namespace
 }  // namespace fa
