@@ -1,5 +1,7 @@
 #include "avatar_coupling.h"
 
+#include <cmath>
+
 #include "text.h"
 
 namespace fa {
@@ -10,9 +12,13 @@ FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std:
         if (log) log(text);
     };
     FittedSkeleton fitted = fitSkeleton(avatar, profile, method);
-    say(formatText("step 3, skeleton adjustment of %s (%s): uniform scale %.3f (eye height %.3f m over the avatar's %.3f m, %s)",
+    const double paperScale = profile.measurements.eyeHeight / avatar.eyeHeight;
+    const std::string lowered = std::abs(fitted.uniformScale - paperScale) > 1e-9
+                                    ? formatText(", lowered from %.3f: the head is large for the body", paperScale)
+                                    : std::string();
+    say(formatText("step 3, skeleton adjustment of %s (%s): uniform scale %.3f (eye height %.3f m over the avatar's %.3f m, %s%s)",
              avatarName.c_str(), scalingMethodName(method), fitted.uniformScale, profile.measurements.eyeHeight,
-             avatar.eyeHeight, avatar.eyeHeightSource.c_str()));
+             avatar.eyeHeight, avatar.eyeHeightSource.c_str(), lowered.c_str()));
     for (const ChainReport& c : fitted.chains)
         say(formatText("  %-15s %.3f m -> %.3f m  (%s)", c.chain.c_str(), c.original, c.fitted, c.target.c_str()));
 

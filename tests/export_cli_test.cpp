@@ -37,17 +37,11 @@ std::vector<Case> cases() {
     return out;
 }
 
-// Step 3 run again on its own fitted skeleton, in memory, is not quite idempotent: it lifts the
-// body by the mean of the two legs' change, so where the user's hips differ in height neither
-// hip lands exactly on the user's, and a second fit moves the legs again (0.09 mm with GCC's
-// calibration of the fixture, 0.28 mm with clang's); a neck
-// clamped at a quarter of its length (a head large for its body) leaves the eyes above the
-// user's, and a second fit scales the whole avatar down. And the loader stands every avatar on
-// its lowest vertex (avatar_gltf.h), while the fit may leave the longer leg's sole a fraction of
-// a millimetre under the floor. So the exported file, loaded and lowered back onto the fit's
-// floor (by the difference of the hips' heights, which is bounded by half the legs'
-// difference), must fit exactly as the fitted skeleton itself does (1 micrometre), and within
-// issue 19's 0.1 mm of the first fit wherever the fitted skeleton itself does.
+// Issue 19's goal: step 3 run on the exported avatar with the same profile changes no chain by
+// more than 0.1 mm. Step 3's result satisfies step 3 (calibration/skeleton_fit.h), so fitting
+// its own result again in memory changes nothing, and the exported file, loaded as any avatar
+// (the loader stands it on its lowest vertex, which the fit leaves on the floor), must fit as
+// that does, for the presets, cryptovoxels (whose head is large for its neck) and VRM 1.0 alike.
 TEST(ExportCli, StepThreeOnTheExportedAvatarChangesNoChainByMoreThanATenthOfAMillimetre) {
     const Profile profile = readProfile(kDir / "profile.json");
     for (const Case& c : cases()) {
@@ -55,38 +49,20 @@ TEST(ExportCli, StepThreeOnTheExportedAvatarChangesNoChainByMoreThanATenthOfAMil
         const FittedSkeleton first =
             fitSkeleton(parseAvatar(source.bytes, source.name, source.baseDir, source.binary).skeleton, profile, ScalingMethod::Fitted);
         const FittedSkeleton twice = fitSkeleton(first.skeleton, profile, ScalingMethod::Fitted);
-        Skeleton exported = loadAvatar(kDir / c.exported).skeleton;
-        const FittedSkeleton asLoaded = fitSkeleton(exported, profile, ScalingMethod::Fitted);
-        const double floor = restPosition(exported, HumanBone::Hips).y - restPosition(first.skeleton, HumanBone::Hips).y;
-        EXPECT_LE(std::abs(floor), 0.5 * std::abs(first.chains[0].fitted - first.chains[1].fitted) + 1e-6) << c.exported;
-        for (SkeletonJoint& j : exported.joints)
-            if (j.parent < 0) j.translation.y -= floor;
-        exported.eyeHeight -= floor;
-        const FittedSkeleton again = fitSkeleton(exported, profile, ScalingMethod::Fitted);
+        const FittedSkeleton again = fitSkeleton(loadAvatar(kDir / c.exported).skeleton, profile, ScalingMethod::Fitted);
         ASSERT_EQ(first.chains.size(), again.chains.size()) << c.exported;
-        const bool clamped = first.chains.back().target.find("the head is large for the neck") != std::string::npos;
-        double change = 0, changeAsLoaded = 0, fromTwice = 0, ownFit = 0;
+        double change = 0, ownFit = 0;
         for (size_t k = 0; k < first.chains.size(); ++k) {
             EXPECT_EQ(first.chains[k].chain, again.chains[k].chain);
-            EXPECT_NEAR(again.chains[k].fitted, twice.chains[k].fitted, 1e-6) << c.exported << ": " << first.chains[k].chain;
             change = std::max(change, std::abs(again.chains[k].fitted - first.chains[k].fitted));
-            changeAsLoaded = std::max(changeAsLoaded, std::abs(asLoaded.chains[k].fitted - first.chains[k].fitted));
-            fromTwice = std::max(fromTwice, std::abs(again.chains[k].fitted - twice.chains[k].fitted));
             ownFit = std::max(ownFit, std::abs(twice.chains[k].fitted - first.chains[k].fitted));
         }
-        EXPECT_NEAR(again.uniformScale, twice.uniformScale, 1e-7) << c.exported;
-        // Issue 19's 0.1 mm wherever step 3 itself holds it on its own fit: the calibrated user's
-        // hips differ in height by a compiler's rounding (GCC's and clang's calibrations of the
-        // same recording put them 0.09 and 0.28 mm from idempotent here).
-        const bool held = !clamped && ownFit <= 1e-4;
-        if (held) {
-            EXPECT_LE(change, 1e-4) << c.exported;
-        }
-        std::printf("export_cli_test: %s: largest chain change %.4f mm (%.4f mm as loaded, %.4f mm higher; step 3 on its "
-                    "own fit %.4f mm; export against that %.6f mm)%s\n",
-                    c.exported.c_str(), change * 1000, changeAsLoaded * 1000, floor * 1000,
-                    ownFit * 1000,
-                    fromTwice * 1000, held ? "" : clamped ? "; neck clamped: not held to 0.1 mm" : "; step 3 alone moves it over 0.1 mm: not held to it");
+        EXPECT_LE(change, 1e-4) << c.exported;
+        EXPECT_LE(ownFit, 1e-9) << c.exported;
+        EXPECT_NEAR(again.uniformScale, 1.0, 1e-6) << c.exported;
+        std::printf("export_cli_test: %s: largest chain change %.5f mm (step 3 on its own fit in memory %.7f mm); uniform "
+                    "scale %.3f, again %.7f\n",
+                    c.exported.c_str(), change * 1000, ownFit * 1000, first.uniformScale, again.uniformScale);
     }
 }
 

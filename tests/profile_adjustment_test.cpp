@@ -90,15 +90,17 @@ TEST_F(ProfileAdjustment, TorsoMovesTheShouldersAndTheEyesStayAtTheHeadset) {
     EXPECT_NEAR(after.skeleton.eyeHeight, before.skeleton.eyeHeight, kExact);
 }
 
-TEST_F(ProfileAdjustment, ATorsoRaisedPastTheAvatarsNeckLeavesTheEyesHigherAndSaysSo) {
-    // SA_male's neck, fitted to this user, is short: shoulders 2.5 cm higher would leave
-    // it under the quarter step 3 keeps, so the eyes stay above the headset, as its report says.
+TEST_F(ProfileAdjustment, ATorsoRaisedPastTheAvatarsNeckShrinksTheAvatarSoTheEyesStayAtTheHeadset) {
+    // SA_male's neck, fitted to this user, is short: shoulders 2.5 cm higher would need less
+    // than the quarter of it step 3 keeps, so step 3 scales the whole avatar down (its head
+    // smaller) until the eyes reach the headset again, and its report says so.
     const FittedSkeleton before = fitted(*measured_), after = fitted(adjusted({.torsoLength = 0.025}));
     EXPECT_NEAR(shoulderHeight(after.skeleton) - shoulderHeight(before.skeleton), 0.025, kExact);
     const ChainReport& neck = after.chains.back();
     ASSERT_EQ(neck.chain, "neck");
-    EXPECT_NE(neck.target.find("the head is large for the neck"), std::string::npos) << neck.target;
-    EXPECT_GT(after.skeleton.eyeHeight - before.skeleton.eyeHeight, 0.005);
+    EXPECT_NE(neck.target.find("the head is large for the body"), std::string::npos) << neck.target;
+    EXPECT_LT(after.uniformScale, before.uniformScale - 0.005);
+    EXPECT_NEAR(after.skeleton.eyeHeight, before.skeleton.eyeHeight, kExact);
 }
 
 TEST_F(ProfileAdjustment, LegsRaiseTheHipJointsByTheChangeInStageAndInTheRootFrame) {

@@ -128,6 +128,66 @@ TEST(FitSkeleton, SkinnedVerticesFollowTheFittedJoints) {
     }
 }
 
+// Step 3's result satisfies step 3: fitted again with the same profile (an exported avatar is
+// loaded so) no chain moves, even where the user's hips differ in height.
+void expectFitAgainChangesNothing(const FittedSkeleton& first, const Profile& p, const std::string& name) {
+    const FittedSkeleton again = fitSkeleton(first.skeleton, p, ScalingMethod::Fitted);
+    EXPECT_NEAR(again.uniformScale, 1.0, 1e-12) << name;
+    ASSERT_EQ(again.chains.size(), first.chains.size()) << name;
+    for (size_t k = 0; k < first.chains.size(); ++k) {
+        EXPECT_NEAR(again.chains[k].original, first.chains[k].fitted, 1e-9) << name << ": " << first.chains[k].chain;
+        EXPECT_NEAR(again.chains[k].fitted, first.chains[k].fitted, 1e-9) << name << ": " << first.chains[k].chain;
+    }
+    for (int b = 0; b < kHumanBoneCount; ++b) {
+        const HumanBone bone = static_cast<HumanBone>(b);
+        if (first.skeleton.has(bone))
+            EXPECT_LT(glm::distance(restPosition(again.skeleton, bone), restPosition(first.skeleton, bone)), 1e-9)
+                << name << ": " << humanBoneName(bone);
+    }
+}
+
+TEST(FitSkeleton, FittingItsOwnResultAgainChangesNothing) {
+    Profile p = testProfile(true);
+    p.joints.rightHip->y = 0.915;  // the user's hips 1.5 cm apart in height
+    for (bool rotated : {false, true}) {
+        const Skeleton avatar = testHumanoid(rotated);
+        const FittedSkeleton f = fitSkeleton(avatar, p, ScalingMethod::Fitted);
+        const std::string name = rotated ? "rotated frames" : "identity frames";
+        // The rigid pelvis stands at the mean of the two hips, and both feet stay on the floor.
+        EXPECT_NEAR(restPosition(f.skeleton, HumanBone::LeftUpperLeg).y, 0.9225, 1e-9) << name;
+        EXPECT_NEAR(restPosition(f.skeleton, HumanBone::RightUpperLeg).y, 0.9225, 1e-9) << name;
+        for (HumanBone foot : {HumanBone::LeftFoot, HumanBone::RightFoot})
+            EXPECT_NEAR(restPosition(f.skeleton, foot).y, restPosition(avatar, foot).y * f.uniformScale, 1e-9) << name;
+        expectFitAgainChangesNothing(f, p, name);
+        expectFitAgainChangesNothing(fitSkeleton(avatar, testProfile(false), ScalingMethod::Fitted), testProfile(false),
+                                     name + ", the paper's L_leg");
+    }
+}
+
+// A head too large for the neck to bring the eyes down to the headset (shoulders high under
+// the eyes): the neck keeps a quarter of itself and the whole avatar is scaled down, below the
+// paper's eye-height ratio, until the eyes reach h(T_HMD); the chains still meet their targets.
+TEST(FitSkeleton, AHeadLargeForItsNeckScalesTheAvatarDownUntilTheEyesReachTheHeadset) {
+    Profile p = testProfile(true);
+    p.joints.leftShoulder.y = p.joints.rightShoulder.y = 1.57;
+    for (bool rotated : {false, true}) {
+        const Skeleton avatar = testHumanoid(rotated);
+        const FittedSkeleton f = fitSkeleton(avatar, p, ScalingMethod::Fitted);
+        const std::string name = rotated ? "rotated frames" : "identity frames";
+        EXPECT_LT(f.uniformScale, 0.98 * 1.72 / 1.66) << name;
+        EXPECT_NEAR(f.skeleton.eyeHeight, 1.72, 1e-9) << name;
+        EXPECT_NEAR(0.5 * (restPosition(f.skeleton, HumanBone::LeftEye).y + restPosition(f.skeleton, HumanBone::RightEye).y), 1.72,
+                    1e-9) << name;
+        EXPECT_NEAR(f.boneStretch[f.skeleton.bone[index(HumanBone::Neck)]], 0.25, 1e-9) << name;
+        EXPECT_NEAR(restPosition(f.skeleton, HumanBone::LeftUpperArm).y, 1.57, 1e-9) << name;
+        EXPECT_NEAR(dist(f.skeleton, HumanBone::LeftUpperArm, HumanBone::RightUpperArm), 0.40, 1e-9) << name;
+        ASSERT_EQ(f.chains.back().chain, "neck");
+        EXPECT_NE(f.chains.back().target.find("the head is large for the body: the whole avatar scaled"), std::string::npos)
+            << f.chains.back().target;
+        expectFitAgainChangesNothing(f, p, name);
+    }
+}
+
 TEST(FitSkeleton, MissingBonesAndAbsurdMeasurementsAreRefused) {
     Skeleton noElbow = testHumanoid(false);
     noElbow.bone[index(HumanBone::LeftLowerArm)] = -1;
