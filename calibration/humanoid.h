@@ -50,6 +50,9 @@ struct Skeleton {
     std::array<int, kHumanBoneCount> bone;  // joint index of each humanoid bone, -1 if absent
     double eyeHeight = 0;               // h(J_eye): eyes above the floor in the rest pose
     std::string eyeHeightSource;        // "eye bones", "VRM first-person offset" or "head estimate"
+    // Radians about +Y by which the loader turned the file's avatar to face -Z (model space); 0
+    // for the presets. Receivers of the file see it unturned (the VMC stream's frame).
+    double facingTurn = 0;
 
     Skeleton() { bone.fill(-1); }
     bool has(HumanBone b) const { return bone[index(b)] >= 0; }

@@ -450,6 +450,11 @@ add_test(NAME export.blender
           --gltf ${fa_export_dir}/cryptovoxels.vrm --gltf ${fa_export_dir}/vrm1.vrm
           --bvh ${fa_export_dir}/motion.bvh ${fa_export_dir}/joints.csv)
 set_tests_properties(export.blender PROPERTIES FIXTURES_REQUIRED export_files COST 30 LABELS "export;blender" TIMEOUT 300)
+# The VMC stream received by Blender showing the exported avatar (issue 19's end to end).
+add_test(NAME export.vmc_blender
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vmc_blender.sh $<TARGET_FILE:fitted-avatars> ${FA_OSCDUMP} ${FA_BLENDER}
+          ${fa_export_dir} ${CMAKE_SOURCE_DIR}/../shared ${CMAKE_CURRENT_BINARY_DIR}/vmc_blender)
+set_tests_properties(export.vmc_blender PROPERTIES FIXTURES_REQUIRED export_files COST 30 LABELS "export;blender" TIMEOUT 300)
 fa_test(export_cli_test PROPERTIES FIXTURES_REQUIRED export_files LABELS export)
 target_link_libraries(export_cli_test PRIVATE fa::json)
 target_compile_definitions(export_cli_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>"

@@ -4,7 +4,8 @@
 # seconds to start).
 #
 # usage: blender -b --factory-startup --python-exit-code 1 --python tests/blender_check.py --
-#            [--gltf FITTED.glb]... [--bvh MOTION.bvh JOINTS.csv]... [--tolerance-mm 1]
+#            [--gltf FITTED.glb]... [--bvh MOTION.bvh JOINTS.csv]... [--vmc FITTED.glb DUMP JOINTS.csv]...
+#            [--tolerance-mm 1]
 #
 # --gltf: each humanoid joint's bone head (world space), at rest (from the inverse bind matrices)
 #         and as the nodes pose it, against
@@ -13,6 +14,13 @@
 # --bvh:  each bone's head at every frame after the T-pose against the JOINTS.csv row that frame
 #         holds: BVH frame i >= 1 is the last sample at or before t0 + (i - 1) / 90 s (app/README.md,
 #         "animate --bvh"). Prints the largest and the median distance.
+# --vmc:  Blender as a VMC receiver showing the exported avatar: every frame of DUMP (what liblo's
+#         oscdump printed of `animate --vmc` with that avatar's source) posed on the imported file's
+#         own armature, as a receiver of a normalised humanoid does (app/README.md, "--vmc"): each
+#         humanoid bone turned by its local rotation chained from the hips' (Unity's frame mirrored
+#         back), the hips put at their position, every other bone where the armature's own rest
+#         offsets put it. Blender's posed bone heads against the JOINTS.csv row of the frame's
+#         /VMC/Ext/T; and each Bone/Pos offset against the rest offset from its humanoid parent.
 # Debian's Python 3.11 and numpy 1.24 are newer than Blender 3.4's importers expect: two shims
 # below. Blender is Z-up: its importers turn glTF's and BVH's (x, y, z) into (x, -z, y), taken back here.
 import bisect
@@ -133,6 +141,110 @@ def check_bvh(path, joints_csv):
     return worst
 
 
+def read_vmc_dump(path):
+    """The frames of oscdump's lines ("TIMETAG ADDRESS TYPES ARGS..."): Root/Pos opens one, T closes it."""
+    frames, frame = [], None
+    with open(path) as f:
+        for line in f:
+            parts = line.split()
+            if len(parts) < 4:
+                continue
+            if parts[1] == "/VMC/Ext/Root/Pos":
+                frame = {"pos": {}, "rot": {}}
+            elif parts[1] == "/VMC/Ext/Bone/Pos" and frame is not None:
+                values = [float(v) for v in parts[4:11]]
+                name = parts[3].strip('"')
+                frame["pos"][name], frame["rot"][name] = values[0:3], values[3:7]
+            elif parts[1] == "/VMC/Ext/T" and frame is not None:
+                frame["t"] = float(parts[3])
+                frames.append(frame)
+                frame = None
+    return frames
+
+
+def check_vmc(path, dump, joints_csv):
+    from mathutils import Matrix, Quaternion, Vector
+
+    gltf = glb_json(path)
+    extras = gltf["scenes"][gltf.get("scene", 0)]["extras"]["fittedAvatars"]
+    samples = dict(read_joints_csv(joints_csv))
+    frames = read_vmc_dump(dump)
+    if len(frames) < 20:
+        raise RuntimeError(f"{dump}: {len(frames)} VMC frames, 20 at least expected")
+    fresh_scene()
+    bpy.ops.import_scene.gltf(filepath=path)
+    arm = armatures()[0]
+    # A VRM importer stands the avatar facing forward by half turns only (UniVRM turns a VRM 1.0,
+    # which faces +Z in its file, about Y): so does this receiver, by which way its right points.
+    joints = extras["joints"]
+    if joints["rightUpperArm"][0] < joints["leftUpperArm"][0]:
+        arm.matrix_world = Matrix.Rotation(math.pi, 4, "Z") @ arm.matrix_world
+        bpy.context.view_layer.update()
+    humanoid = {}  # Blender bone name -> (VRM name, Unity's HumanBodyBones name)
+    for vrm_name, node in extras["humanoid_nodes"].items():
+        humanoid[gltf["nodes"][node]["name"]] = (vrm_name, vrm_name[0].upper() + vrm_name[1:])
+    # glTF (Y up) into Blender (Z up): (x, y, z) -> (x, -z, y); Unity's frame is glTF's mirrored in z.
+    to_blender = Matrix(((1, 0, 0), (0, 0, -1), (0, 1, 0)))
+    def position(p):  # a Unity position in Blender's world
+        return to_blender @ Vector((p[0], p[1], -p[2]))
+    def rotation(q):  # a Unity rotation (x, y, z, w) in Blender's world
+        return to_blender @ Quaternion((q[3], -q[0], -q[1], q[2])).to_matrix() @ to_blender.transposed()
+    def humanoid_parent(bone):
+        b = bone.parent
+        while b is not None and b.name not in humanoid:
+            b = b.parent
+        return b
+    order = []  # parents first
+    def visit(bone):
+        order.append(bone)
+        for child in bone.children:
+            visit(child)
+    for bone in arm.data.bones:
+        if bone.parent is None:
+            visit(bone)
+    rest = {b.name: arm.matrix_world @ b.matrix_local for b in order}
+    worst, worst_offset, where, checked = 0.0, 0.0, "", 0
+    for frame in frames[::3]:
+        t = min(samples, key=lambda s: abs(s - frame["t"]))
+        if abs(t - frame["t"]) > 1e-4:
+            raise RuntimeError(f"{dump}: T {frame['t']} is no sample time of {joints_csv}")
+        turn, posed = {}, {}  # per bone: the world turn from rest N(b), and the world pose matrix
+        for bone in order:
+            parent = bone.parent
+            follow = posed[parent.name] @ rest[parent.name].inverted() @ rest[bone.name] if parent else rest[bone.name]
+            if bone.name not in humanoid:
+                posed[bone.name] = follow
+                continue
+            vrm_name, unity_name = humanoid[bone.name]
+            if unity_name not in frame["rot"]:
+                raise RuntimeError(f"{dump}: a frame without {unity_name}")
+            above = humanoid_parent(bone)
+            turn[bone.name] = (turn[above.name] if above else Matrix.Identity(3)) @ rotation(frame["rot"][unity_name])
+            head = position(frame["pos"][unity_name]) if above is None else follow.to_translation()
+            posed[bone.name] = Matrix.Translation(head) @ (turn[bone.name] @ rest[bone.name].to_3x3()).to_4x4()
+            if above is not None:  # the offset sent is the rest offset from the humanoid parent
+                sent = position(frame["pos"][unity_name])
+                offset = rest[bone.name].to_translation() - rest[above.name].to_translation()
+                worst_offset = max(worst_offset, (sent - offset).length)
+        for bone in order:  # Blender's own pose: each bone's basis from its parent's pose
+            parent = bone.parent
+            follow = posed[parent.name] @ rest[parent.name].inverted() @ rest[bone.name] if parent else rest[bone.name]
+            arm.pose.bones[bone.name].matrix_basis = follow.inverted() @ posed[bone.name]
+        bpy.context.view_layer.update()
+        for name, (vrm_name, _) in humanoid.items():
+            want = samples[t].get(vrm_name)
+            if want is None:
+                continue
+            error = distance(y_up(arm.matrix_world @ arm.pose.bones[name].head), want)
+            checked += 1
+            if error > worst:
+                worst, where = error, f"{vrm_name} at t = {t:.4f} s"
+    print(f"blender_check: {path} received {dump}: {checked} joint positions over {len(frames[::3])} of "
+          f"{len(frames)} frames against {joints_csv}; largest {worst * 1000:.4f} mm ({where}); Bone/Pos "
+          f"offsets within {worst_offset * 1000:.4f} mm of the armature's")
+    return max(worst, worst_offset)
+
+
 def main():
     argv = sys.argv[sys.argv.index("--") + 1 :] if "--" in sys.argv else []
     tolerance = 0.001
@@ -147,6 +259,10 @@ def main():
             if check_bvh(argv[i + 1], argv[i + 2]) > tolerance:
                 failures.append(argv[i + 1])
             i += 3
+        elif argv[i] == "--vmc":
+            if check_vmc(argv[i + 1], argv[i + 2], argv[i + 3]) > tolerance:
+                failures.append(argv[i + 1])
+            i += 4
         elif argv[i] == "--tolerance-mm":
             tolerance = float(argv[i + 1]) / 1000
             i += 2

@@ -102,42 +102,49 @@ TEST_F(VmcPoseOfSolver, RestPoseIsIdentityEverywhere) {
 
 // Rebuilds every humanoid joint's stage position and rotation from the stream alone (Unity's
 // numbers mirrored back, rotations chained from the hips, rest offsets turned by the parent's
-// world turn) and compares them with the solver's, frame after frame.
+// world turn) and compares them with the solver's, frame after frame. The receiver's avatar is
+// the file as a VRM importer stands it: turned by half turns only, so where the loader squared
+// the avatar by a few degrees more (Skeleton::facingTurn), its rest is the model's turned back
+// by those degrees, and the stream must be in that frame.
 TEST_F(VmcPoseOfSolver, StreamRebuildsTheSolversJointsWithinAMillimetre) {
-    const Skeleton& s = fixture_->fitted.skeleton;
-    VmcPoseJob job(s);
-    const std::vector<glm::dmat4> rest = modelTransforms(s);
-    std::vector<glm::dmat4> world;
-    VmcPose pose;
-    double worstMetres = 0, worstDegrees = 0;
-    ASSERT_GT(fixture_->frames.size(), 100u);
-    for (size_t f = 0; f < fixture_->frames.size(); f += 7) {
-        fixture_->solver->solve(fixture_->frames[f], world);
-        job.convert(world, pose);
-        std::vector<Quat> turn(pose.bones.size());
-        std::vector<Vec3> at(pose.bones.size());
-        for (size_t i = 0; i < pose.bones.size(); ++i) {
-            const VmcPoseJob::Rest& r = job.rests()[i];
-            const Quat local = fromUnity(pose.bones[i].rotation);
-            const Vec3 position = fromUnity(pose.bones[i].position);
-            if (r.parent < 0) {
-                turn[i] = local;
-                at[i] = position;
-            } else {
-                turn[i] = turn[r.parent] * local;
-                at[i] = at[r.parent] + turn[r.parent] * position;
+    for (const double facingTurn : {0.0, 0.05, -0.03, kPi + 0.04}) {
+        Skeleton s = fixture_->fitted.skeleton;
+        s.facingTurn = facingTurn;
+        const Quat receiver = glm::angleAxis(facingTurn - kPi * std::round(facingTurn / kPi), Vec3(0, 1, 0));
+        VmcPoseJob job(s);
+        const std::vector<glm::dmat4> rest = modelTransforms(s);
+        std::vector<glm::dmat4> world;
+        VmcPose pose;
+        double worstMetres = 0, worstDegrees = 0;
+        ASSERT_GT(fixture_->frames.size(), 100u);
+        for (size_t f = 0; f < fixture_->frames.size(); f += 7) {
+            fixture_->solver->solve(fixture_->frames[f], world);
+            job.convert(world, pose);
+            std::vector<Quat> turn(pose.bones.size());
+            std::vector<Vec3> at(pose.bones.size());
+            for (size_t i = 0; i < pose.bones.size(); ++i) {
+                const VmcPoseJob::Rest& r = job.rests()[i];
+                const Quat local = fromUnity(pose.bones[i].rotation);
+                const Vec3 position = fromUnity(pose.bones[i].position);
+                if (r.parent < 0) {
+                    turn[i] = local;
+                    at[i] = position;
+                } else {
+                    turn[i] = turn[r.parent] * local;
+                    at[i] = at[r.parent] + turn[r.parent] * position;
+                }
+                const Vec3 solved(world[r.joint][3]);
+                worstMetres = std::max(worstMetres, glm::length(at[i] - solved));
+                // And the bone's world rotation: its turn applied to the receiver's rest rotation.
+                const Quat rebuilt = turn[i] * glm::conjugate(receiver) * glm::quat_cast(glm::dmat3(rest[r.joint]));
+                const Quat truth = glm::quat_cast(glm::dmat3(world[r.joint]));
+                const double degrees = 2 * std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(rebuilt), glm::normalize(truth))))) * 180 / kPi;
+                worstDegrees = std::max(worstDegrees, degrees);
             }
-            const Vec3 solved(world[r.joint][3]);
-            worstMetres = std::max(worstMetres, glm::length(at[i] - solved));
-            // And the bone's world rotation: its turn applied to its rest rotation.
-            const Quat rebuilt = turn[i] * glm::quat_cast(glm::dmat3(rest[r.joint]));
-            const Quat truth = glm::quat_cast(glm::dmat3(world[r.joint]));
-            const double degrees = 2 * std::acos(std::min(1.0, std::abs(glm::dot(glm::normalize(rebuilt), glm::normalize(truth))))) * 180 / kPi;
-            worstDegrees = std::max(worstDegrees, degrees);
         }
+        EXPECT_LT(worstMetres, 0.001) << "facing turn " << facingTurn;
+        EXPECT_LT(worstDegrees, 0.05) << "facing turn " << facingTurn;
     }
-    EXPECT_LT(worstMetres, 0.001);
-    EXPECT_LT(worstDegrees, 0.05);
 }
 
 TEST_F(VmcPoseOfSolver, PoseOfTheWrongSizeIsRefused) {

@@ -292,6 +292,7 @@ Avatar gltf_detail::parseAvatarDocument(const std::string& bytes, const std::str
 
     // Into model space: turned to face -Z, the floor at y = 0, the hips at x = z = 0.
     const Quat turn = facingTurn(avatar.skeleton, frames, height, source);
+    avatar.skeleton.facingTurn = glm::angle(turn) * (glm::axis(turn).y < 0 ? -1.0 : 1.0);
     double low = std::numeric_limits<double>::infinity();
     for (const AvatarPrimitive& p : avatar.primitives)
         for (const AvatarVertex& v : p.vertices) low = std::min(low, double(v.position.y));

@@ -1,7 +1,10 @@
 #include "vmc_pose.h"
 
 #include <array>
+#include <cmath>
 #include <string>
+
+#include <glm/gtc/constants.hpp>
 
 #include "error.h"
 
@@ -29,7 +32,14 @@ Vec3 toUnityFrame(const Vec3& p) { return {p.x, p.y, -p.z}; }
 // negated because M reverses handedness, by the same angle.
 Quat toUnityFrame(const Quat& q) { return Quat(q.w, -q.x, -q.y, q.z); }
 
-VmcPoseJob::VmcPoseJob(const Skeleton& fitted) : joints_(fitted.joints.size()) {
+// The loader's turn less its nearest half turn: what a VRM importer, which turns a file only by
+// half turns to face +Z, does not do.
+Quat receiverTurn(double facingTurn) {
+    const double pi = glm::pi<double>();
+    return glm::angleAxis(facingTurn - pi * std::round(facingTurn / pi), Vec3(0, 1, 0));
+}
+
+VmcPoseJob::VmcPoseJob(const Skeleton& fitted) : joints_(fitted.joints.size()), receiverTurn_(receiverTurn(fitted.facingTurn)) {
     const std::vector<glm::dmat4> rest = modelTransforms(fitted);
     std::vector<int> restIndexOfJoint(fitted.joints.size(), -1);
     // Joints come parents first, so a bone's humanoid parent has its entry before it.
@@ -40,7 +50,7 @@ VmcPoseJob::VmcPoseJob(const Skeleton& fitted) : joints_(fitted.joints.size()) {
             for (int a = fitted.joints[j].parent; a >= 0 && parent < 0; a = fitted.joints[a].parent)
                 parent = restIndexOfJoint[a];
             const Vec3 at(rest[j][3]);
-            const Vec3 offset = parent < 0 ? at : at - Vec3(rest[rest_[parent].joint][3]);
+            const Vec3 offset = glm::conjugate(receiverTurn_) * (parent < 0 ? at : at - Vec3(rest[rest_[parent].joint][3]));
             restIndexOfJoint[j] = static_cast<int>(rest_.size());
             rest_.push_back({static_cast<HumanBone>(b), static_cast<int>(j), parent, rotationOf(rest[j]), offset});
         }
@@ -61,7 +71,8 @@ void VmcPoseJob::convert(const std::vector<glm::dmat4>& world, VmcPose& out) {
         const Rest& r = rest_[i];
         const Quat n = glm::normalize(rotationOf(world[r.joint]) * glm::conjugate(r.rotation));
         normalised_[i] = n;
-        const Quat local = r.parent < 0 ? n : glm::normalize(glm::conjugate(normalised_[r.parent]) * n);
+        const Quat local = r.parent < 0 ? glm::normalize(n * receiverTurn_)
+                                        : glm::normalize(glm::conjugate(receiverTurn_) * glm::conjugate(normalised_[r.parent]) * n * receiverTurn_);
         const Vec3 position = r.parent < 0 ? Vec3(world[r.joint][3]) : r.offset;
         out.bones[i] = {r.bone, glm::vec3(toUnityFrame(position)), glm::quat(toUnityFrame(local))};
     }

@@ -10,6 +10,11 @@
 //   position = restWorld(b).position - restWorld(p).position   (the fitted rest, model axes:
 //              the normalised frame's offset), the hips' its stage position (the root is the
 //              stage origin, unturned)
+// The receiver's avatar is the exported file (`export`) as a VRM importer stands it: facing
+// Unity's +Z, but not turned by the few degrees by which this project's loader squares an
+// avatar whose shoulders are not level with X (Skeleton::facingTurn less its nearest half
+// turn, R). Rotations and offsets are taken into that frame: local' = R^-1 local R, the hips'
+// N(hips) R, offsets R^-1 offset.
 // Unity's frame from this project's (OpenXR: +X right, +Y up, -Z forward, right-handed) is the
 // mirror in Z: a position (x, y, -z), a rotation quaternion (-x, -y, z, w).
 #include <string_view>
@@ -54,13 +59,14 @@ public:
         int joint;        // skeleton index
         int parent;       // index into rests() of the humanoid parent, -1 for the root
         Quat rotation;    // restWorld(b)'s rotation, model space
-        Vec3 offset;      // from the parent's joint in the rest pose, model axes (hips: its rest position)
+        Vec3 offset;      // from the parent's joint in the rest pose, the receiver's axes (hips: its rest position)
     };
     const std::vector<Rest>& rests() const { return rest_; }
 
 private:
     size_t joints_ = 0;
     std::vector<Rest> rest_;
+    Quat receiverTurn_{1, 0, 0, 0};  // R: the receiver's frame into model space
     std::vector<Quat> normalised_;  // N(b) of the frame being converted, by rests() index (scratch)
 };
 
