@@ -362,11 +362,11 @@ add_test(NAME vmc_oscdump
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vmc_oscdump.sh $<TARGET_FILE:fitted-avatars> ${FA_OSCDUMP}
           ${CMAKE_CURRENT_BINARY_DIR}/vmc_oscdump)
 set_tests_properties(vmc_oscdump PROPERTIES TIMEOUT 120)
-# session --vmc received by oscdump: the headless session and the headset's through the
+# session --vmc received by oscdump: the headless session, the window (xvfb-run) and the headset's through the
 # simulator runtime (the headless session draws its pictures: lavapipe under the sanitizers).
 add_test(NAME vmc_session_oscdump
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/vmc_session_oscdump.sh $<TARGET_FILE:fitted-avatars> ${FA_OSCDUMP}
-          ${FA_XR_SIMULATOR_MANIFEST} ${CMAKE_CURRENT_BINARY_DIR}/vmc_session_oscdump)
+          ${FA_XR_SIMULATOR_MANIFEST} ${CMAKE_CURRENT_BINARY_DIR}/vmc_session_oscdump ${FA_XVFB_RUN})
 set_tests_properties(vmc_session_oscdump PROPERTIES TIMEOUT 300 COST 30)
 if(fa_vulkan_test_properties)
   set_tests_properties(vmc_session_oscdump ${fa_vulkan_test_properties})

@@ -18,18 +18,20 @@
 # Then the bad values: a port out of range and a host that does not resolve are exit 2 naming
 # the value, and a target every send to fails (the broadcast address, unbundled) warns once and
 # the session still ends calibrated.
-# Usage: vmc_session_oscdump.sh FITTED_AVATARS OSCDUMP SIMULATOR_MANIFEST WORK_DIR
+# Usage: vmc_session_oscdump.sh FITTED_AVATARS OSCDUMP SIMULATOR_MANIFEST WORK_DIR XVFB_RUN
 set -uo pipefail
-fa=$1 oscdump=$2 manifest=$3 work=$4
+fa=$1 oscdump=$2 manifest=$3 work=$4 xvfb=${5:-}
 here=$(cd "$(dirname "$0")" && pwd)
 fail() { echo "vmc_session_oscdump: $*" >&2; exit 1; }
 [ -x "$oscdump" ] || fail "oscdump is not installed (Debian's liblo-tools); run third_party/setup.sh"
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 . "$here/oscdump_support.sh"
 
-# check DUMP JOINTS RATE SENT: SENT is the frame count the session printed.
+# check DUMP JOINTS RATE SENT [nohips]: SENT is the frame count the session printed; nohips for
+# the window, whose posed frames are of exercises no file recorded (JOINTS.csv gives the bones
+# only) and whose first frames, before its avatar chooser, have the calibration state 0.
 check() {
-  awk -v rate="$3" -v sent="$4" -v dump="$1" "$joints_awk"'
+  awk -v rate="$3" -v sent="$4" -v dump="$1" -v nohips="${5:-}" "$joints_awk"'
     function bad(what) { printf "vmc_session_oscdump: %s: frame %d: %s\n", dump, frames + 1, what > "/dev/stderr"; errors++ }
     file == 2 && $2 == "/VMC/Ext/Root/Pos" {
       if (posed || okSeen) bad("Root/Pos inside a frame")
@@ -48,7 +50,7 @@ check() {
       okSeen = 1
       if ($3 != "iiii" || $6 != 0) bad("OK is " $0)
       if (posed && ($4 != 1 || $5 != 3)) bad("a frame with bones is not loaded and calibrated: " $0)
-      if (!posed && ($4 != 0 || $5 < 1)) bad("a frame without bones is not loaded 0 and calibrating or calibrated: " $0)
+      if (!posed && ($4 != 0 || $5 < (nohips ? 0 : 1))) bad("a frame without bones is not loaded 0 and calibrating or calibrated: " $0)
       if ($5 < state) bad("the calibration state went back from " state " to " $5)
       if (frames == 0) first_state = $5
       state = $5
@@ -62,8 +64,9 @@ check() {
       if (posed) {
         posedFrames++
         for (b in bones) if (!(b in seen)) bad("no Bone/Pos " b)
-        s = sampleAt(t)
-        if (s < 0) bad("T " t " is no sample time of JOINTS.csv")
+        s = nohips ? 0 : sampleAt(t)
+        if (nohips) { if (hips == "") bad("no Hips") }
+        else if (s < 0) bad("T " t " is no sample time of JOINTS.csv")
         else if (hips == "" || hipsOff(hips, s) > 0.001)
           bad(sprintf("Hips (%s) is %.4f m from JOINTS.csv'"'"'s hips (x, y, -z) at %.4f s", hips, hipsOff(hips, s), s))
       } else if (posedFrames) bad("a frame without bones after one with them")
@@ -76,29 +79,30 @@ check() {
       if (frames != sent) bad(sprintf("%d frames arrived, the session sent %d", frames, sent))
       span = last - first; expected = span * rate + 1
       if (frames < expected - 2 || frames > expected + 2) bad(sprintf("%d frames over %.2f s: not %g Hz", frames, span, rate))
-      if (first_state != 1 || state != 3) bad("the state went from " first_state " to " state ", not from 1 to 3")
+      if (first_state != (nohips ? 0 : 1) || state != 3) bad("the state went from " first_state " to " state ", not from " (nohips ? 0 : 1) " to 3")
       if (posedFrames < 20) bad((posedFrames + 0) " frames with bones, fewer than 20")
       if (errors) exit 1
-      printf "vmc_session_oscdump: %s: %d frames over %.2f s, %d of them with Root/Pos, %d bones and Hips within 1 mm; OK from 1 to 3\n", dump, frames, span, posedFrames, length(bones)
+      printf "vmc_session_oscdump: %s: %d frames over %.2f s, %d of them with Root/Pos, %d bones%s; OK from %d to 3\n", dump, frames, span, posedFrames, length(bones), nohips ? "" : " and Hips within 1 mm", first_state
     }' "$2" "$1"
 }
 sentIn() { sed -n 's/^session: VMC, \([0-9]*\) frames sent to .*, 0 datagrams failed$/\1/p' "$1"; }
 
 # streamed LABEL RATE RECORDED DIR ARGS...: oscdump listens while `session ARGS` streams to it,
 # bundled at RATE Hz of the session's clock, into DIR; then `animate` on DIR/RECORDED with the
-# profile the session saved gives the joints the check compares the stream with.
+# profile the session saved gives the joints the check compares the stream with. $run, where
+# set, runs the session (xvfb-run for the window); $nohips as check's.
 streamed() {
   local label=$1 rate=$2 recorded=$3 dir=$4 sent
   shift 4
   listen "$label.txt"
-  "$fa" session "$@" --out "$dir" --vmc "127.0.0.1:$port" --vmc-rate "$rate" >"$label.out" 2>&1 \
+  ${run:-} "$fa" session "$@" --out "$dir" --vmc "127.0.0.1:$port" --vmc-rate "$rate" >"$label.out" 2>&1 \
     || fail "session $* --vmc failed: $(cat "$label.out")"
   stop
   sent=$(sentIn "$label.out")
   [ -n "$sent" ] || fail "the $label session did not say it sent its frames without a failure: $(grep VMC "$label.out")"
   "$fa" animate "$dir/$recorded" --profile "$dir/profile.json" --out "$dir/joints.csv" >/dev/null \
     || fail "animate on the $label session's $recorded failed"
-  check "$label.txt" "$dir/joints.csv" "$rate" "$sent" || fail "the $label session's stream is wrong (above)"
+  check "$label.txt" "$dir/joints.csv" "$rate" "$sent" "${nohips:-}" || fail "the $label session's stream is wrong (above)"
 }
 
 # The headless session, at 20 Hz.
@@ -107,6 +111,18 @@ FITTED_AVATARS_SIM_PACE=fast streamed headless 20 recording.csv s --headless
 # exercises (their devices in exercises.csv, which animate replays with the saved profile).
 XR_RUNTIME_JSON=$manifest FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_XR_PANEL=off FITTED_AVATARS_SIM_EXERCISES=play \
   streamed headset 2 exercises.csv x --xr --headless
+
+# The window session under Xvfb (xvfb-run), validation on: calibration, then the exercises,
+# which the window's simulated user does without recording them, so their Hips are not compared;
+# the state begins at 0, before the avatar chooser.
+onXvfb() { "$xvfb" -a -s "-screen 0 1024x768x24" "$@"; }
+if [ -n "$xvfb" ] && [ -x "$xvfb" ]; then
+  run=onXvfb nohips=1 FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_DESKTOP_EXIT=exercises \
+    FITTED_AVATARS_WINDOW=480x270 FA_VULKAN_VALIDATION=1 streamed window 5 recording.csv w --desktop
+  grep -qi "validation" window.out && fail "the window session's validation layer spoke: $(grep -i validation window.out)"
+else
+  fail "xvfb-run is not installed (Debian's xvfb); run third_party/setup.sh"
+fi
 
 # Bad values: exit 2 naming the value, before anything is written.
 for bad in 127.0.0.1:70000 no-such-host.invalid:39539; do
