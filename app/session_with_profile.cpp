@@ -131,6 +131,7 @@ int runProfileSession(const ProfileSessionOptions& o) {
     if (ec) throw InputError("cannot create '" + o.out.string() + "': " + ec.message());
     writeRecording(o.out / "recording.csv", recording);
     std::printf("wrote %s\n", (o.out / "recording.csv").c_str());
+    if (o.exercisesRecorded) o.exercisesRecorded(profile, avatar.skeleton, recording);
 
     const WalkinSpot spot = profile.walkin ? profile.walkin->spot : simulated.arms.walkinSpot;
     std::vector<ExerciseRecording> exercises = {

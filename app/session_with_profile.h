@@ -5,6 +5,7 @@
 // fitted from the profile.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ struct ProfileSessionOptions {
     SimulatedBody body;
     std::uint64_t seed = 1;  // which simulated user (FITTED_AVATARS_SIM_SEED)
     bool springBones = true; // --spring-bones: the avatar's hair and skirts swing in the pictures
+    // Called with the exercises' recording once it is written, before the pictures (session
+    // --vmc streams it); may be empty.
+    std::function<void(const Profile&, const Skeleton& avatar, const Recording&)> exercisesRecorded;
 };
 
 // Prints what it loaded, fits the avatar, records the simulated user's arms and legs exercises

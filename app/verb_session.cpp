@@ -104,7 +104,8 @@ SA_male) and take the walk-in offsets.
             press, in the window and the headset through the exercises), every humanoid
             bone and OK calibrated (3). Headless, the session is then paced in real time by the
             simulated user's clock (FITTED_AVATARS_SIM_PACE=fast: as fast as it computes);
-            not with --redo nor the headless --profile session
+            a --redo streams its step, then the walk-in's pose; the headless --profile
+            session streams the simulated user's exercises
 --vmc-unbundled  one datagram a message instead of bundles
 --vmc-rate HZ    at most HZ frames a second of the session's clock (default 60)
 --xr with --simulate or --desktop: not joined yet (README.md, "Status")
@@ -221,11 +222,14 @@ int calibrate(const GuidedSessionOptions& session, const std::filesystem::path& 
 
 // --profile FILE --redo STEP: that step's exercise alone, then steps 3 and 4 again, FILE rewritten.
 int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& file, const std::filesystem::path& out,
-             const Avatar& avatar, const std::string& avatarName) {
+             const Avatar& avatar, const std::string& avatarName, VmcSessionStream& vmc) {
     const Profile& before = *session.previous;
     std::printf("fitted-avatars: redoing step %s of %s, headless with the simulated user\n",
                 calibrationStepLabel(*session.redo), file.c_str());
-    GuidedSessionResult r = runGuidedSession(session, kPrint);
+    const bool paced = appHook(AppHook::SimPace) != "fast";
+    GuidedSessionResult r = vmc ? runGuidedSessionStreaming(session, kPrint, avatar.skeleton, avatarName, vmc, paced)
+                                : runGuidedSession(session, kPrint);
+    vmc.summary();
     makeOut(out);
     writeRecording(out / "recording.csv", r.recording);
     Profile profile = r.profile;
@@ -315,10 +319,16 @@ int profileSession(const Arguments& args, bool springBones, const std::optional<
         VmcSessionStream vmc(vmcAsked);
         return runDesktopProfileSession(loaded, user, kPrint, vmc);
     }
-    if (vmcAsked)
-        throw UsageError("--vmc streams a session's calibration and exercises: not with the headless --profile "
-                         "session (not built; the window's and the headset's stream it)");
-    return runProfileSession(loaded);
+    VmcSessionStream vmc(vmcAsked);
+    ProfileSessionOptions headless = loaded;
+    if (vmc) {
+        // Streamed, the exercises go out in real time, unless the tests' hook asks for them fast.
+        const bool paced = appHook(AppHook::SimPace) != "fast";
+        headless.exercisesRecorded = [&](const Profile& profile, const Skeleton& avatar, const Recording& recording) {
+            streamRecordedExercises(profile, avatar, loaded.avatarName, recording, loaded.profile.string(), vmc, paced);
+        };
+    }
+    return runProfileSession(headless);
 }
 
 // The simulated user's calibration (or, --redo, one step of it): in the window, or headless.
@@ -348,7 +358,7 @@ int simulatedSession(const Arguments& args, bool springBones, const std::optiona
             return saveCalibration(r, out, chosen, name, false, session.springBones);
         }, [&] { return calibrate(session, out, avatar, avatarName, vmc); }, avatar, avatarName, out, vmc);
     }
-    return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName)
+    return previous ? redoStep(session, *args.value("--profile"), out, avatar, avatarName, vmc)
                     : calibrate(session, out, avatar, avatarName, vmc);
 }
 
@@ -366,8 +376,6 @@ int runSession(const VerbArgs& argv) {
     if (!args.positionals().empty()) throw UsageError("unexpected argument '" + args.positionals()[0] + "'");
     const bool springBones = args.onOff("--spring-bones", true);
     const std::optional<VmcRequest> vmcAsked = vmcRequest(args);
-    if (vmcAsked && args.has("--redo"))
-        throw UsageError("--vmc streams a session's calibration and exercises: not with --redo (not built)");
     const bool xr = headsetChosen(args);
     if (args.has("--no-spectator") && (!xr || args.has("--headless")))
         throw UsageError("--no-spectator turns off the desktop window of the headset session: only with --xr, not --headless");

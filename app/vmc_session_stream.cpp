@@ -6,6 +6,8 @@
 
 #include "avatar_coupling.h"
 #include "pose_solver.h"
+#include "role_samples.h"
+#include "walkin_offsets.h"
 
 namespace fa {
 namespace {
@@ -103,6 +105,38 @@ GuidedSessionResult runGuidedSessionStreaming(const GuidedSessionOptions& option
         vmc.posed(session.time(), fitted->skeleton, world, true);
     }
     return session.finish();
+}
+
+void streamRecordedExercises(const Profile& profile, const Skeleton& avatar, const std::string& avatarName,
+                             const Recording& recording, const std::string& profileName, VmcSessionStream& vmc,
+                             bool paced) {
+    if (!vmc) return;
+    const RoleSamples samples = samplesByRole(recording, profile, profileName, "the exercises' recording");
+    std::optional<FittedSkeleton> fitted;
+    std::optional<PoseSolver> solver;
+    if (profile.walkin) {
+        fitted = fitSkeleton(avatar, profile, ScalingMethod::Fitted);
+        const WalkinMode mode = profile.tpose ? WalkinMode::Measured : WalkinMode::Paper;
+        solver.emplace(*fitted, computeWalkinOffsets(profile, *fitted, avatarName, ScalingMethod::Fitted, mode).offsets,
+                       profile, recording.wristOffset);
+    } else {
+        std::printf("session: the profile has no walk-in, so no tracker offsets: the VMC stream says calibrated and "
+                    "sends no bones\n");
+    }
+    const auto wallStart = std::chrono::steady_clock::now();
+    std::vector<glm::dmat4> world;
+    for (size_t k = 0; k < samples.times.size(); ++k) {
+        if (paced)
+            std::this_thread::sleep_until(wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(samples.times[k] - samples.times[0])));
+        if (!solver) {
+            vmc.status(samples.times[k], VmcCalibrationState::Calibrated, true);
+            continue;
+        }
+        solver->solve(samples.devices[k], world);
+        vmc.posed(samples.times[k], fitted->skeleton, world, true);
+    }
+    vmc.summary();
 }
 
 }  // namespace fa

@@ -55,4 +55,13 @@ GuidedSessionResult runGuidedSessionStreaming(const GuidedSessionOptions& option
                                               const Skeleton& avatar, const std::string& avatarName,
                                               VmcSessionStream& vmc, bool paced);
 
+// The headless `session --profile` (runProfileSession): the simulated user's exercises, recorded
+// whole, posed on the avatar fitted and coupled as `animate` does (steps 3 and 4 from the
+// profile) and streamed sample by sample, `paced` as above. A profile without a walk-in has no
+// tracker offsets to pose with: each sample's frame is then OK alone (calibrated, loaded 0),
+// and a line says so.
+void streamRecordedExercises(const Profile& profile, const Skeleton& avatar, const std::string& avatarName,
+                             const Recording& recording, const std::string& profileName, VmcSessionStream& vmc,
+                             bool paced);
+
 }  // namespace fa

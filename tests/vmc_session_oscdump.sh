@@ -27,11 +27,12 @@ fail() { echo "vmc_session_oscdump: $*" >&2; exit 1; }
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || fail "cannot make $work"
 . "$here/oscdump_support.sh"
 
-# check DUMP JOINTS RATE SENT [nohips]: SENT is the frame count the session printed; nohips for
-# the window, whose posed frames are of exercises no file recorded (JOINTS.csv gives the bones
-# only) and whose first frames, before its avatar chooser, have the calibration state 0.
+# check DUMP JOINTS RATE SENT [nohips [FROM]]: SENT is the frame count the session printed;
+# nohips for the window, whose posed frames are of exercises no file recorded (JOINTS.csv gives
+# the bones only); FROM the first frame's calibration state (default 1; the window's 0, before
+# its avatar chooser; the --profile session's 3).
 check() {
-  awk -v rate="$3" -v sent="$4" -v dump="$1" -v nohips="${5:-}" "$joints_awk"'
+  awk -v rate="$3" -v sent="$4" -v dump="$1" -v nohips="${5:-}" -v from="${6:-1}" "$joints_awk"'
     function bad(what) { printf "vmc_session_oscdump: %s: frame %d: %s\n", dump, frames + 1, what > "/dev/stderr"; errors++ }
     file == 2 && $2 == "/VMC/Ext/Root/Pos" {
       if (posed || okSeen) bad("Root/Pos inside a frame")
@@ -50,7 +51,7 @@ check() {
       okSeen = 1
       if ($3 != "iiii" || $6 != 0) bad("OK is " $0)
       if (posed && ($4 != 1 || $5 != 3)) bad("a frame with bones is not loaded and calibrated: " $0)
-      if (!posed && ($4 != 0 || $5 < (nohips ? 0 : 1))) bad("a frame without bones is not loaded 0 and calibrating or calibrated: " $0)
+      if (!posed && ($4 != 0 || $5 < from)) bad("a frame without bones is not loaded 0 and calibrating or calibrated: " $0)
       if ($5 < state) bad("the calibration state went back from " state " to " $5)
       if (frames == 0) first_state = $5
       state = $5
@@ -79,7 +80,7 @@ check() {
       if (frames != sent) bad(sprintf("%d frames arrived, the session sent %d", frames, sent))
       span = last - first; expected = span * rate + 1
       if (frames < expected - 2 || frames > expected + 2) bad(sprintf("%d frames over %.2f s: not %g Hz", frames, span, rate))
-      if (first_state != (nohips ? 0 : 1) || state != 3) bad("the state went from " first_state " to " state ", not from " (nohips ? 0 : 1) " to 3")
+      if (first_state != from || state != 3) bad("the state went from " first_state " to " state ", not from " from " to 3")
       if (posedFrames < 20) bad((posedFrames + 0) " frames with bones, fewer than 20")
       if (errors) exit 1
       printf "vmc_session_oscdump: %s: %d frames over %.2f s, %d of them with Root/Pos, %d bones%s; OK from %d to 3\n", dump, frames, span, posedFrames, length(bones), nohips ? "" : " and Hips within 1 mm", first_state
@@ -102,7 +103,7 @@ streamed() {
   [ -n "$sent" ] || fail "the $label session did not say it sent its frames without a failure: $(grep VMC "$label.out")"
   "$fa" animate "$dir/$recorded" --profile "$dir/profile.json" --out "$dir/joints.csv" >/dev/null \
     || fail "animate on the $label session's $recorded failed"
-  check "$label.txt" "$dir/joints.csv" "$rate" "$sent" "${nohips:-}" || fail "the $label session's stream is wrong (above)"
+  check "$label.txt" "$dir/joints.csv" "$rate" "$sent" "${nohips:-}" "${from:-1}" || fail "the $label session's stream is wrong (above)"
 }
 
 # The headless session, at 20 Hz.
@@ -112,12 +113,20 @@ FITTED_AVATARS_SIM_PACE=fast streamed headless 20 recording.csv s --headless
 XR_RUNTIME_JSON=$manifest FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_XR_PANEL=off FITTED_AVATARS_SIM_EXERCISES=play \
   streamed headset 2 exercises.csv x --xr --headless
 
+# --redo 2a of that session's profile (rewritten in place, so a copy in the redo's folder): the
+# step, then the walk-in's pose. And the headless --profile session: the simulated user's
+# exercises, recorded whole, posed from the first frame (state 3), at 2 Hz so that the fast
+# pace's burst fits oscdump's socket buffer.
+mkdir -p rd pr && cp s/profile.json rd/profile.json && cp s/profile.json pr/profile.json
+FITTED_AVATARS_SIM_PACE=fast streamed redo 20 recording.csv rd --headless --profile rd/profile.json --redo 2a
+from=3 FITTED_AVATARS_SIM_PACE=fast streamed profile 2 recording.csv pr --headless --profile pr/profile.json
+
 # The window session under Xvfb (xvfb-run), validation on: calibration, then the exercises,
 # which the window's simulated user does without recording them, so their Hips are not compared;
 # the state begins at 0, before the avatar chooser.
 onXvfb() { "$xvfb" -a -s "-screen 0 1024x768x24" "$@"; }
 if [ -n "$xvfb" ] && [ -x "$xvfb" ]; then
-  run=onXvfb nohips=1 FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_DESKTOP_EXIT=exercises \
+  run=onXvfb nohips=1 from=0 FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_DESKTOP_EXIT=exercises \
     FITTED_AVATARS_WINDOW=480x270 FA_VULKAN_VALIDATION=1 streamed window 5 recording.csv w --desktop
   grep -qi "validation" window.out && fail "the window session's validation layer spoke: $(grep -i validation window.out)"
 else
