@@ -149,7 +149,7 @@ std::vector<StepPicture> writeStepPictures(const Recording& recording, const Pro
         PerBodyPart<Pose> devices = devicesAt(samples, p.picture.time);
         if (p.avatar == Planned::Waiting) palette = waitingAtSpot(avatar, profile, spot);
         if (p.avatar == Planned::Posed) {
-            render::RecordedMoment m = render::recordedMoment(recording, "the session's recording", profile,
+            RecordedMoment m = recordedMoment(recording, "the session's recording", profile,
                                                               "the session's profile", avatar, avatarName, p.picture.time, springBones);
             palette = std::move(m.palette);
             devices = m.devices;
@@ -195,7 +195,7 @@ std::vector<StepPicture> writeProfilePictures(const Profile& profile, const Avat
                             render::View::Mirror, aspect));
     if (profile.walkin) {
         for (const ExerciseRecording& e : exercises) {
-            render::RecordedMoment m = render::recordedMoment(*e.recording, "the exercise recording", profile,
+            RecordedMoment m = recordedMoment(*e.recording, "the exercise recording", profile,
                                                               "the loaded profile", avatar, avatarName, e.time, springBones);
             // The mirror where the user faces now, not where the profile's walk-in was.
             write({e.file, e.caption, e.time}, render::stageShot(m.devices, devices[index(BodyPart::Head)],

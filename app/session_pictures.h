@@ -65,7 +65,7 @@ struct StepPicture {
 // std::runtime_error) when there is no Vulkan device, or when FA_VULKAN_VALIDATION is set and
 // the validation layer reported a warning or an error.
 // `only`, when not empty: the files to write, the others left out (a redone step's session).
-// springBones: the avatar's spring bones swing in the posed pictures (render::recordedMoment).
+// springBones: the avatar's spring bones swing in the posed pictures (recordedMoment).
 std::vector<StepPicture> writeStepPictures(const Recording& recording, const Profile& profile, const Avatar& avatar,
                                            const std::string& avatarName, const StepTimes& times,
                                            const std::filesystem::path& dir, const std::set<std::string>& only,

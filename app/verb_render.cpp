@@ -97,8 +97,8 @@ int runRender(const VerbArgs& argv) {
     }
 
     const Avatar avatar = resolveAvatar(avatarName);
-    render::RecordedMoment moment =
-        render::recordedMoment(recording, recordingPath, profile, profilePath, avatar, avatarName, time, springBones);
+    RecordedMoment moment =
+        recordedMoment(recording, recordingPath, profile, profilePath, avatar, avatarName, time, springBones);
     const render::Shot shot =
         render::stageShot(moment.devices, moment.facing, std::move(moment.palette), view, double(kWidth) / kHeight);
 

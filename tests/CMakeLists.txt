@@ -444,11 +444,14 @@ find_program(FA_BLENDER blender)
 if(NOT FA_BLENDER)
   set(FA_BLENDER blender-not-installed)
 endif()
+# Every exported file: an import takes Blender a fraction of a second.
+set(fa_blender_gltf_args)
+foreach(file ${fa_export_files})
+  list(APPEND fa_blender_gltf_args --gltf ${file})
+endforeach()
 add_test(NAME export.blender
   COMMAND ${FA_BLENDER} -b --factory-startup --python-exit-code 1 --python ${CMAKE_CURRENT_SOURCE_DIR}/blender_check.py --
-          --gltf ${fa_export_dir}/SA_male.glb --gltf ${fa_export_dir}/S_LA_female.glb
-          --gltf ${fa_export_dir}/cryptovoxels.vrm --gltf ${fa_export_dir}/vrm1.vrm
-          --bvh ${fa_export_dir}/motion.bvh ${fa_export_dir}/joints.csv)
+          ${fa_blender_gltf_args} --bvh ${fa_export_dir}/motion.bvh ${fa_export_dir}/joints.csv)
 set_tests_properties(export.blender PROPERTIES FIXTURES_REQUIRED export_files COST 30 LABELS "export;blender" TIMEOUT 300)
 # The VMC stream received by Blender showing the exported avatar (issue 19's end to end).
 add_test(NAME export.vmc_blender

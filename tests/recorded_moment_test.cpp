@@ -11,7 +11,7 @@
 #include "spring_avatar.h"
 #include "test_support.h"
 
-namespace fa::render {
+namespace fa {
 namespace {
 
 using testing_support::inputErrorOf;
@@ -105,4 +105,4 @@ TEST(RecordedMoment, SpringBonesGiveTheSamePaletteAtTheSameMomentAndOffTheSolver
 }
 
 }  // namespace
-}  // namespace fa::render
+}  // namespace fa

@@ -34,7 +34,6 @@ add_library(fa_render STATIC
   gpu_context.cpp
   gpu_memory.cpp
   pipelines.cpp
-  recorded_moment.cpp
   png_file.cpp
   render_formats.cpp
   render_target.cpp
@@ -47,7 +46,7 @@ add_library(fa_render STATIC
   ${fa_shader_headers}
 )
 target_include_directories(fa_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(fa_render PUBLIC fa_avatar fa_anim fa_exercises fa_io Vulkan::Vulkan)
+target_link_libraries(fa_render PUBLIC fa_avatar fa_anim fa_exercises Vulkan::Vulkan)
 # Vulkan's idiom `VkXInfo info{VK_STRUCTURE_TYPE_X}` zero-fills the rest on purpose.
 target_compile_options(fa_render PRIVATE -Wno-missing-field-initializers)
 

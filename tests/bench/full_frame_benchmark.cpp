@@ -135,8 +135,8 @@ int main(int argc, char** argv) {
     const Profile profile = calibrateRecording(sim.recording, {});
     const Avatar avatar = resolveAvatar("SA_male");
     const double time = sim.recording.frames.back().time;
-    const render::RecordedMoment moment =
-        render::recordedMoment(sim.recording, "simulation", profile, "profile", avatar, "SA_male", time);
+    const RecordedMoment moment =
+        recordedMoment(sim.recording, "simulation", profile, "profile", avatar, "SA_male", time);
 
     // The desktop session's layout (desktop_session.cpp): the panel on the left, the mirror
     // view beside it, the top-view screen square in the upper right corner.

@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
     const Profile profile = calibrateRecording(sim.recording, {});
     const Avatar avatar = resolveAvatar("SA_male");
     const double time = sim.recording.frames.back().time;
-    render::RecordedMoment moment =
-        render::recordedMoment(sim.recording, "simulation", profile, "profile", avatar, "SA_male", time);
+    RecordedMoment moment =
+        recordedMoment(sim.recording, "simulation", profile, "profile", avatar, "SA_male", time);
     const render::Shot shot =
         render::stageShot(moment.devices, moment.facing, moment.palette, render::View::Mirror, double(width) / height);
 

@@ -103,8 +103,8 @@ int main(int argc, char** argv) {
             glfwPollEvents();
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             const double t = std::fmod(offset + elapsed, duration);
-            render::RecordedMoment moment =
-                render::recordedMoment(sim.recording, "simulation", profile, "profile", avatar, "SA_male", t);
+            RecordedMoment moment =
+                recordedMoment(sim.recording, "simulation", profile, "profile", avatar, "SA_male", t);
             int w = 0, h = 0;
             glfwGetFramebufferSize(window, &w, &h);
             if (t < lastT) {

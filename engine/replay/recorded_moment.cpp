@@ -10,7 +10,7 @@
 #include "spring_bone_animator.h"
 #include "walkin_offsets.h"
 
-namespace fa::render {
+namespace fa {
 namespace {
 
 // The springs stepped from the moment every device has been seen up to `time`, each step on
@@ -67,4 +67,4 @@ RecordedMoment recordedMoment(const Recording& recording, const std::string& rec
     return m;
 }
 
-}  // namespace fa::render
+}  // namespace fa

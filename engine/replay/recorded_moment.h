@@ -12,7 +12,7 @@
 #include "profile.h"
 #include "recording.h"
 
-namespace fa::render {
+namespace fa {
 
 struct RecordedMoment {
     PerBodyPart<Pose> devices;       // stage space
@@ -31,4 +31,4 @@ RecordedMoment recordedMoment(const Recording& recording, const std::string& rec
                               const std::string& profileName, const Avatar& avatar, const std::string& avatarName,
                               double time, bool springBones = true);
 
-}  // namespace fa::render
+}  // namespace fa
