@@ -5,6 +5,7 @@ add_library(fa_calibration STATIC
   calibration_flow.cpp
   calibration_flow_devices.cpp
   recording_playback.cpp
+  root_window.cpp
   head_centre.cpp
   humanoid.cpp
   jump_filter.cpp

@@ -213,6 +213,7 @@ void CalibrationFlow::enter(CalibrationStep step, double time) {
     step_ = step;
     stepStart_ = time;
     lastRefusal_.clear();
+    rootWindow_.clear();
     for (DeviceJumps& j : jumps_) {
         j.inStep = 0;
         j.largestInStep = 0;
@@ -334,33 +335,43 @@ void CalibrationFlow::headRotations(const Frame& frame) {
 void CalibrationFlow::legSwings(const Frame& frame) {
     const DeviceSample* root = sampleOf(frame, BodyPart::Root);
     if (!root) return;
-    const double t = frame.time - stepStart_;
+    const bool fitted = options_.stopping == StoppingRule::Fitted;
+    // With the fitted rule each foot point is taken in the root frame averaged around it
+    // (root_window.h), half a window late; the paper's rule takes the frame's own, as published.
+    if (fitted) rootWindow_.addRoot(frame.time, root->pose);
     // A walk moves the feet in the root tracker's frame with the knees bent, off any sphere.
-    if (options_.stopping == StoppingRule::Fitted && walking(frame.time, root->pose.position)) return;
+    const bool walk = fitted && walking(frame.time, root->pose.position);
     const BodyPart feet[2] = {BodyPart::LeftFoot, BodyPart::RightFoot};
-    for (BodyPart foot : feet) {
+    for (int i = 0; i < 2 && !walk; ++i) {
+        const BodyPart foot = feet[i];
         const DeviceSample* s = sampleOf(frame, foot);
         SphereCapture& capture = foot == BodyPart::LeftFoot ? leftHip_ : rightHip_;
         if (!s || capture.converged()) continue;
         // A foot on the floor tells nothing of its hip: the pelvis moving above it (the weight
         // shifting while the other leg swings) moves it in the root tracker's frame, on a
         // sphere of the standing leg's bent length. With the fitted rule a foot is taken to
-        // stand when it is near the floor, as low as in step 1's T-pose, and slow, or when it
-        // has not moved for a while. A swinging foot is fast where it passes low and high
-        // where it turns.
-        if (options_.stopping == StoppingRule::Fitted && footStanding(foot, frame.time, s->pose.position)) continue;
+        // stand when it has not moved for a while (footStanding).
+        if (fitted && footStanding(foot, frame.time, s->pose.position)) continue;
         // In the root tracker's frame the pelvis stands still, and the foot moves on a sphere
         // around the hip joint (the functional hip-joint method).
-        if (capture.offer(inverseTransformPoint(root->pose, s->pose.position), t)) {
-            fitJumps_[static_cast<int>(foot == BodyPart::LeftFoot ? FitName::LeftHip : FitName::RightHip)] =
-                jumpCount({foot, BodyPart::Root});
-            say(formatText("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm%s%s",
-                           foot == BodyPart::LeftFoot ? "left" : "right", t, capture.points(),
-                           capture.fit()->radius, capture.fit()->rms * 1000, fitQuality(capture).c_str(),
-                           jumpsInStep({foot, BodyPart::Root}).c_str()));
-        }
+        if (fitted) rootWindow_.addPoint(frame.time, i, s->pose.position);
+        else offerFoot(foot, inverseTransformPoint(root->pose, s->pose.position), frame.time);
     }
+    if (fitted)
+        for (const RootWindow::Point& p : rootWindow_.takeReady()) offerFoot(feet[p.which], p.inRoot, p.time);
     if (leftHip_.converged() && rightHip_.converged()) finishStep2(frame.time);
+}
+
+void CalibrationFlow::offerFoot(BodyPart foot, const Vec3& inRoot, double time) {
+    SphereCapture& capture = foot == BodyPart::LeftFoot ? leftHip_ : rightHip_;
+    if (capture.converged()) return;
+    const double t = time - stepStart_;
+    if (!capture.offer(inRoot, t)) return;
+    fitJumps_[static_cast<int>(foot == BodyPart::LeftFoot ? FitName::LeftHip : FitName::RightHip)] =
+        jumpCount({foot, BodyPart::Root});
+    say(formatText("step 2c, leg swings: %s hip after %.1f s, %d points, hip to foot %.3f m, rms %.1f mm%s%s",
+                   foot == BodyPart::LeftFoot ? "left" : "right", t, capture.points(), capture.fit()->radius,
+                   capture.fit()->rms * 1000, fitQuality(capture).c_str(), jumpsInStep({foot, BodyPart::Root}).c_str()));
 }
 
 void CalibrationFlow::finishStep2(double time) {

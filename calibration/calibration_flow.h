@@ -13,6 +13,7 @@
 #include "jump_filter.h"
 #include "profile.h"
 #include "recording.h"
+#include "root_window.h"
 #include "sphere_capture.h"
 #include "tracker_identification.h"
 #include "trigger_press.h"
@@ -44,6 +45,9 @@ using CalibrationLog = std::function<void(const std::string&)>;
 
 class CalibrationFlow {
 public:
+    // The leg swings' root frame is averaged over this much either side of each foot sample
+    // (root_window.h); chosen on the second family's tuning half.
+    static constexpr double kRootHalfWindowSeconds = 0.05;
     CalibrationFlow(std::vector<RecordedDevice> devices, Vec3 wristOffset, CalibrationOptions options,
                     CalibrationLog log = {});
 
@@ -108,6 +112,7 @@ private:
     void armCircles(const Frame& frame);
     void headRotations(const Frame& frame);
     void legSwings(const Frame& frame);
+    void offerFoot(BodyPart foot, const Vec3& inRoot, double time);
     bool footStanding(BodyPart foot, double time, const Vec3& position);
     // The root tracker has travelled over the floor lately (a walk), legSwings.
     bool walking(double time, const Vec3& rootPosition);
@@ -134,6 +139,7 @@ private:
     std::array<std::deque<std::pair<double, Vec3>>, 2> footRecent_;
     std::array<std::deque<std::pair<double, Vec3>>, 2> handRecent_;  // wrist points (2a moved on)
     std::deque<std::pair<double, Vec3>> rootRecent_;
+    RootWindow rootWindow_{kRootHalfWindowSeconds};  // the leg swings' root frame (fitted rule)
     std::array<std::string, 2> shoulderUnfinished_;  // 2a ended before this shoulder converged: what it lacked  // the root tracker's recent positions (walking)
     std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
     bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged

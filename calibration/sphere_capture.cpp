@@ -113,7 +113,13 @@ CaptureParams hipCaptureParams() {
     // arc lies on a whole line of spheres.
     p.minCapDeg = 6; p.capByExtent = true;
     p.maxCentreStdError = 0.006; p.stableOver = 10; p.stableWithin = 0.01;
-    p.maxRms = 0.015; p.minSweepDeg = 40;
+    p.maxRms = 0.015; p.minSweepDeg = 40;  // session-flow.md, as published
+    // The fitted rule asks for no sweep angle: its own tests (the cap's narrower direction, the
+    // centre's standard error, the centre holding still, the RMS) say when the centre is known,
+    // and a 36 degree swing forward and back with a little to the side fixes a hip as well as a
+    // 40 degree one. A walk or a bent knee is refused by the RMS and, in the flow, by the root
+    // tracker travelling (calibration/README.md, "The fitted rule").
+    p.fittedMinSweepDeg = 0;
     return p;
 }
 
@@ -207,9 +213,13 @@ bool SphereCapture::fittedConverged(const SphereFit& after) {
     return true;
 }
 
+double SphereCapture::requiredSweep() const {
+    return rule_ == StoppingRule::Fitted && params_.fittedMinSweepDeg >= 0 ? params_.fittedMinSweepDeg : params_.minSweepDeg;
+}
+
 bool SphereCapture::acceptable(const SphereFit& fit) const {
     if (params_.maxRms > 0 && !(fit.rms < params_.maxRms)) return false;
-    if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg) return false;
+    if (requiredSweep() > 0 && sweepDegrees() < requiredSweep()) return false;
     return true;
 }
 
@@ -316,9 +326,9 @@ std::string SphereCapture::missing() const {
     }
     if (fit_ && params_.maxRms > 0 && !(fit_->rms < params_.maxRms))
         return "keep the leg straight: the points do not lie on a sphere";
-    if (params_.minSweepDeg > 0 && sweepDegrees() < params_.minSweepDeg) {
+    if (requiredSweep() > 0 && sweepDegrees() < requiredSweep()) {
         std::snprintf(text, sizeof text, "swing the leg further: it swept %.0f of %.0f degrees", sweepDegrees(),
-                      params_.minSweepDeg);
+                      requiredSweep());
         return text;
     }
     if (rule_ == StoppingRule::Fitted && fit_) {

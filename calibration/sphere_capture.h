@@ -50,6 +50,9 @@ struct CaptureParams {
     // counts only below this RMS and when the limb swept at least this angle. 0 disables.
     double maxRms = 0;
     double minSweepDeg = 0;
+    // The fitted rule's sweep instead of minSweepDeg (negative: minSweepDeg), where its own
+    // tests of the centre say more than a sweep angle does (the leg swings).
+    double fittedMinSweepDeg = -1;
     // The fitted rule finishes no sooner than the limb has gone this many times round the
     // cap's axis (arm circles): the first circle is the arm easing in from the T-pose, and a
     // cap one circle wide can pass every test of the fit with its centre a centimetre off.
@@ -101,6 +104,8 @@ public:
     // Effective half-angle of the captured cap in its narrower direction, degrees.
     double capDegrees() const { return capDeg_; }
     double sweepDegrees() const;
+    // The sweep this rule requires, degrees (0: none).
+    double requiredSweep() const;
     // Times the limb has gone round the captured cap's axis so far (every point offered).
     double turns() const;
     // Seconds into the exercise of the latest point offered (captured or not).

@@ -60,6 +60,33 @@ TEST(CalibrationLegs, OrdinarySwingsFindBothHips) {
     EXPECT_GE(bothFitted, 12) << "of 20 people with both hips fitted";
 }
 
+// Swings of 20 degrees forward and 20 back, easing in and out, sweep 36-38 degrees: under
+// session-flow.md's 40, which the paper's rule keeps. The fitted rule asks for no sweep angle
+// (its fit says when the centre is known): five of six people get hips, every fitted one
+// within 1.5 cm (a leg whose fit is not known mirrored from the other, as above). The sixth
+// swung one leg with nothing to the side: an arc, which lies on a whole line of spheres.
+// Measured: 5 of 6 with hips, 6 of 12 fitted (the paper's 40 degrees in the fitted rule: fewer of both).
+TEST(CalibrationLegs, SwingsUnder40DegreesFindTheHipsWithTheFittedRule) {
+    cohort::Style s = ordinarySwings();
+    s.legForwardDeg = 20;
+    s.legBackDeg = 20;
+    int fitted = 0, withHips = 0;
+    for (std::uint64_t seed = 7101; seed < 7107; ++seed) {
+        const cohort::Take take = cohort::record(cohort::drawPerson(seed), s, seed);
+        Profile p;
+        const std::string log = calibrated(take.recording, p);
+        if (!p.hips) continue;
+        ++withHips;
+        const bool left = log.find("left hip after") != std::string::npos;
+        const bool right = log.find("right hip after") != std::string::npos;
+        fitted += left + right;
+        EXPECT_LT(glm::distance(p.hips->leftInRoot, take.truth.hipInRoot[0]), left ? 0.015 : 0.025) << "seed " << seed;
+        EXPECT_LT(glm::distance(p.hips->rightInRoot, take.truth.hipInRoot[1]), right ? 0.015 : 0.025) << "seed " << seed;
+    }
+    EXPECT_GE(withHips, 5) << "of 6 people";
+    EXPECT_GE(fitted, 6) << "of 12 hips fitted";
+}
+
 // The right foot held where it stood from the start of its swing on: the right never swings,
 // the left hip is fitted and the right one is its mirror image, said in 2c's lines.
 TEST(CalibrationLegs, ALegThatNeverSwingsGetsTheOtherHipMirroredAndSaid) {

@@ -281,27 +281,52 @@ TEST(SphereCapture, PointsAfterConvergenceAreIgnored) {
     EXPECT_TRUE(capture.converged());
 }
 
-// Leg swings: the hip's parameters refuse a swing of less than 40 degrees even when the fit
-// is exact and every other criterion holds; the same leg swung 60 degrees finishes.
-TEST(SphereCapture, HipParamsNeverConvergeOnASweepUnder40Degrees) {
+// Leg swings, the paper's rule: the hip's parameters refuse a swing of less than 40 degrees
+// (session-flow.md) even when the fit is exact and every other criterion holds; the same leg
+// swung 60 degrees finishes.
+TEST(SphereCapture, PaperHipParamsNeverConvergeOnASweepUnder40Degrees) {
     const Vec3 hip(0.09, 0.93, 0.1);
     const double leg = 0.88;
     Rng rng(6);
     const std::vector<Vec3> narrow = randomCap(rng, hip, leg, Vec3(0, -1, 0), 18, 4000);  // sweep <= 36 degrees
-    SphereCapture capture(hipCaptureParams(), StoppingRule::Fitted);
+    SphereCapture capture(hipCaptureParams(), StoppingRule::Paper);
     offerAll(capture, narrow);
     EXPECT_GE(capture.points(), capture.params().n);
     EXPECT_FALSE(capture.converged());
     EXPECT_LT(capture.sweepDegrees(), 36.0 + 1e-6);
-    EXPECT_GT(capture.capDegrees(), capture.params().minCapDeg) << "the cap alone would pass";
+    EXPECT_DOUBLE_EQ(capture.requiredSweep(), 40.0);
     EXPECT_THAT(capture.missing(), HasSubstr("swing the leg further"));
 
     const std::vector<Vec3> wide = randomCap(rng, hip, leg, Vec3(0, -1, 0), 30, 4000);  // sweep up to 60
-    SphereCapture control(hipCaptureParams(), StoppingRule::Fitted);
+    SphereCapture control(hipCaptureParams(), StoppingRule::Paper);
     offerAll(control, wide);
     ASSERT_TRUE(control.converged());
     EXPECT_GE(control.sweepDegrees(), 40.0);
     EXPECT_LT(glm::distance(control.fit()->centre, hip), 1e-6) << "metres";
+}
+
+// The fitted rule asks no sweep angle of the leg: a swing of 36 degrees with jitter, whose
+// centre the fit knows to its 6 mm, converges near the true hip; with the paper's 40 degrees
+// put back (fittedMinSweepDeg negative) the same points do not.
+TEST(SphereCapture, FittedHipParamsTakeA36DegreeSwingWhoseCentreIsKnown) {
+    const Vec3 hip(0.09, 0.93, 0.1);
+    const double leg = 0.88;
+    Rng rng(6);
+    std::vector<Vec3> narrow = randomCap(rng, hip, leg, Vec3(0, -1, 0), 18, 1500);  // sweep <= 36 degrees
+    for (Vec3& p : narrow) p += rng.gaussian3(0.0005);
+    SphereCapture capture(hipCaptureParams(), StoppingRule::Fitted);
+    offerAll(capture, narrow);
+    ASSERT_TRUE(capture.converged()) << capture.missing();
+    EXPECT_LT(capture.sweepDegrees(), 36.0 + 1);
+    EXPECT_LE(capture.fit()->centreStdError, capture.params().maxCentreStdError);
+    EXPECT_LT(glm::distance(capture.fit()->centre, hip), 0.01) << "metres";
+
+    CaptureParams asPublished = hipCaptureParams();
+    asPublished.fittedMinSweepDeg = -1;
+    SphereCapture refused(asPublished, StoppingRule::Fitted);
+    offerAll(refused, narrow);
+    EXPECT_FALSE(refused.converged());
+    EXPECT_THAT(refused.missing(), HasSubstr("swept 3"));
 }
 
 TEST(SphereCapture, HipParamsRefuseAFitThatIsNotASphere) {
