@@ -40,6 +40,7 @@ using bench::worst;
 
 struct Figures {
     int people = 0, calibrated = 0, rolesRight = 0, withHips = 0;
+    int unfinishedShoulders = 0;  // taken as they stood when the arms hung still (2a unfinished)
     std::vector<double> shoulder, arm, neck, hip, head, eye, width, seconds2a, seconds2b, seconds2c;
     std::vector<double> walkHip, walkKnee, walkShoulder, walkWrist, walkAnkle;
     std::vector<std::string> failures;
@@ -97,6 +98,8 @@ void run(Figures& f, const cohort::Take& take, const CalibrationOptions& options
         if (e.hipCentre[s]) f.hip.push_back(100 * *e.hipCentre[s]);
     }
     f.withHips += p.hips.has_value();
+    for (FitName s : {FitName::LeftShoulder, FitName::RightShoulder})
+        f.unfinishedShoulders += p.fit[static_cast<int>(s)] && p.fit[static_cast<int>(s)]->unfinished.has_value();
     f.neck.push_back(100 * e.neckCentre);
     f.head.push_back(100 * e.headCentre);
     f.eye.push_back(100 * std::abs(e.eyeHeight));
@@ -171,6 +174,7 @@ void merge(Figures& into, const Figures& f) {
     into.calibrated += f.calibrated;
     into.rolesRight += f.rolesRight;
     into.withHips += f.withHips;
+    into.unfinishedShoulders += f.unfinishedShoulders;
     auto add = [](std::vector<double>& a, const std::vector<double>& b) { a.insert(a.end(), b.begin(), b.end()); };
     add(into.shoulder, f.shoulder); add(into.arm, f.arm); add(into.neck, f.neck); add(into.hip, f.hip);
     add(into.head, f.head); add(into.eye, f.eye); add(into.width, f.width); add(into.seconds2a, f.seconds2a);
@@ -243,6 +247,9 @@ int main(int argc, char** argv) {
             merge(all, f);
         }
         printRow("all", all);
+        if (rule == StoppingRule::Fitted)
+            std::printf("shoulders taken unfinished (2a ended by the arms hanging still): %d of %d\n", all.unfinishedShoulders,
+                        2 * all.calibrated);
         for (const std::string& failure : all.failures) std::printf("  not calibrated: %s\n", failure.c_str());
         if (rule == StoppingRule::Fitted && !all.walkHip.empty())
             std::printf("walk-in T-pose, the ten presets fitted, avatar joints vs truth (median / worst cm): shoulders "

@@ -6,7 +6,7 @@
 // rotations or leg swings that have not converged they skip them, as the session offers. The exercise time is 2a + 2b + 2c, each
 // from the moment the session shows its prompt to the moment the flow moves past it.
 //
-// usage: cohort-exercise-time [--half tuning|testing] [--people N]
+// usage: cohort-exercise-time [--half tuning|testing] [--people N] [--set shoulders|neck|hips.FIELD=VALUE]...
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,12 +15,15 @@
 #include <vector>
 
 #include "calibration_flow.h"
+#include "capture_overrides.h"
 #include "figures.h"
 #include "cohort.h"
 #include "cohort_compare.h"
 #include "error.h"
 
 namespace {
+
+fa::CalibrationOptions gOptions;  // --set: the fitted rule with a capture parameter overridden
 
 using namespace fa;
 
@@ -50,7 +53,7 @@ struct Session {
 Session runLive(const cohort::Person& person, const cohort::Style& style, std::uint64_t seed, double maxSeconds) {
     Session out;
     cohort::LiveUser user(person, style, seed);
-    CalibrationFlow flow(user.devices(), user.wristOffset(), {});
+    CalibrationFlow flow(user.devices(), user.wristOffset(), gOptions);
     CalibrationStep shown = CalibrationStep::TPose;
     double shownAt = 0, toldAt = -1e9;
     user.prompt(cohort::Prompt::TPose, 0.0);
@@ -104,7 +107,10 @@ int main(int argc, char** argv) {
         const std::string a = argv[i];
         if (a == "--half" && i + 1 < argc) half = std::string(argv[++i]) == "tuning" ? cohort::Half::Tuning : cohort::Half::Testing;
         else if (a == "--people" && i + 1 < argc) people = std::atoi(argv[++i]);
-        else { std::fprintf(stderr, "usage: cohort-exercise-time [--half tuning|testing] [--people N]\n"); return 2; }
+        else if (a == "--set" && i + 1 < argc) {
+            if (!bench::setCaptureParam(gOptions, argv[++i])) { std::fprintf(stderr, "--set: cannot set '%s'\n", argv[i]); return 2; }
+        }
+        else { std::fprintf(stderr, "usage: cohort-exercise-time [--half tuning|testing] [--people N] [--set shoulders|neck|hips.FIELD=VALUE]...\n"); return 2; }
     }
     const std::uint64_t first = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
     std::printf("live sessions, the cohort's %s half, %d people a style: exercise seconds (2a + 2b + 2c)\n\n",
