@@ -309,7 +309,8 @@ int profileSession(const Arguments& args, bool springBones, const std::optional<
                                        .body = args.has("--simulate") ? readSimulatedBody(*args.value("--simulate"))
                                                                       : SimulatedBody{},
                                        .seed = simulatedUserSeed(),
-                                       .springBones = springBones};
+                                       .springBones = springBones,
+                                       .exercisesRecorded = {}};
     // As without --profile: a window where there is a display, headless where not.
     if (args.has("--desktop") || (!args.has("--headless") && displayAvailable())) {
         GuidedSessionOptions user;  // who wears the profile's devices in the window
