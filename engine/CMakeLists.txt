@@ -23,7 +23,6 @@ add_subdirectory(render)
 set_target_properties(fa_io fa_avatar fa_avatar_make fa_avatar_export fa_anim fa_sim fa_exercises fa_eval fa_vmc fa_replay
                       PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_target_properties(fa_calibration PROPERTIES POSITION_INDEPENDENT_CODE ON)
-set_target_properties(fa_render PROPERTIES POSITION_INDEPENDENT_CODE ON)  # for encodePng, vkResultName
 
 add_subdirectory(xr)
 add_subdirectory(xr_simulator)

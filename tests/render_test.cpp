@@ -345,7 +345,7 @@ TEST_F(Render, TheTopViewShowsTheAvatarAndTrackersAtTheirFloorPositions) {
 // they are for (SA_male's 26 000: 19 558 and 7 461).
 TEST(AvatarCoarse, KeepsTheFullMeshsVerticesNearEveryOneAndFewerTriangles) {
     const Avatar avatar = resolveAvatar("SA_male");
-    for (const auto [cell, share] : {std::pair{0.0125f, 0.8}, std::pair{0.025f, 0.3}}) {
+    for (const auto& [cell, share] : {std::pair{0.0125f, 0.8}, std::pair{0.025f, 0.3}}) {
         size_t fullTriangles = 0, coarseTriangles = 0;
         double farthest = 0;
         for (const AvatarPrimitive& prim : avatar.primitives) {

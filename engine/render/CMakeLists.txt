@@ -3,6 +3,7 @@
 # the planar mirror, the cameras and PNG output.
 find_package(Vulkan REQUIRED)
 find_program(FA_GLSLANG_VALIDATOR glslangValidator REQUIRED)
+add_subdirectory(vk_util)
 
 # GLSL in shaders/ to SPIR-V at build time, each as a C array in a generated header that
 # pipelines.cpp includes: the executable carries its shaders, nothing is installed beside it.
@@ -34,7 +35,6 @@ add_library(fa_render STATIC
   gpu_context.cpp
   gpu_memory.cpp
   pipelines.cpp
-  png_file.cpp
   render_formats.cpp
   render_target.cpp
   renderer.cpp
@@ -42,11 +42,10 @@ add_library(fa_render STATIC
   scene_pass.cpp
   stage_scene.cpp
   vk_builders.cpp
-  vk_check.cpp
   ${fa_shader_headers}
 )
 target_include_directories(fa_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(fa_render PUBLIC fa_avatar fa_anim fa_exercises Vulkan::Vulkan)
+target_link_libraries(fa_render PUBLIC fa_vk_util fa_avatar fa_anim fa_exercises Vulkan::Vulkan)
 # Vulkan's idiom `VkXInfo info{VK_STRUCTURE_TYPE_X}` zero-fills the rest on purpose.
 target_compile_options(fa_render PRIVATE -Wno-missing-field-initializers)
 

@@ -10,16 +10,9 @@
 
 #include "gpu_memory.h"
 #include "scene_pass.h"
+#include "rgba_image.h"
 
 namespace fa::render {
-
-// What the CPU gets back: row-major from the top-left pixel, 4 bytes a pixel (sRGB RGBA8).
-struct RgbaImage {
-    int width = 0, height = 0;
-    std::vector<std::uint8_t> pixels;
-
-    const std::uint8_t* at(int x, int y) const { return &pixels[(static_cast<size_t>(y) * width + x) * 4]; }
-};
 
 class OffscreenTarget {
 public:

@@ -27,9 +27,10 @@ target_compile_definitions(fitted-avatars-simulator PRIVATE XR_NO_PROTOTYPES)
 target_include_directories(fitted-avatars-simulator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # Headers only: the runtime must not link the loader it is loaded by. Vulkan's loader it
 # does link: XR_KHR_vulkan_enable2 has it make swapchain images on the application's device
-# (the same loader, already in the process). fa_render for encodePng and vkResultName only;
-# fa_avatar_make for the presets' names only (procedural_proportions.cpp, not the mesher).
-target_link_libraries(fitted-avatars-simulator PRIVATE fa::openxr_headers fa_render fa_sim fa_exercises fa_io
+# (the same loader, already in the process). fa_vk_util (the renderer's small Vulkan utility
+# library, not the renderer) for vkResultName, the image barrier and encodePng; fa_avatar_make
+# for the presets' names only (procedural_proportions.cpp, not the mesher).
+target_link_libraries(fitted-avatars-simulator PRIVATE fa::openxr_headers fa_vk_util fa_sim fa_exercises fa_io
                       fa_avatar_make fa_user_path fa_calibration Vulkan::Vulkan)
 # Only xrNegotiateLoaderRuntimeInterface is exported: the application links the same engine
 # code statically, and two copies must never bind to each other's symbols.

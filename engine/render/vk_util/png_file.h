@@ -3,7 +3,7 @@
 // writes them atomically (atomic_file.h).
 #include <string>
 
-#include "render_target.h"
+#include "rgba_image.h"
 
 namespace fa::render {
 
