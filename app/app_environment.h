@@ -2,7 +2,7 @@
 // Every environment variable the program reads, in one place: the Vulkan validation switch,
 // whether there is a display, and the test hooks of the window, the study and the headset
 // session. Each is read when asked, not kept: the in-process tests set them between calls.
-// The simulator runtime, a separate binary, reads its own (engine/xr_simulator/sim_environment.h);
+// The simulator runtime, a separate binary, reads its own (engine/xr_simulator/user/sim_environment.h);
 // engine/xr/xr_runtime_probe.cpp reads the OpenXR loader's own variables as the loader does.
 // app/README.md lists them ("Environment").
 #include <string>

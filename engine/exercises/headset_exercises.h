@@ -1,7 +1,7 @@
 #pragma once
 // The embodiment exercises in the headset (§4.2.2), as both sides of the OpenXR boundary know
 // them: the session (app/xr_exercises.h) asks and judges, and the simulator runtime's user
-// (xr_simulator/sim_exercises.cpp) must do what it will be asked without hearing it. A person
+// (xr_simulator/user/sim_exercises.cpp) must do what it will be asked without hearing it. A person
 // reads the prompt; the simulated user follows a script made from the same seed and the same
 // times, so the two agree on which prompt comes when and where each ball and basket appear.
 //   the clock      seconds since the walk-in press (profile.walkin->time): the session's

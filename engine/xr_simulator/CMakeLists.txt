@@ -2,24 +2,18 @@
 # loads through a runtime manifest (XR_RUNTIME_JSON), playing a recording or the built-in
 # simulated user as a headset, two controllers and three VIVE trackers.
 find_package(Vulkan REQUIRED)
+add_subdirectory(user)
 add_library(fitted-avatars-simulator SHARED
   runtime_entry.cpp
   sim_actions.cpp
-  sim_chooser.cpp
-  sim_conditions.cpp
   sim_environment.cpp
   sim_instance.cpp
-  sim_exercises.cpp
-  sim_garbage.cpp
   sim_layers.cpp
-  sim_playback.cpp
   sim_reserial.cpp
-  sim_pointing.cpp
   sim_session.cpp
   sim_sources.cpp
   sim_spaces.cpp
   sim_swapchain.cpp
-  sim_swaps.cpp
   sim_vulkan.cpp
 )
 # The runtime implements the API under its own names; the loader's prototypes stay out.
@@ -30,7 +24,7 @@ target_include_directories(fitted-avatars-simulator PRIVATE ${CMAKE_CURRENT_SOUR
 # (the same loader, already in the process). fa_vk_util (the renderer's small Vulkan utility
 # library, not the renderer) for vkResultName, the image barrier and encodePng; fa_avatar_make
 # for the presets' names only (procedural_proportions.cpp, not the mesher).
-target_link_libraries(fitted-avatars-simulator PRIVATE fa::openxr_headers fa_vk_util fa_sim fa_exercises fa_io
+target_link_libraries(fitted-avatars-simulator PRIVATE fa::openxr_headers fa_vk_util fa_sim_user fa_sim fa_exercises fa_io
                       fa_avatar_make fa_user_path fa_calibration Vulkan::Vulkan)
 # Only xrNegotiateLoaderRuntimeInterface is exported: the application links the same engine
 # code statically, and two copies must never bind to each other's symbols.
