@@ -19,83 +19,118 @@ Vec3 positionOf(const glm::dmat4& m) { return Vec3(m[3]); }
 
 }  // namespace
 
+namespace {
+
+const HumanBone kLimbBones[4][3] = {{HumanBone::LeftUpperArm, HumanBone::LeftLowerArm, HumanBone::LeftHand},
+                                    {HumanBone::RightUpperArm, HumanBone::RightLowerArm, HumanBone::RightHand},
+                                    {HumanBone::LeftUpperLeg, HumanBone::LeftLowerLeg, HumanBone::LeftFoot},
+                                    {HumanBone::RightUpperLeg, HumanBone::RightLowerLeg, HumanBone::RightFoot}};
+
+}  // namespace
+
+// What the constructor's steps share about the skeleton, by skeleton index.
+struct PoseSolver::ChainMap {
+    std::vector<glm::dmat4> rest;  // each joint's rest transform, model space
+    std::vector<int> chainOf;      // its chain index, or -1 off the chains
+    std::vector<bool> onChain;     // an ancestor of the head, a hand or a foot (or one of them)
+    std::vector<bool> onTrunk;     // an ancestor of the head (or the head)
+};
+
 PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offsets, const Profile& profile,
                        const Vec3& wristOffset)
     : skeleton_(avatar.skeleton), offsets_(offsets), wristOffset_(wristOffset) {
+    for (const SkeletonJoint& j : skeleton_.joints)
+        if (j.scale != Vec3(1.0)) throw InputError("pose solver: joint " + j.name + " has a scale; joints must be rigid");
+    const ChainMap map = findChains();
+    findTrunk(map);
+    findLimbs(map);
+    placeOffChain(map);
+    anchorChains(map);
+    hipsInRoot_ = inverse(offsets.root);
+    ankleInFootTracker_ = {inverse(offsets.leftFoot), inverse(offsets.rightFoot)};
+    tieToWalkin(map, profile, offsets);
+}
+
+int PoseSolver::boneJoint(HumanBone b) const {
+    if (!skeleton_.has(b)) throw InputError(std::string("pose solver: the avatar has no ") + humanBoneName(b));
+    return skeleton_.bone[index(b)];
+}
+
+// The chains: every ancestor of the head, the hands and the feet.
+PoseSolver::ChainMap PoseSolver::findChains() {
     const std::vector<SkeletonJoint>& joints = skeleton_.joints;
     const int count = static_cast<int>(joints.size());
-    for (const SkeletonJoint& j : joints)
-        if (j.scale != Vec3(1.0)) throw InputError("pose solver: joint " + j.name + " has a scale; joints must be rigid");
-    const std::vector<glm::dmat4> rest = modelTransforms(skeleton_);
-    auto bone = [&](HumanBone b) {
-        if (!skeleton_.has(b)) throw InputError(std::string("pose solver: the avatar has no ") + humanBoneName(b));
-        return skeleton_.bone[index(b)];
-    };
-
-    // The chains: every ancestor of the head, the hands and the feet.
-    std::vector<int> chainOf(count, -1);
-    std::vector<bool> onChain(count, false), onTrunk(count, false);
+    ChainMap map{modelTransforms(skeleton_), std::vector<int>(count, -1), std::vector<bool>(count, false),
+                 std::vector<bool>(count, false)};
     for (HumanBone end : {HumanBone::Head, HumanBone::LeftHand, HumanBone::RightHand, HumanBone::LeftFoot,
                           HumanBone::RightFoot})
-        for (int j = bone(end); j >= 0; j = joints[j].parent) onChain[j] = true;
-    for (int j = bone(HumanBone::Head); j >= 0; j = joints[j].parent) onTrunk[j] = true;
+        for (int j = boneJoint(end); j >= 0; j = joints[j].parent) map.onChain[j] = true;
+    for (int j = boneJoint(HumanBone::Head); j >= 0; j = joints[j].parent) map.onTrunk[j] = true;
     for (int j = 0; j < count; ++j) {
-        if (!onChain[j]) continue;
-        chainOf[j] = static_cast<int>(chainJoint_.size());
+        if (!map.onChain[j]) continue;
+        map.chainOf[j] = static_cast<int>(chainJoint_.size());
         chainJoint_.push_back(j);
-        chainRestModel_.push_back({rotationOf(rest[j]), positionOf(rest[j])});
+        chainRestModel_.push_back({rotationOf(map.rest[j]), positionOf(map.rest[j])});
     }
     if (count > 65535) throw InputError("pose solver: more than 65535 joints");
     if (chainJoint_.size() > size_t(kMaxChainJoints))
         throw InputError("pose solver: more than " + std::to_string(kMaxChainJoints) +
                          " joints between the root and the head, hands and feet");
-    hips_ = chainOf[bone(HumanBone::Hips)];
-    head_ = chainOf[bone(HumanBone::Head)];
-    chest_ = chainOf[bone(skeleton_.has(HumanBone::UpperChest) ? HumanBone::UpperChest : HumanBone::Chest)];
+    return map;
+}
+
+// The hips, head and chest, the spine joints a spine turn moves, and the trunk joints none does.
+void PoseSolver::findTrunk(const ChainMap& map) {
+    hips_ = map.chainOf[boneJoint(HumanBone::Hips)];
+    head_ = map.chainOf[boneJoint(HumanBone::Head)];
+    chest_ = map.chainOf[boneJoint(skeleton_.has(HumanBone::UpperChest) ? HumanBone::UpperChest : HumanBone::Chest)];
     for (HumanBone b : {HumanBone::Spine, HumanBone::Chest, HumanBone::UpperChest})
         if (skeleton_.has(b)) {
-            if (!onTrunk[bone(b)]) throw InputError(std::string("pose solver: ") + humanBoneName(b) + " is not above the head");
-            spineTargets_.push_back(chainOf[bone(b)]);
+            if (!map.onTrunk[boneJoint(b)])
+                throw InputError(std::string("pose solver: ") + humanBoneName(b) + " is not above the head");
+            spineTargets_.push_back(map.chainOf[boneJoint(b)]);
         }
     if (!std::is_sorted(spineTargets_.begin(), spineTargets_.end()))
         throw InputError("pose solver: spine, chest and upperChest are not in that order from the hips");
     if (spineTargets_.empty()) throw InputError("pose solver: the avatar has no spine, chest or upperChest");
     for (int c = 0; c < static_cast<int>(chainJoint_.size()); ++c)
-        if (onTrunk[chainJoint_[c]] && c != head_ &&
+        if (map.onTrunk[chainJoint_[c]] && c != head_ &&
             std::find(spineTargets_.begin(), spineTargets_.end(), c) == spineTargets_.end())
             trunkRest_.push_back(c);
+}
 
-    const HumanBone limbBones[4][3] = {{HumanBone::LeftUpperArm, HumanBone::LeftLowerArm, HumanBone::LeftHand},
-                                       {HumanBone::RightUpperArm, HumanBone::RightLowerArm, HumanBone::RightHand},
-                                       {HumanBone::LeftUpperLeg, HumanBone::LeftLowerLeg, HumanBone::LeftFoot},
-                                       {HumanBone::RightUpperLeg, HumanBone::RightLowerLeg, HumanBone::RightFoot}};
-    std::vector<bool> inLimb(count, false);
+void PoseSolver::findLimbs(const ChainMap& map) {
+    const std::vector<SkeletonJoint>& joints = skeleton_.joints;
+    std::vector<bool> inLimb(joints.size(), false);
     for (int l = 0; l < 4; ++l) {
         // The limb's joints below the trunk, parents first; each must be its own (a joint in two
         // limbs would be turned by both, which the chains below do not model).
-        for (int j = bone(limbBones[l][2]); j >= 0 && !onTrunk[j]; j = joints[j].parent) {
+        for (int j = boneJoint(kLimbBones[l][2]); j >= 0 && !map.onTrunk[j]; j = joints[j].parent) {
             if (inLimb[j]) throw InputError("pose solver: joint " + joints[j].name + " is on two limbs");
             inLimb[j] = true;
-            limbs_[l].push_back(chainOf[j]);
+            limbs_[l].push_back(map.chainOf[j]);
         }
         std::reverse(limbs_[l].begin(), limbs_[l].end());
         for (int k = 0; k < 3; ++k) {
-            const auto at = std::find(limbs_[l].begin(), limbs_[l].end(), chainOf[bone(limbBones[l][k])]);
+            const auto at = std::find(limbs_[l].begin(), limbs_[l].end(), map.chainOf[boneJoint(kLimbBones[l][k])]);
             if (at == limbs_[l].end())
-                throw InputError(std::string("pose solver: ") + humanBoneName(limbBones[l][k]) + " is above the head");
+                throw InputError(std::string("pose solver: ") + humanBoneName(kLimbBones[l][k]) + " is above the head");
             limbBones_[l][k] = static_cast<int>(at - limbs_[l].begin());
         }
     }
-    footRestRotation_ = {chainRestModel_[chainOf[bone(HumanBone::LeftFoot)]].rotation,
-                         chainRestModel_[chainOf[bone(HumanBone::RightFoot)]].rotation};
+    footRestRotation_ = {chainRestModel_[map.chainOf[boneJoint(HumanBone::LeftFoot)]].rotation,
+                         chainRestModel_[map.chainOf[boneJoint(HumanBone::RightFoot)]].rotation};
+}
 
-    // Every other joint is rigid to its nearest chain ancestor.
-    for (int j = 0; j < count; ++j) {
-        if (onChain[j]) continue;
+// Every other joint is rigid to its nearest chain ancestor.
+void PoseSolver::placeOffChain(const ChainMap& map) {
+    const std::vector<SkeletonJoint>& joints = skeleton_.joints;
+    for (int j = 0; j < static_cast<int>(joints.size()); ++j) {
+        if (map.onChain[j]) continue;
         int a = joints[j].parent;
-        while (a >= 0 && !onChain[a]) a = joints[a].parent;
-        const glm::dmat4 relative = a < 0 ? rest[j] : glm::inverse(rest[a]) * rest[j];
-        offChain_.push_back({j, a < 0 ? kMaxChainJoints : chainOf[a], relative, glm::mat4(relative)});
+        while (a >= 0 && !map.onChain[a]) a = joints[a].parent;
+        const glm::dmat4 relative = a < 0 ? map.rest[j] : glm::inverse(map.rest[a]) * map.rest[j];
+        offChain_.push_back({j, a < 0 ? kMaxChainJoints : map.chainOf[a], relative, glm::mat4(relative)});
         if (a < 0) offPlace_.push_back(offChain_.back());
         if (a >= 0) {
             offJoint_.push_back(static_cast<std::uint16_t>(j));
@@ -103,26 +138,29 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
             offRelativeF_.push_back(glm::mat4(relative));
         }
     }
+}
 
-    // Where fill() places each chain joint from: its nearest ancestor that a step turns (a spine
-    // joint, for the trunk; the trunk joint the limb hangs from, for a limb), or `place`. The
-    // joints in between keep their rest local transforms, so the rest transform relative to that
-    // ancestor is constant, and every joint is placed straight from it rather than parent by
-    // parent (no chain of dependent products).
-    std::vector<bool> isSpineTarget(count, false);
+// Where fill() places each chain joint from: its nearest ancestor that a step turns (a spine
+// joint, for the trunk; the trunk joint the limb hangs from, for a limb), or `place`. The
+// joints in between keep their rest local transforms, so the rest transform relative to that
+// ancestor is constant, and every joint is placed straight from it rather than parent by
+// parent (no chain of dependent products).
+void PoseSolver::anchorChains(const ChainMap& map) {
+    const std::vector<SkeletonJoint>& joints = skeleton_.joints;
+    std::vector<bool> isSpineTarget(joints.size(), false);
     for (int c : spineTargets_) isSpineTarget[chainJoint_[c]] = true;
     for (int c = 0; c < static_cast<int>(chainJoint_.size()); ++c) {
         const int j = chainJoint_[c];
         int a = joints[j].parent;
-        while (a >= 0 && !(onTrunk[j] ? isSpineTarget[a] : onTrunk[a])) a = joints[a].parent;
+        while (a >= 0 && !(map.onTrunk[j] ? isSpineTarget[a] : map.onTrunk[a])) a = joints[a].parent;
         const Rigid& own = chainRestModel_[c];
         if (a < 0) {
             chainAnchor_.push_back(kMaxChainJoints);
             chainFromAnchor_.push_back(own);
         } else {
-            const Rigid& anchor = chainRestModel_[chainOf[a]];
+            const Rigid& anchor = chainRestModel_[map.chainOf[a]];
             const Quat back = glm::conjugate(anchor.rotation);
-            chainAnchor_.push_back(chainOf[a]);
+            chainAnchor_.push_back(map.chainOf[a]);
             chainFromAnchor_.push_back({glm::normalize(back * own.rotation), back * (own.position - anchor.position)});
         }
     }
@@ -137,18 +175,18 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
                        belowSpine(chainAnchor_[limbs_[3][0]]);
     const Rigid& topRest = chainRestModel_[spineTargets_.back()];
     headInTop_ = glm::conjugate(topRest.rotation) * (chainRestModel_[head_].position - topRest.position);
-    hipsInRoot_ = inverse(offsets.root);
-    ankleInFootTracker_ = {inverse(offsets.leftFoot), inverse(offsets.rightFoot)};
+}
 
+// At the walk-in press the avatar stood in its T-pose where the offsets put it: the head's
+// and hands' rotations relative to their devices are taken then, and the head centre in the
+// head's frame.
+void PoseSolver::tieToWalkin(const ChainMap& map, const Profile& profile, const TrackerOffsets& offsets) {
     if (!profile.walkin) throw InputError("profile: no walk-in (step 4) to tie the avatar to its devices");
-    // At the walk-in press the avatar stood in its T-pose where the offsets put it: the head's
-    // and hands' rotations relative to their devices are taken then, and the head centre in the
-    // head's frame.
     const Walkin& w = *profile.walkin;
     const Pose hips = compose(w.devices[index(BodyPart::Root)], inverse(offsets.root));
     const glm::dmat4 place = glm::translate(glm::dmat4(1.0), hips.position) * glm::mat4_cast(hips.rotation) *
-                             glm::inverse(rest[bone(HumanBone::Hips)]);
-    auto jointAtWalkin = [&](HumanBone b) { return place * rest[bone(b)]; };
+                             glm::inverse(map.rest[boneJoint(HumanBone::Hips)]);
+    auto jointAtWalkin = [&](HumanBone b) { return place * map.rest[boneJoint(b)]; };
     const glm::dmat4 head = jointAtWalkin(HumanBone::Head);
     const Pose& hmd = w.devices[index(BodyPart::Head)];
     headCentreInHmd_ = profile.headCenter;
@@ -158,7 +196,7 @@ PoseSolver::PoseSolver(const FittedSkeleton& avatar, const TrackerOffsets& offse
     const BodyPart controllers[2] = {BodyPart::LeftHand, BodyPart::RightHand};
     for (int s = 0; s < 2; ++s)
         handFromController_[s] = glm::normalize(glm::conjugate(w.devices[index(controllers[s])].rotation) *
-                                                rotationOf(jointAtWalkin(limbBones[s][2])));
+                                                rotationOf(jointAtWalkin(kLimbBones[s][2])));
 }
 
 namespace {
@@ -185,72 +223,74 @@ FA_INLINE void PoseSolver::fill(Work& w, const std::vector<int>& chain) const {
     }
 }
 
-FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
-    // Hips from the root tracker (joint = tracker * offset^-1); `place` takes the rest pose
-    // (model space) there, the body following rigidly.
+// The four limbs' IK jobs (left/right arm, left/right leg), each with the rotation its end
+// joint takes from its device.
+struct PoseSolver::LimbJobs {
+    std::array<TwoBoneIkJob, 4> jobs;
+    std::array<Quat, 4> endRotation;
+};
+
+namespace {
+const BodyPart kLimbEnds[4] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot};
+}  // namespace
+
+// Hips from the root tracker (joint = tracker * offset^-1); `place` takes the rest pose
+// (model space) there, the body following rigidly.
+FA_INLINE void PoseSolver::placeAtHips(const PerBodyPart<Pose>& devices, Work& w) const {
     const Pose hips = compose(devices[index(BodyPart::Root)], hipsInRoot_);
     Rigid& place = w[kMaxChainJoints];
     place.rotation = hips.rotation * glm::conjugate(chainRestModel_[hips_].rotation);
     place.position = hips.position - place.rotation * chainRestModel_[hips_].position;
-    const size_t n = spineTargets_.size();
     for (int c : spineTargets_) {
         w[c].position = place.position + place.rotation * chainRestModel_[c].position;
         w[c].rotation = place.rotation * chainRestModel_[c].rotation;
     }
+}
 
-    // Arms: the wrists to the controllers' wrist points. Elbows bend down and back from the
-    // chest, and a little outward, so they never flip across the reach. Legs: the ankles under
-    // the foot trackers (joint = tracker * offset^-1), knees forward of the feet and the hips.
-    // The four limbs share nothing; each limb's end takes its device's rotation at the end.
-    std::array<TwoBoneIkJob, 4> jobs;
-    std::array<Quat, 4> endRotation;
-    const BodyPart ends[4] = {BodyPart::LeftHand, BodyPart::RightHand, BodyPart::LeftFoot, BodyPart::RightFoot};
-    // c's turn from rest, on a model direction: unit to rounding, which is all the poles need
-    // (no normalisation to wait for before the arms' IK).
-    auto turned = [&](int c, const Vec3& modelDirection) {
-        return w[c].rotation * glm::conjugate(chainRestModel_[c].rotation) * modelDirection;
-    };
-    auto setUp = [&](int l, const Vec3& pole) {
-        fill(w, limbs_[l]);
-        const std::array<int, 3>& bones = limbBones_[l];
-        TwoBoneIkJob& job = jobs[l];
-        job.root = w[limbs_[l][bones[0]]].position;
-        job.middle = w[limbs_[l][bones[1]]].position;
-        job.end = w[limbs_[l][bones[2]]].position;
-        job.pole = pole;
-        const Pose& device = devices[index(ends[l])];
-        if (l < 2) {
-            job.target = transformPoint(device, wristOffset_);
-            endRotation[l] = glm::normalize(device.rotation * handFromController_[l]);
-        } else {
-            const Pose ankle = compose(device, ankleInFootTracker_[l - 2]);
-            job.target = ankle.position;
-            endRotation[l] = ankle.rotation;
-        }
-    };
-    auto setUpLegs = [&]() {
-        const Vec3 hipsForward = turned(hips_, Vec3(0, 0, -1));
-        for (int l = 2; l < 4; ++l) {
-            const Quat ankle = glm::normalize(devices[index(ends[l])].rotation * ankleInFootTracker_[l - 2].rotation);
-            const Vec3 footForward = glm::normalize(ankle * glm::conjugate(footRestRotation_[l - 2]) * Vec3(0, 0, -1));
-            setUp(l, 0.75 * footForward + 0.25 * hipsForward);
-        }
-    };
-    // The legs hang from joints the spine never turns (in every humanoid: the hips), so their
-    // chains can be placed before the spine's passes, which are one long chain of dependent
-    // square roots and divisions: the processor works on the legs while the spine waits. Their
-    // IK runs after, with the arms', the four side by side.
-    if (legsBeforeSpine_) {
-        fill(w, trunkBelowSpine_);
-        setUpLegs();
+// c's turn from rest, on a model direction: unit to rounding, which is all the poles need
+// (no normalisation to wait for before the arms' IK).
+FA_INLINE Vec3 PoseSolver::turned(const Work& w, int c, const Vec3& modelDirection) const {
+    return w[c].rotation * glm::conjugate(chainRestModel_[c].rotation) * modelDirection;
+}
+
+// Limb l's chain placed from its anchor, and its job set up for the device's target and `pole`.
+FA_INLINE void PoseSolver::setUpLimb(const PerBodyPart<Pose>& devices, Work& w, int l, const Vec3& pole,
+                                     LimbJobs& limbs) const {
+    fill(w, limbs_[l]);
+    const std::array<int, 3>& bones = limbBones_[l];
+    TwoBoneIkJob& job = limbs.jobs[l];
+    job.root = w[limbs_[l][bones[0]]].position;
+    job.middle = w[limbs_[l][bones[1]]].position;
+    job.end = w[limbs_[l][bones[2]]].position;
+    job.pole = pole;
+    const Pose& device = devices[index(kLimbEnds[l])];
+    if (l < 2) {
+        job.target = transformPoint(device, wristOffset_);
+        limbs.endRotation[l] = glm::normalize(device.rotation * handFromController_[l]);
+    } else {
+        const Pose ankle = compose(device, ankleInFootTracker_[l - 2]);
+        job.target = ankle.position;
+        limbs.endRotation[l] = ankle.rotation;
     }
+}
 
-    // Spine FK (§3.2.2): the chain turns so the avatar's head centre meets the user's, C_head
-    // carried by the HMD; each spine joint takes an equal share of what is left, bottom up, so
-    // a user bending forward or to the side sees the avatar bend, not only tilt its head. Each
-    // pass first turns the head to the HMD. Only what the next turn needs is carried: the spine
-    // joints above it and the avatar's head centre (the head is rigid to the top spine joint,
-    // the joints between keeping their rest local transforms; fill() places those after).
+FA_INLINE void PoseSolver::setUpLegs(const PerBodyPart<Pose>& devices, Work& w, LimbJobs& limbs) const {
+    const Vec3 hipsForward = turned(w, hips_, Vec3(0, 0, -1));
+    for (int l = 2; l < 4; ++l) {
+        const Quat ankle = glm::normalize(devices[index(kLimbEnds[l])].rotation * ankleInFootTracker_[l - 2].rotation);
+        const Vec3 footForward = glm::normalize(ankle * glm::conjugate(footRestRotation_[l - 2]) * Vec3(0, 0, -1));
+        setUpLimb(devices, w, l, 0.75 * footForward + 0.25 * hipsForward, limbs);
+    }
+}
+
+// Spine FK (§3.2.2): the chain turns so the avatar's head centre meets the user's, C_head
+// carried by the HMD; each spine joint takes an equal share of what is left, bottom up, so
+// a user bending forward or to the side sees the avatar bend, not only tilt its head. Each
+// pass first turns the head to the HMD. Only what the next turn needs is carried: the spine
+// joints above it and the avatar's head centre (the head is rigid to the top spine joint,
+// the joints between keeping their rest local transforms; fill() places those after).
+FA_INLINE void PoseSolver::bendSpine(const PerBodyPart<Pose>& devices, Work& w) const {
+    const size_t n = spineTargets_.size();
     const Pose& hmd = devices[index(BodyPart::Head)];
     const Vec3 userHeadCentre = transformPoint(hmd, headCentreInHmd_);
     const Quat headRotation = glm::normalize(hmd.rotation * headFromHmd_);
@@ -282,14 +322,12 @@ FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w
     w[head_].position = top.position + top.rotation * headInTop_;
     w[head_].rotation = headRotation;
     fill(w, trunkRest_);
+}
 
-    const Vec3 forward = turned(chest_, Vec3(0, 0, -1)), down = turned(chest_, Vec3(0, -1, 0));
-    const Vec3 right = turned(chest_, Vec3(1, 0, 0));
-    for (int l = 0; l < 2; ++l) setUp(l, 0.6 * down - 0.6 * forward + 0.3 * (l ? 1.0 : -1.0) * right);
-    if (!legsBeforeSpine_) setUpLegs();
-    runTwoBoneIkJobs(jobs);  // the four limbs side by side where the processor allows
+// The solved jobs applied to the limbs' chains.
+FA_INLINE void PoseSolver::turnLimbs(const LimbJobs& limbs, Work& w) const {
     for (int l = 0; l < 4; ++l) {
-        const TwoBoneIkJob& job = jobs[l];
+        const TwoBoneIkJob& job = limbs.jobs[l];
         const int* limb = limbs_[l].data();
         const std::array<int, 3>& bones = limbBones_[l];
         const int root = limb[bones[0]], middle = limb[bones[1]], end = limb[bones[2]];
@@ -302,8 +340,32 @@ FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w
         turnAbout(w, limb + bones[1] + 1, limb + bones[2], job.middleRotation, job.solvedMiddle);
         w[middle].position = job.solvedMiddle;
         w[end].position = job.solvedEnd;
-        w[end].rotation = endRotation[l];  // the last joint of the limb: nothing below it to carry
+        w[end].rotation = limbs.endRotation[l];  // the last joint of the limb: nothing below it to carry
     }
+}
+
+FA_INLINE void PoseSolver::solveChains(const PerBodyPart<Pose>& devices, Work& w) const {
+    placeAtHips(devices, w);
+    // Arms: the wrists to the controllers' wrist points. Elbows bend down and back from the
+    // chest, and a little outward, so they never flip across the reach. Legs: the ankles under
+    // the foot trackers (joint = tracker * offset^-1), knees forward of the feet and the hips.
+    // The four limbs share nothing; each limb's end takes its device's rotation at the end.
+    LimbJobs limbs;
+    // The legs hang from joints the spine never turns (in every humanoid: the hips), so their
+    // chains can be placed before the spine's passes, which are one long chain of dependent
+    // square roots and divisions: the processor works on the legs while the spine waits. Their
+    // IK runs after, with the arms', the four side by side.
+    if (legsBeforeSpine_) {
+        fill(w, trunkBelowSpine_);
+        setUpLegs(devices, w, limbs);
+    }
+    bendSpine(devices, w);
+    const Vec3 forward = turned(w, chest_, Vec3(0, 0, -1)), down = turned(w, chest_, Vec3(0, -1, 0));
+    const Vec3 right = turned(w, chest_, Vec3(1, 0, 0));
+    for (int l = 0; l < 2; ++l) setUpLimb(devices, w, l, 0.6 * down - 0.6 * forward + 0.3 * (l ? 1.0 : -1.0) * right, limbs);
+    if (!legsBeforeSpine_) setUpLegs(devices, w, limbs);
+    runTwoBoneIkJobs(limbs.jobs);  // the four limbs side by side where the processor allows
+    turnLimbs(limbs, w);
 }
 
 namespace {

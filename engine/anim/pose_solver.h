@@ -42,6 +42,16 @@ public:
     size_t jointCount() const { return skeleton_.joints.size(); }
 
 private:
+    // The constructor's steps, in order.
+    struct ChainMap;
+    int boneJoint(HumanBone b) const;  // throws naming a missing bone
+    ChainMap findChains();
+    void findTrunk(const ChainMap& map);
+    void findLimbs(const ChainMap& map);
+    void placeOffChain(const ChainMap& map);
+    void anchorChains(const ChainMap& map);
+    void tieToWalkin(const ChainMap& map, const Profile& profile, const TrackerOffsets& offsets);
+
     // A rigid transform; no initialisers, so the per-frame working arrays cost nothing to make.
     struct Rigid {
         Quat rotation;   // to stage (Work), model space or the anchor's frame (rest tables)
@@ -60,8 +70,15 @@ private:
     FA_TARGET_X86_64_V3 void solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const;
     FA_TARGET_X86_64_V3 void solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const;
 #endif
-    // Their shared body, inlined into each.
+    // Their shared body, inlined into each, and its steps in order.
+    struct LimbJobs;
     void solveChains(const PerBodyPart<Pose>& devices, Work& w) const;
+    void placeAtHips(const PerBodyPart<Pose>& devices, Work& w) const;
+    void setUpLegs(const PerBodyPart<Pose>& devices, Work& w, LimbJobs& limbs) const;
+    void bendSpine(const PerBodyPart<Pose>& devices, Work& w) const;
+    void setUpLimb(const PerBodyPart<Pose>& devices, Work& w, int l, const Vec3& pole, LimbJobs& limbs) const;
+    void turnLimbs(const LimbJobs& limbs, Work& w) const;
+    Vec3 turned(const Work& w, int c, const Vec3& modelDirection) const;
     void fill(Work& w, const std::vector<int>& chain) const;
     template <typename T>
     void writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const;
