@@ -168,21 +168,33 @@ XrResult XRAPI_CALL xrGetInstanceProcAddr(XrInstance instance, const char* name,
     return *function ? XR_SUCCESS : XR_ERROR_FUNCTION_UNSUPPORTED;
 }
 
+namespace {
+
+// The loader's and the runtime's structures are the ones this runtime was built against.
+bool negotiationStructsMatch(const XrNegotiateLoaderInfo* loaderInfo, const XrNegotiateRuntimeRequest* runtimeRequest) {
+    return loaderInfo && runtimeRequest && loaderInfo->structType == XR_LOADER_INTERFACE_STRUCT_LOADER_INFO &&
+           loaderInfo->structVersion == XR_LOADER_INFO_STRUCT_VERSION &&
+           loaderInfo->structSize == sizeof(XrNegotiateLoaderInfo) &&
+           runtimeRequest->structType == XR_LOADER_INTERFACE_STRUCT_RUNTIME_REQUEST &&
+           runtimeRequest->structVersion == XR_RUNTIME_INFO_STRUCT_VERSION &&
+           runtimeRequest->structSize == sizeof(XrNegotiateRuntimeRequest);
+}
+
+// Interface version 1 and API 1.0 are all this runtime speaks.
+bool loaderSpeaksOurVersions(const XrNegotiateLoaderInfo& loaderInfo) {
+    return loaderInfo.minInterfaceVersion <= XR_CURRENT_LOADER_RUNTIME_VERSION &&
+           loaderInfo.maxInterfaceVersion >= XR_CURRENT_LOADER_RUNTIME_VERSION &&
+           XR_VERSION_MAJOR(loaderInfo.minApiVersion) <= 1 && XR_VERSION_MAJOR(loaderInfo.maxApiVersion) >= 1;
+}
+
+}  // namespace
+
 }  // namespace fa::xrsim
 
 extern "C" XrResult xrNegotiateLoaderRuntimeInterface(const XrNegotiateLoaderInfo* loaderInfo,
                                                       XrNegotiateRuntimeRequest* runtimeRequest) {
-    if (!loaderInfo || !runtimeRequest || loaderInfo->structType != XR_LOADER_INTERFACE_STRUCT_LOADER_INFO ||
-        loaderInfo->structVersion != XR_LOADER_INFO_STRUCT_VERSION ||
-        loaderInfo->structSize != sizeof(XrNegotiateLoaderInfo) ||
-        runtimeRequest->structType != XR_LOADER_INTERFACE_STRUCT_RUNTIME_REQUEST ||
-        runtimeRequest->structVersion != XR_RUNTIME_INFO_STRUCT_VERSION ||
-        runtimeRequest->structSize != sizeof(XrNegotiateRuntimeRequest))
-        return XR_ERROR_INITIALIZATION_FAILED;
-    // Interface version 1 and API 1.0 are all this runtime speaks.
-    if (loaderInfo->minInterfaceVersion > XR_CURRENT_LOADER_RUNTIME_VERSION ||
-        loaderInfo->maxInterfaceVersion < XR_CURRENT_LOADER_RUNTIME_VERSION ||
-        XR_VERSION_MAJOR(loaderInfo->minApiVersion) > 1 || XR_VERSION_MAJOR(loaderInfo->maxApiVersion) < 1)
+    if (!fa::xrsim::negotiationStructsMatch(loaderInfo, runtimeRequest) ||
+        !fa::xrsim::loaderSpeaksOurVersions(*loaderInfo))
         return XR_ERROR_INITIALIZATION_FAILED;
     runtimeRequest->runtimeInterfaceVersion = XR_CURRENT_LOADER_RUNTIME_VERSION;
     runtimeRequest->runtimeApiVersion = XR_MAKE_VERSION(1, 0, XR_VERSION_PATCH(XR_CURRENT_API_VERSION));
