@@ -9,6 +9,15 @@ function(fa_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 ${ARGN})
 endfunction()
 
+# A test that runs the program (FA_EXECUTABLE) or the simulator runtime through the loader
+# (FA_XR_SIMULATOR_MANIFEST), built before it.
+function(fa_on_simulator name)
+  target_compile_definitions(${name} PRIVATE
+    FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
+    FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+  add_dependencies(${name} fitted-avatars fitted-avatars-simulator)
+endfunction()
+
 # Under the sanitizers the Vulkan tests run with lavapipe preloaded. The loader dlclose()s the
 # driver at vkDestroyInstance, unmapping the globals through which lavapipe still holds a few
 # blocks; LeakSanitizer, checking at exit, then reports those blocks as leaked from an
@@ -46,10 +55,9 @@ fa_test(head_centre_test)
 fa_test(trigger_press_test)
 fa_test(measurements_test)
 # HasSubstr on error messages.
-target_link_libraries(plane_fit_test PRIVATE GTest::gmock)
-target_link_libraries(sphere_fit_test PRIVATE GTest::gmock)
-target_link_libraries(tracker_identification_test PRIVATE GTest::gmock)
-target_link_libraries(sphere_capture_test PRIVATE GTest::gmock)
+foreach(t plane_fit_test sphere_fit_test tracker_identification_test sphere_capture_test)
+  target_link_libraries(${t} PRIVATE GTest::gmock)
+endforeach()
 fa_test(shoulder_fit_test)
 fa_test(skeleton_fit_test)
 fa_test(profile_adjustment_test)
@@ -218,29 +226,37 @@ function(fa_xvfb_test name)
              COMMAND sh -c "echo '${name}: xvfb-run is not installed; run third_party/setup.sh' >&2; exit 1")
   endif()
 endfunction()
+# The real executable under xvfb-run (a window of its own): its test, built after it.
+function(fa_program_xvfb_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE fa_engine fa_calibration GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+  add_dependencies(${name} fitted-avatars)
+  fa_xvfb_test(${name})
+endfunction()
+# A window in the test process under xvfb-run, built with the app sources it names (the
+# executable's, not fa_app's).
+function(fa_app_window_test name)
+  set(sources)
+  foreach(source ${ARGN})
+    list(APPEND sources ${CMAKE_SOURCE_DIR}/app/${source})
+  endforeach()
+  add_executable(${name} ${name}.cpp ${sources})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/app)
+  target_link_libraries(${name} PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
+                        fa::imgui GTest::gtest_main Threads::Threads)
+  fa_xvfb_test(${name})
+endfunction()
 add_executable(window_test window_test.cpp)
 target_link_libraries(window_test PRIVATE fa_render_window fa_render fa_engine fa::glfw fa::imgui GTest::gtest_main)
 fa_xvfb_test(window_test)
 # The guided session in a window: the real executable under xvfb-run, like window_test.
-add_executable(desktop_session_test desktop_session_test.cpp)
-target_link_libraries(desktop_session_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
-target_compile_definitions(desktop_session_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(desktop_session_test fitted-avatars)
-fa_xvfb_test(desktop_session_test)
+fa_program_xvfb_test(desktop_session_test)
 # `session --desktop --profile P.json`: the same executable, straight to the exercises.
-add_executable(desktop_profile_session_test desktop_profile_session_test.cpp)
-target_link_libraries(desktop_profile_session_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
-target_compile_definitions(desktop_profile_session_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(desktop_profile_session_test fitted-avatars)
-fa_xvfb_test(desktop_profile_session_test)
+fa_program_xvfb_test(desktop_profile_session_test)
 # The desktop window's avatar chooser clicked through ImGui's input, in a real window under
 # xvfb-run (its panel and the chooser are the executable's sources, not fa_app's).
-add_executable(desktop_chooser_test desktop_chooser_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_chooser.cpp
-               ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)
-target_include_directories(desktop_chooser_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(desktop_chooser_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
-                      fa::imgui GTest::gtest_main Threads::Threads)
-fa_xvfb_test(desktop_chooser_test)
+fa_app_window_test(desktop_chooser_test desktop_chooser.cpp desktop_panel.cpp desktop_adjustment_panel.cpp)
 # The side panel over its cleared backdrop gives ImGui's own blended background's pixels:
 # offscreen, no window.
 fa_test(desktop_panel_backdrop_test ${fa_vulkan_test_properties})
@@ -250,26 +266,14 @@ target_include_directories(desktop_panel_backdrop_test PRIVATE ${CMAKE_SOURCE_DI
 target_link_libraries(desktop_panel_backdrop_test PRIVATE fa_app fa_render_ui fa_render fa::imgui)
 target_compile_options(desktop_panel_backdrop_test PRIVATE -Wno-missing-field-initializers)
 # The guide panel's fine adjustment sliders dragged through ImGui's input, like the chooser.
-add_executable(desktop_adjustment_test desktop_adjustment_test.cpp ${CMAKE_SOURCE_DIR}/app/desktop_panel.cpp
-               ${CMAKE_SOURCE_DIR}/app/desktop_adjustment_panel.cpp)
-target_include_directories(desktop_adjustment_test PRIVATE ${CMAKE_SOURCE_DIR}/app)
-target_link_libraries(desktop_adjustment_test PRIVATE fa_app fa_render_window fa_render fa_engine fa_calibration fa::glfw
-                      fa::imgui GTest::gtest_main Threads::Threads)
-fa_xvfb_test(desktop_adjustment_test)
+fa_app_window_test(desktop_adjustment_test desktop_panel.cpp desktop_adjustment_panel.cpp)
 # `study --desktop` (issue 7): the real executable under xvfb-run, like the desktop session.
-add_executable(desktop_study_test desktop_study_test.cpp)
-target_link_libraries(desktop_study_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
-target_compile_definitions(desktop_study_test PRIVATE FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(desktop_study_test fitted-avatars)
-fa_xvfb_test(desktop_study_test)
+fa_program_xvfb_test(desktop_study_test)
 # The headset session's spectator window: the real executable through the loader, under
 # xvfb-run like the desktop session.
 add_executable(xr_spectator_test xr_spectator_test.cpp)
 target_link_libraries(xr_spectator_test PRIVATE fa_engine fa_calibration GTest::gtest_main)
-target_compile_definitions(xr_spectator_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(xr_spectator_test fitted-avatars fitted-avatars-simulator)
+fa_on_simulator(xr_spectator_test)
 fa_xvfb_test(xr_spectator_test)
 fa_test(recorded_moment_test)
 target_link_libraries(recorded_moment_test PRIVATE fa_render)
@@ -290,43 +294,28 @@ target_compile_definitions(session_pictures_test PRIVATE FA_EXECUTABLE="$<TARGET
 foreach(xr_test xr_runtime_test xr_profiles_test xr_session_test xr_cli_test xr_runtimes_test xr_runtime_probe_test)
   fa_test(${xr_test})
   target_link_libraries(${xr_test} PRIVATE fa_xr)
-  target_compile_definitions(${xr_test} PRIVATE
-    FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-    FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-  add_dependencies(${xr_test} fitted-avatars fitted-avatars-simulator)
+  fa_on_simulator(${xr_test})
 endforeach()
 # The rendered session (XR_KHR_vulkan_enable2): a Vulkan test as well, lavapipe preloaded under
 # the sanitizers like the others.
 fa_test(xr_render_test ${fa_long_vulkan_test_properties})
 target_link_libraries(xr_render_test PRIVATE fa_render fa_engine)
-target_compile_definitions(xr_render_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(xr_render_test fitted-avatars fitted-avatars-simulator)
+fa_on_simulator(xr_render_test)
 # The headset's embodiment exercises (issue 7): headless and rendered, the runtime's user
 # following its exercise script.
 fa_test(xr_exercises_test ${fa_long_vulkan_test_properties})
 target_link_libraries(xr_exercises_test PRIVATE fa_app)
-target_compile_definitions(xr_exercises_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(xr_exercises_test fitted-avatars fitted-avatars-simulator)
+fa_on_simulator(xr_exercises_test)
 # The study in the headset (issue 7): study --xr --headless, the runtime's user doing the four
 # conditions one after another (FITTED_AVATARS_SIM_CONDITIONS).
 fa_test(xr_study_test)
 target_link_libraries(xr_study_test PRIVATE fa_app)
-target_compile_definitions(xr_study_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(xr_study_test fitted-avatars fitted-avatars-simulator)
+fa_on_simulator(xr_study_test)
 # XR_KHR_vulkan_enable2 by the raw API: the runtime's Vulkan instance, device, swapchains.
 fa_test(xr_swapchain_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_swapchain_test PRIVATE fa_xr fa_render)
-target_compile_definitions(xr_swapchain_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
+fa_on_simulator(xr_swapchain_test)
 target_compile_options(xr_swapchain_test PRIVATE -Wno-missing-field-initializers)
-add_dependencies(xr_swapchain_test fitted-avatars-simulator)
 target_compile_options(xr_runtime_test PRIVATE -Wno-missing-field-initializers)
 # The headset panel's geometry (issue 7): plain mathematics, the mirror's placement from fa_render.
 fa_test(panel_layout_test)
@@ -339,17 +328,11 @@ target_link_libraries(xr_profile_start_test PRIVATE fa_app)
 # The avatar chooser in the headset: its dwell rule, and the simulated user choosing on it.
 fa_test(xr_chooser_test ${fa_long_vulkan_test_properties})
 target_link_libraries(xr_chooser_test PRIVATE fa_app)
-target_compile_definitions(xr_chooser_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(xr_chooser_test fitted-avatars fitted-avatars-simulator)
+fa_on_simulator(xr_chooser_test)
 # The panel in the rendered headset session and the simulated user answering on it.
 fa_test(xr_panel_test ${fa_vulkan_test_properties})
 target_link_libraries(xr_panel_test PRIVATE fa_app)
-target_compile_definitions(xr_panel_test PRIVATE
-  FA_XR_SIMULATOR_MANIFEST="${FA_XR_SIMULATOR_MANIFEST}"
-  FA_EXECUTABLE="$<TARGET_FILE:fitted-avatars>")
-add_dependencies(xr_panel_test fitted-avatars fitted-avatars-simulator)
+fa_on_simulator(xr_panel_test)
 target_compile_options(xr_session_test PRIVATE -Wno-missing-field-initializers)
 
 # animate --vmc received by liblo's oscdump (Debian's liblo-tools, installed by

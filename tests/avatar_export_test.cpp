@@ -24,10 +24,7 @@ namespace fa {
 namespace {
 
 using Json = nlohmann::json;
-using testing_support::Glb;
-using testing_support::inputErrorOf;
-using testing_support::joinGlb;
-using testing_support::splitGlb;
+using namespace testing_support;
 using ::testing::HasSubstr;
 
 constexpr double kArmStretch = 1.1;

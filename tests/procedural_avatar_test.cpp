@@ -28,10 +28,7 @@ namespace fa {
 namespace {
 
 namespace fs = std::filesystem;
-using testing_support::CommandResult;
-using testing_support::inputErrorOf;
-using testing_support::runFittedAvatars;
-using testing_support::ScratchDirTest;
+using namespace testing_support;
 using ::testing::HasSubstr;
 
 constexpr double kMm = 0.001;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "error.h"
+#include "round_trip.h"
 #include "scratch_dir.h"
 #include "test_support.h"
 
@@ -140,11 +141,7 @@ Profile fullProfile() {
 }
 
 TEST(ProfileIo, FullProfileRoundTripsBitForBit) {
-    Profile original = fullProfile();
-    std::string text = formatProfile(original);
-    Profile reread = parseProfile(text, "p.json");
-    expectSameProfile(original, reread);
-    EXPECT_EQ(formatProfile(reread), text);
+    expectRoundTripBitForBit(fullProfile(), formatProfile, parseProfile, expectSameProfile, "p.json");
 }
 
 // The fits' quality keys beyond profile-v1.md: written only where known, so a profile of an
@@ -334,9 +331,7 @@ TEST(ProfileIo, RefusesMalformedJson) {
 using ProfileFile = ScratchDirTest;
 
 TEST_F(ProfileFile, WriteThenReadGivesTheSameProfile) {
-    Profile original = fullProfile();
-    writeProfile(dir / "user.json", original);
-    expectSameProfile(original, readProfile(dir / "user.json"));
+    expectFileRoundTrip(fullProfile(), dir / "user.json", writeProfile, readProfile, expectSameProfile);
 }
 
 TEST_F(ProfileFile, ErrorsNameThePath) {

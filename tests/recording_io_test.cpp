@@ -12,6 +12,7 @@
 
 #include "atomic_file.h"
 #include "error.h"
+#include "round_trip.h"
 #include "scratch_dir.h"
 #include "test_support.h"
 
@@ -329,11 +330,8 @@ Recording awkwardRecording() {
 }
 
 TEST(FormatRecording, RoundTripKeepsEveryValueBitForBit) {
-    Recording original = awkwardRecording();
-    std::string text = formatRecording(original);
-    Recording reread = parseRecording(text, "round.csv");
-    expectSameRecording(original, reread);
-    EXPECT_EQ(formatRecording(reread), text);
+    expectRoundTripBitForBit(awkwardRecording(), formatRecording, parseRecording, expectSameRecording,
+                             "round.csv");
 }
 
 TEST(FormatRecording, PlacesEventsAfterTheFramesTheyFollow) {
@@ -435,9 +433,7 @@ TEST_F(AtomicFile, ReadingAMissingFileNamesIt) {
 using RecordingFile = TemporaryDirectory;
 
 TEST_F(RecordingFile, WriteThenReadGivesTheSameRecording) {
-    Recording original = awkwardRecording();
-    writeRecording(dir / "r.csv", original);
-    expectSameRecording(original, readRecording(dir / "r.csv"));
+    expectFileRoundTrip(awkwardRecording(), dir / "r.csv", writeRecording, readRecording, expectSameRecording);
 }
 
 TEST_F(RecordingFile, ErrorsNameThePath) {

@@ -405,29 +405,25 @@ FA_INLINE void PoseSolver::writeModel(const Work& w, std::span<glm::mat<4, 4, T>
     }
 }
 
+template <typename T>
+FA_INLINE void PoseSolver::solveInto(const PerBodyPart<Pose>& devices, std::span<glm::mat<4, 4, T>> out) const {
+    Work w;
+    solveChains(devices, w);
+    writeModel<T>(w, out);
+}
+
 FA_KERNEL void PoseSolver::solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const {
-    Work w;
-    solveChains(devices, w);
-    writeModel<float>(w, out);
+    solveInto<float>(devices, out);
 }
-
 FA_KERNEL void PoseSolver::solvePortable(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const {
-    Work w;
-    solveChains(devices, w);
-    writeModel<double>(w, out);
+    solveInto<double>(devices, out);
 }
-
 #if FA_HAS_X86_64_V3
 FA_KERNEL void PoseSolver::solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::mat4> out) const {
-    Work w;
-    solveChains(devices, w);
-    writeModel<float>(w, out);
+    solveInto<float>(devices, out);
 }
-
 FA_KERNEL void PoseSolver::solveX86_64_v3(const PerBodyPart<Pose>& devices, std::span<glm::dmat4> out) const {
-    Work w;
-    solveChains(devices, w);
-    writeModel<double>(w, out);
+    solveInto<double>(devices, out);
 }
 #endif
 

@@ -82,6 +82,8 @@ private:
     void fill(Work& w, const std::vector<int>& chain) const;
     template <typename T>
     void writeModel(const Work& w, std::span<glm::mat<4, 4, T>> out) const;
+    template <typename T>
+    void solveInto(const PerBodyPart<Pose>& devices, std::span<glm::mat<4, 4, T>> out) const;  // solveChains, writeModel
 
     Skeleton skeleton_;
     TrackerOffsets offsets_;

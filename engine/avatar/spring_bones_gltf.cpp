@@ -97,6 +97,21 @@ private:
         return *v;
     }
 
+    // How a spring joint swings, as a VRM 0.x bone group and a VRM 1.0 joint both give it: the
+    // same fields but for stiffness's spelling, and defaults of their own where one is absent.
+    struct SwingFields {
+        const char* stiffnessKey;
+        double dragForce, hitRadius;  // the defaults (stiffness 1, gravity 0 along -Y in both)
+    };
+    void readSwing(const Value& object, const std::string& where, const SwingFields& fields, SpringJoint& out) const {
+        out.stiffness = static_cast<float>(number(object, fields.stiffnessKey, 1.0, where, 0.0));
+        out.gravityPower = static_cast<float>(number(object, "gravityPower", 0.0, where, 0.0));
+        out.dragForce = static_cast<float>(number(object, "dragForce", fields.dragForce, where, 0.0, 1.0));
+        out.hitRadius = static_cast<float>(number(object, "hitRadius", fields.hitRadius, where, 0.0));
+        const glm::dvec3 gravity = glm::dmat3(toModel_) * vector(object, "gravityDir", {0, -1, 0}, where);
+        out.gravityDir = glm::length(gravity) > 0 ? glm::vec3(glm::normalize(gravity)) : glm::vec3(0.0f);
+    }
+
     glm::dvec3 modelPosition(int n) const { return glm::dvec3(toModel_ * graph_.global[n][3]); }
 
     // The nearest joint at or above node n, or -1.
@@ -215,12 +230,7 @@ void Reader::readVrm0(const Value& secondary) {
         const Value& group = boneGroups.Get(static_cast<int>(b));
         SpringJoint params;
         // UniVRM's defaults where a field is absent; "stiffiness" is the spec's own spelling.
-        params.stiffness = static_cast<float>(number(group, "stiffiness", 1.0, where, 0.0));
-        params.gravityPower = static_cast<float>(number(group, "gravityPower", 0.0, where, 0.0));
-        params.dragForce = static_cast<float>(number(group, "dragForce", 0.4, where, 0.0, 1.0));
-        params.hitRadius = static_cast<float>(number(group, "hitRadius", 0.02, where, 0.0));
-        const glm::dvec3 gravity = glm::dmat3(toModel_) * vector(group, "gravityDir", {0, -1, 0}, where);
-        params.gravityDir = glm::length(gravity) > 0 ? glm::vec3(glm::normalize(gravity)) : glm::vec3(0.0f);
+        readSwing(group, where, {"stiffiness", 0.4, 0.02}, params);
         if (const Value* c = member(group, "center"); c && !(c->IsInt() && c->GetNumberAsInt() == -1))
             params.center = jointAtOrAbove(node(c, where + ".center"));
         const Value* bones = member(group, "bones");
@@ -322,12 +332,7 @@ void Reader::readVrm1(const Value& springBone) {
             const std::string at = where + ".joints[" + std::to_string(k) + "]";
             const Value& joint = joints->Get(static_cast<int>(k));
             SpringJoint& j = addJoint(nodes[k], modelPosition(nodes[k + 1]), at);
-            j.stiffness = static_cast<float>(number(joint, "stiffness", 1.0, at, 0.0));
-            j.gravityPower = static_cast<float>(number(joint, "gravityPower", 0.0, at, 0.0));
-            j.dragForce = static_cast<float>(number(joint, "dragForce", 0.5, at, 0.0, 1.0));
-            j.hitRadius = static_cast<float>(number(joint, "hitRadius", 0.0, at, 0.0));
-            const glm::dvec3 gravity = glm::dmat3(toModel_) * vector(joint, "gravityDir", {0, -1, 0}, at);
-            j.gravityDir = glm::length(gravity) > 0 ? glm::vec3(glm::normalize(gravity)) : glm::vec3(0.0f);
+            readSwing(joint, at, {"stiffness", 0.5, 0.0}, j);
             j.center = center;
         }
         // The last joint is a tail only; still, it must be a node, checked above, and its own

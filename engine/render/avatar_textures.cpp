@@ -7,6 +7,7 @@
 
 #include "gpu_context.h"
 #include "vk_barrier.h"
+#include "vk_builders.h"
 
 namespace fa::render {
 namespace {
@@ -229,14 +230,7 @@ VkDescriptorSet AvatarTextures::allocateSet(VkDescriptorPool pool, const GpuImag
     info.pSetLayouts = &setLayout_;
     VkDescriptorSet set = VK_NULL_HANDLE;
     vkCheck(vkAllocateDescriptorSets(context_.device(), &info, &set), "vkAllocateDescriptorSets");
-    VkDescriptorImageInfo imageInfo{sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = set;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    write.pImageInfo = &imageInfo;
-    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    writeSamplerDescriptor(context_.device(), set, {sampler, image.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
     return set;
 }
 

@@ -16,6 +16,31 @@ VkMemoryPropertyFlags requiredFlags(MemoryUse use) {
                                          : VkMemoryPropertyFlags(0);
 }
 
+// Memory for a buffer or an image from the arena, bound to it (vkGet*MemoryRequirements, then
+// vkBind*Memory). On a throw the caller destroys the resource; the arena keeps its block.
+template <typename Resource, typename Requirements, typename Bind>
+GpuAllocation bindMemory(VkDevice device, GpuArena& arena, Resource resource, MemoryUse use, ResourceKind kind,
+                         Requirements requirementsOf, Bind bind, const char* bindName) {
+    VkMemoryRequirements req;
+    requirementsOf(device, resource, &req);
+    const GpuAllocation memory = arena.allocate(req, use, kind);
+    vkCheck(bind(device, resource, memory.memory, memory.offset), bindName);
+    return memory;
+}
+
+// Runs `finish` on a resource just created, destroying it again if `finish` throws: no
+// half-made resource is left behind.
+template <typename Resource, typename Finish>
+void finishOrDestroy(const GpuContext& context, Resource& resource, void (*destroy)(const GpuContext&, Resource&),
+                     Finish finish) {
+    try {
+        finish();
+    } catch (...) {
+        destroy(context, resource);
+        throw;
+    }
+}
+
 }  // namespace
 
 GpuArena::GpuArena(const GpuContext& context, VkDeviceSize blockSize) : context_(context), blockSize_(blockSize) {
@@ -85,16 +110,10 @@ GpuBuffer createBuffer(const GpuContext& context, GpuArena& arena, VkDeviceSize 
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     vkCheck(vkCreateBuffer(context.device(), &info, nullptr, &out.buffer), "vkCreateBuffer");
-    try {
-        VkMemoryRequirements req;
-        vkGetBufferMemoryRequirements(context.device(), out.buffer, &req);
-        out.memory = arena.allocate(req, use, ResourceKind::Buffer);
-        vkCheck(vkBindBufferMemory(context.device(), out.buffer, out.memory.memory, out.memory.offset),
-                "vkBindBufferMemory");
-    } catch (...) {
-        destroyBuffer(context, out);
-        throw;
-    }
+    finishOrDestroy(context, out, destroyBuffer, [&] {
+        out.memory = bindMemory(context.device(), arena, out.buffer, use, ResourceKind::Buffer,
+                                vkGetBufferMemoryRequirements, vkBindBufferMemory, "vkBindBufferMemory");
+    });
     return out;
 }
 
@@ -120,22 +139,16 @@ GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width,
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
     vkCheck(vkCreateImage(context.device(), &info, nullptr, &out.image), "vkCreateImage");
-    try {
-        VkMemoryRequirements req;
-        vkGetImageMemoryRequirements(context.device(), out.image, &req);
-        out.memory = arena.allocate(req, MemoryUse::DeviceLocal, ResourceKind::Image);
-        vkCheck(vkBindImageMemory(context.device(), out.image, out.memory.memory, out.memory.offset),
-                "vkBindImageMemory");
+    finishOrDestroy(context, out, destroyImage, [&] {
+        out.memory = bindMemory(context.device(), arena, out.image, MemoryUse::DeviceLocal, ResourceKind::Image,
+                                vkGetImageMemoryRequirements, vkBindImageMemory, "vkBindImageMemory");
         VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
         view.image = out.image;
         view.viewType = VK_IMAGE_VIEW_TYPE_2D;
         view.format = format;
         view.subresourceRange = {aspect, 0, mipLevels, 0, 1};
         vkCheck(vkCreateImageView(context.device(), &view, nullptr, &out.view), "vkCreateImageView");
-    } catch (...) {
-        destroyImage(context, out);
-        throw;
-    }
+    });
     return out;
 }
 

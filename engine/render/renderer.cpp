@@ -13,6 +13,7 @@
 #include "first_person.h"
 #include "exercise_props.h"
 #include "glass_on_screen.h"
+#include "vk_builders.h"
 
 namespace fa::render {
 namespace {
@@ -263,14 +264,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
     jointBounds_ = std::move(bounds);
     jointCount_ = joints;
 
-    VkDescriptorBufferInfo info{palette_.buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = paletteSet_;
-    write.dstBinding = 0;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    write.pBufferInfo = &info;
-    vkUpdateDescriptorSets(context_.device(), 1, &write, 0, nullptr);
+    writeStorageDescriptor(context_.device(), paletteSet_, {palette_.buffer, 0, VK_WHOLE_SIZE});
 }
 
 void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended,

@@ -200,13 +200,8 @@ Built<std::unique_ptr<ScenePanel>> ScenePanel::build(const GpuContext& context, 
         alloc.descriptorSetCount = 1;
         alloc.pSetLayouts = &p->setLayout_;
         vkCheck(vkAllocateDescriptorSets(d, &alloc, &p->pictureSet_), "vkAllocateDescriptorSets (panel)");
-        VkDescriptorImageInfo image{p->sampler_, p->picture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        write.dstSet = p->pictureSet_;
-        write.descriptorCount = 1;
-        write.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        write.pImageInfo = &image;
-        vkUpdateDescriptorSets(d, 1, &write, 0, nullptr);
+        writeSamplerDescriptor(d, p->pictureSet_,
+                               {p->sampler_, p->picture_.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
         VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(QuadPush)};
         VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
         layout.setLayoutCount = 1;

@@ -81,4 +81,28 @@ VkDescriptorPool makeSamplerPool(VkDevice device, uint32_t sets, const char* wha
     return pool;
 }
 
+namespace {
+
+void writeDescriptor(VkDevice device, VkDescriptorSet set, VkDescriptorType type, const VkDescriptorImageInfo* image,
+                     const VkDescriptorBufferInfo* buffer) {
+    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    write.dstSet = set;
+    write.dstBinding = 0;
+    write.descriptorCount = 1;
+    write.descriptorType = type;
+    write.pImageInfo = image;
+    write.pBufferInfo = buffer;
+    vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+}
+
+}  // namespace
+
+void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, const VkDescriptorImageInfo& image) {
+    writeDescriptor(device, set, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &image, nullptr);
+}
+
+void writeStorageDescriptor(VkDevice device, VkDescriptorSet set, const VkDescriptorBufferInfo& buffer) {
+    writeDescriptor(device, set, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &buffer);
+}
+
 }  // namespace fa::render

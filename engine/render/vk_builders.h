@@ -37,4 +37,8 @@ VkPipeline makeGraphicsPipeline(VkDevice device, VkPipelineLayout layout, VkRend
 // ImGui's Vulkan backend frees its font's).
 VkDescriptorPool makeSamplerPool(VkDevice device, uint32_t sets, const char* what);
 
+// Points binding 0 of `set` at a combined image sampler, or at a storage buffer.
+void writeSamplerDescriptor(VkDevice device, VkDescriptorSet set, const VkDescriptorImageInfo& image);
+void writeStorageDescriptor(VkDevice device, VkDescriptorSet set, const VkDescriptorBufferInfo& buffer);
+
 }  // namespace fa::render

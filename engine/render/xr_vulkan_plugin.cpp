@@ -57,6 +57,77 @@ void release(XrSwapchain swapchain) {
     check(xrReleaseSwapchainImage(swapchain, &info), "xrReleaseSwapchainImage");
 }
 
+// The runtime must accept the Vulkan 1.1 the renderer asks for (gpu_context.cpp).
+void requireVulkan11(XrInstance instance, XrSystemId system) {
+    auto requirementsOf =
+        extensionFunction<PFN_xrGetVulkanGraphicsRequirements2KHR>(instance, "xrGetVulkanGraphicsRequirements2KHR");
+    XrGraphicsRequirementsVulkan2KHR requirements{XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR};
+    check(requirementsOf(instance, system, &requirements), "xrGetVulkanGraphicsRequirements2KHR");
+    const XrVersion ours = XR_MAKE_VERSION(1, 1, 0);
+    if (XR_VERSION_MAJOR(requirements.minApiVersionSupported) > 1 ||
+        requirements.minApiVersionSupported > ours || XR_MAKE_VERSION(XR_VERSION_MAJOR(requirements.maxApiVersionSupported),
+                                                                      XR_VERSION_MINOR(requirements.maxApiVersionSupported), 0) < ours)
+        throw std::runtime_error("the OpenXR runtime's Vulkan versions exclude the renderer's Vulkan 1.1");
+}
+
+// An XR_KHR_vulkan_enable2 creation call, which returns the Vulkan call's result beside its own.
+template <typename Handle, typename Create, typename Info>
+Handle createThroughRuntime(Create create, XrInstance instance, const Info& info, const char* xrCall,
+                            const char* vkCall) {
+    Handle out = VK_NULL_HANDLE;
+    VkResult vkResult = VK_SUCCESS;
+    check(create(instance, &info, &out, &vkResult), xrCall);
+    vkCheck(vkResult, vkCall);
+    return out;
+}
+
+// The renderer's Vulkan instance and device, made by the runtime on the physical device it names.
+GpuContextBuilder::Creator runtimeCreator(XrInstance instance, XrSystemId system) {
+    auto createInstance = extensionFunction<PFN_xrCreateVulkanInstanceKHR>(instance, "xrCreateVulkanInstanceKHR");
+    auto physicalDevice = extensionFunction<PFN_xrGetVulkanGraphicsDevice2KHR>(instance, "xrGetVulkanGraphicsDevice2KHR");
+    auto createDevice = extensionFunction<PFN_xrCreateVulkanDeviceKHR>(instance, "xrCreateVulkanDeviceKHR");
+    GpuContextBuilder::Creator creator;
+    creator.createInstance = [=](const VkInstanceCreateInfo& info) {
+        XrVulkanInstanceCreateInfoKHR create{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
+        create.systemId = system;
+        create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
+        create.vulkanCreateInfo = &info;
+        return createThroughRuntime<VkInstance>(createInstance, instance, create, "xrCreateVulkanInstanceKHR",
+                                                "vkCreateInstance (through xrCreateVulkanInstanceKHR)");
+    };
+    creator.physicalDevice = [=](VkInstance vk) {
+        XrVulkanGraphicsDeviceGetInfoKHR get{XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR};
+        get.systemId = system;
+        get.vulkanInstance = vk;
+        VkPhysicalDevice pd = VK_NULL_HANDLE;
+        check(physicalDevice(instance, &get, &pd), "xrGetVulkanGraphicsDevice2KHR");
+        return pd;
+    };
+    creator.createDevice = [=](VkPhysicalDevice pd, const VkDeviceCreateInfo& info) {
+        XrVulkanDeviceCreateInfoKHR create{XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR};
+        create.systemId = system;
+        create.vulkanPhysicalDevice = pd;
+        create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
+        create.vulkanCreateInfo = &info;
+        return createThroughRuntime<VkDevice>(createDevice, instance, create, "xrCreateVulkanDeviceKHR",
+                                              "vkCreateDevice (through xrCreateVulkanDeviceKHR)");
+    };
+    return creator;
+}
+
+// The first view of the system's stereo configuration (the two must be two).
+XrViewConfigurationView firstStereoView(XrInstance instance, XrSystemId system) {
+    uint32_t n = 0;
+    check(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &n, nullptr),
+          "xrEnumerateViewConfigurationViews");
+    std::vector<XrViewConfigurationView> views(n, {XR_TYPE_VIEW_CONFIGURATION_VIEW});
+    check(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, n, &n,
+                                            views.data()),
+          "xrEnumerateViewConfigurationViews");
+    if (n != 2) throw std::runtime_error("the OpenXR system's stereo view configuration has " + std::to_string(n) + " views");
+    return views[0];
+}
+
 }  // namespace
 
 XrVulkanPlugin::XrVulkanPlugin(XrVulkanPluginOptions options) : options_(options) {}
@@ -83,53 +154,8 @@ void XrVulkanPlugin::instanceCreated(const std::set<std::string>& enabled) {
 const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId system) {
     instance_ = instance;
     system_ = system;
-    auto requirementsOf =
-        extensionFunction<PFN_xrGetVulkanGraphicsRequirements2KHR>(instance, "xrGetVulkanGraphicsRequirements2KHR");
-    auto createInstance = extensionFunction<PFN_xrCreateVulkanInstanceKHR>(instance, "xrCreateVulkanInstanceKHR");
-    auto physicalDevice = extensionFunction<PFN_xrGetVulkanGraphicsDevice2KHR>(instance, "xrGetVulkanGraphicsDevice2KHR");
-    auto createDevice = extensionFunction<PFN_xrCreateVulkanDeviceKHR>(instance, "xrCreateVulkanDeviceKHR");
-
-    XrGraphicsRequirementsVulkan2KHR requirements{XR_TYPE_GRAPHICS_REQUIREMENTS_VULKAN2_KHR};
-    check(requirementsOf(instance, system, &requirements), "xrGetVulkanGraphicsRequirements2KHR");
-    // The renderer asks for Vulkan 1.1 (gpu_context.cpp); the runtime must accept it.
-    const XrVersion ours = XR_MAKE_VERSION(1, 1, 0);
-    if (XR_VERSION_MAJOR(requirements.minApiVersionSupported) > 1 ||
-        requirements.minApiVersionSupported > ours || XR_MAKE_VERSION(XR_VERSION_MAJOR(requirements.maxApiVersionSupported),
-                                                                      XR_VERSION_MINOR(requirements.maxApiVersionSupported), 0) < ours)
-        throw std::runtime_error("the OpenXR runtime's Vulkan versions exclude the renderer's Vulkan 1.1");
-
-    GpuContextBuilder::Creator creator;
-    creator.createInstance = [&](const VkInstanceCreateInfo& info) {
-        XrVulkanInstanceCreateInfoKHR create{XR_TYPE_VULKAN_INSTANCE_CREATE_INFO_KHR};
-        create.systemId = system;
-        create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
-        create.vulkanCreateInfo = &info;
-        VkInstance vk = VK_NULL_HANDLE;
-        VkResult vkResult = VK_SUCCESS;
-        check(createInstance(instance, &create, &vk, &vkResult), "xrCreateVulkanInstanceKHR");
-        vkCheck(vkResult, "vkCreateInstance (through xrCreateVulkanInstanceKHR)");
-        return vk;
-    };
-    creator.physicalDevice = [&](VkInstance vk) {
-        XrVulkanGraphicsDeviceGetInfoKHR get{XR_TYPE_VULKAN_GRAPHICS_DEVICE_GET_INFO_KHR};
-        get.systemId = system;
-        get.vulkanInstance = vk;
-        VkPhysicalDevice pd = VK_NULL_HANDLE;
-        check(physicalDevice(instance, &get, &pd), "xrGetVulkanGraphicsDevice2KHR");
-        return pd;
-    };
-    creator.createDevice = [&](VkPhysicalDevice pd, const VkDeviceCreateInfo& info) {
-        XrVulkanDeviceCreateInfoKHR create{XR_TYPE_VULKAN_DEVICE_CREATE_INFO_KHR};
-        create.systemId = system;
-        create.pfnGetInstanceProcAddr = &vkGetInstanceProcAddr;
-        create.vulkanPhysicalDevice = pd;
-        create.vulkanCreateInfo = &info;
-        VkDevice device = VK_NULL_HANDLE;
-        VkResult vkResult = VK_SUCCESS;
-        check(createDevice(instance, &create, &device, &vkResult), "xrCreateVulkanDeviceKHR");
-        vkCheck(vkResult, "vkCreateDevice (through xrCreateVulkanDeviceKHR)");
-        return device;
-    };
+    requireVulkan11(instance, system);
+    const GpuContextBuilder::Creator creator = runtimeCreator(instance, system);
     GpuContextBuilder builder;
     builder.requestValidation(options_.validation).createThrough(creator);
     if (options_.presentSupport) builder.presentTo(options_.windowExtensions, options_.presentSupport);
@@ -147,16 +173,9 @@ const void* XrVulkanPlugin::sessionBinding(XrInstance instance, XrSystemId syste
 
     // The offscreen target the renderer makes is not drawn into here; the eyes' size keeps it
     // small.
-    uint32_t n = 0;
-    check(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 0, &n, nullptr),
-          "xrEnumerateViewConfigurationViews");
-    std::vector<XrViewConfigurationView> views(n, {XR_TYPE_VIEW_CONFIGURATION_VIEW});
-    check(xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, n, &n,
-                                            views.data()),
-          "xrEnumerateViewConfigurationViews");
-    if (n != 2) throw std::runtime_error("the OpenXR system's stereo view configuration has " + std::to_string(n) + " views");
-    width_ = views[0].recommendedImageRectWidth;
-    height_ = views[0].recommendedImageRectHeight;
+    const XrViewConfigurationView view = firstStereoView(instance, system);
+    width_ = view.recommendedImageRectWidth;
+    height_ = view.recommendedImageRectHeight;
     auto renderer = Renderer::build(*context_, width_, height_);
     if (!renderer) throw GpuError(renderer.error());
     renderer_ = std::move(renderer.value());

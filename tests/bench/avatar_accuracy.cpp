@@ -46,15 +46,14 @@ using bench::worst;
 }  // namespace
 
 int main(int argc, char** argv) {
-    int users = 12;
-    std::uint64_t first = 1;
+    bench::Population population{12};
     double offCm = 1.0;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--users") && i + 1 < argc) users = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) first = std::strtoull(argv[++i], nullptr, 10);
-        else if (!std::strcmp(argv[i], "--off") && i + 1 < argc) offCm = std::atof(argv[++i]);
+        if (population.read(argc, argv, i)) continue;
+        if (!std::strcmp(argv[i], "--off") && i + 1 < argc) offCm = std::atof(argv[++i]);
         else { std::fprintf(stderr, "usage: avatar-accuracy [--users N] [--first-seed S] [--off CM]\n"); return 2; }
     }
+    const auto [users, first] = population;
     struct Condition { ScalingMethod method; WalkinMode walkin; bool paperLegs; const char* label; };
     const Condition conditions[] = {{ScalingMethod::Fitted, WalkinMode::Measured, false, "fitted, measured walk-in"},
                                     {ScalingMethod::Fitted, WalkinMode::Paper, false, "fitted, paper walk-in"},

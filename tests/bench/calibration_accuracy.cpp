@@ -59,17 +59,16 @@ using bench::worst;
 }  // namespace
 
 int main(int argc, char** argv) {
-    int users = 24;
-    std::uint64_t first = 1;
+    bench::Population population{24};
     bool verbose = false;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--users") && i + 1 < argc) users = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) first = std::strtoull(argv[++i], nullptr, 10);
-        else if (!std::strcmp(argv[i], "--verbose")) verbose = true;
+        if (population.read(argc, argv, i)) continue;
+        if (!std::strcmp(argv[i], "--verbose")) verbose = true;
         else if (!std::strcmp(argv[i], "--shrug") && i + 1 < argc) gShrugScale = std::atof(argv[++i]);
         else if (!std::strcmp(argv[i], "--set") && i + 1 < argc && bench::setCaptureParam(gFitted, argv[i + 1])) ++i;
         else { std::fprintf(stderr, "usage: calibration-accuracy [--users N] [--first-seed S] [--shrug SCALE] [--verbose] [--set shoulders|neck|hips.FIELD=VALUE]\n"); return 2; }
     }
+    const auto [users, first] = population;
 
     const StoppingRule rules[2] = {StoppingRule::Fitted, StoppingRule::Paper};
     std::printf("%d simulated users, statures 1.2 to 2.1 m, every facing; errors against the truth\n\n", users);

@@ -16,6 +16,7 @@
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "error.h"
+#include "figures.h"
 #include "procedural_avatar.h"
 #include "random_users.h"
 #include "simulation.h"
@@ -36,13 +37,13 @@ struct PerUser {
 }  // namespace
 
 int main(int argc, char** argv) {
-    int users = 12;
-    std::uint64_t first = 1;
+    bench::Population population{12};
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--users") && i + 1 < argc) users = std::atoi(argv[++i]);
-        else if (!std::strcmp(argv[i], "--first-seed") && i + 1 < argc) first = std::strtoull(argv[++i], nullptr, 10);
-        else { std::fprintf(stderr, "usage: motion-accuracy [--users N] [--first-seed S]\n"); return 2; }
+        if (population.read(argc, argv, i)) continue;
+        std::fprintf(stderr, "usage: motion-accuracy [--users N] [--first-seed S]\n");
+        return 2;
     }
+    const auto [users, first] = population;
     std::map<std::string, PerUser> byCondition;  // "SA_male fitted"
     const char* jointGroups[][2] = {{"leftUpperArm", "rightUpperArm"}, {"leftHand", "rightHand"},
                                     {"leftUpperLeg", "rightUpperLeg"}, {"leftLowerLeg", "rightLowerLeg"},

@@ -3,6 +3,7 @@
 #include "procedural_avatar.h"
 
 #include <cmath>
+#include <initializer_list>
 
 #include "error.h"
 #include "procedural_body.h"
@@ -129,6 +130,18 @@ struct SkeletonBuild {
         model.push_back(at);
         return static_cast<int>(model.size()) - 1;
     }
+
+    // A joint of a chain: its name after the chain's prefix, its model-space position, and where
+    // its index goes.
+    struct Link {
+        const char* name;
+        Vec3 at;
+        int* index;
+    };
+    // Adds the links below `parent` in order, each the child of the one before.
+    void addChain(const std::string& prefix, int parent, std::initializer_list<Link> links) {
+        for (const Link& l : links) parent = *l.index = add(prefix + l.name, parent, l.at);
+    }
 };
 
 SkeletonBuild buildSkeleton(const AvatarProportions& p, const std::string& name) {
@@ -136,13 +149,9 @@ SkeletonBuild buildSkeleton(const AvatarProportions& p, const std::string& name)
     const BodyLayout L = layoutBody(p);
     SkeletonBuild b;
     JointIndices& J = b.joints;
-    J.hips = b.add("Hips", -1, L.hips);
-    J.spine = b.add("Spine", J.hips, L.spine);
-    J.spine1 = b.add("Spine1", J.spine, L.spine1);
-    J.spine2 = b.add("Spine2", J.spine1, L.spine2);
-    J.neck = b.add("Neck", J.spine2, L.neck);
-    J.head = b.add("Head", J.neck, L.head);
-    J.headTop = b.add("HeadTop_End", J.head, L.headTop);
+    b.addChain("", -1, {{"Hips", L.hips, &J.hips}, {"Spine", L.spine, &J.spine}, {"Spine1", L.spine1, &J.spine1},
+                        {"Spine2", L.spine2, &J.spine2}, {"Neck", L.neck, &J.neck}, {"Head", L.head, &J.head},
+                        {"HeadTop_End", L.headTop, &J.headTop}});
     J.side[0].eye = b.add("LeftEye", J.head, L.side[0].eye);
     J.side[1].eye = b.add("RightEye", J.head, L.side[1].eye);
     static const char* kFingerNames[5] = {"Thumb", "Index", "Middle", "Ring", "Pinky"};
@@ -150,10 +159,8 @@ SkeletonBuild buildSkeleton(const AvatarProportions& p, const std::string& name)
         const std::string lr = s == 0 ? "Left" : "Right";
         const BodyLayout::Side& side = L.side[s];
         JointIndices::Side& js = J.side[s];
-        js.shoulder = b.add(lr + "Shoulder", J.spine2, side.clavicle);
-        js.arm = b.add(lr + "Arm", js.shoulder, side.shoulder);
-        js.foreArm = b.add(lr + "ForeArm", js.arm, side.elbow);
-        js.hand = b.add(lr + "Hand", js.foreArm, side.wrist);
+        b.addChain(lr, J.spine2, {{"Shoulder", side.clavicle, &js.shoulder}, {"Arm", side.shoulder, &js.arm},
+                                  {"ForeArm", side.elbow, &js.foreArm}, {"Hand", side.wrist, &js.hand}});
         for (int f = 0; f < 5; ++f) {
             int parent = js.hand;
             for (int k = 0; k < 4; ++k)
@@ -162,14 +169,11 @@ SkeletonBuild buildSkeleton(const AvatarProportions& p, const std::string& name)
         }
     }
     for (int s = 0; s < 2; ++s) {
-        const std::string lr = s == 0 ? "Left" : "Right";
-        const BodyLayout::Side& side = L.side[s];
         JointIndices::Side& js = J.side[s];
-        js.upLeg = b.add(lr + "UpLeg", J.hips, side.hip);
-        js.leg = b.add(lr + "Leg", js.upLeg, side.knee);
-        js.foot = b.add(lr + "Foot", js.leg, side.ankle);
-        js.toeBase = b.add(lr + "ToeBase", js.foot, side.ball);
-        js.toeEnd = b.add(lr + "Toe_End", js.toeBase, side.toeTip);
+        const BodyLayout::Side& side = L.side[s];
+        b.addChain(s == 0 ? "Left" : "Right", J.hips,
+                   {{"UpLeg", side.hip, &js.upLeg}, {"Leg", side.knee, &js.leg}, {"Foot", side.ankle, &js.foot},
+                    {"ToeBase", side.ball, &js.toeBase}, {"Toe_End", side.toeTip, &js.toeEnd}});
     }
 
     Skeleton& sk = b.skeleton;
