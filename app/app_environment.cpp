@@ -37,4 +37,14 @@ const char* appHookName(AppHook hook) {
 
 std::string appHook(AppHook hook) { return variable(appHookName(hook)); }
 
+std::string loaderVariable(LoaderVariable v) {
+    switch (v) {
+        case LoaderVariable::RuntimeJson: return variable("XR_RUNTIME_JSON");
+        case LoaderVariable::ConfigHome: return variable("XDG_CONFIG_HOME");
+        case LoaderVariable::Home: return variable("HOME");
+        case LoaderVariable::ConfigDirs: return variable("XDG_CONFIG_DIRS");
+    }
+    return "";
+}
+
 }  // namespace fa

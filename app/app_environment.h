@@ -2,8 +2,7 @@
 // Every environment variable the program reads, in one place: the Vulkan validation switch,
 // whether there is a display, and the test hooks of the window, the study and the headset
 // session. Each is read when asked, not kept: the in-process tests set them between calls.
-// The simulator runtime, a separate binary, reads its own (engine/xr_simulator/sim_environment.h);
-// engine/xr/xr_runtime_probe.cpp reads the OpenXR loader's own variables as the loader does.
+// The simulator runtime, a separate binary, reads its own (engine/xr_simulator/sim_environment.h).
 // app/README.md lists them ("Environment").
 #include <string>
 
@@ -33,5 +32,11 @@ enum class AppHook {
 std::string appHook(AppHook hook);
 // Its variable's name, for messages.
 const char* appHookName(AppHook hook);
+
+// The OpenXR loader's own variables, which say where it finds its runtime: the headset probe's
+// (xr::LoaderSearch, engine/xr/xr_runtime_probe.h) before the session chooses its surface.
+enum class LoaderVariable { RuntimeJson, ConfigHome, Home, ConfigDirs };
+// Its text as set, "" when unset (XR_RUNTIME_JSON, XDG_CONFIG_HOME, HOME, XDG_CONFIG_DIRS).
+std::string loaderVariable(LoaderVariable variable);
 
 }  // namespace fa

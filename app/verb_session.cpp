@@ -267,7 +267,10 @@ int redoStep(const GuidedSessionOptions& session, const std::filesystem::path& f
 bool headsetChosen(const Arguments& args) {
     if (args.has("--xr")) return true;
     if (args.has("--desktop") || args.has("--headless") || args.has("--simulate") || args.has("--redo")) return false;
-    const xr::RuntimeProbe probe = xr::probeRuntime();
+    const xr::RuntimeProbe probe = xr::probeRuntime({.runtimeJson = loaderVariable(LoaderVariable::RuntimeJson),
+                                                     .configHome = loaderVariable(LoaderVariable::ConfigHome),
+                                                     .home = loaderVariable(LoaderVariable::Home),
+                                                     .configDirs = loaderVariable(LoaderVariable::ConfigDirs)});
     if (probe.headset)
         std::printf("fitted-avatars: the OpenXR runtime '%s' has a headset: the session runs in it (--desktop or "
                     "--headless for the simulated user instead)\n",

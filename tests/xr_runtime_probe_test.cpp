@@ -18,7 +18,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Each test sets the variables the loader reads and restores them after.
+// Each test sets the variables the loader reads, and restores them after; the probe is given the
+// same values as the program would read them (app/app_environment.h).
 class RuntimeProbe : public testing_support::ScratchDirTest {
 protected:
     void SetUp() override {
@@ -27,9 +28,16 @@ protected:
             const char* v = std::getenv(name);
             saved_.emplace_back(name, v ? std::optional<std::string>(v) : std::nullopt);
         }
+        search.configHome = path("home");
+        search.configDirs = path("a") + ":" + path("b");
         unsetenv("XR_RUNTIME_JSON");
-        setenv("XDG_CONFIG_HOME", path("home").c_str(), 1);
-        setenv("XDG_CONFIG_DIRS", (path("a") + ":" + path("b")).c_str(), 1);
+        setenv("XDG_CONFIG_HOME", search.configHome.c_str(), 1);
+        setenv("XDG_CONFIG_DIRS", search.configDirs.c_str(), 1);
+    }
+    // XR_RUNTIME_JSON, for the probe and for the loader it asks.
+    void nameRuntime(const std::string& manifest) {
+        search.runtimeJson = manifest;
+        setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
     }
     void TearDown() override {
         for (const auto& [name, value] : saved_)
@@ -47,28 +55,29 @@ protected:
 
     static constexpr const char* kNames[] = {"XR_RUNTIME_JSON", "XDG_CONFIG_HOME", "XDG_CONFIG_DIRS"};
     std::vector<std::pair<const char*, std::optional<std::string>>> saved_;
+    xr::LoaderSearch search;
 };
 
 TEST_F(RuntimeProbe, TheManifestIsLookedForWhereTheLoaderLooks) {
     if (systemHasRuntime()) GTEST_SKIP() << "this machine has /etc/openxr/1/active_runtime.json";
-    EXPECT_FALSE(xr::activeRuntimeManifest());
+    EXPECT_FALSE(xr::activeRuntimeManifest(search));
     const fs::path second = manifestUnder("b");
-    EXPECT_EQ(xr::activeRuntimeManifest(), second);
+    EXPECT_EQ(xr::activeRuntimeManifest(search), second);
     const fs::path first = manifestUnder("a");
-    EXPECT_EQ(xr::activeRuntimeManifest(), first) << "XDG_CONFIG_DIRS in its order";
+    EXPECT_EQ(xr::activeRuntimeManifest(search), first) << "XDG_CONFIG_DIRS in its order";
 #if defined(__x86_64__)
     const fs::path ownArch = manifestUnder("a", "active_runtime.x86_64.json");
-    EXPECT_EQ(xr::activeRuntimeManifest(), ownArch) << "the architecture's own name first, as newer loaders look";
+    EXPECT_EQ(xr::activeRuntimeManifest(search), ownArch) << "the architecture's own name first, as newer loaders look";
 #endif
     const fs::path home = manifestUnder("home");
-    EXPECT_EQ(xr::activeRuntimeManifest(), home) << "the user's own before the system's";
-    setenv("XR_RUNTIME_JSON", "/somewhere/runtime.json", 1);
-    EXPECT_EQ(xr::activeRuntimeManifest(), fs::path("/somewhere/runtime.json")) << "XR_RUNTIME_JSON names it outright";
+    EXPECT_EQ(xr::activeRuntimeManifest(search), home) << "the user's own before the system's";
+    nameRuntime("/somewhere/runtime.json");
+    EXPECT_EQ(xr::activeRuntimeManifest(search), fs::path("/somewhere/runtime.json")) << "XR_RUNTIME_JSON names it outright";
 }
 
 TEST_F(RuntimeProbe, NoRuntimeIsSaidWithoutAskingTheLoader) {
     if (systemHasRuntime()) GTEST_SKIP() << "this machine has /etc/openxr/1/active_runtime.json";
-    const xr::RuntimeProbe p = xr::probeRuntime();
+    const xr::RuntimeProbe p = xr::probeRuntime(search);
     EXPECT_FALSE(p.headset);
     EXPECT_TRUE(p.runtime.empty());
     EXPECT_NE(p.reason.find("no OpenXR runtime is installed"), std::string::npos) << p.reason;
@@ -76,16 +85,16 @@ TEST_F(RuntimeProbe, NoRuntimeIsSaidWithoutAskingTheLoader) {
 
 TEST_F(RuntimeProbe, ARuntimeThatCannotStartIsNamedWithItsManifest) {
     const fs::path broken = manifestUnder("home");
-    setenv("XR_RUNTIME_JSON", broken.c_str(), 1);
-    const xr::RuntimeProbe p = xr::probeRuntime();
+    nameRuntime(broken.string());
+    const xr::RuntimeProbe p = xr::probeRuntime(search);
     EXPECT_FALSE(p.headset);
     EXPECT_NE(p.reason.find("could not be started"), std::string::npos) << p.reason;
     EXPECT_NE(p.reason.find(broken.string()), std::string::npos) << p.reason;
 }
 
 TEST_F(RuntimeProbe, TheSimulatorRuntimeHasAHeadset) {
-    setenv("XR_RUNTIME_JSON", FA_XR_SIMULATOR_MANIFEST, 1);
-    const xr::RuntimeProbe p = xr::probeRuntime();
+    nameRuntime(FA_XR_SIMULATOR_MANIFEST);
+    const xr::RuntimeProbe p = xr::probeRuntime(search);
     EXPECT_TRUE(p.headset) << p.reason;
     EXPECT_NE(p.runtime.find("simulator"), std::string::npos) << p.runtime;
 }

@@ -2,18 +2,12 @@
 
 #include <openxr/openxr.h>
 
-#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <vector>
 
 namespace fa::xr {
 namespace {
-
-std::string env(const char* name) {
-    const char* v = std::getenv(name);
-    return v ? v : "";
-}
 
 std::string resultName(XrInstance instance, XrResult r) {
     char name[XR_MAX_RESULT_STRING_SIZE] = {};
@@ -23,15 +17,15 @@ std::string resultName(XrInstance instance, XrResult r) {
 
 }  // namespace
 
-std::optional<std::filesystem::path> activeRuntimeManifest() {
+std::optional<std::filesystem::path> activeRuntimeManifest(const LoaderSearch& search) {
     namespace fs = std::filesystem;
     std::error_code ec;
     // XR_RUNTIME_JSON names the runtime outright: the loader tries nothing else, so neither do we.
-    if (const std::string named = env("XR_RUNTIME_JSON"); !named.empty()) return fs::path(named);
+    if (!search.runtimeJson.empty()) return fs::path(search.runtimeJson);
     std::vector<fs::path> dirs;
-    if (const std::string home = env("XDG_CONFIG_HOME"); !home.empty()) dirs.emplace_back(home);
-    else if (const std::string h = env("HOME"); !h.empty()) dirs.push_back(fs::path(h) / ".config");
-    std::stringstream configDirs(env("XDG_CONFIG_DIRS").empty() ? std::string("/etc/xdg") : env("XDG_CONFIG_DIRS"));
+    if (!search.configHome.empty()) dirs.emplace_back(search.configHome);
+    else if (!search.home.empty()) dirs.push_back(fs::path(search.home) / ".config");
+    std::stringstream configDirs(search.configDirs.empty() ? std::string("/etc/xdg") : search.configDirs);
     for (std::string dir; std::getline(configDirs, dir, ':');)
         if (!dir.empty()) dirs.emplace_back(dir);
     dirs.emplace_back("/etc");
@@ -53,9 +47,9 @@ std::optional<std::filesystem::path> activeRuntimeManifest() {
     return std::nullopt;
 }
 
-RuntimeProbe probeRuntime() {
+RuntimeProbe probeRuntime(const LoaderSearch& search) {
     RuntimeProbe probe;
-    const std::optional<std::filesystem::path> manifest = activeRuntimeManifest();
+    const std::optional<std::filesystem::path> manifest = activeRuntimeManifest(search);
     if (!manifest) {
         probe.reason = "no OpenXR runtime is installed (no XR_RUNTIME_JSON, no openxr/1/active_runtime.json)";
         return probe;
