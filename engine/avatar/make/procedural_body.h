@@ -117,6 +117,7 @@ public:
 private:
     double groupDistance(const Group& g, const Vec3& p) const;
     Group& addGroup(double join, double sigma);
+    void findBounds();
     std::vector<Group> groups_;
     BodyLayout layout_;
     JointIndices joints_;
