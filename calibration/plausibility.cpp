@@ -16,19 +16,16 @@ constexpr const char* kLegSwings = "2c, leg swings";
 
 constexpr double kFootTrackerLowest = 0.02, kFootTrackerHighest = 0.30, kFeetDiffer = 0.06;
 
-}  // namespace
-
-std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
+// The warnings found so far, each with its step's label and number.
+struct Warnings {
     std::vector<PlausibilityWarning> out;
-    auto warn = [&](const char* field, std::string message, const char* step) {
+    void operator()(const char* field, std::string message, const char* step) {
         const std::string label = step;
         out.push_back({field, std::move(message), label, label.substr(0, label.find(','))});
-    };
-    const Measurements& m = p.measurements;
-    const double stature = m.eyeHeight / 0.936;
-    if (!(m.eyeHeight > 0.8 && m.eyeHeight < 2.4))
-        warn("measurements.eye_height", "eye height " + centimetres(m.eyeHeight) + " is outside 80-240 cm", kTPose);
+    }
+};
 
+void checkFloor(const Measurements& m, Warnings& warn) {
     // The floor (users' complaint 3 in PRIOR-ART.md): every height is measured from the
     // runtime's floor, so a floor set a few centimetres wrong in the room setup makes the eye
     // height, the scale and the legs wrong with it. The foot trackers show it: strapped on a
@@ -55,7 +52,11 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
                                    "lifted, or the straps sit differently",
                                    centimetres(highest - lowest).c_str(), centimetres(kFeetDiffer).c_str()),
              kTPose);
+}
 
+// The arms' lengths and the shoulders' fits and width, from the arm circles.
+void checkArms(const Profile& p, double stature, Warnings& warn) {
+    const Measurements& m = p.measurements;
     const double arms[2] = {m.armLengthLeft, m.armLengthRight};
     const char* armFields[2] = {"measurements.arm_length_left", "measurements.arm_length_right"};
     for (int s = 0; s < 2; ++s) {
@@ -91,7 +92,11 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
     else if (m.shoulderWidth < 0.08 * stature || m.shoulderWidth > 0.35 * stature)
         warn("measurements.shoulder_width",
              "shoulders " + centimetres(m.shoulderWidth) + " apart are outside 8-35 % of the user's height", kArmCircles);
+}
 
+// The neck's fit and length, from the head rotations.
+void checkNeck(const Profile& p, Warnings& warn) {
+    const Measurements& m = p.measurements;
     // The neck sphere's radius is the HMD's distance from the neck's centre of rotation: about
     // 14 cm on an adult. A head that did not turn leaves a tiny cap and a wild radius.
     if (const auto& neck = p.fit[static_cast<int>(FitName::Neck)]) {
@@ -106,6 +111,20 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
     if (!(m.neckLength > 0.0 && m.neckLength < 0.3))
         warn("measurements.neck_length", "neck length " + centimetres(m.neckLength) + " is outside 0-30 cm",
              kHeadRotations);
+}
+
+}  // namespace
+
+std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
+    Warnings warn;
+    const Measurements& m = p.measurements;
+    const double stature = m.eyeHeight / 0.936;
+    if (!(m.eyeHeight > 0.8 && m.eyeHeight < 2.4))
+        warn("measurements.eye_height", "eye height " + centimetres(m.eyeHeight) + " is outside 80-240 cm", kTPose);
+
+    checkFloor(m, warn);
+    checkArms(p, stature, warn);
+    checkNeck(p, warn);
     if (!(m.torsoLength > 0.1 * stature && m.torsoLength < 0.5 * stature))
         warn("measurements.torso_length",
              "torso length " + centimetres(m.torsoLength) + " is outside 10-50 % of the user's height", kArmCircles);
@@ -113,7 +132,7 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
         warn("hips", "the legs differ by " + centimetres(std::abs(p.hips->leftLegLength - p.hips->rightLegLength)) +
                          " (more than 5 cm): a knee was probably bent while swinging",
              kLegSwings);
-    return out;
+    return warn.out;
 }
 
 std::string warningLine(const PlausibilityWarning& w, const std::string& profilePath) {

@@ -9,9 +9,19 @@
 #include "text.h"
 
 namespace fa {
-TrackerIdentification identifyTrackers(std::span<const DeviceInTPose> devices) {
+namespace {
+
+// The T-pose's devices by kind: one HMD, two controllers and three trackers, or an InputError.
+struct DevicesByKind {
     const DeviceInTPose* hmd = nullptr;
     std::vector<const DeviceInTPose*> controllers, trackers;
+};
+
+DevicesByKind byKind(std::span<const DeviceInTPose> devices) {
+    DevicesByKind out;
+    const DeviceInTPose*& hmd = out.hmd;
+    std::vector<const DeviceInTPose*>& controllers = out.controllers;
+    std::vector<const DeviceInTPose*>& trackers = out.trackers;
     for (const DeviceInTPose& d : devices) {
         if (!isFinite(d.pose.position))
             throw InputError("T-pose: a device position is not finite");
@@ -28,6 +38,36 @@ TrackerIdentification identifyTrackers(std::span<const DeviceInTPose> devices) {
         throw InputError("T-pose: needs 1 hmd, 2 controllers and 3 trackers, got " +
                          std::to_string(hmd ? 1 : 0) + ", " + std::to_string(controllers.size()) +
                          " and " + std::to_string(trackers.size()));
+    return out;
+}
+
+// Lines 3-5: the normal points where the HMD looks. Only its horizontal part counts:
+// "right" must be horizontal whatever the plane's tilt.
+UserFrame userFrame(const Plane& plane, const Pose& hmd) {
+    const Vec3 up(0, 1, 0);
+    const Vec3 hmdForward = forwardOf(hmd);
+    Vec3 normal = plane.normal;
+    if (glm::dot(normal, hmdForward) < 0) normal = -normal;
+    Vec3 forward = normal - glm::dot(normal, up) * up;
+    const double horizontal = glm::length(forward);
+    Vec3 hmdForwardFlat = hmdForward - glm::dot(hmdForward, up) * up;
+    // The paper's authors refuse |cos| < 0.5 between head and body ("head not aligned").
+    if (horizontal < 0.5 || glm::length(hmdForwardFlat) < 1e-6 ||
+        glm::dot(forward / horizontal, glm::normalize(hmdForwardFlat)) < 0.5)
+        throw InputError("T-pose: the head does not face the same way as the body; stand in a "
+                         "T-pose looking straight at the mirror");
+    forward /= horizontal;
+    const Vec3 right = glm::cross(forward, up);  // right-handed: forward x up = right
+    return {hmd.position, forward, right, up};
+}
+
+}  // namespace
+
+TrackerIdentification identifyTrackers(std::span<const DeviceInTPose> devices) {
+    const DevicesByKind kinds = byKind(devices);
+    const DeviceInTPose* hmd = kinds.hmd;
+    const std::vector<const DeviceInTPose*>& controllers = kinds.controllers;
+    const std::vector<const DeviceInTPose*>& trackers = kinds.trackers;
 
     // The hands before the plane: with the hands together the devices hardly spread sideways,
     // the fitted plane turns edge-on to the body, and the fault would read as the head facing
@@ -44,24 +84,8 @@ TrackerIdentification identifyTrackers(std::span<const DeviceInTPose> devices) {
     TrackerIdentification out;
     out.plane = fitPlane(positions);
 
-    // Lines 3-5: the normal points where the HMD looks. Only its horizontal part counts:
-    // "right" must be horizontal whatever the plane's tilt.
-    const Vec3 up(0, 1, 0);
-    const Vec3 hmdForward = forwardOf(hmd->pose);
-    Vec3 normal = out.plane.normal;
-    if (glm::dot(normal, hmdForward) < 0) normal = -normal;
-    Vec3 forward = normal - glm::dot(normal, up) * up;
-    const double horizontal = glm::length(forward);
-    Vec3 hmdForwardFlat = hmdForward - glm::dot(hmdForward, up) * up;
-    // The paper's authors refuse |cos| < 0.5 between head and body ("head not aligned").
-    if (horizontal < 0.5 || glm::length(hmdForwardFlat) < 1e-6 ||
-        glm::dot(forward / horizontal, glm::normalize(hmdForwardFlat)) < 0.5)
-        throw InputError("T-pose: the head does not face the same way as the body; stand in a "
-                         "T-pose looking straight at the mirror");
-    forward /= horizontal;
-    const Vec3 right = glm::cross(forward, up);  // right-handed: forward x up = right
-
-    out.frame = {hmd->pose.position, forward, right, up};
+    out.frame = userFrame(out.plane, hmd->pose);
+    const Vec3 right = out.frame.right;
     auto sideways = [&](const DeviceInTPose* d) { return glm::dot(d->pose.position - hmd->pose.position, right); };
 
     // Lines 17-18: the hands, compared with each other.
