@@ -117,17 +117,23 @@ size_t Renderer::maxAvatarJoints() const {
     return std::min(kMaxJointIndex, size_t(properties.limits.maxStorageBufferRange) / sizeof(glm::mat4));
 }
 
-void Renderer::setAvatar(const Avatar& avatar) {
+// The avatar's vertices and indices, every level's after the full mesh's in the same buffers,
+// and each level's draws.
+struct Renderer::AvatarMesh {
     std::vector<AvatarVertex> vertices;
     std::vector<uint32_t> indices;
+    std::array<std::vector<AvatarDraw>, kAvatarLevels> levels;
+};
+
+// Each primitive's material as a draw (colour, alpha, sides, texture), in the primitives' order;
+// out_bindings: each image with each sampler it is seen through.
+std::vector<Renderer::AvatarDraw> Renderer::materialDraws(const Avatar& avatar,
+                                                          std::vector<TextureBinding>& out_bindings) {
+    std::vector<TextureBinding>& bindings = out_bindings;
     std::vector<AvatarDraw> draws;
-    std::vector<TextureBinding> bindings;  // each image with each sampler it is seen through
     for (const AvatarPrimitive& p : avatar.primitives) {
         if (p.indices.empty()) continue;
-        AvatarDraw d;
-        d.firstIndex = static_cast<uint32_t>(indices.size());
-        d.indexCount = static_cast<uint32_t>(p.indices.size());
-        d.vertexOffset = static_cast<int32_t>(vertices.size());
+        AvatarDraw d;  // placed in the buffers at each level (avatarMesh)
         if (p.material >= 0 && p.material < static_cast<int>(avatar.materials.size())) {
             const AvatarMaterial& m = avatar.materials[p.material];
             d.colour = m.baseColor;
@@ -147,20 +153,24 @@ void Renderer::setAvatar(const Avatar& avatar) {
             d.colour = glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
         draws.push_back(d);
     }
+    return draws;
+}
+
+Renderer::AvatarMesh Renderer::avatarMesh(const Avatar& avatar, const std::vector<AvatarDraw>& draws) {
+    AvatarMesh mesh;
     // Each primitive at each level (the coarser copies after all the full ones, in the same
     // buffers), a draw for each of its body parts (avatar_parts.h).
     // Each body part's run split again by the views that show it (first_person.h).
     const std::vector<int> parts = jointParts(avatar.skeleton);
     const std::vector<bool> head = firstPersonHeadJoints(avatar);
-    std::array<std::vector<AvatarDraw>, kAvatarLevels> levels;
     auto append = [&](int level, const AvatarDraw& material, FirstPersonUse use, const std::vector<AvatarVertex>& v,
                       const std::vector<uint32_t>& all) {
-        const int32_t offset = static_cast<int32_t>(vertices.size());
+        const int32_t offset = static_cast<int32_t>(mesh.vertices.size());
         FirstPersonSplit split = splitForFirstPerson(use, v, all, head);
         for (auto [seen, triangles] : {std::pair{FirstPersonUse::Both, &split.both},
                                        std::pair{FirstPersonUse::ThirdPersonOnly, &split.thirdPersonOnly},
                                        std::pair{FirstPersonUse::FirstPersonOnly, &split.firstPersonOnly}}) {
-            const uint32_t first = static_cast<uint32_t>(indices.size());
+            const uint32_t first = static_cast<uint32_t>(mesh.indices.size());
             for (AvatarPart& part : splitIntoParts(*triangles, v, parts)) {
                 AvatarDraw d = material;
                 d.firstIndex = first + part.firstIndex;
@@ -168,11 +178,11 @@ void Renderer::setAvatar(const Avatar& avatar) {
                 d.vertexOffset = offset;
                 d.part = std::move(part);
                 d.seenBy = seen;
-                levels[size_t(level)].push_back(std::move(d));
+                mesh.levels[size_t(level)].push_back(std::move(d));
             }
-            indices.insert(indices.end(), triangles->begin(), triangles->end());
+            mesh.indices.insert(mesh.indices.end(), triangles->begin(), triangles->end());
         }
-        vertices.insert(vertices.end(), v.begin(), v.end());
+        mesh.vertices.insert(mesh.vertices.end(), v.begin(), v.end());
     };
     for (int level = 0; level < kAvatarLevels; ++level)
         for (size_t i = 0, d = 0; i < avatar.primitives.size(); ++i) {
@@ -195,25 +205,35 @@ void Renderer::setAvatar(const Avatar& avatar) {
     // the file's order. They write no depth, so none hides
     // another, but where two overlap on screen they blend in the file's order, not back to
     // front (no sorting: hair over a face is the usual case, and draws right).
-    for (std::vector<AvatarDraw>& level : levels) {
+    for (std::vector<AvatarDraw>& level : mesh.levels) {
         level.erase(std::remove_if(level.begin(), level.end(), [](const AvatarDraw& d) { return d.hidden; }),
                     level.end());
         std::stable_partition(level.begin(), level.end(),
                               [](const AvatarDraw& d) { return d.look.alpha != AlphaMode::Blend; });
     }
-    const size_t joints = avatar.skeleton.joints.size();
-    if (vertices.empty() || joints == 0) throw std::invalid_argument("avatar '" + avatar.name + "' has no mesh");
+    return mesh;
+}
+
+// What the renderer can draw: a mesh, a skeleton whose palette fits one storage buffer, and
+// vertices that name its joints.
+void Renderer::checkMesh(const Avatar& avatar, const AvatarMesh& mesh, size_t joints) const {
+    if (mesh.vertices.empty() || joints == 0) throw std::invalid_argument("avatar '" + avatar.name + "' has no mesh");
     if (joints > maxAvatarJoints())
         throw std::invalid_argument("avatar '" + avatar.name + "' has " + std::to_string(joints) +
                                     " joints; the renderer draws at most " + std::to_string(maxAvatarJoints()) +
                                     " (one palette matrix a joint, 16-bit joint indices)");
-    for (const AvatarVertex& v : vertices)
+    for (const AvatarVertex& v : mesh.vertices)
         for (int k = 0; k < 4; ++k)
             if (v.weights[k] > 0 && v.joints[k] >= joints)
                 throw std::invalid_argument("avatar '" + avatar.name + "': a vertex names joint " +
                                             std::to_string(v.joints[k]) + " of " + std::to_string(joints));
-    // Each joint's sphere round the full mesh's vertices that follow it most, rest pose: its
-    // box's centre and the farthest of them from it (avatarScreenScale).
+}
+
+namespace {
+
+// Each joint's sphere round the full mesh's vertices that follow it most, rest pose.
+std::vector<glm::vec4> jointBoundsOf(const Avatar& avatar, size_t joints) {
+    // Its box's centre and the farthest of them from it (avatarScreenScale).
     auto leading = [](const AvatarVertex& v) { return size_t(leadingJoint(v)); };
     std::vector<glm::vec3> low(joints, glm::vec3(1e30f)), high(joints, glm::vec3(-1e30f));
     for (const AvatarPrimitive& p : avatar.primitives)
@@ -227,6 +247,17 @@ void Renderer::setAvatar(const Avatar& avatar) {
         for (const AvatarVertex& v : p.vertices)
             if (const size_t j = leading(v); j < joints)
                 bounds[j].w = std::max(bounds[j].w, glm::distance(glm::vec3(bounds[j]), v.position));
+    return bounds;
+}
+
+}  // namespace
+
+void Renderer::setAvatar(const Avatar& avatar) {
+    std::vector<TextureBinding> bindings;  // each image with each sampler it is seen through
+    AvatarMesh mesh = avatarMesh(avatar, materialDraws(avatar, bindings));
+    const size_t joints = avatar.skeleton.joints.size();
+    checkMesh(avatar, mesh, joints);
+    std::vector<glm::vec4> bounds = jointBoundsOf(avatar, joints);
     textures_->check(avatar.textures, bindings, avatar.name);
 
     // Nothing is changed before here. The old textures' images and sets, and the palette's
@@ -245,8 +276,10 @@ void Renderer::setAvatar(const Avatar& avatar) {
     GpuBuffer vertexBuffer, indexBuffer, paletteBuffer;
     bool texturesReplaced = false;
     try {
-        vertexBuffer = upload(vertices.data(), vertices.size() * sizeof(AvatarVertex), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-        indexBuffer = upload(indices.data(), indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+        vertexBuffer = upload(mesh.vertices.data(), mesh.vertices.size() * sizeof(AvatarVertex),
+                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+        indexBuffer =
+            upload(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
         paletteBuffer = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
         texturesReplaced = true;  // from here the old avatar's textures are gone
         textures_->replace(avatar.textures, bindings, avatar.name, *arena);
@@ -260,7 +293,7 @@ void Renderer::setAvatar(const Avatar& avatar) {
     destroyAvatarBuffers();
     avatarVertices_ = vertexBuffer, avatarIndices_ = indexBuffer, palette_ = paletteBuffer;
     avatarArena_ = std::move(arena);  // the old avatar's blocks freed
-    avatarLevels_ = std::move(levels);
+    avatarLevels_ = std::move(mesh.levels);
     jointBounds_ = std::move(bounds);
     jointCount_ = joints;
 

@@ -152,6 +152,11 @@ private:
         FirstPersonUse seenBy = FirstPersonUse::Both;  // Both, or the one view that shows it (first_person.h)
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
+    // setAvatar's steps before the upload (renderer.cpp).
+    struct AvatarMesh;
+    static std::vector<AvatarDraw> materialDraws(const Avatar& avatar, std::vector<TextureBinding>& out_bindings);
+    static AvatarMesh avatarMesh(const Avatar& avatar, const std::vector<AvatarDraw>& draws);
+    void checkMesh(const Avatar& avatar, const AvatarMesh& mesh, size_t joints) const;
     void destroyAvatarBuffers();
     // The avatar's blended surfaces (drawn after everything opaque in the view) or the others;
     // fromTheEyes: the direct view of a camera at the eyes (the scene's hideHmd).
