@@ -123,41 +123,45 @@ XrResult XRAPI_CALL xrEnumerateApiLayerProperties(uint32_t, uint32_t* count, XrA
     return XR_SUCCESS;
 }
 
-XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
-    if (!info || !out || info->type != XR_TYPE_INSTANCE_CREATE_INFO) return XR_ERROR_VALIDATION_FAILURE;
-    if (XR_VERSION_MAJOR(info->applicationInfo.apiVersion) != 1) return XR_ERROR_API_VERSION_UNSUPPORTED;
-    if (info->enabledApiLayerCount > 0) return XR_ERROR_API_LAYER_NOT_PRESENT;
-    auto instance = std::make_unique<Instance>();
-    const SimEnvironment env = readSimEnvironment();
-    const std::vector<ExtensionOffer> offers = offeredExtensions(env);
-    for (uint32_t i = 0; i < info->enabledExtensionCount; ++i) {
-        const std::string_view name = info->enabledExtensionNames[i];
+namespace {
+
+// The extensions the application enabled, each one this runtime offers.
+XrResult enableExtensions(const XrInstanceCreateInfo& info, const std::vector<ExtensionOffer>& offers,
+                          Instance& instance) {
+    for (uint32_t i = 0; i < info.enabledExtensionCount; ++i) {
+        const std::string_view name = info.enabledExtensionNames[i];
         const bool known = std::any_of(offers.begin(), offers.end(),
                                        [&](const ExtensionOffer& e) { return name == e.name; });
         if (!known) return XR_ERROR_EXTENSION_NOT_PRESENT;
-        if (name == XR_MND_HEADLESS_EXTENSION_NAME) instance->headlessEnabled = true;
-        if (name == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME) instance->trackersEnabled = true;
-        if (name == XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME) instance->vulkanEnabled = true;
-        if (name == XR_KHR_VULKAN_ENABLE_EXTENSION_NAME) instance->vulkan1Enabled = true;
-        if (name == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) instance->depthEnabled = true;
+        if (name == XR_MND_HEADLESS_EXTENSION_NAME) instance.headlessEnabled = true;
+        if (name == XR_HTCX_VIVE_TRACKER_INTERACTION_EXTENSION_NAME) instance.trackersEnabled = true;
+        if (name == XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME) instance.vulkanEnabled = true;
+        if (name == XR_KHR_VULKAN_ENABLE_EXTENSION_NAME) instance.vulkan1Enabled = true;
+        if (name == XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME) instance.depthEnabled = true;
     }
-    recommendedViewSize(env.view, instance->viewWidth, instance->viewHeight);
-    instance->framesDir = env.frames;
+    return XR_SUCCESS;
+}
+
+// The instance's own values of the environment (its view size, frames, pace, spaces, formats and
+// controllers): false, with the variable named on stderr, where one is wrong.
+bool takeEnvironment(const SimEnvironment& env, Instance& instance) {
+    recommendedViewSize(env.view, instance.viewWidth, instance.viewHeight);
+    instance.framesDir = env.frames;
     if (!env.framesEvery.empty()) {
         const char* every = env.framesEvery.c_str();
         char* end = nullptr;
         const long n = std::strtol(every, &end, 10);
         if (end == every || *end || n < 1 || n > 1'000'000) {
             logLine("FITTED_AVATARS_SIM_FRAMES_EVERY '" + env.framesEvery + "' is not a whole number of frames, 1 or more");
-            return XR_ERROR_INITIALIZATION_FAILED;
+            return false;
         }
-        instance->framesEvery = static_cast<int>(n);
+        instance.framesEvery = static_cast<int>(n);
     }
-    if (env.pace == "fast") instance->pacing = Pacing::Fast;
-    else if (env.pace == "irregular") instance->pacing = Pacing::Irregular;
+    if (env.pace == "fast") instance.pacing = Pacing::Fast;
+    else if (env.pace == "irregular") instance.pacing = Pacing::Irregular;
     else if (!env.pace.empty() && env.pace != "realtime") {
         logLine("FITTED_AVATARS_SIM_PACE '" + env.pace + "' is not fast, irregular or realtime");
-        return XR_ERROR_INITIALIZATION_FAILED;
+        return false;
     }
     // Two more ways a runtime may differ (for tests): no STAGE space, and the swapchain
     // formats in another order of preference.
@@ -170,19 +174,52 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
         out_set = true;
         return true;
     };
-    if (!oneWord("FITTED_AVATARS_SIM_SPACES", env.spaces, "local", instance->noStage) ||
-        !oneWord("FITTED_AVATARS_SIM_FORMATS", env.formats, "reversed", instance->formatsReversed))
-        return XR_ERROR_INITIALIZATION_FAILED;
+    if (!oneWord("FITTED_AVATARS_SIM_SPACES", env.spaces, "local", instance.noStage) ||
+        !oneWord("FITTED_AVATARS_SIM_FORMATS", env.formats, "reversed", instance.formatsReversed))
+        return false;
     // FITTED_AVATARS_SIM_CONTROLLER=PROFILE: the controllers are of that one kind, as on a
     // runtime that binds only its own controllers' profile (a Windows Mixed Reality headset).
     if (const std::string& only = env.controller; !only.empty()) {
         if (!isHandProfile(only)) {
             logLine("FITTED_AVATARS_SIM_CONTROLLER '" + only +
                     "' is not a hand controller's interaction profile of the core specification");
-            return XR_ERROR_INITIALIZATION_FAILED;
+            return false;
         }
-        instance->onlyHandProfile = only;
+        instance.onlyHandProfile = only;
     }
+    return true;
+}
+
+// The three trackers' paths: a persistent path of the kind SteamVR gives, and the role's.
+void nameTrackers(Instance& instance) {
+    for (int t = 0; t < 3; ++t) {
+        const UserPath role = static_cast<UserPath>(static_cast<int>(UserPath::Waist) + t);
+        // A persistent path of the kind SteamVR gives (/devices/htc/vive_trackerLHR-...), made
+        // from the recording's id, which may hold characters a path may not.
+        std::string serial;
+        for (char c : instance.playback->deviceIds[static_cast<int>(role)]) {
+            const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+            serial += ((l >= 'a' && l <= 'z') || (l >= '0' && l <= '9') || l == '-' || l == '_') ? l : '_';
+        }
+        XrViveTrackerPathsHTCX& paths = instance.trackerPaths[t];
+        paths.type = XR_TYPE_VIVE_TRACKER_PATHS_HTCX;
+        paths.next = nullptr;
+        paths.persistentPath = instance.path("/devices/htc/vive_tracker" + serial);
+        paths.rolePath = instance.path(userPathText(role));
+    }
+}
+
+}  // namespace
+
+XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstance* out) {
+    if (!info || !out || info->type != XR_TYPE_INSTANCE_CREATE_INFO) return XR_ERROR_VALIDATION_FAILURE;
+    if (XR_VERSION_MAJOR(info->applicationInfo.apiVersion) != 1) return XR_ERROR_API_VERSION_UNSUPPORTED;
+    if (info->enabledApiLayerCount > 0) return XR_ERROR_API_LAYER_NOT_PRESENT;
+    auto instance = std::make_unique<Instance>();
+    const SimEnvironment env = readSimEnvironment();
+    const std::vector<ExtensionOffer> offers = offeredExtensions(env);
+    if (const XrResult r = enableExtensions(*info, offers, *instance); XR_FAILED(r)) return r;
+    if (!takeEnvironment(env, *instance)) return XR_ERROR_INITIALIZATION_FAILED;
     // The recording is read here, not at session start, so that a bad file fails as early as
     // possible, with the runtime's reason on stderr.
     try {
@@ -196,21 +233,7 @@ XrResult XRAPI_CALL xrCreateInstance(const XrInstanceCreateInfo* info, XrInstanc
             (instance->pacing == Pacing::Fast        ? "fast"
                                      : instance->pacing == Pacing::Irregular ? "fast with irregular frames"
                                                                              : "in real time") + "; " + playback.roleRule);
-    for (int t = 0; t < 3; ++t) {
-        const UserPath role = static_cast<UserPath>(static_cast<int>(UserPath::Waist) + t);
-        // A persistent path of the kind SteamVR gives (/devices/htc/vive_trackerLHR-...), made
-        // from the recording's id, which may hold characters a path may not.
-        std::string serial;
-        for (char c : playback.deviceIds[static_cast<int>(role)]) {
-            const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-            serial += ((l >= 'a' && l <= 'z') || (l >= '0' && l <= '9') || l == '-' || l == '_') ? l : '_';
-        }
-        XrViveTrackerPathsHTCX& paths = instance->trackerPaths[t];
-        paths.type = XR_TYPE_VIVE_TRACKER_PATHS_HTCX;
-        paths.next = nullptr;
-        paths.persistentPath = instance->path("/devices/htc/vive_tracker" + serial);
-        paths.rolePath = instance->path(userPathText(role));
-    }
+    nameTrackers(*instance);
     std::lock_guard guard(runtime().lock);
     *out = toHandle<XrInstance>(runtime().instances.add(std::move(instance)));
     return XR_SUCCESS;
