@@ -194,130 +194,146 @@ void GpuContext::waitIdle() const {
     if (!lost_ && vkDeviceWaitIdle(device_) == VK_ERROR_DEVICE_LOST) lost_ = true;
 }
 
+// The instance, with the validation layer and its messenger where asked: "" or why not.
+std::string GpuContextBuilder::createInstance(GpuContext& ctx) const {
+    std::vector<const char*> layers, extensions;
+    if (validation_) {
+        if (!hasLayer("VK_LAYER_KHRONOS_validation"))
+            return "validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                   "(Debian: vulkan-validationlayers)";
+        if (!hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
+            return std::string("validation requested but " VK_EXT_DEBUG_UTILS_EXTENSION_NAME " is missing");
+        layers.push_back("VK_LAYER_KHRONOS_validation");
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    }
+    for (const std::string& e : windowExtensions_) {
+        if (!hasInstanceExtension(e.c_str()))
+            return std::string("no Vulkan device: the window needs " + e + ", which the loader lacks");
+        extensions.push_back(e.c_str());
+    }
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.pApplicationName = "fitted-avatars";
+    app.pEngineName = "fitted-avatars";
+    app.apiVersion = VK_API_VERSION_1_1;
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    messengerInfo.messageSeverity =
+        VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    messengerInfo.pfnUserCallback = onDebugMessage;
+    messengerInfo.pUserData = &ctx.log_;
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    // Chained so that instance creation and destruction are validated too.
+    if (validation_) info.pNext = &messengerInfo;
+    info.pApplicationInfo = &app;
+    info.enabledLayerCount = static_cast<uint32_t>(layers.size());
+    info.ppEnabledLayerNames = layers.data();
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
+    const VkResult created = creator_.createInstance ? (ctx.instance_ = creator_.createInstance(info), VK_SUCCESS)
+                                                     : vkCreateInstance(&info, nullptr, &ctx.instance_);
+    if (created != VK_SUCCESS) {
+        ctx.instance_ = VK_NULL_HANDLE;
+        return std::string("no Vulkan device: vkCreateInstance failed [") + vkResultName(created) +
+               "] (no Vulkan driver installed, or VK_ICD_FILENAMES names none)";
+    }
+    if (validation_) {
+        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+            vkGetInstanceProcAddr(ctx.instance_, "vkCreateDebugUtilsMessengerEXT"));
+        if (!create) return std::string("vkCreateDebugUtilsMessengerEXT is not available");
+        vkCheck(create(ctx.instance_, &messengerInfo, nullptr, &ctx.messenger_), "vkCreateDebugUtilsMessengerEXT");
+    }
+    return "";
+}
+
+// The physical device to draw on (ours to choose, or the creator's), its formats, samples and
+// queue family: "" or why none.
+std::string GpuContextBuilder::pickPhysicalDevice(GpuContext& ctx) const {
+    uint32_t n = 0;
+    const VkResult listed = vkEnumeratePhysicalDevices(ctx.instance_, &n, nullptr);
+    if (listed != VK_SUCCESS && listed != VK_INCOMPLETE)
+        return std::string("no Vulkan device: vkEnumeratePhysicalDevices failed [") +
+               vkResultName(listed) + "]";
+    std::vector<VkPhysicalDevice> devices(n);
+    if (n) vkCheck(vkEnumeratePhysicalDevices(ctx.instance_, &n, devices.data()), "vkEnumeratePhysicalDevices");
+    std::vector<DeviceCandidate> candidates;
+    for (VkPhysicalDevice pd : devices) {
+        VkPhysicalDeviceProperties props;
+        vkGetPhysicalDeviceProperties(pd, &props);
+        VkPhysicalDeviceFeatures features;
+        vkGetPhysicalDeviceFeatures(pd, &features);
+        DeviceCandidate c;
+        c.name = props.deviceName;
+        c.type = props.deviceType;
+        c.hasGraphicsQueue = graphicsFamily(ctx.instance_, pd, nullptr) >= 0;
+        if (presentSupport_)
+            c.canPresent = hasDeviceExtension(pd, VK_KHR_SWAPCHAIN_EXTENSION_NAME) &&
+                           graphicsFamily(ctx.instance_, pd, presentSupport_) >= 0;
+        c.hasClipDistance = features.shaderClipDistance;
+        c.hasFormats = supportsColourTarget(pd) && chooseDepthStencilFormat(pd) != VK_FORMAT_UNDEFINED;
+        candidates.push_back(c);
+    }
+    std::string reason;
+    int chosen = chooseDevice(candidates, reason);
+    if (creator_.physicalDevice) {
+        // Theirs, not ours to choose; but it must be one the renderer can draw on.
+        const VkPhysicalDevice theirs = creator_.physicalDevice(ctx.instance_);
+        chosen = -1;
+        for (size_t i = 0; i < devices.size(); ++i)
+            if (devices[i] == theirs) chosen = chooseDevice({candidates[i]}, reason) == 0 ? int(i) : -1;
+        if (chosen < 0 && reason.empty()) reason = "the physical device named is not one of the instance's";
+    }
+    if (chosen < 0) return std::string("no Vulkan device: " + reason);
+    ctx.physical_ = devices[chosen];
+    ctx.deviceName_ = candidates[chosen].name;
+    ctx.deviceType_ = candidates[chosen].type;
+    ctx.depthStencilFormat_ = chooseDepthStencilFormat(ctx.physical_);
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(ctx.physical_, &props);
+    const VkSampleCountFlags counts = props.limits.framebufferColorSampleCounts &
+                                      props.limits.framebufferDepthSampleCounts &
+                                      props.limits.framebufferStencilSampleCounts;
+    if (multisampling_ && (counts & VK_SAMPLE_COUNT_4_BIT)) ctx.pictureSamples_ = VK_SAMPLE_COUNT_4_BIT;
+    ctx.queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx.instance_, ctx.physical_, presentSupport_));
+    ctx.canPresent_ = static_cast<bool>(presentSupport_);
+    return "";
+}
+
+// The logical device on the chosen one, its queue and the command pool.
+void GpuContextBuilder::createDevice(GpuContext& ctx) const {
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queueInfo.queueFamilyIndex = ctx.queueFamily_;
+    queueInfo.queueCount = 1;
+    queueInfo.pQueuePriorities = &priority;
+    VkPhysicalDeviceFeatures enabled{};
+    enabled.shaderClipDistance = VK_TRUE;
+    VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    deviceInfo.queueCreateInfoCount = 1;
+    deviceInfo.pQueueCreateInfos = &queueInfo;
+    deviceInfo.pEnabledFeatures = &enabled;
+    const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+    if (presentSupport_) {
+        deviceInfo.enabledExtensionCount = 1;
+        deviceInfo.ppEnabledExtensionNames = &swapchain;
+    }
+    if (creator_.createDevice) ctx.device_ = creator_.createDevice(ctx.physical_, deviceInfo);
+    else vkCheck(vkCreateDevice(ctx.physical_, &deviceInfo, nullptr, &ctx.device_), "vkCreateDevice");
+    vkGetDeviceQueue(ctx.device_, ctx.queueFamily_, 0, &ctx.queue_);
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = ctx.queueFamily_;
+    vkCheck(vkCreateCommandPool(ctx.device_, &poolInfo, nullptr, &ctx.commandPool_), "vkCreateCommandPool");
+}
+
 Built<std::unique_ptr<GpuContext>> GpuContextBuilder::build() const {
     using Result = Built<std::unique_ptr<GpuContext>>;
     std::unique_ptr<GpuContext> ctx(new GpuContext());
     try {
-        std::vector<const char*> layers, extensions;
-        if (validation_) {
-            if (!hasLayer("VK_LAYER_KHRONOS_validation"))
-                return Result::fail("validation requested but VK_LAYER_KHRONOS_validation is not installed "
-                                    "(Debian: vulkan-validationlayers)");
-            if (!hasInstanceExtension(VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
-                return Result::fail("validation requested but " VK_EXT_DEBUG_UTILS_EXTENSION_NAME " is missing");
-            layers.push_back("VK_LAYER_KHRONOS_validation");
-            extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-        }
-        for (const std::string& e : windowExtensions_) {
-            if (!hasInstanceExtension(e.c_str()))
-                return Result::fail("no Vulkan device: the window needs " + e + ", which the loader lacks");
-            extensions.push_back(e.c_str());
-        }
-        VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-        app.pApplicationName = "fitted-avatars";
-        app.pEngineName = "fitted-avatars";
-        app.apiVersion = VK_API_VERSION_1_1;
-        VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
-        messengerInfo.messageSeverity =
-            VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-        messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                                    VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                                    VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
-        messengerInfo.pfnUserCallback = onDebugMessage;
-        messengerInfo.pUserData = &ctx->log_;
-        VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
-        // Chained so that instance creation and destruction are validated too.
-        if (validation_) info.pNext = &messengerInfo;
-        info.pApplicationInfo = &app;
-        info.enabledLayerCount = static_cast<uint32_t>(layers.size());
-        info.ppEnabledLayerNames = layers.data();
-        info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
-        info.ppEnabledExtensionNames = extensions.data();
-        const VkResult created = creator_.createInstance ? (ctx->instance_ = creator_.createInstance(info), VK_SUCCESS)
-                                                         : vkCreateInstance(&info, nullptr, &ctx->instance_);
-        if (created != VK_SUCCESS) {
-            ctx->instance_ = VK_NULL_HANDLE;
-            return Result::fail(std::string("no Vulkan device: vkCreateInstance failed [") + vkResultName(created) +
-                                "] (no Vulkan driver installed, or VK_ICD_FILENAMES names none)");
-        }
-        if (validation_) {
-            auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-                vkGetInstanceProcAddr(ctx->instance_, "vkCreateDebugUtilsMessengerEXT"));
-            if (!create) return Result::fail("vkCreateDebugUtilsMessengerEXT is not available");
-            vkCheck(create(ctx->instance_, &messengerInfo, nullptr, &ctx->messenger_), "vkCreateDebugUtilsMessengerEXT");
-        }
-
-        uint32_t n = 0;
-        const VkResult listed = vkEnumeratePhysicalDevices(ctx->instance_, &n, nullptr);
-        if (listed != VK_SUCCESS && listed != VK_INCOMPLETE)
-            return Result::fail(std::string("no Vulkan device: vkEnumeratePhysicalDevices failed [") +
-                                vkResultName(listed) + "]");
-        std::vector<VkPhysicalDevice> devices(n);
-        if (n) vkCheck(vkEnumeratePhysicalDevices(ctx->instance_, &n, devices.data()), "vkEnumeratePhysicalDevices");
-        std::vector<DeviceCandidate> candidates;
-        for (VkPhysicalDevice pd : devices) {
-            VkPhysicalDeviceProperties props;
-            vkGetPhysicalDeviceProperties(pd, &props);
-            VkPhysicalDeviceFeatures features;
-            vkGetPhysicalDeviceFeatures(pd, &features);
-            DeviceCandidate c;
-            c.name = props.deviceName;
-            c.type = props.deviceType;
-            c.hasGraphicsQueue = graphicsFamily(ctx->instance_, pd, nullptr) >= 0;
-            if (presentSupport_)
-                c.canPresent = hasDeviceExtension(pd, VK_KHR_SWAPCHAIN_EXTENSION_NAME) &&
-                               graphicsFamily(ctx->instance_, pd, presentSupport_) >= 0;
-            c.hasClipDistance = features.shaderClipDistance;
-            c.hasFormats = supportsColourTarget(pd) && chooseDepthStencilFormat(pd) != VK_FORMAT_UNDEFINED;
-            candidates.push_back(c);
-        }
-        std::string reason;
-        int chosen = chooseDevice(candidates, reason);
-        if (creator_.physicalDevice) {
-            // Theirs, not ours to choose; but it must be one the renderer can draw on.
-            const VkPhysicalDevice theirs = creator_.physicalDevice(ctx->instance_);
-            chosen = -1;
-            for (size_t i = 0; i < devices.size(); ++i)
-                if (devices[i] == theirs) chosen = chooseDevice({candidates[i]}, reason) == 0 ? int(i) : -1;
-            if (chosen < 0 && reason.empty()) reason = "the physical device named is not one of the instance's";
-        }
-        if (chosen < 0) return Result::fail("no Vulkan device: " + reason);
-        ctx->physical_ = devices[chosen];
-        ctx->deviceName_ = candidates[chosen].name;
-        ctx->deviceType_ = candidates[chosen].type;
-        ctx->depthStencilFormat_ = chooseDepthStencilFormat(ctx->physical_);
-        VkPhysicalDeviceProperties props;
-        vkGetPhysicalDeviceProperties(ctx->physical_, &props);
-        const VkSampleCountFlags counts = props.limits.framebufferColorSampleCounts &
-                                          props.limits.framebufferDepthSampleCounts &
-                                          props.limits.framebufferStencilSampleCounts;
-        if (multisampling_ && (counts & VK_SAMPLE_COUNT_4_BIT)) ctx->pictureSamples_ = VK_SAMPLE_COUNT_4_BIT;
-        ctx->queueFamily_ = static_cast<uint32_t>(graphicsFamily(ctx->instance_, ctx->physical_, presentSupport_));
-        ctx->canPresent_ = static_cast<bool>(presentSupport_);
-
-        const float priority = 1.0f;
-        VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-        queueInfo.queueFamilyIndex = ctx->queueFamily_;
-        queueInfo.queueCount = 1;
-        queueInfo.pQueuePriorities = &priority;
-        VkPhysicalDeviceFeatures enabled{};
-        enabled.shaderClipDistance = VK_TRUE;
-        VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
-        deviceInfo.queueCreateInfoCount = 1;
-        deviceInfo.pQueueCreateInfos = &queueInfo;
-        deviceInfo.pEnabledFeatures = &enabled;
-        const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
-        if (presentSupport_) {
-            deviceInfo.enabledExtensionCount = 1;
-            deviceInfo.ppEnabledExtensionNames = &swapchain;
-        }
-        if (creator_.createDevice) ctx->device_ = creator_.createDevice(ctx->physical_, deviceInfo);
-        else vkCheck(vkCreateDevice(ctx->physical_, &deviceInfo, nullptr, &ctx->device_), "vkCreateDevice");
-        vkGetDeviceQueue(ctx->device_, ctx->queueFamily_, 0, &ctx->queue_);
-        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-        poolInfo.queueFamilyIndex = ctx->queueFamily_;
-        vkCheck(vkCreateCommandPool(ctx->device_, &poolInfo, nullptr, &ctx->commandPool_), "vkCreateCommandPool");
+        if (const std::string why = createInstance(*ctx); !why.empty()) return Result::fail(why);
+        if (const std::string why = pickPhysicalDevice(*ctx); !why.empty()) return Result::fail(why);
+        createDevice(*ctx);
     } catch (const GpuError& e) {
         return Result::fail(e.what());
     }

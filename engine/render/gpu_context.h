@@ -154,6 +154,10 @@ public:
     Built<std::unique_ptr<GpuContext>> build() const;
 
 private:
+    // build()'s steps, in order (gpu_context.cpp).
+    std::string createInstance(GpuContext& ctx) const;
+    std::string pickPhysicalDevice(GpuContext& ctx) const;
+    void createDevice(GpuContext& ctx) const;
     Creator creator_;
     bool validation_ = false;
     bool multisampling_ = true;
