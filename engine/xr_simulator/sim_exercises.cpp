@@ -96,6 +96,72 @@ std::optional<bool> simExercisesPlayed(const std::string& exercises) {
     return m == "play";
 }
 
+namespace {
+
+// The script, in seconds since the press: the prompts in their order, the basketball rounds,
+// when the touches and the balls begin, and when the script ends.
+struct ExercisePlan {
+    std::vector<TouchPrompt> prompts;
+    std::vector<Round> rounds;
+    double touchesFrom = 0, ballsFrom = 0, until = 0;
+};
+
+ExercisePlan planExercises(const HeadsetExerciseTimes& times, const BasketballRoom& room, std::uint64_t exerciseSeed,
+                           bool play) {
+    ExercisePlan plan;
+    TouchPromptSequence order(exerciseSeed);
+    for (int k = 0; k < times.touchPrompts; ++k, order.skip()) plan.prompts.push_back(order.current());
+    BasketballGame game(room, exerciseSeed);
+    for (int r = 0; r < times.balls; ++r, game.skipRound())
+        plan.rounds.push_back({game.ball().colour == BasketballGame::Hand::Left ? 0 : 1, game.ball().position,
+                               game.basket() + Vec3(0, kOverRim, 0)});
+    plan.touchesFrom = times.freeSeconds;
+    plan.ballsFrom = plan.touchesFrom + times.touchPrompts * times.touchSlotSeconds;
+    // Standing still, long enough for every prompt and the first round to run out at the session.
+    plan.until = play ? plan.ballsFrom + times.balls * times.ballSlotSeconds + 1.0
+                      : times.freeSeconds + times.touchPrompts * times.touchGiveUpSeconds + times.ballGiveUpSeconds +
+                            2.0;
+    return plan;
+}
+
+// The throwing hand through a round: to the ball, holding it, carrying it over the basket,
+// letting go; each move given up after a while, as a person would.
+class BallHand {
+public:
+    // A frame at time t of round r; read: the round's ball has been shown long enough to act on.
+    template <class PalmNear>
+    void step(ExercisingSimUser& user, const Round& b, int r, double t, bool read, PalmNear palmNear) {
+        if (r != round_) {
+            round_ = r;
+            hand_ = Hand::ToBall;
+            user.rest(0);
+            user.rest(1);
+        }
+        if (!read) {
+            since_ = t;
+        } else if (hand_ == Hand::ToBall) {
+            user.reach(b.side, b.ball, false);
+            if (palmNear(b.side, b.ball) || t - since_ > kGiveUpReach) hand_ = Hand::OnBall, since_ = t;
+        } else if (hand_ == Hand::OnBall) {
+            user.reach(b.side, b.ball, true);
+            if (t - since_ > kHoldBeforeCarry) hand_ = Hand::ToBasket, since_ = t;
+        } else if (hand_ == Hand::ToBasket) {
+            user.reach(b.side, b.over, true);
+            if (palmNear(b.side, b.over) || t - since_ > kGiveUpReach) hand_ = Hand::LetGo, since_ = t;
+        } else {
+            user.reach(b.side, b.over, false);
+            if (t - since_ > 0.5) user.rest(b.side);
+        }
+    }
+
+private:
+    enum class Hand { ToBall, OnBall, ToBasket, LetGo } hand_ = Hand::ToBall;
+    int round_ = -1;
+    double since_ = 0;
+};
+
+}  // namespace
+
 SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t seed, bool play, std::uint64_t exerciseSeed,
                                     double zero, double after,
                                     const std::function<Pose(const std::string& id)>& poseAtZero) {
@@ -109,21 +175,9 @@ SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t see
     const BasketballRoom room = exerciseRoomAt(poseAtZero(stream.ids()[index(BodyPart::Root)]),
                                                poseAtZero(stream.ids()[index(BodyPart::Head)]));
 
-    // The script, in seconds since the press.
-    std::vector<TouchPrompt> prompts;
-    TouchPromptSequence order(exerciseSeed);
-    for (int k = 0; k < times.touchPrompts; ++k, order.skip()) prompts.push_back(order.current());
-    std::vector<Round> rounds;
-    BasketballGame game(room, exerciseSeed);
-    for (int r = 0; r < times.balls; ++r, game.skipRound())
-        rounds.push_back({game.ball().colour == BasketballGame::Hand::Left ? 0 : 1, game.ball().position,
-                          game.basket() + Vec3(0, kOverRim, 0)});
-    const double touchesFrom = times.freeSeconds;
-    const double ballsFrom = touchesFrom + times.touchPrompts * times.touchSlotSeconds;
-    // Standing still, long enough for every prompt and the first round to run out at the session.
-    const double until = play ? ballsFrom + times.balls * times.ballSlotSeconds + 1.0
-                              : times.freeSeconds + times.touchPrompts * times.touchGiveUpSeconds +
-                                    times.ballGiveUpSeconds + 2.0;
+    const ExercisePlan plan = planExercises(times, room, exerciseSeed, play);
+    const std::vector<TouchPrompt>& prompts = plan.prompts;
+    const double touchesFrom = plan.touchesFrom, ballsFrom = plan.ballsFrom, until = plan.until;
 
     ExercisingSimUser user(body, stream.style(), homeAfterWalkin(stream.placement()));
     const double end = after;
@@ -132,9 +186,7 @@ SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t see
     while (t <= end) t = stream.nextTime();
     SimJoints last;
     bool haveLast = false;
-    int round = -1;
-    enum class Hand { ToBall, OnBall, ToBasket, LetGo } hand = Hand::ToBall;
-    double since = 0;
+    BallHand ballHand;
     auto palmNear = [&](int side, const Vec3& p) { return haveLast && glm::distance(simPalm(last, side), p) < kOnTarget; };
     for (; t - press < until; t = stream.nextTime()) {
         const double s = t - press;
@@ -148,28 +200,7 @@ SimExerciseFrames simExerciseScript(const SimulatedBody& body, std::uint64_t see
         } else if (play && s >= ballsFrom && s < ballsFrom + times.balls * times.ballSlotSeconds) {
             const int r = static_cast<int>((s - ballsFrom) / times.ballSlotSeconds);
             const double inSlot = s - ballsFrom - r * times.ballSlotSeconds;
-            const Round& b = rounds[r];
-            if (r != round) {
-                round = r;
-                hand = Hand::ToBall;
-                user.rest(0);
-                user.rest(1);
-            }
-            if (inSlot < times.readSeconds) {
-                since = t;
-            } else if (hand == Hand::ToBall) {
-                user.reach(b.side, b.ball, false);
-                if (palmNear(b.side, b.ball) || t - since > kGiveUpReach) hand = Hand::OnBall, since = t;
-            } else if (hand == Hand::OnBall) {
-                user.reach(b.side, b.ball, true);
-                if (t - since > kHoldBeforeCarry) hand = Hand::ToBasket, since = t;
-            } else if (hand == Hand::ToBasket) {
-                user.reach(b.side, b.over, true);
-                if (palmNear(b.side, b.over) || t - since > kGiveUpReach) hand = Hand::LetGo, since = t;
-            } else {
-                user.reach(b.side, b.over, false);
-                if (t - since > 0.5) user.rest(b.side);
-            }
+            ballHand.step(user, plan.rounds[r], r, t, inSlot >= times.readSeconds, palmNear);
         } else if (play && s >= ballsFrom) {
             user.rest(0);
             user.rest(1);
