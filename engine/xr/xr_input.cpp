@@ -40,6 +40,17 @@ std::string unusable(const XrPosef& p) {
     return "";
 }
 
+void createAction(XrActionSet set, XrAction& out, const char* name, const char* localized, XrActionType type,
+                  const XrPath* subactions, uint32_t count) {
+    XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
+    setName(info.actionName, sizeof info.actionName, name);
+    setName(info.localizedActionName, sizeof info.localizedActionName, localized);
+    info.actionType = type;
+    info.countSubactionPaths = count;
+    info.subactionPaths = subactions;
+    check(xrCreateAction(set, &info, &out), "xrCreateAction");
+}
+
 }  // namespace
 
 Input::Input(Program& program, XrLog log)
@@ -51,6 +62,14 @@ Input::Input(Program& program, XrLog log)
         log_("the OpenXR runtime offers no XR_HTCX_vive_tracker_interaction: the three body trackers cannot be "
              "read (engine/xr/README.md, \"Real runtimes\")");
 
+    createActions();
+    suggestBindings();
+    createSpaces();
+}
+
+// The action set and its actions: the hands' grip and aim poses and trigger, the operator's
+// press, and (with the extension) the trackers' poses.
+void Input::createActions() {
     XrActionSetCreateInfo setInfo{XR_TYPE_ACTION_SET_CREATE_INFO};
     setName(setInfo.actionSetName, sizeof setInfo.actionSetName, "calibration");
     setName(setInfo.localizedActionSetName, sizeof setInfo.localizedActionSetName, "Calibration");
@@ -59,13 +78,7 @@ Input::Input(Program& program, XrLog log)
     const XrPath hands[2] = {userPaths_[1], userPaths_[2]};
     auto makeAction = [&](XrAction& out, const char* name, const char* localized, XrActionType type,
                           const XrPath* subactions, uint32_t count) {
-        XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
-        setName(info.actionName, sizeof info.actionName, name);
-        setName(info.localizedActionName, sizeof info.localizedActionName, localized);
-        info.actionType = type;
-        info.countSubactionPaths = count;
-        info.subactionPaths = subactions;
-        check(xrCreateAction(set_, &info, &out), "xrCreateAction");
+        createAction(set_, out, name, localized, type, subactions, count);
     };
     makeAction(gripPose_, "grip_pose", "Hand pose", XR_ACTION_TYPE_POSE_INPUT, hands, 2);
     makeAction(aimPose_, "aim_pose", "Pointing pose", XR_ACTION_TYPE_POSE_INPUT, hands, 2);
@@ -74,7 +87,9 @@ Input::Input(Program& program, XrLog log)
     makeAction(operatorPress_, "operator_press", "Operator's press", XR_ACTION_TYPE_BOOLEAN_INPUT, &gamepad_, 1);
     if (trackers_) makeAction(trackerPose_, "tracker_pose", "Tracker pose", XR_ACTION_TYPE_POSE_INPUT,
                               &userPaths_[3], 3);
+}
 
+void Input::suggestBindings() {
     // The trigger (or, without one, select) is the one button the flow uses (session-flow.md).
     // Bindings are suggested for every hand controller of the core specification, so that any
     // runtime has one to give (a Windows Mixed Reality headset binds only its own). Touch and
@@ -111,7 +126,10 @@ Input::Input(Program& program, XrLog log)
             list.emplace_back(trackerPose_, std::string(userPathText(static_cast<UserPath>(s))) + "/input/grip/pose");
         suggest("/interaction_profiles/htc/vive_tracker_htcx", list);
     }
+}
 
+// The action set attached to the session, and the spaces the poses are read in.
+void Input::createSpaces() {
     XrSessionActionSetsAttachInfo attach{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
     attach.countActionSets = 1;
     attach.actionSets = &set_;
@@ -121,6 +139,7 @@ Input::Input(Program& program, XrLog log)
     view.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
     view.poseInReferenceSpace.orientation.w = 1;
     check(xrCreateReferenceSpace(program_.session(), &view, &view_), "xrCreateReferenceSpace(VIEW)");
+    const XrPath hands[2] = {userPaths_[1], userPaths_[2]};
     for (int h = 0; h < 2; ++h) {
         spaces_[1 + h] = actionSpace(gripPose_, hands[h]);
         aimSpaces_[h] = actionSpace(aimPose_, hands[h]);

@@ -54,6 +54,10 @@ public:
 private:
     XrPath path(const char* text) const;
     std::string pathText(XrPath path) const;
+    // The constructor's steps, in order.
+    void createActions();
+    void suggestBindings();
+    void createSpaces();
     void suggest(const char* profile, const std::vector<std::pair<XrAction, std::string>>& bindings);
     XrSpace actionSpace(XrAction action, XrPath subaction);
     void reportTrackerRoles();
