@@ -465,7 +465,11 @@ TEST(Glb, WritesRotationsTexturesAndInverseBindsOfAnyAvatar) {
     }
     prim.material = 0;
     a.primitives.push_back(prim);
-    a.materials.push_back({"painted", glm::vec4(1, 0.5f, 0.25f, 1), 0});
+    AvatarMaterial painted;
+    painted.name = "painted";
+    painted.baseColor = glm::vec4(1, 0.5f, 0.25f, 1);
+    painted.baseColorTexture = 0;
+    a.materials.push_back(painted);
     a.textures.push_back({2, 2, std::vector<std::uint8_t>(16, 200)});
 
     const std::string glb = formatGlb(a);
