@@ -115,11 +115,12 @@ XR_RUNTIME_JSON=$manifest FITTED_AVATARS_SIM_PACE=fast FITTED_AVATARS_XR_PANEL=o
 
 # --redo 2a of that session's profile (rewritten in place, so a copy in the redo's folder): the
 # step, then the walk-in's pose. And the headless --profile session: the simulated user's
-# exercises, recorded whole, posed from the first frame (state 3), at 2 Hz so that the fast
-# pace's burst fits oscdump's socket buffer.
+# exercises, recorded whole, posed from the first frame (state 3), at 0.6 Hz: the fast pace sends
+# them in one burst of two datagrams a frame, which must fit oscdump's socket buffer even when
+# a loaded machine keeps oscdump from reading (at 2 Hz, 156 datagrams, one was lost so).
 mkdir -p rd pr && cp s/profile.json rd/profile.json && cp s/profile.json pr/profile.json
 FITTED_AVATARS_SIM_PACE=fast streamed redo 20 recording.csv rd --headless --profile rd/profile.json --redo 2a
-from=3 FITTED_AVATARS_SIM_PACE=fast streamed profile 2 recording.csv pr --headless --profile pr/profile.json
+from=3 FITTED_AVATARS_SIM_PACE=fast streamed profile 0.6 recording.csv pr --headless --profile pr/profile.json
 
 # The window session under Xvfb (xvfb-run), validation on: calibration, then the exercises,
 # which the window's simulated user does without recording them, so their Hips are not compared;
