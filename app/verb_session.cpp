@@ -328,7 +328,8 @@ int profileSession(const Arguments& args, bool springBones, const std::optional<
     if (vmc) {
         // Streamed, the exercises go out in real time, unless the tests' hook asks for them fast.
         const bool paced = appHook(AppHook::SimPace) != "fast";
-        headless.exercisesRecorded = [&](const Profile& profile, const Skeleton& avatar, const Recording& recording) {
+        // paced by value: it ends with this block, the call comes later.
+        headless.exercisesRecorded = [&, paced](const Profile& profile, const Skeleton& avatar, const Recording& recording) {
             streamRecordedExercises(profile, avatar, loaded.avatarName, recording, loaded.profile.string(), vmc, paced);
         };
     }
