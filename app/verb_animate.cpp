@@ -6,7 +6,6 @@
 #include <optional>
 #include <cstdio>
 #include <memory>
-#include <thread>
 
 #include "arguments.h"
 #include "atomic_file.h"
@@ -128,8 +127,7 @@ int runAnimate(const VerbArgs& argv) {
     for (size_t k = 0; k < samples.times.size(); ++k) {
         solver.solve(samples.devices[k], world);
         if (vmc) {
-            std::this_thread::sleep_until(wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(samples.times[k] - t0)));
+            waitForStreamTime(wallStart, samples.times[k] - t0);
             vmc->send(world, samples.times[k], VmcCalibrationState::Calibrated);
         }
         const double until = k + 1 < samples.times.size() ? samples.times[k + 1] : samples.times[k] + 1.0;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 
 #include "usage_error.h"
 
@@ -55,6 +56,11 @@ std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const Skelet
 
 std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const char* verb) {
     return said(std::make_unique<VmcSender>(request.target, request.options, warnAs(verb)), request, verb);
+}
+
+void waitForStreamTime(std::chrono::steady_clock::time_point start, double seconds) {
+    std::this_thread::sleep_until(start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                              std::chrono::duration<double>(seconds)));
 }
 
 }  // namespace fa

@@ -1,6 +1,7 @@
 #pragma once
 // `--vmc HOST:PORT|default`, `--vmc-unbundled` and `--vmc-rate HZ`, as `animate` and `session`
 // take them (app/README.md, "`--vmc`"): read once here so that both verbs mean the same.
+#include <chrono>
 #include <optional>
 #include <memory>
 
@@ -27,5 +28,9 @@ std::optional<VmcRequest> vmcRequest(const Arguments& args);
 std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const Skeleton& fitted, const char* verb);
 // The same before there is a fitted skeleton (a session): VmcSender::setSkeleton later.
 std::unique_ptr<VmcSender> openVmcSender(const VmcRequest& request, const char* verb);
+
+// A stream paced in real time (animate --vmc, the headless sessions' --vmc): waits until
+// `seconds` after `start` on the wall clock, the stream's time from its first sample.
+void waitForStreamTime(std::chrono::steady_clock::time_point start, double seconds);
 
 }  // namespace fa

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <thread>
 
 #include "avatar_coupling.h"
 #include "pose_solver.h"
@@ -78,9 +77,7 @@ GuidedSessionResult runGuidedSessionStreaming(const GuidedSessionOptions& option
     std::vector<glm::dmat4> world;
     while (session.advance()) {
         if (!firstTime) firstTime = session.time();
-        if (paced)
-            std::this_thread::sleep_until(wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(session.time() - *firstTime)));
+        if (paced) waitForStreamTime(wallStart, session.time() - *firstTime);
         const Recording& rec = session.recording();
         latest.resize(rec.devices.size());
         for (; framesSeen < rec.frames.size(); ++framesSeen)
@@ -126,9 +123,7 @@ void streamRecordedExercises(const Profile& profile, const Skeleton& avatar, con
     const auto wallStart = std::chrono::steady_clock::now();
     std::vector<glm::dmat4> world;
     for (size_t k = 0; k < samples.times.size(); ++k) {
-        if (paced)
-            std::this_thread::sleep_until(wallStart + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(samples.times[k] - samples.times[0])));
+        if (paced) waitForStreamTime(wallStart, samples.times[k] - samples.times[0]);
         if (!solver) {
             vmc.status(samples.times[k], VmcCalibrationState::Calibrated, true);
             continue;
