@@ -98,12 +98,15 @@ RecordedXrExercises::RecordedXrExercises(const File& file, const Profile& profil
                                          const std::string& avatarName, const Vec3& wristOffset,
                                          const std::vector<RecordedDevice>& devices, const ExerciseStart& start,
                                          CalibrationLog print, ScalingMethod method)
-    : XrExercises(profile, skeleton, avatarName, wristOffset, devices, start, std::move(print), method),
+    : XrExercises(profile, skeleton, avatarName, wristOffset, devices, start, print, method),  // print: once more below
       file_(file.path),
       writer_(file.path,
               {{"source", file.source},
                {"wrist_offset", formatText("%.17g,%.17g,%.17g", wristOffset.x, wristOffset.y, wristOffset.z)}},
-              wristOffset) {}
+              wristOffset) {
+    if (!writer_.keptEarlier().empty())
+        print("an earlier session here did not end: its exercises so far are kept as " + writer_.keptEarlier().string());
+}
 
 void RecordedXrExercises::record(const Frame& frame, const std::vector<RecordedDevice>& devices) {
     if (done() || closed_) return;

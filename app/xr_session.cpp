@@ -215,6 +215,9 @@ void XrSessionRun::prepare() {
                                            " (" + headset_.program().runtimeName() + ")"},
                             {"wrist_offset", offset_}},
                         wristOffset_);
+        if (!writer_->keptEarlier().empty())
+            print("an earlier session here did not end: its recording so far is kept as " +
+                  writer_->keptEarlier().string());
         s_.flow.emplace(source.devices(), wristOffset_, CalibrationOptions{.spotShown = s_.spotShown}, print);
     }
     if (rendered_) stage_.emplace(*s_.avatar, s_.avatarName, source.devices(), o_.springBones);

@@ -466,17 +466,39 @@ TEST_F(RecordingFile, StreamingWriterMatchesFormatRecording) {
     EXPECT_EQ(contentsOf(path), formatRecording(original));
 }
 
-TEST_F(RecordingFile, StreamingWriterRefusesFramesOutOfOrderAndAnOldPartialFile) {
+TEST_F(RecordingFile, StreamingWriterRefusesFramesOutOfOrder) {
+    Recording original = awkwardRecording();
+    RecordingWriter writer(dir / "live.csv", {}, Vec3(0.0));
+    writer.writeFrame(original.frames[1], original.devices);
+    EXPECT_THROW(writer.writeFrame(original.frames[1], original.devices), std::invalid_argument);
+    EXPECT_THROW(writer.writeEvent(RecordingEvent{0.0, "late", ""}), std::invalid_argument);
+}
+
+// A session that crashed leaves its .partial file: the next session in the same folder starts,
+// and the crashed one's lines are kept, moved aside, never overwritten.
+TEST_F(RecordingFile, AnEarlierSessionsPartialFileIsKeptAsideAndTheNextSessionStarts) {
     Recording original = awkwardRecording();
     std::filesystem::path path = dir / "live.csv";
+    std::string crashed;
     {
-        RecordingWriter writer(path, {}, Vec3(0.0));
+        RecordingWriter writer(path, {{"source", "the crashed one"}}, Vec3(0.0));
         writer.writeFrame(original.frames[1], original.devices);
-        EXPECT_THROW(writer.writeFrame(original.frames[1], original.devices), std::invalid_argument);
-        EXPECT_THROW(writer.writeEvent(RecordingEvent{0.0, "late", ""}), std::invalid_argument);
+        EXPECT_TRUE(writer.keptEarlier().empty());
+        crashed = contentsOf(writer.partialPath());
     }  // no close(): as after a crash, the .partial file stays
-    EXPECT_TRUE(std::filesystem::exists(dir / "live.csv.partial"));
-    EXPECT_THROW({ RecordingWriter again(path, {}, Vec3(0.0)); }, InputError);
+    {
+        RecordingWriter second(path, {{"source", "the second, also crashed"}}, Vec3(0.0));
+        EXPECT_EQ(second.keptEarlier(), dir / "live.csv.partial.1");
+    }
+    RecordingWriter third(path, {}, Vec3(0.0));
+    EXPECT_EQ(third.keptEarlier(), dir / "live.csv.partial.2");
+    EXPECT_EQ(contentsOf(dir / "live.csv.partial.1"), crashed);  // kept, not replaced by the second
+    EXPECT_NE(contentsOf(dir / "live.csv.partial.2").find("the second, also crashed"), std::string::npos);
+    third.writeFrame(original.frames[1], original.devices);
+    third.close();
+    EXPECT_TRUE(std::filesystem::exists(path));
+    EXPECT_EQ(contentsOf(path).find("crashed"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir / "live.csv.partial"));
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "recording_io.h"
 
+#include <fcntl.h>
+#include <stdio.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -422,10 +424,33 @@ RecordingWriter::RecordingWriter(const std::filesystem::path& path, const Metada
                                  const Vec3& wristOffset, const WalkinSpot& walkinSpot)
     : path_(path), partialPath_(path) {
     partialPath_ += ".partial";
-    // "x": never truncate the .partial file of a session that crashed; it may be all there is.
+    keepEarlierPartial();
+    // "x": never truncate a .partial file; another writer may have just made one.
     file_ = std::fopen(partialPath_.c_str(), "wx");
     if (!file_) throw InputError("cannot write '" + partialPath_.string() + "': " + std::strerror(errno));
     write(formatHead(metadata, wristOffset, walkinSpot));
+}
+
+// The .partial file of a session that crashed may be all there is of it, so it is never
+// overwritten; nor should it stop the next session from starting in the same folder. It is moved
+// to "<path>.partial.1", or the first such number free (RENAME_NOREPLACE: no other file is ever
+// replaced, even by a writer racing this one).
+void RecordingWriter::keepEarlierPartial() {
+    for (int n = 1; n <= 999; ++n) {
+        std::string aside = partialPath_.string();
+        aside += '.';
+        aside += std::to_string(n);
+        if (::renameat2(AT_FDCWD, partialPath_.c_str(), AT_FDCWD, aside.c_str(), RENAME_NOREPLACE) == 0) {
+            keptEarlier_ = aside;
+            return;
+        }
+        if (errno == ENOENT) return;  // none left over: the usual case
+        if (errno != EEXIST)
+            throw InputError("cannot move an earlier session's '" + partialPath_.string() + "' aside to '" +
+                             aside + "': " + std::strerror(errno));
+    }
+    throw InputError("'" + partialPath_.string() + "' is left from an earlier session and " + partialPath_.string() +
+                     ".1 to .999 are taken: move them out of the way");
 }
 
 RecordingWriter::~RecordingWriter() {

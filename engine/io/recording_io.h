@@ -45,8 +45,9 @@ Quat normalizedFromFile(const Quat& q);
 // and event so that a crash of the program loses at most the line being written: the
 // .partial file then holds everything but the last line(s), possibly ending in a torn line
 // that the reader refuses (cut it off to salvage the rest). Only close() renames it to
-// `path`. A .partial file left by an earlier crash is never overwritten: the constructor
-// refuses it. File errors are InputError; calls out of time order are std::invalid_argument.
+// `path`. A .partial file left by an earlier crash is never overwritten: the constructor moves
+// it aside to "<path>.partial.N" (keptEarlier() says where). File errors are InputError; calls
+// out of time order are std::invalid_argument.
 class RecordingWriter {
 public:
     RecordingWriter(const std::filesystem::path& path,
@@ -64,12 +65,16 @@ public:
     void close();
 
     const std::filesystem::path& partialPath() const { return partialPath_; }
+    // Where an earlier session's .partial file was moved; empty where there was none.
+    const std::filesystem::path& keptEarlier() const { return keptEarlier_; }
 
 private:
+    void keepEarlierPartial();
     void write(const std::string& text);
 
     std::filesystem::path path_;
     std::filesystem::path partialPath_;
+    std::filesystem::path keptEarlier_;
     std::FILE* file_ = nullptr;
     bool haveFrame_ = false;
     double lastFrameTime_ = 0;
