@@ -29,6 +29,18 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# LLVM's linker where there is one (Debian's lld, which third_party/setup.sh installs): about a
+# hundred executables are linked, each a half to a third of the time GNU ld takes (0.3 against
+# 0.8-1.2 s for a sanitizer build's test; tests/README.md, "CI time").
+option(FA_LLD "Link with lld where the compiler can" ON)
+if(FA_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld FA_HAVE_LLD)
+  if(FA_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 add_subdirectory(third_party)
 add_subdirectory(calibration)
 add_subdirectory(engine)
