@@ -10,6 +10,8 @@ add_library(fa_app STATIC
   session_pictures.cpp
   session_with_profile.cpp
   guided_session.cpp
+  live_calibration.cpp
+  simulated_user_devices.cpp
   study_session.cpp
   study_design.cpp
   xr_chooser.cpp

@@ -4,8 +4,8 @@
 // device is missing (by role once step 1 gave roles, by kind before), and resumes when every
 // device reports again. The pause and the resume are `pause`/`resume` events that the session
 // writes into its recording and hands to the calibration flow, which leaves the frames between
-// them out, so `calibrate` on the recording reaches the session's profile. One rule for the
-// simulated guided session (guided_session.h) and the live headset session (xr_session.h).
+// them out, so `calibrate` on the recording reaches the session's profile. The live calibration
+// (live_calibration.h) applies it for every surface; the headset's exercises too (xr_exercises.h).
 #include <optional>
 #include <string>
 #include <vector>

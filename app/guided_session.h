@@ -1,19 +1,21 @@
 #pragma once
 // The guided calibration session, frame by frame, with the built-in simulated user following
-// its prompts (issue 7): the session shows a prompt for the step the calibration flow is in,
-// the user does what it asks, the devices report, the flow advances on what they do. A device
-// that drops out for longer than a moment pauses the session, named by its role, until it is
-// back; the pause goes into the recording as `pause`/`resume` events, so `calibrate` on the
-// recording leaves out the same frames and reaches the same profile.
+// its prompts (issue 7): the live calibration (live_calibration.h: the prompt for the step the
+// calibration flow is in, the recording, the dropout pause named by role, the step times) fed
+// by the simulated user (simulated_user_devices.h), who does what each prompt asks. The pause
+// goes into the recording as `pause`/`resume` events, so `calibrate` on the recording leaves
+// out the same frames and reaches the same profile. Headless it runs to its end; the window
+// draws it as it goes (desktop_session_state.h).
 #include <cstdint>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "calibration_flow.h"
 #include "dropout_watch.h"
+#include "live_calibration.h"
 #include "session_pictures.h"
+#include "simulated_user_devices.h"
 #include "simulation.h"
 #include "simulation_prompted.h"
 
@@ -29,11 +31,6 @@ struct GuidedSessionOptions {
                                    // simulated user's own dropouts last at most 5 samples)
     double maxSeconds = 300;       // of simulated time; a session not done by then is an error
     bool springBones = true;       // --spring-bones: the avatar's hair and skirts swing where it is drawn
-};
-
-struct ExerciseTime {
-    CalibrationStep step = CalibrationStep::ArmCircles;
-    double seconds = 0;  // from its prompt to its convergence, pauses left out
 };
 
 struct GuidedSessionResult {
@@ -64,33 +61,20 @@ public:
     // Runs to the end and returns everything (after advance() has ended too).
     GuidedSessionResult finish();
 
-    double time() const { return time_; }               // seconds, the last sample's
-    SessionPrompt prompt() const { return shown_; }      // what the session shows now
-    bool paused() const { return dropouts_.paused(); }
-    const std::string& pausedFor() const { return dropouts_.pausedFor(); }  // the missing devices, by role
-    const CalibrationFlow& flow() const { return *flow_; }
-    const Recording& recording() const { return r_.recording; }
-    const StepTimes& stepTimes() const { return r_.times; }
+    double time() const { return calibration_.time(); }        // seconds, the last sample's
+    SessionPrompt prompt() const { return calibration_.prompt(); }  // what the session shows now
+    bool paused() const { return calibration_.paused(); }
+    const std::string& pausedFor() const { return calibration_.pausedFor(); }  // the missing devices, by role
+    const CalibrationFlow& flow() const { return calibration_.flow(); }
+    const Recording& recording() const { return calibration_.recording(); }
+    const StepTimes& stepTimes() const { return calibration_.stepTimes(); }
     // Every device's latest pose by the body part the simulated user wears it on (for the
     // display: the simulator knows, the calibration does not until step 1).
-    const PerBodyPart<Pose>& devicesNow() const { return devicesNow_; }
+    const PerBodyPart<Pose>& devicesNow() const { return devices_.devicesNow(); }
 
 private:
-    void say(const std::string& line) const;
-
-    GuidedSessionOptions o_;
-    CalibrationLog print_;
-    SimulatedDeviceStream stream_;
-    PromptedSimUser user_;
-    GuidedSessionResult r_;
-    std::unique_ptr<CalibrationFlow> flow_;
-    std::vector<int> partOf_;        // body part by device index
-    DropoutWatch dropouts_;
-    PerBodyPart<Pose> devicesNow_{};
-    SessionPrompt shown_ = SessionPrompt::None;
-    CalibrationStep step_ = CalibrationStep::TPose;
-    double time_ = 0, stepEntered_ = 0, pausedAtEntry_ = 0, tposePrompt_ = -1, doneAt_ = -1;
-    bool ended_ = false;
+    SimulatedUserDevices devices_;
+    LiveCalibration calibration_;
 };
 
 // Runs the session to its end (steps 1 to 4, or the one step redone). Everything it says

@@ -1,5 +1,6 @@
 // The guided calibration, live: the OpenXR program's frame loop feeds the devices at each
-// predicted display time to the recording and to the calibration flow until the flow is done
+// predicted display time to the live calibration (live_calibration.h: the recording, the flow,
+// the dropout pause, the walk-in spot) until the flow is done
 // (with --profile there is no calibration: xr_profile_start.h), then to the embodiment
 // exercises (xr_exercises.h), then the questionnaire on the headset panel; then the session
 // asks the runtime to end (the runtime may end it first). Rendered, the graphics plugin draws
@@ -21,8 +22,8 @@
 #include "avatar_source.h"
 #include "calibration_flow.h"
 #include "controller_models.h"
-#include "dropout_watch.h"
 #include "error.h"
+#include "live_calibration.h"
 #include "panel_layout.h"
 #include "panel_ui.h"
 #include "profile_io.h"
@@ -34,6 +35,7 @@
 #include "xr_exercises.h"
 #include "xr_failure.h"
 #include "xr_headset.h"
+#include "xr_live_devices.h"
 #include "xr_profile_start.h"
 #include "xr_questionnaire.h"
 #include "xr_session_scene.h"
@@ -70,7 +72,8 @@ struct XrSessionOutcome {
     std::optional<Avatar> avatar;
     Skeleton skeleton;
     std::string avatarName;
-    std::optional<CalibrationFlow> flow;
+    // The calibration, its recording written as it goes; none with --profile.
+    std::optional<LiveCalibration> calibration;
     std::optional<Profile> profile;
 
     std::filesystem::path recordingPath() const { return options.out / "recording.csv"; }
@@ -92,7 +95,7 @@ int XrSessionOutcome::status() const {
                     "never began");
     if (!profile)
         return fail("the OpenXR session ended before calibration did, during " +
-                    (flow ? flow->status() : std::string("the start")));
+                    (calibration ? calibration->flow().status() : std::string("the start")));
     return 0;
 }
 
@@ -113,7 +116,7 @@ private:
     void openSpectator();
     void openPanel();
     void readDevices(const XrFrameState& frame);
-    void placeWalkinSpot(const XrFrameState& frame);
+    void followDevices(const Frame& f, XrTime displayTime);
     void tendChooser();
     void adoptChosen();
     void saveWhenCalibrated(const XrFrameState& frame);
@@ -121,8 +124,9 @@ private:
     void streamVmc(const XrFrameState& frame);
     void showFrame(const XrFrameState& frame);
     void panelFrame(const Pose& facing, render::RenderScene& scene, bool questionnaireTurn, double dt);
-    bool calibrating() const { return s_.flow && !s_.flow->done(); }
-    const CalibrationFlow* calibration() const { return s_.flow ? &*s_.flow : nullptr; }
+    bool calibrating() const { return s_.calibration && !s_.calibration->done(); }
+    const CalibrationFlow* calibration() const { return s_.calibration ? &s_.calibration->flow() : nullptr; }
+    bool calibrationPaused() const { return s_.calibration && s_.calibration->paused(); }
 
     XrSessionOutcome& s_;
     const XrSessionOptions& o_;
@@ -131,10 +135,9 @@ private:
     render::XrVulkanPlugin plugin_;
     XrHeadset headset_;
     std::unique_ptr<XrSpectator> spectator_;
+    std::optional<XrLiveDevices> devices_;  // the input as the calibration's device source
     Vec3 wristOffset_{0.0};
-    std::string offset_;  // the recording's wrist_offset
     PerBodyPart<int> profileDevice_{};  // --profile: the devices it names (xr_profile_start.h)
-    std::optional<RecordingWriter> writer_;  // the calibration's (recording-v1.md); none with --profile
     std::optional<LiveStage> stage_;         // rendered
     // The panel beside the mirror: the guide while calibrating, then the questionnaire; drawn
     // into the plugin's panel, or headless laid out and clicked all the same.
@@ -143,11 +146,8 @@ private:
     std::optional<HeadsetAvatarChooser> chooser_;  // without --avatar, while step 1 waits
     std::string buildingSaid_;  // the build last said, so each is said once
     std::optional<XrTime> lastDisplayTime_;
-    // A device lost for longer than a moment pauses the calibration until it is back (the
-    // guided session's rule, dropout_watch.h); the pause is in the recording.
-    std::optional<DropoutWatch> dropouts_;
     std::vector<std::optional<Pose>> latest_;  // each device's last pose
-    bool spotChosen_ = false, exitAsked_ = false;
+    bool spotOnStage_ = false, exitAsked_ = false;
     std::optional<XrTime> calibratedAt_;
     // Once calibrated (xr_exercises.h), recorded to DIR/exercises.csv.
     std::optional<RecordedXrExercises> exercises_;
@@ -204,22 +204,25 @@ void XrSessionRun::prepare() {
         print("the profile's roles are the runtime's devices (OpenXR gives the roles; step 1 found them so "
               "last time): worn as then, its tracker offsets hold");
     }
-    offset_ = formatText("%.17g,%.17g,%.17g", wristOffset_.x, wristOffset_.y, wristOffset_.z);
+    devices_.emplace(source);
     // The metadata's walk-in spot is the format's default, the stage origin facing -Z: headless
-    // there is no avatar to walk into; rendered, the session places the avatar when step 4
-    // begins and records a `walkin_spot` event then (placeWalkinSpot).
+    // there is no avatar to walk into; rendered, the calibration places the avatar when step 4
+    // begins and records a `walkin_spot` event then.
     if (!s_.loaded) {
-        writer_.emplace(s_.recordingPath(),
-                        std::vector<std::pair<std::string, std::string>>{
-                            {"source", std::string("fitted-avatars session --xr") + (rendered_ ? "" : " --headless") +
-                                           " (" + headset_.program().runtimeName() + ")"},
-                            {"wrist_offset", offset_}},
-                        wristOffset_);
-        s_.flow.emplace(source.devices(), wristOffset_, CalibrationOptions{.spotShown = s_.spotShown}, print);
+        Recording header;
+        header.metadata = {{"source", std::string("fitted-avatars session --xr") + (rendered_ ? "" : " --headless") +
+                                          " (" + headset_.program().runtimeName() + ")"},
+                           {"wrist_offset", formatText("%.17g,%.17g,%.17g", wristOffset_.x, wristOffset_.y, wristOffset_.z)}};
+        header.wristOffset = wristOffset_;
+        header.devices = source.devices();
+        LiveCalibrationOptions live;
+        live.calibration.spotShown = s_.spotShown;
+        live.placeWalkinSpot = rendered_;  // the avatar waits beside the user, to walk into
+        live.writeTo = s_.recordingPath();
+        s_.calibration.emplace(std::move(header), live, print);
     }
     if (rendered_) stage_.emplace(*s_.avatar, s_.avatarName, source.devices(), o_.springBones);
     openPanel();
-    dropouts_.emplace(source.devices().size(), kDropoutSeconds);
     latest_.resize(source.devices().size());
     print(s_.loaded ? "the exercises begin once every device of the profile is tracked"
                     : "stand in a T-pose and press a trigger");
@@ -285,67 +288,43 @@ void XrSessionRun::beginExercises(const ExerciseStart& start, XrTime at) {
                        print);
 }
 
-// The frame's devices: into the recording and the flow while calibrating, the stage, the
-// exercises (or, --profile, their start where every device it names is first seen); then the
-// dropout rule, after the frame as the recording's order has it (recording_playback.h).
+// The frame's devices: to the live calibration while it runs (the recording, the flow, the
+// dropout rule, the walk-in spot); then the stage, the exercises (or, --profile, their start
+// where every device it names is first seen).
 void XrSessionRun::readDevices(const XrFrameState& frame) {
-    xr::DeviceSource& source = headset_.source();
-    if (std::optional<Frame> f = source.frameAt(frame.predictedDisplayTime)) {
-        if (calibrating()) {
-            writer_->writeFrame(*f, source.devices());
-            s_.flow->addFrame(*f);  // while paused the flow passes it over
-        }
-        for (const DeviceSample& d : f->samples) {
-            dropouts_->seen(d.device, f->time);
-            latest_[d.device] = d.pose;
-        }
-        if (!mirrorFacing_) mirrorFacing_ = latest_[index(BodyPart::Head)];
-        if (stage_) stage_->addFrame(*f);
-        if (s_.loaded && !s_.profile)
-            if (const std::optional<ExerciseStart> start = exerciseStartFromProfile(profileDevice_, latest_, f->time)) {
-                for (const std::string& w : roleWarnings(profileDevice_, latest_)) print(w);
-                s_.profile = *s_.loaded;
-                coupleAvatar(*s_.profile, s_.skeleton, s_.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print,
-                             s_.spotShown);
-                beginExercises(*start, frame.predictedDisplayTime);
-            }
-        if (exercises_ && !exercises_->done()) {
-            exercises_->record(*f, source.devices());
-        } else if (exercises_ && o_.vmc && *o_.vmc) {
-            exercises_->follow(*f);  // the stream's pose through the questionnaire
-        }
+    devices_->showing(frame.predictedDisplayTime);
+    if (s_.calibration && !s_.calibration->ended()) s_.calibration->step(*devices_);
+    else devices_->nextMoment();
+    if (const std::optional<Frame>& f = devices_->frame()) followDevices(*f, frame.predictedDisplayTime);
+    if (stage_ && !spotOnStage_ && s_.calibration && s_.calibration->placedSpot()) {
+        stage_->setWalkinSpot(*s_.calibration->placedSpot());
+        spotOnStage_ = true;
     }
-    if (const std::optional<double> now = source.secondsAt(frame.predictedDisplayTime); now && calibrating())
-        if (std::optional<RecordingEvent> e = dropouts_->check(*now, source.devices(), s_.flow->identification(), print)) {
-            writer_->writeEvent(*e);
-            s_.flow->addEvent(*e);
-        }
 }
 
-// Step 4 begins: the avatar waits beside the user (rendered; headless there is nothing to walk
-// into). The spot goes into the recording as a `walkin_spot` event, so that `calibrate` on it
-// takes the walk-in where the session did.
-void XrSessionRun::placeWalkinSpot(const XrFrameState& frame) {
-    const std::optional<double> now = headset_.source().secondsAt(frame.predictedDisplayTime);
-    if (!stage_ || spotChosen_ || !now || !calibrating() || s_.flow->step() != CalibrationStep::WalkIn) return;
-    const TrackerIdentification& id = *s_.flow->identification();
-    const std::optional<Pose>& root = latest_[id.device[index(BodyPart::Root)]];
-    const std::optional<Pose>& hmd = latest_[id.device[index(BodyPart::Head)]];
-    if (!root || !hmd) return;
-    const WalkinSpot spot = walkinSpotBeside(*root, *hmd);
-    const RecordingEvent e{*now, "walkin_spot", formatText("%.17g,%.17g,%.17g", spot.x, spot.z, spot.yawDeg)};
-    writer_->writeEvent(e);
-    s_.flow->addEvent(e);
-    stage_->setWalkinSpot(spot);
-    spotChosen_ = true;
-    print(formatText("step 4, walk-in: your avatar waits %.1f m to your right, at x %.2f m, z %.2f m facing %.0f "
-                     "degrees; step into it, stand in a T-pose and press a trigger",
-                     kWalkinBesideMetres, spot.x, spot.z, spot.yawDeg));
+void XrSessionRun::followDevices(const Frame& f, XrTime displayTime) {
+    xr::DeviceSource& source = headset_.source();
+    for (const DeviceSample& d : f.samples) latest_[d.device] = d.pose;
+    if (!mirrorFacing_) mirrorFacing_ = latest_[index(BodyPart::Head)];
+    if (stage_) stage_->addFrame(f);
+    if (s_.loaded && !s_.profile)
+        if (const std::optional<ExerciseStart> start = exerciseStartFromProfile(profileDevice_, latest_, f.time)) {
+            for (const std::string& w : roleWarnings(profileDevice_, latest_)) print(w);
+            s_.profile = *s_.loaded;
+            coupleAvatar(*s_.profile, s_.skeleton, s_.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print,
+                         s_.spotShown);
+            beginExercises(*start, displayTime);
+        }
+    if (exercises_ && !exercises_->done()) {
+        exercises_->record(f, source.devices());
+    } else if (exercises_ && o_.vmc && *o_.vmc) {
+        exercises_->follow(f);  // the stream's pose through the questionnaire
+    }
 }
 
 void XrSessionRun::tendChooser() {
     if (!chooser_) return;
-    const CalibrationFlow& flow = *s_.flow;
+    const CalibrationFlow& flow = s_.calibration->flow();
     if (chooser_->open() && flow.step() != CalibrationStep::TPose) {
         chooser_->close();
         if (stage_) stage_->setPreview(false);
@@ -369,8 +348,8 @@ void XrSessionRun::tendChooser() {
 
 // Calibrated: the profile is saved at once, whatever happens to the session next.
 void XrSessionRun::saveWhenCalibrated(const XrFrameState& frame) {
-    if (!s_.flow || !s_.flow->done() || s_.profile) return;
-    s_.profile = s_.flow->profile();
+    if (!s_.calibration || !s_.calibration->done() || s_.profile) return;
+    s_.profile = s_.calibration->flow().profile();
     coupleAvatar(*s_.profile, s_.skeleton, s_.avatarName, ScalingMethod::Fitted, WalkinMode::Measured, print,
                  s_.spotShown);
     writeProfile(o_.out / "profile.json", *s_.profile);
@@ -385,14 +364,14 @@ void XrSessionRun::streamVmc(const XrFrameState& frame) {
     if (exercises_ && exercises_->posed())
         o_.vmc->posed(*now, exercises_->fittedSkeleton(), exercises_->joints(), !exercises_->paused());
     else if (calibrating())
-        o_.vmc->calibrating(*now, s_.flow->step(), !dropouts_->paused());
+        o_.vmc->calibrating(*now, s_.calibration->flow().step(), !calibrationPaused());
     else
         o_.vmc->status(*now, VmcCalibrationState::Calibrated, false);
 }
 
 void XrSessionRun::panelFrame(const Pose& facing, render::RenderScene& scene, bool questionnaireTurn, double dt) {
     if (stage_) panel_->setWalkinTopView(stage_->walkinTopView(calibration()));
-    const std::string paused = dropouts_->paused()                   ? dropouts_->pausedFor()
+    const std::string paused = calibrationPaused()                   ? s_.calibration->pausedFor()
                                : exercises_ && exercises_->paused() ? exercises_->pausedFor()
                                                                     : std::string();
     panel_->frame(calibration(), paused, facing, headset_.source().lastRead(), questionnaireTurn,
@@ -435,10 +414,7 @@ void XrSessionRun::showFrame(const XrFrameState& frame) {
 }
 
 void XrSessionRun::frame(const XrFrameState& frame) {
-    if (headset_.program().focused()) {
-        readDevices(frame);
-        placeWalkinSpot(frame);
-    }
+    if (headset_.program().focused()) readDevices(frame);
     tendChooser();
     saveWhenCalibrated(frame);
     streamVmc(frame);
@@ -446,7 +422,7 @@ void XrSessionRun::frame(const XrFrameState& frame) {
 }
 
 std::string XrSessionRun::finish() {
-    if (writer_) writer_->close();
+    if (s_.calibration) s_.calibration->close();
     if (exercises_) {
         exercises_->close();
         print("the exercises' devices recorded to " + exercises_->file().string());

@@ -19,19 +19,6 @@ struct LiveStage::Posed {
     std::vector<glm::mat4> model, palette;  // per joint, rewritten every frame
 };
 
-WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd) {
-    Vec3 forward = hmd.rotation * Vec3(0, 0, -1);
-    forward.y = 0;
-    // Looking straight up or down the HMD has no horizontal facing: face -Z.
-    forward = glm::length(forward) < 1e-6 ? Vec3(0, 0, -1) : glm::normalize(forward);
-    // The horizontal right of that facing, whatever the head's roll.
-    const Vec3 right(-forward.z, 0, forward.x);
-    const Vec3 at = root.position + kWalkinBesideMetres * right;
-    // recording-v1.md: yaw 0 faces -Z, positive toward -X.
-    const double yaw = std::atan2(-forward.x, -forward.z);
-    return {at.x, at.z, glm::degrees(yaw)};
-}
-
 LiveStage::LiveStage(const Avatar& avatar, std::string avatarName, std::vector<RecordedDevice> devices, bool springBones)
     : avatar_(avatar), avatarName_(std::move(avatarName)), devices_(std::move(devices)), springBones_(springBones) {}
 

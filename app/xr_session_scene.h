@@ -7,8 +7,8 @@
 //                      the session's pause rule allows (dropout_watch.h) is not drawn, so the
 //                      user sees which one the session waits for;
 //   step 4 (walk-in)   the fitted avatar waits in its T-pose at the walk-in spot the session
-//                      chose when the step began (walkinSpotBeside: beside the user, facing
-//                      the mirror as they do);
+//                      chose when the step began (walkinSpotBeside, live_calibration.h:
+//                      beside the user, facing the mirror as they do);
 //   calibrated         the avatar on the user, posed from the devices by the pose solver with
 //                      the measured walk-in offsets, before a mirror in front of where they
 //                      faced at the walk-in press (as step4_walkin_mirror.png shows it), or,
@@ -21,6 +21,7 @@
 
 #include "avatar.h"
 #include "calibration_flow.h"
+#include "live_calibration.h"  // walkinSpotBeside
 #include "panel_layout.h"
 #include "pose_solver.h"
 #include "recording.h"
@@ -29,12 +30,6 @@
 #include "stage_scene.h"
 
 namespace fa {
-
-// Where the avatar waits for the walk-in: on the floor kWalkinBesideMetres to the right of the
-// root tracker, along the HMD's horizontal right, facing where the HMD faces (the mirror), as
-// the simulated user's avatar waits beside them facing the mirror (simulation.cpp). Stage space.
-constexpr double kWalkinBesideMetres = 0.8;
-WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd);
 
 class LiveStage {
 public:

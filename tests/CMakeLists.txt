@@ -282,6 +282,9 @@ target_link_libraries(recorded_moment_test PRIVATE fa_render)
 # The guided session with the prompted simulated user (issue 7): no pictures, no Vulkan.
 fa_test(guided_session_test)
 target_link_libraries(guided_session_test PRIVATE fa_app)
+# The live calibration core on its own, fed by a played recording.
+fa_test(live_calibration_test)
+target_link_libraries(live_calibration_test PRIVATE fa_app)
 fa_test(dropout_watch_test)
 target_link_libraries(dropout_watch_test PRIVATE fa_app)
 
