@@ -190,7 +190,9 @@ TEST_F(LiveCalibrationFile, WrittenAsItGoesIsTheKeptRecordingAndThePromptsFollow
     runToEnd(written, b);
     written.close();
     EXPECT_TRUE(written.recording().frames.empty()) << "written as it goes, nothing kept";
-    EXPECT_EQ(fileText(dir / "rec.csv"), formatRecording(kept.recording()));
+    // Compared whole, not by EXPECT_EQ, whose diff of two long texts takes minutes.
+    const std::string file = fileText(dir / "rec.csv"), text = formatRecording(kept.recording());
+    EXPECT_TRUE(file == text) << "written " << file.size() << " bytes, kept " << text.size();
 
     const std::vector<SessionPrompt> expected = {SessionPrompt::TPose,         SessionPrompt::ArmCircles,
                                                  SessionPrompt::HeadRotations, SessionPrompt::LeftLegSwings,
