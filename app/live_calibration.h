@@ -50,7 +50,9 @@ WalkinSpot walkinSpotBeside(const Pose& root, const Pose& hmd);
 
 struct ExerciseTime {
     CalibrationStep step = CalibrationStep::ArmCircles;
-    double seconds = 0;  // from its prompt to its convergence, pauses left out
+    // From the step before's end (its prompt comes with the next frame) to its own, pauses
+    // left out.
+    double seconds = 0;
 };
 
 struct LiveCalibrationOptions {
