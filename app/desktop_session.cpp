@@ -227,7 +227,7 @@ std::optional<std::string> WindowRun::sidePanel(double clock, const WindowViews&
         const AvatarChoice& choice = chooser_.choice();
         if (in.avatarChanged) {
             desktop_.renderer(0).setAvatar(choice.avatar());
-            desktop_.renderer(1).setAvatar(choice.avatar());
+            desktop_.renderer(1).shareAvatar(desktop_.renderer(0));  // one upload for both views
             session_->setAvatar(choice.avatar(), choice.name());
         }
         if (in.started) {
@@ -359,7 +359,7 @@ int runWindow(const GuidedSessionOptions& options, const CalibrationLog& print, 
         fallBack = !desktop.openElseSay(from ? "running the headless profile session instead" : "running headless instead");
         if (!fallBack) {
             desktop.renderer(0).setAvatar(avatar);
-            desktop.renderer(1).setAvatar(avatar);
+            desktop.renderer(1).shareAvatar(desktop.renderer(0));
             if (from) {
                 printLoadedProfile(*from->profile, from->file);
                 std::printf("fitted-avatars: the exercises in a desktop window, the simulated user wearing the "

@@ -89,7 +89,7 @@ render::Built<std::unique_ptr<XrSpectator>> XrSpectator::open(const render::GpuC
     p->top = std::move(top.value());
     p->target = std::move(target.value());
     p->mirror->setAvatar(avatar);
-    p->top->setAvatar(avatar);
+    p->top->shareAvatar(*p->mirror);  // one upload for both views
     if (panel) {
         try {
             p->panelPipelines = panel->pipelinesFor(p->target->renderPass(), p->target->samples());
@@ -127,7 +127,7 @@ bool XrSpectator::draw(const LiveStage::Moment& moment, const render::RenderScen
 
 void XrSpectator::setAvatar(const Avatar& avatar) {
     parts_->mirror->setAvatar(avatar);
-    parts_->top->setAvatar(avatar);
+    parts_->top->shareAvatar(*parts_->mirror);
 }
 
 }  // namespace fa

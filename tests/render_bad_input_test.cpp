@@ -111,6 +111,46 @@ TEST_F(RenderBadInput, SwitchingAvatarsFreesTheLastOnesMemory) {
     EXPECT_GT(rgba[1], rgba[0] + 60) << "red " << int(rgba[0]) << " green " << int(rgba[1]);
 }
 
+// The views of one device upload an avatar once (Renderer::shareAvatar: the window's mirror
+// and top view). A view sharing it draws what its own upload would, byte for byte, with its own
+// pose; the first view's next avatar leaves the sharer drawing the one it shares.
+TEST_F(RenderBadInput, ViewsOfOneDeviceShareTheAvatarsUploadAndEachPosesItsOwn) {
+    const Avatar red = thousandBones();
+    Avatar green = red;
+    green.materials[0].baseColor = glm::vec4(0.1f, 0.9f, 0.1f, 1.0f);
+    auto a = Renderer::build(*context_, kW, kH), b = Renderer::build(*context_, kW, kH);
+    ASSERT_TRUE(a) << a.error();
+    ASSERT_TRUE(b) << b.error();
+    Renderer &first = *a.value(), &sharer = *b.value();
+    EXPECT_THROW(sharer.shareAvatar(first), std::invalid_argument);  // nothing to share yet
+    first.setAvatar(red);
+    sharer.shareAvatar(first);
+    EXPECT_TRUE(sharer.sharesAvatarWith(first));
+    EXPECT_EQ(sharer.avatarJointCount(), size_t(kBones));
+    renderer_->setAvatar(red);  // an upload of its own
+    EXPECT_FALSE(renderer_->sharesAvatarWith(first));
+
+    RenderScene still;
+    still.palette.assign(kBones, glm::mat4(1.0f));
+    RenderScene raised = still;  // bone 500's square 20 cm up
+    raised.palette[500] = glm::translate(glm::mat4(1.0f), glm::vec3(0.0f, 0.2f, 0.0f));
+    const RgbaImage own = renderer_->render(raised, frontCamera());
+    const RgbaImage firstStill = first.render(still, frontCamera());
+    const RgbaImage shared = sharer.render(raised, frontCamera());
+    EXPECT_EQ(shared.pixels, own.pixels);
+    EXPECT_EQ(first.render(still, frontCamera()).pixels, firstStill.pixels);  // its own palette, still
+    const glm::dvec3 at = projectToPixel(frontCamera(), restCentre(500), kW, kH);
+    EXPECT_GT(difference(firstStill, shared, int(at.x), int(at.y)), 30);
+
+    first.setAvatar(green);
+    EXPECT_FALSE(sharer.sharesAvatarWith(first));
+    EXPECT_EQ(sharer.render(raised, frontCamera()).pixels, own.pixels);  // still the red one
+    const glm::dvec3 px = projectToPixel(frontCamera(), restCentre(10), kW, kH);
+    sharer.shareAvatar(first);
+    const RgbaImage now = sharer.render(still, frontCamera());
+    EXPECT_GT(now.at(int(px.x), int(px.y))[1], now.at(int(px.x), int(px.y))[0] + 60) << "the green avatar";
+}
+
 TEST_F(RenderBadInput, MoreJointsThanThePaletteAddressesAreRefusedNamingTheLimit) {
     const Avatar before = thousandBones();
     renderer_->setAvatar(before);

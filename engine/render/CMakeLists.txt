@@ -38,6 +38,7 @@ add_library(fa_render STATIC
   render_formats.cpp
   render_target.cpp
   renderer.cpp
+  renderer_avatar.cpp
   scene_geometry.cpp
   scene_pass.cpp
   stage_scene.cpp

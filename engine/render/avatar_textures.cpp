@@ -72,11 +72,7 @@ AvatarTextures::AvatarTextures(const GpuContext& context, GpuArena& arena, VkDes
         info.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
         info.maxLod = 0.0f;
         vkCheck(vkCreateSampler(context.device(), &info, nullptr, &sampler_), "vkCreateSampler");
-        VkFormatProperties format;
-        vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kTextureFormat, &format);
-        const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
-                                          VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-        mipmaps_ = (format.optimalTilingFeatures & blit) == blit;
+        mipmaps_ = mipLevelsOn(context, 2, 2) > 1;
         const std::uint8_t white[4] = {255, 255, 255, 255};
         white_ = upload(arena_, 1, 1, white);
         whitePool_ = makePool(context.device(), 1);
@@ -150,6 +146,17 @@ VkSampler AvatarTextures::samplerFor(const AvatarSampler& s) {
     vkCheck(vkCreateSampler(context_.device(), &info, nullptr, &sampler), "vkCreateSampler");
     samplers_.emplace_back(s, sampler);
     return sampler;
+}
+
+uint32_t AvatarTextures::mipLevelsOn(const GpuContext& context, uint32_t width, uint32_t height) {
+    VkFormatProperties format;
+    vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kTextureFormat, &format);
+    const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
+                                      VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+    uint32_t levels = 1;
+    if ((format.optimalTilingFeatures & blit) == blit)
+        for (uint32_t side = std::max(width, height); side > 1; side /= 2) ++levels;
+    return levels;
 }
 
 uint32_t AvatarTextures::mipLevelsFor(uint32_t width, uint32_t height) const {

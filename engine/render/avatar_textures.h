@@ -59,6 +59,8 @@ public:
     // The mip levels textures are made with on this device: all of them, or 1 where the
     // format cannot be blitted with linear filtering.
     uint32_t mipLevelsFor(uint32_t width, uint32_t height) const;
+    // The same for a device, before any textures are made there.
+    static uint32_t mipLevelsOn(const GpuContext& context, uint32_t width, uint32_t height);
 
 private:
     GpuImage upload(GpuArena& arena, uint32_t width, uint32_t height, const std::uint8_t* rgba);

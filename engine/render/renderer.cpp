@@ -13,6 +13,7 @@
 #include "first_person.h"
 #include "exercise_props.h"
 #include "glass_on_screen.h"
+#include "renderer_avatar.h"
 #include "vk_builders.h"
 
 namespace fa::render {
@@ -25,6 +26,7 @@ constexpr size_t kDotVertices = 24;  // appendCapturedDot's octahedron
 // Vertices name their joints in 16 bits (AvatarVertex::joints).
 constexpr size_t kMaxJointIndex = 65536;
 const glm::vec4 kNoClip(0.0f, 0.0f, 0.0f, 1.0f);  // dot with (p, 1) is 1: nothing is clipped
+const std::vector<glm::vec4> kNoBounds;  // no avatar: nothing comes near the camera
 // The avatar's coarser meshes (avatar_coarse.h), in cubes of these sizes, the full mesh first
 // (0): each view draws the coarsest whose cube spans at most kCoarseCellPixels on screen where
 // the avatar comes nearest the camera, so what the coarse meshes change is the outline, by a
@@ -40,7 +42,7 @@ constexpr float kCoarseCellPixels = 4.0f;
 // The fraction of the picture's height a metre spans where the avatar comes nearest the camera
 // whose clip space viewProjection gives (perspective: at the smallest depth of a joint's
 // vertices; orthographic: anywhere); 0 when the avatar reaches the eye (the full mesh). Each
-// joint's vertices lie within its sphere (Renderer::jointBounds_) in the rest pose, which the
+// joint's vertices lie within its sphere (AvatarOnGpu::jointBounds) in the rest pose, which the
 // palette moves there; a vertex bent between two joints lies near both, a bound good enough to
 // choose a level of detail by.
 float avatarScreenScale(const glm::dmat4& viewProjection, const Camera& camera, const std::vector<glm::mat4>& palette,
@@ -71,7 +73,6 @@ Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint
         r->arena_ = std::make_unique<GpuArena>(context);
         r->target_ = std::make_unique<OffscreenTarget>(context, *r->arena_, width, height);
         r->pipelines_ = std::make_unique<Pipelines>(context, r->target_->renderPass(), context.pictureSamples());
-        r->textures_ = std::make_unique<AvatarTextures>(context, *r->arena_, r->pipelines_->textureSetLayout());
         r->sceneVertices_ = createBuffer(context, *r->arena_, kSceneVertexCapacity * sizeof(SceneVertex),
                                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::HostVisible);
         VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
@@ -97,18 +98,13 @@ Renderer::~Renderer() {
     const VkDevice d = context_.device();
     context_.waitIdle();
     if (descriptorPool_) vkDestroyDescriptorPool(d, descriptorPool_, nullptr);
-    destroyAvatarBuffers();
+    if (palette_.buffer) destroyBuffer(context_, palette_);
     destroyBuffer(context_, sceneVertices_);
-    textures_.reset();
-    avatarArena_.reset();
+    paletteArena_.reset();
+    avatar_.reset();  // the last of its renderers frees it
     pipelines_.reset();
     target_.reset();
     arena_.reset();  // the memory last, once nothing is bound to it
-}
-
-void Renderer::destroyAvatarBuffers() {
-    for (GpuBuffer* b : {&avatarVertices_, &avatarIndices_, &palette_})
-        if (b->buffer) destroyBuffer(context_, *b);
 }
 
 size_t Renderer::maxAvatarJoints() const {
@@ -117,13 +113,6 @@ size_t Renderer::maxAvatarJoints() const {
     return std::min(kMaxJointIndex, size_t(properties.limits.maxStorageBufferRange) / sizeof(glm::mat4));
 }
 
-// The avatar's vertices and indices, every level's after the full mesh's in the same buffers,
-// and each level's draws.
-struct Renderer::AvatarMesh {
-    std::vector<AvatarVertex> vertices;
-    std::vector<uint32_t> indices;
-    std::array<std::vector<AvatarDraw>, kAvatarLevels> levels;
-};
 
 // Each primitive's material as a draw (colour, alpha, sides, texture), in the primitives' order;
 // out_bindings: each image with each sampler it is seen through.
@@ -229,77 +218,6 @@ void Renderer::checkMesh(const Avatar& avatar, const AvatarMesh& mesh, size_t jo
                                             std::to_string(v.joints[k]) + " of " + std::to_string(joints));
 }
 
-namespace {
-
-// Each joint's sphere round the full mesh's vertices that follow it most, rest pose.
-std::vector<glm::vec4> jointBoundsOf(const Avatar& avatar, size_t joints) {
-    // Its box's centre and the farthest of them from it (avatarScreenScale).
-    auto leading = [](const AvatarVertex& v) { return size_t(leadingJoint(v)); };
-    std::vector<glm::vec3> low(joints, glm::vec3(1e30f)), high(joints, glm::vec3(-1e30f));
-    for (const AvatarPrimitive& p : avatar.primitives)
-        for (const AvatarVertex& v : p.vertices)
-            if (const size_t j = leading(v); j < joints)
-                low[j] = glm::min(low[j], v.position), high[j] = glm::max(high[j], v.position);
-    std::vector<glm::vec4> bounds(joints, glm::vec4(0.0f, 0.0f, 0.0f, -1.0f));
-    for (size_t j = 0; j < joints; ++j)
-        if (low[j].x <= high[j].x) bounds[j] = glm::vec4(0.5f * (low[j] + high[j]), 0.0f);
-    for (const AvatarPrimitive& p : avatar.primitives)
-        for (const AvatarVertex& v : p.vertices)
-            if (const size_t j = leading(v); j < joints)
-                bounds[j].w = std::max(bounds[j].w, glm::distance(glm::vec3(bounds[j]), v.position));
-    return bounds;
-}
-
-}  // namespace
-
-void Renderer::setAvatar(const Avatar& avatar) {
-    std::vector<TextureBinding> bindings;  // each image with each sampler it is seen through
-    AvatarMesh mesh = avatarMesh(avatar, materialDraws(avatar, bindings));
-    const size_t joints = avatar.skeleton.joints.size();
-    checkMesh(avatar, mesh, joints);
-    std::vector<glm::vec4> bounds = jointBoundsOf(avatar, joints);
-    textures_->check(avatar.textures, bindings, avatar.name);
-
-    // Nothing is changed before here. The old textures' images and sets, and the palette's
-    // set, may be in use by a picture still in flight.
-    context_.waitIdle();
-    // The new avatar's memory first; the old one's goes once nothing is bound to it. An upload
-    // that fails leaves the old avatar in place.
-    auto arena = std::make_unique<GpuArena>(context_);
-    std::vector<GpuBuffer> made;
-    auto upload = [&](const void* data, VkDeviceSize bytes, VkBufferUsageFlags usage) {
-        GpuBuffer b = createBuffer(context_, *arena, bytes, usage, MemoryUse::HostVisible);
-        made.push_back(b);
-        if (data) std::memcpy(b.memory.mapped, data, bytes);
-        return b;
-    };
-    GpuBuffer vertexBuffer, indexBuffer, paletteBuffer;
-    bool texturesReplaced = false;
-    try {
-        vertexBuffer = upload(mesh.vertices.data(), mesh.vertices.size() * sizeof(AvatarVertex),
-                              VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-        indexBuffer =
-            upload(mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t), VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-        paletteBuffer = upload(nullptr, joints * sizeof(glm::mat4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-        texturesReplaced = true;  // from here the old avatar's textures are gone
-        textures_->replace(avatar.textures, bindings, avatar.name, *arena);
-    } catch (...) {
-        // Nothing may stay bound to the memory that goes with `arena`. Where replace began, the
-        // textures it made go too, and the old mesh is drawn untextured (white).
-        if (texturesReplaced) textures_->replace({}, {}, avatar.name, *arena);
-        for (GpuBuffer& b : made) destroyBuffer(context_, b);
-        throw;
-    }
-    destroyAvatarBuffers();
-    avatarVertices_ = vertexBuffer, avatarIndices_ = indexBuffer, palette_ = paletteBuffer;
-    avatarArena_ = std::move(arena);  // the old avatar's blocks freed
-    avatarLevels_ = std::move(mesh.levels);
-    jointBounds_ = std::move(bounds);
-    jointCount_ = joints;
-
-    writeStorageDescriptor(context_.device(), paletteSet_, {palette_.buffer, 0, VK_WHOLE_SIZE});
-}
-
 void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended,
                             bool fromTheEyes, const PushConstants& base, float screenScale, VkRect2D area,
                             const std::vector<glm::mat4>& palette) const {
@@ -312,7 +230,7 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, boo
         for (int l = 1; l < kAvatarLevels; ++l)
             if (kAvatarCellMetres[l] * screenScale * float(area.extent.height) <= kCoarseCellPixels) level = l;
     // The blended surfaces (setAvatar put them last) or the others.
-    const std::vector<AvatarDraw>& all = avatarLevels_[level];
+    const std::vector<AvatarDraw>& all = avatar_->levels[level];
     const auto firstBlended = std::find_if(all.begin(), all.end(), [](const AvatarDraw& d) {
         return d.look.alpha == AlphaMode::Blend;
     });
@@ -326,8 +244,8 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, boo
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 0, 1, &paletteSet_, 0, nullptr);
     const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &avatarVertices_.buffer, &zero);
-    vkCmdBindIndexBuffer(cmd, avatarIndices_.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &avatar_->vertices.buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, avatar_->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
     for (auto at = begin; at != end; ++at) {
         const AvatarDraw& d = *at;
         if (d.seenBy == unseen) continue;
@@ -339,7 +257,7 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, boo
         look.textured = d.texture >= 0;
         const VkPipeline pipeline = pipelines.avatar(look);
         if (pipeline != bound) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, bound = pipeline);
-        const VkDescriptorSet texture = textures_->set(d.texture);
+        const VkDescriptorSet texture = avatar_->textures->set(d.texture);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines.layout(), 1, 1, &texture, 0, nullptr);
         PushConstants push = base;
         push.colour = d.colour;
@@ -353,9 +271,9 @@ void Renderer::recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, boo
 Renderer::Prepared Renderer::prepare(const RenderScene& scene, const Camera& camera) {
     Prepared p;
     p.avatar = !scene.palette.empty();
-    if (p.avatar && scene.palette.size() != jointCount_)
+    if (p.avatar && scene.palette.size() != avatarJointCount())
         throw std::invalid_argument("scene palette has " + std::to_string(scene.palette.size()) +
-                                    " joints, the avatar " + std::to_string(jointCount_));
+                                    " joints, the avatar " + std::to_string(avatarJointCount()));
     size_t points = 0;
     for (const CapturedPoints& c : scene.capturedPoints) points += c.points.size();
     auto overCapacity = [&](size_t vertices) {
@@ -540,10 +458,10 @@ Renderer::Prepared Renderer::aimed(Prepared p, const RenderScene& scene, const C
 void Renderer::aim(Prepared& p, const RenderScene& scene, const Camera& camera) const {
     p.direct = {glm::mat4(camera.viewProjection()), kNoClip, glm::vec4(1.0f)};
     p.mirrored = p.direct;
-    p.directAvatarScale = avatarScreenScale(camera.viewProjection(), camera, scene.palette, jointBounds_);
+    p.directAvatarScale = avatarScreenScale(camera.viewProjection(), camera, scene.palette, avatar_ ? avatar_->jointBounds : kNoBounds);
     if (scene.mirror) {
         const glm::dmat4 reflected = reflectedCamera(camera, *scene.mirror).viewProjection();
-        p.mirroredAvatarScale = avatarScreenScale(reflected, camera, scene.palette, jointBounds_);
+        p.mirroredAvatarScale = avatarScreenScale(reflected, camera, scene.palette, avatar_ ? avatar_->jointBounds : kNoBounds);
         p.mirrored.viewProjection = glm::mat4(reflected);
         p.mirrored.clipPlane = glm::vec4(mirrorPlane(*scene.mirror));
         p.glassOnScreen = glassOnScreen(camera, *scene.mirror);

@@ -64,12 +64,17 @@ public:
 
     // The avatar whose mesh scenes' palettes skin, in its materials' base colours times their
     // base-colour textures (avatar_textures.h; a material without one draws in its colour).
-    // Throws GpuError; std::invalid_argument, the renderer keeping the avatar it had, for an
-    // avatar it cannot draw: no mesh, a vertex naming a joint it does not have, more joints
-    // than maxAvatarJoints(), a texture the device cannot hold. Replacing it keeps the old
-    // mesh's memory until the renderer goes (gpu_memory.h).
+    // Throws GpuError; std::invalid_argument, the renderer keeping the avatar it had (drawn as
+    // before), for an avatar it cannot draw: no mesh, a vertex naming a joint it does not have,
+    // more joints than maxAvatarJoints(), a texture the device cannot hold. The last avatar's
+    // memory is freed once no renderer draws it (its own arena, gpu_memory.h).
     void setAvatar(const Avatar& avatar);
-    size_t avatarJointCount() const { return jointCount_; }
+    // The avatar `other` (a renderer on the same GpuContext) draws, drawn from the same mesh and
+    // textures on the GPU, uploaded once for every view of a device (the window's mirror and top
+    // view, the spectator's): only the palette, which each view writes for its picture, is this
+    // renderer's own. std::invalid_argument where `other` has no avatar or another context.
+    void shareAvatar(const Renderer& other);
+    size_t avatarJointCount() const;
     // The most joints an avatar may have here: the palette is one storage buffer of a float
     // mat4 per joint, so this device's maxStorageBufferRange / 64 bytes, and at most 65536,
     // since vertices name their joints in 16 bits (AvatarVertex::joints, glTF's JOINTS_0).
@@ -105,8 +110,11 @@ public:
     uint32_t width() const { return target_->width(); }
     uint32_t height() const { return target_->height(); }
     const GpuArena& arena() const { return *arena_; }
-    // The current avatar's memory blocks (none before setAvatar): the last avatar's are freed.
-    size_t avatarMemoryBlocks() const { return avatarArena_ ? avatarArena_->blockCount() : 0; }
+    // The current avatar's memory blocks, its mesh's and textures' and this renderer's palette
+    // (none before setAvatar): the last avatar's are freed.
+    size_t avatarMemoryBlocks() const;
+    // Whether two renderers draw the same avatar's mesh and textures (shareAvatar).
+    bool sharesAvatarWith(const Renderer& other) const { return avatar_ && avatar_ == other.avatar_; }
     // Whether each view leaves out the avatar's body parts it cannot see (avatar_parts.h); on
     // unless a test turns it off to compare the pictures.
     void setPartCulling(bool on) { cullParts_ = on; }
@@ -114,7 +122,7 @@ public:
     void setMirrorShortcuts(bool on) { mirrorShortcuts_ = on; }
     // The mip levels an avatar's texture of that size is made with (avatar_textures.h).
     uint32_t avatarTextureMipLevels(uint32_t width, uint32_t height) const {
-        return textures_->mipLevelsFor(width, height);
+        return AvatarTextures::mipLevelsOn(context_, width, height);
     }
 
     struct Prepared {
@@ -152,12 +160,18 @@ private:
         FirstPersonUse seenBy = FirstPersonUse::Both;  // Both, or the one view that shows it (first_person.h)
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
+    // The avatar's draws: the full mesh's first, then avatar_coarse.h's (renderer.cpp's
+    // kAvatarCellMetres), the same materials.
+    static constexpr int kAvatarLevels = 3;
+    // What setAvatar uploads, shared by the renderers that draw it (renderer_avatar.cpp).
+    struct AvatarOnGpu;
     // setAvatar's steps before the upload (renderer.cpp).
     struct AvatarMesh;
     static std::vector<AvatarDraw> materialDraws(const Avatar& avatar, std::vector<TextureBinding>& out_bindings);
     static AvatarMesh avatarMesh(const Avatar& avatar, const std::vector<AvatarDraw>& draws);
     void checkMesh(const Avatar& avatar, const AvatarMesh& mesh, size_t joints) const;
-    void destroyAvatarBuffers();
+    // This renderer's palette for `joints` joints, in place of the last one's.
+    void makePalette(size_t joints);
     // The avatar's blended surfaces (drawn after everything opaque in the view) or the others;
     // fromTheEyes: the direct view of a camera at the eyes (the scene's hideHmd).
     void recordAvatar(VkCommandBuffer cmd, const Pipelines& pipelines, bool mirrored, bool blended, bool fromTheEyes,
@@ -171,22 +185,16 @@ private:
     std::unique_ptr<GpuArena> arena_;
     std::unique_ptr<OffscreenTarget> target_;
     std::unique_ptr<Pipelines> pipelines_;
-    std::unique_ptr<AvatarTextures> textures_;
     VkDescriptorPool descriptorPool_ = VK_NULL_HANDLE;
     VkDescriptorSet paletteSet_ = VK_NULL_HANDLE;
     GpuBuffer sceneVertices_;  // host-visible, rewritten for every picture
-    // The avatar's buffers and textures in an arena of their own, replaced with the avatar, so
-    // that switching avatars (the choosers, the study's conditions) frees the last one's memory.
-    std::unique_ptr<GpuArena> avatarArena_;
-    GpuBuffer avatarVertices_, avatarIndices_, palette_;
-    // The avatar's draws, the full mesh's first, then avatar_coarse.h's (renderer.cpp's
-    // kAvatarCellMetres), the same materials.
-    static constexpr int kAvatarLevels = 3;
-    std::array<std::vector<AvatarDraw>, kAvatarLevels> avatarLevels_;
-    // Per joint, the sphere (centre, radius; radius -1: none) of the vertices that follow it
-    // most, rest model space: where the avatar comes nearest a camera.
-    std::vector<glm::vec4> jointBounds_;
-    size_t jointCount_ = 0;
+    // The avatar's mesh, draws and textures, in an arena of their own, shared with the other
+    // views that draw it and freed with the last of them, so that switching avatars (the
+    // choosers, the study's conditions) frees the last one's memory.
+    std::shared_ptr<const AvatarOnGpu> avatar_;
+    // This view's palette, written by prepare(), in an arena of its own, made again with the avatar.
+    std::unique_ptr<GpuArena> paletteArena_;
+    GpuBuffer palette_;
 };
 
 }  // namespace fa::render
