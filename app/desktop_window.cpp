@@ -55,7 +55,7 @@ DesktopWindow::DesktopWindow(VkExtent2D size, const char* title, int views) {
     }
     context_ = std::move(context.value());
     for (int i = 0; i < views; ++i) {
-        auto renderer = render::Renderer::build(*context_, 16, 16);
+        auto renderer = render::Renderer::buildView(*context_);
         if (!renderer) {
             failure_ = "no Vulkan device for the window (" + renderer.error() + ")";
             return;

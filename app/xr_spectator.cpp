@@ -79,9 +79,9 @@ render::Built<std::unique_ptr<XrSpectator>> XrSpectator::open(const render::GpuC
     glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
     p->window = glfwCreateWindow(kWidth, kHeight, "fitted-avatars: the headset session (spectator)", nullptr, nullptr);
     if (!p->window) return Result::fail("GLFW could not open a window");
-    auto mirror = render::Renderer::build(context, 16, 16);
+    auto mirror = render::Renderer::buildView(context);
     if (!mirror) return Result::fail(mirror.error());
-    auto top = render::Renderer::build(context, 16, 16);
+    auto top = render::Renderer::buildView(context);
     if (!top) return Result::fail(top.error());
     auto target = render::WindowTarget::build(context, p->window, false);
     if (!target) return Result::fail(target.error());

@@ -2,6 +2,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "avatar.h"
@@ -117,10 +119,9 @@ int lookIndex(const AvatarLook& l) {
 
 }  // namespace
 
-Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples)
+Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples, Make make)
     : context_(context), renderPass_(renderPass), samples_(samples) {
     const VkDevice device = context.device();
-    VkShaderModule modules[5] = {};
     try {
         VkDescriptorSetLayoutBinding palette{};
         palette.binding = 0;
@@ -147,42 +148,50 @@ Pipelines::Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampl
         layoutInfo.pPushConstantRanges = &push;
         vkCheck(vkCreatePipelineLayout(device, &layoutInfo, nullptr, &layout_), "vkCreatePipelineLayout");
 
-        modules[0] = makeShaderModule(device, fa_spv_scene_vert, sizeof(fa_spv_scene_vert), "scene.vert");
-        modules[1] = makeShaderModule(device, fa_spv_skinned_vert, sizeof(fa_spv_skinned_vert), "skinned.vert");
-        modules[2] = makeShaderModule(device, fa_spv_lit_frag, sizeof(fa_spv_lit_frag), "lit.frag");
-        modules[3] = makeShaderModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag), "mirror.frag");
-        modules[4] = makeShaderModule(device, fa_spv_avatar_frag, sizeof(fa_spv_avatar_frag), "avatar.frag");
-
-        auto build = [&](Pass pass, PipelineDesc d) {
-            const VkShaderModule frag = d.skinned ? modules[4] : d.glass ? modules[3] : modules[2];
-            pipelines_[static_cast<int>(pass)] =
-                makePipeline(device, layout_, renderPass, samples, d.skinned ? modules[1] : modules[0], frag, d);
-        };
-        build(Pass::Scene, {});
-        build(Pass::SceneMirrored, {.mirrored = true, .stencil = Stencil::EqualOne});
-        build(Pass::SceneOnTop, {.depthTest = false, .depthWrite = false});
-        build(Pass::MirrorMask, {.glass = true, .depthWrite = false, .colourWrite = false, .stencil = Stencil::WriteOne});
-        build(Pass::MirrorGlass, {.glass = true, .blend = true, .stencil = Stencil::EqualOne});
-        // Only the shell's outer faces (back faces culled), so each pixel is tinted once; a
-        // camera inside a sphere sees none of it, but its reflection.
-        build(Pass::Translucent, {.translucent = true, .depthWrite = false, .blend = true});
-        build(Pass::TranslucentMirrored,
-              {.translucent = true, .mirrored = true, .depthWrite = false, .blend = true, .stencil = Stencil::EqualOne});
-        skinnedVert_ = std::exchange(modules[1], VK_NULL_HANDLE);
-        avatarFrag_ = std::exchange(modules[4], VK_NULL_HANDLE);
-        for (const bool mirrored : {false, true})
-            for (const bool textured : {false, true}) {
-                const AvatarLook look{mirrored, textured};
-                avatarPipelines_[size_t(lookIndex(look))] = makeAvatar(look);
-            }
+        modules_[0] = makeShaderModule(device, fa_spv_scene_vert, sizeof(fa_spv_scene_vert), "scene.vert");
+        modules_[1] = makeShaderModule(device, fa_spv_skinned_vert, sizeof(fa_spv_skinned_vert), "skinned.vert");
+        modules_[2] = makeShaderModule(device, fa_spv_lit_frag, sizeof(fa_spv_lit_frag), "lit.frag");
+        modules_[3] = makeShaderModule(device, fa_spv_mirror_frag, sizeof(fa_spv_mirror_frag), "mirror.frag");
+        modules_[4] = makeShaderModule(device, fa_spv_avatar_frag, sizeof(fa_spv_avatar_frag), "avatar.frag");
+        if (make == Make::Now) {
+            for (int pass = 0; pass < kPassCount; ++pass) get(static_cast<Pass>(pass));
+            for (const bool mirrored : {false, true})
+                for (const bool textured : {false, true}) avatar(AvatarLook{mirrored, textured});
+        }
     } catch (...) {
-        for (VkShaderModule m : modules)
-            if (m) vkDestroyShaderModule(device, m, nullptr);
         destroy();
         throw;
     }
-    for (VkShaderModule m : modules)
-        if (m) vkDestroyShaderModule(device, m, nullptr);
+}
+
+VkPipeline Pipelines::makePass(Pass pass) const {
+    auto build = [&](PipelineDesc d) {
+        const VkShaderModule frag = d.skinned ? modules_[4] : d.glass ? modules_[3] : modules_[2];
+        return makePipeline(context_.device(), layout_, renderPass_, samples_, d.skinned ? modules_[1] : modules_[0],
+                            frag, d);
+    };
+    switch (pass) {
+        case Pass::Scene: return build({});
+        case Pass::SceneMirrored: return build({.mirrored = true, .stencil = Stencil::EqualOne});
+        case Pass::SceneOnTop: return build({.depthTest = false, .depthWrite = false});
+        case Pass::MirrorMask:
+            return build({.glass = true, .depthWrite = false, .colourWrite = false, .stencil = Stencil::WriteOne});
+        case Pass::MirrorGlass: return build({.glass = true, .blend = true, .stencil = Stencil::EqualOne});
+        // Only the shell's outer faces (back faces culled), so each pixel is tinted once; a
+        // camera inside a sphere sees none of it, but its reflection.
+        case Pass::Translucent: return build({.translucent = true, .depthWrite = false, .blend = true});
+        case Pass::TranslucentMirrored:
+            return build({.translucent = true, .mirrored = true, .depthWrite = false, .blend = true,
+                          .stencil = Stencil::EqualOne});
+    }
+    throw std::invalid_argument("Pipelines: no pass " + std::to_string(static_cast<int>(pass)));
+}
+
+VkPipeline Pipelines::get(Pass pass) const {
+    const std::lock_guard<std::mutex> lock(passMutex_);
+    VkPipeline& p = pipelines_[static_cast<int>(pass)];
+    if (!p) p = makePass(pass);
+    return p;
 }
 
 VkPipeline Pipelines::makeAvatar(const AvatarLook& look) const {
@@ -192,7 +201,7 @@ VkPipeline Pipelines::makeAvatar(const AvatarLook& look) const {
     // Blended surfaces are drawn after the opaque ones (Renderer::setAvatar orders them) and
     // write no depth, so that one does not hide another drawn after it behind it.
     if (look.alpha == AlphaMode::Blend) d.blend = true, d.depthWrite = false;
-    return makePipeline(context_.device(), layout_, renderPass_, samples_, skinnedVert_, avatarFrag_, d);
+    return makePipeline(context_.device(), layout_, renderPass_, samples_, modules_[1], modules_[4], d);
 }
 
 VkPipeline Pipelines::avatar(const AvatarLook& look) const {
@@ -214,9 +223,9 @@ void Pipelines::destroy() {
         if (p) vkDestroyPipeline(device, p, nullptr);
         p = VK_NULL_HANDLE;
     }
-    for (VkShaderModule* m : {&skinnedVert_, &avatarFrag_}) {
-        if (*m) vkDestroyShaderModule(device, *m, nullptr);
-        *m = VK_NULL_HANDLE;
+    for (VkShaderModule& m : modules_) {
+        if (m) vkDestroyShaderModule(device, m, nullptr);
+        m = VK_NULL_HANDLE;
     }
     if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
     if (setLayout_) vkDestroyDescriptorSetLayout(device, setLayout_, nullptr);

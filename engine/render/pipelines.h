@@ -45,14 +45,19 @@ constexpr int kPassCount = 7;
 
 class Pipelines {
 public:
+    // How the pipelines are made: all but the rarer avatar looks at once (a picture's first
+    // frame then compiles nothing on lavapipe), or each on first use (pipelines that may never
+    // draw: a renderer's own target when it only draws into other targets, Renderer::buildView).
+    enum class Make { Now, OnFirstUse };
     // Throws GpuError.
     // samples: the render pass's attachments'.
-    Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples);
+    Pipelines(const GpuContext& context, VkRenderPass renderPass, VkSampleCountFlagBits samples, Make make = Make::Now);
     ~Pipelines();
     Pipelines(const Pipelines&) = delete;
     Pipelines& operator=(const Pipelines&) = delete;
 
-    VkPipeline get(Pass pass) const { return pipelines_[static_cast<int>(pass)]; }
+    // Throws GpuError where it is made now (Make::OnFirstUse).
+    VkPipeline get(Pass pass) const;
     // The skinned avatar's: the opaque, one-sided looks made with the others, the rest (masked,
     // blended, double-sided) on first use, since most avatars need none of them and each is a
     // shader compiled on lavapipe. Throws GpuError.
@@ -64,17 +69,19 @@ public:
 private:
     void destroy();
     VkPipeline makeAvatar(const AvatarLook& look) const;
+    VkPipeline makePass(Pass pass) const;
 
     const GpuContext& context_;
     VkRenderPass renderPass_;
     VkSampleCountFlagBits samples_;
-    VkShaderModule skinnedVert_ = VK_NULL_HANDLE, avatarFrag_ = VK_NULL_HANDLE;  // kept for avatar()
-    mutable std::mutex avatarMutex_;
+    // scene.vert, skinned.vert, lit.frag, mirror.frag, avatar.frag: kept for what is made later.
+    VkShaderModule modules_[5] = {};
+    mutable std::mutex avatarMutex_, passMutex_;
     mutable std::array<VkPipeline, kAvatarLookCount> avatarPipelines_{};
     VkDescriptorSetLayout setLayout_ = VK_NULL_HANDLE;
     VkDescriptorSetLayout textureSetLayout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
-    VkPipeline pipelines_[kPassCount] = {};
+    mutable VkPipeline pipelines_[kPassCount] = {};
 };
 
 }  // namespace fa::render

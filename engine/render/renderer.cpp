@@ -64,6 +64,15 @@ float avatarScreenScale(const glm::dmat4& viewProjection, const Camera& camera, 
 }  // namespace
 
 Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint32_t width, uint32_t height) {
+    return make(context, width, height, Pipelines::Make::Now);
+}
+
+Built<std::unique_ptr<Renderer>> Renderer::buildView(const GpuContext& context) {
+    return make(context, 1, 1, Pipelines::Make::OnFirstUse);
+}
+
+Built<std::unique_ptr<Renderer>> Renderer::make(const GpuContext& context, uint32_t width, uint32_t height,
+                                                Pipelines::Make pipelines) {
     using Result = Built<std::unique_ptr<Renderer>>;
     if (width == 0 || height == 0 || width > 8192 || height > 8192)
         return Result::fail("picture size " + std::to_string(width) + "x" + std::to_string(height) +
@@ -72,7 +81,8 @@ Built<std::unique_ptr<Renderer>> Renderer::build(const GpuContext& context, uint
     try {
         r->arena_ = std::make_unique<GpuArena>(context);
         r->target_ = std::make_unique<OffscreenTarget>(context, *r->arena_, width, height);
-        r->pipelines_ = std::make_unique<Pipelines>(context, r->target_->renderPass(), context.pictureSamples());
+        r->pipelines_ =
+            std::make_unique<Pipelines>(context, r->target_->renderPass(), context.pictureSamples(), pipelines);
         r->sceneVertices_ = createBuffer(context, *r->arena_, kSceneVertexCapacity * sizeof(SceneVertex),
                                          VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, MemoryUse::HostVisible);
         VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};

@@ -58,6 +58,10 @@ class Renderer {
 public:
     // Pictures of width x height pixels. Fails with the reason (a GpuError's text).
     static Built<std::unique_ptr<Renderer>> build(const GpuContext& context, uint32_t width, uint32_t height);
+    // A view that draws only into other targets (record, recordArea, drawInto, with their
+    // pipelines: the window's mirror and top view, the spectator's): its own picture is a pixel
+    // and its own pipelines are made only if render() is ever called, so none is compiled in vain.
+    static Built<std::unique_ptr<Renderer>> buildView(const GpuContext& context);
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
@@ -160,6 +164,8 @@ private:
         FirstPersonUse seenBy = FirstPersonUse::Both;  // Both, or the one view that shows it (first_person.h)
     };
     explicit Renderer(const GpuContext& context) : context_(context) {}
+    static Built<std::unique_ptr<Renderer>> make(const GpuContext& context, uint32_t width, uint32_t height,
+                                                 Pipelines::Make pipelines);
     // The avatar's draws: the full mesh's first, then avatar_coarse.h's (renderer.cpp's
     // kAvatarCellMetres), the same materials.
     static constexpr int kAvatarLevels = 3;
