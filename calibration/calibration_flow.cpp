@@ -85,7 +85,7 @@ void CalibrationFlow::addFrame(const Frame& frame) {
             if (pressed) {
                 const bool one = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
                 say(formatText("step 2c, leg swings: ended by a trigger press at %.2f s, %s (%s)", frame.time,
-                               one ? "with one hip joint" : "without hip joints",
+                               one ? "with one hip joint converged" : "without hip joints converged",
                                status().substr(std::string(calibrationStepLabel(step_)).size() + 2).c_str()));
                 finishStep2(frame.time);
                 tryWalkIn(frame.time);
@@ -411,29 +411,36 @@ void CalibrationFlow::finishStep2(double time) {
     p.measurements = computeMeasurements(heights, p.joints.leftShoulder, p.joints.rightShoulder, p.joints.neck, armLeft,
                                          armRight);
 
-    // Leg swings redone without both hips converging keep the hips the profile had.
-    const bool oneHip = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
-    if ((all || *redo_ == CalibrationStep::LegSwings) && ((leftHip_.converged() && rightHip_.converged()) || oneHip)) {
-        const bool left = leftHip_.converged();
-        // One hip found gives the other by mirroring, with the found leg's length.
-        const SphereFit* leftFit = left ? &*leftHip_.fit() : nullptr;
-        const SphereFit* rightFit = rightHip_.converged() ? &*rightHip_.fit() : nullptr;
-        HipsInRoot hips;
-        hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
-        hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
-        hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
-        hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
-        const Pose& root = tpose_[index(BodyPart::Root)];
-        p.joints.leftHip = transformPoint(root, hips.leftInRoot);
-        p.joints.rightHip = transformPoint(root, hips.rightInRoot);
-        p.hips = hips;
-        if (leftHip_.converged()) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
-        if (rightHip_.converged()) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
-        if (oneHip)
-            say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own fit: "
-                           "%s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
-                           left ? "right" : "left", left ? "left" : "right",
-                           (left ? rightHip_ : leftHip_).missing().c_str()));
+    // Leg swings redone without a hip keep the hips the profile had. A hip is its converged
+    // fit or, with the fitted rule, the fit 2c ended with where that beats the fallback
+    // (hipFromUnfinished); one such hip gives the other by mirroring.
+    if (all || *redo_ == CalibrationStep::LegSwings) {
+        const bool beside[2] = {rightHip_.converged(), leftHip_.converged()};  // the fallback is the mirror
+        const bool use[2] = {leftHip_.converged() || hipFromUnfinished(0, beside[0]),
+                             rightHip_.converged() || hipFromUnfinished(1, beside[1])};
+        const bool oneHip = use[0] != use[1] && options_.stopping == StoppingRule::Fitted;
+        if ((use[0] && use[1]) || oneHip) {
+            const bool left = use[0];
+            // One hip found gives the other by mirroring, with the found leg's length.
+            const SphereFit* leftFit = left ? &*leftHip_.fit() : nullptr;
+            const SphereFit* rightFit = use[1] ? &*rightHip_.fit() : nullptr;
+            HipsInRoot hips;
+            hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
+            hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
+            hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
+            hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
+            const Pose& root = tpose_[index(BodyPart::Root)];
+            p.joints.leftHip = transformPoint(root, hips.leftInRoot);
+            p.joints.rightHip = transformPoint(root, hips.rightInRoot);
+            p.hips = hips;
+            if (use[0]) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
+            if (use[1]) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
+            if (oneHip)
+                say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own "
+                               "fit: %s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
+                               left ? "right" : "left", left ? "left" : "right",
+                               (left ? rightHip_ : leftHip_).missing().c_str()));
+        }
     }
     haveProfile_ = true;
 

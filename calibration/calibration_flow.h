@@ -119,6 +119,7 @@ private:
     bool movedOnToLegSwings(const Frame& frame);
     bool movedOnFromArmCircles(const Frame& frame);
     Vec3 mirroredHip(const Vec3& hipInRoot) const;
+    bool hipFromUnfinished(int side, bool otherConverged);
     Vec3 neckFromTooLittle(const Pose& hmd);
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
@@ -141,6 +142,7 @@ private:
     std::deque<std::pair<double, Vec3>> rootRecent_;
     RootWindow rootWindow_{kRootHalfWindowSeconds};  // the leg swings' root frame (fitted rule)
     std::array<std::string, 2> shoulderUnfinished_;  // 2a ended before this shoulder converged: what it lacked  // the root tracker's recent positions (walking)
+    std::array<std::string, 2> hipUnfinished_;  // 2c ended before this hip converged, its fit taken: what it lacked
     std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
     bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged
     WalkinSpot walkinSpot_;

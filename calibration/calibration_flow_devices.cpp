@@ -102,6 +102,8 @@ FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const 
     if (std::isfinite(f.centreUncertainty)) out.centreUncertainty = f.centreUncertainty;
     if (name == FitName::LeftShoulder && !shoulderUnfinished_[0].empty()) out.unfinished = shoulderUnfinished_[0];
     if (name == FitName::RightShoulder && !shoulderUnfinished_[1].empty()) out.unfinished = shoulderUnfinished_[1];
+    if (name == FitName::LeftHip && !hipUnfinished_[0].empty()) out.unfinished = hipUnfinished_[0];
+    if (name == FitName::RightHip && !hipUnfinished_[1].empty()) out.unfinished = hipUnfinished_[1];
     return out;
 }
 
@@ -183,6 +185,40 @@ bool CalibrationFlow::movedOnFromArmCircles(const Frame& frame) {
     }
     enter(CalibrationStep::HeadRotations, frame.time);
     return true;
+}
+
+// 2c ended (a recording's press, a skip) before this hip converged: its fit as it stands
+// instead of the fallback where the fit's uncertainty with the residuals' correlation says it is
+// expected to beat the fallback's error (sphere_capture.h: beside a converged hip the fallback
+// is that one mirrored, else the paper's L_leg), said either way, with what it lacked, in 2c's
+// line and, taken, in the profile's fit entry (`unfinished`).
+bool CalibrationFlow::hipFromUnfinished(int side, bool otherConverged) {
+    SphereCapture& c = side == 0 ? leftHip_ : rightHip_;
+    if (options_.stopping != StoppingRule::Fitted || c.converged() || !c.fit()) return false;
+    const char* name = side == 0 ? "left" : "right";
+    // The bound scales with the fallback's error; c's own bound is L_leg's.
+    const double bound = otherConverged ? c.params().unfinishedMaxUncertainty * (kMirroredHipError / kLLegHipError)
+                                        : c.params().unfinishedMaxUncertainty;
+    const bool use = c.usableUnfinished(bound);
+    hipUnfinished_[side] = use ? c.missing() : std::string();
+    if (use)
+        fitJumps_[static_cast<int>(side == 0 ? FitName::LeftHip : FitName::RightHip)] =
+            jumpCount({side == 0 ? BodyPart::LeftFoot : BodyPart::RightFoot, BodyPart::Root});
+    const SphereFit& f = *c.fit();
+    const std::string why =
+        c.points() < c.requiredPoints() ? formatText("%d of %d points", c.points(), c.requiredPoints())
+        : c.params().maxRms > 0 && !(f.rms < c.params().maxRms) ? formatText("rms over %.0f mm", c.params().maxRms * 1000)
+        : c.capDegrees() < c.params().minCapDeg ? formatText("a cap of %.1f of %.0f degrees, too thin to tell the centre",
+                                                             c.capDegrees(), c.params().minCapDeg)
+                                        : formatText("centre %s %.1f mm with the residuals' correlation, the bound "
+                                                     "under which it beats %s",
+                                                     use ? "within" : "not within", bound * 1000,
+                                                     otherConverged ? "the other hip mirrored" : "L_leg");
+    say(formatText("step 2c, leg swings: the %s hip did not converge (%s); its fit as it stands (%d points, hip to foot "
+                   "%.3f m, rms %.1f mm%s) is %s: %s",
+                   name, c.missing().c_str(), c.points(), f.radius, f.rms * 1000, fitQuality(c).c_str(),
+                   use ? "taken" : "not taken", why.c_str()));
+    return use;
 }
 
 bool CalibrationFlow::footStanding(BodyPart foot, double time, const Vec3& position) {

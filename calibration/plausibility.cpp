@@ -132,6 +132,16 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
         warn("hips", "the legs differ by " + centimetres(std::abs(p.hips->leftLegLength - p.hips->rightLegLength)) +
                          " (more than 5 cm): a knee was probably bent while swinging",
              kLegSwings);
+    for (FitName hip : {FitName::LeftHip, FitName::RightHip}) {
+        const auto& fit = p.fit[static_cast<int>(hip)];
+        if (fit && fit->unfinished)
+            warn(hip == FitName::LeftHip ? "fit.left_hip" : "fit.right_hip",
+                 formatText("the leg swings ended before the %s hip converged (%s): its fit was taken as it stood, "
+                            "its centre known to %s",
+                            hip == FitName::LeftHip ? "left" : "right", fit->unfinished->c_str(),
+                            fit->centreUncertainty ? centimetres(*fit->centreUncertainty).c_str() : "an unknown error"),
+                 kLegSwings);
+    }
     return warn.out;
 }
 

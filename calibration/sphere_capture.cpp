@@ -120,6 +120,9 @@ CaptureParams hipCaptureParams() {
     // 40 degree one. A walk or a bent knee is refused by the RMS and, in the flow, by the root
     // tracker travelling (calibration/README.md, "The fitted rule").
     p.fittedMinSweepDeg = 0;
+    // Where the leg swings end (a recording's press, a skip) before a hip converged, its fit as
+    // it stands is better than L_leg when even its error bound is under L_leg's error.
+    p.unfinishedMaxUncertainty = kLLegHipError / kHipErrorPerUncertainty;
     return p;
 }
 
@@ -215,6 +218,15 @@ bool SphereCapture::fittedConverged(const SphereFit& after) {
 
 double SphereCapture::requiredSweep() const {
     return rule_ == StoppingRule::Fitted && params_.fittedMinSweepDeg >= 0 ? params_.fittedMinSweepDeg : params_.minSweepDeg;
+}
+
+bool SphereCapture::usableUnfinished(double bound) const {
+    if (rule_ != StoppingRule::Fitted || converged_ || !fit_ || !(bound > 0)) return false;
+    if (points() < requiredPoints() || !acceptable(*fit_)) return false;
+    // A cap thinner than the rule's lies near a whole line of spheres, where the covariance,
+    // linear about the fit, understates the error several times over (an arc forward and back).
+    if (capDeg_ < params_.minCapDeg) return false;
+    return fit_->centreUncertainty <= bound;
 }
 
 bool SphereCapture::acceptable(const SphereFit& fit) const {

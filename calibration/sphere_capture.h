@@ -58,9 +58,26 @@ struct CaptureParams {
     // cap one circle wide can pass every test of the fit with its centre a centimetre off.
     // Counted in circles, not seconds, so that it holds at any pace. 0 disables.
     double minTurns = 0;
+    // The fitted rule's use of a fit its exercise ended before it converged (the leg swings: a
+    // recording's press, a skip) instead of its fallback (the hips: L_leg): taken where the
+    // centre's uncertainty with the residuals' correlation (SphereFit::centreUncertainty) is
+    // at most this, the fit having the points the rule needs and an acceptable RMS. 0: never.
+    double unfinishedMaxUncertainty = 0;  // metres
     // The fitted rule leaves out the points its residuals call outliers.
     OutlierRule outliers;
 };
+
+// What stands in for a hip whose leg swings ended before its fit converged, and how far each
+// is off: with neither hip, the paper's L_leg, which leaves the avatar's hip joints kLLegHipError
+// from the person's at the walk-in (median; the root tracker sits centimetres above and behind
+// the hips); beside a converged hip, that one mirrored across the body's middle,
+// kMirroredHipError. An unfinished fit's centre is off by at most kHipErrorPerUncertainty times
+// its uncertainty with the residuals' correlation, for fits known to a few centimetres. All
+// three measured on the second family's tuning half (calibration/README.md, "A hip from the fit
+// as it stands"); an unfinished fit is taken where that bound beats the fallback's error.
+constexpr double kLLegHipError = 0.045;       // metres
+constexpr double kMirroredHipError = 0.0075;  // metres
+constexpr double kHipErrorPerUncertainty = 2.0;
 
 // Algorithm 2's parameters for each exercise (§3.2.1, §3.2.2, session-flow.md).
 CaptureParams shoulderCaptureParams();
@@ -81,6 +98,13 @@ public:
 
     const CaptureParams& params() const { return params_; }
     bool converged() const { return converged_; }
+    // Not converged, but its fit as it stands may stand in for the fallback once the exercise
+    // has ended (CaptureParams::unfinishedMaxUncertainty): the fitted rule, the points the rule
+    // needs, an acceptable RMS, the cap the rule needs, and the centre's uncertainty under the bound.
+    // `bound` (metres) in place of unfinishedMaxUncertainty where the fallback is another
+    // (a hip beside a converged one: the mirror).
+    bool usableUnfinished() const { return usableUnfinished(params_.unfinishedMaxUncertainty); }
+    bool usableUnfinished(double bound) const;
     // The points in the fit: captured and not outliers.
     int points() const;
     // Captured points the fit leaves out (fitted rule, outlier_rule.h).

@@ -72,6 +72,8 @@ fa_test(calibration_glitch_test)
 target_link_libraries(calibration_glitch_test PRIVATE GTest::gmock)
 fa_test(calibration_legs_test)
 target_link_libraries(calibration_legs_test PRIVATE fa_cohort GTest::gmock)
+fa_test(calibration_hip_fallback_test)
+target_link_libraries(calibration_hip_fallback_test PRIVATE fa_cohort GTest::gmock)
 # The main job draws a picture of each step: a Vulkan test too.
 fa_test(cli_test ${fa_vulkan_test_properties})
 fa_test(avatar_gltf_test)

@@ -112,7 +112,7 @@ TEST(CalibrationLegs, ALegThatNeverSwingsGetsTheOtherHipMirroredAndSaid) {
     Profile p;
     const std::string log = calibrated(take.recording, p);
     ASSERT_TRUE(p.hips) << log;
-    EXPECT_THAT(log, HasSubstr("with one hip joint"));
+    EXPECT_THAT(log, HasSubstr("with one hip joint converged"));
     EXPECT_THAT(log, HasSubstr("the right hip is the left one mirrored across the body's middle"));
     EXPECT_FALSE(p.fit[static_cast<int>(FitName::RightHip)]) << "no fit is claimed for the mirrored hip";
     EXPECT_LT(glm::distance(p.hips->leftInRoot, take.truth.hipInRoot[0]), 0.015);

@@ -26,6 +26,7 @@ inline bool setCaptureParam(CalibrationOptions& o, const std::string& assignment
     else if (field == "maxRms") p->maxRms = v;
     else if (field == "minSweepDeg") p->minSweepDeg = v;
     else if (field == "fittedMinSweepDeg") p->fittedMinSweepDeg = v;
+    else if (field == "unfinishedMaxUncertainty") p->unfinishedMaxUncertainty = v;
     else if (field == "outliers.k") p->outliers.k = v;
     else if (field == "outliers.floor") p->outliers.floor = v;
     else return false;

@@ -41,8 +41,11 @@ using bench::worst;
 struct Figures {
     int people = 0, calibrated = 0, rolesRight = 0, withHips = 0;
     int unfinishedShoulders = 0;  // taken as they stood when the arms hung still (2a unfinished)
+    std::vector<double> unfinishedHips;  // cm, hips taken from a fit 2c ended with
+    std::vector<double> mirroredHips;    // cm, hips mirrored from the other
     std::vector<double> shoulder, arm, neck, hip, head, eye, width, seconds2a, seconds2b, seconds2c;
     std::vector<double> walkHip, walkKnee, walkShoulder, walkWrist, walkAnkle;
+    std::vector<double> walkHipLLeg, walkKneeLLeg;  // people without hips (L_leg)
     std::vector<std::string> failures;
 };
 
@@ -60,6 +63,10 @@ void addWalkin(Figures& f, const Profile& profile, const cohort::Truth& truth) {
             f.walkHip.push_back(100 * glm::distance(placed(left ? HumanBone::LeftUpperLeg : HumanBone::RightUpperLeg), truth.hips[s]));
             f.walkKnee.push_back(100 * glm::distance(placed(left ? HumanBone::LeftLowerLeg : HumanBone::RightLowerLeg), truth.knees[s]));
             f.walkAnkle.push_back(100 * glm::distance(placed(left ? HumanBone::LeftFoot : HumanBone::RightFoot), truth.ankles[s]));
+            if (!profile.hips) {  // the paper's L_leg: what the hips' fallback costs
+                f.walkHipLLeg.push_back(f.walkHip.back());
+                f.walkKneeLLeg.push_back(f.walkKnee.back());
+            }
         }
     }
 }
@@ -113,6 +120,16 @@ void run(Figures& f, const cohort::Take& take, const CalibrationOptions& options
     if (p.fit[static_cast<int>(FitName::Neck)]) f.seconds2b.push_back(seconds(FitName::Neck, std::nullopt));
     if (p.hips) f.seconds2c.push_back(seconds(FitName::LeftHip, FitName::RightHip));
     if (walkin && p.walkin) addWalkin(f, p, take.truth);
+    for (int s = 0; s < 2; ++s) {  // hips taken from a fit 2c ended with (unfinished): error against uncertainty
+        const auto& fit = p.fit[static_cast<int>(s ? FitName::RightHip : FitName::LeftHip)];
+        if (!fit && e.hipCentre[s]) f.mirroredHips.push_back(100 * *e.hipCentre[s]);  // no fit of its own: the other mirrored
+        if (!fit || !fit->unfinished || !e.hipCentre[s]) continue;
+        f.unfinishedHips.push_back(100 * *e.hipCentre[s]);
+        if (verbose)
+            std::printf("    %-28s %s hip unfinished: %.2f cm off, uncertainty %.1f mm (%s)\n", who.c_str(),
+                        s ? "right" : "left", 100 * *e.hipCentre[s], 1000 * fit->centreUncertainty.value_or(NAN),
+                        fit->unfinished->c_str());
+    }
     if (verbose)
         std::printf("    %-28s shoulders %.2f %.2f cm, arms %+.2f %+.2f cm, width %+.2f cm, neck %.2f cm, hips %s, 2a %.1f s\n",
                     who.c_str(), 100 * e.shoulderCentre[0], 100 * e.shoulderCentre[1], 100 * e.armLength[0],
@@ -180,7 +197,8 @@ void merge(Figures& into, const Figures& f) {
     add(into.head, f.head); add(into.eye, f.eye); add(into.width, f.width); add(into.seconds2a, f.seconds2a);
     add(into.seconds2b, f.seconds2b); add(into.seconds2c, f.seconds2c); add(into.walkHip, f.walkHip);
     add(into.walkKnee, f.walkKnee); add(into.walkShoulder, f.walkShoulder); add(into.walkWrist, f.walkWrist);
-    add(into.walkAnkle, f.walkAnkle);
+    add(into.walkAnkle, f.walkAnkle); add(into.unfinishedHips, f.unfinishedHips); add(into.mirroredHips, f.mirroredHips);
+    add(into.walkHipLLeg, f.walkHipLLeg); add(into.walkKneeLLeg, f.walkKneeLLeg);
     into.failures.insert(into.failures.end(), f.failures.begin(), f.failures.end());
 }
 
@@ -257,6 +275,17 @@ int main(int argc, char** argv) {
                         median(all.walkShoulder), worst(all.walkShoulder), median(all.walkWrist), worst(all.walkWrist),
                         median(all.walkHip), worst(all.walkHip), median(all.walkKnee), worst(all.walkKnee),
                         median(all.walkAnkle), worst(all.walkAnkle));
+        if (rule == StoppingRule::Fitted && !all.walkHipLLeg.empty())
+            std::printf("  of them the %d people with L_leg (no hips): hips %.2f / %.2f (best %.2f), knees %.2f / %.2f\n",
+                        static_cast<int>(all.walkHipLLeg.size() / (2 * presetNames().size())), median(all.walkHipLLeg),
+                        worst(all.walkHipLLeg), *std::min_element(all.walkHipLLeg.begin(), all.walkHipLLeg.end()),
+                        median(all.walkKneeLLeg), worst(all.walkKneeLLeg));
+        if (rule == StoppingRule::Fitted && !all.unfinishedHips.empty())
+            std::printf("hips taken from a fit 2c ended with (unfinished): %d, %.2f / %.2f cm\n",
+                        static_cast<int>(all.unfinishedHips.size()), median(all.unfinishedHips), worst(all.unfinishedHips));
+        if (rule == StoppingRule::Fitted && !all.mirroredHips.empty())
+            std::printf("hips mirrored from the other: %d, %.2f / %.2f cm\n", static_cast<int>(all.mirroredHips.size()),
+                        median(all.mirroredHips), worst(all.mirroredHips));
         std::printf("\n");
         total[static_cast<int>(rule)] = all;
     }
