@@ -422,8 +422,9 @@ void CalibrationFlow::finishStep2(double time) {
         if ((use[0] && use[1]) || oneHip) {
             const bool left = use[0];
             // One hip found gives the other by mirroring, with the found leg's length.
-            const SphereFit* leftFit = left ? &*leftHip_.fit() : nullptr;
-            const SphereFit* rightFit = use[1] ? &*rightHip_.fit() : nullptr;
+            auto hipFit = [](const SphereCapture& c) { return c.converged() ? &*c.fit() : &*c.unfinishedFit(); };
+            const SphereFit* leftFit = left ? hipFit(leftHip_) : nullptr;
+            const SphereFit* rightFit = use[1] ? hipFit(rightHip_) : nullptr;
             HipsInRoot hips;
             hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
             hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);

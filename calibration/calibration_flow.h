@@ -106,6 +106,7 @@ private:
     std::string pressJumps(double time) const;
     FitSummary summary(const SphereCapture& capture, FitName name) const;
     static std::string fitQuality(const SphereCapture& capture);
+    static std::string fitQuality(const SphereFit& fit, int outliers);
     int jumpCount(std::initializer_list<BodyPart> parts) const;
 
     void tryTPose(double time);

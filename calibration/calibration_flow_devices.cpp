@@ -90,13 +90,16 @@ std::string CalibrationFlow::pressJumps(double time) const {
 }
 
 FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const {
-    const SphereFit& f = *c.fit();
+    // A hip taken unfinished is its best fit (hipFromUnfinished), the rest their latest.
+    const bool hip = name == FitName::LeftHip || name == FitName::RightHip;
+    const bool best = hip && !c.converged() && c.unfinishedFit();
+    const SphereFit& f = best ? *c.unfinishedFit() : *c.fit();
     FitSummary out;
-    out.points = c.points();
+    out.points = best ? c.unfinishedPoints() : c.points();
     out.radius = f.radius;
     out.rms = f.rms;
     out.seconds = c.converged() ? c.secondsToConverge() : c.secondsOffered();  // unfinished: when its step ended
-    out.outliers = c.outliers();
+    out.outliers = best ? f.outliers : c.outliers();
     out.jumps = fitJumps_[static_cast<int>(name)];
     if (std::isfinite(f.centreStdError)) out.centreStdError = f.centreStdError;
     if (std::isfinite(f.centreUncertainty)) out.centreUncertainty = f.centreUncertainty;
@@ -108,9 +111,10 @@ FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const 
 }
 
 // ", 2 outliers, centre +-1.2 mm (+-4.1 mm with the residuals' correlation)": what each fit's line adds.
-std::string CalibrationFlow::fitQuality(const SphereCapture& c) {
-    const SphereFit& f = *c.fit();
-    std::string text = formatText(", %d outlier%s", c.outliers(), c.outliers() == 1 ? "" : "s");
+std::string CalibrationFlow::fitQuality(const SphereCapture& c) { return fitQuality(*c.fit(), c.outliers()); }
+
+std::string CalibrationFlow::fitQuality(const SphereFit& f, int outliers) {
+    std::string text = formatText(", %d outlier%s", outliers, outliers == 1 ? "" : "s");
     if (std::isfinite(f.centreStdError)) text += formatText(", centre +-%.1f mm", f.centreStdError * 1000);
     if (std::isfinite(f.centreUncertainty)) text += formatText(" (+-%.1f mm with the residuals' correlation)", f.centreUncertainty * 1000);
     return text;
@@ -204,20 +208,19 @@ bool CalibrationFlow::hipFromUnfinished(int side, bool otherConverged) {
     if (use)
         fitJumps_[static_cast<int>(side == 0 ? FitName::LeftHip : FitName::RightHip)] =
             jumpCount({side == 0 ? BodyPart::LeftFoot : BodyPart::RightFoot, BodyPart::Root});
-    const SphereFit& f = *c.fit();
-    const std::string why =
-        c.points() < c.requiredPoints() ? formatText("%d of %d points", c.points(), c.requiredPoints())
-        : c.params().maxRms > 0 && !(f.rms < c.params().maxRms) ? formatText("rms over %.0f mm", c.params().maxRms * 1000)
-        : c.capDegrees() < c.params().minCapDeg ? formatText("a cap of %.1f of %.0f degrees, too thin to tell the centre",
-                                                             c.capDegrees(), c.params().minCapDeg)
-                                        : formatText("centre %s %.1f mm with the residuals' correlation, the bound "
-                                                     "under which it beats %s",
-                                                     use ? "within" : "not within", bound * 1000,
-                                                     otherConverged ? "the other hip mirrored" : "L_leg");
-    say(formatText("step 2c, leg swings: the %s hip did not converge (%s); its fit as it stands (%d points, hip to foot "
-                   "%.3f m, rms %.1f mm%s) is %s: %s",
-                   name, c.missing().c_str(), c.points(), f.radius, f.rms * 1000, fitQuality(c).c_str(),
-                   use ? "taken" : "not taken", why.c_str()));
+    if (!c.unfinishedFit()) {
+        say(formatText("step 2c, leg swings: the %s hip did not converge (%s), and no fit of it had the points, the cap "
+                       "and the RMS the rule needs: %s",
+                       name, c.missing().c_str(), otherConverged ? "the other hip mirrored" : "legs use L_leg"));
+        return false;
+    }
+    const SphereFit& f = *c.unfinishedFit();
+    say(formatText("step 2c, leg swings: the %s hip did not converge (%s); its best fit (%d points, hip to foot %.3f m, "
+                   "rms %.1f mm%s) is %s: centre %s %.1f mm with the residuals' correlation, the bound under which it "
+                   "beats %s",
+                   name, c.missing().c_str(), c.unfinishedPoints(), f.radius, f.rms * 1000, fitQuality(f, f.outliers).c_str(),
+                   use ? "taken" : "not taken", use ? "within" : "not within", bound * 1000,
+                   otherConverged ? "the other hip mirrored" : "L_leg"));
     return use;
 }
 

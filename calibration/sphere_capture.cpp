@@ -154,6 +154,11 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     if (fit_) capDeg_ = capOf(*fit_);
     const int minimum = requiredPoints();
     if (points() < minimum || !fit_) return false;  // line 4
+    if (rule_ == StoppingRule::Fitted && capDeg_ >= params_.minCapDeg && acceptable(*fit_) &&
+        (!best_ || fit_->centreUncertainty < best_->centreUncertainty)) {
+        best_ = fit_;
+        bestPoints_ = points();
+    }
 
     const bool done = rule_ == StoppingRule::Paper
                           ? (before && paperConverged(*before, *fit_))
@@ -221,12 +226,11 @@ double SphereCapture::requiredSweep() const {
 }
 
 bool SphereCapture::usableUnfinished(double bound) const {
-    if (rule_ != StoppingRule::Fitted || converged_ || !fit_ || !(bound > 0)) return false;
-    if (points() < requiredPoints() || !acceptable(*fit_)) return false;
-    // A cap thinner than the rule's lies near a whole line of spheres, where the covariance,
-    // linear about the fit, understates the error several times over (an arc forward and back).
-    if (capDeg_ < params_.minCapDeg) return false;
-    return fit_->centreUncertainty <= bound;
+    // best_ had the points, an acceptable RMS and the cap: a cap thinner than the rule's lies
+    // near a whole line of spheres, where the covariance, linear about the fit, understates the
+    // error several times over (an arc forward and back).
+    if (rule_ != StoppingRule::Fitted || converged_ || !best_ || !(bound > 0)) return false;
+    return best_->centreUncertainty <= bound;
 }
 
 bool SphereCapture::acceptable(const SphereFit& fit) const {

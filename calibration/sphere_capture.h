@@ -77,7 +77,7 @@ struct CaptureParams {
 // as it stands"); an unfinished fit is taken where that bound beats the fallback's error.
 constexpr double kLLegHipError = 0.045;       // metres
 constexpr double kMirroredHipError = 0.0075;  // metres
-constexpr double kHipErrorPerUncertainty = 2.0;
+constexpr double kHipErrorPerUncertainty = 5.0;
 
 // Algorithm 2's parameters for each exercise (§3.2.1, §3.2.2, session-flow.md).
 CaptureParams shoulderCaptureParams();
@@ -105,6 +105,13 @@ public:
     // (a hip beside a converged one: the mirror).
     bool usableUnfinished() const { return usableUnfinished(params_.unfinishedMaxUncertainty); }
     bool usableUnfinished(double bound) const;
+    // The fit the capture would stand on unfinished: of the fits so far that had the points and
+    // the cap the rule needs and an acceptable RMS, the one whose centre was known best (its
+    // uncertainty with the residuals' correlation). A capture left running after its limb's own
+    // movement (a hip while the other leg swings, the walk) gathers points off its sphere, and
+    // its latest fit is then worse than one it had. Empty before such a fit.
+    const std::optional<SphereFit>& unfinishedFit() const { return best_; }
+    int unfinishedPoints() const { return bestPoints_; }
     // The points in the fit: captured and not outliers.
     int points() const;
     // Captured points the fit leaves out (fitted rule, outlier_rule.h).
@@ -154,6 +161,8 @@ private:
     std::vector<Vec3> points_;
     std::vector<char> outlier_;  // parallel to points_
     std::optional<SphereFit> fit_;
+    std::optional<SphereFit> best_;  // unfinishedFit()
+    int bestPoints_ = 0;
     std::vector<Vec3> centreHistory_;  // centre after each accepted point (fitted rule)
     bool converged_ = false;
     bool readyButForTurns_ = false;  // the fitted rule passed at the last captured point, but before minTurns

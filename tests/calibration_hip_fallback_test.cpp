@@ -54,7 +54,7 @@ TEST(CalibrationHipFallback, SwingsEndedBeforeConvergingGiveTheFitsAsTheyStandNo
         const cohort::Take take = cohort::record(cohort::drawPerson(seed), ordinarySwings(), seed);
         Profile p;
         const std::string log = calibrated(take.recording, hipsThatNeverConverge(), p);
-        EXPECT_THAT(log, HasSubstr("without hip joints converged")) << seed; std::printf("%s", log.c_str());
+        EXPECT_THAT(log, HasSubstr("without hip joints converged")) << seed;
 
         // Without the rule (no fit as it stands is ever taken) the same recording has no hips.
         CalibrationOptions never = hipsThatNeverConverge();
@@ -104,8 +104,8 @@ TEST(CalibrationHipFallback, AFitKnownTooPoorlyLeavesLLegAndSaysWhy) {
         const std::string log = calibrated(take.recording, hipsThatNeverConverge(), p);
         EXPECT_FALSE(p.hips) << "seed " << seed << "\n" << log;
         EXPECT_FALSE(p.fit[static_cast<int>(FitName::LeftHip)]) << "no fit is claimed for a hip not taken";
-        EXPECT_THAT(log, HasSubstr("is not taken: a cap of")) << seed;
-        EXPECT_THAT(log, HasSubstr("too thin to tell the centre")) << seed;
+        EXPECT_THAT(log, HasSubstr("and no fit of it had the points, the cap and the RMS the rule needs: legs use L_leg"))
+            << seed;
     }
 }
 
