@@ -276,12 +276,15 @@ Vec3 CalibrationFlow::swayAt(const Frame& frame, double height, bool useHmd, boo
         return Vec3(0.0);
     }
     const Pose& root0 = tpose_[index(BodyPart::Root)];
-    const Vec3 rootMoved = root->pose.position - root0.position;
-    if (!useHmd) return rootMoved;
-    const Pose& hmd0 = tpose_[index(BodyPart::Head)];
+    if (!useHmd) return root->pose.position - root0.position;
+    return swayAtHeight(root0, tpose_[index(BodyPart::Head)], root->pose, hmd->pose, height);
+}
+
+Vec3 swayAtHeight(const Pose& root0, const Pose& hmd0, const Pose& root, const Pose& hmd, double height) {
+    const Vec3 rootMoved = root.position - root0.position;
     const Vec3 neckInHmd = defaultNeckInHmd(hmd0.position.y);
     const Vec3 neck0 = transformPoint(hmd0, neckInHmd);
-    const Vec3 neckMoved = transformPoint(hmd->pose, neckInHmd) - neck0;
+    const Vec3 neckMoved = transformPoint(hmd, neckInHmd) - neck0;
     const double span = neck0.y - root0.position.y;  // tens of centimetres, step 1 checked
     const double w = (height - root0.position.y) / span;
     return rootMoved + w * (neckMoved - rootMoved);

@@ -43,6 +43,11 @@ struct CalibrationOptions {
 
 using CalibrationLog = std::function<void(const std::string&)>;
 
+// The fitted rule's body sway at `height` (stage metres) for the arm circles: the displacement
+// since step 1's T-pose (root0, hmd0) of the body there, interpolated with height between the
+// root tracker and the default neck pivot the HMD carries (CalibrationFlow::swayAt).
+Vec3 swayAtHeight(const Pose& root0, const Pose& hmd0, const Pose& root, const Pose& hmd, double height);
+
 class CalibrationFlow {
 public:
     // The leg swings' root frame is averaged over this much either side of each foot sample

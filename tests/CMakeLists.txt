@@ -97,6 +97,9 @@ if(FA_BENCHMARKS)
   # The same on the second, independent family of simulated people (engine/cohort/).
   add_executable(cohort-accuracy bench/cohort_accuracy.cpp)
   target_link_libraries(cohort-accuracy PRIVATE fa_engine fa_cohort fa_calibration)
+  # The shoulders' error split with the truth: girdle law, sway removal, tracking noise.
+  add_executable(cohort-shoulder-split bench/cohort_shoulder_split.cpp)
+  target_link_libraries(cohort-shoulder-split PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-simulate bench/cohort_simulate.cpp)
   target_link_libraries(cohort-simulate PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-exercise-time bench/cohort_exercise_time.cpp)

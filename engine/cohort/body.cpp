@@ -109,6 +109,7 @@ Skeleton solveSkeleton(const Person& person, const Style& style, const BodyState
                                         person.rightShoulderInChest.z) +
                                    girdleOffset(style, direction);
         j.shoulders[side] = transformPoint(chest, shoulderLocal);
+        j.shouldersAtRest[side] = transformPoint(chest, shoulderLocal - girdleOffset(style, direction));
         const Quat upper = chest.rotation * arm.upper;
         j.elbows[side] = j.shoulders[side] + upper * (person.upperArm[side] * out);
         const Quat fore = glm::normalize(upper * axisAngle(Vec3(0, s, 0), arm.elbow));

@@ -9,6 +9,7 @@
 // unless a name says otherwise. See README.md for the truth definitions.
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -161,6 +162,9 @@ struct Joints {
     std::array<Vec3, 2> shoulders{}, elbows{}, wrists{}, hips{}, knees{}, ankles{};
     Vec3 neck{0.0};    // the neck pivot
     Vec3 pelvis{0.0};  // midway between the hips
+    // The shoulder joint centres where the chest would carry them with the girdle at rest:
+    // shoulders minus the girdle's own shift, the trunk's motion alone (diagnostics).
+    std::array<Vec3, 2> shouldersAtRest{};
 };
 
 // What a perfect calibration would measure (session-flow.md "Ground truth").
@@ -197,6 +201,11 @@ struct Take {
 // Fixed script: stand, T-pose and press at ~2 s, arm circles, arms down, head rotations, leg
 // swings left then right, a walk to the walk-in spot, T-pose and press there.
 Take record(const Person& person, const Style& style, std::uint64_t seed);
+// The same, telling `onSample` after every sample the true joints and every device's true pose
+// (before jitter, drift, jumps and dropouts), by body part: for diagnostics that split a
+// calibration's error into what each part of the body and of the tracking contributes.
+using SampleObserver = std::function<void(double time, const Joints& joints, const PerBodyPart<Pose>& devices)>;
+Take record(const Person& person, const Style& style, std::uint64_t seed, const SampleObserver& onSample);
 
 // What the session shows.
 enum class Prompt { None, TPose, ArmCircles, HeadRotations, LegSwings, WalkIn, Done };
@@ -229,6 +238,7 @@ public:
     Frame next();             // the devices' rows at nextTime(); dropped devices have none
 
     const Joints& joints() const;  // true joints at the last sample
+    const PerBodyPart<Pose>& truePoses() const;  // the devices' true poses at the last sample, by body part
     const std::vector<Phase>& phases() const;
     bool tposePressed() const;
     bool walkinPressed() const;

@@ -70,6 +70,7 @@ struct LiveUser::State {
     bool haveTPose = false, haveWalkin = false;
     Truth truth;
     Joints joints;
+    PerBodyPart<Pose> truePoses{};
     std::vector<Phase> phases;
 
     // Told that the movement is too small (encourage), the person widens it by kWiden degrees
@@ -247,6 +248,7 @@ const std::vector<RecordedDevice>& LiveUser::devices() const { return state_->de
 Vec3 LiveUser::wristOffset() const { return kWristOffset; }
 double LiveUser::nextTime() const { return state_->nextTime; }
 const Joints& LiveUser::joints() const { return state_->joints; }
+const PerBodyPart<Pose>& LiveUser::truePoses() const { return state_->truePoses; }
 const std::vector<Phase>& LiveUser::phases() const { return state_->phases; }
 bool LiveUser::tposePressed() const { return state_->haveTPose; }
 bool LiveUser::walkinPressed() const { return state_->haveWalkin; }
@@ -321,6 +323,7 @@ Frame LiveUser::next() {
             case BodyPart::LeftFoot: pose = sk.footTrackers[kLeft]; break;
             case BodyPart::RightFoot: pose = sk.footTrackers[kRight]; break;
         }
+        s.truePoses[index(part)] = pose;
         if (!s.artefacts.apply(part, s.sampleIndex, t, pose)) continue;
         const bool hand = part == BodyPart::LeftHand || part == BodyPart::RightHand;
         frame.samples.push_back({s.deviceOf[index(part)], pose, hand && trigger});

@@ -12,7 +12,9 @@ constexpr double kLongestTake = 600.0;  // seconds; a take that runs longer is a
 
 }  // namespace
 
-Take record(const Person& person, const Style& style, std::uint64_t seed) {
+Take record(const Person& person, const Style& style, std::uint64_t seed) { return record(person, style, seed, {}); }
+
+Take record(const Person& person, const Style& style, std::uint64_t seed, const SampleObserver& onSample) {
     LiveUser user(person, style, seed);
     Take take;
     take.recording = user.recordingHeader();
@@ -26,6 +28,7 @@ Take record(const Person& person, const Style& style, std::uint64_t seed) {
     while (user.nextTime() < end) {
         Frame frame = user.next();
         const double t = frame.time;
+        if (onSample) onSample(t, user.joints(), user.truePoses());
         if (!frame.samples.empty()) take.recording.frames.push_back(std::move(frame));
         switch (step) {
             case Step::TPose:
