@@ -136,8 +136,8 @@ std::vector<PlausibilityWarning> checkPlausibility(const Profile& p) {
         const auto& fit = p.fit[static_cast<int>(hip)];
         if (fit && fit->unfinished)
             warn(hip == FitName::LeftHip ? "fit.left_hip" : "fit.right_hip",
-                 formatText("the leg swings ended before the %s hip converged (%s): its fit was taken as it stood, "
-                            "its centre known to %s",
+                 formatText("the leg swings ended before the %s hip converged (%s): its best fit was taken instead "
+                            "of L_leg or the other hip mirrored, its centre known to +-%s",
                             hip == FitName::LeftHip ? "left" : "right", fit->unfinished->c_str(),
                             fit->centreUncertainty ? centimetres(*fit->centreUncertainty).c_str() : "an unknown error"),
                  kLegSwings);
