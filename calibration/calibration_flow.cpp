@@ -414,38 +414,7 @@ void CalibrationFlow::finishStep2(double time) {
     p.measurements = computeMeasurements(heights, p.joints.leftShoulder, p.joints.rightShoulder, p.joints.neck, armLeft,
                                          armRight);
 
-    // Leg swings redone without a hip keep the hips the profile had. A hip is its converged
-    // fit or, with the fitted rule, the fit 2c ended with where that beats the fallback
-    // (hipFromUnfinished); one such hip gives the other by mirroring.
-    if (all || *redo_ == CalibrationStep::LegSwings) {
-        const bool beside[2] = {rightHip_.converged(), leftHip_.converged()};  // the fallback is the mirror
-        const bool use[2] = {leftHip_.converged() || hipFromUnfinished(0, beside[0]),
-                             rightHip_.converged() || hipFromUnfinished(1, beside[1])};
-        const bool oneHip = use[0] != use[1] && options_.stopping == StoppingRule::Fitted;
-        if ((use[0] && use[1]) || oneHip) {
-            const bool left = use[0];
-            // One hip found gives the other by mirroring, with the found leg's length.
-            auto hipFit = [](const SphereCapture& c) { return c.converged() ? &*c.fit() : &*c.unfinishedFit(); };
-            const SphereFit* leftFit = left ? hipFit(leftHip_) : nullptr;
-            const SphereFit* rightFit = use[1] ? hipFit(rightHip_) : nullptr;
-            HipsInRoot hips;
-            hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
-            hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
-            hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
-            hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
-            const Pose& root = tpose_[index(BodyPart::Root)];
-            p.joints.leftHip = transformPoint(root, hips.leftInRoot);
-            p.joints.rightHip = transformPoint(root, hips.rightInRoot);
-            p.hips = hips;
-            if (use[0]) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
-            if (use[1]) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
-            if (oneHip)
-                say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own "
-                               "fit: %s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
-                               left ? "right" : "left", left ? "left" : "right",
-                               (left ? rightHip_ : leftHip_).missing().c_str()));
-        }
-    }
+    if (all || *redo_ == CalibrationStep::LegSwings) hipsFromLegSwings(p);
     haveProfile_ = true;
 
     const Measurements& m = p.measurements;
@@ -458,6 +427,40 @@ void CalibrationFlow::finishStep2(double time) {
     step_ = CalibrationStep::WalkIn;
     stepStart_ = time;
     lastRefusal_.clear();
+}
+
+// The hips 2c measured, into p (finishStep2).
+void CalibrationFlow::hipsFromLegSwings(Profile& p) {
+    // Leg swings redone without a hip keep the hips the profile had. A hip is its converged
+    // fit or, with the fitted rule, its best fit where that beats the fallback
+    // (hipFromUnfinished); one such hip gives the other by mirroring.
+    const bool beside[2] = {rightHip_.converged(), leftHip_.converged()};  // the fallback is the mirror
+    const bool use[2] = {leftHip_.converged() || hipFromUnfinished(0, beside[0]),
+                         rightHip_.converged() || hipFromUnfinished(1, beside[1])};
+    const bool oneHip = use[0] != use[1] && options_.stopping == StoppingRule::Fitted;
+    if ((use[0] && use[1]) || oneHip) {
+        const bool left = use[0];
+        // One hip found gives the other by mirroring, with the found leg's length.
+        auto hipFit = [](const SphereCapture& c) { return c.converged() ? &*c.fit() : &*c.unfinishedFit(); };
+        const SphereFit* leftFit = left ? hipFit(leftHip_) : nullptr;
+        const SphereFit* rightFit = use[1] ? hipFit(rightHip_) : nullptr;
+        HipsInRoot hips;
+        hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
+        hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
+        hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
+        hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
+        const Pose& root = tpose_[index(BodyPart::Root)];
+        p.joints.leftHip = transformPoint(root, hips.leftInRoot);
+        p.joints.rightHip = transformPoint(root, hips.rightInRoot);
+        p.hips = hips;
+        if (use[0]) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
+        if (use[1]) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
+        if (oneHip)
+            say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own "
+                           "fit: %s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
+                           left ? "right" : "left", left ? "left" : "right",
+                           (left ? rightHip_ : leftHip_).missing().c_str()));
+    }
 }
 
 // The neck when 2b ended before its fit converged (skipped, or a recording gone on to the leg

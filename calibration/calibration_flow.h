@@ -130,6 +130,7 @@ private:
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
+    void hipsFromLegSwings(Profile& p);
     void carryPrevious(Profile& p);
     const DeviceSample* sampleOf(const Frame& frame, BodyPart part) const;
     Vec3 swayAt(const Frame& frame, double height, bool useHmd, bool& out_present) const;

@@ -49,6 +49,38 @@ double fitError(const std::vector<Vec3>& points, const Vec3& up, const Vec3& for
     }
 }
 
+// The recorded wrist points of `hand` in (tposeEnd, end], less the sway estimate from the true
+// devices (out_wrist: the controller's noise alone) and from the recorded ones, posed at the
+// flow's T-pose frame (out_all: every device's noise).
+void recordedPoints(const cohort::Take& take, const PerBodyPart<int>& device, const Sample& s0,
+                    const std::map<double, const Sample*>& byTime, BodyPart hand, double tposeEnd, double end,
+                    double height, std::vector<Vec3>& out_wrist, std::vector<Vec3>& out_all) {
+    const Vec3 wrist = take.recording.wristOffset;
+    auto poseIn = [&](const Frame& f, BodyPart part) -> const Pose* {
+        for (const DeviceSample& d : f.samples)
+            if (d.device == device[index(part)]) return &d.pose;
+        return nullptr;
+    };
+    const Frame* f0 = nullptr;
+    for (const Frame& f : take.recording.frames)
+        if (f.time <= tposeEnd) f0 = &f;
+    const Pose* r0 = f0 ? poseIn(*f0, BodyPart::Root) : nullptr;
+    const Pose* h0 = f0 ? poseIn(*f0, BodyPart::Head) : nullptr;
+    for (const Frame& f : take.recording.frames) {
+        if (!r0 || !h0 || f.time <= tposeEnd || f.time > end) continue;
+        const Pose *r = poseIn(f, BodyPart::Root), *h = poseIn(f, BodyPart::Head), *c = poseIn(f, hand);
+        if (r && h && c) out_all.push_back(transformPoint(*c, wrist) - swayAtHeight(*r0, *h0, *r, *h, height));
+        const auto clean = byTime.find(f.time);
+        if (c && clean != byTime.end()) {
+            const Sample& s = *clean->second;
+            out_wrist.push_back(transformPoint(*c, wrist) - swayAtHeight(s0.clean[index(BodyPart::Root)],
+                                                                         s0.clean[index(BodyPart::Head)],
+                                                                         s.clean[index(BodyPart::Root)],
+                                                                         s.clean[index(BodyPart::Head)], height));
+        }
+    }
+}
+
 void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Split>& out) {
     std::vector<Sample> samples;
     const cohort::Take take = cohort::record(cohort::drawPerson(seed), style, seed,
@@ -93,7 +125,7 @@ void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Spl
         if (!fit) continue;
         const double end = tposeEnd + fit->seconds;
         const BodyPart hand = side ? BodyPart::RightHand : BodyPart::LeftHand;
-        std::vector<Vec3> girdle, sway, noisyWrist, noisy;
+        std::vector<Vec3> girdle, sway;
         double trunkLeft2 = 0, girdle2 = 0;
         int n = 0;
         for (const Sample& s : samples) {
@@ -110,30 +142,8 @@ void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Spl
             girdle2 += glm::dot(own, own);
             ++n;
         }
-        // The recorded wrists, with the sway estimate from the recorded devices (the flow's T-pose
-        // poses: the frame at its press).
-        const Frame* f0 = nullptr;
-        for (const Frame& f : take.recording.frames)
-            if (f.time <= tposeEnd) f0 = &f;
-        auto poseIn = [&](const Frame& f, BodyPart part) -> const Pose* {
-            for (const DeviceSample& d : f.samples)
-                if (d.device == device[index(part)]) return &d.pose;
-            return nullptr;
-        };
-        const Pose* r0 = f0 ? poseIn(*f0, BodyPart::Root) : nullptr;
-        const Pose* h0 = f0 ? poseIn(*f0, BodyPart::Head) : nullptr;
-        for (const Frame& f : take.recording.frames) {
-            if (!r0 || !h0 || f.time <= tposeEnd || f.time > end) continue;
-            const Pose *r = poseIn(f, BodyPart::Root), *h = poseIn(f, BodyPart::Head), *c = poseIn(f, hand);
-            if (r && h && c) noisy.push_back(transformPoint(*c, wrist) - swayAtHeight(*r0, *h0, *r, *h, height));
-            const auto clean = byTime.find(f.time);
-            if (c && clean != byTime.end()) {
-                const Sample& s = *clean->second;
-                noisyWrist.push_back(transformPoint(*c, wrist) -
-                                     swayAtHeight(s0.clean[index(BodyPart::Root)], s0.clean[index(BodyPart::Head)],
-                                                  s.clean[index(BodyPart::Root)], s.clean[index(BodyPart::Head)], height));
-            }
-        }
+        std::vector<Vec3> noisyWrist, noisy;
+        recordedPoints(take, device, s0, byTime, hand, tposeEnd, end, height, noisyWrist, noisy);
         const Vec3 t0 = truth.shoulderCentre[side];
         out.push_back({style.name + " #" + std::to_string(seed), side, 100 * e.shoulderCentre[side],
                        fitError(girdle, up, forward, t0), fitError(sway, up, forward, t0),
