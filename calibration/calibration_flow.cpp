@@ -85,7 +85,7 @@ void CalibrationFlow::addFrame(const Frame& frame) {
             if (pressed) {
                 const bool one = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
                 say(formatText("step 2c, leg swings: ended by a trigger press at %.2f s, %s (%s)", frame.time,
-                               one ? "with one hip joint" : "without hip joints",
+                               one ? "with one hip joint converged" : "without hip joints converged",
                                status().substr(std::string(calibrationStepLabel(step_)).size() + 2).c_str()));
                 finishStep2(frame.time);
                 tryWalkIn(frame.time);
@@ -276,12 +276,15 @@ Vec3 CalibrationFlow::swayAt(const Frame& frame, double height, bool useHmd, boo
         return Vec3(0.0);
     }
     const Pose& root0 = tpose_[index(BodyPart::Root)];
-    const Vec3 rootMoved = root->pose.position - root0.position;
-    if (!useHmd) return rootMoved;
-    const Pose& hmd0 = tpose_[index(BodyPart::Head)];
+    if (!useHmd) return root->pose.position - root0.position;
+    return swayAtHeight(root0, tpose_[index(BodyPart::Head)], root->pose, hmd->pose, height);
+}
+
+Vec3 swayAtHeight(const Pose& root0, const Pose& hmd0, const Pose& root, const Pose& hmd, double height) {
+    const Vec3 rootMoved = root.position - root0.position;
     const Vec3 neckInHmd = defaultNeckInHmd(hmd0.position.y);
     const Vec3 neck0 = transformPoint(hmd0, neckInHmd);
-    const Vec3 neckMoved = transformPoint(hmd->pose, neckInHmd) - neck0;
+    const Vec3 neckMoved = transformPoint(hmd, neckInHmd) - neck0;
     const double span = neck0.y - root0.position.y;  // tens of centimetres, step 1 checked
     const double w = (height - root0.position.y) / span;
     return rootMoved + w * (neckMoved - rootMoved);
@@ -411,30 +414,7 @@ void CalibrationFlow::finishStep2(double time) {
     p.measurements = computeMeasurements(heights, p.joints.leftShoulder, p.joints.rightShoulder, p.joints.neck, armLeft,
                                          armRight);
 
-    // Leg swings redone without both hips converging keep the hips the profile had.
-    const bool oneHip = leftHip_.converged() != rightHip_.converged() && options_.stopping == StoppingRule::Fitted;
-    if ((all || *redo_ == CalibrationStep::LegSwings) && ((leftHip_.converged() && rightHip_.converged()) || oneHip)) {
-        const bool left = leftHip_.converged();
-        // One hip found gives the other by mirroring, with the found leg's length.
-        const SphereFit* leftFit = left ? &*leftHip_.fit() : nullptr;
-        const SphereFit* rightFit = rightHip_.converged() ? &*rightHip_.fit() : nullptr;
-        HipsInRoot hips;
-        hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
-        hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
-        hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
-        hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
-        const Pose& root = tpose_[index(BodyPart::Root)];
-        p.joints.leftHip = transformPoint(root, hips.leftInRoot);
-        p.joints.rightHip = transformPoint(root, hips.rightInRoot);
-        p.hips = hips;
-        if (leftHip_.converged()) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
-        if (rightHip_.converged()) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
-        if (oneHip)
-            say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own fit: "
-                           "%s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
-                           left ? "right" : "left", left ? "left" : "right",
-                           (left ? rightHip_ : leftHip_).missing().c_str()));
-    }
+    if (all || *redo_ == CalibrationStep::LegSwings) hipsFromLegSwings(p);
     haveProfile_ = true;
 
     const Measurements& m = p.measurements;
@@ -447,6 +427,40 @@ void CalibrationFlow::finishStep2(double time) {
     step_ = CalibrationStep::WalkIn;
     stepStart_ = time;
     lastRefusal_.clear();
+}
+
+// The hips 2c measured, into p (finishStep2).
+void CalibrationFlow::hipsFromLegSwings(Profile& p) {
+    // Leg swings redone without a hip keep the hips the profile had. A hip is its converged
+    // fit or, with the fitted rule, its best fit where that beats the fallback
+    // (hipFromUnfinished); one such hip gives the other by mirroring.
+    const bool beside[2] = {rightHip_.converged(), leftHip_.converged()};  // the fallback is the mirror
+    const bool use[2] = {leftHip_.converged() || hipFromUnfinished(0, beside[0]),
+                         rightHip_.converged() || hipFromUnfinished(1, beside[1])};
+    const bool oneHip = use[0] != use[1] && options_.stopping == StoppingRule::Fitted;
+    if ((use[0] && use[1]) || oneHip) {
+        const bool left = use[0];
+        // One hip found gives the other by mirroring, with the found leg's length.
+        auto hipFit = [](const SphereCapture& c) { return c.converged() ? &*c.fit() : &*c.unfinishedFit(); };
+        const SphereFit* leftFit = left ? hipFit(leftHip_) : nullptr;
+        const SphereFit* rightFit = use[1] ? hipFit(rightHip_) : nullptr;
+        HipsInRoot hips;
+        hips.leftInRoot = leftFit ? leftFit->centre : mirroredHip(rightFit->centre);
+        hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
+        hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
+        hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
+        const Pose& root = tpose_[index(BodyPart::Root)];
+        p.joints.leftHip = transformPoint(root, hips.leftInRoot);
+        p.joints.rightHip = transformPoint(root, hips.rightInRoot);
+        p.hips = hips;
+        if (use[0]) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
+        if (use[1]) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
+        if (oneHip)
+            say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own "
+                           "fit: %s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
+                           left ? "right" : "left", left ? "left" : "right",
+                           (left ? rightHip_ : leftHip_).missing().c_str()));
+    }
 }
 
 // The neck when 2b ended before its fit converged (skipped, or a recording gone on to the leg

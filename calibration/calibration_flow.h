@@ -43,6 +43,11 @@ struct CalibrationOptions {
 
 using CalibrationLog = std::function<void(const std::string&)>;
 
+// The fitted rule's body sway at `height` (stage metres) for the arm circles: the displacement
+// since step 1's T-pose (root0, hmd0) of the body there, interpolated with height between the
+// root tracker and the default neck pivot the HMD carries (CalibrationFlow::swayAt).
+Vec3 swayAtHeight(const Pose& root0, const Pose& hmd0, const Pose& root, const Pose& hmd, double height);
+
 class CalibrationFlow {
 public:
     // The leg swings' root frame is averaged over this much either side of each foot sample
@@ -106,6 +111,7 @@ private:
     std::string pressJumps(double time) const;
     FitSummary summary(const SphereCapture& capture, FitName name) const;
     static std::string fitQuality(const SphereCapture& capture);
+    static std::string fitQuality(const SphereFit& fit, int outliers);
     int jumpCount(std::initializer_list<BodyPart> parts) const;
 
     void tryTPose(double time);
@@ -119,10 +125,12 @@ private:
     bool movedOnToLegSwings(const Frame& frame);
     bool movedOnFromArmCircles(const Frame& frame);
     Vec3 mirroredHip(const Vec3& hipInRoot) const;
+    bool hipFromUnfinished(int side, bool otherConverged);
     Vec3 neckFromTooLittle(const Pose& hmd);
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
+    void hipsFromLegSwings(Profile& p);
     void carryPrevious(Profile& p);
     const DeviceSample* sampleOf(const Frame& frame, BodyPart part) const;
     Vec3 swayAt(const Frame& frame, double height, bool useHmd, bool& out_present) const;
@@ -141,6 +149,7 @@ private:
     std::deque<std::pair<double, Vec3>> rootRecent_;
     RootWindow rootWindow_{kRootHalfWindowSeconds};  // the leg swings' root frame (fitted rule)
     std::array<std::string, 2> shoulderUnfinished_;  // 2a ended before this shoulder converged: what it lacked  // the root tracker's recent positions (walking)
+    std::array<std::string, 2> hipUnfinished_;  // 2c ended before this hip converged, its fit taken: what it lacked
     std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
     bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged
     WalkinSpot walkinSpot_;

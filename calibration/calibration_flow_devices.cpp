@@ -90,25 +90,31 @@ std::string CalibrationFlow::pressJumps(double time) const {
 }
 
 FitSummary CalibrationFlow::summary(const SphereCapture& c, FitName name) const {
-    const SphereFit& f = *c.fit();
+    // A hip taken unfinished is its best fit (hipFromUnfinished), the rest their latest.
+    const bool hip = name == FitName::LeftHip || name == FitName::RightHip;
+    const bool best = hip && !c.converged() && c.unfinishedFit();
+    const SphereFit& f = best ? *c.unfinishedFit() : *c.fit();
     FitSummary out;
-    out.points = c.points();
+    out.points = best ? c.unfinishedPoints() : c.points();
     out.radius = f.radius;
     out.rms = f.rms;
     out.seconds = c.converged() ? c.secondsToConverge() : c.secondsOffered();  // unfinished: when its step ended
-    out.outliers = c.outliers();
+    out.outliers = best ? f.outliers : c.outliers();
     out.jumps = fitJumps_[static_cast<int>(name)];
     if (std::isfinite(f.centreStdError)) out.centreStdError = f.centreStdError;
     if (std::isfinite(f.centreUncertainty)) out.centreUncertainty = f.centreUncertainty;
     if (name == FitName::LeftShoulder && !shoulderUnfinished_[0].empty()) out.unfinished = shoulderUnfinished_[0];
     if (name == FitName::RightShoulder && !shoulderUnfinished_[1].empty()) out.unfinished = shoulderUnfinished_[1];
+    if (name == FitName::LeftHip && !hipUnfinished_[0].empty()) out.unfinished = hipUnfinished_[0];
+    if (name == FitName::RightHip && !hipUnfinished_[1].empty()) out.unfinished = hipUnfinished_[1];
     return out;
 }
 
 // ", 2 outliers, centre +-1.2 mm (+-4.1 mm with the residuals' correlation)": what each fit's line adds.
-std::string CalibrationFlow::fitQuality(const SphereCapture& c) {
-    const SphereFit& f = *c.fit();
-    std::string text = formatText(", %d outlier%s", c.outliers(), c.outliers() == 1 ? "" : "s");
+std::string CalibrationFlow::fitQuality(const SphereCapture& c) { return fitQuality(*c.fit(), c.outliers()); }
+
+std::string CalibrationFlow::fitQuality(const SphereFit& f, int outliers) {
+    std::string text = formatText(", %d outlier%s", outliers, outliers == 1 ? "" : "s");
     if (std::isfinite(f.centreStdError)) text += formatText(", centre +-%.1f mm", f.centreStdError * 1000);
     if (std::isfinite(f.centreUncertainty)) text += formatText(" (+-%.1f mm with the residuals' correlation)", f.centreUncertainty * 1000);
     return text;
@@ -183,6 +189,39 @@ bool CalibrationFlow::movedOnFromArmCircles(const Frame& frame) {
     }
     enter(CalibrationStep::HeadRotations, frame.time);
     return true;
+}
+
+// 2c ended (a recording's press, a skip) before this hip converged: its fit as it stands
+// instead of the fallback where the fit's uncertainty with the residuals' correlation says it is
+// expected to beat the fallback's error (sphere_capture.h: beside a converged hip the fallback
+// is that one mirrored, else the paper's L_leg), said either way, with what it lacked, in 2c's
+// line and, taken, in the profile's fit entry (`unfinished`).
+bool CalibrationFlow::hipFromUnfinished(int side, bool otherConverged) {
+    SphereCapture& c = side == 0 ? leftHip_ : rightHip_;
+    if (options_.stopping != StoppingRule::Fitted || c.converged() || !c.fit()) return false;
+    const char* name = side == 0 ? "left" : "right";
+    // The bound scales with the fallback's error; c's own bound is L_leg's.
+    const double bound = otherConverged ? c.params().unfinishedMaxUncertainty * (kMirroredHipError / kLLegHipError)
+                                        : c.params().unfinishedMaxUncertainty;
+    const bool use = c.usableUnfinished(bound);
+    hipUnfinished_[side] = use ? c.missing() : std::string();
+    if (use)
+        fitJumps_[static_cast<int>(side == 0 ? FitName::LeftHip : FitName::RightHip)] =
+            jumpCount({side == 0 ? BodyPart::LeftFoot : BodyPart::RightFoot, BodyPart::Root});
+    if (!c.unfinishedFit()) {
+        say(formatText("step 2c, leg swings: the %s hip did not converge (%s), and no fit of it had the points, the cap "
+                       "and the RMS the rule needs: %s",
+                       name, c.missing().c_str(), otherConverged ? "the other hip mirrored" : "legs use L_leg"));
+        return false;
+    }
+    const SphereFit& f = *c.unfinishedFit();
+    say(formatText("step 2c, leg swings: the %s hip did not converge (%s); its best fit (%d points, hip to foot %.3f m, "
+                   "rms %.1f mm%s) is %s: centre %s %.1f mm with the residuals' correlation, the bound under which it "
+                   "beats %s",
+                   name, c.missing().c_str(), c.unfinishedPoints(), f.radius, f.rms * 1000, fitQuality(f, f.outliers).c_str(),
+                   use ? "taken" : "not taken", use ? "within" : "not within", bound * 1000,
+                   otherConverged ? "the other hip mirrored" : "L_leg"));
+    return use;
 }
 
 bool CalibrationFlow::footStanding(BodyPart foot, double time, const Vec3& position) {

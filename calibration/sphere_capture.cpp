@@ -120,6 +120,9 @@ CaptureParams hipCaptureParams() {
     // 40 degree one. A walk or a bent knee is refused by the RMS and, in the flow, by the root
     // tracker travelling (calibration/README.md, "The fitted rule").
     p.fittedMinSweepDeg = 0;
+    // Where the leg swings end (a recording's press, a skip) before a hip converged, its fit as
+    // it stands is better than L_leg when even its error bound is under L_leg's error.
+    p.unfinishedMaxUncertainty = kLLegHipError / kHipErrorPerUncertainty;
     return p;
 }
 
@@ -151,6 +154,11 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
     if (fit_) capDeg_ = capOf(*fit_);
     const int minimum = requiredPoints();
     if (points() < minimum || !fit_) return false;  // line 4
+    if (rule_ == StoppingRule::Fitted && capDeg_ >= params_.minCapDeg && acceptable(*fit_) &&
+        (!best_ || fit_->centreUncertainty < best_->centreUncertainty)) {
+        best_ = fit_;
+        bestPoints_ = points();
+    }
 
     const bool done = rule_ == StoppingRule::Paper
                           ? (before && paperConverged(*before, *fit_))
@@ -215,6 +223,14 @@ bool SphereCapture::fittedConverged(const SphereFit& after) {
 
 double SphereCapture::requiredSweep() const {
     return rule_ == StoppingRule::Fitted && params_.fittedMinSweepDeg >= 0 ? params_.fittedMinSweepDeg : params_.minSweepDeg;
+}
+
+bool SphereCapture::usableUnfinished(double bound) const {
+    // best_ had the points, an acceptable RMS and the cap: a cap thinner than the rule's lies
+    // near a whole line of spheres, where the covariance, linear about the fit, understates the
+    // error several times over (an arc forward and back).
+    if (rule_ != StoppingRule::Fitted || converged_ || !best_ || !(bound > 0)) return false;
+    return best_->centreUncertainty <= bound;
 }
 
 bool SphereCapture::acceptable(const SphereFit& fit) const {

@@ -72,6 +72,8 @@ fa_test(calibration_glitch_test)
 target_link_libraries(calibration_glitch_test PRIVATE GTest::gmock)
 fa_test(calibration_legs_test)
 target_link_libraries(calibration_legs_test PRIVATE fa_cohort GTest::gmock)
+fa_test(calibration_hip_fallback_test)
+target_link_libraries(calibration_hip_fallback_test PRIVATE fa_cohort GTest::gmock)
 # The main job draws a picture of each step: a Vulkan test too.
 fa_test(cli_test ${fa_vulkan_test_properties})
 fa_test(avatar_gltf_test)
@@ -95,6 +97,9 @@ if(FA_BENCHMARKS)
   # The same on the second, independent family of simulated people (engine/cohort/).
   add_executable(cohort-accuracy bench/cohort_accuracy.cpp)
   target_link_libraries(cohort-accuracy PRIVATE fa_engine fa_cohort fa_calibration)
+  # The shoulders' error split with the truth: girdle law, sway removal, tracking noise.
+  add_executable(cohort-shoulder-split bench/cohort_shoulder_split.cpp)
+  target_link_libraries(cohort-shoulder-split PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-simulate bench/cohort_simulate.cpp)
   target_link_libraries(cohort-simulate PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-exercise-time bench/cohort_exercise_time.cpp)
