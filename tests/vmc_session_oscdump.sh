@@ -96,7 +96,10 @@ streamed() {
   local label=$1 rate=$2 recorded=$3 dir=$4 sent
   shift 4
   listen "$label.txt"
-  ${run:-} "$fa" session "$@" --out "$dir" --vmc "127.0.0.1:$port" --vmc-rate "$rate" >"$label.out" 2>&1 \
+  # The session at the lowest priority: at the fast pace it sends a burst, and on a loaded machine
+  # oscdump must get the processor to drain its socket before the buffer overflows (at nice 0 two
+  # datagrams of 420 were once lost so). What is checked is unchanged: every frame sent arrives.
+  ${run:-} nice -n 19 "$fa" session "$@" --out "$dir" --vmc "127.0.0.1:$port" --vmc-rate "$rate" >"$label.out" 2>&1 \
     || fail "session $* --vmc failed: $(cat "$label.out")"
   stop
   sent=$(sentIn "$label.out")
