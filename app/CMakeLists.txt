@@ -13,6 +13,7 @@ add_library(fa_app STATIC
   live_calibration.cpp
   simulated_user_devices.cpp
   study_session.cpp
+  study_run.cpp
   study_design.cpp
   xr_chooser.cpp
   xr_panel_pointer.cpp

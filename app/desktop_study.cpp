@@ -21,6 +21,7 @@
 #include "questionnaire_panel.h"
 #include "skinning.h"
 #include "stage_scene.h"
+#include "study_run.h"
 #include "text.h"
 
 namespace fa {
@@ -35,12 +36,9 @@ bool simulatedAnswering() {
     return true;
 }
 
-// One condition running: its avatar's exercises, the mirror's stand, what was saved.
+// What the window keeps of the condition running (the study's core, StudyRun, has which it is):
+// its avatar's exercises, the mirror's stand, what was saved.
 struct ConditionRun {
-    int order = 0;  // 1-based
-    StudyCondition condition;
-    const Avatar* avatar = nullptr;
-    std::string avatarName;
     std::unique_ptr<EmbodimentExercises> exercises;
     double startedAt = 0;
     std::optional<Pose> facing;  // the HMD when the avatar first moved: the mirror stands before it
@@ -50,8 +48,8 @@ struct ConditionRun {
     int framesSinceSaved = 0;
 };
 
-// The study's window: the conditions one after another, each a ConditionRun, with the
-// simulated user doing the exercises; one named step per method.
+// The study's window over the study's core (study_run.h): each condition a ConditionRun, with
+// the simulated user doing the exercises; one named step per method.
 class StudyWindowRun {
 public:
     StudyWindowRun(DesktopWindow& desktop, const StudyParticipant& who, const std::filesystem::path& csv,
@@ -74,21 +72,19 @@ private:
     const StudyParticipant& who_;
     const std::filesystem::path& csv_;
     const bool fast_, modelledAnswers_;
-    const StudyAvatars avatars_;
-    const std::vector<StudyCondition> order_;
+    StudyRun study_;
     std::deque<std::string> log_;
     // The simulated user who plays the participant, wearing the profile's devices.
     GuidedSessionOptions options_;
     GuidedSessionResult calibrated_;
     std::optional<ConditionRun> run_;
-    size_t next_ = 0;
-    int answeredConditions_ = 0;
 };
 
 StudyWindowRun::StudyWindowRun(DesktopWindow& desktop, const StudyParticipant& who, const std::filesystem::path& csv,
                                const std::filesystem::path& dir, bool fast, bool modelledAnswers, bool springBones)
     : desktop_(desktop), who_(who), csv_(csv), fast_(fast), modelledAnswers_(modelledAnswers),
-      avatars_(makeStudyAvatars(who, dir)), order_(conditionOrder(who.index)) {
+      study_(who, csv, dir) {
+    study_.makeAvatars();
     options_.body = who.body;
     options_.seed = static_cast<std::uint64_t>(who.index) + 1;
     options_.springBones = springBones;
@@ -106,20 +102,16 @@ void StudyWindowRun::note(const std::string& line) {
 bool StudyWindowRun::nextCondition(double clock) {
     if (run_ && !run_->savedTo.empty() && ++run_->framesSinceSaved > kFramesBetween) run_.reset();
     if (run_) return true;
-    if (next_ == order_.size()) return false;
-    const StudyCondition& c = order_[next_];
+    if (!study_.beginNext()) return false;
+    const StudyCondition& c = study_.condition();
     run_.emplace();
-    run_->order = int(next_) + 1;
-    run_->condition = c;
-    run_->avatar = &avatars_.of(c.avatar);
-    run_->avatarName = avatars_.nameOf(c.avatar);
-    note(formatText("condition %d of %zu: %s, %s", run_->order, order_.size(), c.name().c_str(), run_->avatarName.c_str()));
-    run_->exercises = std::make_unique<EmbodimentExercises>(options_, calibrated_, *run_->avatar, run_->avatarName,
+    note(formatText("condition %d of %d: %s, %s", study_.placeInOrder(), study_.conditions(), c.name().c_str(),
+                    study_.avatarName().c_str()));
+    run_->exercises = std::make_unique<EmbodimentExercises>(options_, calibrated_, study_.avatar(), study_.avatarName(),
                                                             studyExercisePlan(c.method),
                                                             [this](const std::string& line) { note(line); });
     run_->startedAt = clock;
-    desktop_.renderer(0).setAvatar(*run_->avatar);
-    ++next_;
+    desktop_.renderer(0).setAvatar(study_.avatar());
     return true;
 }
 
@@ -128,9 +120,7 @@ bool StudyWindowRun::nextCondition(double clock) {
 void StudyWindowRun::modelAnswers(EmbodimentExercises& ex) {
     if (!modelledAnswers_ || ex.phase() != ExercisePhase::Questionnaire) return;
     if (!run_->modelledMade) {
-        run_->modelled = simulatedAnswers(
-            {ex.meanHandError(), proportionMismatch(run_->avatar->skeleton, who_.profile, run_->condition.method)},
-            conditionAnswerSeed(who_.id, run_->condition));
+        run_->modelled = study_.modelledAnswers(study_.impression(ex.meanHandError()));
         run_->modelledMade = true;
     }
     const auto& given = ex.answers();
@@ -145,7 +135,7 @@ render::Shot StudyWindowRun::mirrorShot(EmbodimentExercises& ex, const VkRect2D&
     if (ex.posed()) {
         devices = ex.devices();
         if (!run_->facing) run_->facing = devices[index(BodyPart::Head)];
-        for (const glm::dmat4& j : skinningPalette(ex.joints(), ex.fitted(), run_->avatar->inverseBind))
+        for (const glm::dmat4& j : skinningPalette(ex.joints(), ex.fitted(), study_.avatar().inverseBind))
             palette.emplace_back(j);
     } else {
         for (Pose& d : devices) d = Pose{Vec3(0, 1.6, 0), Quat(1, 0, 0, 0)};
@@ -160,8 +150,9 @@ render::Shot StudyWindowRun::mirrorShot(EmbodimentExercises& ex, const VkRect2D&
 
 void StudyWindowRun::sidePanel(const EmbodimentExercises& ex, float panel, const VkExtent2D& fb) {
     GuideState g;
-    g.title = formatText("Condition %d of %zu: %s", run_->order, order_.size(), run_->condition.name().c_str());
-    g.instruction = "Your avatar now: " + run_->avatarName + " (" + scalingMethodName(run_->condition.method) +
+    g.title = formatText("Condition %d of %d: %s", study_.placeInOrder(), study_.conditions(),
+                         study_.condition().name().c_str());
+    g.instruction = "Your avatar now: " + study_.avatarName() + " (" + scalingMethodName(study_.condition().method) +
                     "). Do the exercises in front of the mirror, then answer the questionnaire.";
     g.exercise = exercisePhaseName(ex.phase());
     if (ex.phase() == ExercisePhase::TouchPrompts) g.touchPrompt = ex.touches().current().text;
@@ -186,15 +177,15 @@ void StudyWindowRun::questionnaire(EmbodimentExercises& ex, const VkRect2D& main
     if (input.submit) ex.submit();
 }
 
-// As `study` records it: the participant, the condition's place in their order.
+// Into the condition's row of the study CSV, as every surface files it (StudyRun::record).
 void StudyWindowRun::saveResponse(const EmbodimentExercises& ex) {
     if (!ex.response() || !run_->savedTo.empty()) return;
-    recordResponse(csv_.string(), {who_.id, run_->order, run_->condition.name(), run_->avatarName, ex.response()->answers});
+    study_.record(ex.response()->answers);
     run_->savedTo = csv_.string();
-    ++answeredConditions_;
     const EmbodimentScores s = scoreEmbodiment(ex.response()->answers);
     note(formatText("  %d. %-10s %-22s hands %.1f mm off: change %.1f, ownership %.1f, agency %.1f, SoE %.2f; saved to %s",
-                    run_->order, run_->condition.name().c_str(), run_->avatarName.c_str(), 1000 * ex.meanHandError(),
+                    study_.placeInOrder(), study_.condition().name().c_str(), study_.avatarName().c_str(),
+                    1000 * ex.meanHandError(),
                     s.change, s.ownership, s.agency, s.soe, csv_.c_str()));
 }
 
@@ -206,6 +197,7 @@ int StudyWindowRun::run() {
         if (!nextCondition(clock)) break;
         EmbodimentExercises& ex = *run_->exercises;
         ex.advanceTo(clock - run_->startedAt);
+        if (ex.phase() >= ExercisePhase::Questionnaire) study_.exercisesOver();
         modelAnswers(ex);
         const WindowLayout layout = windowLayout(desktop_.window());
         const VkExtent2D& fb = layout.framebuffer;
@@ -220,11 +212,11 @@ int StudyWindowRun::run() {
         if (!desktop_.target().drawFrame(views, fb, {sidePanelBackdrop(panel, float(fb.height))}))
             glfwWaitEventsTimeout(0.05);  // minimised
     }
-    const int status = answeredConditions_ == int(order_.size()) ? 0 : 1;
+    const int status = study_.complete() ? 0 : 1;
     if (status != 0)
-        std::fprintf(stderr, "fitted-avatars study: the window was closed after %d of %zu conditions; the answers given "
+        std::fprintf(stderr, "fitted-avatars study: the window was closed after %d of %d conditions; the answers given "
                              "are saved in %s\n",
-                     answeredConditions_, order_.size(), csv_.c_str());
+                     study_.answered(), study_.conditions(), csv_.c_str());
     vkDeviceWaitIdle(desktop_.context().device());
     return status;
 }

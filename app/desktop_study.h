@@ -1,5 +1,6 @@
 #pragma once
-// `study --desktop`: one participant's part of the study (study_session.h) in a desktop window.
+// `study --desktop`: one participant's part of the study (study_session.h) in a desktop window,
+// over the study's core (study_run.h), which has the order, the avatars and the rows.
 // The four conditions in the participant's row of the Latin square; in each the avatar is
 // switched (SA, or DA made for them as `study` makes it) and fitted as the condition says
 // (uniform or fitted), the simulated user does the embodiment exercises in front of the mirror

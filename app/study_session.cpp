@@ -17,6 +17,7 @@
 #include "role_samples.h"
 #include "session_with_profile.h"
 #include "skeleton_fit.h"
+#include "study_run.h"
 
 namespace fa {
 namespace {
@@ -106,7 +107,8 @@ int participantsBefore(const std::filesystem::path& csv, const std::string& id) 
 std::vector<StudyConditionResult> runStudySession(const StudyParticipant& who, const std::filesystem::path& csv,
                                                   const std::filesystem::path& dir) {
     requireWalkin(who.profile);
-    const StudyAvatars avatars = makeStudyAvatars(who, dir);
+    StudyRun study(who, csv, dir);
+    study.makeAvatars();
 
     const SimulatedExercises simulated = simulateExercises(who.profile, who.body);
     const RecordedExercise arms{samplesByRole(simulated.arms, who.profile, "the profile", "the arms exercise"),
@@ -115,25 +117,23 @@ std::vector<StudyConditionResult> runStudySession(const StudyParticipant& who, c
                                 simulated.legs.wristOffset, nullptr};
 
     std::vector<StudyConditionResult> results;
-    const std::vector<StudyCondition> order = conditionOrder(who.index);
-    for (size_t k = 0; k < order.size(); ++k) {
-        const StudyCondition& c = order[k];
-        const Avatar& avatar = avatars.of(c.avatar);
-        const std::string& avatarName = avatars.nameOf(c.avatar);
+    while (study.beginNext()) {
+        const StudyCondition& c = study.condition();
         // The exercises with this avatar and method, then the questionnaire.
-        const EvaluationCondition run = evaluateCondition(who.profile, avatar.skeleton, avatarName, c.method, arms, legs);
+        const EvaluationCondition run =
+            evaluateCondition(who.profile, study.avatar().skeleton, study.avatarName(), c.method, arms, legs);
+        study.exercisesOver();
         StudyConditionResult r;
-        r.order = static_cast<int>(k) + 1;
+        r.order = study.placeInOrder();
         r.condition = c;
-        r.avatar = avatarName;
-        r.impression.handErrorMetres = 0.5 * (meanOf(run.arms.handDist[0]) + meanOf(run.arms.handDist[1]));
-        r.impression.proportionMismatch = proportionMismatch(avatar.skeleton, who.profile, c.method);
-        const Answers answers = simulatedAnswers(r.impression, conditionAnswerSeed(who.id, c));
+        r.avatar = study.avatarName();
+        r.impression = study.impression(0.5 * (meanOf(run.arms.handDist[0]) + meanOf(run.arms.handDist[1])));
+        const Answers answers = study.modelledAnswers(r.impression);
         r.scores = scoreEmbodiment(answers);
-        recordResponse(csv.string(), {who.id, r.order, c.name(), avatarName, answers});
+        study.record(answers);
         std::printf("  %d. %-10s %-22s hands %.1f cm off, proportions %.1f %% off: change %.1f, ownership %.1f, "
                     "agency %.1f, SoE %.2f\n",
-                    r.order, c.name().c_str(), avatarName.c_str(), r.impression.handErrorMetres * 100,
+                    r.order, c.name().c_str(), r.avatar.c_str(), r.impression.handErrorMetres * 100,
                     r.impression.proportionMismatch * 100, r.scores.change, r.scores.ownership, r.scores.agency,
                     r.scores.soe);
         results.push_back(r);

@@ -12,6 +12,7 @@
 #include "panel_ui.h"
 #include "recording_io.h"
 #include "session_with_profile.h"
+#include "study_run.h"
 #include "text.h"
 #include "xr_exercises.h"
 #include "xr_failure.h"
@@ -26,36 +27,30 @@ namespace {
 void print(const std::string& line) { sayLine(line); }
 int fail(const std::string& line) { return failLine("study", line); }
 
-// What the study leaves, read once the headset is gone: how far it came.
-struct XrStudyOutcome {
-    std::vector<StudyCondition> order;
-    int answered = 0;  // questionnaires submitted ("done" clicked)
-    int saved = 0;     // of them, written to the CSV
-    int current = -1;  // the condition running, an index into `order`
-    int status(const std::filesystem::path& csv) const;
-};
-
-int XrStudyOutcome::status(const std::filesystem::path& csv) const {
-    if (current < 0)
+// What the study left, read once the headset is gone: how far it came.
+int studyStatus(const StudyRun& study, const std::filesystem::path& csv) {
+    if (study.current() < 0)
         return fail("the OpenXR session ended before every device the profile names was tracked, so the exercises "
                     "never began");
-    if (answered < static_cast<int>(order.size()))
-        return fail(formatText("the OpenXR session ended during condition %d of %zu (%s): %d questionnaires saved to %s",
-                               current + 1, order.size(), order[current].name().c_str(), saved, csv.c_str()));
+    if (!study.complete())
+        return fail(formatText("the OpenXR session ended during condition %d of %d (%s): %d questionnaires saved to %s",
+                               study.placeInOrder(), study.conditions(), study.condition().name().c_str(),
+                               study.saved(), csv.c_str()));
     // Every condition ran, but a row that could not be written is a lost answer: not a study.
-    if (saved < answered)
-        return fail(formatText("%d of %zu questionnaires could not be saved to %s (said above); the %d saved are there",
-                               answered - saved, order.size(), csv.c_str(), saved));
+    if (study.saved() < study.answered())
+        return fail(formatText("%d of %d questionnaires could not be saved to %s (said above); the %d saved are there",
+                               study.answered() - study.saved(), study.conditions(), csv.c_str(), study.saved()));
     return 0;
 }
 
-// The live study: the runtime, the eyes' views and what the frame loop keeps, one named step
-// per method. The plugin is declared before the program, so that it outlives the session; no
-// avatar yet: each condition hands it its own.
+// The live study over the study's core (study_run.h, which outlives it with the avatars): the
+// runtime, the eyes' views and what the frame loop keeps, one named step per method. The
+// plugin is declared before the program, so that it outlives the session; no avatar yet: each
+// condition hands it its own.
 class XrStudyRun : public XrLive {
 public:
     XrStudyRun(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
-               const std::filesystem::path& dir, bool rendered, bool springBones, XrStudyOutcome& outcome);
+               const std::filesystem::path& dir, bool rendered, bool springBones, StudyRun& study);
     XrHeadset& headset() override { return headset_; }
     // The profile's devices found, the avatars made, the order said.
     void prepare() override;
@@ -63,7 +58,7 @@ public:
     std::string finish() override;
 
 private:
-    void begin(int k, const ExerciseStart& start);
+    void begin(const ExerciseStart& start);
     ExerciseStart startHere() const;
     void readDevices(const XrFrameState& frame);
     void panelFrame(const Pose& mirrorFacing, render::RenderScene& scene, double dt);
@@ -72,8 +67,7 @@ private:
     const std::string& profilePath_;
     const std::filesystem::path &csv_, &dir_;
     const bool rendered_, springBones_;
-    XrStudyOutcome& o_;
-    std::optional<StudyAvatars> made_;  // once the runtime is there; outlives the plugin
+    StudyRun& study_;  // its avatars made once the runtime is there
     render::XrVulkanPlugin plugin_;
     XrHeadset headset_;
     Vec3 wristOffset_{0.0};
@@ -93,9 +87,9 @@ private:
 };
 
 XrStudyRun::XrStudyRun(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
-                       const std::filesystem::path& dir, bool rendered, bool springBones, XrStudyOutcome& outcome)
+                       const std::filesystem::path& dir, bool rendered, bool springBones, StudyRun& study)
     : who_(who), profilePath_(profilePath), csv_(csv), dir_(dir), rendered_(rendered), springBones_(springBones),
-      o_(outcome), plugin_({.avatar = nullptr, .validation = vulkanValidationRequested()}), headset_(plugin_, rendered) {
+      study_(study), plugin_({.avatar = nullptr, .validation = vulkanValidationRequested()}), headset_(plugin_, rendered) {
     if (rendered) print("no spectator window in the study: each eye only");
 }
 
@@ -106,11 +100,11 @@ void XrStudyRun::prepare() {
     print("fitted-avatars: loaded " + profilePath_ + ", skipping calibration");
     for (const std::string& line : describeProfile(who_.profile)) print(line);
     // Only once a runtime is there and the profile fits it: without one, nothing is left behind.
-    const StudyAvatars& avatars = made_.emplace(makeStudyAvatars(who_, dir_));
+    const StudyAvatars& avatars = study_.makeAvatars();
     print("DA for " + who_.id + ": " + avatars.daName + ", written to " +
           (dir_ / (who_.id + "_" + avatars.daName + ".glb")).string());
     std::string orderLine;
-    for (const StudyCondition& c : o_.order) orderLine += (orderLine.empty() ? "" : ", ") + c.name();
+    for (const StudyCondition& c : study_.order()) orderLine += (orderLine.empty() ? "" : ", ") + c.name();
     print(formatText("the conditions in row %d of the Latin square: %s", who_.index % 4, orderLine.c_str()));
     print("the first condition's exercises begin once every device of the profile is tracked");
     if (rendered_) panelUi_ = std::make_unique<DrawnPanelUi>(*plugin_.panel());
@@ -118,12 +112,13 @@ void XrStudyRun::prepare() {
     latest_.resize(source.devices().size());
 }
 
-// Condition k begins: its avatar, fitted as it says, in the exercises; its panel.
-void XrStudyRun::begin(int k, const ExerciseStart& start) {
-    const StudyCondition& c = o_.order[k];
-    const StudyAvatars& avatars = *made_;
-    const std::string& name = avatars.nameOf(c.avatar);
-    print(formatText("condition %d of %zu: %s, the avatar %s %s; the exercises begin", k + 1, o_.order.size(),
+// The condition just begun in the core: its avatar, fitted as it says, in the exercises; its panel.
+void XrStudyRun::begin(const ExerciseStart& start) {
+    const StudyCondition& c = study_.condition();
+    const int k = study_.current();
+    const Avatar& avatar = study_.avatar();
+    const std::string& name = study_.avatarName();
+    print(formatText("condition %d of %d: %s, the avatar %s %s; the exercises begin", k + 1, study_.conditions(),
                      c.name().c_str(), name.c_str(), c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
     if (exercises_) exercises_->close();
     exercises_.reset();
@@ -131,22 +126,21 @@ void XrStudyRun::begin(int k, const ExerciseStart& start) {
         dir_ / formatText("%s_%d_%s_exercises.csv", who_.id.c_str(), k + 1, c.name().c_str()),
         "fitted-avatars study --xr, participant " + who_.id + ", condition " + c.name() +
             ", the embodiment exercises (" + headset_.program().runtimeName() + ")"};
-    exercises_.emplace(file, who_.profile, avatars.of(c.avatar).skeleton, name, wristOffset_, headset_.source().devices(),
+    exercises_.emplace(file, who_.profile, avatar.skeleton, name, wristOffset_, headset_.source().devices(),
                        start, print, c.method);
     recorded_.push_back(file.path);
     if (rendered_) {
         // The eyes draw this condition's avatar from now on; nothing of the last one's palette
         // is left in the scene.
         plugin_.setScene({});
-        plugin_.setAvatar(avatars.of(c.avatar));
+        plugin_.setAvatar(avatar);
         stage_.reset();
-        stage_.emplace(avatars.of(c.avatar), name, headset_.source().devices(), springBones_);
+        stage_.emplace(avatar, name, headset_.source().devices(), springBones_);
         stage_->calibrated(who_.profile, wristOffset_, start.hmd, c.method);
     }
     panel_.reset();
-    panel_.emplace(*panelUi_, csv_, QuestionnaireResponse{who_.id, k + 1, c.name(), name, {}}, print);
+    panel_.emplace(*panelUi_, csv_, study_.row(), print);  // the panel writes the core's row
     facing_ = start.hmd;
-    o_.current = k;
 }
 
 ExerciseStart XrStudyRun::startHere() const {
@@ -158,10 +152,11 @@ void XrStudyRun::readDevices(const XrFrameState& frame) {
     if (!f) return;
     for (const DeviceSample& s : f->samples) latest_[s.device] = s.pose;
     lastFrameTime_ = f->time;
-    if (o_.current < 0)
+    if (study_.current() < 0)
         if (const std::optional<ExerciseStart> start = exerciseStartFromProfile(profileDevice_, latest_, f->time)) {
             for (const std::string& w : roleWarnings(profileDevice_, latest_)) print(w);
-            begin(0, *start);
+            study_.beginNext();
+            begin(*start);
         }
     if (exercises_) exercises_->record(*f, headset_.source().devices());
     if (stage_) stage_->addFrame(*f);
@@ -171,15 +166,15 @@ void XrStudyRun::readDevices(const XrFrameState& frame) {
 // condition, and the next begins at that frame.
 void XrStudyRun::panelFrame(const Pose& mirrorFacing, render::RenderScene& scene, double dt) {
     const bool before = panel_->submitted();
+    if (exercises_->done()) study_.exercisesOver();
     panel_->frame(nullptr, exercises_->paused() ? exercises_->pausedFor() : "", mirrorFacing,
                   headset_.source().lastRead(), exercises_->done(), std::clamp(dt, 0.0, 0.1), scene);
     if (!panel_->submitted() || before) return;
-    ++o_.answered;
-    if (panel_->saved()) ++o_.saved;
-    print(formatText("condition %d of %zu (%s) over: %s", o_.current + 1, o_.order.size(),
-                     o_.order[o_.current].name().c_str(), exercises_->summary().c_str()));
+    study_.submitted(panel_->saved());
+    print(formatText("condition %d of %d (%s) over: %s", study_.placeInOrder(), study_.conditions(),
+                     study_.condition().name().c_str(), exercises_->summary().c_str()));
     // The next condition counts from this click, as the runtime's user does.
-    if (o_.current + 1 < static_cast<int>(o_.order.size())) begin(o_.current + 1, startHere());
+    if (study_.beginNext()) begin(startHere());
 }
 
 void XrStudyRun::frame(const XrFrameState& frame) {
@@ -191,10 +186,10 @@ void XrStudyRun::frame(const XrFrameState& frame) {
         // The camera is each eye's (the plugin's), not the shot's.
         render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
         exercises_->addProps(scene);
-        const int shown = o_.current;
+        const int shown = study_.current();
         panelFrame(moment->facing, scene, dt);
         // A "done" that began the next condition: its avatar is drawn from its own first moment on.
-        if (o_.current == shown) plugin_.setScene(std::move(scene));
+        if (study_.current() == shown) plugin_.setScene(std::move(scene));
     } else if (panel_ && !rendered_ && headset_.program().focused()) {
         render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
         panelFrame(facing_, undrawn, dt);
@@ -203,7 +198,7 @@ void XrStudyRun::frame(const XrFrameState& frame) {
     headset_.program().endFrame(frame);
     // The last questionnaire answered and its scores shown, the session ends (the runtime may
     // end it first).
-    if (o_.answered == static_cast<int>(o_.order.size()) && panel_->finished() && !exitAsked_) {
+    if (study_.complete() && panel_->finished() && !exitAsked_) {
         headset_.program().requestExit();
         exitAsked_ = true;
     }
@@ -220,10 +215,10 @@ std::string XrStudyRun::finish() {
 int runXrStudy(const StudyParticipant& who, const std::string& profilePath, const std::filesystem::path& csv,
                const std::filesystem::path& dir, bool headless, bool springBones) {
     requireWalkin(who.profile);
-    XrStudyOutcome outcome{conditionOrder(who.index)};
-    const auto make = [&] { return std::make_unique<XrStudyRun>(who, profilePath, csv, dir, !headless, springBones, outcome); };
+    StudyRun study(who, csv, dir);
+    const auto make = [&] { return std::make_unique<XrStudyRun>(who, profilePath, csv, dir, !headless, springBones, study); };
     if (const int failed = runXrLive("study", "the study's exercises need", make)) return failed;
-    return outcome.status(csv);
+    return studyStatus(study, csv);
 }
 
 }  // namespace fa

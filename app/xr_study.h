@@ -1,10 +1,11 @@
 #pragma once
 // `study --xr [--headless]`: one participant's part of the study (study_session.h) in one OpenXR
-// session. The four conditions in the participant's Latin-square row, each the headset's
-// exercises (xr_exercises.h) with the condition's avatar fitted as it says, then the
-// embodiment questionnaire on the headset panel (xr_questionnaire.h), answered by pointing
-// and filed into the study's CSV with the participant, the order, the condition and the avatar
-// (the columns the headless and desktop study file theirs in, so one CSV mixes them).
+// session, over the study's core (study_run.h). The four conditions in the participant's
+// Latin-square row, each the headset's exercises (xr_exercises.h) with the condition's avatar
+// fitted as it says, then the embodiment questionnaire on the headset panel
+// (xr_questionnaire.h), answered by pointing and filed into the study's CSV with the
+// participant, the order, the condition and the avatar (the core's row, as the headless and
+// desktop study file theirs, so one CSV mixes them).
 //
 // The clock (headset_exercises.h): condition 1's exercises begin as `session --xr --profile`'s
 // do, at the first frame every device of the profile is tracked; condition k+1's at the frame
