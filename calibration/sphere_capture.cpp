@@ -333,7 +333,7 @@ std::string SphereCapture::missing() const {
                       params_.exercise[0] == 'h'   ? "turn the head wider"
                       : params_.exercise[0] == 'l' ? "swing the leg further out to the side"
                                                    : "circle wider",
-                      capDeg_, params_.minCapDeg);
+                      std::floor(capDeg_), params_.minCapDeg);  // floored: never "6 of 6" while short of 6
         return text;
     }
     if (rule_ == StoppingRule::Fitted && turns() < params_.minTurns) {
@@ -343,8 +343,8 @@ std::string SphereCapture::missing() const {
     if (fit_ && params_.maxRms > 0 && !(fit_->rms < params_.maxRms))
         return "keep the leg straight: the points do not lie on a sphere";
     if (requiredSweep() > 0 && sweepDegrees() < requiredSweep()) {
-        std::snprintf(text, sizeof text, "swing the leg further: it swept %.0f of %.0f degrees", sweepDegrees(),
-                      requiredSweep());
+        std::snprintf(text, sizeof text, "swing the leg further: it swept %.0f of %.0f degrees",
+                      std::floor(sweepDegrees()), requiredSweep());
         return text;
     }
     if (rule_ == StoppingRule::Fitted && fit_) {
