@@ -148,22 +148,28 @@ VkSampler AvatarTextures::samplerFor(const AvatarSampler& s) {
     return sampler;
 }
 
+namespace {
+
+// Every level down to 1x1 where the format can be blitted with linear filtering, else 1.
+uint32_t mipLevels(bool mipmaps, uint32_t width, uint32_t height) {
+    uint32_t levels = 1;
+    if (mipmaps)
+        for (uint32_t side = std::max(width, height); side > 1; side /= 2) ++levels;
+    return levels;
+}
+
+}  // namespace
+
 uint32_t AvatarTextures::mipLevelsOn(const GpuContext& context, uint32_t width, uint32_t height) {
     VkFormatProperties format;
     vkGetPhysicalDeviceFormatProperties(context.physicalDevice(), kTextureFormat, &format);
     const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
                                       VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-    uint32_t levels = 1;
-    if ((format.optimalTilingFeatures & blit) == blit)
-        for (uint32_t side = std::max(width, height); side > 1; side /= 2) ++levels;
-    return levels;
+    return mipLevels((format.optimalTilingFeatures & blit) == blit, width, height);
 }
 
 uint32_t AvatarTextures::mipLevelsFor(uint32_t width, uint32_t height) const {
-    uint32_t levels = 1;
-    if (mipmaps_)
-        for (uint32_t side = std::max(width, height); side > 1; side /= 2) ++levels;
-    return levels;
+    return mipLevels(mipmaps_, width, height);
 }
 
 VkDescriptorSet AvatarTextures::set(int index) const {
