@@ -46,7 +46,7 @@ protected:
         useSimulatorRuntime(dir / "validation.txt", recording);
         setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(width) + "x" + std::to_string(height)).c_str(), 1);
         setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
-        setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(kEvery).c_str(), 1);
+        setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every).c_str(), 1);
         setenv("FA_VULKAN_VALIDATION", "1", 1);
         const CommandResult r = runFittedAvatars(command + " --out " + path("live"), dir, tag);
         for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY",
@@ -55,6 +55,7 @@ protected:
         return r;
     }
     int width = kWidth, height = kHeight;  // the runtime's recommended view size
+    int every = kEvery;                    // FITTED_AVATARS_SIM_FRAMES_EVERY
     void expectNoValidationMessages(const CommandResult& r) {
         expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
         EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
@@ -334,6 +335,33 @@ TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
                     &withDepth, &views);
     EXPECT_GT(views, 0) << s.err;
     EXPECT_EQ(withDepth, 0) << s.err;
+}
+
+// A runtime that throttles the application: xrWaitFrame's shouldRender is false on two frames
+// in three (FITTED_AVATARS_SIM_RENDER_EVERY). The session draws only the frames it is asked to
+// and ends the others with no layer, and records every frame all the same.
+TEST_F(XrRender, OnlyTheFramesTheRuntimeAsksForAreDrawn) {
+    const Recording rec = shortRecording(20);
+    every = 1;
+    setenv("FITTED_AVATARS_SIM_RENDER_EVERY", "3", 1);
+    const CommandResult s = session(path("short.csv"), "session");
+    unsetenv("FITTED_AVATARS_SIM_RENDER_EVERY");
+    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
+    expectNoValidationMessages(s);
+    EXPECT_EQ(readRecording(path("live/recording.csv")).frames.size(), rec.frames.size());
+    // Every third frame where the HMD was tracked (else the views are not located and no layer
+    // is submitted, as above).
+    std::vector<int> expected;
+    for (size_t k = 0; k < rec.frames.size(); k += 3)
+        for (const DeviceSample& d : rec.frames[k].samples)
+            if (rec.devices[d.device].kind == DeviceKind::Hmd) expected.push_back(static_cast<int>(k));
+    ASSERT_GT(expected.size(), 20u);
+    EXPECT_EQ(writtenFrames(), expected);
+    long withDepth = -1, views = -1;
+    for (const std::string& line : linesStartingWith(s.err, "fitted-avatars simulator: "))
+        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
+                    &withDepth, &views);
+    EXPECT_EQ(views, 2 * static_cast<long>(expected.size())) << s.err;
 }
 
 // A runtime unlike the simulator's defaults (issue 20): an odd recommended view size, wider

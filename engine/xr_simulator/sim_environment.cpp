@@ -17,6 +17,7 @@ SimEnvironment readSimEnvironment() {
     e.view = variable("FITTED_AVATARS_SIM_VIEW");
     e.frames = variable("FITTED_AVATARS_SIM_FRAMES");
     e.framesEvery = variable("FITTED_AVATARS_SIM_FRAMES_EVERY");
+    e.renderEvery = variable("FITTED_AVATARS_SIM_RENDER_EVERY");
     e.pace = variable("FITTED_AVATARS_SIM_PACE");
     e.spaces = variable("FITTED_AVATARS_SIM_SPACES");
     e.formats = variable("FITTED_AVATARS_SIM_FORMATS");

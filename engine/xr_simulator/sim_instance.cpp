@@ -142,21 +142,27 @@ XrResult enableExtensions(const XrInstanceCreateInfo& info, const std::vector<Ex
     return XR_SUCCESS;
 }
 
+// A count of frames from the variable NAME, 1 or more, into `frames`; unset keeps the default.
+// False, with the variable named on stderr, where it is not one.
+bool wholeFrames(const char* name, const std::string& value, int& frames) {
+    if (value.empty()) return true;
+    char* end = nullptr;
+    const long n = std::strtol(value.c_str(), &end, 10);
+    if (end == value.c_str() || *end || n < 1 || n > 1'000'000) {
+        logLine(std::string(name) + " '" + value + "' is not a whole number of frames, 1 or more");
+        return false;
+    }
+    frames = static_cast<int>(n);
+    return true;
+}
+
 // The instance's own values of the environment (its view size, frames, pace, spaces, formats and
 // controllers): false, with the variable named on stderr, where one is wrong.
 bool takeEnvironment(const SimEnvironment& env, Instance& instance) {
     recommendedViewSize(env.view, instance.viewWidth, instance.viewHeight);
     instance.framesDir = env.frames;
-    if (!env.framesEvery.empty()) {
-        const char* every = env.framesEvery.c_str();
-        char* end = nullptr;
-        const long n = std::strtol(every, &end, 10);
-        if (end == every || *end || n < 1 || n > 1'000'000) {
-            logLine("FITTED_AVATARS_SIM_FRAMES_EVERY '" + env.framesEvery + "' is not a whole number of frames, 1 or more");
-            return false;
-        }
-        instance.framesEvery = static_cast<int>(n);
-    }
+    if (!wholeFrames("FITTED_AVATARS_SIM_FRAMES_EVERY", env.framesEvery, instance.framesEvery)) return false;
+    if (!wholeFrames("FITTED_AVATARS_SIM_RENDER_EVERY", env.renderEvery, instance.renderEvery)) return false;
     if (env.pace == "fast") instance.pacing = Pacing::Fast;
     else if (env.pace == "irregular") instance.pacing = Pacing::Irregular;
     else if (!env.pace.empty() && env.pace != "realtime") {

@@ -71,6 +71,10 @@ struct Instance {
     // FITTED_AVATARS_SIM_FRAMES=DIR: every framesEvery-th playback frame's eye images as PNG.
     std::string framesDir;
     int framesEvery = 90;
+    // FITTED_AVATARS_SIM_RENDER_EVERY=N: xrWaitFrame's shouldRender only on every N-th frame, as
+    // a runtime that throttles an application's rendering says; the frames between end with no
+    // layer.
+    int renderEvery = 1;
     Pacing pacing = Pacing::RealTime;
     uint32_t viewWidth = 320, viewHeight = 360;  // FITTED_AVATARS_SIM_VIEW=WxH, read at xrCreateInstance
     std::string onlyHandProfile;  // FITTED_AVATARS_SIM_CONTROLLER: the one the hands can have; "" any

@@ -241,7 +241,11 @@ XrResult XRAPI_CALL xrWaitFrame(XrSession handle, const XrFrameWaitInfo* info, X
         announceReconnects(*s);
         state->predictedDisplayTime = predicted;
         state->predictedDisplayPeriod = kFramePeriodNs;
-        state->shouldRender = (s->state == XR_SESSION_STATE_VISIBLE || s->state == XR_SESSION_STATE_FOCUSED);
+        // Throttled (renderEvery), the playback frame decides, so that the frames kept as
+        // pictures (framesEvery, a multiple) are drawn ones; past the playback, the period.
+        const std::int64_t frame = s->currentFrame >= 0 ? s->currentFrame : (predicted - s->epochNs) / kFramePeriodNs;
+        state->shouldRender = (s->state == XR_SESSION_STATE_VISIBLE || s->state == XR_SESSION_STATE_FOCUSED) &&
+                              frame % s->instance->renderEvery == 0;
     }
     // Real time: block, outside the lock, until the frame before the predicted one is shown.
     if (sleepUntil > 0) {

@@ -11,7 +11,7 @@ namespace fa::xrsim {
 struct SimEnvironment {
     // The runtime: FITTED_AVATARS_SIM_VIEW, _FRAMES, _FRAMES_EVERY, _PACE, _SPACES, _FORMATS,
     // _CONTROLLER, _TRACKERS, _DEPTH.
-    std::string view, frames, framesEvery, pace, spaces, formats, controller, trackers, depth;
+    std::string view, frames, framesEvery, renderEvery, pace, spaces, formats, controller, trackers, depth;
     // The user it plays: _RECORDING, _SEED, _START, _ROLES, _SWAP, _CHOOSE, _CONDITIONS,
     // _EXERCISES, _ANSWERS.
     std::string recording, seed, start, roles, swap, choose, conditions, exercises, answers;
