@@ -5,7 +5,9 @@ add_library(fa_app STATIC
   desktop_session_choice.cpp
   desktop_session_exercises.cpp
   dropout_watch.cpp
+  exercise_run.cpp
   exercise_scene.cpp
+  exercising_user_devices.cpp
   questionnaire.cpp
   session_pictures.cpp
   session_with_profile.cpp

@@ -19,18 +19,6 @@ constexpr double kOverRim = 0.05;          // m above the rim the ball is carrie
 constexpr double kReleaseWithin = 0.05;    // m: over the rim's centre this near, the user lets go
 constexpr double kMirrorFollow = 0.05;     // per sample: how fast the user's aim follows what the mirror shows
 
-BasketballRoom roomAround(const SimPlacement& home) {
-    BasketballRoom room;
-    room.centre = home.origin;
-    room.forward = yawRotation(home.yaw) * Vec3(0, 0, -1);
-    return room;
-}
-
-SimulationOptions exerciseNoise(SimulationOptions o) {
-    o.outages.clear();  // the calibration's outages are at its own times
-    return o;
-}
-
 FittedSkeleton fittedFor(Profile& profile, const Skeleton& skeleton, const std::string& name, ScalingMethod method) {
     return coupleAvatar(profile, skeleton, name, method, WalkinMode::Measured);
 }
@@ -48,43 +36,25 @@ const char* exercisePhaseName(ExercisePhase p) {
     return "?";
 }
 
-EmbodimentExercises::EmbodimentExercises(const GuidedSessionOptions& o, const GuidedSessionResult& r,
-                                         const Avatar& avatar, const std::string& avatarName, const ExercisePlan& plan,
-                                         CalibrationLog print)
-    : plan_(plan), print_(std::move(print)), profile_(r.profile), fitted_(fittedFor(profile_, avatar.skeleton, avatarName, plan.scaling)),
-      solver_(fitted_, *profile_.offsets, profile_, r.recording.wristOffset),
-      stream_(std::in_place, o.body, o.seed, exerciseNoise(o.simulation)),
-      user_(std::in_place, o.body, stream_->style(), homeAfterWalkin(stream_->placement())),
-      touches_(o.seed),
-      game_(roomAround(homeAfterWalkin(stream_->placement())), o.seed),
-      wristOffset_(r.recording.wristOffset), avatarName_(avatarName), skeleton_(avatar.skeleton), seed_(o.seed) {
-    springBones_ = avatar.springBones;
-    springBonesOn_ = o.springBones;
-    springs_ = SpringBoneAnimator(springBones_, fitted_, springBonesOn_);
-    for (const RecordedDevice& d : stream_->devices()) {
-        int part = -1;
-        for (int p = 0; p < kBodyPartCount; ++p)
-            if (profile_.roles[p] == d.id) part = p;
-        partOf_.push_back(part);
-    }
-    // A profile of another calibration (the study's): the user wears its devices, each in the
-    // role the profile gives it, as session_with_profile's exercises do (wearProfileDevices).
-    if (std::count(partOf_.begin(), partOf_.end(), -1) == static_cast<long>(partOf_.size()))
-        for (size_t d = 0; d < partOf_.size(); ++d)
-            for (int p = 0; p < kBodyPartCount; ++p)
-                if (stream_->ids()[p] == stream_->devices()[d].id) partOf_[d] = p;
-    user_->moveFreely(0.0, plan_.freeSeconds);
-    say("the embodiment exercises: free movement in front of the mirror");
-}
-
 EmbodimentExercises::EmbodimentExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
                                          const Vec3& wristOffset, const BasketballRoom& room, std::uint64_t seed,
                                          const ExercisePlan& plan, CalibrationLog print)
     : plan_(plan), print_(std::move(print)), profile_(profile), fitted_(fittedFor(profile_, skeleton, avatarName, plan.scaling)),
       solver_(fitted_, *profile_.offsets, profile_, wristOffset), touches_(seed), game_(room, seed),
       wristOffset_(wristOffset), avatarName_(avatarName), skeleton_(skeleton), seed_(seed) {
-    plan_.simulatedUserAnswers = false;  // nobody simulated here: whoever wears the devices answers
     say("the embodiment exercises: free movement in front of the mirror");
+}
+
+void EmbodimentExercises::steer(ExercisingSimUser& user, const SimJoints& joints) {
+    user_ = &user;
+    userJoints_ = &joints;
+    user_->moveFreely(0.0, plan_.freeSeconds);
+}
+
+void EmbodimentExercises::swingSpringBones(const SpringBones& bones, bool on) {
+    springBones_ = bones;
+    springBonesOn_ = on;
+    springs_ = SpringBoneAnimator(springBones_, fitted_, springBonesOn_);
 }
 
 void EmbodimentExercises::refit(const AdjustmentChange& change) {
@@ -108,23 +78,14 @@ std::array<Vec3, 2> EmbodimentExercises::avatarPalms() const {
             TouchPromptSequence::palm(fitted_.skeleton, world_, HumanBone::RightHand)};
 }
 
-void EmbodimentExercises::advanceTo(double seconds) {
-    if (stream_) {
-        if (!pending_) pending_ = stream_->nextTime();
-        while (*pending_ <= seconds) {
-            step(*pending_);
-            pending_ = stream_->nextTime();
-        }
-    }
-    time_ = std::max(time_, seconds);
-}
+void EmbodimentExercises::clockAt(double seconds) { time_ = std::max(time_, seconds); }
 
 void EmbodimentExercises::addDevices(double seconds, const PerBodyPart<Pose>& devices, const std::array<bool, 2>& triggers) {
     devices_ = devices;
     seen_.fill(true);
     trigger_ = triggers;
     time_ = std::max(time_, seconds);
-    judge(seconds, nullptr);
+    judge(seconds, userJoints_);
 }
 
 void EmbodimentExercises::follow(double seconds, const PerBodyPart<Pose>& devices) {
@@ -156,20 +117,6 @@ void EmbodimentExercises::enter(ExercisePhase phase, double t) {
         say(line);
     }
     if (phase == ExercisePhase::Done) say("the exercises are over");
-}
-
-void EmbodimentExercises::step(double t) {
-    SimJoints user;
-    const Frame frame = stream_->frame(t, user_->stateAt(t), user);
-    for (const DeviceSample& s : frame.samples) {
-        const int part = partOf_[s.device];
-        if (part < 0) continue;
-        devices_[part] = s.pose;  // a device that drops out holds its last pose
-        seen_[part] = true;
-        if (part == index(BodyPart::LeftHand)) trigger_[0] = s.trigger;
-        if (part == index(BodyPart::RightHand)) trigger_[1] = s.trigger;
-    }
-    judge(t, &user);
 }
 
 void EmbodimentExercises::judge(double t, const SimJoints* user) {
@@ -313,7 +260,7 @@ bool EmbodimentExercises::submit() {
 
 void EmbodimentExercises::playQuestionnaire(double t) {
     time_ = std::max(time_, t);
-    if (!plan_.simulatedUserAnswers || !plan_.simulatedUserAnswersItems) return;
+    if (!user_ || !plan_.simulatedUserAnswers || !plan_.simulatedUserAnswersItems) return;
     if (t < phaseStart_ + plan_.readSeconds || t < lastAnswer_ + plan_.answerSeconds) return;
     // One item at a time, in order, skipping those already answered (at the desk).
     for (int i = 0; i < kQuestionCount; ++i)

@@ -1,15 +1,14 @@
 #pragma once
-// The embodiment exercises after the desktop session's calibration (§4.2.2), with the
-// simulated user doing them: free movement in front of the mirror, then the touch-your-body
-// prompts, then the basketball game, then the embodiment questionnaire (the simulated user
-// gives the study mode's modelled answers, simulatedAnswers, from how far the avatar's wrists
-// were from its controllers here; a person at the desk may answer or change any item first). The user's body (ExercisingSimUser) is the one that was
-// calibrated, wearing the same devices (the same ids, so the profile's roles hold); its
-// devices report as in the session (noise, dropouts), the fitted avatar is solved from them,
-// and every prompt and every ball is judged on the avatar's joints, as the user sees them in
-// the mirror. No window here: the desktop session draws what this holds, and the tests run it
-// on its own. Live (the second constructor) nobody is simulated: the headset session hands in
-// the runtime's devices each frame (xr_exercises.h) and the same rules judge them.
+// The embodiment exercises' rules (§4.2.2), after calibration: free movement in front of the
+// mirror, then the touch-your-body prompts, then the basketball game, then (in the window) the
+// embodiment questionnaire. Every prompt and every ball is judged on the fitted avatar's
+// joints, solved from the devices by role, as the user sees them in the mirror. The devices
+// come from the exercises' core (exercise_run.h), which reads them from a surface's source: in
+// the window the simulated user that was calibrated, wearing the same devices
+// (exercising_user_devices.h), whom these rules steer (steer) and who gives the study mode's
+// modelled answers (simulatedAnswers, from how far the avatar's wrists were from its
+// controllers here; a person at the desk may answer or change any item first); in the headset
+// the runtime's devices, worn by whoever is there. Nothing is drawn here.
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,24 +50,28 @@ struct TouchOutcome {
 
 class EmbodimentExercises {
 public:
-    // `result`: the guided session that just calibrated (its profile, recording and options'
-    // body and seed make the user). Throws InputError as coupleAvatar does.
-    EmbodimentExercises(const GuidedSessionOptions& options, const GuidedSessionResult& result, const Avatar& avatar,
-                        const std::string& avatarName, const ExercisePlan& plan = {}, CalibrationLog print = {});
-    // Live, with nobody simulated here (the headset, xr_exercises.h): the devices come from
-    // outside through addDevices. `profile`: the calibrated one (coupled here to `skeleton`);
-    // `room`: where the game puts its balls and baskets; `seed`: the prompts' order and the
-    // game's rounds. plan.simulatedUserAnswers is taken as false. Throws as coupleAvatar does.
+    // The devices come from outside through addDevices (the exercises' core, exercise_run.h,
+    // reads them from the surface's source). `profile`: the calibrated one (coupled here to
+    // `skeleton`); `room`: where the game puts its balls and baskets; `seed`: the prompts' order
+    // and the game's rounds. Throws as coupleAvatar does.
     EmbodimentExercises(const Profile& profile, const Skeleton& skeleton, const std::string& avatarName,
                         const Vec3& wristOffset, const BasketballRoom& room, std::uint64_t seed, const ExercisePlan& plan,
                         CalibrationLog print = {});
 
-    // Simulated: plays up to `seconds` of exercise time (from 0, non-decreasing).
-    void advanceTo(double seconds);
-    // Live: every device's pose by role (stage space) and the controllers' triggers (left,
-    // right) at `seconds` of exercise time (non-decreasing); judged at once.
+    // The simulated user wearing the devices (exercising_user_devices.h), told here what to do
+    // (with plan.simulatedUserAnswers) and starting to move freely at 0; `joints`: its body at
+    // the latest moment, which the mirror's pull on its aim and the touches' outcomes read.
+    // Both outlive this. Nobody steered (a person in the headset): whoever wears them answers.
+    void steer(ExercisingSimUser& user, const SimJoints& joints);
+    // The avatar's spring bones swung on its joints each moment (the window's options.springBones;
+    // the headset's stage swings its own).
+    void swingSpringBones(const SpringBones& bones, bool on);
+    // The exercises' clock reached `seconds` with no devices (between moments; non-decreasing).
+    void clockAt(double seconds);
+    // Every device's pose by role (stage space) and the controllers' triggers (left, right) at
+    // `seconds` of exercise time (non-decreasing); judged at once.
     void addDevices(double seconds, const PerBodyPart<Pose>& devices, const std::array<bool, 2>& triggers);
-    // Live, once the exercises are over (phase Done): the avatar posed on the devices and
+    // Once the exercises are over (phase Done): the avatar posed on the devices and
     // nothing judged or counted (the VMC stream goes on through the questionnaire).
     void follow(double seconds, const PerBodyPart<Pose>& devices);
 
@@ -109,8 +112,7 @@ public:
     const std::optional<QuestionnaireResponse>& response() const { return response_; }
 
 private:
-    void step(double t);
-    // One sample of the devices, judged; `user`: the simulated user's joints then, or null live.
+    // One sample of the devices, judged; `user`: the simulated user's joints then, or null.
     void judge(double t, const SimJoints* user);
     void playTouches(double t, const SimJoints* user);
     void playBasketball(double t);
@@ -124,14 +126,13 @@ private:
     Profile profile_;
     FittedSkeleton fitted_;
     PoseSolver solver_;
-    std::optional<SimulatedDeviceStream> stream_;  // none live
-    std::optional<ExercisingSimUser> user_;
-    std::vector<int> partOf_;  // body part by device index, -1 for none
+    ExercisingSimUser* user_ = nullptr;     // steered: the simulated user
+    const SimJoints* userJoints_ = nullptr;  // its body at the latest moment
     PerBodyPart<Pose> devices_{};
     PerBodyPart<bool> seen_{};
     std::array<bool, 2> trigger_{};  // as the controllers report it
     std::vector<glm::dmat4> world_;
-    SpringBones springBones_;      // the avatar's; none live (the headset's stage swings its own)
+    SpringBones springBones_;      // the avatar's, where swung here
     bool springBonesOn_ = false;
     SpringBoneAnimator springs_;   // on world_, each sample
     bool posed_ = false;
@@ -140,7 +141,6 @@ private:
     BasketballGame game_;
     ExercisePhase phase_ = ExercisePhase::FreeMovement;
     double time_ = 0, phaseStart_ = 0, promptStart_ = 0, roundStart_ = 0;
-    std::optional<double> pending_;  // the stream's next sample time
     std::array<Vec3, 2> correction_{Vec3(0.0), Vec3(0.0)};  // the user's palm minus the avatar's, smoothed
     std::optional<double> pressedSince_;
     int lastBalls_ = 0;

@@ -76,7 +76,7 @@ GuidedSessionResult DesktopSessionState::finish() {
 bool DesktopSessionState::advanceTo(double time) {
     time_ = time;
     if (exercises_) {
-        exercises_->advanceTo(time - calibratedAt_);
+        run_->advanceTo(time - calibratedAt_);
         return false;
     }
     if (!session_) return false;  // from a profile: nothing to calibrate
@@ -110,7 +110,9 @@ bool DesktopSessionState::advanceTo(double time) {
 
 void DesktopSessionState::startExercises(const GuidedSessionResult& r) {
     // The same simulated user, wearing the same devices, where the walk-in left them.
-    exercises_.emplace(o_, r, *avatar_, avatarName_, ExercisePlan{}, [this](const std::string& line) { note(line); });
+    run_ = std::make_unique<WindowExercises>(o_, r, *avatar_, avatarName_, ExercisePlan{},
+                                                [this](const std::string& line) { note(line); });
+    exercises_ = &run_->exercises();
     calibratedAt_ = time_;
     // A profile adjusted before (`adjust`, or Save here last time): the sliders start where it
     // left them, and the avatar is already fitted with them (the profile holds the change).

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "avatar.h"
 #include "desktop_panel.h"
 #include "desktop_session_exercises.h"
+#include "exercising_user_devices.h"
 #include "guided_session.h"
 #include "scene.h"
 #include "vmc_session_stream.h"
@@ -64,7 +66,7 @@ public:
         avatar_ = &avatar;
         avatarName_ = name;
     }
-    bool calibrated() const { return exercises_.has_value(); }
+    bool calibrated() const { return exercises_ != nullptr; }
     // The fine adjustment's sliders now (a loaded profile's own change to begin with).
     const AdjustmentChange& adjustment() const { return adjustment_; }
     // Once calibrated: the fine adjustment's change (profile_adjustment.h), the avatar in the
@@ -107,7 +109,8 @@ private:
     bool haveFacing_ = false, tposeFacing_ = false;
     double time_ = 0, calibratedAt_ = 0;
     std::optional<std::vector<glm::mat4>> waiting_;  // step 3's avatar, before the walk-in
-    std::optional<EmbodimentExercises> exercises_;     // after the walk-in
+    std::unique_ptr<WindowExercises> run_;          // after the walk-in: the exercises' core
+    EmbodimentExercises* exercises_ = nullptr;         // run_'s rules
     bool exerciseFacing_ = false;
     std::string savedTo_;  // the questionnaire's CSV, once written
     AdjustmentChange adjustment_;  // the fine adjustment's sliders

@@ -18,6 +18,7 @@
 #include "desktop_window.h"
 #include "error.h"
 #include "exercise_scene.h"
+#include "exercising_user_devices.h"
 #include "questionnaire_panel.h"
 #include "skinning.h"
 #include "stage_scene.h"
@@ -39,7 +40,7 @@ bool simulatedAnswering() {
 // What the window keeps of the condition running (the study's core, StudyRun, has which it is):
 // its avatar's exercises, the mirror's stand, what was saved.
 struct ConditionRun {
-    std::unique_ptr<EmbodimentExercises> exercises;
+    std::unique_ptr<WindowExercises> exercises;  // the exercises' core, fed by the simulated user
     double startedAt = 0;
     std::optional<Pose> facing;  // the HMD when the avatar first moved: the mirror stands before it
     Answers modelled{};          // FITTED_AVATARS_STUDY_ANSWERS=simulated
@@ -107,9 +108,9 @@ bool StudyWindowRun::nextCondition(double clock) {
     run_.emplace();
     note(formatText("condition %d of %d: %s, %s", study_.placeInOrder(), study_.conditions(), c.name().c_str(),
                     study_.avatarName().c_str()));
-    run_->exercises = std::make_unique<EmbodimentExercises>(options_, calibrated_, study_.avatar(), study_.avatarName(),
-                                                            studyExercisePlan(c.method),
-                                                            [this](const std::string& line) { note(line); });
+    run_->exercises = std::make_unique<WindowExercises>(options_, calibrated_, study_.avatar(), study_.avatarName(),
+                                                           studyExercisePlan(c.method),
+                                                           [this](const std::string& line) { note(line); });
     run_->startedAt = clock;
     desktop_.renderer(0).setAvatar(study_.avatar());
     return true;
@@ -195,9 +196,9 @@ int StudyWindowRun::run() {
         glfwPollEvents();
         const double clock = clocks.next();
         if (!nextCondition(clock)) break;
-        EmbodimentExercises& ex = *run_->exercises;
-        ex.advanceTo(clock - run_->startedAt);
-        if (ex.phase() >= ExercisePhase::Questionnaire) study_.exercisesOver();
+        run_->exercises->advanceTo(clock - run_->startedAt);
+        if (run_->exercises->run().questionnaireTurn()) study_.exercisesOver();
+        EmbodimentExercises& ex = run_->exercises->exercises();
         modelAnswers(ex);
         const WindowLayout layout = windowLayout(desktop_.window());
         const VkExtent2D& fb = layout.framebuffer;

@@ -16,10 +16,14 @@ public:
     // The frame about to be shown: the next moment is its predicted display time.
     void showing(XrTime displayTime) { displayTime_ = displayTime; }
     const std::vector<RecordedDevice>& devices() const override { return source_.devices(); }
-    // Reads the devices at the display time (once a frame), then says its time: the clock
-    // starts with the first frame in which a device was tracked.
+    // Reads the devices at the display time, then says its time: the clock starts with the
+    // first frame in which a device was tracked. Once a frame: a second core stepped in the
+    // same frame (the calibration ending, then the exercises beginning) gets the same moment.
     std::optional<double> nextMoment() override {
-        frame_ = source_.frameAt(displayTime_);
+        if (!readAt_ || *readAt_ != displayTime_) {
+            frame_ = source_.frameAt(displayTime_);
+            readAt_ = displayTime_;
+        }
         return source_.secondsAt(displayTime_);
     }
     // A person reads the prompt on the panel: the devices are what they are.
@@ -30,6 +34,7 @@ public:
 private:
     xr::DeviceSource& source_;
     XrTime displayTime_ = 0;
+    std::optional<XrTime> readAt_;  // the display time frame_ was read at
     std::optional<Frame> frame_;
 };
 

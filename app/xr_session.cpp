@@ -149,8 +149,8 @@ private:
     std::vector<std::optional<Pose>> latest_;  // each device's last pose
     bool spotOnStage_ = false, exitAsked_ = false;
     std::optional<XrTime> calibratedAt_;
-    // Once calibrated (xr_exercises.h), recorded to DIR/exercises.csv.
-    std::optional<RecordedXrExercises> exercises_;
+    // Once calibrated: the exercises' core (xr_exercises.h), recorded to DIR/exercises.csv.
+    std::unique_ptr<ExerciseRun> exercises_;
     // The mirror, and the panel beside it, stand before the HMD's first pose, then before the
     // HMD where the exercises begin (LiveStage's rule, kept here for the headless panel).
     std::optional<Pose> mirrorFacing_;
@@ -281,16 +281,17 @@ void XrSessionRun::beginExercises(const ExerciseStart& start, XrTime at) {
     if (stage_) stage_->calibrated(*s_.profile, wristOffset_, start.hmd);
     mirrorFacing_ = start.hmd;
     calibratedAt_ = at;
-    const RecordedXrExercises::File file{
+    const ExerciseRunOptions::File file{
         o_.out / "exercises.csv",
         "fitted-avatars session --xr, the embodiment exercises (" + headset_.program().runtimeName() + ")"};
-    exercises_.emplace(file, *s_.profile, s_.skeleton, s_.avatarName, wristOffset_, headset_.source().devices(), start,
-                       print);
+    exercises_ = headsetExercises(file, *s_.profile, s_.skeleton, s_.avatarName, wristOffset_,
+                                  headset_.source().devices(), start, print, ScalingMethod::Fitted,
+                                  o_.vmc && *o_.vmc);  // the stream's pose through the questionnaire
 }
 
 // The frame's devices: to the live calibration while it runs (the recording, the flow, the
-// dropout rule, the walk-in spot); then the stage, the exercises (or, --profile, their start
-// where every device it names is first seen).
+// dropout rule, the walk-in spot); then the stage (and, --profile, the exercises' start where
+// every device it names is first seen); then the exercises' core, on the same moment.
 void XrSessionRun::readDevices(const XrFrameState& frame) {
     devices_->showing(frame.predictedDisplayTime);
     if (s_.calibration && !s_.calibration->ended()) s_.calibration->step(*devices_);
@@ -300,10 +301,10 @@ void XrSessionRun::readDevices(const XrFrameState& frame) {
         stage_->setWalkinSpot(*s_.calibration->placedSpot());
         spotOnStage_ = true;
     }
+    if (exercises_) exercises_->step(*devices_);
 }
 
 void XrSessionRun::followDevices(const Frame& f, XrTime displayTime) {
-    xr::DeviceSource& source = headset_.source();
     for (const DeviceSample& d : f.samples) latest_[d.device] = d.pose;
     if (!mirrorFacing_) mirrorFacing_ = latest_[index(BodyPart::Head)];
     if (stage_) stage_->addFrame(f);
@@ -315,11 +316,6 @@ void XrSessionRun::followDevices(const Frame& f, XrTime displayTime) {
                          s_.spotShown);
             beginExercises(*start, displayTime);
         }
-    if (exercises_ && !exercises_->done()) {
-        exercises_->record(f, source.devices());
-    } else if (exercises_ && o_.vmc && *o_.vmc) {
-        exercises_->follow(f);  // the stream's pose through the questionnaire
-    }
 }
 
 void XrSessionRun::tendChooser() {
@@ -391,7 +387,7 @@ void XrSessionRun::showFrame(const XrFrameState& frame) {
     // The camera is each eye's (the plugin's), not the shot's.
     if (moment && frame.shouldRender) {
         render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
-        if (exercises_) exercises_->addProps(scene);
+        if (exercises_) exercises_->addProps(scene, true);
         if (panel_) panelFrame(moment->facing, scene, questionnaireTurn, dt);
         plugin_.setScene(std::move(scene));
     } else if (panel_ && !rendered_ && mirrorFacing_ && headset_.program().focused()) {

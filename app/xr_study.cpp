@@ -17,6 +17,7 @@
 #include "xr_exercises.h"
 #include "xr_failure.h"
 #include "xr_headset.h"
+#include "xr_live_devices.h"
 #include "xr_profile_start.h"
 #include "xr_questionnaire.h"
 #include "xr_session_scene.h"
@@ -70,13 +71,14 @@ private:
     StudyRun& study_;  // its avatars made once the runtime is there
     render::XrVulkanPlugin plugin_;
     XrHeadset headset_;
+    std::optional<XrLiveDevices> devices_;  // the input as the exercises' device source
     Vec3 wristOffset_{0.0};
     PerBodyPart<int> profileDevice_{};
     std::unique_ptr<PanelUi> panelUi_;
     std::optional<LiveStage> stage_;  // rendered: the condition's avatar on the user, in the mirror
     // Each condition's, recorded as session --xr's exercises.csv are:
     // DIR/<id>_<order>_<condition>_exercises.csv, for `animate` with the condition's avatar.
-    std::optional<RecordedXrExercises> exercises_;
+    std::unique_ptr<ExerciseRun> exercises_;  // the exercises' core (xr_exercises.h)
     std::vector<std::filesystem::path> recorded_;
     std::optional<HeadsetPanel> panel_;
     Pose facing_;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
@@ -95,6 +97,7 @@ XrStudyRun::XrStudyRun(const StudyParticipant& who, const std::string& profilePa
 
 void XrStudyRun::prepare() {
     xr::DeviceSource& source = headset_.source();
+    devices_.emplace(source);
     wristOffset_ = xr::wristOffsetOf(headset_.input().handProfile());
     profileDevice_ = profileDevicesIn(who_.profile, source.devices(), profilePath_);
     print("fitted-avatars: loaded " + profilePath_ + ", skipping calibration");
@@ -122,12 +125,12 @@ void XrStudyRun::begin(const ExerciseStart& start) {
                      c.name().c_str(), name.c_str(), c.method == ScalingMethod::Uniform ? "scaled uniformly" : "fitted"));
     if (exercises_) exercises_->close();
     exercises_.reset();
-    const RecordedXrExercises::File file{
+    const ExerciseRunOptions::File file{
         dir_ / formatText("%s_%d_%s_exercises.csv", who_.id.c_str(), k + 1, c.name().c_str()),
         "fitted-avatars study --xr, participant " + who_.id + ", condition " + c.name() +
             ", the embodiment exercises (" + headset_.program().runtimeName() + ")"};
-    exercises_.emplace(file, who_.profile, avatar.skeleton, name, wristOffset_, headset_.source().devices(),
-                       start, print, c.method);
+    exercises_ = headsetExercises(file, who_.profile, avatar.skeleton, name, wristOffset_, headset_.source().devices(),
+                                  start, print, c.method);
     recorded_.push_back(file.path);
     if (rendered_) {
         // The eyes draw this condition's avatar from now on; nothing of the last one's palette
@@ -148,7 +151,9 @@ ExerciseStart XrStudyRun::startHere() const {
 }
 
 void XrStudyRun::readDevices(const XrFrameState& frame) {
-    std::optional<Frame> f = headset_.source().frameAt(frame.predictedDisplayTime);
+    devices_->showing(frame.predictedDisplayTime);
+    devices_->nextMoment();
+    const std::optional<Frame>& f = devices_->frame();
     if (!f) return;
     for (const DeviceSample& s : f->samples) latest_[s.device] = s.pose;
     lastFrameTime_ = f->time;
@@ -158,7 +163,7 @@ void XrStudyRun::readDevices(const XrFrameState& frame) {
             study_.beginNext();
             begin(*start);
         }
-    if (exercises_) exercises_->record(*f, headset_.source().devices());
+    if (exercises_) exercises_->step(*devices_);
     if (stage_) stage_->addFrame(*f);
 }
 
@@ -166,7 +171,7 @@ void XrStudyRun::readDevices(const XrFrameState& frame) {
 // condition, and the next begins at that frame.
 void XrStudyRun::panelFrame(const Pose& mirrorFacing, render::RenderScene& scene, double dt) {
     const bool before = panel_->submitted();
-    if (exercises_->done()) study_.exercisesOver();
+    if (exercises_->questionnaireTurn()) study_.exercisesOver();
     panel_->frame(nullptr, exercises_->paused() ? exercises_->pausedFor() : "", mirrorFacing,
                   headset_.source().lastRead(), exercises_->done(), std::clamp(dt, 0.0, 0.1), scene);
     if (!panel_->submitted() || before) return;
@@ -185,7 +190,7 @@ void XrStudyRun::frame(const XrFrameState& frame) {
     if (moment) {
         // The camera is each eye's (the plugin's), not the shot's.
         render::RenderScene scene = LiveStage::shotOf(*moment, render::View::FirstPerson, 1.0).scene;
-        exercises_->addProps(scene);
+        exercises_->addProps(scene, true);
         const int shown = study_.current();
         panelFrame(moment->facing, scene, dt);
         // A "done" that began the next condition: its avatar is drawn from its own first moment on.

@@ -293,6 +293,9 @@ target_link_libraries(guided_session_test PRIVATE fa_app)
 # The live calibration core on its own, fed by a played recording.
 fa_test(live_calibration_test)
 target_link_libraries(live_calibration_test PRIVATE fa_app)
+# The exercises' core on its own, fed by the simulated user with a device taken away.
+fa_test(exercise_run_test)
+target_link_libraries(exercise_run_test PRIVATE fa_app)
 fa_test(dropout_watch_test)
 target_link_libraries(dropout_watch_test PRIVATE fa_app)
 

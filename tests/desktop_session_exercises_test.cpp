@@ -5,8 +5,11 @@
 // answers at the desk stand. A user who ignores the prompts meets none: the judging is not free.
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include "avatar_source.h"
 #include "desktop_session_exercises.h"
+#include "exercising_user_devices.h"
 #include "error.h"
 #include "study_session.h"
 
@@ -36,16 +39,18 @@ ExercisePlan planOf(double freeSeconds, int touchPrompts, int balls) {
     return plan;
 }
 
-EmbodimentExercises run(const ExercisePlan& plan, double maxSeconds) {
+// The window's exercises: the exercises' core fed by the simulated user (exercising_user_devices.h).
+std::unique_ptr<WindowExercises> run(const ExercisePlan& plan, double maxSeconds) {
     const Calibrated& c = calibrated();
-    EmbodimentExercises e(c.options, c.result, c.avatar, "SA_male", plan);
-    for (double t = 0; t < maxSeconds && e.phase() != ExercisePhase::Done; t += 0.1) e.advanceTo(t);
+    auto e = std::make_unique<WindowExercises>(c.options, c.result, c.avatar, "SA_male", plan);
+    for (double t = 0; t < maxSeconds && e->exercises().phase() != ExercisePhase::Done; t += 0.1) e->advanceTo(t);
     return e;
 }
 
 TEST(EmbodimentExercises, SimulatedUserMeetsEveryTouchPromptOnTheAvatar) {
     ExercisePlan plan = planOf(3, int(touchPrompts().size()), 0);  // every prompt there is, each hand
-    const EmbodimentExercises e = run(plan, 400);
+    const auto played = run(plan, 400);
+    const EmbodimentExercises& e = played->exercises();
     ASSERT_EQ(e.phase(), ExercisePhase::Done);
     ASSERT_EQ(int(e.touchOutcomes().size()), plan.touchPrompts);
     EXPECT_EQ(e.touches().completed(), plan.touchPrompts);
@@ -62,7 +67,8 @@ TEST(EmbodimentExercises, UserWhoIgnoresThePromptsMeetsNone) {
     ExercisePlan plan = planOf(1, 3, 0);
     plan.touchGiveUpSeconds = 5;
     plan.simulatedUserAnswers = false;
-    const EmbodimentExercises e = run(plan, 60);
+    const auto played = run(plan, 60);
+    const EmbodimentExercises& e = played->exercises();
     ASSERT_EQ(e.touchOutcomes().size(), 3u);
     for (const TouchOutcome& o : e.touchOutcomes()) EXPECT_FALSE(o.met) << o.text;
     EXPECT_EQ(e.touches().completed(), 0);
@@ -70,7 +76,8 @@ TEST(EmbodimentExercises, UserWhoIgnoresThePromptsMeetsNone) {
 
 TEST(EmbodimentExercises, SimulatedUserPlaysBasketballWithEachBallsHand) {
     ExercisePlan plan = planOf(1, 0, 6);
-    const EmbodimentExercises e = run(plan, 400);
+    const auto played = run(plan, 400);
+    const EmbodimentExercises& e = played->exercises();
     ASSERT_EQ(e.phase(), ExercisePhase::Done);
     EXPECT_EQ(e.game().score(), 6);
     EXPECT_EQ(e.game().misses(), 0);
@@ -84,7 +91,8 @@ TEST(EmbodimentExercises, UserWhoDoesNotPlayScoresNothing) {
     plan.ballGiveUpSeconds = 6;
     plan.simulatedUserAnswers = false;
     plan.questionnaire = false;
-    const EmbodimentExercises e = run(plan, 30);
+    const auto played = run(plan, 30);
+    const EmbodimentExercises& e = played->exercises();
     EXPECT_EQ(e.phase(), ExercisePhase::Done);
     EXPECT_EQ(e.game().score(), 0);
     EXPECT_EQ(e.ballsPlayed(), 0);
@@ -93,7 +101,8 @@ TEST(EmbodimentExercises, UserWhoDoesNotPlayScoresNothing) {
 ExercisePlan questionnaireOnly() { return planOf(2, 0, 0); }
 
 TEST(EmbodimentExercises, SimulatedUserAnswersAsTheStudyModelsIt) {
-    const EmbodimentExercises e = run(questionnaireOnly(), 60);
+    const auto played = run(questionnaireOnly(), 60);
+    const EmbodimentExercises& e = played->exercises();
     ASSERT_EQ(e.phase(), ExercisePhase::Done);
     ASSERT_TRUE(e.response());
     const QuestionnaireResponse& r = *e.response();
@@ -114,9 +123,10 @@ TEST(EmbodimentExercises, SimulatedUserAnswersAsTheStudyModelsIt) {
 
 TEST(EmbodimentExercises, AnswersGivenAtTheDeskStandAndBadOnesAreNamed) {
     const Calibrated& c = calibrated();
-    EmbodimentExercises e(c.options, c.result, c.avatar, "SA_male", questionnaireOnly());
+    WindowExercises played(c.options, c.result, c.avatar, "SA_male", questionnaireOnly());
+    EmbodimentExercises& e = played.exercises();
     e.answer(3, 2);  // before the questionnaire: ignored
-    e.advanceTo(2.1);
+    played.advanceTo(2.1);
     ASSERT_EQ(e.phase(), ExercisePhase::Questionnaire);
     EXPECT_EQ(e.answers()[3], 0);
     EXPECT_FALSE(e.submit());  // not every item answered: nothing kept
@@ -130,7 +140,7 @@ TEST(EmbodimentExercises, AnswersGivenAtTheDeskStandAndBadOnesAreNamed) {
         EXPECT_NE(std::string(error.what()).find("OW1: answer 8 is not on the 1-7 scale"), std::string::npos) << error.what();
     }
     EXPECT_THROW(e.answer(11, 4), InputError);
-    for (double t = 2.1; t < 30 && e.phase() != ExercisePhase::Done; t += 0.1) e.advanceTo(t);
+    for (double t = 2.1; t < 30 && e.phase() != ExercisePhase::Done; t += 0.1) played.advanceTo(t);
     ASSERT_TRUE(e.response());
     const Answers modelled = simulatedAnswers({e.meanHandError(), 0.0}, 1);
     for (int i = 0; i < kQuestionCount; ++i)
@@ -149,8 +159,9 @@ double leftReach(const Skeleton& s, const std::vector<glm::dmat4>* posed = nullp
 
 TEST(EmbodimentExercises, FineAdjustmentRefitsTheAvatarLiveCountingFromTheMeasured) {
     const Calibrated& c = calibrated();
-    EmbodimentExercises e(c.options, c.result, c.avatar, "SA_male", planOf(30, 0, 0));
-    e.advanceTo(1.0);
+    WindowExercises played(c.options, c.result, c.avatar, "SA_male", planOf(30, 0, 0));
+    EmbodimentExercises& e = played.exercises();
+    played.advanceTo(1.0);
     const double before = leftReach(e.fitted().skeleton);
     e.refit({.armLengthLeft = 0.02});
     EXPECT_NEAR(leftReach(e.fitted().skeleton) - before, 0.02, 1e-9);
@@ -158,7 +169,7 @@ TEST(EmbodimentExercises, FineAdjustmentRefitsTheAvatarLiveCountingFromTheMeasur
     EXPECT_NEAR(leftReach(e.fitted().skeleton) - before, 0.02, 1e-9);
     ASSERT_TRUE(e.profile().adjustments);
     // The solver drives the refitted avatar: its posed arm is the new length (no stretching).
-    e.advanceTo(2.0);
+    played.advanceTo(2.0);
     ASSERT_TRUE(e.posed());
     EXPECT_NEAR(leftReach(e.fitted().skeleton, &e.joints()), before + 0.02, 1e-6);
     // Out of bounds: refused, the fit kept; zero: the measured fit again.
