@@ -1,5 +1,7 @@
 #include "exercise_run.h"
 
+#include <algorithm>
+
 #include "error.h"
 #include "exercise_scene.h"
 #include "text.h"
@@ -94,7 +96,10 @@ void ExerciseRun::follow(const Frame& frame) {
     exercises_.follow(exerciseTime(frame.time), devices_);
 }
 
-void ExerciseRun::clockAt(double seconds) { exercises_.clockAt(exerciseTime(seconds)); }
+void ExerciseRun::clockAt(double seconds) {
+    // Paused, the clock stands where the pause began.
+    exercises_.clockAt(exerciseTime(paused() ? std::min(seconds, dropouts_.pausedSince()) : seconds));
+}
 
 void ExerciseRun::close() {
     if (closed_ || !writer_) return;

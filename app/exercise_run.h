@@ -68,7 +68,8 @@ public:
     // of the exercises' clock as a pause is, said when frames come again.
     bool step(LiveDeviceSource& source);
     // The source's clock reached `seconds` with no moment (the window between its samples):
-    // the exercises' time moves on, pauses left out (what the questionnaire's answers wait on).
+    // the exercises' time moves on, pauses left out (what the questionnaire's answers wait on;
+    // paused, it stands where the pause began).
     void clockAt(double seconds);
     // Closes the recording; nothing is written after. A second call does nothing.
     void close();

@@ -134,6 +134,8 @@ TEST(ExerciseRun, ADeviceGonePausesTheExercisesByRoleAndTheirClockStops) {
     ASSERT_FALSE(playInSteps(r, source, 3.0));
     EXPECT_TRUE(r.run->paused());
     EXPECT_NE(r.run->pausedFor().find("the right controller"), std::string::npos) << r.run->pausedFor();
+    // Nothing judged while paused: the exercises' clock stands where the pause began.
+    EXPECT_NEAR(r.run->exercises().time(), 2.25, 0.05);
     const std::optional<double> doneAt = playInSteps(r, source, 10.0);
     EXPECT_FALSE(r.run->paused());
     EXPECT_EQ(r.run->pauses(), 1);
