@@ -5,7 +5,7 @@
 // device reports again. The pause and the resume are `pause`/`resume` events that the session
 // writes into its recording and hands to the calibration flow, which leaves the frames between
 // them out, so `calibrate` on the recording reaches the session's profile. The live calibration
-// (live_calibration.h) applies it for every surface; the headset's exercises too (xr_exercises.h).
+// (live_calibration.h) applies it for every surface, and so does the exercises' core (exercise_run.h).
 #include <optional>
 #include <string>
 #include <vector>

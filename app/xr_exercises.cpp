@@ -21,7 +21,7 @@ ExercisePlan headsetExercisePlan(ScalingMethod method) {
 }
 
 ExerciseStart exerciseStartAtWalkin(const Profile& profile) {
-    if (!profile.walkin) throw std::logic_error("XrExercises before the walk-in");
+    if (!profile.walkin) throw std::logic_error("the headset's exercises before the walk-in");
     return {profile.walkin->time, profile.walkin->devices[index(BodyPart::Root)],
             profile.walkin->devices[index(BodyPart::Head)]};
 }
