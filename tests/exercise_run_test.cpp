@@ -7,6 +7,8 @@
 // second core, is judged the same, prompt by prompt.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -34,6 +36,12 @@ struct Calibrated {
 const Calibrated& calibrated() {
     static const Calibrated c;
     return c;
+}
+
+// A file of this process's own (builds test side by side).
+std::filesystem::path scratchFile(const std::string& name) {
+    return std::filesystem::temp_directory_path() /
+           ("fa_test_" + std::to_string(getpid()) + "_exercise_run_" + name + ".csv");
 }
 
 ExercisePlan planOf(double freeSeconds, int touchPrompts, int balls, bool questionnaire) {
@@ -125,7 +133,7 @@ std::optional<double> playInSteps(Exercising& r, LiveDeviceSource& source, doubl
 }
 
 TEST(ExerciseRun, ADeviceGonePausesTheExercisesByRoleAndTheirClockStops) {
-    const std::filesystem::path file = std::filesystem::temp_directory_path() / "exercise_run_test_pause.csv";
+    const std::filesystem::path file = scratchFile("pause");
     Exercising r(planOf(4, 0, 0, false), file);
     const int right = r.deviceOf(BodyPart::RightHand);
     ASSERT_GE(right, 0);
@@ -202,7 +210,7 @@ TEST(ExerciseRun, TheQuestionnairesTurnComesWhenTheRulesSay) {
 // The touch prompts met by the simulated user, recorded, then played back into a core with
 // nobody steered: the same prompts are met at the same moments, judged on the same devices.
 TEST(ExerciseRun, TheRecordingPlayedBackIsJudgedTheSame) {
-    const std::filesystem::path file = std::filesystem::temp_directory_path() / "exercise_run_test_played.csv";
+    const std::filesystem::path file = scratchFile("played");
     Exercising live(planOf(2, 3, 0, false), file);
     ASSERT_TRUE(playInSteps(live, live.user, 120.0));
     live.run->close();
