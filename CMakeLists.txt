@@ -41,10 +41,36 @@ if(FA_LLD)
   endif()
 endif()
 
+# Each library's sources compiled in batches of eight (CMake's unity build): the standard, GLM
+# and Vulkan headers parsed once a batch instead of once a file, about half the compiler time of
+# a clean build (tests/README.md, "CI time"). A file that includes a single-header library's
+# implementation stays alone (SKIP_UNITY_BUILD_INCLUSION where it is listed). For editing one
+# file at a time, -DFA_UNITY=OFF recompiles that file alone.
+option(FA_UNITY "Compile the libraries' sources in batches (unity build)" ON)
+
 add_subdirectory(third_party)
 add_subdirectory(calibration)
 add_subdirectory(engine)
 add_subdirectory(app)
+
+if(FA_UNITY)
+  function(fa_unity_libraries dir)
+    get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+    foreach(t ${targets})
+      get_target_property(type ${t} TYPE)
+      if(type MATCHES "^(STATIC|SHARED|MODULE|OBJECT)_LIBRARY$")
+        set_target_properties(${t} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+      endif()
+    endforeach()
+    get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+    foreach(d ${subdirs})
+      fa_unity_libraries(${d})
+    endforeach()
+  endfunction()
+  foreach(d calibration engine app)
+    fa_unity_libraries(${CMAKE_CURRENT_SOURCE_DIR}/${d})
+  endforeach()
+endif()
 
 enable_testing()
 add_subdirectory(tests)

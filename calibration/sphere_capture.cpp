@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "error.h"
 #include "linear_algebra.h"
@@ -12,8 +13,7 @@
 namespace fa {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegrees = 180.0 / kPi;
+constexpr double kDegrees = 180.0 / std::numbers::pi;
 
 }  // namespace
 
@@ -195,15 +195,15 @@ void SphereCapture::countTurns(const Vec3& point) {
     const double azimuth = std::atan2(glm::dot(d, v), glm::dot(d, u));
     if (haveAzimuth_) {
         double step = azimuth - lastAzimuth_;
-        while (step > kPi) step -= 2 * kPi;
-        while (step < -kPi) step += 2 * kPi;
+        while (step > std::numbers::pi) step -= 2 * std::numbers::pi;
+        while (step < -std::numbers::pi) step += 2 * std::numbers::pi;
         turnedRadians_ += std::abs(step);
     }
     lastAzimuth_ = azimuth;
     haveAzimuth_ = true;
 }
 
-double SphereCapture::turns() const { return turnedRadians_ / (2 * kPi); }
+double SphereCapture::turns() const { return turnedRadians_ / (2 * std::numbers::pi); }
 
 bool SphereCapture::paperConverged(const SphereFit& before, const SphereFit& after) const {
     // Lines 5-7: the centre moved less than tau when the new point was added.

@@ -1,14 +1,13 @@
 #include "walkin_offsets.h"
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "error.h"
 
 namespace fa {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Pose jointPose(const std::vector<glm::dmat4>& model, int joint) {
     return {Vec3(model[joint][3]), glm::normalize(glm::quat_cast(glm::dmat3(model[joint])))};
@@ -54,8 +53,8 @@ double toeOutAtWalkin(const Profile& profile) {
     if (!profile.walkin) return 0.0;
     const auto& d = profile.walkin->devices;
     double splay = footSplay(d[index(BodyPart::LeftFoot)], d[index(BodyPart::RightFoot)]);
-    if (splay > kPi) splay -= 2 * kPi;
-    if (splay < -kPi) splay += 2 * kPi;
+    if (splay > std::numbers::pi) splay -= 2 * std::numbers::pi;
+    if (splay < -std::numbers::pi) splay += 2 * std::numbers::pi;
     const double each = 0.5 * splay;
     // Feet turned in, or out beyond what people stand with, say the straps differ between the
     // feet rather than the feet: the avatar's feet then stay as it stands.
@@ -66,7 +65,7 @@ double toeOutAtWalkin(const Profile& profile) {
 const char* walkinModeName(WalkinMode mode) { return mode == WalkinMode::Paper ? "paper" : "measured"; }
 
 Pose placementAtSpot(const WalkinSpot& spot) {
-    return {Vec3(spot.x, 0, spot.z), glm::angleAxis(spot.yawDeg * kPi / 180.0, Vec3(0, 1, 0))};
+    return {Vec3(spot.x, 0, spot.z), glm::angleAxis(spot.yawDeg * std::numbers::pi / 180.0, Vec3(0, 1, 0))};
 }
 
 JointsAtWalkin jointsAtWalkin(const Profile& p) {

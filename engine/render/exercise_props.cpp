@@ -2,13 +2,12 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace fa::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
@@ -31,7 +30,7 @@ void appendColouredSphere(std::vector<SceneVertex>& out, const ColouredSphere& s
         throw std::invalid_argument("a sphere of radius " + std::to_string(s.radius) +
                                     " (a sphere needs a finite centre and a radius over 0)");
     auto direction = [](int ring, int segment) {
-        const double theta = kPi * ring / kPropSphereRings, phi = 2 * kPi * segment / kPropSphereSegments;
+        const double theta = std::numbers::pi * ring / kPropSphereRings, phi = 2 * std::numbers::pi * segment / kPropSphereSegments;
         return Vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
     };
     const glm::vec4 colour(s.colour, 1.0f);
@@ -50,12 +49,12 @@ void appendRing(std::vector<SceneVertex>& out, const Ring& r) {
                                     " (a ring needs a finite centre and 0 < tube < radius)");
     // The point at (around, tube angle) and its normal: out from the tube's own centre line.
     auto normal = [](int i, int k) {
-        const double a = 2 * kPi * i / kRingSegments, b = 2 * kPi * k / kRingTubeSegments;
+        const double a = 2 * std::numbers::pi * i / kRingSegments, b = 2 * std::numbers::pi * k / kRingTubeSegments;
         const Vec3 out(std::cos(a), 0, std::sin(a));
         return std::cos(b) * out + std::sin(b) * Vec3(0, 1, 0);
     };
     auto point = [&](int i, int k) {
-        const double a = 2 * kPi * i / kRingSegments;
+        const double a = 2 * std::numbers::pi * i / kRingSegments;
         return r.centre + r.radius * Vec3(std::cos(a), 0, std::sin(a)) + r.tube * normal(i, k);
     };
     const glm::vec4 colour(r.colour, 1.0f);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <numbers>
 
 namespace fa::render {
 namespace {
@@ -23,8 +24,6 @@ void appendOutward(std::vector<SceneVertex>& out, const Vec3& centre, const Vec3
     const bool flip = glm::dot(face, (p[0] + p[1] + p[2]) / 3.0 - centre) < 0;
     for (int k : {0, flip ? 2 : 1, flip ? 1 : 2}) out.push_back({f(p[k]), f(n[k]), colour});
 }
-
-constexpr double kPi = 3.14159265358979323846;
 
 }  // namespace
 
@@ -148,7 +147,7 @@ void appendSphereCentre(std::vector<SceneVertex>& out, const FittedSphere& s) {
 void appendSphereShell(std::vector<SceneVertex>& out, const FittedSphere& s) {
     constexpr int kRings = 16, kSegments = 32;  // about 1.5 pixels of chord error at 300 pixels across
     auto direction = [](int ring, int segment) {
-        const double theta = kPi * ring / kRings, phi = 2 * kPi * segment / kSegments;
+        const double theta = std::numbers::pi * ring / kRings, phi = 2 * std::numbers::pi * segment / kSegments;
         return Vec3(std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi));
     };
     const glm::vec4 colour(s.colour, kSphereShellAlpha);

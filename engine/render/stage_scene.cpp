@@ -1,12 +1,12 @@
 #include "stage_scene.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace fa::render {
 namespace {
 
 constexpr double kMirrorDistance = 1.5;  // metres ahead of where the user faces it
-constexpr double kPi = 3.14159265358979323846;
 
 Vec3 horizontalForward(const Pose& p) {
     const Vec3 f = forwardOf(p);
@@ -45,12 +45,12 @@ Shot stageShot(const PerBodyPart<Pose>& devices, const Pose& facing, std::vector
         // appears between half and all of the eye height; aim at three quarters.
         const Mirror& m = *s.mirror;
         const Vec3 onGlass(m.centre.x, 0.75 * hmd.position.y, m.centre.z);
-        shot.camera = lookAtCamera(hmd.position, onGlass, 50.0 * kPi / 180.0, aspect);
+        shot.camera = lookAtCamera(hmd.position, onGlass, 50.0 * std::numbers::pi / 180.0, aspect);
         s.hideHmd = true;  // the eyes are inside it
         break;
     }
     case View::FirstPerson:
-        shot.camera = poseCamera(hmd, 75.0 * kPi / 180.0, aspect);
+        shot.camera = poseCamera(hmd, 75.0 * std::numbers::pi / 180.0, aspect);
         s.hideHmd = true;
         break;
     case View::Top: {

@@ -4,13 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <numeric>
 #include <optional>
 
 namespace fa {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Seeds for the parts of a simulation that must agree across scripts (the person, the place,
 // the devices) and for those that must not (the noise, this performance's style).
@@ -31,7 +30,7 @@ SimPlacement randomPlacement(std::mt19937_64& rng) {
     auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); };
     SimPlacement p;
     p.origin = Vec3(uniform(-1.5, 1.5), 0, uniform(-1.5, 1.5));
-    p.yaw = uniform(-kPi, kPi);
+    p.yaw = uniform(-std::numbers::pi, std::numbers::pi);
     // The avatar waits beside the user, facing the mirror as they do.
     const Vec3 beside(uniform(0.6, 1.0) * (rng() % 2 ? 1 : -1), 0, uniform(-0.4, 0.2));
     p.walkinSpot = p.origin + yawRotation(p.yaw) * beside;
@@ -121,7 +120,7 @@ void describeUserAndDevices(Recording& rec, const SimulatedBody& body, const Sim
     std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", body.wristOffset.x, body.wristOffset.y, body.wristOffset.z);
     rec.metadata.push_back({"wrist_offset", value});
     rec.wristOffset = body.wristOffset;
-    const double walkinYawDeg = placement.walkinYaw * 180.0 / kPi;
+    const double walkinYawDeg = placement.walkinYaw * 180.0 / std::numbers::pi;
     std::snprintf(value, sizeof value, "%.17g,%.17g,%.17g", placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg);
     rec.metadata.push_back({"walkin_spot", value});
     rec.walkinSpot = {placement.walkinSpot.x, placement.walkinSpot.z, walkinYawDeg};

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <numbers>
 
 #include "error.h"
 #include "procedural_body.h"
@@ -12,8 +13,6 @@
 namespace fa {
 namespace procedural {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Fingers of a hand in Mixamo's order. Per finger: where its knuckle (joint 1) is, as fractions
 // of the hand's length out from the wrist and of the palm's breadth forward (-Z) of the hand's
@@ -80,7 +79,7 @@ BodyLayout layoutBody(const AvatarProportions& p) {
         const double HL = p.handLength, palm = kPalmBreadthOfHand * HL;
         for (int f = 0; f < 4; ++f) {
             const FingerPlan& plan = kFingers[f];
-            const double a = plan.splayDegrees * kPi / 180;
+            const double a = plan.splayDegrees * std::numbers::pi / 180;
             const Vec3 dir = std::cos(a) * out + std::sin(a) * forward;
             auto& joints = side.fingers[f + 1];
             joints[0] = side.wrist + plan.out * HL * out + plan.forward * palm * forward;

@@ -12,10 +12,9 @@
 namespace fa::xrsim {
 namespace {
 
-constexpr std::int64_t kFrameNs = 11'111'111;  // 90 Hz, the simulator's display
 // The reach to the entry and back, and how long the ray stays on it: the chooser's dwell and
 // a margin for the frames the session takes to begin.
-constexpr double kReachSeconds = 0.4, kHoldSeconds = kChooserDwellSeconds + 0.6, kAfterSeconds = 0.3;
+constexpr double kChooserReachSeconds = 0.4, kHoldSeconds = kChooserDwellSeconds + 0.6, kAfterSeconds = 0.3;
 
 }  // namespace
 
@@ -60,7 +59,7 @@ std::string prependChooserPointing(Playback& p, const std::string& preset) {
     };
     auto frames = [](double seconds) { return std::max(1, int(seconds * 1e9 / kFrameNs + 0.5)); };
     auto ease = [&](const Pose& from, const Pose& to) {
-        const int n = frames(kReachSeconds);
+        const int n = frames(kChooserReachSeconds);
         for (int i = 1; i <= n; ++i) {
             const double s = double(i) / n, e = s * s * (3 - 2 * s);
             emit({glm::mix(from.position, to.position, e), glm::slerp(from.rotation, to.rotation, e)}, 1);

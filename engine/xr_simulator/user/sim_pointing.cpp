@@ -13,10 +13,9 @@ namespace {
 
 static_assert(kSimAnswerCount == kPanelQuestionCount);
 
-constexpr std::int64_t kFrameNs = 11'111'111;  // 90 Hz, the simulator's display
 // A person's pace, quickened: the hand travels to the next button, rests on it, pulls the
 // trigger, lets go. Seconds.
-constexpr double kReachSeconds = 0.3, kSettleSeconds = 0.1, kPressSeconds = 0.12, kReleaseSeconds = 0.08;
+constexpr double kButtonReachSeconds = 0.3, kSettleSeconds = 0.1, kPressSeconds = 0.12, kReleaseSeconds = 0.08;
 // After "done": standing still while the session shows the scores and ends.
 constexpr double kAfterDoneSeconds = 2.0;
 
@@ -123,7 +122,7 @@ std::optional<PointingAppended> appendPointingFrom(Playback& p, const SimAnswers
     auto pointAt = [&](const glm::dvec2& pixel) {
         const Pose aimed = gripAimingAt(hand, panelPoint(panel, pixel), kSimAimInGrip);
         // The reach: eased from where the hand was, a frame at a time.
-        const int n = std::max(1, int(kReachSeconds * 1e9 / kFrameNs + 0.5));
+        const int n = std::max(1, int(kButtonReachSeconds * 1e9 / kFrameNs + 0.5));
         for (int i = 1; i <= n; ++i) {
             const double s = double(i) / n, e = s * s * (3 - 2 * s);
             emit({glm::mix(from.position, aimed.position, e), glm::slerp(from.rotation, aimed.rotation, e)}, false,

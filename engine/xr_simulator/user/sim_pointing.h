@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // The simulated user after its calibration: it stays in the headset and answers the
 // embodiment questionnaire on the session's panel (panel_layout.h) by pointing, as a person
 // would: for each item in turn it raises its right controller in front of its chest, aims
@@ -12,6 +13,9 @@
 #include "sim_playback.h"
 
 namespace fa::xrsim {
+
+// The simulator's display, 90 Hz: a frame of the scripted user's movements.
+inline constexpr std::int64_t kFrameNs = 11'111'111;
 
 // The aim pose of a controller in its grip's frame: pitched down by 40 degrees about its +X,
 // the origin 5 cm ahead, about where real runtimes put the pointing ray of a VIVE wand.
