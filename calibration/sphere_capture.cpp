@@ -85,45 +85,41 @@ const char* stoppingRuleName(StoppingRule rule) {
 // never on the people tests/bench/README.md reports (its testing half, and the first family);
 // calibration/README.md ("The fitted rule") says what each choice cost and bought there.
 CaptureParams shoulderCaptureParams() {
-    CaptureParams p;
-    p.exercise = "arm circles";
-    p.n = 70; p.d = 0.05; p.tau = 0.02;  // §3.2.1
-    p.fittedMinPoints = 20; p.fittedD = 0.03;
-    p.minCapDeg = 28; p.maxCentreStdError = 0.004; p.stableOver = 10; p.stableWithin = 0.008;
-    p.minTurns = 4;
-    return p;
+    return {.exercise = "arm circles",
+            .n = 70, .d = 0.05, .tau = 0.02,  // §3.2.1
+            .fittedMinPoints = 20, .fittedD = 0.03,
+            .minCapDeg = 28, .maxCentreStdError = 0.004, .stableOver = 10, .stableWithin = 0.008,
+            .minTurns = 4};
 }
 
 CaptureParams neckCaptureParams() {
-    CaptureParams p;
-    p.exercise = "head rotations";
-    p.n = 60; p.d = 0.015; p.tau = 0.02;  // §3.2.2
-    p.fittedMinPoints = 40; p.fittedD = 0.008;
-    p.minCapDeg = 10; p.maxCentreStdError = 0.005; p.stableOver = 10; p.stableWithin = 0.004;
-    return p;
+    return {.exercise = "head rotations",
+            .n = 60, .d = 0.015, .tau = 0.02,  // §3.2.2
+            .fittedMinPoints = 40, .fittedD = 0.008,
+            .minCapDeg = 10, .maxCentreStdError = 0.005, .stableOver = 10, .stableWithin = 0.004};
 }
 
 CaptureParams hipCaptureParams() {
-    CaptureParams p;
-    p.exercise = "leg swings";
-    p.n = 50; p.d = 0.03; p.tau = 0.01;  // session-flow.md
-    p.fittedMinPoints = 20; p.fittedD = 0.01;
-    // A swing forward and back hardly to the side is a thin band: 3 degrees in the narrower
-    // direction is what a 10 degree sideways swing gives; under it the band is an arc, and an
-    // arc lies on a whole line of spheres.
-    p.minCapDeg = 6; p.capByExtent = true;
-    p.maxCentreStdError = 0.006; p.stableOver = 10; p.stableWithin = 0.01;
-    p.maxRms = 0.015; p.minSweepDeg = 40;  // session-flow.md, as published
-    // The fitted rule asks for no sweep angle: its own tests (the cap's narrower direction, the
-    // centre's standard error, the centre holding still, the RMS) say when the centre is known,
-    // and a 36 degree swing forward and back with a little to the side fixes a hip as well as a
-    // 40 degree one. A walk or a bent knee is refused by the RMS and, in the flow, by the root
-    // tracker travelling (calibration/README.md, "The fitted rule").
-    p.fittedMinSweepDeg = 0;
-    // Where the leg swings end (a recording's press, a skip) before a hip converged, its fit as
-    // it stands is better than L_leg when even its error bound is under L_leg's error.
-    p.unfinishedMaxUncertainty = kLLegHipError / kHipErrorPerUncertainty;
-    return p;
+    return {.exercise = "leg swings",
+            .n = 50, .d = 0.03, .tau = 0.01,  // session-flow.md
+            .fittedMinPoints = 20, .fittedD = 0.01,
+            // A swing forward and back hardly to the side is a thin band: 3 degrees in the
+            // narrower direction is what a 10 degree sideways swing gives; under it the band is
+            // an arc, and an arc lies on a whole line of spheres.
+            .minCapDeg = 6, .capByExtent = true,
+            .maxCentreStdError = 0.006, .stableOver = 10, .stableWithin = 0.01,
+            .maxRms = 0.015, .minSweepDeg = 40,  // session-flow.md, as published
+            // The fitted rule asks for no sweep angle: its own tests (the cap's narrower
+            // direction, the centre's standard error, the centre holding still, the RMS) say
+            // when the centre is known, and a 36 degree swing forward and back with a little to
+            // the side fixes a hip as well as a 40 degree one. A walk or a bent knee is refused
+            // by the RMS and, in the flow, by the root tracker travelling (calibration/README.md,
+            // "The fitted rule").
+            .fittedMinSweepDeg = 0,
+            // Where the leg swings end (a recording's press, a skip) before a hip converged, its
+            // fit as it stands is better than L_leg when even its error bound is under L_leg's
+            // error.
+            .unfinishedMaxUncertainty = kLLegHipError / kHipErrorPerUncertainty};
 }
 
 SphereCapture::SphereCapture(CaptureParams params, StoppingRule rule) : params_(params), rule_(rule) {}

@@ -64,7 +64,7 @@ struct CaptureParams {
     // at most this, the fit having the points the rule needs and an acceptable RMS. 0: never.
     double unfinishedMaxUncertainty = 0;  // metres
     // The fitted rule leaves out the points its residuals call outliers.
-    OutlierRule outliers;
+    OutlierRule outliers{};
 };
 
 // What stands in for a hip whose leg swings ended before its fit converged, and how far each

@@ -99,17 +99,9 @@ VkPipeline makePipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass r
     depth.front = s;
     depth.back = s;
 
-    VkPipelineColorBlendAttachmentState& blend = state.blend;
-    blend.colorWriteMask = d.colourWrite ? (VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                            VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT)
-                                         : 0;
-    blend.blendEnable = d.blend;
-    blend.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-    blend.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-    blend.colorBlendOp = VK_BLEND_OP_ADD;
-    blend.srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO;
-    blend.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-    blend.alphaBlendOp = VK_BLEND_OP_ADD;
+    const VkColorComponentFlags writeMask = d.colourWrite ? kAllColourComponents : 0;
+    if (d.blend) state.blend = alphaOverBlend(writeMask);
+    else state.blend.colorWriteMask = writeMask;
     return makeGraphicsPipeline(device, layout, renderPass, state, "scene");
 }
 

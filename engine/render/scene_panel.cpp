@@ -42,15 +42,8 @@ void checkUi(const char* origin) {
 // The picture's pass: cleared to the board, left ready to sample. The previous frame's
 // sampling must be done before it is drawn over (a write after read: execution only).
 VkRenderPass makePicturePass(VkDevice device) {
-    VkAttachmentDescription a{};
-    a.format = VK_FORMAT_R8G8B8A8_UNORM;
-    a.samples = VK_SAMPLE_COUNT_1_BIT;
-    a.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    a.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    a.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    a.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    a.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    a.finalLayout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+    const VkAttachmentDescription a =
+        clearedColourAttachment(VK_FORMAT_R8G8B8A8_UNORM, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
     VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
     VkSubpassDescription sub{};
     sub.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
@@ -107,8 +100,7 @@ VkPipeline makeQuadPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPa
         inside.reference = 1;
         depth.front = depth.back = inside;
     }
-    state.blend.colorWriteMask =
-        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+    state.blend.colorWriteMask = kAllColourComponents;
     VkPipeline pipeline = VK_NULL_HANDLE;
     try {
         pipeline = makeGraphicsPipeline(device, layout, pass, state, reflected ? "panel, reflected" : "panel");

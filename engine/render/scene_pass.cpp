@@ -1,6 +1,7 @@
 #include "scene_pass.h"
 
 #include "gpu_context.h"
+#include "vk_builders.h"
 
 namespace fa::render {
 
@@ -9,14 +10,8 @@ VkRenderPass makeScenePass(const GpuContext& context, VkFormat colour, VkSampleC
     const bool readback = use == PictureUse::Readback, handed = use == PictureUse::Handed;
     if (handed && msaa) throw GpuError("a scene pass into handed-over images is single-sampled");
     VkAttachmentDescription attachments[3]{};
-    attachments[0].format = colour;
-    attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
-    attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
-    attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    attachments[0].finalLayout = readback ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    attachments[0] = clearedColourAttachment(
+        colour, readback ? VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL : VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
     if (handed) attachments[0].initialLayout = attachments[0].finalLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     attachments[1] = attachments[0];
     attachments[1].format = context.depthStencilFormat();

@@ -69,6 +69,22 @@ VkPipeline makeGraphicsPipeline(VkDevice device, VkPipelineLayout layout, VkRend
     return p;
 }
 
+VkPipelineColorBlendAttachmentState alphaOverBlend(VkColorComponentFlags writeMask) {
+    // Fields in order: enable; colour's source and destination factors and operation; alpha's; mask.
+    return {VK_TRUE,
+            VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA, VK_BLEND_OP_ADD,
+            VK_BLEND_FACTOR_ZERO, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD,
+            writeMask};
+}
+
+VkAttachmentDescription clearedColourAttachment(VkFormat format, VkImageLayout finalLayout) {
+    // Fields in order: flags, format, samples; colour's load and store; stencil's; the layouts.
+    return {0, format, VK_SAMPLE_COUNT_1_BIT,
+            VK_ATTACHMENT_LOAD_OP_CLEAR, VK_ATTACHMENT_STORE_OP_STORE,
+            VK_ATTACHMENT_LOAD_OP_DONT_CARE, VK_ATTACHMENT_STORE_OP_DONT_CARE,
+            VK_IMAGE_LAYOUT_UNDEFINED, finalLayout};
+}
+
 VkDescriptorPool makeSamplerPool(VkDevice device, uint32_t sets, const char* what) {
     VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sets};
     VkDescriptorPoolCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};

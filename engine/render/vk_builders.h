@@ -1,7 +1,8 @@
 #pragma once
 // The Vulkan objects every drawing part of the renderer makes the same way: shader modules,
 // graphics pipelines over the fixed state they all share, and descriptor pools of image
-// samplers. One place for the boilerplate; what differs between the scene's pipelines
+// samplers; and the pieces of state more than one of them fills alike (the blend, a colour
+// attachment). One place for the boilerplate; what differs between the scene's pipelines
 // (pipelines.cpp) and the headset panel's (scene_panel.cpp) is PipelineState. Each throws
 // GpuError naming the call and `what` it was for.
 #include <vulkan/vulkan.h>
@@ -32,6 +33,18 @@ VkPipelineShaderStageCreateInfo shaderStage(VkShaderStageFlagBits stage, VkShade
 
 VkPipeline makeGraphicsPipeline(VkDevice device, VkPipelineLayout layout, VkRenderPass renderPass,
                                 const PipelineState& state, const char* what);
+
+// Red, green, blue and alpha: every channel of a colour attachment written.
+constexpr VkColorComponentFlags kAllColourComponents =
+    VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+
+// Blending "over" by the fragment's alpha, writing `writeMask`: colour = a * src + (1 - a) * dst,
+// while the target's alpha stays as it was (0 * src + 1 * dst).
+VkPipelineColorBlendAttachmentState alphaOverBlend(VkColorComponentFlags writeMask);
+
+// A single-sampled colour attachment cleared at the start of the pass and kept at its end,
+// its old contents undefined, left in `finalLayout`; it has no stencil.
+VkAttachmentDescription clearedColourAttachment(VkFormat format, VkImageLayout finalLayout);
 
 // A pool of `sets` sets of one combined image sampler each, sets freeable one by one (as Dear
 // ImGui's Vulkan backend frees its font's).

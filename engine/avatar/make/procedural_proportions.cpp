@@ -28,6 +28,30 @@ constexpr double kNarrowShoulders = 0.85, kWideShoulders = 1.15;
 constexpr double kLongLegs = 1.08, kShortLegs = 0.92;
 constexpr double kMaleStature = 1.75, kFemaleStature = 1.63;
 
+// The fractions of the stature that differ between the male and the female body (sources in
+// standardProportions).
+struct GenderedFraction {
+    double AvatarProportions::*field;
+    double male, female;
+};
+constexpr GenderedFraction kGenderedFractions[] = {
+    {&AvatarProportions::headHeight, 0.130, 0.132},
+    {&AvatarProportions::hipWidth, 0.100, 0.110},
+    {&AvatarProportions::forearmLength, 0.146, 0.143},
+    {&AvatarProportions::handLength, 0.108, 0.106},
+    {&AvatarProportions::footLength, 0.152, 0.148},
+    {&AvatarProportions::torsoDepth, 0.137, 0.150},
+    {&AvatarProportions::waistWidth, 0.171, 0.160},
+    {&AvatarProportions::pelvisWidth, 0.200, 0.230},
+    {&AvatarProportions::neckGirth, 0.217, 0.200},
+    {&AvatarProportions::upperArmGirth, 0.177, 0.172},
+    {&AvatarProportions::forearmGirth, 0.154, 0.147},
+    {&AvatarProportions::wristGirth, 0.097, 0.092},
+    {&AvatarProportions::thighGirth, 0.314, 0.350},
+    {&AvatarProportions::calfGirth, 0.211, 0.221},
+    {&AvatarProportions::ankleGirth, 0.131, 0.129},
+};
+
 std::string genderName(BodyGender g) { return g == BodyGender::Male ? "male" : "female"; }
 
 }  // namespace
@@ -35,32 +59,19 @@ std::string genderName(BodyGender g) { return g == BodyGender::Male ? "male" : "
 AvatarProportions standardProportions(BodyGender gender, double H) {
     // Segment lengths as fractions of the stature after Drillis & Contini (1966) as tabulated by
     // Winter, Biomechanics and Motor Control of Human Movement; breadths and girths after adult
-    // anthropometric means (ANSUR II) at 1.75 m and 1.63 m, as fractions of those statures.
-    const bool male = gender == BodyGender::Male;
+    // anthropometric means (ANSUR II) at 1.75 m and 1.63 m, as fractions of those statures. The
+    // fractions the two bodies share are here; those that differ, in kGenderedFractions.
     AvatarProportions p;
     p.gender = gender;
     p.stature = H;
     p.eyeHeight = 0.936 * H;
-    p.headHeight = (male ? 0.130 : 0.132) * H;
     p.neckLength = 0.052 * H;
     p.shoulderWidth = kShoulderJointsOfStature * H;
-    p.hipWidth = (male ? 0.100 : 0.110) * H;
     p.legLength = (kNavelOfStature - kHipJointsBelowNavel) * H;
     p.thighShinRatio = 1.0;  // thigh 0.245 H, shank 0.246 H
     p.upperArmLength = 0.186 * H;
-    p.forearmLength = (male ? 0.146 : 0.143) * H;
-    p.handLength = (male ? 0.108 : 0.106) * H;
-    p.footLength = (male ? 0.152 : 0.148) * H;
-    p.torsoDepth = (male ? 0.137 : 0.150) * H;
-    p.waistWidth = (male ? 0.171 : 0.160) * H;
-    p.pelvisWidth = (male ? 0.200 : 0.230) * H;
-    p.neckGirth = (male ? 0.217 : 0.200) * H;
-    p.upperArmGirth = (male ? 0.177 : 0.172) * H;
-    p.forearmGirth = (male ? 0.154 : 0.147) * H;
-    p.wristGirth = (male ? 0.097 : 0.092) * H;
-    p.thighGirth = (male ? 0.314 : 0.350) * H;
-    p.calfGirth = (male ? 0.211 : 0.221) * H;
-    p.ankleGirth = (male ? 0.131 : 0.129) * H;
+    const bool male = gender == BodyGender::Male;
+    for (const GenderedFraction& f : kGenderedFractions) p.*f.field = (male ? f.male : f.female) * H;
     return p;
 }
 
