@@ -32,6 +32,11 @@ if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
   # of its own per instance); the project's own code has none.
   # verify_asan_link_order=0: the Vulkan tests preload lavapipe so that LeakSanitizer does not
   # report the driver's blocks once the loader has unloaded it (tests/CMakeLists.txt says why).
+  # FITTED_AVATARS_SIM_RENDER_EVERY=3: the drawn headset sessions are asked to draw one frame in
+  # three (shouldRender, as a throttling runtime says), every frame still read and judged. Under
+  # ASan each drawn frame costs lavapipe's fresh mmaps (tests/README.md, "CI time"); the Release
+  # stage draws every frame.
+  FITTED_AVATARS_SIM_RENDER_EVERY=3 \
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:verify_asan_link_order=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions="$here/tests/lsan.supp" \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
