@@ -3,8 +3,8 @@
 add_library(fa_app STATIC
   app_environment.cpp
   desktop_session_choice.cpp
-  desktop_session_exercises.cpp
   dropout_watch.cpp
+  embodiment_exercises.cpp
   exercise_run.cpp
   exercise_scene.cpp
   exercising_user_devices.cpp

@@ -6,7 +6,7 @@
 // follows the session's prompts (GuidedSession); the devices are labelled with their roles once
 // step 1 has found them, step 2's captured points and growing spheres are drawn as Fig. 5 shows
 // them, and after the walk-in the fitted avatar moves with the user in front of the mirror for
-// the embodiment exercises (desktop_session_exercises.h: free movement, the touch prompts the
+// the embodiment exercises (embodiment_exercises.h: free movement, the touch prompts the
 // simulated user answers, the basketball game it plays) until the window is closed.
 //
 // Environment, for scripted runs and tests (app/README.md, "The desktop session"):

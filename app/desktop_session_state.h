@@ -15,7 +15,7 @@
 
 #include "avatar.h"
 #include "desktop_panel.h"
-#include "desktop_session_exercises.h"
+#include "embodiment_exercises.h"
 #include "exercising_user_devices.h"
 #include "guided_session.h"
 #include "scene.h"

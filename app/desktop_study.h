@@ -4,7 +4,7 @@
 // The four conditions in the participant's row of the Latin square; in each the avatar is
 // switched (SA, or DA made for them as `study` makes it) and fitted as the condition says
 // (uniform or fitted), the simulated user does the embodiment exercises in front of the mirror
-// (desktop_session_exercises.h: free movement, touch prompts, basketball), then the embodiment
+// (embodiment_exercises.h: free movement, touch prompts, basketball), then the embodiment
 // questionnaire is answered with the mouse (questionnaire_panel.h), and the response goes to the
 // study's CSV as `study` writes it (recordResponse). Where no window can be opened (no display,
 // no Vulkan device that presents) `headless` runs instead, said so on stdout.
@@ -18,7 +18,7 @@
 #include <filesystem>
 #include <functional>
 
-#include "desktop_session_exercises.h"
+#include "embodiment_exercises.h"
 #include "study_session.h"
 
 namespace fa {

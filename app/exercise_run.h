@@ -5,7 +5,7 @@
 // in the headset, xr_live_devices.h), holds each device's last pose, applies the dropout rule
 // (dropout_watch.h: a device gone for longer than a moment pauses the exercises, said by its
 // role, and their clock stops until it is back), hands the devices by role to the rules
-// (EmbodimentExercises, desktop_session_exercises.h), writes the exercises' recording where the
+// (EmbodimentExercises, embodiment_exercises.h), writes the exercises' recording where the
 // surface keeps one (recording-v1.md, with the pause and resume events), and says when the
 // exercises are over and the questionnaire's turn has come. A surface only draws what it holds.
 #include <algorithm>
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "desktop_session_exercises.h"
+#include "embodiment_exercises.h"
 #include "dropout_watch.h"
 #include "live_calibration.h"
 #include "recording_io.h"

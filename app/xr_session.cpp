@@ -394,7 +394,10 @@ void XrSessionRun::showFrame(const XrFrameState& frame) {
         render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
         panelFrame(*mirrorFacing_, undrawn, questionnaireTurn, dt);
     }
-    lastDisplayTime_ = frame.predictedDisplayTime;
+    // A frame the runtime did not ask to be drawn (shouldRender false while focused: a runtime
+    // that throttles) has no panel frame; the next one's dt counts it, so that the chooser's
+    // dwell and the questionnaire's pointing take as long as on a runtime that draws every frame.
+    if (!(rendered_ && !frame.shouldRender && headset_.program().focused())) lastDisplayTime_ = frame.predictedDisplayTime;
     headset_.program().endFrame(frame);
     if (spectator_ && moment && !spectator_->draw(*moment, plugin_.scene())) {
         print(formatText("the spectator window was closed after %d frames; the headset session goes on",

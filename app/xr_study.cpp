@@ -199,7 +199,9 @@ void XrStudyRun::frame(const XrFrameState& frame) {
         render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
         panelFrame(facing_, undrawn, dt);
     }
-    lastDisplayTime_ = frame.predictedDisplayTime;
+    // Not drawn at the runtime's asking (shouldRender false while focused): the next panel
+    // frame's dt counts this one (xr_session.cpp says why).
+    if (!(rendered_ && !frame.shouldRender && headset_.program().focused())) lastDisplayTime_ = frame.predictedDisplayTime;
     headset_.program().endFrame(frame);
     // The last questionnaire answered and its scores shown, the session ends (the runtime may
     // end it first).

@@ -1,5 +1,5 @@
 // The embodiment exercises after the desktop session's calibration, with the simulated user
-// doing them (desktop_session_exercises.h): it answers the touch prompts with its own body and
+// doing them (embodiment_exercises.h): it answers the touch prompts with its own body and
 // each is judged on the fitted avatar's joints; it plays the basketball game with the hand of
 // each ball's colour; it answers the questionnaire as the study mode models it, and a person's
 // answers at the desk stand. A user who ignores the prompts meets none: the judging is not free.
@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "avatar_source.h"
-#include "desktop_session_exercises.h"
+#include "embodiment_exercises.h"
 #include "exercising_user_devices.h"
 #include "error.h"
 #include "study_session.h"

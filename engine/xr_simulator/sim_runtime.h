@@ -118,6 +118,7 @@ struct Session {
     std::int64_t epochNs = 0;   // XrTime of the recording's first frame
     int nextFrame = 0;          // fast pacing: the frame the next xrWaitFrame hands out
     int waits = 0;              // irregular pacing: xrWaitFrame calls so far
+    std::int64_t framesWaited = 0;  // every pacing: xrWaitFrame calls so far (renderEvery)
     size_t reconnectsAnnounced = 0;  // of playback->reconnects (sim_reserial.cpp)
     int currentFrame = -1;      // the frame of the last xrWaitFrame's predicted time
     bool waited = false, begun = false;

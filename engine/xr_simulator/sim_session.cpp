@@ -241,9 +241,13 @@ XrResult XRAPI_CALL xrWaitFrame(XrSession handle, const XrFrameWaitInfo* info, X
         announceReconnects(*s);
         state->predictedDisplayTime = predicted;
         state->predictedDisplayPeriod = kFramePeriodNs;
-        // Throttled (renderEvery), the playback frame decides, so that the frames kept as
-        // pictures (framesEvery, a multiple) are drawn ones; past the playback, the period.
-        const std::int64_t frame = s->currentFrame >= 0 ? s->currentFrame : (predicted - s->epochNs) / kFramePeriodNs;
+        // Throttled (renderEvery): paced, the playback frame decides, so that the frames kept as
+        // pictures (framesEvery, a multiple) are drawn ones, and past the playback the period;
+        // in real time, where a slow application skips frames, the count of frames waited.
+        ++s->framesWaited;
+        const std::int64_t frame = s->instance->pacing == Pacing::RealTime ? s->framesWaited - 1
+                                   : s->currentFrame >= 0                 ? s->currentFrame
+                                                                          : (predicted - s->epochNs) / kFramePeriodNs;
         state->shouldRender = (s->state == XR_SESSION_STATE_VISIBLE || s->state == XR_SESSION_STATE_FOCUSED) &&
                               frame % s->instance->renderEvery == 0;
     }

@@ -1,4 +1,4 @@
-#include "desktop_session_exercises.h"
+#include "embodiment_exercises.h"
 
 #include <algorithm>
 #include <stdexcept>
