@@ -100,6 +100,9 @@ if(FA_BENCHMARKS)
   # The shoulders' error split with the truth: girdle law, sway removal, tracking noise.
   add_executable(cohort-shoulder-split bench/cohort_shoulder_split.cpp)
   target_link_libraries(cohort-shoulder-split PRIVATE fa_engine fa_cohort fa_calibration)
+  # The neck's error split with the truth: the cap's geometry, the trunk above the root, noise.
+  add_executable(cohort-neck-split bench/cohort_neck_split.cpp)
+  target_link_libraries(cohort-neck-split PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-simulate bench/cohort_simulate.cpp)
   target_link_libraries(cohort-simulate PRIVATE fa_engine fa_cohort fa_calibration)
   add_executable(cohort-exercise-time bench/cohort_exercise_time.cpp)

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "cohort.h"
+#include "sphere_fit.h"
 
 namespace fa::cohort {
 namespace {
@@ -295,6 +296,52 @@ TEST(CohortTruth, MatchesTheBodyAtTheTPose) {
                   DeviceKind::Controller);
         EXPECT_EQ(r.devices[deviceOf(r, t.roles[index(BodyPart::RightFoot)])].kind,
                   DeviceKind::Tracker);
+    }
+}
+
+// §3.2.2: the neck is "the center of rotation of the head". The chest follows the head a
+// little, on its lumbar pivot, so the head turns about a point below the neck pivot of the
+// joint model: the point of the head that stays still while it turns. A person who stands
+// without sway, so the body below the chest is still: the truth's neck, carried by the head
+// from where it was at the press, stays within a millimetre through the head rotations (it
+// moves at second order in the angle), where the neck pivot, carried the same way, moves by
+// the chest's turn (a few millimetres); and a sphere through the HMD's path, whose centre is
+// the path's centre of curvature, lies below both (calibration/README.md).
+TEST(CohortTruth, NeckIsThePointTheHeadTurnsAbout) {
+    for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
+        SCOPED_TRACE(seed);
+        Person person = drawPerson(kTestingSeedBegin + seed);
+        person.swayMm = 0.0;
+        std::vector<Pose> hmd;  // the true HMD poses, sample by sample
+        std::vector<Vec3> pivot;
+        std::vector<double> times;
+        const Take take = record(person, quietStyle(), seed,
+                                 [&](double t, const Joints& j, const PerBodyPart<Pose>& devices) {
+                                     hmd.push_back(devices[index(BodyPart::Head)]);
+                                     pivot.push_back(j.neck);
+                                     times.push_back(t);
+                                 });
+        const auto press = std::find(times.begin(), times.end(), take.truth.tposeTime);
+        ASSERT_NE(press, times.end());
+        const size_t p0 = size_t(press - times.begin());
+        const Vec3 truthInHead = inverseTransformPoint(hmd[p0], take.truth.neckCentre);
+        const Vec3 pivotInHead = inverseTransformPoint(hmd[p0], pivot[p0]);
+        const Phase* phase = phaseNamed(take.phases, "head_rotations");
+        ASSERT_NE(phase, nullptr);
+        double truthMoves = 0, pivotMoves = 0;
+        std::vector<Vec3> path;
+        for (size_t i = 0; i < hmd.size(); ++i) {
+            if (times[i] < phase->settled || times[i] > phase->end) continue;
+            truthMoves = std::max(truthMoves, glm::distance(transformPoint(hmd[i], truthInHead), take.truth.neckCentre));
+            pivotMoves = std::max(pivotMoves, glm::distance(transformPoint(hmd[i], pivotInHead), pivot[p0]));
+            path.push_back(hmd[i].position);
+        }
+        ASSERT_GT(path.size(), 200u);
+        EXPECT_LT(truthMoves, 0.001) << "metres: the truth's neck, carried by the head";
+        EXPECT_GT(pivotMoves, 0.0015) << "metres: the neck pivot, carried by the head";
+        EXPECT_LT(take.truth.neckCentre.y, pivot[p0].y - 0.003);  // k / (1 + k) of 0.4-0.7 m
+        EXPECT_GT(take.truth.neckCentre.y, pivot[p0].y - 0.008);
+        EXPECT_LT(fitSphere(path).centre.y, take.truth.neckCentre.y - 0.002);
     }
 }
 

@@ -10,6 +10,10 @@ namespace fa::cohort::detail {
 // from the body for either hand, so the wrist is toward -Y, a little behind the grip centre.
 const Vec3 kWristOffset{0.0, -0.072, 0.028};
 
+Vec3 headRotationCentre(const Skeleton& sk) {
+    return (sk.joints.neck + kTorsoFollowsHead * sk.lumbar) / (1.0 + kTorsoFollowsHead);
+}
+
 Quat slerp(Quat a, Quat b, double w) {
     if (glm::dot(a, b) < 0.0) b = -b;
     const double d = std::min(1.0, glm::dot(a, b));
@@ -93,6 +97,7 @@ Skeleton solveSkeleton(const Person& person, const Style& style, const BodyState
     // Chest: about the lumbar pivot.
     const Pose chest{transformPoint(sk.pelvis, Vec3(0, person.spineBase, 0)),
                      glm::normalize(pelvisRotation * body.spine)};
+    sk.lumbar = chest.position;
     j.neck = transformPoint(chest, person.neckInChest);
     const Quat head = glm::normalize(chest.rotation * body.head);
     sk.hmd.position =

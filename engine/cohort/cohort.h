@@ -173,7 +173,9 @@ struct Truth {
     PerBodyPart<std::string> roles;     // device ids by body part
     std::array<Vec3, 2> shoulderCentre{};  // at the T-pose press
     std::array<double, 2> armLength{};  // shoulder centre to wrist point, arm straight
-    Vec3 neckCentre{0.0};               // at the T-pose press
+    // At the T-pose press: the head's centre of rotation, which the paper calls the neck
+    // (§3.2.2), a little below the neck pivot since the chest follows the head (README.md).
+    Vec3 neckCentre{0.0};
     Vec3 headCentreInHmd{0.0};          // the neck pivot in the HMD's frame, y set to 0
     std::array<Vec3, 2> hipInRoot{};    // hip joint centres in the root tracker's frame
     double eyeHeight = 0;               // the HMD's y at the T-pose press

@@ -78,10 +78,21 @@ BodyState blend(const BodyState& a, const BodyState& b, double w);
 // Everything measurable at one instant: joints and the devices' true poses.
 struct Skeleton {
     Joints joints;
+    Vec3 lumbar{0.0};  // the chest's pivot
     Pose pelvis, hmd, root;
     std::array<Pose, 2> controllers, footTrackers;
 };
 extern const Vec3 kWristOffset;  // the cohort's controller model, grip frame
+// During head rotations the chest turns this fraction of the head's turn about the lumbar
+// pivot, the same way (movements.cpp): the head turns on the neck pivot and, a little, on the
+// lumbar one.
+extern const double kTorsoFollowsHead;
+// The head's centre of rotation, which the paper calls the neck (§3.2.2: "the center of
+// rotation of the head", fitted to the HMD's positions). A turn a about the neck pivot N with a
+// turn k a about the lumbar pivot L, the same way, is to first order a turn (1 + k) a about
+// (N + k L) / (1 + k): k = 0.01 puts it 0.5 cm below the neck pivot, which a sphere through
+// the HMD sees and a joint model's pivot does not.
+Vec3 headRotationCentre(const Skeleton& sk);
 Skeleton solveSkeleton(const Person& person, const Style& style, const BodyState& body);
 // The shoulder joint centre's shift with the arm direction (chest frame, unit).
 Vec3 girdleOffset(const Style& style, const Vec3& armDirection);

@@ -181,7 +181,7 @@ struct LiveUser::State {
             truth.armLength[side] = person.armLength(side);
             truth.hipInRoot[side] = inverseTransformPoint(sk.root, sk.joints.hips[side]);
         }
-        truth.neckCentre = sk.joints.neck;
+        truth.neckCentre = headRotationCentre(sk);
         truth.headCentreInHmd = inverseTransformPoint(sk.hmd, sk.joints.neck);
         truth.headCentreInHmd.y = 0.0;
         truth.eyeHeight = sk.hmd.position.y;

@@ -5,6 +5,8 @@
 
 namespace fa::cohort::detail {
 
+const double kTorsoFollowsHead = 0.01;
+
 namespace {
 
 constexpr double kStepSeconds = 0.55;   // one step of the walk
@@ -130,8 +132,9 @@ void headRotations(const Person& p, const Style& st, double tau, BodyState& b) {
     b.head = axisAngle(Vec3(1, 0, 0), radians(p.headPitchDeg)) * axisAngle(Vec3(0, 1, 0), yaw) *
              axisAngle(Vec3(1, 0, 0), pitch) * axisAngle(Vec3(0, 0, 1), roll);
     // The torso follows the head a little (a 40 degree nod moves the neck pivot ~3 mm).
-    b.spine = b.spine * axisAngle(Vec3(0, 1, 0), 0.01 * yaw) *
-              axisAngle(Vec3(1, 0, 0), 0.01 * pitch) * axisAngle(Vec3(0, 0, 1), 0.01 * roll);
+    const double k = kTorsoFollowsHead;
+    b.spine = b.spine * axisAngle(Vec3(0, 1, 0), k * yaw) * axisAngle(Vec3(1, 0, 0), k * pitch) *
+              axisAngle(Vec3(0, 0, 1), k * roll);
 }
 
 // Hip flexion (+ forward) and abduction (>= 0, outward) of the swinging leg.
