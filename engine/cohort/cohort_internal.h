@@ -90,8 +90,10 @@ extern const double kTorsoFollowsHead;
 // The head's centre of rotation, which the paper calls the neck (§3.2.2: "the center of
 // rotation of the head", fitted to the HMD's positions). A turn a about the neck pivot N with a
 // turn k a about the lumbar pivot L, the same way, is to first order a turn (1 + k) a about
-// (N + k L) / (1 + k): k = 0.01 puts it 0.5 cm below the neck pivot, which a sphere through
-// the HMD sees and a joint model's pivot does not.
+// (N + k L) / (1 + k), the point of the head that stays still while it turns (it moves at
+// second order), where N moves with the chest: k = 0.01 puts it 0.4-0.7 cm below N. A sphere
+// through the HMD's path finds the path's centre of curvature, about twice as far below N
+// (calibration/README.md, "Why the neck is off").
 Vec3 headRotationCentre(const Skeleton& sk);
 Skeleton solveSkeleton(const Person& person, const Style& style, const BodyState& body);
 // The shoulder joint centre's shift with the arm direction (chest frame, unit).
