@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "avatar_source.h"
+#include "calibrated_user_fixture.h"
 #include "embodiment_exercises.h"
 #include "exercising_user_devices.h"
 #include "error.h"
@@ -16,18 +17,9 @@
 namespace fa {
 namespace {
 
-// One calibration, shared: the guided session with the simulated user, seed 1.
-struct Calibrated {
-    GuidedSessionOptions options;
-    GuidedSessionResult result;
-    Avatar avatar = resolveAvatar("SA_male");
-    Calibrated() { result = runGuidedSession(options, {}); }
-};
-
-const Calibrated& calibrated() {
-    static const Calibrated c;
-    return c;
-}
+// One calibration, shared (calibrated_user_fixture.h).
+using Calibrated = testing_support::CalibratedUser;
+const Calibrated& calibrated() { return testing_support::calibratedUser(); }
 
 // The parts of a plan each test chooses: seconds of free movement before the mirror, then the
 // touch prompts and the basketball rounds; the rest as ExercisePlan has it.

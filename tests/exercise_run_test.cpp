@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "avatar_source.h"
+#include "calibrated_user_fixture.h"
 #include "error.h"
 #include "exercise_run.h"
 #include "exercising_user_devices.h"
@@ -25,18 +26,9 @@
 namespace fa {
 namespace {
 
-// One calibration, shared: the guided session with the simulated user, seed 1.
-struct Calibrated {
-    GuidedSessionOptions options;
-    GuidedSessionResult result;
-    Avatar avatar = resolveAvatar("SA_male");
-    Calibrated() { result = runGuidedSession(options, {}); }
-};
-
-const Calibrated& calibrated() {
-    static const Calibrated c;
-    return c;
-}
+// One calibration, shared (calibrated_user_fixture.h).
+using Calibrated = testing_support::CalibratedUser;
+const Calibrated& calibrated() { return testing_support::calibratedUser(); }
 
 // A file of this process's own (builds test side by side).
 std::filesystem::path scratchFile(const std::string& name) {

@@ -60,6 +60,15 @@ protected:
         expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
         EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
     }
+    // What the runtime says at the session's end: how many projection views came with a depth
+    // image, of how many submitted (-1, -1 where it did not say).
+    static std::pair<long, long> projectionViews(const CommandResult& r) {
+        long withDepth = -1, views = -1;
+        for (const std::string& line : linesStartingWith(r.err, "fitted-avatars simulator: "))
+            std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
+                        &withDepth, &views);
+        return {withDepth, views};
+    }
     // The first 1/divisor of simulated user 2's calibration, without its events, as short.csv:
     // a recording the runtime ends before calibration does.
     Recording shortRecording(size_t divisor) {
@@ -127,11 +136,7 @@ TEST_F(XrRender, RenderedCalibrationMatchesCalibrateAndShowsTheAvatarInTheMirror
     // XR_KHR_composition_layer_depth: every projection view came with its depth image, which
     // the runtime checked (xr_swapchain_test's EndFrameChecksTheDepthInfo says how).
     EXPECT_NE(s.out.find("each eye's depth goes to the runtime"), std::string::npos) << s.out;
-    const std::vector<std::string> depth = linesStartingWith(s.err, "fitted-avatars simulator: ");
-    long withDepth = -1, views = -1;
-    for (const std::string& line : depth)
-        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
-                    &withDepth, &views);
+    const auto [withDepth, views] = projectionViews(s);
     EXPECT_GT(views, 0) << s.err;
     EXPECT_EQ(withDepth, views) << s.err;
 
@@ -329,10 +334,7 @@ TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
     EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
     expectNoValidationMessages(s);
     EXPECT_NE(s.out.find("the runtime offers no XR_KHR_composition_layer_depth"), std::string::npos) << s.out;
-    long withDepth = -1, views = -1;
-    for (const std::string& line : linesStartingWith(s.err, "fitted-avatars simulator: "))
-        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
-                    &withDepth, &views);
+    const auto [withDepth, views] = projectionViews(s);
     EXPECT_GT(views, 0) << s.err;
     EXPECT_EQ(withDepth, 0) << s.err;
 }
@@ -357,10 +359,7 @@ TEST_F(XrRender, OnlyTheFramesTheRuntimeAsksForAreDrawn) {
             if (rec.devices[d.device].kind == DeviceKind::Hmd) expected.push_back(static_cast<int>(k));
     ASSERT_GT(expected.size(), 20u);
     EXPECT_EQ(writtenFrames(), expected);
-    long withDepth = -1, views = -1;
-    for (const std::string& line : linesStartingWith(s.err, "fitted-avatars simulator: "))
-        std::sscanf(line.c_str(), "fitted-avatars simulator: %ld of %ld projection views came with a depth image",
-                    &withDepth, &views);
+    const auto [withDepth, views] = projectionViews(s);
     EXPECT_EQ(views, 2 * static_cast<long>(expected.size())) << s.err;
 }
 

@@ -24,6 +24,7 @@
 #include "calibration_flow.h"
 #include "cohort.h"
 #include "cohort_compare.h"
+#include "cohort_truth_samples.h"
 #include "error.h"
 #include "sphere_fit.h"
 
@@ -31,11 +32,7 @@ namespace {
 
 using namespace fa;
 
-struct Sample {
-    double t = 0;
-    cohort::Joints joints;
-    PerBodyPart<Pose> clean;
-};
+using Sample = bench::TruthSample;
 
 struct Split {
     std::string who;
@@ -55,10 +52,7 @@ double fitError(const std::vector<Vec3>& points, const Vec3& truth) {
 
 void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Split>& out) {
     std::vector<Sample> samples;
-    const cohort::Take take = cohort::record(cohort::drawPerson(seed), style, seed,
-                                             [&](double t, const cohort::Joints& j, const PerBodyPart<Pose>& d) {
-                                                 samples.push_back({t, j, d});
-                                             });
+    const cohort::Take take = bench::recordWithTruth(style, seed, samples);
     double tposeEnd = -1, armsEnd = -1, headEnd = -1;
     Profile p;
     try {
@@ -74,12 +68,7 @@ void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Spl
     if (tposeEnd < 0 || armsEnd < 0 || headEnd < 0) return;
     const cohort::Truth& truth = take.truth;
     const CalibrationErrors e = cohort::compare(p, truth);
-    PerBodyPart<int> device{};
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        device[part] = -1;
-        for (size_t d = 0; d < take.recording.devices.size(); ++d)
-            if (take.recording.devices[d].id == truth.roles[part]) device[part] = static_cast<int>(d);
-    }
+    const PerBodyPart<int> device = bench::devicesByRole(take);
     auto at = [&](double t) {
         return std::min_element(samples.begin(), samples.end(), [&](const Sample& a, const Sample& b) {
             return std::abs(a.t - t) < std::abs(b.t - t);

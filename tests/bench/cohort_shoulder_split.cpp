@@ -21,6 +21,7 @@
 #include "calibration_flow.h"
 #include "cohort.h"
 #include "cohort_compare.h"
+#include "cohort_truth_samples.h"
 #include "error.h"
 #include "shoulder_fit.h"
 
@@ -28,11 +29,7 @@ namespace {
 
 using namespace fa;
 
-struct Sample {
-    double t = 0;
-    cohort::Joints joints;
-    PerBodyPart<Pose> clean;
-};
+using Sample = bench::TruthSample;
 
 struct Split {
     std::string who;
@@ -83,10 +80,7 @@ void recordedPoints(const cohort::Take& take, const PerBodyPart<int>& device, co
 
 void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Split>& out) {
     std::vector<Sample> samples;
-    const cohort::Take take = cohort::record(cohort::drawPerson(seed), style, seed,
-                                             [&](double t, const cohort::Joints& j, const PerBodyPart<Pose>& d) {
-                                                 samples.push_back({t, j, d});
-                                             });
+    const cohort::Take take = bench::recordWithTruth(style, seed, samples);
     double tposeEnd = -1;
     Profile p;
     try {
@@ -103,12 +97,7 @@ void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Spl
     const Vec3 across = truth.shoulderCentre[cohort::kRight] - truth.shoulderCentre[cohort::kLeft];
     const Vec3 forward = glm::normalize(glm::cross(up, Vec3(across.x, 0, across.z)));
     // The recorded devices by body part, frame by frame.
-    PerBodyPart<int> device{};
-    for (int part = 0; part < kBodyPartCount; ++part) {
-        device[part] = -1;
-        for (size_t d = 0; d < take.recording.devices.size(); ++d)
-            if (take.recording.devices[d].id == truth.roles[part]) device[part] = static_cast<int>(d);
-    }
+    const PerBodyPart<int> device = bench::devicesByRole(take);
     const Vec3 wrist = take.recording.wristOffset;
     auto at = [](const std::vector<Sample>& s, double t) {
         return std::min_element(s.begin(), s.end(), [&](const Sample& a, const Sample& b) {
