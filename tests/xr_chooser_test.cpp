@@ -184,7 +184,12 @@ TEST_F(XrChooser, DrawnTheChosenAvatarIsSwappedInWithValidationOn) {
     setenv("FITTED_AVATARS_SIM_CHOOSE", "S_LA_male", 1);
     setenv("FITTED_AVATARS_SIM_VIEW", "64x48", 1);
     setenv("FA_VULKAN_VALIDATION", "1", 1);
+    // Every frame drawn, whatever the stage asks (tests/run.sh's sanitizer stage draws one in
+    // three): in real time on a loaded machine a throttled panel's frames come over 0.1 s apart,
+    // the most one frame adds to a dwell, and the dwell would fall short of the pointing.
+    setenv("FITTED_AVATARS_SIM_RENDER_EVERY", "1", 1);
     const CommandResult r = runFittedAvatars("session --xr --no-spectator --out " + path("live"), dir, "drawn");
+    unsetenv("FITTED_AVATARS_SIM_RENDER_EVERY");
     EXPECT_EQ(r.status, 1) << "the recording ends mid-calibration: " << r.err;
     expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
     EXPECT_NE(r.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << r.out;
