@@ -34,6 +34,23 @@ private:
     std::optional<xr::DeviceSource> source_;
 };
 
+// The headset panel's clock (the chooser's dwell, the questionnaire's pointing): seconds
+// since the frame before. A frame the runtime did not ask to be drawn (shouldRender false while
+// focused: a runtime that throttles) has no panel frame, so it counts in the next one's, and a
+// dwell takes as long as on a runtime that draws every frame.
+class PanelClock {
+public:
+    double secondsAt(const XrFrameState& frame) const {
+        return last_ ? (frame.predictedDisplayTime - *last_) * 1e-9 : 0.0;
+    }
+    void frameEnded(const XrFrameState& frame, bool rendered, bool focused) {
+        if (!(rendered && !frame.shouldRender && focused)) last_ = frame.predictedDisplayTime;
+    }
+
+private:
+    std::optional<XrTime> last_;
+};
+
 // A headset verb's live part (XrSessionRun, XrStudyRun), as runXrLive runs it.
 class XrLive {
 public:

@@ -145,7 +145,7 @@ private:
     std::optional<HeadsetPanel> panel_;
     std::optional<HeadsetAvatarChooser> chooser_;  // without --avatar, while step 1 waits
     std::string buildingSaid_;  // the build last said, so each is said once
-    std::optional<XrTime> lastDisplayTime_;
+    PanelClock panelClock_;
     std::vector<std::optional<Pose>> latest_;  // each device's last pose
     bool spotOnStage_ = false, exitAsked_ = false;
     std::optional<XrTime> calibratedAt_;
@@ -379,7 +379,7 @@ void XrSessionRun::panelFrame(const Pose& facing, render::RenderScene& scene, bo
 void XrSessionRun::showFrame(const XrFrameState& frame) {
     std::optional<LiveStage::Moment> moment;
     if (stage_ && (frame.shouldRender || spectator_)) moment = stage_->moment(calibration());
-    const double dt = lastDisplayTime_ ? (frame.predictedDisplayTime - *lastDisplayTime_) * 1e-9 : 0.0;
+    const double dt = panelClock_.secondsAt(frame);
     // The questionnaire's turn comes when the exercises are over (they begin at calibration,
     // with the calibrated avatar in the mirror).
     const bool questionnaireTurn = calibratedAt_ && frame.predictedDisplayTime - *calibratedAt_ >= kShowCalibratedNs &&
@@ -394,10 +394,7 @@ void XrSessionRun::showFrame(const XrFrameState& frame) {
         render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
         panelFrame(*mirrorFacing_, undrawn, questionnaireTurn, dt);
     }
-    // A frame the runtime did not ask to be drawn (shouldRender false while focused: a runtime
-    // that throttles) has no panel frame; the next one's dt counts it, so that the chooser's
-    // dwell and the questionnaire's pointing take as long as on a runtime that draws every frame.
-    if (!(rendered_ && !frame.shouldRender && headset_.program().focused())) lastDisplayTime_ = frame.predictedDisplayTime;
+    panelClock_.frameEnded(frame, rendered_, headset_.program().focused());
     headset_.program().endFrame(frame);
     if (spectator_ && moment && !spectator_->draw(*moment, plugin_.scene())) {
         print(formatText("the spectator window was closed after %d frames; the headset session goes on",

@@ -84,7 +84,7 @@ private:
     Pose facing_;  // the HMD where the condition began: the mirror, and the panel beside it, stand before it
     std::vector<std::optional<Pose>> latest_;
     double lastFrameTime_ = 0;
-    std::optional<XrTime> lastDisplayTime_;
+    PanelClock panelClock_;
     bool exitAsked_ = false;
 };
 
@@ -184,7 +184,7 @@ void XrStudyRun::panelFrame(const Pose& mirrorFacing, render::RenderScene& scene
 
 void XrStudyRun::frame(const XrFrameState& frame) {
     if (headset_.program().focused()) readDevices(frame);
-    const double dt = lastDisplayTime_ ? (frame.predictedDisplayTime - *lastDisplayTime_) * 1e-9 : 0.0;
+    const double dt = panelClock_.secondsAt(frame);
     std::optional<LiveStage::Moment> moment;
     if (stage_ && frame.shouldRender) moment = stage_->moment(nullptr);
     if (moment) {
@@ -199,9 +199,7 @@ void XrStudyRun::frame(const XrFrameState& frame) {
         render::RenderScene undrawn;  // the panel's quad and rays, which nothing draws
         panelFrame(facing_, undrawn, dt);
     }
-    // Not drawn at the runtime's asking (shouldRender false while focused): the next panel
-    // frame's dt counts this one (xr_session.cpp says why).
-    if (!(rendered_ && !frame.shouldRender && headset_.program().focused())) lastDisplayTime_ = frame.predictedDisplayTime;
+    panelClock_.frameEnded(frame, rendered_, headset_.program().focused());
     headset_.program().endFrame(frame);
     // The last questionnaire answered and its scores shown, the session ends (the runtime may
     // end it first).
