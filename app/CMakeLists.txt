@@ -70,14 +70,30 @@ add_dependencies(fitted-avatars fitted-avatars-simulator)
 set(FA_AVATAR_PRESETS SA_male N_SA_male W_SA_male L_LA_male S_LA_male
                       SA_female N_SA_female W_SA_female L_LA_female S_LA_female)
 set(FA_PRESET_AVATAR_DIR ${CMAKE_BINARY_DIR}/assets/avatars)
+# FA_PRESET_MAKER: another build's fitted-avatars, of the same source, makes them instead. The
+# sanitizer stage of tests/run.sh passes the Release build's: making the ten under ASan took 45 s
+# of CPU time, and the same maker still runs under ASan in the tests (make-avatar with a
+# proportions file, Presets/Meshed, Presets.TheBuiltGlbGivesTheSameAvatarAsMakingItAnew).
+# They are still made after this build's fitted-avatars is linked: a preset is loaded from its
+# .glb only where the file is newer than that executable (avatar_source.cpp), so that a change to
+# the procedural code, which relinks it, makes them again. The maker must be built from the same
+# source first, as tests/run.sh does.
+set(FA_PRESET_MAKER "" CACHE FILEPATH "A fitted-avatars executable that makes the preset .glb (default: this build's)")
+if(FA_PRESET_MAKER)
+  set(preset_maker ${FA_PRESET_MAKER})
+  set(preset_maker_depends ${FA_PRESET_MAKER} fitted-avatars)
+else()
+  set(preset_maker fitted-avatars)
+  set(preset_maker_depends fitted-avatars)
+endif()
 set(preset_files)
 foreach(preset IN LISTS FA_AVATAR_PRESETS)
   set(glb ${FA_PRESET_AVATAR_DIR}/${preset}.glb)
   add_custom_command(
     OUTPUT ${glb}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${FA_PRESET_AVATAR_DIR}
-    COMMAND fitted-avatars make-avatar --preset ${preset} --out ${glb}
-    DEPENDS fitted-avatars
+    COMMAND ${preset_maker} make-avatar --preset ${preset} --out ${glb}
+    DEPENDS ${preset_maker_depends}
     COMMENT "make-avatar ${preset}"
     VERBATIM)
   list(APPEND preset_files ${glb})

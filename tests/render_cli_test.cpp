@@ -14,7 +14,7 @@
 #pragma GCC diagnostic pop
 
 #include "command_support.h"
-#include "procedural_avatar.h"
+#include "avatar_source.h"
 #include "spring_avatar.h"
 #include "spring_vrm.h"
 
@@ -154,7 +154,7 @@ std::string bytesOf(const std::string& file) {
 // stepped from the recording's start, so the same moment gives the same picture, byte for
 // byte; off, the hair rests as modelled, which is another picture.
 TEST_F(RenderCli, SpringBonesGiveTheSamePictureAtTheSameMomentAndTheSwitchTurnsThemOff) {
-    Avatar hair = makeProceduralAvatar(*presetProportions("SA_male"), "SA_male");
+    Avatar hair = resolveAvatar("SA_male");  // the build's .glb, not made anew (3 s under ASan)
     const int firstHair = static_cast<int>(hair.skeleton.joints.size());
     testing_support::addHair(hair, {.strands = 8, .jointsPerStrand = 4, .colliders = 1, .drawn = true});
     std::vector<int> roots;

@@ -20,12 +20,14 @@ stage "the Release tests"
 
 if [ "${FA_TESTS_QUICK:-0}" != 1 ]; then
   echo "== tests (clang, ASan + UBSan, libFuzzer)"
+  # The preset avatars are made by the Release build's program, not again under ASan
+  # (app/CMakeLists.txt, FA_PRESET_MAKER); the sanitizer tests still run the maker.
   # Line tables are all a sanitizer's report needs (file, line, inlined frames); full debug
   # information took a seventh more compile time and a third larger objects (profile_io.cpp).
   CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -gline-tables-only -DNDEBUG" \
-    -DFA_FUZZ=ON -DFA_BENCHMARKS=OFF >/dev/null
+    -DFA_FUZZ=ON -DFA_BENCHMARKS=OFF -DFA_PRESET_MAKER="$here/build/app/fitted-avatars" >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
   stage "the sanitizer build"
   # Leaks inside system libraries are suppressed (tests/lsan.supp: Debian's OpenXR loader leaks

@@ -11,7 +11,7 @@
 
 #include "avatar_gltf.h"
 #include "glb_writer.h"
-#include "procedural_avatar.h"
+#include "avatar_source.h"
 #include "spring_avatar.h"
 #include "spring_vrm.h"
 #include "test_support.h"
@@ -28,7 +28,7 @@ const testing_support::HairOptions kHair{.strands = 3, .jointsPerStrand = 3, .co
 // SA_male with three strands of three hair joints; node i of its .glb is joint i.
 const Avatar& hairy() {
     static const Avatar a = [] {
-        Avatar out = makeProceduralAvatar(*presetProportions("SA_male"), "SA_male");
+        Avatar out = resolveAvatar("SA_male");  // the build's .glb: making it anew cost 3 s under ASan
         testing_support::addHair(out, kHair);
         return out;
     }();
