@@ -16,29 +16,48 @@ VkMemoryPropertyFlags requiredFlags(MemoryUse use) {
                                          : VkMemoryPropertyFlags(0);
 }
 
-// Memory for a buffer or an image from the arena, bound to it (vkGet*MemoryRequirements, then
-// vkBind*Memory). On a throw the caller destroys the resource; the arena keeps its block.
-template <typename Resource, typename Requirements, typename Bind>
-GpuAllocation bindMemory(VkDevice device, GpuArena& arena, Resource resource, MemoryUse use, ResourceKind kind,
-                         Requirements requirementsOf, Bind bind, const char* bindName) {
-    VkMemoryRequirements req;
-    requirementsOf(device, resource, &req);
-    const GpuAllocation memory = arena.allocate(req, use, kind);
-    vkCheck(bind(device, resource, memory.memory, memory.offset), bindName);
-    return memory;
-}
+// What differs between making a buffer and making an image: which member holds the handle, the
+// calls that create one, ask what memory it needs, bind that memory and destroy it, and the
+// calls' names for the error message.
+template <typename Resource, typename Handle, typename CreateInfo>
+struct ResourceCalls {
+    ResourceKind kind;
+    Handle Resource::*handle;
+    VkResult(VKAPI_PTR* create)(VkDevice, const CreateInfo*, const VkAllocationCallbacks*, Handle*);
+    void(VKAPI_PTR* requirements)(VkDevice, Handle, VkMemoryRequirements*);
+    VkResult(VKAPI_PTR* bind)(VkDevice, Handle, VkDeviceMemory, VkDeviceSize);
+    void (*destroy)(const GpuContext&, Resource&);
+    const char* createName;
+    const char* bindName;
+};
 
-// Runs `finish` on a resource just created, destroying it again if `finish` throws: no
-// half-made resource is left behind.
-template <typename Resource, typename Finish>
-void finishOrDestroy(const GpuContext& context, Resource& resource, void (*destroy)(const GpuContext&, Resource&),
-                     Finish finish) {
+const ResourceCalls<GpuBuffer, VkBuffer, VkBufferCreateInfo> kBufferCalls{
+    ResourceKind::Buffer, &GpuBuffer::buffer, vkCreateBuffer, vkGetBufferMemoryRequirements, vkBindBufferMemory,
+    destroyBuffer, "vkCreateBuffer", "vkBindBufferMemory"};
+const ResourceCalls<GpuImage, VkImage, VkImageCreateInfo> kImageCalls{
+    ResourceKind::Image, &GpuImage::image, vkCreateImage, vkGetImageMemoryRequirements, vkBindImageMemory,
+    destroyImage, "vkCreateImage", "vkBindImageMemory"};
+
+// `out` with its buffer or image created from `info`, memory from the arena bound to it, and
+// `finish(out)` run (an image's view). If binding or `finish` throws, what was made is destroyed
+// again: no half-made resource is left behind (the arena keeps its block for the next one).
+template <typename Resource, typename Handle, typename CreateInfo, typename Finish>
+Resource createBound(const GpuContext& context, GpuArena& arena,
+                     const ResourceCalls<Resource, Handle, CreateInfo>& calls, const CreateInfo& info,
+                     MemoryUse use, Resource out, Finish finish) {
+    Handle& handle = out.*calls.handle;
+    vkCheck(calls.create(context.device(), &info, nullptr, &handle), calls.createName);
     try {
-        finish();
+        VkMemoryRequirements req;
+        calls.requirements(context.device(), handle, &req);
+        out.memory = arena.allocate(req, use, calls.kind);
+        vkCheck(calls.bind(context.device(), handle, out.memory.memory, out.memory.offset), calls.bindName);
+        finish(out);
     } catch (...) {
-        destroy(context, resource);
+        calls.destroy(context, out);
         throw;
     }
+    return out;
 }
 
 }  // namespace
@@ -103,18 +122,11 @@ GpuAllocation GpuArena::allocate(const VkMemoryRequirements& req, MemoryUse use,
 
 GpuBuffer createBuffer(const GpuContext& context, GpuArena& arena, VkDeviceSize size, VkBufferUsageFlags usage,
                        MemoryUse use) {
-    GpuBuffer out;
-    out.size = size;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    vkCheck(vkCreateBuffer(context.device(), &info, nullptr, &out.buffer), "vkCreateBuffer");
-    finishOrDestroy(context, out, destroyBuffer, [&] {
-        out.memory = bindMemory(context.device(), arena, out.buffer, use, ResourceKind::Buffer,
-                                vkGetBufferMemoryRequirements, vkBindBufferMemory, "vkBindBufferMemory");
-    });
-    return out;
+    return createBound(context, arena, kBufferCalls, info, use, GpuBuffer{.size = size}, [](GpuBuffer&) {});
 }
 
 void destroyBuffer(const GpuContext& context, GpuBuffer& buffer) {
@@ -125,8 +137,6 @@ void destroyBuffer(const GpuContext& context, GpuBuffer& buffer) {
 GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width, uint32_t height, VkFormat format,
                      VkImageUsageFlags usage, VkImageAspectFlags aspect, VkSampleCountFlagBits samples,
                      uint32_t mipLevels) {
-    GpuImage out;
-    out.format = format;
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
     info.format = format;
@@ -138,18 +148,16 @@ GpuImage createImage(const GpuContext& context, GpuArena& arena, uint32_t width,
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     info.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    vkCheck(vkCreateImage(context.device(), &info, nullptr, &out.image), "vkCreateImage");
-    finishOrDestroy(context, out, destroyImage, [&] {
-        out.memory = bindMemory(context.device(), arena, out.image, MemoryUse::DeviceLocal, ResourceKind::Image,
-                                vkGetImageMemoryRequirements, vkBindImageMemory, "vkBindImageMemory");
+    const auto createView = [&](GpuImage& image) {
         VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-        view.image = out.image;
+        view.image = image.image;
         view.viewType = VK_IMAGE_VIEW_TYPE_2D;
         view.format = format;
         view.subresourceRange = {aspect, 0, mipLevels, 0, 1};
-        vkCheck(vkCreateImageView(context.device(), &view, nullptr, &out.view), "vkCreateImageView");
-    });
-    return out;
+        vkCheck(vkCreateImageView(context.device(), &view, nullptr, &image.view), "vkCreateImageView");
+    };
+    return createBound(context, arena, kImageCalls, info, MemoryUse::DeviceLocal, GpuImage{.format = format},
+                       createView);
 }
 
 void destroyImage(const GpuContext& context, GpuImage& image) {
