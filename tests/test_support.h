@@ -1,13 +1,15 @@
 // What the tests share: one deterministic random number generator, one way to capture an
-// InputError's message and one bit-for-bit comparison of doubles, so that every test draws the
-// same streams the same way and reads a refusal the same way, instead of each file keeping its
-// own copy.
+// InputError's message, one bit-for-bit comparison of doubles and one scoped environment
+// override, so that every test draws the same streams the same way and reads a refusal the same
+// way, instead of each file keeping its own copy.
 #pragma once
 
 #include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <optional>
 #include <random>
 #include <string>
 #include <utility>
@@ -61,5 +63,26 @@ std::string inputErrorOf(F&& f) {
 inline bool sameBits(double a, double b) {
     return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
+
+// Sets an environment variable (for the programs a test runs) for as long as it lives, then puts
+// back the value it had, or unsets it again: an override cannot outlive its test, even when an
+// ASSERT returns early.
+class ScopedEnv {
+public:
+    ScopedEnv(std::string name, const std::string& value) : name_(std::move(name)) {
+        if (const char* old = std::getenv(name_.c_str())) saved_ = old;
+        setenv(name_.c_str(), value.c_str(), 1);
+    }
+    ~ScopedEnv() {
+        if (saved_) setenv(name_.c_str(), saved_->c_str(), 1);
+        else unsetenv(name_.c_str());
+    }
+    ScopedEnv(const ScopedEnv&) = delete;
+    ScopedEnv& operator=(const ScopedEnv&) = delete;
+
+private:
+    std::string name_;
+    std::optional<std::string> saved_;
+};
 
 }  // namespace fa::testing_support

@@ -23,6 +23,7 @@
 #include "profile_io.h"
 #include "recording_io.h"
 #include "stage_scene.h"
+#include "test_support.h"
 #include "walkin_offsets.h"
 #include "xr_test_support.h"
 
@@ -44,15 +45,21 @@ class XrRender : public ScratchDirTest {
 protected:
     CommandResult session(const std::string& recording, const std::string& tag, const std::string& command = "session --xr") {
         useSimulatorRuntime(dir / "validation.txt", recording);
-        setenv("FITTED_AVATARS_SIM_VIEW", (std::to_string(width) + "x" + std::to_string(height)).c_str(), 1);
-        setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
-        setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every).c_str(), 1);
-        setenv("FA_VULKAN_VALIDATION", "1", 1);
-        const CommandResult r = runFittedAvatars(command + " --out " + path("live"), dir, tag);
-        for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY",
-                              "FA_VULKAN_VALIDATION"})
-            unsetenv(v);
-        return r;
+        const ScopedEnv view("FITTED_AVATARS_SIM_VIEW", std::to_string(width) + "x" + std::to_string(height));
+        const ScopedEnv frames("FITTED_AVATARS_SIM_FRAMES", path("frames"));
+        const ScopedEnv framesEvery("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every));
+        const ScopedEnv validation("FA_VULKAN_VALIDATION", "1");
+        return runFittedAvatars(command + " --out " + path("live"), dir, tag);
+    }
+    // The session on short.csv (shortRecording) with one of the runtime's settings changed: the
+    // recording ends before calibration does (status 1), and neither validation layer has
+    // anything to say.
+    CommandResult endedSession(const std::string& setting, const std::string& value) {
+        const ScopedEnv changed(setting, value);
+        const CommandResult s = session(path("short.csv"), "session");
+        EXPECT_EQ(s.status, 1) << s.err;
+        expectNoValidationMessages(s);
+        return s;
     }
     int width = kWidth, height = kHeight;  // the runtime's recommended view size
     int every = kEvery;                    // FITTED_AVATARS_SIM_FRAMES_EVERY
@@ -309,9 +316,8 @@ TEST_F(XrRender, TheRuntimeEndingTheSessionEndsItCleanly) {
 TEST_F(XrRender, TheMainJobRunsInTheHeadsetOfALiveRuntime) {
     shortRecording(40);
     // A moment of views that are not numbers (the headset's poses so): those frames are not drawn.
-    setenv("FITTED_AVATARS_SIM_GARBAGE", "head:0.2:0.2", 1);
+    const ScopedEnv garbage("FITTED_AVATARS_SIM_GARBAGE", "head:0.2:0.2");
     const CommandResult s = session(path("short.csv"), "main", "");
-    unsetenv("FITTED_AVATARS_SIM_GARBAGE");
     EXPECT_NE(s.out.find("frames not drawn: the runtime located the eyes at views that are not usable"), std::string::npos)
         << s.out;
     EXPECT_EQ(s.status, 1) << s.err;
@@ -327,12 +333,8 @@ TEST_F(XrRender, TheMainJobRunsInTheHeadsetOfALiveRuntime) {
 // A runtime without XR_KHR_composition_layer_depth (FITTED_AVATARS_SIM_DEPTH=none): the session
 // says so and submits its layers without depth, which the runtime would refuse otherwise.
 TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
-    const Recording rec = shortRecording(20);
-    setenv("FITTED_AVATARS_SIM_DEPTH", "none", 1);
-    const CommandResult s = session(path("short.csv"), "session");
-    unsetenv("FITTED_AVATARS_SIM_DEPTH");
-    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
-    expectNoValidationMessages(s);
+    shortRecording(20);
+    const CommandResult s = endedSession("FITTED_AVATARS_SIM_DEPTH", "none");
     EXPECT_NE(s.out.find("the runtime offers no XR_KHR_composition_layer_depth"), std::string::npos) << s.out;
     const auto [withDepth, views] = projectionViews(s);
     EXPECT_GT(views, 0) << s.err;
@@ -345,11 +347,7 @@ TEST_F(XrRender, WithoutTheDepthExtensionNoDepthIsSubmitted) {
 TEST_F(XrRender, OnlyTheFramesTheRuntimeAsksForAreDrawn) {
     const Recording rec = shortRecording(20);
     every = 1;
-    setenv("FITTED_AVATARS_SIM_RENDER_EVERY", "3", 1);
-    const CommandResult s = session(path("short.csv"), "session");
-    unsetenv("FITTED_AVATARS_SIM_RENDER_EVERY");
-    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
-    expectNoValidationMessages(s);
+    const CommandResult s = endedSession("FITTED_AVATARS_SIM_RENDER_EVERY", "3");
     EXPECT_EQ(readRecording(path("live/recording.csv")).frames.size(), rec.frames.size());
     // Every third frame where the HMD was tracked (else the views are not located and no layer
     // is submitted, as above).
@@ -370,11 +368,7 @@ TEST_F(XrRender, AnOddViewSizeAndFormatsInAnotherOrderAreDrawn) {
     shortRecording(20);
     width = 317;
     height = 201;
-    setenv("FITTED_AVATARS_SIM_FORMATS", "reversed", 1);
-    const CommandResult s = session(path("short.csv"), "session");
-    unsetenv("FITTED_AVATARS_SIM_FORMATS");
-    EXPECT_EQ(s.status, 1) << s.err;  // the recording ends before calibration does
-    expectNoValidationMessages(s);
+    const CommandResult s = endedSession("FITTED_AVATARS_SIM_FORMATS", "reversed");
     const std::vector<int> frames = writtenFrames();
     ASSERT_FALSE(frames.empty());
     char name[64];
