@@ -25,7 +25,6 @@ namespace {
 
 using Json = nlohmann::json;
 using namespace testing_support;
-using ::testing::HasSubstr;
 
 constexpr double kArmStretch = 1.1;
 

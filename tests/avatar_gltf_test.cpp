@@ -32,10 +32,7 @@ namespace {
 
 using namespace testing_support;
 using Json = nlohmann::json;
-using ::testing::HasSubstr;
 namespace fs = std::filesystem;
-
-constexpr double kMm = 1e-3;
 
 // --- A small humanoid glTF built in memory. ---------------------------------------------
 

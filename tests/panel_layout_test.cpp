@@ -7,11 +7,12 @@
 
 #include "camera.h"
 #include "panel_layout.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
 
-constexpr double kMm = 1e-3;
+using namespace testing_support;
 
 // Users standing at several places and turned several ways: the panel moves with them.
 std::vector<Pose> facings() {

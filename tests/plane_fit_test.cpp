@@ -16,7 +16,6 @@
 namespace fa {
 namespace {
 
-using ::testing::HasSubstr;
 using namespace testing_support;
 
 // Two unit vectors spanning the plane normal to n.

@@ -29,9 +29,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using namespace testing_support;
-using ::testing::HasSubstr;
-
-constexpr double kMm = 0.001;
 
 Vec3 jointAt(const Skeleton& s, const std::string& name) {
     const std::vector<glm::dmat4> model = modelTransforms(s);

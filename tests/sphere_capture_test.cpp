@@ -16,7 +16,6 @@
 namespace fa {
 namespace {
 
-using ::testing::HasSubstr;
 using namespace testing_support;
 
 // An orthonormal frame (u, v, axis) about an axis.

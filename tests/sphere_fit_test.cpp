@@ -17,7 +17,6 @@
 namespace fa {
 namespace {
 
-using ::testing::HasSubstr;
 using namespace testing_support;
 
 // `count` directions spread evenly (a Fibonacci spiral) over the cap of half-angle

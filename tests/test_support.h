@@ -1,7 +1,7 @@
-// What the tests share: one deterministic random number generator, one way to capture an
-// InputError's message, one bit-for-bit comparison of doubles and one scoped environment
-// override, so that every test draws the same streams the same way and reads a refusal the same
-// way, instead of each file keeping its own copy.
+// What the tests share: the unit constants, one deterministic random number generator, one way to
+// capture an InputError's message (and gmock's HasSubstr to read it), one bit-for-bit comparison
+// of doubles and one scoped environment override, so that every test draws the same streams the
+// same way and reads a refusal the same way, instead of each file keeping its own copy.
 #pragma once
 
 #include <bit>
@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include <gmock/gmock.h>
+
 #include "error.h"
 #include "pose.h"
 
@@ -23,6 +25,10 @@ namespace fa::testing_support {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kRadians = kPi / 180.0;  // degrees -> radians
 constexpr double kDegrees = 180.0 / kPi;  // radians -> degrees
+constexpr double kMm = 1e-3;              // millimetres -> metres
+
+// gmock's matcher for a message's distinctive part, which the refusal tests all use.
+using ::testing::HasSubstr;
 
 // Deterministic on every standard library: raw mt19937_64 output, our own transforms (the
 // std:: distributions differ between libraries). Tests depend on the exact streams, so the

@@ -19,7 +19,6 @@
 namespace fa {
 namespace {
 
-using ::testing::HasSubstr;
 using namespace testing_support;
 
 // A device's place in the user's own frame: metres to the user's right, above the floor, and
