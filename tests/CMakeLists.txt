@@ -41,6 +41,10 @@ if(fa_vulkan_test_properties)
 endif()
 
 fa_test(recording_io_test)
+# Its broken-recording cases are read from this file: editing it relinks the test, so that ctest
+# discovers the cases anew (a renamed case would otherwise run as an empty filter and pass).
+set_property(TARGET recording_io_test APPEND PROPERTY LINK_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/broken_recordings.txt)
 fa_test(profile_io_test)
 fa_test(linear_algebra_test)
 fa_test(plane_fit_test)

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -59,7 +61,7 @@ void expectSameRecording(const Recording& expected, const Recording& actual) {
     }
 }
 
-// A small valid file; the broken cases below change one line of it.
+// A small valid file; the broken cases (tests/fixtures/broken_recordings.txt) change it.
 std::vector<std::string> validLines() {
     return {
         "# fitted-avatars recording v1",                 // 1
@@ -90,25 +92,6 @@ std::string validText() { return joined(validLines()); }
 std::string withLine(int number, const std::string& line) {
     std::vector<std::string> lines = validLines();
     lines.at(number - 1) = line;
-    return joined(lines);
-}
-
-// `line` inserted so that it becomes line `number`.
-std::string withInserted(int number, const std::string& line) {
-    std::vector<std::string> lines = validLines();
-    lines.insert(lines.begin() + (number - 1), line);
-    return joined(lines);
-}
-
-std::string withoutLine(int number) {
-    std::vector<std::string> lines = validLines();
-    lines.erase(lines.begin() + (number - 1));
-    return joined(lines);
-}
-
-std::string firstLines(int count) {
-    std::vector<std::string> lines = validLines();
-    lines.resize(count);
     return joined(lines);
 }
 
@@ -188,97 +171,136 @@ TEST(ParseRecording, KeepsUnknownKeysAndEvents) {
 struct BrokenCase {
     std::string name;
     std::string text;
-    int line;
-    std::string fault;  // a distinctive part of the message after "line N: "
+    int line = 0;
+    std::string fault;     // a distinctive part of the message after "line N: "
+    std::string rowError;  // what is wrong with its row of broken_recordings.txt, if anything
 };
 
 void PrintTo(const BrokenCase& broken, std::ostream* out) { *out << broken.name; }
 
-std::string timeGoesBack() {
-    std::vector<std::string> lines = validLines();
-    lines[11] = "2.0,hmd-1,hmd,0,1.6,0,0,0,0,1,0";
-    lines[12] = "1.5,trk-1,tracker,0,1,0,0,0,0,1,0";
-    return joined(lines);
+std::string trimmed(const std::string& s) {
+    const size_t first = s.find_first_not_of(' ');
+    return first == std::string::npos ? "" : s.substr(first, s.find_last_not_of(' ') - first + 1);
 }
 
+std::vector<std::string> splitAt(const std::string& s, char separator) {
+    std::vector<std::string> parts(1);
+    for (char c : s)
+        if (c == separator) parts.emplace_back();
+        else parts.back() += c;
+    for (std::string& part : parts) part = trimmed(part);
+    return parts;
+}
+
+int wholeNumber(const std::string& s, const std::string& what) {
+    if (s.empty() || s.size() > 6 || s.find_first_not_of("0123456789") != std::string::npos)
+        throw std::runtime_error(what + " '" + s + "' is not a whole number");
+    return std::stoi(s);
+}
+
+// TEXT with its \xHH escapes made bytes.
+std::string unescaped(const std::string& text) {
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        if (text.compare(i, 2, "\\x") != 0) {
+            out += text[i];
+            continue;
+        }
+        const std::string hex = text.substr(i + 2, 2);
+        if (hex.size() != 2 || hex.find_first_not_of("0123456789abcdefABCDEF") != std::string::npos)
+            throw std::runtime_error("'\\x" + hex + "' is not \\x and two hex digits");
+        out += static_cast<char>(std::stoi(hex, nullptr, 16));
+        i += 3;
+    }
+    return out;
+}
+
+// One CHANGE of broken_recordings.txt made to `lines`.
+void makeChange(const std::string& change, std::vector<std::string>& lines) {
+    const size_t colon = change.find(':');
+    const std::string head = change.substr(0, colon);
+    const size_t space = head.find(' ');
+    const std::string verb = head.substr(0, space);
+    const auto refuse = [&](const std::string& why) { throw std::runtime_error("change '" + change + "': " + why); };
+    if (verb != "line" && verb != "insert" && verb != "delete" && verb != "first" && verb != "append")
+        refuse("not line, insert, delete, first or append");
+    const bool takesText = verb == "line" || verb == "insert" || verb == "append";
+    if (takesText != (colon != std::string::npos)) refuse(verb + (takesText ? " needs" : " takes no") + " ': TEXT'");
+    const std::string text = takesText ? unescaped(trimmed(change.substr(colon + 1))) : "";
+    if (verb == "append") {
+        if (space != std::string::npos) refuse("append takes no line number");
+        lines.push_back(text);
+        return;
+    }
+    const int n = wholeNumber(space == std::string::npos ? "" : trimmed(head.substr(space + 1)), "line number");
+    const int size = static_cast<int>(lines.size());
+    const int lowest = verb == "first" ? 0 : 1;           // first 0: nothing kept
+    const int highest = verb == "insert" ? size + 1 : size;  // insert may add after the last line
+    if (n < lowest || n > highest)
+        refuse(std::to_string(n) + " is outside " + std::to_string(lowest) + ".." + std::to_string(highest));
+    if (verb == "line") lines[n - 1] = text;
+    else if (verb == "insert") lines.insert(lines.begin() + (n - 1), text);
+    else if (verb == "delete") lines.erase(lines.begin() + (n - 1));
+    else lines.resize(n);  // first
+}
+
+// One row: NAME | CHANGE | LINE | FAULT (the file's header says more).
+BrokenCase brokenCase(const std::string& row) {
+    const std::vector<std::string> fields = splitAt(row, '|');
+    if (fields.size() != 4)
+        throw std::runtime_error("expected NAME | CHANGE | LINE | FAULT, found " + std::to_string(fields.size()) +
+                                 " fields");
+    BrokenCase broken;
+    broken.name = fields[0];
+    const auto isAlnum = [](unsigned char c) { return std::isalnum(c) != 0; };
+    if (broken.name.empty() || !std::all_of(broken.name.begin(), broken.name.end(), isAlnum))
+        throw std::runtime_error("name '" + broken.name + "' is not letters and digits");
+    std::vector<std::string> lines = validLines();
+    for (const std::string& change : splitAt(fields[1], ';')) makeChange(change, lines);
+    broken.text = joined(lines);
+    broken.line = wholeNumber(fields[2], "LINE");
+    broken.fault = fields[3];
+    if (broken.fault.empty()) throw std::runtime_error("FAULT is empty");
+    return broken;
+}
+
+// The cases of tests/fixtures/broken_recordings.txt. A row that does not parse, or a file that
+// cannot be read, becomes a case that fails saying so (named with a "_", which no row's name
+// has): no case is lost unseen.
 std::vector<BrokenCase> brokenCases() {
-    return {
-        {"EmptyFile", "", 1, "the file is empty"},
-        {"WrongFirstLine", withLine(1, "# fitted-avatars recording v2"), 1, "the first line must be"},
-        {"EmptyMetadataKey", withLine(2, "# : x"), 2, "metadata key is empty"},
-        {"MetadataKeyWithSpace", withLine(2, "# my key: x"), 2, "metadata key 'my key' contains a space"},
-        {"MalformedMetadata", withLine(2, "# no colon here"), 2, "malformed metadata line"},
-        {"WristOffsetTwoNumbers", withLine(3, "# wrist_offset: 0,0"), 3,
-         "wrist_offset: expected x,y,z, found '0,0'"},
-        {"WristOffsetNan", withLine(3, "# wrist_offset: 0,nan,0"), 3,
-         "wrist_offset: y 'nan' is not a finite number"},
-        {"WalkinSpotInf", withInserted(3, "# walkin_spot: 0,0,inf"), 3,
-         "walkin_spot: yaw_deg 'inf' is not a finite number"},
-        {"KnownKeyTwice", withInserted(3, "# source: again"), 3, "metadata key 'source' appears twice"},
-        {"NotUtf8", withLine(2, "# source: \xff"), 2, "not valid UTF-8"},
-        {"WrongHeader", withLine(4, "time,device,kind"), 4, "expected the header"},
-        {"EventBeforeHeader", withInserted(3, "# event: 0 skip 2b"), 3, "event line before the header"},
-        {"HeaderMissing", firstLines(3), 3, "ended before the header line"},
-        {"MetadataAfterHeader", withInserted(6, "# source: late"), 6, "metadata line 'source' after the header"},
-        {"BlankLineInRows", withInserted(6, ""), 6, "blank line"},
-        {"BlankLineInMetadata", withInserted(2, "  "), 2, "blank line"},
-        {"HashLineNotAnEvent", withInserted(6, "# a comment"), 6, "a '#' line among the rows must be an event"},
-        {"MalformedEvent", withInserted(6, "# event:0 skip 2b"), 6, "malformed event line"},
-        {"HeaderTwice", withInserted(6, "time,device,kind,px,py,pz,qx,qy,qz,qw,trigger"), 6,
-         "the header line appears twice"},
-        {"TenFields", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1"), 5,
-         "expected 11 comma-separated fields (time,device,kind,px,py,pz,qx,qy,qz,qw,trigger), found 10"},
-        {"TwelveFields", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1,0,0"), 5, "found 12"},
-        {"PxNan", withLine(5, "0,hmd-1,hmd,nan,1.6,0,0,0,0,1,0"), 5, "px 'nan' is not a finite number"},
-        {"QwInf", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,inf,0"), 5, "qw 'inf' is not a finite number"},
-        {"PyTrailingText", withLine(5, "0,hmd-1,hmd,0,1.6m,0,0,0,0,1,0"), 5, "py '1.6m' is not a finite number"},
-        {"PzEmpty", withLine(5, "0,hmd-1,hmd,0,1.6,,0,0,0,1,0"), 5, "pz '' is not a finite number"},
-        {"PxPlusSign", withLine(5, "0,hmd-1,hmd,+0,1.6,0,0,0,0,1,0"), 5, "px '+0' is not a finite number"},
-        {"PxSpace", withLine(5, "0,hmd-1,hmd, 0,1.6,0,0,0,0,1,0"), 5, "px ' 0' is not a finite number"},
-        {"TimeOutOfRange", withLine(5, "1e999,hmd-1,hmd,0,1.6,0,0,0,0,1,0"), 5,
-         "time '1e999' is not a finite number"},
-        {"TimeNegative", withLine(5, "-1,hmd-1,hmd,0,1.6,0,0,0,0,1,0"), 5, "time -1 is negative"},
-        {"TimeGoesBack", timeGoesBack(), 13, "time 1.5 is before the previous row's 2.0"},
-        {"DeviceIdEmpty", withLine(5, "0,,hmd,0,1.6,0,0,0,0,1,0"), 5, "device id is empty"},
-        {"DeviceIdWithSpace", withLine(5, "0,hmd 1,hmd,0,1.6,0,0,0,0,1,0"), 5, "device id 'hmd 1' contains a space"},
-        {"KindTypo", withLine(8, "0,trk-1,trackr,0,1,0,0,0,0,1,0"), 8,
-         "kind 'trackr' is not hmd, controller or tracker"},
-        {"QuaternionNormOff", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,1.01,0"), 5,
-         "quaternion norm 1.01 is not 1 (within 1e-3)"},
-        {"QuaternionZero", withLine(5, "0,hmd-1,hmd,0,1.6,0,0,0,0,0,0"), 5, "quaternion norm 0 is not 1"},
-        {"TriggerTwo", withLine(6, "0,ctrl-1,controller,0.3,1,0,0,0,0,1,2"), 6, "trigger '2' is not 0 or 1"},
-        {"TriggerOnTracker", withLine(8, "0,trk-1,tracker,0,1,0,0,0,0,1,1"), 8,
-         "trigger is 1 for tracker 'trk-1'; only controllers have a trigger"},
-        {"DeviceTwiceAtOneTime", withLine(7, "0,ctrl-1,controller,-0.3,1,0,0,0,0,1,0"), 7,
-         "device 'ctrl-1' appears twice at time 0"},
-        {"DeviceChangesKind", withLine(13, "1,trk-1,controller,0,1,0,0,0,0,1,0"), 13,
-         "device 'trk-1' was a tracker on line 8, here it is a controller"},
-        {"EventTimeNan", withLine(11, "# event: nan skip 2b"), 11, "event time 'nan' is not a finite number"},
-        {"EventTimeNegative", withInserted(5, "# event: -1 note"), 5, "event time -1 is negative"},
-        {"EventBeforeTheRowAbove", withInserted(13, "# event: 0.75 note"), 13,
-         "event time 0.75 is before the row above's 1"},
-        {"EventBeforeThePreviousEvent", withInserted(12, "# event: 0.25 note"), 12,
-         "event time 0.25 is before the previous event's 0.5"},
-        {"EventWithoutTime", withLine(11, "# event: "), 11, "event has no time"},
-        {"EventWithoutName", withLine(11, "# event: 0.5"), 11, "event at time 0.5 has no name"},
-        {"SkipUnknownStep", withLine(11, "# event: 0.5 skip 2d"), 11, "skip step '2d' is not 2b or 2c"},
-        {"SkipWithoutStep", withLine(11, "# event: 0.5 skip"), 11, "skip step '' is not 2b or 2c"},
-        {"WalkinSpotEventTwoNumbers", withLine(11, "# event: 0.5 walkin_spot 1,2"), 11,
-         "walkin_spot: expected x,z,yaw_deg, found '1,2'"},
-        {"WalkinSpotEventNan", withLine(11, "# event: 0.5 walkin_spot 1,nan,2"), 11,
-         "walkin_spot: z 'nan' is not a finite number"},
-        {"OneController", withoutLine(7), 12,
-         "expected exactly 1 hmd, 2 controller and 3 tracker devices, found 1 hmd, 1 controller, 3 tracker"},
-        {"FourTrackers", validText() + "1,trk-4,tracker,0,1,0,0,0,0,1,0\n", 14,
-         "found 1 hmd, 2 controller, 4 tracker"},
-        {"NoRows", firstLines(4), 4, "found 0 hmd, 0 controller, 0 tracker"},
+    const std::string file = std::string(FA_SOURCE_DIR) + "/tests/fixtures/broken_recordings.txt";
+    const auto failing = [](const std::string& name, const std::string& error) {
+        BrokenCase broken;
+        broken.name = name;
+        broken.rowError = error;
+        return broken;
     };
+    std::ifstream in(file);
+    if (!in) return {failing("File_unreadable", file + ": cannot be read")};
+    std::vector<BrokenCase> cases;
+    std::set<std::string> names;
+    std::string row;
+    for (int number = 1; std::getline(in, row); ++number) {
+        if (trimmed(row).empty() || row[0] == '#') continue;
+        const std::string where = "Row_" + std::to_string(number);
+        try {
+            cases.push_back(brokenCase(row));
+            if (!names.insert(cases.back().name).second)
+                cases.back() = failing(where, file + ":" + std::to_string(number) + ": name '" + cases.back().name +
+                                                  "' appears twice");
+        } catch (const std::runtime_error& e) {
+            cases.push_back(failing(where, file + ":" + std::to_string(number) + ": " + e.what()));
+        }
+    }
+    if (cases.empty()) cases.push_back(failing("No_cases", file + ": no cases"));
+    return cases;
 }
 
 class BrokenRecording : public testing::TestWithParam<BrokenCase> {};
 
 TEST_P(BrokenRecording, IsRefusedNamingTheLineAndTheFault) {
     const BrokenCase& broken = GetParam();
+    ASSERT_TRUE(broken.rowError.empty()) << broken.rowError;
     const std::string message = inputErrorOf([&] { parseRecording(broken.text, "test.csv"); });
     const std::string prefix = "test.csv: line " + std::to_string(broken.line) + ": ";
     EXPECT_EQ(message.substr(0, prefix.size()), prefix) << message;
