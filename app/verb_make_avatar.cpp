@@ -65,6 +65,7 @@ int runMakeAvatar(const VerbArgs& argv) {
     if (args.has("--preset") == args.has("--proportions"))
         throw UsageError("needs exactly one of --preset NAME and --proportions FILE.json");
     const std::string out = args.required("--out");
+    checkWritableFolder(out);  // before the mesh, which takes a second or more
 
     AvatarProportions proportions;
     std::string name;

@@ -429,6 +429,17 @@ TEST_F(AtomicFile, WritingIntoAMissingDirectoryThrowsAndLeavesNothing) {
     EXPECT_TRUE(entries().empty());
 }
 
+// Asked before a long computation: the same message as the write would give, nothing written.
+TEST_F(AtomicFile, AMissingOrReadOnlyFolderIsSaidBeforeWriting) {
+    const std::filesystem::path missing = dir / "missing" / "x.glb";
+    EXPECT_EQ(inputErrorOf([&] { checkWritableFolder(missing); }),
+              "cannot write '" + missing.string() + "': No such file or directory");
+    std::ofstream(dir / "plain") << "a file, not a folder";
+    EXPECT_THAT(inputErrorOf([&] { checkWritableFolder(dir / "plain" / "x.glb"); }), HasSubstr("Not a directory"));
+    EXPECT_NO_THROW(checkWritableFolder(dir / "x.glb"));
+    EXPECT_EQ(entries(), std::vector<std::string>{"plain"});
+}
+
 TEST_F(AtomicFile, OverwritingReplacesTheContentAndLeavesNoTemporaryFile) {
     std::filesystem::path target = dir / "x.csv";
     writeFileAtomically(target, "a much longer first version\n");

@@ -1,6 +1,7 @@
 #include "atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -83,6 +84,14 @@ void writeFileAtomically(const std::filesystem::path& target, const std::string&
 }  // namespace fa
 
 namespace fa {
+
+void checkWritableFolder(const std::filesystem::path& target) {
+    const std::filesystem::path folder = target.parent_path().empty() ? "." : target.parent_path();
+    struct stat info {};
+    if (::stat(folder.c_str(), &info) != 0) throwCannotWrite(target, errno);
+    if (!S_ISDIR(info.st_mode)) throwCannotWrite(target, ENOTDIR);
+    if (::access(folder.c_str(), W_OK | X_OK) != 0) throwCannotWrite(target, errno);
+}
 
 std::string readWholeFile(const std::filesystem::path& path) {
     auto fail = [&](int error) -> std::string {

@@ -13,6 +13,11 @@ namespace fa {
 // "cannot write 'out/x.csv': No such file or directory".
 void writeFileAtomically(const std::filesystem::path& target, const std::string& contents);
 
+// Throws the InputError writeFileAtomically would give where `target`'s folder is missing or
+// not writable ("cannot write 'out/x.glb': No such file or directory"), writing nothing: for a
+// verb to say so before a long computation rather than after it.
+void checkWritableFolder(const std::filesystem::path& target);
+
 // The whole file as bytes; InputError "cannot read 'p.json': No such file or directory".
 std::string readWholeFile(const std::filesystem::path& path);
 
