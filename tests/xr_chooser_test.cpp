@@ -169,15 +169,16 @@ TEST_F(XrChooser, SimulatorRefusesANameThatIsNoPreset) {
 }
 
 // Drawn: the chooser's avatar replaces the first in the renderer while frames are in flight,
-// and the validation layer says nothing. Only the chooser, the T-pose and the arm circles'
-// start: the recording ends 20 s in (the session then fails, having not calibrated). In real
-// time, as a person's session runs, so that the avatar's build on its own thread (1.5 s here,
-// 6 s under AddressSanitizer on an idle machine) ends within the playback however fast the
-// frames are drawn.
+// and the validation layer says nothing. Only the chooser and the T-pose: the recording ends
+// 12 s in (the session then fails, having not calibrated). In real time, as a person's session
+// runs, so that the avatar's build on its own thread ends within the playback however fast the
+// frames are drawn; "chosen" is said only once it has. The preset comes from the build's .glb
+// (well under a second, a second or two under AddressSanitizer on a loaded machine); the 20 s
+// this took when the preset was meshed anew (1.5 s, 6 s under ASan) left a slot of CI's idle.
 TEST_F(XrChooser, DrawnTheChosenAvatarIsSwappedInWithValidationOn) {
     ASSERT_EQ(runFittedAvatars("simulate calibration --seed 4 --out " + path("rec.csv"), dir, "simulate").status, 0);
     Recording rec = readRecording(path("rec.csv"));
-    rec.frames.resize(20 * 90);
+    rec.frames.resize(12 * 90);
     rec.events.clear();
     writeRecording(path("short.csv"), rec);
     useSimulatorRuntime(dir / "validation.txt", path("short.csv"), "realtime");
