@@ -153,6 +153,13 @@ struct Style {
 // tune on one, test on the other (README.md).
 enum class Half { Tuning, Testing };
 const std::vector<Style>& styles(Half half);
+// Where a half's seeds begin, and the seed of person `n` of the half's style `k` as the accuracy
+// tools draw them (cohort-accuracy, cohort-shoulder-split, cohort-neck-split; cohort-exercise-time
+// takes its own, 500 000 further on).
+constexpr std::uint64_t firstSeedOf(Half half) { return half == Half::Tuning ? kTuningSeedBegin : kTestingSeedBegin; }
+constexpr std::uint64_t personSeed(Half half, std::size_t k, int n) {
+    return firstSeedOf(half) + k * 1000 + static_cast<std::uint64_t>(n);
+}
 // "report": T-pose, 20 s growing circles, 14 s head rotations, 4 s leg swings a leg, walk-in.
 Style reportStyle();
 std::optional<Style> findStyle(std::string_view name);  // in either half, or "report"

@@ -231,7 +231,7 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    const std::uint64_t firstSeed = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
+    const std::uint64_t firstSeed = cohort::firstSeedOf(half);
     std::vector<cohort::Style> styles = cohort::styles(half);
     if (!only.empty()) {
         const std::optional<cohort::Style> s = cohort::findStyle(only);
@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
         for (size_t k = 0; k < styles.size(); ++k) {
             Figures f;
             for (int n = 0; n < people; ++n) {
-                const std::uint64_t seed = firstSeed + k * 1000 + static_cast<std::uint64_t>(n);
+                const std::uint64_t seed = cohort::personSeed(half, k, n);
                 const cohort::Person person = cohort::drawPerson(seed);
                 const cohort::Take take = cohort::record(person, styles[k], seed);
                 run(f, take, options, walkin && rule == StoppingRule::Fitted,
@@ -293,7 +293,7 @@ int main(int argc, char** argv) {
         GlitchFigures g;
         for (size_t k = 0; k < styles.size(); ++k)
             for (int n = 0; n < people; ++n) {
-                const std::uint64_t seed = firstSeed + k * 1000 + static_cast<std::uint64_t>(n);
+                const std::uint64_t seed = cohort::personSeed(half, k, n);
                 runGlitch(g, cohort::record(cohort::drawPerson(seed), styles[k], seed), fitted);
             }
         std::printf("a 30 cm jump of 2 samples on the right controller in the arm circles (fitted rule): %d of %d takes "
@@ -306,7 +306,7 @@ int main(int argc, char** argv) {
         std::printf("people:\n");
         for (size_t k = 0; k < styles.size(); ++k)
             for (int n = 0; n < people; ++n)
-                std::printf("  %s\n", cohort::drawPerson(firstSeed + k * 1000 + static_cast<std::uint64_t>(n)).describe().c_str());
+                std::printf("  %s\n", cohort::drawPerson(cohort::personSeed(half, k, n)).describe().c_str());
     }
     return 0;
 }

@@ -112,7 +112,6 @@ int main(int argc, char** argv) {
         }
         else { std::fprintf(stderr, "usage: cohort-exercise-time [--half tuning|testing] [--people N] [--set shoulders|neck|hips.FIELD=VALUE]...\n"); return 2; }
     }
-    const std::uint64_t first = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
     std::printf("live sessions, the cohort's %s half, %d people a style: exercise seconds (2a + 2b + 2c)\n\n",
                 half == cohort::Half::Tuning ? "tuning" : "testing", people);
     std::printf("%-22s %5s %13s %6s %6s %6s %13s %6s\n", "style", "done", "exercise s", "2a s", "2b s", "2c s", "shoulder cm",
@@ -126,7 +125,7 @@ int main(int argc, char** argv) {
         int ok = 0, skips = 0;
         for (int n = 0; n < people; ++n) {
             // Seeds of their own, apart from cohort-accuracy's recordings of the same half.
-            const std::uint64_t seed = first + 500000 + k * 1000 + static_cast<std::uint64_t>(n);
+            const std::uint64_t seed = cohort::personSeed(half, k, n) + 500000;
             const Session s = runLive(cohort::drawPerson(seed), styles[k], seed, 300.0);
             ++total;
             if (!s.done) {

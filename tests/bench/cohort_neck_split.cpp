@@ -127,23 +127,16 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    cohort::Half half = cohort::Half::Tuning;
-    int people = 6, worstK = 10;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--half" && i + 1 < argc) half = std::string(argv[++i]) == "testing" ? cohort::Half::Testing : cohort::Half::Tuning;
-        else if (a == "--people" && i + 1 < argc) people = std::atoi(argv[++i]);
-        else if (a == "--worst" && i + 1 < argc) worstK = std::atoi(argv[++i]);
-        else {
+    bench::SplitFlags flags{.worst = 10};
+    for (int i = 1; i < argc; ++i)
+        if (!flags.read(argc, argv, i)) {
             std::fprintf(stderr, "usage: cohort-neck-split [--half tuning|testing] [--people N] [--worst K]\n");
             return 2;
         }
-    }
-    const std::uint64_t firstSeed = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
-    const std::vector<cohort::Style>& styles = cohort::styles(half);
+    const std::vector<cohort::Style>& styles = cohort::styles(flags.half);
     std::vector<Split> all;
     for (size_t k = 0; k < styles.size(); ++k)
-        for (int n = 0; n < people; ++n) splitPerson(styles[k], firstSeed + k * 1000 + static_cast<std::uint64_t>(n), all);
+        for (int n = 0; n < flags.people; ++n) splitPerson(styles[k], cohort::personSeed(flags.half, k, n), all);
     std::sort(all.begin(), all.end(), [](const Split& a, const Split& b) { return a.flow > b.flow; });
     std::printf("neck centre error (cm) of the fitted rule, and of a plain sphere fit on the flow's 2b samples:\n"
                 "  pivot: true HMD, the true pivot's motion out, against the neck pivot (the cap's geometry alone)\n"
@@ -159,7 +152,7 @@ int main(int argc, char** argv) {
         const double v[6] = {s.flow, s.pivot, s.root, s.noise, s.whole, s.moved};
         for (int c = 0; c < 6; ++c) cols[s.fitted ? 0 : 1][c].push_back(v[c]);
     }
-    for (int i = 0; i < std::min<int>(worstK, static_cast<int>(all.size())); ++i) {
+    for (int i = 0; i < std::min<int>(flags.worst, static_cast<int>(all.size())); ++i) {
         const Split& s = all[i];
         std::printf("%-27s%s %5d %6.2f %6.2f %6.2f %6.2f %6.2f %6.2f   %+6.2f %+6.2f %+6.2f   %+6.2f %+6.2f %+6.2f\n",
                     s.who.c_str(), s.fitted ? " " : "*", s.points, s.flow, s.pivot, s.root, s.noise, s.whole, s.moved, s.flowError.x,

@@ -144,30 +144,26 @@ void splitPerson(const cohort::Style& style, std::uint64_t seed, std::vector<Spl
 }  // namespace
 
 int main(int argc, char** argv) {
-    cohort::Half half = cohort::Half::Tuning;
-    int people = 6, worstK = 5;
+    bench::SplitFlags flags{.worst = 5};
     double driftScale = 1, jitterScale = 1;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if (a == "--half" && i + 1 < argc) half = std::string(argv[++i]) == "testing" ? cohort::Half::Testing : cohort::Half::Tuning;
-        else if (a == "--people" && i + 1 < argc) people = std::atoi(argv[++i]);
-        else if (a == "--worst" && i + 1 < argc) worstK = std::atoi(argv[++i]);
-        else if (a == "--drift" && i + 1 < argc) driftScale = std::atof(argv[++i]);
+        if (flags.read(argc, argv, i)) continue;
+        if (a == "--drift" && i + 1 < argc) driftScale = std::atof(argv[++i]);
         else if (a == "--jitter" && i + 1 < argc) jitterScale = std::atof(argv[++i]);
         else {
             std::fprintf(stderr, "usage: cohort-shoulder-split [--half tuning|testing] [--people N] [--worst K] [--drift S] [--jitter S]\n");
             return 2;
         }
     }
-    const std::uint64_t firstSeed = half == cohort::Half::Tuning ? cohort::kTuningSeedBegin : cohort::kTestingSeedBegin;
-    std::vector<cohort::Style> styles = cohort::styles(half);
+    std::vector<cohort::Style> styles = cohort::styles(flags.half);
     for (cohort::Style& s : styles) {
         s.driftMm *= driftScale;
         s.jitterMm *= jitterScale;
     }
     std::vector<Split> all;
     for (size_t k = 0; k < styles.size(); ++k)
-        for (int n = 0; n < people; ++n) splitPerson(styles[k], firstSeed + k * 1000 + static_cast<std::uint64_t>(n), all);
+        for (int n = 0; n < flags.people; ++n) splitPerson(styles[k], cohort::personSeed(flags.half, k, n), all);
     std::sort(all.begin(), all.end(), [](const Split& a, const Split& b) { return a.flow > b.flow; });
     std::printf("shoulder centre error (cm) of the fitted rule, and of the girdle fit on the same samples with the truth:\n"
                 "  girdle: true wrists, true trunk motion out (what the girdle law misses)\n"
@@ -177,7 +173,7 @@ int main(int argc, char** argv) {
                 "  trunk left: RMS of the trunk's true motion minus the sway estimate; girdle: RMS of the girdle's own motion (mm)\n\n");
     std::printf("%-30s %-5s %6s %7s %6s %6s %6s %10s %7s\n", "person", "side", "flow", "girdle", "sway", "wrist", "noise",
                 "trunk left", "girdle");
-    for (int i = 0; i < std::min<int>(worstK, static_cast<int>(all.size())); ++i) {
+    for (int i = 0; i < std::min<int>(flags.worst, static_cast<int>(all.size())); ++i) {
         const Split& s = all[i];
         std::printf("%-30s %-5s %6.2f %7.2f %6.2f %6.2f %6.2f %10.1f %7.1f\n", s.who.c_str(), s.side ? "right" : "left",
                     s.flow, s.girdle, s.sway, s.wristNoise, s.noise, s.trunkLeftMm, s.girdleMm);

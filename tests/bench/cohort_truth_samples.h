@@ -3,11 +3,30 @@
 // cohort-neck-split): one person's take with the truth at each of its samples, and which of
 // the recording's devices each role is.
 #include <cstdint>
+#include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "cohort.h"
 
 namespace fa::bench {
+
+// The flags both tools take: --half tuning|testing, --people N (a style), --worst K (rows printed).
+struct SplitFlags {
+    cohort::Half half = cohort::Half::Tuning;
+    int people = 6;
+    int worst;
+    // Takes argv[i] and the value after it where it is one of the three: whether it was.
+    bool read(int argc, char** argv, int& i) {
+        const std::string a = argv[i];
+        if (i + 1 >= argc) return false;
+        if (a == "--half") half = std::string(argv[++i]) == "testing" ? cohort::Half::Testing : cohort::Half::Tuning;
+        else if (a == "--people") people = std::atoi(argv[++i]);
+        else if (a == "--worst") worst = std::atoi(argv[++i]);
+        else return false;
+        return true;
+    }
+};
 
 // The truth at one sample of a take: the joints, and the devices without their noise.
 struct TruthSample {
