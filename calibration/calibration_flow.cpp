@@ -252,6 +252,7 @@ void CalibrationFlow::tryTPose(double time) {
     if (options_.stopping == StoppingRule::Fitted) {
         leftShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
         rightShoulder_.useShoulderGirdle(identification_->frame.up, identification_->frame.forward);
+        neck_.useBodyFrame(identification_->frame.up, identification_->frame.forward);
     }
     enter(CalibrationStep::ArmCircles, time);
 }
@@ -528,11 +529,13 @@ void CalibrationFlow::tryWalkIn(double time) {
 
 std::string CalibrationFlow::status() const {
     const char* label = calibrationStepLabel(step_);
-    // "41 of 60 points", and once the points are in, what else is missing.
+    // "41 of 60 points", and once the points are in (or the movement lacks something the
+    // points will not bring: `nod the head more`), what else is missing.
     auto progress = [](const SphereCapture& c) {
         if (c.converged()) return std::string("converged");
         std::string text = formatText("%d of %d points", c.points(), c.requiredPoints());
-        if (c.points() >= c.requiredPoints()) text += ", " + c.missing();
+        const std::string missing = c.missing();
+        if (c.points() >= c.requiredPoints() || !missing.starts_with("keep going")) text += ", " + missing;
         return text;
     };
     switch (step_) {

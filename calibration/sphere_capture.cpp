@@ -70,8 +70,15 @@ int SphereCapture::points() const {
     return static_cast<int>(points_.size()) - static_cast<int>(std::count(outlier_.begin(), outlier_.end(), 1));
 }
 
+void SphereCapture::useBodyFrame(const Vec3& up, const Vec3& forward) {
+    up_ = up;
+    forward_ = forward;
+    bodyFrame_ = true;
+}
+
 void SphereCapture::useShoulderGirdle(const Vec3& up, const Vec3& forward) {
     girdle_ = true;
+    bodyFrame_ = true;
     up_ = up;
     forward_ = forward;
 }
@@ -144,10 +151,11 @@ bool SphereCapture::offer(const Vec3& point, double secondsIntoExercise) {
 
     const std::optional<SphereFit> before = fit_;
     points_.push_back(point);  // line 3: P' = P ∪ {p}
+    lastCapturedSeconds_ = secondsIntoExercise;
     outlier_.push_back(0);
     fit_ = fitPoints();
     if (fit_) centreHistory_.push_back(fit_->centre);
-    if (fit_) capDeg_ = capOf(*fit_);
+    if (fit_) capDeg_ = capOf(*fit_, &narrower_);
     const int minimum = requiredPoints();
     if (points() < minimum || !fit_) return false;  // line 4
     if (rule_ == StoppingRule::Fitted && capDeg_ >= params_.minCapDeg && acceptable(*fit_) &&
@@ -240,7 +248,7 @@ bool SphereCapture::acceptable(const SphereFit& fit) const {
 // direction has variance theta^2/4, so the effective half-angle is 2 sqrt(lambda). The
 // narrower of the two tangent directions counts: a thin band (the arm moving only up and
 // down, even along a long arc) determines the centre in one direction only.
-double SphereCapture::capOf(const SphereFit& fit) const {
+double SphereCapture::capOf(const SphereFit& fit, Vec3* narrower) const {
     std::vector<Vec3> directions;
     directions.reserve(points_.size());
     Vec3 mean(0.0);
@@ -257,6 +265,7 @@ double SphereCapture::capOf(const SphereFit& fit) const {
     for (Vec3& d : directions) d -= glm::dot(d, mean) * mean;
     const SymmetricEigen3 e = eigenSymmetric(scatterOf(directions).matrix);
     // values[0] is the (near-zero) spread along the mean; values[1] the narrower tangent one.
+    if (narrower) *narrower = e.vectors[1];
     if (params_.capByExtent) {
         std::vector<double> along;
         along.reserve(directions.size());
@@ -320,11 +329,28 @@ std::string SphereCapture::missing() const {
     if (converged_) return "";
     char text[160];
     const int minimum = requiredPoints();
+    // Head rotations that repeat one narrow path add few points 8 mm apart: once half are in,
+    // the movement they lack is the more useful thing to say, and it brings new points too.
+    if (rule_ == StoppingRule::Fitted && params_.exercise[0] == 'h' && bodyFrame_ && fit_ &&
+        2 * points() >= minimum && capDeg_ < params_.minCapDeg)
+        return headMovementMissing();
+    // A movement that repeats its path gives no point d from the ones it gave: more of it will
+    // not bring the rest, a wider one will.
+    if (rule_ == StoppingRule::Fitted && points() < minimum && !points_.empty() &&
+        lastSeconds_ - lastCapturedSeconds_ > kStalledSeconds) {
+        std::snprintf(text, sizeof text, "%s: %d of %d points, none new for %.0f s",
+                      params_.exercise[0] == 'h'   ? "turn the head further"
+                      : params_.exercise[0] == 'l' ? "swing the leg further"
+                                                   : "circle wider",
+                      points(), minimum, std::floor(lastSeconds_ - lastCapturedSeconds_));
+        return text;
+    }
     if (points() < minimum) {
         std::snprintf(text, sizeof text, "keep going: %d of %d points", points(), minimum);
         return text;
     }
     if (rule_ == StoppingRule::Fitted && capDeg_ < params_.minCapDeg) {
+        if (params_.exercise[0] == 'h' && bodyFrame_) return headMovementMissing();
         std::snprintf(text, sizeof text, "%s: the movement covers %.0f of %.0f degrees",
                       params_.exercise[0] == 'h'   ? "turn the head wider"
                       : params_.exercise[0] == 'l' ? "swing the leg further out to the side"
@@ -358,6 +384,22 @@ std::string SphereCapture::missing() const {
         }
     }
     return "keep going: the centre is still moving";
+}
+
+// Head rotations whose cap is narrow in one direction lack one kind of movement, and turning
+// further the same way never widens it: shaking (a turn about the vertical) and tilting (about
+// the forward axis) both move the headset sideways, so a person who only shakes and tilts has
+// a cap narrow up and down, however far they turn, and is asked to nod more (one who does not
+// nod at all, to nod); one who only nods is asked to turn more from side to side. The narrower direction lies in the plane tangent to the cap;
+// nearer the body's side axis than 45 degrees it is sideways.
+std::string SphereCapture::headMovementMissing() const {
+    const Vec3 side = glm::normalize(glm::cross(forward_, up_));
+    const bool narrowSideways = std::abs(glm::dot(narrower_, side)) >= std::sqrt(0.5);
+    char text[160];
+    std::snprintf(text, sizeof text, "%s: the movement covers %.0f of %.0f degrees %s",
+                  narrowSideways ? "turn the head more from side to side" : "nod the head more", std::floor(capDeg_),
+                  params_.minCapDeg, narrowSideways ? "sideways" : "up and down");
+    return text;
 }
 
 }  // namespace fa

@@ -91,6 +91,9 @@ public:
     // Fit the shoulder-girdle model of shoulder_fit.h instead of a plain sphere (the arms,
     // with the fitted rule), in the user's frame from step 1.
     void useShoulderGirdle(const Vec3& up, const Vec3& forward);
+    // The user's frame from step 1 without the girdle (the head rotations): what the capture
+    // asks for can then name the movement the cap lacks (`nod the head too`).
+    void useBodyFrame(const Vec3& up, const Vec3& forward);
 
     // Offers one limb-end position, seconds after the exercise started. Returns true when
     // this point completed the capture. Points after convergence are ignored.
@@ -147,7 +150,9 @@ private:
     void countTurns(const Vec3& point);
     bool fittedConverged(const SphereFit& after);
     bool acceptable(const SphereFit& fit) const;
-    double capOf(const SphereFit& fit) const;
+    double capOf(const SphereFit& fit, Vec3* narrower = nullptr) const;
+    // The head rotations' cap too narrow: which movement would widen it, in words.
+    std::string headMovementMissing() const;
 
     // Outliers are looked for once a fit has this many points: fewer give no residual scale.
     static constexpr int kRobustFrom = 12;
@@ -157,6 +162,7 @@ private:
     CaptureParams params_;
     StoppingRule rule_;
     bool girdle_ = false;
+    bool bodyFrame_ = false;  // up_ and forward_ are the user's (useBodyFrame, useShoulderGirdle)
     Vec3 up_{0, 1, 0}, forward_{0, 0, -1};
     std::vector<Vec3> points_;
     std::vector<char> outlier_;  // parallel to points_
@@ -168,11 +174,16 @@ private:
     bool readyButForTurns_ = false;  // the fitted rule passed at the last captured point, but before minTurns
     double seconds_ = 0;
     double lastSeconds_ = 0;
+    double lastCapturedSeconds_ = 0;  // seconds into the exercise of the latest captured point
+    // Offered points and none captured for this long: the movement repeats its path
+    // (missing() asks for a wider one).
+    static constexpr double kStalledSeconds = 3.0;
     // Every point offered, captured or not, where a sweep is required (minSweepDeg): a swing's
     // turning points are seldom captured (a point within d of a captured one is not), and
     // the captured points alone under-read a 40 degree swing by a degree or two.
     std::vector<Vec3> offered_;
     double capDeg_ = 0;
+    Vec3 narrower_{0.0};  // the cap's narrower tangent direction at capDeg_'s fit (unit)
     double turnedRadians_ = 0, lastAzimuth_ = 0;
     bool haveAzimuth_ = false;
 };

@@ -469,6 +469,38 @@ TEST(CohortLive, RetriesThePressAndReactsLateAndSmoothly) {
     EXPECT_TRUE(user.truth().has_value());
 }
 
+// Told to nod (`nod the head more`), a person who only shakes and tilts the head starts nodding,
+// eased in from where the head is: the headset's forward direction, level before, goes up and
+// down after, and the headset never jumps.
+TEST(CohortLive, AddingAHeadMoveStartsItSmoothly) {
+    const std::vector<Style>& testing = styles(Half::Testing);
+    const auto unhurried = std::find_if(testing.begin(), testing.end(), [](const Style& s) { return s.name == "test-unhurried"; });
+    ASSERT_NE(unhurried, testing.end());
+    ASSERT_EQ(std::count(unhurried->headMoves.begin(), unhurried->headMoves.end(), HeadMove::Nod), 0);
+    LiveUser user(drawPerson(kTestingSeedBegin + 31), *unhurried, 31);
+    user.prompt(Prompt::HeadRotations, 0.0);
+    double lowBefore = 1, highBefore = -1, lowAfter = 1, highAfter = -1, fastest = 0;
+    Vec3 previous(0.0);
+    bool told = false;
+    for (int i = 0; user.nextTime() < 16.0; ++i) {
+        const double t = user.nextTime();
+        if (t >= 9.0 && !told) {
+            user.addHeadMove(HeadMove::Nod, t);
+            told = true;
+        }
+        user.next();
+        const Pose& hmd = user.truePoses()[static_cast<int>(BodyPart::Head)];
+        const double up = (hmd.rotation * Vec3(0, 0, -1)).y;  // the sine of the headset's pitch
+        if (t > 3.0 && t < 9.0) lowBefore = std::min(lowBefore, up), highBefore = std::max(highBefore, up);
+        if (t > 11.0) lowAfter = std::min(lowAfter, up), highAfter = std::max(highAfter, up);
+        if (i > 0) fastest = std::max(fastest, glm::distance(hmd.position, previous));
+        previous = hmd.position;
+    }
+    EXPECT_LT(highBefore - lowBefore, 0.1) << "shaking and tilting keep the headset's forward level";
+    EXPECT_GT(highAfter - lowAfter, 0.3) << "nodding 15 degrees each way";
+    EXPECT_LT(fastest, 0.01) << "metres in one sample at 90 Hz: eased in, no jump";
+}
+
 TEST(CohortPeople, CoverChildrenToTallAdultsWithinLimits) {
     double lowest = 10, highest = 0;
     for (std::uint64_t seed = 0; seed < 2000; ++seed) {

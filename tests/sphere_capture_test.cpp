@@ -211,6 +211,60 @@ TEST(SphereCapture, ThinBandAlongALongArcIsANarrowCap) {
 }
 
 // A wide cap, 60 degrees about the arm's axis, in random order with 0.3 mm of noise.
+// The headset's path for head rotations made of the given moves in turn (yaw: a shake, pitch:
+// a nod, roll: a tilt), each 3 s at 0.5 Hz, 20 degrees the first time and 4 more each cycle
+// (repeated the same, a path gives few points 8 mm apart), turning about a neck pivot with the
+// headset 10 cm above and 9 cm in front of it; the user faces -z.
+enum class Move { Shake, Nod, Tilt };
+std::vector<Vec3> headPath(const std::vector<Move>& moves, int cycles) {
+    const Vec3 pivot(0.1, 1.5, 0.3), offset(0, 0.10, -0.09);
+    std::vector<Vec3> out;
+    for (int c = 0; c < cycles; ++c)
+        for (Move m : moves)
+            for (int i = 0; i < 270; ++i) {
+                const double a = (20.0 + 4.0 * c) * kRadians * std::sin(2.0 * kPi * 0.5 * i / 90.0);
+                const Vec3 axis = m == Move::Shake ? Vec3(0, 1, 0) : m == Move::Nod ? Vec3(1, 0, 0) : Vec3(0, 0, 1);
+                // Each cycle the head is held a little differently (a nod a little to one
+                // side, a shake a little up), 1.5 degrees a cycle.
+                const Vec3 held = m == Move::Nod ? Vec3(0, 1, 0) : Vec3(1, 0, 0);
+                const double by = (c - 0.5 * (cycles - 1)) * 1.5 * kRadians;
+                out.push_back(pivot + glm::angleAxis(by, held) * (glm::angleAxis(a, axis) * offset));
+            }
+    return out;
+}
+
+// Shaking and tilting both move the headset sideways: the cap stays narrow up and down however
+// far the head turns, so the person is asked to nod, not to turn further. One who only nods is
+// asked to turn from side to side. Said once half the points are in: a repeated narrow path
+// adds few points.
+TEST(SphereCapture, HeadRotationsNameTheMovementTheCapLacks) {
+    const Vec3 up(0, 1, 0), forward(0, 0, -1);
+    SphereCapture shakeAndTilt(neckCaptureParams(), StoppingRule::Fitted);
+    shakeAndTilt.useBodyFrame(up, forward);
+    offerAll(shakeAndTilt, headPath({Move::Shake, Move::Tilt}, 6));
+    EXPECT_FALSE(shakeAndTilt.converged());
+    EXPECT_THAT(shakeAndTilt.missing(), HasSubstr("nod the head more: the movement covers"));
+    EXPECT_THAT(shakeAndTilt.missing(), HasSubstr("degrees up and down"));
+
+    SphereCapture nodOnly(neckCaptureParams(), StoppingRule::Fitted);
+    nodOnly.useBodyFrame(up, forward);
+    offerAll(nodOnly, headPath({Move::Nod}, 10));
+    EXPECT_FALSE(nodOnly.converged());
+    EXPECT_THAT(nodOnly.missing(), HasSubstr("turn the head more from side to side"));
+
+    // With the nods among them the same rotations find the neck.
+    SphereCapture all(neckCaptureParams(), StoppingRule::Fitted);
+    all.useBodyFrame(up, forward);
+    offerAll(all, headPath({Move::Shake, Move::Nod, Move::Tilt}, 6));
+    EXPECT_TRUE(all.converged()) << all.missing();
+    EXPECT_LT(glm::distance(all.fit()->centre, Vec3(0.1, 1.5, 0.3)), 1e-3);
+
+    // Without the user's frame it cannot say which way, and asks as before.
+    SphereCapture noFrame(neckCaptureParams(), StoppingRule::Fitted);
+    offerAll(noFrame, headPath({Move::Shake, Move::Tilt}, 6));
+    EXPECT_THAT(noFrame.missing(), HasSubstr("turn the head wider"));
+}
+
 TEST(SphereCapture, FittedRuleOnAWideCapConvergesWithinFiveMillimetres) {
     Rng rng(4);
     std::vector<Vec3> points = randomCap(rng, kShoulder, 0.6, Vec3(1, -0.2, 0.1), 60, 3000);

@@ -241,6 +241,11 @@ public:
     // (legs 4), easing into it over 1.5 s, as a person who reads the prompt does; again each
     // time they are told. A fixed script (record) is never told.
     void encourage(double time);
+    // The session names a head movement that the person's rotations lack (`nod the head more`,
+    // `turn the head more from side to side`): from `time` on they add it to the moves they
+    // cycle through, easing into the rotations anew, as a person who reads the prompt does. One
+    // who makes it already makes it wider (encourage).
+    void addHeadMove(HeadMove move, double time);
     WalkinSpot walkinSpot() const;
 
     double nextTime() const;  // the time of the next sample

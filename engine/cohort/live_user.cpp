@@ -1,6 +1,7 @@
 // A person following the session's prompts: reacts after reactionSeconds, eases from one
 // movement into the next (never teleports), keeps exercising until the prompt changes, and
 // presses the trigger in a T-pose, again every few seconds while the prompt stays.
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 
@@ -258,6 +259,18 @@ void LiveUser::encourage(double time) {
     s.widenFrom = s.widening(time);
     s.widenTo = s.widenFrom + State::kWiden;
     s.widenStart = time;
+}
+
+void LiveUser::addHeadMove(HeadMove move, double time) {
+    State& s = *state_;
+    std::vector<HeadMove>& moves = s.style.headMoves;
+    if (std::find(moves.begin(), moves.end(), move) != moves.end()) return encourage(time);
+    // The head rotations begin anew with the move first, eased into from where the head is.
+    const BodyState before = s.evaluate(time);
+    moves.insert(moves.begin(), move);
+    if (s.current.kind != ActivityKind::HeadRotations) return;
+    s.begin(s.activity(ActivityKind::HeadRotations), time);
+    s.from = before;
 }
 
 void LiveUser::placeWalkinAvatar(const WalkinSpot& spot) { state_->spot = spot; }

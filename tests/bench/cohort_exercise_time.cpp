@@ -2,7 +2,8 @@
 // the tuning never saw"): each person follows the prompts of the calibration flow as it runs
 // (engine/cohort's LiveUser), sample by sample, so an exercise lasts until the flow's rule is
 // satisfied, as it would with a person in the headset; told that the movement is too small
-// (`circle wider`, `swing the leg further`), the person widens it, and after 45 s of head
+// (`circle wider`, `swing the leg further`), the person widens it; told which head movement is
+// missing (`nod the head more`), they add it; and after 45 s of head
 // rotations or leg swings that have not converged they skip them, as the session offers. The exercise time is 2a + 2b + 2c, each
 // from the moment the session shows its prompt to the moment the flow moves past it.
 //
@@ -62,10 +63,13 @@ Session runLive(const cohort::Person& person, const cohort::Style& style, std::u
         flow.addFrame(user.next());
         // What the session's panel says while the step waits; a person told to move wider
         // does, once they have had a moment to see that it was not enough (every 3 s).
+        // Told which head movement is missing (`nod the head more`), they add it or widen it.
         const std::string status = flow.status();
-        if ((status.find("wider") != std::string::npos || status.find("further") != std::string::npos) &&
-            t - toldAt > 3.0 && t - shownAt > 3.0) {
-            user.encourage(t);
+        const auto says = [&](const char* words) { return status.find(words) != std::string::npos; };
+        if ((says("wider") || says("further") || says("more")) && t - toldAt > 3.0 && t - shownAt > 3.0) {
+            if (says("nod the head")) user.addHeadMove(cohort::HeadMove::Nod, t);
+            else if (says("from side to side")) user.addHeadMove(cohort::HeadMove::Shake, t);
+            else user.encourage(t);
             toldAt = t;
         }
         // The session offers to skip 2b and 2c; a person whose head rotations or leg swings
@@ -114,14 +118,15 @@ int main(int argc, char** argv) {
     }
     std::printf("live sessions, the cohort's %s half, %d people a style: exercise seconds (2a + 2b + 2c)\n\n",
                 half == cohort::Half::Tuning ? "tuning" : "testing", people);
-    std::printf("%-22s %5s %13s %6s %6s %6s %13s %6s\n", "style", "done", "exercise s", "2a s", "2b s", "2c s", "shoulder cm",
-                "skips");
-    std::printf("%-22s %5s %13s %6s %6s %6s %13s\n", "", "", "med / max", "med", "med", "med", "med / max");
-    std::vector<double> all, allShoulder;
+    std::printf("%-22s %5s %13s %6s %6s %6s %13s %13s %6s\n", "style", "done", "exercise s", "2a s", "2b s", "2c s",
+                "shoulder cm", "neck cm", "skips");
+    std::printf("%-22s %5s %13s %6s %6s %6s %13s %13s\n", "", "", "med / max", "med", "med", "med", "med / max",
+                "med / max");
+    std::vector<double> all, allShoulder, allNeck;
     int done = 0, total = 0, totalSkips = 0;
     const std::vector<cohort::Style>& styles = cohort::styles(half);
     for (size_t k = 0; k < styles.size(); ++k) {
-        std::vector<double> exercise, a, b, c, shoulder;
+        std::vector<double> exercise, a, b, c, shoulder, neck;
         int ok = 0, skips = 0;
         for (int n = 0; n < people; ++n) {
             // Seeds of their own, apart from cohort-accuracy's recordings of the same half.
@@ -138,18 +143,21 @@ int main(int argc, char** argv) {
             a.push_back(s.exercise[0]);
             b.push_back(s.exercise[1]);
             c.push_back(s.exercise[2]);
-            if (s.errors)
+            if (s.errors) {
                 for (int side = 0; side < 2; ++side) shoulder.push_back(100 * s.errors->shoulderCentre[side]);
+                neck.push_back(100 * s.errors->neckCentre);
+            }
         }
         done += ok;
         totalSkips += skips;
         all.insert(all.end(), exercise.begin(), exercise.end());
         allShoulder.insert(allShoulder.end(), shoulder.begin(), shoulder.end());
-        std::printf("%-22s %2d/%-2d %6.1f/%6.1f %6.1f %6.1f %6.1f %6.2f/%6.2f %6d\n", styles[k].name.c_str(), ok, people,
-                    median(exercise), worst(exercise), median(a), median(b), median(c), median(shoulder), worst(shoulder),
-                    skips);
+        allNeck.insert(allNeck.end(), neck.begin(), neck.end());
+        std::printf("%-22s %2d/%-2d %6.1f/%6.1f %6.1f %6.1f %6.1f %6.2f/%6.2f %6.2f/%6.2f %6d\n", styles[k].name.c_str(), ok,
+                    people, median(exercise), worst(exercise), median(a), median(b), median(c), median(shoulder),
+                    worst(shoulder), median(neck), worst(neck), skips);
     }
-    std::printf("%-22s %2d/%-2d %6.1f/%6.1f %20s %6.2f/%6.2f %6d\n", "all", done, total, median(all), worst(all), "",
-                median(allShoulder), worst(allShoulder), totalSkips);
+    std::printf("%-22s %2d/%-2d %6.1f/%6.1f %20s %6.2f/%6.2f %6.2f/%6.2f %6d\n", "all", done, total, median(all), worst(all),
+                "", median(allShoulder), worst(allShoulder), median(allNeck), worst(allNeck), totalSkips);
     return 0;
 }
