@@ -136,6 +136,36 @@ void fitLegs(Chains& c) {
     }
 }
 
+// Hip width (beyond the paper, as step 2c is): with the user's hip joint centres, the avatar's
+// two hip joints move along the axis through them until they are as far apart as the user's.
+// Each knee moves by its share of the leg and the ankle stays (the thigh slopes in or out by a
+// degree or less; the legs' stretch after it moves the ankle by a millimetre or two): the hip
+// centres are measured, the stance and the knees are not. Chosen on the second family's tuning
+// half and the first family: moving each leg whole, as the shoulder width moves the arms, took
+// the tuning half's knees from 2.76 to 2.90 cm median and its ankles from 3.83 to 4.27 for the
+// same hips (1.12 to 0.83); this, 2.82 and 3.86 (tests/bench/README.md, "The hip width"). The
+// pelvis keeps its shape (its bone's stretch is the spine's). Without hip joints the avatar's
+// own width stays: L_leg says nothing of it.
+void fitHipWidth(Chains& c) {
+    if (!c.out.legsFromHipJoints) return;
+    const double d = glm::distance(*c.profile.joints.leftHip, *c.profile.joints.rightHip);
+    const Vec3 l = c.p.at(HumanBone::LeftUpperLeg), r = c.p.at(HumanBone::RightUpperLeg);
+    const double width = glm::distance(l, r);
+    if (!(width > 1e-4)) throw InputError("avatar: both hip joints in one place");
+    if (!(d > 0.04)) throw InputError("profile: hip joints " + centimetres(d) + " apart is not plausible");
+    const Vec3 outward = (r - l) / width;  // to the right: the right hip moves along it
+    for (int side = 0; side < 2; ++side) {
+        const auto& [hip, knee, ankle] = kLegs[side];
+        const Vec3 move = (side ? 0.5 : -0.5) * (d - width) * outward;
+        const Vec3 h = c.p.at(hip), k = c.p.at(knee), a = c.p.at(ankle);
+        const double share = glm::distance(k, a) / (glm::distance(h, k) + glm::distance(k, a));
+        c.p.moveTo(hip, h + move);
+        c.p.moveTo(knee, k + share * move);
+        c.p.moveTo(ankle, a);
+    }
+    c.out.chains.push_back({"hip width", width, d, "hip joint centres (step 2c)"});
+}
+
 // Shoulder width: along the axis through both shoulder joints, to d. The clavicles, where the
 // avatar has them, stretch to reach the moved shoulders.
 void fitShoulderWidth(Chains& c) {
@@ -247,8 +277,12 @@ ChainFit fitChains(const Skeleton& avatar, const Profile& profile, ScalingMethod
     const std::vector<Vec3> before = p.all();
     out.legsFromHipJoints = profile.joints.leftHip && profile.joints.rightHip;
     Chains chains{out, p, before, profile};
+    // The hip width first, so that the legs' stretch is along the legs as they end up: fitting
+    // the result again then changes nothing.
+    fitHipWidth(chains);
     fitLegs(chains);
-    // The reports keep the paper's order: legs, shoulder width, spine, arms, neck.
+    // The reports keep the paper's order after the hip width: legs, shoulder width, spine,
+    // arms, neck.
     fitShoulderWidth(chains);
     fitSpine(chains);
     fitArms(chains);

@@ -21,7 +21,7 @@ const char* scalingMethodName(ScalingMethod method);  // "uniform", "fitted"
 // One resized chain, for the printout: its length in the avatar (after the uniform scale) and
 // after fitting, and what it was fitted to.
 struct ChainReport {
-    std::string chain;    // "left leg", "right arm", "shoulder width", "spine", "neck"
+    std::string chain;    // "hip width", "left leg", "right arm", "shoulder width", "spine", "neck"
     double original = 0;  // metres, the uniformly scaled avatar
     double fitted = 0;    // metres
     std::string target;   // "L_leg", "hip joint to ankle", "L_arm left", ...

@@ -95,6 +95,37 @@ TEST(FitSkeleton, HipJointsFromLegSwingsPlaceTheHips) {
     }
 }
 
+// Step 2c's hip joints 18 cm apart: the avatar's hip joints end as far apart, each knee moved by
+// its share of the leg, the ankles where they were (to the legs' stretch); without hip joints
+// the avatar's own width stays.
+TEST(FitSkeleton, HipJointsStandAsFarApartAsTheUsersWithTheAnklesWhereTheyWere) {
+    for (double apart : {0.14, 0.18, 0.24}) {
+        const Skeleton avatar = testHumanoid(false);
+        Profile p = testProfile(true);
+        p.joints.leftHip->x = -0.5 * apart;
+        p.joints.rightHip->x = 0.5 * apart;
+        const FittedSkeleton f = fitSkeleton(avatar, p, ScalingMethod::Fitted);
+        const FittedSkeleton u = fitSkeleton(avatar, p, ScalingMethod::Uniform);
+        EXPECT_NEAR(dist(f.skeleton, HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg), apart, 1e-9) << apart;
+        const double was = dist(u.skeleton, HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg);
+        for (HumanBone foot : {HumanBone::LeftFoot, HumanBone::RightFoot})
+            EXPECT_NEAR(restPosition(f.skeleton, foot).x, restPosition(u.skeleton, foot).x, 0.002) << apart;
+        // The knee moved outward (or inward) by less than the hip did, in the same direction.
+        const double hipMoved = restPosition(f.skeleton, HumanBone::RightUpperLeg).x - restPosition(u.skeleton, HumanBone::RightUpperLeg).x;
+        const double kneeMoved = restPosition(f.skeleton, HumanBone::RightLowerLeg).x - restPosition(u.skeleton, HumanBone::RightLowerLeg).x;
+        EXPECT_NEAR(hipMoved, 0.5 * (apart - was), 1e-6) << apart;
+        EXPECT_GT(kneeMoved * hipMoved, 0) << apart;
+        EXPECT_LT(std::abs(kneeMoved), std::abs(hipMoved)) << apart;
+        EXPECT_EQ(f.chains.front().chain, "hip width");
+    }
+    const Skeleton avatar = testHumanoid(false);
+    const FittedSkeleton noHips = fitSkeleton(avatar, testProfile(false), ScalingMethod::Fitted);
+    const FittedSkeleton uniform = fitSkeleton(avatar, testProfile(false), ScalingMethod::Uniform);
+    EXPECT_NEAR(dist(noHips.skeleton, HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg),
+                dist(uniform.skeleton, HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg), 1e-9);
+    EXPECT_NE(noHips.chains.front().chain, "hip width");
+}
+
 TEST(FitSkeleton, SameModelSpaceResultWhateverTheJointFrames) {
     const Profile p = testProfile(true);
     const FittedSkeleton a = fitSkeleton(testHumanoid(false), p, ScalingMethod::Fitted);
@@ -140,9 +171,10 @@ void expectFitAgainChangesNothing(const FittedSkeleton& first, const Profile& p,
     }
     for (int b = 0; b < kHumanBoneCount; ++b) {
         const HumanBone bone = static_cast<HumanBone>(b);
-        if (first.skeleton.has(bone))
+        if (first.skeleton.has(bone)) {
             EXPECT_LT(glm::distance(restPosition(again.skeleton, bone), restPosition(first.skeleton, bone)), 1e-9)
                 << name << ": " << humanBoneName(bone);
+        }
     }
 }
 
