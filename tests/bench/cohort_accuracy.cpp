@@ -233,14 +233,23 @@ int main(int argc, char** argv) {
     }
     const std::uint64_t firstSeed = cohort::firstSeedOf(half);
     std::vector<cohort::Style> styles = cohort::styles(half);
+    // Each style's people: the seeds its row has in a run of its whole half, so that --style NAME
+    // shows the same people as that row (the report style, in no half, the half's first row's).
+    std::vector<std::uint64_t> seedsFrom;
+    for (size_t k = 0; k < styles.size(); ++k) seedsFrom.push_back(cohort::personSeed(half, k, 0));
     if (!only.empty()) {
         const std::optional<cohort::Style> s = cohort::findStyle(only);
         if (!s) { std::fprintf(stderr, "no style '%s'\n", only.c_str()); return 2; }
+        std::uint64_t from = firstSeed;
+        for (cohort::Half h : {cohort::Half::Tuning, cohort::Half::Testing})
+            for (size_t k = 0; k < cohort::styles(h).size(); ++k)
+                if (cohort::styles(h)[k].name == only) from = cohort::personSeed(h, k, 0);
         styles = {*s};
+        seedsFrom = {from};
     }
     std::printf("the cohort's %s half: %zu styles, %d people each (seeds from %llu); errors against the truth, cm\n\n",
                 half == cohort::Half::Tuning ? "tuning" : "testing", styles.size(), people,
-                static_cast<unsigned long long>(firstSeed));
+                static_cast<unsigned long long>(seedsFrom.front()));
     const StoppingRule rules[2] = {StoppingRule::Fitted, StoppingRule::Paper};
     std::map<int, Figures> total;
     for (StoppingRule rule : rules) {
@@ -255,7 +264,7 @@ int main(int argc, char** argv) {
         for (size_t k = 0; k < styles.size(); ++k) {
             Figures f;
             for (int n = 0; n < people; ++n) {
-                const std::uint64_t seed = cohort::personSeed(half, k, n);
+                const std::uint64_t seed = seedsFrom[k] + static_cast<std::uint64_t>(n);
                 const cohort::Person person = cohort::drawPerson(seed);
                 const cohort::Take take = cohort::record(person, styles[k], seed);
                 run(f, take, options, walkin && rule == StoppingRule::Fitted,
@@ -293,7 +302,7 @@ int main(int argc, char** argv) {
         GlitchFigures g;
         for (size_t k = 0; k < styles.size(); ++k)
             for (int n = 0; n < people; ++n) {
-                const std::uint64_t seed = cohort::personSeed(half, k, n);
+                const std::uint64_t seed = seedsFrom[k] + static_cast<std::uint64_t>(n);
                 runGlitch(g, cohort::record(cohort::drawPerson(seed), styles[k], seed), fitted);
             }
         std::printf("a 30 cm jump of 2 samples on the right controller in the arm circles (fitted rule): %d of %d takes "
@@ -306,7 +315,7 @@ int main(int argc, char** argv) {
         std::printf("people:\n");
         for (size_t k = 0; k < styles.size(); ++k)
             for (int n = 0; n < people; ++n)
-                std::printf("  %s\n", cohort::drawPerson(cohort::personSeed(half, k, n)).describe().c_str());
+                std::printf("  %s\n", cohort::drawPerson(seedsFrom[k] + static_cast<std::uint64_t>(n)).describe().c_str());
     }
     return 0;
 }
