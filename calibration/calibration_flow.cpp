@@ -402,7 +402,9 @@ void CalibrationFlow::finishStep2(double time) {
         p.fit[static_cast<int>(FitName::Neck)].reset();
         if (neck_.converged()) {
             p.joints.neck = neck_.fit()->centre;
-            p.headCenter = headGrid_.headCentre();
+            // The fitted rule: the neck's centre as the HMD saw it (HeadCentreGrid::onPlane).
+            p.headCenter = options_.stopping == StoppingRule::Fitted ? headGrid_.onPlane(neck_.fit()->centre)
+                                                                     : headGrid_.headCentre();
             p.fit[static_cast<int>(FitName::Neck)] = summary(neck_, FitName::Neck);
         } else {
             p.joints.neck = neckFromTooLittle(hmd);

@@ -27,7 +27,17 @@ void HeadCentreGrid::addHmdPose(const Pose& hmd) {
             }
         }
     }
+    const glm::dmat3 inverse = glm::transpose(glm::mat3_cast(hmd.rotation));
+    sumInverseRotation_ += inverse;
+    sumInverseOffset_ += inverse * hmd.position;
     ++samples_;
+}
+
+Vec3 HeadCentreGrid::onPlane(const Vec3& pointInStage) const {
+    if (samples_ == 0) return Vec3(0.0);
+    Vec3 local = (sumInverseRotation_ * pointInStage - sumInverseOffset_) / static_cast<double>(samples_);
+    local.y = 0.0;
+    return local;
 }
 
 int HeadCentreGrid::bestCell() const {

@@ -25,6 +25,16 @@ public:
     // The largest displacement of that cell over the exercise, metres.
     double leastDisplacement() const;
 
+    // A point fixed in the stage (the neck's centre of rotation, fitted to the same poses) as
+    // the HMD saw it, on average over the poses, on the grid's plane (y = 0): the head centre
+    // of the fitted rule where the neck converged. For a head turning about a fixed pivot it
+    // is the point the grid looks for, the pivot's foot on the plane; but the grid's minimum
+    // of the largest displacement is decided by the widest movement alone, which is most
+    // often a nod, and a nod moves every cell across the head alike, so where the nods are
+    // the widest the grid's pick runs to one of its sides (calibration/README.md, "The head
+    // centre").
+    Vec3 onPlane(const Vec3& pointInStage) const;
+
     // Cell centres in the HMD's frame.
     static Vec3 cellCentre(int behind, int side);
 
@@ -33,6 +43,9 @@ private:
 
     std::vector<Vec3> initial_;       // G^0, stage space
     std::vector<double> maxDisplacement_;  // M
+    // Sums over the poses of R^T and of R^T p (the stage-to-HMD transform's parts), for onPlane.
+    glm::dmat3 sumInverseRotation_{0.0};
+    Vec3 sumInverseOffset_{0.0};
     int samples_ = 0;
 };
 

@@ -84,6 +84,39 @@ TEST(HeadCentreGrid, PivotCloserBehindTheHmd) {
     expectHeadCentre(Vec3(0, -0.08, 0.06), Vec3(0, 0, 0.06));
 }
 
+// The fitted rule's head centre: the neck's centre of rotation as the HMD saw it, on the grid's
+// plane. Exact for a head turning about a fixed pivot, wherever the user stands and faces.
+TEST(HeadCentreGrid, APivotFixedInTheStageSeenFromTheHmdIsItsFootOnThePlane) {
+    const Vec3 pivotInHmd(0.02, -0.11, 0.09);
+    for (const Placement& placement : kPlacements) {
+        HeadCentreGrid grid;
+        for (const Pose& pose : headRotations(placement.neckInStage, pivotInHmd, placement.facingDeg))
+            grid.addHmdPose(pose);
+        const Vec3 seen = grid.onPlane(placement.neckInStage);
+        EXPECT_LT(glm::distance(seen, Vec3(0.02, 0, 0.09)), 1e-9) << placement.name;
+    }
+    EXPECT_EQ(HeadCentreGrid().onPlane(Vec3(1, 2, 3)), Vec3(0.0)) << "no poses: nothing seen";
+}
+
+// The published grid measures each cell's displacement from where it was at the first pose.
+// Where 2b begins before the head rotations do (a recording's person still circling the arms
+// when the shoulders converged, the body 5 cm to one side of where it settles), that offset is
+// every cell's largest displacement, nearly alike across the head, and the pick runs sideways
+// to the grid's edge; the pivot as the HMD saw it, on average over the poses, stays within
+// millimetres.
+TEST(HeadCentreGrid, AnOffsetFirstPoseSendsThePublishedPickSidewaysButNotThePivotSeen) {
+    const Vec3 pivotInHmd(0, -0.11, 0.09), neck(0.3, 1.5, -0.2);
+    HeadCentreGrid grid;
+    for (int i = 0; i < 1200; ++i) {
+        const double t = i / 90.0;
+        const double pitch = 40 * std::sin(2 * kPi * 0.5 * t), yaw = 20 * std::sin(2 * kPi * 0.21 * t);
+        const Vec3 at = i < 45 ? neck + Vec3(0.05, 0, 0) : neck;  // half a second off to the side
+        grid.addHmdPose(i < 45 ? hmdAbout(at, pivotInHmd, 0, 0, 0) : hmdAbout(at, pivotInHmd, 0, yaw, pitch));
+    }
+    EXPECT_GT(std::abs(grid.headCentre().x), 0.03) << "metres to the side: the published rule";
+    EXPECT_LT(glm::distance(grid.onPlane(neck), Vec3(0, 0, 0.09)), 0.002) << "metres: the pivot as the HMD saw it";
+}
+
 TEST(HeadCentreGrid, EmptyUntilTheFirstFinitePose) {
     HeadCentreGrid grid;
     EXPECT_TRUE(grid.empty());

@@ -277,6 +277,8 @@ int main(int argc, char** argv) {
         if (rule == StoppingRule::Fitted)
             std::printf("shoulders taken unfinished (2a ended by the arms hanging still): %d of %d\n", all.unfinishedShoulders,
                         2 * all.calibrated);
+        std::printf("head centre (C_head, in the HMD's frame) median / worst: %.2f / %.2f cm\n", median(all.head),
+                    worst(all.head));
         for (const std::string& failure : all.failures) std::printf("  not calibrated: %s\n", failure.c_str());
         if (rule == StoppingRule::Fitted && !all.walkHip.empty())
             std::printf("walk-in T-pose, the ten presets fitted, avatar joints vs truth (median / worst cm): shoulders "
