@@ -17,6 +17,7 @@
 #include "avatar_source.h"
 #include "spring_avatar.h"
 #include "spring_vrm.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
@@ -30,14 +31,10 @@ class RenderCli : public testing_support::ScratchDirTest {
 protected:
     void SetUp() override {
         ScratchDirTest::SetUp();
-        setenv("FA_VULKAN_VALIDATION", "1", 1);
         ASSERT_EQ(run("simulate calibration --seed 3 --out " + path("cal.csv")).status, 0);
         ASSERT_EQ(run("calibrate " + path("cal.csv") + " --out " + path("p.json")).status, 0);
     }
-    void TearDown() override {
-        unsetenv("FA_VULKAN_VALIDATION");
-        ScratchDirTest::TearDown();
-    }
+    const testing_support::ScopedEnv validation_{"FA_VULKAN_VALIDATION", "1"};
     CommandResult run(const std::string& args) { return testing_support::runFittedAvatars(args, dir, "cmd"); }
     std::string render(const std::string& rest) {
         return "render " + path("cal.csv") + " --profile " + path("p.json") + " " + rest;
@@ -130,9 +127,8 @@ TEST_F(RenderCli, MissingOrUnknownViewIsExitTwo) {
 
 TEST_F(RenderCli, NoVulkanDeviceIsAClearErrorAndExitOne) {
     // The loader finds no driver: nothing to render with, which is not the input's fault.
-    setenv("VK_ICD_FILENAMES", "/nonexistent/fitted-avatars-icd.json", 1);
+    const testing_support::ScopedEnv noDriver("VK_ICD_FILENAMES", "/nonexistent/fitted-avatars-icd.json");
     const CommandResult r = run(render("--time 78 --view mirror --out " + path("x.png")));
-    unsetenv("VK_ICD_FILENAMES");
     EXPECT_EQ(r.status, 1) << r.err;
     EXPECT_NE(r.err.find("no Vulkan device"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(path("x.png")));

@@ -21,6 +21,7 @@
 #include "profile_io.h"
 #include "recording_io.h"
 #include "simulation.h"
+#include "test_support.h"
 #include "text.h"
 
 namespace fa {
@@ -44,10 +45,9 @@ CommandResult run(const std::string& args, const std::string& environment = "") 
         if (eq != std::string::npos) vars.push_back({word.substr(0, eq), word.substr(eq + 1)});
         pos = space + 1;
     }
-    for (const auto& [k, v] : vars) setenv(k.c_str(), v.c_str(), 1);
-    CommandResult r = runFittedAvatars(args, captures, std::to_string(counter++));
-    for (const auto& [k, v] : vars) unsetenv(k.c_str());
-    return r;
+    ScopedEnv env;
+    for (const auto& [k, v] : vars) env.set(k, v);
+    return runFittedAvatars(args, captures, std::to_string(counter++));
 }
 
 std::string slurp(const fs::path& p) {
@@ -276,11 +276,10 @@ TEST_F(SessionCli, TheStudyVerbRunsAParticipantAndRefusesBadArguments) {
 // --desktop with no display at all says so and runs headless, pictures and all.
 TEST_F(SessionCli, TheDesktopSessionRunsInAWindowOrFallsBackToHeadless) {
     // The window itself: tests/desktop_session_test.cpp, under xvfb-run.
-    const char* display = std::getenv("DISPLAY");
-    const std::string saved = display ? display : "";
-    unsetenv("DISPLAY");
-    const CommandResult r = run("session --desktop --out " + path("nodisplay"));
-    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+    const CommandResult r = [&] {
+        const ScopedEnv noDisplay("DISPLAY", std::nullopt);
+        return run("session --desktop --out " + path("nodisplay"));
+    }();
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("running headless instead"), std::string::npos) << r.out;
     EXPECT_TRUE(fs::exists(path("nodisplay/profile.json")));
@@ -297,11 +296,10 @@ TEST_F(SessionCli, TheDesktopSessionRunsInAWindowOrFallsBackToHeadless) {
 // walk-in), it says why and runs the headless profile session; with --redo it is refused.
 TEST_F(SessionCli, TheDesktopProfileSessionFallsBackToHeadlessOrIsRefused) {
     writeProfile(path("p.json"), calibratedProfile());
-    const char* display = std::getenv("DISPLAY");
-    const std::string saved = display ? display : "";
-    unsetenv("DISPLAY");
-    CommandResult r = run("session --desktop --profile " + path("p.json") + " --out " + path("nodisplay"));
-    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+    CommandResult r = [&] {
+        const ScopedEnv noDisplay("DISPLAY", std::nullopt);
+        return run("session --desktop --profile " + path("p.json") + " --out " + path("nodisplay"));
+    }();
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("no display to open a window on; running the headless profile session instead"), std::string::npos)
         << r.out;

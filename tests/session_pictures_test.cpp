@@ -17,6 +17,7 @@
 #include "session_pictures.h"
 #include "simulation.h"
 #include "scene.h"
+#include "test_support.h"
 
 namespace fa {
 namespace {
@@ -61,7 +62,7 @@ size_t strongly(const Picture& p, BodyPart role) {
 class SessionPictures : public testing_support::ScratchDirTest {};
 
 TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
-    setenv("FA_VULKAN_VALIDATION", "1", 1);
+    const testing_support::ScopedEnv validation("FA_VULKAN_VALIDATION", "1");
     const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 2);
     StepTimes times;
     Profile profile = calibrateRecording(sim.recording, {}, {},
@@ -116,7 +117,6 @@ TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
     // And only those two: the others are the same with or without the captures.
     for (const char* same : {"step1_tpose.png", "step2c_leg_swings.png", "step4_walkin_top.png"})
         EXPECT_EQ(differing(p[same], loadPicture(bare / same)), 0.0) << same;
-    unsetenv("FA_VULKAN_VALIDATION");
 }
 
 TEST(SessionStep2Drawing, EachStepDrawsOnlyItsOwnCaptures) {

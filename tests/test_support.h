@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
+#include <initializer_list>
 #include <optional>
 #include <random>
 #include <string>
@@ -70,25 +71,37 @@ inline bool sameBits(double a, double b) {
     return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
-// Sets an environment variable (for the programs a test runs) for as long as it lives, then puts
-// back the value it had, or unsets it again: an override cannot outlive its test, even when an
-// ASSERT returns early.
+// Sets environment variables (for the programs a test runs) for as long as it lives, then puts
+// back the values they had, or unsets them again, last set first: an override cannot outlive
+// its test, even when an ASSERT returns early. A value of std::nullopt unsets the variable for
+// the while (a test without DISPLAY).
 class ScopedEnv {
 public:
-    ScopedEnv(std::string name, const std::string& value) : name_(std::move(name)) {
-        if (const char* old = std::getenv(name_.c_str())) saved_ = old;
-        setenv(name_.c_str(), value.c_str(), 1);
+    using Value = std::optional<std::string>;
+    ScopedEnv() = default;  // nothing yet: set() adds
+    ScopedEnv(std::string name, Value value) { set(std::move(name), std::move(value)); }
+    ScopedEnv(std::initializer_list<std::pair<std::string, Value>> vars) {
+        for (const auto& [name, value] : vars) set(name, value);
     }
     ~ScopedEnv() {
-        if (saved_) setenv(name_.c_str(), saved_->c_str(), 1);
-        else unsetenv(name_.c_str());
+        for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
+            if (it->second) setenv(it->first.c_str(), it->second->c_str(), 1);
+            else unsetenv(it->first.c_str());
+        }
     }
     ScopedEnv(const ScopedEnv&) = delete;
     ScopedEnv& operator=(const ScopedEnv&) = delete;
 
+    // One more, restored with the others.
+    void set(std::string name, const Value& value) {
+        const char* old = std::getenv(name.c_str());
+        saved_.push_back({name, old ? Value(old) : std::nullopt});
+        if (value) setenv(name.c_str(), value->c_str(), 1);
+        else unsetenv(name.c_str());
+    }
+
 private:
-    std::string name_;
-    std::optional<std::string> saved_;
+    std::vector<std::pair<std::string, Value>> saved_;  // each name and what it was
 };
 
 }  // namespace fa::testing_support

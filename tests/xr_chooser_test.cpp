@@ -118,18 +118,13 @@ TEST(HeadsetChooser, HoverNeverPressesAndDrawsOnlyRaysThatMeetThePanel) {
 
 class XrChooser : public ScratchDirTest {
 protected:
-    void TearDown() override {
-        for (const char* v : {"FITTED_AVATARS_SIM_CHOOSE", "FITTED_AVATARS_SIM_EXERCISES", "FITTED_AVATARS_SIM_VIEW",
-                              "FA_VULKAN_VALIDATION"})
-            unsetenv(v);
-        ScratchDirTest::TearDown();
-    }
+    ScopedEnv env;  // this test's settings of the simulator runtime, undone after it
 };
 
 TEST_F(XrChooser, TheUserChoosesInTheHeadsetAndCalibratesThatAvatar) {
     useSimulatorRuntime(dir / "validation.txt");
-    setenv("FITTED_AVATARS_SIM_CHOOSE", "L_LA_female", 1);
-    setenv("FITTED_AVATARS_SIM_EXERCISES", "play", 1);
+    env.set("FITTED_AVATARS_SIM_CHOOSE", "L_LA_female");
+    env.set("FITTED_AVATARS_SIM_EXERCISES", "play");
     const CommandResult r = runFittedAvatars("session --xr --headless --out " + path("live"), dir, "chosen");
     ASSERT_EQ(r.status, 0) << r.out << r.err;
     expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
@@ -152,7 +147,7 @@ TEST_F(XrChooser, TheUserChoosesInTheHeadsetAndCalibratesThatAvatar) {
 
 TEST_F(XrChooser, WithAvatarGivenThereIsNoChooser) {
     useSimulatorRuntime(dir / "validation.txt");
-    setenv("FITTED_AVATARS_SIM_CHOOSE", "L_LA_female", 1);  // it points at nothing the session shows
+    env.set("FITTED_AVATARS_SIM_CHOOSE", "L_LA_female");  // it points at nothing the session shows
     const CommandResult r =
         runFittedAvatars("session --xr --headless --avatar W_SA_male --out " + path("live"), dir, "given");
     ASSERT_EQ(r.status, 0) << r.out << r.err;
@@ -162,7 +157,7 @@ TEST_F(XrChooser, WithAvatarGivenThereIsNoChooser) {
 
 TEST_F(XrChooser, SimulatorRefusesANameThatIsNoPreset) {
     useSimulatorRuntime(dir / "validation.txt");
-    setenv("FITTED_AVATARS_SIM_CHOOSE", "Gandalf", 1);
+    env.set("FITTED_AVATARS_SIM_CHOOSE", "Gandalf");
     const CommandResult r = runFittedAvatars("session --xr --headless --out " + path("live"), dir, "bad");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("FITTED_AVATARS_SIM_CHOOSE: 'Gandalf' is not a preset (SA_male, "), std::string::npos) << r.err;
@@ -182,15 +177,14 @@ TEST_F(XrChooser, DrawnTheChosenAvatarIsSwappedInWithValidationOn) {
     rec.events.clear();
     writeRecording(path("short.csv"), rec);
     useSimulatorRuntime(dir / "validation.txt", path("short.csv"), "realtime");
-    setenv("FITTED_AVATARS_SIM_CHOOSE", "S_LA_male", 1);
-    setenv("FITTED_AVATARS_SIM_VIEW", "64x48", 1);
-    setenv("FA_VULKAN_VALIDATION", "1", 1);
+    env.set("FITTED_AVATARS_SIM_CHOOSE", "S_LA_male");
+    env.set("FITTED_AVATARS_SIM_VIEW", "64x48");
+    env.set("FA_VULKAN_VALIDATION", "1");
     // Every frame drawn, whatever the stage asks (tests/run.sh's sanitizer stage draws one in
     // three): in real time on a loaded machine a throttled panel's frames come over 0.1 s apart,
     // the most one frame adds to a dwell, and the dwell would fall short of the pointing.
-    setenv("FITTED_AVATARS_SIM_RENDER_EVERY", "1", 1);
+    env.set("FITTED_AVATARS_SIM_RENDER_EVERY", "1");
     const CommandResult r = runFittedAvatars("session --xr --no-spectator --out " + path("live"), dir, "drawn");
-    unsetenv("FITTED_AVATARS_SIM_RENDER_EVERY");
     EXPECT_EQ(r.status, 1) << "the recording ends mid-calibration: " << r.err;
     expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);
     EXPECT_NE(r.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << r.out;

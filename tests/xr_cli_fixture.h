@@ -8,6 +8,7 @@
 
 #include "command_support.h"
 #include "profile.h"
+#include "test_support.h"
 #include "xr_test_support.h"
 
 namespace fa {
@@ -23,10 +24,9 @@ protected:
     testing_support::CommandResult headlessSession(const std::string& recording, const char* name = nullptr,
                                                    const std::string& value = "") {
         testing_support::useSimulatorRuntime(dir / "validation.txt", recording);
-        if (name) setenv(name, value.c_str(), 1);
-        const testing_support::CommandResult s = run("session --xr --headless --out " + path("live"), "session");
-        if (name) unsetenv(name);
-        return s;
+        testing_support::ScopedEnv env;
+        if (name) env.set(name, value);
+        return run("session --xr --headless --out " + path("live"), "session");
     }
     void expectNoValidationMessages(const testing_support::CommandResult& r) {
         testing_support::expectNoXrValidationMessages(dir / "validation.txt", r.out, r.err);

@@ -70,13 +70,10 @@ protected:
     CommandResult session(const std::string& how, const std::string& args, const std::string& tag,
                           const std::string& start = "calibration") {
         useSimulatorRuntime(dir / "validation.txt");
-        setenv("FITTED_AVATARS_SIM_EXERCISES", how.c_str(), 1);
-        setenv("FITTED_AVATARS_SIM_START", start.c_str(), 1);
-        setenv("FITTED_AVATARS_EXERCISE_SEED", "3", 1);
-        const CommandResult r = runFittedAvatars("session --xr " + args + " --out " + path("live"), dir, tag);
-        for (const char* v : {"FITTED_AVATARS_SIM_EXERCISES", "FITTED_AVATARS_SIM_START", "FITTED_AVATARS_EXERCISE_SEED"})
-            unsetenv(v);
-        return r;
+        const ScopedEnv env{{"FITTED_AVATARS_SIM_EXERCISES", how},
+                            {"FITTED_AVATARS_SIM_START", start},
+                            {"FITTED_AVATARS_EXERCISE_SEED", "3"}};
+        return runFittedAvatars("session --xr " + args + " --out " + path("live"), dir, tag);
     }
     void expectNoValidationMessages(const CommandResult& r) {
         EXPECT_EQ(validationMessages(dir / "validation.txt"), "");
@@ -161,9 +158,8 @@ TEST_F(XrExercises, WithAProfileTheExercisesBeginAtOnceHeadless) {
 // runtime's user does not wait (its script is timed), and the prompts' slack absorbs the lag.
 TEST_F(XrExercises, ADeviceDroppingOutPausesTheExercisesAndTheyGoOn) {
     const std::string profile = calibratedProfile();
-    setenv("FITTED_AVATARS_SIM_DROPOUT", "right_hand:2:1.5", 1);
+    const ScopedEnv dropout("FITTED_AVATARS_SIM_DROPOUT", "right_hand:2:1.5");
     const CommandResult r = session("play", "--headless --profile " + profile, "dropout", "exercises");
-    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
     const Summary s = finished(r);
     const std::vector<std::string> paused = linesContaining(r.out, "exercises: session paused at");
     ASSERT_EQ(paused.size(), 1u) << r.out;
@@ -186,10 +182,9 @@ TEST_F(XrExercises, ADeviceDroppingOutPausesTheExercisesAndTheyGoOn) {
 // reaches the exercises, and that gap is left out of their clock when frames come again.
 TEST_F(XrExercises, AMomentWithNoDeviceAtAllIsLeftOutOfTheExercisesTime) {
     const std::string profile = calibratedProfile();
-    setenv("FITTED_AVATARS_SIM_DROPOUT",
-           "head:2:1.5,left_hand:2:1.5,right_hand:2:1.5,root:2:1.5,left_foot:2:1.5,right_foot:2:1.5", 1);
+    const ScopedEnv dropout("FITTED_AVATARS_SIM_DROPOUT",
+                            "head:2:1.5,left_hand:2:1.5,right_hand:2:1.5,root:2:1.5,left_foot:2:1.5,right_foot:2:1.5");
     const CommandResult r = session("play", "--headless --profile " + profile, "nothing", "exercises");
-    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
     const Summary s = finished(r);
     const std::vector<std::string> gap = linesContaining(r.out, "exercises: no device seen for");
     ASSERT_EQ(gap.size(), 1u) << r.out;
@@ -244,15 +239,12 @@ TEST_F(XrExercises, AProfileTheDevicesDoNotFitIsRefused) {
 // at the walk-in press; the game begins some 22 s, 2000 frames, later).
 TEST_F(XrExercises, RenderedPerEyeWithValidation) {
     const std::string profile = calibratedProfile();
-    setenv("FITTED_AVATARS_SIM_VIEW", "128x96", 1);
-    setenv("FA_VULKAN_VALIDATION", "1", 1);
-    setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
-    setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", "45", 1);
-    setenv("FITTED_AVATARS_SIM_ANSWERS", "3,3,3,3,3,5,5,5,5,5,5", 1);
+    const ScopedEnv env{{"FITTED_AVATARS_SIM_VIEW", "128x96"},
+                        {"FA_VULKAN_VALIDATION", "1"},
+                        {"FITTED_AVATARS_SIM_FRAMES", path("frames")},
+                        {"FITTED_AVATARS_SIM_FRAMES_EVERY", "45"},
+                        {"FITTED_AVATARS_SIM_ANSWERS", "3,3,3,3,3,5,5,5,5,5,5"}};
     const CommandResult r = session("play", "--no-spectator --profile " + profile, "rendered", "exercises");
-    for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FA_VULKAN_VALIDATION", "FITTED_AVATARS_SIM_FRAMES",
-                          "FITTED_AVATARS_SIM_FRAMES_EVERY", "FITTED_AVATARS_SIM_ANSWERS"})
-        unsetenv(v);
     const Summary s = finished(r);
     EXPECT_EQ(r.err.find("Vulkan validation"), std::string::npos) << r.err;
     EXPECT_NE(r.out.find(", with VK_LAYER_KHRONOS_validation"), std::string::npos) << r.out;

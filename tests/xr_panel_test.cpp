@@ -44,19 +44,15 @@ protected:
     CommandResult session(const std::string& recording, const std::string& tag, int every) {
         const std::string view = std::to_string(kWidth) + "x" + std::to_string(kHeight);
         useSimulatorRuntime(dir / ("validation_" + tag + ".txt"), recording);
-        setenv("FITTED_AVATARS_SIM_VIEW", view.c_str(), 1);
+        ScopedEnv env{{"FITTED_AVATARS_SIM_VIEW", view}, {"FA_VULKAN_VALIDATION", "1"}};
         if (every > 0) {
-            setenv("FITTED_AVATARS_SIM_FRAMES", path("frames_" + tag).c_str(), 1);
-            setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every).c_str(), 1);
+            env.set("FITTED_AVATARS_SIM_FRAMES", path("frames_" + tag));
+            env.set("FITTED_AVATARS_SIM_FRAMES_EVERY", std::to_string(every));
         }
-        setenv("FA_VULKAN_VALIDATION", "1", 1);
         // --avatar: no avatar chooser (xr_chooser_test's), whose preview avatar would stand in
         // the mirror beside the panel, in the session with the panel only.
         const CommandResult r =
             runFittedAvatars("session --xr --no-spectator --avatar SA_male --out " + path("live_" + tag), dir, tag);
-        for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY",
-                              "FA_VULKAN_VALIDATION"})
-            unsetenv(v);
         EXPECT_EQ(validationMessages(dir / ("validation_" + tag + ".txt")), "") << tag;
         for (const std::string* text : {&r.out, &r.err})
             for (const char* prefix : {"OpenXR WARNING", "OpenXR ERROR"})
@@ -80,9 +76,10 @@ TEST_F(XrPanel, ThePanelIsInBothEyesWhereItsLayoutStandsIt) {
     constexpr int kEvery = 90;
     const CommandResult with = session(path("short.csv"), "panel", kEvery);
     EXPECT_EQ(with.status, 1) << "the recording ends mid-calibration: " << with.err;
-    setenv("FITTED_AVATARS_XR_PANEL", "off", 1);
-    const CommandResult without = session(path("short.csv"), "plain", kEvery);
-    unsetenv("FITTED_AVATARS_XR_PANEL");
+    const CommandResult without = [&] {
+        const ScopedEnv noPanel("FITTED_AVATARS_XR_PANEL", "off");
+        return session(path("short.csv"), "plain", kEvery);
+    }();
     EXPECT_EQ(without.status, 1) << without.err;
 
     // The HMD of each frame, and the first one seen (which places the mirror and the panel).
@@ -174,13 +171,10 @@ std::string scoredLine(const Answers& answers) {
 TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
     const Answers answers = {4, 5, 6, 7, 1, 2, 3, 4, 5, 6, 7};
     useSimulatorRuntime(dir / "validation_pointed.txt");
-    setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5,6,7,1,2,3,4,5,6,7", 1);
     // The questionnaire's turn comes after the exercises, which the user plays first.
-    setenv("FITTED_AVATARS_SIM_EXERCISES", "play", 1);
+    const ScopedEnv env{{"FITTED_AVATARS_SIM_ANSWERS", "4,5,6,7,1,2,3,4,5,6,7"}, {"FITTED_AVATARS_SIM_EXERCISES", "play"}};
     const CommandResult s =
         runFittedAvatars("session --xr --headless --participant P07 --out " + path("live_pointed"), dir, "pointed");
-    unsetenv("FITTED_AVATARS_SIM_ANSWERS");
-    unsetenv("FITTED_AVATARS_SIM_EXERCISES");
     ASSERT_EQ(s.status, 0) << s.out << s.err;
     EXPECT_EQ(validationMessages(dir / "validation_pointed.txt"), "");
     const std::string csv = readWholeFile(path("live_pointed/questionnaire.csv"));
@@ -205,10 +199,9 @@ TEST_F(XrPanel, TheSimulatedUsersAnswersArriveInQuestionnaireCsv) {
 // cannot hold is refused before any runtime is asked for anything.
 TEST_F(XrPanel, WithoutParticipantTheAnswersAreFiledUnderHeadset) {
     useSimulatorRuntime(dir / "validation_plain.txt");
-    setenv("FITTED_AVATARS_SIM_EXERCISES", "stand", 1);
+    const ScopedEnv standing("FITTED_AVATARS_SIM_EXERCISES", "stand");
     const CommandResult s = runFittedAvatars("session --xr --headless --out " + path("live"), dir, "plain");
     const CommandResult bad = runFittedAvatars("session --xr --headless --participant a,b --out " + path("bad"), dir, "bad");
-    unsetenv("FITTED_AVATARS_SIM_EXERCISES");
     ASSERT_EQ(s.status, 0) << s.out << s.err;
     const std::string csv = readWholeFile(path("live/questionnaire.csv"));
     const Answers defaults = {2, 2, 1, 2, 2, 6, 6, 5, 7, 6, 6};  // the built-in user's (sim_pointing.h)
@@ -223,11 +216,10 @@ TEST_F(XrPanel, WithoutParticipantTheAnswersAreFiledUnderHeadset) {
 // A bad answer list fails the runtime's instance creation, naming the item.
 TEST_F(XrPanel, ABadAnswerListIsNamed) {
     useSimulatorRuntime(dir / "validation.txt");
-    setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5,x,1,1,1,1,1,1,1,1", 1);
+    ScopedEnv answers("FITTED_AVATARS_SIM_ANSWERS", "4,5,x,1,1,1,1,1,1,1,1");
     const CommandResult s = runFittedAvatars("session --xr --headless --out " + path("live"), dir, "bad");
-    setenv("FITTED_AVATARS_SIM_ANSWERS", "4,5", 1);
+    answers.set("FITTED_AVATARS_SIM_ANSWERS", "4,5");
     const CommandResult few = runFittedAvatars("session --xr --headless --out " + path("live"), dir, "few");
-    unsetenv("FITTED_AVATARS_SIM_ANSWERS");
     EXPECT_EQ(s.status, 1);
     EXPECT_NE(s.err.find("FITTED_AVATARS_SIM_ANSWERS: item 3 'x' is not an answer 1..7"), std::string::npos) << s.err;
     EXPECT_EQ(few.status, 1);

@@ -17,10 +17,11 @@ namespace fa::testing_support {
 // validation log is dir/validation_calibrate.txt, and must stay empty.
 inline std::string calibratedHeadsetProfile(const std::filesystem::path& dir) {
     useSimulatorRuntime(dir / "validation_calibrate.txt");
-    setenv("FITTED_AVATARS_SIM_ANSWERS", "none", 1);
     const std::string out = (dir / "calibrated").string();
-    const CommandResult r = runFittedAvatars("session --xr --headless --out " + out, dir, "calibrate");
-    unsetenv("FITTED_AVATARS_SIM_ANSWERS");
+    const CommandResult r = [&] {
+        const ScopedEnv noAnswers("FITTED_AVATARS_SIM_ANSWERS", "none");
+        return runFittedAvatars("session --xr --headless --out " + out, dir, "calibrate");
+    }();
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     EXPECT_EQ(validationMessages(dir / "validation_calibrate.txt"), "");
     return out + "/profile.json";

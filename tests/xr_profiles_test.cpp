@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "test_support.h"
 #include "xr_runtime_fixture.h"
 
 namespace fa {
@@ -125,9 +126,11 @@ TEST_F(XrProfiles, APathAProfileDoesNotDefineIsRefused) {
 // The Windows Mixed Reality controller as the runtime's only kind: the application that
 // suggested it among others gets it, its trigger bound, and names for what is bound.
 TEST_F(XrProfiles, AOneProfileRuntimeBindsThatProfileAndNamesItsSources) {
-    setenv("FITTED_AVATARS_SIM_CONTROLLER", "/interaction_profiles/microsoft/motion_controller", 1);
-    createInstance();
-    unsetenv("FITTED_AVATARS_SIM_CONTROLLER");
+    {
+        const testing_support::ScopedEnv controller("FITTED_AVATARS_SIM_CONTROLLER",
+                                                    "/interaction_profiles/microsoft/motion_controller");
+        createInstance();
+    }
     createSession();
     makeActions();
     const std::vector<std::pair<std::string, std::string>> vive = {{"boolean", "/user/hand/left/input/trigger/click"}};
@@ -170,12 +173,11 @@ TEST_F(XrProfiles, AOneProfileRuntimeBindsThatProfileAndNamesItsSources) {
 }
 
 TEST_F(XrProfiles, AControllerProfileThatIsNotOneFailsInstanceCreation) {
-    setenv("FITTED_AVATARS_SIM_CONTROLLER", "/interaction_profiles/htc/vive_pro", 1);
+    const testing_support::ScopedEnv controller("FITTED_AVATARS_SIM_CONTROLLER", "/interaction_profiles/htc/vive_pro");
     XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
     std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "xr_profiles_test");
     info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
     EXPECT_NE(xrCreateInstance(&info, &instance), XR_SUCCESS);
-    unsetenv("FITTED_AVATARS_SIM_CONTROLLER");
     instance = XR_NULL_HANDLE;
 }
 

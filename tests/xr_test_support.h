@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "recording.h"
+#include "test_support.h"
 
 namespace fa::testing_support {
 
