@@ -52,9 +52,10 @@ TEST_F(XrRuntime, OffersTheExtensionsTheApplicationUses) {
 }
 
 TEST_F(XrRuntime, ViewSizeFromTheEnvironment) {
-    setenv("FITTED_AVATARS_SIM_VIEW", "640x480", 1);
-    createInstance();
-    unsetenv("FITTED_AVATARS_SIM_VIEW");
+    {
+        const testing_support::ScopedEnv view("FITTED_AVATARS_SIM_VIEW", "640x480");
+        createInstance();
+    }
     const std::vector<XrViewConfigurationView> v = stereoViews();
     ASSERT_EQ(v.size(), 2u);
     EXPECT_EQ(v[1].recommendedImageRectWidth, 640u);
@@ -285,7 +286,7 @@ TEST_F(XrRuntime, RequestExitSessionEndsIt) {
 }
 
 TEST_F(XrRuntime, RealTimePacingWaitsForTheDisplay) {
-    setenv("FITTED_AVATARS_SIM_PACE", "realtime", 1);
+    const testing_support::ScopedEnv pace("FITTED_AVATARS_SIM_PACE", "realtime");
     createInstance();
     createSession();
     poll();
@@ -315,9 +316,10 @@ TEST_F(XrRuntime, ValidationLayerIsListening) {
 // simulated user's does: here the headset from 20 ms to 50 ms after the first frame, which is
 // frames 2 to 4 of the 1/90 s frames; the application sees a VIEW space without valid bits.
 TEST_F(XrRuntime, ADropoutFromTheEnvironmentUntracksThatRole) {
-    setenv("FITTED_AVATARS_SIM_DROPOUT", "head:0.02:0.03", 1);
-    createInstance();
-    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
+    {
+        const testing_support::ScopedEnv dropout("FITTED_AVATARS_SIM_DROPOUT", "head:0.02:0.03");
+        createInstance();
+    }
     createSession();
     XrSpace view = XR_NULL_HANDLE;
     XR_OK(createReferenceSpace(session, XR_REFERENCE_SPACE_TYPE_VIEW, view));
@@ -337,19 +339,18 @@ TEST_F(XrRuntime, ADropoutFromTheEnvironmentUntracksThatRole) {
 
 // A dropout list that is not ROLE:START:SECONDS fails instance creation, as a bad recording does.
 TEST_F(XrRuntime, ABadDropoutListFailsInstanceCreation) {
-    setenv("FITTED_AVATARS_SIM_DROPOUT", "elbow:1:2", 1);
+    const testing_support::ScopedEnv dropout("FITTED_AVATARS_SIM_DROPOUT", "elbow:1:2");
     XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
     std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "t");
     info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
     EXPECT_TRUE(XR_FAILED(xrCreateInstance(&info, &instance)));
-    unsetenv("FITTED_AVATARS_SIM_DROPOUT");
     instance = XR_NULL_HANDLE;
     checkValidation = false;  // the layer notes the failed creation
 }
 
 TEST_F(XrRuntime, ABadRecordingFailsInstanceCreation) {
     std::ofstream(path("bad.csv")) << "# fitted-avatars recording v1\nnot a header\n";
-    setenv("FITTED_AVATARS_SIM_RECORDING", path("bad.csv").c_str(), 1);
+    const testing_support::ScopedEnv badRecording("FITTED_AVATARS_SIM_RECORDING", path("bad.csv"));
     XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
     std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "t");
     info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);

@@ -118,7 +118,7 @@ TEST_F(XrSession, ADeviceDroppingOutIsUntrackedThenBack) {
 
 TEST_F(XrSession, NoRuntimeIsAnXrFailureNamingTheCall) {
     useSimulatorRuntime(dir / "validation.txt");
-    setenv("XR_RUNTIME_JSON", path("nowhere.json").c_str(), 1);
+    const testing_support::ScopedEnv noRuntime("XR_RUNTIME_JSON", path("nowhere.json"));
     try {
         xr::Program program({});
         FAIL() << "an instance without a runtime";

@@ -46,16 +46,12 @@ protected:
     // study --xr --headless with the runtime's user doing `conditions` conditions.
     CommandResult study(const std::string& args, const std::string& tag, const std::string& conditions = "4") {
         useSimulatorRuntime(dir / ("validation_" + tag + ".txt"));
-        setenv("FITTED_AVATARS_SIM_START", "exercises", 1);
-        setenv("FITTED_AVATARS_SIM_EXERCISES", "play", 1);
-        setenv("FITTED_AVATARS_SIM_CONDITIONS", conditions.c_str(), 1);
-        setenv("FITTED_AVATARS_SIM_ANSWERS", "3,2,2,3,2,5,6,5,6,6,5", 1);
-        setenv("FITTED_AVATARS_EXERCISE_SEED", "3", 1);
-        const CommandResult r = runFittedAvatars("study " + args, dir, tag);
-        for (const char* v : {"FITTED_AVATARS_SIM_START", "FITTED_AVATARS_SIM_EXERCISES", "FITTED_AVATARS_SIM_CONDITIONS",
-                              "FITTED_AVATARS_SIM_ANSWERS", "FITTED_AVATARS_EXERCISE_SEED"})
-            unsetenv(v);
-        return r;
+        const testing_support::ScopedEnv env{{"FITTED_AVATARS_SIM_START", "exercises"},
+                                             {"FITTED_AVATARS_SIM_EXERCISES", "play"},
+                                             {"FITTED_AVATARS_SIM_CONDITIONS", conditions},
+                                             {"FITTED_AVATARS_SIM_ANSWERS", "3,2,2,3,2,5,6,5,6,6,5"},
+                                             {"FITTED_AVATARS_EXERCISE_SEED", "3"}};
+        return runFittedAvatars("study " + args, dir, tag);
     }
     const Answers pointed = {3, 2, 2, 3, 2, 5, 6, 5, 6, 6, 5};
 };

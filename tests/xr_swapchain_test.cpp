@@ -38,9 +38,9 @@ protected:
         ScratchDirTest::SetUp();
         writeRecording(path("rec.csv"), standingRecording(8));
         useSimulatorRuntime(dir / "validation.txt", path("rec.csv"));
-        setenv("FITTED_AVATARS_SIM_VIEW", "64x48", 1);
-        setenv("FITTED_AVATARS_SIM_FRAMES", path("frames").c_str(), 1);
-        setenv("FITTED_AVATARS_SIM_FRAMES_EVERY", "1", 1);
+        const testing_support::ScopedEnv env{{"FITTED_AVATARS_SIM_VIEW", "64x48"},
+                                             {"FITTED_AVATARS_SIM_FRAMES", path("frames")},
+                                             {"FITTED_AVATARS_SIM_FRAMES_EVERY", "1"}};
         const char* extensions[] = {XR_KHR_VULKAN_ENABLE2_EXTENSION_NAME, XR_KHR_COMPOSITION_LAYER_DEPTH_EXTENSION_NAME};
         XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
         std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "xr_swapchain_test");
@@ -48,8 +48,6 @@ protected:
         info.enabledExtensionCount = 2;
         info.enabledExtensionNames = extensions;
         XR_OK(xrCreateInstance(&info, &instance));
-        for (const char* v : {"FITTED_AVATARS_SIM_VIEW", "FITTED_AVATARS_SIM_FRAMES", "FITTED_AVATARS_SIM_FRAMES_EVERY"})
-            unsetenv(v);
         XrSystemGetInfo systemInfo{XR_TYPE_SYSTEM_GET_INFO};
         systemInfo.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
         XR_OK(xrGetSystem(instance, &systemInfo, &system));
