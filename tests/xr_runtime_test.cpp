@@ -337,26 +337,26 @@ TEST_F(XrRuntime, ADropoutFromTheEnvironmentUntracksThatRole) {
     }
 }
 
-// A dropout list that is not ROLE:START:SECONDS fails instance creation, as a bad recording does.
-TEST_F(XrRuntime, ABadDropoutListFailsInstanceCreation) {
-    const testing_support::ScopedEnv dropout("FITTED_AVATARS_SIM_DROPOUT", "elbow:1:2");
+// With the simulator's variable `name` set to `value`, instance creation fails: the runtime says
+// XR_ERROR_RUNTIME_FAILURE and why on stderr, and the loader passes on a failure.
+void expectInstanceCreationFails(XrInstance& instance, const char* name, const std::string& value) {
+    const testing_support::ScopedEnv setting(name, value);
     XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
     std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "t");
     info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-    EXPECT_TRUE(XR_FAILED(xrCreateInstance(&info, &instance)));
+    EXPECT_TRUE(XR_FAILED(xrCreateInstance(&info, &instance))) << name << "=" << value;
     instance = XR_NULL_HANDLE;
+}
+
+// A dropout list that is not ROLE:START:SECONDS fails instance creation, as a bad recording does.
+TEST_F(XrRuntime, ABadDropoutListFailsInstanceCreation) {
+    expectInstanceCreationFails(instance, "FITTED_AVATARS_SIM_DROPOUT", "elbow:1:2");
     checkValidation = false;  // the layer notes the failed creation
 }
 
 TEST_F(XrRuntime, ABadRecordingFailsInstanceCreation) {
     std::ofstream(path("bad.csv")) << "# fitted-avatars recording v1\nnot a header\n";
-    const testing_support::ScopedEnv badRecording("FITTED_AVATARS_SIM_RECORDING", path("bad.csv"));
-    XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
-    std::snprintf(info.applicationInfo.applicationName, sizeof info.applicationInfo.applicationName, "t");
-    info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);
-    // The runtime says XR_ERROR_RUNTIME_FAILURE and why on stderr; the loader passes on a failure.
-    EXPECT_TRUE(XR_FAILED(xrCreateInstance(&info, &instance)));
-    instance = XR_NULL_HANDLE;
+    expectInstanceCreationFails(instance, "FITTED_AVATARS_SIM_RECORDING", path("bad.csv"));
     checkValidation = false;  // the layer notes the failed creation
 }
 
