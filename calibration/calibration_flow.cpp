@@ -208,7 +208,7 @@ void CalibrationFlow::enter(CalibrationStep step, double time) {
         (!redo_ || *redo_ == CalibrationStep::HeadRotations)) {
         neckSkipped_ = true;
         if (!movedOn_)
-            say(formatText("step 2b, head rotations: skipped at %.2f s; neck and head centre take their defaults", time));
+            say(formatText("step 2b, head rotations: skipped at %.2f s; %s", time, neckLeftTo()));
     }
     step_ = step;
     stepStart_ = time;
@@ -407,8 +407,11 @@ void CalibrationFlow::finishStep2(double time) {
                                                                      : headGrid_.headCentre();
             p.fit[static_cast<int>(FitName::Neck)] = summary(neck_, FitName::Neck);
         } else {
-            p.joints.neck = neckFromTooLittle(hmd);
-            p.headCenter = defaultHeadCentre(hmd.position.y);
+            // The head centre as with a converged neck, from the neck the rotations gave; with no
+            // such neck, both defaults.
+            const std::optional<Vec3> neck = neckFromTooLittle();
+            p.joints.neck = neck ? *neck : defaultNeckCentre(hmd);
+            p.headCenter = neck ? headGrid_.onPlane(*neck) : defaultHeadCentre(hmd.position.y);
         }
     }
     const TPoseHeights heights{hmd.position.y, tpose_[index(BodyPart::Root)].position.y,
@@ -472,11 +475,16 @@ void CalibrationFlow::hipsFromLegSwings(Profile& p) {
 // from the eye-height-scaled default by a centimetre or two each way); the default alone
 // otherwise. Small head rotations fix the neck across the head's path but hardly along it;
 // the prior fills in only what they leave open.
-Vec3 CalibrationFlow::neckFromTooLittle(const Pose& hmd) {
-    constexpr int kNeckPriorPoints = 20;
+const char* CalibrationFlow::neckLeftTo() const {
+    return options_.stopping == StoppingRule::Fitted && neck_.points() >= kNeckPriorPoints
+               ? "the neck from its rotations so far with the default as a prior, the head centre from that neck"
+               : "neck and head centre take their defaults";
+}
+
+std::optional<Vec3> CalibrationFlow::neckFromTooLittle() {
     constexpr double kNeckPriorStdDev = 0.02;
-    const Vec3 fallback = defaultNeckCentre(hmd);
-    if (options_.stopping != StoppingRule::Fitted || neck_.points() < kNeckPriorPoints) return fallback;
+    if (options_.stopping != StoppingRule::Fitted || neck_.points() < kNeckPriorPoints) return std::nullopt;
+    const Vec3 fallback = defaultNeckCentre(tpose_[index(BodyPart::Head)]);
     try {
         const std::vector<Vec3> points = neck_.inlierPoints();
         const SphereFit fit = fitSphereNear(points, fallback, kNeckPriorStdDev);
@@ -485,7 +493,7 @@ Vec3 CalibrationFlow::neckFromTooLittle(const Pose& hmd) {
                        static_cast<int>(points.size()), glm::distance(fit.centre, fallback) * 100, fit.rms * 1000));
         return fit.centre;
     } catch (const InputError&) {
-        return fallback;
+        return std::nullopt;
     }
 }
 

@@ -126,7 +126,12 @@ private:
     bool movedOnFromArmCircles(const Frame& frame);
     Vec3 mirroredHip(const Vec3& hipInRoot) const;
     bool hipFromUnfinished(int side, bool otherConverged);
-    Vec3 neckFromTooLittle(const Pose& hmd);
+    // The neck fitted with the default as a prior, or nothing (then the default stands).
+    std::optional<Vec3> neckFromTooLittle();
+    // What 2b's end leaves the neck and the head centre, in words (the neck from too little or
+    // the defaults).
+    const char* neckLeftTo() const;
+    static constexpr int kNeckPriorPoints = 20;  // head rotation points for neckFromTooLittle
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);

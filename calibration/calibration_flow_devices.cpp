@@ -138,9 +138,9 @@ bool CalibrationFlow::movedOnToLegSwings(const Frame& frame) {
         if (footOffSince_[i] < 0) footOffSince_[i] = frame.time;
         if (frame.time - footOffSince_[i] < kMovedOnSeconds) continue;
         say(formatText("step 2b, head rotations: ended at %.2f s without the neck (%s): the %s has been off the floor "
-                       "for %.1f s, the leg swings begun; neck and head centre take their defaults",
+                       "for %.1f s, the leg swings begun; %s",
                        frame.time, neck_.missing().empty() ? "not converged" : neck_.missing().c_str(),
-                       i == 0 ? "left foot" : "right foot", frame.time - footOffSince_[i]));
+                       i == 0 ? "left foot" : "right foot", frame.time - footOffSince_[i], neckLeftTo()));
         movedOn_ = true;
         enter(CalibrationStep::LegSwings, frame.time);
         return true;

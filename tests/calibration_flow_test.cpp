@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "calibration_flow.h"
+#include "measurements.h"
 #include "calibration_goals.h"
 #include "calibration_truth.h"
 #include "error.h"
@@ -76,10 +77,30 @@ TEST(CalibrationFlow, LegSwingsGiveHipJoints) {
     EXPECT_TRUE(p.joints.leftHip && p.joints.rightHip);
 }
 
+// With the fitted rule the head centre is the neck's centre as the HMD saw it (the published
+// grid's pick was up to 1.8 cm off on these users, 10 cm on the second family's).
 TEST(CalibrationFlow, HeadCentreIsAboveTheNeckPivot) {
     const Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 3);
     const Profile p = calibrateRecording(sim.recording, {});
-    EXPECT_LT(glm::distance(p.headCenter, sim.calibration.headCentreInHmd), 0.03);
+    EXPECT_LT(glm::distance(p.headCenter, sim.calibration.headCentreInHmd), 0.01);
+}
+
+// 2b skipped 1.5 s before the neck would have converged: the neck from those rotations with the
+// default as a prior, and the head centre from that neck, not the default.
+TEST(CalibrationFlow, ASkipMidwayThroughTheHeadRotationsTakesTheHeadCentreFromTheirNeck) {
+    Simulation sim = simulate(SimScript::Calibration, SimulatedBody{}, 3);
+    double neckConverged = -1;
+    calibrateRecording(sim.recording, {}, {}, [&](CalibrationStep ended, double time) {
+        if (ended == CalibrationStep::HeadRotations) neckConverged = time;
+    });
+    ASSERT_GT(neckConverged, 0);
+    sim.recording.events.push_back({neckConverged - 1.5, "skip", "2b"});
+    std::string said;
+    const Profile p = calibrateRecording(sim.recording, {}, [&](const std::string& line) { said += line + "\n"; });
+    EXPECT_FALSE(p.fit[static_cast<int>(FitName::Neck)].has_value());
+    EXPECT_NE(said.find("the neck from"), std::string::npos) << said;
+    EXPECT_NE(p.headCenter, defaultHeadCentre(p.measurements.eyeHeight));
+    EXPECT_LT(glm::distance(p.headCenter, sim.calibration.headCentreInHmd), 0.015);
 }
 
 TEST(CalibrationFlow, SkipEventsGiveDefaults) {
