@@ -45,7 +45,9 @@ CalibrationFlow::CalibrationFlow(std::vector<RecordedDevice> devices, Vec3 wrist
       rightShoulder_(options.shoulders, options.stopping),
       neck_(options.neck, options.stopping),
       leftHip_(options.hips, options.stopping),
-      rightHip_(options.hips, options.stopping) {}
+      rightHip_(options.hips, options.stopping),
+      // The published grid's cells only where its pick is used (--stopping paper).
+      headGrid_(options.stopping == StoppingRule::Paper) {}
 
 void CalibrationFlow::say(const std::string& message) const {
     if (log_) log_(message);
@@ -475,15 +477,9 @@ void CalibrationFlow::hipsFromLegSwings(Profile& p) {
 // from the eye-height-scaled default by a centimetre or two each way); the default alone
 // otherwise. Small head rotations fix the neck across the head's path but hardly along it;
 // the prior fills in only what they leave open.
-const char* CalibrationFlow::neckLeftTo() const {
-    return options_.stopping == StoppingRule::Fitted && neck_.points() >= kNeckPriorPoints
-               ? "the neck from its rotations so far with the default as a prior, the head centre from that neck"
-               : "neck and head centre take their defaults";
-}
-
 std::optional<Vec3> CalibrationFlow::neckFromTooLittle() {
     constexpr double kNeckPriorStdDev = 0.02;
-    if (options_.stopping != StoppingRule::Fitted || neck_.points() < kNeckPriorPoints) return std::nullopt;
+    if (!neckPriorPossible()) return std::nullopt;
     const Vec3 fallback = defaultNeckCentre(tpose_[index(BodyPart::Head)]);
     try {
         const std::vector<Vec3> points = neck_.inlierPoints();
@@ -495,6 +491,13 @@ std::optional<Vec3> CalibrationFlow::neckFromTooLittle() {
     } catch (const InputError&) {
         return std::nullopt;
     }
+}
+
+// Said where 2b ends unconverged: what neckFromTooLittle will make of it.
+const char* CalibrationFlow::neckLeftTo() const {
+    return neckPriorPossible()
+               ? "the neck from its rotations so far with the default as a prior, the head centre from that neck"
+               : "neck and head centre take their defaults";
 }
 
 // A hip joint mirrored across the body's middle, in the root tracker's frame: the vertical

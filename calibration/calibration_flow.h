@@ -132,6 +132,9 @@ private:
     // the defaults).
     const char* neckLeftTo() const;
     static constexpr int kNeckPriorPoints = 20;  // head rotation points for neckFromTooLittle
+    bool neckPriorPossible() const {
+        return options_.stopping == StoppingRule::Fitted && neck_.points() >= kNeckPriorPoints;
+    }
     void tryWalkIn(double time);
     void enter(CalibrationStep step, double time);
     void finishStep2(double time);
@@ -156,7 +159,7 @@ private:
     std::array<std::string, 2> shoulderUnfinished_;  // 2a ended before this shoulder converged: what it lacked  // the root tracker's recent positions (walking)
     std::array<std::string, 2> hipUnfinished_;  // 2c ended before this hip converged, its fit taken: what it lacked
     std::array<double, 2> footOffSince_{-1, -1};  // when each foot last left the floor (2b), -1: standing
-    bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)  // each foot's stage positions, the last 0.3 s  // the jumps each fit's step had seen when it converged
+    bool movedOn_ = false;  // 2b ended by the leg swings (movedOnToLegSwings)
     WalkinSpot walkinSpot_;
 
     CalibrationStep step_ = CalibrationStep::TPose;

@@ -11,12 +11,13 @@ Vec3 HeadCentreGrid::cellCentre(int behind, int side) {
 
 void HeadCentreGrid::addHmdPose(const Pose& hmd) {
     if (!isFinite(hmd.position)) return;
-    const int cells = kBehindCells * kSideCells;
+    const int rows = cells_ ? kBehindCells : 0;
+    const int cells = rows * kSideCells;
     if (samples_ == 0) {
         initial_.resize(cells);
         maxDisplacement_.assign(cells, 0.0);
     }
-    for (int i = 0; i < kBehindCells; ++i) {
+    for (int i = 0; i < rows; ++i) {
         for (int j = 0; j < kSideCells; ++j) {
             const int k = i * kSideCells + j;
             const Vec3 world = transformPoint(hmd, cellCentre(i, j));
@@ -46,13 +47,13 @@ int HeadCentreGrid::bestCell() const {
 }
 
 Vec3 HeadCentreGrid::headCentre() const {
-    if (samples_ == 0) return Vec3(0.0);
+    if (samples_ == 0 || !cells_) return Vec3(0.0);
     const int k = bestCell();
     return cellCentre(k / kSideCells, k % kSideCells);
 }
 
 double HeadCentreGrid::leastDisplacement() const {
-    return samples_ == 0 ? 0.0 : maxDisplacement_[bestCell()];
+    return samples_ == 0 || !cells_ ? 0.0 : maxDisplacement_[bestCell()];
 }
 
 }  // namespace fa

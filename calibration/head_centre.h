@@ -9,6 +9,10 @@ namespace fa {
 
 class HeadCentreGrid {
 public:
+    // Without the grid's cells (`cells` false) only onPlane is kept: the fitted rule's head
+    // centre, which needs none of the 1600 cells' per-pose work. headCentre() is then (0, 0, 0).
+    explicit HeadCentreGrid(bool cells = true) : cells_(cells) {}
+
     // session-flow.md: 5 mm cells over 0 to 20 cm behind the HMD and 10 cm to either side.
     static constexpr int kBehindCells = 40;
     static constexpr int kSideCells = 40;
@@ -47,6 +51,7 @@ private:
     glm::dmat3 sumInverseRotation_{0.0};
     Vec3 sumInverseOffset_{0.0};
     int samples_ = 0;
+    bool cells_ = true;
 };
 
 }  // namespace fa

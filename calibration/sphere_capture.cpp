@@ -78,9 +78,7 @@ void SphereCapture::useBodyFrame(const Vec3& up, const Vec3& forward) {
 
 void SphereCapture::useShoulderGirdle(const Vec3& up, const Vec3& forward) {
     girdle_ = true;
-    bodyFrame_ = true;
-    up_ = up;
-    forward_ = forward;
+    useBodyFrame(up, forward);
 }
 
 const char* stoppingRuleName(StoppingRule rule) {
@@ -338,11 +336,8 @@ std::string SphereCapture::missing() const {
     // not bring the rest, a wider one will.
     if (rule_ == StoppingRule::Fitted && points() < minimum && !points_.empty() &&
         lastSeconds_ - lastCapturedSeconds_ > kStalledSeconds) {
-        std::snprintf(text, sizeof text, "%s: %d of %d points, none new for %.0f s",
-                      params_.exercise[0] == 'h'   ? "turn the head further"
-                      : params_.exercise[0] == 'l' ? "swing the leg further"
-                                                   : "circle wider",
-                      points(), minimum, std::floor(lastSeconds_ - lastCapturedSeconds_));
+        std::snprintf(text, sizeof text, "%s: %d of %d points, none new for %.0f s", widerAsk(), points(), minimum,
+                      std::floor(lastSeconds_ - lastCapturedSeconds_));
         return text;
     }
     if (points() < minimum) {
@@ -375,10 +370,7 @@ std::string SphereCapture::missing() const {
         // the same only slowly), so that is what the user is asked for.
         const double error = fit_->centreStdError, bound = params_.maxCentreStdError;
         if (!(error <= bound)) {
-            const char* ask = params_.exercise[0] == 'h'   ? "turn the head further"
-                              : params_.exercise[0] == 'l' ? "swing the leg further"
-                                                           : "circle wider";
-            std::snprintf(text, sizeof text, "%s: the centre is known to %.1f of %.1f mm", ask, error * 1000,
+            std::snprintf(text, sizeof text, "%s: the centre is known to %.1f of %.1f mm", widerAsk(), error * 1000,
                           bound * 1000);
             return text;
         }
@@ -386,12 +378,18 @@ std::string SphereCapture::missing() const {
     return "keep going: the centre is still moving";
 }
 
+const char* SphereCapture::widerAsk() const {
+    return params_.exercise[0] == 'h' ? "turn the head further" : params_.exercise[0] == 'l' ? "swing the leg further"
+                                                                                             : "circle wider";
+}
+
 // Head rotations whose cap is narrow in one direction lack one kind of movement, and turning
 // further the same way never widens it: shaking (a turn about the vertical) and tilting (about
 // the forward axis) both move the headset sideways, so a person who only shakes and tilts has
 // a cap narrow up and down, however far they turn, and is asked to nod more (one who does not
-// nod at all, to nod); one who only nods is asked to turn more from side to side. The narrower direction lies in the plane tangent to the cap;
-// nearer the body's side axis than 45 degrees it is sideways.
+// nod at all, to nod); one who only nods is asked to turn more from side to side. The narrower
+// direction lies in the plane tangent to the cap; nearer the body's side axis than 45 degrees
+// it is sideways.
 std::string SphereCapture::headMovementMissing() const {
     const Vec3 side = glm::normalize(glm::cross(forward_, up_));
     const bool narrowSideways = std::abs(glm::dot(narrower_, side)) >= std::sqrt(0.5);

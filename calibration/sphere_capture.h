@@ -92,7 +92,7 @@ public:
     // with the fitted rule), in the user's frame from step 1.
     void useShoulderGirdle(const Vec3& up, const Vec3& forward);
     // The user's frame from step 1 without the girdle (the head rotations): what the capture
-    // asks for can then name the movement the cap lacks (`nod the head too`).
+    // asks for can then name the movement the cap lacks (`nod the head more`).
     void useBodyFrame(const Vec3& up, const Vec3& forward);
 
     // Offers one limb-end position, seconds after the exercise started. Returns true when
@@ -153,6 +153,8 @@ private:
     double capOf(const SphereFit& fit, Vec3* narrower = nullptr) const;
     // The head rotations' cap too narrow: which movement would widen it, in words.
     std::string headMovementMissing() const;
+    // A wider movement of this exercise, asked for: "turn the head further", "circle wider".
+    const char* widerAsk() const;
 
     // Outliers are looked for once a fit has this many points: fewer give no residual scale.
     static constexpr int kRobustFrom = 12;

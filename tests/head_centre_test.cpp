@@ -96,6 +96,12 @@ TEST(HeadCentreGrid, APivotFixedInTheStageSeenFromTheHmdIsItsFootOnThePlane) {
         EXPECT_LT(glm::distance(seen, Vec3(0.02, 0, 0.09)), 1e-9) << placement.name;
     }
     EXPECT_EQ(HeadCentreGrid().onPlane(Vec3(1, 2, 3)), Vec3(0.0)) << "no poses: nothing seen";
+    // Without its cells (the fitted rule's flow) the grid sees the pivot the same.
+    HeadCentreGrid noCells(false);
+    for (const Pose& pose : headRotations(kPlacements[1].neckInStage, pivotInHmd, kPlacements[1].facingDeg))
+        noCells.addHmdPose(pose);
+    EXPECT_LT(glm::distance(noCells.onPlane(kPlacements[1].neckInStage), Vec3(0.02, 0, 0.09)), 1e-9);
+    EXPECT_EQ(noCells.headCentre(), Vec3(0.0));
 }
 
 // The published grid measures each cell's displacement from where it was at the first pose.
