@@ -4,6 +4,7 @@ add_library(fa_calibration STATIC
   avatar_coupling.cpp
   calibration_flow.cpp
   calibration_flow_devices.cpp
+  calibration_flow_symmetry.cpp
   recording_playback.cpp
   root_window.cpp
   head_centre.cpp
@@ -17,6 +18,7 @@ add_library(fa_calibration STATIC
   profile.cpp
   profile_adjustment.cpp
   recording.cpp
+  body_symmetry.cpp
   shoulder_fit.cpp
   skeleton_fit.cpp
   sphere_capture.cpp

@@ -30,9 +30,18 @@ FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std:
             ? formatText("%s): the user stood %.1f cm from the avatar's joints", walkinModeName(mode), walkin.standingOff * 100)
             : std::string("measured joints at the press; headless, no avatar waited at a walk-in spot, so there is no "
                           "distance from one to report)");
-    say(formatText("step 4, walk-in offsets (%s; root offset %.1f cm, feet %.1f / %.1f cm", where.c_str(),
+    // Measured: the avatar as the user stood (walkin_offsets.h), in degrees.
+    const double degrees = 180.0 / 3.14159265358979323846;
+    const std::string stood =
+        mode == WalkinMode::Measured
+            ? formatText("; the avatar as the user stood: feet turned out %.0f deg, legs out %.1f / %.1f deg, torso "
+                         "leaned %.1f deg %s",
+                         walkin.toeOut * degrees, walkin.stanceTurn[0] * degrees, walkin.stanceTurn[1] * degrees,
+                         std::abs(walkin.torsoLean) * degrees, walkin.torsoLean >= 0 ? "forward" : "back")
+            : std::string();
+    say(formatText("step 4, walk-in offsets (%s; root offset %.1f cm, feet %.1f / %.1f cm%s", where.c_str(),
                    glm::length(walkin.offsets.root.position) * 100, glm::length(walkin.offsets.leftFoot.position) * 100,
-                   glm::length(walkin.offsets.rightFoot.position) * 100));
+                   glm::length(walkin.offsets.rightFoot.position) * 100, stood.c_str()));
     return fitted;
 }
 

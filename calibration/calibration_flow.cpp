@@ -416,6 +416,8 @@ void CalibrationFlow::finishStep2(double time) {
             p.headCenter = neck ? headGrid_.onPlane(*neck) : defaultHeadCentre(hmd.position.y);
         }
     }
+    if (options_.stopping == StoppingRule::Fitted && (all || *redo_ == CalibrationStep::ArmCircles))
+        balanceShoulders(p, armLeft, armRight);
     const TPoseHeights heights{hmd.position.y, tpose_[index(BodyPart::Root)].position.y,
                                tpose_[index(BodyPart::LeftFoot)].position.y,
                                tpose_[index(BodyPart::RightFoot)].position.y};
@@ -457,12 +459,18 @@ void CalibrationFlow::hipsFromLegSwings(Profile& p) {
         hips.rightInRoot = rightFit ? rightFit->centre : mirroredHip(leftFit->centre);
         hips.leftLegLength = (leftFit ? leftFit : rightFit)->radius;
         hips.rightLegLength = (rightFit ? rightFit : leftFit)->radius;
+        std::optional<HipBalance> balance;
+        if (leftFit && rightFit) balance = balanceHipsInRoot(hips, *leftFit, *rightFit);
         const Pose& root = tpose_[index(BodyPart::Root)];
         p.joints.leftHip = transformPoint(root, hips.leftInRoot);
         p.joints.rightHip = transformPoint(root, hips.rightInRoot);
         p.hips = hips;
         if (use[0]) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
         if (use[1]) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
+        if (balance) {
+            p.fit[static_cast<int>(FitName::LeftHip)]->movedBySymmetry = balance->moved[0];
+            p.fit[static_cast<int>(FitName::RightHip)]->movedBySymmetry = balance->moved[1];
+        }
         if (oneHip)
             say(formatText("step 2c, leg swings: the %s hip is the %s one mirrored across the body's middle (its own "
                            "fit: %s); repeat step 2c for both: fitted-avatars session --profile PROFILE --redo 2c",
@@ -498,22 +506,6 @@ const char* CalibrationFlow::neckLeftTo() const {
     return neckPriorPossible()
                ? "the neck from its rotations so far with the default as a prior, the head centre from that neck"
                : "neck and head centre take their defaults";
-}
-
-// A hip joint mirrored across the body's middle, in the root tracker's frame: the vertical
-// plane through the HMD at step 1's T-pose, square to the line from the left hand to the
-// right. Standing straight with the arms out, the head is over the pelvis's middle within
-// millimetres, nearer than the feet (a stance is seldom even) or the root tracker (worn where
-// the strap sits). A leg swing that only one leg finished (a recording that went on before
-// the other converged) then still gives both hips, rather than L_leg for both.
-Vec3 CalibrationFlow::mirroredHip(const Vec3& hipInRoot) const {
-    const Pose& root = tpose_[index(BodyPart::Root)];
-    Vec3 across = tpose_[index(BodyPart::RightHand)].position - tpose_[index(BodyPart::LeftHand)].position;
-    across.y = 0;
-    const Vec3 middle = tpose_[index(BodyPart::Head)].position;
-    const Vec3 hip = transformPoint(root, hipInRoot);
-    const Vec3 n = glm::length(across) > 1e-6 ? glm::normalize(across) : Vec3(1, 0, 0);
-    return inverseTransformPoint(root, hip - 2.0 * glm::dot(hip - middle, n) * n);
 }
 
 void CalibrationFlow::tryWalkIn(double time) {

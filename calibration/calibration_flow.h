@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "body_symmetry.h"
 #include "head_centre.h"
 #include "jump_filter.h"
 #include "profile.h"
@@ -143,6 +144,9 @@ private:
     const DeviceSample* sampleOf(const Frame& frame, BodyPart part) const;
     Vec3 swayAt(const Frame& frame, double height, bool useHmd, bool& out_present) const;
     void say(const std::string& message) const;
+    void balanceShoulders(Profile& p, double& armLeft, double& armRight) const;
+    std::optional<HipBalance> balanceHipsInRoot(HipsInRoot& hips, const SphereFit& leftFit,
+                                                const SphereFit& rightFit) const;
 
     std::vector<RecordedDevice> devices_;
     Vec3 wristOffset_;

@@ -62,6 +62,9 @@ struct FitSummary {
     std::optional<int> jumps;                // tracking jumps of the fit's devices during its step (the fitted rule leaves them out)
     std::optional<double> centreStdError;    // metres, the centre's standard error
     std::optional<double> centreUncertainty;   // metres, SphereFit::centreUncertainty
+    // A shoulder or hip centre moved at the end of step 2 to share out its pair's difference
+    // from how a body's pair sits (body_symmetry.h; the fitted rule), metres.
+    std::optional<double> movedBySymmetry;
     // Set when the exercise ended before the fit converged and its fit was taken as it stood
     // (a recording that went on): what the rule still wanted ("circle wider: ...").
     std::optional<std::string> unfinished;

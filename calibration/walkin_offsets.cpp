@@ -1,10 +1,12 @@
 #include "walkin_offsets.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
 #include "error.h"
+#include "linear_algebra.h"
 
 namespace fa {
 namespace {
@@ -47,6 +49,98 @@ double footSplay(const Pose& leftTracker, const Pose& rightTracker) {
     return 2.0 * std::atan2(relative.y, relative.w);
 }
 
+bool descendsFrom(const Skeleton& s, int joint, int ancestor) {
+    for (int j = joint; j >= 0; j = s.joints[j].parent)
+        if (j == ancestor) return true;
+    return false;
+}
+
+// People stand with their feet wider than their hips, the legs a few degrees out; an avatar's
+// rest pose has them straight down. A foot tracker sits on the instep, over the foot's middle
+// line, ahead of the ankle: the ankle is on the line back from the tracker along the foot,
+// turned out by toeOut (outward: +1 for the right foot, at +X, -1 for the left). Where that
+// line passes the avatar's ankle from front to back is how far out the user's ankle is, and
+// the leg is turned out about the hip, in the avatar's frontal plane, until its ankle is
+// there. The foot keeps its rest orientation (flat), only moving with the ankle. Returns the
+// angle, radians, positive out.
+double turnLegToStance(const Skeleton& s, HumanBone upperLeg, HumanBone foot, const Vec3& trackerInModel,
+                       double toeOut, double outward, std::vector<glm::dmat4>& model) {
+    const int hipJoint = s.bone[index(upperLeg)], footJoint = s.bone[index(foot)];
+    const int middleJoint = s.bone[index(HumanBone::Hips)];
+    if (hipJoint < 0 || footJoint < 0 || middleJoint < 0 || !descendsFrom(s, footJoint, hipJoint)) return 0.0;
+    const Vec3 hip(model[hipJoint][3]), ankle(model[footJoint][3]);
+    const Vec3 v = ankle - hip;
+    const double reach = std::hypot(v.x, v.y);
+    if (!(reach > 1e-6) || !isFinite(trackerInModel)) return 0.0;
+    const Vec3 along(outward * std::sin(toeOut), 0.0, -std::cos(toeOut));  // the foot, heel to toes
+    const double back = (trackerInModel.z - ankle.z) / along.z;             // tracker to ankle, metres
+    const double ankleOut = trackerInModel.x - back * along.x;
+    // About +Z (the avatar faces -Z) a positive angle takes a leg hanging down toward +X.
+    const double now = std::atan2(v.x, -v.y);
+    const double wanted = std::asin(std::clamp((ankleOut - hip.x) / reach, -1.0, 1.0));
+    // Further out than kMaxStanceTurn, or in past the body's middle, is a tracker off the
+    // instep (or a pose no one stands in), not a stance: the leg stays as the avatar stands.
+    const double turn = wanted - now;
+    if (!std::isfinite(turn) || std::abs(turn) > kMaxStanceTurn || outward * (ankleOut - model[middleJoint][3].x) <= 0)
+        return 0.0;
+    const glm::dmat4 about = glm::translate(glm::dmat4(1.0), hip) *
+                             glm::mat4_cast(glm::angleAxis(turn, Vec3(0, 0, 1))) *
+                             glm::translate(glm::dmat4(1.0), -hip);
+    const Vec3 moved = Vec3(about * glm::dvec4(ankle, 1.0)) - ankle;
+    // The turn is about the hip's own centre: the upper leg turns in place, the knee with it.
+    for (size_t j = 0; j < model.size(); ++j) {
+        const int joint = static_cast<int>(j);
+        if (descendsFrom(s, joint, footJoint)) model[j] = glm::translate(glm::dmat4(1.0), moved) * model[j];
+        else if (descendsFrom(s, joint, hipJoint)) model[j] = about * model[j];
+    }
+    return outward * turn;
+}
+
+// The user's torso as they stood at the press: people lean a few degrees forward or back, and
+// an avatar stands straight, so its shoulders are over its hips where the user's are not. Laid
+// onto both at once, the placement splits the difference (the second family's tuning half: the
+// hips half a centimetre ahead of the user's on average, the shoulders as far behind). The avatar's upper body
+// (the spine and all above it) is turned about its hips joint until the line from there to
+// the shoulders' middle leans as the user's from the hips' middle, measured in each one's own
+// frame (across: the hips, left to right; up: the stage's), each from its hip joints' middle.
+// A rig whose legs hang from its spine is left straight (turning the spine would swing its
+// feet). Returns the angle, radians, positive forward.
+double leanTorsoToUser(const Skeleton& s, const JointsAtWalkin& user, std::vector<glm::dmat4>& model) {
+    const int hips = s.bone[index(HumanBone::Hips)], spine = s.bone[index(HumanBone::Spine)];
+    const int left = s.bone[index(HumanBone::LeftUpperArm)], right = s.bone[index(HumanBone::RightUpperArm)];
+    const int leftLeg = s.bone[index(HumanBone::LeftUpperLeg)], rightLeg = s.bone[index(HumanBone::RightUpperLeg)];
+    if (hips < 0 || spine < 0 || left < 0 || right < 0 || leftLeg < 0 || rightLeg < 0 || !user.leftHip ||
+        !user.rightHip)
+        return 0.0;
+    if (descendsFrom(s, leftLeg, spine) || descendsFrom(s, rightLeg, spine) || !descendsFrom(s, left, spine) ||
+        !descendsFrom(s, right, spine))
+        return 0.0;
+    // The user's lean in their frame, as model-space coordinates (+X their right, -Z ahead).
+    Vec3 across = *user.rightHip - *user.leftHip;
+    across.y = 0;
+    if (!(glm::length(across) > 1e-6)) return 0.0;
+    across = glm::normalize(across);
+    const Vec3 up(0, 1, 0), ahead = glm::cross(up, across);
+    const Vec3 leaned = 0.5 * (user.leftShoulder + user.rightShoulder) - 0.5 * (*user.leftHip + *user.rightHip);
+    // Forward and back only: from side to side the shoulders' middle is as good as the shoulder
+    // centres along the arms, where the arm circles fix them least.
+    const Vec3 userLean(0.0, glm::dot(leaned, up), -glm::dot(leaned, ahead));
+    const Vec3 pivot(model[hips][3]);
+    Vec3 avatarLean = 0.5 * (Vec3(model[left][3]) + Vec3(model[right][3])) -
+                      0.5 * (Vec3(model[leftLeg][3]) + Vec3(model[rightLeg][3]));
+    avatarLean.x = 0;
+    if (!(glm::length(userLean) > 1e-6) || !(glm::length(avatarLean) > 1e-6) || !isFinite(userLean)) return 0.0;
+    // About +X a positive angle takes +Y toward +Z, back.
+    const double angle = std::clamp(std::atan2(glm::cross(avatarLean, userLean).x, glm::dot(avatarLean, userLean)),
+                                    -kMaxTorsoLean, kMaxTorsoLean);
+    const glm::dmat4 about = glm::translate(glm::dmat4(1.0), pivot) *
+                             glm::mat4_cast(glm::angleAxis(angle, Vec3(1, 0, 0))) *
+                             glm::translate(glm::dmat4(1.0), -pivot);
+    for (size_t j = 0; j < model.size(); ++j)
+        if (descendsFrom(s, static_cast<int>(j), spine)) model[j] = about * model[j];
+    return -angle;
+}
+
 }  // namespace
 
 double toeOutAtWalkin(const Profile& profile) {
@@ -58,7 +152,7 @@ double toeOutAtWalkin(const Profile& profile) {
     const double each = 0.5 * splay;
     // Feet turned in, or out beyond what people stand with, say the straps differ between the
     // feet rather than the feet: the avatar's feet then stay as it stands.
-    if (each < 0.0 || each > kMaxToeOut) return 0.0;
+    if (!(each >= 0.0 && each <= kMaxToeOut)) return 0.0;  // NaN too
     return each;
 }
 
@@ -92,7 +186,7 @@ WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& 
                                   ScalingMethod method, WalkinMode mode) {
     if (!profile.walkin) throw InputError("profile: no walk-in (step 4) to take the offsets from");
     const Skeleton& s = fitted.skeleton;
-    const auto model = modelTransforms(s);
+    std::vector<glm::dmat4> model = modelTransforms(s);
     auto at = [&](HumanBone b) { return Vec3(model[s.bone[index(b)]][3]); };
 
     WalkinResult out;
@@ -118,14 +212,31 @@ WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& 
     } else if (mode == WalkinMode::Measured) {
         throw InputError("profile: no T-pose record (tpose) to carry the measured joints; use --walkin paper");
     }
-    if (mode == WalkinMode::Measured) out.placement = fitPlacement(avatarJoints, userJoints);
+    const double toeOut = mode == WalkinMode::Measured ? toeOutAtWalkin(profile) : 0.0;
+    if (mode == WalkinMode::Measured) {
+        out.torsoLean = leanTorsoToUser(s, jointsAtWalkin(profile), model);
+        avatarJoints = {at(HumanBone::LeftUpperArm), at(HumanBone::RightUpperArm)};
+        if (userJoints.size() == 4) {
+            avatarJoints.push_back(at(HumanBone::LeftUpperLeg));
+            avatarJoints.push_back(at(HumanBone::RightUpperLeg));
+        }
+        out.placement = fitPlacement(avatarJoints, userJoints);
+        const Pose toModel = inverse(out.placement);
+        const auto& d = profile.walkin->devices;
+        out.stanceTurn[0] = turnLegToStance(s, HumanBone::LeftUpperLeg, HumanBone::LeftFoot,
+                                            transformPoint(toModel, d[index(BodyPart::LeftFoot)].position), toeOut,
+                                            -1.0, model);
+        out.stanceTurn[1] = turnLegToStance(s, HumanBone::RightUpperLeg, HumanBone::RightFoot,
+                                            transformPoint(toModel, d[index(BodyPart::RightFoot)].position), toeOut,
+                                            1.0, model);
+    }
+    out.model = model;
 
     // Each tracker's pose in its joint's frame: offset = joint^-1 * tracker.
     // Measured: the avatar's feet are turned out as far as the user's (toeOutAtWalkin), each
     // about its own ankle, before the feet's offsets are taken. Then the avatar's feet, and the
     // knees that bend over them, follow the user's toes through a squat; with straight feet the
     // knees would bend straight ahead while the user's go out over their toes.
-    const double toeOut = mode == WalkinMode::Measured ? toeOutAtWalkin(profile) : 0.0;
     auto offsetOf = [&](HumanBone joint, BodyPart tracker, double turnOut) {
         Pose j = compose(out.placement, jointPose(model, s.bone[index(joint)]));
         j.rotation = glm::angleAxis(turnOut, Vec3(0, 1, 0)) * j.rotation;

@@ -308,14 +308,18 @@ TEST(CalibrationFlow, RedoingTheArmCirclesReplacesTheirMeasurementsAndKeepsTheRe
     previous.joints.neck += Vec3(0, 0.03, 0.02);
     previous.headCenter = Vec3(0.01, 0.0, 0.12);
     const Profile redone = calibrateRedoing(sim.recording, previous, CalibrationStep::ArmCircles);
-    EXPECT_NEAR(redone.measurements.armLengthLeft, full.measurements.armLengthLeft, 1e-9);
-    EXPECT_NEAR(redone.measurements.armLengthRight, full.measurements.armLengthRight, 1e-9);
-    EXPECT_LT(glm::distance(redone.joints.leftShoulder, full.joints.leftShoulder), 1e-9);
+    // The new shoulders are shared out about the kept neck (body_symmetry.h), which the redo
+    // knows by its fit's largest uncertainty alone, not the covariance the full run had, so it
+    // weighs less: they differ by a millimetre or so.
+    EXPECT_NEAR(redone.measurements.armLengthLeft, full.measurements.armLengthLeft, 2e-3);
+    EXPECT_NEAR(redone.measurements.armLengthRight, full.measurements.armLengthRight, 2e-3);
+    EXPECT_LT(glm::distance(redone.joints.leftShoulder, full.joints.leftShoulder), 2e-3);
+    EXPECT_NE(redone.measurements.armLengthLeft, previous.measurements.armLengthLeft);
     // The neck and head centre kept (carried from the same T-pose: unmoved), and the lengths
     // recomputed from the kept neck and the new shoulders.
     EXPECT_LT(glm::distance(redone.joints.neck, previous.joints.neck), 1e-9);
     EXPECT_LT(glm::distance(redone.headCenter, previous.headCenter), 1e-12);
-    EXPECT_NEAR(redone.measurements.neckLength, full.measurements.neckLength + 0.03, 1e-6);
+    EXPECT_NEAR(redone.measurements.neckLength, full.measurements.neckLength + 0.03, 1e-4);
     EXPECT_TRUE(redone.hips.has_value());
     EXPECT_TRUE(redone.walkin.has_value());
     const auto& neckFit = redone.fit[static_cast<int>(FitName::Neck)];

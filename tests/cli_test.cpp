@@ -178,6 +178,9 @@ TEST_F(Cli, CalibrateRunsStepsThreeAndFourWithAnAvatar) {
     EXPECT_NE(c.out.find("step 3, skeleton adjustment of SA_male (fitted)"), std::string::npos) << c.out;
     EXPECT_NE(c.out.find("left arm"), std::string::npos);
     EXPECT_NE(c.out.find("step 4, walk-in offsets (measured)"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("the avatar as the user stood: feet turned out"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("step 2, shoulders about the neck"), std::string::npos) << c.out;
+    EXPECT_NE(c.out.find("step 2c, hips at one height and either side of the head"), std::string::npos) << c.out;
     const Profile p = readProfile(path("p.json"));
     ASSERT_TRUE(p.offsets.has_value());
     EXPECT_EQ(p.offsets->avatar, "SA_male");

@@ -18,7 +18,7 @@ Profile plausibleAdult() {
     m.shoulderWidth = 0.37;
     m.neckLength = 0.07;
     m.torsoLength = 0.50;
-    p.fit[static_cast<int>(FitName::Neck)] = FitSummary{60, 0.14, 0.002, 3.0, {}, {}, {}, {}, {}};
+    p.fit[static_cast<int>(FitName::Neck)] = FitSummary{60, 0.14, 0.002, 3.0, {}, {}, {}, {}, {}, {}};
     return p;
 }
 

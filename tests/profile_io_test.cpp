@@ -45,6 +45,7 @@ std::vector<double> allNumbers(const Profile& p) {
     }
     for (const auto& fit : p.fit) {
         if (fit) out.insert(out.end(), {double(fit->points), fit->radius, fit->rms, fit->seconds});
+        if (fit && fit->movedBySymmetry) out.push_back(*fit->movedBySymmetry);
     }
     if (p.walkin) {
         out.insert(out.end(), {p.walkin->time, p.walkin->spot.x, p.walkin->spot.z, p.walkin->spot.yawDeg});
@@ -113,12 +114,13 @@ Profile fullProfile() {
     p.joints.leftHip = Vec3(-0.09, 0.93, 5e-324);
     p.joints.rightHip = Vec3(0.09, 0.93, 1.7976931348623157e308);
     p.hips = HipsInRoot{Vec3(-0.09, -0.05, 0.1), Vec3(0.09, -0.05, 0.1), 0.86, 0.8600000000000001};
-    for (int fit = 0; fit < kFitCount; ++fit) p.fit[fit] = FitSummary{70 - fit, 0.61, 0.004 + fit * 1e-4, 9.5, {}, {}, {}, {}, {}};
+    for (int fit = 0; fit < kFitCount; ++fit) p.fit[fit] = FitSummary{70 - fit, 0.61, 0.004 + fit * 1e-4, 9.5, {}, {}, {}, {}, {}, {}};
     // The fits' quality beyond profile-v1.md, on two of them (older profiles have none).
     p.fit[0]->outliers = 3;
     p.fit[0]->jumps = 1;
     p.fit[0]->centreStdError = 0.0012;
     p.fit[0]->centreUncertainty = 0.1 + 0.2;
+    p.fit[1]->movedBySymmetry = 0.0123;
     p.fit[3]->outliers = 0;
     p.fit[1]->unfinished = "circle wider: the movement covers 19 of 28 degrees";
     Walkin walkin;
@@ -154,6 +156,8 @@ TEST(ProfileIo, FitQualityKeysAreWrittenWhereKnownAndCheckedWhenRead) {
     EXPECT_DOUBLE_EQ(json["fit"]["left_shoulder"]["centre_std_error"].get<double>(), 0.0012);
     EXPECT_FALSE(json["fit"]["right_shoulder"].contains("outliers"));
     EXPECT_FALSE(json["fit"]["right_shoulder"].contains("centre_uncertainty"));
+    EXPECT_DOUBLE_EQ(json["fit"]["right_shoulder"]["moved_by_symmetry"].get<double>(), 0.0123);
+    EXPECT_FALSE(json["fit"]["left_shoulder"].contains("moved_by_symmetry"));
     Json bad = json;
     bad["fit"]["left_hip"]["outliers"] = 1.5;
     const std::string message = inputErrorOf([&] { parseProfile(bad.dump(), "p.json"); });

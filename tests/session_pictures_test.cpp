@@ -77,12 +77,18 @@ TEST_F(SessionPictures, OnePerStepShowingWhatTheStepShows) {
     EXPECT_LT(times.headRotations, times.legSwings);
     EXPECT_LT(times.legSwings, times.walkin);
 
-    // Step 2's captures as the flow fitted them: the spheres' centres are the profile's joints.
+    // Step 2's captures as the flow fitted them: the spheres' centres are the profile's joints,
+    // the shoulders' as far off as the profile says they were moved about the neck.
     ASSERT_TRUE(times.leftShoulder.fit && times.rightShoulder.fit && times.neck.fit);
     EXPECT_GE(times.leftShoulder.points.size(), 20u);
     EXPECT_GE(times.neck.points.size(), 20u);
-    EXPECT_LT(glm::length(times.leftShoulder.fit->centre - profile.joints.leftShoulder), 1e-9);
-    EXPECT_LT(glm::length(times.rightShoulder.fit->centre - profile.joints.rightShoulder), 1e-9);
+    const auto& leftFit = profile.fit[static_cast<int>(FitName::LeftShoulder)];
+    const auto& rightFit = profile.fit[static_cast<int>(FitName::RightShoulder)];
+    ASSERT_TRUE(leftFit && leftFit->movedBySymmetry && rightFit && rightFit->movedBySymmetry);
+    EXPECT_NEAR(glm::length(times.leftShoulder.fit->centre - profile.joints.leftShoulder), *leftFit->movedBySymmetry, 1e-9);
+    EXPECT_NEAR(glm::length(times.rightShoulder.fit->centre - profile.joints.rightShoulder), *rightFit->movedBySymmetry, 1e-9);
+    EXPECT_LT(*leftFit->movedBySymmetry, 0.01);
+    EXPECT_LT(*rightFit->movedBySymmetry, 0.01);
     EXPECT_LT(glm::length(times.neck.fit->centre - profile.joints.neck), 1e-9);
 
     const std::vector<StepPicture> written = writeStepPictures(sim.recording, profile, avatar, "SA_female", times, dir, {}, true);

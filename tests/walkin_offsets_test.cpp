@@ -113,6 +113,102 @@ TEST(WalkinOffsets, MeasuredWalkinTurnsTheAvatarsFeetLikeTheUsers) {
     EXPECT_NEAR(turned, measured.toeOut, 0.01);
 }
 
+// Feet wider than the hips: the measured walk-in turns each avatar leg out about its hip until
+// its ankle is under the user's, the knee following by its share of the leg, the hip and the
+// foot's orientation as they were; the foot tracker's offset to the ankle stays what it was.
+// Feet much further out are a tracker off the instep: the turn stops at kMaxStanceTurn.
+TEST(WalkinOffsets, MeasuredWalkinStandsTheAvatarsLegsOnTheUsersStance) {
+    const WalkinCase c = makeCase(5, Vec3(0.0));
+    const Skeleton& s = c.avatar.skeleton;
+    const WalkinResult before = computeWalkinOffsets(c.profile, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+    auto widened = [&](double metres) {
+        Profile p = c.profile;
+        for (int side : {0, 1}) {
+            const Vec3 out = before.placement.rotation * Vec3(side == 0 ? -1.0 : 1.0, 0, 0);
+            p.walkin->devices[index(side == 0 ? BodyPart::LeftFoot : BodyPart::RightFoot)].position += metres * out;
+        }
+        return computeWalkinOffsets(p, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+    };
+    const WalkinResult wide = widened(0.04);
+    auto at = [&](const WalkinResult& w, HumanBone b) { return Vec3(w.model[s.bone[index(b)]][3]); };
+    const HumanBone hips[2] = {HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg};
+    const HumanBone knees[2] = {HumanBone::LeftLowerLeg, HumanBone::RightLowerLeg};
+    const HumanBone feet[2] = {HumanBone::LeftFoot, HumanBone::RightFoot};
+    for (int side : {0, 1}) {
+        const double out = side == 0 ? -1.0 : 1.0;
+        EXPECT_GT(wide.stanceTurn[side], before.stanceTurn[side] + 0.03) << side;
+        EXPECT_LT(glm::distance(at(wide, hips[side]), at(before, hips[side])), 1e-9);
+        EXPECT_NEAR(out * (at(wide, feet[side]).x - at(before, feet[side]).x), 0.04, 0.004) << side;
+        const double share = glm::distance(at(before, hips[side]), at(before, knees[side])) /
+                             glm::distance(at(before, hips[side]), at(before, feet[side]));
+        EXPECT_NEAR(out * (at(wide, knees[side]).x - at(before, knees[side]).x), 0.04 * share, 0.004) << side;
+        const Quat footBefore = glm::quat_cast(glm::dmat3(before.model[s.bone[index(feet[side])]]));
+        const Quat footWide = glm::quat_cast(glm::dmat3(wide.model[s.bone[index(feet[side])]]));
+        EXPECT_GT(std::abs(glm::dot(footBefore, footWide)), 1.0 - 1e-9);
+    }
+    EXPECT_LT(glm::distance(wide.offsets.leftFoot.position, before.offsets.leftFoot.position), 0.004);
+    EXPECT_LT(glm::distance(wide.offsets.rightFoot.position, before.offsets.rightFoot.position), 0.004);
+
+    // Feet far out, or in past the body's middle: trackers off the instep, the legs straight.
+    for (const double metres : {0.4, -0.5 * glm::distance(at(before, hips[0]), at(before, hips[1])) - 0.03}) {
+        const WalkinResult off = widened(metres);
+        for (int side : {0, 1}) {
+            EXPECT_EQ(off.stanceTurn[side], 0.0) << metres;
+            EXPECT_LT(glm::distance(at(off, feet[side]), Vec3(modelTransforms(s)[s.bone[index(feet[side])]][3])), 1e-9);
+        }
+    }
+    // A foot tracker's pose not a number: no toe-out, no turn, no NaN in the avatar's joints.
+    Profile broken = c.profile;
+    broken.walkin->devices[index(BodyPart::LeftFoot)].rotation = Quat(NAN, 0, 0, 0);
+    broken.walkin->devices[index(BodyPart::RightFoot)].position.x = NAN;
+    const WalkinResult nan = computeWalkinOffsets(broken, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+    EXPECT_EQ(nan.toeOut, 0.0);
+    EXPECT_EQ(nan.stanceTurn[1], 0.0);
+    for (const glm::dmat4& m : nan.model)
+        for (int col = 0; col < 4; ++col) EXPECT_TRUE(isFinite(Vec3(m[col])));
+    const WalkinResult paper = computeWalkinOffsets(c.profile, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Paper);
+    EXPECT_EQ(paper.stanceTurn[0], 0.0);
+    EXPECT_EQ(paper.model, modelTransforms(s));
+}
+
+// A user leaning forward: their shoulders 3 cm further ahead of their hips than the avatar's.
+// The measured walk-in leans the avatar's upper body as far, about its hips joint, so the
+// avatar's hips and shoulders both come onto the user's; a lean to the side is not taken (the
+// shoulder centres are least known along the arms).
+TEST(WalkinOffsets, MeasuredWalkinLeansTheAvatarsTorsoLikeTheUsers) {
+    const WalkinCase c = makeCase(5, Vec3(0.0));
+    const Skeleton& s = c.avatar.skeleton;
+    const WalkinResult before = computeWalkinOffsets(c.profile, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+    const Pose& root0 = c.profile.tpose->devices[index(BodyPart::Root)];
+    const Pose& root1 = c.profile.walkin->devices[index(BodyPart::Root)];
+    auto shouldersMoved = [&](const Vec3& inAvatar) {  // metres, the avatar's model axes at the press
+        Profile p = c.profile;
+        const Vec3 atPress = before.placement.rotation * inAvatar;
+        const Vec3 atTpose = root0.rotation * (glm::conjugate(root1.rotation) * atPress);
+        p.joints.leftShoulder += atTpose;
+        p.joints.rightShoulder += atTpose;
+        return computeWalkinOffsets(p, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+    };
+    auto placedAt = [&](const WalkinResult& w, HumanBone b) {
+        return transformPoint(w.placement, Vec3(w.model[s.bone[index(b)]][3]));
+    };
+    const WalkinResult ahead = shouldersMoved(Vec3(0, 0, -0.03));
+    const WalkinResult behind = shouldersMoved(Vec3(0, 0, 0.03));
+    // The shoulders over the hip joints' middle, as the lean measures them.
+    const double torso = placedAt(before, HumanBone::LeftUpperArm).y -
+                         0.5 * (placedAt(before, HumanBone::LeftUpperLeg).y + placedAt(before, HumanBone::RightUpperLeg).y);
+    EXPECT_NEAR(ahead.torsoLean - before.torsoLean, std::atan2(0.03, torso), 0.003);
+    EXPECT_NEAR(behind.torsoLean - before.torsoLean, -std::atan2(0.03, torso), 0.003);
+    const Vec3 forward = before.placement.rotation * Vec3(0, 0, -1);
+    for (HumanBone b : {HumanBone::LeftUpperArm, HumanBone::RightUpperArm})
+        EXPECT_NEAR(glm::dot(placedAt(ahead, b) - placedAt(before, b), forward), 0.03, 0.004);
+    for (HumanBone b : {HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg, HumanBone::Hips})
+        EXPECT_LT(glm::distance(placedAt(ahead, b), placedAt(before, b)), 0.002);
+
+    const WalkinResult aside = shouldersMoved(Vec3(0.03, 0, 0));
+    EXPECT_NEAR(aside.torsoLean, before.torsoLean, 0.001);  // against 0.06 for 3 cm ahead
+}
+
 TEST(WalkinOffsets, ProfileWithoutWalkinIsRefused) {
     WalkinCase c = makeCase(1, Vec3(0.0));
     c.profile.walkin.reset();
@@ -147,7 +243,8 @@ TEST(WalkinOffsets, FittedPresetJointsCoincideWithTheTrueJoints) {
         for (const SimTruthFrame& f : sim.truth)
             if (f.time == profile.walkin->time) truth = &f.joints;
         ASSERT_NE(truth, nullptr);
-        auto placed = [&](HumanBone b) { return transformPoint(w.placement, restPosition(fitted.skeleton, b)); };
+        // The joints as step 4 posed them: the legs turned out to the user's stance.
+        auto placed = [&](HumanBone b) { return transformPoint(w.placement, Vec3(w.model[fitted.skeleton.bone[index(b)]][3])); };
         for (int s = 0; s < 2; ++s) {
             const bool left = s == 0;
             EXPECT_LT(glm::distance(placed(left ? HumanBone::LeftUpperArm : HumanBone::RightUpperArm), truth->upperArm[s]), 0.015) << preset;

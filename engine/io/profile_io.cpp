@@ -227,6 +227,7 @@ private:
             if (summary.contains("jumps")) f.jumps = count(summary["jumps"], childPath(fitPath, "jumps"));
             if (summary.contains("centre_std_error")) f.centreStdError = numberAt(summary, fitPath, "centre_std_error");
             if (summary.contains("centre_uncertainty")) f.centreUncertainty = numberAt(summary, fitPath, "centre_uncertainty");
+            if (summary.contains("moved_by_symmetry")) f.movedBySymmetry = numberAt(summary, fitPath, "moved_by_symmetry");
             if (summary.contains("unfinished")) f.unfinished = text(summary["unfinished"], childPath(fitPath, "unfinished"));
             profile.fit[fit] = f;
         }
@@ -410,6 +411,7 @@ OrderedJson optionalSections(const Profile& profile, OrderedJson out) {
         if (summary.jumps) json["jumps"] = *summary.jumps;
         if (summary.centreStdError) json["centre_std_error"] = *summary.centreStdError;
         if (summary.centreUncertainty) json["centre_uncertainty"] = *summary.centreUncertainty;
+        if (summary.movedBySymmetry) json["moved_by_symmetry"] = *summary.movedBySymmetry;
         if (summary.unfinished) json["unfinished"] = *summary.unfinished;
     }
     if (profile.tpose) {

@@ -85,7 +85,7 @@ int main(int argc, char** argv) {
                 }
                 const FittedSkeleton fitted = fitSkeleton(avatar, used, c.method);
                 const WalkinResult w = computeWalkinOffsets(used, fitted, preset, c.method, c.walkin);
-                const auto model = modelTransforms(fitted.skeleton);
+                const auto& model = w.model;  // as step 4 posed it
                 auto placed = [&](HumanBone b) { return transformPoint(w.placement, Vec3(model[fitted.skeleton.bone[index(b)]][3])); };
                 Errors& e = byCondition[c.label];
                 for (int s = 0; s < 2; ++s) {

@@ -54,7 +54,7 @@ void addWalkin(Figures& f, const Profile& profile, const cohort::Truth& truth) {
         const Skeleton avatar = makeProceduralSkeleton(*presetProportions(preset), preset);
         const FittedSkeleton fitted = fitSkeleton(avatar, profile, ScalingMethod::Fitted);
         const WalkinResult w = computeWalkinOffsets(profile, fitted, preset, ScalingMethod::Fitted, WalkinMode::Measured);
-        const auto model = modelTransforms(fitted.skeleton);
+        const auto& model = w.model;  // as step 4 posed it
         auto placed = [&](HumanBone b) { return transformPoint(w.placement, Vec3(model[fitted.skeleton.bone[index(b)]][3])); };
         for (int s = 0; s < 2; ++s) {
             const bool left = s == cohort::kLeft;
