@@ -8,6 +8,9 @@
 // how well each is known: a soft linear constraint on the two centres, weighted least squares
 // with each centre's covariance. What it cannot see is an error both share (both shoulders
 // inward); the measured width keeps that.
+#include <span>
+
+#include "pose.h"
 #include "sphere_fit.h"
 
 namespace fa {
@@ -38,6 +41,7 @@ struct ShoulderBalance {
     LimbCentre left, right;         // after: centres moved, arm lengths with them (the wrists stay)
     double offSymmetric = 0;        // metres, how far the centres' middle was from the neck, across
     double moved[2] = {0, 0};       // metres each centre moved (left, right)
+    bool applied = false;           // false: a centre or the neck not known (knownCovariance), nothing moved
 };
 
 struct HipBalance {
@@ -45,12 +49,23 @@ struct HipBalance {
     double offLevel = 0;            // metres, the left hip above the right
     double offSymmetric = 0;        // metres, the hips' middle from the HMD, across
     double moved[2] = {0, 0};
+    bool applied = false;           // as ShoulderBalance's
 };
 
 // The centre covariance with the residuals' correlation: centreCovariance scaled by
 // (centreUncertainty / centreStdError)^2; zero for a fit with no finite error, which the
 // balance then leaves where it is.
 glm::dmat3 correlatedCovariance(const SphereFit& fit);
+// Whether a covariance says anything: a positive, finite trace. A centre with no finite error
+// (a fit that could not tell) is not "known exactly": then nothing says which centre is off,
+// and neither moves.
+bool knownCovariance(const glm::dmat3& c);
+
+// A fit made in `frame` (the root tracker's pose for the hips; none for the shoulders, fitted
+// in the frame of step 1 already) as a LimbCentre in the frame of step 1: its centre carried,
+// its correlated covariance turned (R C Rᵀ), the limb's direction from the centre toward the
+// mean of the points it was fitted through.
+LimbCentre limbCentreIn(const Pose& frame, const SphereFit& fit, std::span<const Vec3> points, double limbLength);
 
 // neckCovariance: the neck centre's, m^2. All in the frame of step 1 (the T-pose), stage up +Y.
 ShoulderBalance balanceShouldersOnNeck(const LimbCentre& left, const LimbCentre& right, const Vec3& neck,

@@ -467,7 +467,7 @@ void CalibrationFlow::hipsFromLegSwings(Profile& p) {
         p.hips = hips;
         if (use[0]) p.fit[static_cast<int>(FitName::LeftHip)] = summary(leftHip_, FitName::LeftHip);
         if (use[1]) p.fit[static_cast<int>(FitName::RightHip)] = summary(rightHip_, FitName::RightHip);
-        if (balance) {
+        if (balance && balance->applied) {
             p.fit[static_cast<int>(FitName::LeftHip)]->movedBySymmetry = balance->moved[0];
             p.fit[static_cast<int>(FitName::RightHip)]->movedBySymmetry = balance->moved[1];
         }

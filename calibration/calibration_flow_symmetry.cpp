@@ -8,18 +8,9 @@
 namespace fa {
 namespace {
 
-// A capture's fit as body_symmetry.h takes it, carried into the frame of step 1 by `frame`
-// (the root tracker's pose for the hips, fitted in its frame; none for the shoulders): the
-// limb's direction from the centre toward the points it captured.
+// A capture's fit as body_symmetry.h takes it (limbCentreIn), its points its fit's inliers.
 LimbCentre limbCentre(const SphereCapture& capture, const SphereFit& fit, double limbLength, const Pose& frame) {
-    const glm::dmat3 turn = glm::mat3_cast(frame.rotation);
-    Vec3 mean(0.0);
-    const std::vector<Vec3> points = capture.inlierPoints();
-    for (const Vec3& q : points) mean += q;
-    Vec3 direction = points.empty() ? Vec3(0.0) : mean / static_cast<double>(points.size()) - fit.centre;
-    direction = glm::length(direction) > 1e-9 ? glm::normalize(turn * direction) : Vec3(0.0);
-    return {transformPoint(frame, fit.centre), limbLength, turn * correlatedCovariance(fit) * glm::transpose(turn),
-            direction};
+    return limbCentreIn(frame, fit, capture.inlierPoints(), limbLength);
 }
 
 }  // namespace
@@ -33,12 +24,20 @@ void CalibrationFlow::balanceShoulders(Profile& p, double& armLeft, double& armR
     const bool fitted = neck_.converged() && !redo_;
     const auto& kept = p.fit[static_cast<int>(FitName::Neck)];
     const double across = kept && kept->centreUncertainty ? *kept->centreUncertainty : kUnconvergedNeckAcross;
-    const glm::dmat3 neckCovariance = fitted ? correlatedCovariance(*neck_.fit()) : glm::dmat3(across * across);
+    // A fitted neck with no finite error counts as one no fit converged on, not as exact.
+    const glm::dmat3 fittedCovariance = fitted ? correlatedCovariance(*neck_.fit()) : glm::dmat3(0.0);
+    const glm::dmat3 neckCovariance =
+        knownCovariance(fittedCovariance) ? fittedCovariance : glm::dmat3(fitted ? kUnconvergedNeckAcross * kUnconvergedNeckAcross : across * across);
     const Pose stage{};  // the shoulders are fitted in the frame of step 1 already
     const ShoulderBalance b = balanceShouldersOnNeck(
         limbCentre(leftShoulder_, *leftShoulder_.fit(), leftShoulder_.fit()->radius, stage),
         limbCentre(rightShoulder_, *rightShoulder_.fit(), rightShoulder_.fit()->radius, stage), p.joints.neck,
         neckCovariance);
+    if (!b.applied) {
+        say("step 2, shoulders about the neck: not shared out (a shoulder centre with no finite uncertainty); each "
+            "stays as its fit found it");
+        return;
+    }
     p.joints.leftShoulder = b.left.centre;
     p.joints.rightShoulder = b.right.centre;
     armLeft = b.left.limbLength;
@@ -61,6 +60,11 @@ std::optional<HipBalance> CalibrationFlow::balanceHipsInRoot(HipsInRoot& hips, c
     const HipBalance b = balanceHips(limbCentre(leftHip_, leftFit, hips.leftLegLength, root),
                                      limbCentre(rightHip_, rightFit, hips.rightLegLength, root),
                                      tpose_[index(BodyPart::Head)].position);
+    if (!b.applied) {
+        say("step 2c, hips at one height and either side of the head: not shared out (a hip centre with no finite "
+            "uncertainty); each stays as its fit found it");
+        return b;
+    }
     hips.leftInRoot = inverseTransformPoint(root, b.left.centre);
     hips.rightInRoot = inverseTransformPoint(root, b.right.centre);
     hips.leftLegLength = b.left.limbLength;

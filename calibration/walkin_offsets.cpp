@@ -99,12 +99,15 @@ double turnLegToStance(const Skeleton& s, HumanBone upperLeg, HumanBone foot, co
 // The user's torso as they stood at the press: people lean a few degrees forward or back, and
 // an avatar stands straight, so its shoulders are over its hips where the user's are not. Laid
 // onto both at once, the placement splits the difference (the second family's tuning half: the
-// hips half a centimetre ahead of the user's on average, the shoulders as far behind). The avatar's upper body
-// (the spine and all above it) is turned about its hips joint until the line from there to
-// the shoulders' middle leans as the user's from the hips' middle, measured in each one's own
-// frame (across: the hips, left to right; up: the stage's), each from its hip joints' middle.
-// A rig whose legs hang from its spine is left straight (turning the spine would swing its
-// feet). Returns the angle, radians, positive forward.
+// hips half a centimetre ahead of the user's on average, the shoulders as far behind). The
+// avatar's upper body (the spine and all above it) is turned about its hips joint until its
+// shoulders' middle lies on the line that leans from its hip joints' middle as the user's
+// shoulders' middle does from theirs, each in its own frame (across: the hips, left to right;
+// up: the stage's). The pivot is the hips joint (the spine's parent), which sits centimetres
+// above the hip joints' middle, so the turn is solved for that pivot rather than taken as the
+// angle between the two lines (which leans the shoulders a tenth short). A rig whose legs hang
+// from its spine is left straight (turning the spine would swing its feet). Returns the angle,
+// radians, positive forward.
 double leanTorsoToUser(const Skeleton& s, const JointsAtWalkin& user, std::vector<glm::dmat4>& model) {
     const int hips = s.bone[index(HumanBone::Hips)], spine = s.bone[index(HumanBone::Spine)];
     const int left = s.bone[index(HumanBone::LeftUpperArm)], right = s.bone[index(HumanBone::RightUpperArm)];
@@ -125,14 +128,21 @@ double leanTorsoToUser(const Skeleton& s, const JointsAtWalkin& user, std::vecto
     // Forward and back only: from side to side the shoulders' middle is as good as the shoulder
     // centres along the arms, where the arm circles fix them least.
     const Vec3 userLean(0.0, glm::dot(leaned, up), -glm::dot(leaned, ahead));
+    // In the avatar's sagittal plane, as (y, z): about +X a positive angle takes +Y toward +Z
+    // (back), adding to atan2(z, y). With p from the legs' middle to the pivot and q from the
+    // pivot to the shoulders' middle, p + R(angle) q is to lie along the user's lean u:
+    // cross(u, p) + |q| sin(angle of q + angle - angle of u) = 0.
     const Vec3 pivot(model[hips][3]);
-    Vec3 avatarLean = 0.5 * (Vec3(model[left][3]) + Vec3(model[right][3])) -
-                      0.5 * (Vec3(model[leftLeg][3]) + Vec3(model[rightLeg][3]));
-    avatarLean.x = 0;
-    if (!(glm::length(userLean) > 1e-6) || !(glm::length(avatarLean) > 1e-6) || !isFinite(userLean)) return 0.0;
-    // About +X a positive angle takes +Y toward +Z, back.
-    const double angle = std::clamp(std::atan2(glm::cross(avatarLean, userLean).x, glm::dot(avatarLean, userLean)),
-                                    -kMaxTorsoLean, kMaxTorsoLean);
+    const Vec3 legs = 0.5 * (Vec3(model[leftLeg][3]) + Vec3(model[rightLeg][3]));
+    const Vec3 shoulders = 0.5 * (Vec3(model[left][3]) + Vec3(model[right][3]));
+    const glm::dvec2 u(userLean.y, userLean.z), p(pivot.y - legs.y, pivot.z - legs.z),
+        q(shoulders.y - pivot.y, shoulders.z - pivot.z);
+    if (!(glm::length(u) > 1e-6) || !(glm::length(q) > 1e-6) || !isFinite(userLean) || !isFinite(pivot)) return 0.0;
+    const glm::dvec2 along = glm::normalize(u);
+    const double off = along.x * p.y - along.y * p.x;  // cross(u, p), metres
+    const double raw = std::atan2(u.y, u.x) - std::atan2(q.y, q.x) + std::asin(std::clamp(-off / glm::length(q), -1.0, 1.0));
+    const double angle = std::clamp(std::remainder(raw, 2.0 * std::numbers::pi), -kMaxTorsoLean, kMaxTorsoLean);
+    if (!std::isfinite(angle)) return 0.0;
     const glm::dmat4 about = glm::translate(glm::dmat4(1.0), pivot) *
                              glm::mat4_cast(glm::angleAxis(angle, Vec3(1, 0, 0))) *
                              glm::translate(glm::dmat4(1.0), -pivot);

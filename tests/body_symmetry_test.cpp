@@ -2,6 +2,8 @@
 // known least, along the direction it is known least, the limb's end staying.
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "body_symmetry.h"
 
 namespace fa {
@@ -119,6 +121,53 @@ TEST(HipBalance, HipsOffTheHeadComeBackAcrossAndAnUnknownFitMovesNothing) {
     unknown.covariance = glm::dmat3(INFINITY);
     const HipBalance c = balanceHips(hip(-1, Vec3(0.0), 0.01), unknown, kHead);
     EXPECT_EQ(c.moved[0] + c.moved[1], 0.0);
+}
+
+// Both constraints at once, with a left hip whose error couples up and across (correlation
+// 0.9): the result is the weighted least-squares optimum of the two together, where the
+// gradient of sum (Δᵀ C⁻¹ Δ) + sum (r_k² / e_k) vanishes for each hip; one constraint after
+// the other leaves it off (the second moves the first's direction again).
+TEST(HipBalance, BothConstraintsAreMetTogetherWhereAnErrorCouplesThem) {
+    LimbCentre left = hip(-1, Vec3(0.02, 0.02, 0), 0.05);
+    left.covariance[0][1] = left.covariance[1][0] = 0.9 * 0.05 * 0.05;
+    const LimbCentre right = hip(1, Vec3(0.0), 0.003);
+    const HipBalance b = balanceHips(left, right, kHead);
+    ASSERT_TRUE(b.applied);
+    const Vec3 up(0, 1, 0), across(1, 0, 0);
+    const double level = b.left.centre.y - b.right.centre.y;                              // r1, target 0
+    const double middle = b.left.centre.x + b.right.centre.x - 2.0 * kHead.x;            // r2, target 0
+    const double e1 = kPelvisLevel * kPelvisLevel, e2 = 4.0 * kHipsAboutHead * kHipsAboutHead;
+    const Vec3 gradLeft = glm::inverse(left.covariance) * (b.left.centre - left.centre) + up * (level / e1) +
+                          across * (middle / e2);
+    const Vec3 gradRight = glm::inverse(right.covariance) * (b.right.centre - right.centre) - up * (level / e1) +
+                           across * (middle / e2);
+    EXPECT_LT(glm::length(gradLeft), 1e-6 * glm::length(up * (level / e1)) + 1e-6);
+    EXPECT_LT(glm::length(gradRight), 1e-6 * glm::length(up * (level / e1)) + 1e-6);
+    EXPECT_LT(std::abs(level), 0.005);   // from 2 cm
+    EXPECT_LT(std::abs(middle), 0.005);  // from 2 cm
+}
+
+// A hip fitted in the root tracker's frame, the tracker turned 90 degrees about +Y: its centre,
+// the direction of its leg and the axes its covariance is long on turn with the tracker.
+TEST(HipBalance, AFitInTheTrackersFrameIsTurnedIntoTheStages) {
+    SphereFit f;
+    f.centre = Vec3(0.1, 0.2, 0.0);
+    f.centreCovariance = glm::dmat3(0.0);
+    f.centreCovariance[0][0] = 4e-6;  // long on the tracker's x
+    f.centreCovariance[1][1] = 1e-6;
+    f.centreCovariance[2][2] = 9e-6;  // longest on its z
+    f.centreStdError = 0.003;
+    f.centreUncertainty = 0.003;
+    const Pose root{Vec3(1.0, 1.0, 2.0), glm::angleAxis(0.5 * 3.14159265358979323846, Vec3(0, 1, 0))};
+    const std::vector<Vec3> points = {Vec3(0.1, -0.6, 0.0), Vec3(0.1, -0.6, 0.2)};  // below and toward +z
+    const LimbCentre c = limbCentreIn(root, f, points, 0.8);
+    // +90 degrees about +Y takes x to -z and z to x.
+    EXPECT_NEAR(glm::distance(c.centre, Vec3(1.0, 1.2, 2.0 - 0.1)), 0.0, 1e-12);
+    EXPECT_NEAR(c.covariance[0][0], 9e-6, 1e-15);
+    EXPECT_NEAR(c.covariance[2][2], 4e-6, 1e-15);
+    EXPECT_NEAR(c.covariance[1][1], 1e-6, 1e-15);
+    EXPECT_NEAR(glm::distance(c.limbDirection, glm::normalize(Vec3(0.1, -0.8, 0.0))), 0.0, 1e-12);
+    EXPECT_EQ(c.limbLength, 0.8);
 }
 
 // The correlated covariance is the covariance grown by (uncertainty / standard error)^2; a fit

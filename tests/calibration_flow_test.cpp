@@ -315,6 +315,15 @@ TEST(CalibrationFlow, RedoingTheArmCirclesReplacesTheirMeasurementsAndKeepsTheRe
     EXPECT_NEAR(redone.measurements.armLengthRight, full.measurements.armLengthRight, 2e-3);
     EXPECT_LT(glm::distance(redone.joints.leftShoulder, full.joints.leftShoulder), 2e-3);
     EXPECT_NE(redone.measurements.armLengthLeft, previous.measurements.armLengthLeft);
+    // Before that sharing out, the arm circles' spheres are the full run's, exactly.
+    for (FitName name : {FitName::LeftShoulder, FitName::RightShoulder}) {
+        const auto& a = redone.fit[static_cast<int>(name)];
+        const auto& b = full.fit[static_cast<int>(name)];
+        ASSERT_TRUE(a && b);
+        EXPECT_NEAR(a->radius, b->radius, 1e-9);
+        EXPECT_EQ(a->points, b->points);
+        EXPECT_TRUE(a->movedBySymmetry.has_value());
+    }
     // The neck and head centre kept (carried from the same T-pose: unmoved), and the lengths
     // recomputed from the kept neck and the new shoulders.
     EXPECT_LT(glm::distance(redone.joints.neck, previous.joints.neck), 1e-9);

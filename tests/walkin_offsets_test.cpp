@@ -181,32 +181,50 @@ TEST(WalkinOffsets, MeasuredWalkinLeansTheAvatarsTorsoLikeTheUsers) {
     const WalkinResult before = computeWalkinOffsets(c.profile, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
     const Pose& root0 = c.profile.tpose->devices[index(BodyPart::Root)];
     const Pose& root1 = c.profile.walkin->devices[index(BodyPart::Root)];
-    auto shouldersMoved = [&](const Vec3& inAvatar) {  // metres, the avatar's model axes at the press
+    auto shouldersMoved = [&](const Vec3& inAvatar, const FittedSkeleton* avatar = nullptr) {  // metres, the avatar's model axes at the press
         Profile p = c.profile;
         const Vec3 atPress = before.placement.rotation * inAvatar;
         const Vec3 atTpose = root0.rotation * (glm::conjugate(root1.rotation) * atPress);
         p.joints.leftShoulder += atTpose;
         p.joints.rightShoulder += atTpose;
-        return computeWalkinOffsets(p, c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
+        return computeWalkinOffsets(p, avatar ? *avatar : c.avatar, "t", ScalingMethod::Fitted, WalkinMode::Measured);
     };
     auto placedAt = [&](const WalkinResult& w, HumanBone b) {
         return transformPoint(w.placement, Vec3(w.model[s.bone[index(b)]][3]));
     };
     const WalkinResult ahead = shouldersMoved(Vec3(0, 0, -0.03));
     const WalkinResult behind = shouldersMoved(Vec3(0, 0, 0.03));
-    // The shoulders over the hip joints' middle, as the lean measures them.
-    const double torso = placedAt(before, HumanBone::LeftUpperArm).y -
-                         0.5 * (placedAt(before, HumanBone::LeftUpperLeg).y + placedAt(before, HumanBone::RightUpperLeg).y);
-    EXPECT_NEAR(ahead.torsoLean - before.torsoLean, std::atan2(0.03, torso), 0.003);
-    EXPECT_NEAR(behind.torsoLean - before.torsoLean, -std::atan2(0.03, torso), 0.003);
+    // The turn is about the hips joint, 5 cm above the hip joints' middle on this rig: 3 cm at
+    // the shoulders is 3 cm over the shoulders' height above that joint (an angle between
+    // lines from the hip joints' middle would lean a tenth short).
+    const double torso = placedAt(before, HumanBone::LeftUpperArm).y - placedAt(before, HumanBone::Hips).y;
+    EXPECT_NEAR(ahead.torsoLean - before.torsoLean, std::atan2(0.03, torso), 0.0015);
+    EXPECT_NEAR(behind.torsoLean - before.torsoLean, -std::atan2(0.03, torso), 0.0015);
     const Vec3 forward = before.placement.rotation * Vec3(0, 0, -1);
-    for (HumanBone b : {HumanBone::LeftUpperArm, HumanBone::RightUpperArm})
-        EXPECT_NEAR(glm::dot(placedAt(ahead, b) - placedAt(before, b), forward), 0.03, 0.004);
+    for (HumanBone b : {HumanBone::LeftUpperArm, HumanBone::RightUpperArm}) {
+        EXPECT_NEAR(glm::dot(placedAt(ahead, b) - placedAt(before, b), forward), 0.03, 0.0015);
+        EXPECT_NEAR(glm::dot(placedAt(behind, b) - placedAt(before, b), forward), -0.03, 0.0015);
+    }
     for (HumanBone b : {HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg, HumanBone::Hips})
         EXPECT_LT(glm::distance(placedAt(ahead, b), placedAt(before, b)), 0.002);
 
     const WalkinResult aside = shouldersMoved(Vec3(0.03, 0, 0));
     EXPECT_NEAR(aside.torsoLean, before.torsoLean, 0.001);  // against 0.06 for 3 cm ahead
+    for (HumanBone b : {HumanBone::Neck, HumanBone::LeftUpperArm, HumanBone::RightUpperArm})
+        EXPECT_NEAR(glm::dot(placedAt(aside, b) - placedAt(before, b), forward), 0.0, 0.001);
+
+    // A rig with no spine bone mapped, or one whose legs hang from its spine, has no upper body
+    // that can turn alone: it stands straight, its legs still turned to the stance.
+    FittedSkeleton noSpine = c.avatar;
+    noSpine.skeleton.bone[index(HumanBone::Spine)] = -1;
+    const WalkinResult straight = shouldersMoved(Vec3(0, 0, -0.03), &noSpine);
+    EXPECT_EQ(straight.torsoLean, 0.0);
+    EXPECT_NE(straight.stanceTurn[0], 0.0);
+    FittedSkeleton legsOnSpine = c.avatar;
+    for (HumanBone leg : {HumanBone::LeftUpperLeg, HumanBone::RightUpperLeg})
+        legsOnSpine.skeleton.joints[legsOnSpine.skeleton.bone[index(leg)]].parent =
+            legsOnSpine.skeleton.bone[index(HumanBone::Spine)];
+    EXPECT_EQ(shouldersMoved(Vec3(0, 0, -0.03), &legsOnSpine).torsoLean, 0.0);
 }
 
 TEST(WalkinOffsets, ProfileWithoutWalkinIsRefused) {
