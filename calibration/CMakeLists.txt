@@ -4,6 +4,7 @@ add_library(fa_calibration STATIC
   avatar_coupling.cpp
   calibration_flow.cpp
   calibration_flow_devices.cpp
+  calibration_flow_step2.cpp
   calibration_flow_symmetry.cpp
   recording_playback.cpp
   root_window.cpp
