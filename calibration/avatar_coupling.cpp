@@ -1,6 +1,7 @@
 #include "avatar_coupling.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "text.h"
 
@@ -31,7 +32,7 @@ FittedSkeleton coupleAvatar(Profile& profile, const Skeleton& avatar, const std:
             : std::string("measured joints at the press; headless, no avatar waited at a walk-in spot, so there is no "
                           "distance from one to report)");
     // Measured: the avatar as the user stood (walkin_offsets.h), in degrees.
-    const double degrees = 180.0 / 3.14159265358979323846;
+    const double degrees = 180.0 / std::numbers::pi;
     const std::string stood =
         mode == WalkinMode::Measured
             ? formatText("; the avatar as the user stood: feet turned out %.0f deg, legs out %.1f / %.1f deg, torso "

@@ -18,16 +18,14 @@ LimbCentre limbCentre(const SphereCapture& capture, const SphereFit& fit, double
 // The fitted rule: the shoulder centres shared out about the neck, their arm lengths with
 // them, into p and the arms (finishStep2).
 void CalibrationFlow::balanceShoulders(Profile& p, double& armLeft, double& armRight) const {
-    // The neck as this session fitted it (a full calibration); a previous profile's (a redo of
-    // 2a) by its fit's largest uncertainty, all that the profile keeps; one no fit converged on
-    // (the default, a prior's fit): known across to kUnconvergedNeckAcross.
-    const bool fitted = neck_.converged() && !redo_;
+    // The neck as this session fitted it (a full calibration); else a previous profile's (a
+    // redo of 2a) by its fit's largest uncertainty, all that the profile keeps; else, and for a
+    // fitted neck with no finite error (not exact), one no fit converged on (the default, a
+    // prior's fit): known across to kUnconvergedNeckAcross.
+    const glm::dmat3 fitted = neck_.converged() && !redo_ ? correlatedCovariance(*neck_.fit()) : glm::dmat3(0.0);
     const auto& kept = p.fit[static_cast<int>(FitName::Neck)];
-    const double across = kept && kept->centreUncertainty ? *kept->centreUncertainty : kUnconvergedNeckAcross;
-    // A fitted neck with no finite error counts as one no fit converged on, not as exact.
-    const glm::dmat3 fittedCovariance = fitted ? correlatedCovariance(*neck_.fit()) : glm::dmat3(0.0);
-    const glm::dmat3 neckCovariance =
-        knownCovariance(fittedCovariance) ? fittedCovariance : glm::dmat3(fitted ? kUnconvergedNeckAcross * kUnconvergedNeckAcross : across * across);
+    const double across = redo_ && kept && kept->centreUncertainty ? *kept->centreUncertainty : kUnconvergedNeckAcross;
+    const glm::dmat3 neckCovariance = knownCovariance(fitted) ? fitted : glm::dmat3(across * across);
     const Pose stage{};  // the shoulders are fitted in the frame of step 1 already
     const ShoulderBalance b = balanceShouldersOnNeck(
         limbCentre(leftShoulder_, *leftShoulder_.fit(), leftShoulder_.fit()->radius, stage),

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "error.h"
@@ -49,6 +50,12 @@ double footSplay(const Pose& leftTracker, const Pose& rightTracker) {
     return 2.0 * std::atan2(relative.y, relative.w);
 }
 
+// A turn by `angle` about `axis` through `pivot`, as a model-space transform.
+glm::dmat4 turnAbout(const Vec3& pivot, double angle, const Vec3& axis) {
+    return glm::translate(glm::dmat4(1.0), pivot) * glm::mat4_cast(glm::angleAxis(angle, axis)) *
+           glm::translate(glm::dmat4(1.0), -pivot);
+}
+
 bool descendsFrom(const Skeleton& s, int joint, int ancestor) {
     for (int j = joint; j >= 0; j = s.joints[j].parent)
         if (j == ancestor) return true;
@@ -83,9 +90,7 @@ double turnLegToStance(const Skeleton& s, HumanBone upperLeg, HumanBone foot, co
     const double turn = wanted - now;
     if (!std::isfinite(turn) || std::abs(turn) > kMaxStanceTurn || outward * (ankleOut - model[middleJoint][3].x) <= 0)
         return 0.0;
-    const glm::dmat4 about = glm::translate(glm::dmat4(1.0), hip) *
-                             glm::mat4_cast(glm::angleAxis(turn, Vec3(0, 0, 1))) *
-                             glm::translate(glm::dmat4(1.0), -hip);
+    const glm::dmat4 about = turnAbout(hip, turn, Vec3(0, 0, 1));
     const Vec3 moved = Vec3(about * glm::dvec4(ankle, 1.0)) - ankle;
     // The turn is about the hip's own centre: the upper leg turns in place, the knee with it.
     for (size_t j = 0; j < model.size(); ++j) {
@@ -143,9 +148,7 @@ double leanTorsoToUser(const Skeleton& s, const JointsAtWalkin& user, std::vecto
     const double raw = std::atan2(u.y, u.x) - std::atan2(q.y, q.x) + std::asin(std::clamp(-off / glm::length(q), -1.0, 1.0));
     const double angle = std::clamp(std::remainder(raw, 2.0 * std::numbers::pi), -kMaxTorsoLean, kMaxTorsoLean);
     if (!std::isfinite(angle)) return 0.0;
-    const glm::dmat4 about = glm::translate(glm::dmat4(1.0), pivot) *
-                             glm::mat4_cast(glm::angleAxis(angle, Vec3(1, 0, 0))) *
-                             glm::translate(glm::dmat4(1.0), -pivot);
+    const glm::dmat4 about = turnAbout(pivot, angle, Vec3(1, 0, 0));
     for (size_t j = 0; j < model.size(); ++j)
         if (descendsFrom(s, static_cast<int>(j), spine)) model[j] = about * model[j];
     return -angle;
@@ -203,18 +206,26 @@ WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& 
     const Pose spot = placementAtSpot(profile.walkin->spot);
     out.placement = spot;
 
-    // The user's joints at the press against the avatar's, for standing_off and placement.
+    // The user's joints at the press against the avatar's, for standing_off and placement:
+    // the shoulders, and the hips where 2c measured them.
+    std::optional<JointsAtWalkin> user;
     std::vector<Vec3> avatarJoints, userJoints;
-    if (profile.tpose) {
-        const JointsAtWalkin user = jointsAtWalkin(profile);
-        avatarJoints = {at(HumanBone::LeftUpperArm), at(HumanBone::RightUpperArm)};
-        userJoints = {user.leftShoulder, user.rightShoulder};
-        if (user.leftHip && user.rightHip) {
-            avatarJoints.push_back(at(HumanBone::LeftUpperLeg));
-            avatarJoints.push_back(at(HumanBone::RightUpperLeg));
-            userJoints.push_back(*user.leftHip);
-            userJoints.push_back(*user.rightHip);
+    auto avatarJointsNow = [&] {
+        std::vector<Vec3> joints = {at(HumanBone::LeftUpperArm), at(HumanBone::RightUpperArm)};
+        if (userJoints.size() == 4) {
+            joints.push_back(at(HumanBone::LeftUpperLeg));
+            joints.push_back(at(HumanBone::RightUpperLeg));
         }
+        return joints;
+    };
+    if (profile.tpose) {
+        user = jointsAtWalkin(profile);
+        userJoints = {user->leftShoulder, user->rightShoulder};
+        if (user->leftHip && user->rightHip) {
+            userJoints.push_back(*user->leftHip);
+            userJoints.push_back(*user->rightHip);
+        }
+        avatarJoints = avatarJointsNow();
         double sum = 0;
         for (size_t i = 0; i < avatarJoints.size(); ++i)
             sum += glm::distance(transformPoint(spot, avatarJoints[i]), userJoints[i]);
@@ -224,13 +235,8 @@ WalkinResult computeWalkinOffsets(const Profile& profile, const FittedSkeleton& 
     }
     const double toeOut = mode == WalkinMode::Measured ? toeOutAtWalkin(profile) : 0.0;
     if (mode == WalkinMode::Measured) {
-        out.torsoLean = leanTorsoToUser(s, jointsAtWalkin(profile), model);
-        avatarJoints = {at(HumanBone::LeftUpperArm), at(HumanBone::RightUpperArm)};
-        if (userJoints.size() == 4) {
-            avatarJoints.push_back(at(HumanBone::LeftUpperLeg));
-            avatarJoints.push_back(at(HumanBone::RightUpperLeg));
-        }
-        out.placement = fitPlacement(avatarJoints, userJoints);
+        out.torsoLean = leanTorsoToUser(s, *user, model);  // Measured has thrown above without a T-pose
+        out.placement = fitPlacement(avatarJointsNow(), userJoints);
         const Pose toModel = inverse(out.placement);
         const auto& d = profile.walkin->devices;
         out.stanceTurn[0] = turnLegToStance(s, HumanBone::LeftUpperLeg, HumanBone::LeftFoot,
